@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.20)
+project(swept VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SWEPT_BUILD_TESTS "Build the test suite" ON)
+option(SWEPT_BUILD_BENCH "Build the benchmarks" ON)
+option(SWEPT_WERROR "Treat warnings as errors" OFF)
+option(SWEPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(SWEPT_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SWEPT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# swept_core: math, curves, sampling, frames, surfaces, meshes. Standard library and glm only.
+add_library(swept_core
+  src/math/turn.cpp
+  src/curve/piecewise_cubic.cpp
+  src/curve/bspline.cpp
+  src/sampling/uniform_sampling.cpp
+  src/frame/frame.cpp
+  src/frame/course_frames.cpp
+  src/frame/rotation_minimizing.cpp
+  src/frame/frenet.cpp
+  src/surface/profile.cpp
+  src/surface/revolve.cpp
+  src/surface/sweep.cpp
+  src/mesh/check.cpp
+)
+target_include_directories(swept_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(swept_core PUBLIC glm::glm)
+target_compile_definitions(swept_core PUBLIC GLM_FORCE_XYZW_ONLY)
+
+# swept_io: the SWP model, its parser and formatter, building, and file writers.
+add_library(swept_io
+  src/scene/swp_parse.cpp
+  src/scene/swp_format.cpp
+  src/scene/build.cpp
+  src/io/obj.cpp
+  src/io/atomic_file.cpp
+)
+target_link_libraries(swept_io PUBLIC swept_core)
+
+# The built-in demo model, compiled into the program from examples/demo.swp.
+set(SWEPT_GENERATED ${PROJECT_BINARY_DIR}/generated)
+file(READ ${PROJECT_SOURCE_DIR}/examples/demo.swp SWEPT_DEMO_MODEL)
+configure_file(apps/swept/demo_model.h.in ${SWEPT_GENERATED}/demo_model.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/demo.swp)
+
+add_executable(swept apps/swept/main.cpp apps/swept/commands.cpp)
+target_include_directories(swept PRIVATE ${SWEPT_GENERATED} apps/swept)
+target_link_libraries(swept PRIVATE swept_io CLI11::CLI11)
+
+if(SWEPT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SWEPT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

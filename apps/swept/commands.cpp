@@ -1,0 +1,378 @@
+#include "commands.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include <sys/stat.h>
+
+#include "demo_model.h"
+#include "swept/io/atomic_file.h"
+#include "swept/io/obj.h"
+#include "swept/mesh/check.h"
+#include "swept/scene/swp_format.h"
+#include "swept/scene/swp_parse.h"
+
+namespace swept::cli {
+
+namespace {
+
+/// A model read, parsed and checked against the memory budget.
+struct Loaded {
+    std::string name;  ///< as shown in messages
+    SwpModel model;
+    BuildOptions options;
+};
+
+bool readAll(std::istream& in, std::string& text) {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return !in.bad();
+}
+
+std::optional<Loaded> loadText(const std::string& text, const std::string& name, const ModelArgs& args,
+                               std::ostream& err) {
+    Loaded loaded;
+    loaded.name = name;
+    if (args.compat == "mit6837") loaded.options.convention = Convention::Mit6837;
+    if (!args.frames.empty()) loaded.options.frames = parseFrameMode(args.frames);
+    loaded.options.maxMemoryBytes = args.maxMemory;
+
+    ParseResult parsed = parseSwp(text, name);
+    for (const Diagnostic& d : parsed.warnings) err << formatDiagnostic(d) << '\n';
+    if (loaded.options.convention == Convention::Mit6837)
+        for (const Diagnostic& d : parsed.extensions) err << formatDiagnostic(d) << '\n';
+    for (const Diagnostic& d : parsed.errors) err << formatDiagnostic(d) << '\n';
+    if (!parsed.model) {
+        err << name << ": " << parsed.errors.size() << (parsed.errors.size() == 1 ? " error" : " errors")
+            << "; nothing written\n";
+        return std::nullopt;
+    }
+    loaded.model = std::move(*parsed.model);
+    const std::vector<Diagnostic> budget = checkMemoryBudget(loaded.model, name, loaded.options);
+    for (const Diagnostic& d : budget) err << formatDiagnostic(d) << '\n';
+    if (!budget.empty()) {
+        err << name << ": the model is too large for the memory budget; nothing written\n";
+        return std::nullopt;
+    }
+    return loaded;
+}
+
+std::optional<Loaded> load(const ModelArgs& args, std::ostream& err) {
+    std::string text;
+    if (args.model == "-") {
+        if (!readAll(std::cin, text)) {
+            err << "swept: cannot read standard input\n";
+            return std::nullopt;
+        }
+        return loadText(text, "<stdin>", args, err);
+    }
+    std::ifstream in(args.model, std::ios::binary);
+    struct stat st {};
+    if (::stat(args.model.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+        err << "swept: cannot read '" << args.model << "': it is a directory\n";
+        return std::nullopt;
+    }
+    if (!in || !readAll(in, text)) {
+        err << "swept: cannot read '" << args.model << "': " << std::strerror(errno) << '\n';
+        return std::nullopt;
+    }
+    return loadText(text, args.model, args, err);
+}
+
+std::string label(const SwpObject& o) { return std::string(keywordOf(o.kind)) + " '" + o.name + "'"; }
+
+std::string formatNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+/// Builds and checks one surface; prints its line; returns the mesh.
+struct Built {
+    Mesh mesh;
+    bool ok = true;
+};
+
+Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool quiet) {
+    const SwpObject& s = m.model.objects[index];
+    SurfaceMesh<float> surface = buildSurface<float>(m.model, index, m.options);
+    const MeshCheck check = checkMesh(surface.mesh);
+    const MeshVerdict verdict = judge(check, surface.closed);
+    if (!quiet || !verdict.ok) {
+        out << m.name << ": " << label(s) << ": " << check.vertices << " vertices, " << check.triangles
+            << " triangles, ";
+        if (surface.closed) out << "closed, volume " << formatNumber(check.signedVolume);
+        else out << "open";
+        out << ", area " << formatNumber(check.area) << ": ";
+        if (verdict.ok) {
+            out << "ok";
+        } else {
+            out << "FAIL: ";
+            for (std::size_t k = 0; k < verdict.failures.size(); ++k) out << (k ? ", " : "") << verdict.failures[k];
+            for (const std::string& why : explainSurface(m.model, index, m.options, check)) out << "; " << why;
+        }
+        out << '\n';
+    }
+    return {std::move(surface.mesh), verdict.ok};
+}
+
+std::vector<std::size_t> namedSurfaces(const SwpModel& model) {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < model.objects.size(); ++i)
+        if (!isCurve(model.objects[i].kind) && !model.objects[i].anonymous()) out.push_back(i);
+    return out;
+}
+
+/// A surface name made safe as a file name.
+std::string fileNameOf(const std::string& name) {
+    std::string out = name;
+    for (char& c : out)
+        if (c == '/' || c == '\\' || c == '\0') c = '_';
+    if (out == "..") out = "__";
+    return out;
+}
+
+bool isDirectory(const std::string& path) {
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+bool makeDirectories(const std::string& path, std::ostream& err) {
+    std::string partial;
+    std::stringstream parts(path);
+    std::string part;
+    if (!path.empty() && path[0] == '/') partial = "/";
+    while (std::getline(parts, part, '/')) {
+        if (part.empty()) continue;
+        partial += part;
+        if (!isDirectory(partial) && ::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
+            err << "swept: cannot create directory '" << partial << "': " << std::strerror(errno) << '\n';
+            return false;
+        }
+        partial += '/';
+    }
+    return true;
+}
+
+std::string joinPath(const std::string& dir, const std::string& file) {
+    if (dir.empty() || dir == ".") return file;
+    return dir.back() == '/' ? dir + file : dir + "/" + file;
+}
+
+/// Output files of one run, made visible together at the end.
+class OutputSet {
+public:
+    AtomicFile* open(const std::string& path, std::ostream& err) {
+        files_.push_back(std::make_unique<AtomicFile>(path));
+        if (!files_.back()->ok()) {
+            err << "swept: " << files_.back()->error() << '\n';
+            return nullptr;
+        }
+        return files_.back().get();
+    }
+    bool commitAll(std::ostream& out, std::ostream& err, bool quiet) {
+        for (auto& f : files_) {
+            if (!f->commit()) {
+                err << "swept: " << f->error() << '\n';
+                return false;
+            }
+            if (!quiet) out << "wrote " << f->path() << '\n';
+        }
+        return true;
+    }
+
+private:
+    std::vector<std::unique_ptr<AtomicFile>> files_;
+};
+
+int writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args,
+                  std::ostream& out, std::ostream& err) {
+    const ObjFlavor flavor = m.options.convention == Convention::Mit6837 ? ObjFlavor::Mit6837 : ObjFlavor::Swept;
+    const bool quiet = args.model.quiet;
+    OutputSet files;
+    const bool perSurface = !args.prefix.empty() || (!args.output.empty() && (args.output.back() == '/' ||
+                                                                              isDirectory(args.output)));
+    if (perSurface && args.prefix.empty() && !makeDirectories(args.output, err)) return kBadInput;
+
+    const std::string source = args.model.model == "-" ? "standard input" : args.model.model;
+    if (perSurface) {
+        for (std::size_t index : surfaces) {
+            const SwpObject& s = m.model.objects[index];
+            const std::string path = args.prefix.empty() ? joinPath(args.output, fileNameOf(s.name) + ".obj")
+                                                         : args.prefix + "_" + fileNameOf(s.name) + ".obj";
+            AtomicFile* file = files.open(path, err);
+            if (!file) return kBadInput;
+            const Built built = buildAndReport(m, index, out, quiet);
+            ObjWriter writer(file->stream(), flavor);
+            writer.comment("swept: " + label(s) + " from " + source);
+            writer.write(built.mesh);
+            if (!writer.finish()) {
+                err << "swept: cannot write '" << path << "'\n";
+                return kBadInput;
+            }
+        }
+    } else {
+        AtomicFile* file = files.open(args.output, err);
+        if (!file) return kBadInput;
+        ObjWriter writer(file->stream(), flavor);
+        writer.comment("swept: surfaces of " + source);
+        for (std::size_t index : surfaces) {
+            const Built built = buildAndReport(m, index, out, quiet);
+            writer.write(built.mesh, m.model.objects[index].name);
+        }
+        if (!writer.finish()) {
+            err << "swept: cannot write '" << args.output << "'\n";
+            return kBadInput;
+        }
+    }
+    return files.commitAll(out, err, quiet) ? kOk : kBadInput;
+}
+
+}  // namespace
+
+std::optional<std::uint64_t> parseByteSize(const std::string& text) {
+    if (text.empty()) return std::nullopt;
+    std::uint64_t value = 0;
+    const char* end = text.data() + text.size();
+    const auto r = std::from_chars(text.data(), end, value);
+    if (r.ec != std::errc() || r.ptr == text.data()) return std::nullopt;
+    std::string unit(r.ptr, end);
+    for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    int shift = 0;
+    if (unit.empty() || unit == "b") shift = 0;
+    else if (unit == "k" || unit == "kb" || unit == "kib") shift = 10;
+    else if (unit == "m" || unit == "mb" || unit == "mib") shift = 20;
+    else if (unit == "g" || unit == "gb" || unit == "gib") shift = 30;
+    else if (unit == "t" || unit == "tb" || unit == "tib") shift = 40;
+    else return std::nullopt;
+    if (shift > 0 && value > (~std::uint64_t(0) >> shift)) return std::nullopt;
+    return value << shift;
+}
+
+int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err) {
+    if (args.output.empty() && args.prefix.empty()) {
+        err << "swept build: say where to write: -o FILE.obj, -o DIR/ or --prefix PREFIX\n";
+        return kBadUsage;
+    }
+    if (!args.output.empty() && !args.prefix.empty()) {
+        err << "swept build: give either -o or --prefix, not both\n";
+        return kBadUsage;
+    }
+    const std::optional<Loaded> m = load(args.model, err);
+    if (!m) return kBadInput;
+    const std::vector<std::size_t> surfaces = namedSurfaces(m->model);
+    if (surfaces.empty()) {
+        err << m->name << ": the model has no named surface to write (surfaces named '.' are never written); "
+            << "nothing written\n";
+        return kBadInput;
+    }
+    return writeSurfaces(*m, surfaces, args, out, err);
+}
+
+int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
+    const std::optional<Loaded> m = load(args.model, err);
+    if (!m) return kBadInput;
+    std::optional<std::size_t> index = m->model.find(args.curve);
+    if (!index && args.curve.size() > 1 && args.curve[0] == '@') {
+        std::size_t n = 0;
+        const auto r = std::from_chars(args.curve.data() + 1, args.curve.data() + args.curve.size(), n);
+        if (r.ec == std::errc() && r.ptr == args.curve.data() + args.curve.size() && n >= 1 &&
+            n <= m->model.objects.size())
+            index = n - 1;
+    }
+    if (!index || !isCurve(m->model.objects[*index].kind)) {
+        err << "swept sample: " << m->name << " has no curve '" << args.curve << "'; its curves:";
+        std::size_t k = 0;
+        for (const SwpObject& o : m->model.objects) {
+            ++k;
+            if (isCurve(o.kind)) err << ' ' << (o.anonymous() ? "@" + std::to_string(k) : o.name);
+        }
+        err << '\n';
+        return kBadUsage;
+    }
+    const SampledCurve curve = sampleCurve(m->model, *index, m->options);
+    if (curve.frameFallbacks > 0)
+        err << m->name << ": note: " << curve.frameFallbacks << " samples of " << label(m->model.objects[*index])
+            << " needed a frame fallback (" << nameOf(curve.mode) << " frames are undefined there)\n";
+
+    std::string csv = "i,x,y,z,tx,ty,tz,nx,ny,nz,bx,by,bz\n";
+    char buf[32];
+    auto number = [&](double v) {
+        const auto r = std::to_chars(buf, buf + sizeof buf, v);
+        csv += ',';
+        csv.append(buf, r.ptr);
+    };
+    for (std::size_t i = 0; i < curve.frames.size(); ++i) {
+        const Frame& f = curve.frames[i];
+        csv += std::to_string(i);
+        for (const Vec3* v : {&f.origin, &f.tangent, &f.normal, &f.binormal})
+            for (int k = 0; k < 3; ++k) number((*v)[k]);
+        csv += '\n';
+    }
+    if (args.output.empty()) {
+        out << csv;
+        return out ? kOk : kBadInput;
+    }
+    OutputSet files;
+    AtomicFile* file = files.open(args.output, err);
+    if (!file) return kBadInput;
+    file->stream() << csv;
+    return files.commitAll(out, err, args.model.quiet) ? kOk : kBadInput;
+}
+
+int runCheck(const ModelArgs& args, std::ostream& out, std::ostream& err) {
+    const std::optional<Loaded> m = load(args, err);
+    if (!m) return kBadInput;
+    bool ok = true;
+    std::size_t surfaces = 0;
+    for (std::size_t i = 0; i < m->model.objects.size(); ++i) {
+        if (isCurve(m->model.objects[i].kind)) continue;
+        ++surfaces;
+        ok = buildAndReport(*m, i, out, args.quiet).ok && ok;
+    }
+    if (surfaces == 0) out << m->name << ": no surfaces to check\n";
+    return ok ? kOk : kBadInput;
+}
+
+int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err) {
+    if (!makeDirectories(args.directory, err)) return kBadInput;
+    ModelArgs modelArgs;
+    modelArgs.model = "swept-demo.swp";
+    modelArgs.quiet = args.quiet;
+    const std::optional<Loaded> m = loadText(kDemoModel, "swept-demo.swp", modelArgs, err);
+    if (!m) return kBadInput;  // a broken built-in model is caught by the tests
+    OutputSet files;
+    AtomicFile* source = files.open(joinPath(args.directory, "swept-demo.swp"), err);
+    if (!source) return kBadInput;
+    source->stream() << kDemoModel;
+    BuildArgs build;
+    build.model = modelArgs;
+    build.output = joinPath(args.directory, "swept-demo.obj");
+    AtomicFile* file = files.open(build.output, err);
+    if (!file) return kBadInput;
+    ObjWriter writer(file->stream(), ObjFlavor::Swept);
+    writer.comment("swept demo: the built-in model (swept-demo.swp beside this file)");
+    std::size_t vertices = 0, triangles = 0;
+    bool ok = true;
+    const std::vector<std::size_t> surfaces = namedSurfaces(m->model);
+    for (std::size_t index : surfaces) {
+        const Built built = buildAndReport(*m, index, out, args.quiet);
+        vertices += built.mesh.vertexCount();
+        triangles += built.mesh.triangleCount();
+        ok = ok && built.ok;
+        writer.write(built.mesh, m->model.objects[index].name);
+    }
+    if (!writer.finish() || !files.commitAll(out, err, args.quiet)) return kBadInput;
+    if (!args.quiet)
+        out << "swept demo: " << surfaces.size() << " surfaces, " << vertices << " vertices, " << triangles
+            << " triangles" << (ok ? ", all checks passed" : ", SOME CHECKS FAILED") << '\n';
+    return ok ? kOk : kBadInput;
+}
+
+}  // namespace swept::cli

@@ -1,0 +1,50 @@
+// The subcommands of the swept program, separated from argument parsing.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "swept/scene/build.h"
+
+namespace swept::cli {
+
+/// Exit statuses of the program.
+enum Exit : int { kOk = 0, kBadInput = 1, kBadUsage = 2 };
+
+/// Options every model-reading command shares.
+struct ModelArgs {
+    std::string model;        ///< path, or "-" for standard input
+    std::string compat;       ///< "" or "mit6837"
+    std::string frames;       ///< "" or rmf / mit / frenet
+    std::uint64_t maxMemory = std::uint64_t(2) << 30;
+    bool quiet = false;
+};
+
+struct BuildArgs {
+    ModelArgs model;
+    std::string output;  ///< FILE.obj, or DIR/ for one file per surface
+    std::string prefix;  ///< course style: PREFIX_NAME.obj per surface
+};
+
+struct SampleArgs {
+    ModelArgs model;
+    std::string curve;   ///< name, or @N for the N-th object of the file
+    std::string output;  ///< "" for standard output
+};
+
+struct DemoArgs {
+    std::string directory = ".";
+    bool quiet = false;
+};
+
+int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err);
+int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err);
+int runCheck(const ModelArgs& args, std::ostream& out, std::ostream& err);
+int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err);
+
+/// "2G", "512M", "64k", "1000000" (bytes; powers of 1024); nullopt if malformed.
+std::optional<std::uint64_t> parseByteSize(const std::string& text);
+
+}  // namespace swept::cli

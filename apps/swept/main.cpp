@@ -1,0 +1,90 @@
+// swept: SWP models to meshes from the command line.
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+
+namespace {
+
+using namespace swept::cli;
+
+/// Options shared by the commands that read a model.
+void addModelOptions(CLI::App& cmd, ModelArgs& m, std::string& maxMemory) {
+    cmd.add_option("MODEL", m.model, "SWP model file, or - to read standard input")->required();
+    cmd.add_option("--compat", m.compat,
+                   "follow another program's conventions: mit6837 reproduces the MIT 6.837 reference "
+                   "solution vertex for vertex")
+        ->check(CLI::IsMember({"mit6837"}));
+    cmd.add_option("--frames", m.frames,
+                   "frames for every sweep, overriding frames= in the model: rmf (rotation-minimizing, "
+                   "the default), mit (the course's), frenet")
+        ->check(CLI::IsMember({"rmf", "mit", "frenet"}));
+    cmd.add_option("--max-memory", maxMemory,
+                   "refuse a model whose largest surface would need more than this (e.g. 512M, 4G)")
+        ->default_str("2G");
+    cmd.add_flag("-q,--quiet", m.quiet, "print only problems");
+}
+
+bool applyMaxMemory(const std::string& text, ModelArgs& m) {
+    if (text.empty()) return true;
+    const auto bytes = parseByteSize(text);
+    if (!bytes) {
+        std::cerr << "swept: --max-memory: expected a size such as 512M or 4G, found '" << text << "'\n";
+        return false;
+    }
+    m.maxMemory = *bytes;
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"swept: parametric curves and the surfaces swept from them.\n"
+                 "Reads SWP models (the MIT 6.837 format, extended; see docs/swp-format.md)."};
+    app.set_version_flag("--version", std::string("swept 0.1.0"));
+    app.require_subcommand(1);
+
+    BuildArgs build;
+    std::string buildMemory;
+    CLI::App* buildCmd = app.add_subcommand("build", "build the named surfaces of a model and write them as OBJ");
+    addModelOptions(*buildCmd, build.model, buildMemory);
+    buildCmd->add_option("-o,--output", build.output,
+                         "OBJ file for all surfaces (one 'o NAME' object each), or DIR/ for NAME.obj per surface");
+    buildCmd->add_option("--prefix", build.prefix, "write PREFIX_NAME.obj per surface, as the course's program does");
+
+    SampleArgs sample;
+    std::string sampleMemory;
+    CLI::App* sampleCmd = app.add_subcommand("sample", "print the samples and frames of one curve as CSV");
+    addModelOptions(*sampleCmd, sample.model, sampleMemory);
+    sampleCmd->add_option("--curve", sample.curve, "the curve: its name, or @N for the N-th object of the file")
+        ->required();
+    sampleCmd->add_option("-o,--output", sample.output, "CSV file (default: standard output)");
+
+    ModelArgs check;
+    std::string checkMemory;
+    CLI::App* checkCmd =
+        app.add_subcommand("check", "build every surface and check its mesh; exit 1 if any check fails");
+    addModelOptions(*checkCmd, check, checkMemory);
+
+    DemoArgs demo;
+    CLI::App* demoCmd = app.add_subcommand("demo", "build the built-in demo model and write it with its source");
+    demoCmd->add_option("-o,--output", demo.directory, "directory for swept-demo.obj and swept-demo.swp")
+        ->default_str(".");
+    demoCmd->add_flag("-q,--quiet", demo.quiet, "print only problems");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? kOk : kBadUsage;
+    }
+
+    if (*buildCmd) return applyMaxMemory(buildMemory, build.model) ? runBuild(build, std::cout, std::cerr) : kBadUsage;
+    if (*sampleCmd)
+        return applyMaxMemory(sampleMemory, sample.model) ? runSample(sample, std::cout, std::cerr) : kBadUsage;
+    if (*checkCmd) return applyMaxMemory(checkMemory, check) ? runCheck(check, std::cout, std::cerr) : kBadUsage;
+    if (*demoCmd) return runDemo(demo, std::cout, std::cerr);
+    return kBadUsage;
+}

@@ -1,0 +1,54 @@
+// Wavefront OBJ output.
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <string_view>
+
+#include "swept/mesh/mesh.h"
+
+namespace swept {
+
+/// Which OBJ text to write.
+enum class ObjFlavor {
+    /// swept's: `o NAME` per mesh, `v`, `vt`, `vn`, `f v/t/n` with separate
+    /// indices, numbers in the shortest form that reads back to the same float.
+    Swept,
+    /// The course reference's layout (reference README §5): `v  x y z`,
+    /// `vn x y z`, one `vt  0 0 0`, `f  a/1/a b/1/b c/1/c ` with a trailing
+    /// space, numbers with 6 significant digits like C++ iostreams.
+    Mit6837,
+};
+
+/// Streams meshes into one OBJ text, numbering vertices across them.
+/// Formats numbers with std::to_chars into a large buffer and writes it in
+/// blocks, so writing is bounded by the stream, not by formatting.
+class ObjWriter {
+public:
+    ObjWriter(std::ostream& out, ObjFlavor flavor);
+    ObjWriter(const ObjWriter&) = delete;
+    ObjWriter& operator=(const ObjWriter&) = delete;
+    ~ObjWriter();
+
+    /// A `# text` line (swept flavor only; the course writes none).
+    void comment(std::string_view text);
+    /// Appends a mesh; a non-empty name starts an `o NAME` object.
+    void write(const Mesh& mesh, std::string_view name = {});
+    /// Writes out what is buffered; false if the stream failed.
+    bool finish();
+
+private:
+    void flushIfFull();
+    void flush();
+    void put(std::string_view s);
+    void putFloat(float v);
+    void putIndex(std::uint64_t i);
+
+    std::ostream& out_;
+    ObjFlavor flavor_;
+    std::string buffer_;
+    std::uint64_t vertexBase_ = 0, normalBase_ = 0, uvBase_ = 0;
+};
+
+}  // namespace swept

@@ -1,0 +1,56 @@
+// Validity checks of a triangle mesh.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "swept/mesh/mesh.h"
+
+namespace swept {
+
+/// What checkMesh measured. Counts are of offending elements; a clean mesh
+/// has all of them 0.
+struct MeshCheck {
+    std::size_t vertices = 0;
+    std::size_t triangles = 0;
+    std::size_t nonFinite = 0;        ///< non-finite coordinates (positions, normals, uvs)
+    std::size_t badIndices = 0;       ///< indices out of range
+    std::size_t nonUnitNormals = 0;   ///< normals whose length is off 1 by more than 1e-3
+    std::size_t degenerate = 0;       ///< triangles with a repeated vertex or (near) zero area
+    std::size_t nonManifoldEdges = 0; ///< edges shared by more than two triangles
+    std::size_t misorientedEdges = 0; ///< edges whose two triangles run the same way along it
+    std::size_t boundaryEdges = 0;    ///< edges of exactly one triangle
+    std::size_t invertedFaces = 0;    ///< winding disagrees with the vertex normals
+    double area = 0.0;                ///< total area
+    double signedVolume = 0.0;        ///< sum of signed tetrahedra (a·(b×c))/6; > 0 when outward
+
+    /// No boundary edges (and at least one triangle).
+    [[nodiscard]] bool watertight() const noexcept { return triangles > 0 && boundaryEdges == 0; }
+};
+
+/// Measures a mesh: finite numbers, valid indices, unit normals, degenerate
+/// triangles (area at most 1e-12 of the bounding box diagonal squared),
+/// edge manifoldness and consistent orientation (each directed edge used
+/// once), boundary edges, faces whose geometric normal points against the
+/// mean of their vertex normals, area and signed volume (in double).
+/// O(F log F).
+template <class Real>
+[[nodiscard]] MeshCheck checkMesh(const BasicMesh<Real>& mesh);
+
+/// The verdict for a surface: what failed, in words, or nothing.
+struct MeshVerdict {
+    bool ok = true;
+    /// Failures then warnings, each a short phrase ("12 degenerate triangles").
+    std::vector<std::string> failures;
+    std::vector<std::string> warnings;
+};
+
+/// Judges a MeshCheck. Failures: non-finite numbers, bad indices, non-unit
+/// normals, degenerate triangles, non-manifold or misoriented edges, and for
+/// a surface meant to be closed: boundary edges, or a volume that is not
+/// positive (normals inward). Inverted faces are a failure too: they show a
+/// surface that folds through itself.
+[[nodiscard]] MeshVerdict judge(const MeshCheck& check, bool expectClosed);
+
+}  // namespace swept

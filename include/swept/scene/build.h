@@ -1,0 +1,73 @@
+// From a parsed model to sampled curves, frames and surface meshes.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swept/frame/frame.h"
+#include "swept/mesh/check.h"
+#include "swept/sampling/curve_sample.h"
+#include "swept/scene/swp_model.h"
+#include "swept/surface/surface.h"
+
+namespace swept {
+
+/// Choices that apply to a whole build.
+struct BuildOptions {
+    Convention convention = Convention::Swept;
+    /// Overrides every frames= of the model (the command line's --frames).
+    std::optional<FrameMode> frames;
+    /// Largest number of bytes one surface (with its curves) may need.
+    std::uint64_t maxMemoryBytes = std::uint64_t(2) << 30;
+};
+
+/// A curve of the model sampled with the course's semantics, with frames.
+struct SampledCurve {
+    std::vector<CurveSample> samples;
+    std::vector<Frame> frames;
+    FrameMode mode = FrameMode::Rmf;
+    bool loopClosed = false;        ///< the frame mode's loop handling was applied
+    std::size_t frameFallbacks = 0; ///< samples where the mode had to fall back (see frame/)
+};
+
+/// The frame mode for a curve used on its own (sample) or as a gcyl's sweep.
+[[nodiscard]] FrameMode frameModeFor(const SwpModel& model, std::size_t curve, const SwpObject* gcyl,
+                                     const BuildOptions& options);
+
+/// Samples of a curve object, without frames.
+[[nodiscard]] std::vector<CurveSample> sampleObject(const SwpObject& curve);
+
+/// Samples and frames of a curve object; `gcyl` (optional) supplies its
+/// own frames= and up=, which win over the curve's.
+[[nodiscard]] SampledCurve sampleCurve(const SwpModel& model, std::size_t curve, const BuildOptions& options,
+                                       const SwpObject* gcyl = nullptr);
+
+/// The mesh of a surface object (srev or gcyl).
+template <class Real>
+[[nodiscard]] SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t surface,
+                                             const BuildOptions& options);
+
+/// Sample count of a curve object, computed without sampling.
+[[nodiscard]] std::uint64_t sampleCountOf(const SwpObject& curve) noexcept;
+
+/// Bytes that building object `index` (a curve's samples and frames, or a
+/// surface with its curves and mesh) needs at most, computed from counts
+/// alone.
+[[nodiscard]] std::uint64_t estimatedBytes(const SwpModel& model, std::size_t index) noexcept;
+
+/// An error for every object whose estimated size exceeds the budget,
+/// at the object's name; empty when the model fits.
+[[nodiscard]] std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::string& file,
+                                                        const BuildOptions& options);
+
+/// Geometric reasons that explain failed mesh checks of a surface, in words
+/// ("its profile crosses the axis of revolution", ...).
+[[nodiscard]] std::vector<std::string> explainSurface(const SwpModel& model, std::size_t surface,
+                                                      const BuildOptions& options, const MeshCheck& check);
+
+/// "1.50 GiB", "12.0 MiB", "512 bytes".
+[[nodiscard]] std::string formatBytes(std::uint64_t bytes);
+
+}  // namespace swept

@@ -1,0 +1,58 @@
+// Surfaces of revolution: a 2D profile turned about a coordinate axis.
+#pragma once
+
+#include <cstdint>
+
+#include "swept/math/span.h"
+#include "swept/sampling/curve_sample.h"
+#include "swept/surface/surface.h"
+
+namespace swept {
+
+/// The axis a profile is revolved about.
+enum class Axis { X, Y, Z };
+
+/// Parameters of revolveProfile.
+struct RevolveParams {
+    std::uint32_t steps = 64;  ///< rings per full turn (>= 3 for a solid; >= 1 accepted)
+    Axis axis = Axis::Y;
+    Convention convention = Convention::Swept;
+    bool uvs = true;  ///< texture coordinates (swept's convention only)
+};
+
+/// Revolves a profile (the xy of the samples) about an axis through the
+/// origin, in `steps` rings at θ_j = 2π·j/steps, j = 0 .. steps-1, the last
+/// ring connecting back to the first (no duplicate seam ring).
+///
+/// The profile's coordinates are read as (radius ρ, height h) and placed at
+///   X(ρ, h, θ) = h·axis + ρ·(cos θ·a + sin θ·b),
+/// a right-handed turn about the axis:
+///   axis = y: (a, b) = (x, -z); the course's rule x' = x cos θ, z' = -x sin θ,
+///             ρ = x, h = y (ring 0 is the profile itself);
+///   axis = x: (a, b) = (y, z), ρ = y, h = x (ring 0 is the profile itself);
+///   axis = z: (a, b) = (x, y), ρ = x, h = y (ring 0 is the profile turned up
+///             into the xz-plane, so a profile drawn as (radius, height)
+///             stands along z).
+///
+/// Normals are the profile's normals (the left normal of the tangent in the
+/// (ρ, h) plane) turned with the ring. Swept's convention orients them out of
+/// the enclosed volume: their sign makes sum ρ·(n·e_ρ) ds positive, which by
+/// the divergence theorem (field (ρ e_ρ)/2, divergence 1) is the sign of
+/// the volume for a closed profile, and "away from the axis" for an open one.
+/// The course's convention always negates the left normal, which is outward
+/// for its profiles (at negative x, running downward).
+///
+/// Returns `closed` for a closed profile or one that starts and ends on the
+/// axis (poles); a profile that crosses the axis gives a self-intersecting
+/// surface, which the mesh checks report.
+template <class Real>
+[[nodiscard]] SurfaceMesh<Real> revolveProfile(Span<const CurveSample> profile,
+                                               const RevolveParams& params);
+
+/// Upper bound of the bytes revolveProfile allocates for `profileSamples`
+/// samples and `steps` rings (for memory budgets, computed before anything
+/// is allocated).
+[[nodiscard]] std::uint64_t revolveBytes(std::uint64_t profileSamples, std::uint64_t steps,
+                                         std::uint64_t realSize);
+
+}  // namespace swept

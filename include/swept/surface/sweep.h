@@ -1,0 +1,46 @@
+// Generalized cylinders: a 2D profile swept along a curve's frames.
+#pragma once
+
+#include <cstdint>
+
+#include "swept/frame/frame.h"
+#include "swept/math/span.h"
+#include "swept/sampling/curve_sample.h"
+#include "swept/surface/surface.h"
+
+namespace swept {
+
+/// Parameters of sweepAlong.
+struct SweepParams {
+    Convention convention = Convention::Swept;
+    bool uvs = true;  ///< texture coordinates (swept's convention only)
+};
+
+/// Sweeps a profile (the xy of the samples) along a sequence of frames: one
+/// ring per frame, profile point (x, y) placed at V + x·N + y·B (the course's
+/// matrix [N B T V], reference README §8.7).
+///
+/// Normal: the profile's left normal (m_x, m_y) placed the same way,
+/// ±(m_x N + m_y B). With rotation-minimizing frames this is the exact
+/// surface normal wherever the sweep does not fold (the frame turns only
+/// about axes perpendicular to T, so ∂S/∂s stays parallel to T); where the
+/// profile reaches beyond the sweep's radius of curvature the surface folds
+/// and faces invert, which the mesh checks report.
+///
+/// Swept's convention chooses the sign that points away from the profile's
+/// origin (sum p·n ds > 0 over the profile, i.e. outward for a closed profile
+/// around the sweep curve, whichever way it runs), joins a closed profile
+/// and a closed sweep (whose first and last frames agree) without duplicate
+/// vertices, drops repeated rings, and splits normals at profile corners.
+/// The course's convention negates the left normal and keeps every ring.
+///
+/// Returns `closed` when both the profile and the sweep close (a torus).
+template <class Real>
+[[nodiscard]] SurfaceMesh<Real> sweepAlong(Span<const CurveSample> profile, Span<const Frame> sweep,
+                                           const SweepParams& params);
+
+/// Upper bound of the bytes sweepAlong allocates (see revolveBytes).
+[[nodiscard]] std::uint64_t sweepBytes(std::uint64_t profileSamples, std::uint64_t rings,
+                                       std::uint64_t realSize);
+
+}  // namespace swept

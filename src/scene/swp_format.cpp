@@ -1,0 +1,80 @@
+#include "swept/scene/swp_format.h"
+
+#include <charconv>
+
+namespace swept {
+
+namespace {
+
+/// Shortest decimal text that reads back as the same double.
+void appendNumber(std::string& out, double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out.append(buf, r.ptr);
+}
+
+void appendVector(std::string& out, const Vec3& v, int dims) {
+    for (int k = 0; k < dims; ++k) {
+        if (k > 0) out += ',';
+        appendNumber(out, v[k]);
+    }
+}
+
+}  // namespace
+
+std::string formatSwp(const SwpModel& model) {
+    std::string out;
+    for (std::size_t i = 0; i < model.objects.size(); ++i) {
+        const SwpObject& o = model.objects[i];
+        if (i > 0) out += '\n';
+        out += keywordOf(o.kind);
+        out += ' ';
+        out += o.name;
+        switch (o.kind) {
+            case ObjectKind::Bez2:
+            case ObjectKind::Bez3:
+            case ObjectKind::Bsp2:
+            case ObjectKind::Bsp3: {
+                const int dims = (o.kind == ObjectKind::Bez2 || o.kind == ObjectKind::Bsp2) ? 2 : 3;
+                out += ' ' + std::to_string(o.steps) + ' ' + std::to_string(o.points.size());
+                for (const Point3& p : o.points) {
+                    out += "\n[";
+                    for (int k = 0; k < dims; ++k) {
+                        if (k > 0) out += ' ';
+                        appendNumber(out, p[k]);
+                    }
+                    out += ']';
+                }
+                break;
+            }
+            case ObjectKind::Circ:
+                out += ' ' + std::to_string(o.steps) + ' ';
+                appendNumber(out, o.radius);
+                break;
+            case ObjectKind::Srev:
+                out += ' ' + std::to_string(o.steps) + ' ' + o.profile.name;
+                break;
+            case ObjectKind::Gcyl:
+                out += ' ' + o.profile.name + ' ' + o.sweep.name;
+                break;
+        }
+        // Options, on the object's last line.
+        if (o.kind == ObjectKind::Circ && (o.center.x != 0.0 || o.center.y != 0.0)) {
+            out += " center=";
+            appendVector(out, Vec3{o.center, 0.0}, 2);
+        }
+        if (o.kind == ObjectKind::Srev && o.axis != Axis::Y) out += o.axis == Axis::X ? " axis=x" : " axis=z";
+        if (o.frames) {
+            out += " frames=";
+            out += nameOf(*o.frames);
+        }
+        if (o.up) {
+            out += " up=";
+            appendVector(out, *o.up, 3);
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+}  // namespace swept

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+find_package(tinyobjloader REQUIRED)
+include(GoogleTest)
+
+# The course's reference data (../shared/reference/mit6837 beside the
+# checkout); tests read SWEPT_REFERENCE_DIR at run time and fall back to this.
+get_filename_component(SWEPT_DEFAULT_REFERENCE_DIR
+  "${PROJECT_SOURCE_DIR}/../shared/reference/mit6837" ABSOLUTE)
+
+add_library(swept_test_support STATIC support/test_support.cpp)
+target_include_directories(swept_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(swept_test_support PUBLIC swept_io GTest::gtest tinyobjloader::tinyobjloader)
+target_compile_definitions(swept_test_support PUBLIC
+  SWEPT_DEFAULT_REFERENCE_DIR="${SWEPT_DEFAULT_REFERENCE_DIR}"
+  SWEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SWEPT_CLI_PATH="$<TARGET_FILE:swept>")
+add_dependencies(swept_test_support swept)
+
+# One test program per folder of tests/, made of every .cpp in it.
+foreach(area math curve sampling frame surface mesh scene io conformance cli)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(sources)
+    add_executable(test_${area} ${sources})
+    target_link_libraries(test_${area} PRIVATE swept_test_support GTest::gtest_main)
+    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
+  endif()
+endforeach()

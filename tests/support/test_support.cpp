@@ -1,0 +1,116 @@
+#include "test_support.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <tiny_obj_loader.h>
+
+extern char** environ;
+
+namespace swept::test {
+
+std::optional<std::string> referenceDir() {
+    const char* env = std::getenv("SWEPT_REFERENCE_DIR");
+    const std::string dir = (env && *env) ? env : SWEPT_DEFAULT_REFERENCE_DIR;
+    struct stat st {};
+    if (::stat((dir + "/README.md").c_str(), &st) != 0) return std::nullopt;
+    return dir;
+}
+
+std::optional<std::string> readFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string makeTempDir() {
+    const char* base = std::getenv("TMPDIR");
+    std::string pattern = std::string(base && *base ? base : "/tmp") + "/swept-test-XXXXXX";
+    std::vector<char> buf(pattern.begin(), pattern.end());
+    buf.push_back('\0');
+    if (!::mkdtemp(buf.data())) return {};
+    return buf.data();
+}
+
+RunResult runSwept(const std::vector<std::string>& args, const std::string& input) {
+    // Standard streams go through temporary files, which avoids pipe deadlocks.
+    const std::string dir = makeTempDir();
+    const std::string inPath = dir + "/in", outPath = dir + "/out", errPath = dir + "/err";
+    {
+        std::ofstream(inPath, std::ios::binary) << input;
+    }
+    std::vector<std::string> argv = {SWEPT_CLI_PATH};
+    argv.insert(argv.end(), args.begin(), args.end());
+    std::vector<char*> cargv;
+    for (auto& a : argv) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, inPath.c_str(), O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_addopen(&actions, 2, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    RunResult r;
+    pid_t pid = 0;
+    if (posix_spawn(&pid, cargv[0], &actions, nullptr, cargv.data(), environ) == 0) {
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+    posix_spawn_file_actions_destroy(&actions);
+    r.out = readFile(outPath).value_or("");
+    r.err = readFile(errPath).value_or("");
+    std::remove(inPath.c_str());
+    std::remove(outPath.c_str());
+    std::remove(errPath.c_str());
+    ::rmdir(dir.c_str());
+    return r;
+}
+
+std::optional<ObjMesh> readObj(const std::string& path, std::string* error) {
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = false;
+    config.vertex_color = false;
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromFile(path, config)) {
+        if (error) *error = reader.Error();
+        return std::nullopt;
+    }
+    const tinyobj::attrib_t& a = reader.GetAttrib();
+    ObjMesh m;
+    for (std::size_t i = 0; i + 2 < a.vertices.size(); i += 3)
+        m.positions.push_back({a.vertices[i], a.vertices[i + 1], a.vertices[i + 2]});
+    for (std::size_t i = 0; i + 2 < a.normals.size(); i += 3)
+        m.normals.push_back({a.normals[i], a.normals[i + 1], a.normals[i + 2]});
+    for (std::size_t i = 0; i + 1 < a.texcoords.size(); i += 2) m.uvs.push_back({a.texcoords[i], a.texcoords[i + 1]});
+    for (const auto& shape : reader.GetShapes()) {
+        m.shapeNames.push_back(shape.name);
+        for (unsigned char fv : shape.mesh.num_face_vertices)
+            if (fv != 3) {
+                if (error) *error = "a face with " + std::to_string(fv) + " corners";
+                return std::nullopt;
+            }
+        for (const auto& idx : shape.mesh.indices) m.corners.push_back({idx.vertex_index, idx.normal_index, idx.texcoord_index});
+    }
+    return m;
+}
+
+glm::dvec3 Rng::unitVector() {
+    for (;;) {
+        const glm::dvec3 v = point(-1.0, 1.0);
+        const double l = glm::length(v);
+        if (l > 0.1 && l <= 1.0) return v / l;
+    }
+}
+
+}  // namespace swept::test

@@ -1,0 +1,69 @@
+// Helpers shared by the test programs.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "swept/math/vec.h"
+#include "swept/mesh/mesh.h"
+
+namespace swept::test {
+
+/// The course's reference folder: $SWEPT_REFERENCE_DIR, else the shared
+/// folder beside the checkout; nullopt if it is not there.
+std::optional<std::string> referenceDir();
+
+/// Skips the current test (with a message) when the reference folder is absent.
+#define SWEPT_REQUIRE_REFERENCE(dirVar)                                                         \
+    const auto dirVar##Opt = ::swept::test::referenceDir();                                     \
+    if (!dirVar##Opt) GTEST_SKIP() << "reference data not found (set SWEPT_REFERENCE_DIR)";     \
+    const std::string dirVar = *dirVar##Opt
+
+/// Whole file as a string; empty optional if unreadable.
+std::optional<std::string> readFile(const std::string& path);
+
+/// A fresh empty directory under the system temporary directory.
+std::string makeTempDir();
+
+/// Result of running a program.
+struct RunResult {
+    int status = -1;  ///< exit status, or -1 if it did not exit normally
+    std::string out;
+    std::string err;
+};
+
+/// Runs the swept program with these arguments (no shell), feeding `input`
+/// to its standard input.
+RunResult runSwept(const std::vector<std::string>& args, const std::string& input = {});
+
+/// A mesh read back with tinyobjloader, triangulated, one shape merged.
+struct ObjMesh {
+    std::vector<glm::dvec3> positions;
+    std::vector<glm::dvec3> normals;
+    std::vector<glm::dvec2> uvs;
+    struct Corner {
+        int v = -1, n = -1, t = -1;
+    };
+    std::vector<Corner> corners;  ///< 3 per face
+    std::vector<std::string> shapeNames;
+};
+std::optional<ObjMesh> readObj(const std::string& path, std::string* error = nullptr);
+
+/// Deterministic random numbers for property tests.
+class Rng {
+public:
+    explicit Rng(std::uint64_t seed) : engine_(seed) {}
+    double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(engine_); }
+    int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(engine_); }
+    glm::dvec3 point(double lo, double hi) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
+    glm::dvec3 unitVector();
+    std::mt19937_64& engine() { return engine_; }
+
+private:
+    std::mt19937_64 engine_;
+};
+
+}  // namespace swept::test
