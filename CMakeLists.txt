@@ -64,6 +64,10 @@ add_executable(swept apps/swept/main.cpp apps/swept/commands.cpp)
 target_include_directories(swept PRIVATE ${SWEPT_GENERATED} apps/swept)
 target_link_libraries(swept PRIVATE swept_io CLI11::CLI11)
 
+# The library example shown in README.md.
+add_executable(swept-example-tube examples/tube.cpp)
+target_link_libraries(swept-example-tube PRIVATE swept_io)
+
 if(SWEPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -25,3 +25,13 @@ foreach(area math curve sampling frame surface mesh scene io conformance cli)
     gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
   endif()
 endforeach()
+
+# The examples: the library example runs, and every example model checks clean.
+add_test(NAME Examples.LibraryTube COMMAND swept-example-tube)
+set_tests_properties(Examples.LibraryTube PROPERTIES LABELS examples)
+file(GLOB example_models CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.swp)
+foreach(model ${example_models})
+  get_filename_component(stem ${model} NAME_WE)
+  add_test(NAME Examples.Check.${stem} COMMAND swept check -q ${model})
+  set_tests_properties(Examples.Check.${stem} PROPERTIES LABELS examples)
+endforeach()

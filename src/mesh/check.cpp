@@ -51,14 +51,6 @@ MeshCheck checkMesh(const BasicMesh<Real>& mesh) {
     if (mesh.normalIndices.empty() && mesh.normals.size() != nv) ++c.badIndices;
     if (c.badIndices > 0) return c;
 
-    // Bounding box diagonal for the degenerate-area threshold.
-    glm::dvec3 lo(INFINITY), hi(-INFINITY);
-    for (const auto& p : mesh.positions) {
-        lo = glm::min(lo, glm::dvec3(p));
-        hi = glm::max(hi, glm::dvec3(p));
-    }
-    const double diag2 = nv > 0 ? lengthSquared(hi - lo) : 0.0;
-    const double minTwiceArea = 2e-12 * diag2;
 
     std::vector<std::uint64_t> edges;  // directed edge (from << 32 | to)
     edges.reserve(mesh.indices.size());
@@ -69,7 +61,11 @@ MeshCheck checkMesh(const BasicMesh<Real>& mesh) {
         const double twiceArea = glm::length(cr);
         c.area += 0.5 * twiceArea;
         c.signedVolume += glm::dot(a, glm::cross(b, d)) / 6.0;
-        if (i0 == i1 || i1 == i2 || i0 == i2 || !(twiceArea > minTwiceArea)) {
+        // Degenerate: a repeated vertex, or an area that vanishes against the
+        // triangle's own size (|e1 x e2| <= 1e-12 longest edge^2: collinear
+        // or coincident corners, not merely small).
+        const double longest2 = std::max({lengthSquared(b - a), lengthSquared(d - b), lengthSquared(a - d)});
+        if (i0 == i1 || i1 == i2 || i0 == i2 || !(twiceArea > 1e-12 * longest2)) {
             ++c.degenerate;
         } else {
             const glm::dvec3 mean = glm::dvec3(mesh.normals[mesh.normalIndex(3 * f)]) +

@@ -161,6 +161,12 @@ std::vector<std::string> explainSurface(const SwpModel& model, std::size_t index
                                         const MeshCheck& check) {
     std::vector<std::string> out;
     const SwpObject& s = model.objects[index];
+    if (check.triangles == 0) {
+        out.push_back(s.kind == ObjectKind::Gcyl
+                          ? "its profile or its sweep collapses to a single point (a circle of radius 0?)"
+                          : "its profile collapses to a single point");
+        return out;
+    }
     const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object]);
     if (s.kind == ObjectKind::Srev) {
         bool negative = false, positive = false, onAxis = false;

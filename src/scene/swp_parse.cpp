@@ -394,6 +394,9 @@ private:
                 if (d < best) best = d, suggestion = keywordOf(k);
             }
             if (!suggestion.empty() && word.size() <= 8) message += " (did you mean '" + std::string(suggestion) + "'?)";
+            // The next word is most likely the object's name: surfaces that
+            // use it should not report it again as undefined.
+            if (in_.skipBlanks() && !kindOfKeyword(in_.peekWord())) pendingName_ = std::string(in_.peekWord());
             fail(obj.loc, message);
         }
         obj.kind = *kind;

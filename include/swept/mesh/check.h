@@ -30,7 +30,8 @@ struct MeshCheck {
 };
 
 /// Measures a mesh: finite numbers, valid indices, unit normals, degenerate
-/// triangles (area at most 1e-12 of the bounding box diagonal squared),
+/// triangles (a repeated vertex, or |e1 × e2| at most 1e-12 of the longest
+/// edge squared: corners that coincide or lie on one line),
 /// edge manifoldness and consistent orientation (each directed edge used
 /// once), boundary edges, faces whose geometric normal points against the
 /// mean of their vertex normals, area and signed volume (in double).

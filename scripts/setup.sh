@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs what swept needs on Debian 12 (only the packages that are
+# missing) and builds it into build/ with warnings as errors.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(g++ cmake make libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo=sudo
+  echo "setup: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWEPT_WERROR=ON > /dev/null
+cmake --build build -j"$(nproc)"

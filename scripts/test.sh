@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Runs the whole test suite: a release build with warnings as errors, then
+# the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer.
+# The conformance tests need the course's reference data: by default
+# ../shared/reference/mit6837 beside the checkout, or $SWEPT_REFERENCE_DIR.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+./scripts/setup.sh
+jobs="$(nproc)"
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWEPT_SANITIZE=ON -DSWEPT_WERROR=ON \
+  -DSWEPT_BUILD_BENCH=OFF > /dev/null
+cmake --build build-asan -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j"$jobs"
