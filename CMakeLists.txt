@@ -46,6 +46,7 @@ target_compile_definitions(swept_core PUBLIC GLM_FORCE_XYZW_ONLY)
 
 # swept_io: the SWP model, its parser and formatter, building, and file writers.
 add_library(swept_io
+  src/scene/swp_model.cpp
   src/scene/swp_parse.cpp
   src/scene/swp_format.cpp
   src/scene/build.cpp

@@ -1,0 +1,223 @@
+// formatSwp: canonical text that parses back to the same model.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "swp_test_helpers.h"
+
+namespace swept::test {
+namespace {
+
+/// parseSwp(formatSwp(model)) must give the model again, and formatting
+/// that must give the same text.
+void expectRoundTrip(const SwpModel& model, const std::string& label) {
+    SCOPED_TRACE(label);
+    const std::string text = formatSwp(model);
+    const ParseResult again = parseSwp(text, "formatted.swp");
+    ASSERT_TRUE(again.model.has_value()) << text << "\n" << describe(again.errors);
+    EXPECT_TRUE(again.warnings.empty()) << describe(again.warnings);
+    std::string why;
+    EXPECT_TRUE(sameModel(*again.model, model, &why)) << why << "\n" << text;
+    EXPECT_EQ(formatSwp(*again.model), text) << "formatSwp is not idempotent";
+}
+
+TEST(SwpFormat, RoundTripsEveryAcceptedReferenceFile) {
+    SWEPT_REQUIRE_REFERENCE(dir);
+    std::size_t files = 0;
+    for (const std::string& file : swpFilesIn(dir, {"swp", "swp-derived", "swp-student", "edge"})) {
+        const ParseResult r = parseSwp(readFile(file).value_or(""), baseName(file));
+        if (!r.model) continue;
+        expectRoundTrip(*r.model, file);
+        ++files;
+    }
+    EXPECT_GE(files, 39u);
+}
+
+TEST(SwpFormat, CourseFilesFormatToCourseFiles) {
+    // Without options the canonical text is plain course syntax: the course's
+    // parser (transcribed in swp_test_helpers.h) reads the same objects.
+    SWEPT_REQUIRE_REFERENCE(dir);
+    for (const std::string& file : swpFilesIn(dir, {"swp", "swp-derived", "swp-student", "edge"})) {
+        const ParseResult r = parseSwp(readFile(file).value_or(""), baseName(file));
+        if (!r.model) continue;
+        SCOPED_TRACE(file);
+        const std::string text = formatSwp(*r.model);
+        EXPECT_TRUE(parseSwp(text, "f.swp").extensions.empty());
+        const CourseResult course = courseParse(text);
+        ASSERT_EQ(course.outcome, CourseResult::Outcome::Accepted);
+        std::string why;
+        EXPECT_TRUE(sameAsCourse(*r.model, course, &why)) << why;
+    }
+}
+
+TEST(SwpFormat, RoundTripsTheExamples) {
+    for (const char* name : {"demo.swp", "vase-and-knot.swp"}) {
+        const std::string path = std::string(SWEPT_SOURCE_DIR) + "/examples/" + name;
+        const auto text = readFile(path);
+        ASSERT_TRUE(text.has_value()) << path;
+        const ParseResult r = parseSwp(*text, name);
+        ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
+        expectRoundTrip(*r.model, name);
+    }
+}
+
+TEST(SwpFormat, CanonicalText) {
+    // Expected text written by hand from the header's description.
+    const ParseResult ok = parseSwp(
+        "BEZ2 a 4 4 (1 0) {2 1} <2 2> x1 3y   # odd delimiters\n"
+        "Srev s 6 a AXIS=Z\n"
+        "bsp3 p 10 4 [0 0 0] [1 0.5 -0] [1 1 1e-3] [0 1 1]\n"
+        "circ c 12 .25 center=-2,0 frames=mit\n"
+        "gcyl g c p up=0,0,1 frames=FRENET\n"
+        "srev y 3 c axis=y",
+        "canon.swp");
+    ASSERT_TRUE(ok.model.has_value()) << describe(ok.errors);
+    EXPECT_EQ(formatSwp(*ok.model),
+              "bez2 a 4 4\n[1 0]\n[2 1]\n[2 2]\n[1 3]\n"
+              "\n"
+              "srev s 6 a axis=z\n"
+              "\n"
+              "bsp3 p 10 4\n[0 0 0]\n[1 0.5 -0]\n[1 1 0.001]\n[0 1 1]\n"
+              "\n"
+              "circ c 12 0.25 center=-2,0 frames=mit\n"
+              "\n"
+              "gcyl g c p frames=frenet up=0,0,1\n"
+              "\n"
+              "srev y 3 c\n");
+    EXPECT_EQ(formatSwp(SwpModel{}), "");
+}
+
+TEST(SwpFormat, ExactDoubles) {
+    // Shortest text that reads back to the same double, for awkward values.
+    const double values[] = {0.1,
+                             1.0 / 3.0,
+                             -0.0,
+                             5e-324,  // smallest subnormal
+                             2.2250738585072014e-308,
+                             1.7976931348623157e308,
+                             -1.7976931348623157e308,
+                             123456789.12345679,
+                             9007199254740993.0,
+                             -2.5e-300,
+                             0.30000000000000004,
+                             1e22,
+                             1e23};
+    SwpModel m;
+    for (double v : values) {
+        SwpObject c;
+        c.kind = ObjectKind::Bez3;
+        c.name = ".";
+        c.steps = 1;
+        c.points = {{v, -v, v * 0.5}, {v, v, v}, {0.0, v, -v}, {v, 1.0, 2.0}};
+        m.objects.push_back(c);
+        SwpObject circ;
+        circ.kind = ObjectKind::Circ;
+        circ.name = ".";
+        circ.steps = 7;
+        circ.radius = v;
+        m.objects.push_back(circ);
+    }
+    expectRoundTrip(m, "awkward doubles");
+    // -0 keeps its sign.
+    const std::string text = formatSwp(m);
+    const ParseResult r = parseSwp(text, "z.swp");
+    ASSERT_TRUE(r.model.has_value());
+    EXPECT_TRUE(std::signbit(r.model->objects[4].points[0].x));
+    EXPECT_TRUE(std::signbit(r.model->objects[5].radius));
+}
+
+TEST(SwpFormat, RoundTripsTinyOptionValues) {
+    // Option values are numbers like the others: a subnormal or a value
+    // near the limits must come back too.
+    SwpModel m;
+    SwpObject c;
+    c.kind = ObjectKind::Circ;
+    c.name = "c";
+    c.steps = 8;
+    c.radius = 1.0;
+    c.center = {1e-310, -4.9406564584124654e-324};
+    c.up = Vec3{1.0, 1e-320, 1.7976931348623157e308};
+    m.objects.push_back(c);
+    expectRoundTrip(m, "subnormal option values");
+}
+
+/// A random finite double: random bits (any exponent), or a "nice" number.
+double randomDouble(Rng& rng) {
+    if (rng.integer(0, 3) == 0) return rng.integer(-1000, 1000) / 8.0;
+    for (;;) {
+        std::uint64_t bits = rng.engine()();
+        double d;
+        std::memcpy(&d, &bits, sizeof d);
+        if (std::isfinite(d)) return d;
+    }
+}
+
+SwpModel randomModel(Rng& rng) {
+    SwpModel m;
+    std::vector<std::size_t> planar, curves;
+    const int n = rng.integer(1, 12);
+    for (int i = 0; i < n; ++i) {
+        SwpObject o;
+        const int kind = rng.integer(0, 6);
+        o.kind = static_cast<ObjectKind>(kind);
+        if ((o.kind == ObjectKind::Srev || o.kind == ObjectKind::Gcyl) && planar.empty()) o.kind = ObjectKind::Circ;
+        o.name = rng.integer(0, 3) == 0 ? "." : "o" + std::to_string(i);
+        o.steps = static_cast<std::uint32_t>(rng.integer(1, 2147483647));
+        const bool frameable = isCurve(o.kind) || o.kind == ObjectKind::Gcyl;
+        switch (o.kind) {
+            case ObjectKind::Bez2:
+            case ObjectKind::Bez3:
+            case ObjectKind::Bsp2:
+            case ObjectKind::Bsp3: {
+                const bool bez = o.kind == ObjectKind::Bez2 || o.kind == ObjectKind::Bez3;
+                const bool flat = o.kind == ObjectKind::Bez2 || o.kind == ObjectKind::Bsp2;
+                const int count = bez ? 3 * rng.integer(1, 4) + 1 : rng.integer(4, 12);
+                for (int k = 0; k < count; ++k)
+                    o.points.push_back({randomDouble(rng), randomDouble(rng), flat ? 0.0 : randomDouble(rng)});
+                break;
+            }
+            case ObjectKind::Circ:
+                o.radius = randomDouble(rng);
+                if (rng.integer(0, 2) == 0) o.center = {randomDouble(rng), randomDouble(rng)};
+                break;
+            case ObjectKind::Srev:
+                o.profile.object =
+                    planar[static_cast<std::size_t>(rng.integer(0, static_cast<int>(planar.size()) - 1))];
+                o.profile.name = m.objects[o.profile.object].name;
+                o.axis = static_cast<Axis>(rng.integer(0, 2));
+                break;
+            case ObjectKind::Gcyl:
+                o.steps = 0;
+                o.profile.object =
+                    planar[static_cast<std::size_t>(rng.integer(0, static_cast<int>(planar.size()) - 1))];
+                o.profile.name = m.objects[o.profile.object].name;
+                o.sweep.object = curves[static_cast<std::size_t>(rng.integer(0, static_cast<int>(curves.size()) - 1))];
+                o.sweep.name = m.objects[o.sweep.object].name;
+                break;
+        }
+        if (frameable && rng.integer(0, 2) == 0) o.frames = static_cast<FrameMode>(rng.integer(0, 2));
+        if (frameable && rng.integer(0, 2) == 0) {
+            Vec3 up{0.0};
+            while (!(glm::length(up) > 0.0)) up = rng.point(-10, 10);
+            o.up = up;
+        }
+        if (!o.anonymous() && isCurve(o.kind)) {
+            curves.push_back(m.objects.size());
+            if (isPlanarCurve(o.kind)) planar.push_back(m.objects.size());
+        }
+        m.objects.push_back(std::move(o));
+    }
+    return m;
+}
+
+TEST(SwpFormat, RoundTripsRandomModels) {
+    Rng rng(20240611);
+    for (int i = 0; i < 300; ++i) {
+        const SwpModel m = randomModel(rng);
+        expectRoundTrip(m, "random model " + std::to_string(i));
+        if (HasFailure()) break;
+    }
+}
+
+}  // namespace
+}  // namespace swept::test
