@@ -1,27 +1,28 @@
 #include "swept/io/obj.h"
 
 #include <charconv>
+#include <cstring>
 
 namespace swept {
 
 namespace {
 constexpr std::size_t kBufferSize = std::size_t(1) << 20;
-constexpr std::size_t kLineMax = 256;  // longest line put() between flush checks
+constexpr std::size_t kLineMax = 256;  // longest line written between reserveLine() calls
 }  // namespace
 
-ObjWriter::ObjWriter(std::ostream& out, ObjFlavor flavor) : out_(out), flavor_(flavor) {
-    buffer_.reserve(kBufferSize + kLineMax);
-}
+ObjWriter::ObjWriter(std::ostream& out, ObjFlavor flavor)
+    : out_(out), flavor_(flavor), buffer_(kBufferSize + kLineMax), cursor_(buffer_.data()) {}
 
 ObjWriter::~ObjWriter() { flush(); }
 
 void ObjWriter::flush() {
-    if (!buffer_.empty()) out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-    buffer_.clear();
+    const std::size_t used = static_cast<std::size_t>(cursor_ - buffer_.data());
+    if (used > 0) out_.write(buffer_.data(), static_cast<std::streamsize>(used));
+    cursor_ = buffer_.data();
 }
 
-void ObjWriter::flushIfFull() {
-    if (buffer_.size() >= kBufferSize) flush();
+void ObjWriter::reserveLine() {
+    if (static_cast<std::size_t>(cursor_ - buffer_.data()) >= kBufferSize) flush();
 }
 
 bool ObjWriter::finish() {
@@ -30,21 +31,26 @@ bool ObjWriter::finish() {
     return static_cast<bool>(out_);
 }
 
-void ObjWriter::put(std::string_view s) { buffer_.append(s.data(), s.size()); }
+void ObjWriter::put(std::string_view s) {
+    // Names and comments may be long: write them through in pieces.
+    while (!s.empty()) {
+        reserveLine();
+        const std::size_t room = kBufferSize + kLineMax - static_cast<std::size_t>(cursor_ - buffer_.data());
+        const std::size_t n = s.size() < room ? s.size() : room;
+        std::memcpy(cursor_, s.data(), n);
+        cursor_ += n;
+        s.remove_prefix(n);
+    }
+}
 
 void ObjWriter::putFloat(float v) {
-    char buf[32];
-    const auto r = flavor_ == ObjFlavor::Swept
-                       ? std::to_chars(buf, buf + sizeof buf, v)
-                       : std::to_chars(buf, buf + sizeof buf, static_cast<double>(v), std::chars_format::general, 6);
-    buffer_.append(buf, r.ptr);
+    char* end = buffer_.data() + buffer_.size();
+    cursor_ = flavor_ == ObjFlavor::Swept
+                  ? std::to_chars(cursor_, end, v).ptr
+                  : std::to_chars(cursor_, end, static_cast<double>(v), std::chars_format::general, 6).ptr;
 }
 
-void ObjWriter::putIndex(std::uint64_t i) {
-    char buf[24];
-    const auto r = std::to_chars(buf, buf + sizeof buf, i);
-    buffer_.append(buf, r.ptr);
-}
+void ObjWriter::putIndex(std::uint64_t i) { cursor_ = std::to_chars(cursor_, buffer_.data() + buffer_.size(), i).ptr; }
 
 void ObjWriter::comment(std::string_view text) {
     if (flavor_ != ObjFlavor::Swept) return;
@@ -60,50 +66,55 @@ void ObjWriter::write(const Mesh& mesh, std::string_view name) {
         put(name);
         put("\n");
     }
-    auto vec3 = [&](const char* tag, const glm::vec3& v) {
-        put(tag);
+    // Short literals go in with single-byte stores; every line is shorter
+    // than kLineMax, so one reserveLine() per line suffices.
+    auto vec3 = [&](const char* tag, std::size_t tagLength, const glm::vec3& v) {
+        reserveLine();
+        std::memcpy(cursor_, tag, tagLength);
+        cursor_ += tagLength;
         putFloat(v.x);
-        put(" ");
+        *cursor_++ = ' ';
         putFloat(v.y);
-        put(" ");
+        *cursor_++ = ' ';
         putFloat(v.z);
-        put("\n");
-        flushIfFull();
+        *cursor_++ = '\n';
     };
-    for (const auto& p : mesh.positions) vec3(course ? "v  " : "v ", p);
+    for (const auto& p : mesh.positions) course ? vec3("v  ", 3, p) : vec3("v ", 2, p);
     if (course) {
-        for (const auto& n : mesh.normals) vec3("vn ", n);
+        for (const auto& n : mesh.normals) vec3("vn ", 3, n);
         // The course writes a single dummy texture coordinate per file.
         put("vt  0 0 0\n");
     } else {
         for (const auto& t : mesh.uvs) {
-            put("vt ");
+            reserveLine();
+            std::memcpy(cursor_, "vt ", 3);
+            cursor_ += 3;
             putFloat(t.x);
-            put(" ");
+            *cursor_++ = ' ';
             putFloat(t.y);
-            put("\n");
-            flushIfFull();
+            *cursor_++ = '\n';
         }
-        for (const auto& n : mesh.normals) vec3("vn ", n);
+        for (const auto& n : mesh.normals) vec3("vn ", 3, n);
     }
 
     const bool uvs = !course && !mesh.uvs.empty();
-    const std::uint64_t uvIndexBase = course ? uvBase_ + 1 : uvBase_;
+    const std::uint64_t courseUv = uvBase_ + 1;
     for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
-        put(course ? "f  " : "f");
+        reserveLine();
+        *cursor_++ = 'f';
+        if (course) *cursor_++ = ' ';
         for (std::size_t k = 0; k < 3; ++k) {
             const std::size_t c = 3 * f + k;
-            if (!course) put(" ");
+            *cursor_++ = ' ';
             putIndex(vertexBase_ + mesh.indices[c] + 1);
-            put("/");
-            if (course) putIndex(uvIndexBase);
+            *cursor_++ = '/';
+            if (course) putIndex(courseUv);
             else if (uvs) putIndex(uvBase_ + mesh.uvIndex(c) + 1);
-            put("/");
+            *cursor_++ = '/';
             putIndex(normalBase_ + mesh.normalIndex(c) + 1);
-            if (course) put(" ");
         }
-        put("\n");
-        flushIfFull();
+        if (course) *cursor_++ = ' ';
+        *cursor_++ = '\n';
     }
     vertexBase_ += mesh.positions.size();
     normalBase_ += mesh.normals.size();

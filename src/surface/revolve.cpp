@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "grid.h"
 #include "profile.h"
 #include "swept/math/turn.h"
 
@@ -40,7 +41,7 @@ std::uint64_t revolveBytes(std::uint64_t profileSamples, std::uint64_t steps, st
 }
 
 template <class Real>
-SurfaceMesh<Real> revolveProfile(Span<const CurveSample> samples, const RevolveParams& params) {
+void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& params, SurfaceMesh<Real>& out) {
     using V3 = typename BasicMesh<Real>::Vec3R;
     using V2 = typename BasicMesh<Real>::Vec2R;
     assert(params.steps >= 1);
@@ -49,18 +50,18 @@ SurfaceMesh<Real> revolveProfile(Span<const CurveSample> samples, const RevolveP
     const std::size_t q = profile.points.size();
     const std::uint32_t rings = params.steps;
     const AxisBasis basis = basisOf(params.axis);
+    auto& mesh = out.mesh;
+    out.closed = false;
+    if (q == 0) {
+        mesh = {};
+        return;
+    }
 
-    SurfaceMesh<Real> out;
-    if (q == 0) return out;
-
-    // Profile in (ρ, h) with the normals of both sides of every point.
-    std::vector<Vec2> rh(q), mIn(q), mOut(q);
+    // The profile in (ρ, h); points on the axis become poles.
+    std::vector<Vec2> rh(q);
     std::vector<char> pole(q, 0);
     for (std::size_t i = 0; i < q; ++i) {
-        const auto& p = profile.points[i];
-        rh[i] = toRadiusHeight(p.position, params.axis);
-        mIn[i] = leftNormal(toRadiusHeight(p.tangentIn, params.axis));
-        mOut[i] = leftNormal(toRadiusHeight(p.tangentOut, params.axis));
+        rh[i] = toRadiusHeight(profile.points[i].position, params.axis);
         if (swept && std::abs(rh[i].x) <= 1e-12 * profile.extent) {
             pole[i] = 1;
             rh[i].x = 0.0;
@@ -82,81 +83,82 @@ SurfaceMesh<Real> revolveProfile(Span<const CurveSample> samples, const RevolveP
     // normal); it agrees with sigma·m where sigma·ρ > 0.
     const bool forward = swept ? sigma * (side >= 0.0 ? 1.0 : -1.0) > 0.0 : true;
 
+    // Unit normals in the (ρ, h) plane, for the leaving and the arriving side.
+    std::vector<Vec2> nOut(q), nIn(q);
+    for (std::size_t i = 0; i < q; ++i) {
+        const auto& p = profile.points[i];
+        nOut[i] = sigma * leftNormal(toRadiusHeight(p.tangentOut, params.axis));
+        nIn[i] = sigma * leftNormal(toRadiusHeight(p.tangentIn, params.axis));
+        if (!pole[i]) continue;
+        // On the axis the ring collapses into one vertex and only the axial
+        // part of the normal survives; where it vanishes (the profile runs
+        // along the axis), the chord to the neighbour decides.
+        for (const bool arriving : {false, true}) {
+            Vec2& n = arriving ? nIn[i] : nOut[i];
+            double h = n.y;
+            if (std::abs(h) <= 1e-9) {
+                const std::size_t k = arriving ? (i + q - 1) % q : (i + 1) % q;
+                const Vec2 chord = arriving ? rh[i] - rh[k] : rh[k] - rh[i];
+                h = sigma * chord.x;
+            }
+            n = {0.0, h >= 0.0 ? 1.0 : -1.0};
+        }
+    }
+
     // Vertex numbering: ring-major j·cols + column for ordinary points, then
     // one vertex per pole.
     std::vector<std::uint32_t> column(q, 0);
-    std::uint32_t cols = 0, poles = 0;
-    for (std::size_t i = 0; i < q; ++i) column[i] = pole[i] ? poles++ : cols++;
-    const std::uint32_t poleBase = rings * cols;
-    auto vid = [&](std::uint32_t j, std::size_t i) -> std::uint32_t {
-        return pole[i] ? poleBase + column[i] : j * cols + column[i];
-    };
-
-    std::vector<CosSin> turn(rings);
-    for (std::uint32_t j = 0; j < rings; ++j) turn[j] = cosSinTurn(j, rings);
-
-    auto& mesh = out.mesh;
-    mesh.positions.resize(static_cast<std::size_t>(poleBase) + poles);
-    for (std::uint32_t j = 0; j < rings; ++j) {
-        const Vec3 er = turn[j].cos * basis.a + turn[j].sin * basis.b;
-        for (std::size_t i = 0; i < q; ++i)
-            if (!pole[i]) mesh.positions[vid(j, i)] = V3(rh[i].y * basis.axis + rh[i].x * er);
+    std::vector<std::size_t> ordinary, poleList;
+    for (std::size_t i = 0; i < q; ++i) {
+        column[i] = static_cast<std::uint32_t>(pole[i] ? poleList.size() : ordinary.size());
+        (pole[i] ? poleList : ordinary).push_back(i);
     }
-    for (std::size_t i = 0; i < q; ++i)
-        if (pole[i]) mesh.positions[vid(0, i)] = V3(rh[i].y * basis.axis);
+    const std::uint32_t cols = static_cast<std::uint32_t>(ordinary.size());
+    const std::uint32_t poleBase = rings * cols;
 
-    // Normals: one slot per (ring, point) for the leaving side, one more for
-    // the arriving side of creased points; poles have one set, not per ring.
+    std::vector<Vec3> radial(rings);
+    for (std::uint32_t j = 0; j < rings; ++j) {
+        const CosSin t = cosSinTurn(j, rings);
+        radial[j] = t.cos * basis.a + t.sin * basis.b;
+    }
+
+    mesh.positions.resize(static_cast<std::size_t>(poleBase) + poleList.size());
+    V3* position = mesh.positions.data();
+    for (std::uint32_t j = 0; j < rings; ++j)
+        for (const std::size_t i : ordinary) *position++ = V3(rh[i].y * basis.axis + rh[i].x * radial[j]);
+    for (const std::size_t i : poleList) *position++ = V3(rh[i].y * basis.axis);
+
+    // Normals, numbered like the vertices: ring-major slots for ordinary
+    // points (a second slot at creases), then the slots of the poles. n is
+    // unit and e_ρ is a unit vector perpendicular to the axis, so the
+    // normals are unit without renormalising.
     bool anyCrease = false;
     for (const auto& p : profile.points) anyCrease = anyCrease || p.crease;
-    auto normalAt = [&](std::uint32_t j, const Vec2& m, std::size_t i, bool arriving) -> V3 {
-        if (pole[i]) {
-            // On the axis the ring collapses; only the axial part survives.
-            double mh = m.y;
-            if (std::abs(mh) <= 1e-9) {
-                const std::size_t k = arriving ? (i + q - 1) % q : (i + 1) % q;
-                const Vec2 chord = arriving ? rh[i] - rh[k] : rh[k] - rh[i];
-                mh = chord.x;  // left normal's h-part of the chord direction
-            }
-            return V3((sigma * (mh >= 0.0 ? 1.0 : -1.0)) * basis.axis);
-        }
-        const Vec3 er = turn[j].cos * basis.a + turn[j].sin * basis.b;
-        const Vec3 n = sigma * (m.x * er + m.y * basis.axis);
-        return V3(n / glm::length(n));
-    };
-    // Normal numbering like the vertices: ring-major slots for ordinary
-    // points (a second slot at creases), then the slots of the poles.
     std::vector<std::uint32_t> slotOut(q), slotIn(q);
     std::uint32_t ringSlots = 0, poleSlots = 0;
     for (std::size_t i = 0; i < q; ++i) {
         std::uint32_t& counter = pole[i] ? poleSlots : ringSlots;
         slotOut[i] = counter++;
-        slotIn[i] = profile.points[i].crease ? counter++ : slotOut[i];
+        slotIn[i] = (anyCrease && profile.points[i].crease) ? counter++ : slotOut[i];
     }
     const std::uint32_t poleSlotBase = rings * ringSlots;
-    auto nid = [&](std::uint32_t j, std::size_t i, bool arriving) -> std::uint32_t {
-        const std::uint32_t slot = arriving ? slotIn[i] : slotOut[i];
-        return pole[i] ? poleSlotBase + slot : j * ringSlots + slot;
-    };
-    if (anyCrease) {
-        mesh.normals.resize(static_cast<std::size_t>(poleSlotBase) + poleSlots);
-        for (std::uint32_t j = 0; j < rings; ++j)
-            for (std::size_t i = 0; i < q; ++i) {
-                if (pole[i] && j > 0) continue;
-                mesh.normals[nid(j, i, false)] = normalAt(j, mOut[i], i, false);
-                if (profile.points[i].crease) mesh.normals[nid(j, i, true)] = normalAt(j, mIn[i], i, true);
-            }
-    } else {
-        mesh.normals.resize(mesh.positions.size());
-        for (std::uint32_t j = 0; j < rings; ++j)
-            for (std::size_t i = 0; i < q; ++i)
-                if (!pole[i] || j == 0) mesh.normals[vid(j, i)] = normalAt(j, mOut[i], i, false);
+    mesh.normals.resize(static_cast<std::size_t>(poleSlotBase) + poleSlots);
+    V3* normal = mesh.normals.data();
+    for (std::uint32_t j = 0; j < rings; ++j)
+        for (const std::size_t i : ordinary) {
+            *normal++ = V3(nOut[i].x * radial[j] + nOut[i].y * basis.axis);
+            if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].x * radial[j] + nIn[i].y * basis.axis);
+        }
+    for (const std::size_t i : poleList) {
+        *normal++ = V3(nOut[i].y * basis.axis);
+        if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].y * basis.axis);
     }
 
     // Texture coordinates: u = arc length fraction along the profile, v =
     // angle fraction; one extra column and row for the seams.
     const bool withUvs = swept && params.uvs;
     const std::size_t uvCols = profile.closed ? q + 1 : q;
+    mesh.uvs.clear();
     if (withUvs) {
         mesh.uvs.resize(uvCols * (static_cast<std::size_t>(rings) + 1));
         const double length = profile.length > 0.0 ? profile.length : 1.0;
@@ -168,47 +170,44 @@ SurfaceMesh<Real> revolveProfile(Span<const CurveSample> samples, const RevolveP
     }
 
     // Triangles, ring by ring, band i fastest (the course's order).
-    const std::size_t maxTriangles = 2 * bands * rings;
-    mesh.indices.reserve(3 * maxTriangles);
-    if (anyCrease) mesh.normalIndices.reserve(3 * maxTriangles);
-    if (withUvs) mesh.uvIndices.reserve(3 * maxTriangles);
-    struct Corner {
-        std::uint32_t ring;  // unwrapped ring, rings for the seam copy
-        std::size_t point;
-        std::size_t uvColumn;
-        bool arriving;
+    detail::QuadGrid grid;
+    grid.rings = rings;
+    grid.points = q;
+    grid.wrapRings = true;
+    grid.wrapPoints = profile.closed;
+    grid.forward = forward;
+    grid.uvColumns = withUvs ? uvCols : 0;
+    mesh.normalIndices.clear();
+    mesh.uvIndices.clear();
+    auto normalId = [&](std::size_t j, std::size_t i, bool arriving) -> std::uint32_t {
+        const std::uint32_t slot = arriving ? slotIn[i] : slotOut[i];
+        return pole[i] ? poleSlotBase + slot : static_cast<std::uint32_t>(j) * ringSlots + slot;
     };
-    auto emit = [&](const Corner& c0, const Corner& c1, const Corner& c2) {
-        const Corner* c[3] = {&c0, &c1, &c2};
-        std::uint32_t v[3];
-        for (int k = 0; k < 3; ++k) v[k] = vid(c[k]->ring % rings, c[k]->point);
-        if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) return;  // collapsed at a pole
-        for (int k = 0; k < 3; ++k) {
-            mesh.indices.push_back(v[k]);
-            if (anyCrease) mesh.normalIndices.push_back(nid(c[k]->ring % rings, c[k]->point, c[k]->arriving));
-            if (withUvs)
-                mesh.uvIndices.push_back(static_cast<std::uint32_t>(c[k]->ring * uvCols + c[k]->uvColumn));
-        }
-    };
-    for (std::uint32_t j = 0; j < rings; ++j) {
-        for (std::size_t i = 0; i < bands; ++i) {
-            const std::size_t i1 = (i + 1) % q;
-            const Corner a{j, i, i, false}, b{j, i1, i + 1, true};
-            const Corner c{j + 1, i, i, false}, d{j + 1, i1, i + 1, true};
-            if (forward) {
-                emit(a, b, c);
-                emit(b, d, c);
-            } else {
-                emit(a, c, b);
-                emit(b, c, d);
-            }
-        }
+    if (poleList.empty()) {
+        detail::writeQuadGrid<false>(
+            grid, [&](std::size_t j, std::size_t i) { return static_cast<std::uint32_t>(j * cols + i); }, normalId,
+            anyCrease, mesh);
+    } else {
+        detail::writeQuadGrid<true>(
+            grid,
+            [&](std::size_t j, std::size_t i) {
+                return pole[i] ? poleBase + column[i] : static_cast<std::uint32_t>(j) * cols + column[i];
+            },
+            normalId, anyCrease, mesh);
     }
     out.closed = swept && (profile.closed || (pole.front() && pole.back()));
+}
+
+template <class Real>
+SurfaceMesh<Real> revolveProfile(Span<const CurveSample> samples, const RevolveParams& params) {
+    SurfaceMesh<Real> out;
+    revolveProfileInto(samples, params, out);
     return out;
 }
 
 template SurfaceMesh<float> revolveProfile<float>(Span<const CurveSample>, const RevolveParams&);
 template SurfaceMesh<double> revolveProfile<double>(Span<const CurveSample>, const RevolveParams&);
+template void revolveProfileInto<float>(Span<const CurveSample>, const RevolveParams&, SurfaceMesh<float>&);
+template void revolveProfileInto<double>(Span<const CurveSample>, const RevolveParams&, SurfaceMesh<double>&);
 
 }  // namespace swept

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "grid.h"
 #include "profile.h"
 
 namespace swept {
@@ -28,34 +29,37 @@ bool framesMeet(const Frame& a, const Frame& b, double extent) {
 }  // namespace
 
 template <class Real>
-SurfaceMesh<Real> sweepAlong(Span<const CurveSample> samples, Span<const Frame> sweep,
-                             const SweepParams& params) {
+void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, const SweepParams& params,
+                    SurfaceMesh<Real>& out) {
     using V3 = typename BasicMesh<Real>::Vec3R;
     using V2 = typename BasicMesh<Real>::Vec2R;
     const bool swept = params.convention == Convention::Swept;
     const Profile profile = detail::makeProfile(samples, swept);
     const std::size_t q = profile.points.size();
+    auto& mesh = out.mesh;
+    out.closed = false;
 
     // Rings: in swept's convention repeated frames are dropped and a sweep
     // whose last frame meets its first wraps around.
-    std::vector<Frame> rings(sweep.begin(), sweep.end());
+    std::vector<Frame> kept;
     bool closedSweep = false;
-    if (swept && !rings.empty()) {
+    if (swept && !sweep.empty()) {
         double extent = 0.0;
-        for (const Frame& f : rings) extent = std::max(extent, maxAbs(f.origin - rings.front().origin));
-        std::vector<Frame> kept;
-        kept.reserve(rings.size());
-        for (const Frame& f : rings)
+        for (const Frame& f : sweep) extent = std::max(extent, maxAbs(f.origin - sweep.front().origin));
+        kept.reserve(sweep.size());
+        for (const Frame& f : sweep)
             if (kept.empty() || maxAbs(f.origin - kept.back().origin) > 1e-12 * extent) kept.push_back(f);
         if (kept.size() >= 4 && framesMeet(kept.front(), kept.back(), extent)) {
             kept.pop_back();
             closedSweep = true;
         }
-        rings = std::move(kept);
+        sweep = Span<const Frame>(kept.data(), kept.size());
     }
-    const std::size_t r = rings.size();
-    SurfaceMesh<Real> out;
-    if (q == 0 || r == 0) return out;
+    const std::size_t r = sweep.size();
+    if (q == 0 || r == 0) {
+        mesh = {};
+        return;
+    }
 
     // Orientation: sigma = sign of sum p·m over the profile's chords.
     const std::size_t bands = profile.closed ? q : q - 1;
@@ -71,45 +75,44 @@ SurfaceMesh<Real> sweepAlong(Span<const CurveSample> samples, Span<const Frame> 
     // agrees with sigma·m for sigma = -1.
     const bool forward = sigma < 0.0;
 
-    auto& mesh = out.mesh;
     mesh.positions.resize(r * q);
-    for (std::size_t j = 0; j < r; ++j) {
-        const Frame& f = rings[j];
-        for (std::size_t i = 0; i < q; ++i) {
-            const Point2& p = profile.points[i].position;
-            mesh.positions[j * q + i] = V3(f.origin + p.x * f.normal + p.y * f.binormal);
-        }
-    }
+    V3* position = mesh.positions.data();
+    for (const Frame& f : sweep)
+        for (const auto& p : profile.points)
+            *position++ = V3(f.origin + p.position.x * f.normal + p.position.y * f.binormal);
 
+    // Normals: the profile's unit normal placed in the frame, sigma·(m_x N +
+    // m_y B); m is unit and N, B orthonormal, so it is unit as it is. Creased
+    // points have a second slot for the arriving side.
     bool anyCrease = false;
     for (const auto& p : profile.points) anyCrease = anyCrease || p.crease;
+    std::vector<Vec2> nOut(q), nIn(q);
     std::vector<std::uint32_t> slotOut(q), slotIn(q);
     std::uint32_t slots = 0;
     for (std::size_t i = 0; i < q; ++i) {
+        const auto& p = profile.points[i];
+        nOut[i] = sigma * leftNormal(p.tangentOut);
+        nIn[i] = sigma * leftNormal(p.tangentIn);
         slotOut[i] = slots++;
-        slotIn[i] = profile.points[i].crease ? slots++ : slotOut[i];
+        slotIn[i] = p.crease ? slots++ : slotOut[i];
     }
-    auto placeNormal = [&](const Frame& f, const Vec2& tangent) {
-        const Vec2 m = leftNormal(tangent);
-        const Vec3 n = sigma * (m.x * f.normal + m.y * f.binormal);
-        return V3(n / glm::length(n));
-    };
     mesh.normals.resize(r * slots);
-    for (std::size_t j = 0; j < r; ++j)
+    V3* normal = mesh.normals.data();
+    for (const Frame& f : sweep)
         for (std::size_t i = 0; i < q; ++i) {
-            const auto& p = profile.points[i];
-            mesh.normals[j * slots + slotOut[i]] = placeNormal(rings[j], p.tangentOut);
-            if (p.crease) mesh.normals[j * slots + slotIn[i]] = placeNormal(rings[j], p.tangentIn);
+            *normal++ = V3(nOut[i].x * f.normal + nOut[i].y * f.binormal);
+            if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].x * f.normal + nIn[i].y * f.binormal);
         }
 
     // Texture coordinates: arc length fractions of the profile and the sweep.
     const bool withUvs = swept && params.uvs;
     const std::size_t uvCols = profile.closed ? q + 1 : q;
     const std::size_t uvRows = closedSweep ? r + 1 : r;
+    mesh.uvs.clear();
     if (withUvs) {
         std::vector<double> along(uvRows, 0.0);
         for (std::size_t j = 1; j < uvRows; ++j)
-            along[j] = along[j - 1] + glm::length(rings[j % r].origin - rings[j - 1].origin);
+            along[j] = along[j - 1] + glm::length(sweep[j % r].origin - sweep[j - 1].origin);
         const double total = along.back() > 0.0 ? along.back() : 1.0;
         const double length = profile.length > 0.0 ? profile.length : 1.0;
         mesh.uvs.resize(uvCols * uvRows);
@@ -120,44 +123,36 @@ SurfaceMesh<Real> sweepAlong(Span<const CurveSample> samples, Span<const Frame> 
             }
     }
 
-    const std::size_t ringBands = closedSweep ? r : r - 1;
-    mesh.indices.reserve(6 * bands * ringBands);
-    if (anyCrease) mesh.normalIndices.reserve(6 * bands * ringBands);
-    if (withUvs) mesh.uvIndices.reserve(6 * bands * ringBands);
-    struct Corner {
-        std::size_t ring;  // unwrapped: r is the seam copy of ring 0
-        std::size_t point;
-        std::size_t uvColumn;
-        bool arriving;
-    };
-    auto emit = [&](const Corner& c0, const Corner& c1, const Corner& c2) {
-        for (const Corner* c : {&c0, &c1, &c2}) {
-            const std::size_t ring = c->ring % r;
-            mesh.indices.push_back(static_cast<std::uint32_t>(ring * q + c->point));
-            if (anyCrease)
-                mesh.normalIndices.push_back(
-                    static_cast<std::uint32_t>(ring * slots + (c->arriving ? slotIn : slotOut)[c->point]));
-            if (withUvs) mesh.uvIndices.push_back(static_cast<std::uint32_t>(c->ring * uvCols + c->uvColumn));
-        }
-    };
-    for (std::size_t j = 0; j < ringBands; ++j)
-        for (std::size_t i = 0; i < bands; ++i) {
-            const std::size_t i1 = (i + 1) % q;
-            const Corner a{j, i, i, false}, b{j, i1, i + 1, true};
-            const Corner c{j + 1, i, i, false}, d{j + 1, i1, i + 1, true};
-            if (forward) {
-                emit(a, b, c);
-                emit(b, d, c);
-            } else {
-                emit(a, c, b);
-                emit(b, c, d);
-            }
-        }
+    detail::QuadGrid grid;
+    grid.rings = r;
+    grid.points = q;
+    grid.wrapRings = closedSweep;
+    grid.wrapPoints = profile.closed;
+    grid.forward = forward;
+    grid.uvColumns = withUvs ? uvCols : 0;
+    mesh.normalIndices.clear();
+    mesh.uvIndices.clear();
+    detail::writeQuadGrid<false>(
+        grid, [&](std::size_t j, std::size_t i) { return static_cast<std::uint32_t>(j * q + i); },
+        [&](std::size_t j, std::size_t i, bool arriving) {
+            return static_cast<std::uint32_t>(j * slots + (arriving ? slotIn[i] : slotOut[i]));
+        },
+        anyCrease, mesh);
     out.closed = swept && profile.closed && closedSweep;
+}
+
+template <class Real>
+SurfaceMesh<Real> sweepAlong(Span<const CurveSample> samples, Span<const Frame> sweep, const SweepParams& params) {
+    SurfaceMesh<Real> out;
+    sweepAlongInto(samples, sweep, params, out);
     return out;
 }
 
 template SurfaceMesh<float> sweepAlong<float>(Span<const CurveSample>, Span<const Frame>, const SweepParams&);
 template SurfaceMesh<double> sweepAlong<double>(Span<const CurveSample>, Span<const Frame>, const SweepParams&);
+template void sweepAlongInto<float>(Span<const CurveSample>, Span<const Frame>, const SweepParams&,
+                                    SurfaceMesh<float>&);
+template void sweepAlongInto<double>(Span<const CurveSample>, Span<const Frame>, const SweepParams&,
+                                     SurfaceMesh<double>&);
 
 }  // namespace swept

@@ -5,6 +5,7 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "swept/mesh/mesh.h"
 
@@ -39,7 +40,8 @@ public:
     bool finish();
 
 private:
-    void flushIfFull();
+    /// Makes room for one line of at most kLineMax bytes.
+    void reserveLine();
     void flush();
     void put(std::string_view s);
     void putFloat(float v);
@@ -47,7 +49,8 @@ private:
 
     std::ostream& out_;
     ObjFlavor flavor_;
-    std::string buffer_;
+    std::vector<char> buffer_;
+    char* cursor_ = nullptr;  ///< next free byte of buffer_
     std::uint64_t vertexBase_ = 0, normalBase_ = 0, uvBase_ = 0;
 };
 

@@ -49,6 +49,13 @@ template <class Real>
 [[nodiscard]] SurfaceMesh<Real> revolveProfile(Span<const CurveSample> profile,
                                                const RevolveParams& params);
 
+/// revolveProfile into an existing mesh, reusing the capacity of its arrays
+/// (no allocation and no page faults when it was as large before): for
+/// rebuilding a surface again and again, as an editor does while a control
+/// point is dragged.
+template <class Real>
+void revolveProfileInto(Span<const CurveSample> profile, const RevolveParams& params, SurfaceMesh<Real>& out);
+
 /// Upper bound of the bytes revolveProfile allocates for `profileSamples`
 /// samples and `steps` rings (for memory budgets, computed before anything
 /// is allocated).

@@ -39,6 +39,12 @@ template <class Real>
 [[nodiscard]] SurfaceMesh<Real> sweepAlong(Span<const CurveSample> profile, Span<const Frame> sweep,
                                            const SweepParams& params);
 
+/// sweepAlong into an existing mesh, reusing the capacity of its arrays
+/// (see revolveProfileInto).
+template <class Real>
+void sweepAlongInto(Span<const CurveSample> profile, Span<const Frame> sweep, const SweepParams& params,
+                    SurfaceMesh<Real>& out);
+
 /// Upper bound of the bytes sweepAlong allocates (see revolveBytes).
 [[nodiscard]] std::uint64_t sweepBytes(std::uint64_t profileSamples, std::uint64_t rings,
                                        std::uint64_t realSize);

@@ -1,0 +1,85 @@
+// Private to the surface generators: the triangles of a grid of rings.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "swept/mesh/mesh.h"
+
+namespace swept::detail {
+
+/// A grid of `rings` copies of a profile of `points` points. Quad (j, i)
+/// joins ring j to ring j + 1 and point i to point i + 1; with wrapRings the
+/// last ring joins ring 0, with wrapPoints the last point joins point 0.
+struct QuadGrid {
+    std::size_t rings = 0;
+    std::size_t points = 0;
+    bool wrapRings = false;
+    bool wrapPoints = false;
+    /// Winding: forward emits (a, b, c), (b, d, c) for a = (j, i),
+    /// b = (j, i+1), c = (j+1, i), d = (j+1, i+1) (the course's order);
+    /// otherwise (a, c, b), (b, c, d).
+    bool forward = true;
+    /// Columns per row of the uv grid (points, plus one when wrapPoints);
+    /// 0 for no uv indices.
+    std::size_t uvColumns = 0;
+};
+
+/// Writes the triangles of the grid, ring by ring with the point index
+/// fastest, into mesh.indices (and normalIndices when `separateNormals`,
+/// uvIndices when grid.uvColumns > 0). vertexId(ring, point) and
+/// normalId(ring, point, arriving) give the indices of a corner; `arriving`
+/// is true at the corner where a quad's edge ends (point i + 1). Triangles
+/// with a repeated vertex (a ring collapsed into a pole) are skipped when
+/// kMayCollapse. Arrays are sized once for the largest count (reusing their
+/// capacity) and cut back at the end.
+template <bool kMayCollapse, class Real, class VertexId, class NormalId>
+void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, bool separateNormals,
+                   BasicMesh<Real>& mesh) {
+    const std::size_t ringBands = g.wrapRings ? g.rings : (g.rings > 0 ? g.rings - 1 : 0);
+    const std::size_t pointBands = g.wrapPoints ? g.points : (g.points > 0 ? g.points - 1 : 0);
+    const std::size_t maxCorners = 6 * ringBands * pointBands;
+    mesh.indices.resize(maxCorners);
+    if (separateNormals) mesh.normalIndices.resize(maxCorners);
+    if (g.uvColumns > 0) mesh.uvIndices.resize(maxCorners);
+    std::uint32_t* vi = mesh.indices.data();
+    std::uint32_t* ni = mesh.normalIndices.data();
+    std::uint32_t* ti = mesh.uvIndices.data();
+    std::size_t n = 0;
+
+    struct Corner {
+        std::uint32_t v, normal, uv;
+    };
+    auto triangle = [&](const Corner& c0, const Corner& c1, const Corner& c2) {
+        if (kMayCollapse && (c0.v == c1.v || c1.v == c2.v || c0.v == c2.v)) return;
+        vi[n] = c0.v, vi[n + 1] = c1.v, vi[n + 2] = c2.v;
+        if (separateNormals) ni[n] = c0.normal, ni[n + 1] = c1.normal, ni[n + 2] = c2.normal;
+        if (g.uvColumns > 0) ti[n] = c0.uv, ti[n + 1] = c1.uv, ti[n + 2] = c2.uv;
+        n += 3;
+    };
+    for (std::size_t j = 0; j < ringBands; ++j) {
+        const std::size_t j1 = (j + 1 == g.rings) ? 0 : j + 1;
+        for (std::size_t i = 0; i < pointBands; ++i) {
+            const std::size_t i1 = (i + 1 == g.points) ? 0 : i + 1;
+            auto uv = [&](std::size_t ring, std::size_t column) {
+                return static_cast<std::uint32_t>(ring * g.uvColumns + column);
+            };
+            const Corner a{vertexId(j, i), separateNormals ? normalId(j, i, false) : 0u, uv(j, i)};
+            const Corner b{vertexId(j, i1), separateNormals ? normalId(j, i1, true) : 0u, uv(j, i + 1)};
+            const Corner c{vertexId(j1, i), separateNormals ? normalId(j1, i, false) : 0u, uv(j + 1, i)};
+            const Corner d{vertexId(j1, i1), separateNormals ? normalId(j1, i1, true) : 0u, uv(j + 1, i + 1)};
+            if (g.forward) {
+                triangle(a, b, c);
+                triangle(b, d, c);
+            } else {
+                triangle(a, c, b);
+                triangle(b, c, d);
+            }
+        }
+    }
+    mesh.indices.resize(n);
+    if (separateNormals) mesh.normalIndices.resize(n);
+    if (g.uvColumns > 0) mesh.uvIndices.resize(n);
+}
+
+}  // namespace swept::detail
