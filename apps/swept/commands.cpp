@@ -112,9 +112,11 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
         out << ", area " << formatNumber(check.area) << ": ";
         if (verdict.ok) {
             out << "ok";
+            for (const std::string& w : verdict.warnings) out << "; warning: " << w;
         } else {
             out << "FAIL: ";
             for (std::size_t k = 0; k < verdict.failures.size(); ++k) out << (k ? ", " : "") << verdict.failures[k];
+            for (const std::string& w : verdict.warnings) out << ", " << w;
             for (const std::string& why : explainSurface(m.model, index, m.options, check)) out << "; " << why;
         }
         out << '\n';

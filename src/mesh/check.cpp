@@ -68,6 +68,8 @@ MeshCheck checkMesh(const BasicMesh<Real>& mesh) {
         if (i0 == i1 || i1 == i2 || i0 == i2 || !(twiceArea > 1e-12 * longest2)) {
             ++c.degenerate;
         } else {
+            const double reach = std::max({maxAbs(a), maxAbs(b), maxAbs(d)});
+            if (twiceArea <= 0x1p-22 * reach * std::sqrt(longest2)) ++c.slivers;
             const glm::dvec3 mean = glm::dvec3(mesh.normals[mesh.normalIndex(3 * f)]) +
                                     glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 1)]) +
                                     glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 2)]);
@@ -119,6 +121,7 @@ MeshVerdict judge(const MeshCheck& c, bool expectClosed) {
     fail(c.nonManifoldEdges, "edges shared by more than two triangles");
     fail(c.misorientedEdges, "edges with inconsistent winding");
     fail(c.invertedFaces, "inverted faces (winding against the normals)");
+    if (c.slivers > 0) v.warnings.push_back(plural(c.slivers, "slivers thinner than float precision"));
     if (c.triangles == 0) v.failures.push_back("no triangles");
     if (expectClosed) {
         fail(c.boundaryEdges, "boundary edges on a surface that should be closed");

@@ -286,7 +286,12 @@ TEST(Conformance, MeshChecksFindTheKnownFlawsOfReferenceMeshes) {
         return m;
     };
     EXPECT_EQ(checkMesh(load("obj/flircle_flircle.obj")).invertedFaces, 1762u);
-    EXPECT_EQ(checkMesh(load("obj/wineglass_wineglass.obj")).degenerate, 180u);
+    // The wineglass profile starts exactly on the axis (90 collapsed
+    // triangles) and ends within float rounding of it (x = 7.45e-09: 90
+    // slivers 5e-10 wide).
+    const MeshCheck wineglass = checkMesh(load("obj/wineglass_wineglass.obj"));
+    EXPECT_EQ(wineglass.degenerate, 90u);
+    EXPECT_EQ(wineglass.slivers, 90u);
     EXPECT_EQ(checkMesh(load("obj-derived/dragonfly-named_thoraxrev.obj")).degenerate, 180u);
     EXPECT_EQ(checkMesh(load("obj/tor_fbf.obj")).invertedFaces, 0u);
 }

@@ -18,6 +18,7 @@ struct MeshCheck {
     std::size_t badIndices = 0;       ///< indices out of range
     std::size_t nonUnitNormals = 0;   ///< normals whose length is off 1 by more than 1e-3
     std::size_t degenerate = 0;       ///< triangles with a repeated vertex or (near) zero area
+    std::size_t slivers = 0;          ///< other triangles thinner than float resolution (a warning)
     std::size_t nonManifoldEdges = 0; ///< edges shared by more than two triangles
     std::size_t misorientedEdges = 0; ///< edges whose two triangles run the same way along it
     std::size_t boundaryEdges = 0;    ///< edges of exactly one triangle
@@ -31,7 +32,10 @@ struct MeshCheck {
 
 /// Measures a mesh: finite numbers, valid indices, unit normals, degenerate
 /// triangles (a repeated vertex, or |e1 × e2| at most 1e-12 of the longest
-/// edge squared: corners that coincide or lie on one line),
+/// edge squared: corners that coincide or lie on one line), slivers (a
+/// height over the longest edge below 2^-22 of the corners' largest
+/// coordinate, two float ulps: their orientation is rounding noise once the
+/// mesh is stored in float),
 /// edge manifoldness and consistent orientation (each directed edge used
 /// once), boundary edges, faces whose geometric normal points against the
 /// mean of their vertex normals, area and signed volume (in double).
@@ -51,7 +55,7 @@ struct MeshVerdict {
 /// normals, degenerate triangles, non-manifold or misoriented edges, and for
 /// a surface meant to be closed: boundary edges, or a volume that is not
 /// positive (normals inward). Inverted faces are a failure too: they show a
-/// surface that folds through itself.
+/// surface that folds through itself. Slivers are a warning.
 [[nodiscard]] MeshVerdict judge(const MeshCheck& check, bool expectClosed);
 
 }  // namespace swept
