@@ -123,6 +123,11 @@ PointDerivatives evalWithDerivatives(const BSpline& c, double u) noexcept {
         out.d1 += b.ders[1][j] * P;
         out.d2 += b.ders[2][j] * P;
     }
+    // A clamped end interpolates its control point; make it exact (the
+    // basis there is 1 only up to rounding).
+    const std::size_t m = c.knots.size() - 1;
+    if (u == d.lo && c.knots[0] == c.knots[p]) out.position = c.points.front();
+    if (u == d.hi && c.knots[m] == c.knots[m - p]) out.position = c.points.back();
     return out;
 }
 

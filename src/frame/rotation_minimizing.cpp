@@ -6,15 +6,18 @@ namespace swept {
 
 Vec3 doubleReflect(const Vec3& r, const Point3& xa, const Vec3& ta, const Point3& xb,
                    const Vec3& tb) noexcept {
-    // Reflection R1 in the plane bisecting the chord v1 = xb - xa.
-    const Vec3 v1 = xb - xa;
-    const double c1 = glm::dot(v1, v1);
-    Vec3 rL = r;
-    Vec3 tL = ta;
-    if (c1 > 0.0) {
-        rL = r - (2.0 / c1) * glm::dot(v1, r) * v1;
-        tL = ta - (2.0 / c1) * glm::dot(v1, ta) * v1;
+    // Reflection R1 in the plane bisecting the chord v1 = xb - xa. Where the
+    // samples coincide, the limit of a short chord along ta: the plane
+    // perpendicular to ta. (Skipping R1 there would leave one reflection,
+    // which reverses the frame's handedness.)
+    Vec3 v1 = xb - xa;
+    double c1 = glm::dot(v1, v1);
+    if (!(c1 > 0.0)) {
+        v1 = ta;
+        c1 = glm::dot(ta, ta);
     }
+    const Vec3 rL = r - (2.0 / c1) * glm::dot(v1, r) * v1;
+    const Vec3 tL = ta - (2.0 / c1) * glm::dot(v1, ta) * v1;
     // Reflection R2 in the plane that maps tL onto tb.
     const Vec3 v2 = tb - tL;
     const double c2 = glm::dot(v2, v2);

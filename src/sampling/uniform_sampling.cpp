@@ -68,12 +68,19 @@ std::vector<CurveSample> sampleUniform(const PiecewiseCubic& curve, std::uint32_
     const std::size_t n = curve.pieces.size();
 
     // A derivative counts as vanishing below 1e-12 of the control polygon's
-    // extent (pieces have unit parameter length, so derivatives are lengths).
+    // extent (pieces have unit parameter length, so derivatives are lengths),
+    // and below the rounding noise of coordinates far from the origin:
+    // repeated points converted to Bezier form differ by a few ulps of their
+    // magnitude (about 1e-15 relative), so 1e-13 of the largest coordinate
+    // is not a direction.
     const Point3 origin = curve.pieces.front().cp[0];
-    double extent = 0.0;
+    double extent = 0.0, magnitude = 0.0;
     for (const auto& piece : curve.pieces)
-        for (const Point3& p : piece.cp) extent = std::max(extent, maxAbs(p - origin));
-    const double zero = 1e-12 * extent;
+        for (const Point3& p : piece.cp) {
+            extent = std::max(extent, maxAbs(p - origin));
+            magnitude = std::max(magnitude, maxAbs(p));
+        }
+    const double zero = std::max(1e-12 * extent, 1e-13 * magnitude);
 
     std::vector<BasisRow> table(steps + 1);
     for (std::uint32_t s = 0; s <= steps; ++s)

@@ -1,0 +1,163 @@
+// Helpers shared by the surface tests: profiles, closed forms for meshes of
+// revolution, and mesh queries.
+#pragma once
+
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "swept/curve/piecewise_cubic.h"
+#include "swept/frame/rotation_minimizing.h"
+#include "swept/mesh/check.h"
+#include "swept/sampling/uniform_sampling.h"
+#include "swept/surface/revolve.h"
+#include "swept/surface/sweep.h"
+#include "test_support.h"
+
+namespace glm {
+[[maybe_unused]] static void PrintTo(const dvec3& v, std::ostream* os) {
+    *os << std::setprecision(17) << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+}
+}  // namespace glm
+
+namespace swept::test {
+
+/// The samples of a curve run backwards: positions reversed, and each
+/// sample leaves the way it used to arrive.
+inline std::vector<CurveSample> reversed(const std::vector<CurveSample>& s) {
+    std::vector<CurveSample> r(s.rbegin(), s.rend());
+    for (CurveSample& c : r) {
+        const Vec3 t = c.tangent;
+        c.tangent = -c.tangentIn;
+        c.tangentIn = -t;
+        c.d1 = -c.d1;
+    }
+    return r;
+}
+
+/// The samples mirrored in the plane x = 0 (which reverses the sense of turning).
+inline std::vector<CurveSample> mirroredX(const std::vector<CurveSample>& s) {
+    std::vector<CurveSample> r = s;
+    for (CurveSample& c : r) {
+        c.position.x = -c.position.x;
+        c.tangent.x = -c.tangent.x;
+        c.tangentIn.x = -c.tangentIn.x;
+        c.d1.x = -c.d1.x;
+        c.d2.x = -c.d2.x;
+    }
+    return r;
+}
+
+/// A profile polygon in (ρ, h) coordinates.
+struct Polygon2 {
+    std::vector<Point2> points;
+};
+
+/// Exact volume and area of the polyhedron swept by revolving a profile
+/// polygon in `rings` discrete steps (each band between rings is a planar
+/// isosceles trapezoid). A slice at height h of the solid is a set of
+/// nested regular rings-gons of circumradius ρ(h), of area
+/// (m/2) sin(2π/m) ρ^2 against π ρ^2 for the smooth solid, so by Pappus
+///   V = m sin(2π/m) · |∫∫ ρ dA|,
+/// with the first moment ∫∫ ρ dA = (1/6) Σ (ρ_i + ρ_{i+1})(ρ_i h_{i+1} - ρ_{i+1} h_i)
+/// over the closed polygon (the closing edge along the axis adds nothing).
+/// Each trapezoid has parallel sides 2ρ sin(π/m) and height
+/// sqrt((Δρ cos(π/m))^2 + Δh^2), so
+///   A = m Σ_bands (ρ_a + ρ_b) sin(π/m) sqrt((Δρ cos(π/m))^2 + Δh^2).
+struct RevolvedMeasures {
+    double volume = 0.0;
+    double area = 0.0;
+};
+inline RevolvedMeasures revolvedPolygon(const std::vector<Point2>& rh, bool closed, std::uint32_t rings) {
+    const double m = static_cast<double>(rings);
+    double moment = 0.0, area = 0.0;
+    const std::size_t n = rh.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Point2& a = rh[i];
+        const Point2& b = rh[(i + 1) % n];
+        moment += (a.x + b.x) * (a.x * b.y - b.x * a.y) / 6.0;
+        if (i + 1 < n || closed) {
+            const double dr = (b.x - a.x) * std::cos(M_PI / m), dh = b.y - a.y;
+            area += (std::abs(a.x) + std::abs(b.x)) * std::sin(M_PI / m) * std::sqrt(dr * dr + dh * dh);
+        }
+    }
+    return {m * std::sin(2.0 * M_PI / m) * std::abs(moment), m * area};
+}
+
+/// (ρ, h) of profile samples read as (x, y), |x| as the radius.
+inline std::vector<Point2> radiusHeight(const std::vector<CurveSample>& s, bool dropLast) {
+    std::vector<Point2> out;
+    for (std::size_t i = 0; i + (dropLast ? 1 : 0) < s.size(); ++i)
+        out.push_back({std::abs(s[i].position.x), s[i].position.y});
+    return out;
+}
+
+/// Counts of a mesh check that a watertight, consistently outward surface has at 0.
+template <class Real>
+void expectWatertightOutward(const BasicMesh<Real>& mesh, const char* what) {
+    const MeshCheck c = checkMesh(mesh);
+    EXPECT_GT(c.triangles, 0u) << what;
+    EXPECT_EQ(c.nonFinite, 0u) << what;
+    EXPECT_EQ(c.badIndices, 0u) << what;
+    EXPECT_EQ(c.nonUnitNormals, 0u) << what;
+    EXPECT_EQ(c.degenerate, 0u) << what;
+    EXPECT_EQ(c.slivers, 0u) << what;
+    EXPECT_EQ(c.nonManifoldEdges, 0u) << what;
+    EXPECT_EQ(c.misorientedEdges, 0u) << what;
+    EXPECT_EQ(c.boundaryEdges, 0u) << what;
+    EXPECT_EQ(c.invertedFaces, 0u) << what;
+    EXPECT_GT(c.signedVolume, 0.0) << what;
+    const MeshVerdict v = judge(c, true);
+    EXPECT_TRUE(v.ok) << what << ": " << (v.failures.empty() ? std::string() : v.failures.front());
+    EXPECT_TRUE(v.warnings.empty()) << what << ": " << (v.warnings.empty() ? std::string() : v.warnings.front());
+}
+
+/// Torus of tube radius r around a centre circle of radius R, by revolving
+/// the circle profile centred at (-R, 0) about y.
+template <class Real>
+SurfaceMesh<Real> revolvedTorus(double R, double r, std::uint32_t profileSteps, std::uint32_t rings) {
+    const auto profile = sampleCircle(Circle{{-R, 0.0}, r}, profileSteps);
+    RevolveParams p;
+    p.steps = rings;
+    return revolveProfile<Real>(profile, p);
+}
+
+/// The same torus as a sweep of a circle of radius r along the circle of
+/// radius R in the xy-plane with rotation-minimizing frames.
+template <class Real>
+SurfaceMesh<Real> sweptTorus(double R, double r, std::uint32_t profileSteps, std::uint32_t rings) {
+    const auto profile = sampleCircle(Circle{{0.0, 0.0}, r}, profileSteps);
+    const auto path = sampleCircle(Circle{{0.0, 0.0}, R}, rings);
+    const RmfFrames frames = rotationMinimizingFrames(path);
+    return sweepAlong<Real>(profile, frames.frames, SweepParams{});
+}
+
+/// A rotation about a unit axis by an angle (Rodrigues' formula), then a translation.
+struct RigidMotion {
+    Vec3 axis{0.0, 0.0, 1.0};
+    double angle = 0.0;
+    Vec3 offset{0.0};
+
+    [[nodiscard]] Vec3 rotate(const Vec3& v) const {
+        const double c = std::cos(angle), s = std::sin(angle);
+        return c * v + s * glm::cross(axis, v) + (1.0 - c) * glm::dot(axis, v) * axis;
+    }
+    [[nodiscard]] Point3 apply(const Point3& p) const { return rotate(p) + offset; }
+};
+
+inline std::vector<Point3> piecewiseLinePoints(const std::vector<Point3>& corners) {
+    // Cubic pieces with control points at thirds of each edge: straight pieces.
+    std::vector<Point3> cp = {corners.front()};
+    for (std::size_t i = 0; i + 1 < corners.size(); ++i) {
+        const Point3 a = corners[i], b = corners[i + 1];
+        cp.push_back(a + (b - a) / 3.0);
+        cp.push_back(a + 2.0 * (b - a) / 3.0);
+        cp.push_back(b);
+    }
+    return cp;
+}
+
+}  // namespace swept::test
