@@ -1,1 +1,54 @@
 # Benchmarks: see bench/README.md.
+#
+#   swept-peers   the workloads W1-W5 of ../shared/bench/WORKLOADS.md, run through
+#                 the library and printed as the peer harness's RESULT/CHECK lines
+#   swept-bench   Google Benchmark microbenchmarks of the same operations at
+#                 small sizes
+#
+# Both are built with the project's flags (Release: -O3, no -march), so that
+# what users run works on any x86-64. SWEPT_BENCH_X86_64_V2 adds a copy of
+# swept-peers whose library code is compiled for x86-64-v2, the target the
+# peers' C++ drivers were built for.
+
+find_package(benchmark REQUIRED)
+find_package(tinyobjloader REQUIRED)
+
+# The workload data files live beside the checkout, in ../shared/bench/data;
+# SWEPT_BENCH_DATA overrides this at run time.
+get_filename_component(SWEPT_BENCH_DEFAULT_DATA "${PROJECT_SOURCE_DIR}/../shared/bench/data" ABSOLUTE)
+
+add_executable(swept-peers swept_peers.cpp)
+target_link_libraries(swept-peers PRIVATE swept_io tinyobjloader::tinyobjloader)
+target_compile_definitions(swept-peers PRIVATE SWEPT_BENCH_DEFAULT_DATA="${SWEPT_BENCH_DEFAULT_DATA}")
+
+add_executable(swept-bench bench_core.cpp)
+target_link_libraries(swept-bench PRIVATE swept_io benchmark::benchmark)
+
+option(SWEPT_BENCH_X86_64_V2
+  "Also build swept-peers-x86-64-v2: swept-peers with its own copy of the library compiled with -march=x86-64-v2 (the peers' target; bench only)"
+  OFF)
+if(SWEPT_BENCH_X86_64_V2)
+  # The sources of swept_core plus the two swept_io files the workloads use,
+  # compiled again for x86-64-v2 (SSE4.2, POPCNT; no AVX, no FMA). The
+  # library targets themselves are left as they are.
+  get_target_property(core_sources swept_core SOURCES)
+  set(v2_sources)
+  foreach(source IN LISTS core_sources ITEMS src/io/obj.cpp src/io/atomic_file.cpp)
+    if(IS_ABSOLUTE "${source}")
+      list(APPEND v2_sources "${source}")
+    else()
+      list(APPEND v2_sources "${PROJECT_SOURCE_DIR}/${source}")
+    endif()
+  endforeach()
+  add_library(swept_bench_core_x86_64_v2 STATIC ${v2_sources})
+  target_include_directories(swept_bench_core_x86_64_v2 PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(swept_bench_core_x86_64_v2 PUBLIC glm::glm)
+  target_compile_definitions(swept_bench_core_x86_64_v2 PUBLIC GLM_FORCE_XYZW_ONLY)
+  target_compile_options(swept_bench_core_x86_64_v2 PUBLIC -march=x86-64-v2)
+
+  add_executable(swept-peers-x86-64-v2 swept_peers.cpp)
+  target_link_libraries(swept-peers-x86-64-v2 PRIVATE swept_bench_core_x86_64_v2 tinyobjloader::tinyobjloader)
+  target_compile_definitions(swept-peers-x86-64-v2 PRIVATE
+    SWEPT_BENCH_DEFAULT_DATA="${SWEPT_BENCH_DEFAULT_DATA}"
+    SWEPT_BENCH_PEER_SUFFIX="-x86-64-v2")
+endif()
