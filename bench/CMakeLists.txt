@@ -52,3 +52,10 @@ if(SWEPT_BENCH_X86_64_V2)
     SWEPT_BENCH_DEFAULT_DATA="${SWEPT_BENCH_DEFAULT_DATA}"
     SWEPT_BENCH_PEER_SUFFIX="-x86-64-v2")
 endif()
+
+# A smoke test: the workloads at PEERS_QUICK sizes run and pass their own
+# checks (no timing is judged).
+if(SWEPT_BUILD_TESTS AND EXISTS "${SWEPT_BENCH_DEFAULT_DATA}/w1_bspline_ctrl.txt")
+  add_test(NAME Bench.PeersQuickChecks COMMAND swept-peers)
+  set_tests_properties(Bench.PeersQuickChecks PROPERTIES ENVIRONMENT "PEERS_QUICK=1" LABELS bench)
+endif()

@@ -515,8 +515,10 @@ void buildW3(const BSpline& curve, const W3Sizes& size, Stages& stages, bool fre
     params.axis = Axis::Y;
     params.convention = Convention::Swept;
     params.uvs = false;
-    if (fresh) mesh = revolveProfile<float>(profile, params);
-    else revolveProfileInto<float>(profile, params, mesh);
+    if (fresh)
+        mesh = revolveProfile<float>(profile, params);
+    else
+        revolveProfileInto<float>(profile, params, mesh);
     stages.mark("revolveProfile");
 }
 
@@ -546,10 +548,9 @@ SurfaceMesh<float> runW3(const Settings& s, const std::string& peer, bool fresh,
     if (!report) return std::move(*result);
 
     const double triangles = static_cast<double>(mesh.triangleCount());
-    printResult(
-        s, "W3", peer, "triangles/s", triangles, t,
-        std::string("BSpline:evalWithDerivatives+") + (fresh ? "revolveProfile" : "revolveProfileInto") +
-            "<float>;bytes=" + std::to_string(mesh.byteSize()));
+    printResult(s, "W3", peer, "triangles/s", triangles, t,
+                std::string("BSpline:evalWithDerivatives+") + (fresh ? "revolveProfile" : "revolveProfileInto") +
+                    "<float>;bytes=" + std::to_string(mesh.byteSize()));
     note("W3 %s: %zu triangles, %zu bytes, median %.4f s, %.2f M triangles/s\n", peer.c_str(), mesh.triangleCount(),
          mesh.byteSize(), t.median(), triangles / t.median() * 1e-6);
     noteStages("W3", stages);
@@ -631,8 +632,10 @@ void buildW4(const std::vector<Point3>& P, const W4Sizes& size, Stages& stages, 
     SweepParams params;
     params.convention = Convention::Swept;
     params.uvs = false;
-    if (fresh) mesh = sweepAlong<float>(circle, frames.frames, params);
-    else sweepAlongInto<float>(circle, frames.frames, params, mesh);
+    if (fresh)
+        mesh = sweepAlong<float>(circle, frames.frames, params);
+    else
+        sweepAlongInto<float>(circle, frames.frames, params, mesh);
     stages.mark("sweepAlong");
     if (framesOut) *framesOut = std::move(frames);
 }

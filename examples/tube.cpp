@@ -15,9 +15,9 @@ int main() {
     // A closed uniform cubic B-spline: the last three points repeat the first three.
     const std::vector<Point3> controlPoints = {{2, 0, 0}, {0, 2, 1}, {-2, 0, 0}, {0, -2, -1},
                                                {2, 0, 0}, {0, 2, 1}, {-2, 0, 0}};
-    const auto path = uniformCubicBSpline(controlPoints);           // std::optional<PiecewiseCubic>
-    const auto samples = sampleUniform(*path, 32);                   // positions, derivatives, tangents
-    const auto frames = rotationMinimizingFrames(samples).frames;    // origin, tangent, normal, binormal
+    const auto path = uniformCubicBSpline(controlPoints);          // std::optional<PiecewiseCubic>
+    const auto samples = sampleUniform(*path, 32);                 // positions, derivatives, tangents
+    const auto frames = rotationMinimizingFrames(samples).frames;  // origin, tangent, normal, binormal
     const auto ring = sampleCircle(Circle{{0, 0}, 0.1}, 24);
     const SurfaceMesh<float> tube = sweepAlong<float>(ring, frames, SweepParams{});
 

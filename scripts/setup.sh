@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(g++ cmake make libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev)
+packages=(g++ cmake make clang-format libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

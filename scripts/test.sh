@@ -8,6 +8,10 @@ cd "$(dirname "$0")/.."
 
 ./scripts/setup.sh
 jobs="$(nproc)"
+
+# Formatting against the committed .clang-format.
+git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
+
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWEPT_SANITIZE=ON -DSWEPT_WERROR=ON \

@@ -107,8 +107,10 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
     if (!quiet || !verdict.ok) {
         out << m.name << ": " << label(s) << ": " << check.vertices << " vertices, " << check.triangles
             << " triangles, ";
-        if (surface.closed) out << "closed, volume " << formatNumber(check.signedVolume);
-        else out << "open";
+        if (surface.closed)
+            out << "closed, volume " << formatNumber(check.signedVolume);
+        else
+            out << "open";
         out << ", area " << formatNumber(check.area) << ": ";
         if (verdict.ok) {
             out << "ok";
@@ -193,13 +195,13 @@ private:
     std::vector<std::unique_ptr<AtomicFile>> files_;
 };
 
-int writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args,
-                  std::ostream& out, std::ostream& err) {
+int writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args, std::ostream& out,
+                  std::ostream& err) {
     const ObjFlavor flavor = m.options.convention == Convention::Mit6837 ? ObjFlavor::Mit6837 : ObjFlavor::Swept;
     const bool quiet = args.model.quiet;
     OutputSet files;
-    const bool perSurface = !args.prefix.empty() || (!args.output.empty() && (args.output.back() == '/' ||
-                                                                              isDirectory(args.output)));
+    const bool perSurface =
+        !args.prefix.empty() || (!args.output.empty() && (args.output.back() == '/' || isDirectory(args.output)));
     if (perSurface && args.prefix.empty() && !makeDirectories(args.output, err)) return kBadInput;
 
     const std::string source = args.model.model == "-" ? "standard input" : args.model.model;
@@ -247,12 +249,18 @@ std::optional<std::uint64_t> parseByteSize(const std::string& text) {
     std::string unit(r.ptr, end);
     for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     int shift = 0;
-    if (unit.empty() || unit == "b") shift = 0;
-    else if (unit == "k" || unit == "kb" || unit == "kib") shift = 10;
-    else if (unit == "m" || unit == "mb" || unit == "mib") shift = 20;
-    else if (unit == "g" || unit == "gb" || unit == "gib") shift = 30;
-    else if (unit == "t" || unit == "tb" || unit == "tib") shift = 40;
-    else return std::nullopt;
+    if (unit.empty() || unit == "b")
+        shift = 0;
+    else if (unit == "k" || unit == "kb" || unit == "kib")
+        shift = 10;
+    else if (unit == "m" || unit == "mb" || unit == "mib")
+        shift = 20;
+    else if (unit == "g" || unit == "gb" || unit == "gib")
+        shift = 30;
+    else if (unit == "t" || unit == "tb" || unit == "tib")
+        shift = 40;
+    else
+        return std::nullopt;
     if (shift > 0 && value > (~std::uint64_t(0) >> shift)) return std::nullopt;
     return value << shift;
 }

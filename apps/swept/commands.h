@@ -15,9 +15,9 @@ enum Exit : int { kOk = 0, kBadInput = 1, kBadUsage = 2 };
 
 /// Options every model-reading command shares.
 struct ModelArgs {
-    std::string model;        ///< path, or "-" for standard input
-    std::string compat;       ///< "" or "mit6837"
-    std::string frames;       ///< "" or rmf / mit / frenet
+    std::string model;   ///< path, or "-" for standard input
+    std::string compat;  ///< "" or "mit6837"
+    std::string frames;  ///< "" or rmf / mit / frenet
     std::uint64_t maxMemory = std::uint64_t(2) << 30;
     bool quiet = false;
 };

@@ -41,8 +41,9 @@ bool applyMaxMemory(const std::string& text, ModelArgs& m) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"swept: parametric curves and the surfaces swept from them.\n"
-                 "Reads SWP models (the MIT 6.837 format, extended; see docs/swp-format.md)."};
+    CLI::App app{
+        "swept: parametric curves and the surfaces swept from them.\n"
+        "Reads SWP models (the MIT 6.837 format, extended; see docs/swp-format.md)."};
     app.set_version_flag("--version", std::string("swept 0.1.0"));
     app.require_subcommand(1);
 

@@ -46,14 +46,15 @@ std::size_t findSpan(int p, Span<const double> U, std::size_t n, double u) noexc
     std::size_t lo = pp, hi = n + 1;
     while (hi - lo > 1) {
         const std::size_t mid = (lo + hi) / 2;
-        if (u < U[mid]) hi = mid;
-        else lo = mid;
+        if (u < U[mid])
+            hi = mid;
+        else
+            lo = mid;
     }
     return lo;
 }
 
-BasisDerivatives basisFunctionDerivatives(std::size_t span, double u, int p,
-                                          Span<const double> U) noexcept {
+BasisDerivatives basisFunctionDerivatives(std::size_t span, double u, int p, Span<const double> U) noexcept {
     // The NURBS Book, A2.3, for derivatives up to order 2.
     constexpr int kMax = kMaxBSplineDegree + 1;
     double ndu[kMax][kMax];

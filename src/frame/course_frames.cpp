@@ -50,11 +50,10 @@ CourseFrames courseFrames(Span<const CurveSample> samples, const CourseFramePara
         courseApprox(samples[0].tangent, samples[count - 1].tangent)) {
         const Frame& first = out.frames.front();
         const Frame& last = out.frames.back();
-        const double alpha = std::atan2(glm::dot(first.normal, last.binormal),
-                                        glm::dot(first.normal, last.normal));
+        const double alpha = std::atan2(glm::dot(first.normal, last.binormal), glm::dot(first.normal, last.normal));
         for (std::size_t i = 0; i < count; ++i)
-            out.frames[i] = rotateAboutTangent(
-                out.frames[i], alpha * static_cast<double>(i) / static_cast<double>(count - 1));
+            out.frames[i] =
+                rotateAboutTangent(out.frames[i], alpha * static_cast<double>(i) / static_cast<double>(count - 1));
         out.closed = true;
         out.closureAngle = alpha;
     }

@@ -30,15 +30,13 @@ bool closesSmoothly(Span<const CurveSample> samples, LoopTolerance tol) noexcept
     if (samples.size() < 3) return false;
     const CurveSample& a = samples.front();
     const CurveSample& b = samples.back();
-    return maxAbs(a.position - b.position) <= tol.position &&
-           maxAbs(a.tangent - b.tangentIn) <= tol.tangent;
+    return maxAbs(a.position - b.position) <= tol.position && maxAbs(a.tangent - b.tangentIn) <= tol.tangent;
 }
 
 double sampleExtent(Span<const CurveSample> samples) noexcept {
     double extent = 0.0;
     if (samples.empty()) return extent;
-    for (const CurveSample& s : samples)
-        extent = std::max(extent, maxAbs(s.position - samples.front().position));
+    for (const CurveSample& s : samples) extent = std::max(extent, maxAbs(s.position - samples.front().position));
     return extent;
 }
 
@@ -49,15 +47,15 @@ namespace swept {
 Vec3 axisPerpendicular(const Vec3& t) noexcept {
     const Vec3 a = glm::abs(t);
     Vec3 e{1.0, 0.0, 0.0};
-    if (a.y < a.x && a.y <= a.z) e = {0.0, 1.0, 0.0};
-    else if (a.z < a.x && a.z < a.y) e = {0.0, 0.0, 1.0};
+    if (a.y < a.x && a.y <= a.z)
+        e = {0.0, 1.0, 0.0};
+    else if (a.z < a.x && a.z < a.y)
+        e = {0.0, 0.0, 1.0};
     // The smallest component is at most 1/sqrt(3), so e is far from parallel.
     const Vec3 p = e - glm::dot(e, t) * t;
     return p / glm::length(p);
 }
 
-Frame frameFromNormal(const Point3& o, const Vec3& t, const Vec3& n) noexcept {
-    return {o, t, n, glm::cross(t, n)};
-}
+Frame frameFromNormal(const Point3& o, const Vec3& t, const Vec3& n) noexcept { return {o, t, n, glm::cross(t, n)}; }
 
 }  // namespace swept

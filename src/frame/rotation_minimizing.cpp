@@ -4,8 +4,7 @@
 
 namespace swept {
 
-Vec3 doubleReflect(const Vec3& r, const Point3& xa, const Vec3& ta, const Point3& xb,
-                   const Vec3& tb) noexcept {
+Vec3 doubleReflect(const Vec3& r, const Point3& xa, const Vec3& ta, const Point3& xb, const Vec3& tb) noexcept {
     // Reflection R1 in the plane bisecting the chord v1 = xb - xa. Where the
     // samples coincide, the limit of a short chord along ta: the plane
     // perpendicular to ta. (Skipping R1 there would leave one reflection,

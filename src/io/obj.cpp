@@ -108,8 +108,10 @@ void ObjWriter::write(const Mesh& mesh, std::string_view name) {
             *cursor_++ = ' ';
             putIndex(vertexBase_ + mesh.indices[c] + 1);
             *cursor_++ = '/';
-            if (course) putIndex(courseUv);
-            else if (uvs) putIndex(uvBase_ + mesh.uvIndex(c) + 1);
+            if (course)
+                putIndex(courseUv);
+            else if (uvs)
+                putIndex(uvBase_ + mesh.uvIndex(c) + 1);
             *cursor_++ = '/';
             putIndex(normalBase_ + mesh.normalIndex(c) + 1);
         }

@@ -29,10 +29,14 @@ CosSin cosSinTurn(std::int64_t k, std::int64_t n) noexcept {
     const std::int64_t q = even ? octant / 2 : (octant + 1) / 2;
     const double ps = even ? s : -s;  // sin of the signed offset from q·90°
     switch (q % 4) {
-        case 0: return {c, ps};
-        case 1: return {-ps, c};
-        case 2: return {-c, -ps};
-        default: return {ps, -c};
+        case 0:
+            return {c, ps};
+        case 1:
+            return {-ps, c};
+        case 2:
+            return {-c, -ps};
+        default:
+            return {ps, -c};
     }
 }
 

@@ -21,9 +21,7 @@ bool finite(const V& v) {
     return true;
 }
 
-std::string plural(std::size_t n, const char* what) {
-    return std::to_string(n) + " " + what;
-}
+std::string plural(std::size_t n, const char* what) { return std::to_string(n) + " " + what; }
 
 }  // namespace
 
@@ -50,7 +48,6 @@ MeshCheck checkMesh(const BasicMesh<Real>& mesh) {
     for (std::uint32_t i : mesh.normalIndices) c.badIndices += i < mesh.normals.size() ? 0 : 1;
     if (mesh.normalIndices.empty() && mesh.normals.size() != nv) ++c.badIndices;
     if (c.badIndices > 0) return c;
-
 
     std::vector<std::uint64_t> edges;  // directed edge (from << 32 | to)
     edges.reserve(mesh.indices.size());
@@ -98,8 +95,10 @@ MeshCheck checkMesh(const BasicMesh<Real>& mesh) {
         const std::size_t uses = k - e;
         const bool loop = std::uint32_t(undirected[e] >> 32) == std::uint32_t(undirected[e]);
         if (!loop) {
-            if (uses == 1) ++c.boundaryEdges;
-            else if (uses > 2) ++c.nonManifoldEdges;
+            if (uses == 1)
+                ++c.boundaryEdges;
+            else if (uses > 2)
+                ++c.nonManifoldEdges;
         }
         e = k;
     }

@@ -40,9 +40,7 @@ Vec3 combine(const std::array<double, 4>& w, const std::array<Point3, 4>& p) {
     return w[0] * p[0] + w[1] * p[1] + w[2] * p[2] + w[3] * p[3];
 }
 
-Vec3 thirdDerivative(const std::array<Point3, 4>& p) {
-    return 6.0 * ((p[3] - p[0]) + 3.0 * (p[1] - p[2]));
-}
+Vec3 thirdDerivative(const std::array<Point3, 4>& p) { return 6.0 * ((p[3] - p[0]) + 3.0 * (p[1] - p[2])); }
 
 /// Fills tangents that could not be determined (the curve stood still) from
 /// the nearest sample that has one, first backward then forward; a curve
@@ -112,8 +110,7 @@ std::vector<CurveSample> sampleUniform(const PiecewiseCubic& curve, std::uint32_
                 const auto& q = curve.pieces[k - 1].cp;
                 const BasisRow& end = table[steps];
                 const auto arriving =
-                    travelDirection(combine(end.db, q), combine(end.ddb, q), thirdDerivative(q),
-                                    true, zero);
+                    travelDirection(combine(end.db, q), combine(end.ddb, q), thirdDerivative(q), true, zero);
                 if (arriving) c.tangentIn = *arriving;
             }
         }

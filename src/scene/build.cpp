@@ -15,8 +15,7 @@
 
 namespace swept {
 
-FrameMode frameModeFor(const SwpModel& model, std::size_t curve, const SwpObject* gcyl,
-                       const BuildOptions& options) {
+FrameMode frameModeFor(const SwpModel& model, std::size_t curve, const SwpObject* gcyl, const BuildOptions& options) {
     if (options.frames) return *options.frames;
     if (gcyl && gcyl->frames) return *gcyl->frames;
     if (model.objects[curve].frames) return *model.objects[curve].frames;
@@ -37,15 +36,16 @@ std::vector<CurveSample> sampleObject(const SwpObject& o) {
             assert(curve);
             return sampleUniform(*curve, o.steps);
         }
-        case ObjectKind::Circ: return sampleCircle(Circle{o.center, o.radius}, o.steps);
-        default: break;
+        case ObjectKind::Circ:
+            return sampleCircle(Circle{o.center, o.radius}, o.steps);
+        default:
+            break;
     }
     assert(false && "not a curve");
     return {};
 }
 
-SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOptions& options,
-                         const SwpObject* gcyl) {
+SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOptions& options, const SwpObject* gcyl) {
     const SwpObject& o = model.objects[index];
     SampledCurve out;
     out.samples = sampleObject(o);
@@ -103,11 +103,15 @@ template SurfaceMesh<double> buildSurface<double>(const SwpModel&, std::size_t, 
 std::uint64_t sampleCountOf(const SwpObject& o) noexcept {
     switch (o.kind) {
         case ObjectKind::Bez2:
-        case ObjectKind::Bez3: return uniformSampleCount(o.points.size() < 4 ? 0 : (o.points.size() - 1) / 3, o.steps);
+        case ObjectKind::Bez3:
+            return uniformSampleCount(o.points.size() < 4 ? 0 : (o.points.size() - 1) / 3, o.steps);
         case ObjectKind::Bsp2:
-        case ObjectKind::Bsp3: return uniformSampleCount(o.points.size() < 4 ? 0 : o.points.size() - 3, o.steps);
-        case ObjectKind::Circ: return std::uint64_t(o.steps) + 1;
-        default: return 0;
+        case ObjectKind::Bsp3:
+            return uniformSampleCount(o.points.size() < 4 ? 0 : o.points.size() - 3, o.steps);
+        case ObjectKind::Circ:
+            return std::uint64_t(o.steps) + 1;
+        default:
+            return 0;
     }
 }
 
@@ -132,8 +136,7 @@ std::string formatBytes(std::uint64_t bytes) {
     return buf;
 }
 
-std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::string& file,
-                                          const BuildOptions& options) {
+std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::string& file, const BuildOptions& options) {
     std::vector<Diagnostic> out;
     for (std::size_t i = 0; i < model.objects.size(); ++i) {
         const SwpObject& o = model.objects[i];
@@ -179,8 +182,9 @@ std::vector<std::string> explainSurface(const SwpModel& model, std::size_t index
         if (negative && positive)
             out.push_back("its profile crosses the axis of revolution, so the surface passes through itself");
         if (onAxis && check.degenerate > 0 && options.convention == Convention::Mit6837)
-            out.push_back("profile points on the axis give zero-area triangles in the course's layout "
-                          "(swept's default convention welds them into a pole)");
+            out.push_back(
+                "profile points on the axis give zero-area triangles in the course's layout "
+                "(swept's default convention welds them into a pole)");
     } else {
         // Folding: the profile reaches past the sweep's radius of curvature.
         double reach = 0.0;

@@ -9,28 +9,38 @@ std::string formatDiagnostic(const Diagnostic& d) {
     const char* severity = d.severity == Diagnostic::Severity::Error     ? "error"
                            : d.severity == Diagnostic::Severity::Warning ? "warning"
                                                                          : "note";
-    return d.file + ":" + std::to_string(d.loc.line) + ":" + std::to_string(d.loc.column) + ": " +
-           severity + ": " + d.message;
+    return d.file + ":" + std::to_string(d.loc.line) + ":" + std::to_string(d.loc.column) + ": " + severity + ": " +
+           d.message;
 }
 
 std::string_view keywordOf(ObjectKind kind) noexcept {
     switch (kind) {
-        case ObjectKind::Bez2: return "bez2";
-        case ObjectKind::Bez3: return "bez3";
-        case ObjectKind::Bsp2: return "bsp2";
-        case ObjectKind::Bsp3: return "bsp3";
-        case ObjectKind::Circ: return "circ";
-        case ObjectKind::Srev: return "srev";
-        case ObjectKind::Gcyl: return "gcyl";
+        case ObjectKind::Bez2:
+            return "bez2";
+        case ObjectKind::Bez3:
+            return "bez3";
+        case ObjectKind::Bsp2:
+            return "bsp2";
+        case ObjectKind::Bsp3:
+            return "bsp3";
+        case ObjectKind::Circ:
+            return "circ";
+        case ObjectKind::Srev:
+            return "srev";
+        case ObjectKind::Gcyl:
+            return "gcyl";
     }
     return "?";
 }
 
 std::string_view nameOf(FrameMode mode) noexcept {
     switch (mode) {
-        case FrameMode::Rmf: return "rmf";
-        case FrameMode::Mit: return "mit";
-        case FrameMode::Frenet: return "frenet";
+        case FrameMode::Rmf:
+            return "rmf";
+        case FrameMode::Mit:
+            return "mit";
+        case FrameMode::Frenet:
+            return "frenet";
     }
     return "?";
 }

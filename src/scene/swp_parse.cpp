@@ -12,9 +12,8 @@ namespace swept {
 
 namespace {
 
-constexpr std::array<ObjectKind, 7> kKinds = {ObjectKind::Bez2, ObjectKind::Bez3, ObjectKind::Bsp2,
-                                              ObjectKind::Bsp3, ObjectKind::Circ, ObjectKind::Srev,
-                                              ObjectKind::Gcyl};
+constexpr std::array<ObjectKind, 7> kKinds = {ObjectKind::Bez2, ObjectKind::Bez3, ObjectKind::Bsp2, ObjectKind::Bsp3,
+                                              ObjectKind::Circ, ObjectKind::Srev, ObjectKind::Gcyl};
 
 constexpr std::uint32_t kMaxSteps = 0x7fffffffu;
 
@@ -199,9 +198,12 @@ public:
 private:
     [[nodiscard]] bool commentHere(Comments comments) const {
         switch (comments) {
-            case Comments::Allowed: return true;
-            case Comments::UnlessNumber: return pos_ + 1 >= text_.size() || !startsNumber(text_[pos_ + 1]);
-            case Comments::None: return false;
+            case Comments::Allowed:
+                return true;
+            case Comments::UnlessNumber:
+                return pos_ + 1 >= text_.size() || !startsNumber(text_[pos_ + 1]);
+            case Comments::None:
+                return false;
         }
         return false;
     }
@@ -271,7 +273,9 @@ private:
         error(loc, std::move(message));
         throw ObjectAbandoned{};
     }
-    [[noreturn]] void failAtEnd(const std::string& what) { fail(in_.loc(), "unexpected end of file: expected " + what); }
+    [[noreturn]] void failAtEnd(const std::string& what) {
+        fail(in_.loc(), "unexpected end of file: expected " + what);
+    }
 
     /// Skips to the next object keyword (outside comments).
     void resync() {
@@ -288,7 +292,8 @@ private:
         if (!in_.skip(Comments::Allowed)) failAtEnd(what);
         loc = in_.loc();
         const Scanner::NumberText number = in_.scanNumber();
-        if (number.length == 0) fail(loc, "expected " + what + " (a whole number), found " + quoted(in_.peekWord()) + hint);
+        if (number.length == 0)
+            fail(loc, "expected " + what + " (a whole number), found " + quoted(in_.peekWord()) + hint);
         const std::string_view lexeme = in_.rest(number.length);
         if (number.malformed || lexeme.find_first_of(".eE") != std::string_view::npos)
             fail(loc, what + " must be a whole number, found " + quoted(lexeme) + hint);
@@ -315,8 +320,10 @@ private:
         if (number.length == 0) {
             const std::string_view word = in_.peekWord();
             std::string why = hint;
-            if (!word.empty() && word[0] == ',') why = " (numbers are separated by blanks, not commas)";
-            else if (in_.keywordHere()) why = " (a number is missing before the next object)";
+            if (!word.empty() && word[0] == ',')
+                why = " (numbers are separated by blanks, not commas)";
+            else if (in_.keywordHere())
+                why = " (a number is missing before the next object)";
             fail(loc, "expected " + what + ", found " + quoted(word) + why);
         }
         const std::string lexeme(in_.rest(number.length));
@@ -332,20 +339,19 @@ private:
     }
 
     /// One control point: a delimiter, 2 or 3 numbers, a delimiter (§6.3).
-    Point3 expectPoint(const SwpObject& obj, const std::string& label, std::size_t index, std::size_t total,
-                       int dims) {
+    Point3 expectPoint(const SwpObject& obj, const std::string& label, std::size_t index, std::size_t total, int dims) {
         const std::string which =
             "control point " + std::to_string(index + 1) + " of " + std::to_string(total) + " of " + label;
         if (!in_.skip(Comments::UnlessNumber))
             failAtEnd(which + " (" + count(total, "control point") + " declared, " + std::to_string(index) + " given)");
         const SourceLoc openLoc = in_.loc();
         if (in_.keywordHere())
-            fail(openLoc, label + " declares " + count(total, "control point") + " but only " +
-                              std::to_string(index) + " come before " + quoted(in_.peekWord()));
+            fail(openLoc, label + " declares " + count(total, "control point") + " but only " + std::to_string(index) +
+                              " come before " + quoted(in_.peekWord()));
         in_.advance(1);  // the opening delimiter, whatever it is
         static const char* axes[] = {"x", "y", "z"};
-        const std::string coordinates = " (a " + std::string(keywordOf(obj.kind)) + " point has " +
-                                        std::to_string(dims) + " coordinates)";
+        const std::string coordinates =
+            " (a " + std::string(keywordOf(obj.kind)) + " point has " + std::to_string(dims) + " coordinates)";
         Point3 p{0.0};
         for (int k = 0; k < dims; ++k)
             p[k] = expectNumber(std::string(axes[k]) + " coordinate of " + which, k > 0 ? coordinates : "");
@@ -462,9 +468,9 @@ private:
         if (bezier && (total < 4 || (total - 1) % 3 != 0)) {
             const std::uint32_t below = total < 4 ? 1 : 3 * ((total - 1) / 3) + 1;
             const std::uint32_t above = below + 3 > 4 ? below + 3 : 4;
-            const std::string fix = total < 4 ? "add " + std::to_string(4 - total)
-                                              : "remove " + std::to_string(total - below) + " or add " +
-                                                    std::to_string(above - total);
+            const std::string fix =
+                total < 4 ? "add " + std::to_string(4 - total)
+                          : "remove " + std::to_string(total - below) + " or add " + std::to_string(above - total);
             error(loc, label + " has " + count(total, "control point") +
                            "; a piecewise cubic Bezier needs 3k+1 (4, 7, 10, ...): " + fix);
         } else if (!bezier && total < 4) {
@@ -505,13 +511,19 @@ private:
                 const char* where = key == "axis" ? "srev" : key == "center" ? "circ" : "curves and gcyl";
                 error(loc, key + "= applies only to " + where + "; " + label + " takes " + takes);
             } else if (key == "frames") {
-                if (const auto mode = parseFrameMode(value)) obj.frames = mode;
-                else error(valueLoc, "frames= of " + label + " must be rmf, mit or frenet, found " + quoted(value));
+                if (const auto mode = parseFrameMode(value))
+                    obj.frames = mode;
+                else
+                    error(valueLoc, "frames= of " + label + " must be rmf, mit or frenet, found " + quoted(value));
             } else if (key == "axis") {
-                if (value == "x") obj.axis = Axis::X;
-                else if (value == "y") obj.axis = Axis::Y;
-                else if (value == "z") obj.axis = Axis::Z;
-                else error(valueLoc, "axis= of " + label + " must be x, y or z, found " + quoted(value));
+                if (value == "x")
+                    obj.axis = Axis::X;
+                else if (value == "y")
+                    obj.axis = Axis::Y;
+                else if (value == "z")
+                    obj.axis = Axis::Z;
+                else
+                    error(valueLoc, "axis= of " + label + " must be x, y or z, found " + quoted(value));
             } else {
                 const int dims = key == "up" ? 3 : 2;
                 const char* example = key == "up" ? "up=0,1,0" : "center=-2,0";
@@ -617,8 +629,8 @@ private:
             return;
         }
         if (!isCurve(target.kind)) {
-            error(ref.loc, what + " refers to '" + ref.name + "', the " + std::string(keywordOf(target.kind)) +
-                               " at " + where + ", which is a surface, not a curve");
+            error(ref.loc, what + " refers to '" + ref.name + "', the " + std::string(keywordOf(target.kind)) + " at " +
+                               where + ", which is a surface, not a curve");
             return;
         }
         if (mustBePlanar && !isPlanarCurve(target.kind)) {

@@ -24,9 +24,12 @@ struct AxisBasis {
 
 AxisBasis basisOf(Axis axis) {
     switch (axis) {
-        case Axis::X: return {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-        case Axis::Z: return {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}};
-        default: return {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}};
+        case Axis::X:
+            return {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        case Axis::Z:
+            return {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}};
+        default:
+            return {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}};
     }
 }
 

@@ -15,8 +15,8 @@ using detail::Profile;
 std::uint64_t sweepBytes(std::uint64_t profileSamples, std::uint64_t rings, std::uint64_t realSize) {
     const std::uint64_t v = profileSamples * rings;
     const std::uint64_t corners = 6 * profileSamples * rings;
-    return v * 3 * realSize * 3 + (profileSamples + 1) * (rings + 1) * 2 * realSize + corners * 4 * 3 +
-           rings * 96 + profileSamples * 64;
+    return v * 3 * realSize * 3 + (profileSamples + 1) * (rings + 1) * 2 * realSize + corners * 4 * 3 + rings * 96 +
+           profileSamples * 64;
 }
 
 namespace {

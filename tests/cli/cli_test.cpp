@@ -49,8 +49,8 @@ TEST(Cli, BadUsageExitsTwo) {
     const std::string model = write(dir, "t.swp", kTorus);
     EXPECT_EQ(runSwept({}).status, 2);
     EXPECT_EQ(runSwept({"frobnicate"}).status, 2);
-    EXPECT_EQ(runSwept({"build"}).status, 2);                       // no model
-    EXPECT_EQ(runSwept({"build", model}).status, 2);                // nowhere to write
+    EXPECT_EQ(runSwept({"build"}).status, 2);         // no model
+    EXPECT_EQ(runSwept({"build", model}).status, 2);  // nowhere to write
     EXPECT_EQ(runSwept({"build", model, "-o", dir + "/a.obj", "--prefix", "p"}).status, 2);
     EXPECT_EQ(runSwept({"build", model, "-o", dir + "/a.obj", "--frames", "wobbly"}).status, 2);
     EXPECT_EQ(runSwept({"build", model, "-o", dir + "/a.obj", "--compat", "nasa"}).status, 2);
@@ -163,7 +163,8 @@ TEST(Cli, CheckReportsEachSurfaceAndFailsOnABadOne) {
 
 TEST(Cli, SampleWritesCsvOfSamplesAndFrames) {
     const std::string dir = makeTempDir();
-    const std::string model = write(dir, "c.swp", "bez2 . 2 4 [0 0] [1 0] [1 1] [0 1]\nbsp3 s 3 4 [0 0 0] [1 0 0] [1 1 0] [1 1 1]\n");
+    const std::string model =
+        write(dir, "c.swp", "bez2 . 2 4 [0 0] [1 0] [1 1] [0 1]\nbsp3 s 3 4 [0 0 0] [1 0 0] [1 1 0] [1 1 1]\n");
     const RunResult anon = runSwept({"sample", model, "--curve", "@1"});
     ASSERT_EQ(anon.status, 0) << anon.err;
     EXPECT_EQ(anon.out.substr(0, anon.out.find('\n')), "i,x,y,z,tx,ty,tz,nx,ny,nz,bx,by,bz");

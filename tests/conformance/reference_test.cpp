@@ -82,8 +82,8 @@ TEST(Conformance, EveryReferenceObjIsReproduced) {
     for (const Case& c : referenceCases(ref)) {
         SCOPED_TRACE(c.swpFolder + "/" + c.stem + ".swp");
         const std::string prefix = out + "/" + c.stem;
-        const RunResult run = runSwept({"build", "--compat", "mit6837", "-q", ref + "/" + c.swpFolder + "/" + c.stem + ".swp",
-                                        "--prefix", prefix});
+        const RunResult run = runSwept({"build", "--compat", "mit6837", "-q",
+                                        ref + "/" + c.swpFolder + "/" + c.stem + ".swp", "--prefix", prefix});
         for (const std::string& objName : listDir(ref + "/" + c.objFolder, ".obj")) {
             if (!startsWith(objName, c.stem + "_")) continue;
             // "closedtest-e" must not claim "closedtest-e-x_..." of another stem.
@@ -122,7 +122,8 @@ TEST(Conformance, EveryReferenceObjIsReproduced) {
     }
     // Every reference mesh was compared: 7 course, 32 derived, 2 student, 15 edge-case.
     std::size_t total = 0;
-    for (const char* folder : {"obj", "obj-derived", "obj-student", "edge"}) total += listDir(ref + "/" + folder, ".obj").size();
+    for (const char* folder : {"obj", "obj-derived", "obj-student", "edge"})
+        total += listDir(ref + "/" + folder, ".obj").size();
     EXPECT_EQ(compared, total);
     EXPECT_EQ(total, 56u);
 }
@@ -261,7 +262,8 @@ TEST(Conformance, EdgeCasesGiveLocatedErrorsInsteadOfSilence) {
     // in --compat mode pointed out as something the course rejects.
     for (const char* file : {"err-comment", "err-uppercase-keyword"}) {
         SCOPED_TRACE(file);
-        const RunResult run = runSwept({"sample", "--compat", "mit6837", ref + "/edge/" + file + ".swp", "--curve", "a"});
+        const RunResult run =
+            runSwept({"sample", "--compat", "mit6837", ref + "/edge/" + file + ".swp", "--curve", "a"});
         EXPECT_EQ(run.status, 0) << run.err;
         EXPECT_NE(run.err.find("the course's program rejects"), std::string::npos) << run.err;
     }

@@ -18,8 +18,8 @@ namespace {
 /// A goblet-like profile with a corner (creases), revolved: it has separate
 /// normal and uv indices, poles and seams, so it exercises every index path.
 Mesh creasedRevolution() {
-    const std::vector<Point3> cp = {{0, -1, 0},    {-0.5, -1, 0}, {-1, -0.9, 0}, {-1, -0.5, 0},
-                                    {-0.6, 0, 0},  {-1.2, 0.6, 0}, {-1, 1, 0}};
+    const std::vector<Point3> cp = {{0, -1, 0},   {-0.5, -1, 0},  {-1, -0.9, 0}, {-1, -0.5, 0},
+                                    {-0.6, 0, 0}, {-1.2, 0.6, 0}, {-1, 1, 0}};
     const auto curve = piecewiseBezier(cp);
     RevolveParams p;
     p.steps = 12;

@@ -3,7 +3,6 @@
 // text, and what the course's program reads, swept reads the same.
 #include <gtest/gtest.h>
 
-
 #include "swp_test_helpers.h"
 
 namespace swept::test {

@@ -65,7 +65,8 @@ const BrokenModel kBrokenModels[] = {
     {"curve named like a surface", "circ c 4 1\nsrev s 4 c\nbez2 s 4 4 [0 0] [1 0] [1 1] [0 1]", 3, 6,
      "name 's' is already used by the srev at 2:6"},
     {"name missing", "bez2 4 4 [0 0] [1 0] [1 1] [0 1]", 1, 10,
-     "expected the number of control points of bez2 '4' (a whole number), found '[0' (is the name missing? '4' stands where the name goes)"},
+     "expected the number of control points of bez2 '4' (a whole number), found '[0' (is the name missing? '4' stands "
+     "where the name goes)"},
 
     // --- references ---------------------------------------------------------------
     {"undefined profile", "srev s 4 nosuch", 1, 10, "the profile of srev 's' refers to 'nosuch', which is not defined"},
@@ -127,7 +128,8 @@ const BrokenModel kBrokenModels[] = {
     // --- COUNT ----------------------------------------------------------------------
     {"COUNT missing", "bez2 a 4\n[0 0] [1 0] [1 1] [0 1]", 2, 1,
      "expected the number of control points of bez2 'a' (a whole number), found '[0'"},
-    {"negative COUNT", "bsp2 a 4 -4", 1, 10, "the number of control points of bsp2 'a' must not be negative, found '-4'"},
+    {"negative COUNT", "bsp2 a 4 -4", 1, 10,
+     "the number of control points of bsp2 'a' must not be negative, found '-4'"},
     {"fractional COUNT", "bez2 a 4 4.0 [0 0] [1 0] [1 1] [0 1]", 1, 10,
      "the number of control points of bez2 'a' must be a whole number, found '4.0'"},
     {"huge COUNT", "bez2 a 4 4294967296", 1, 10,
@@ -183,14 +185,19 @@ const BrokenModel kBrokenModels[] = {
     {"center= with letters", "circ c 4 1 center=a,b", 1, 19,
      "center= of circ 'c' must be two numbers separated by commas, like center=-2,0; found 'a,b'"},
     // Could add where the first one is: "(first at 1:12)".
-    {"option twice", "circ c 4 1 frames=rmf frames=mit", 1, 23, "option frames= is given twice for circ 'c' (first at 1:12)"},
-    {"option twice, other case", "circ c 4 1 up=0,1,0 UP=1,0,0", 1, 21, "option up= is given twice for circ 'c' (first at 1:12)"},
+    {"option twice", "circ c 4 1 frames=rmf frames=mit", 1, 23,
+     "option frames= is given twice for circ 'c' (first at 1:12)"},
+    {"option twice, other case", "circ c 4 1 up=0,1,0 UP=1,0,0", 1, 21,
+     "option up= is given twice for circ 'c' (first at 1:12)"},
     // 'axis' is not unknown: it belongs to srev. Better: "axis= applies only to srev; circ 'c' takes ...".
-    {"axis= on a circ", "circ c 4 1 axis=x", 1, 12, "axis= applies only to srev; circ 'c' takes frames=, up= or center="},
+    {"axis= on a circ", "circ c 4 1 axis=x", 1, 12,
+     "axis= applies only to srev; circ 'c' takes frames=, up= or center="},
     {"center= on a bez2", "bez2 a 4 4 [0 0] [1 0] [1 1] [0 1] center=1,1", 1, 36,
      "center= applies only to circ; bez2 'a' takes frames= or up="},
-    {"frames= on a srev", "circ c 4 1\nsrev s 4 c frames=rmf", 2, 12, "frames= applies only to curves and gcyl; srev 's' takes axis="},
-    {"axis= on a gcyl", "circ c 4 1\ngcyl g c c axis=y", 2, 12, "axis= applies only to srev; gcyl 'g' takes frames= or up="},
+    {"frames= on a srev", "circ c 4 1\nsrev s 4 c frames=rmf", 2, 12,
+     "frames= applies only to curves and gcyl; srev 's' takes axis="},
+    {"axis= on a gcyl", "circ c 4 1\ngcyl g c c axis=y", 2, 12,
+     "axis= applies only to srev; gcyl 'g' takes frames= or up="},
 };
 
 TEST(SwpParseErrors, EachBrokenModelGivesItsFirstErrorAtItsPlace) {

@@ -46,9 +46,7 @@ RunResult runSwept(const std::vector<std::string>& args, const std::string& inpu
     // Standard streams go through temporary files, which avoids pipe deadlocks.
     const std::string dir = makeTempDir();
     const std::string inPath = dir + "/in", outPath = dir + "/out", errPath = dir + "/err";
-    {
-        std::ofstream(inPath, std::ios::binary) << input;
-    }
+    { std::ofstream(inPath, std::ios::binary) << input; }
     std::vector<std::string> argv = {SWEPT_CLI_PATH};
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<char*> cargv;
@@ -100,7 +98,8 @@ std::optional<ObjMesh> readObj(const std::string& path, std::string* error) {
                 if (error) *error = "a face with " + std::to_string(fv) + " corners";
                 return std::nullopt;
             }
-        for (const auto& idx : shape.mesh.indices) m.corners.push_back({idx.vertex_index, idx.normal_index, idx.texcoord_index});
+        for (const auto& idx : shape.mesh.indices)
+            m.corners.push_back({idx.vertex_index, idx.normal_index, idx.texcoord_index});
     }
     return m;
 }

@@ -17,9 +17,9 @@ namespace swept::test {
 std::optional<std::string> referenceDir();
 
 /// Skips the current test (with a message) when the reference folder is absent.
-#define SWEPT_REQUIRE_REFERENCE(dirVar)                                                         \
-    const auto dirVar##Opt = ::swept::test::referenceDir();                                     \
-    if (!dirVar##Opt) GTEST_SKIP() << "reference data not found (set SWEPT_REFERENCE_DIR)";     \
+#define SWEPT_REQUIRE_REFERENCE(dirVar)                                                     \
+    const auto dirVar##Opt = ::swept::test::referenceDir();                                 \
+    if (!dirVar##Opt) GTEST_SKIP() << "reference data not found (set SWEPT_REFERENCE_DIR)"; \
     const std::string dirVar = *dirVar##Opt
 
 /// Whole file as a string; empty optional if unreadable.

@@ -32,9 +32,7 @@ struct PiecewiseCubic {
     std::vector<CubicBezier<Point3>> pieces;
 
     [[nodiscard]] std::size_t pieceCount() const noexcept { return pieces.size(); }
-    [[nodiscard]] Interval domain() const noexcept {
-        return {0.0, static_cast<double>(pieces.size())};
-    }
+    [[nodiscard]] Interval domain() const noexcept { return {0.0, static_cast<double>(pieces.size())}; }
 
     /// Piece k = min(floor(u), n - 1) and t = u - k, for u in the domain
     /// (values outside are clamped to it). At an interior joint u = k the
@@ -60,8 +58,8 @@ struct PiecewiseCubic {
 /// the window Q0..Q3 (Farin, Curves and Surfaces for CAGD, §7.6):
 ///   b0 = (Q0 + 4 Q1 + Q2)/6,  b1 = (4 Q1 + 2 Q2)/6,
 ///   b2 = (2 Q1 + 4 Q2)/6,     b3 = (Q1 + 4 Q2 + Q3)/6.
-[[nodiscard]] CubicBezier<Point3> uniformBSplineSegment(const Point3& q0, const Point3& q1,
-                                                        const Point3& q2, const Point3& q3) noexcept;
+[[nodiscard]] CubicBezier<Point3> uniformBSplineSegment(const Point3& q0, const Point3& q1, const Point3& q2,
+                                                        const Point3& q3) noexcept;
 
 /// Uniform cubic B-spline on n >= 4 control points as n - 3 Bézier pieces,
 /// one per window P[j .. j+3]; the result is C2 where the pieces meet.

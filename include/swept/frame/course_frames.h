@@ -23,9 +23,9 @@ struct CourseFrameParams {
 /// Result of courseFrames.
 struct CourseFrames {
     std::vector<Frame> frames;
-    bool closed = false;         ///< the loop test passed and the correction was applied
-    double closureAngle = 0.0;   ///< α, the rotation spread along a closed curve (radians)
-    std::size_t fallbacks = 0;   ///< samples where B_{i-1} × T_i vanished (the course gives NaN)
+    bool closed = false;        ///< the loop test passed and the correction was applied
+    double closureAngle = 0.0;  ///< α, the rotation spread along a closed curve (radians)
+    std::size_t fallbacks = 0;  ///< samples where B_{i-1} × T_i vanished (the course gives NaN)
 };
 
 /// Frames by the course's recursion (handout §4.2; reference README §8.3, §8.5):
@@ -44,7 +44,6 @@ struct CourseFrames {
 /// taken instead from seed +y, then +x for the first sample, and from the
 /// previous normal made perpendicular to T_i later on; `fallbacks` counts
 /// those samples. No frame is ever NaN.
-[[nodiscard]] CourseFrames courseFrames(Span<const CurveSample> samples,
-                                        const CourseFrameParams& params = {});
+[[nodiscard]] CourseFrames courseFrames(Span<const CurveSample> samples, const CourseFrameParams& params = {});
 
 }  // namespace swept

@@ -54,12 +54,11 @@ struct RmfFrames {
 /// meet (the angle between last and first normal is the loop's holonomy).
 /// That angle α is spread over the curve by arc length, frame i turned by
 /// α·s_i/S, and the last frame is then set equal to the first, exactly.
-[[nodiscard]] RmfFrames rotationMinimizingFrames(Span<const CurveSample> samples,
-                                                 const RmfParams& params = {});
+[[nodiscard]] RmfFrames rotationMinimizingFrames(Span<const CurveSample> samples, const RmfParams& params = {});
 
 /// One double-reflection step: the normal at sample b given the normal r at
 /// sample a (positions xa, xb; unit tangents ta, tb).
-[[nodiscard]] Vec3 doubleReflect(const Vec3& r, const Point3& xa, const Vec3& ta,
-                                 const Point3& xb, const Vec3& tb) noexcept;
+[[nodiscard]] Vec3 doubleReflect(const Vec3& r, const Point3& xa, const Vec3& ta, const Point3& xb,
+                                 const Vec3& tb) noexcept;
 
 }  // namespace swept

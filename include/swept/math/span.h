@@ -18,12 +18,10 @@ public:
     constexpr Span() noexcept = default;
     constexpr Span(T* data, std::size_t size) noexcept : data_(data), size_(size) {}
 
-    template <class U, class A,
-              class = std::enable_if_t<std::is_convertible_v<U (*)[], T (*)[]>>>
+    template <class U, class A, class = std::enable_if_t<std::is_convertible_v<U (*)[], T (*)[]>>>
     Span(std::vector<U, A>& v) noexcept : data_(v.data()), size_(v.size()) {}
 
-    template <class U, class A,
-              class = std::enable_if_t<std::is_convertible_v<const U (*)[], T (*)[]>>>
+    template <class U, class A, class = std::enable_if_t<std::is_convertible_v<const U (*)[], T (*)[]>>>
     Span(const std::vector<U, A>& v) noexcept : data_(v.data()), size_(v.size()) {}
 
     template <class U, class = std::enable_if_t<std::is_convertible_v<U (*)[], T (*)[]>>>

@@ -6,9 +6,9 @@
 // meaning (`origin`, `tangent`, `normal`), as STYLE.md section 2 asks.
 #pragma once
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
-#include <glm/geometric.hpp>
 
 namespace swept {
 

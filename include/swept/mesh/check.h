@@ -14,17 +14,17 @@ namespace swept {
 struct MeshCheck {
     std::size_t vertices = 0;
     std::size_t triangles = 0;
-    std::size_t nonFinite = 0;        ///< non-finite coordinates (positions, normals, uvs)
-    std::size_t badIndices = 0;       ///< indices out of range
-    std::size_t nonUnitNormals = 0;   ///< normals whose length is off 1 by more than 1e-3
-    std::size_t degenerate = 0;       ///< triangles with a repeated vertex or (near) zero area
-    std::size_t slivers = 0;          ///< other triangles thinner than float resolution (a warning)
-    std::size_t nonManifoldEdges = 0; ///< edges shared by more than two triangles
-    std::size_t misorientedEdges = 0; ///< edges whose two triangles run the same way along it
-    std::size_t boundaryEdges = 0;    ///< edges of exactly one triangle
-    std::size_t invertedFaces = 0;    ///< winding disagrees with the vertex normals
-    double area = 0.0;                ///< total area
-    double signedVolume = 0.0;        ///< sum of signed tetrahedra (a·(b×c))/6; > 0 when outward
+    std::size_t nonFinite = 0;         ///< non-finite coordinates (positions, normals, uvs)
+    std::size_t badIndices = 0;        ///< indices out of range
+    std::size_t nonUnitNormals = 0;    ///< normals whose length is off 1 by more than 1e-3
+    std::size_t degenerate = 0;        ///< triangles with a repeated vertex or (near) zero area
+    std::size_t slivers = 0;           ///< other triangles thinner than float resolution (a warning)
+    std::size_t nonManifoldEdges = 0;  ///< edges shared by more than two triangles
+    std::size_t misorientedEdges = 0;  ///< edges whose two triangles run the same way along it
+    std::size_t boundaryEdges = 0;     ///< edges of exactly one triangle
+    std::size_t invertedFaces = 0;     ///< winding disagrees with the vertex normals
+    double area = 0.0;                 ///< total area
+    double signedVolume = 0.0;         ///< sum of signed tetrahedra (a·(b×c))/6; > 0 when outward
 
     /// No boundary edges (and at least one triangle).
     [[nodiscard]] bool watertight() const noexcept { return triangles > 0 && boundaryEdges == 0; }

@@ -24,13 +24,13 @@ struct BasicMesh {
     using Vec3R = glm::vec<3, Real, glm::defaultp>;
     using Vec2R = glm::vec<2, Real, glm::defaultp>;
 
-    std::vector<Vec3R> positions;         ///< #V points
-    std::vector<std::uint32_t> indices;   ///< 3·#F indices into positions
-    std::vector<Vec3R> normals;           ///< #N unit normals
+    std::vector<Vec3R> positions;        ///< #V points
+    std::vector<std::uint32_t> indices;  ///< 3·#F indices into positions
+    std::vector<Vec3R> normals;          ///< #N unit normals
     /// 3·#F indices into normals, or empty: then normals are per position
     /// (#N == #V) and `indices` index them too.
     std::vector<std::uint32_t> normalIndices;
-    std::vector<Vec2R> uvs;               ///< #T texture coordinates, may be empty
+    std::vector<Vec2R> uvs;  ///< #T texture coordinates, may be empty
     /// 3·#F indices into uvs, or empty: then uvs (if any) are per position.
     std::vector<std::uint32_t> uvIndices;
 
@@ -47,8 +47,7 @@ struct BasicMesh {
     }
     /// Bytes held by the arrays (what a memory budget counts).
     [[nodiscard]] std::size_t byteSize() const noexcept {
-        return positions.size() * sizeof(Vec3R) + normals.size() * sizeof(Vec3R) +
-               uvs.size() * sizeof(Vec2R) +
+        return positions.size() * sizeof(Vec3R) + normals.size() * sizeof(Vec3R) + uvs.size() * sizeof(Vec2R) +
                (indices.size() + normalIndices.size() + uvIndices.size()) * sizeof(std::uint32_t);
     }
 };

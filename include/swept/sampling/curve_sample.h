@@ -16,10 +16,10 @@ namespace swept {
 /// non-vanishing derivative is taken, with the sign that points along the
 /// direction of travel.
 struct CurveSample {
-    double u = 0.0;        ///< curve parameter (global piece parameter, or angle for circles)
-    Point3 position{0.0};  ///< C(u)
-    Vec3 d1{0.0};          ///< C'(u), leaving side
-    Vec3 d2{0.0};          ///< C''(u), leaving side
+    double u = 0.0;                 ///< curve parameter (global piece parameter, or angle for circles)
+    Point3 position{0.0};           ///< C(u)
+    Vec3 d1{0.0};                   ///< C'(u), leaving side
+    Vec3 d2{0.0};                   ///< C''(u), leaving side
     Vec3 tangent{1.0, 0.0, 0.0};    ///< unit direction of travel leaving the sample
     Vec3 tangentIn{1.0, 0.0, 0.0};  ///< unit direction of travel arriving at the sample
 };

@@ -12,8 +12,7 @@
 namespace swept {
 
 /// Number of samples sampleUniform gives: pieces·steps + 1.
-[[nodiscard]] constexpr std::uint64_t uniformSampleCount(std::uint64_t pieces,
-                                                         std::uint64_t steps) noexcept {
+[[nodiscard]] constexpr std::uint64_t uniformSampleCount(std::uint64_t pieces, std::uint64_t steps) noexcept {
     return pieces * steps + 1;
 }
 
@@ -25,8 +24,7 @@ namespace swept {
 /// Each piece is evaluated from a table of Bernstein weights for the steps
 /// parameters, computed once, so the end points of every piece are exact
 /// (weights 1, 0, 0, 0 at t = 0) and no sample allocates.
-[[nodiscard]] std::vector<CurveSample> sampleUniform(const PiecewiseCubic& curve,
-                                                     std::uint32_t steps);
+[[nodiscard]] std::vector<CurveSample> sampleUniform(const PiecewiseCubic& curve, std::uint32_t steps);
 
 /// Samples a circle at θ_i = 2π·i/steps, i = 0 .. steps: steps + 1 samples
 /// with the first and last exactly equal (the angles are reduced exactly,
@@ -38,7 +36,7 @@ namespace swept {
 /// vanish, else ±d2 (+ leaving the point, - arriving at it), else d3.
 /// A derivative vanishes when its infinity norm is at most `zero`.
 /// nullopt when all three vanish (the curve stands still there).
-[[nodiscard]] std::optional<Vec3> travelDirection(const Vec3& d1, const Vec3& d2, const Vec3& d3,
-                                                  bool arriving, double zero) noexcept;
+[[nodiscard]] std::optional<Vec3> travelDirection(const Vec3& d1, const Vec3& d2, const Vec3& d3, bool arriving,
+                                                  double zero) noexcept;
 
 }  // namespace swept

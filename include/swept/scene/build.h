@@ -28,8 +28,8 @@ struct SampledCurve {
     std::vector<CurveSample> samples;
     std::vector<Frame> frames;
     FrameMode mode = FrameMode::Rmf;
-    bool loopClosed = false;        ///< the frame mode's loop handling was applied
-    std::size_t frameFallbacks = 0; ///< samples where the mode had to fall back (see frame/)
+    bool loopClosed = false;         ///< the frame mode's loop handling was applied
+    std::size_t frameFallbacks = 0;  ///< samples where the mode had to fall back (see frame/)
 };
 
 /// The frame mode for a curve used on its own (sample) or as a gcyl's sweep.
@@ -46,8 +46,7 @@ struct SampledCurve {
 
 /// The mesh of a surface object (srev or gcyl).
 template <class Real>
-[[nodiscard]] SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t surface,
-                                             const BuildOptions& options);
+[[nodiscard]] SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t surface, const BuildOptions& options);
 
 /// Sample count of a curve object, computed without sampling.
 [[nodiscard]] std::uint64_t sampleCountOf(const SwpObject& curve) noexcept;

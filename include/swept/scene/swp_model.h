@@ -59,14 +59,14 @@ struct NameRef {
 /// their defaults.
 struct SwpObject {
     ObjectKind kind = ObjectKind::Bez2;
-    SourceLoc loc;       ///< of the keyword
-    std::string name;    ///< "." for an anonymous object
+    SourceLoc loc;     ///< of the keyword
+    std::string name;  ///< "." for an anonymous object
     SourceLoc nameLoc;
-    std::uint32_t steps = 0;        ///< curves except circ: per piece; circ: per turn; srev: rings
-    std::vector<Point3> points;     ///< control points (z = 0 for 2D kinds)
-    double radius = 0.0;            ///< circ
-    NameRef profile;                ///< srev, gcyl
-    NameRef sweep;                  ///< gcyl
+    std::uint32_t steps = 0;     ///< curves except circ: per piece; circ: per turn; srev: rings
+    std::vector<Point3> points;  ///< control points (z = 0 for 2D kinds)
+    double radius = 0.0;         ///< circ
+    NameRef profile;             ///< srev, gcyl
+    NameRef sweep;               ///< gcyl
     // Options (key=value after the fields; docs/swp-format.md).
     std::optional<FrameMode> frames;  ///< curves, gcyl
     std::optional<Vec3> up;           ///< curves, gcyl: direction of the first normal

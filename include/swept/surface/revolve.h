@@ -46,8 +46,7 @@ struct RevolveParams {
 /// axis (poles); a profile that crosses the axis gives a self-intersecting
 /// surface, which the mesh checks report.
 template <class Real>
-[[nodiscard]] SurfaceMesh<Real> revolveProfile(Span<const CurveSample> profile,
-                                               const RevolveParams& params);
+[[nodiscard]] SurfaceMesh<Real> revolveProfile(Span<const CurveSample> profile, const RevolveParams& params);
 
 /// revolveProfile into an existing mesh, reusing the capacity of its arrays
 /// (no allocation and no page faults when it was as large before): for
@@ -59,7 +58,6 @@ void revolveProfileInto(Span<const CurveSample> profile, const RevolveParams& pa
 /// Upper bound of the bytes revolveProfile allocates for `profileSamples`
 /// samples and `steps` rings (for memory budgets, computed before anything
 /// is allocated).
-[[nodiscard]] std::uint64_t revolveBytes(std::uint64_t profileSamples, std::uint64_t steps,
-                                         std::uint64_t realSize);
+[[nodiscard]] std::uint64_t revolveBytes(std::uint64_t profileSamples, std::uint64_t steps, std::uint64_t realSize);
 
 }  // namespace swept

@@ -46,7 +46,6 @@ void sweepAlongInto(Span<const CurveSample> profile, Span<const Frame> sweep, co
                     SurfaceMesh<Real>& out);
 
 /// Upper bound of the bytes sweepAlong allocates (see revolveBytes).
-[[nodiscard]] std::uint64_t sweepBytes(std::uint64_t profileSamples, std::uint64_t rings,
-                                       std::uint64_t realSize);
+[[nodiscard]] std::uint64_t sweepBytes(std::uint64_t profileSamples, std::uint64_t rings, std::uint64_t realSize);
 
 }  // namespace swept
