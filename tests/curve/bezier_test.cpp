@@ -16,13 +16,6 @@
 #include "swept/sampling/uniform_sampling.h"
 #include "test_support.h"
 
-namespace glm {
-// Readable failure messages for glm vectors (found by argument-dependent lookup).
-[[maybe_unused]] static void PrintTo(const dvec3& v, std::ostream* os) {
-    *os << std::setprecision(17) << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-}
-}  // namespace glm
-
 namespace swept::test {
 namespace {
 

@@ -14,12 +14,6 @@
 #include "swept/curve/piecewise_cubic.h"
 #include "test_support.h"
 
-namespace glm {
-[[maybe_unused]] static void PrintTo(const dvec3& v, std::ostream* os) {
-    *os << std::setprecision(17) << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-}
-}  // namespace glm
-
 namespace swept::test {
 namespace {
 

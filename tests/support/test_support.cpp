@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <sstream>
 
@@ -16,6 +17,13 @@
 #include <tiny_obj_loader.h>
 
 extern char** environ;
+
+namespace glm {
+void PrintTo(const dvec3& v, std::ostream* os) {
+    *os << std::setprecision(17) << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+}
+void PrintTo(const dvec2& v, std::ostream* os) { *os << std::setprecision(17) << "(" << v.x << ", " << v.y << ")"; }
+}  // namespace glm
 
 namespace swept::test {
 

@@ -3,12 +3,19 @@
 
 #include <cstdint>
 #include <optional>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "swept/math/vec.h"
 #include "swept/mesh/mesh.h"
+
+namespace glm {
+/// Readable failure messages for glm vectors (found by argument-dependent lookup).
+void PrintTo(const dvec3& v, std::ostream* os);
+void PrintTo(const dvec2& v, std::ostream* os);
+}  // namespace glm
 
 namespace swept::test {
 

@@ -17,12 +17,6 @@
 #include "swept/surface/sweep.h"
 #include "test_support.h"
 
-namespace glm {
-[[maybe_unused]] static void PrintTo(const dvec3& v, std::ostream* os) {
-    *os << std::setprecision(17) << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-}
-}  // namespace glm
-
 namespace swept::test {
 
 /// The samples of a curve run backwards: positions reversed, and each
