@@ -195,47 +195,63 @@ private:
     std::vector<std::unique_ptr<AtomicFile>> files_;
 };
 
-int writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args, std::ostream& out,
-                  std::ostream& err) {
+/// What writing produced, for a summary.
+struct Written {
+    std::size_t surfaces = 0, vertices = 0, triangles = 0;
+    bool allChecksPassed = true;
+};
+
+/// Builds the surfaces and stages their OBJ files in `files` (committed by
+/// the caller): one file with an object per surface, or a file per surface
+/// for `--prefix` and `-o DIR/`. nullopt on an I/O error (already reported).
+std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args,
+                                     const std::string& source, OutputSet& files, std::ostream& out,
+                                     std::ostream& err) {
     const ObjFlavor flavor = m.options.convention == Convention::Mit6837 ? ObjFlavor::Mit6837 : ObjFlavor::Swept;
     const bool quiet = args.model.quiet;
-    OutputSet files;
     const bool perSurface =
         !args.prefix.empty() || (!args.output.empty() && (args.output.back() == '/' || isDirectory(args.output)));
-    if (perSurface && args.prefix.empty() && !makeDirectories(args.output, err)) return kBadInput;
+    if (perSurface && args.prefix.empty() && !makeDirectories(args.output, err)) return std::nullopt;
 
-    const std::string source = args.model.model == "-" ? "standard input" : args.model.model;
+    Written written;
+    auto add = [&](const Built& built) {
+        ++written.surfaces;
+        written.vertices += built.mesh.vertexCount();
+        written.triangles += built.mesh.triangleCount();
+        written.allChecksPassed = written.allChecksPassed && built.ok;
+    };
+    auto finish = [&](ObjWriter& writer, const std::string& path) {
+        if (writer.finish()) return true;
+        err << "swept: cannot write '" << path << "'\n";
+        return false;
+    };
     if (perSurface) {
         for (std::size_t index : surfaces) {
             const SwpObject& s = m.model.objects[index];
             const std::string path = args.prefix.empty() ? joinPath(args.output, fileNameOf(s.name) + ".obj")
                                                          : args.prefix + "_" + fileNameOf(s.name) + ".obj";
             AtomicFile* file = files.open(path, err);
-            if (!file) return kBadInput;
+            if (!file) return std::nullopt;
             const Built built = buildAndReport(m, index, out, quiet);
+            add(built);
             ObjWriter writer(file->stream(), flavor);
             writer.comment("swept: " + label(s) + " from " + source);
             writer.write(built.mesh);
-            if (!writer.finish()) {
-                err << "swept: cannot write '" << path << "'\n";
-                return kBadInput;
-            }
+            if (!finish(writer, path)) return std::nullopt;
         }
-    } else {
-        AtomicFile* file = files.open(args.output, err);
-        if (!file) return kBadInput;
-        ObjWriter writer(file->stream(), flavor);
-        writer.comment("swept: surfaces of " + source);
-        for (std::size_t index : surfaces) {
-            const Built built = buildAndReport(m, index, out, quiet);
-            writer.write(built.mesh, m.model.objects[index].name);
-        }
-        if (!writer.finish()) {
-            err << "swept: cannot write '" << args.output << "'\n";
-            return kBadInput;
-        }
+        return written;
     }
-    return files.commitAll(out, err, quiet) ? kOk : kBadInput;
+    AtomicFile* file = files.open(args.output, err);
+    if (!file) return std::nullopt;
+    ObjWriter writer(file->stream(), flavor);
+    writer.comment("swept: surfaces of " + source);
+    for (std::size_t index : surfaces) {
+        const Built built = buildAndReport(m, index, out, quiet);
+        add(built);
+        writer.write(built.mesh, m.model.objects[index].name);
+    }
+    if (!finish(writer, args.output)) return std::nullopt;
+    return written;
 }
 
 }  // namespace
@@ -282,7 +298,10 @@ int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err) {
             << "nothing written\n";
         return kBadInput;
     }
-    return writeSurfaces(*m, surfaces, args, out, err);
+    OutputSet files;
+    const std::string source = args.model.model == "-" ? "standard input" : args.model.model;
+    if (!writeSurfaces(*m, surfaces, args, source, files, out, err)) return kBadInput;
+    return files.commitAll(out, err, args.model.quiet) ? kOk : kBadInput;
 }
 
 int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
@@ -352,37 +371,25 @@ int runCheck(const ModelArgs& args, std::ostream& out, std::ostream& err) {
 
 int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err) {
     if (!makeDirectories(args.directory, err)) return kBadInput;
-    ModelArgs modelArgs;
-    modelArgs.model = "swept-demo.swp";
-    modelArgs.quiet = args.quiet;
-    const std::optional<Loaded> m = loadText(kDemoModel, "swept-demo.swp", modelArgs, err);
+    BuildArgs build;
+    build.model.model = "swept-demo.swp";
+    build.model.quiet = args.quiet;
+    build.output = joinPath(args.directory, "swept-demo.obj");
+    const std::optional<Loaded> m = loadText(kDemoModel, build.model.model, build.model, err);
     if (!m) return kBadInput;  // a broken built-in model is caught by the tests
     OutputSet files;
     AtomicFile* source = files.open(joinPath(args.directory, "swept-demo.swp"), err);
     if (!source) return kBadInput;
     source->stream() << kDemoModel;
-    BuildArgs build;
-    build.model = modelArgs;
-    build.output = joinPath(args.directory, "swept-demo.obj");
-    AtomicFile* file = files.open(build.output, err);
-    if (!file) return kBadInput;
-    ObjWriter writer(file->stream(), ObjFlavor::Swept);
-    writer.comment("swept demo: the built-in model (swept-demo.swp beside this file)");
-    std::size_t vertices = 0, triangles = 0;
-    bool ok = true;
-    const std::vector<std::size_t> surfaces = namedSurfaces(m->model);
-    for (std::size_t index : surfaces) {
-        const Built built = buildAndReport(*m, index, out, args.quiet);
-        vertices += built.mesh.vertexCount();
-        triangles += built.mesh.triangleCount();
-        ok = ok && built.ok;
-        writer.write(built.mesh, m->model.objects[index].name);
-    }
-    if (!writer.finish() || !files.commitAll(out, err, args.quiet)) return kBadInput;
+    const std::optional<Written> written =
+        writeSurfaces(*m, namedSurfaces(m->model), build, "the built-in demo model (swept-demo.swp beside this file)",
+                      files, out, err);
+    if (!written || !files.commitAll(out, err, args.quiet)) return kBadInput;
     if (!args.quiet)
-        out << "swept demo: " << surfaces.size() << " surfaces, " << vertices << " vertices, " << triangles
-            << " triangles" << (ok ? ", all checks passed" : ", SOME CHECKS FAILED") << '\n';
-    return ok ? kOk : kBadInput;
+        out << "swept demo: " << written->surfaces << " surfaces, " << written->vertices << " vertices, "
+            << written->triangles << " triangles"
+            << (written->allChecksPassed ? ", all checks passed" : ", SOME CHECKS FAILED") << '\n';
+    return written->allChecksPassed ? kOk : kBadInput;
 }
 
 }  // namespace swept::cli
