@@ -120,11 +120,10 @@ void countItems(benchmark::State& state, double itemsPerIteration, double bytesP
 // ---------------------------------------------------------------------------
 // Curve evaluation (W1, W2): position and derivative of N samples
 
-/// Uniform cubic B-spline on 1000 points through its power form: locate()
-/// picks the piece, CubicPolynomial evaluates point and derivative.
-void BM_BSplinePolynomial(benchmark::State& state) {
+/// N samples (point and derivative) of a curve through its power form:
+/// locate() picks the piece, CubicPolynomial evaluates point and derivative.
+void samplePowerForm(benchmark::State& state, const PiecewiseCubic& curve) {
     const auto N = static_cast<std::uint64_t>(state.range(0));
-    const PiecewiseCubic curve = *uniformCubicBSpline(randomWalk(1000, 1));
     const std::vector<CubicPolynomial> poly = powerForm(curve);
     const std::uint64_t L = curve.pieceCount();
     for (auto _ : state) {
@@ -137,6 +136,11 @@ void BM_BSplinePolynomial(benchmark::State& state) {
         }
     }
     countItems(state, static_cast<double>(N));
+}
+
+/// Uniform cubic B-spline on 1000 points through its power form.
+void BM_BSplinePolynomial(benchmark::State& state) {
+    samplePowerForm(state, *uniformCubicBSpline(randomWalk(1000, 1)));
 }
 BENCHMARK(BM_BSplinePolynomial)->Arg(1 << 16);
 
@@ -176,22 +180,7 @@ void BM_BSplineGeneral(benchmark::State& state) {
 BENCHMARK(BM_BSplineGeneral)->Arg(1 << 16);
 
 /// 1000 Bézier pieces (piecewiseBezier on 3001 points) through their power form.
-void BM_BezierPolynomial(benchmark::State& state) {
-    const auto N = static_cast<std::uint64_t>(state.range(0));
-    const PiecewiseCubic curve = *piecewiseBezier(randomWalk(3001, 2));
-    const std::vector<CubicPolynomial> poly = powerForm(curve);
-    const std::uint64_t L = curve.pieceCount();
-    for (auto _ : state) {
-        for (std::uint64_t j = 0; j < N; ++j) {
-            const PieceParam at = curve.locate(openParameter(L, j, N));
-            Point3 p = poly[at.piece].eval(at.t);
-            Vec3 d = poly[at.piece].derivative(at.t);
-            benchmark::DoNotOptimize(p);
-            benchmark::DoNotOptimize(d);
-        }
-    }
-    countItems(state, static_cast<double>(N));
-}
+void BM_BezierPolynomial(benchmark::State& state) { samplePowerForm(state, *piecewiseBezier(randomWalk(3001, 2))); }
 BENCHMARK(BM_BezierPolynomial)->Arg(1 << 16);
 
 // ---------------------------------------------------------------------------
