@@ -241,16 +241,19 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
         }
         return written;
     }
-    AtomicFile* file = files.open(args.output, err);
-    if (!file) return std::nullopt;
-    ObjWriter writer(file->stream(), flavor);
+    // One OBJ: a file, or standard output for "-o -" (reports then go to
+    // standard error, so the OBJ text stays clean).
+    const bool toStdout = args.output == "-";
+    AtomicFile* file = toStdout ? nullptr : files.open(args.output, err);
+    if (!toStdout && !file) return std::nullopt;
+    ObjWriter writer(toStdout ? out : file->stream(), flavor);
     writer.comment("swept: surfaces of " + source);
     for (std::size_t index : surfaces) {
-        const Built built = buildAndReport(m, index, out, quiet);
+        const Built built = buildAndReport(m, index, toStdout ? err : out, quiet);
         add(built);
         writer.write(built.mesh, m.model.objects[index].name);
     }
-    if (!finish(writer, args.output)) return std::nullopt;
+    if (!finish(writer, toStdout ? std::string("standard output") : args.output)) return std::nullopt;
     return written;
 }
 

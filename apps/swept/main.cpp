@@ -51,8 +51,10 @@ int main(int argc, char** argv) {
     std::string buildMemory;
     CLI::App* buildCmd = app.add_subcommand("build", "build the named surfaces of a model and write them as OBJ");
     addModelOptions(*buildCmd, build.model, buildMemory);
-    buildCmd->add_option("-o,--output", build.output,
-                         "OBJ file for all surfaces (one 'o NAME' object each), or DIR/ for NAME.obj per surface");
+    buildCmd->add_option(
+        "-o,--output", build.output,
+        "OBJ file for all surfaces (one 'o NAME' object each), DIR/ for NAME.obj per surface, or - for "
+        "standard output");
     buildCmd->add_option("--prefix", build.prefix, "write PREFIX_NAME.obj per surface, as the course's program does");
 
     SampleArgs sample;

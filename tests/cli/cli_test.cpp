@@ -85,6 +85,20 @@ TEST(Cli, BuildIntoADirectoryWritesOneFilePerSurface) {
     EXPECT_TRUE(readObj(dir + "/meshes/vase.obj"));
 }
 
+TEST(Cli, ObjToStandardOutputKeepsReportsOnStandardError) {
+    const RunResult r = runSwept({"build", "-", "-o", "-"}, kTorus);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.substr(0, 2), "# ");
+    EXPECT_NE(r.out.find("\no torus\nv "), std::string::npos);
+    EXPECT_EQ(r.out.find("vertices"), std::string::npos) << "the report belongs on standard error";
+    EXPECT_NE(r.err.find("gcyl 'torus': 512 vertices"), std::string::npos) << r.err;
+    const std::string dir = makeTempDir();
+    std::ofstream(dir + "/piped.obj") << r.out;
+    const auto obj = readObj(dir + "/piped.obj");
+    ASSERT_TRUE(obj);
+    EXPECT_EQ(obj->positions.size(), 512u);
+}
+
 TEST(Cli, ModelFromStandardInput) {
     const std::string dir = makeTempDir();
     const RunResult r = runSwept({"build", "-", "-o", dir + "/stdin.obj"}, kTorus);
