@@ -9,6 +9,12 @@ cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 jobs="$(nproc)"
 
+reference="${SWEPT_REFERENCE_DIR:-$(cd .. && pwd)/shared/reference/mit6837}"
+if [ ! -f "$reference/README.md" ]; then
+  echo "test: no reference data at $reference: the conformance tests will be skipped" \
+       "(set SWEPT_REFERENCE_DIR)" >&2
+fi
+
 # Formatting against the committed .clang-format.
 git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 

@@ -85,8 +85,6 @@ std::optional<Loaded> load(const ModelArgs& args, std::ostream& err) {
     return loadText(text, args.model, args, err);
 }
 
-std::string label(const SwpObject& o) { return std::string(keywordOf(o.kind)) + " '" + o.name + "'"; }
-
 std::string formatNumber(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -105,7 +103,7 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
     const MeshCheck check = checkMesh(surface.mesh);
     const MeshVerdict verdict = judge(check, surface.closed);
     if (!quiet || !verdict.ok) {
-        out << m.name << ": " << label(s) << ": " << check.vertices << " vertices, " << check.triangles
+        out << m.name << ": " << labelOf(s) << ": " << check.vertices << " vertices, " << check.triangles
             << " triangles, ";
         if (surface.closed)
             out << "closed, volume " << formatNumber(check.signedVolume);
@@ -235,7 +233,7 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
             const Built built = buildAndReport(m, index, out, quiet);
             add(built);
             ObjWriter writer(file->stream(), flavor);
-            writer.comment("swept: " + label(s) + " from " + source);
+            writer.comment("swept: " + labelOf(s) + " from " + source);
             writer.write(built.mesh);
             if (!finish(writer, path)) return std::nullopt;
         }
@@ -330,7 +328,7 @@ int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
     }
     const SampledCurve curve = sampleCurve(m->model, *index, m->options);
     if (curve.frameFallbacks > 0)
-        err << m->name << ": note: " << curve.frameFallbacks << " samples of " << label(m->model.objects[*index])
+        err << m->name << ": note: " << curve.frameFallbacks << " samples of " << labelOf(m->model.objects[*index])
             << " needed a frame fallback (" << nameOf(curve.mode) << " frames are undefined there)\n";
 
     std::string csv = "i,x,y,z,tx,ty,tz,nx,ny,nz,bx,by,bz\n";

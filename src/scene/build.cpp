@@ -57,7 +57,6 @@ SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOp
             p.initialNormal = up;
             CourseFrames f = courseFrames(out.samples, p);
             out.frames = std::move(f.frames);
-            out.loopClosed = f.closed;
             out.frameFallbacks = f.fallbacks;
             break;
         }
@@ -66,7 +65,6 @@ SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOp
             p.initialNormal = up;
             RmfFrames f = rotationMinimizingFrames(out.samples, p);
             out.frames = std::move(f.frames);
-            out.loopClosed = f.closed;
             break;
         }
         case FrameMode::Frenet: {
@@ -146,7 +144,7 @@ std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::stri
         if (o.kind == ObjectKind::Srev) vertices = sampleCountOf(model.objects[o.profile.object]) * o.steps;
         if (o.kind == ObjectKind::Gcyl)
             vertices = sampleCountOf(model.objects[o.profile.object]) * sampleCountOf(model.objects[o.sweep.object]);
-        const std::string label = std::string(keywordOf(o.kind)) + " '" + o.name + "'";
+        const std::string label = labelOf(o);
         if (vertices > 0xffffffffull) {
             out.push_back({Diagnostic::Severity::Error, file, o.nameLoc,
                            label + " would have " + std::to_string(vertices) +

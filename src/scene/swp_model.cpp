@@ -58,6 +58,8 @@ bool isPlanarCurve(ObjectKind kind) noexcept {
     return kind == ObjectKind::Bez2 || kind == ObjectKind::Bsp2 || kind == ObjectKind::Circ;
 }
 
+std::string labelOf(const SwpObject& object) { return std::string(keywordOf(object.kind)) + " '" + object.name + "'"; }
+
 std::optional<std::size_t> SwpModel::find(std::string_view name) const noexcept {
     if (name == ".") return std::nullopt;
     for (std::size_t i = 0; i < objects.size(); ++i)

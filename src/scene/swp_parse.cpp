@@ -418,7 +418,7 @@ private:
         obj.nameLoc = in_.loc();
         obj.name = std::string(in_.readWord());
         pendingName_ = obj.name;
-        const std::string label = kw + " '" + obj.name + "'";
+        const std::string label = labelOf(obj);
         // "bez2 20 4 ..." forgets the name: say so where it shows.
         const std::string nameHint = (startsNumber(obj.name[0]) && obj.name != ".")
                                          ? " (is the name missing? " + quoted(obj.name) + " stands where the name goes)"
@@ -587,7 +587,7 @@ private:
     void resolveReferences() {
         for (std::size_t i = 0; i < model_.objects.size() && !capped_; ++i) {
             SwpObject& obj = model_.objects[i];
-            const std::string label = std::string(keywordOf(obj.kind)) + " '" + obj.name + "'";
+            const std::string label = labelOf(obj);
             if (obj.kind == ObjectKind::Srev || obj.kind == ObjectKind::Gcyl) {
                 resolve(obj.profile, i, label, "profile", true);
                 if (obj.kind == ObjectKind::Gcyl) resolve(obj.sweep, i, label, "sweep", false);

@@ -4,6 +4,9 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <vector>
+
+#include "profile.h"
 #include "swept/mesh/mesh.h"
 
 namespace swept::detail {
@@ -39,9 +42,10 @@ void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, bool
     const std::size_t ringBands = g.wrapRings ? g.rings : (g.rings > 0 ? g.rings - 1 : 0);
     const std::size_t pointBands = g.wrapPoints ? g.points : (g.points > 0 ? g.points - 1 : 0);
     const std::size_t maxCorners = 6 * ringBands * pointBands;
+    // The grid owns all three index arrays: the unused ones are left empty.
     mesh.indices.resize(maxCorners);
-    if (separateNormals) mesh.normalIndices.resize(maxCorners);
-    if (g.uvColumns > 0) mesh.uvIndices.resize(maxCorners);
+    mesh.normalIndices.resize(separateNormals ? maxCorners : 0);
+    mesh.uvIndices.resize(g.uvColumns > 0 ? maxCorners : 0);
     std::uint32_t* vi = mesh.indices.data();
     std::uint32_t* ni = mesh.normalIndices.data();
     std::uint32_t* ti = mesh.uvIndices.data();
@@ -80,6 +84,28 @@ void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, bool
     mesh.indices.resize(n);
     if (separateNormals) mesh.normalIndices.resize(n);
     if (g.uvColumns > 0) mesh.uvIndices.resize(n);
+}
+
+/// Columns of the uv grid of a profile: its points, plus the seam copy of the
+/// first one when it is closed.
+inline std::size_t uvColumnsOf(const Profile& profile) {
+    return profile.closed ? profile.points.size() + 1 : profile.points.size();
+}
+
+/// Texture coordinates of a grid: row j holds (u_i, v[j]) with u_i the
+/// arc-length fraction of profile point i, and for a closed profile one more
+/// column with u = 1 (the seam). Writes mesh.uvs; uvColumns of the grid is
+/// then uvColumnsOf(profile).
+template <class Real>
+void writeGridUvs(const Profile& profile, const std::vector<double>& v, BasicMesh<Real>& mesh) {
+    using V2 = typename BasicMesh<Real>::Vec2R;
+    const std::size_t q = profile.points.size();
+    const std::size_t columns = uvColumnsOf(profile);
+    const double length = profile.length > 0.0 ? profile.length : 1.0;
+    mesh.uvs.resize(columns * v.size());
+    for (std::size_t j = 0; j < v.size(); ++j)
+        for (std::size_t i = 0; i < columns; ++i)
+            mesh.uvs[j * columns + i] = V2(i < q ? profile.points[i].arcLength / length : 1.0, v[j]);
 }
 
 }  // namespace swept::detail

@@ -46,7 +46,6 @@ std::uint64_t revolveBytes(std::uint64_t profileSamples, std::uint64_t steps, st
 template <class Real>
 void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& params, SurfaceMesh<Real>& out) {
     using V3 = typename BasicMesh<Real>::Vec3R;
-    using V2 = typename BasicMesh<Real>::Vec2R;
     assert(params.steps >= 1);
     const bool swept = params.convention == Convention::Swept;
     const Profile profile = detail::makeProfile(samples, swept);
@@ -160,16 +159,11 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     // Texture coordinates: u = arc length fraction along the profile, v =
     // angle fraction; one extra column and row for the seams.
     const bool withUvs = swept && params.uvs;
-    const std::size_t uvCols = profile.closed ? q + 1 : q;
     mesh.uvs.clear();
     if (withUvs) {
-        mesh.uvs.resize(uvCols * (static_cast<std::size_t>(rings) + 1));
-        const double length = profile.length > 0.0 ? profile.length : 1.0;
-        for (std::uint32_t j = 0; j <= rings; ++j)
-            for (std::size_t i = 0; i < uvCols; ++i) {
-                const double u = i < q ? profile.points[i].arcLength / length : 1.0;
-                mesh.uvs[j * uvCols + i] = V2(u, static_cast<double>(j) / rings);
-            }
+        std::vector<double> v(static_cast<std::size_t>(rings) + 1);
+        for (std::uint32_t j = 0; j <= rings; ++j) v[j] = static_cast<double>(j) / rings;
+        detail::writeGridUvs(profile, v, mesh);
     }
 
     // Triangles, ring by ring, band i fastest (the course's order).
@@ -179,9 +173,7 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     grid.wrapRings = true;
     grid.wrapPoints = profile.closed;
     grid.forward = forward;
-    grid.uvColumns = withUvs ? uvCols : 0;
-    mesh.normalIndices.clear();
-    mesh.uvIndices.clear();
+    grid.uvColumns = withUvs ? detail::uvColumnsOf(profile) : 0;
     auto normalId = [&](std::size_t j, std::size_t i, bool arriving) -> std::uint32_t {
         const std::uint32_t slot = arriving ? slotIn[i] : slotOut[i];
         return pole[i] ? poleSlotBase + slot : static_cast<std::uint32_t>(j) * ringSlots + slot;

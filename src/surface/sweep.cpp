@@ -32,7 +32,6 @@ template <class Real>
 void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, const SweepParams& params,
                     SurfaceMesh<Real>& out) {
     using V3 = typename BasicMesh<Real>::Vec3R;
-    using V2 = typename BasicMesh<Real>::Vec2R;
     const bool swept = params.convention == Convention::Swept;
     const Profile profile = detail::makeProfile(samples, swept);
     const std::size_t q = profile.points.size();
@@ -104,23 +103,17 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
             if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].x * f.normal + nIn[i].y * f.binormal);
         }
 
-    // Texture coordinates: arc length fractions of the profile and the sweep.
+    // Texture coordinates: arc length fractions of the profile and the sweep;
+    // a closed sweep has a seam row with v = 1.
     const bool withUvs = swept && params.uvs;
-    const std::size_t uvCols = profile.closed ? q + 1 : q;
-    const std::size_t uvRows = closedSweep ? r + 1 : r;
     mesh.uvs.clear();
     if (withUvs) {
-        std::vector<double> along(uvRows, 0.0);
-        for (std::size_t j = 1; j < uvRows; ++j)
+        std::vector<double> along(closedSweep ? r + 1 : r, 0.0);
+        for (std::size_t j = 1; j < along.size(); ++j)
             along[j] = along[j - 1] + glm::length(sweep[j % r].origin - sweep[j - 1].origin);
         const double total = along.back() > 0.0 ? along.back() : 1.0;
-        const double length = profile.length > 0.0 ? profile.length : 1.0;
-        mesh.uvs.resize(uvCols * uvRows);
-        for (std::size_t j = 0; j < uvRows; ++j)
-            for (std::size_t i = 0; i < uvCols; ++i) {
-                const double u = i < q ? profile.points[i].arcLength / length : 1.0;
-                mesh.uvs[j * uvCols + i] = V2(u, along[j] / total);
-            }
+        for (double& v : along) v /= total;
+        detail::writeGridUvs(profile, along, mesh);
     }
 
     detail::QuadGrid grid;
@@ -129,9 +122,7 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
     grid.wrapRings = closedSweep;
     grid.wrapPoints = profile.closed;
     grid.forward = forward;
-    grid.uvColumns = withUvs ? uvCols : 0;
-    mesh.normalIndices.clear();
-    mesh.uvIndices.clear();
+    grid.uvColumns = withUvs ? detail::uvColumnsOf(profile) : 0;
     detail::writeQuadGrid<false>(
         grid, [&](std::size_t j, std::size_t i) { return static_cast<std::uint32_t>(j * q + i); },
         [&](std::size_t j, std::size_t i, bool arriving) {

@@ -44,24 +44,6 @@ inline std::vector<Point3> wobblyLoopPoints(Rng& rng, std::size_t k, double wobb
 
 inline Vec3 unit(const Vec3& v) { return v / glm::length(v); }
 
-/// A rotation about a unit axis by an angle (Rodrigues' formula), with a
-/// translation after it.
-struct RigidMotion {
-    Vec3 axis{0.0, 0.0, 1.0};
-    double angle = 0.0;
-    Vec3 offset{0.0};
-
-    [[nodiscard]] Vec3 rotate(const Vec3& v) const {
-        const double c = std::cos(angle), s = std::sin(angle);
-        return c * v + s * glm::cross(axis, v) + (1.0 - c) * glm::dot(axis, v) * axis;
-    }
-    [[nodiscard]] Point3 apply(const Point3& p) const { return rotate(p) + offset; }
-};
-
-inline RigidMotion randomMotion(Rng& rng, double maxOffset = 10.0) {
-    return {rng.unitVector(), rng.uniform(-M_PI, M_PI), rng.point(-maxOffset, maxOffset)};
-}
-
 /// Orthonormal, right-handed (B = T × N) and finite, to `tol`.
 inline void expectOrthonormalRightHanded(const Frame& f, double tol, const char* what, std::size_t i) {
     const bool finite = std::isfinite(f.tangent.x + f.tangent.y + f.tangent.z + f.normal.x + f.normal.y + f.normal.z +

@@ -1,6 +1,7 @@
 // Helpers shared by the test programs.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <ostream>
@@ -72,5 +73,24 @@ public:
 private:
     std::mt19937_64 engine_;
 };
+
+/// A rotation about a unit axis by an angle (Rodrigues' formula), with a
+/// translation after it.
+struct RigidMotion {
+    glm::dvec3 axis{0.0, 0.0, 1.0};
+    double angle = 0.0;
+    glm::dvec3 offset{0.0};
+
+    [[nodiscard]] glm::dvec3 rotate(const glm::dvec3& v) const {
+        const double c = std::cos(angle), s = std::sin(angle);
+        return c * v + s * glm::cross(axis, v) + (1.0 - c) * glm::dot(axis, v) * axis;
+    }
+    [[nodiscard]] glm::dvec3 apply(const glm::dvec3& p) const { return rotate(p) + offset; }
+};
+
+/// A random rotation and a translation of up to maxOffset per coordinate.
+inline RigidMotion randomMotion(Rng& rng, double maxOffset = 10.0) {
+    return {rng.unitVector(), rng.uniform(-M_PI, M_PI), rng.point(-maxOffset, maxOffset)};
+}
 
 }  // namespace swept::test

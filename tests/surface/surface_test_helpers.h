@@ -129,19 +129,6 @@ SurfaceMesh<Real> sweptTorus(double R, double r, std::uint32_t profileSteps, std
     return sweepAlong<Real>(profile, frames.frames, SweepParams{});
 }
 
-/// A rotation about a unit axis by an angle (Rodrigues' formula), then a translation.
-struct RigidMotion {
-    Vec3 axis{0.0, 0.0, 1.0};
-    double angle = 0.0;
-    Vec3 offset{0.0};
-
-    [[nodiscard]] Vec3 rotate(const Vec3& v) const {
-        const double c = std::cos(angle), s = std::sin(angle);
-        return c * v + s * glm::cross(axis, v) + (1.0 - c) * glm::dot(axis, v) * axis;
-    }
-    [[nodiscard]] Point3 apply(const Point3& p) const { return rotate(p) + offset; }
-};
-
 inline std::vector<Point3> piecewiseLinePoints(const std::vector<Point3>& corners) {
     // Cubic pieces with control points at thirds of each edge: straight pieces.
     std::vector<Point3> cp = {corners.front()};

@@ -196,10 +196,7 @@ TEST(SweepAlong, InvariantUnderRigidMotions) {
         const std::uint32_t steps = 12;
         const auto a = sweepAlong<double>(
             profile, rotationMinimizingFrames(sampleUniform(*uniformCubicBSpline(cp), steps)).frames, SweepParams{});
-        RigidMotion m;
-        m.axis = rng.unitVector();
-        m.angle = rng.uniform(-M_PI, M_PI);
-        m.offset = rng.point(-10.0, 10.0);
+        const RigidMotion m = randomMotion(rng);
         for (Point3& p : cp) p = m.apply(p);
         const auto b = sweepAlong<double>(
             profile, rotationMinimizingFrames(sampleUniform(*uniformCubicBSpline(cp), steps)).frames, SweepParams{});

@@ -28,7 +28,6 @@ struct SampledCurve {
     std::vector<CurveSample> samples;
     std::vector<Frame> frames;
     FrameMode mode = FrameMode::Rmf;
-    bool loopClosed = false;         ///< the frame mode's loop handling was applied
     std::size_t frameFallbacks = 0;  ///< samples where the mode had to fall back (see frame/)
 };
 

@@ -76,6 +76,9 @@ struct SwpObject {
     [[nodiscard]] bool anonymous() const noexcept { return name == "."; }
 };
 
+/// "bez2 'profile'": an object as messages name it.
+[[nodiscard]] std::string labelOf(const SwpObject& object);
+
 /// A parsed, checked model: every reference resolves to an earlier curve,
 /// names are unique, counts are valid.
 struct SwpModel {
