@@ -26,33 +26,17 @@ find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # swept_core: math, curves, sampling, frames, surfaces, meshes. Standard library and glm only.
-add_library(swept_core
-  src/math/turn.cpp
-  src/curve/piecewise_cubic.cpp
-  src/curve/bspline.cpp
-  src/sampling/uniform_sampling.cpp
-  src/frame/frame.cpp
-  src/frame/course_frames.cpp
-  src/frame/rotation_minimizing.cpp
-  src/frame/frenet.cpp
-  src/surface/profile.cpp
-  src/surface/revolve.cpp
-  src/surface/sweep.cpp
-  src/mesh/check.cpp
-)
+# One folder per layer; every .cpp in it belongs to the library.
+file(GLOB swept_core_sources CONFIGURE_DEPENDS
+  src/math/*.cpp src/curve/*.cpp src/sampling/*.cpp src/frame/*.cpp src/surface/*.cpp src/mesh/*.cpp)
+add_library(swept_core ${swept_core_sources})
 target_include_directories(swept_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(swept_core PUBLIC glm::glm)
 target_compile_definitions(swept_core PUBLIC GLM_FORCE_XYZW_ONLY)
 
 # swept_io: the SWP model, its parser and formatter, building, and file writers.
-add_library(swept_io
-  src/scene/swp_model.cpp
-  src/scene/swp_parse.cpp
-  src/scene/swp_format.cpp
-  src/scene/build.cpp
-  src/io/obj.cpp
-  src/io/atomic_file.cpp
-)
+file(GLOB swept_io_sources CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp)
+add_library(swept_io ${swept_io_sources})
 target_link_libraries(swept_io PUBLIC swept_core)
 
 # The built-in demo model, compiled into the program from examples/demo.swp.
