@@ -39,6 +39,12 @@ file(GLOB swept_io_sources CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp)
 add_library(swept_io ${swept_io_sources})
 target_link_libraries(swept_io PUBLIC swept_core)
 
+# swept_view: what the renderer and the viewer share that needs no GL (the
+# camera, picking, editing); tested without a display.
+file(GLOB swept_view_sources CONFIGURE_DEPENDS src/view/*.cpp)
+add_library(swept_view ${swept_view_sources})
+target_link_libraries(swept_view PUBLIC swept_io)
+
 # The built-in demo model, compiled into the program from examples/demo.swp.
 set(SWEPT_GENERATED ${PROJECT_BINARY_DIR}/generated)
 file(READ ${PROJECT_SOURCE_DIR}/examples/demo.swp SWEPT_DEMO_MODEL)

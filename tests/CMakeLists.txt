@@ -17,7 +17,7 @@ target_compile_definitions(swept_test_support PUBLIC
 add_dependencies(swept_test_support swept)
 
 # One test program per folder of tests/, made of every .cpp in it.
-foreach(area math curve sampling frame surface mesh scene io conformance cli)
+foreach(area math curve sampling frame surface mesh scene io view conformance cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(sources)
     add_executable(test_${area} ${sources})
@@ -25,6 +25,9 @@ foreach(area math curve sampling frame surface mesh scene io conformance cli)
     gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
   endif()
 endforeach()
+if(TARGET test_view)
+  target_link_libraries(test_view PRIVATE swept_view)
+endif()
 
 # The examples: the library example runs, and every example model checks clean.
 add_test(NAME Examples.LibraryTube COMMAND swept-example-tube)
