@@ -20,6 +20,13 @@ void appendVector(std::string& out, const Vec3& v, int dims) {
     }
 }
 
+void appendList(std::string& out, const std::vector<double>& values) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (i > 0) out += ',';
+        appendNumber(out, values[i]);
+    }
+}
+
 }  // namespace
 
 std::string formatSwp(const SwpModel& model) {
@@ -57,6 +64,21 @@ std::string formatSwp(const SwpModel& model) {
             case ObjectKind::Gcyl:
                 out += ' ' + o.profile.name + ' ' + o.sweep.name;
                 break;
+            default: {  // swept's curve kinds
+                const int dims = isPlanarCurve(o.kind) ? 2 : 3;
+                out += ' ' + std::to_string(o.steps);
+                if (hasDegree(o.kind)) out += ' ' + std::to_string(o.degree);
+                out += ' ' + std::to_string(o.points.size());
+                for (const Point3& p : o.points) {
+                    out += "\n[";
+                    for (int k = 0; k < dims; ++k) {
+                        if (k > 0) out += ' ';
+                        appendNumber(out, p[k]);
+                    }
+                    out += ']';
+                }
+                break;
+            }
         }
         // Options, on the object's last line.
         if (o.kind == ObjectKind::Circ && (o.center.x != 0.0 || o.center.y != 0.0)) {
@@ -72,6 +94,26 @@ std::string formatSwp(const SwpModel& model) {
             out += " up=";
             appendVector(out, *o.up, 3);
         }
+        if (o.tolerance) {
+            out += " tolerance=";
+            appendNumber(out, *o.tolerance);
+        }
+        if (o.knotMode == KnotMode::Explicit) {
+            out += " knots=";
+            appendList(out, o.knots);
+        } else if (o.knotMode != KnotMode::Clamped) {
+            out += " knots=";
+            out += nameOf(o.knotMode);
+        }
+        if (!o.weights.empty()) {
+            out += " weights=";
+            appendList(out, o.weights);
+        }
+        if ((o.kind == ObjectKind::Catmull2 || o.kind == ObjectKind::Catmull3) && o.param != SplineParam::Centripetal) {
+            out += " param=";
+            out += nameOf(o.param);
+        }
+        if (o.closed) out += " closed=yes";
         out += '\n';
     }
     return out;

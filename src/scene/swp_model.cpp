@@ -29,6 +29,56 @@ std::string_view keywordOf(ObjectKind kind) noexcept {
             return "srev";
         case ObjectKind::Gcyl:
             return "gcyl";
+        case ObjectKind::Bezier2:
+            return "bezier2";
+        case ObjectKind::Bezier3:
+            return "bezier3";
+        case ObjectKind::BSpline2:
+            return "bspline2";
+        case ObjectKind::BSpline3:
+            return "bspline3";
+        case ObjectKind::Nurbs2:
+            return "nurbs2";
+        case ObjectKind::Nurbs3:
+            return "nurbs3";
+        case ObjectKind::Hermite2:
+            return "hermite2";
+        case ObjectKind::Hermite3:
+            return "hermite3";
+        case ObjectKind::Catmull2:
+            return "catmull2";
+        case ObjectKind::Catmull3:
+            return "catmull3";
+        case ObjectKind::Interp2:
+            return "interp2";
+        case ObjectKind::Interp3:
+            return "interp3";
+    }
+    return "?";
+}
+
+std::string_view nameOf(KnotMode mode) noexcept {
+    switch (mode) {
+        case KnotMode::Clamped:
+            return "clamped";
+        case KnotMode::Uniform:
+            return "uniform";
+        case KnotMode::Closed:
+            return "closed";
+        case KnotMode::Explicit:
+            return "explicit";
+    }
+    return "?";
+}
+
+std::string_view nameOf(SplineParam param) noexcept {
+    switch (param) {
+        case SplineParam::Uniform:
+            return "uniform";
+        case SplineParam::Chordal:
+            return "chordal";
+        case SplineParam::Centripetal:
+            return "centripetal";
     }
     return "?";
 }
@@ -55,7 +105,27 @@ std::optional<FrameMode> parseFrameMode(std::string_view text) noexcept {
 bool isCurve(ObjectKind kind) noexcept { return kind != ObjectKind::Srev && kind != ObjectKind::Gcyl; }
 
 bool isPlanarCurve(ObjectKind kind) noexcept {
-    return kind == ObjectKind::Bez2 || kind == ObjectKind::Bsp2 || kind == ObjectKind::Circ;
+    switch (kind) {
+        case ObjectKind::Bez2:
+        case ObjectKind::Bsp2:
+        case ObjectKind::Circ:
+        case ObjectKind::Bezier2:
+        case ObjectKind::BSpline2:
+        case ObjectKind::Nurbs2:
+        case ObjectKind::Hermite2:
+        case ObjectKind::Catmull2:
+        case ObjectKind::Interp2:
+            return true;
+        default:
+            return false;
+    }
+}
+
+bool isCourseKind(ObjectKind kind) noexcept { return kind <= ObjectKind::Gcyl; }
+
+bool hasDegree(ObjectKind kind) noexcept {
+    return kind == ObjectKind::Bezier2 || kind == ObjectKind::Bezier3 || kind == ObjectKind::BSpline2 ||
+           kind == ObjectKind::BSpline3 || kind == ObjectKind::Nurbs2 || kind == ObjectKind::Nurbs3;
 }
 
 std::string labelOf(const SwpObject& object) { return std::string(keywordOf(object.kind)) + " '" + object.name + "'"; }

@@ -3,17 +3,26 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <map>
 #include <string>
 
+#include "swept/curve/bspline.h"
+
 namespace swept {
 
 namespace {
 
-constexpr std::array<ObjectKind, 7> kKinds = {ObjectKind::Bez2, ObjectKind::Bez3, ObjectKind::Bsp2, ObjectKind::Bsp3,
-                                              ObjectKind::Circ, ObjectKind::Srev, ObjectKind::Gcyl};
+constexpr std::array<ObjectKind, 19> kKinds = {
+    ObjectKind::Bez2,     ObjectKind::Bez3,     ObjectKind::Bsp2,    ObjectKind::Bsp3,     ObjectKind::Circ,
+    ObjectKind::Srev,     ObjectKind::Gcyl,     ObjectKind::Bezier2, ObjectKind::Bezier3,  ObjectKind::BSpline2,
+    ObjectKind::BSpline3, ObjectKind::Nurbs2,   ObjectKind::Nurbs3,  ObjectKind::Hermite2, ObjectKind::Hermite3,
+    ObjectKind::Catmull2, ObjectKind::Catmull3, ObjectKind::Interp2, ObjectKind::Interp3};
+
+/// The longest keyword, "bspline2".
+constexpr std::size_t kMaxKeywordLength = 8;
 
 constexpr std::uint32_t kMaxSteps = 0x7fffffffu;
 
@@ -30,11 +39,11 @@ std::string lowercase(std::string_view s) {
 }
 
 std::optional<ObjectKind> kindOfKeyword(std::string_view word) {
-    if (word.size() != 4) return std::nullopt;
     for (ObjectKind k : kKinds) {
         const std::string_view kw = keywordOf(k);
+        if (kw.size() != word.size()) continue;
         bool same = true;
-        for (std::size_t i = 0; i < 4 && same; ++i) same = lower(word[i]) == kw[i];
+        for (std::size_t i = 0; i < kw.size() && same; ++i) same = lower(word[i]) == kw[i];
         if (same) return k;
     }
     return std::nullopt;
@@ -84,6 +93,13 @@ std::string quoted(std::string_view text) {
 /// "1 control point", "3 control points".
 std::string count(std::size_t n, const std::string& noun) {
     return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+/// Shortest text that reads back as the same double.
+std::string numberText(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
 }
 
 std::string at(SourceLoc loc) { return std::to_string(loc.line) + ":" + std::to_string(loc.column); }
@@ -145,11 +161,13 @@ public:
     }
 
     /// The object keyword standing at the current position as a whole word,
-    /// if any; looks at no more than five bytes.
+    /// if any; looks at no more than kMaxKeywordLength + 1 bytes.
     [[nodiscard]] std::optional<ObjectKind> keywordHere() const {
-        if (pos_ + 4 > text_.size()) return std::nullopt;
-        if (pos_ + 4 < text_.size() && !isBlank(text_[pos_ + 4])) return std::nullopt;
-        return kindOfKeyword(text_.substr(pos_, 4));
+        std::size_t end = pos_;
+        while (end < text_.size() && !isBlank(text_[end])) {
+            if (++end - pos_ > kMaxKeywordLength) return std::nullopt;
+        }
+        return kindOfKeyword(text_.substr(pos_, end - pos_));
     }
 
     /// A number at the current position: the longest prefix of the form
@@ -383,11 +401,12 @@ private:
 
     // --- objects ------------------------------------------------------------
     [[noreturn]] void unknownKeyword(SourceLoc loc, std::string_view word) {
-        std::string message =
-            "unknown object type " + quoted(word) + "; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl";
+        std::string message = "unknown object type " + quoted(word) +
+                              "; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's "
+                              "bezier, bspline, nurbs, hermite, catmull or interp (each with 2 or 3)";
         const std::string lowered = lowercase(word);
-        if (lowered.rfind("cmr", 0) == 0 || lowered.rfind("catmull", 0) == 0) {
-            message += " (Catmull-Rom curves are not supported by this format)";
+        if (lowered.rfind("cmr", 0) == 0) {
+            message += " (swept writes Catmull-Rom splines as catmull2 and catmull3)";
         } else {
             std::size_t best = 3;
             std::string_view suggestion;
@@ -458,9 +477,59 @@ private:
                 obj.profile = expectRef("the profile curve of " + label);
                 obj.sweep = expectRef("the sweep curve of " + label);
                 break;
+            default: {  // swept's curve kinds
+                extension(obj.loc, "'" + kw + "' is a swept curve type; the course's program rejects it");
+                SourceLoc stepsLoc, degreeLoc, countLoc;
+                obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
+                if (hasDegree(obj.kind))
+                    obj.degree = expectWhole("the DEGREE of " + label, 1, static_cast<std::uint32_t>(kMaxBSplineDegree),
+                                             degreeLoc, nameHint);
+                const std::uint32_t total =
+                    expectWhole("the number of control points of " + label, 0, 0xffffffffu, countLoc, nameHint);
+                const int dims = isPlanarCurve(obj.kind) ? 2 : 3;
+                obj.points.reserve(std::min<std::size_t>(total, 1u << 16));
+                for (std::size_t i = 0; i < total; ++i) obj.points.push_back(expectPoint(obj, label, i, total, dims));
+                checkSweptPointCount(obj, label, total, countLoc);
+                break;
+            }
         }
         parseOptions(obj, label);
         declare(std::move(obj));
+    }
+
+    /// COUNT rules of swept's curve kinds (docs/swp-format.md).
+    void checkSweptPointCount(const SwpObject& obj, const std::string& label, std::uint32_t total, SourceLoc loc) {
+        const std::uint32_t p = obj.degree;
+        switch (obj.kind) {
+            case ObjectKind::Bezier2:
+            case ObjectKind::Bezier3:
+                if (total < p + 1 || (total - 1) % p != 0) {
+                    const std::string d = std::to_string(p);
+                    error(loc, label + " has " + count(total, "control point") + "; a piecewise Bezier of degree " + d +
+                                   " needs " + d + "k+1 (" + std::to_string(p + 1) + ", " + std::to_string(2 * p + 1) +
+                                   ", " + std::to_string(3 * p + 1) + ", ...)");
+                }
+                break;
+            case ObjectKind::BSpline2:
+            case ObjectKind::BSpline3:
+            case ObjectKind::Nurbs2:
+            case ObjectKind::Nurbs3:
+                if (total < p + 1)
+                    error(loc, label + " has " + count(total, "control point") + "; a B-spline of degree " +
+                                   std::to_string(p) + " needs at least " + std::to_string(p + 1));
+                break;
+            case ObjectKind::Hermite2:
+            case ObjectKind::Hermite3:
+                if (total < 4 || total % 2 != 0)
+                    error(loc, label + " has " + std::to_string(total) +
+                                   " points and tangents; a Hermite spline takes them in pairs (a point, then its "
+                                   "tangent), at least 2 pairs: an even COUNT of 4 or more");
+                break;
+            default:  // catmull, interp
+                if (total < 2)
+                    error(loc, label + " has " + count(total, "point") + "; a spline through points needs at least 2");
+                break;
+        }
     }
 
     void checkPointCount(const SwpObject& obj, const std::string& label, std::uint32_t total, SourceLoc loc) {
@@ -478,15 +547,65 @@ private:
         }
     }
 
+    /// The options an object of this kind takes, in the order messages list them.
+    static std::vector<std::string_view> optionsOf(ObjectKind kind) {
+        switch (kind) {
+            case ObjectKind::Srev:
+                return {"axis"};
+            case ObjectKind::Gcyl:
+                return {"frames", "up"};
+            case ObjectKind::Circ:
+                return {"frames", "up", "center", "tolerance"};
+            case ObjectKind::BSpline2:
+            case ObjectKind::BSpline3:
+                return {"frames", "up", "tolerance", "knots"};
+            case ObjectKind::Nurbs2:
+            case ObjectKind::Nurbs3:
+                return {"frames", "up", "tolerance", "knots", "weights"};
+            case ObjectKind::Catmull2:
+            case ObjectKind::Catmull3:
+                return {"frames", "up", "tolerance", "param", "closed"};
+            case ObjectKind::Interp2:
+            case ObjectKind::Interp3:
+                return {"frames", "up", "tolerance", "closed"};
+            default:
+                return {"frames", "up", "tolerance"};
+        }
+    }
+
+    /// "frames=, up= or tolerance=".
+    static std::string listOptions(const std::vector<std::string_view>& keys) {
+        std::string out;
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            if (i > 0) out += i + 1 == keys.size() ? " or " : ", ";
+            out += std::string(keys[i]) + "=";
+        }
+        return out;
+    }
+
+    /// The kinds an option applies to, for messages.
+    static const char* ownersOf(std::string_view key) {
+        if (key == "axis") return "srev";
+        if (key == "center") return "circ";
+        if (key == "frames" || key == "up") return "curves and gcyl";
+        if (key == "tolerance") return "curves";
+        if (key == "knots") return "bspline and nurbs";
+        if (key == "weights") return "nurbs";
+        if (key == "param") return "catmull";
+        return "catmull and interp";  // closed
+    }
+
     /// key=value options after the fields (docs/swp-format.md).
     void parseOptions(SwpObject& obj, const std::string& label) {
+        static const std::vector<std::string_view> kAll = {"frames", "up",      "axis",  "center", "tolerance",
+                                                           "knots",  "weights", "param", "closed"};
         std::map<std::string, SourceLoc> seen;
-        const bool curve = isCurve(obj.kind);
+        const std::vector<std::string_view> takes = optionsOf(obj.kind);
         while (!capped_ && in_.skip(Comments::Allowed)) {
-            if (in_.keywordHere()) return;
+            if (in_.keywordHere()) break;
             const std::string_view word = in_.peekWord();
             const std::size_t eq = word.find('=');
-            if (eq == std::string_view::npos) return;
+            if (eq == std::string_view::npos) break;
             const SourceLoc loc = in_.loc();
             in_.readWord();
             const std::string key = lowercase(word.substr(0, eq));
@@ -498,48 +617,183 @@ private:
                 continue;
             }
             seen.emplace(key, loc);
-            const char* takes = obj.kind == ObjectKind::Srev   ? "axis="
-                                : obj.kind == ObjectKind::Circ ? "frames=, up= or center="
-                                                               : "frames= or up=";
-            const bool known = key == "frames" || key == "up" || key == "axis" || key == "center";
-            const bool applies = ((key == "frames" || key == "up") && (curve || obj.kind == ObjectKind::Gcyl)) ||
-                                 (key == "axis" && obj.kind == ObjectKind::Srev) ||
-                                 (key == "center" && obj.kind == ObjectKind::Circ);
+            const bool known = std::find(kAll.begin(), kAll.end(), key) != kAll.end();
+            const bool applies = std::find(takes.begin(), takes.end(), key) != takes.end();
             if (!known) {
-                error(loc, "unknown option " + quoted(key) + " for " + label + "; it takes " + takes);
+                error(loc, "unknown option " + quoted(key) + " for " + label + "; it takes " + listOptions(takes));
             } else if (!applies) {
-                const char* where = key == "axis" ? "srev" : key == "center" ? "circ" : "curves and gcyl";
-                error(loc, key + "= applies only to " + where + "; " + label + " takes " + takes);
-            } else if (key == "frames") {
-                if (const auto mode = parseFrameMode(value))
-                    obj.frames = mode;
-                else
-                    error(valueLoc, "frames= of " + label + " must be rmf, mit or frenet, found " + quoted(value));
-            } else if (key == "axis") {
-                if (value == "x")
-                    obj.axis = Axis::X;
-                else if (value == "y")
-                    obj.axis = Axis::Y;
-                else if (value == "z")
-                    obj.axis = Axis::Z;
-                else
-                    error(valueLoc, "axis= of " + label + " must be x, y or z, found " + quoted(value));
+                error(loc, key + "= applies only to " + ownersOf(key) + "; " + label + " takes " + listOptions(takes));
             } else {
-                const int dims = key == "up" ? 3 : 2;
-                const char* example = key == "up" ? "up=0,1,0" : "center=-2,0";
-                std::string problem;
-                const auto v = parseVector(value, dims, problem);
-                if (!v)
-                    error(valueLoc, key + "= of " + label + " must be " + (dims == 3 ? "three" : "two") +
-                                        " numbers separated by commas, like " + example + "; " + problem);
-                else if (key == "up" && !(glm::length(*v) > 0.0))
-                    error(valueLoc, "up= of " + label + " must not be the zero vector");
-                else if (key == "up")
-                    obj.up = *v;
-                else
-                    obj.center = {v->x, v->y};
+                applyOption(obj, label, key, value, valueLoc);
             }
         }
+        checkKnotsAndWeights(obj, label);
+    }
+
+    void applyOption(SwpObject& obj, const std::string& label, const std::string& key, const std::string& value,
+                     SourceLoc valueLoc) {
+        if (key == "frames") {
+            if (const auto mode = parseFrameMode(value))
+                obj.frames = mode;
+            else
+                error(valueLoc, "frames= of " + label + " must be rmf, mit or frenet, found " + quoted(value));
+        } else if (key == "axis") {
+            if (value == "x")
+                obj.axis = Axis::X;
+            else if (value == "y")
+                obj.axis = Axis::Y;
+            else if (value == "z")
+                obj.axis = Axis::Z;
+            else
+                error(valueLoc, "axis= of " + label + " must be x, y or z, found " + quoted(value));
+        } else if (key == "tolerance") {
+            std::string problem;
+            const auto v = parseList(value, problem);
+            if (!v || v->size() != 1 || !((*v)[0] > 0.0))
+                error(valueLoc, "tolerance= of " + label + " must be one positive number (a distance in model units)" +
+                                    ", found " + quoted(value));
+            else
+                obj.tolerance = (*v)[0];
+        } else if (key == "param") {
+            if (value == "uniform")
+                obj.param = SplineParam::Uniform;
+            else if (value == "chordal")
+                obj.param = SplineParam::Chordal;
+            else if (value == "centripetal")
+                obj.param = SplineParam::Centripetal;
+            else
+                error(valueLoc,
+                      "param= of " + label + " must be uniform, chordal or centripetal, found " + quoted(value));
+        } else if (key == "closed") {
+            if (value == "yes" || value == "true" || value == "1")
+                obj.closed = true;
+            else if (value == "no" || value == "false" || value == "0")
+                obj.closed = false;
+            else
+                error(valueLoc, "closed= of " + label + " must be yes or no, found " + quoted(value));
+        } else if (key == "knots") {
+            if (value == "clamped") {
+                obj.knotMode = KnotMode::Clamped;
+            } else if (value == "uniform") {
+                obj.knotMode = KnotMode::Uniform;
+            } else if (value == "closed") {
+                obj.knotMode = KnotMode::Closed;
+            } else {
+                std::string problem;
+                const auto v = parseList(value, problem);
+                if (!v) {
+                    error(valueLoc, "knots= of " + label +
+                                        " must be clamped, uniform, closed or a list of numbers separated by commas; " +
+                                        problem);
+                    return;
+                }
+                obj.knotMode = KnotMode::Explicit;
+                obj.knots = *v;
+                knotsLoc_ = valueLoc;
+            }
+        } else if (key == "weights") {
+            std::string problem;
+            const auto v = parseList(value, problem);
+            if (!v) {
+                error(valueLoc, "weights= of " + label + " must be numbers separated by commas; " + problem);
+                return;
+            }
+            obj.weights = *v;
+            weightsLoc_ = valueLoc;
+        } else {
+            const int dims = key == "up" ? 3 : 2;
+            const char* example = key == "up" ? "up=0,1,0" : "center=-2,0";
+            std::string problem;
+            const auto v = parseVector(value, dims, problem);
+            if (!v)
+                error(valueLoc, key + "= of " + label + " must be " + (dims == 3 ? "three" : "two") +
+                                    " numbers separated by commas, like " + example + "; " + problem);
+            else if (key == "up" && !(glm::length(*v) > 0.0))
+                error(valueLoc, "up= of " + label + " must not be the zero vector");
+            else if (key == "up")
+                obj.up = *v;
+            else
+                obj.center = {v->x, v->y};
+        }
+    }
+
+    /// The knot vector and weights of a bspline/nurbs against its points:
+    /// The NURBS Book §2.2 (m + 1 = n + p + 2 non-decreasing knots, none
+    /// repeated more than p + 1 times, a non-empty domain) and positive weights.
+    void checkKnotsAndWeights(const SwpObject& obj, const std::string& label) {
+        const std::size_t n = obj.points.size();
+        const std::size_t p = obj.degree;
+        if (obj.knotMode == KnotMode::Explicit) {
+            const std::vector<double>& U = obj.knots;
+            if (U.size() != n + p + 1) {
+                error(knotsLoc_, label + " has " + count(U.size(), "knot") + "; degree " + std::to_string(p) +
+                                     " with " + count(n, "control point") + " needs " + std::to_string(n + p + 1) +
+                                     " (points + degree + 1)");
+            } else {
+                const double range = U.back() - U.front();
+                std::size_t run = 1;
+                bool valid = true;
+                for (std::size_t i = 1; i < U.size() && valid; ++i) {
+                    valid = false;
+                    if (U[i] < U[i - 1]) {
+                        error(knotsLoc_, "knot " + std::to_string(i + 1) + " of " + label + " is smaller than knot " +
+                                             std::to_string(i) + ": knots must not decrease");
+                        break;
+                    }
+                    run = U[i] == U[i - 1] ? run + 1 : 1;
+                    if (run > p + 1) {
+                        error(knotsLoc_, "knot value " + numberText(U[i]) + " of " + label + " is repeated " +
+                                             std::to_string(run) + " times; degree " + std::to_string(p) +
+                                             " allows at most " + std::to_string(p + 1));
+                        break;
+                    }
+                    valid = true;
+                }
+                if (valid && n >= p + 1 && !(U[n] > U[p]))
+                    error(knotsLoc_, label + " has an empty domain: knots " + std::to_string(p + 1) + " and " +
+                                         std::to_string(n + 1) + " are equal" +
+                                         (range > 0.0 ? "" : " (all knots are equal)"));
+            }
+        }
+        if (!obj.weights.empty()) {
+            if (obj.weights.size() != n) {
+                error(weightsLoc_, label + " has " + count(obj.weights.size(), "weight") + " for " +
+                                       count(n, "control point") + "; give one weight per point");
+            } else {
+                for (std::size_t i = 0; i < n; ++i) {
+                    if (!(obj.weights[i] > 0.0)) {
+                        error(weightsLoc_, "weight " + std::to_string(i + 1) + " of " + label +
+                                               " must be positive (a NURBS needs weights > 0)");
+                        break;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Comma-separated finite numbers.
+    static std::optional<std::vector<double>> parseList(const std::string& text, std::string& problem) {
+        std::vector<double> out;
+        std::size_t pos = 0;
+        while (true) {
+            const std::size_t end = std::min(text.find(',', pos), text.size());
+            const std::string part = text.substr(pos, end - pos);
+            char* stop = nullptr;
+            errno = 0;
+            const double x = std::strtod(part.c_str(), &stop);
+            if (part.empty() || stop != part.c_str() + part.size()) {
+                problem = "found " + quoted(part.empty() ? text : part);
+                return std::nullopt;
+            }
+            if ((errno == ERANGE && std::abs(x) > 1.0) || !std::isfinite(x)) {
+                problem = "number " + quoted(part) + " is out of range";
+                return std::nullopt;
+            }
+            out.push_back(x);
+            if (end == text.size()) break;
+            pos = end + 1;
+        }
+        return out;
     }
 
     static std::optional<Vec3> parseVector(const std::string& text, int dims, std::string& problem) {
@@ -634,13 +888,15 @@ private:
             return;
         }
         if (mustBePlanar && !isPlanarCurve(target.kind)) {
-            std::string message = "the profile of " + label + " must be a 2D curve (bez2, bsp2 or circ), but '" +
-                                  ref.name + "' at " + where + " is a " + std::string(keywordOf(target.kind));
+            const std::string targetKeyword(keywordOf(target.kind));
+            std::string message = "the profile of " + label + " must be a 2D curve (" +
+                                  (isCourseKind(target.kind) ? "bez2, bsp2 or circ" : "circ or a kind ending in 2") +
+                                  "), but '" + ref.name + "' at " + where + " is a " + targetKeyword;
             bool flat = !target.points.empty();
             for (const Point3& p : target.points) flat = flat && p.z == 0.0;
             if (flat)
-                message += " (all its z are 0: write it as a " +
-                           std::string(target.kind == ObjectKind::Bez3 ? "bez2" : "bsp2") + ")";
+                message +=
+                    " (all its z are 0: write it as a " + targetKeyword.substr(0, targetKeyword.size() - 1) + "2)";
             error(ref.loc, message);
             return;
         }
@@ -653,6 +909,8 @@ private:
     SwpModel model_;
     std::map<std::string, std::size_t, std::less<>> names_;
     std::string pendingName_;          ///< name of the object being parsed
+    SourceLoc knotsLoc_;               ///< of the value of the current object's knots= list
+    SourceLoc weightsLoc_;             ///< of the value of the current object's weights=
     std::vector<std::string> broken_;  ///< names of objects abandoned on an error
     bool capped_ = false;              ///< kMaxParseErrors reached
 };

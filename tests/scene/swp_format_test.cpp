@@ -152,13 +152,57 @@ double randomDouble(Rng& rng) {
     }
 }
 
+/// Fields of one of swept's curve kinds that make a valid object.
+void randomSweptCurve(Rng& rng, SwpObject& o) {
+    const bool flat = isPlanarCurve(o.kind);
+    std::size_t count = 0;
+    switch (o.kind) {
+        case ObjectKind::Bezier2:
+        case ObjectKind::Bezier3:
+            o.degree = static_cast<std::uint32_t>(rng.integer(1, 15));
+            count = o.degree * static_cast<std::size_t>(rng.integer(1, 3)) + 1;
+            break;
+        case ObjectKind::BSpline2:
+        case ObjectKind::BSpline3:
+        case ObjectKind::Nurbs2:
+        case ObjectKind::Nurbs3: {
+            o.degree = static_cast<std::uint32_t>(rng.integer(1, 15));
+            count = o.degree + 1 + static_cast<std::size_t>(rng.integer(0, 5));
+            o.knotMode = static_cast<KnotMode>(rng.integer(0, 3));
+            if (o.knotMode == KnotMode::Explicit) {
+                // Non-decreasing, no knot repeated more than p + 1 times, U[p] < U[n].
+                double u = rng.uniform(-100.0, 100.0);
+                for (std::size_t k = 0; k < count + o.degree + 1; ++k) {
+                    o.knots.push_back(u);
+                    if (k % (o.degree + 1) == o.degree || rng.integer(0, 1) == 0) u += rng.uniform(0.1, 3.0);
+                }
+            }
+            if (o.kind == ObjectKind::Nurbs2 || o.kind == ObjectKind::Nurbs3)
+                for (std::size_t k = 0; k < count; ++k) o.weights.push_back(rng.uniform(1e-3, 10.0));
+            break;
+        }
+        case ObjectKind::Hermite2:
+        case ObjectKind::Hermite3:
+            count = 2 * static_cast<std::size_t>(rng.integer(2, 6));
+            break;
+        default:
+            count = static_cast<std::size_t>(rng.integer(2, 9));
+            o.closed = rng.integer(0, 1) == 1;
+            if (o.kind == ObjectKind::Catmull2 || o.kind == ObjectKind::Catmull3)
+                o.param = static_cast<SplineParam>(rng.integer(0, 2));
+            break;
+    }
+    for (std::size_t k = 0; k < count; ++k)
+        o.points.push_back({randomDouble(rng), randomDouble(rng), flat ? 0.0 : randomDouble(rng)});
+}
+
 SwpModel randomModel(Rng& rng) {
     SwpModel m;
     std::vector<std::size_t> planar, curves;
     const int n = rng.integer(1, 12);
     for (int i = 0; i < n; ++i) {
         SwpObject o;
-        const int kind = rng.integer(0, 6);
+        const int kind = rng.integer(0, 18);
         o.kind = static_cast<ObjectKind>(kind);
         if ((o.kind == ObjectKind::Srev || o.kind == ObjectKind::Gcyl) && planar.empty()) o.kind = ObjectKind::Circ;
         o.name = rng.integer(0, 3) == 0 ? "." : "o" + std::to_string(i);
@@ -194,7 +238,11 @@ SwpModel randomModel(Rng& rng) {
                 o.sweep.object = curves[static_cast<std::size_t>(rng.integer(0, static_cast<int>(curves.size()) - 1))];
                 o.sweep.name = m.objects[o.sweep.object].name;
                 break;
+            default:
+                randomSweptCurve(rng, o);
+                break;
         }
+        if (isCurve(o.kind) && rng.integer(0, 3) == 0) o.tolerance = std::abs(randomDouble(rng)) + 1e-300;
         if (frameable && rng.integer(0, 2) == 0) o.frames = static_cast<FrameMode>(rng.integer(0, 2));
         if (frameable && rng.integer(0, 2) == 0) {
             Vec3 up{0.0};

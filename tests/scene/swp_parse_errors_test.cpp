@@ -51,13 +51,17 @@ const BrokenModel kBrokenModels[] = {
 
     // --- unknown keywords -------------------------------------------------------
     {"bez4", "bez4 a 4 4", 1, 1,
-     "unknown object type 'bez4'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl (did you mean 'bez2'?)"},
+     "unknown object type 'bez4'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3) (did you mean 'bez2'?)"},
     {"circle", "circle c 4 1", 1, 1,
-     "unknown object type 'circle'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl (did you mean 'circ'?)"},
+     "unknown object type 'circle'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3) (did you mean 'circ'?)"},
     {"srve after a good object", "circ c 4 1\nsrve s 4 c", 2, 1,
-     "unknown object type 'srve'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl (did you mean 'srev'?)"},
+     "unknown object type 'srve'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3) (did you mean 'srev'?)"},
     {"a word far from any keyword", "surface s 4 c", 1, 1,
-     "unknown object type 'surface'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl"},
+     "unknown object type 'surface'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3)"},
 
     // --- names ------------------------------------------------------------------
     {"duplicate curve", "circ c 4 1\ncirc c 4 2", 2, 6, "name 'c' is already used by the circ at 1:6"},
@@ -166,7 +170,7 @@ const BrokenModel kBrokenModels[] = {
 
     // --- options --------------------------------------------------------------------------
     {"unknown option", "circ c 4 1 foo=1", 1, 12,
-     "unknown option 'foo' for circ 'c'; it takes frames=, up= or center="},
+     "unknown option 'foo' for circ 'c'; it takes frames=, up=, center= or tolerance="},
     {"bad frames=", "bez2 a 4 4 [0 0] [1 0] [1 1] [0 1] frames=bad", 1, 43,
      "frames= of bez2 'a' must be rmf, mit or frenet, found 'bad'"},
     {"empty frames=", "circ c 4 1 frames=", 1, 19, "frames= of circ 'c' must be rmf, mit or frenet, found ''"},
@@ -191,13 +195,69 @@ const BrokenModel kBrokenModels[] = {
      "option up= is given twice for circ 'c' (first at 1:12)"},
     // 'axis' is not unknown: it belongs to srev. Better: "axis= applies only to srev; circ 'c' takes ...".
     {"axis= on a circ", "circ c 4 1 axis=x", 1, 12,
-     "axis= applies only to srev; circ 'c' takes frames=, up= or center="},
+     "axis= applies only to srev; circ 'c' takes frames=, up=, center= or tolerance="},
     {"center= on a bez2", "bez2 a 4 4 [0 0] [1 0] [1 1] [0 1] center=1,1", 1, 36,
-     "center= applies only to circ; bez2 'a' takes frames= or up="},
+     "center= applies only to circ; bez2 'a' takes frames=, up= or tolerance="},
     {"frames= on a srev", "circ c 4 1\nsrev s 4 c frames=rmf", 2, 12,
      "frames= applies only to curves and gcyl; srev 's' takes axis="},
     {"axis= on a gcyl", "circ c 4 1\ngcyl g c c axis=y", 2, 12,
      "axis= applies only to srev; gcyl 'g' takes frames= or up="},
+
+    // --- swept's curve kinds -----------------------------------------------------------------
+    {"bezier2 of degree 2 with 4 points", "bezier2 a 8 2 4 [0 0] [1 0] [1 1] [0 1]", 1, 15,
+     "bezier2 'a' has 4 control points; a piecewise Bezier of degree 2 needs 2k+1 (3, 5, 7, ...)"},
+    {"bezier3 of degree 0", "bezier3 a 8 0 2 [0 0 0] [1 0 0]", 1, 13,
+     "the DEGREE of bezier3 'a' must be at least 1, found '0'"},
+    {"bspline2 of degree 16", "bspline2 a 8 16 2 [0 0] [1 0]", 1, 14,
+     "the DEGREE of bspline2 'a' is too large: '16' (at most 15)"},
+    {"bspline2 with too few points", "bspline2 a 8 3 3 [0 0] [1 0] [1 1]", 1, 16,
+     "bspline2 'a' has 3 control points; a B-spline of degree 3 needs at least 4"},
+    {"bspline2 point with 3 numbers", "bspline2 a 8 1 2 [0 0 0] [1 0]", 1, 23,
+     "expected the closing delimiter of control point 1 of 2 of bspline2 'a' after its 2 coordinates, found '0]' (a "
+     "bspline2 point has 2 coordinates)"},
+    {"knots= too short", "bspline2 a 8 1 2 [0 0] [1 0] knots=0,1,2", 1, 36,
+     "bspline2 'a' has 3 knots; degree 1 with 2 control points needs 4 (points + degree + 1)"},
+    {"knots= decreasing", "bspline2 a 8 1 2 [0 0] [1 0] knots=0,1,0.5,2", 1, 36,
+     "knot 3 of bspline2 'a' is smaller than knot 2: knots must not decrease"},
+    {"knots= repeated too often", "bspline2 a 8 1 3 [0 0] [1 0] [2 0] knots=0,0,0,1,1", 1, 42,
+     "knot value 0 of bspline2 'a' is repeated 3 times; degree 1 allows at most 2"},
+    {"knots= with an empty domain", "bspline2 a 8 1 2 [0 0] [1 0] knots=0,1,1,2", 1, 36,
+     "bspline2 'a' has an empty domain: knots 2 and 3 are equal"},
+    {"knots= with a word", "bspline2 a 8 1 2 [0 0] [1 0] knots=open", 1, 36,
+     "knots= of bspline2 'a' must be clamped, uniform, closed or a list of numbers separated by commas; found "
+     "'open'"},
+    {"closed knots with too few points", "bspline2 a 8 3 3 [0 0] [1 0] [1 1] knots=closed", 1, 16,
+     "bspline2 'a' has 3 control points; a B-spline of degree 3 needs at least 4"},
+    {"weights= on a bspline", "bspline2 a 8 1 2 [0 0] [1 0] weights=1,1", 1, 30,
+     "weights= applies only to nurbs; bspline2 'a' takes frames=, up=, tolerance= or knots="},
+    {"weights= count", "nurbs2 a 8 1 2 [0 0] [1 0] weights=1,1,1", 1, 36,
+     "nurbs2 'a' has 3 weights for 2 control points; give one weight per point"},
+    {"weights= zero", "nurbs3 a 8 1 2 [0 0 0] [1 0 0] weights=1,0", 1, 40,
+     "weight 2 of nurbs3 'a' must be positive (a NURBS needs weights > 0)"},
+    {"hermite2 with an odd count", "hermite2 h 8 3 [0 0] [1 0] [1 1]", 1, 14,
+     "hermite2 'h' has 3 points and tangents; a Hermite spline takes them in pairs (a point, then its tangent), at "
+     "least 2 pairs: an even COUNT of 4 or more"},
+    {"catmull2 with one point", "catmull2 c 8 1 [0 0]", 1, 14,
+     "catmull2 'c' has 1 point; a spline through points needs at least 2"},
+    {"bad param=", "catmull2 c 8 2 [0 0] [1 0] param=chord", 1, 34,
+     "param= of catmull2 'c' must be uniform, chordal or centripetal, found 'chord'"},
+    {"param= on interp", "interp2 c 8 2 [0 0] [1 0] param=uniform", 1, 27,
+     "param= applies only to catmull; interp2 'c' takes frames=, up=, tolerance= or closed="},
+    {"bad closed=", "interp3 c 8 2 [0 0 0] [1 0 0] closed=maybe", 1, 38,
+     "closed= of interp3 'c' must be yes or no, found 'maybe'"},
+    {"bad tolerance=", "bez2 a 4 4 [0 0] [1 0] [1 1] [0 1] tolerance=-1", 1, 46,
+     "tolerance= of bez2 'a' must be one positive number (a distance in model units), found '-1'"},
+    {"tolerance= on a srev", "circ c 4 1\nsrev s 4 c tolerance=0.1", 2, 12,
+     "tolerance= applies only to curves; srev 's' takes axis="},
+    {"3D swept kind as a profile", "bezier3 a 8 1 2 [0 0 1] [1 0 0]\nsrev s 4 a", 2, 10,
+     "the profile of srev 's' must be a 2D curve (circ or a kind ending in 2), but 'a' at 1:9 is a bezier3"},
+    {"cmr2", "cmr2 p 8 4 [0 0] [1 0] [1 1] [0 1]", 1, 1,
+     "unknown object type 'cmr2'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3) (swept writes Catmull-Rom splines as catmull2 "
+     "and catmull3)"},
+    {"bspline without its number", "bspline a 8 3 4 [0 0] [1 0] [1 1] [0 1]", 1, 1,
+     "unknown object type 'bspline'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3) (did you mean 'bspline2'?)"},
 };
 
 TEST(SwpParseErrors, EachBrokenModelGivesItsFirstErrorAtItsPlace) {

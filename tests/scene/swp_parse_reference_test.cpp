@@ -336,7 +336,10 @@ TEST(SwpParse, RejectsPawn2WithALocatedError) {
     EXPECT_EQ(e.file, "pawn2.swp");
     EXPECT_EQ(e.loc.line, 1);
     EXPECT_EQ(e.loc.column, 1);
-    EXPECT_EQ(e.message.rfind("unknown object type 'cmr2'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl", 0), 0u)
+    EXPECT_EQ(e.message.rfind("unknown object type 'cmr2'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one "
+                              "of swept's bezier, bspline, nurbs, hermite, catmull or interp (each with 2 or 3)",
+                              0),
+              0u)
         << e.message;
     EXPECT_EQ(formatDiagnostic(e).rfind("pawn2.swp:1:1: error: unknown object type 'cmr2'", 0), 0u);
 }

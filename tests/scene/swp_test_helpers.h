@@ -91,6 +91,19 @@ inline bool sameModel(const SwpModel& a, const SwpModel& b, std::string* why) {
         if (x.up && (x.up->x != y.up->x || x.up->y != y.up->y || x.up->z != y.up->z)) return differ(i, "up differs");
         if (x.axis != y.axis) return differ(i, "axis differs");
         if (x.center.x != y.center.x || x.center.y != y.center.y) return differ(i, "center differs");
+        if (x.degree != y.degree) return differ(i, "degrees differ");
+        if (x.tolerance.has_value() != y.tolerance.has_value() ||
+            (x.tolerance && !sameDouble(*x.tolerance, *y.tolerance)))
+            return differ(i, "tolerance differs");
+        if (x.knotMode != y.knotMode) return differ(i, "knot modes differ");
+        if (x.knots.size() != y.knots.size()) return differ(i, "knot counts differ");
+        for (std::size_t k = 0; k < x.knots.size(); ++k)
+            if (!sameDouble(x.knots[k], y.knots[k])) return differ(i, "knot " + std::to_string(k) + " differs");
+        if (x.weights.size() != y.weights.size()) return differ(i, "weight counts differ");
+        for (std::size_t k = 0; k < x.weights.size(); ++k)
+            if (!sameDouble(x.weights[k], y.weights[k])) return differ(i, "weight " + std::to_string(k) + " differs");
+        if (x.param != y.param) return differ(i, "param differs");
+        if (x.closed != y.closed) return differ(i, "closed differs");
     }
     return true;
 }

@@ -31,8 +31,40 @@ struct Diagnostic {
 /// "file:line:column: error: message", the format compilers use.
 [[nodiscard]] std::string formatDiagnostic(const Diagnostic& d);
 
-/// The object types of the format (reference README §6.1).
-enum class ObjectKind { Bez2, Bez3, Bsp2, Bsp3, Circ, Srev, Gcyl };
+/// The object types of the format: the course's seven (reference README
+/// §6.1), then swept's curve families, each in a 2D and a 3D form.
+enum class ObjectKind {
+    Bez2,
+    Bez3,
+    Bsp2,
+    Bsp3,
+    Circ,
+    Srev,
+    Gcyl,
+    Bezier2,  ///< piecewise Bézier of any degree
+    Bezier3,
+    BSpline2,  ///< B-spline of any degree and knot vector
+    BSpline3,
+    Nurbs2,  ///< rational B-spline: a B-spline with weights
+    Nurbs3,
+    Hermite2,  ///< cubic Hermite spline: points with their tangents
+    Hermite3,
+    Catmull2,  ///< Catmull-Rom spline through the points
+    Catmull3,
+    Interp2,  ///< natural cubic spline through the points (C2)
+    Interp3,
+};
+
+/// Where the knots of a bspline/nurbs come from (option knots=).
+enum class KnotMode {
+    Clamped,   ///< p + 1 equal knots at each end, uniform inside: the curve meets its end points
+    Uniform,   ///< 0, 1, ..., n + p + 1: the curve starts and ends inside the control polygon
+    Closed,    ///< a periodic loop through the control polygon (the first p points wrap around)
+    Explicit,  ///< the list given in knots=
+};
+
+/// How a Catmull-Rom spline spaces its knots (option param=).
+enum class SplineParam { Uniform, Chordal, Centripetal };
 
 /// How the frames of a sweep are computed (see frame/).
 enum class FrameMode {
@@ -44,9 +76,16 @@ enum class FrameMode {
 [[nodiscard]] std::string_view keywordOf(ObjectKind kind) noexcept;
 [[nodiscard]] std::string_view nameOf(FrameMode mode) noexcept;
 [[nodiscard]] std::optional<FrameMode> parseFrameMode(std::string_view text) noexcept;
+[[nodiscard]] std::string_view nameOf(KnotMode mode) noexcept;
+[[nodiscard]] std::string_view nameOf(SplineParam param) noexcept;
 [[nodiscard]] bool isCurve(ObjectKind kind) noexcept;
-/// bez2, bsp2 and circ: curves of the xy-plane, the only valid profiles.
+/// The 2D curve kinds (bez2, bsp2, circ, bezier2, ...): curves of the
+/// xy-plane, the only valid profiles.
 [[nodiscard]] bool isPlanarCurve(ObjectKind kind) noexcept;
+/// One of the course's seven kinds.
+[[nodiscard]] bool isCourseKind(ObjectKind kind) noexcept;
+/// Kinds with a DEGREE field: bezier, bspline, nurbs.
+[[nodiscard]] bool hasDegree(ObjectKind kind) noexcept;
 
 /// A reference from a surface to a curve defined earlier.
 struct NameRef {
@@ -63,15 +102,22 @@ struct SwpObject {
     std::string name;  ///< "." for an anonymous object
     SourceLoc nameLoc;
     std::uint32_t steps = 0;     ///< curves except circ: per piece; circ: per turn; srev: rings
-    std::vector<Point3> points;  ///< control points (z = 0 for 2D kinds)
+    std::uint32_t degree = 3;    ///< bezier, bspline, nurbs
+    std::vector<Point3> points;  ///< control points (z = 0 for 2D kinds); hermite: point, tangent, point, ...
     double radius = 0.0;         ///< circ
     NameRef profile;             ///< srev, gcyl
     NameRef sweep;               ///< gcyl
     // Options (key=value after the fields; docs/swp-format.md).
-    std::optional<FrameMode> frames;  ///< curves, gcyl
-    std::optional<Vec3> up;           ///< curves, gcyl: direction of the first normal
-    Axis axis = Axis::Y;              ///< srev
-    Point2 center{0.0, 0.0};          ///< circ
+    std::optional<FrameMode> frames;               ///< curves, gcyl
+    std::optional<Vec3> up;                        ///< curves, gcyl: direction of the first normal
+    Axis axis = Axis::Y;                           ///< srev
+    Point2 center{0.0, 0.0};                       ///< circ
+    std::optional<double> tolerance;               ///< curves: adaptive sampling within this distance
+    KnotMode knotMode = KnotMode::Clamped;         ///< bspline, nurbs
+    std::vector<double> knots;                     ///< bspline, nurbs with knots=LIST
+    std::vector<double> weights;                   ///< nurbs; empty = all 1
+    SplineParam param = SplineParam::Centripetal;  ///< catmull
+    bool closed = false;                           ///< catmull, interp
 
     [[nodiscard]] bool anonymous() const noexcept { return name == "."; }
 };
