@@ -42,9 +42,8 @@ Vec3 combine(const std::array<double, 4>& w, const std::array<Point3, 4>& p) {
 
 Vec3 thirdDerivative(const std::array<Point3, 4>& p) { return 6.0 * ((p[3] - p[0]) + 3.0 * (p[1] - p[2])); }
 
-/// Fills tangents that could not be determined (the curve stood still) from
-/// the nearest sample that has one, first backward then forward; a curve
-/// that never moves gets +x.
+}  // namespace
+
 void fillMissingTangents(std::vector<CurveSample>& samples, const std::vector<char>& known) {
     std::size_t firstKnown = samples.size();
     for (std::size_t i = 0; i < samples.size(); ++i)
@@ -58,8 +57,6 @@ void fillMissingTangents(std::vector<CurveSample>& samples, const std::vector<ch
     for (std::size_t i = firstKnown + 1; i < samples.size(); ++i)
         if (!known[i]) samples[i].tangent = samples[i].tangentIn = samples[i - 1].tangent;
 }
-
-}  // namespace
 
 std::vector<CurveSample> sampleUniform(const PiecewiseCubic& curve, std::uint32_t steps) {
     assert(steps >= 1 && !curve.pieces.empty());

@@ -39,4 +39,9 @@ namespace swept {
 [[nodiscard]] std::optional<Vec3> travelDirection(const Vec3& d1, const Vec3& d2, const Vec3& d3, bool arriving,
                                                   double zero) noexcept;
 
+/// Gives the samples whose tangent could not be determined (known[i] == 0:
+/// the curve stood still there) the tangent of the nearest sample that has
+/// one, first backward then forward; a curve that never moves keeps +x.
+void fillMissingTangents(std::vector<CurveSample>& samples, const std::vector<char>& known);
+
 }  // namespace swept
