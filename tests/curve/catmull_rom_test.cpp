@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <limits>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,14 @@ namespace swept::test {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// A measured number for the test report, in scientific notation.
+std::string scientific(double x) {
+    std::ostringstream out;
+    out << std::scientific << std::setprecision(3) << x;
+    return out.str();
+}
+
 constexpr std::array<CatmullRomParam, 3> kParams{CatmullRomParam::Uniform, CatmullRomParam::Chordal,
                                                  CatmullRomParam::Centripetal};
 
@@ -304,7 +313,7 @@ TEST(CatmullRom, CentripetalHasNoCuspOrSelfIntersectionWhereUniformDoes) {
     EXPECT_GT(minSpeed, 1e-3);
     EXPECT_GT(uniformCrossings, 0) << "of " << segments << " segments";
     RecordProperty("uniformCrossings", uniformCrossings);
-    RecordProperty("centripetalMinSpeed", std::to_string(minSpeed));
+    RecordProperty("centripetalMinSpeed", scientific(minSpeed));
     RecordProperty("segments", segments);
 }
 

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "swept/curve/hermite.h"
 #include "swept/curve/natural_spline.h"
 #include "swept/curve/piecewise_cubic.h"
 #include "test_support.h"
@@ -204,6 +205,40 @@ TEST(NaturalCubicSpline, InterpolatesWithC2JointsAndFlatEnds) {
         EXPECT_LE(maxAbs(line.derivative(u) - (two[1] - two[0])), 16.0 * kEps * 6.0);
     }
     EXPECT_FALSE(naturalCubicSpline(std::vector<Point3>{{1, 2, 3}}));
+}
+
+/// Bending energy E = integral of |C''(u)|^2 du; C'' is linear on a piece,
+/// so each piece contributes (|a|^2 + a·b + |b|^2)/3 with a = C''(0), b = C''(1).
+double bendingEnergy(const PiecewiseCubic& c) {
+    double e = 0.0;
+    for (const auto& piece : c.pieces) {
+        const auto dd = piece.derivative().derivative();
+        const Vec3 a = dd.eval(0.0), b = dd.eval(1.0);
+        e += (lengthSquared(a) + glm::dot(a, b) + lengthSquared(b)) / 3.0;
+    }
+    return e;
+}
+
+TEST(NaturalCubicSpline, MinimizesBendingEnergyAmongInterpolants) {
+    // Holladay's theorem (de Boor, chapter V): of all C1 piecewise cubics
+    // through the points on u = 0..n-1, the natural spline has the least
+    // integral of |C''|^2; clamped splines with other end tangents and
+    // Hermite splines with perturbed tangents have more.
+    Rng rng(1305);
+    for (int trial = 0; trial < 300; ++trial) {
+        const std::size_t n = static_cast<std::size_t>(rng.integer(3, 12));
+        const auto p = randomPoints(rng, n);
+        const auto natural = *naturalCubicSpline(p);
+        const double e = bendingEnergy(natural);
+        const auto d = tangentsOf(natural);
+        std::vector<Vec3> perturbed = d;
+        const std::size_t i = static_cast<std::size_t>(rng.integer(0, static_cast<int>(n) - 1));
+        perturbed[i] += 1e-3 * rng.unitVector();
+        EXPECT_GT(bendingEnergy(*hermiteSpline(p, perturbed)), e);
+        EXPECT_GT(bendingEnergy(*clampedCubicSpline(p, d.front() + 1e-3 * rng.unitVector(), d.back())), e);
+        // The natural spline is the clamped spline with its own end tangents.
+        EXPECT_NEAR(bendingEnergy(*clampedCubicSpline(p, d.front(), d.back())), e, 1e-10 * e);
+    }
 }
 
 TEST(PeriodicCubicSpline, ClosesWithC2AndMatchesTheDenseCyclicSolve) {
