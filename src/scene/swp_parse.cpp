@@ -525,10 +525,21 @@ private:
                                    " points and tangents; a Hermite spline takes them in pairs (a point, then its "
                                    "tangent), at least 2 pairs: an even COUNT of 4 or more");
                 break;
-            default:  // catmull, interp
-                if (total < 2)
+            default: {  // catmull, interp
+                if (total < 2) {
                     error(loc, label + " has " + count(total, "point") + "; a spline through points needs at least 2");
+                    break;
+                }
+                // Catmull-Rom skips repeated points (a closed one also a last
+                // point equal to the first): what remains must still be a curve.
+                const bool catmull = obj.kind == ObjectKind::Catmull2 || obj.kind == ObjectKind::Catmull3;
+                std::size_t distinct = 1;
+                for (std::size_t i = 1; i < obj.points.size(); ++i) distinct += obj.points[i] != obj.points[i - 1];
+                if (catmull && obj.points.size() > 1 && obj.points.back() == obj.points.front()) --distinct;
+                if (catmull && distinct < 2)
+                    error(loc, label + " has no two distinct points; a Catmull-Rom spline needs at least 2");
                 break;
+            }
         }
     }
 
@@ -665,6 +676,7 @@ private:
                 error(valueLoc,
                       "param= of " + label + " must be uniform, chordal or centripetal, found " + quoted(value));
         } else if (key == "closed") {
+            closedLoc_ = valueLoc;
             if (value == "yes" || value == "true" || value == "1")
                 obj.closed = true;
             else if (value == "no" || value == "false" || value == "0")
@@ -722,6 +734,14 @@ private:
     /// repeated more than p + 1 times, a non-empty domain) and positive weights.
     void checkKnotsAndWeights(const SwpObject& obj, const std::string& label) {
         const std::size_t n = obj.points.size();
+        if (obj.closed) {
+            std::size_t distinct = 1;
+            for (std::size_t i = 1; i < n; ++i) distinct += obj.points[i] != obj.points[i - 1];
+            if (n > 1 && obj.points.back() == obj.points.front()) --distinct;
+            if (n >= 2 && distinct < 3)
+                error(closedLoc_, label + " is closed but has " + std::to_string(distinct) +
+                                      " distinct points; a closed spline needs at least 3");
+        }
         const std::size_t p = obj.degree;
         if (obj.knotMode == KnotMode::Explicit) {
             const std::vector<double>& U = obj.knots;
@@ -911,6 +931,7 @@ private:
     std::string pendingName_;          ///< name of the object being parsed
     SourceLoc knotsLoc_;               ///< of the value of the current object's knots= list
     SourceLoc weightsLoc_;             ///< of the value of the current object's weights=
+    SourceLoc closedLoc_;              ///< of the value of the current object's closed=
     std::vector<std::string> broken_;  ///< names of objects abandoned on an error
     bool capped_ = false;              ///< kMaxParseErrors reached
 };

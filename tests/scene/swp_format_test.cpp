@@ -186,8 +186,8 @@ void randomSweptCurve(Rng& rng, SwpObject& o) {
             count = 2 * static_cast<std::size_t>(rng.integer(2, 6));
             break;
         default:
-            count = static_cast<std::size_t>(rng.integer(2, 9));
             o.closed = rng.integer(0, 1) == 1;
+            count = static_cast<std::size_t>(rng.integer(o.closed ? 3 : 2, 9));
             if (o.kind == ObjectKind::Catmull2 || o.kind == ObjectKind::Catmull3)
                 o.param = static_cast<SplineParam>(rng.integer(0, 2));
             break;
