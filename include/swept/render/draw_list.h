@@ -1,0 +1,101 @@
+// What the renderer draws: meshes, lines and points as float data ready to
+// upload. No GL here and no curve math: a draw list is built from a model by
+// view/scene_draw.h, or by hand.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "swept/mesh/mesh.h"
+#include "swept/view/camera.h"
+
+namespace swept {
+
+/// A colour with straight (not premultiplied) alpha, components in [0, 1].
+using Rgba = glm::vec4;
+
+/// The object a draw item came from (an index into SwpModel::objects), or none.
+inline constexpr std::size_t kNoObject = std::numeric_limits<std::size_t>::max();
+
+/// A shaded triangle mesh. Its normals may be indexed apart from its
+/// positions (mesh/mesh.h); the renderer expands such a mesh into one GPU
+/// vertex per distinct (position, normal) pair.
+struct DrawMesh {
+    std::size_t object = kNoObject;
+    Mesh mesh;
+    Rgba front{0.70f, 0.76f, 0.86f, 1.0f};  ///< faces seen from the side their normals point to
+    Rgba back{0.86f, 0.30f, 0.18f, 1.0f};   ///< faces seen from behind: a wrongly oriented face shows
+    bool filled = true;                     ///< draw the shaded faces
+    bool wireframe = false;                 ///< draw the triangle edges over them
+    Rgba wire{0.08f, 0.08f, 0.10f, 1.0f};
+};
+
+/// Straight line pieces with a colour per vertex, drawn one pixel wide.
+struct DrawLines {
+    enum class Topology {
+        Strip,     ///< a polyline through all points
+        Segments,  ///< independent pieces: points 2k and 2k+1
+    };
+    std::size_t object = kNoObject;
+    Topology topology = Topology::Strip;
+    std::vector<glm::vec3> points;
+    /// One colour per point, or a single colour for all of them.
+    std::vector<Rgba> colors;
+    bool onTop = false;  ///< drawn without depth test (over the surfaces)
+};
+
+/// Points drawn as squares or discs of a fixed size in pixels, whatever
+/// their distance.
+struct DrawPoints {
+    enum class Shape { Square, Disc };
+    std::size_t object = kNoObject;
+    std::vector<glm::vec3> points;
+    /// One colour per point, or a single colour for all of them.
+    std::vector<Rgba> colors;
+    float sizePixels = 7.0f;
+    Shape shape = Shape::Square;
+    bool onTop = true;  ///< drawn without depth test, so hidden control points stay grabbable
+};
+
+/// Everything one frame shows. Meshes are drawn first, then lines, then
+/// points; items marked onTop after all others.
+struct DrawList {
+    std::vector<DrawMesh> meshes;
+    std::vector<DrawLines> lines;
+    std::vector<DrawPoints> points;
+    /// Box of the model's geometry (surfaces, curves and control points),
+    /// without grid and axes: what a camera frames.
+    Box3 bounds;
+};
+
+/// Counts of what a draw list holds, for tests and status lines.
+struct DrawListStats {
+    std::size_t meshes = 0;
+    std::size_t triangles = 0;
+    std::size_t lineItems = 0;
+    std::size_t lineSegments = 0;  ///< pieces of all line items together
+    std::size_t pointItems = 0;
+    std::size_t points = 0;
+};
+
+[[nodiscard]] inline DrawListStats statsOf(const DrawList& list) noexcept {
+    DrawListStats s;
+    s.meshes = list.meshes.size();
+    for (const DrawMesh& m : list.meshes) s.triangles += m.mesh.triangleCount();
+    s.lineItems = list.lines.size();
+    for (const DrawLines& l : list.lines) {
+        const std::size_t n = l.points.size();
+        s.lineSegments += l.topology == DrawLines::Topology::Strip ? (n > 0 ? n - 1 : 0) : n / 2;
+    }
+    s.pointItems = list.points.size();
+    for (const DrawPoints& p : list.points) s.points += p.points.size();
+    return s;
+}
+
+}  // namespace swept

@@ -1,0 +1,72 @@
+// Rendering without a display: an EGL context and a multisampled offscreen target.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "swept/render/draw_list.h"
+#include "swept/render/image.h"
+#include "swept/render/renderer.h"
+
+namespace swept {
+
+/// An OpenGL 3.3+ core context with no window, made current on creation.
+///
+/// Tries, in order: the surfaceless Mesa platform
+/// (eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA): llvmpipe with
+/// no display and no GPU), the first EGL device (EGL_PLATFORM_DEVICE_EXT:
+/// an NVIDIA GPU), then EGL_DEFAULT_DISPLAY. No pbuffer is needed: drawing
+/// goes into framebuffer objects.
+class HeadlessContext {
+public:
+    /// A current context, or nullptr with `error` saying why (no EGL, no
+    /// display, no GL 3.3 core).
+    [[nodiscard]] static std::unique_ptr<HeadlessContext> create(std::string& error);
+    ~HeadlessContext();
+    HeadlessContext(const HeadlessContext&) = delete;
+    HeadlessContext& operator=(const HeadlessContext&) = delete;
+
+    void makeCurrent();
+    /// "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6".
+    [[nodiscard]] std::string description() const;
+
+private:
+    HeadlessContext() = default;
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// A multisampled colour + depth framebuffer with a single-sampled one to
+/// resolve into. Needs a current context; owns its GL objects.
+class OffscreenTarget {
+public:
+    /// Throws RenderError if the size is not positive, exceeds the GL limit,
+    /// or the framebuffer is incomplete. samples <= 1 draws without MSAA.
+    OffscreenTarget(int width, int height, int samples = 4);
+    ~OffscreenTarget();
+    OffscreenTarget(const OffscreenTarget&) = delete;
+    OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+
+    /// Binds the multisampled framebuffer for drawing.
+    void bind() const;
+    /// Resolves the samples and reads the pixels back, rows top to bottom.
+    [[nodiscard]] Image read() const;
+
+    [[nodiscard]] int width() const noexcept { return width_; }
+    [[nodiscard]] int height() const noexcept { return height_; }
+
+private:
+    int width_ = 0;
+    int height_ = 0;
+    int samples_ = 0;
+    unsigned drawFbo_ = 0, colorRb_ = 0, depthRb_ = 0;
+    unsigned resolveFbo_ = 0, resolveRb_ = 0;
+};
+
+/// One call for a picture: uploads the list into `renderer`, draws it with
+/// the camera into a fresh width x height target (`samples` x MSAA) and reads
+/// it back. The context must be current. Deterministic for equal inputs.
+[[nodiscard]] Image renderImage(Renderer& renderer, const DrawList& list, const OrbitCamera& camera, int width,
+                                int height, const RenderStyle& style = {}, int samples = 4);
+
+}  // namespace swept
