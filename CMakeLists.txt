@@ -45,6 +45,27 @@ file(GLOB swept_view_sources CONFIGURE_DEPENDS src/view/*.cpp)
 add_library(swept_view ${swept_view_sources})
 target_link_libraries(swept_view PUBLIC swept_io)
 
+# swept_render: the OpenGL 3.3 core renderer and headless EGL rendering to PNG
+# (libepoxy, EGL, stb). Optional: without these packages the library, the
+# command line (less `swept render`) and their tests still build.
+option(SWEPT_BUILD_RENDER "Build the OpenGL renderer (needs libepoxy and EGL)" ON)
+if(SWEPT_BUILD_RENDER)
+  find_package(PkgConfig)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
+    pkg_check_modules(EGL IMPORTED_TARGET egl)
+  endif()
+  find_path(STB_IMAGE_WRITE_DIR stb_image_write.h PATH_SUFFIXES stb)
+  if(EPOXY_FOUND AND EGL_FOUND AND STB_IMAGE_WRITE_DIR)
+    file(GLOB swept_render_sources CONFIGURE_DEPENDS src/render/*.cpp)
+    add_library(swept_render ${swept_render_sources})
+    target_link_libraries(swept_render PUBLIC swept_view PRIVATE PkgConfig::EPOXY PkgConfig::EGL)
+    target_include_directories(swept_render SYSTEM PRIVATE ${STB_IMAGE_WRITE_DIR})
+  else()
+    message(STATUS "swept_render not built: libepoxy, EGL or stb_image_write.h not found")
+  endif()
+endif()
+
 # The built-in demo model, compiled into the program from examples/demo.swp.
 set(SWEPT_GENERATED ${PROJECT_BINARY_DIR}/generated)
 file(READ ${PROJECT_SOURCE_DIR}/examples/demo.swp SWEPT_DEMO_MODEL)
@@ -54,6 +75,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 add_executable(swept apps/swept/main.cpp apps/swept/commands.cpp)
 target_include_directories(swept PRIVATE ${SWEPT_GENERATED} apps/swept)
 target_link_libraries(swept PRIVATE swept_io CLI11::CLI11)
+if(TARGET swept_render)
+  target_link_libraries(swept PRIVATE swept_render)
+  target_compile_definitions(swept PRIVATE SWEPT_HAVE_RENDER=1)
+endif()
 
 # The library example shown in README.md.
 add_executable(swept-example-tube examples/tube.cpp)

@@ -56,6 +56,8 @@ public:
     [[nodiscard]] int height() const noexcept { return height_; }
 
 private:
+    void release() noexcept;
+
     int width_ = 0;
     int height_ = 0;
     int samples_ = 0;
