@@ -2,6 +2,8 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -18,6 +20,10 @@
 #include "swept/mesh/check.h"
 #include "swept/scene/swp_format.h"
 #include "swept/scene/swp_parse.h"
+#if SWEPT_HAVE_RENDER
+#include "swept/render/headless.h"
+#include "swept/view/scene_draw.h"
+#endif
 
 namespace swept::cli {
 
@@ -370,6 +376,158 @@ int runCheck(const ModelArgs& args, std::ostream& out, std::ostream& err) {
     return ok ? kOk : kBadInput;
 }
 
+namespace {
+
+#if SWEPT_HAVE_RENDER
+/// A headless picture of a loaded model, framed on its box; nullopt with a
+/// message on `err` when there is no GL context or the renderer fails.
+std::optional<Image> renderPicture(const Loaded& m, const ShowLayers& show, double azimuthDeg, double elevationDeg,
+                                   int width, int height, std::ostream& err, bool quiet) {
+    DrawOptions options;
+    options.show = show;
+    const SceneDraw scene = buildSceneDraw(m.model, m.options, options);
+    for (const SurfaceReport& r : scene.surfaces) {
+        const std::string label = labelOf(m.model.objects[r.object]);
+        if (!r.error.empty()) {
+            err << m.name << ": " << label << ": not drawn: " << r.error << '\n';
+        } else if (!r.verdict.ok && !quiet) {
+            err << m.name << ": " << label << ": warning: mesh check failed:";
+            for (std::size_t k = 0; k < r.verdict.failures.size(); ++k)
+                err << (k ? ", " : " ") << r.verdict.failures[k];
+            err << '\n';
+        }
+    }
+    std::string error;
+    const std::unique_ptr<HeadlessContext> context = HeadlessContext::create(error);
+    if (!context) {
+        err << "swept: " << error << '\n';
+        return std::nullopt;
+    }
+    try {
+        Renderer renderer;
+        const OrbitCamera camera =
+            frameBox(scene.list.bounds, azimuthDeg, elevationDeg, double(width) / double(height));
+        return renderImage(renderer, scene.list, camera, width, height);
+    } catch (const RenderError& e) {
+        err << "swept: rendering failed: " << e.what() << '\n';
+        return std::nullopt;
+    }
+}
+#endif
+
+}  // namespace
+
+std::optional<std::pair<int, int>> parseImageSize(const std::string& text) {
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos || x == 0 || x + 1 >= text.size()) return std::nullopt;
+    int w = 0, h = 0;
+    const char* end = text.data() + text.size();
+    const auto rw = std::from_chars(text.data(), text.data() + x, w);
+    const auto rh = std::from_chars(text.data() + x + 1, end, h);
+    if (rw.ec != std::errc() || rw.ptr != text.data() + x || rh.ec != std::errc() || rh.ptr != end) return std::nullopt;
+    if (w < 1 || h < 1 || w > 16384 || h > 16384) return std::nullopt;
+    return std::pair<int, int>{w, h};
+}
+
+std::optional<std::pair<double, double>> parseViewAngles(const std::string& text) {
+    const std::size_t comma = text.find(',');
+    if (comma == std::string::npos) return std::nullopt;
+    auto number = [](const std::string& s) -> std::optional<double> {
+        if (s.empty()) return std::nullopt;
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;
+        return v;
+    };
+    const std::optional<double> az = number(text.substr(0, comma));
+    const std::optional<double> el = number(text.substr(comma + 1));
+    if (!az || !el || *el < -89.9 || *el > 89.9) return std::nullopt;
+    return std::pair<double, double>{*az, *el};
+}
+
+int runRender(const RenderArgs& args, std::ostream& out, std::ostream& err) {
+    const std::optional<std::pair<int, int>> size = parseImageSize(args.size);
+    if (!size) {
+        err << "swept render: --size: expected WIDTHxHEIGHT with sides 1..16384, such as 1280x960, found '" << args.size
+            << "'\n";
+        return kBadUsage;
+    }
+    std::pair<double, double> angles{kDefaultAzimuthDeg, kDefaultElevationDeg};
+    if (!args.view.empty()) {
+        const std::optional<std::pair<double, double>> v = parseViewAngles(args.view);
+        if (!v) {
+            err << "swept render: --view: expected AZIMUTH,ELEVATION in degrees with the elevation in "
+                   "[-89.9, 89.9], such as 30,20, found '"
+                << args.view << "'\n";
+            return kBadUsage;
+        }
+        angles = *v;
+    }
+    if (args.output.empty()) {
+        err << "swept render: -o OUT.png is required\n";
+        return kBadUsage;
+    }
+#if SWEPT_HAVE_RENDER
+    ShowLayers show;
+    if (!args.show.empty()) {
+        std::string why;
+        const std::optional<ShowLayers> parsed = parseShowLayers(args.show, why);
+        if (!parsed) {
+            err << "swept render: --show: " << why << '\n';
+            return kBadUsage;
+        }
+        show = *parsed;
+    }
+    const std::optional<Loaded> m = load(args.model, err);
+    if (!m) return kBadInput;
+    const std::optional<Image> image =
+        renderPicture(*m, show, angles.first, angles.second, size->first, size->second, err, args.model.quiet);
+    if (!image) {
+        err << "swept render: nothing written\n";
+        return kBadInput;
+    }
+    std::string error;
+    if (!writePng(args.output, *image, error)) {
+        err << "swept render: " << error << "; nothing written\n";
+        return kBadInput;
+    }
+    if (!args.model.quiet) out << "wrote " << args.output << " (" << size->first << "x" << size->second << ")\n";
+    return kOk;
+#else
+    (void)out;
+    err << "swept render: this swept was built without the renderer (libepoxy and EGL were not found)\n";
+    return kBadInput;
+#endif
+}
+
+namespace {
+
+/// Stages the demo's picture in `files`; a missing GL context only warns.
+bool stageDemoPicture(const Loaded& m, const DemoArgs& args, OutputSet& files, std::ostream& err) {
+#if SWEPT_HAVE_RENDER
+    std::ostringstream why;
+    const std::optional<Image> image =
+        renderPicture(m, ShowLayers{}, kDefaultAzimuthDeg, kDefaultElevationDeg, 1280, 960, why, true);
+    if (!image) {
+        err << "swept demo: warning: no swept-demo.png: " << why.str();
+        return true;
+    }
+    const std::vector<std::uint8_t> png = encodePng(*image);
+    AtomicFile* file = files.open(joinPath(args.directory, "swept-demo.png"), err);
+    if (!file) return false;
+    file->stream().write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    return true;
+#else
+    (void)m;
+    (void)args;
+    (void)files;
+    (void)err;
+    return true;
+#endif
+}
+
+}  // namespace
+
 int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err) {
     if (!makeDirectories(args.directory, err)) return kBadInput;
     BuildArgs build;
@@ -385,7 +543,9 @@ int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err) {
     const std::optional<Written> written =
         writeSurfaces(*m, namedSurfaces(m->model), build, "the built-in demo model (swept-demo.swp beside this file)",
                       files, out, err);
-    if (!written || !files.commitAll(out, err, args.quiet)) return kBadInput;
+    if (!written) return kBadInput;
+    if (args.picture && !stageDemoPicture(*m, args, files, err)) return kBadInput;
+    if (!files.commitAll(out, err, args.quiet)) return kBadInput;
     if (!args.quiet)
         out << "swept demo: " << written->surfaces << " surfaces, " << written->vertices << " vertices, "
             << written->triangles << " triangles"

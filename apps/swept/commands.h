@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "swept/scene/build.h"
 
@@ -37,12 +38,34 @@ struct SampleArgs {
 struct DemoArgs {
     std::string directory = ".";
     bool quiet = false;
+    bool picture = true;  ///< also render swept-demo.png (skipped with a warning when no GL is available)
 };
+
+/// `swept render`: a headless picture of a model.
+struct RenderArgs {
+    ModelArgs model;
+    std::string output;             ///< PNG file
+    std::string size = "1280x960";  ///< WIDTHxHEIGHT
+    std::string view;               ///< "AZIMUTH,ELEVATION" in degrees; "" for the default view
+    std::string show;               ///< layers, comma-separated; "" for the default layers
+};
+
+/// The view `swept render` and `swept demo` use when none is given.
+inline constexpr double kDefaultAzimuthDeg = 30.0;
+inline constexpr double kDefaultElevationDeg = 20.0;
 
 int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err);
 int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err);
 int runCheck(const ModelArgs& args, std::ostream& out, std::ostream& err);
 int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err);
+/// Renders without a display (EGL); kBadInput when no GL context can be had
+/// or the program was built without the renderer.
+int runRender(const RenderArgs& args, std::ostream& out, std::ostream& err);
+
+/// "1280x960" (each side 1..16384); nullopt if malformed.
+std::optional<std::pair<int, int>> parseImageSize(const std::string& text);
+/// "30,20" (azimuth, elevation in degrees; elevation in [-89.9, 89.9]); nullopt if malformed.
+std::optional<std::pair<double, double>> parseViewAngles(const std::string& text);
 
 /// "2G", "512M", "64k", "1000000" (bytes; powers of 1024); nullopt if malformed.
 std::optional<std::uint64_t> parseByteSize(const std::string& text);

@@ -71,11 +71,31 @@ int main(int argc, char** argv) {
         app.add_subcommand("check", "build every surface and check its mesh; exit 1 if any check fails");
     addModelOptions(*checkCmd, check, checkMemory);
 
+    RenderArgs render;
+    std::string renderMemory;
+    CLI::App* renderCmd =
+        app.add_subcommand("render", "render a model to a PNG image without a display (OpenGL through EGL)");
+    addModelOptions(*renderCmd, render.model, renderMemory);
+    renderCmd->add_option("-o,--output", render.output, "PNG file to write")->required();
+    renderCmd->add_option("--size", render.size, "image size in pixels, WIDTHxHEIGHT")->default_str("1280x960");
+    renderCmd
+        ->add_option("--view", render.view,
+                     "camera azimuth about +y and elevation, in degrees (0,0 looks down -z); the camera "
+                     "frames the model's bounding box")
+        ->default_str("30,20");
+    renderCmd
+        ->add_option("--show", render.show,
+                     "layers to draw, comma-separated: surfaces, wireframe, normals, curves, frames, controls, "
+                     "grid, axes")
+        ->default_str("surfaces,curves,grid,axes");
+
     DemoArgs demo;
     CLI::App* demoCmd = app.add_subcommand("demo", "build the built-in demo model and write it with its source");
-    demoCmd->add_option("-o,--output", demo.directory, "directory for swept-demo.obj and swept-demo.swp")
+    demoCmd
+        ->add_option("-o,--output", demo.directory, "directory for swept-demo.obj, swept-demo.swp and swept-demo.png")
         ->default_str(".");
     demoCmd->add_flag("-q,--quiet", demo.quiet, "print only problems");
+    demoCmd->add_flag("!--no-png", demo.picture, "do not render swept-demo.png");
 
     try {
         app.parse(argc, argv);
@@ -88,6 +108,8 @@ int main(int argc, char** argv) {
     if (*sampleCmd)
         return applyMaxMemory(sampleMemory, sample.model) ? runSample(sample, std::cout, std::cerr) : kBadUsage;
     if (*checkCmd) return applyMaxMemory(checkMemory, check) ? runCheck(check, std::cout, std::cerr) : kBadUsage;
+    if (*renderCmd)
+        return applyMaxMemory(renderMemory, render.model) ? runRender(render, std::cout, std::cerr) : kBadUsage;
     if (*demoCmd) return runDemo(demo, std::cout, std::cerr);
     return kBadUsage;
 }
