@@ -124,6 +124,8 @@ public:
     explicit Scanner(std::string_view text) : text_(text) {}
 
     [[nodiscard]] SourceLoc loc() const { return {line_, column_}; }
+    /// Byte offset of the current position in the text.
+    [[nodiscard]] std::size_t offset() const { return pos_; }
     [[nodiscard]] bool atEnd() const { return pos_ >= text_.size(); }
     /// Where the first comment was, if any.
     [[nodiscard]] std::optional<SourceLoc> firstComment() const { return firstComment_; }
@@ -330,8 +332,9 @@ private:
         return static_cast<std::uint32_t>(value);
     }
 
-    /// A finite decimal number. `hint` is added when something else stands there.
-    double expectNumber(const std::string& what, const std::string& hint = {}) {
+    /// A finite decimal number. `hint` is added when something else stands there;
+    /// `span` (if given) receives where the number's text is.
+    double expectNumber(const std::string& what, const std::string& hint = {}, TextSpan* span = nullptr) {
         if (!in_.skip(Comments::Allowed)) failAtEnd(what);
         const SourceLoc loc = in_.loc();
         const Scanner::NumberText number = in_.scanNumber();
@@ -352,12 +355,15 @@ private:
         // strtod reports underflow as ERANGE too; tiny values are fine.
         if ((errno == ERANGE && std::abs(value) > 1.0) || !std::isfinite(value))
             fail(loc, "number " + quoted(lexeme) + " is out of range (" + what + ")");
+        if (span) *span = {in_.offset(), number.length};
         in_.advance(number.length);
         return value;
     }
 
     /// One control point: a delimiter, 2 or 3 numbers, a delimiter (§6.3).
-    Point3 expectPoint(const SwpObject& obj, const std::string& label, std::size_t index, std::size_t total, int dims) {
+    /// `text` receives where its coordinates are written.
+    Point3 expectPoint(const SwpObject& obj, const std::string& label, std::size_t index, std::size_t total, int dims,
+                       PointSpan& text) {
         const std::string which =
             "control point " + std::to_string(index + 1) + " of " + std::to_string(total) + " of " + label;
         if (!in_.skip(Comments::UnlessNumber))
@@ -371,8 +377,10 @@ private:
         const std::string coordinates =
             " (a " + std::string(keywordOf(obj.kind)) + " point has " + std::to_string(dims) + " coordinates)";
         Point3 p{0.0};
+        text.dims = dims;
         for (int k = 0; k < dims; ++k)
-            p[k] = expectNumber(std::string(axes[k]) + " coordinate of " + which, k > 0 ? coordinates : "");
+            p[k] = expectNumber(std::string(axes[k]) + " coordinate of " + which, k > 0 ? coordinates : "",
+                                &text.coords[static_cast<std::size_t>(k)]);
         if (!in_.skip(Comments::None)) failAtEnd("the closing delimiter of " + which);
         const SourceLoc closeLoc = in_.loc();
         const char close = in_.peek();
@@ -454,7 +462,12 @@ private:
                     expectWhole("the number of control points of " + label, 0, 0xffffffffu, countLoc, nameHint);
                 const int dims = (obj.kind == ObjectKind::Bez2 || obj.kind == ObjectKind::Bsp2) ? 2 : 3;
                 obj.points.reserve(std::min<std::size_t>(total, 1u << 16));
-                for (std::size_t i = 0; i < total; ++i) obj.points.push_back(expectPoint(obj, label, i, total, dims));
+                obj.pointText.reserve(obj.points.capacity());
+                for (std::size_t i = 0; i < total; ++i) {
+                    PointSpan text;
+                    obj.points.push_back(expectPoint(obj, label, i, total, dims, text));
+                    obj.pointText.push_back(text);
+                }
                 checkPointCount(obj, label, total, countLoc);
                 break;
             }
@@ -488,7 +501,12 @@ private:
                     expectWhole("the number of control points of " + label, 0, 0xffffffffu, countLoc, nameHint);
                 const int dims = isPlanarCurve(obj.kind) ? 2 : 3;
                 obj.points.reserve(std::min<std::size_t>(total, 1u << 16));
-                for (std::size_t i = 0; i < total; ++i) obj.points.push_back(expectPoint(obj, label, i, total, dims));
+                obj.pointText.reserve(obj.points.capacity());
+                for (std::size_t i = 0; i < total; ++i) {
+                    PointSpan text;
+                    obj.points.push_back(expectPoint(obj, label, i, total, dims, text));
+                    obj.pointText.push_back(text);
+                }
                 checkSweptPointCount(obj, label, total, countLoc);
                 break;
             }

@@ -1,6 +1,7 @@
 // The scene of an SWP model: named curves and surfaces in file order.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -87,6 +88,19 @@ enum class FrameMode {
 /// Kinds with a DEGREE field: bezier, bspline, nurbs.
 [[nodiscard]] bool hasDegree(ObjectKind kind) noexcept;
 
+/// A run of bytes of a model's text: [offset, offset + length).
+struct TextSpan {
+    std::size_t offset = 0;
+    std::size_t length = 0;
+};
+
+/// Where the coordinates of one control point are written in the text:
+/// x, y and, for the 3D kinds, z (dims says how many are used).
+struct PointSpan {
+    std::array<TextSpan, 3> coords{};
+    int dims = 2;
+};
+
 /// A reference from a surface to a curve defined earlier.
 struct NameRef {
     std::string name;
@@ -104,9 +118,12 @@ struct SwpObject {
     std::uint32_t steps = 0;     ///< curves except circ: per piece; circ: per turn; srev: rings
     std::uint32_t degree = 3;    ///< bezier, bspline, nurbs
     std::vector<Point3> points;  ///< control points (z = 0 for 2D kinds); hermite: point, tangent, point, ...
-    double radius = 0.0;         ///< circ
-    NameRef profile;             ///< srev, gcyl
-    NameRef sweep;               ///< gcyl
+    /// Where each control point's numbers stand in the parsed text (one per
+    /// point); empty for models not read from text.
+    std::vector<PointSpan> pointText;
+    double radius = 0.0;  ///< circ
+    NameRef profile;      ///< srev, gcyl
+    NameRef sweep;        ///< gcyl
     // Options (key=value after the fields; docs/swp-format.md).
     std::optional<FrameMode> frames;               ///< curves, gcyl
     std::optional<Vec3> up;                        ///< curves, gcyl: direction of the first normal
