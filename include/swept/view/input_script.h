@@ -1,0 +1,100 @@
+// Input for the viewer as data: the keys it knows, the events a window or a
+// script produces, and the script format (`swept view --script FILE`).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "swept/scene/swp_model.h"
+
+namespace swept {
+
+/// The viewer's key commands (docs/viewer.md lists the keys).
+enum class ViewerKey {
+    Curves,          ///< c: curves and their frames on / off
+    Controls,        ///< p: control points and polygons on / off
+    SurfaceMode,     ///< s: surfaces none -> smooth -> wireframe + normals
+    ResetView,       ///< space: the starting view of the whole model
+    FrameSelection,  ///< f: frame the selected object (all when none)
+    FrameAll,        ///< z: frame the whole model, keeping the angles
+    Grid,            ///< g: grid and axes on / off
+    Wireframe,       ///< w: wireframe on / off
+    Normals,         ///< n: vertex normals on / off
+    DeCasteljau,     ///< d: de Casteljau construction of the selected piece on / off
+    Play,            ///< t: play / pause the construction's t
+    Screenshot,      ///< o or F12: write a PNG
+    Undo,            ///< ctrl+z
+    Redo,            ///< ctrl+y or ctrl+shift+z
+    Save,            ///< ctrl+s
+};
+
+/// The key of a name as scripts write it ("c", "space", "f12", "ctrl+z");
+/// nullopt for a name the viewer does not know.
+[[nodiscard]] std::optional<ViewerKey> keyOfName(std::string_view name) noexcept;
+
+/// The names keyOfName accepts, for messages: "c, p, s, space, ...".
+[[nodiscard]] std::string keyNames();
+
+enum class PointerButton { Left, Right, Middle };
+
+/// One input event, from the window or a script, in the terms the viewer
+/// reacts to. Pixels count from the top left of the window.
+struct InputEvent {
+    enum class Type {
+        PointerDown,  ///< button pressed at (x, y); `shift` held
+        PointerMove,  ///< pointer now at (x, y)
+        PointerUp,    ///< button released at (x, y)
+        Scroll,       ///< wheel by `amount` notches (positive: away from the user, zooms in)
+        Key,          ///< key command
+        Orbit,        ///< turn the camera by (x, y) degrees of azimuth and elevation
+        Pan,          ///< move the view by (x, y) pixels
+        Zoom,         ///< divide the camera distance by `amount`
+        Pick,         ///< select the control point nearest (x, y)
+        Screenshot,   ///< write a PNG to `path`
+        Frames,       ///< draw `count` frames before the next event
+        Quit,
+    };
+    Type type = Type::Frames;
+    double x = 0.0;
+    double y = 0.0;
+    double amount = 0.0;
+    PointerButton button = PointerButton::Left;
+    bool shift = false;
+    ViewerKey key = ViewerKey::Curves;
+    std::string path;
+    int count = 1;
+    int line = 0;  ///< script line, 0 for window events
+};
+
+/// Default number of motion events of a script's drag.
+inline constexpr int kDefaultDragSteps = 10;
+
+/// What parseInputScript found: the events in order, or errors at
+/// file:line:column.
+struct InputScript {
+    std::vector<InputEvent> events;
+    std::vector<Diagnostic> errors;
+};
+
+/// Parses a script: one command per line, '#' starts a comment, blank lines
+/// are skipped.
+///
+///   orbit DX DY              turn by DX degrees of azimuth, DY of elevation
+///   pan DX DY                move the view by DX, DY pixels
+///   zoom F                   divide the distance by F (> 0)
+///   key NAME                 a key command (keyOfName)
+///   pick X Y                 select the control point nearest pixel (X, Y)
+///   drag X0 Y0 X1 Y1 [STEPS] press the left button at (X0, Y0), move to
+///                            (X1, Y1) in STEPS equal steps (default 10), release
+///   undo | redo | save       as ctrl+z, ctrl+y, ctrl+s
+///   screenshot PATH          write a PNG of the view
+///   frames N                 draw N frames (N >= 1)
+///   quit                     stop (the script's end also stops)
+///
+/// A drag becomes PointerDown, STEPS PointerMove and PointerUp events.
+/// Every error names its line and column.
+[[nodiscard]] InputScript parseInputScript(std::string_view text, std::string_view fileName);
+
+}  // namespace swept
