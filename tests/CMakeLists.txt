@@ -17,7 +17,10 @@ target_compile_definitions(swept_test_support PUBLIC
 add_dependencies(swept_test_support swept)
 
 # One test program per folder of tests/, made of every .cpp in it.
-foreach(area math curve sampling frame surface mesh scene io view conformance cli)
+foreach(area math curve sampling frame surface mesh scene io view conformance cli render)
+  if(area STREQUAL "render" AND NOT TARGET swept_render)
+    continue()  # built without the renderer
+  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(sources)
     add_executable(test_${area} ${sources})
@@ -27,6 +30,10 @@ foreach(area math curve sampling frame surface mesh scene io view conformance cl
 endforeach()
 if(TARGET test_view)
   target_link_libraries(test_view PRIVATE swept_view)
+endif()
+if(TARGET test_render)
+  # Golden images: tests/golden/render/*.png; SWEPT_UPDATE_GOLDEN=1 rewrites them.
+  target_link_libraries(test_render PRIVATE swept_render)
 endif()
 
 # The examples: the library example runs, and every example model checks clean.

@@ -390,9 +390,8 @@ void Renderer::draw(const RenderView& view, const RenderStyle& style) const {
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
+    glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    glDisable(GL_CULL_FACE);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_STENCIL_TEST);
     glEnable(GL_BLEND);
@@ -406,15 +405,27 @@ void Renderer::draw(const RenderView& view, const RenderStyle& style) const {
     const glm::vec3 light = glm::normalize(style.lightDirection);
     glUniform3fv(r.light, 1, glm::value_ptr(light));
     glUniform1f(r.ambient, style.ambient);
+    // Front faces first, then back faces pushed back further: where the two
+    // meet at a closed surface's silhouette (equal depth, up to rounding) the
+    // front face wins, so the back colour shows only where a back face is
+    // really in view.
     glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.0f, 1.0f);
-    for (const MeshSlot& m : r.meshes) {
-        if (!m.filled || m.indexCount == 0) continue;
-        glUniform4fv(r.front, 1, glm::value_ptr(m.front));
-        glUniform4fv(r.back, 1, glm::value_ptr(m.back));
-        glBindVertexArray(m.vao.name);
-        glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
+    glEnable(GL_CULL_FACE);
+    for (const GLenum culled : {GLenum(GL_BACK), GLenum(GL_FRONT)}) {
+        glCullFace(culled);
+        if (culled == GL_BACK)
+            glPolygonOffset(1.0f, 1.0f);
+        else
+            glPolygonOffset(2.0f, 8.0f);
+        for (const MeshSlot& m : r.meshes) {
+            if (!m.filled || m.indexCount == 0) continue;
+            glUniform4fv(r.front, 1, glm::value_ptr(m.front));
+            glUniform4fv(r.back, 1, glm::value_ptr(m.back));
+            glBindVertexArray(m.vao.name);
+            glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
+        }
     }
+    glDisable(GL_CULL_FACE);
     glDisable(GL_POLYGON_OFFSET_FILL);
 
     // Wireframes: the same vertex arrays as edges, in one colour (attribute 1
