@@ -80,6 +80,35 @@ if(TARGET swept_render)
   target_compile_definitions(swept PRIVATE SWEPT_HAVE_RENDER=1)
 endif()
 
+# The viewer (`swept view`): GLFW and Dear ImGui over swept_render. Dear
+# ImGui's GLFW and OpenGL 3 backends ship as sources; they are compiled here
+# with their own warnings relaxed, loading GL through libepoxy.
+option(SWEPT_BUILD_VIEWER "Build the interactive viewer (needs GLFW and Dear ImGui)" ON)
+set(SWEPT_HAVE_VIEWER OFF)
+if(SWEPT_BUILD_VIEWER AND TARGET swept_render)
+  pkg_check_modules(GLFW3 IMPORTED_TARGET glfw3)
+  pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+  find_path(IMGUI_BACKEND_SOURCES imgui_impl_glfw.cpp
+    PATHS /usr/share/doc/libimgui-dev/examples/backends ${IMGUI_BACKENDS_DIR} NO_DEFAULT_PATH)
+  find_path(IMGUI_BACKEND_HEADERS imgui_impl_glfw.h PATH_SUFFIXES imgui/backends)
+  if(GLFW3_FOUND AND IMGUI_FOUND AND IMGUI_BACKEND_SOURCES AND IMGUI_BACKEND_HEADERS)
+    add_library(swept_imgui_backends STATIC
+      ${IMGUI_BACKEND_SOURCES}/imgui_impl_glfw.cpp ${IMGUI_BACKEND_SOURCES}/imgui_impl_opengl3.cpp)
+    target_link_libraries(swept_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW3 PkgConfig::EPOXY)
+    target_include_directories(swept_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS} ${IMGUI_BACKEND_HEADERS})
+    target_compile_definitions(swept_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+    target_compile_options(swept_imgui_backends PRIVATE -w -include epoxy/gl.h)
+    target_sources(swept PRIVATE apps/swept/viewer/viewer.cpp)
+    target_link_libraries(swept PRIVATE swept_imgui_backends)
+    set(SWEPT_HAVE_VIEWER ON)
+  else()
+    message(STATUS "swept view not built: GLFW, Dear ImGui or its backend sources not found")
+  endif()
+endif()
+if(NOT SWEPT_HAVE_VIEWER)
+  target_sources(swept PRIVATE apps/swept/viewer/viewer_unavailable.cpp)
+endif()
+
 # The library example shown in README.md.
 add_executable(swept-example-tube examples/tube.cpp)
 target_link_libraries(swept-example-tube PRIVATE swept_io)

@@ -36,6 +36,13 @@ if(TARGET test_render)
   target_link_libraries(test_render PRIVATE swept_render)
 endif()
 
+# The viewer end to end under a virtual X server (xvfb-run); label viewer.
+if(SWEPT_HAVE_VIEWER)
+  add_executable(test_viewer viewer/viewer_smoke_test.cpp)
+  target_link_libraries(test_viewer PRIVATE swept_test_support swept_render GTest::gtest_main)
+  gtest_discover_tests(test_viewer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer TIMEOUT 300)
+endif()
+
 # The examples: the library example runs, and every example model checks clean.
 add_test(NAME Examples.LibraryTube COMMAND swept-example-tube)
 set_tests_properties(Examples.LibraryTube PROPERTIES LABELS examples)

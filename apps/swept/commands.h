@@ -50,6 +50,13 @@ struct RenderArgs {
     std::string show;               ///< layers, comma-separated; "" for the default layers
 };
 
+/// `swept view`: the interactive viewer and curve editor.
+struct ViewArgs {
+    std::string model;              ///< SWP file, edited in place
+    std::string script;             ///< input script to replay ("" for none)
+    std::string size = "1280x800";  ///< window size, WIDTHxHEIGHT
+};
+
 /// The view `swept render` and `swept demo` use when none is given.
 inline constexpr double kDefaultAzimuthDeg = 30.0;
 inline constexpr double kDefaultElevationDeg = 20.0;
@@ -61,6 +68,10 @@ int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err);
 /// Renders without a display (EGL); kBadInput when no GL context can be had
 /// or the program was built without the renderer.
 int runRender(const RenderArgs& args, std::ostream& out, std::ostream& err);
+/// Opens the viewer's window (needs a display); kBadInput when there is no
+/// display or GL 3.3 context, when a scripted save or screenshot fails, or
+/// when the program was built without the viewer.
+int runView(const ViewArgs& args, std::ostream& out, std::ostream& err);
 
 /// "1280x960" (each side 1..16384); nullopt if malformed.
 std::optional<std::pair<int, int>> parseImageSize(const std::string& text);

@@ -97,6 +97,13 @@ int main(int argc, char** argv) {
     demoCmd->add_flag("-q,--quiet", demo.quiet, "print only problems");
     demoCmd->add_flag("!--no-png", demo.picture, "do not render swept-demo.png");
 
+    ViewArgs view;
+    CLI::App* viewCmd =
+        app.add_subcommand("view", "open a model in the interactive viewer; drag control points, save with Ctrl+S");
+    viewCmd->add_option("MODEL", view.model, "SWP model file (reloaded when it changes on disk)")->required();
+    viewCmd->add_option("--script", view.script, "replay input events from this file, then quit (docs/viewer.md)");
+    viewCmd->add_option("--size", view.size, "window size in pixels, WIDTHxHEIGHT")->default_str("1280x800");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -111,5 +118,6 @@ int main(int argc, char** argv) {
     if (*renderCmd)
         return applyMaxMemory(renderMemory, render.model) ? runRender(render, std::cout, std::cerr) : kBadUsage;
     if (*demoCmd) return runDemo(demo, std::cout, std::cerr);
+    if (*viewCmd) return runView(view, std::cout, std::cerr);
     return kBadUsage;
 }
