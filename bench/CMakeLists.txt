@@ -4,6 +4,8 @@
 #                 the library and printed as the peer harness's RESULT/CHECK lines
 #   swept-bench   Google Benchmark microbenchmarks of the same operations at
 #                 small sizes
+#   swept-render-bench  headless rendering: a wineglass edit frame, and
+#                 meshes of up to 10 million triangles
 #
 # Both are built with the project's flags (Release: -O3, no -march), so that
 # what users run works on any x86-64. SWEPT_BENCH_X86_64_V2 adds a copy of
@@ -23,6 +25,23 @@ target_compile_definitions(swept-peers PRIVATE SWEPT_BENCH_DEFAULT_DATA="${SWEPT
 
 add_executable(swept-bench bench_core.cpp)
 target_link_libraries(swept-bench PRIVATE swept_io benchmark::benchmark)
+
+# swept-render-bench: headless rendering (see render_bench.cpp), when the
+# renderer is built.
+if(TARGET swept_render)
+  get_filename_component(SWEPT_BENCH_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference/mit6837" ABSOLUTE)
+  pkg_check_modules(EPOXY_BENCH IMPORTED_TARGET epoxy)
+  add_executable(swept-render-bench render_bench.cpp)
+  target_link_libraries(swept-render-bench PRIVATE swept_render PkgConfig::EPOXY_BENCH benchmark::benchmark)
+  target_compile_definitions(swept-render-bench PRIVATE SWEPT_BENCH_REFERENCE_DIR="${SWEPT_BENCH_REFERENCE_DIR}")
+endif()
+
+# swept-view-bench: the viewer's drag step (see view_bench.cpp).
+if(TARGET swept_render)
+  pkg_check_modules(EPOXY_VIEW_BENCH IMPORTED_TARGET epoxy)
+  add_executable(swept-view-bench view_bench.cpp)
+  target_link_libraries(swept-view-bench PRIVATE swept_render PkgConfig::EPOXY_VIEW_BENCH benchmark::benchmark)
+endif()
 
 option(SWEPT_BENCH_X86_64_V2
   "Also build swept-peers-x86-64-v2: swept-peers with its own copy of the library compiled with -march=x86-64-v2 (the peers' target; bench only)"

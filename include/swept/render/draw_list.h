@@ -33,7 +33,7 @@ struct DrawMesh {
     Rgba back{0.86f, 0.30f, 0.18f, 1.0f};   ///< faces seen from behind: a wrongly oriented face shows
     bool filled = true;                     ///< draw the shaded faces
     bool wireframe = false;                 ///< draw the triangle edges over them
-    Rgba wire{0.08f, 0.08f, 0.10f, 1.0f};
+    Rgba wire{0.06f, 0.06f, 0.08f, 0.45f};  ///< blended over the faces
 };
 
 /// Straight line pieces with a colour per vertex, drawn one pixel wide.
