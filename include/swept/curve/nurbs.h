@@ -1,0 +1,104 @@
+// Non-uniform rational B-splines (NURBS): B-splines in homogeneous coordinates.
+//
+// A NURBS curve of degree p is the projection of the B-spline
+// C^w(u) = sum_i N_{i,p}(u) P^w_i with homogeneous control points
+// P^w_i = (w_i x_i, w_i y_i, w_i z_i, w_i) (Piegl & Tiller, The NURBS Book,
+// 2nd ed., §4.2). Knot insertion, Bézier decomposition and degree elevation
+// are linear in the control points, so they act on P^w exactly as on a
+// B-spline, and the weights travel with the points.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "swept/curve/bspline.h"
+#include "swept/curve/piecewise_cubic.h"
+#include "swept/math/vec.h"
+
+namespace swept {
+
+/// A homogeneous point (w x, w y, w z, w).
+using HomogeneousPoint = glm::dvec4;
+
+/// NURBS curve
+///   C(u) = sum_i N_{i,p}(u) w_i P_i / sum_i N_{i,p}(u) w_i
+/// with n + 1 control points, n + 1 weights w_i > 0, degree p and the knot
+/// vector U of a B-spline (n + p + 2 knots, domain [U[p], U[m-p]]).
+struct Nurbs {
+    int degree = 3;
+    std::vector<double> knots;
+    std::vector<Point3> points;
+    std::vector<double> weights;
+
+    [[nodiscard]] Interval domain() const noexcept;
+};
+
+/// Why a NURBS curve is invalid: the B-spline reasons (see BSplineError and
+/// validateKnots), then the weights.
+enum class NurbsError {
+    None,
+    BadDegree,            ///< p < 1 or p > kMaxBSplineDegree
+    TooFewPoints,         ///< fewer than p + 1 control points
+    WrongKnotCount,       ///< knots.size() != points.size() + p + 1
+    DecreasingKnots,      ///< U[i] > U[i+1] somewhere, or a non-finite knot
+    MultiplicityTooHigh,  ///< a knot repeated more than p + 1 times
+    EmptyDomain,          ///< U[p] == U[m-p]
+    WrongWeightCount,     ///< weights.size() != points.size()
+    BadWeight,            ///< a weight that is not finite and > 0
+};
+
+/// Checks degree, counts, knots (validateKnots) and weights.
+[[nodiscard]] NurbsError validate(const Nurbs& curve) noexcept;
+
+/// The B-spline as a NURBS curve with unit weights (the same curve).
+[[nodiscard]] Nurbs toNurbs(const BSpline& curve);
+
+/// C^w(u) = sum_i N_{i,p}(u) P^w_i, the point in homogeneous coordinates
+/// (The NURBS Book, A4.1, before the division); u clamped to the domain.
+[[nodiscard]] HomogeneousPoint evalHomogeneous(const Nurbs& curve, double u) noexcept;
+
+/// C^(k)(u) for k = 0..d (d >= 0) from the derivatives A^(k) of the weighted
+/// points and w^(k) of the weights (The NURBS Book, eq. 4.8 and A4.2):
+///   C^(k) = (A^(k) - sum_{i=1}^{k} C(k,i) w^(i) C^(k-i)) / w.
+/// u is clamped to the domain; at an interior knot, the right-hand span.
+[[nodiscard]] std::vector<Vec3> derivativesAt(const Nurbs& curve, double u, int d);
+
+/// C(u), C'(u), C''(u) by the same formula without allocation; exact end
+/// points at clamped ends.
+[[nodiscard]] PointDerivatives evalWithDerivatives(const Nurbs& curve, double u) noexcept;
+
+/// The curve with knot u inserted r times (A5.1 on the homogeneous points;
+/// the new weights are the fourth coordinates). nullopt in the cases of
+/// insertKnot(BSpline).
+[[nodiscard]] std::optional<Nurbs> insertKnot(const Nurbs& curve, double u, int r);
+
+/// A rational Bézier segment of degree cp.size() - 1 <= kMaxBSplineDegree on t in [0, 1]:
+///   B(t) = sum_i B_{i,n}(t) w_i P_i / sum_i B_{i,n}(t) w_i.
+struct RationalBezier {
+    std::vector<Point3> cp;
+    std::vector<double> weights;  ///< one per control point
+
+    /// B(t) by de Casteljau's algorithm on the homogeneous points.
+    [[nodiscard]] Point3 eval(double t) const noexcept;
+};
+
+/// The rational Bézier pieces of every non-empty span of the domain, in
+/// order, weights included (A5.6 on the homogeneous points); piece j is the
+/// curve on [b_j, b_{j+1}] of domainBreakpoints(p, U).
+[[nodiscard]] std::vector<RationalBezier> decomposeToBezier(const Nurbs& curve);
+
+/// The same curve at degree p + t (elevateDegree on the homogeneous points):
+/// clamped to the domain, each distinct knot's multiplicity raised by t.
+/// nullopt if t < 0 or p + t > kMaxBSplineDegree; t = 0 returns the curve.
+[[nodiscard]] std::optional<Nurbs> elevateDegree(const Nurbs& curve, int t);
+
+/// The generic curve protocol: the domain, C(u), C'(u) and C''(u) exactly,
+/// u clamped to the domain. The curve must be valid.
+[[nodiscard]] Interval domainOf(const Nurbs& curve) noexcept;
+[[nodiscard]] Point3 evalAt(const Nurbs& curve, double u) noexcept;
+[[nodiscard]] Vec3 derivativeAt(const Nurbs& curve, double u) noexcept;
+[[nodiscard]] Vec3 secondDerivativeAt(const Nurbs& curve, double u) noexcept;
+
+}  // namespace swept
