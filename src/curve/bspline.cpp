@@ -177,8 +177,9 @@ BSpline clampToDomain(const BSpline& c) {
     const double tol = knotTolerance(knotsOf(out));
     std::size_t lastLo = 0, firstHi = 0;
     for (const KnotRun& r : runs) {
-        if (std::abs(r.value - d.lo) <= tol) lastLo = r.first + r.multiplicity - 1;
-        if (std::abs(r.value - d.hi) <= tol) firstHi = r.first;
+        const std::size_t last = r.first + r.multiplicity - 1;
+        if (d.lo >= out.knots[r.first] - tol && d.lo <= out.knots[last] + tol) lastLo = last;
+        if (d.hi >= out.knots[r.first] - tol && d.hi <= out.knots[last] + tol) firstHi = r.first;
     }
     // The first span [lo, ..) is span lastLo, whose control points start at
     // lastLo - p; the last span is firstHi - 1, whose points end there.
@@ -357,12 +358,14 @@ std::optional<BSpline> insertKnot(const BSpline& c, double u, int r) {
     // The span k with U[k] <= u < U[k+1] and the multiplicity s of u; a u
     // within the tolerance of a knot becomes that knot.
     std::size_t s = 0, k = 0;
-    for (const KnotRun& run : knotRuns(knotsOf(c)))
-        if (std::abs(run.value - u) <= tol) {
+    for (const KnotRun& run : knotRuns(knotsOf(c))) {
+        const std::size_t last = run.first + run.multiplicity - 1;
+        if (u >= U[run.first] - tol && u <= U[last] + tol) {
             u = run.value;
             s = run.multiplicity;
-            k = run.first + s - 1;
+            k = last;
         }
+    }
     if (s == 0) k = static_cast<std::size_t>(std::upper_bound(U.begin(), U.end(), u) - U.begin()) - 1;
     const std::size_t rr = static_cast<std::size_t>(r);
     if (s + rr > p) return std::nullopt;

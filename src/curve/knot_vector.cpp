@@ -1,7 +1,6 @@
 #include "swept/curve/knot_vector.h"
 
 #include <cassert>
-#include <cmath>
 
 namespace swept {
 
@@ -24,22 +23,35 @@ std::vector<KnotRun> knotRuns(Span<const double> U) {
 }
 
 std::size_t knotMultiplicity(Span<const double> U, double u) noexcept {
+    // The run whose knots, widened by the tolerance, hold u (consecutive
+    // knots within the tolerance chain into one run, as in knotRuns).
     const double tol = knotTolerance(U);
-    std::size_t s = 0;
-    for (const double k : U)
-        if (std::abs(k - u) <= tol) ++s;
-    return s;
+    std::size_t i = 0;
+    while (i < U.size()) {
+        std::size_t j = i;
+        while (j + 1 < U.size() && U[j + 1] - U[j] <= tol) ++j;
+        if (u >= U[i] - tol && u <= U[j] + tol) return j - i + 1;
+        i = j + 1;
+    }
+    return 0;
 }
 
 std::vector<double> domainBreakpoints(int p, Span<const double> U) {
     const std::size_t pp = static_cast<std::size_t>(p);
     assert(U.size() >= 2 * pp + 2);
-    const double tol = knotTolerance(U);
-    const double lo = U[pp], hi = U[U.size() - 1 - pp];
-    std::vector<double> breaks = {lo};
-    for (std::size_t i = pp + 1; i + pp < U.size(); ++i)
-        if (U[i] - breaks.back() > tol && hi - U[i] > tol) breaks.push_back(U[i]);
-    if (hi - lo > tol) breaks.push_back(hi);
+    const std::size_t hiIndex = U.size() - 1 - pp;
+    std::vector<double> breaks;
+    for (const KnotRun& run : knotRuns(U)) {
+        const std::size_t last = run.first + run.multiplicity - 1;
+        if (last < pp || run.first > hiIndex) continue;  // outside the domain
+        if (run.first <= pp) {
+            breaks.push_back(U[pp]);
+        } else if (last >= hiIndex) {
+            breaks.push_back(U[hiIndex]);
+        } else {
+            breaks.push_back(run.value);
+        }
+    }
     return breaks;
 }
 

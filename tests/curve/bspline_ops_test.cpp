@@ -139,6 +139,14 @@ TEST(KnotVector, ToleranceIsRelativeToTheRange) {
         EXPECT_EQ(validateKnots(1, W, 2), BSplineError::EmptyDomain) << "scale " << scale;
     }
 
+    // Knots 0.8 tolerances apart chain into one run, and every member of it
+    // reports the run's multiplicity.
+    const std::vector<double> chain = {0, 0, 0, 0.5, 0.5 + 0.8e-12, 0.5 + 1.6e-12, 1, 1, 1};
+    EXPECT_EQ(knotRuns(chain).size(), 3u);
+    EXPECT_EQ(knotMultiplicity(chain, chain[3]), 3u);
+    EXPECT_EQ(knotMultiplicity(chain, chain[5]), 3u);
+    EXPECT_EQ(domainBreakpoints(2, chain), (std::vector<double>{0, 0.5, 1}));
+
     // Random curves scaled by 1e-9 and 1e9: the same validity, runs, values,
     // derivatives (times lambda^k), and the same knot insertions.
     Rng rng(511);

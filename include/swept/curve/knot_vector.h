@@ -37,12 +37,15 @@ struct KnotRun {
 /// whose difference is at most knotTolerance(U) join one run.
 [[nodiscard]] std::vector<KnotRun> knotRuns(Span<const double> U);
 
-/// Number of knots of U within knotTolerance(U) of u (0 if u is not a knot).
+/// The multiplicity of u in U: the size of the run of equal knots (as
+/// knotRuns forms them) that lies within knotTolerance(U) of u; 0 if u is
+/// not a knot.
 [[nodiscard]] std::size_t knotMultiplicity(Span<const double> U, double u) noexcept;
 
 /// The distinct knot values of a degree-p curve's domain [U_p, U_{m-p}], both
-/// ends included: the breakpoints between its polynomial pieces, so there are
-/// one more of them than non-empty spans.
+/// ends included (exactly U_p and U_{m-p}; inside, the first knot of each
+/// run): the breakpoints between its polynomial pieces, one more of them than
+/// non-empty spans.
 [[nodiscard]] std::vector<double> domainBreakpoints(int p, Span<const double> U);
 
 /// Clamped uniform knots for `count` >= p + 1 control points of degree p >= 1:
