@@ -60,15 +60,22 @@ Nurbs randomCurve(Rng& rng, bool rational) {
 BSpline polynomialPart(const Nurbs& c) { return {c.degree, c.knots, c.points}; }
 
 /// The curve as a SISL curve (kind 1 with 3 coordinates, or kind 2 with
-/// homogeneous ones); the arrays are copied (icopy = 1).
+/// homogeneous ones); the arrays are copied (icopy = 1). newCurve drops the
+/// leading control points whose basis functions vanish on the whole domain
+/// (U[p+1+j] == U[p]) by an overlapping memcpy on its input, which the
+/// sanitizers reject; they are dropped here first (the curve on its domain
+/// is the same).
 SISLCurve* toSisl(const Nurbs& c, bool rational) {
-    std::vector<double> knots = c.knots, coef;
-    for (std::size_t i = 0; i < c.points.size(); ++i) {
+    const std::size_t p = static_cast<std::size_t>(c.degree), count = c.points.size();
+    std::size_t skip = 0;
+    while (skip < count && c.knots[p + 1 + skip] == c.knots[p]) ++skip;
+    std::vector<double> knots(c.knots.begin() + static_cast<std::ptrdiff_t>(skip), c.knots.end()), coef;
+    for (std::size_t i = skip; i < count; ++i) {
         const double w = rational ? c.weights[i] : 1.0;
         coef.insert(coef.end(), {w * c.points[i].x, w * c.points[i].y, w * c.points[i].z});
         if (rational) coef.push_back(w);
     }
-    return newCurve(static_cast<int>(c.points.size()), c.degree + 1, knots.data(), coef.data(), rational ? 2 : 1, 3, 1);
+    return newCurve(static_cast<int>(count - skip), c.degree + 1, knots.data(), coef.data(), rational ? 2 : 1, 3, 1);
 }
 
 /// Position, first and second derivative from SISL; from the left (s1227)
