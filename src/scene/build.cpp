@@ -5,10 +5,18 @@
 #include <cmath>
 #include <cstdio>
 
+#include "swept/curve/bspline.h"
+#include "swept/curve/catmull_rom.h"
+#include "swept/curve/hermite.h"
+#include "swept/curve/knot_vector.h"
+#include "swept/curve/natural_spline.h"
+#include "swept/curve/nurbs.h"
 #include "swept/curve/piecewise_cubic.h"
 #include "swept/frame/course_frames.h"
 #include "swept/frame/frenet.h"
 #include "swept/frame/rotation_minimizing.h"
+#include "swept/math/saturating.h"
+#include "swept/sampling/chain_sampling.h"
 #include "swept/sampling/uniform_sampling.h"
 #include "swept/surface/revolve.h"
 #include "swept/surface/sweep.h"
@@ -22,33 +30,174 @@ FrameMode frameModeFor(const SwpModel& model, std::size_t curve, const SwpObject
     return options.convention == Convention::Mit6837 ? FrameMode::Mit : FrameMode::Rmf;
 }
 
-std::vector<CurveSample> sampleObject(const SwpObject& o) {
+namespace {
+
+bool isCatmull(ObjectKind k) { return k == ObjectKind::Catmull2 || k == ObjectKind::Catmull3; }
+bool isInterp(ObjectKind k) { return k == ObjectKind::Interp2 || k == ObjectKind::Interp3; }
+bool isHermite(ObjectKind k) { return k == ObjectKind::Hermite2 || k == ObjectKind::Hermite3; }
+bool isBezierN(ObjectKind k) { return k == ObjectKind::Bezier2 || k == ObjectKind::Bezier3; }
+bool isNurbs(ObjectKind k) { return k == ObjectKind::Nurbs2 || k == ObjectKind::Nurbs3; }
+bool isBSpline(ObjectKind k) { return k == ObjectKind::BSpline2 || k == ObjectKind::BSpline3 || isNurbs(k); }
+
+CatmullRomParam catmullParamOf(SplineParam p) {
+    switch (p) {
+        case SplineParam::Uniform:
+            return CatmullRomParam::Uniform;
+        case SplineParam::Chordal:
+            return CatmullRomParam::Chordal;
+        case SplineParam::Centripetal:
+            break;
+    }
+    return CatmullRomParam::Centripetal;
+}
+
+/// The B-spline or NURBS of a bspline/nurbs object. Clamped and uniform
+/// knots are spaced one unit apart, so each non-empty span has unit
+/// parameter length like a course piece.
+Nurbs nurbsOfObject(const SwpObject& o) {
+    const int p = static_cast<int>(o.degree);
+    Nurbs curve;
+    curve.degree = p;
+    switch (o.knotMode) {
+        case KnotMode::Clamped: {
+            curve.points = o.points;
+            curve.knots = clampedUniformKnots(o.points.size(), p);
+            const double spans = static_cast<double>(o.points.size()) - p;
+            for (double& u : curve.knots) u *= spans;
+            break;
+        }
+        case KnotMode::Uniform:
+            curve.points = o.points;
+            curve.knots = uniformKnots(o.points.size(), p);
+            break;
+        case KnotMode::Closed: {
+            const std::optional<BSpline> loop = periodicBSpline(o.points, p);
+            assert(loop);
+            curve.points = loop->points;
+            curve.knots = loop->knots;
+            break;
+        }
+        case KnotMode::Explicit:
+            curve.points = o.points;
+            curve.knots = o.knots;
+            break;
+    }
+    if (!o.weights.empty()) {
+        curve.weights = o.weights;
+        if (o.knotMode == KnotMode::Closed)  // the wrapped points keep their weights
+            for (std::size_t i = o.weights.size(); i < curve.points.size(); ++i)
+                curve.weights.push_back(o.weights[i % o.weights.size()]);
+    } else {
+        curve.weights.assign(curve.points.size(), 1.0);
+    }
+    return curve;
+}
+
+/// The cubic pieces of a hermite, catmull or interp object.
+PiecewiseCubic cubicOfObject(const SwpObject& o) {
+    std::optional<PiecewiseCubic> curve;
+    if (isHermite(o.kind)) {
+        std::vector<Point3> points;
+        std::vector<Vec3> tangents;
+        for (std::size_t i = 0; i + 1 < o.points.size(); i += 2) {
+            points.push_back(o.points[i]);
+            tangents.push_back(o.points[i + 1]);
+        }
+        curve = hermiteSpline(points, tangents);
+    } else if (isCatmull(o.kind)) {
+        curve = catmullRomSpline(o.points, catmullParamOf(o.param), o.closed);
+    } else {
+        assert(isInterp(o.kind));
+        curve = o.closed ? periodicCubicSpline(o.points) : naturalCubicSpline(o.points);
+    }
+    assert(curve);
+    return std::move(*curve);
+}
+
+BezierChain circleChain(const SwpObject& o) {
+    // Four rational quadratic quarters, piece k on [k π/2, (k + 1) π/2]
+    // (u is close to, not exactly, the angle), in the direction of travel
+    // sampleCircle uses.
+    const double r = o.radius;
+    const double w = std::sqrt(0.5);
+    const Point3 c{o.center, 0.0};
+    const Point3 corner[4] = {{1, 1, 0}, {-1, 1, 0}, {-1, -1, 0}, {1, -1, 0}};
+    const Point3 axis[5] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {1, 0, 0}};
+    BezierChain chain;
+    for (int k = 0; k < 4; ++k) {
+        chain.pieces.push_back({{c + r * axis[k], c + r * corner[k], c + r * axis[k + 1]}, {1.0, w, 1.0}});
+        chain.breaks.push_back(k * M_PI / 2);
+    }
+    chain.breaks.push_back(2 * M_PI);
+    return chain;
+}
+
+}  // namespace
+
+BezierChain chainOfObject(const SwpObject& o) {
     switch (o.kind) {
         case ObjectKind::Bez2:
-        case ObjectKind::Bez3: {
-            const auto curve = piecewiseBezier(o.points);
-            assert(curve);
-            return sampleUniform(*curve, o.steps);
-        }
+        case ObjectKind::Bez3:
+            return chainOf(*piecewiseBezier(o.points));
         case ObjectKind::Bsp2:
-        case ObjectKind::Bsp3: {
-            const auto curve = uniformCubicBSpline(o.points);
-            assert(curve);
-            return sampleUniform(*curve, o.steps);
-        }
+        case ObjectKind::Bsp3:
+            return chainOf(*uniformCubicBSpline(o.points));
+        case ObjectKind::Circ:
+            return circleChain(o);
+        default:
+            break;
+    }
+    if (isBezierN(o.kind)) return bezierChainThrough(o.points, static_cast<int>(o.degree));
+    if (isBSpline(o.kind)) {
+        const Nurbs curve = nurbsOfObject(o);
+        const std::vector<RationalBezier> pieces = decomposeToBezier(curve);
+        BezierChain chain;
+        chain.breaks = domainBreakpoints(curve.degree, curve.knots);
+        const bool rational = isNurbs(o.kind) && !o.weights.empty();
+        for (const RationalBezier& b : pieces)
+            chain.pieces.push_back({b.cp, rational ? b.weights : std::vector<double>{}});
+        assert(chain.breaks.size() == chain.pieces.size() + 1);
+        return chain;
+    }
+    return chainOf(cubicOfObject(o));
+}
+
+std::optional<double> toleranceFor(const SwpObject& curve, const BuildOptions& options) noexcept {
+    if (options.tolerance) return options.tolerance;
+    return curve.tolerance;
+}
+
+std::vector<CurveSample> sampleObject(const SwpObject& o, const BuildOptions& options) {
+    assert(isCurve(o.kind));
+    const std::optional<double> tolerance = toleranceFor(o, options);
+    if (tolerance) {
+        if (o.kind == ObjectKind::Circ)
+            return sampleCircle(Circle{o.center, o.radius},
+                                static_cast<std::uint32_t>(std::min<std::uint64_t>(
+                                    circleStepsWithin(o.radius, *tolerance, o.steps), 0xffffffffu)));
+        const BezierChain chain = chainOfObject(o);
+        return sampleChainAt(chain, flattenParams(chain, o.steps, *tolerance));
+    }
+    switch (o.kind) {
+        case ObjectKind::Bez2:
+        case ObjectKind::Bez3:
+            return sampleUniform(*piecewiseBezier(o.points), o.steps);
+        case ObjectKind::Bsp2:
+        case ObjectKind::Bsp3:
+            return sampleUniform(*uniformCubicBSpline(o.points), o.steps);
         case ObjectKind::Circ:
             return sampleCircle(Circle{o.center, o.radius}, o.steps);
         default:
             break;
     }
-    assert(false && "not a curve");
-    return {};
+    if (isHermite(o.kind) || isCatmull(o.kind) || isInterp(o.kind)) return sampleUniform(cubicOfObject(o), o.steps);
+    return sampleChain(chainOfObject(o), o.steps);
 }
 
 SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOptions& options, const SwpObject* gcyl) {
     const SwpObject& o = model.objects[index];
     SampledCurve out;
-    out.samples = sampleObject(o);
+    out.samples = sampleObject(o, options);
     out.mode = frameModeFor(model, index, gcyl, options);
     const std::optional<Vec3> up = (gcyl && gcyl->up) ? gcyl->up : o.up;
     switch (out.mode) {
@@ -80,7 +229,7 @@ SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOp
 template <class Real>
 SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const BuildOptions& options) {
     const SwpObject& s = model.objects[index];
-    const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object]);
+    const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object], options);
     if (s.kind == ObjectKind::Srev) {
         RevolveParams p;
         p.steps = s.steps;
@@ -98,29 +247,39 @@ SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const B
 template SurfaceMesh<float> buildSurface<float>(const SwpModel&, std::size_t, const BuildOptions&);
 template SurfaceMesh<double> buildSurface<double>(const SwpModel&, std::size_t, const BuildOptions&);
 
-std::uint64_t sampleCountOf(const SwpObject& o) noexcept {
+std::uint64_t sampleCountOf(const SwpObject& o, const BuildOptions& options) {
+    const std::optional<double> tolerance = toleranceFor(o, options);
+    if (o.kind == ObjectKind::Circ)
+        return saturatingAdd(tolerance ? circleStepsWithin(o.radius, *tolerance, o.steps) : std::uint64_t(o.steps), 1);
+    if (tolerance) return saturatingAdd(flattenedSegmentBound(chainOfObject(o), o.steps, *tolerance), 1);
+    std::uint64_t pieces = 0;
+    const std::size_t n = o.points.size();
     switch (o.kind) {
         case ObjectKind::Bez2:
         case ObjectKind::Bez3:
-            return uniformSampleCount(o.points.size() < 4 ? 0 : (o.points.size() - 1) / 3, o.steps);
+            pieces = n < 4 ? 0 : (n - 1) / 3;
+            break;
         case ObjectKind::Bsp2:
         case ObjectKind::Bsp3:
-            return uniformSampleCount(o.points.size() < 4 ? 0 : o.points.size() - 3, o.steps);
-        case ObjectKind::Circ:
-            return std::uint64_t(o.steps) + 1;
+            pieces = n < 4 ? 0 : n - 3;
+            break;
         default:
-            return 0;
+            pieces = chainOfObject(o).pieceCount();
+            break;
     }
+    return saturatingAdd(saturatingMul(pieces, o.steps), 1);
 }
 
-std::uint64_t estimatedBytes(const SwpModel& model, std::size_t index) noexcept {
+std::uint64_t estimatedBytes(const SwpModel& model, std::size_t index, const BuildOptions& options) {
     constexpr std::uint64_t kPerSample = sizeof(CurveSample) + sizeof(Frame);
     const SwpObject& o = model.objects[index];
-    if (isCurve(o.kind)) return sampleCountOf(o) * kPerSample;
-    const std::uint64_t profile = sampleCountOf(model.objects[o.profile.object]);
-    if (o.kind == ObjectKind::Srev) return profile * kPerSample + revolveBytes(profile, o.steps, sizeof(float));
-    const std::uint64_t rings = sampleCountOf(model.objects[o.sweep.object]);
-    return (profile + rings) * kPerSample + sweepBytes(profile, rings, sizeof(float));
+    if (isCurve(o.kind)) return saturatingMul(sampleCountOf(o, options), kPerSample);
+    const std::uint64_t profile = sampleCountOf(model.objects[o.profile.object], options);
+    if (o.kind == ObjectKind::Srev)
+        return saturatingAdd(saturatingMul(profile, kPerSample), revolveBytes(profile, o.steps, sizeof(float)));
+    const std::uint64_t rings = sampleCountOf(model.objects[o.sweep.object], options);
+    return saturatingAdd(saturatingMul(saturatingAdd(profile, rings), kPerSample),
+                         sweepBytes(profile, rings, sizeof(float)));
 }
 
 std::string formatBytes(std::uint64_t bytes) {
@@ -138,12 +297,12 @@ std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::stri
     std::vector<Diagnostic> out;
     for (std::size_t i = 0; i < model.objects.size(); ++i) {
         const SwpObject& o = model.objects[i];
-        const std::uint64_t bytes = estimatedBytes(model, i);
+        const std::uint64_t bytes = estimatedBytes(model, i, options);
         // Meshes index vertices with 32 bits.
         std::uint64_t vertices = 0;
-        if (o.kind == ObjectKind::Srev) vertices = sampleCountOf(model.objects[o.profile.object]) * o.steps;
-        if (o.kind == ObjectKind::Gcyl)
-            vertices = sampleCountOf(model.objects[o.profile.object]) * sampleCountOf(model.objects[o.sweep.object]);
+        const auto count = [&](const NameRef& r) { return sampleCountOf(model.objects[r.object], options); };
+        if (o.kind == ObjectKind::Srev) vertices = saturatingMul(count(o.profile), o.steps);
+        if (o.kind == ObjectKind::Gcyl) vertices = saturatingMul(count(o.profile), count(o.sweep));
         const std::string label = labelOf(o);
         if (vertices > 0xffffffffull) {
             out.push_back({Diagnostic::Severity::Error, file, o.nameLoc,
@@ -168,7 +327,7 @@ std::vector<std::string> explainSurface(const SwpModel& model, std::size_t index
                           : "its profile collapses to a single point");
         return out;
     }
-    const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object]);
+    const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object], options);
     if (s.kind == ObjectKind::Srev) {
         bool negative = false, positive = false, onAxis = false;
         for (const CurveSample& c : profile) {
@@ -187,7 +346,7 @@ std::vector<std::string> explainSurface(const SwpModel& model, std::size_t index
         // Folding: the profile reaches past the sweep's radius of curvature.
         double reach = 0.0;
         for (const CurveSample& c : profile) reach = std::max(reach, std::hypot(c.position.x, c.position.y));
-        const std::vector<CurveSample> sweep = sampleObject(model.objects[s.sweep.object]);
+        const std::vector<CurveSample> sweep = sampleObject(model.objects[s.sweep.object], options);
         double kappa = 0.0;
         for (const CurveSample& c : sweep) {
             const double speed = glm::length(c.d1);

@@ -6,6 +6,7 @@
 
 #include "grid.h"
 #include "profile.h"
+#include "swept/math/saturating.h"
 #include "swept/math/turn.h"
 
 namespace swept {
@@ -36,11 +37,11 @@ AxisBasis basisOf(Axis axis) {
 }  // namespace
 
 std::uint64_t revolveBytes(std::uint64_t profileSamples, std::uint64_t steps, std::uint64_t realSize) {
-    const std::uint64_t v = profileSamples * steps;
-    const std::uint64_t corners = 6 * profileSamples * steps;
+    // In double, so that absurd counts saturate instead of wrapping around.
+    const double p = double(profileSamples), n = double(steps), r = double(realSize);
+    const double v = p * n;
     // positions + normals (up to two per point at creases) + uvs + three index arrays
-    return v * 3 * realSize * 3 + (profileSamples + 1) * (steps + 1) * 2 * realSize + corners * 4 * 3 +
-           profileSamples * 64;
+    return saturatingCount(v * 3 * r * 3 + (p + 1) * (n + 1) * 2 * r + 6 * v * 4 * 3 + p * 64);
 }
 
 template <class Real>

@@ -6,6 +6,7 @@
 
 #include "grid.h"
 #include "profile.h"
+#include "swept/math/saturating.h"
 
 namespace swept {
 
@@ -13,10 +14,10 @@ using detail::leftNormal;
 using detail::Profile;
 
 std::uint64_t sweepBytes(std::uint64_t profileSamples, std::uint64_t rings, std::uint64_t realSize) {
-    const std::uint64_t v = profileSamples * rings;
-    const std::uint64_t corners = 6 * profileSamples * rings;
-    return v * 3 * realSize * 3 + (profileSamples + 1) * (rings + 1) * 2 * realSize + corners * 4 * 3 + rings * 96 +
-           profileSamples * 64;
+    // In double, so that absurd counts saturate instead of wrapping around.
+    const double p = double(profileSamples), n = double(rings), r = double(realSize);
+    const double v = p * n;
+    return saturatingCount(v * 3 * r * 3 + (p + 1) * (n + 1) * 2 * r + 6 * v * 4 * 3 + n * 96 + p * 64);
 }
 
 namespace {

@@ -24,4 +24,22 @@ namespace swept {
 [[nodiscard]] std::vector<CurveSample> sampleChainAt(const BezierChain& chain,
                                                      const std::vector<std::vector<double>>& params);
 
+/// Local parameters (for sampleChainAt) whose polyline stays within `tol`
+/// of the chain, guaranteed: every piece is cut into `steps` equal parameter
+/// steps, and each step is flattened on its own (sampling/flatten.h: cubic
+/// pieces by Levien's method, other degrees and rational pieces by convex
+/// hull subdivision), so each stretch of polyline is within tol of its own
+/// stretch of curve. steps >= 1, tol > 0.
+[[nodiscard]] std::vector<std::vector<double>> flattenParams(const BezierChain& chain, std::uint32_t steps, double tol);
+
+/// A circle of radius r sampled in n equal steps strays at most
+/// |r| (1 - cos(π/n)) from its chords: the smallest n >= steps for which
+/// that is at most tol.
+[[nodiscard]] std::uint64_t circleStepsWithin(double radius, double tol, std::uint32_t steps) noexcept;
+
+/// An estimate, meant to be generous, of how many polyline segments
+/// flattenParams gives: per piece, the count uniform subdivision provably
+/// needs, n(n-1)/8 · max|Δ²b| / m² <= tol, doubled, plus steps.
+[[nodiscard]] std::uint64_t flattenedSegmentBound(const BezierChain& chain, std::uint32_t steps, double tol) noexcept;
+
 }  // namespace swept

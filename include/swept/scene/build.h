@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "swept/curve/bezier_chain.h"
 #include "swept/frame/frame.h"
 #include "swept/mesh/check.h"
 #include "swept/sampling/curve_sample.h"
@@ -21,6 +22,9 @@ struct BuildOptions {
     std::optional<FrameMode> frames;
     /// Largest number of bytes one surface (with its curves) may need.
     std::uint64_t maxMemoryBytes = std::uint64_t(2) << 30;
+    /// Overrides every tolerance= of the model (the command line's
+    /// --tolerance): curves are sampled within this distance.
+    std::optional<double> tolerance;
 };
 
 /// A curve of the model sampled with the course's semantics, with frames.
@@ -35,8 +39,20 @@ struct SampledCurve {
 [[nodiscard]] FrameMode frameModeFor(const SwpModel& model, std::size_t curve, const SwpObject* gcyl,
                                      const BuildOptions& options);
 
-/// Samples of a curve object, without frames.
-[[nodiscard]] std::vector<CurveSample> sampleObject(const SwpObject& curve);
+/// The curve of a curve object as a chain of Bézier pieces, exactly: the
+/// course's cubics piece for piece, B-splines and NURBS by Bézier
+/// decomposition (weights kept), the interpolating splines as their cubic
+/// pieces, and a circ as four rational quadratic quarter circles.
+[[nodiscard]] BezierChain chainOfObject(const SwpObject& curve);
+
+/// The distance tolerance a curve is sampled within, if any: the options'
+/// override, else the object's tolerance=.
+[[nodiscard]] std::optional<double> toleranceFor(const SwpObject& curve, const BuildOptions& options) noexcept;
+
+/// Samples of a curve object, without frames: STEPS per piece, or, with a
+/// tolerance, at least STEPS per piece and as many more as keep the polyline
+/// within the tolerance (docs/swp-format.md).
+[[nodiscard]] std::vector<CurveSample> sampleObject(const SwpObject& curve, const BuildOptions& options = {});
 
 /// Samples and frames of a curve object; `gcyl` (optional) supplies its
 /// own frames= and up=, which win over the curve's.
@@ -47,13 +63,14 @@ struct SampledCurve {
 template <class Real>
 [[nodiscard]] SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t surface, const BuildOptions& options);
 
-/// Sample count of a curve object, computed without sampling.
-[[nodiscard]] std::uint64_t sampleCountOf(const SwpObject& curve) noexcept;
+/// Sample count of a curve object, computed without sampling; with a
+/// tolerance an upper bound (the count uniform subdivision would need).
+[[nodiscard]] std::uint64_t sampleCountOf(const SwpObject& curve, const BuildOptions& options = {});
 
 /// Bytes that building object `index` (a curve's samples and frames, or a
 /// surface with its curves and mesh) needs at most, computed from counts
 /// alone.
-[[nodiscard]] std::uint64_t estimatedBytes(const SwpModel& model, std::size_t index) noexcept;
+[[nodiscard]] std::uint64_t estimatedBytes(const SwpModel& model, std::size_t index, const BuildOptions& options = {});
 
 /// An error for every object whose estimated size exceeds the budget,
 /// at the object's name; empty when the model fits.
