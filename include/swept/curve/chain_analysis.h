@@ -1,0 +1,63 @@
+// What `swept info` reports about a curve, for any chain of Bézier pieces:
+// continuity at every joint, arc length, tight bounding box, and where the
+// curvature peaks.
+#pragma once
+
+#include <vector>
+
+#include "swept/curve/bezier_chain.h"
+#include "swept/curve/continuity.h"
+
+namespace swept {
+
+/// The one-sided jets (position, d1, d2 in the chain's parameter) that
+/// meet at the joint before piece k (k >= 1), or at the closing joint
+/// (k = pieceCount(): the end against the start).
+struct JointJets {
+    Jet left;
+    Jet right;
+};
+[[nodiscard]] JointJets jointJets(const BezierChain& chain, std::size_t k) noexcept;
+
+/// One joint's continuity, and where it is.
+struct ChainJoint {
+    double u = 0.0;        ///< the break (for the closing joint, the end of the domain)
+    bool closing = false;  ///< the end meets the start
+    JointContinuity continuity;
+};
+
+/// Every interior joint, and the closing one when the chain ends where it
+/// starts (within tol of its size); tolerances as in classifyJoint, with the
+/// diagonal of the control points' box as the length scale.
+[[nodiscard]] std::vector<ChainJoint> analyzeJoints(const BezierChain& chain, double tol = kDefaultContinuityTolerance);
+
+/// Arc length: the sum over pieces of adaptive Gauss–Legendre quadrature
+/// (curve/arc_length.h), each piece integrated on its own so that the kinks
+/// of |C'| at joints never fall inside an interval; tol bounds the total.
+[[nodiscard]] double chainArcLength(const BezierChain& chain, double tol = 1e-9);
+
+/// The tight axis-aligned box: per piece and coordinate, the end points and
+/// the curve at every root in (0, 1) of the coordinate's derivative. For a
+/// polynomial piece that derivative is its hodograph; for a rational piece
+/// x = X / W it is the numerator X'W - XW', a Bernstein polynomial of degree
+/// 2n - 1 formed exactly by the product rule of Bernstein bases.
+struct ChainBox {
+    Point3 lo{0.0};
+    Point3 hi{0.0};
+};
+[[nodiscard]] ChainBox chainBoundingBox(const BezierChain& chain);
+
+/// The largest curvature, where it is and its value. Each piece is searched
+/// on its own (curve/differential.h maxCurvature), so a corner at a joint is
+/// no curvature. A cusp (speed zero inside a piece) has unbounded
+/// curvature: it is reported with its position and a value that is only
+/// large, and `cusp` set.
+struct ChainCurvatureMax {
+    double u = 0.0;
+    Point3 position{0.0};
+    double curvature = 0.0;
+    bool cusp = false;
+};
+[[nodiscard]] ChainCurvatureMax chainMaxCurvature(const BezierChain& chain);
+
+}  // namespace swept
