@@ -1,0 +1,358 @@
+// writeSvg: exact path commands for lines, quadratics and cubics, vertices on
+// the curve for the other pieces, a view box that holds everything drawn,
+// escaped names, and the optional control polygons and samples.
+#include "swept/io/svg.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "test_support.h"
+
+namespace swept {
+namespace {
+
+using test::Rng;
+
+/// Every tag of the document that starts with `start` ("<path ", ...).
+std::vector<std::string> tagsOf(const std::string& doc, const std::string& start) {
+    std::vector<std::string> tags;
+    for (std::size_t at = doc.find(start); at != std::string::npos; at = doc.find(start, at + 1)) {
+        const std::size_t end = doc.find('>', at);
+        if (end == std::string::npos) break;
+        tags.push_back(doc.substr(at, end - at + 1));
+    }
+    return tags;
+}
+
+/// The value of attribute `name` in a tag; empty if absent.
+std::string attribute(const std::string& tag, const std::string& name) {
+    const std::string key = " " + name + "=\"";
+    const std::size_t at = tag.find(key);
+    if (at == std::string::npos) return {};
+    const std::size_t from = at + key.size();
+    return tag.substr(from, tag.find('"', from) - from);
+}
+
+std::vector<std::string> words(const std::string& text) {
+    std::vector<std::string> out;
+    std::string w;
+    for (char c : text) {
+        if (c == ' ' || c == ',') {
+            if (!w.empty()) out.push_back(w);
+            w.clear();
+        } else {
+            w += c;
+        }
+    }
+    if (!w.empty()) out.push_back(w);
+    return out;
+}
+
+/// A number written by writeSvg; the whole word must be the number.
+double numberOf(const std::string& word) {
+    char* end = nullptr;
+    const double v = std::strtod(word.c_str(), &end);
+    EXPECT_EQ(end, word.c_str() + word.size()) << "'" << word << "' is not a number";
+    return v;
+}
+
+/// One command of a path: its letter and its points, y flipped back to the model's.
+struct PathCommand {
+    char letter = 0;
+    std::vector<Point3> points;
+};
+
+std::vector<PathCommand> parsePath(const std::string& d) {
+    std::vector<PathCommand> commands;
+    std::vector<double> numbers;
+    auto flush = [&] {
+        if (commands.empty()) return;
+        EXPECT_EQ(numbers.size() % 2, 0u) << d;
+        for (std::size_t i = 0; i + 1 < numbers.size(); i += 2)
+            commands.back().points.push_back({numbers[i], -numbers[i + 1], 0.0});
+        numbers.clear();
+    };
+    for (const std::string& w : words(d)) {
+        if (w.size() == 1 && std::isalpha(static_cast<unsigned char>(w[0]))) {
+            flush();
+            commands.push_back({w[0], {}});
+        } else {
+            EXPECT_FALSE(commands.empty()) << "a number before the first command: " << d;
+            EXPECT_NE(w, "-0") << d;
+            numbers.push_back(numberOf(w));
+        }
+    }
+    flush();
+    return commands;
+}
+
+struct ViewBox {
+    double x = 0, y = 0, w = 0, h = 0;
+    /// Whether the model point (y up) lies strictly inside.
+    [[nodiscard]] bool holds(const Point3& p) const { return p.x > x && p.x < x + w && -p.y > y && -p.y < y + h; }
+};
+
+ViewBox viewBoxOf(const std::string& doc) {
+    const std::vector<std::string> svg = tagsOf(doc, "<svg ");
+    EXPECT_EQ(svg.size(), 1u);
+    if (svg.empty()) return {};
+    const std::vector<std::string> v = words(attribute(svg.front(), "viewBox"));
+    EXPECT_EQ(v.size(), 4u);
+    if (v.size() != 4) return {};
+    return {numberOf(v[0]), numberOf(v[1]), numberOf(v[2]), numberOf(v[3])};
+}
+
+/// The piece in Bernstein form, written out directly (no de Casteljau).
+Point3 bernsteinPoint(const BezierPiece& piece, double t) {
+    const int n = piece.degree();
+    Point3 num{0.0};
+    double den = 0.0;
+    for (int i = 0; i <= n; ++i) {
+        double binom = 1.0;
+        for (int j = 1; j <= i; ++j) binom = binom * (n - i + j) / j;
+        const double b = binom * std::pow(t, i) * std::pow(1.0 - t, n - i);
+        const double w = piece.rational() ? piece.weights[static_cast<std::size_t>(i)] : 1.0;
+        num += b * w * piece.cp[static_cast<std::size_t>(i)];
+        den += b * w;
+    }
+    return num / den;
+}
+
+/// Distance from p to the piece: a fine grid, then golden-section search
+/// beside the nearest grid point.
+double distanceToPiece(const BezierPiece& piece, const Point3& p) {
+    constexpr int kGrid = 2000;
+    auto f = [&](double t) { return glm::length(bernsteinPoint(piece, t) - p); };
+    double best = INFINITY;
+    int at = 0;
+    for (int i = 0; i <= kGrid; ++i)
+        if (const double d = f(double(i) / kGrid); d < best) {
+            best = d;
+            at = i;
+        }
+    double a = std::max(0, at - 1) / double(kGrid), b = std::min(kGrid, at + 1) / double(kGrid);
+    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+    for (int it = 0; it < 60; ++it) {
+        const double x1 = b - g * (b - a), x2 = a + g * (b - a);
+        const double f1 = f(x1), f2 = f(x2);
+        best = std::min({best, f1, f2});
+        if (f1 < f2)
+            b = x2;
+        else
+            a = x1;
+    }
+    return best;
+}
+
+SvgCurve curveOf(const std::string& name, std::vector<BezierPiece> pieces) {
+    SvgCurve c;
+    c.name = name;
+    c.chain.pieces = std::move(pieces);
+    for (std::size_t k = 0; k <= c.chain.pieces.size(); ++k) c.chain.breaks.push_back(static_cast<double>(k));
+    return c;
+}
+
+TEST(Svg, LinesQuadraticsAndCubicsAreWrittenExactly) {
+    // Numbers that need all their digits (0.1, 1/3) and a y of 0.
+    const SvgCurve c = curveOf("mixed", {{{{0.1, 0, 0}, {1.0 / 3, 0.5, 0}}, {}},
+                                         {{{1.0 / 3, 0.5, 0}, {2, 1.5, 0}, {3, 0.25, 0}}, {}},
+                                         {{{3, 0.25, 0}, {3.5, -1, 0}, {4.25, 2.0 / 3, 0}, {5, 0.1, 0}}, {}},
+                                         {{{5, 0.1, 0}, {6, -7e-5, 0}}, {}}});
+    const std::string doc = writeSvg({c}, SvgOptions{});
+    const std::vector<std::string> paths = tagsOf(doc, "<path ");
+    ASSERT_EQ(paths.size(), 1u);
+    const std::vector<PathCommand> cmds = parsePath(attribute(paths[0], "d"));
+    ASSERT_EQ(cmds.size(), 5u) << attribute(paths[0], "d");
+    const char letters[] = {'M', 'L', 'Q', 'C', 'L'};
+    for (std::size_t i = 0; i < cmds.size(); ++i) EXPECT_EQ(cmds[i].letter, letters[i]) << i;
+    ASSERT_EQ(cmds[0].points.size(), 1u);
+    EXPECT_EQ(cmds[0].points[0], c.chain.pieces[0].cp[0]);
+    for (std::size_t k = 0; k < 4; ++k) {
+        const std::vector<Point3>& cp = c.chain.pieces[k].cp;
+        ASSERT_EQ(cmds[k + 1].points.size(), cp.size() - 1) << k;
+        for (std::size_t i = 1; i < cp.size(); ++i) EXPECT_EQ(cmds[k + 1].points[i - 1], cp[i]) << k << " " << i;
+    }
+    EXPECT_NE(attribute(paths[0], "d").find("-0.5"), std::string::npos);  // y = 0.5 flipped
+}
+
+TEST(Svg, HigherDegreesAndRationalPiecesBecomePolylinesOnTheCurve) {
+    const BezierPiece quartic{{{0, 0, 0}, {1, 2, 0}, {2, -2, 0}, {3, 3, 0}, {4, 0, 0}}, {}};
+    // The quarter circle of radius 2 about (4, 2), from (4, 0) to (6, 2).
+    const BezierPiece quarter{{{4, 0, 0}, {6, 0, 0}, {6, 2, 0}}, {1.0, std::sqrt(0.5), 1.0}};
+    const BezierPiece cubic{{{6, 2, 0}, {6, 3, 0}, {7, 3, 0}, {7, 4, 0}}, {}};
+    const SvgCurve c = curveOf("bent", {quartic, quarter, cubic});
+    std::size_t previousVertices = 0;
+    for (double tol : {1e-2, 1e-3, 1e-4}) {
+        SCOPED_TRACE("tolerance " + std::to_string(tol));
+        SvgOptions options;
+        options.tolerance = tol;
+        const std::string doc = writeSvg({c}, options);
+        const std::vector<std::string> paths = tagsOf(doc, "<path ");
+        ASSERT_EQ(paths.size(), 1u);
+        const std::vector<PathCommand> cmds = parsePath(attribute(paths[0], "d"));
+        ASSERT_EQ(cmds.size(), 4u);
+        EXPECT_EQ(cmds[0].letter, 'M');
+        EXPECT_EQ(cmds[1].letter, 'L');
+        EXPECT_EQ(cmds[2].letter, 'L');
+        EXPECT_EQ(cmds[3].letter, 'C');
+        // Each polyline ends exactly at its piece's end and has vertices on it.
+        ASSERT_GE(cmds[1].points.size(), 2u);
+        ASSERT_GE(cmds[2].points.size(), 2u);
+        EXPECT_EQ(cmds[1].points.back(), quartic.cp.back());
+        EXPECT_LE(maxAbs(cmds[2].points.back() - quarter.cp.back()), 1e-14);
+        for (const Point3& v : cmds[1].points) EXPECT_LE(distanceToPiece(quartic, v), 1e-12);
+        for (const Point3& v : cmds[2].points) EXPECT_NEAR(glm::length(v - Point3{4, 2, 0}), 2.0, 1e-14);
+        // The chords are within the tolerance: for the circle, each chord
+        // of angle θ sags 2 (1 - cos(θ/2)); for the quartic, its midpoints.
+        Point3 from = cmds[0].points[0];
+        for (const Point3& v : cmds[1].points) {
+            EXPECT_LE(distanceToPiece(quartic, 0.5 * (from + v)), tol * (1 + 1e-9));
+            from = v;
+        }
+        double angle = 0.0;
+        for (const Point3& v : cmds[2].points) {
+            const Vec3 a = from - Point3{4, 2, 0}, b = v - Point3{4, 2, 0};
+            const double theta = std::atan2(a.x * b.y - a.y * b.x, glm::dot(a, b));
+            EXPECT_GT(theta, 0.0);  // counter-clockwise, in order
+            EXPECT_LE(2.0 * (1.0 - std::cos(0.5 * theta)), tol * (1 + 1e-9));
+            angle += theta;
+            from = v;
+        }
+        EXPECT_NEAR(angle, M_PI / 2, 1e-12);
+        // The cubic stays exact whatever the tolerance.
+        ASSERT_EQ(cmds[3].points.size(), 3u);
+        for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(cmds[3].points[i], cubic.cp[i + 1]);
+        const std::size_t vertices = cmds[1].points.size() + cmds[2].points.size();
+        EXPECT_GT(vertices, previousVertices);
+        previousVertices = vertices;
+    }
+}
+
+TEST(Svg, ViewBoxHoldsEveryControlPointAndWhatIsDrawn) {
+    Rng rng(5101);
+    for (int i = 0; i < 40; ++i) {
+        std::vector<SvgCurve> curves;
+        const int count = rng.integer(1, 3);
+        const double scale = std::pow(10.0, rng.uniform(-3, 3));
+        for (int j = 0; j < count; ++j) {
+            std::vector<BezierPiece> pieces;
+            Point3 start = scale * rng.point(-1, 1);
+            for (int k = rng.integer(1, 3); k > 0; --k) {
+                BezierPiece piece;
+                piece.cp.push_back(start);
+                for (int n = rng.integer(1, 5); n > 0; --n) piece.cp.push_back(scale * rng.point(-1, 1));
+                for (Point3& p : piece.cp) p.z = 0.0;
+                if (j == 1) piece.weights.assign(piece.cp.size(), 2.0);
+                start = piece.cp.back();
+                pieces.push_back(piece);
+            }
+            curves.push_back(curveOf("c" + std::to_string(j), pieces));
+        }
+        // A control polygon and samples that reach outside the curves.
+        curves[0].controlPolygon = {{-5 * scale, 0, 0}, {0, 0, 0}};
+        curves[0].samples = {{0, 6 * scale, 0}};
+        SvgOptions options;
+        options.tolerance = 1e-2 * scale;
+        ViewBox box = viewBoxOf(writeSvg(curves, options));
+        for (const SvgCurve& c : curves)
+            for (const BezierPiece& piece : c.chain.pieces)
+                for (const Point3& p : piece.cp) EXPECT_TRUE(box.holds(p)) << i;
+        // The margin is 5 % of the larger side: tight, not loose.
+        EXPECT_FALSE(box.holds({-5 * scale, 0, 0}) && box.holds({0, 6 * scale, 0}));
+        options.controls = true;
+        options.samples = true;
+        box = viewBoxOf(writeSvg(curves, options));
+        EXPECT_TRUE(box.holds({-5 * scale, 0, 0})) << i;
+        EXPECT_TRUE(box.holds({0, 6 * scale, 0})) << i;
+    }
+}
+
+TEST(Svg, NamesAreEscaped) {
+    SvgCurve c = curveOf("a<b>&\"c\"", {{{{0, 0, 0}, {1, 1, 0}}, {}}});
+    const std::string doc = writeSvg({c}, SvgOptions{});
+    EXPECT_NE(doc.find("id=\"a&lt;b&gt;&amp;&quot;c&quot;\""), std::string::npos) << doc;
+    EXPECT_EQ(doc.find("<b>"), std::string::npos);
+    EXPECT_EQ(doc.find("\"c\""), std::string::npos);
+}
+
+TEST(Svg, ControlsAndSamplesAddPolylinesAndDots) {
+    SvgCurve c = curveOf("s", {{{{0, 0, 0}, {1, 2, 0}, {3, 2, 0}, {4, 0, 0}}, {}}});
+    c.controlPolygon = c.chain.pieces[0].cp;
+    c.samples = {{0, 0, 0}, {2, 1.5, 0}, {4, 0, 0}};
+    SvgCurve line = curveOf("l", {{{{0, -1, 0}, {4, -1, 0}}, {}}});
+
+    std::string doc = writeSvg({c, line}, SvgOptions{});
+    EXPECT_TRUE(tagsOf(doc, "<polyline ").empty());
+    EXPECT_TRUE(tagsOf(doc, "<circle ").empty());
+
+    SvgOptions options;
+    options.controls = true;
+    doc = writeSvg({c, line}, options);
+    std::vector<std::string> polylines = tagsOf(doc, "<polyline ");
+    ASSERT_EQ(polylines.size(), 1u);  // the line has no control polygon
+    const std::vector<std::string> p = words(attribute(polylines[0], "points"));
+    ASSERT_EQ(p.size(), 2 * c.controlPolygon.size());
+    for (std::size_t i = 0; i < c.controlPolygon.size(); ++i) {
+        EXPECT_EQ(numberOf(p[2 * i]), c.controlPolygon[i].x);
+        EXPECT_EQ(-numberOf(p[2 * i + 1]), c.controlPolygon[i].y);
+    }
+    std::vector<std::string> circles = tagsOf(doc, "<circle ");
+    ASSERT_EQ(circles.size(), c.controlPolygon.size());
+    for (std::size_t i = 0; i < circles.size(); ++i) {
+        EXPECT_EQ(attribute(circles[i], "class"), "control");
+        EXPECT_EQ(numberOf(attribute(circles[i], "cx")), c.controlPolygon[i].x);
+        EXPECT_EQ(-numberOf(attribute(circles[i], "cy")), c.controlPolygon[i].y);
+        EXPECT_GT(numberOf(attribute(circles[i], "r")), 0.0);
+    }
+
+    options.controls = false;
+    options.samples = true;
+    doc = writeSvg({c, line}, options);
+    EXPECT_TRUE(tagsOf(doc, "<polyline ").empty());
+    circles = tagsOf(doc, "<circle ");
+    ASSERT_EQ(circles.size(), c.samples.size());
+    for (std::size_t i = 0; i < circles.size(); ++i) {
+        EXPECT_EQ(attribute(circles[i], "class"), "sample");
+        EXPECT_EQ(numberOf(attribute(circles[i], "cx")), c.samples[i].x);
+        EXPECT_EQ(-numberOf(attribute(circles[i], "cy")), c.samples[i].y);
+    }
+}
+
+TEST(Svg, DocumentIsWellFormed) {
+    const SvgCurve a = curveOf("first", {{{{0, 0, 0}, {1, 1, 0}, {2, 0, 0}}, {}}});
+    const SvgCurve b = curveOf("second", {{{{0, 1, 0}, {1, 2, 0}, {2, 2, 0}, {2, 3, 0}, {1, 3, 0}}, {}}});
+    SvgOptions options;
+    options.controls = options.samples = true;
+    options.widthPixels = 640;
+    const std::string doc = writeSvg({a, b}, options);
+    EXPECT_EQ(doc.rfind("<?xml", 0), 0u);
+    EXPECT_EQ(tagsOf(doc, "<svg").size(), 1u);
+    EXPECT_EQ(tagsOf(doc, "</svg>").size(), 1u);
+    ASSERT_GE(doc.size(), 7u);
+    EXPECT_EQ(doc.substr(doc.size() - 7), "</svg>\n");
+    const std::vector<std::string> paths = tagsOf(doc, "<path ");
+    ASSERT_EQ(paths.size(), 2u);
+    EXPECT_EQ(attribute(paths[0], "id"), "first");
+    EXPECT_EQ(attribute(paths[1], "id"), "second");
+    // Every element but the root closes itself; brackets and quotes balance.
+    for (const char* tag : {"<path ", "<circle ", "<polyline "})
+        for (const std::string& t : tagsOf(doc, tag)) {
+            EXPECT_EQ(t.substr(t.size() - 2), "/>") << t;
+            EXPECT_EQ(std::count(t.begin(), t.end(), '"') % 2, 0) << t;
+        }
+    EXPECT_EQ(std::count(doc.begin(), doc.end(), '<'), std::count(doc.begin(), doc.end(), '>'));
+    // The size follows the width and the view box's aspect.
+    const std::string svg = tagsOf(doc, "<svg ").front();
+    const ViewBox box = viewBoxOf(doc);
+    EXPECT_EQ(numberOf(attribute(svg, "width")), 640.0);
+    EXPECT_EQ(numberOf(attribute(svg, "height")), std::round(640.0 * box.h / box.w));
+    EXPECT_EQ(attribute(svg, "xmlns"), "http://www.w3.org/2000/svg");
+}
+
+}  // namespace
+}  // namespace swept
