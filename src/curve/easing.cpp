@@ -126,6 +126,8 @@ double CubicBezierEasing::y(double x) const noexcept {
         const double slope = x2 < 1.0 ? (1.0 - y2) / (1.0 - x2) : (x1 < 1.0 ? (1.0 - y1) / (1.0 - x1) : 0.0);
         return slope == 0.0 ? 1.0 : 1.0 + slope * (x - 1.0);
     }
+    // x1 = y1 and x2 = y2: the curve lies on y = x, whatever t solves x(t).
+    if (x1 == y1 && x2 == y2) return x;
     return yAt(solveT(x));
 }
 
