@@ -72,7 +72,8 @@ file(READ ${PROJECT_SOURCE_DIR}/examples/demo.swp SWEPT_DEMO_MODEL)
 configure_file(apps/swept/demo_model.h.in ${SWEPT_GENERATED}/demo_model.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/demo.swp)
 
-add_executable(swept apps/swept/main.cpp apps/swept/commands.cpp)
+add_executable(swept apps/swept/main.cpp apps/swept/commands.cpp apps/swept/model_input.cpp
+  apps/swept/toolkit_commands.cpp)
 target_include_directories(swept PRIVATE ${SWEPT_GENERATED} apps/swept)
 target_link_libraries(swept PRIVATE swept_io CLI11::CLI11)
 if(TARGET swept_render)

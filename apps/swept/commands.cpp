@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "model_input.h"
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -28,68 +30,6 @@
 namespace swept::cli {
 
 namespace {
-
-/// A model read, parsed and checked against the memory budget.
-struct Loaded {
-    std::string name;  ///< as shown in messages
-    SwpModel model;
-    BuildOptions options;
-};
-
-bool readAll(std::istream& in, std::string& text) {
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    return !in.bad();
-}
-
-std::optional<Loaded> loadText(const std::string& text, const std::string& name, const ModelArgs& args,
-                               std::ostream& err) {
-    Loaded loaded;
-    loaded.name = name;
-    if (args.compat == "mit6837") loaded.options.convention = Convention::Mit6837;
-    if (!args.frames.empty()) loaded.options.frames = parseFrameMode(args.frames);
-    loaded.options.maxMemoryBytes = args.maxMemory;
-
-    ParseResult parsed = parseSwp(text, name);
-    for (const Diagnostic& d : parsed.warnings) err << formatDiagnostic(d) << '\n';
-    if (loaded.options.convention == Convention::Mit6837)
-        for (const Diagnostic& d : parsed.extensions) err << formatDiagnostic(d) << '\n';
-    for (const Diagnostic& d : parsed.errors) err << formatDiagnostic(d) << '\n';
-    if (!parsed.model) {
-        err << name << ": " << parsed.errors.size() << (parsed.errors.size() == 1 ? " error" : " errors")
-            << "; nothing written\n";
-        return std::nullopt;
-    }
-    loaded.model = std::move(*parsed.model);
-    const std::vector<Diagnostic> budget = checkMemoryBudget(loaded.model, name, loaded.options);
-    for (const Diagnostic& d : budget) err << formatDiagnostic(d) << '\n';
-    if (!budget.empty()) {
-        err << name << ": the model is too large for the memory budget; nothing written\n";
-        return std::nullopt;
-    }
-    return loaded;
-}
-
-std::optional<Loaded> load(const ModelArgs& args, std::ostream& err) {
-    std::string text;
-    if (args.model == "-") {
-        if (!readAll(std::cin, text)) {
-            err << "swept: cannot read standard input\n";
-            return std::nullopt;
-        }
-        return loadText(text, "<stdin>", args, err);
-    }
-    std::ifstream in(args.model, std::ios::binary);
-    struct stat st {};
-    if (::stat(args.model.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-        err << "swept: cannot read '" << args.model << "': it is a directory\n";
-        return std::nullopt;
-    }
-    if (!in || !readAll(in, text)) {
-        err << "swept: cannot read '" << args.model << "': " << std::strerror(errno) << '\n';
-        return std::nullopt;
-    }
-    return loadText(text, args.model, args, err);
-}
 
 std::string formatNumber(double v) {
     char buf[32];
@@ -174,31 +114,6 @@ std::string joinPath(const std::string& dir, const std::string& file) {
 }
 
 /// Output files of one run, made visible together at the end.
-class OutputSet {
-public:
-    AtomicFile* open(const std::string& path, std::ostream& err) {
-        files_.push_back(std::make_unique<AtomicFile>(path));
-        if (!files_.back()->ok()) {
-            err << "swept: " << files_.back()->error() << '\n';
-            return nullptr;
-        }
-        return files_.back().get();
-    }
-    bool commitAll(std::ostream& out, std::ostream& err, bool quiet) {
-        for (auto& f : files_) {
-            if (!f->commit()) {
-                err << "swept: " << f->error() << '\n';
-                return false;
-            }
-            if (!quiet) out << "wrote " << f->path() << '\n';
-        }
-        return true;
-    }
-
-private:
-    std::vector<std::unique_ptr<AtomicFile>> files_;
-};
-
 /// What writing produced, for a summary.
 struct Written {
     std::size_t surfaces = 0, vertices = 0, triangles = 0;
@@ -314,24 +229,8 @@ int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err) {
 int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
     const std::optional<Loaded> m = load(args.model, err);
     if (!m) return kBadInput;
-    std::optional<std::size_t> index = m->model.find(args.curve);
-    if (!index && args.curve.size() > 1 && args.curve[0] == '@') {
-        std::size_t n = 0;
-        const auto r = std::from_chars(args.curve.data() + 1, args.curve.data() + args.curve.size(), n);
-        if (r.ec == std::errc() && r.ptr == args.curve.data() + args.curve.size() && n >= 1 &&
-            n <= m->model.objects.size())
-            index = n - 1;
-    }
-    if (!index || !isCurve(m->model.objects[*index].kind)) {
-        err << "swept sample: " << m->name << " has no curve '" << args.curve << "'; its curves:";
-        std::size_t k = 0;
-        for (const SwpObject& o : m->model.objects) {
-            ++k;
-            if (isCurve(o.kind)) err << ' ' << (o.anonymous() ? "@" + std::to_string(k) : o.name);
-        }
-        err << '\n';
-        return kBadUsage;
-    }
+    const std::optional<std::size_t> index = findCurve(*m, args.curve, "sample", err);
+    if (!index) return kBadUsage;
     const SampledCurve curve = sampleCurve(m->model, *index, m->options);
     if (curve.frameFallbacks > 0)
         err << m->name << ": note: " << curve.frameFallbacks << " samples of " << labelOf(m->model.objects[*index])

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "swept/scene/build.h"
 
@@ -20,6 +21,7 @@ struct ModelArgs {
     std::string compat;  ///< "" or "mit6837"
     std::string frames;  ///< "" or rmf / mit / frenet
     std::uint64_t maxMemory = std::uint64_t(2) << 30;
+    std::optional<double> tolerance;  ///< --tolerance: sample every curve within this distance
     bool quiet = false;
 };
 
@@ -57,6 +59,34 @@ struct ViewArgs {
     std::string size = "1280x800";  ///< window size, WIDTHxHEIGHT
 };
 
+/// `swept info`: what each curve of a model is, and its measures.
+struct InfoArgs {
+    ModelArgs model;
+    std::string curve;  ///< "" for every curve
+};
+
+/// `swept flatten`: one curve as a polyline within a tolerance.
+struct FlattenArgs {
+    ModelArgs model;
+    std::string curve;
+    std::string output;  ///< "" for standard output
+};
+
+/// `swept svg`: the model's 2D curves as SVG paths.
+struct SvgArgs {
+    ModelArgs model;
+    std::string output;
+    std::vector<std::string> curves;  ///< empty for every 2D curve
+    bool controls = false;
+    bool samples = false;
+};
+
+/// `swept ease`: CSS cubic-bezier() timing functions.
+struct EaseArgs {
+    std::vector<std::string> values;  ///< a preset name or X1 Y1 X2 Y2, then the x to evaluate
+    int samples = 11;
+};
+
 /// The view `swept render` and `swept demo` use when none is given.
 inline constexpr double kDefaultAzimuthDeg = 30.0;
 inline constexpr double kDefaultElevationDeg = 20.0;
@@ -72,6 +102,11 @@ int runRender(const RenderArgs& args, std::ostream& out, std::ostream& err);
 /// display or GL 3.3 context, when a scripted save or screenshot fails, or
 /// when the program was built without the viewer.
 int runView(const ViewArgs& args, std::ostream& out, std::ostream& err);
+
+int runInfo(const InfoArgs& args, std::ostream& out, std::ostream& err);
+int runFlatten(const FlattenArgs& args, std::ostream& out, std::ostream& err);
+int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err);
+int runEase(const EaseArgs& args, std::ostream& out, std::ostream& err);
 
 /// "1280x960" (each side 1..16384); nullopt if malformed.
 std::optional<std::pair<int, int>> parseImageSize(const std::string& text);

@@ -24,6 +24,10 @@ void addModelOptions(CLI::App& cmd, ModelArgs& m, std::string& maxMemory) {
     cmd.add_option("--max-memory", maxMemory,
                    "refuse a model whose largest surface would need more than this (e.g. 512M, 4G)")
         ->default_str("2G");
+    cmd.add_option("--tolerance", m.tolerance,
+                   "sample every curve so that its polyline stays within this distance (model units), "
+                   "overriding tolerance= in the model; STEPS remains a minimum")
+        ->check(CLI::PositiveNumber);
     cmd.add_flag("-q,--quiet", m.quiet, "print only problems");
 }
 
@@ -97,6 +101,43 @@ int main(int argc, char** argv) {
     demoCmd->add_flag("-q,--quiet", demo.quiet, "print only problems");
     demoCmd->add_flag("!--no-png", demo.picture, "do not render swept-demo.png");
 
+    InfoArgs info;
+    std::string infoMemory;
+    CLI::App* infoCmd =
+        app.add_subcommand("info",
+                           "describe each curve: type, degree, pieces, continuity at every joint, arc length, tight "
+                           "bounding box, largest curvature");
+    addModelOptions(*infoCmd, info.model, infoMemory);
+    infoCmd->add_option("--curve", info.curve, "only this curve: its name, or @N for the N-th object");
+
+    FlattenArgs flatten;
+    std::string flattenMemory;
+    CLI::App* flattenCmd =
+        app.add_subcommand("flatten", "print one curve as a polyline within --tolerance of it (CSV of u, x, y, z)");
+    addModelOptions(*flattenCmd, flatten.model, flattenMemory);
+    flattenCmd->get_option("--tolerance")->required();
+    flattenCmd->add_option("--curve", flatten.curve, "the curve: its name, or @N for the N-th object")->required();
+    flattenCmd->add_option("-o,--output", flatten.output, "CSV file (default: standard output)");
+
+    SvgArgs svg;
+    std::string svgMemory;
+    CLI::App* svgCmd = app.add_subcommand("svg", "write the model's 2D curves as SVG paths");
+    addModelOptions(*svgCmd, svg.model, svgMemory);
+    svgCmd->add_option("-o,--output", svg.output, "SVG file to write")->required();
+    svgCmd->add_option("--curve", svg.curves, "only these curves (repeatable): names, or @N");
+    svgCmd->add_flag("--controls", svg.controls, "draw the control polygons and points");
+    svgCmd->add_flag("--samples", svg.samples, "draw the samples (STEPS, or --tolerance) as dots");
+
+    EaseArgs ease;
+    CLI::App* easeCmd = app.add_subcommand("ease", "evaluate a CSS cubic-bezier() timing function: print x,y pairs");
+    easeCmd
+        ->add_option("VALUES", ease.values,
+                     "X1 Y1 X2 Y2 (x1, x2 in [0, 1]) or a preset (ease, ease-in, ease-out, ease-in-out, linear), "
+                     "then the x to evaluate")
+        ->required();
+    easeCmd->add_option("--samples", ease.samples, "without x values: this many x evenly spaced in [0, 1]")
+        ->check(CLI::Range(2, 100000000));
+
     ViewArgs view;
     CLI::App* viewCmd =
         app.add_subcommand("view", "open a model in the interactive viewer; drag control points, save with Ctrl+S");
@@ -117,6 +158,11 @@ int main(int argc, char** argv) {
     if (*checkCmd) return applyMaxMemory(checkMemory, check) ? runCheck(check, std::cout, std::cerr) : kBadUsage;
     if (*renderCmd)
         return applyMaxMemory(renderMemory, render.model) ? runRender(render, std::cout, std::cerr) : kBadUsage;
+    if (*infoCmd) return applyMaxMemory(infoMemory, info.model) ? runInfo(info, std::cout, std::cerr) : kBadUsage;
+    if (*flattenCmd)
+        return applyMaxMemory(flattenMemory, flatten.model) ? runFlatten(flatten, std::cout, std::cerr) : kBadUsage;
+    if (*svgCmd) return applyMaxMemory(svgMemory, svg.model) ? runSvg(svg, std::cout, std::cerr) : kBadUsage;
+    if (*easeCmd) return runEase(ease, std::cout, std::cerr);
     if (*demoCmd) return runDemo(demo, std::cout, std::cerr);
     if (*viewCmd) return runView(view, std::cout, std::cerr);
     return kBadUsage;

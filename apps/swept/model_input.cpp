@@ -1,0 +1,95 @@
+#include "model_input.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+
+#include <sys/stat.h>
+
+#include "swept/scene/swp_parse.h"
+
+namespace swept::cli {
+
+namespace {
+
+bool readAll(std::istream& in, std::string& text) {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return !in.bad();
+}
+
+}  // namespace
+
+std::optional<Loaded> loadText(const std::string& text, const std::string& name, const ModelArgs& args,
+                               std::ostream& err) {
+    Loaded loaded;
+    loaded.name = name;
+    if (args.compat == "mit6837") loaded.options.convention = Convention::Mit6837;
+    if (!args.frames.empty()) loaded.options.frames = parseFrameMode(args.frames);
+    loaded.options.maxMemoryBytes = args.maxMemory;
+    loaded.options.tolerance = args.tolerance;
+
+    ParseResult parsed = parseSwp(text, name);
+    for (const Diagnostic& d : parsed.warnings) err << formatDiagnostic(d) << '\n';
+    if (loaded.options.convention == Convention::Mit6837)
+        for (const Diagnostic& d : parsed.extensions) err << formatDiagnostic(d) << '\n';
+    for (const Diagnostic& d : parsed.errors) err << formatDiagnostic(d) << '\n';
+    if (!parsed.model) {
+        err << name << ": " << parsed.errors.size() << (parsed.errors.size() == 1 ? " error" : " errors")
+            << "; nothing written\n";
+        return std::nullopt;
+    }
+    loaded.model = std::move(*parsed.model);
+    const std::vector<Diagnostic> budget = checkMemoryBudget(loaded.model, name, loaded.options);
+    for (const Diagnostic& d : budget) err << formatDiagnostic(d) << '\n';
+    if (!budget.empty()) {
+        err << name << ": the model is too large for the memory budget; nothing written\n";
+        return std::nullopt;
+    }
+    return loaded;
+}
+
+std::optional<Loaded> load(const ModelArgs& args, std::ostream& err) {
+    std::string text;
+    if (args.model == "-") {
+        if (!readAll(std::cin, text)) {
+            err << "swept: cannot read standard input\n";
+            return std::nullopt;
+        }
+        return loadText(text, "<stdin>", args, err);
+    }
+    std::ifstream in(args.model, std::ios::binary);
+    struct stat st {};
+    if (::stat(args.model.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+        err << "swept: cannot read '" << args.model << "': it is a directory\n";
+        return std::nullopt;
+    }
+    if (!in || !readAll(in, text)) {
+        err << "swept: cannot read '" << args.model << "': " << std::strerror(errno) << '\n';
+        return std::nullopt;
+    }
+    return loadText(text, args.model, args, err);
+}
+
+std::optional<std::size_t> findCurve(const Loaded& m, const std::string& spec, const char* command, std::ostream& err) {
+    std::optional<std::size_t> index = m.model.find(spec);
+    if (!index && spec.size() > 1 && spec[0] == '@') {
+        std::size_t n = 0;
+        const auto r = std::from_chars(spec.data() + 1, spec.data() + spec.size(), n);
+        if (r.ec == std::errc() && r.ptr == spec.data() + spec.size() && n >= 1 && n <= m.model.objects.size())
+            index = n - 1;
+    }
+    if (index && isCurve(m.model.objects[*index].kind)) return index;
+    err << "swept " << command << ": " << m.name << " has no curve '" << spec << "'; its curves:";
+    std::size_t k = 0;
+    for (const SwpObject& o : m.model.objects) {
+        ++k;
+        if (isCurve(o.kind)) err << ' ' << (o.anonymous() ? "@" + std::to_string(k) : o.name);
+    }
+    err << '\n';
+    return std::nullopt;
+}
+
+}  // namespace swept::cli
