@@ -49,6 +49,9 @@ target_link_libraries(swept_view PUBLIC swept_io)
 # (libepoxy, EGL, stb). Optional: without these packages the library, the
 # command line (less `swept render`) and their tests still build.
 option(SWEPT_BUILD_RENDER "Build the OpenGL renderer (needs libepoxy and EGL)" ON)
+# scripts/setup.sh installs every package, so there a missing one is an error
+# rather than a quietly smaller build.
+option(SWEPT_REQUIRE_GL "Fail unless the renderer and the viewer can be built" OFF)
 if(SWEPT_BUILD_RENDER)
   find_package(PkgConfig)
   if(PkgConfig_FOUND)
@@ -62,7 +65,11 @@ if(SWEPT_BUILD_RENDER)
     target_link_libraries(swept_render PUBLIC swept_view PRIVATE PkgConfig::EPOXY PkgConfig::EGL)
     target_include_directories(swept_render SYSTEM PRIVATE ${STB_IMAGE_WRITE_DIR})
   else()
-    message(STATUS "swept_render not built: libepoxy, EGL or stb_image_write.h not found")
+    set(why "swept_render not built: libepoxy, EGL or stb_image_write.h not found")
+    if(SWEPT_REQUIRE_GL)
+      message(FATAL_ERROR "${why} (run scripts/setup.sh)")
+    endif()
+    message(STATUS "${why}")
   endif()
 endif()
 
@@ -107,6 +114,10 @@ if(SWEPT_BUILD_VIEWER AND TARGET swept_render)
   endif()
 endif()
 if(NOT SWEPT_HAVE_VIEWER)
+  if(SWEPT_REQUIRE_GL)
+    message(FATAL_ERROR "swept view cannot be built: GLFW, Dear ImGui or its backend sources not found "
+      "(run scripts/setup.sh)")
+  endif()
   target_sources(swept PRIVATE apps/swept/viewer/viewer_unavailable.cpp)
 endif()
 

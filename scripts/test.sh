@@ -15,13 +15,17 @@ if [ ! -f "$reference/README.md" ]; then
        "(set SWEPT_REFERENCE_DIR)" >&2
 fi
 
+# The renderer's tests must run, not skip: EGL on surfaceless Mesa needs no
+# display and no GPU.
+export SWEPT_REQUIRE_GL=1
+
 # Formatting against the committed .clang-format.
 git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWEPT_SANITIZE=ON -DSWEPT_WERROR=ON \
-  -DSWEPT_BUILD_BENCH=OFF > /dev/null
+  -DSWEPT_REQUIRE_GL=ON -DSWEPT_BUILD_BENCH=OFF > /dev/null
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"

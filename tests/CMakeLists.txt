@@ -40,7 +40,13 @@ endif()
 if(SWEPT_HAVE_VIEWER)
   add_executable(test_viewer viewer/viewer_smoke_test.cpp)
   target_link_libraries(test_viewer PRIVATE swept_test_support swept_render GTest::gtest_main)
-  gtest_discover_tests(test_viewer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer TIMEOUT 300)
+  if(SWEPT_SANITIZE)
+    # The viewer runs X11, GLX and Mesa code that keeps a few allocations
+    # until exit (LeakSanitizer sees them unsymbolized, inside the driver):
+    # memory errors are still caught, leaks are not judged in this one test.
+    set(viewer_environment ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  gtest_discover_tests(test_viewer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer TIMEOUT 300 ${viewer_environment})
 endif()
 
 # The SISL oracle: swept's B-splines and NURBS compared with SISL, a C
