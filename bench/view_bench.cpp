@@ -60,6 +60,7 @@ struct Drag {
         origin = session.model().objects[0].points[6];
         from = projectToScreen(state.camera, origin, kWidth, kHeight).pixel;
         session.beginDrag(ref);
+        state.gesture = ViewerState::Gesture::DragPoint;  // as the window sets it on the press
     }
 
     /// One pointer motion: the point follows the pointer around a small circle.

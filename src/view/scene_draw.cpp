@@ -164,7 +164,10 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
         report.object = i;
         try {
             SurfaceMesh<float> surface = buildSurface<float>(model, i, build);
-            report.verdict = judge(checkMesh(surface.mesh), surface.closed);
+            if (options.checkMeshes) {
+                report.verdict = judge(checkMesh(surface.mesh), surface.closed);
+                report.checked = true;
+            }
             for (const glm::vec3& p : surface.mesh.positions) box.include(Point3(p));
             DrawMesh m;
             m.object = i;

@@ -32,6 +32,7 @@ DrawOptions drawOptionsOf(const ViewerState& state) {
     o.show.controls = d.controls;
     o.show.grid = d.grid;
     o.show.axes = d.grid;
+    o.checkMeshes = state.gesture != ViewerState::Gesture::DragPoint;
     for (std::size_t i = 0; i < state.visible.size(); ++i)
         if (!state.visible[i]) o.hidden.push_back(i);
     if (state.selected) {
@@ -41,8 +42,9 @@ DrawOptions drawOptionsOf(const ViewerState& state) {
     return o;
 }
 
-void appendDeCasteljau(DrawList& list, const std::array<Point3, 4>& cp, double t, std::size_t object) {
-    const std::vector<std::vector<Point3>> levels = deCasteljauLevels(Span<const Point3>(cp.data(), cp.size()), t);
+void appendDeCasteljau(DrawList& list, const BezierPiece& piece, double t, std::size_t object) {
+    const std::vector<std::vector<Point3>> levels =
+        deCasteljauLevels(Span<const Point3>(piece.cp), Span<const double>(piece.weights), t);
     for (std::size_t k = 0; k < levels.size(); ++k) {
         const Rgba color = kLevelColors[std::min(k, kLevelColors.size() - 1)];
         if (levels[k].size() > 1) {

@@ -198,7 +198,10 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
             break;
         }
         case Type::PointerUp:
-            if (state.gesture == Gesture::DragPoint && session.endDrag()) fx.message = "moved a control point";
+            if (state.gesture == Gesture::DragPoint) {
+                if (session.endDrag()) fx.message = "moved a control point";
+                fx.geometryChanged = true;  // rebuild once more, with the mesh checks the drag skipped
+            }
             state.gesture = Gesture::None;
             break;
         case Type::Scroll:

@@ -34,6 +34,23 @@ ShowLayers none() {
     return s;
 }
 
+TEST(SceneDraw, MeshChecksCanWait) {
+    // A profile crossing the axis of revolution fails the checks ...
+    const ParseResult parsed = parseSwp("bez2 a 4 4 [-1 0] [1 0] [1 1] [-1 1]\nsrev s 16 a\n", "m.swp");
+    ASSERT_TRUE(parsed.model);
+    const SceneDraw checked = buildSceneDraw(*parsed.model, BuildOptions{});
+    ASSERT_EQ(checked.surfaces.size(), 1u);
+    EXPECT_TRUE(checked.surfaces[0].checked);
+    EXPECT_FALSE(checked.surfaces[0].verdict.ok);
+    // ... which are skipped, and said to be, while a point is dragged.
+    DrawOptions o;
+    o.checkMeshes = false;
+    const SceneDraw unchecked = buildSceneDraw(*parsed.model, BuildOptions{}, o);
+    EXPECT_FALSE(unchecked.surfaces[0].checked);
+    EXPECT_TRUE(unchecked.surfaces[0].verdict.failures.empty());
+    EXPECT_EQ(unchecked.list.meshes.size(), checked.list.meshes.size());
+}
+
 TEST(SceneDraw, CurvesAndSurfacesWithDefaultLayers) {
     const SceneDraw d = buildSceneDraw(model(), BuildOptions{});
     ASSERT_EQ(d.list.meshes.size(), 1u);
@@ -42,6 +59,7 @@ TEST(SceneDraw, CurvesAndSurfacesWithDefaultLayers) {
     EXPECT_FALSE(d.list.meshes[0].wireframe);
     ASSERT_EQ(d.surfaces.size(), 1u);
     EXPECT_TRUE(d.surfaces[0].verdict.ok);
+    EXPECT_TRUE(d.surfaces[0].checked);
     EXPECT_TRUE(d.surfaces[0].error.empty());
     // Two curve strips, then the grid and the axes.
     ASSERT_EQ(d.list.lines.size(), 4u);

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "swept/scene/build.h"
+#include "swept/scene/swp_parse.h"
+
 #include <glm/glm.hpp>
 
 #include "swept/curve/piecewise_cubic.h"
@@ -68,7 +73,7 @@ TEST(DeCasteljau, PiecesOfCurveObjects) {
     EXPECT_EQ(bezierPieceCount(bez), 2u);
     const auto second = bezierPiece(bez, 1);
     ASSERT_TRUE(second);
-    for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ((*second)[k], bez.points[3 + k]);
+    for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(second->cp[k], bez.points[3 + k]);
     EXPECT_FALSE(bezierPiece(bez, 2));
 
     SwpObject bsp = bez;
@@ -79,12 +84,51 @@ TEST(DeCasteljau, PiecesOfCurveObjects) {
     for (std::size_t j = 0; j < 4; ++j) {
         const auto piece = bezierPiece(bsp, j);
         ASSERT_TRUE(piece);
-        const auto levels = deCasteljauLevels(std::vector<Point3>(piece->begin(), piece->end()), 0.25);
+        const auto levels = deCasteljauLevels(piece->cp, 0.25);
         EXPECT_NEAR(glm::length(levels.back()[0] - spline->eval(double(j) + 0.25)), 0.0, 1e-12);
     }
     SwpObject circ;
     circ.kind = ObjectKind::Circ;
     EXPECT_EQ(bezierPieceCount(circ), 0u);
+}
+
+TEST(DeCasteljau, PiecesOfEveryCurveKindEndOnTheCurve) {
+    const ParseResult r = parseSwp(
+        "bezier3 a 4 4 5 [0 0 0] [1 2 0] [2 2 1] [3 0 1] [4 1 0]\n"
+        "nurbs2 b 4 2 5 [1 0] [1 1] [0 1] [-1 1] [-1 0] weights=1,0.7,1,0.7,1\n"
+        "catmull3 c 4 4 [0 0 0] [1 1 0] [2 0 1] [3 1 1]\n",
+        "k.swp");
+    ASSERT_TRUE(r.model);
+    for (const SwpObject& o : r.model->objects) {
+        const BezierChain chain = chainOfObject(o);
+        ASSERT_EQ(bezierPieceCount(o), chain.pieceCount()) << labelOf(o);
+        for (std::size_t k = 0; k < chain.pieceCount(); ++k) {
+            const auto piece = bezierPiece(o, k);
+            ASSERT_TRUE(piece);
+            for (double t : {0.0, 0.3, 0.8, 1.0}) {
+                const auto levels = deCasteljauLevels(piece->cp, piece->weights, t);
+                ASSERT_EQ(levels.size(), piece->cp.size());
+                EXPECT_NEAR(glm::length(levels.back()[0] - pieceJet(chain, k, t).position), 0.0, 1e-12) << labelOf(o);
+            }
+        }
+        EXPECT_FALSE(bezierPiece(o, chain.pieceCount()));
+    }
+}
+
+TEST(DeCasteljau, RationalLevelsAreProjectedHomogeneousLevels) {
+    // The quarter circle: every level's last point is on the circle, and the
+    // intermediate points are the rational algorithm's, not the polynomial's.
+    const std::vector<Point3> cp{{1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    const std::vector<double> w{1.0, std::sqrt(0.5), 1.0};
+    for (double t : {0.1, 0.5, 0.9}) {
+        const auto levels = deCasteljauLevels(cp, w, t);
+        ASSERT_EQ(levels.size(), 3u);
+        EXPECT_EQ(levels[0], cp);
+        EXPECT_NEAR(glm::length(levels[2][0]), 1.0, 1e-15);
+        const auto plain = deCasteljauLevels(cp, t);
+        EXPECT_GT(glm::length(levels[2][0] - plain[2][0]), 1e-3);
+    }
+    EXPECT_EQ(deCasteljauLevels(cp, std::vector<double>{}, 0.5), deCasteljauLevels(cp, 0.5));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "swept/view/viewer_state.h"
+#include "swept/view/viewer_draw.h"
 
 #include <gtest/gtest.h>
 
@@ -70,8 +71,11 @@ TEST(ViewerState, DraggingAControlPointMovesItInOneUndoStep) {
         const Effects fx =
             applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerMove, from + glm::dvec2{5.0 * k, 2.0 * k}));
         EXPECT_TRUE(fx.geometryChanged);
+        EXPECT_FALSE(drawOptionsOf(f.state).checkMeshes);  // mesh checks wait for the end of the drag
     }
-    applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerUp, from + glm::dvec2{60, 24}));
+    const Effects up = applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerUp, from + glm::dvec2{60, 24}));
+    EXPECT_TRUE(up.geometryChanged);  // one more rebuild, checked
+    EXPECT_TRUE(drawOptionsOf(f.state).checkMeshes);
     const Point3 q = f.live.session.model().objects[3].points[2];
     EXPECT_NEAR(glm::length(screenOf(f.state, q) - (from + glm::dvec2{60, 24})), 0.0, 1e-6);
     EXPECT_EQ(f.live.session.undoCount(), 1u);

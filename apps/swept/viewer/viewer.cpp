@@ -222,10 +222,14 @@ void modelPanel(App& app) {
             }
             ImGui::PopID();
         }
-        for (const SurfaceReport& r : app.draw.surfaces)
+        for (const SurfaceReport& r : app.draw.surfaces) {
             if (!r.error.empty())
                 ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s: %s", labelOf(m.objects[r.object]).c_str(),
                                    r.error.c_str());
+            for (const std::string& failure : r.verdict.failures)
+                ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "%s: %s", labelOf(m.objects[r.object]).c_str(),
+                                   failure.c_str());
+        }
     }
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
         DisplayOptions& d = app.state.display;

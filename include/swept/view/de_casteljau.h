@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "swept/curve/bezier_chain.h"
 #include "swept/math/span.h"
 #include "swept/math/vec.h"
 #include "swept/scene/swp_model.h"
@@ -22,15 +23,24 @@ namespace swept {
 /// on [0, t] and [t, 1]. Empty input gives no levels.
 [[nodiscard]] std::vector<std::vector<Point3>> deCasteljauLevels(Span<const Point3> cp, double t);
 
-/// Number of cubic Bézier pieces of a curve object: (n - 1) / 3 for bez2 /
-/// bez3 with n control points, n - 3 for bsp2 / bsp3, 0 for anything else
-/// (circles and surfaces have no control polygon).
-[[nodiscard]] std::size_t bezierPieceCount(const SwpObject& object) noexcept;
+/// The rational construction: the same levels on the homogeneous points
+/// (w_i P_i, w_i), each point shown projected (divided by its weight), so
+/// the last level is the rational curve's point. Empty weights: polynomial.
+[[nodiscard]] std::vector<std::vector<Point3>> deCasteljauLevels(Span<const Point3> cp, Span<const double> weights,
+                                                                 double t);
 
-/// The Bézier control points of piece `piece` of a curve object: P[3j..3j+3]
-/// for bez2 / bez3, and for bsp2 / bsp3 the Bézier form of the uniform
-/// B-spline segment on P[j..j+3] (Farin §7.6); nullopt when the object has no
-/// such piece.
-[[nodiscard]] std::optional<std::array<Point3, 4>> bezierPiece(const SwpObject& object, std::size_t piece);
+/// Number of Bézier pieces of a curve object (scene/build.h chainOfObject):
+/// (n - 1) / 3 for bez2 / bez3 with n control points, n - 3 for bsp2 / bsp3,
+/// one per non-empty knot span of a bspline or nurbs, one per segment of the
+/// interpolating splines; 0 for circles (they have no control points to
+/// select) and surfaces.
+[[nodiscard]] std::size_t bezierPieceCount(const SwpObject& object);
+
+/// The Bézier control points (and weights, for a NURBS) of piece `piece` of
+/// a curve object: P[3j..3j+3] for bez2 / bez3, and for bsp2 / bsp3 the
+/// Bézier form of the uniform B-spline segment on P[j..j+3] (Farin §7.6);
+/// the pieces of chainOfObject for swept's kinds. nullopt when the object has
+/// no such piece.
+[[nodiscard]] std::optional<BezierPiece> bezierPiece(const SwpObject& object, std::size_t piece);
 
 }  // namespace swept

@@ -65,12 +65,17 @@ struct DrawOptions {
     double normalLength = 0.02;
     float controlPointPixels = 7.0f;
     DrawPalette palette;
+    /// Check every surface's mesh (checkMesh + judge). The viewer turns this
+    /// off while a point is being dragged, where the check would cost most of
+    /// the frame, and checks again when the drag ends.
+    bool checkMeshes = true;
 };
 
 /// What happened to one surface while the list was built.
 struct SurfaceReport {
     std::size_t object = 0;
-    MeshVerdict verdict;
+    MeshVerdict verdict;  ///< ok without failures when checks were off
+    bool checked = false;
     std::string error;  ///< non-empty when the surface could not be built
 };
 

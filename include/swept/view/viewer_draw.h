@@ -17,7 +17,7 @@ namespace swept {
 /// segments and points of every level (level 0, the control polygon, first),
 /// each level in its own colour, and the point B(t) on the curve, larger,
 /// all on top of the surfaces.
-void appendDeCasteljau(DrawList& list, const std::array<Point3, 4>& cp, double t, std::size_t object = kNoObject);
+void appendDeCasteljau(DrawList& list, const BezierPiece& piece, double t, std::size_t object = kNoObject);
 
 /// The viewer's picture of `model` (the displayed model, see displayModel):
 /// buildSceneDraw with drawOptionsOf(state), plus, in de Casteljau mode with
