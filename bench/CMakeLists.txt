@@ -6,8 +6,12 @@
 #                 small sizes
 #   swept-render-bench  headless rendering: a wineglass edit frame, and
 #                 meshes of up to 10 million triangles
+#   swept-view-bench  the viewer's drag step on a wineglass-like model
+#   swept-flatten-peers  workload W6 (cubic flattening): swept and cairo in one
+#                 run; cairo is linked into this program only, never into the
+#                 library
 #
-# Both are built with the project's flags (Release: -O3, no -march), so that
+# All are built with the project's flags (Release: -O3, no -march), so that
 # what users run works on any x86-64. SWEPT_BENCH_X86_64_V2 adds a copy of
 # swept-peers whose library code is compiled for x86-64-v2, the target the
 # peers' C++ drivers were built for.
@@ -41,6 +45,18 @@ if(TARGET swept_render)
   pkg_check_modules(EPOXY_VIEW_BENCH IMPORTED_TARGET epoxy)
   add_executable(swept-view-bench view_bench.cpp)
   target_link_libraries(swept-view-bench PRIVATE swept_render PkgConfig::EPOXY_VIEW_BENCH benchmark::benchmark)
+endif()
+
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
+endif()
+if(CAIRO_FOUND)
+  add_executable(swept-flatten-peers flatten_peers.cpp)
+  target_link_libraries(swept-flatten-peers PRIVATE swept_core PkgConfig::CAIRO)
+  target_compile_definitions(swept-flatten-peers PRIVATE SWEPT_BENCH_DEFAULT_DATA="${SWEPT_BENCH_DEFAULT_DATA}")
+else()
+  message(STATUS "cairo not found (pkg-config cairo): swept-flatten-peers is not built")
 endif()
 
 option(SWEPT_BENCH_X86_64_V2
@@ -77,4 +93,10 @@ endif()
 if(SWEPT_BUILD_TESTS AND EXISTS "${SWEPT_BENCH_DEFAULT_DATA}/w1_bspline_ctrl.txt")
   add_test(NAME Bench.PeersQuickChecks COMMAND swept-peers)
   set_tests_properties(Bench.PeersQuickChecks PROPERTIES ENVIRONMENT "PEERS_QUICK=1" LABELS bench)
+endif()
+# W6 at PEERS_QUICK size: swept leaves no curve over the tolerance (the
+# program's exit status says so).
+if(SWEPT_BUILD_TESTS AND CAIRO_FOUND AND EXISTS "${SWEPT_BENCH_DEFAULT_DATA}/w6_cubics.txt")
+  add_test(NAME Bench.FlattenPeersQuickChecks COMMAND swept-flatten-peers)
+  set_tests_properties(Bench.FlattenPeersQuickChecks PROPERTIES ENVIRONMENT "PEERS_QUICK=1" LABELS bench)
 endif()
