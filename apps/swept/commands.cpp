@@ -250,15 +250,7 @@ int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
             for (int k = 0; k < 3; ++k) number((*v)[k]);
         csv += '\n';
     }
-    if (args.output.empty()) {
-        out << csv;
-        return out ? kOk : kBadInput;
-    }
-    OutputSet files;
-    AtomicFile* file = files.open(args.output, err);
-    if (!file) return kBadInput;
-    file->stream() << csv;
-    return files.commitAll(out, err, args.model.quiet) ? kOk : kBadInput;
+    return writeText(csv, args.output, args.model.quiet, out, err);
 }
 
 int runCheck(const ModelArgs& args, std::ostream& out, std::ostream& err) {

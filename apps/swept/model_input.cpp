@@ -92,4 +92,16 @@ std::optional<std::size_t> findCurve(const Loaded& m, const std::string& spec, c
     return std::nullopt;
 }
 
+int writeText(const std::string& text, const std::string& path, bool quiet, std::ostream& out, std::ostream& err) {
+    if (path.empty()) {
+        out << text;
+        return out ? kOk : kBadInput;
+    }
+    OutputSet files;
+    AtomicFile* file = files.open(path, err);
+    if (!file) return kBadInput;
+    file->stream() << text;
+    return files.commitAll(out, err, quiet) ? kOk : kBadInput;
+}
+
 }  // namespace swept::cli

@@ -61,4 +61,8 @@ private:
     std::vector<std::unique_ptr<AtomicFile>> files_;
 };
 
+/// Writes `text` to `path` atomically ("wrote PATH" unless quiet), or to
+/// `out` when path is empty; kOk, or kBadInput when writing fails.
+int writeText(const std::string& text, const std::string& path, bool quiet, std::ostream& out, std::ostream& err);
+
 }  // namespace swept::cli

@@ -158,15 +158,7 @@ int runFlatten(const FlattenArgs& args, std::ostream& out, std::ostream& err) {
     if (!args.model.quiet)
         err << m->name << ": " << labelOf(o) << ": " << samples.size() - 1 << " segments within "
             << shortest(*m->options.tolerance) << '\n';
-    if (args.output.empty()) {
-        out << csv;
-        return out ? kOk : kBadInput;
-    }
-    OutputSet files;
-    AtomicFile* file = files.open(args.output, err);
-    if (!file) return kBadInput;
-    file->stream() << csv;
-    return files.commitAll(out, err, args.model.quiet) ? kOk : kBadInput;
+    return writeText(csv, args.output, args.model.quiet, out, err);
 }
 
 int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
@@ -208,11 +200,7 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
     options.controls = args.controls;
     options.samples = args.samples;
     if (m->options.tolerance) options.tolerance = *m->options.tolerance;
-    OutputSet files;
-    AtomicFile* file = files.open(args.output, err);
-    if (!file) return kBadInput;
-    file->stream() << writeSvg(curves, options);
-    return files.commitAll(out, err, args.model.quiet) ? kOk : kBadInput;
+    return writeText(writeSvg(curves, options), args.output, args.model.quiet, out, err);
 }
 
 int runEase(const EaseArgs& args, std::ostream& out, std::ostream& err) {

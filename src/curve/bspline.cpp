@@ -62,8 +62,14 @@ std::size_t findSpan(int p, Span<const double> U, std::size_t n, double u) noexc
     return lo;
 }
 
-BasisDerivatives basisFunctionDerivatives(std::size_t span, double u, int p, Span<const double> U) noexcept {
-    // The NURBS Book, A2.3, for derivatives up to order 2.
+namespace {
+
+/// The NURBS Book, A2.3: the basis functions of every degree and the knot
+/// differences in one triangular table, then the derivatives up to order d
+/// as combinations of the degree p - k functions. `ders` is any table with
+/// rows 0..d of p + 1 entries.
+template <class Table>
+void basisDerivativesInto(std::size_t span, double u, int p, int d, Span<const double> U, Table& ders) noexcept {
     constexpr int kMax = kMaxBSplineDegree + 1;
     double ndu[kMax][kMax];
     double left[kMax], right[kMax];
@@ -80,39 +86,48 @@ BasisDerivatives basisFunctionDerivatives(std::size_t span, double u, int p, Spa
         }
         ndu[j][j] = saved;
     }
-    BasisDerivatives out;
-    for (int j = 0; j <= p; ++j) out.ders[0][j] = ndu[j][p];
-    const int nd = std::min(2, p);
+    for (int j = 0; j <= p; ++j) ders[0][static_cast<std::size_t>(j)] = ndu[j][p];
+    const int nd = std::min(d, p);
     double a[2][kMax];
     for (int r = 0; r <= p; ++r) {
+        // a[s2][j] are the coefficients of the k-th derivative of N_{r,p} in
+        // terms of the degree p - k functions, built from those of k - 1.
         int s1 = 0, s2 = 1;
         a[0][0] = 1.0;
         for (int k = 1; k <= nd; ++k) {
-            double d = 0.0;
+            double dk = 0.0;
             const int rk = r - k, pk = p - k;
             if (r >= k) {
                 a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
-                d = a[s2][0] * ndu[rk][pk];
+                dk = a[s2][0] * ndu[rk][pk];
             }
             const int j1 = rk >= -1 ? 1 : -rk;
             const int j2 = (r - 1 <= pk) ? k - 1 : p - r;
             for (int j = j1; j <= j2; ++j) {
                 a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
-                d += a[s2][j] * ndu[rk + j][pk];
+                dk += a[s2][j] * ndu[rk + j][pk];
             }
             if (r <= pk) {
                 a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
-                d += a[s2][k] * ndu[r][pk];
+                dk += a[s2][k] * ndu[r][pk];
             }
-            out.ders[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)] = d;
+            ders[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)] = dk;
             std::swap(s1, s2);
         }
     }
+    // Multiply by p (p - 1) ... (p - k + 1).
     double factor = p;
     for (int k = 1; k <= nd; ++k) {
-        for (int j = 0; j <= p; ++j) out.ders[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] *= factor;
+        for (int j = 0; j <= p; ++j) ders[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] *= factor;
         factor *= (p - k);
     }
+}
+
+}  // namespace
+
+BasisDerivatives basisFunctionDerivatives(std::size_t span, double u, int p, Span<const double> U) noexcept {
+    BasisDerivatives out;
+    basisDerivativesInto(span, u, p, 2, U, out.ders);
     return out;
 }
 
@@ -256,62 +271,9 @@ std::array<double, kMaxBSplineDegree + 1> basisFunctions(std::size_t span, doubl
 }
 
 BasisDerivativeTable basisFunctionDerivatives(std::size_t span, double u, int p, int d, Span<const double> U) noexcept {
-    // The NURBS Book, A2.3: the basis functions of every degree and the knot
-    // differences in one triangular table, then the derivatives as
-    // combinations of the degree p - k functions.
     assert(d >= 0 && d <= kMaxBSplineDegree);
-    constexpr int kMax = kMaxBSplineDegree + 1;
-    double ndu[kMax][kMax];
-    double left[kMax], right[kMax];
-    ndu[0][0] = 1.0;
-    for (int j = 1; j <= p; ++j) {
-        left[j] = u - U[span + 1 - static_cast<std::size_t>(j)];
-        right[j] = U[span + static_cast<std::size_t>(j)] - u;
-        double saved = 0.0;
-        for (int r = 0; r < j; ++r) {
-            ndu[j][r] = right[r + 1] + left[j - r];  // lower triangle: knot differences
-            const double temp = ndu[r][j - 1] / ndu[j][r];
-            ndu[r][j] = saved + right[r + 1] * temp;
-            saved = left[j - r] * temp;
-        }
-        ndu[j][j] = saved;
-    }
     BasisDerivativeTable out;
-    for (int j = 0; j <= p; ++j) out.ders[0][static_cast<std::size_t>(j)] = ndu[j][p];
-    const int nd = std::min(d, p);
-    double a[2][kMax];
-    for (int r = 0; r <= p; ++r) {
-        // a[s2][j] are the coefficients of the k-th derivative of N_{r,p} in
-        // terms of the degree p - k functions, built from those of k - 1.
-        int s1 = 0, s2 = 1;
-        a[0][0] = 1.0;
-        for (int k = 1; k <= nd; ++k) {
-            double dk = 0.0;
-            const int rk = r - k, pk = p - k;
-            if (r >= k) {
-                a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
-                dk = a[s2][0] * ndu[rk][pk];
-            }
-            const int j1 = rk >= -1 ? 1 : -rk;
-            const int j2 = (r - 1 <= pk) ? k - 1 : p - r;
-            for (int j = j1; j <= j2; ++j) {
-                a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
-                dk += a[s2][j] * ndu[rk + j][pk];
-            }
-            if (r <= pk) {
-                a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
-                dk += a[s2][k] * ndu[r][pk];
-            }
-            out.ders[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)] = dk;
-            std::swap(s1, s2);
-        }
-    }
-    // Multiply by p (p - 1) ... (p - k + 1).
-    double factor = p;
-    for (int k = 1; k <= nd; ++k) {
-        for (int j = 0; j <= p; ++j) out.ders[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] *= factor;
-        factor *= (p - k);
-    }
+    basisDerivativesInto(span, u, p, d, U, out.ders);
     return out;
 }
 

@@ -20,6 +20,18 @@ void appendVector(std::string& out, const Vec3& v, int dims) {
     }
 }
 
+/// One "[x y]" or "[x y z]" per line.
+void appendPoints(std::string& out, const std::vector<Point3>& points, int dims) {
+    for (const Point3& p : points) {
+        out += "\n[";
+        for (int k = 0; k < dims; ++k) {
+            if (k > 0) out += ' ';
+            appendNumber(out, p[k]);
+        }
+        out += ']';
+    }
+}
+
 void appendList(std::string& out, const std::vector<double>& values) {
     for (std::size_t i = 0; i < values.size(); ++i) {
         if (i > 0) out += ',';
@@ -44,14 +56,7 @@ std::string formatSwp(const SwpModel& model) {
             case ObjectKind::Bsp3: {
                 const int dims = (o.kind == ObjectKind::Bez2 || o.kind == ObjectKind::Bsp2) ? 2 : 3;
                 out += ' ' + std::to_string(o.steps) + ' ' + std::to_string(o.points.size());
-                for (const Point3& p : o.points) {
-                    out += "\n[";
-                    for (int k = 0; k < dims; ++k) {
-                        if (k > 0) out += ' ';
-                        appendNumber(out, p[k]);
-                    }
-                    out += ']';
-                }
+                appendPoints(out, o.points, dims);
                 break;
             }
             case ObjectKind::Circ:
@@ -69,14 +74,7 @@ std::string formatSwp(const SwpModel& model) {
                 out += ' ' + std::to_string(o.steps);
                 if (hasDegree(o.kind)) out += ' ' + std::to_string(o.degree);
                 out += ' ' + std::to_string(o.points.size());
-                for (const Point3& p : o.points) {
-                    out += "\n[";
-                    for (int k = 0; k < dims; ++k) {
-                        if (k > 0) out += ' ';
-                        appendNumber(out, p[k]);
-                    }
-                    out += ']';
-                }
+                appendPoints(out, o.points, dims);
                 break;
             }
         }

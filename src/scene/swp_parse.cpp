@@ -399,6 +399,17 @@ private:
         return p;
     }
 
+    /// COUNT control points into obj.points, with where their numbers are.
+    void expectPoints(SwpObject& obj, const std::string& label, std::uint32_t total, int dims) {
+        obj.points.reserve(std::min<std::size_t>(total, 1u << 16));
+        obj.pointText.reserve(obj.points.capacity());
+        for (std::size_t i = 0; i < total; ++i) {
+            PointSpan text;
+            obj.points.push_back(expectPoint(obj, label, i, total, dims, text));
+            obj.pointText.push_back(text);
+        }
+    }
+
     NameRef expectRef(const std::string& what) {
         if (!in_.skip(Comments::None)) failAtEnd(what);
         NameRef r;
@@ -461,13 +472,7 @@ private:
                 const std::uint32_t total =
                     expectWhole("the number of control points of " + label, 0, 0xffffffffu, countLoc, nameHint);
                 const int dims = (obj.kind == ObjectKind::Bez2 || obj.kind == ObjectKind::Bsp2) ? 2 : 3;
-                obj.points.reserve(std::min<std::size_t>(total, 1u << 16));
-                obj.pointText.reserve(obj.points.capacity());
-                for (std::size_t i = 0; i < total; ++i) {
-                    PointSpan text;
-                    obj.points.push_back(expectPoint(obj, label, i, total, dims, text));
-                    obj.pointText.push_back(text);
-                }
+                expectPoints(obj, label, total, dims);
                 checkPointCount(obj, label, total, countLoc);
                 break;
             }
@@ -500,13 +505,7 @@ private:
                 const std::uint32_t total =
                     expectWhole("the number of control points of " + label, 0, 0xffffffffu, countLoc, nameHint);
                 const int dims = isPlanarCurve(obj.kind) ? 2 : 3;
-                obj.points.reserve(std::min<std::size_t>(total, 1u << 16));
-                obj.pointText.reserve(obj.points.capacity());
-                for (std::size_t i = 0; i < total; ++i) {
-                    PointSpan text;
-                    obj.points.push_back(expectPoint(obj, label, i, total, dims, text));
-                    obj.pointText.push_back(text);
-                }
+                expectPoints(obj, label, total, dims);
                 checkSweptPointCount(obj, label, total, countLoc);
                 break;
             }
