@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "swept/view/control_handles.h"
+
 namespace swept {
 
 std::optional<Pick> pickControlPoint(const SwpModel& model, const OrbitCamera& camera, glm::dvec2 pointer,
@@ -13,7 +15,7 @@ std::optional<Pick> pickControlPoint(const SwpModel& model, const OrbitCamera& c
     double nearest = radiusPixels;
     for (std::size_t o = 0; o < model.objects.size(); ++o) {
         if (visible && o < visible->size() && !(*visible)[o]) continue;
-        const std::vector<Point3>& points = model.objects[o].points;
+        const std::vector<Point3> points = handlesOf(model.objects[o]);
         for (std::size_t i = 0; i < points.size(); ++i) {
             const ScreenPoint s = projectToScreen(camera, points[i], viewport.width, viewport.height);
             if (!(s.depth > 0.0)) continue;

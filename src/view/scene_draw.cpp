@@ -7,6 +7,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "swept/view/control_handles.h"
+
 namespace swept {
 
 std::optional<ShowLayers> parseShowLayers(const std::string& text, std::string& error) {
@@ -150,7 +152,7 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
         if (hidden[i]) continue;
         const SwpObject& o = model.objects[i];
         if (isCurve(o.kind)) {
-            for (const Point3& p : o.points) box.include(p);
+            for (const Point3& p : handlesOf(o)) box.include(p);
             if (!wantCurves) continue;
             CurveItem item;
             item.object = i;
@@ -222,16 +224,31 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
             list.lines.push_back(std::move(axes));
         }
         if (show.controls && !o.points.empty()) {
+            // The control polygon; for a Hermite spline the polygon of its
+            // points and a segment from each point to its tangent's handle.
+            const std::vector<Point3> handles = handlesOf(o);
             DrawLines polygon;
             polygon.object = c.object;
-            for (const Point3& p : o.points) polygon.points.push_back(toFloat(p));
+            if (isTangentItem(o, 1)) {
+                polygon.topology = DrawLines::Topology::Segments;
+                for (std::size_t i = 0; i + 1 < handles.size(); i += 2) {
+                    polygon.points.push_back(toFloat(handles[i]));
+                    polygon.points.push_back(toFloat(handles[i + 1]));
+                    if (i + 2 < handles.size()) {
+                        polygon.points.push_back(toFloat(handles[i]));
+                        polygon.points.push_back(toFloat(handles[i + 2]));
+                    }
+                }
+            } else {
+                for (const Point3& p : handles) polygon.points.push_back(toFloat(p));
+            }
             polygon.colors = {sel ? pal.highlight : pal.controlPolygon};
             list.lines.push_back(std::move(polygon));
 
             DrawPoints points;
             points.object = c.object;
             points.sizePixels = options.controlPointPixels;
-            for (const Point3& p : o.points) points.points.push_back(toFloat(p));
+            for (const Point3& p : handles) points.points.push_back(toFloat(p));
             points.colors.assign(o.points.size(), sel ? pal.highlight : pal.controlPoint);
             if (sel && options.selectedPoint && *options.selectedPoint < o.points.size())
                 points.colors[*options.selectedPoint] = pal.selectedPoint;
@@ -246,7 +263,7 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
         if (isCurve(o.kind) && *options.selectedPoint < o.points.size()) {
             DrawPoints point;
             point.object = *options.selectedObject;
-            point.points = {toFloat(o.points[*options.selectedPoint])};
+            point.points = {toFloat(handleOf(o, *options.selectedPoint))};
             point.colors = {pal.selectedPoint};
             point.sizePixels = 1.6f * options.controlPointPixels;
             point.shape = DrawPoints::Shape::Disc;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swept/view/control_handles.h"
 #include "swept/view/de_casteljau.h"
 
 namespace swept {
@@ -172,7 +173,7 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
                 pick = pickControlPoint(model, state.camera, at, state.viewport, kPickRadiusPixels, &state.visible);
             if (pick && session.beginDrag(pick->ref)) {
                 select(state, model, pick->ref);
-                state.dragOrigin = model.objects[pick->ref.object].points[pick->ref.point];
+                state.dragOrigin = handleOf(model.objects[pick->ref.object], pick->ref.point);
                 state.gesture = Gesture::DragPoint;
             } else {
                 state.gesture = Gesture::Orbit;
@@ -191,7 +192,7 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
                 const bool planar = isPlanarCurve(model.objects[ref.object].kind);
                 if (const auto p =
                         dragPoint(state.camera, state.dragOrigin, state.pressAt, at, state.viewport, planar)) {
-                    session.dragTo(*p);
+                    session.dragTo(itemFromHandle(model.objects[ref.object], ref.point, *p));
                     fx.geometryChanged = true;
                 }
             }
