@@ -1,8 +1,9 @@
 #include "swept/view/de_casteljau.h"
 
+#include <utility>
+
 #include <glm/vec4.hpp>
 
-#include "swept/curve/piecewise_cubic.h"
 #include "swept/scene/build.h"
 
 namespace swept {
@@ -39,31 +40,14 @@ std::vector<std::vector<Point3>> deCasteljauLevels(Span<const Point3> cp, Span<c
 
 std::size_t bezierPieceCount(const SwpObject& object) {
     if (!isCurve(object.kind) || object.kind == ObjectKind::Circ) return 0;
-    const std::size_t n = object.points.size();
-    switch (object.kind) {
-        case ObjectKind::Bez2:
-        case ObjectKind::Bez3:
-            return n >= 4 ? (n - 1) / 3 : 0;
-        case ObjectKind::Bsp2:
-        case ObjectKind::Bsp3:
-            return n >= 4 ? n - 3 : 0;
-        default:
-            return chainOfObject(object).pieceCount();
-    }
+    return chainOfObject(object).pieceCount();
 }
 
 std::optional<BezierPiece> bezierPiece(const SwpObject& object, std::size_t piece) {
-    if (piece >= bezierPieceCount(object)) return std::nullopt;
-    const std::vector<Point3>& p = object.points;
-    if (object.kind == ObjectKind::Bez2 || object.kind == ObjectKind::Bez3) {
-        const std::size_t j = 3 * piece;
-        return BezierPiece{{p[j], p[j + 1], p[j + 2], p[j + 3]}, {}};
-    }
-    if (object.kind == ObjectKind::Bsp2 || object.kind == ObjectKind::Bsp3) {
-        const CubicBezier<Point3> b = uniformBSplineSegment(p[piece], p[piece + 1], p[piece + 2], p[piece + 3]);
-        return BezierPiece{{b.cp.begin(), b.cp.end()}, {}};
-    }
-    return chainOfObject(object).pieces[piece];
+    if (!isCurve(object.kind) || object.kind == ObjectKind::Circ) return std::nullopt;
+    BezierChain chain = chainOfObject(object);
+    if (piece >= chain.pieceCount()) return std::nullopt;
+    return std::move(chain.pieces[piece]);
 }
 
 }  // namespace swept

@@ -12,24 +12,8 @@
 namespace swept {
 namespace {
 
+using test::bernsteinPoint;
 using test::Rng;
-
-/// Bernstein-basis evaluation written out directly, sharing nothing with
-/// the de Casteljau code under test.
-Point3 bernsteinPoint(const BezierPiece& piece, double t) {
-    const int n = piece.degree();
-    Point3 num{0.0};
-    double den = 0.0;
-    for (int i = 0; i <= n; ++i) {
-        double binom = 1.0;
-        for (int j = 1; j <= i; ++j) binom = binom * (n - i + j) / j;
-        const double b = binom * std::pow(t, i) * std::pow(1.0 - t, n - i);
-        const double w = piece.rational() ? piece.weights[static_cast<std::size_t>(i)] : 1.0;
-        num += b * w * piece.cp[static_cast<std::size_t>(i)];
-        den += b * w;
-    }
-    return num / den;
-}
 
 BezierChain randomChain(Rng& rng, bool rational) {
     BezierChain chain;

@@ -15,23 +15,8 @@
 namespace swept {
 namespace {
 
+using test::bernsteinPoint;
 using test::Rng;
-
-/// The piece in Bernstein form, written out directly (no de Casteljau).
-Point3 bernsteinPoint(const BezierPiece& piece, double t) {
-    const int n = piece.degree();
-    Point3 num{0.0};
-    double den = 0.0;
-    for (int i = 0; i <= n; ++i) {
-        double binom = 1.0;
-        for (int j = 1; j <= i; ++j) binom = binom * (n - i + j) / j;
-        const double b = binom * std::pow(t, i) * std::pow(1.0 - t, n - i);
-        const double w = piece.rational() ? piece.weights[static_cast<std::size_t>(i)] : 1.0;
-        num += b * w * piece.cp[static_cast<std::size_t>(i)];
-        den += b * w;
-    }
-    return num / den;
-}
 
 /// Pieces of degrees 1..7 that join (each starts where the last ended), in
 /// the plane or in space, with random positive weights when rational.
@@ -78,29 +63,9 @@ double sizeOf(const ChainBox& box) { return std::max(maxAbs(box.hi - box.lo), 1e
 /// The extreme of coordinate `axis` of piece over t in [0, 1]: a fine grid,
 /// then golden-section refinement on the grid cells around the best sample.
 double extremeOf(const BezierPiece& piece, int axis, bool largest) {
-    constexpr int kGrid = 2000;
     const double sign = largest ? 1.0 : -1.0;
-    auto f = [&](double t) { return sign * bernsteinPoint(piece, t)[axis]; };
-    int best = 0;
-    double bestValue = f(0.0);
-    for (int i = 1; i <= kGrid; ++i) {
-        const double v = f(static_cast<double>(i) / kGrid);
-        if (v > bestValue) {
-            bestValue = v;
-            best = i;
-        }
-    }
-    double a = std::max(0, best - 1) / double(kGrid), b = std::min(kGrid, best + 1) / double(kGrid);
-    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-    for (int it = 0; it < 80; ++it) {
-        const double x1 = b - g * (b - a), x2 = a + g * (b - a);
-        if (f(x1) > f(x2))
-            b = x2;
-        else
-            a = x1;
-        bestValue = std::max({bestValue, f(x1), f(x2)});
-    }
-    return sign * bestValue;
+    return -sign *
+           test::minimumOnGrid([&](double t) { return -sign * bernsteinPoint(piece, t)[axis]; }, 0.0, 1.0, 2000, 80);
 }
 
 TEST(ChainAnalysis, BoundingBoxHoldsTheCurveAndTouchesItOnEveryFace) {

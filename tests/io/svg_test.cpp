@@ -16,6 +16,7 @@
 namespace swept {
 namespace {
 
+using test::bernsteinPoint;
 using test::Rng;
 
 /// Every tag of the document that starts with `start` ("<path ", ...).
@@ -107,46 +108,10 @@ ViewBox viewBoxOf(const std::string& doc) {
     return {numberOf(v[0]), numberOf(v[1]), numberOf(v[2]), numberOf(v[3])};
 }
 
-/// The piece in Bernstein form, written out directly (no de Casteljau).
-Point3 bernsteinPoint(const BezierPiece& piece, double t) {
-    const int n = piece.degree();
-    Point3 num{0.0};
-    double den = 0.0;
-    for (int i = 0; i <= n; ++i) {
-        double binom = 1.0;
-        for (int j = 1; j <= i; ++j) binom = binom * (n - i + j) / j;
-        const double b = binom * std::pow(t, i) * std::pow(1.0 - t, n - i);
-        const double w = piece.rational() ? piece.weights[static_cast<std::size_t>(i)] : 1.0;
-        num += b * w * piece.cp[static_cast<std::size_t>(i)];
-        den += b * w;
-    }
-    return num / den;
-}
-
 /// Distance from p to the piece: a fine grid, then golden-section search
 /// beside the nearest grid point.
 double distanceToPiece(const BezierPiece& piece, const Point3& p) {
-    constexpr int kGrid = 2000;
-    auto f = [&](double t) { return glm::length(bernsteinPoint(piece, t) - p); };
-    double best = INFINITY;
-    int at = 0;
-    for (int i = 0; i <= kGrid; ++i)
-        if (const double d = f(double(i) / kGrid); d < best) {
-            best = d;
-            at = i;
-        }
-    double a = std::max(0, at - 1) / double(kGrid), b = std::min(kGrid, at + 1) / double(kGrid);
-    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-    for (int it = 0; it < 60; ++it) {
-        const double x1 = b - g * (b - a), x2 = a + g * (b - a);
-        const double f1 = f(x1), f2 = f(x2);
-        best = std::min({best, f1, f2});
-        if (f1 < f2)
-            b = x2;
-        else
-            a = x1;
-    }
-    return best;
+    return test::minimumOnGrid([&](double t) { return glm::length(bernsteinPoint(piece, t) - p); }, 0.0, 1.0, 2000, 60);
 }
 
 SvgCurve curveOf(const std::string& name, std::vector<BezierPiece> pieces) {

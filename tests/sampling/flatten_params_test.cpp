@@ -14,23 +14,8 @@
 namespace swept {
 namespace {
 
+using test::bernsteinPoint;
 using test::Rng;
-
-/// The piece in Bernstein form, written out directly (no de Casteljau).
-Point3 bernsteinPoint(const BezierPiece& piece, double t) {
-    const int n = piece.degree();
-    Point3 num{0.0};
-    double den = 0.0;
-    for (int i = 0; i <= n; ++i) {
-        double binom = 1.0;
-        for (int j = 1; j <= i; ++j) binom = binom * (n - i + j) / j;
-        const double b = binom * std::pow(t, i) * std::pow(1.0 - t, n - i);
-        const double w = piece.rational() ? piece.weights[static_cast<std::size_t>(i)] : 1.0;
-        num += b * w * piece.cp[static_cast<std::size_t>(i)];
-        den += b * w;
-    }
-    return num / den;
-}
 
 /// Joined pieces of degrees 1..7, in the plane or in space, at a random
 /// scale and offset.
@@ -98,30 +83,7 @@ DenseCurve denseCurve(const BezierChain& chain) {
 /// golden-section search on the cells beside the nearest grid point (an
 /// upper bound of the distance to the curve, close to the distance to the arc).
 double distanceToArc(const BezierPiece& piece, double t0, double t1, const Point3& p) {
-    constexpr int kGrid = 16;
-    auto f = [&](double t) { return glm::length(bernsteinPoint(piece, t) - p); };
-    double best = INFINITY;
-    int bestIndex = 0;
-    for (int i = 0; i <= kGrid; ++i) {
-        const double d = f(t0 + (t1 - t0) * i / kGrid);
-        if (d < best) {
-            best = d;
-            bestIndex = i;
-        }
-    }
-    double a = t0 + (t1 - t0) * std::max(0, bestIndex - 1) / kGrid;
-    double b = t0 + (t1 - t0) * std::min(kGrid, bestIndex + 1) / kGrid;
-    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-    for (int it = 0; it < 45; ++it) {
-        const double x1 = b - g * (b - a), x2 = a + g * (b - a);
-        const double f1 = f(x1), f2 = f(x2);
-        best = std::min({best, f1, f2});
-        if (f1 < f2)
-            b = x2;
-        else
-            a = x1;
-    }
-    return best;
+    return test::minimumOnGrid([&](double t) { return glm::length(bernsteinPoint(piece, t) - p); }, t0, t1, 16, 45);
 }
 
 double sizeOf(const BezierChain& chain) {

@@ -320,27 +320,7 @@ double distanceToSegment(const Point3& p, const Point3& a, const Point3& b) {
 /// search beside the nearest grid point (an upper bound of the distance to
 /// the curve).
 double distanceToArc(const BezierChain& chain, double u0, double u1, const Point3& p) {
-    constexpr int kGrid = 16;
-    auto f = [&](double u) { return glm::length(evalAt(chain, u) - p); };
-    double best = INFINITY;
-    int at = 0;
-    for (int i = 0; i <= kGrid; ++i)
-        if (const double d = f(u0 + (u1 - u0) * i / kGrid); d < best) {
-            best = d;
-            at = i;
-        }
-    double a = u0 + (u1 - u0) * std::max(0, at - 1) / kGrid, b = u0 + (u1 - u0) * std::min(kGrid, at + 1) / kGrid;
-    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-    for (int it = 0; it < 45; ++it) {
-        const double x1 = b - g * (b - a), x2 = a + g * (b - a);
-        const double f1 = f(x1), f2 = f(x2);
-        best = std::min({best, f1, f2});
-        if (f1 < f2)
-            b = x2;
-        else
-            a = x1;
-    }
-    return best;
+    return test::minimumOnGrid([&](double u) { return glm::length(evalAt(chain, u) - p); }, u0, u1, 16, 45);
 }
 
 /// The largest distance between the samples' polyline and the chain, both

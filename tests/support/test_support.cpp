@@ -120,4 +120,42 @@ glm::dvec3 Rng::unitVector() {
     }
 }
 
+Point3 bernsteinPoint(const BezierPiece& piece, double t) {
+    const int n = piece.degree();
+    Point3 num{0.0};
+    double den = 0.0;
+    for (int i = 0; i <= n; ++i) {
+        double binom = 1.0;
+        for (int j = 1; j <= i; ++j) binom = binom * (n - i + j) / j;
+        const double b = binom * std::pow(t, i) * std::pow(1.0 - t, n - i);
+        const double w = piece.rational() ? piece.weights[static_cast<std::size_t>(i)] : 1.0;
+        num += b * w * piece.cp[static_cast<std::size_t>(i)];
+        den += b * w;
+    }
+    return num / den;
+}
+
+double minimumOnGrid(const std::function<double(double)>& f, double t0, double t1, int grid, int iterations) {
+    double best = INFINITY;
+    int at = 0;
+    for (int i = 0; i <= grid; ++i)
+        if (const double d = f(t0 + (t1 - t0) * i / grid); d < best) {
+            best = d;
+            at = i;
+        }
+    double a = t0 + (t1 - t0) * std::max(0, at - 1) / grid;
+    double b = t0 + (t1 - t0) * std::min(grid, at + 1) / grid;
+    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+    for (int it = 0; it < iterations; ++it) {
+        const double x1 = b - g * (b - a), x2 = a + g * (b - a);
+        const double f1 = f(x1), f2 = f(x2);
+        best = std::min({best, f1, f2});
+        if (f1 < f2)
+            b = x2;
+        else
+            a = x1;
+    }
+    return best;
+}
+
 }  // namespace swept::test

@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <functional>
+
+#include "swept/curve/bezier_chain.h"
 #include "swept/math/vec.h"
 #include "swept/mesh/mesh.h"
 
@@ -92,5 +95,14 @@ struct RigidMotion {
 inline RigidMotion randomMotion(Rng& rng, double maxOffset = 10.0) {
     return {rng.unitVector(), rng.uniform(-M_PI, M_PI), rng.point(-maxOffset, maxOffset)};
 }
+
+/// A Bézier piece's point in Bernstein form, written out directly (no de
+/// Casteljau): an evaluator independent of the library's.
+Point3 bernsteinPoint(const BezierPiece& piece, double t);
+
+/// The smallest value of f on [t0, t1]: f on `grid` equal cells, then
+/// golden-section search (`iterations` steps) on the two cells beside the
+/// best grid point. Never above the best value it evaluated.
+double minimumOnGrid(const std::function<double(double)>& f, double t0, double t1, int grid, int iterations);
 
 }  // namespace swept::test
