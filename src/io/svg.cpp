@@ -1,28 +1,20 @@
 #include "swept/io/svg.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
+#include "swept/math/number_text.h"
 #include "swept/sampling/chain_sampling.h"
 
 namespace swept {
 
 namespace {
 
-std::string shortest(double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
-
 class SvgText {
 public:
     void number(double v) {
-        if (v == 0.0) v = 0.0;  // no "-0"
-        char buf[32];
-        const auto r = std::to_chars(buf, buf + sizeof buf, v);
-        text_.append(buf, r.ptr);
+        if (v == 0.0) v = 0.0;  // no "-0" in coordinates (shortestText keeps the sign)
+        appendShortest(text_, v);
     }
     /// x and y of a model point, y flipped.
     void point(const Point3& p) {
@@ -156,8 +148,8 @@ std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& opti
     // Presentation attributes, not CSS, so that every SVG reader (browsers,
     // librsvg, Inkscape) draws the same; widths in view-box units.
     const double pixel = vw / options.widthPixels;
-    const std::string line = shortest(2.0 * pixel), thin = shortest(pixel),
-                      dash = shortest(4.0 * pixel) + " " + shortest(3.0 * pixel);
+    const std::string line = shortestText(2.0 * pixel), thin = shortestText(pixel),
+                      dash = shortestText(4.0 * pixel) + " " + shortestText(3.0 * pixel);
     static const char* kColours[] = {"#1f6fd1", "#d1451f", "#2e9e44", "#9b3fc4", "#c48a00", "#00899b"};
     std::size_t index = 0;
     for (const SvgCurve& c : curves) {

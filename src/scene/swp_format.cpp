@@ -1,22 +1,15 @@
 #include "swept/scene/swp_format.h"
 
-#include <charconv>
+#include "swept/math/number_text.h"
 
 namespace swept {
 
 namespace {
 
-/// Shortest decimal text that reads back as the same double.
-void appendNumber(std::string& out, double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    out.append(buf, r.ptr);
-}
-
 void appendVector(std::string& out, const Vec3& v, int dims) {
     for (int k = 0; k < dims; ++k) {
         if (k > 0) out += ',';
-        appendNumber(out, v[k]);
+        appendShortest(out, v[k]);
     }
 }
 
@@ -26,7 +19,7 @@ void appendPoints(std::string& out, const std::vector<Point3>& points, int dims)
         out += "\n[";
         for (int k = 0; k < dims; ++k) {
             if (k > 0) out += ' ';
-            appendNumber(out, p[k]);
+            appendShortest(out, p[k]);
         }
         out += ']';
     }
@@ -35,7 +28,7 @@ void appendPoints(std::string& out, const std::vector<Point3>& points, int dims)
 void appendList(std::string& out, const std::vector<double>& values) {
     for (std::size_t i = 0; i < values.size(); ++i) {
         if (i > 0) out += ',';
-        appendNumber(out, values[i]);
+        appendShortest(out, values[i]);
     }
 }
 
@@ -61,7 +54,7 @@ std::string formatSwp(const SwpModel& model) {
             }
             case ObjectKind::Circ:
                 out += ' ' + std::to_string(o.steps) + ' ';
-                appendNumber(out, o.radius);
+                appendShortest(out, o.radius);
                 break;
             case ObjectKind::Srev:
                 out += ' ' + std::to_string(o.steps) + ' ' + o.profile.name;
@@ -94,7 +87,7 @@ std::string formatSwp(const SwpModel& model) {
         }
         if (o.tolerance) {
             out += " tolerance=";
-            appendNumber(out, *o.tolerance);
+            appendShortest(out, *o.tolerance);
         }
         if (o.knotMode == KnotMode::Explicit) {
             out += " knots=";

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "swept/curve/bspline.h"
+#include "swept/math/number_text.h"
 
 namespace swept {
 
@@ -93,13 +94,6 @@ std::string quoted(std::string_view text) {
 /// "1 control point", "3 control points".
 std::string count(std::size_t n, const std::string& noun) {
     return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
-/// Shortest text that reads back as the same double.
-std::string numberText(double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
 }
 
 std::string at(SourceLoc loc) { return std::to_string(loc.line) + ":" + std::to_string(loc.column); }
@@ -779,7 +773,7 @@ private:
                     }
                     run = U[i] == U[i - 1] ? run + 1 : 1;
                     if (run > p + 1) {
-                        error(knotsLoc_, "knot value " + numberText(U[i]) + " of " + label + " is repeated " +
+                        error(knotsLoc_, "knot value " + shortestText(U[i]) + " of " + label + " is repeated " +
                                              std::to_string(run) + " times; degree " + std::to_string(p) +
                                              " allows at most " + std::to_string(p + 1));
                         break;

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "swept/io/atomic_file.h"
+#include "swept/math/number_text.h"
 #include "swept/scene/swp_format.h"
 #include "swept/scene/swp_parse.h"
 
@@ -21,11 +22,7 @@ bool hasPointText(const SwpModel& model) {
 
 }  // namespace
 
-std::string shortestNumber(double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
+std::string shortestNumber(double v) { return shortestText(v); }
 
 EditSession::EditSession(std::string path, std::string text, SwpModel model)
     : path_(std::move(path)), baseText_(std::move(text)), base_(std::move(model)) {
