@@ -1,24 +1,12 @@
 #include "swept/view/file_watch.h"
 
-#include <fstream>
-#include <iterator>
 #include <utility>
 
 #include <sys/stat.h>
 
+#include "swept/io/read_file.h"
+
 namespace swept {
-
-namespace {
-
-std::optional<std::string> readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) return std::nullopt;
-    return text;
-}
-
-}  // namespace
 
 FileStamp stampOf(const std::string& path) noexcept {
     struct stat st {};
@@ -63,7 +51,7 @@ std::optional<std::string> FileWatcher::poll(double now) {
     }
     if (now - pendingSince_ < debounce_ || !stamp.exists) return std::nullopt;
     // Settled: read it, and report it unless the bytes are the same.
-    std::optional<std::string> content = readFile(path_);
+    Expected<std::string, ReadError> content = readFile(path_);
     if (!content || stampOf(path_) != stamp) {
         pending_.reset();  // changed while being read: the next poll starts over
         return std::nullopt;
@@ -73,7 +61,7 @@ std::optional<std::string> FileWatcher::poll(double now) {
     const std::uint64_t h = contentHash(*content);
     if (h == acceptedHash_) return std::nullopt;
     acceptedHash_ = h;
-    return content;
+    return std::move(*content);
 }
 
 }  // namespace swept

@@ -1,24 +1,19 @@
 #include "swept/view/live_model.h"
 
-#include <fstream>
-#include <iterator>
 #include <utility>
 
+#include "swept/io/read_file.h"
 #include "swept/scene/swp_parse.h"
 
 namespace swept {
 
 std::optional<LiveModel> openLiveModel(const std::string& path, std::string& error, double debounceSeconds) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        error = "cannot open '" + path + "'";
+    Expected<std::string, ReadError> read = readFile(path);
+    if (!read) {
+        error = (read.error().opened ? "cannot read '" : "cannot open '") + path + "'";
         return std::nullopt;
     }
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) {
-        error = "cannot read '" + path + "'";
-        return std::nullopt;
-    }
+    std::string text = std::move(*read);
     LiveModel live;
     live.watcher = FileWatcher(path, debounceSeconds);
     live.watcher.accept(text);
