@@ -1,8 +1,9 @@
 #include "swept/io/atomic_file.h"
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 #include <vector>
 
 #include <fcntl.h>
@@ -15,6 +16,10 @@ namespace {
 
 std::string systemError(const std::string& what, const std::string& path) {
     return what + " '" + path + "': " + std::strerror(errno);
+}
+
+std::string systemError(const std::string& what, const std::string& path, const std::error_code& ec) {
+    return what + " '" + path + "': " + ec.message();
 }
 
 /// The mode a new file gets from open(2) with 0666 under the current umask.
@@ -38,8 +43,11 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
     temp_ = name.data();
     // Keep the permissions of a file being replaced; otherwise what a plain
     // create would give (mkstemp makes 0600).
-    struct stat st {};
-    const mode_t mode = ::stat(path_.c_str(), &st) == 0 ? (st.st_mode & 07777) : defaultMode();
+    std::error_code ec;
+    const std::filesystem::file_status old = std::filesystem::status(path_, ec);
+    const mode_t mode = std::filesystem::exists(old)
+                            ? static_cast<mode_t>(old.permissions() & std::filesystem::perms::mask)
+                            : defaultMode();
     ::fchmod(fd, mode);
     ::close(fd);
     stream_.open(temp_, std::ios::binary | std::ios::trunc);
@@ -49,7 +57,8 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
 AtomicFile::~AtomicFile() {
     if (!committed_ && !temp_.empty()) {
         stream_.close();
-        std::remove(temp_.c_str());
+        std::error_code ec;
+        std::filesystem::remove(temp_, ec);
     }
 }
 
@@ -71,8 +80,11 @@ bool AtomicFile::commit() {
         ::fsync(fd);
         ::close(fd);
     }
-    if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
-        error_ = systemError("cannot replace", path_);
+    // Same directory, so this is rename(2): PATH changes in one step.
+    std::error_code ec;
+    std::filesystem::rename(temp_, path_, ec);
+    if (ec) {
+        error_ = systemError("cannot replace", path_, ec);
         return false;
     }
     committed_ = true;
