@@ -79,8 +79,10 @@ file(READ ${PROJECT_SOURCE_DIR}/examples/demo.swp SWEPT_DEMO_MODEL)
 configure_file(apps/swept/demo_model.h.in ${SWEPT_GENERATED}/demo_model.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/demo.swp)
 
-add_executable(swept apps/swept/main.cpp apps/swept/commands.cpp apps/swept/model_input.cpp
-  apps/swept/toolkit_commands.cpp)
+# Every apps/swept/*.cpp (a file per subcommand and the helpers they
+# share); the viewer's files, in apps/swept/viewer/, are added below.
+file(GLOB swept_app_sources CONFIGURE_DEPENDS apps/swept/*.cpp)
+add_executable(swept ${swept_app_sources})
 target_include_directories(swept PRIVATE ${SWEPT_GENERATED} apps/swept)
 target_link_libraries(swept PRIVATE swept_io CLI11::CLI11)
 if(TARGET swept_render)

@@ -1,26 +1,14 @@
 #include "model_input.h"
 
-#include <cerrno>
 #include <charconv>
-#include <cstring>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
-#include <iterator>
+#include <system_error>
 
-#include <sys/stat.h>
-
+#include "swept/io/read_file.h"
 #include "swept/scene/swp_parse.h"
 
 namespace swept::cli {
-
-namespace {
-
-bool readAll(std::istream& in, std::string& text) {
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    return !in.bad();
-}
-
-}  // namespace
 
 std::optional<Loaded> loadText(const std::string& text, const std::string& name, const ModelArgs& args,
                                std::ostream& err) {
@@ -52,25 +40,25 @@ std::optional<Loaded> loadText(const std::string& text, const std::string& name,
 }
 
 std::optional<Loaded> load(const ModelArgs& args, std::ostream& err) {
-    std::string text;
     if (args.model == "-") {
-        if (!readAll(std::cin, text)) {
-            err << "swept: cannot read standard input\n";
+        const Expected<std::string, ReadError> text = readAll(std::cin, "standard input");
+        if (!text) {
+            err << "swept: " << text.error().message << '\n';
             return std::nullopt;
         }
-        return loadText(text, "<stdin>", args, err);
+        return loadText(*text, "<stdin>", args, err);
     }
-    std::ifstream in(args.model, std::ios::binary);
-    struct stat st {};
-    if (::stat(args.model.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(args.model, ec)) {
         err << "swept: cannot read '" << args.model << "': it is a directory\n";
         return std::nullopt;
     }
-    if (!in || !readAll(in, text)) {
-        err << "swept: cannot read '" << args.model << "': " << std::strerror(errno) << '\n';
+    const Expected<std::string, ReadError> text = readFile(args.model);
+    if (!text) {
+        err << "swept: " << text.error().message << '\n';
         return std::nullopt;
     }
-    return loadText(text, args.model, args, err);
+    return loadText(*text, args.model, args, err);
 }
 
 std::optional<std::size_t> findCurve(const Loaded& m, const std::string& spec, const char* command, std::ostream& err) {

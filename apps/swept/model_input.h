@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
+#include "options.h"
 #include "swept/io/atomic_file.h"
 #include "swept/scene/build.h"
 #include "swept/scene/swp_model.h"

@@ -5,9 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <deque>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <memory>
 #include <string>
 
@@ -19,7 +17,8 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include "commands.h"
+#include "options.h"
+#include "swept/io/read_file.h"
 #include "swept/render/headless.h"
 #include "swept/render/image.h"
 #include "swept/render/renderer.h"
@@ -28,6 +27,7 @@
 #include "swept/view/live_model.h"
 #include "swept/view/viewer_draw.h"
 #include "swept/view/viewer_state.h"
+#include "view.h"
 
 namespace swept::cli {
 
@@ -90,44 +90,25 @@ void onScroll(GLFWwindow* window, double, double dy) {
     appOf(window).windowEvents.push_back(e);
 }
 
+/// A GLFW key as input scripts name it ("c", "space", "f12"); "" for a key
+/// that has no name there.
+std::string keyName(int key) {
+    if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, static_cast<char>('a' + (key - GLFW_KEY_A)));
+    if (key == GLFW_KEY_SPACE) return "space";
+    if (key == GLFW_KEY_F12) return "f12";
+    return "";
+}
+
+/// The viewer key of a key press, by the one key table the scripts use
+/// (keyOfName): "ctrl+" when Control is held, and "ctrl+shift+" first when
+/// Shift is held too (Ctrl+Shift+Z); without Control, Shift does not matter.
 std::optional<ViewerKey> keyOf(int key, int mods) {
-    const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
-    const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
-    if (ctrl) {
-        if (key == GLFW_KEY_Z) return shift ? ViewerKey::Redo : ViewerKey::Undo;
-        if (key == GLFW_KEY_Y) return ViewerKey::Redo;
-        if (key == GLFW_KEY_S) return ViewerKey::Save;
-        return std::nullopt;
-    }
-    switch (key) {
-        case GLFW_KEY_C:
-            return ViewerKey::Curves;
-        case GLFW_KEY_P:
-            return ViewerKey::Controls;
-        case GLFW_KEY_S:
-            return ViewerKey::SurfaceMode;
-        case GLFW_KEY_SPACE:
-            return ViewerKey::ResetView;
-        case GLFW_KEY_F:
-            return ViewerKey::FrameSelection;
-        case GLFW_KEY_Z:
-            return ViewerKey::FrameAll;
-        case GLFW_KEY_G:
-            return ViewerKey::Grid;
-        case GLFW_KEY_W:
-            return ViewerKey::Wireframe;
-        case GLFW_KEY_N:
-            return ViewerKey::Normals;
-        case GLFW_KEY_D:
-            return ViewerKey::DeCasteljau;
-        case GLFW_KEY_T:
-            return ViewerKey::Play;
-        case GLFW_KEY_O:
-        case GLFW_KEY_F12:
-            return ViewerKey::Screenshot;
-        default:
-            return std::nullopt;
-    }
+    const std::string name = keyName(key);
+    if (name.empty()) return std::nullopt;
+    if ((mods & GLFW_MOD_CONTROL) == 0) return keyOfName(name);
+    if ((mods & GLFW_MOD_SHIFT) != 0)
+        if (const auto k = keyOfName("ctrl+shift+" + name)) return k;
+    return keyOfName("ctrl+" + name);
 }
 
 void onKey(GLFWwindow* window, int key, int, int action, int mods) {
@@ -316,14 +297,6 @@ bool takeScreenshot(App& app, Renderer& renderer, int width, int height, const s
     return ok;
 }
 
-std::optional<std::string> readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) return std::nullopt;
-    return text;
-}
-
 struct GlfwSession {
     bool ok = glfwInit() == GLFW_TRUE;
     ~GlfwSession() {
@@ -342,7 +315,7 @@ int runView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
     }
     auto app = std::make_unique<App>();
     if (!args.script.empty()) {
-        const auto text = readText(args.script);
+        const auto text = readFile(args.script);
         if (!text) {
             err << "swept view: cannot read the script '" << args.script << "'\n";
             return kBadInput;

@@ -1,7 +1,7 @@
 // `swept view` in a build without the viewer's packages.
 #include <ostream>
 
-#include "commands.h"
+#include "view.h"
 
 namespace swept::cli {
 

@@ -1,0 +1,82 @@
+// swept demo: the built-in demo model, built and written with its source
+// and a picture.
+#include <memory>
+#include <ostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "demo_model.h"
+#include "picture.h"
+#include "surface_output.h"
+
+namespace swept::cli {
+
+namespace {
+
+struct DemoArgs {
+    std::string directory = ".";
+    bool quiet = false;
+    bool picture = true;  ///< also render swept-demo.png (skipped with a warning when no GL is available)
+};
+
+/// Stages the demo's picture in `files`; a missing GL context only warns.
+bool stageDemoPicture(const Loaded& m, const DemoArgs& args, OutputSet& files, std::ostream& err) {
+#if SWEPT_HAVE_RENDER
+    std::ostringstream why;
+    const std::optional<Image> image =
+        renderPicture(m, ShowLayers{}, kDefaultAzimuthDeg, kDefaultElevationDeg, 1280, 960, why, true);
+    if (!image) {
+        err << "swept demo: warning: no swept-demo.png: " << why.str();
+        return true;
+    }
+    const std::vector<std::uint8_t> png = encodePng(*image);
+    AtomicFile* file = files.open(joinPath(args.directory, "swept-demo.png"), err);
+    if (!file) return false;
+    file->stream().write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    return true;
+#else
+    (void)m;
+    (void)args;
+    (void)files;
+    (void)err;
+    return true;
+#endif
+}
+int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err) {
+    if (!makeDirectories(args.directory, err)) return kBadInput;
+    BuildArgs build;
+    build.model.model = "swept-demo.swp";
+    build.model.quiet = args.quiet;
+    build.output = joinPath(args.directory, "swept-demo.obj");
+    const std::optional<Loaded> m = loadText(kDemoModel, build.model.model, build.model, err);
+    if (!m) return kBadInput;  // a broken built-in model is caught by the tests
+    OutputSet files;
+    AtomicFile* source = files.open(joinPath(args.directory, "swept-demo.swp"), err);
+    if (!source) return kBadInput;
+    source->stream() << kDemoModel;
+    const std::optional<Written> written =
+        writeSurfaces(*m, namedSurfaces(m->model), build, "the built-in demo model (swept-demo.swp beside this file)",
+                      files, out, err);
+    if (!written) return kBadInput;
+    if (args.picture && !stageDemoPicture(*m, args, files, err)) return kBadInput;
+    if (!files.commitAll(out, err, args.quiet)) return kBadInput;
+    if (!args.quiet)
+        out << "swept demo: " << written->surfaces << " surfaces, " << written->vertices << " vertices, "
+            << written->triangles << " triangles"
+            << (written->allChecksPassed ? ", all checks passed" : ", SOME CHECKS FAILED") << '\n';
+    return written->allChecksPassed ? kOk : kBadInput;
+}
+
+}  // namespace
+
+RunCommand setUpDemo(CLI::App& cmd) {
+    auto args = std::make_shared<DemoArgs>();
+    cmd.add_option("-o,--output", args->directory, "directory for swept-demo.obj, swept-demo.swp and swept-demo.png")
+        ->default_str(".");
+    cmd.add_flag("-q,--quiet", args->quiet, "print only problems");
+    cmd.add_flag("!--no-png", args->picture, "do not render swept-demo.png");
+    return [args](std::ostream& out, std::ostream& err) { return runDemo(*args, out, err); };
+}
+
+}  // namespace swept::cli

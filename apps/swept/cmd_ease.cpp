@@ -1,0 +1,82 @@
+// swept ease: CSS cubic-bezier() timing functions.
+#include <charconv>
+#include <cmath>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "subcommand.h"
+#include "swept/curve/easing.h"
+#include "swept/math/number_text.h"
+
+namespace swept::cli {
+
+namespace {
+
+struct EaseArgs {
+    std::vector<std::string> values;  ///< a preset name or X1 Y1 X2 Y2, then the x to evaluate
+    int samples = 11;
+};
+
+int runEase(const EaseArgs& args, std::ostream& out, std::ostream& err) {
+    std::optional<CubicBezierEasing> easing = presetEasing(args.values.front());
+    std::size_t first = 1;
+    auto number = [&](const std::string& text, double& v) {
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        return r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(v);
+    };
+    if (!easing) {
+        double c[4];
+        if (args.values.size() < 4) {
+            err << "swept ease: expected X1 Y1 X2 Y2 or a preset (ease, ease-in, ease-out, ease-in-out, linear), "
+                   "found '"
+                << args.values.front() << "'\n";
+            return kBadUsage;
+        }
+        for (int k = 0; k < 4; ++k)
+            if (!number(args.values[static_cast<std::size_t>(k)], c[k])) {
+                err << "swept ease: '" << args.values[static_cast<std::size_t>(k)] << "' is not a number\n";
+                return kBadUsage;
+            }
+        easing = makeCubicBezierEasing(c[0], c[1], c[2], c[3]);
+        if (!easing) {
+            err << "swept ease: x1 and x2 must lie in [0, 1] (CSS cubic-bezier), found " << args.values[0] << " and "
+                << args.values[2] << '\n';
+            return kBadUsage;
+        }
+        first = 4;
+    }
+    std::vector<double> xs;
+    for (std::size_t k = first; k < args.values.size(); ++k) {
+        double x = 0.0;
+        if (!number(args.values[k], x)) {
+            err << "swept ease: x value '" << args.values[k] << "' is not a number\n";
+            return kBadUsage;
+        }
+        xs.push_back(x);
+    }
+    if (xs.empty())
+        for (int i = 0; i < args.samples; ++i) xs.push_back(static_cast<double>(i) / (args.samples - 1));
+    std::string text = "x,y\n";
+    for (double x : xs) text += shortestText(x) + ',' + shortestText(easing->y(x)) + '\n';
+    out << text;
+    return out ? kOk : kBadInput;
+}
+
+}  // namespace
+
+RunCommand setUpEase(CLI::App& cmd) {
+    auto args = std::make_shared<EaseArgs>();
+    cmd.add_option("VALUES", args->values,
+                   "X1 Y1 X2 Y2 (x1, x2 in [0, 1]) or a preset (ease, ease-in, ease-out, ease-in-out, linear), "
+                   "then the x to evaluate")
+        ->required();
+    cmd.add_option("--samples", args->samples, "without x values: this many x evenly spaced in [0, 1]")
+        ->check(CLI::Range(2, 100000000));
+    return [args](std::ostream& out, std::ostream& err) { return runEase(*args, out, err); };
+}
+
+}  // namespace swept::cli

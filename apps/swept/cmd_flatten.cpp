@@ -1,0 +1,54 @@
+// swept flatten: one curve as a polyline within a tolerance of it.
+#include <memory>
+#include <ostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "model_input.h"
+#include "swept/math/number_text.h"
+
+namespace swept::cli {
+
+namespace {
+
+struct FlattenArgs {
+    ModelArgs model;
+    std::string curve;
+    std::string output;  ///< "" for standard output
+};
+
+int runFlatten(const FlattenArgs& args, std::ostream& out, std::ostream& err) {
+    const std::optional<Loaded> m = load(args.model, err);
+    if (!m) return kBadInput;
+    const auto index = findCurve(*m, args.curve, "flatten", err);
+    if (!index) return kBadUsage;
+    // Purely by distance: one step per piece, as many vertices as the
+    // tolerance asks for.
+    SwpObject o = m->model.objects[*index];
+    o.steps = 1;
+    const std::vector<CurveSample> samples = sampleObject(o, m->options);
+    std::string csv = "i,u,x,y,z\n";
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        const CurveSample& s = samples[i];
+        csv += std::to_string(i) + ',' + shortestText(s.u) + ',' + shortestText(s.position.x) + ',' +
+               shortestText(s.position.y) + ',' + shortestText(s.position.z) + '\n';
+    }
+    if (!args.model.quiet)
+        err << m->name << ": " << labelOf(o) << ": " << samples.size() - 1 << " segments within "
+            << shortestText(*m->options.tolerance) << '\n';
+    return writeText(csv, args.output, args.model.quiet, out, err);
+}
+
+}  // namespace
+
+RunCommand setUpFlatten(CLI::App& cmd) {
+    auto args = std::make_shared<FlattenArgs>();
+    addModelOptions(cmd, args->model);
+    cmd.get_option("--tolerance")->required();
+    cmd.add_option("--curve", args->curve, "the curve: its name, or @N for the N-th object")->required();
+    cmd.add_option("-o,--output", args->output, "CSV file (default: standard output)");
+    return modelCommand(args, args->model, runFlatten);
+}
+
+}  // namespace swept::cli

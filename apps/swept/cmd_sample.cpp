@@ -1,0 +1,54 @@
+// swept sample: the samples and frames of one curve, as CSV.
+#include <memory>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+#include "model_input.h"
+#include "swept/math/number_text.h"
+
+namespace swept::cli {
+
+namespace {
+
+struct SampleArgs {
+    ModelArgs model;
+    std::string curve;   ///< name, or @N for the N-th object of the file
+    std::string output;  ///< "" for standard output
+};
+
+int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
+    const std::optional<Loaded> m = load(args.model, err);
+    if (!m) return kBadInput;
+    const std::optional<std::size_t> index = findCurve(*m, args.curve, "sample", err);
+    if (!index) return kBadUsage;
+    const SampledCurve curve = sampleCurve(m->model, *index, m->options);
+    if (curve.frameFallbacks > 0)
+        err << m->name << ": note: " << curve.frameFallbacks << " samples of " << labelOf(m->model.objects[*index])
+            << " needed a frame fallback (" << nameOf(curve.mode) << " frames are undefined there)\n";
+
+    std::string csv = "i,x,y,z,tx,ty,tz,nx,ny,nz,bx,by,bz\n";
+    for (std::size_t i = 0; i < curve.frames.size(); ++i) {
+        const Frame& f = curve.frames[i];
+        csv += std::to_string(i);
+        for (const Vec3* v : {&f.origin, &f.tangent, &f.normal, &f.binormal})
+            for (int k = 0; k < 3; ++k) {
+                csv += ',';
+                appendShortest(csv, (*v)[k]);
+            }
+        csv += '\n';
+    }
+    return writeText(csv, args.output, args.model.quiet, out, err);
+}
+
+}  // namespace
+
+RunCommand setUpSample(CLI::App& cmd) {
+    auto args = std::make_shared<SampleArgs>();
+    addModelOptions(cmd, args->model);
+    cmd.add_option("--curve", args->curve, "the curve: its name, or @N for the N-th object of the file")->required();
+    cmd.add_option("-o,--output", args->output, "CSV file (default: standard output)");
+    return modelCommand(args, args->model, runSample);
+}
+
+}  // namespace swept::cli

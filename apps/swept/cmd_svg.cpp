@@ -1,0 +1,78 @@
+// swept svg: the model's 2D curves as SVG paths.
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "model_input.h"
+#include "swept/io/svg.h"
+
+namespace swept::cli {
+
+namespace {
+
+struct SvgArgs {
+    ModelArgs model;
+    std::string output;
+    std::vector<std::string> curves;  ///< empty for every 2D curve
+    bool controls = false;
+    bool samples = false;
+};
+
+int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
+    const std::optional<Loaded> m = load(args.model, err);
+    if (!m) return kBadInput;
+    std::vector<std::size_t> chosen;
+    for (const std::string& spec : args.curves) {
+        const auto index = findCurve(*m, spec, "svg", err);
+        if (!index) return kBadUsage;
+        if (!isPlanarCurve(m->model.objects[*index].kind)) {
+            err << "swept svg: " << labelOf(m->model.objects[*index]) << " is a 3D curve; SVG draws the 2D ones\n";
+            return kBadUsage;
+        }
+        chosen.push_back(*index);
+    }
+    if (args.curves.empty())
+        for (std::size_t i = 0; i < m->model.objects.size(); ++i)
+            if (isPlanarCurve(m->model.objects[i].kind)) chosen.push_back(i);
+    if (chosen.empty()) {
+        err << m->name << ": the model has no 2D curves to draw; nothing written\n";
+        return kBadInput;
+    }
+    std::vector<SvgCurve> curves;
+    for (std::size_t i : chosen) {
+        const SwpObject& o = m->model.objects[i];
+        SvgCurve c;
+        c.name = o.anonymous() ? "curve-" + std::to_string(i + 1) : o.name;
+        c.chain = chainOfObject(o);
+        if (o.kind == ObjectKind::Hermite2) {
+            for (std::size_t k = 0; k < o.points.size(); k += 2) c.controlPolygon.push_back(o.points[k]);
+        } else if (o.kind != ObjectKind::Circ) {
+            c.controlPolygon = o.points;
+        }
+        if (args.samples)
+            for (const CurveSample& s : sampleObject(o, m->options)) c.samples.push_back(s.position);
+        curves.push_back(std::move(c));
+    }
+    SvgOptions options;
+    options.controls = args.controls;
+    options.samples = args.samples;
+    if (m->options.tolerance) options.tolerance = *m->options.tolerance;
+    return writeText(writeSvg(curves, options), args.output, args.model.quiet, out, err);
+}
+
+}  // namespace
+
+RunCommand setUpSvg(CLI::App& cmd) {
+    auto args = std::make_shared<SvgArgs>();
+    addModelOptions(cmd, args->model);
+    cmd.add_option("-o,--output", args->output, "SVG file to write")->required();
+    cmd.add_option("--curve", args->curves, "only these curves (repeatable): names, or @N");
+    cmd.add_flag("--controls", args->controls, "draw the control polygons and points");
+    cmd.add_flag("--samples", args->samples, "draw the samples (STEPS, or --tolerance) as dots");
+    return modelCommand(args, args->model, runSvg);
+}
+
+}  // namespace swept::cli

@@ -1,0 +1,99 @@
+#include "options.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+namespace swept::cli {
+
+void addModelOptions(CLI::App& cmd, ModelArgs& m) {
+    cmd.add_option("MODEL", m.model, "SWP model file, or - to read standard input")->required();
+    cmd.add_option("--compat", m.compat,
+                   "follow another program's conventions: mit6837 reproduces the MIT 6.837 reference "
+                   "solution vertex for vertex")
+        ->check(CLI::IsMember({"mit6837"}));
+    cmd.add_option("--frames", m.frames,
+                   "frames for every sweep, overriding frames= in the model: rmf (rotation-minimizing, "
+                   "the default), mit (the course's), frenet")
+        ->check(CLI::IsMember({"rmf", "mit", "frenet"}));
+    // Read as text and converted after parsing (applyMaxMemory), so that a
+    // bad size gets this program's message rather than CLI11's.
+    cmd.add_option("--max-memory", m.maxMemoryText,
+                   "refuse a model whose largest surface would need more than this (e.g. 512M, 4G)")
+        ->default_str("2G");
+    cmd.add_option("--tolerance", m.tolerance,
+                   "sample every curve so that its polyline stays within this distance (model units), "
+                   "overriding tolerance= in the model; STEPS remains a minimum")
+        ->check(CLI::PositiveNumber);
+    cmd.add_flag("-q,--quiet", m.quiet, "print only problems");
+}
+
+namespace {
+
+/// A byte count read by CLI::AsSizeValue; nullopt if it is none. The
+/// number must be written in decimal digits, as before CLI11 read it: no
+/// sign (its reader would wrap "-1" around) and no leading zeros taken for
+/// octal ("010" is ten bytes).
+std::optional<std::uint64_t> byteSize(std::string text) {
+    if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0]))) return std::nullopt;
+    const std::size_t nonZero = text.find_first_not_of('0');
+    if (nonZero != std::string::npos && nonZero > 0 && std::isdigit(static_cast<unsigned char>(text[nonZero])))
+        text.erase(0, nonZero);
+    try {
+        if (!CLI::AsSizeValue(false)(text).empty()) return std::nullopt;
+    } catch (const CLI::ValidationError&) {
+        return std::nullopt;
+    }
+    // The size reader leaves the bytes in `text`, in decimal.
+    std::uint64_t bytes = 0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), bytes);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size()) return std::nullopt;
+    return bytes;
+}
+
+}  // namespace
+
+bool applyMaxMemory(ModelArgs& m, std::ostream& err) {
+    if (m.maxMemoryText.empty()) return true;
+    const std::optional<std::uint64_t> bytes = byteSize(m.maxMemoryText);
+    if (!bytes) {
+        err << "swept: --max-memory: expected a size such as 512M or 4G, found '" << m.maxMemoryText << "'\n";
+        return false;
+    }
+    m.maxMemory = *bytes;
+    return true;
+}
+
+std::optional<std::pair<int, int>> parseImageSize(const std::string& text) {
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos || x == 0 || x + 1 >= text.size()) return std::nullopt;
+    int w = 0, h = 0;
+    const char* end = text.data() + text.size();
+    const auto rw = std::from_chars(text.data(), text.data() + x, w);
+    const auto rh = std::from_chars(text.data() + x + 1, end, h);
+    if (rw.ec != std::errc() || rw.ptr != text.data() + x || rh.ec != std::errc() || rh.ptr != end) return std::nullopt;
+    if (w < 1 || h < 1 || w > 16384 || h > 16384) return std::nullopt;
+    return std::pair<int, int>{w, h};
+}
+
+std::optional<std::pair<double, double>> parseViewAngles(const std::string& text) {
+    const std::size_t comma = text.find(',');
+    if (comma == std::string::npos) return std::nullopt;
+    auto number = [](const std::string& s) -> std::optional<double> {
+        if (s.empty()) return std::nullopt;
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;
+        return v;
+    };
+    const std::optional<double> az = number(text.substr(0, comma));
+    const std::optional<double> el = number(text.substr(comma + 1));
+    if (!az || !el || *el < -89.9 || *el > 89.9) return std::nullopt;
+    return std::pair<double, double>{*az, *el};
+}
+
+}  // namespace swept::cli

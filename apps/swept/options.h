@@ -1,0 +1,56 @@
+// Options that several subcommands share: the model input and its
+// conventions (MODEL, --compat, --frames, --max-memory, --tolerance,
+// --quiet), and the values given as text (sizes, view angles).
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "subcommand.h"
+
+namespace swept::cli {
+
+/// Options every model-reading command shares.
+struct ModelArgs {
+    std::string model;          ///< path, or "-" for standard input
+    std::string compat;         ///< "" or "mit6837"
+    std::string frames;         ///< "" or rmf / mit / frenet
+    std::string maxMemoryText;  ///< --max-memory as given; "" for the default
+    std::uint64_t maxMemory = std::uint64_t(2) << 30;
+    std::optional<double> tolerance;  ///< --tolerance: sample every curve within this distance
+    bool quiet = false;
+};
+
+/// Adds MODEL, --compat, --frames, --max-memory, --tolerance and -q to `cmd`.
+void addModelOptions(CLI::App& cmd, ModelArgs& m);
+
+/// Sets m.maxMemory from m.maxMemoryText, read by CLI11's size reader
+/// (CLI::AsSizeValue, powers of 1024): "2G", "512M", "64k", "1000000",
+/// "2 GiB". False, with a message on `err`, when it is no size.
+bool applyMaxMemory(ModelArgs& m, std::ostream& err);
+
+/// A run function for a model-reading command: resolves --max-memory (a
+/// usage error, with a message, when it is not a size) and calls `run`.
+template <class Args>
+RunCommand modelCommand(std::shared_ptr<Args> args, ModelArgs& model,
+                        int (*run)(const Args&, std::ostream&, std::ostream&)) {
+    return [args, m = &model, run](std::ostream& out, std::ostream& err) {
+        if (!applyMaxMemory(*m, err)) return int(kBadUsage);
+        return run(*args, out, err);
+    };
+}
+
+/// "1280x960" (each side 1..16384); nullopt if malformed.
+std::optional<std::pair<int, int>> parseImageSize(const std::string& text);
+/// "30,20" (azimuth, elevation in degrees; elevation in [-89.9, 89.9]); nullopt if malformed.
+std::optional<std::pair<double, double>> parseViewAngles(const std::string& text);
+
+/// The view `swept render` and `swept demo` use when none is given.
+inline constexpr double kDefaultAzimuthDeg = 30.0;
+inline constexpr double kDefaultElevationDeg = 20.0;
+
+}  // namespace swept::cli

@@ -1,0 +1,21 @@
+// A headless picture of a model: what `swept render` and `swept demo` share.
+#pragma once
+
+#if SWEPT_HAVE_RENDER
+#include <iosfwd>
+#include <optional>
+
+#include "model_input.h"
+#include "swept/render/headless.h"
+#include "swept/view/scene_draw.h"
+
+namespace swept::cli {
+
+/// The picture of a loaded model, framed on its box; nullopt with a message
+/// on `err` when there is no GL context or the renderer fails. Surfaces that
+/// cannot be drawn, or (unless quiet) fail their checks, are reported on `err`.
+std::optional<Image> renderPicture(const Loaded& m, const ShowLayers& show, double azimuthDeg, double elevationDeg,
+                                   int width, int height, std::ostream& err, bool quiet);
+
+}  // namespace swept::cli
+#endif

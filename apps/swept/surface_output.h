@@ -1,0 +1,55 @@
+// Building a model's surfaces, reporting their checks, and writing them as
+// OBJ files: what `swept build`, `swept check` and `swept demo` share.
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model_input.h"
+#include "options.h"
+#include "swept/mesh/mesh.h"
+
+namespace swept::cli {
+
+/// `swept build`'s options.
+struct BuildArgs {
+    ModelArgs model;
+    std::string output;  ///< FILE.obj, or DIR/ for one file per surface
+    std::string prefix;  ///< course style: PREFIX_NAME.obj per surface
+};
+
+/// One surface built and checked.
+struct Built {
+    Mesh mesh;
+    bool ok = true;
+};
+
+/// Builds and checks surface `index`; prints its line (only a failure when
+/// quiet) on `out`.
+Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool quiet);
+
+/// The model's surfaces that have a name (those named '.' are never written).
+std::vector<std::size_t> namedSurfaces(const SwpModel& model);
+
+/// What writing produced, for a summary.
+struct Written {
+    std::size_t surfaces = 0, vertices = 0, triangles = 0;
+    bool allChecksPassed = true;
+};
+
+/// Builds the surfaces and stages their OBJ files in `files` (committed by
+/// the caller): one file with an object per surface, or a file per surface
+/// for `--prefix` and `-o DIR/`. nullopt on an I/O error (already reported).
+std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args,
+                                     const std::string& source, OutputSet& files, std::ostream& out, std::ostream& err);
+
+/// Creates `path` and the directories above it that are missing; false, with
+/// a message naming the one that could not be made, otherwise.
+bool makeDirectories(const std::string& path, std::ostream& err);
+
+/// FILE inside DIR ("." and "" mean the current directory: FILE itself).
+std::string joinPath(const std::string& dir, const std::string& file);
+
+}  // namespace swept::cli
