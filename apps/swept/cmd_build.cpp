@@ -36,13 +36,12 @@ int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 RunCommand setUpBuild(CLI::App& cmd) {
-    auto args = std::make_shared<BuildArgs>();
-    addModelOptions(cmd, args->model);
+    auto args = withModelOptions<BuildArgs>(cmd);
     cmd.add_option("-o,--output", args->output,
                    "OBJ file for all surfaces (one 'o NAME' object each), DIR/ for NAME.obj per surface, or - for "
                    "standard output");
     cmd.add_option("--prefix", args->prefix, "write PREFIX_NAME.obj per surface, as the course's program does");
-    return modelCommand(args, args->model, runBuild);
+    return modelCommand(args, runBuild);
 }
 
 }  // namespace swept::cli

@@ -43,12 +43,11 @@ int runFlatten(const FlattenArgs& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 RunCommand setUpFlatten(CLI::App& cmd) {
-    auto args = std::make_shared<FlattenArgs>();
-    addModelOptions(cmd, args->model);
+    auto args = withModelOptions<FlattenArgs>(cmd);
     cmd.get_option("--tolerance")->required();
     cmd.add_option("--curve", args->curve, "the curve: its name, or @N for the N-th object")->required();
     cmd.add_option("-o,--output", args->output, "CSV file (default: standard output)");
-    return modelCommand(args, args->model, runFlatten);
+    return modelCommand(args, runFlatten);
 }
 
 }  // namespace swept::cli

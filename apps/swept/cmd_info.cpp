@@ -138,10 +138,9 @@ int runInfo(const InfoArgs& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 RunCommand setUpInfo(CLI::App& cmd) {
-    auto args = std::make_shared<InfoArgs>();
-    addModelOptions(cmd, args->model);
+    auto args = withModelOptions<InfoArgs>(cmd);
     cmd.add_option("--curve", args->curve, "only this curve: its name, or @N for the N-th object");
-    return modelCommand(args, args->model, runInfo);
+    return modelCommand(args, runInfo);
 }
 
 }  // namespace swept::cli

@@ -80,8 +80,7 @@ int runRender(const RenderArgs& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 RunCommand setUpRender(CLI::App& cmd) {
-    auto args = std::make_shared<RenderArgs>();
-    addModelOptions(cmd, args->model);
+    auto args = withModelOptions<RenderArgs>(cmd);
     cmd.add_option("-o,--output", args->output, "PNG file to write")->required();
     cmd.add_option("--size", args->size, "image size in pixels, WIDTHxHEIGHT")->default_str("1280x960");
     cmd.add_option("--view", args->view,
@@ -92,7 +91,7 @@ RunCommand setUpRender(CLI::App& cmd) {
                    "layers to draw, comma-separated: surfaces, wireframe, normals, curves, frames, controls, "
                    "grid, axes")
         ->default_str("surfaces,curves,grid,axes");
-    return modelCommand(args, args->model, runRender);
+    return modelCommand(args, runRender);
 }
 
 }  // namespace swept::cli

@@ -44,11 +44,10 @@ int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 RunCommand setUpSample(CLI::App& cmd) {
-    auto args = std::make_shared<SampleArgs>();
-    addModelOptions(cmd, args->model);
+    auto args = withModelOptions<SampleArgs>(cmd);
     cmd.add_option("--curve", args->curve, "the curve: its name, or @N for the N-th object of the file")->required();
     cmd.add_option("-o,--output", args->output, "CSV file (default: standard output)");
-    return modelCommand(args, args->model, runSample);
+    return modelCommand(args, runSample);
 }
 
 }  // namespace swept::cli

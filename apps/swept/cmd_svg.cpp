@@ -66,13 +66,12 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 RunCommand setUpSvg(CLI::App& cmd) {
-    auto args = std::make_shared<SvgArgs>();
-    addModelOptions(cmd, args->model);
+    auto args = withModelOptions<SvgArgs>(cmd);
     cmd.add_option("-o,--output", args->output, "SVG file to write")->required();
     cmd.add_option("--curve", args->curves, "only these curves (repeatable): names, or @N");
     cmd.add_flag("--controls", args->controls, "draw the control polygons and points");
     cmd.add_flag("--samples", args->samples, "draw the samples (STEPS, or --tolerance) as dots");
-    return modelCommand(args, args->model, runSvg);
+    return modelCommand(args, runSvg);
 }
 
 }  // namespace swept::cli

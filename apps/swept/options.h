@@ -33,13 +33,21 @@ void addModelOptions(CLI::App& cmd, ModelArgs& m);
 /// "2 GiB". False, with a message on `err`, when it is no size.
 bool applyMaxMemory(ModelArgs& m, std::ostream& err);
 
-/// A run function for a model-reading command: resolves --max-memory (a
-/// usage error, with a message, when it is not a size) and calls `run`.
+/// A model-reading command's options (an Args with a ModelArgs `model`),
+/// with the model options added to `cmd`.
 template <class Args>
-RunCommand modelCommand(std::shared_ptr<Args> args, ModelArgs& model,
-                        int (*run)(const Args&, std::ostream&, std::ostream&)) {
-    return [args, m = &model, run](std::ostream& out, std::ostream& err) {
-        if (!applyMaxMemory(*m, err)) return int(kBadUsage);
+std::shared_ptr<Args> withModelOptions(CLI::App& cmd) {
+    auto args = std::make_shared<Args>();
+    addModelOptions(cmd, args->model);
+    return args;
+}
+
+/// The run function of a model-reading command: resolves --max-memory (a
+/// usage error, with a message, when it is no size), then calls `run`.
+template <class Args>
+RunCommand modelCommand(std::shared_ptr<Args> args, int (*run)(const Args&, std::ostream&, std::ostream&)) {
+    return [args, run](std::ostream& out, std::ostream& err) {
+        if (!applyMaxMemory(args->model, err)) return int(kBadUsage);
         return run(*args, out, err);
     };
 }
