@@ -1,22 +1,32 @@
 cmake_minimum_required(VERSION 3.20)
-project(swept VERSION 0.1.0 LANGUAGES CXX)
+project(swept VERSION 0.1.0 DESCRIPTION "Parametric curves and the surfaces swept from them" LANGUAGES CXX)
+
+# Tests, benchmarks and examples are on by default only when
+# swept is the project being built, not when another project adds it with
+# add_subdirectory() or FetchContent (PROJECT_IS_TOP_LEVEL needs CMake 3.21).
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(SWEPT_TOP_LEVEL ON)
+else()
+  set(SWEPT_TOP_LEVEL OFF)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(SWEPT_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(SWEPT_BUILD_TESTS "Build the test suite" ON)
-option(SWEPT_BUILD_BENCH "Build the benchmarks" ON)
+option(SWEPT_BUILD_TESTS "Build the test suite" ${SWEPT_TOP_LEVEL})
+option(SWEPT_BUILD_BENCH "Build the benchmarks" ${SWEPT_TOP_LEVEL})
+option(SWEPT_BUILD_EXAMPLES "Build the library examples (always built with the tests, which run them)" ${SWEPT_TOP_LEVEL})
 option(SWEPT_WERROR "Treat warnings as errors" OFF)
 option(SWEPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
-if(SWEPT_WERROR)
-  add_compile_options(-Werror)
-endif()
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(SweptWarnings)  # swept_target_warnings(): our warnings, PRIVATE to our targets
+# A whole-build mode: every object of this build, the tests included, is
+# instrumented. Directory flags, so never part of an exported target.
 if(SWEPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -30,6 +40,7 @@ find_package(CLI11 REQUIRED)
 file(GLOB swept_core_sources CONFIGURE_DEPENDS
   src/math/*.cpp src/curve/*.cpp src/sampling/*.cpp src/frame/*.cpp src/surface/*.cpp src/mesh/*.cpp)
 add_library(swept_core ${swept_core_sources})
+swept_target_warnings(swept_core)
 target_include_directories(swept_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(swept_core PUBLIC glm::glm)
 target_compile_definitions(swept_core PUBLIC GLM_FORCE_XYZW_ONLY)
@@ -37,12 +48,14 @@ target_compile_definitions(swept_core PUBLIC GLM_FORCE_XYZW_ONLY)
 # swept_io: the SWP model, its parser and formatter, building, and file writers.
 file(GLOB swept_io_sources CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp)
 add_library(swept_io ${swept_io_sources})
+swept_target_warnings(swept_io)
 target_link_libraries(swept_io PUBLIC swept_core)
 
 # swept_view: what the renderer and the viewer share that needs no GL (the
 # camera, picking, editing); tested without a display.
 file(GLOB swept_view_sources CONFIGURE_DEPENDS src/view/*.cpp)
 add_library(swept_view ${swept_view_sources})
+swept_target_warnings(swept_view)
 target_link_libraries(swept_view PUBLIC swept_io)
 
 # swept_render: the OpenGL 3.3 core renderer and headless EGL rendering to PNG
@@ -62,6 +75,7 @@ if(SWEPT_BUILD_RENDER)
   if(EPOXY_FOUND AND EGL_FOUND AND STB_IMAGE_WRITE_DIR)
     file(GLOB swept_render_sources CONFIGURE_DEPENDS src/render/*.cpp)
     add_library(swept_render ${swept_render_sources})
+    swept_target_warnings(swept_render)
     target_link_libraries(swept_render PUBLIC swept_view PRIVATE PkgConfig::EPOXY PkgConfig::EGL)
     target_include_directories(swept_render SYSTEM PRIVATE ${STB_IMAGE_WRITE_DIR})
   else()
@@ -121,9 +135,13 @@ if(NOT SWEPT_HAVE_VIEWER)
   target_sources(swept PRIVATE apps/swept/viewer/viewer_unavailable.cpp)
 endif()
 
-# The library example shown in README.md.
-add_executable(swept-example-tube examples/tube.cpp)
-target_link_libraries(swept-example-tube PRIVATE swept_io)
+# The program, like the libraries, with the project's warnings.
+swept_target_warnings(swept)
+
+# The library's examples (examples/CMakeLists.txt), which the tests run.
+if(SWEPT_BUILD_EXAMPLES OR SWEPT_BUILD_TESTS)
+  add_subdirectory(examples)
+endif()
 
 if(SWEPT_BUILD_TESTS)
   enable_testing()

@@ -16,6 +16,9 @@
 # swept-peers whose library code is compiled for x86-64-v2, the target the
 # peers' C++ drivers were built for.
 
+# The project's warnings on every program defined here.
+cmake_language(DEFER CALL swept_directory_warnings)
+
 find_package(benchmark REQUIRED)
 find_package(tinyobjloader REQUIRED)
 

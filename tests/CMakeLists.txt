@@ -1,3 +1,6 @@
+# The project's warnings on every test program defined here.
+cmake_language(DEFER CALL swept_directory_warnings)
+
 find_package(GTest REQUIRED)
 find_package(tinyobjloader REQUIRED)
 include(GoogleTest)
@@ -70,3 +73,4 @@ foreach(model ${example_models})
   add_test(NAME Examples.Check.${stem} COMMAND swept check -q ${model})
   set_tests_properties(Examples.Check.${stem} PROPERTIES LABELS examples)
 endforeach()
+
