@@ -43,7 +43,6 @@ add_library(swept_core ${swept_core_sources})
 swept_target_warnings(swept_core)
 target_include_directories(swept_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(swept_core PUBLIC glm::glm)
-target_compile_definitions(swept_core PUBLIC GLM_FORCE_XYZW_ONLY)
 
 # swept_io: the SWP model, its parser and formatter, building, and file writers.
 file(GLOB swept_io_sources CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp)

@@ -81,7 +81,6 @@ if(SWEPT_BENCH_X86_64_V2)
   add_library(swept_bench_core_x86_64_v2 STATIC ${v2_sources})
   target_include_directories(swept_bench_core_x86_64_v2 PUBLIC ${PROJECT_SOURCE_DIR}/include)
   target_link_libraries(swept_bench_core_x86_64_v2 PUBLIC glm::glm)
-  target_compile_definitions(swept_bench_core_x86_64_v2 PUBLIC GLM_FORCE_XYZW_ONLY)
   target_compile_options(swept_bench_core_x86_64_v2 PUBLIC -march=x86-64-v2)
 
   add_executable(swept-peers-x86-64-v2 swept_peers.cpp)
