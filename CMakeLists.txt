@@ -22,6 +22,11 @@ option(SWEPT_BUILD_BENCH "Build the benchmarks" ${SWEPT_TOP_LEVEL})
 option(SWEPT_BUILD_EXAMPLES "Build the library examples (always built with the tests, which run them)" ${SWEPT_TOP_LEVEL})
 option(SWEPT_WERROR "Treat warnings as errors" OFF)
 option(SWEPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The oracles (SISL for the tests, cairo for a benchmark) are other people's
+# answers to the same questions; without them those tests and benchmarks are
+# skipped. scripts/setup.sh installs them and sets this, so there a missing
+# one is an error.
+option(SWEPT_REQUIRE_ORACLES "Fail unless the test and benchmark oracles (SISL, cairo) are found" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(SweptWarnings)  # swept_target_warnings(): our warnings, PRIVATE to our targets

@@ -50,6 +50,9 @@ if(TARGET swept_render)
   target_link_libraries(swept-view-bench PRIVATE swept_render PkgConfig::EPOXY_VIEW_BENCH benchmark::benchmark)
 endif()
 
+# The cairo oracle is optional like GL: without it swept-flatten-peers is not
+# built, unless SWEPT_REQUIRE_ORACLES (set by scripts/setup.sh) makes that an
+# error.
 find_package(PkgConfig)
 if(PkgConfig_FOUND)
   pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
@@ -58,6 +61,8 @@ if(CAIRO_FOUND)
   add_executable(swept-flatten-peers flatten_peers.cpp)
   target_link_libraries(swept-flatten-peers PRIVATE swept_core PkgConfig::CAIRO)
   target_compile_definitions(swept-flatten-peers PRIVATE SWEPT_BENCH_DEFAULT_DATA="${SWEPT_BENCH_DEFAULT_DATA}")
+elseif(SWEPT_REQUIRE_ORACLES)
+  message(FATAL_ERROR "cairo (libcairo2-dev) is needed by swept-flatten-peers: run scripts/setup.sh")
 else()
   message(STATUS "cairo not found (pkg-config cairo): swept-flatten-peers is not built")
 endif()

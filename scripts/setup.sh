@@ -19,5 +19,5 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWEPT_WERROR=ON -DSWEPT_REQUIRE_GL=ON > /dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWEPT_WERROR=ON -DSWEPT_REQUIRE_GL=ON -DSWEPT_REQUIRE_ORACLES=ON > /dev/null
 cmake --build build -j"$(nproc)"

@@ -25,7 +25,7 @@ git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWEPT_SANITIZE=ON -DSWEPT_WERROR=ON \
-  -DSWEPT_REQUIRE_GL=ON -DSWEPT_BUILD_BENCH=OFF > /dev/null
+  -DSWEPT_REQUIRE_GL=ON -DSWEPT_REQUIRE_ORACLES=ON -DSWEPT_BUILD_BENCH=OFF > /dev/null
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"

@@ -54,15 +54,20 @@ endif()
 
 # The SISL oracle: swept's B-splines and NURBS compared with SISL, a C
 # library used by this test program only (never by the library or the CLI).
+# Optional like GL: without libsisl-dev these tests are skipped, unless
+# SWEPT_REQUIRE_ORACLES (set by scripts/setup.sh) makes that an error.
 find_path(SISL_INCLUDE_DIR sisl.h)
 find_library(SISL_LIBRARY NAMES sisl)
-if(NOT SISL_INCLUDE_DIR OR NOT SISL_LIBRARY)
+if(SISL_INCLUDE_DIR AND SISL_LIBRARY)
+  add_executable(test_sisl_oracle oracle/sisl_oracle_test.cpp)
+  target_include_directories(test_sisl_oracle PRIVATE ${SISL_INCLUDE_DIR})
+  target_link_libraries(test_sisl_oracle PRIVATE swept_test_support GTest::gtest_main ${SISL_LIBRARY} m)
+  gtest_discover_tests(test_sisl_oracle DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
+elseif(SWEPT_REQUIRE_ORACLES)
   message(FATAL_ERROR "SISL (libsisl-dev) is needed by the oracle tests: run scripts/setup.sh")
+else()
+  message(STATUS "SISL (libsisl-dev) not found: the SISL oracle tests are skipped")
 endif()
-add_executable(test_sisl_oracle oracle/sisl_oracle_test.cpp)
-target_include_directories(test_sisl_oracle PRIVATE ${SISL_INCLUDE_DIR})
-target_link_libraries(test_sisl_oracle PRIVATE swept_test_support GTest::gtest_main ${SISL_LIBRARY} m)
-gtest_discover_tests(test_sisl_oracle DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
 
 # The examples: the library example runs, and every example model checks clean.
 add_test(NAME Examples.LibraryTube COMMAND swept-example-tube)
