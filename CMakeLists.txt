@@ -40,13 +40,17 @@ endif()
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# include/swept/version.h, generated into the build tree.
+set(SWEPT_GENERATED_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
+configure_file(cmake/version.h.in ${SWEPT_GENERATED_INCLUDE_DIR}/swept/version.h @ONLY)
+
 # swept_core: math, curves, sampling, frames, surfaces, meshes. Standard library and glm only.
 # One folder per layer; every .cpp in it belongs to the library.
 file(GLOB swept_core_sources CONFIGURE_DEPENDS
   src/math/*.cpp src/curve/*.cpp src/sampling/*.cpp src/frame/*.cpp src/surface/*.cpp src/mesh/*.cpp)
 add_library(swept_core ${swept_core_sources})
 swept_target_warnings(swept_core)
-target_include_directories(swept_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(swept_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${SWEPT_GENERATED_INCLUDE_DIR})
 target_link_libraries(swept_core PUBLIC glm::glm)
 
 # swept_io: the SWP model, its parser and formatter, building, and file writers.

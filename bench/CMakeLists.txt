@@ -84,7 +84,8 @@ if(SWEPT_BENCH_X86_64_V2)
     endif()
   endforeach()
   add_library(swept_bench_core_x86_64_v2 STATIC ${v2_sources})
-  target_include_directories(swept_bench_core_x86_64_v2 PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(swept_bench_core_x86_64_v2 PUBLIC ${PROJECT_SOURCE_DIR}/include
+    ${SWEPT_GENERATED_INCLUDE_DIR})
   target_link_libraries(swept_bench_core_x86_64_v2 PUBLIC glm::glm)
   target_compile_options(swept_bench_core_x86_64_v2 PUBLIC -march=x86-64-v2)
 

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "swept/version.h"
 
 namespace {
 
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
     CLI::App app{
         "swept: parametric curves and the surfaces swept from them.\n"
         "Reads SWP models (the MIT 6.837 format, extended; see docs/swp-format.md)."};
-    app.set_version_flag("--version", std::string("swept 0.1.0"));
+    app.set_version_flag("--version", std::string("swept ") + SWEPT_VERSION_STRING);
     app.require_subcommand(1);
 
     BuildArgs build;
