@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
 project(swept VERSION 0.1.0 DESCRIPTION "Parametric curves and the surfaces swept from them" LANGUAGES CXX)
 
-# Tests, benchmarks and examples are on by default only when
+# Tests, benchmarks, examples and install rules are on by default only when
 # swept is the project being built, not when another project adds it with
 # add_subdirectory() or FetchContent (PROJECT_IS_TOP_LEVEL needs CMake 3.21).
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
@@ -20,6 +20,7 @@ endif()
 option(SWEPT_BUILD_TESTS "Build the test suite" ${SWEPT_TOP_LEVEL})
 option(SWEPT_BUILD_BENCH "Build the benchmarks" ${SWEPT_TOP_LEVEL})
 option(SWEPT_BUILD_EXAMPLES "Build the library examples (always built with the tests, which run them)" ${SWEPT_TOP_LEVEL})
+option(SWEPT_INSTALL "Generate the install rules and the CMake and pkg-config packages" ${SWEPT_TOP_LEVEL})
 option(SWEPT_WERROR "Treat warnings as errors" OFF)
 option(SWEPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # The oracles (SISL for the tests, cairo for a benchmark) are other people's
@@ -29,6 +30,7 @@ option(SWEPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(SWEPT_REQUIRE_ORACLES "Fail unless the test and benchmark oracles (SISL, cairo) are found" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(SweptWarnings)  # swept_target_warnings(): our warnings, PRIVATE to our targets
 # A whole-build mode: every object of this build, the tests included, is
 # instrumented. Directory flags, so never part of an exported target.
@@ -40,30 +42,51 @@ endif()
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# include/swept/version.h, generated into the build tree.
+# include/swept/version.h, generated into the build tree and installed with
+# the other public headers.
 set(SWEPT_GENERATED_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
 configure_file(cmake/version.h.in ${SWEPT_GENERATED_INCLUDE_DIR}/swept/version.h @ONLY)
+
+# Static libraries by default; BUILD_SHARED_LIBS=ON builds shared ones, with
+# every symbol visible (the headers have no export macros) and a SONAME that
+# changes with the minor version while the major one is 0.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(SWEPT_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(SWEPT_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+# swept_library(TARGET NAME): what every library shares: its name in the
+# package, swept::NAME (also an alias in this build), the library version,
+# and the project's warnings.
+function(swept_library target name)
+  add_library(swept::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} VERSION ${PROJECT_VERSION} SOVERSION ${SWEPT_SOVERSION})
+  swept_target_warnings(${target})
+endfunction()
 
 # swept_core: math, curves, sampling, frames, surfaces, meshes. Standard library and glm only.
 # One folder per layer; every .cpp in it belongs to the library.
 file(GLOB swept_core_sources CONFIGURE_DEPENDS
   src/math/*.cpp src/curve/*.cpp src/sampling/*.cpp src/frame/*.cpp src/surface/*.cpp src/mesh/*.cpp)
 add_library(swept_core ${swept_core_sources})
-swept_target_warnings(swept_core)
-target_include_directories(swept_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${SWEPT_GENERATED_INCLUDE_DIR})
+swept_library(swept_core core)
+target_include_directories(swept_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${SWEPT_GENERATED_INCLUDE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(swept_core PUBLIC cxx_std_17)
 target_link_libraries(swept_core PUBLIC glm::glm)
 
 # swept_io: the SWP model, its parser and formatter, building, and file writers.
 file(GLOB swept_io_sources CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp)
 add_library(swept_io ${swept_io_sources})
-swept_target_warnings(swept_io)
+swept_library(swept_io io)
 target_link_libraries(swept_io PUBLIC swept_core)
 
 # swept_view: what the renderer and the viewer share that needs no GL (the
 # camera, picking, editing); tested without a display.
 file(GLOB swept_view_sources CONFIGURE_DEPENDS src/view/*.cpp)
 add_library(swept_view ${swept_view_sources})
-swept_target_warnings(swept_view)
+swept_library(swept_view view)
 target_link_libraries(swept_view PUBLIC swept_io)
 
 # swept_render: the OpenGL 3.3 core renderer and headless EGL rendering to PNG
@@ -83,7 +106,7 @@ if(SWEPT_BUILD_RENDER)
   if(EPOXY_FOUND AND EGL_FOUND AND STB_IMAGE_WRITE_DIR)
     file(GLOB swept_render_sources CONFIGURE_DEPENDS src/render/*.cpp)
     add_library(swept_render ${swept_render_sources})
-    swept_target_warnings(swept_render)
+    swept_library(swept_render render)
     target_link_libraries(swept_render PUBLIC swept_view PRIVATE PkgConfig::EPOXY PkgConfig::EGL)
     target_include_directories(swept_render SYSTEM PRIVATE ${STB_IMAGE_WRITE_DIR})
   else()
@@ -143,8 +166,13 @@ if(NOT SWEPT_HAVE_VIEWER)
   target_sources(swept PRIVATE apps/swept/viewer/viewer_unavailable.cpp)
 endif()
 
-# The program, like the libraries, with the project's warnings.
+# The program, like the libraries, with the project's warnings; with shared
+# libraries an installed swept finds them through a relative RPATH.
 swept_target_warnings(swept)
+if(BUILD_SHARED_LIBS)
+  file(RELATIVE_PATH swept_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+  set_target_properties(swept PROPERTIES INSTALL_RPATH "$ORIGIN/${swept_bin_to_lib}")
+endif()
 
 # The library's examples (examples/CMakeLists.txt), which the tests run.
 if(SWEPT_BUILD_EXAMPLES OR SWEPT_BUILD_TESTS)
@@ -157,4 +185,7 @@ if(SWEPT_BUILD_TESTS)
 endif()
 if(SWEPT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SWEPT_INSTALL)
+  include(SweptInstall)
 endif()

@@ -81,3 +81,40 @@ foreach(model ${example_models})
   set_tests_properties(Examples.Check.${stem} PROPERTIES LABELS examples)
 endforeach()
 
+# The package: install into a prefix inside this build tree (emptied first),
+# then build examples/consumer against it, once with find_package(swept)
+# and once with pkg-config, and run both. Label install.
+if(SWEPT_INSTALL)
+  find_package(PkgConfig QUIET)
+  set(install_test_dir ${PROJECT_BINARY_DIR}/install-test)
+  set(install_test_args
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${install_test_dir}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/consumer
+    -DPROJECT_DIR=${PROJECT_SOURCE_DIR}
+    -DEXPECTED_VERSION=${PROJECT_VERSION}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+    -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
+    -DDOCDIR=${CMAKE_INSTALL_DOCDIR}
+    -DBINDIR=${CMAKE_INSTALL_BINDIR}
+    # An instrumented library needs an instrumented program: the consumer is
+    # built with the same sanitizer flags.
+    -DSANITIZE=${SWEPT_SANITIZE}
+    -DSHARED=${BUILD_SHARED_LIBS}
+    -DPKG_CONFIG=${PKG_CONFIG_EXECUTABLE})
+  set(install_test_script ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consume_test.cmake)
+  add_test(NAME Install.IntoPrefix COMMAND ${CMAKE_COMMAND} ${install_test_args} -DSTEP=install -P ${install_test_script})
+  add_test(NAME Install.ConsumeWithCMake COMMAND ${CMAKE_COMMAND} ${install_test_args} -DSTEP=cmake -P ${install_test_script})
+  set_tests_properties(Install.IntoPrefix PROPERTIES FIXTURES_SETUP swept_installed LABELS install)
+  set_tests_properties(Install.ConsumeWithCMake PROPERTIES FIXTURES_REQUIRED swept_installed LABELS install)
+  if(PKG_CONFIG_EXECUTABLE)
+    add_test(NAME Install.ConsumeWithPkgConfig
+      COMMAND ${CMAKE_COMMAND} ${install_test_args} -DSTEP=pkg-config -P ${install_test_script})
+    set_tests_properties(Install.ConsumeWithPkgConfig PROPERTIES FIXTURES_REQUIRED swept_installed LABELS install)
+  else()
+    message(STATUS "pkg-config not found: Install.ConsumeWithPkgConfig is skipped")
+  endif()
+endif()
