@@ -103,7 +103,6 @@ if(SWEPT_INSTALL)
     # An instrumented library needs an instrumented program: the consumer is
     # built with the same sanitizer flags.
     -DSANITIZE=${SWEPT_SANITIZE}
-    -DSHARED=${BUILD_SHARED_LIBS}
     -DPKG_CONFIG=${PKG_CONFIG_EXECUTABLE})
   set(install_test_script ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consume_test.cmake)
   add_test(NAME Install.IntoPrefix COMMAND ${CMAKE_COMMAND} ${install_test_args} -DSTEP=install -P ${install_test_script})
