@@ -16,6 +16,9 @@
 # swept-peers whose library code is compiled for x86-64-v2, the target the
 # peers' C++ drivers were built for.
 
+# The project's warnings on every program defined here.
+cmake_language(DEFER CALL swept_directory_warnings)
+
 find_package(benchmark REQUIRED)
 find_package(tinyobjloader REQUIRED)
 
@@ -47,6 +50,9 @@ if(TARGET swept_render)
   target_link_libraries(swept-view-bench PRIVATE swept_render PkgConfig::EPOXY_VIEW_BENCH benchmark::benchmark)
 endif()
 
+# The cairo oracle is optional like GL: without it swept-flatten-peers is not
+# built, unless SWEPT_REQUIRE_ORACLES (set by scripts/setup.sh) makes that an
+# error.
 find_package(PkgConfig)
 if(PkgConfig_FOUND)
   pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
@@ -55,6 +61,8 @@ if(CAIRO_FOUND)
   add_executable(swept-flatten-peers flatten_peers.cpp)
   target_link_libraries(swept-flatten-peers PRIVATE swept_core PkgConfig::CAIRO)
   target_compile_definitions(swept-flatten-peers PRIVATE SWEPT_BENCH_DEFAULT_DATA="${SWEPT_BENCH_DEFAULT_DATA}")
+elseif(SWEPT_REQUIRE_ORACLES)
+  message(FATAL_ERROR "cairo (libcairo2-dev) is needed by swept-flatten-peers: run scripts/setup.sh")
 else()
   message(STATUS "cairo not found (pkg-config cairo): swept-flatten-peers is not built")
 endif()
@@ -76,9 +84,9 @@ if(SWEPT_BENCH_X86_64_V2)
     endif()
   endforeach()
   add_library(swept_bench_core_x86_64_v2 STATIC ${v2_sources})
-  target_include_directories(swept_bench_core_x86_64_v2 PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(swept_bench_core_x86_64_v2 PUBLIC ${PROJECT_SOURCE_DIR}/include
+    ${SWEPT_GENERATED_INCLUDE_DIR})
   target_link_libraries(swept_bench_core_x86_64_v2 PUBLIC glm::glm)
-  target_compile_definitions(swept_bench_core_x86_64_v2 PUBLIC GLM_FORCE_XYZW_ONLY)
   target_compile_options(swept_bench_core_x86_64_v2 PUBLIC -march=x86-64-v2)
 
   add_executable(swept-peers-x86-64-v2 swept_peers.cpp)

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(g++ cmake make clang-format libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev
+packages=(g++ cmake make pkg-config clang-format libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libepoxy-dev libglfw3-dev libimgui-dev libstb-dev xvfb xauth
   libsisl-dev libcairo2-dev)
 missing=()
@@ -19,5 +19,5 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWEPT_WERROR=ON -DSWEPT_REQUIRE_GL=ON > /dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWEPT_WERROR=ON -DSWEPT_REQUIRE_GL=ON -DSWEPT_REQUIRE_ORACLES=ON > /dev/null
 cmake --build build -j"$(nproc)"

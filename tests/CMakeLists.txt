@@ -1,3 +1,6 @@
+# The project's warnings on every test program defined here.
+cmake_language(DEFER CALL swept_directory_warnings)
+
 find_package(GTest REQUIRED)
 find_package(tinyobjloader REQUIRED)
 include(GoogleTest)
@@ -28,6 +31,8 @@ foreach(area math curve sampling frame surface mesh scene io view conformance cl
     gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
   endif()
 endforeach()
+# `swept --version` and version.h against the version project() set.
+target_compile_definitions(test_cli PRIVATE SWEPT_PROJECT_VERSION="${PROJECT_VERSION}")
 if(TARGET test_view)
   target_link_libraries(test_view PRIVATE swept_view)
 endif()
@@ -51,15 +56,20 @@ endif()
 
 # The SISL oracle: swept's B-splines and NURBS compared with SISL, a C
 # library used by this test program only (never by the library or the CLI).
+# Optional like GL: without libsisl-dev these tests are skipped, unless
+# SWEPT_REQUIRE_ORACLES (set by scripts/setup.sh) makes that an error.
 find_path(SISL_INCLUDE_DIR sisl.h)
 find_library(SISL_LIBRARY NAMES sisl)
-if(NOT SISL_INCLUDE_DIR OR NOT SISL_LIBRARY)
+if(SISL_INCLUDE_DIR AND SISL_LIBRARY)
+  add_executable(test_sisl_oracle oracle/sisl_oracle_test.cpp)
+  target_include_directories(test_sisl_oracle PRIVATE ${SISL_INCLUDE_DIR})
+  target_link_libraries(test_sisl_oracle PRIVATE swept_test_support GTest::gtest_main ${SISL_LIBRARY} m)
+  gtest_discover_tests(test_sisl_oracle DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
+elseif(SWEPT_REQUIRE_ORACLES)
   message(FATAL_ERROR "SISL (libsisl-dev) is needed by the oracle tests: run scripts/setup.sh")
+else()
+  message(STATUS "SISL (libsisl-dev) not found: the SISL oracle tests are skipped")
 endif()
-add_executable(test_sisl_oracle oracle/sisl_oracle_test.cpp)
-target_include_directories(test_sisl_oracle PRIVATE ${SISL_INCLUDE_DIR})
-target_link_libraries(test_sisl_oracle PRIVATE swept_test_support GTest::gtest_main ${SISL_LIBRARY} m)
-gtest_discover_tests(test_sisl_oracle DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
 
 # The examples: the library example runs, and every example model checks clean.
 add_test(NAME Examples.LibraryTube COMMAND swept-example-tube)
@@ -70,3 +80,40 @@ foreach(model ${example_models})
   add_test(NAME Examples.Check.${stem} COMMAND swept check -q ${model})
   set_tests_properties(Examples.Check.${stem} PROPERTIES LABELS examples)
 endforeach()
+
+# The package: install into a prefix inside this build tree (emptied first),
+# then build examples/consumer against it, once with find_package(swept)
+# and once with pkg-config, and run both. Label install.
+if(SWEPT_INSTALL)
+  find_package(PkgConfig QUIET)
+  set(install_test_dir ${PROJECT_BINARY_DIR}/install-test)
+  set(install_test_args
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${install_test_dir}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/consumer
+    -DPROJECT_DIR=${PROJECT_SOURCE_DIR}
+    -DEXPECTED_VERSION=${PROJECT_VERSION}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+    -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
+    -DDOCDIR=${CMAKE_INSTALL_DOCDIR}
+    -DBINDIR=${CMAKE_INSTALL_BINDIR}
+    # An instrumented library needs an instrumented program: the consumer is
+    # built with the same sanitizer flags.
+    -DSANITIZE=${SWEPT_SANITIZE}
+    -DPKG_CONFIG=${PKG_CONFIG_EXECUTABLE})
+  set(install_test_script ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consume_test.cmake)
+  add_test(NAME Install.IntoPrefix COMMAND ${CMAKE_COMMAND} ${install_test_args} -DSTEP=install -P ${install_test_script})
+  add_test(NAME Install.ConsumeWithCMake COMMAND ${CMAKE_COMMAND} ${install_test_args} -DSTEP=cmake -P ${install_test_script})
+  set_tests_properties(Install.IntoPrefix PROPERTIES FIXTURES_SETUP swept_installed LABELS install)
+  set_tests_properties(Install.ConsumeWithCMake PROPERTIES FIXTURES_REQUIRED swept_installed LABELS install)
+  if(PKG_CONFIG_EXECUTABLE)
+    add_test(NAME Install.ConsumeWithPkgConfig
+      COMMAND ${CMAKE_COMMAND} ${install_test_args} -DSTEP=pkg-config -P ${install_test_script})
+    set_tests_properties(Install.ConsumeWithPkgConfig PROPERTIES FIXTURES_REQUIRED swept_installed LABELS install)
+  else()
+    message(STATUS "pkg-config not found: Install.ConsumeWithPkgConfig is skipped")
+  endif()
+endif()

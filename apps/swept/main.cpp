@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "subcommand.h"
+#include "swept/version.h"
 
 namespace {
 
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
     CLI::App app{
         "swept: parametric curves and the surfaces swept from them.\n"
         "Reads SWP models (the MIT 6.837 format, extended; see docs/swp-format.md)."};
-    app.set_version_flag("--version", std::string("swept 0.1.0"));
+    app.set_version_flag("--version", std::string("swept ") + SWEPT_VERSION_STRING);
     app.require_subcommand(1);
 
     CLI::App* commands[kSubcommandCount];
