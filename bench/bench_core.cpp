@@ -88,7 +88,7 @@ std::vector<CurveSample> wineglassProfile(std::uint32_t samples) {
     std::vector<CurveSample> profile(samples);
     for (std::uint32_t i = 0; i < samples; ++i) {
         const double u = static_cast<double>(8 * i) / static_cast<double>(samples - 1);
-        const PointDerivatives d = evalWithDerivatives(c, u);
+        const Jet d = evalWithDerivatives(c, u);
         CurveSample& s = profile[i];
         s.u = u;
         s.position = d.position;
@@ -171,7 +171,7 @@ void BM_BSplineGeneral(benchmark::State& state) {
     const std::uint64_t L = curve.points.size() - 3;
     for (auto _ : state) {
         for (std::uint64_t j = 0; j < N; ++j) {
-            PointDerivatives d = evalWithDerivatives(curve, openParameter(L, j, N) + 3.0);
+            Jet d = evalWithDerivatives(curve, openParameter(L, j, N) + 3.0);
             benchmark::DoNotOptimize(d);
         }
     }

@@ -422,7 +422,7 @@ void runW1(const Settings& s) {
     if (validate(general()) != BSplineError::None) fail("w1: invalid general B-spline");
     reportSpline(s, "W1", peerName("bspline"), "BSpline:evalWithDerivatives(u+3),knots=0..n+3", N, L, P, w1Reference,
                  general, [](const BSpline& c, double u) {
-                     const PointDerivatives d = evalWithDerivatives(c, u + 3.0);
+                     const Jet d = evalWithDerivatives(c, u + 3.0);
                      return PointAndDerivative{d.position, d.d1, d.d2};
                  });
 }
@@ -500,7 +500,7 @@ void buildW3(const BSpline& curve, const W3Sizes& size, Stages& stages, bool fre
     std::vector<CurveSample> profile(size.profileSamples);
     for (std::uint32_t i = 0; i < size.profileSamples; ++i) {
         const double u = static_cast<double>(Lint * i) / static_cast<double>(size.profileSamples - 1);
-        const PointDerivatives d = evalWithDerivatives(curve, u);
+        const Jet d = evalWithDerivatives(curve, u);
         CurveSample& c = profile[i];
         c.u = u;
         c.position = d.position;

@@ -125,7 +125,7 @@ int runInfo(const InfoArgs& args, std::ostream& out, std::ostream& err) {
             << readable(chain.domain().hi) << "], " << sampleCountOf(o, m->options) << " samples\n";
         reportJoints(analyzeJoints(chain), out);
         out << "  arc length " << readable(chainArcLength(chain, 1e-10)) << '\n';
-        const ChainBox box = chainBoundingBox(chain);
+        const Box3 box = chainBoundingBox(chain);
         out << "  bounding box " << pointText(box.lo, planar) << " to " << pointText(box.hi, planar) << '\n';
         const ChainCurvatureMax k = chainMaxCurvature(chain);
         if (k.cusp)

@@ -54,7 +54,7 @@ bool BezierChain::rational() const noexcept {
     return std::any_of(pieces.begin(), pieces.end(), [](const BezierPiece& p) { return p.rational(); });
 }
 
-CurveJet pieceJet(const BezierChain& chain, std::size_t k, double t) noexcept {
+Jet3 pieceJet(const BezierChain& chain, std::size_t k, double t) noexcept {
     const BezierPiece& piece = chain.pieces[k];
     const std::size_t count = piece.cp.size();
     std::array<H, kStackPoints> stack;
@@ -70,7 +70,7 @@ CurveJet pieceJet(const BezierChain& chain, std::size_t k, double t) noexcept {
     }
     const std::array<H, 4> a = homogeneousJet(q, count, t);
 
-    CurveJet jet;
+    Jet3 jet;
     if (!piece.rational()) {
         jet.position = xyz(a[0]);
         jet.d1 = xyz(a[1]);
@@ -105,19 +105,19 @@ ChainParam locate(const BezierChain& chain, double u) noexcept {
     return {piece, std::clamp(t, 0.0, 1.0)};
 }
 
-Point3 evalAt(const BezierChain& c, double u) noexcept {
-    const ChainParam at = locate(c, u);
-    return pieceJet(c, at.piece, at.t).position;
+Point3 BezierChain::eval(double u) const noexcept {
+    const ChainParam at = locate(*this, u);
+    return pieceJet(*this, at.piece, at.t).position;
 }
 
-Vec3 derivativeAt(const BezierChain& c, double u) noexcept {
-    const ChainParam at = locate(c, u);
-    return pieceJet(c, at.piece, at.t).d1;
+Vec3 BezierChain::derivative(double u) const noexcept {
+    const ChainParam at = locate(*this, u);
+    return pieceJet(*this, at.piece, at.t).d1;
 }
 
-Vec3 secondDerivativeAt(const BezierChain& c, double u) noexcept {
-    const ChainParam at = locate(c, u);
-    return pieceJet(c, at.piece, at.t).d2;
+Vec3 BezierChain::secondDerivative(double u) const noexcept {
+    const ChainParam at = locate(*this, u);
+    return pieceJet(*this, at.piece, at.t).d2;
 }
 
 BezierChain chainOf(const PiecewiseCubic& curve) {

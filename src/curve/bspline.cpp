@@ -4,14 +4,16 @@
 #include <cassert>
 #include <cmath>
 
+#include "spline_common.h"
 #include "swept/curve/knot_vector.h"
+#include "swept/math/binomial.h"
 
 namespace swept {
 
-Interval BSpline::domain() const noexcept {
-    const std::size_t m = knots.size() - 1;
-    return {knots[static_cast<std::size_t>(degree)], knots[m - static_cast<std::size_t>(degree)]};
-}
+using spline::exactClampedEnd;
+using spline::knotsOf;
+
+Interval BSpline::domain() const noexcept { return spline::domainOf(degree, knots); }
 
 BSplineError validateKnots(int degree, Span<const double> U, std::size_t pointCount) noexcept {
     if (degree < 1 || degree > kMaxBSplineDegree) return BSplineError::BadDegree;
@@ -131,15 +133,12 @@ BasisDerivatives basisFunctionDerivatives(std::size_t span, double u, int p, Spa
     return out;
 }
 
-PointDerivatives evalWithDerivatives(const BSpline& c, double u) noexcept {
+Jet evalWithDerivatives(const BSpline& c, double u) noexcept {
     assert(validate(c) == BSplineError::None);
-    const Interval d = c.domain();
-    u = std::clamp(u, d.lo, d.hi);
-    const std::size_t n = c.points.size() - 1;
-    const Span<const double> U(c.knots.data(), c.knots.size());
-    const std::size_t span = findSpan(c.degree, U, n, u);
-    const BasisDerivatives b = basisFunctionDerivatives(span, u, c.degree, U);
-    PointDerivatives out;
+    u = spline::clampToDomain(c, u);
+    const std::size_t span = spline::spanOf(c, u);
+    const BasisDerivatives b = basisFunctionDerivatives(span, u, c.degree, knotsOf(c));
+    Jet out;
     const std::size_t p = static_cast<std::size_t>(c.degree);
     for (std::size_t j = 0; j <= p; ++j) {
         const Point3& P = c.points[span - p + j];
@@ -147,34 +146,11 @@ PointDerivatives evalWithDerivatives(const BSpline& c, double u) noexcept {
         out.d1 += b.ders[1][j] * P;
         out.d2 += b.ders[2][j] * P;
     }
-    // A clamped end interpolates its control point; make it exact (the
-    // basis there is 1 only up to rounding).
-    const std::size_t m = c.knots.size() - 1;
-    if (u == d.lo && c.knots[0] == c.knots[p]) out.position = c.points.front();
-    if (u == d.hi && c.knots[m] == c.knots[m - p]) out.position = c.points.back();
+    out.position = exactClampedEnd(c, u, out.position);
     return out;
 }
 
 namespace {
-
-Span<const double> knotsOf(const BSpline& c) noexcept { return {c.knots.data(), c.knots.size()}; }
-
-/// Makes the position exact at a clamped end (the basis there is 1 only up
-/// to rounding), as evalWithDerivatives does.
-Point3 exactClampedEnd(const BSpline& c, double u, const Point3& position) noexcept {
-    const Interval d = c.domain();
-    const std::size_t p = static_cast<std::size_t>(c.degree), m = c.knots.size() - 1;
-    if (u == d.lo && c.knots[0] == c.knots[p]) return c.points.front();
-    if (u == d.hi && c.knots[m] == c.knots[m - p]) return c.points.back();
-    return position;
-}
-
-/// Binomial coefficient C(n, k) as a double (exact for the degrees used here).
-double binomial(int n, int k) noexcept {
-    double b = 1.0;
-    for (int i = 1; i <= k; ++i) b = b * static_cast<double>(n - k + i) / static_cast<double>(i);
-    return b;
-}
 
 /// The same curve with p + 1 equal knots at each end of its domain and
 /// nothing outside it: the multiplicity of U[p] and U[m-p] is raised to p by
@@ -279,11 +255,10 @@ BasisDerivativeTable basisFunctionDerivatives(std::size_t span, double u, int p,
 
 Point3 evalDeBoor(const BSpline& c, double u) noexcept {
     assert(validate(c) == BSplineError::None);
-    const Interval dom = c.domain();
-    u = std::clamp(u, dom.lo, dom.hi);
-    const std::size_t p = static_cast<std::size_t>(c.degree), n = c.points.size() - 1;
+    u = spline::clampToDomain(c, u);
+    const std::size_t p = static_cast<std::size_t>(c.degree);
     const std::vector<double>& U = c.knots;
-    const std::size_t k = findSpan(c.degree, knotsOf(c), n, u);
+    const std::size_t k = spline::spanOf(c, u);
     std::array<Point3, kMaxBSplineDegree + 1> d;
     for (std::size_t j = 0; j <= p; ++j) d[j] = c.points[k - p + j];
     for (std::size_t r = 1; r <= p; ++r)
@@ -296,10 +271,9 @@ Point3 evalDeBoor(const BSpline& c, double u) noexcept {
 
 std::vector<Vec3> derivativesAt(const BSpline& c, double u, int d) {
     assert(validate(c) == BSplineError::None && d >= 0);
-    const Interval dom = c.domain();
-    u = std::clamp(u, dom.lo, dom.hi);
-    const std::size_t n = c.points.size() - 1, p = static_cast<std::size_t>(c.degree);
-    const std::size_t span = findSpan(c.degree, knotsOf(c), n, u);
+    u = spline::clampToDomain(c, u);
+    const std::size_t p = static_cast<std::size_t>(c.degree);
+    const std::size_t span = spline::spanOf(c, u);
     const int nd = std::min(d, c.degree);
     const BasisDerivativeTable b = basisFunctionDerivatives(span, u, c.degree, nd, knotsOf(c));
     std::vector<Vec3> ck(static_cast<std::size_t>(d) + 1, Vec3(0.0));
@@ -467,22 +441,20 @@ std::optional<BSpline> periodicBSpline(Span<const Point3> points, int p) {
     return c;
 }
 
-Interval domainOf(const BSpline& c) noexcept { return c.domain(); }
-
-Point3 evalAt(const BSpline& c, double u) noexcept {
+Point3 BSpline::eval(double u) const noexcept {
+    const BSpline& c = *this;
     assert(validate(c) == BSplineError::None);
-    const Interval d = c.domain();
-    u = std::clamp(u, d.lo, d.hi);
-    const std::size_t n = c.points.size() - 1, p = static_cast<std::size_t>(c.degree);
-    const std::size_t span = findSpan(c.degree, knotsOf(c), n, u);
+    u = spline::clampToDomain(c, u);
+    const std::size_t p = static_cast<std::size_t>(c.degree);
+    const std::size_t span = spline::spanOf(c, u);
     const std::array<double, kMaxBSplineDegree + 1> N = basisFunctions(span, u, c.degree, knotsOf(c));
     Point3 x(0.0);
     for (std::size_t j = 0; j <= p; ++j) x += N[j] * c.points[span - p + j];
     return exactClampedEnd(c, u, x);
 }
 
-Vec3 derivativeAt(const BSpline& c, double u) noexcept { return evalWithDerivatives(c, u).d1; }
+Vec3 BSpline::derivative(double u) const noexcept { return evalWithDerivatives(*this, u).d1; }
 
-Vec3 secondDerivativeAt(const BSpline& c, double u) noexcept { return evalWithDerivatives(c, u).d2; }
+Vec3 BSpline::secondDerivative(double u) const noexcept { return evalWithDerivatives(*this, u).d2; }
 
 }  // namespace swept

@@ -6,40 +6,30 @@
 #include "swept/curve/arc_length.h"
 #include "swept/curve/bezier_curve.h"
 #include "swept/curve/differential.h"
+#include "swept/math/binomial.h"
 
 namespace swept {
 
 namespace {
 
-Jet jetOf(const CurveJet& j) { return {j.position, j.d1, j.d2}; }
-
 /// Diagonal of the box of every control point.
 double controlExtent(const BezierChain& chain) {
-    Point3 lo{INFINITY}, hi{-INFINITY};
+    Box3 box;
     for (const BezierPiece& piece : chain.pieces)
-        for (const Point3& p : piece.cp) {
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-        }
-    return glm::length(hi - lo);
+        for (const Point3& p : piece.cp) box.include(p);
+    return glm::length(box.extent());
 }
 
 /// One piece of the chain as a chain of its own on [0, 1].
 BezierChain single(const BezierPiece& piece) { return {{piece}, {0.0, 1.0}}; }
 
-double binomial(std::size_t n, std::size_t k) {
-    double b = 1.0;
-    for (std::size_t j = 1; j <= k; ++j) b = b * static_cast<double>(n - k + j) / static_cast<double>(j);
-    return b;
-}
-
 /// Bernstein coefficients of the product of two Bernstein polynomials of
 /// degrees m and n: (a b)_k = sum_{i+j=k} C(m,i) C(n,j) / C(m+n,k) a_i b_j.
 std::vector<double> bernsteinProduct(const std::vector<double>& a, const std::vector<double>& b) {
-    const std::size_t m = a.size() - 1, n = b.size() - 1;
-    std::vector<double> out(m + n + 1, 0.0);
-    for (std::size_t i = 0; i <= m; ++i)
-        for (std::size_t j = 0; j <= n; ++j)
+    const int m = static_cast<int>(a.size()) - 1, n = static_cast<int>(b.size()) - 1;
+    std::vector<double> out(a.size() + b.size() - 1, 0.0);
+    for (int i = 0; i <= m; ++i)
+        for (int j = 0; j <= n; ++j)
             out[i + j] += binomial(m, i) * binomial(n, j) / binomial(m + n, i + j) * a[i] * b[j];
     return out;
 }
@@ -70,8 +60,8 @@ std::vector<double> criticalParams(const BezierPiece& piece, int axis) {
 
 JointJets jointJets(const BezierChain& chain, std::size_t k) noexcept {
     const std::size_t last = chain.pieceCount() - 1;
-    if (k >= chain.pieceCount()) return {jetOf(pieceJet(chain, last, 1.0)), jetOf(pieceJet(chain, 0, 0.0))};
-    return {jetOf(pieceJet(chain, k - 1, 1.0)), jetOf(pieceJet(chain, k, 0.0))};
+    if (k >= chain.pieceCount()) return {pieceJet(chain, last, 1.0), pieceJet(chain, 0, 0.0)};
+    return {pieceJet(chain, k - 1, 1.0), pieceJet(chain, k, 0.0)};
 }
 
 std::vector<ChainJoint> analyzeJoints(const BezierChain& chain, double tol) {
@@ -96,19 +86,14 @@ double chainArcLength(const BezierChain& chain, double tol) {
     return total;
 }
 
-ChainBox chainBoundingBox(const BezierChain& chain) {
-    ChainBox box{pieceJet(chain, 0, 0.0).position, pieceJet(chain, 0, 0.0).position};
+Box3 chainBoundingBox(const BezierChain& chain) {
+    Box3 box;
     for (std::size_t k = 0; k < chain.pieceCount(); ++k) {
         const BezierPiece& piece = chain.pieces[k];
-        auto include = [&](double t) {
-            const Point3 p = pieceJet(chain, k, t).position;
-            box.lo = glm::min(box.lo, p);
-            box.hi = glm::max(box.hi, p);
-        };
-        include(0.0);
-        include(1.0);
+        box.include(pieceJet(chain, k, 0.0).position);
+        box.include(pieceJet(chain, k, 1.0).position);
         for (int axis = 0; axis < 3; ++axis)
-            for (double t : criticalParams(piece, axis)) include(t);
+            for (double t : criticalParams(piece, axis)) box.include(pieceJet(chain, k, t).position);
     }
     return box;
 }
@@ -119,7 +104,7 @@ ChainCurvatureMax chainMaxCurvature(const BezierChain& chain) {
     for (std::size_t k = 0; k < chain.pieceCount(); ++k) {
         const BezierChain one = single(chain.pieces[k]);
         const CurvatureMax m = maxCurvature(one);
-        const CurveJet at = pieceJet(chain, k, m.t);
+        const Jet3 at = pieceJet(chain, k, m.t);
         // Where the speed is tiny against the piece's size the curvature is
         // only large, not measured: a cusp.
         const double size = std::max(controlExtent(one), 1e-300);

@@ -5,11 +5,15 @@
 #include <cassert>
 #include <cmath>
 
+#include "spline_common.h"
+#include "swept/math/binomial.h"
+
 namespace swept {
 
-namespace {
+using spline::exactClampedEnd;
+using spline::knotsOf;
 
-Span<const double> knotsOf(const Nurbs& c) noexcept { return {c.knots.data(), c.knots.size()}; }
+namespace {
 
 /// The homogeneous curve as two B-splines on the same knots: the weighted
 /// points w_i P_i, and the weights (w_i, 0, 0). Every operation here is
@@ -44,28 +48,36 @@ Nurbs join(const BSpline& weighted, const BSpline& weights) {
     return c;
 }
 
-double binomial(int n, int k) noexcept {
-    double b = 1.0;
-    for (int i = 1; i <= k; ++i) b = b * static_cast<double>(n - k + i) / static_cast<double>(i);
-    return b;
+/// A^(k) = sum_j N_j^(k)(u) w_j P_j and w^(k) = sum_j N_j^(k)(u) w_j for
+/// k < orders, the derivatives of the homogeneous curve on knot span `span`
+/// (A3.2 on P^w), from the basis derivatives ders[k][j]; the entries of A
+/// and w must start at zero.
+template <class Ders, class A, class W>
+void homogeneousDerivatives(const Nurbs& c, std::size_t span, const Ders& ders, std::size_t orders, A& a,
+                            W& w) noexcept {
+    const std::size_t p = static_cast<std::size_t>(c.degree);
+    for (std::size_t k = 0; k < orders; ++k)
+        for (std::size_t j = 0; j <= p; ++j) {
+            const std::size_t i = span - p + j;
+            a[k] += ders[k][j] * c.weights[i] * c.points[i];
+            w[k] += ders[k][j] * c.weights[i];
+        }
 }
 
-/// The end control point at a clamped end, where C(u) = w_0 P_0 / w_0 is
-/// P_0 only up to rounding; otherwise the computed position.
-Point3 exactClampedEnd(const Nurbs& c, double u, const Point3& position) noexcept {
-    const Interval d = c.domain();
-    const std::size_t p = static_cast<std::size_t>(c.degree), m = c.knots.size() - 1;
-    if (u == d.lo && c.knots[0] == c.knots[p]) return c.points.front();
-    if (u == d.hi && c.knots[m] == c.knots[m - p]) return c.points.back();
-    return position;
+/// C^(k) = (A^(k) - sum_{i=1}^{k} C(k,i) w^(i) C^(k-i)) / w for k < count
+/// (The NURBS Book, eq. 4.8 and A4.2).
+template <class A, class W, class Out>
+void rationalDerivatives(const A& a, const W& w, std::size_t count, Out& ck) noexcept {
+    for (std::size_t k = 0; k < count; ++k) {
+        Vec3 v = a[k];
+        for (std::size_t i = 1; i <= k; ++i) v -= binomial(static_cast<int>(k), static_cast<int>(i)) * w[i] * ck[k - i];
+        ck[k] = v / w[0];
+    }
 }
 
 }  // namespace
 
-Interval Nurbs::domain() const noexcept {
-    const std::size_t m = knots.size() - 1;
-    return {knots[static_cast<std::size_t>(degree)], knots[m - static_cast<std::size_t>(degree)]};
-}
+Interval Nurbs::domain() const noexcept { return spline::domainOf(degree, knots); }
 
 NurbsError validate(const Nurbs& c) noexcept {
     switch (validateKnots(c.degree, knotsOf(c), c.points.size())) {
@@ -101,10 +113,9 @@ Nurbs toNurbs(const BSpline& b) {
 
 HomogeneousPoint evalHomogeneous(const Nurbs& c, double u) noexcept {
     assert(validate(c) == NurbsError::None);
-    const Interval d = c.domain();
-    u = std::clamp(u, d.lo, d.hi);
-    const std::size_t n = c.points.size() - 1, p = static_cast<std::size_t>(c.degree);
-    const std::size_t span = findSpan(c.degree, knotsOf(c), n, u);
+    u = spline::clampToDomain(c, u);
+    const std::size_t p = static_cast<std::size_t>(c.degree);
+    const std::size_t span = spline::spanOf(c, u);
     const std::array<double, kMaxBSplineDegree + 1> N = basisFunctions(span, u, c.degree, knotsOf(c));
     HomogeneousPoint cw(0.0);
     for (std::size_t j = 0; j <= p; ++j) {
@@ -116,56 +127,32 @@ HomogeneousPoint evalHomogeneous(const Nurbs& c, double u) noexcept {
 
 std::vector<Vec3> derivativesAt(const Nurbs& c, double u, int d) {
     assert(validate(c) == NurbsError::None && d >= 0);
-    const Interval dom = c.domain();
-    u = std::clamp(u, dom.lo, dom.hi);
-    const std::size_t n = c.points.size() - 1, p = static_cast<std::size_t>(c.degree);
-    const std::size_t span = findSpan(c.degree, knotsOf(c), n, u);
+    u = spline::clampToDomain(c, u);
+    const std::size_t span = spline::spanOf(c, u);
     const int nd = std::min(d, c.degree);
     const BasisDerivativeTable b = basisFunctionDerivatives(span, u, c.degree, nd, knotsOf(c));
-    // A^(k) and w^(k), the derivatives of the homogeneous curve (A3.2 on P^w);
-    // those above order p vanish.
+    // Derivatives of the homogeneous curve above order p vanish.
     const std::size_t count = static_cast<std::size_t>(d) + 1;
     std::vector<Vec3> A(count, Vec3(0.0));
     std::vector<double> w(count, 0.0);
-    for (std::size_t k = 0; k <= static_cast<std::size_t>(nd); ++k)
-        for (std::size_t j = 0; j <= p; ++j) {
-            const std::size_t i = span - p + j;
-            A[k] += b.ders[k][j] * c.weights[i] * c.points[i];
-            w[k] += b.ders[k][j] * c.weights[i];
-        }
-    // The NURBS Book, A4.2.
+    homogeneousDerivatives(c, span, b.ders, static_cast<std::size_t>(nd) + 1, A, w);
     std::vector<Vec3> ck(count);
-    for (std::size_t k = 0; k < count; ++k) {
-        Vec3 v = A[k];
-        for (std::size_t i = 1; i <= k; ++i) v -= binomial(static_cast<int>(k), static_cast<int>(i)) * w[i] * ck[k - i];
-        ck[k] = v / w[0];
-    }
+    rationalDerivatives(A, w, count, ck);
     ck[0] = exactClampedEnd(c, u, ck[0]);
     return ck;
 }
 
-PointDerivatives evalWithDerivatives(const Nurbs& c, double u) noexcept {
+Jet evalWithDerivatives(const Nurbs& c, double u) noexcept {
     assert(validate(c) == NurbsError::None);
-    const Interval dom = c.domain();
-    u = std::clamp(u, dom.lo, dom.hi);
-    const std::size_t n = c.points.size() - 1, p = static_cast<std::size_t>(c.degree);
-    const std::size_t span = findSpan(c.degree, knotsOf(c), n, u);
+    u = spline::clampToDomain(c, u);
+    const std::size_t span = spline::spanOf(c, u);
     const BasisDerivatives b = basisFunctionDerivatives(span, u, c.degree, knotsOf(c));
     std::array<Vec3, 3> A{Vec3(0.0), Vec3(0.0), Vec3(0.0)};
     std::array<double, 3> w{};
-    for (std::size_t k = 0; k < 3; ++k)
-        for (std::size_t j = 0; j <= p; ++j) {
-            const std::size_t i = span - p + j;
-            A[k] += b.ders[k][j] * c.weights[i] * c.points[i];
-            w[k] += b.ders[k][j] * c.weights[i];
-        }
-    // C = A/w, C' = (A' - w' C)/w, C'' = (A'' - 2 w' C' - w'' C)/w.
-    PointDerivatives out;
-    out.position = A[0] / w[0];
-    out.d1 = (A[1] - w[1] * out.position) / w[0];
-    out.d2 = (A[2] - 2.0 * w[1] * out.d1 - w[2] * out.position) / w[0];
-    out.position = exactClampedEnd(c, u, out.position);
-    return out;
+    homogeneousDerivatives(c, span, b.ders, 3, A, w);
+    std::array<Vec3, 3> ck;
+    rationalDerivatives(A, w, 3, ck);
+    return {exactClampedEnd(c, u, ck[0]), ck[1], ck[2]};
 }
 
 std::optional<Nurbs> insertKnot(const Nurbs& c, double u, int r) {
@@ -177,23 +164,13 @@ std::optional<Nurbs> insertKnot(const Nurbs& c, double u, int r) {
     return join(*a, *w);
 }
 
-Point3 RationalBezier::eval(double t) const noexcept {
-    assert(!cp.empty() && cp.size() == weights.size() && cp.size() <= kMaxBSplineDegree + 1);
-    std::array<HomogeneousPoint, kMaxBSplineDegree + 1> b;
-    const std::size_t count = cp.size();
-    for (std::size_t i = 0; i < count; ++i) b[i] = HomogeneousPoint(weights[i] * cp[i], weights[i]);
-    for (std::size_t r = 1; r < count; ++r)
-        for (std::size_t i = 0; i + r < count; ++i) b[i] = (1.0 - t) * b[i] + t * b[i + 1];
-    return Point3(b[0]) / b[0].w;
-}
-
-std::vector<RationalBezier> decomposeToBezier(const Nurbs& c) {
+std::vector<BezierPiece> decomposeToBezier(const Nurbs& c) {
     assert(validate(c) == NurbsError::None);
     const HomogeneousParts h = split(c);
     const std::vector<std::vector<Point3>> a = decomposeToBezier(h.weighted);
     const std::vector<std::vector<Point3>> w = decomposeToBezier(h.weights);
     assert(a.size() == w.size());
-    std::vector<RationalBezier> pieces(a.size());
+    std::vector<BezierPiece> pieces(a.size());
     for (std::size_t k = 0; k < a.size(); ++k)
         for (std::size_t i = 0; i < a[k].size(); ++i) {
             pieces[k].cp.push_back(a[k][i] / w[k][i].x);
@@ -212,16 +189,14 @@ std::optional<Nurbs> elevateDegree(const Nurbs& c, int t) {
     return join(*a, *w);
 }
 
-Interval domainOf(const Nurbs& c) noexcept { return c.domain(); }
-
-Point3 evalAt(const Nurbs& c, double u) noexcept {
-    const HomogeneousPoint cw = evalHomogeneous(c, u);
-    const Interval d = c.domain();
-    return exactClampedEnd(c, std::clamp(u, d.lo, d.hi), Point3(cw) / cw.w);
+Point3 Nurbs::eval(double u) const noexcept {
+    const HomogeneousPoint cw = evalHomogeneous(*this, u);
+    const Interval d = domain();
+    return exactClampedEnd(*this, std::clamp(u, d.lo, d.hi), Point3(cw) / cw.w);
 }
 
-Vec3 derivativeAt(const Nurbs& c, double u) noexcept { return evalWithDerivatives(c, u).d1; }
+Vec3 Nurbs::derivative(double u) const noexcept { return evalWithDerivatives(*this, u).d1; }
 
-Vec3 secondDerivativeAt(const Nurbs& c, double u) noexcept { return evalWithDerivatives(c, u).d2; }
+Vec3 Nurbs::secondDerivative(double u) const noexcept { return evalWithDerivatives(*this, u).d2; }
 
 }  // namespace swept

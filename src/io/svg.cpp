@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "swept/math/box.h"
 #include "swept/sampling/chain_sampling.h"
 
 namespace swept {
@@ -68,16 +69,6 @@ std::string escaped(const std::string& s) {
     return out;
 }
 
-struct Bounds {
-    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-    void include(const Point3& p) {
-        x0 = std::min(x0, p.x);
-        x1 = std::max(x1, p.x);
-        y0 = std::min(y0, p.y);
-        y1 = std::max(y1, p.y);
-    }
-};
-
 void pathOf(const SvgCurve& curve, double tolerance, SvgText& out) {
     const BezierChain& chain = curve.chain;
     out << "M ";
@@ -122,21 +113,22 @@ void dot(SvgText& out, const char* cls, const char* fill, const char* strokeWidt
 std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& options) {
     // The view box: the control points hold every piece (convex hull), and
     // the drawn polygons and samples must fit too.
-    Bounds bounds;
+    Box2 bounds;
     for (const SvgCurve& c : curves) {
         for (const BezierPiece& piece : c.chain.pieces)
-            for (const Point3& p : piece.cp) bounds.include(p);
+            for (const Point3& p : piece.cp) bounds.include(Point2(p));
         if (options.controls)
-            for (const Point3& p : c.controlPolygon) bounds.include(p);
+            for (const Point3& p : c.controlPolygon) bounds.include(Point2(p));
         if (options.samples)
-            for (const Point3& p : c.samples) bounds.include(p);
+            for (const Point3& p : c.samples) bounds.include(Point2(p));
     }
-    if (!(bounds.x0 <= bounds.x1)) bounds = {-1.0, -1.0, 1.0, 1.0};
-    const double size = std::max({bounds.x1 - bounds.x0, bounds.y1 - bounds.y0, 1e-300});
-    const double w = std::max(bounds.x1 - bounds.x0, 1e-3 * size);
-    const double h = std::max(bounds.y1 - bounds.y0, 1e-3 * size);
+    if (bounds.empty()) bounds = {Point2(-1.0), Point2(1.0)};
+    const Vec2 extent = bounds.extent();
+    const double size = std::max({extent.x, extent.y, 1e-300});
+    const double w = std::max(extent.x, 1e-3 * size);
+    const double h = std::max(extent.y, 1e-3 * size);
     const double margin = 0.05 * std::max(w, h);
-    const double vx = bounds.x0 - margin, vy = -bounds.y1 - margin, vw = w + 2 * margin, vh = h + 2 * margin;
+    const double vx = bounds.lo.x - margin, vy = -bounds.hi.y - margin, vw = w + 2 * margin, vh = h + 2 * margin;
     const double radius = 3.0 * vw / options.widthPixels;  // dots six pixels across
 
     SvgText doc;

@@ -134,7 +134,7 @@ std::vector<CurveSample> sampleChainAt(const BezierChain& chain, const std::vect
     known.reserve(total);
 
     auto add = [&](std::size_t k, double t, bool atEnd) {
-        const CurveJet jet = pieceJet(chain, k, t);
+        const Jet3 jet = pieceJet(chain, k, t);
         CurveSample c;
         c.u = chain.breaks[k] + t * (chain.breaks[k + 1] - chain.breaks[k]);
         if (t == 1.0) c.u = chain.breaks[k + 1];
@@ -146,7 +146,7 @@ std::vector<CurveSample> sampleChainAt(const BezierChain& chain, const std::vect
         if (leaving) {
             c.tangent = c.tangentIn = *leaving;
             if (t == 0.0 && k > 0) {
-                const CurveJet end = pieceJet(chain, k - 1, 1.0);
+                const Jet3 end = pieceJet(chain, k - 1, 1.0);
                 if (const auto arriving = travelDirection(end.d1, end.d2, end.d3, true, zero)) c.tangentIn = *arriving;
             }
         }

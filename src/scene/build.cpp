@@ -150,11 +150,11 @@ BezierChain chainOfObject(const SwpObject& o) {
     if (isBezierN(o.kind)) return bezierChainThrough(o.points, static_cast<int>(o.degree));
     if (isBSpline(o.kind)) {
         const Nurbs curve = nurbsOfObject(o);
-        const std::vector<RationalBezier> pieces = decomposeToBezier(curve);
+        const std::vector<BezierPiece> pieces = decomposeToBezier(curve);
         BezierChain chain;
         chain.breaks = domainBreakpoints(curve.degree, curve.knots);
         const bool rational = isNurbs(o.kind) && !o.weights.empty();
-        for (const RationalBezier& b : pieces)
+        for (const BezierPiece& b : pieces)
             chain.pieces.push_back({b.cp, rational ? b.weights : std::vector<double>{}});
         assert(chain.breaks.size() == chain.pieces.size() + 1);
         return chain;

@@ -16,15 +16,6 @@ double radians(double degrees) noexcept { return degrees * (kPi / 180.0); }
 
 }  // namespace
 
-void Box3::include(const Point3& p) noexcept {
-    if (empty()) {
-        lo = hi = p;
-        return;
-    }
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-}
-
 Vec3 OrbitCamera::forward() const noexcept {
     // The eye sits at target - distance * forward.
     const double az = radians(azimuthDeg);

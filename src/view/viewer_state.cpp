@@ -66,12 +66,6 @@ Box3 objectBounds(const SwpModel& model, std::size_t index) {
     return b;
 }
 
-void merge(Box3& into, const Box3& b) {
-    if (b.empty()) return;
-    into.include(b.lo);
-    into.include(b.hi);
-}
-
 double aspectOf(const Viewport& v) { return v.height > 0.0 ? v.width / v.height : 1.0; }
 
 /// The piece of a curve that holds control point `point`.
@@ -109,7 +103,7 @@ void cycleSurfaceMode(DisplayOptions& d) noexcept {
 
 Box3 modelBounds(const SwpModel& model) {
     Box3 b;
-    for (std::size_t i = 0; i < model.objects.size(); ++i) merge(b, objectBounds(model, i));
+    for (std::size_t i = 0; i < model.objects.size(); ++i) b.merge(objectBounds(model, i));
     return b;
 }
 

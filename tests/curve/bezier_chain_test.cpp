@@ -63,7 +63,7 @@ TEST(BezierChain, DerivativesMatchFiniteDifferencesOfTheGlobalParameter) {
             const double u = c.breaks[k] + t * h;
             const double du = 1e-4 * h;
             auto at = [&](double v) { return pieceJet(c, k, (v - c.breaks[k]) / h); };
-            const CurveJet j = at(u), lo = at(u - du), hi = at(u + du);
+            const Jet3 j = at(u), lo = at(u - du), hi = at(u + du);
             // Central differences: errors O(du^2) times the next derivative.
             const double tol = 1e-5 * scaleOf(c) * std::max(1.0, 1.0 / (h * h * h));
             EXPECT_LE(maxAbs(j.d1 - (hi.position - lo.position) / (2 * du)), tol * 10);
@@ -82,7 +82,7 @@ TEST(BezierChain, UnitWeightsGiveThePolynomialCurve) {
         for (auto& p : rat.pieces) p.weights.assign(p.cp.size(), w);
         for (std::size_t k = 0; k < poly.pieceCount(); ++k) {
             const double t = rng.uniform(0, 1);
-            const CurveJet a = pieceJet(poly, k, t), b = pieceJet(rat, k, t);
+            const Jet3 a = pieceJet(poly, k, t), b = pieceJet(rat, k, t);
             const double s = scaleOf(poly) / std::pow(poly.breaks[k + 1] - poly.breaks[k], 3) * 1e-11;
             EXPECT_LE(maxAbs(a.position - b.position), s);
             EXPECT_LE(maxAbs(a.d1 - b.d1), s);
@@ -98,7 +98,7 @@ TEST(BezierChain, RationalQuarterCircleIsExact) {
     c.pieces.push_back({{{1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {1.0, std::sqrt(0.5), 1.0}});
     c.breaks = {0.0, 1.0};
     for (int i = 0; i <= 1000; ++i) {
-        const CurveJet j = pieceJet(c, 0, i / 1000.0);
+        const Jet3 j = pieceJet(c, 0, i / 1000.0);
         EXPECT_NEAR(glm::length(j.position), 1.0, 1e-15);
         EXPECT_NEAR(glm::dot(j.position, j.d1), 0.0, 1e-14);  // tangent ⟂ radius
         // d/du |C|^2 = 0 twice: C·C'' = -|C'|^2.
@@ -130,8 +130,8 @@ TEST(BezierChain, ChainOfAPiecewiseCubicSamplesLikeTheCourseSampler) {
         const auto steps = static_cast<std::uint32_t>(rng.integer(1, 12));
         const auto a = sampleUniform(curve, steps);
         for (std::size_t s = 0; s < a.size(); ++s) {
-            const CurveJet j = pieceJet(chain, std::min<std::size_t>(s / steps, chain.pieceCount() - 1),
-                                        s == a.size() - 1 ? 1.0 : double(s % steps) / steps);
+            const Jet3 j = pieceJet(chain, std::min<std::size_t>(s / steps, chain.pieceCount() - 1),
+                                    s == a.size() - 1 ? 1.0 : double(s % steps) / steps);
             EXPECT_LE(maxAbs(j.position - a[s].position), 1e-14);
             EXPECT_LE(maxAbs(j.d1 - a[s].d1), 1e-13);
             EXPECT_LE(maxAbs(j.d2 - a[s].d2), 1e-12);

@@ -289,7 +289,7 @@ TEST(BSpline, DerivativesAtAnyOrder) {
             const double u = rng.uniform(d.lo, d.hi), h = 1e-5;
             const std::vector<Vec3> D = derivativesAt(c, u, order);
             ASSERT_EQ(D.size(), static_cast<std::size_t>(order) + 1);
-            const PointDerivatives e = evalWithDerivatives(c, u);
+            const Jet e = evalWithDerivatives(c, u);
             EXPECT_EQ(D[0], e.position);
             EXPECT_LE(maxAbs(D[1] - e.d1), 1e-12 * (1.0 + maxAbs(e.d1)));
             EXPECT_LE(maxAbs(D[2] - e.d2), 1e-12 * (1.0 + maxAbs(e.d2)));

@@ -187,7 +187,7 @@ TEST(BSpline, DerivativesMatchFiniteDifferences) {
             const double u = rng.uniform(d.lo, d.hi);
             const std::size_t span = referenceSpan(c, u);
             if (u - c.knots[span] < 2 * h2 || c.knots[span + 1] - u < 2 * h2) continue;
-            const PointDerivatives e = evalWithDerivatives(c, u);
+            const Jet e = evalWithDerivatives(c, u);
             const Vec3 fd1 =
                 (evalWithDerivatives(c, u + h).position - evalWithDerivatives(c, u - h).position) / (2 * h);
             EXPECT_LE(maxAbs(e.d1 - fd1), h * h / 6.0 * m3 + 64.0 * kEps * m0 / h) << "degree " << c.degree;
@@ -299,7 +299,7 @@ TEST(BSpline, UniformKnotsAgreeWithUniformCubicBSpline) {
         for (std::size_t j = 0; j < pieces.pieceCount(); ++j)
             for (int k = 0; k < 8; ++k) {
                 const double t = k == 7 ? rng.uniform(0.0, 1.0) : k / 6.0;
-                const PointDerivatives e = evalWithDerivatives(c, d.lo + static_cast<double>(j) + t);
+                const Jet e = evalWithDerivatives(c, d.lo + static_cast<double>(j) + t);
                 const auto& b = pieces.pieces[j];
                 EXPECT_LE(maxAbs(e.position - b.eval(t)), 1e-13);
                 EXPECT_LE(maxAbs(e.d1 - b.derivative().eval(t)), 1e-12);

@@ -58,7 +58,7 @@ BezierChain oneQuarterArcChain(double r, const Point3& c) {
     return chain;
 }
 
-double sizeOf(const ChainBox& box) { return std::max(maxAbs(box.hi - box.lo), 1e-300); }
+double sizeOf(const Box3& box) { return std::max(maxAbs(box.hi - box.lo), 1e-300); }
 
 /// The extreme of coordinate `axis` of piece over t in [0, 1]: a fine grid,
 /// then golden-section refinement on the grid cells around the best sample.
@@ -74,7 +74,7 @@ TEST(ChainAnalysis, BoundingBoxHoldsTheCurveAndTouchesItOnEveryFace) {
         const bool rational = i % 2 == 1;
         const BezierChain chain = randomChain(rng, rational, i % 3 == 0);
         SCOPED_TRACE("chain " + std::to_string(i) + (rational ? " (rational)" : ""));
-        const ChainBox box = chainBoundingBox(chain);
+        const Box3 box = chainBoundingBox(chain);
         const double size = sizeOf(box);
         const double slack = 1e-12 * std::max(size, maxAbs(box.hi) + maxAbs(box.lo));
         // Every point of a dense sampling lies in the box.
@@ -103,7 +103,7 @@ TEST(ChainAnalysis, BoundingBoxIsFarInsideALargeControlHull) {
     // A cubic arch: the control points reach y = 10, the curve only
     // 30 t (1 - t) <= 7.5 at t = 1/2.
     BezierChain arch{{{{{0, 0, 0}, {0, 10, 0}, {1, 10, 0}, {1, 0, 0}}, {}}}, {0.0, 1.0}};
-    ChainBox box = chainBoundingBox(arch);
+    Box3 box = chainBoundingBox(arch);
     EXPECT_NEAR(box.hi.y, 7.5, 1e-14);
     EXPECT_NEAR(box.lo.y, 0.0, 1e-14);
     EXPECT_NEAR(box.lo.x, 0.0, 1e-14);

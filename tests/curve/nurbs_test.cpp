@@ -158,7 +158,7 @@ TEST(Nurbs, RationalDerivativesMatchFiniteDifferences) {
         for (int k = 0; k < 6; ++k) {
             const double u = rng.uniform(d.lo, d.hi), h = 1e-5;
             const std::vector<Vec3> D = derivativesAt(c, u, 5);
-            const PointDerivatives e = evalWithDerivatives(c, u);
+            const Jet e = evalWithDerivatives(c, u);
             EXPECT_LE(maxAbs(D[0] - e.position), 1e-14 * 8.0);
             EXPECT_LE(maxAbs(D[1] - e.d1), 1e-12 * (1.0 + maxAbs(D[1])));
             EXPECT_LE(maxAbs(D[2] - e.d2), 1e-12 * (1.0 + maxAbs(D[2])));
@@ -232,7 +232,7 @@ TEST(Nurbs, DecomposeToBezierKeepsTheWeights) {
     for (int trial = 0; trial < 800; ++trial) {
         const Nurbs c = randomNurbs(rng);
         const std::vector<double> breaks = domainBreakpoints(c.degree, knotsOf(c));
-        const std::vector<RationalBezier> pieces = decomposeToBezier(c);
+        const std::vector<BezierPiece> pieces = decomposeToBezier(c);
         ASSERT_EQ(pieces.size() + 1, breaks.size());
         double worst = 0.0;
         for (std::size_t j = 0; j < pieces.size(); ++j) {
@@ -249,9 +249,9 @@ TEST(Nurbs, DecomposeToBezierKeepsTheWeights) {
     }
     // The circle's quarters are rational quadratics with weights 1, √2/2, 1:
     // dropping the weights would give a parabola-like curve off the circle.
-    const std::vector<RationalBezier> quarters = decomposeToBezier(nurbsCircle(Point3(0.0), 1.0));
+    const std::vector<BezierPiece> quarters = decomposeToBezier(nurbsCircle(Point3(0.0), 1.0));
     ASSERT_EQ(quarters.size(), 4u);
-    for (const RationalBezier& q : quarters) {
+    for (const BezierPiece& q : quarters) {
         ASSERT_EQ(q.weights.size(), 3u);
         EXPECT_NEAR(q.weights[0], 1.0, 1e-15);
         EXPECT_NEAR(q.weights[1], std::sqrt(0.5), 1e-15);

@@ -116,7 +116,7 @@ double compareWithSisl(Rng& rng, const Nurbs& c, bool rational, int samples) {
         const SislDerivatives s = sislEval(sc, u, u == d.hi);
         EXPECT_GE(s.status, 0) << "SISL status at u " << u;
         // Both swept paths: the fixed two-derivative one and the general order.
-        const PointDerivatives e = rational ? evalWithDerivatives(c, u) : evalWithDerivatives(b, u);
+        const Jet e = rational ? evalWithDerivatives(c, u) : evalWithDerivatives(b, u);
         const std::vector<Vec3> g = rational ? derivativesAt(c, u, 2) : derivativesAt(b, u, 2);
         ours.push_back({e.position, e.d1, e.d2});
         ours.push_back({g[0], g[1], g[2]});

@@ -252,7 +252,7 @@ TEST(CurveKindsBuild, HermitePiecesInterpolateTheirPointsAndTangents) {
         for (std::size_t j = 0; j + 1 < n; ++j)
             for (const auto& [k, t] : {std::pair<std::size_t, double>{j, 0.0}, {j, 1.0}}) {
                 const std::size_t point = j + (t == 1.0 ? 1 : 0);
-                const CurveJet jet = pieceJet(chain, k, t);
+                const Jet3 jet = pieceJet(chain, k, t);
                 EXPECT_LE(maxAbs(jet.position - o.points[2 * point]), 1e-14) << j << " " << t;
                 EXPECT_LE(maxAbs(jet.d1 - o.points[2 * point + 1]), 1e-13) << j << " " << t;
             }

@@ -3,11 +3,14 @@
 // The derivative of a Bézier curve of degree n is a Bézier curve of degree
 // n - 1 (its hodograph) with control points n·(P_{i+1} - P_i) (Farin, Curves
 // and Surfaces for CAGD, 5th ed., §4.3), so every derivative here is exact.
+// The segments follow the curve protocol (curve/curve.h) on t in [0, 1]
+// through their hodographs.
 #pragma once
 
 #include <array>
 #include <utility>
 
+#include "swept/curve/curve.h"
 #include "swept/math/vec.h"
 
 namespace swept {

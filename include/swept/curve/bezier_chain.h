@@ -10,21 +10,12 @@
 #include <cstddef>
 #include <vector>
 
+#include "swept/curve/bezier_piece.h"
 #include "swept/curve/piecewise_cubic.h"
+#include "swept/math/jet.h"
 #include "swept/math/vec.h"
 
 namespace swept {
-
-/// One Bézier segment of degree cp.size() - 1 on its local t in [0, 1]:
-///   B(t) = sum_i B_{i,n}(t) w_i P_i / sum_i B_{i,n}(t) w_i,
-/// polynomial when `weights` is empty (all w_i = 1).
-struct BezierPiece {
-    std::vector<Point3> cp;
-    std::vector<double> weights;
-
-    [[nodiscard]] int degree() const noexcept { return static_cast<int>(cp.size()) - 1; }
-    [[nodiscard]] bool rational() const noexcept { return !weights.empty(); }
-};
 
 /// Pieces in order; piece k covers the curve parameter u in
 /// [breaks[k], breaks[k + 1]], so breaks has pieces.size() + 1 increasing
@@ -36,18 +27,14 @@ struct BezierChain {
 
     [[nodiscard]] std::size_t pieceCount() const noexcept { return pieces.size(); }
     [[nodiscard]] Interval domain() const noexcept { return {breaks.front(), breaks.back()}; }
+    /// The curve protocol (curve/curve.h): the following piece at breaks, u
+    /// clamped to the domain.
+    [[nodiscard]] Point3 eval(double u) const noexcept;
+    [[nodiscard]] Vec3 derivative(double u) const noexcept;
+    [[nodiscard]] Vec3 secondDerivative(double u) const noexcept;
     /// Highest degree among the pieces.
     [[nodiscard]] int degree() const noexcept;
     [[nodiscard]] bool rational() const noexcept;
-};
-
-/// A point of a curve with its first three derivatives with respect to the
-/// curve parameter u.
-struct CurveJet {
-    Point3 position{0.0};
-    Vec3 d1{0.0};
-    Vec3 d2{0.0};
-    Vec3 d3{0.0};
 };
 
 /// The jet of piece k at its local t in [0, 1] (derivatives by the chain
@@ -55,7 +42,7 @@ struct CurveJet {
 /// pieces; for rational ones the derivatives of the homogeneous curve A(t),
 /// w(t) and C = A / w by Leibniz's rule, C^(k) = (A^(k) - sum_{i>=1} C(k,i)
 /// w^(i) C^(k-i)) / w (The NURBS Book, eq. 4.8).
-[[nodiscard]] CurveJet pieceJet(const BezierChain& chain, std::size_t k, double t) noexcept;
+[[nodiscard]] Jet3 pieceJet(const BezierChain& chain, std::size_t k, double t) noexcept;
 
 /// The piece holding u and the local t there; at an interior break the
 /// following piece (t = 0), at the end the last piece (t = 1). u outside
@@ -65,13 +52,6 @@ struct ChainParam {
     double t = 0.0;
 };
 [[nodiscard]] ChainParam locate(const BezierChain& chain, double u) noexcept;
-
-/// The generic curve protocol (curve/curve.h): the following piece at
-/// breaks, u clamped to the domain.
-[[nodiscard]] inline Interval domainOf(const BezierChain& c) noexcept { return c.domain(); }
-[[nodiscard]] Point3 evalAt(const BezierChain& c, double u) noexcept;
-[[nodiscard]] Vec3 derivativeAt(const BezierChain& c, double u) noexcept;
-[[nodiscard]] Vec3 secondDerivativeAt(const BezierChain& c, double u) noexcept;
 
 /// A piecewise cubic as a chain, piece k on [k, k + 1].
 [[nodiscard]] BezierChain chainOf(const PiecewiseCubic& curve);

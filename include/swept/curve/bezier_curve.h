@@ -19,7 +19,11 @@
 #include <glm/common.hpp>
 
 #include "swept/curve/bezier.h"
+#include "swept/curve/detail/bezier_curve.h"
 #include "swept/curve/piecewise_cubic.h"
+#include "swept/math/box.h"
+#include "swept/math/convex_hull.h"
+#include "swept/math/roots.h"
 #include "swept/math/span.h"
 #include "swept/math/vec.h"
 
@@ -33,48 +37,14 @@ struct BezierCurve {
     std::vector<P> cp;
 
     [[nodiscard]] int degree() const noexcept { return static_cast<int>(cp.size()) - 1; }
+
+    /// The curve protocol (curve/curve.h) on [0, 1]: B(t) by de Casteljau
+    /// (evalDeCasteljau), B'(t) and B''(t) through the hodograph
+    /// (derivativeAt of order 1 and 2).
+    [[nodiscard]] P eval(double t) const noexcept;
+    [[nodiscard]] P derivative(double t) const noexcept;
+    [[nodiscard]] P secondDerivative(double t) const noexcept;
 };
-
-/// Axis-aligned box [lo, hi] (per coordinate).
-template <class P>
-struct BoundingBox {
-    P lo;
-    P hi;
-};
-
-/// t clamped to [0, 1]; NaN maps to 0.
-[[nodiscard]] constexpr double clampUnit(double t) noexcept { return t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0; }
-
-namespace detail {
-
-/// Control points up to this count are evaluated in a stack buffer.
-inline constexpr std::size_t kBezierStackPoints = 16;
-
-/// de Casteljau's algorithm on w[0..m-1] in place: m - 1 levels of
-/// w_i <- w_i + t (w_{i+1} - w_i); returns the apex. Every level is a convex
-/// combination for t in [0, 1], so the rounding error stays within a few
-/// ulps of max |P_i| per level.
-template <class P>
-[[nodiscard]] P deCasteljauInPlace(P* w, std::size_t m, double t) noexcept {
-    for (std::size_t level = 1; level < m; ++level)
-        for (std::size_t i = 0; i + level < m; ++i) w[i] = w[i] + t * (w[i + 1] - w[i]);
-    return w[0];
-}
-
-/// Applies f to a scratch copy of the first m entries of src (stack buffer
-/// for small m) and returns f's result.
-template <class P, class F>
-[[nodiscard]] P withScratch(const P* src, std::size_t m, F&& f) noexcept {
-    if (m <= kBezierStackPoints) {
-        std::array<P, kBezierStackPoints> w;
-        for (std::size_t i = 0; i < m; ++i) w[i] = src[i];
-        return f(w.data(), m);
-    }
-    std::vector<P> w(src, src + m);
-    return f(w.data(), m);
-}
-
-}  // namespace detail
 
 // ---- Evaluation ----
 
@@ -142,21 +112,6 @@ template <class P>
 
 // ---- Bounds ----
 
-/// Roots in the open interval (0, 1) of the polynomial with Bernstein
-/// coefficients b_0..b_m (degree m = b.size() - 1), sorted ascending.
-///
-/// Isolation by Bernstein subdivision at midpoints: by the variation
-/// diminishing property an interval whose coefficients have no sign change
-/// holds no root, and one with exactly one change and opposite end values
-/// holds exactly one, which is then polished by Newton's method safeguarded
-/// by bisection to about one ulp. Intervals that keep two or more changes
-/// down to width 2^-26 hold a multiple root or a cluster (a tangency, e.g. a
-/// double root of the derivative): their midpoint is reported once, which
-/// locates a double root to about sqrt(eps) ~ 1.5e-8, the limit set by
-/// rounding. Distinct roots closer than that are reported as one. The
-/// identically zero polynomial reports no roots.
-[[nodiscard]] std::vector<double> bernsteinRoots(Span<const double> b);
-
 /// The tight axis-aligned box of B on [0, 1]: per coordinate, the extremes of
 /// the end points and of B at the roots in (0, 1) of that coordinate of B'
 /// (bernsteinRoots of the hodograph). Every candidate is a point of the
@@ -164,17 +119,7 @@ template <class P>
 /// is never smaller than the true box by more than the root error allows
 /// (nothing, to first order, at a simple extremum).
 template <class P>
-[[nodiscard]] BoundingBox<P> boundingBox(const BezierCurve<P>& c);
-
-/// Convex hull of a point set in the plane, counter-clockwise, without
-/// repeated or collinear vertices (Andrew's monotone chain). Degenerate sets
-/// give one vertex (all points equal) or two (all collinear).
-[[nodiscard]] std::vector<Point2> convexHull(Span<const Point2> points);
-
-/// Whether q lies in the convex polygon `hull` (counter-clockwise, as from
-/// convexHull) or within distance tol of it. A one- or two-vertex hull is a
-/// point or a segment.
-[[nodiscard]] bool convexHullContains(Span<const Point2> hull, const Point2& q, double tol = 0.0) noexcept;
+[[nodiscard]] Box<P> boundingBox(const BezierCurve<P>& c);
 
 /// The convex hull of the control points; the whole curve lies in it (each
 /// B(t) is a convex combination of the P_i).
@@ -208,26 +153,20 @@ template <class P>
 template <class P>
 [[nodiscard]] std::optional<CubicBezier<P>> toCubicBezier(const BezierCurve<P>& c);
 
-// ---- Curve protocol (curve/curve.h): t in [0, 1], clamped ----
-
-template <class P>
-[[nodiscard]] Interval domainOf(const BezierCurve<P>&) noexcept {
-    return {0.0, 1.0};
-}
-template <class P>
-[[nodiscard]] P evalAt(const BezierCurve<P>& c, double t) noexcept {
-    return evalDeCasteljau(c, clampUnit(t));
-}
-template <class P>
-[[nodiscard]] P derivativeAt(const BezierCurve<P>& c, double t) noexcept {
-    return derivativeAt(c, clampUnit(t), 1);
-}
-template <class P>
-[[nodiscard]] P secondDerivativeAt(const BezierCurve<P>& c, double t) noexcept {
-    return derivativeAt(c, clampUnit(t), 2);
-}
-
 // ---- Implementation ----
+
+template <class P>
+P BezierCurve<P>::eval(double t) const noexcept {
+    return evalDeCasteljau(*this, t);
+}
+template <class P>
+P BezierCurve<P>::derivative(double t) const noexcept {
+    return derivativeAt(*this, t, 1);
+}
+template <class P>
+P BezierCurve<P>::secondDerivative(double t) const noexcept {
+    return derivativeAt(*this, t, 2);
+}
 
 template <class P>
 P evalBernstein(const BezierCurve<P>& c, double t) noexcept {
@@ -315,9 +254,9 @@ BezierCurve<P> elevateDegree(const BezierCurve<P>& c, int r) {
 }
 
 template <class P>
-BoundingBox<P> boundingBox(const BezierCurve<P>& c) {
+Box<P> boundingBox(const BezierCurve<P>& c) {
     assert(!c.cp.empty());
-    BoundingBox<P> box{glm::min(c.cp.front(), c.cp.back()), glm::max(c.cp.front(), c.cp.back())};
+    Box<P> box{glm::min(c.cp.front(), c.cp.back()), glm::max(c.cp.front(), c.cp.back())};
     if (c.cp.size() < 3) return box;  // a line: extremes at the ends
     std::vector<double> d(c.cp.size() - 1);
     for (int k = 0; k < P::length(); ++k) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "swept/curve/piecewise_cubic.h"
+#include "swept/math/jet.h"
 #include "swept/math/span.h"
 #include "swept/math/vec.h"
 
@@ -24,7 +25,13 @@ struct BSpline {
     std::vector<double> knots;
     std::vector<Point3> points;
 
+    /// The curve protocol (curve/curve.h): the domain [U[p], U[m-p]], C(u),
+    /// C'(u) and C''(u) exactly, u clamped to the domain. The curve must be
+    /// valid.
     [[nodiscard]] Interval domain() const noexcept;
+    [[nodiscard]] Point3 eval(double u) const noexcept;
+    [[nodiscard]] Vec3 derivative(double u) const noexcept;
+    [[nodiscard]] Vec3 secondDerivative(double u) const noexcept;
 };
 
 /// Why a B-spline is invalid.
@@ -63,15 +70,8 @@ struct BasisDerivatives {
 [[nodiscard]] BasisDerivatives basisFunctionDerivatives(std::size_t span, double u, int p,
                                                         Span<const double> knots) noexcept;
 
-/// A point of a curve with its first two derivatives.
-struct PointDerivatives {
-    Point3 position{0.0};
-    Vec3 d1{0.0};
-    Vec3 d2{0.0};
-};
-
 /// C(u), C'(u), C''(u) of a valid B-spline, u clamped to its domain.
-[[nodiscard]] PointDerivatives evalWithDerivatives(const BSpline& curve, double u) noexcept;
+[[nodiscard]] Jet evalWithDerivatives(const BSpline& curve, double u) noexcept;
 
 /// The p + 1 basis functions N_{k-p..k, p}(u) that do not vanish on span k
 /// (The NURBS Book, A2.2, the triangular Cox–de Boor scheme); N[j] is
@@ -130,13 +130,5 @@ struct BasisDerivativeTable {
 /// [p, k + p], C(p) == C(k + p) and every derivative up to p - 1 matches at
 /// the seam. nullopt if k < 2 or p is not in [1, kMaxBSplineDegree].
 [[nodiscard]] std::optional<BSpline> periodicBSpline(Span<const Point3> points, int p);
-
-/// The generic curve protocol (see swept/curve/piecewise_cubic.h for
-/// Interval): the domain [U[p], U[m-p]], C(u), C'(u) and C''(u) exactly, with
-/// u clamped to the domain. The curve must be valid.
-[[nodiscard]] Interval domainOf(const BSpline& curve) noexcept;
-[[nodiscard]] Point3 evalAt(const BSpline& curve, double u) noexcept;
-[[nodiscard]] Vec3 derivativeAt(const BSpline& curve, double u) noexcept;
-[[nodiscard]] Vec3 secondDerivativeAt(const BSpline& curve, double u) noexcept;
 
 }  // namespace swept

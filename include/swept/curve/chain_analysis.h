@@ -7,6 +7,7 @@
 
 #include "swept/curve/bezier_chain.h"
 #include "swept/curve/continuity.h"
+#include "swept/math/box.h"
 
 namespace swept {
 
@@ -41,11 +42,7 @@ struct ChainJoint {
 /// polynomial piece that derivative is its hodograph; for a rational piece
 /// x = X / W it is the numerator X'W - XW', a Bernstein polynomial of degree
 /// 2n - 1 formed exactly by the product rule of Bernstein bases.
-struct ChainBox {
-    Point3 lo{0.0};
-    Point3 hi{0.0};
-};
-[[nodiscard]] ChainBox chainBoundingBox(const BezierChain& chain);
+[[nodiscard]] Box3 chainBoundingBox(const BezierChain& chain);
 
 /// The largest curvature, where it is and its value. Each piece is searched
 /// on its own (curve/differential.h maxCurvature), so a corner at a joint is

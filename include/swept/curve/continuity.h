@@ -19,17 +19,10 @@
 #include <vector>
 
 #include "swept/curve/piecewise_cubic.h"
+#include "swept/math/jet.h"
 #include "swept/math/vec.h"
 
 namespace swept {
-
-/// Position and first two derivatives of a curve at a point, as a limit from
-/// one side.
-struct Jet {
-    Point3 position{0.0};
-    Vec3 d1{0.0};
-    Vec3 d2{0.0};
-};
 
 /// Continuity levels, ordered None < C0 < G1 < C1 < G2 < C2.
 enum class ContinuityLevel { None, C0, G1, C1, G2, C2 };

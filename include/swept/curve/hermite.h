@@ -233,58 +233,8 @@ template <class P>
 [[nodiscard]] std::optional<PiecewiseCubic> hermiteSpline(Span<const Point3> points, Span<const Vec3> tangents,
                                                           Span<const double> knots);
 
-// The curve protocol (see the generic algorithms): domain, point and exact
-// first and second derivatives, with the parameter clamped to the domain.
-
-template <class P>
-[[nodiscard]] constexpr Interval domainOf(const CubicHermite<P>&) noexcept {
-    return {0.0, 1.0};
-}
-template <class P>
-[[nodiscard]] constexpr P evalAt(const CubicHermite<P>& c, double t) noexcept {
-    return c.eval(t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0);
-}
-template <class P>
-[[nodiscard]] constexpr P derivativeAt(const CubicHermite<P>& c, double t) noexcept {
-    return c.derivative(t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0);
-}
-template <class P>
-[[nodiscard]] constexpr P secondDerivativeAt(const CubicHermite<P>& c, double t) noexcept {
-    return c.secondDerivative(t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0);
-}
-
-template <class P>
-[[nodiscard]] constexpr Interval domainOf(const QuinticHermite<P>&) noexcept {
-    return {0.0, 1.0};
-}
-template <class P>
-[[nodiscard]] constexpr P evalAt(const QuinticHermite<P>& c, double t) noexcept {
-    return c.eval(t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0);
-}
-template <class P>
-[[nodiscard]] constexpr P derivativeAt(const QuinticHermite<P>& c, double t) noexcept {
-    return c.derivative(t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0);
-}
-template <class P>
-[[nodiscard]] constexpr P secondDerivativeAt(const QuinticHermite<P>& c, double t) noexcept {
-    return c.secondDerivative(t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0);
-}
-
-template <class P>
-[[nodiscard]] Interval domainOf(const QuinticHermiteSpline<P>& c) noexcept {
-    return c.domain();
-}
-template <class P>
-[[nodiscard]] P evalAt(const QuinticHermiteSpline<P>& c, double t) noexcept {
-    return c.eval(t);
-}
-template <class P>
-[[nodiscard]] P derivativeAt(const QuinticHermiteSpline<P>& c, double t) noexcept {
-    return c.derivative(t);
-}
-template <class P>
-[[nodiscard]] P secondDerivativeAt(const QuinticHermiteSpline<P>& c, double t) noexcept {
-    return c.secondDerivative(t);
-}
+// The curve protocol (curve/curve.h) comes from the members: CubicHermite and
+// QuinticHermite on [0, 1], QuinticHermiteSpline on its domain, the
+// parameter clamped to the domain.
 
 }  // namespace swept

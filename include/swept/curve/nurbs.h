@@ -13,6 +13,7 @@
 
 #include <glm/vec4.hpp>
 
+#include "swept/curve/bezier_piece.h"
 #include "swept/curve/bspline.h"
 #include "swept/curve/piecewise_cubic.h"
 #include "swept/math/vec.h"
@@ -32,7 +33,12 @@ struct Nurbs {
     std::vector<Point3> points;
     std::vector<double> weights;
 
+    /// The curve protocol (curve/curve.h): the domain, C(u), C'(u) and C''(u)
+    /// exactly, u clamped to the domain. The curve must be valid.
     [[nodiscard]] Interval domain() const noexcept;
+    [[nodiscard]] Point3 eval(double u) const noexcept;
+    [[nodiscard]] Vec3 derivative(double u) const noexcept;
+    [[nodiscard]] Vec3 secondDerivative(double u) const noexcept;
 };
 
 /// Why a NURBS curve is invalid: the B-spline reasons (see BSplineError and
@@ -67,38 +73,21 @@ enum class NurbsError {
 
 /// C(u), C'(u), C''(u) by the same formula without allocation; exact end
 /// points at clamped ends.
-[[nodiscard]] PointDerivatives evalWithDerivatives(const Nurbs& curve, double u) noexcept;
+[[nodiscard]] Jet evalWithDerivatives(const Nurbs& curve, double u) noexcept;
 
 /// The curve with knot u inserted r times (A5.1 on the homogeneous points;
 /// the new weights are the fourth coordinates). nullopt in the cases of
 /// insertKnot(BSpline).
 [[nodiscard]] std::optional<Nurbs> insertKnot(const Nurbs& curve, double u, int r);
 
-/// A rational Bézier segment of degree cp.size() - 1 <= kMaxBSplineDegree on t in [0, 1]:
-///   B(t) = sum_i B_{i,n}(t) w_i P_i / sum_i B_{i,n}(t) w_i.
-struct RationalBezier {
-    std::vector<Point3> cp;
-    std::vector<double> weights;  ///< one per control point
-
-    /// B(t) by de Casteljau's algorithm on the homogeneous points.
-    [[nodiscard]] Point3 eval(double t) const noexcept;
-};
-
 /// The rational Bézier pieces of every non-empty span of the domain, in
-/// order, weights included (A5.6 on the homogeneous points); piece j is the
+/// order, one weight per control point (A5.6 on the homogeneous points); piece j is the
 /// curve on [b_j, b_{j+1}] of domainBreakpoints(p, U).
-[[nodiscard]] std::vector<RationalBezier> decomposeToBezier(const Nurbs& curve);
+[[nodiscard]] std::vector<BezierPiece> decomposeToBezier(const Nurbs& curve);
 
 /// The same curve at degree p + t (elevateDegree on the homogeneous points):
 /// clamped to the domain, each distinct knot's multiplicity raised by t.
 /// nullopt if t < 0 or p + t > kMaxBSplineDegree; t = 0 returns the curve.
 [[nodiscard]] std::optional<Nurbs> elevateDegree(const Nurbs& curve, int t);
-
-/// The generic curve protocol: the domain, C(u), C'(u) and C''(u) exactly,
-/// u clamped to the domain. The curve must be valid.
-[[nodiscard]] Interval domainOf(const Nurbs& curve) noexcept;
-[[nodiscard]] Point3 evalAt(const Nurbs& curve, double u) noexcept;
-[[nodiscard]] Vec3 derivativeAt(const Nurbs& curve, double u) noexcept;
-[[nodiscard]] Vec3 secondDerivativeAt(const Nurbs& curve, double u) noexcept;
 
 }  // namespace swept

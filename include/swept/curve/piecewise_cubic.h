@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "swept/curve/bezier.h"
+#include "swept/curve/curve.h"
+#include "swept/math/interval.h"
 #include "swept/math/span.h"
 #include "swept/math/vec.h"
 
@@ -16,12 +18,6 @@ namespace swept {
 struct PieceParam {
     std::size_t piece = 0;
     double t = 0.0;  // in [0, 1]
-};
-
-/// Parameter interval [lo, hi].
-struct Interval {
-    double lo = 0.0;
-    double hi = 0.0;
 };
 
 /// Piecewise cubic curve: piece k is a cubic Bézier segment on the global

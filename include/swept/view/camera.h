@@ -9,19 +9,10 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 
+#include "swept/math/box.h"
 #include "swept/math/vec.h"
 
 namespace swept {
-
-/// An axis-aligned box; empty while lo > hi.
-struct Box3 {
-    Point3 lo{1.0};
-    Point3 hi{-1.0};
-
-    [[nodiscard]] bool empty() const noexcept { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
-    void include(const Point3& p) noexcept;
-    [[nodiscard]] Point3 center() const noexcept { return 0.5 * (lo + hi); }
-};
 
 /// A ray origin + s * direction, s >= 0; direction has unit length.
 struct Ray {
