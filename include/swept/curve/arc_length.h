@@ -10,62 +10,12 @@
 #include <limits>
 
 #include "swept/curve/curve.h"
+#include "swept/curve/detail/arc_length.h"
 
 namespace swept {
 
 /// Default absolute tolerance of the arc-length functions, in model units.
 inline constexpr double kDefaultArcLengthTolerance = 1e-9;
-
-namespace detail {
-
-/// 8-point Gauss–Legendre rule on [-1, 1] (exact for polynomials of degree
-/// 15): the positive nodes (roots of P_8) and their weights, to 20 digits.
-inline constexpr std::array<double, 4> kGaussNodes = {0.18343464249564980494, 0.52553240991632898582,
-                                                      0.79666647741362673959, 0.96028985649753623168};
-inline constexpr std::array<double, 4> kGaussWeights = {0.36268378337836198297, 0.31370664587788728734,
-                                                        0.22238103445337447054, 0.10122853629037625915};
-
-/// Subdivision stops at this depth even if the estimate is not met (an
-/// interval of 2^-50 of the starting piece).
-inline constexpr int kArcLengthMaxDepth = 50;
-
-/// Samples of C'·C'' per starting piece, to find the minima of the speed.
-inline constexpr int kSpeedSamplesPerPiece = 16;
-
-/// ∫_a^b |C'(t)| dt by the 8-point rule.
-template <class C>
-[[nodiscard]] double gaussSpeedIntegral(const C& c, double a, double b) noexcept {
-    const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
-    double sum = 0.0;
-    for (std::size_t k = 0; k < kGaussNodes.size(); ++k) {
-        const double dt = half * kGaussNodes[k];
-        sum += kGaussWeights[k] * (glm::length(derivativeAt(c, mid - dt)) + glm::length(derivativeAt(c, mid + dt)));
-    }
-    return half * sum;
-}
-
-/// Adaptive step on [a, b], given `whole`, the 8-point value on [a, b]: the
-/// two halves are integrated, and |halves - whole| estimates the error of
-/// `whole` (and bounds that of the halves, which is far smaller where the
-/// rule converges). Accepted when the estimate is within this interval's
-/// share of the tolerance, or at the level of rounding; otherwise each half
-/// recurses with half the share. The estimate is reliable where |C'| is
-/// smooth on [a, b]; arcLength cuts at the kinks of |C'| (cusps) first.
-template <class C>
-[[nodiscard]] double adaptiveArcLength(const C& c, double a, double b, double whole, double tol, int depth) noexcept {
-    const double mid = 0.5 * (a + b);
-    const double left = gaussSpeedIntegral(c, a, mid);
-    const double right = gaussSpeedIntegral(c, mid, b);
-    const double halves = left + right;
-    const double estimate = std::abs(halves - whole);
-    constexpr double kRoundingFloor = 64.0 * std::numeric_limits<double>::epsilon();
-    if (estimate <= tol || estimate <= kRoundingFloor * halves || depth >= kArcLengthMaxDepth || !(mid > a && mid < b))
-        return halves;
-    return adaptiveArcLength(c, a, mid, left, 0.5 * tol, depth + 1) +
-           adaptiveArcLength(c, mid, b, right, 0.5 * tol, depth + 1);
-}
-
-}  // namespace detail
 
 /// Arc length ∫_{t0}^{t1} |C'(t)| dt of c between two parameters (clamped to
 /// the domain); negative when t1 < t0.
