@@ -4,9 +4,9 @@
 #include <memory>
 #include <string>
 
-#include "swept/render/draw_list.h"
 #include "swept/render/image.h"
 #include "swept/render/renderer.h"
+#include "swept/view/draw_list.h"
 
 namespace swept {
 

@@ -9,8 +9,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "swept/render/draw_list.h"
 #include "swept/view/camera.h"
+#include "swept/view/draw_list.h"
 
 namespace swept {
 

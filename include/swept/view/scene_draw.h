@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "swept/mesh/check.h"
-#include "swept/render/draw_list.h"
 #include "swept/scene/build.h"
 #include "swept/scene/swp_model.h"
+#include "swept/view/draw_list.h"
 
 namespace swept {
 

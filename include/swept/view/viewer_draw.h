@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "swept/render/draw_list.h"
+#include "swept/view/draw_list.h"
 #include "swept/view/scene_draw.h"
 #include "swept/view/viewer_state.h"
 

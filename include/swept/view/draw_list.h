@@ -1,6 +1,7 @@
 // What the renderer draws: meshes, lines and points as float data ready to
-// upload. No GL here and no curve math: a draw list is built from a model by
-// view/scene_draw.h, or by hand.
+// upload. No GL here and no curve math: the view layer's output, built from a
+// model by view/scene_draw.h (or by hand) and consumed by render/, which sits
+// above view, so the includes run one way.
 #pragma once
 
 #include <cstddef>
@@ -12,8 +13,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "swept/math/box.h"
 #include "swept/mesh/mesh.h"
-#include "swept/view/camera.h"
 
 namespace swept {
 
