@@ -101,23 +101,18 @@ std::optional<PointRef> EditSession::dragged() const noexcept {
     return drag_->ref;
 }
 
-bool EditSession::undo() {
-    if (drag_ || undo_.empty()) return false;
-    const PointMove move = undo_.back();
-    undo_.pop_back();
-    set(move.ref, move.before);
-    redo_.push_back(move);
+bool EditSession::replay(std::vector<PointMove>& from, std::vector<PointMove>& to, bool forward) {
+    if (drag_ || from.empty()) return false;
+    const PointMove move = from.back();
+    from.pop_back();
+    set(move.ref, forward ? move.after : move.before);
+    to.push_back(move);
     return true;
 }
 
-bool EditSession::redo() {
-    if (drag_ || redo_.empty()) return false;
-    const PointMove move = redo_.back();
-    redo_.pop_back();
-    set(move.ref, move.after);
-    undo_.push_back(move);
-    return true;
-}
+bool EditSession::undo() { return replay(undo_, redo_, false); }
+
+bool EditSession::redo() { return replay(redo_, undo_, true); }
 
 std::string EditSession::text() const {
     if (!keepsText_) return formatSwp(model_);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <iterator>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -11,35 +12,40 @@
 
 namespace swept {
 
+namespace {
+
+/// The layers by name, in the order the error message lists them.
+struct LayerName {
+    const char* name;
+    bool ShowLayers::*flag;
+};
+constexpr LayerName kLayerNames[] = {
+    {"surfaces", &ShowLayers::surfaces}, {"wireframe", &ShowLayers::wireframe}, {"normals", &ShowLayers::normals},
+    {"curves", &ShowLayers::curves},     {"frames", &ShowLayers::frames},       {"controls", &ShowLayers::controls},
+    {"grid", &ShowLayers::grid},         {"axes", &ShowLayers::axes},
+};
+
+}  // namespace
+
 std::optional<ShowLayers> parseShowLayers(const std::string& text, std::string& error) {
     ShowLayers show;
-    show.surfaces = show.wireframe = show.normals = show.curves = false;
-    show.frames = show.controls = show.grid = show.axes = false;
+    for (const LayerName& layer : kLayerNames) show.*layer.flag = false;
     std::size_t start = 0;
     while (start <= text.size()) {
         const std::size_t end = std::min(text.find(',', start), text.size());
         const std::string word = text.substr(start, end - start);
-        if (word == "surfaces")
-            show.surfaces = true;
-        else if (word == "wireframe")
-            show.wireframe = true;
-        else if (word == "normals")
-            show.normals = true;
-        else if (word == "curves")
-            show.curves = true;
-        else if (word == "frames")
-            show.frames = true;
-        else if (word == "controls")
-            show.controls = true;
-        else if (word == "grid")
-            show.grid = true;
-        else if (word == "axes")
-            show.axes = true;
-        else if (!word.empty() || text.empty()) {
-            error = word.empty()
-                        ? "no layer named"
-                        : "unknown layer '" + word +
-                              "' (expected surfaces, wireframe, normals, curves, frames, controls, grid, axes)";
+        const auto* layer = std::find_if(std::begin(kLayerNames), std::end(kLayerNames),
+                                         [&](const LayerName& l) { return word == l.name; });
+        if (layer != std::end(kLayerNames)) {
+            show.*layer->flag = true;
+        } else if (!word.empty() || text.empty()) {
+            if (word.empty()) {
+                error = "no layer named";
+            } else {
+                error = "unknown layer '" + word + "' (expected ";
+                for (const LayerName& l : kLayerNames) error += std::string(&l == kLayerNames ? "" : ", ") + l.name;
+                error += ")";
+            }
             return std::nullopt;
         }
         start = end + 1;

@@ -81,6 +81,9 @@ public:
 private:
     [[nodiscard]] bool valid(PointRef ref) const noexcept;
     void set(PointRef ref, Point3 p);
+    /// Takes the last move off `from`, puts its point where `after` (redo)
+    /// or `before` (undo) says, and pushes it onto `to`.
+    bool replay(std::vector<PointMove>& from, std::vector<PointMove>& to, bool forward);
     void push(const PointMove& move);
 
     std::string path_;
