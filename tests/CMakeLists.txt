@@ -70,3 +70,9 @@ foreach(model ${example_models})
   add_test(NAME Examples.Check.${stem} COMMAND swept check -q ${model})
   set_tests_properties(Examples.Check.${stem} PROPERTIES LABELS examples)
 endforeach()
+
+# The layer order of the includes (scripts/check_layers.sh), and that the
+# check does catch violations planted in a scratch tree.
+add_test(NAME Layers.IncludeOrder COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME Layers.CatchesPlantedViolations COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh --self-test)
+set_tests_properties(Layers.IncludeOrder Layers.CatchesPlantedViolations PROPERTIES LABELS layers)
