@@ -69,13 +69,15 @@ normalize() {
 
 check() {
   local root="$1" failures=0 file from fromRank line text inc to toRank target why
+  local includePattern='^[[:space:]]*#[[:space:]]*include[[:space:]]*["<]([^">]+)[">]'
   cd "$root" || return 2
   while IFS= read -r file; do
     from="$(layerOfPath "$file")"
     fromRank="$(rank "$from")"
     [ "$from" = front ] && fromRank=8
     while IFS=: read -r line text; do
-      inc="$(sed -E 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*["<]([^">]+)[">].*/\1/' <<<"$text")"
+      [[ "$text" =~ $includePattern ]] || continue
+      inc="${BASH_REMATCH[1]}"
       why=""
       if [[ "$inc" == swept/* ]]; then
         to="$(layerOfInclude "$inc")"
