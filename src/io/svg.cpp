@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "swept/math/number_text.h"
 #include "swept/math/box.h"
+#include "swept/math/number_text.h"
 #include "swept/sampling/chain_sampling.h"
 
 namespace swept {
