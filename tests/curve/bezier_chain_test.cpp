@@ -15,23 +15,17 @@ namespace {
 using test::bernsteinPoint;
 using test::Rng;
 
+/// Up to four pieces of degrees 1..9, not joined, with weights in [0.2, 5]
+/// when rational.
 BezierChain randomChain(Rng& rng, bool rational) {
-    BezierChain chain;
-    const int pieces = rng.integer(1, 4);
-    double u = rng.uniform(-5, 5);
-    chain.breaks.push_back(u);
-    for (int k = 0; k < pieces; ++k) {
-        BezierPiece piece;
-        const int n = rng.integer(1, 9);
-        for (int i = 0; i <= n; ++i) {
-            piece.cp.push_back(rng.point(-3, 3));
-            if (rational) piece.weights.push_back(rng.uniform(0.2, 5.0));
-        }
-        chain.pieces.push_back(piece);
-        u += rng.uniform(0.1, 4.0);
-        chain.breaks.push_back(u);
-    }
-    return chain;
+    test::RandomChainShape shape;
+    shape.maxPieces = 4;
+    shape.maxDegree = 9;
+    shape.firstBreak = 5.0;
+    shape.minGap = 0.1;
+    shape.maxGap = 4.0;
+    shape.joined = false;
+    return test::randomChain(rng, rational, shape, [&] { return rng.point(-3, 3); });
 }
 
 double scaleOf(const BezierChain& c) {

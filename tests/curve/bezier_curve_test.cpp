@@ -28,14 +28,6 @@ double normInf(const V& v) {
 }
 
 template <class P>
-P randomPoint(Rng& rng, double lo, double hi) {
-    if constexpr (std::is_same_v<P, Point2>)
-        return {rng.uniform(lo, hi), rng.uniform(lo, hi)};
-    else
-        return rng.point(lo, hi);
-}
-
-template <class P>
 BezierCurve<P> randomCurve(Rng& rng, int degree, double scale = 1.0) {
     BezierCurve<P> c;
     for (int i = 0; i <= degree; ++i) c.cp.push_back(randomPoint<P>(rng, -scale, scale));

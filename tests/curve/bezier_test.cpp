@@ -25,23 +25,6 @@ CubicBezier<Point3> randomCubic(Rng& rng, double lo = -1.0, double hi = 1.0) {
     return {{rng.point(lo, hi), rng.point(lo, hi), rng.point(lo, hi), rng.point(lo, hi)}};
 }
 
-/// B(t) = (1-t)^3 P0 + 3t(1-t)^2 P1 + 3t^2(1-t) P2 + t^3 P3, term by term.
-Point3 bernstein(const CubicBezier<Point3>& b, double t) {
-    const double s = 1.0 - t;
-    return s * s * s * b.cp[0] + 3.0 * t * s * s * b.cp[1] + 3.0 * t * t * s * b.cp[2] + t * t * t * b.cp[3];
-}
-
-/// B'(t) = 3[(1-t)^2 (P1-P0) + 2t(1-t)(P2-P1) + t^2 (P3-P2)].
-Vec3 bernsteinDerivative(const CubicBezier<Point3>& b, double t) {
-    const double s = 1.0 - t;
-    return 3.0 * (s * s * (b.cp[1] - b.cp[0]) + 2.0 * t * s * (b.cp[2] - b.cp[1]) + t * t * (b.cp[3] - b.cp[2]));
-}
-
-/// B''(t) = 6[(1-t)(P2 - 2P1 + P0) + t(P3 - 2P2 + P1)].
-Vec3 bernsteinSecond(const CubicBezier<Point3>& b, double t) {
-    return 6.0 * ((1.0 - t) * (b.cp[2] - 2.0 * b.cp[1] + b.cp[0]) + t * (b.cp[3] - 2.0 * b.cp[2] + b.cp[1]));
-}
-
 /// B''' = 6(P3 - 3P2 + 3P1 - P0), constant.
 Vec3 bernsteinThird(const CubicBezier<Point3>& b) { return 6.0 * (b.cp[3] - 3.0 * b.cp[2] + 3.0 * b.cp[1] - b.cp[0]); }
 
@@ -155,8 +138,8 @@ TEST(CubicBezier, SplitReproducesTheCurve) {
         // Derivatives scale by the length of the sub-interval (chain rule).
         for (int k = 0; k <= 4; ++k) {
             const double s = k / 4.0;
-            EXPECT_LE(maxAbs(left.derivative().eval(s) - t0 * bernsteinDerivative(b, s * t0)), 64.0 * tol);
-            EXPECT_LE(maxAbs(right.derivative().eval(s) - (1.0 - t0) * bernsteinDerivative(b, t0 + s * (1.0 - t0))),
+            EXPECT_LE(maxAbs(left.derivative().eval(s) - t0 * bernsteinD1(b, s * t0)), 64.0 * tol);
+            EXPECT_LE(maxAbs(right.derivative().eval(s) - (1.0 - t0) * bernsteinD1(b, t0 + s * (1.0 - t0))),
                       64.0 * tol);
         }
     }
@@ -181,8 +164,8 @@ TEST(CubicBezier, HodographMatchesCentralDifferences) {
             const Vec3 fd2 = (d.eval(t + h) - d.eval(t - h)) / (2.0 * h);
             EXPECT_LE(maxAbs(dd.eval(t) - fd2), 64.0 * kEps * controlExtent(b) / h);
             // And against the closed forms.
-            EXPECT_LE(maxAbs(d.eval(t) - bernsteinDerivative(b, t)), 64.0 * kEps * controlExtent(b));
-            EXPECT_LE(maxAbs(dd.eval(t) - bernsteinSecond(b, t)), 256.0 * kEps * controlExtent(b));
+            EXPECT_LE(maxAbs(d.eval(t) - bernsteinD1(b, t)), 64.0 * kEps * controlExtent(b));
+            EXPECT_LE(maxAbs(dd.eval(t) - bernsteinD2(b, t)), 256.0 * kEps * controlExtent(b));
         }
         EXPECT_LE(maxAbs(dd.derivative() - bernsteinThird(b)), 256.0 * kEps * controlExtent(b));
     }

@@ -19,34 +19,8 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-/// A random valid B-spline: degree 1..maxDegree, p+1..p+9 control points in
-/// [-1, 1]^3, clamped or unclamped knots with gaps in [0.2, 1] starting
-/// anywhere in [-3, 3], interior multiplicities up to p (up to p + 1, a jump
-/// in the curve, when `breaks`).
-BSpline randomBSpline(Rng& rng, int maxDegree = 7, bool breaks = false) {
-    for (;;) {
-        BSpline c;
-        c.degree = rng.integer(1, maxDegree);
-        const std::size_t p = static_cast<std::size_t>(c.degree);
-        const std::size_t count = p + 1 + static_cast<std::size_t>(rng.integer(0, 8));
-        for (std::size_t i = 0; i < count; ++i) c.points.push_back(rng.point(-1.0, 1.0));
-        const std::size_t knotCount = count + p + 1;
-        const bool clamped = rng.integer(0, 1) == 1;
-        const std::size_t maxRun = breaks ? p + 1 : p;
-        double u = rng.uniform(-3.0, 3.0);
-        std::size_t run = 0;
-        for (std::size_t i = 0; i < knotCount; ++i) {
-            bool repeat = run > 0 && run < maxRun && rng.uniform(0.0, 1.0) < 0.35;
-            if (clamped && i >= 1 && i <= p) repeat = true;
-            if (clamped && i == knotCount - p - 1) repeat = false;
-            if (clamped && i > knotCount - p - 1) repeat = true;
-            if (i > 0 && !repeat) u += rng.uniform(0.2, 1.0);
-            run = (i > 0 && repeat) ? run + 1 : 1;
-            c.knots.push_back(u);
-        }
-        if (validate(c) == BSplineError::None) return c;
-    }
-}
+/// Random curves with interior knots up to multiplicity p + 1 (a jump).
+constexpr RandomSplineShape kBreaks{7, 8, true, 0.35};
 
 Span<const double> knotsOf(const BSpline& c) { return {c.knots.data(), c.knots.size()}; }
 
@@ -151,7 +125,7 @@ TEST(KnotVector, ToleranceIsRelativeToTheRange) {
     // derivatives (times lambda^k), and the same knot insertions.
     Rng rng(511);
     for (int trial = 0; trial < 300; ++trial) {
-        const BSpline c = randomBSpline(rng, 7, true);
+        const BSpline c = randomBSpline(rng, kBreaks);
         for (const double lambda : {1e-9, 1e9}) {
             BSpline s = c;
             for (double& k : s.knots) k *= lambda;
@@ -188,7 +162,7 @@ TEST(KnotVector, ToleranceIsRelativeToTheRange) {
 TEST(BSplineBasis, PartitionOfUnityAndNonNegativityDegrees1To7) {
     Rng rng(501);
     for (int trial = 0; trial < 2000; ++trial) {
-        const BSpline c = randomBSpline(rng, 7, true);
+        const BSpline c = randomBSpline(rng, kBreaks);
         const std::size_t n = c.points.size() - 1, p = static_cast<std::size_t>(c.degree);
         for (const double u : denseParameters(rng, c, 6)) {
             const std::size_t span = findSpan(c.degree, knotsOf(c), n, u);
@@ -258,7 +232,7 @@ TEST(BSplineBasis, DerivativesOfEveryOrder) {
 TEST(BSpline, DeBoorMatchesTheBasisEvaluation) {
     Rng rng(503);
     for (int trial = 0; trial < 2000; ++trial) {
-        const BSpline c = randomBSpline(rng, 7, true);
+        const BSpline c = randomBSpline(rng, kBreaks);
         const double scale = scaleOf(c);
         for (const double u : denseParameters(rng, c, 10)) {
             const Point3 deBoor = evalDeBoor(c, u);
@@ -314,7 +288,7 @@ TEST(BSpline, InsertKnotPreservesTheCurve) {
     Rng rng(505);
     int inserted = 0;
     for (int trial = 0; trial < 1500; ++trial) {
-        const BSpline c = randomBSpline(rng, 7, true);
+        const BSpline c = randomBSpline(rng, kBreaks);
         const Interval d = c.domain();
         const int p = c.degree;
         // A new knot, an existing interior knot, or an end of the domain.
@@ -389,7 +363,7 @@ TEST(BSpline, InsertKnotMatchesBoehmsFormulaOnce) {
 TEST(BSpline, DecomposeToBezierReproducesEachSpan) {
     Rng rng(507);
     for (int trial = 0; trial < 1500; ++trial) {
-        const BSpline c = randomBSpline(rng, 7, true);
+        const BSpline c = randomBSpline(rng, kBreaks);
         const std::vector<double> breaks = domainBreakpoints(c.degree, knotsOf(c));
         const std::vector<std::vector<Point3>> pieces = decomposeToBezier(c);
         ASSERT_EQ(pieces.size() + 1, breaks.size());
@@ -416,7 +390,7 @@ TEST(BSpline, DecomposeToBezierReproducesEachSpan) {
 TEST(BSpline, ElevateDegreePreservesTheCurveAndRaisesEachMultiplicityByT) {
     Rng rng(508);
     for (int trial = 0; trial < 1200; ++trial) {
-        const BSpline c = randomBSpline(rng, 7, true);
+        const BSpline c = randomBSpline(rng, kBreaks);
         const int t = rng.integer(1, 3);
         const auto e = elevateDegree(c, t);
         ASSERT_TRUE(e.has_value());

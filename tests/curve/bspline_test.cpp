@@ -19,33 +19,9 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-/// A random valid B-spline: degree 1..5, p+1..p+8 control points in [-1, 1]^3,
-/// knots that are either clamped or not, with gaps in [0.2, 1] and
+/// Random B-splines of degree 1 to 5 with p+1..p+8 control points and
 /// multiplicities up to p + 1.
-BSpline randomBSpline(Rng& rng) {
-    for (;;) {
-        BSpline c;
-        c.degree = rng.integer(1, 5);
-        const std::size_t p = static_cast<std::size_t>(c.degree);
-        const std::size_t count = p + 1 + static_cast<std::size_t>(rng.integer(0, 7));
-        for (std::size_t i = 0; i < count; ++i) c.points.push_back(rng.point(-1.0, 1.0));
-        const std::size_t knotCount = count + p + 1;
-        const bool clamped = rng.integer(0, 1) == 1;
-        const std::size_t maxRun = p + 1;
-        double u = rng.uniform(-3.0, 3.0);
-        std::size_t run = 0;
-        for (std::size_t i = 0; i < knotCount; ++i) {
-            bool repeat = run > 0 && run < maxRun && rng.uniform(0.0, 1.0) < 0.3;
-            if (clamped && i >= 1 && i <= p) repeat = true;         // p + 1 equal first knots
-            if (clamped && i == knotCount - p - 1) repeat = false;  // the last group starts
-            if (clamped && i > knotCount - p - 1) repeat = true;    // p + 1 equal last knots
-            if (i > 0 && !repeat) u += rng.uniform(0.2, 1.0);
-            run = (i > 0 && repeat) ? run + 1 : 1;
-            c.knots.push_back(u);
-        }
-        if (validate(c) == BSplineError::None) return c;
-    }
-}
+constexpr RandomSplineShape kShape{5, 7, true, 0.3};
 
 /// N_{i,q}(u) for all i and q <= p by the Cox–de Boor recursion, with
 /// 0/0 = 0; N_{i,0} is 1 on the span given (the half-open span holding u, or
@@ -117,7 +93,7 @@ Span<const double> knotSpan(const BSpline& c) { return {c.knots.data(), c.knots.
 TEST(BSplineBasis, PartitionOfUnityAndNonNegativity) {
     Rng rng(401);
     for (int trial = 0; trial < 2000; ++trial) {
-        const BSpline c = randomBSpline(rng);
+        const BSpline c = randomBSpline(rng, kShape);
         const Interval d = c.domain();
         const std::size_t n = c.points.size() - 1;
         for (int k = 0; k < 12; ++k) {
@@ -145,7 +121,7 @@ TEST(BSplineBasis, PartitionOfUnityAndNonNegativity) {
 TEST(BSplineBasis, MatchesCoxDeBoorRecursion) {
     Rng rng(402);
     for (int trial = 0; trial < 1000; ++trial) {
-        const BSpline c = randomBSpline(rng);
+        const BSpline c = randomBSpline(rng, kShape);
         const Interval d = c.domain();
         const std::size_t n = c.points.size() - 1, p = static_cast<std::size_t>(c.degree);
         for (int k = 0; k < 8; ++k) {
@@ -179,7 +155,7 @@ TEST(BSpline, DerivativesMatchFiniteDifferences) {
     // the bounds taken from the derivative control points, plus rounding.
     Rng rng(403);
     for (int trial = 0; trial < 1000; ++trial) {
-        const BSpline c = randomBSpline(rng);
+        const BSpline c = randomBSpline(rng, kShape);
         const Interval d = c.domain();
         const double m0 = derivativeBound(c, 0), m3 = derivativeBound(c, 3), m4 = derivativeBound(c, 4);
         const double h = 1e-4, h2 = 2e-3;
@@ -207,7 +183,7 @@ TEST(BSpline, DerivativesMatchFiniteDifferences) {
 TEST(BSpline, PositionIsTheBasisCombination) {
     Rng rng(404);
     for (int trial = 0; trial < 1000; ++trial) {
-        const BSpline c = randomBSpline(rng);
+        const BSpline c = randomBSpline(rng, kShape);
         const Interval d = c.domain();
         const std::size_t p = static_cast<std::size_t>(c.degree);
         for (int k = 0; k < 6; ++k) {
@@ -231,7 +207,7 @@ TEST(BSpline, PositionIsTheBasisCombination) {
 /// A random B-spline with clamped knots (p + 1 equal knots at each end).
 BSpline randomClampedBSpline(Rng& rng) {
     for (;;) {
-        BSpline c = randomBSpline(rng);
+        BSpline c = randomBSpline(rng, kShape);
         const std::size_t p = static_cast<std::size_t>(c.degree), m = c.knots.size() - 1;
         if (c.knots[0] == c.knots[p] && c.knots[m] == c.knots[m - p]) return c;
     }
@@ -396,7 +372,7 @@ TEST(BSpline, FindSpanOnMultipleKnotsAndDomainEnd) {
     // Random knot vectors: U[k] <= u < U[k+1] inside, U[k] < U[k+1] = u at the end.
     Rng rng(407);
     for (int trial = 0; trial < 3000; ++trial) {
-        const BSpline c = randomBSpline(rng);
+        const BSpline c = randomBSpline(rng, kShape);
         const std::size_t n = c.points.size() - 1, p = static_cast<std::size_t>(c.degree);
         const Interval d = c.domain();
         std::vector<double> us = {d.lo, d.hi, rng.uniform(d.lo, d.hi)};

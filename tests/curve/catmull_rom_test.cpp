@@ -24,13 +24,6 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-/// A measured number for the test report, in scientific notation.
-std::string scientific(double x) {
-    std::ostringstream out;
-    out << std::scientific << std::setprecision(3) << x;
-    return out.str();
-}
-
 constexpr std::array<CatmullRomParam, 3> kParams{CatmullRomParam::Uniform, CatmullRomParam::Chordal,
                                                  CatmullRomParam::Centripetal};
 

@@ -21,27 +21,11 @@ using test::Rng;
 /// Pieces of degrees 1..7 that join (each starts where the last ended), in
 /// the plane or in space, with random positive weights when rational.
 BezierChain randomChain(Rng& rng, bool rational, bool planar) {
-    BezierChain chain;
-    const int pieces = rng.integer(1, 3);
-    double u = rng.uniform(-3, 3);
-    chain.breaks.push_back(u);
-    Point3 start = rng.point(-3, 3);
-    if (planar) start.z = 0.0;
-    for (int k = 0; k < pieces; ++k) {
-        BezierPiece piece;
-        const int n = rng.integer(1, 7);
-        for (int i = 0; i <= n; ++i) {
-            Point3 p = i == 0 ? start : rng.point(-3, 3);
-            if (planar) p.z = 0.0;
-            piece.cp.push_back(p);
-            if (rational) piece.weights.push_back(rng.uniform(0.2, 5.0));
-        }
-        start = piece.cp.back();
-        chain.pieces.push_back(piece);
-        u += rng.uniform(0.2, 3.0);
-        chain.breaks.push_back(u);
-    }
-    return chain;
+    return test::randomChain(rng, rational, test::RandomChainShape{}, [&] {
+        Point3 p = rng.point(-3, 3);
+        if (planar) p.z = 0.0;
+        return p;
+    });
 }
 
 BezierChain oneQuarterArcChain(double r, const Point3& c) {

@@ -25,13 +25,6 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-/// A measured number for the test report, in scientific notation.
-std::string scientific(double x) {
-    std::ostringstream out;
-    out << std::scientific << std::setprecision(3) << x;
-    return out.str();
-}
-
 /// Dense n x n system A x = b, solved by Gaussian elimination with partial
 /// pivoting, one Vec3 right-hand side.
 struct DenseSystem {

@@ -39,14 +39,6 @@ void expectNearest(const C& c, const PointOf<C>& q, double tol, const char* what
     }
 }
 
-template <class P>
-P randomPoint(Rng& rng, double lo, double hi) {
-    if constexpr (std::is_same_v<P, Point2>)
-        return {rng.uniform(lo, hi), rng.uniform(lo, hi)};
-    else
-        return rng.point(lo, hi);
-}
-
 TEST(NearestPoint, LocalAndGlobalOnRandomBezierCurves) {
     Rng rng(501);
     for (int trial = 0; trial < 60; ++trial) {

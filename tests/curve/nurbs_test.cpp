@@ -23,34 +23,8 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kPi = 3.14159265358979323846;
 
-/// A random valid B-spline of degree 1..7 (as in bspline_ops_test.cpp):
-/// clamped or not, gaps in [0.2, 1], interior multiplicities up to p.
-BSpline randomBSpline(Rng& rng) {
-    for (;;) {
-        BSpline c;
-        c.degree = rng.integer(1, 7);
-        const std::size_t p = static_cast<std::size_t>(c.degree);
-        const std::size_t count = p + 1 + static_cast<std::size_t>(rng.integer(0, 8));
-        for (std::size_t i = 0; i < count; ++i) c.points.push_back(rng.point(-1.0, 1.0));
-        const std::size_t knotCount = count + p + 1;
-        const bool clamped = rng.integer(0, 1) == 1;
-        double u = rng.uniform(-3.0, 3.0);
-        std::size_t run = 0;
-        for (std::size_t i = 0; i < knotCount; ++i) {
-            bool repeat = run > 0 && run < p && rng.uniform(0.0, 1.0) < 0.35;
-            if (clamped && i >= 1 && i <= p) repeat = true;
-            if (clamped && i == knotCount - p - 1) repeat = false;
-            if (clamped && i > knotCount - p - 1) repeat = true;
-            if (i > 0 && !repeat) u += rng.uniform(0.2, 1.0);
-            run = (i > 0 && repeat) ? run + 1 : 1;
-            c.knots.push_back(u);
-        }
-        if (validate(c) == BSplineError::None) return c;
-    }
-}
-
-/// A random NURBS curve: a random B-spline with weights in [1/4, 4] (log-uniform).
-Nurbs randomNurbs(Rng& rng) {
+/// A random NURBS curve: a random B-spline, then its weights, log-uniform in [1/4, 4].
+Nurbs randomWeightedNurbs(Rng& rng) {
     Nurbs c = toNurbs(randomBSpline(rng));
     for (double& w : c.weights) w = std::exp(rng.uniform(std::log(0.25), std::log(4.0)));
     return c;
@@ -124,7 +98,7 @@ TEST(Nurbs, HomogeneousEvaluationIsTheWeightedSum) {
     // the curve unchanged (projective invariance).
     Rng rng(602);
     for (int trial = 0; trial < 1000; ++trial) {
-        const Nurbs c = randomNurbs(rng);
+        const Nurbs c = randomWeightedNurbs(rng);
         Nurbs scaled = c;
         const double f = rng.uniform(0.01, 100.0);
         for (double& w : scaled.weights) w *= f;
@@ -153,7 +127,7 @@ TEST(Nurbs, RationalDerivativesMatchFiniteDifferences) {
     Rng rng(603);
     int checked = 0;
     for (int trial = 0; trial < 1000; ++trial) {
-        const Nurbs c = randomNurbs(rng);
+        const Nurbs c = randomWeightedNurbs(rng);
         const Interval d = c.domain();
         for (int k = 0; k < 6; ++k) {
             const double u = rng.uniform(d.lo, d.hi), h = 1e-5;
@@ -204,7 +178,7 @@ TEST(Nurbs, CircleDerivativesSatisfyTheCircleIdentities) {
 TEST(Nurbs, InsertKnotKeepsCurveAndWeights) {
     Rng rng(605);
     for (int trial = 0; trial < 1000; ++trial) {
-        const Nurbs c = randomNurbs(rng);
+        const Nurbs c = randomWeightedNurbs(rng);
         const Interval d = c.domain();
         const double u = rng.uniform(d.lo, d.hi);
         const std::size_t s = knotMultiplicity(knotsOf(c), u);
@@ -230,7 +204,7 @@ TEST(Nurbs, InsertKnotKeepsCurveAndWeights) {
 TEST(Nurbs, DecomposeToBezierKeepsTheWeights) {
     Rng rng(606);
     for (int trial = 0; trial < 800; ++trial) {
-        const Nurbs c = randomNurbs(rng);
+        const Nurbs c = randomWeightedNurbs(rng);
         const std::vector<double> breaks = domainBreakpoints(c.degree, knotsOf(c));
         const std::vector<RationalBezier> pieces = decomposeToBezier(c);
         ASSERT_EQ(pieces.size() + 1, breaks.size());
@@ -263,7 +237,7 @@ TEST(Nurbs, DecomposeToBezierKeepsTheWeights) {
 TEST(Nurbs, ElevateDegreeKeepsCurveAndWeights) {
     Rng rng(607);
     for (int trial = 0; trial < 600; ++trial) {
-        const Nurbs c = randomNurbs(rng);
+        const Nurbs c = randomWeightedNurbs(rng);
         const int t = rng.integer(1, 3);
         const auto e = elevateDegree(c, t);
         ASSERT_TRUE(e.has_value());
@@ -322,7 +296,7 @@ TEST(Nurbs, ValidateReportsEachError) {
 TEST(Nurbs, ProtocolClampsToTheDomain) {
     Rng rng(608);
     for (int trial = 0; trial < 200; ++trial) {
-        const Nurbs c = randomNurbs(rng);
+        const Nurbs c = randomWeightedNurbs(rng);
         const Interval d = domainOf(c);
         EXPECT_EQ(evalAt(c, d.lo - 3.0), evalAt(c, d.lo));
         EXPECT_EQ(evalAt(c, d.hi + 3.0), evalAt(c, d.hi));

@@ -27,36 +27,6 @@
 namespace swept::test {
 namespace {
 
-/// A random valid NURBS curve of degree 1..7: p+1..p+9 control points in
-/// [-1, 1]^3, clamped or unclamped knots with gaps in [0.2, 1], interior
-/// multiplicities up to p, weights in [1/4, 4] or all 1 (`rational` false).
-Nurbs randomCurve(Rng& rng, bool rational) {
-    for (;;) {
-        Nurbs c;
-        c.degree = rng.integer(1, 7);
-        const std::size_t p = static_cast<std::size_t>(c.degree);
-        const std::size_t count = p + 1 + static_cast<std::size_t>(rng.integer(0, 8));
-        for (std::size_t i = 0; i < count; ++i) {
-            c.points.push_back(rng.point(-1.0, 1.0));
-            c.weights.push_back(rational ? std::exp(rng.uniform(std::log(0.25), std::log(4.0))) : 1.0);
-        }
-        const std::size_t knotCount = count + p + 1;
-        const bool clamped = rng.integer(0, 1) == 1;
-        double u = rng.uniform(-3.0, 3.0);
-        std::size_t run = 0;
-        for (std::size_t i = 0; i < knotCount; ++i) {
-            bool repeat = run > 0 && run < p && rng.uniform(0.0, 1.0) < 0.35;
-            if (clamped && i >= 1 && i <= p) repeat = true;
-            if (clamped && i == knotCount - p - 1) repeat = false;
-            if (clamped && i > knotCount - p - 1) repeat = true;
-            if (i > 0 && !repeat) u += rng.uniform(0.2, 1.0);
-            run = (i > 0 && repeat) ? run + 1 : 1;
-            c.knots.push_back(u);
-        }
-        if (validate(c) == NurbsError::None) return c;
-    }
-}
-
 BSpline polynomialPart(const Nurbs& c) { return {c.degree, c.knots, c.points}; }
 
 /// The curve as a SISL curve (kind 1 with 3 coordinates, or kind 2 with
@@ -141,7 +111,7 @@ TEST(SislOracle, PolynomialBSplinesAgree) {
     double worst = 0.0;
     int count = 0;
     for (int trial = 0; trial < 1000; ++trial) {
-        worst = std::max(worst, compareWithSisl(rng, randomCurve(rng, false), false, 30));
+        worst = std::max(worst, compareWithSisl(rng, randomNurbs(rng, false), false, 30));
         ++count;
     }
     std::printf("SISL oracle, B-splines: %d curves, max relative difference %.3g\n", count, worst);
@@ -152,7 +122,7 @@ TEST(SislOracle, RationalCurvesAgree) {
     double worst = 0.0;
     int count = 0;
     for (int trial = 0; trial < 1000; ++trial) {
-        worst = std::max(worst, compareWithSisl(rng, randomCurve(rng, true), true, 30));
+        worst = std::max(worst, compareWithSisl(rng, randomNurbs(rng, true), true, 30));
         ++count;
     }
     std::printf("SISL oracle, NURBS: %d curves, max relative difference %.3g\n", count, worst);
@@ -166,7 +136,7 @@ TEST(SislOracle, KnotInsertionAgrees) {
     double worst = 0.0;
     for (int trial = 0; trial < 600; ++trial) {
         const bool rational = trial % 2 == 1;
-        const Nurbs c = randomCurve(rng, rational);
+        const Nurbs c = randomNurbs(rng, rational);
         const Interval d = c.domain();
         const double u = rng.uniform(d.lo, d.hi);
         if (knotMultiplicity(Span<const double>(c.knots.data(), c.knots.size()), u) != 0) continue;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "swept/sampling/chain_sampling.h"
@@ -15,42 +16,23 @@ namespace swept {
 namespace {
 
 using test::bernsteinPoint;
+using test::distanceToSegment;
 using test::Rng;
 
 /// Joined pieces of degrees 1..7, in the plane or in space, at a random
-/// scale and offset.
+/// scale and offset (the offset drawn with the first point), with weights
+/// in [1/4, 4] when rational.
 BezierChain randomChain(Rng& rng, bool rational, bool planar, double scale) {
-    BezierChain chain;
-    const int pieces = rng.integer(1, 3);
-    double u = rng.uniform(-3, 3);
-    chain.breaks.push_back(u);
-    const Point3 offset = rng.point(-2 * scale, 2 * scale);
-    auto point = [&] {
-        Point3 p = offset + scale * rng.point(-1, 1);
+    test::RandomChainShape shape;
+    shape.minWeight = 0.25;
+    shape.maxWeight = 4.0;
+    std::optional<Point3> offset;
+    return test::randomChain(rng, rational, shape, [&] {
+        if (!offset) offset = rng.point(-2 * scale, 2 * scale);
+        Point3 p = *offset + scale * rng.point(-1, 1);
         if (planar) p.z = 0.0;
         return p;
-    };
-    Point3 start = point();
-    for (int k = 0; k < pieces; ++k) {
-        BezierPiece piece;
-        const int n = rng.integer(1, 7);
-        for (int i = 0; i <= n; ++i) {
-            piece.cp.push_back(i == 0 ? start : point());
-            if (rational) piece.weights.push_back(rng.uniform(0.25, 4.0));
-        }
-        start = piece.cp.back();
-        chain.pieces.push_back(piece);
-        u += rng.uniform(0.2, 3.0);
-        chain.breaks.push_back(u);
-    }
-    return chain;
-}
-
-double distanceToSegment(const Point3& p, const Point3& a, const Point3& b) {
-    const Vec3 e = b - a;
-    const double ee = glm::dot(e, e);
-    const double s = ee > 0.0 ? std::clamp(glm::dot(p - a, e) / ee, 0.0, 1.0) : 0.0;
-    return glm::length(p - (a + s * e));
+    });
 }
 
 /// Distance from p to the segments first .. last of the polyline (an upper

@@ -38,14 +38,6 @@ auto collector(Polyline<P>& line) {
     };
 }
 
-template <class P>
-double distanceToSegment(const P& x, const P& a, const P& b) {
-    const P e = b - a;
-    const double ee = glm::dot(e, e);
-    const double s = ee > 0.0 ? std::clamp(glm::dot(x - a, e) / ee, 0.0, 1.0) : 0.0;
-    return glm::length(x - (a + s * e));
-}
-
 /// Golden-section search for the largest (sign = 1) or smallest (sign = -1)
 /// value of f on [lo, hi]; returns the best value it evaluated.
 template <class F>

@@ -19,19 +19,6 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-/// B(t) of one piece, term by term.
-Point3 bernstein(const CubicBezier<Point3>& b, double t) {
-    const double s = 1.0 - t;
-    return s * s * s * b.cp[0] + 3.0 * t * s * s * b.cp[1] + 3.0 * t * t * s * b.cp[2] + t * t * t * b.cp[3];
-}
-Vec3 bernsteinD1(const CubicBezier<Point3>& b, double t) {
-    const double s = 1.0 - t;
-    return 3.0 * (s * s * (b.cp[1] - b.cp[0]) + 2.0 * t * s * (b.cp[2] - b.cp[1]) + t * t * (b.cp[3] - b.cp[2]));
-}
-Vec3 bernsteinD2(const CubicBezier<Point3>& b, double t) {
-    return 6.0 * ((1.0 - t) * (b.cp[2] - 2.0 * b.cp[1] + b.cp[0]) + t * (b.cp[3] - 2.0 * b.cp[2] + b.cp[1]));
-}
-
 /// Points with runs of repeats (each point copies the previous one with
 /// probability `repeat`).
 std::vector<Point3> randomPoints(Rng& rng, std::size_t n, double repeat = 0.0) {

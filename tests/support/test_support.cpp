@@ -41,6 +41,17 @@ std::optional<std::string> readFile(const std::string& path) {
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+std::string writeFile(const std::string& dir, const std::string& name, const std::string& text) {
+    const std::string path = dir + "/" + name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+}
+
+bool fileExists(const std::string& path) {
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0;
+}
+
 std::string makeTempDir() {
     const char* base = std::getenv("TMPDIR");
     std::string pattern = std::string(base && *base ? base : "/tmp") + "/swept-test-XXXXXX";
@@ -118,6 +129,57 @@ glm::dvec3 Rng::unitVector() {
         const double l = glm::length(v);
         if (l > 0.1 && l <= 1.0) return v / l;
     }
+}
+
+namespace {
+
+bool isValid(const BSpline& c) { return validate(c) == BSplineError::None; }
+bool isValid(const Nurbs& c) { return validate(c) == NurbsError::None; }
+
+/// The knots and control points of a random spline of that shape; `weight`
+/// draws the weight that follows each control point (nullptr: none).
+template <class Curve>
+Curve randomSpline(Rng& rng, const RandomSplineShape& shape, const std::function<double()>& weight) {
+    for (;;) {
+        Curve c;
+        c.degree = rng.integer(1, shape.maxDegree);
+        const std::size_t p = static_cast<std::size_t>(c.degree);
+        const std::size_t count = p + 1 + static_cast<std::size_t>(rng.integer(0, shape.maxExtraPoints));
+        for (std::size_t i = 0; i < count; ++i) {
+            c.points.push_back(rng.point(-1.0, 1.0));
+            if constexpr (std::is_same_v<Curve, Nurbs>) c.weights.push_back(weight());
+        }
+        const std::size_t knotCount = count + p + 1;
+        const bool clamped = rng.integer(0, 1) == 1;
+        const std::size_t maxRun = shape.breaks ? p + 1 : p;
+        double u = rng.uniform(-3.0, 3.0);
+        std::size_t run = 0;
+        for (std::size_t i = 0; i < knotCount; ++i) {
+            bool repeat = run > 0 && run < maxRun && rng.uniform(0.0, 1.0) < shape.repeat;
+            if (clamped && i >= 1 && i <= p) repeat = true;         // p + 1 equal first knots
+            if (clamped && i == knotCount - p - 1) repeat = false;  // the last group starts
+            if (clamped && i > knotCount - p - 1) repeat = true;    // p + 1 equal last knots
+            if (i > 0 && !repeat) u += rng.uniform(0.2, 1.0);
+            run = (i > 0 && repeat) ? run + 1 : 1;
+            c.knots.push_back(u);
+        }
+        if (isValid(c)) return c;
+    }
+}
+
+}  // namespace
+
+BSpline randomBSpline(Rng& rng, const RandomSplineShape& shape) { return randomSpline<BSpline>(rng, shape, {}); }
+
+Nurbs randomNurbs(Rng& rng, bool rational, const RandomSplineShape& shape) {
+    return randomSpline<Nurbs>(
+        rng, shape, [&rng, rational] { return rational ? std::exp(rng.uniform(std::log(0.25), std::log(4.0))) : 1.0; });
+}
+
+std::string scientific(double x) {
+    std::ostringstream out;
+    out << std::scientific << std::setprecision(3) << x;
+    return out.str();
 }
 
 Point3 bernsteinPoint(const BezierPiece& piece, double t) {

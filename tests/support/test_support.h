@@ -1,6 +1,7 @@
 // Helpers shared by the test programs.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -10,8 +11,12 @@
 #include <vector>
 
 #include <functional>
+#include <type_traits>
 
 #include "swept/curve/bezier_chain.h"
+#include "swept/curve/bspline.h"
+#include "swept/curve/nurbs.h"
+#include "swept/curve/piecewise_cubic.h"
 #include "swept/math/vec.h"
 #include "swept/mesh/mesh.h"
 
@@ -35,6 +40,12 @@ std::optional<std::string> referenceDir();
 
 /// Whole file as a string; empty optional if unreadable.
 std::optional<std::string> readFile(const std::string& path);
+
+/// Writes `text` to dir/name (binary) and returns that path.
+std::string writeFile(const std::string& dir, const std::string& name, const std::string& text);
+
+/// Whether something exists at this path.
+bool fileExists(const std::string& path);
 
 /// A fresh empty directory under the system temporary directory.
 std::string makeTempDir();
@@ -76,6 +87,102 @@ public:
 private:
     std::mt19937_64 engine_;
 };
+
+/// A random point of [lo, hi]^2 or [lo, hi]^3 (as Point2 or Point3).
+template <class P>
+P randomPoint(Rng& rng, double lo, double hi) {
+    if constexpr (std::is_same_v<P, Point2>)
+        return {rng.uniform(lo, hi), rng.uniform(lo, hi)};
+    else
+        return rng.point(lo, hi);
+}
+
+/// The shape of the random B-splines and NURBS of the property tests:
+/// degree 1..maxDegree, p+1..p+1+maxExtraPoints control points in
+/// [-1, 1]^3, knots clamped or not (a coin), starting anywhere in [-3, 3]
+/// with gaps in [0.2, 1], each interior knot repeating the last with
+/// probability `repeat`, up to multiplicity p (p + 1, a jump in the curve,
+/// when `breaks`).
+struct RandomSplineShape {
+    int maxDegree = 7;
+    int maxExtraPoints = 8;
+    bool breaks = false;
+    double repeat = 0.35;
+};
+
+/// A random valid B-spline of that shape (drawn again until validate accepts it).
+BSpline randomBSpline(Rng& rng, const RandomSplineShape& shape = {});
+
+/// A random valid NURBS curve of that shape; each control point is followed
+/// by its weight, log-uniform in [1/4, 4] when `rational`, else 1 (and then
+/// drawn with the same numbers as randomBSpline).
+Nurbs randomNurbs(Rng& rng, bool rational, const RandomSplineShape& shape = {});
+
+/// The shape of random Bézier chains: 1..maxPieces pieces of degree
+/// 1..maxDegree over breaks starting in [-firstBreak, firstBreak] with gaps
+/// in [minGap, maxGap]; when rational, each control point is followed by a
+/// weight uniform in [minWeight, maxWeight]. Joined chains start each piece
+/// at the last point of the one before.
+struct RandomChainShape {
+    int maxPieces = 3;
+    int maxDegree = 7;
+    double firstBreak = 3.0;
+    double minGap = 0.2, maxGap = 3.0;
+    double minWeight = 0.2, maxWeight = 5.0;
+    bool joined = true;
+};
+
+/// A random Bézier chain of that shape whose control points are drawn by
+/// `point()` (after the piece count and the first break).
+template <class PointFn>
+BezierChain randomChain(Rng& rng, bool rational, const RandomChainShape& shape, PointFn point) {
+    BezierChain chain;
+    const int pieces = rng.integer(1, shape.maxPieces);
+    double u = rng.uniform(-shape.firstBreak, shape.firstBreak);
+    chain.breaks.push_back(u);
+    Point3 start = shape.joined ? point() : Point3{0.0};
+    for (int k = 0; k < pieces; ++k) {
+        BezierPiece piece;
+        const int n = rng.integer(1, shape.maxDegree);
+        for (int i = 0; i <= n; ++i) {
+            piece.cp.push_back(shape.joined && i == 0 ? start : point());
+            if (rational) piece.weights.push_back(rng.uniform(shape.minWeight, shape.maxWeight));
+        }
+        start = piece.cp.back();
+        chain.pieces.push_back(piece);
+        u += rng.uniform(shape.minGap, shape.maxGap);
+        chain.breaks.push_back(u);
+    }
+    return chain;
+}
+
+/// A cubic Bézier piece in closed form, term by term:
+///   B(t)   = (1-t)^3 P0 + 3t(1-t)^2 P1 + 3t^2(1-t) P2 + t^3 P3,
+///   B'(t)  = 3[(1-t)^2 (P1-P0) + 2t(1-t)(P2-P1) + t^2 (P3-P2)],
+///   B''(t) = 6[(1-t)(P2 - 2P1 + P0) + t(P3 - 2P2 + P1)].
+inline Point3 bernstein(const CubicBezier<Point3>& b, double t) {
+    const double s = 1.0 - t;
+    return s * s * s * b.cp[0] + 3.0 * t * s * s * b.cp[1] + 3.0 * t * t * s * b.cp[2] + t * t * t * b.cp[3];
+}
+inline Vec3 bernsteinD1(const CubicBezier<Point3>& b, double t) {
+    const double s = 1.0 - t;
+    return 3.0 * (s * s * (b.cp[1] - b.cp[0]) + 2.0 * t * s * (b.cp[2] - b.cp[1]) + t * t * (b.cp[3] - b.cp[2]));
+}
+inline Vec3 bernsteinD2(const CubicBezier<Point3>& b, double t) {
+    return 6.0 * ((1.0 - t) * (b.cp[2] - 2.0 * b.cp[1] + b.cp[0]) + t * (b.cp[3] - 2.0 * b.cp[2] + b.cp[1]));
+}
+
+/// Distance from x to the segment [a, b] (to a when the segment is a point).
+template <class P>
+double distanceToSegment(const P& x, const P& a, const P& b) {
+    const P e = b - a;
+    const double ee = glm::dot(e, e);
+    const double s = ee > 0.0 ? std::clamp(glm::dot(x - a, e) / ee, 0.0, 1.0) : 0.0;
+    return glm::length(x - (a + s * e));
+}
+
+/// A measured number for a test's report, in scientific notation (3 digits).
+std::string scientific(double x);
 
 /// A rotation about a unit axis by an angle (Rodrigues' formula), with a
 /// translation after it.
