@@ -1,6 +1,5 @@
 // The swept program as a user runs it: exit statuses, outputs, and files.
 #include <dirent.h>
-#include <sys/stat.h>
 
 #include <fstream>
 
@@ -22,17 +21,6 @@ const char* kVase =
     "[0 -1] [0 -1] [-0.8 -1] [-1 -0.5] [-0.4 0.3] [-0.7 1] [-0.7 1] [-0.7 1]\n"
     "srev vase 24 vase-profile\n";
 
-std::string write(const std::string& dir, const std::string& name, const std::string& text) {
-    const std::string path = dir + "/" + name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-}
-
-bool exists(const std::string& path) {
-    struct stat st {};
-    return ::stat(path.c_str(), &st) == 0;
-}
-
 TEST(Cli, HelpOnEverySubcommandExitsZero) {
     for (const char* sub : {"build", "sample", "check", "demo"}) {
         SCOPED_TRACE(sub);
@@ -46,7 +34,7 @@ TEST(Cli, HelpOnEverySubcommandExitsZero) {
 
 TEST(Cli, BadUsageExitsTwo) {
     const std::string dir = makeTempDir();
-    const std::string model = write(dir, "t.swp", kTorus);
+    const std::string model = writeFile(dir, "t.swp", kTorus);
     EXPECT_EQ(runSwept({}).status, 2);
     EXPECT_EQ(runSwept({"frobnicate"}).status, 2);
     EXPECT_EQ(runSwept({"build"}).status, 2);         // no model
@@ -56,12 +44,12 @@ TEST(Cli, BadUsageExitsTwo) {
     EXPECT_EQ(runSwept({"build", model, "-o", dir + "/a.obj", "--compat", "nasa"}).status, 2);
     EXPECT_EQ(runSwept({"build", model, "-o", dir + "/a.obj", "--max-memory", "lots"}).status, 2);
     EXPECT_EQ(runSwept({"sample", model, "--curve", "nosuch"}).status, 2);
-    EXPECT_FALSE(exists(dir + "/a.obj"));
+    EXPECT_FALSE(fileExists(dir + "/a.obj"));
 }
 
 TEST(Cli, BuildWritesOneObjWithAnObjectPerSurface) {
     const std::string dir = makeTempDir();
-    const std::string model = write(dir, "m.swp", std::string(kTorus) + kVase);
+    const std::string model = writeFile(dir, "m.swp", std::string(kTorus) + kVase);
     const RunResult r = runSwept({"build", model, "-o", dir + "/all.obj"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("gcyl 'torus'"), std::string::npos) << r.out;
@@ -78,7 +66,7 @@ TEST(Cli, BuildWritesOneObjWithAnObjectPerSurface) {
 
 TEST(Cli, BuildIntoADirectoryWritesOneFilePerSurface) {
     const std::string dir = makeTempDir();
-    const std::string model = write(dir, "m.swp", std::string(kTorus) + kVase);
+    const std::string model = writeFile(dir, "m.swp", std::string(kTorus) + kVase);
     const RunResult r = runSwept({"build", model, "-o", dir + "/meshes/"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(readObj(dir + "/meshes/torus.obj"));
@@ -111,11 +99,11 @@ TEST(Cli, ModelFromStandardInput) {
 
 TEST(Cli, ErrorsNameFileLineColumnAndLeaveExistingOutputUntouched) {
     const std::string dir = makeTempDir();
-    const std::string out = write(dir, "precious.obj", "# an earlier result\n");
-    const std::string model = write(dir, "broken.swp",
-                                    "circ c 8 1\n"
-                                    "bez2 a 4 4\n[0 0]\n[1,0]\n[1 1]\n[0 1]\n"
-                                    "srev s 8 nosuch\n");
+    const std::string out = writeFile(dir, "precious.obj", "# an earlier result\n");
+    const std::string model = writeFile(dir, "broken.swp",
+                                        "circ c 8 1\n"
+                                        "bez2 a 4 4\n[0 0]\n[1,0]\n[1 1]\n[0 1]\n"
+                                        "srev s 8 nosuch\n");
     const RunResult r = runSwept({"build", model, "-o", out});
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find(model + ":4:3: error: expected y coordinate"), std::string::npos) << r.err;
@@ -140,19 +128,19 @@ TEST(Cli, MissingModelFileIsBadInput) {
 TEST(Cli, MemoryBudgetRefusesBeforeBuilding) {
     const std::string dir = makeTempDir();
     // 2^20 + 1 profile samples times 4096 rings: about 4 billion vertices.
-    const std::string model = write(dir, "huge.swp",
-                                    "bez2 p 1048576 4 [-1 0] [-1 1] [-2 1] [-2 2]\n"
-                                    "srev huge 4096 p\n"
-                                    "bez2 q 20000 4 [-1 0] [-1 1] [-2 1] [-2 2]\n"
-                                    "srev big 2000 q\n");
+    const std::string model = writeFile(dir, "huge.swp",
+                                        "bez2 p 1048576 4 [-1 0] [-1 1] [-2 1] [-2 2]\n"
+                                        "srev huge 4096 p\n"
+                                        "bez2 q 20000 4 [-1 0] [-1 1] [-2 1] [-2 2]\n"
+                                        "srev big 2000 q\n");
     const RunResult r = runSwept({"build", model, "-o", dir + "/huge.obj"});
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find(model + ":2:6: error: srev 'huge' would have"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("more than a mesh can index"), std::string::npos) << r.err;
     // 40 million vertices with their normals, uvs and index arrays: over 2 GiB.
     EXPECT_NE(r.err.find(model + ":4:6: error: srev 'big' would need about"), std::string::npos) << r.err;
-    EXPECT_FALSE(exists(dir + "/huge.obj"));
-    const RunResult small = runSwept({"check", write(dir, "v.swp", kVase), "--max-memory", "1k"});
+    EXPECT_FALSE(fileExists(dir + "/huge.obj"));
+    const RunResult small = runSwept({"check", writeFile(dir, "v.swp", kVase), "--max-memory", "1k"});
     EXPECT_EQ(small.status, 1);
     EXPECT_NE(small.err.find("more than the memory budget of 1024 bytes (--max-memory)"), std::string::npos)
         << small.err;
@@ -160,15 +148,15 @@ TEST(Cli, MemoryBudgetRefusesBeforeBuilding) {
 
 TEST(Cli, CheckReportsEachSurfaceAndFailsOnABadOne) {
     const std::string dir = makeTempDir();
-    const RunResult good = runSwept({"check", write(dir, "good.swp", std::string(kTorus) + kVase)});
+    const RunResult good = runSwept({"check", writeFile(dir, "good.swp", std::string(kTorus) + kVase)});
     EXPECT_EQ(good.status, 0) << good.out << good.err;
     EXPECT_NE(good.out.find("gcyl 'torus': 512 vertices, 1024 triangles, closed, volume"), std::string::npos)
         << good.out;
     // A tube wider than the bend of its path folds through itself.
-    const RunResult bad = runSwept({"check", write(dir, "fold.swp",
-                                                   "circ p 16 1.5\n"
-                                                   "bez2 s 16 4 [0 0] [2 2] [-2 2] [0 0.001]\n"
-                                                   "gcyl fold p s\n")});
+    const RunResult bad = runSwept({"check", writeFile(dir, "fold.swp",
+                                                       "circ p 16 1.5\n"
+                                                       "bez2 s 16 4 [0 0] [2 2] [-2 2] [0 0.001]\n"
+                                                       "gcyl fold p s\n")});
     EXPECT_EQ(bad.status, 1);
     EXPECT_NE(bad.out.find("FAIL"), std::string::npos) << bad.out;
     EXPECT_NE(bad.out.find("inverted faces"), std::string::npos) << bad.out;
@@ -178,7 +166,7 @@ TEST(Cli, CheckReportsEachSurfaceAndFailsOnABadOne) {
 TEST(Cli, SampleWritesCsvOfSamplesAndFrames) {
     const std::string dir = makeTempDir();
     const std::string model =
-        write(dir, "c.swp", "bez2 . 2 4 [0 0] [1 0] [1 1] [0 1]\nbsp3 s 3 4 [0 0 0] [1 0 0] [1 1 0] [1 1 1]\n");
+        writeFile(dir, "c.swp", "bez2 . 2 4 [0 0] [1 0] [1 1] [0 1]\nbsp3 s 3 4 [0 0 0] [1 0 0] [1 1 0] [1 1 1]\n");
     const RunResult anon = runSwept({"sample", model, "--curve", "@1"});
     ASSERT_EQ(anon.status, 0) << anon.err;
     EXPECT_EQ(anon.out.substr(0, anon.out.find('\n')), "i,x,y,z,tx,ty,tz,nx,ny,nz,bx,by,bz");
@@ -199,7 +187,7 @@ TEST(Cli, SampleWritesCsvOfSamplesAndFrames) {
 
 TEST(Cli, CompatPrefixWritesCourseFiles) {
     const std::string dir = makeTempDir();
-    const std::string model = write(dir, "t.swp", std::string(kTorus) + "gcyl . profile path\n");
+    const std::string model = writeFile(dir, "t.swp", std::string(kTorus) + "gcyl . profile path\n");
     const RunResult r = runSwept({"build", "--compat", "mit6837", model, "--prefix", dir + "/out"});
     ASSERT_EQ(r.status, 0) << r.err;
     const auto text = readFile(dir + "/out_torus.obj");

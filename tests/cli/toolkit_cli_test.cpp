@@ -1,6 +1,5 @@
 // The curve toolkit commands as a user runs them: swept info, flatten, svg
 // and ease, and --tolerance on build.
-#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 
@@ -31,17 +30,6 @@ const char* kToolkit =
     "srev torus 16 ring axis=x\n"
     "gcyl tube section spine\n";
 
-std::string write(const std::string& dir, const std::string& name, const std::string& text) {
-    const std::string path = dir + "/" + name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-}
-
-bool exists(const std::string& path) {
-    struct stat st {};
-    return ::stat(path.c_str(), &st) == 0;
-}
-
 std::vector<std::string> linesOf(const std::string& text) {
     std::vector<std::string> lines;
     std::istringstream in(text);
@@ -71,7 +59,7 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 
 TEST(ToolkitCli, InfoDescribesEveryCurve) {
     const std::string dir = makeTempDir();
-    const RunResult r = runSwept({"info", write(dir, "t.swp", kToolkit)});
+    const RunResult r = runSwept({"info", writeFile(dir, "t.swp", kToolkit)});
     ASSERT_EQ(r.status, 0) << r.err;
     const std::vector<std::string> b = blocksOf(r.out);
     ASSERT_EQ(b.size(), 4u) << r.out;
@@ -133,7 +121,7 @@ TEST(ToolkitCli, InfoListsEveryCurveOfTheExample) {
 
 TEST(ToolkitCli, InfoOnOneCurveAndOnAnUnknownOne) {
     const std::string dir = makeTempDir();
-    const std::string model = write(dir, "t.swp", kToolkit);
+    const std::string model = writeFile(dir, "t.swp", kToolkit);
     RunResult r = runSwept({"info", model, "--curve", "ring"});
     ASSERT_EQ(r.status, 0) << r.err;
     std::vector<std::string> b = blocksOf(r.out);
@@ -180,7 +168,7 @@ std::vector<CsvRow> parseFlattenCsv(const std::string& out) {
 
 TEST(ToolkitCli, FlattenPutsThePolylineWithinTheTolerance) {
     const std::string dir = makeTempDir();
-    const std::string model = write(dir, "t.swp", kToolkit);
+    const std::string model = writeFile(dir, "t.swp", kToolkit);
     const RunResult r = runSwept({"flatten", model, "--curve", "ring", "--tolerance", "1e-3"});
     ASSERT_EQ(r.status, 0) << r.err;
     const std::vector<CsvRow> rows = parseFlattenCsv(r.out);
@@ -223,7 +211,7 @@ TEST(ToolkitCli, FlattenPutsThePolylineWithinTheTolerance) {
 
 TEST(ToolkitCli, FlattenWritesAFile) {
     const std::string dir = makeTempDir();
-    const std::string model = write(dir, "t.swp", kToolkit);
+    const std::string model = writeFile(dir, "t.swp", kToolkit);
     const RunResult r = runSwept({"flatten", model, "--curve", "seg", "--tolerance", "1e-3", "-o", dir + "/f.csv"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "wrote " + dir + "/f.csv")) << r.out;
@@ -238,7 +226,7 @@ std::size_t countOf(const std::string& text, const std::string& part) {
 
 TEST(ToolkitCli, SvgDrawsEveryPlanarCurve) {
     const std::string dir = makeTempDir();
-    const std::string model = write(dir, "t.swp", kToolkit);
+    const std::string model = writeFile(dir, "t.swp", kToolkit);
     const std::string out = dir + "/t.svg";
     RunResult r = runSwept({"svg", model, "-o", out});
     ASSERT_EQ(r.status, 0) << r.err;
@@ -270,7 +258,7 @@ TEST(ToolkitCli, SvgControlPolygonsAreThePointsTheModelGives) {
     // circle has none.
     const std::string dir = makeTempDir();
     const std::string model =
-        write(dir, "h.swp", "hermite2 h 4 6 [0 0] [1 0] [2 1] [0 5] [4 0] [1 -1]\ncirc c 8 0.5 center=2,0\n");
+        writeFile(dir, "h.swp", "hermite2 h 4 6 [0 0] [1 0] [2 1] [0 5] [4 0] [1 -1]\ncirc c 8 0.5 center=2,0\n");
     const RunResult r = runSwept({"svg", model, "-o", dir + "/h.svg", "--controls"});
     ASSERT_EQ(r.status, 0) << r.err;
     const auto svg = readFile(dir + "/h.svg");
@@ -301,23 +289,24 @@ TEST(ToolkitCli, SvgOfTheExampleHasAPathPerPlanarCurve) {
 
 TEST(ToolkitCli, SvgRefusesA3DCurveAndKeepsOldFilesOnErrors) {
     const std::string dir = makeTempDir();
-    const std::string model = write(dir, "t.swp", kToolkit);
+    const std::string model = writeFile(dir, "t.swp", kToolkit);
     RunResult r = runSwept({"svg", model, "-o", dir + "/s.svg", "--curve", "spine"});
     EXPECT_EQ(r.status, 2);
     EXPECT_TRUE(contains(r.err, "3D")) << r.err;
-    EXPECT_FALSE(exists(dir + "/s.svg"));
+    EXPECT_FALSE(fileExists(dir + "/s.svg"));
     r = runSwept({"svg", model, "-o", dir + "/s.svg", "--curve", "ring", "--curve", "spine"});
     EXPECT_EQ(r.status, 2);
-    EXPECT_FALSE(exists(dir + "/s.svg"));
+    EXPECT_FALSE(fileExists(dir + "/s.svg"));
 
-    const std::string old = write(dir, "old.svg", "old contents\n");
-    const std::string broken = write(dir, "b.swp", "bezier2 a 4 2 4 [0 0] [1 1] [2 0] [3 3]\n");  // 4 != 2k + 1
+    const std::string old = writeFile(dir, "old.svg", "old contents\n");
+    const std::string broken = writeFile(dir, "b.swp", "bezier2 a 4 2 4 [0 0] [1 1] [2 0] [3 3]\n");  // 4 != 2k + 1
     r = runSwept({"svg", broken, "-o", old});
     EXPECT_EQ(r.status, 1);
     EXPECT_TRUE(contains(r.err, "b.swp:1:")) << r.err;
     EXPECT_EQ(readFile(old).value_or(""), "old contents\n");
     // A model with only 3D curves has nothing to draw.
-    const std::string only3d = write(dir, "c.swp", "bspline3 spine 8 3 5 [0 0 0] [1 0 1] [1 1 0] [0 1 1] [0 0 2]\n");
+    const std::string only3d =
+        writeFile(dir, "c.swp", "bspline3 spine 8 3 5 [0 0 0] [1 0 1] [1 1 0] [0 1 1] [0 0 2]\n");
     r = runSwept({"svg", only3d, "-o", old});
     EXPECT_NE(r.status, 0);
     EXPECT_EQ(readFile(old).value_or(""), "old contents\n");
@@ -424,7 +413,7 @@ std::size_t vertexCountOf(const std::string& objPath) {
 
 TEST(ToolkitCli, ToleranceOnBuildChangesTheSampling) {
     const std::string dir = makeTempDir();
-    const std::string model = write(dir, "t.swp", kToolkit);
+    const std::string model = writeFile(dir, "t.swp", kToolkit);
     ASSERT_EQ(runSwept({"build", model, "-q", "-o", dir + "/steps.obj"}).status, 0);
     const RunResult fine = runSwept({"build", model, "-q", "-o", dir + "/fine.obj", "--tolerance", "1e-4"});
     ASSERT_EQ(fine.status, 0) << fine.err;
@@ -438,7 +427,7 @@ TEST(ToolkitCli, ToleranceOnBuildChangesTheSampling) {
     EXPECT_EQ(c, steps);
     EXPECT_EQ(runSwept({"build", model, "-o", dir + "/x.obj", "--tolerance", "-1"}).status, 2);
     EXPECT_EQ(runSwept({"build", model, "-o", dir + "/x.obj", "--tolerance", "lots"}).status, 2);
-    EXPECT_FALSE(exists(dir + "/x.obj"));
+    EXPECT_FALSE(fileExists(dir + "/x.obj"));
 }
 
 }  // namespace

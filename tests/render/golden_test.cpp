@@ -4,6 +4,10 @@
 // After a deliberate change to the picture, rewrite the goldens with
 //   SWEPT_UPDATE_GOLDEN=1 ctest -L render
 // and look at them before committing.
+#include <algorithm>
+#include <ostream>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "gl_fixture.h"
@@ -28,39 +32,47 @@ ShowLayers layers(const std::string& text) {
     return show.value_or(ShowLayers{});
 }
 
-TEST(GoldenRender, Torus) {
-    SWEPT_REQUIRE_GL(gl);
-    SWEPT_REQUIRE_REFERENCE(dir);
-    const SwpModel model = referenceModel(dir, "tor.swp");
-    expectMatchesGolden(renderModel(model, ShowLayers{}, 30.0, 20.0, kWidth, kHeight), "torus");
-}
+/// A course model rendered and compared with its golden image.
+struct ReferenceGolden {
+    const char* golden;  ///< tests/golden/render/GOLDEN.png
+    const char* file;    ///< under the reference folder's swp/
+    const char* layers;  ///< empty: the default layers
+    double azimuthDeg, elevationDeg;
+    bool course = false;  ///< built with the course's conventions and frames
+};
 
-TEST(GoldenRender, WineglassWithWireframe) {
-    SWEPT_REQUIRE_GL(gl);
-    SWEPT_REQUIRE_REFERENCE(dir);
-    const SwpModel model = referenceModel(dir, "wineglass.swp");
-    expectMatchesGolden(renderModel(model, layers("surfaces,wireframe,curves,grid,axes"), 30.0, 20.0, kWidth, kHeight),
-                        "wineglass");
-}
+const ReferenceGolden kReferenceGoldens[] = {
+    {"torus", "tor.swp", "", 30.0, 20.0},
+    {"wineglass", "wineglass.swp", "surfaces,wireframe,curves,grid,axes", 30.0, 20.0},
+    {"weirder", "weirder.swp", "surfaces,frames,grid,axes", 40.0, 25.0},
+    {"weirder-mit6837", "weirder.swp", "surfaces,frames", 40.0, 25.0, true},
+};
 
-TEST(GoldenRender, WeirderSweepWithFrames) {
-    SWEPT_REQUIRE_GL(gl);
-    SWEPT_REQUIRE_REFERENCE(dir);
-    const SwpModel model = referenceModel(dir, "weirder.swp");
-    expectMatchesGolden(renderModel(model, layers("surfaces,frames,grid,axes"), 40.0, 25.0, kWidth, kHeight),
-                        "weirder");
-}
+/// The row's golden name in test listings (instead of its bytes).
+void PrintTo(const ReferenceGolden& row, std::ostream* os) { *os << row.golden; }
 
-TEST(GoldenRender, CourseFramesOfTheWeirderSweep) {
+class CourseGolden : public ::testing::TestWithParam<ReferenceGolden> {};
+
+TEST_P(CourseGolden, Matches) {
     SWEPT_REQUIRE_GL(gl);
     SWEPT_REQUIRE_REFERENCE(dir);
-    const SwpModel model = referenceModel(dir, "weirder.swp");
+    const ReferenceGolden& c = GetParam();
+    const SwpModel model = referenceModel(dir, c.file);
     BuildOptions build;
-    build.convention = Convention::Mit6837;
-    build.frames = FrameMode::Mit;
-    expectMatchesGolden(renderModel(model, layers("surfaces,frames"), 40.0, 25.0, kWidth, kHeight, build),
-                        "weirder-mit6837");
+    if (c.course) {
+        build.convention = Convention::Mit6837;
+        build.frames = FrameMode::Mit;
+    }
+    const ShowLayers show = *c.layers ? layers(c.layers) : ShowLayers{};
+    expectMatchesGolden(renderModel(model, show, c.azimuthDeg, c.elevationDeg, kWidth, kHeight, build), c.golden);
 }
+
+INSTANTIATE_TEST_SUITE_P(GoldenRender, CourseGolden, ::testing::ValuesIn(kReferenceGoldens),
+                         [](const ::testing::TestParamInfo<ReferenceGolden>& row) {
+                             std::string name = row.param.golden;
+                             std::replace(name.begin(), name.end(), '-', '_');
+                             return name;
+                         });
 
 TEST(GoldenRender, DemoModel) {
     SWEPT_REQUIRE_GL(gl);

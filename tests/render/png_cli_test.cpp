@@ -1,5 +1,4 @@
 // PNG files and the render command.
-#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 
@@ -9,11 +8,6 @@
 
 namespace swept::test {
 namespace {
-
-bool exists(const std::string& path) {
-    struct stat st {};
-    return ::stat(path.c_str(), &st) == 0;
-}
 
 TEST(Png, WrittenAndReadBack) {
     Image image;
@@ -85,7 +79,7 @@ TEST(RenderCommand, BadArgumentsWriteNothing) {
     const RunResult show = runSwept({"render", model, "-o", dir + "/a.png", "--show", "surfaces,teapots"});
     EXPECT_EQ(show.status, 2);
     EXPECT_NE(show.err.find("teapots"), std::string::npos) << show.err;
-    EXPECT_FALSE(exists(dir + "/a.png"));
+    EXPECT_FALSE(fileExists(dir + "/a.png"));
 }
 
 TEST(RenderCommand, ABrokenModelIsReportedAtItsPlace) {
@@ -93,7 +87,7 @@ TEST(RenderCommand, ABrokenModelIsReportedAtItsPlace) {
     const RunResult r = runSwept({"render", "-", "-o", dir + "/a.png"}, "bez2 a 4 3\n[0 0]\n");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("<stdin>:3:1: error"), std::string::npos) << r.err;
-    EXPECT_FALSE(exists(dir + "/a.png"));
+    EXPECT_FALSE(fileExists(dir + "/a.png"));
 }
 
 TEST(RenderCommand, NoEglIsAClearErrorAndWritesNothing) {
@@ -105,7 +99,7 @@ TEST(RenderCommand, NoEglIsAClearErrorAndWritesNothing) {
     ::unsetenv("SWEPT_EGL_PLATFORM");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("no headless OpenGL"), std::string::npos) << r.err;
-    EXPECT_FALSE(exists(dir + "/a.png"));
+    EXPECT_FALSE(fileExists(dir + "/a.png"));
 }
 
 TEST(DemoCommand, WritesAPictureBesideTheObj) {
@@ -117,7 +111,7 @@ TEST(DemoCommand, WritesAPictureBesideTheObj) {
     const Image image = readPng(dir + "/swept-demo.png", error);
     EXPECT_EQ(image.width, 1280) << error;
     EXPECT_EQ(image.height, 960);
-    EXPECT_TRUE(exists(dir + "/swept-demo.obj"));
+    EXPECT_TRUE(fileExists(dir + "/swept-demo.obj"));
 }
 
 }  // namespace

@@ -17,47 +17,18 @@
 namespace swept::test {
 namespace {
 
-constexpr double kTwoPiSq = 2.0 * M_PI * M_PI;
-
 TEST(RevolveProfile, TorusMatchesPappusAndConverges) {
     // Torus, tube radius r, centre radius R: area 4π²Rr, volume 2π²Rr²
     // (Pappus). The mesh is the inscribed polyhedron; its error shrinks like
     // 1/n², so doubling both step counts divides it by about 4.
-    const double R = 2.0, r = 0.5;
-    const double area = 2.0 * kTwoPiSq * R * r, volume = kTwoPiSq * R * r * r;
-    double previousArea = 0.0, previousVolume = 0.0, previousAreaF = 0.0, previousVolumeF = 0.0;
-    for (std::uint32_t n : {16u, 32u, 64u}) {
-        const auto torus = revolvedTorus<double>(R, r, n, n);
-        const auto torusF = revolvedTorus<float>(R, r, n, n);
-        EXPECT_TRUE(torus.closed);
-        EXPECT_TRUE(torusF.closed);
-        expectWatertightOutward(torus.mesh, "revolved torus (double)");
-        expectWatertightOutward(torusF.mesh, "revolved torus (float)");
-        const MeshCheck c = checkMesh(torus.mesh), cf = checkMesh(torusF.mesh);
-        // The exact measures of the inscribed polyhedron.
-        const auto profile = sampleCircle(Circle{{-R, 0.0}, r}, n);
-        const RevolvedMeasures exact = revolvedPolygon(radiusHeight(profile, true), true, n);
-        EXPECT_NEAR(c.signedVolume, exact.volume, 1e-12 * volume) << "n = " << n;
-        EXPECT_NEAR(c.area, exact.area, 1e-12 * area) << "n = " << n;
-        EXPECT_NEAR(cf.signedVolume, exact.volume, 2e-6 * volume) << "n = " << n;
-        EXPECT_NEAR(cf.area, exact.area, 2e-6 * area) << "n = " << n;
-        // Inscribed: a little less than the smooth torus.
-        const double errArea = area - c.area, errVolume = volume - c.signedVolume;
-        const double errAreaF = area - cf.area, errVolumeF = volume - cf.signedVolume;
-        EXPECT_GT(errArea, 0.0);
-        EXPECT_GT(errVolume, 0.0);
-        EXPECT_LT(errVolume / volume, 30.0 / (n * n));  // (2π²/3)(1/n² + 1/n²) ≈ 13/n²
-        if (previousArea > 0.0) {
-            EXPECT_NEAR(previousArea / errArea, 4.0, 0.5) << "n = " << n;
-            EXPECT_NEAR(previousVolume / errVolume, 4.0, 0.5) << "n = " << n;
-            EXPECT_NEAR(previousAreaF / errAreaF, 4.0, 0.5) << "n = " << n << " (float)";
-            EXPECT_NEAR(previousVolumeF / errVolumeF, 4.0, 0.5) << "n = " << n << " (float)";
-        }
-        previousArea = errArea;
-        previousVolume = errVolume;
-        previousAreaF = errAreaF;
-        previousVolumeF = errVolumeF;
-    }
+    expectTorusConverges(
+        "revolved torus",
+        [](auto real, double R, double r, std::uint32_t n) { return revolvedTorus<decltype(real)>(R, r, n, n); },
+        [](double R, double r, std::uint32_t n) {
+            // The exact measures of the inscribed polyhedron.
+            const auto profile = sampleCircle(Circle{{-R, 0.0}, r}, n);
+            return revolvedPolygon(radiusHeight(profile, true), true, n);
+        });
 }
 
 TEST(RevolveProfile, DiscretePappusHoldsForRandomProfiles) {

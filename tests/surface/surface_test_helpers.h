@@ -129,6 +129,52 @@ SurfaceMesh<Real> sweptTorus(double R, double r, std::uint32_t profileSteps, std
     return sweepAlong<Real>(profile, frames.frames, SweepParams{});
 }
 
+/// The torus of tube radius r = 0.5 about a centre circle of radius R = 2,
+/// built by `torus(Real{}, R, r, n)` with n = 16, 32, 64 steps both ways in
+/// double and in float: closed and watertight with outward normals, of the
+/// volume and area of the inscribed polyhedron `exact(R, r, n)` (to 1e-12
+/// in double, 2e-6 in float), a little less than those of the smooth torus
+/// of Pappus (area 4π²Rr, volume 2π²Rr²), the error shrinking like 1/n² so
+/// that doubling n divides it by about 4.
+template <class Build, class Exact>
+void expectTorusConverges(const char* what, const Build& torus, const Exact& exact) {
+    const double R = 2.0, r = 0.5;
+    const double twoPiSq = 2.0 * M_PI * M_PI;
+    const double area = 2.0 * twoPiSq * R * r, volume = twoPiSq * R * r * r;
+    double previousArea = 0.0, previousVolume = 0.0, previousAreaF = 0.0, previousVolumeF = 0.0;
+    for (std::uint32_t n : {16u, 32u, 64u}) {
+        SCOPED_TRACE(::testing::Message() << what << ", n = " << n);
+        const SurfaceMesh<double> t = torus(double{}, R, r, n);
+        const SurfaceMesh<float> tf = torus(float{}, R, r, n);
+        EXPECT_TRUE(t.closed);
+        EXPECT_TRUE(tf.closed);
+        expectWatertightOutward(t.mesh, "double");
+        expectWatertightOutward(tf.mesh, "float");
+        const MeshCheck c = checkMesh(t.mesh), cf = checkMesh(tf.mesh);
+        const RevolvedMeasures m = exact(R, r, n);
+        EXPECT_NEAR(c.signedVolume, m.volume, 1e-12 * volume);
+        EXPECT_NEAR(c.area, m.area, 1e-12 * area);
+        EXPECT_NEAR(cf.signedVolume, m.volume, 2e-6 * volume);
+        EXPECT_NEAR(cf.area, m.area, 2e-6 * area);
+        // Inscribed: a little less than the smooth torus.
+        const double errArea = area - c.area, errVolume = volume - c.signedVolume;
+        const double errAreaF = area - cf.area, errVolumeF = volume - cf.signedVolume;
+        EXPECT_GT(errArea, 0.0);
+        EXPECT_GT(errVolume, 0.0);
+        EXPECT_LT(errVolume / volume, 30.0 / (n * n));  // (2π²/3)(1/n² + 1/n²) ≈ 13/n²
+        if (previousArea > 0.0) {
+            EXPECT_NEAR(previousArea / errArea, 4.0, 0.5);
+            EXPECT_NEAR(previousVolume / errVolume, 4.0, 0.5);
+            EXPECT_NEAR(previousAreaF / errAreaF, 4.0, 0.5) << "(float)";
+            EXPECT_NEAR(previousVolumeF / errVolumeF, 4.0, 0.5) << "(float)";
+        }
+        previousArea = errArea;
+        previousVolume = errVolume;
+        previousAreaF = errAreaF;
+        previousVolumeF = errVolumeF;
+    }
+}
+
 inline std::vector<Point3> piecewiseLinePoints(const std::vector<Point3>& corners) {
     // Cubic pieces with control points at thirds of each edge: straight pieces.
     std::vector<Point3> cp = {corners.front()};

@@ -16,48 +16,24 @@
 namespace swept::test {
 namespace {
 
-constexpr double kTwoPiSq = 2.0 * M_PI * M_PI;
-
 TEST(SweepAlong, TorusMatchesPappusAndConverges) {
     // A circle of radius r swept along a circle of radius R with
     // rotation-minimizing frames (N toward the centre, B = +z): the same
     // inscribed torus as the revolution, ρ = R - x and h = y.
-    const double R = 2.0, r = 0.5;
-    const double area = 2.0 * kTwoPiSq * R * r, volume = kTwoPiSq * R * r * r;
-    double previousArea = 0.0, previousVolume = 0.0, previousAreaF = 0.0, previousVolumeF = 0.0;
-    for (std::uint32_t n : {16u, 32u, 64u}) {
-        const auto torus = sweptTorus<double>(R, r, n, n);
-        const auto torusF = sweptTorus<float>(R, r, n, n);
-        EXPECT_TRUE(torus.closed);
-        EXPECT_TRUE(torusF.closed);
-        EXPECT_EQ(torus.mesh.positions.size(), static_cast<std::size_t>(n) * n);  // no seam copies
-        expectWatertightOutward(torus.mesh, "swept torus (double)");
-        expectWatertightOutward(torusF.mesh, "swept torus (float)");
-        const MeshCheck c = checkMesh(torus.mesh), cf = checkMesh(torusF.mesh);
-        std::vector<Point2> rh;
-        const auto profile = sampleCircle(Circle{{0.0, 0.0}, r}, n);
-        for (std::size_t i = 0; i + 1 < profile.size(); ++i)
-            rh.push_back({R - profile[i].position.x, profile[i].position.y});
-        const RevolvedMeasures exact = revolvedPolygon(rh, true, n);
-        EXPECT_NEAR(c.signedVolume, exact.volume, 1e-12 * volume) << "n = " << n;
-        EXPECT_NEAR(c.area, exact.area, 1e-12 * area) << "n = " << n;
-        EXPECT_NEAR(cf.signedVolume, exact.volume, 2e-6 * volume) << "n = " << n;
-        EXPECT_NEAR(cf.area, exact.area, 2e-6 * area) << "n = " << n;
-        const double errArea = area - c.area, errVolume = volume - c.signedVolume;
-        const double errAreaF = area - cf.area, errVolumeF = volume - cf.signedVolume;
-        EXPECT_GT(errVolume, 0.0);
-        EXPECT_LT(errVolume / volume, 30.0 / (n * n));
-        if (previousArea > 0.0) {
-            EXPECT_NEAR(previousArea / errArea, 4.0, 0.5) << "n = " << n;
-            EXPECT_NEAR(previousVolume / errVolume, 4.0, 0.5) << "n = " << n;
-            EXPECT_NEAR(previousAreaF / errAreaF, 4.0, 0.5) << "n = " << n << " (float)";
-            EXPECT_NEAR(previousVolumeF / errVolumeF, 4.0, 0.5) << "n = " << n << " (float)";
-        }
-        previousArea = errArea;
-        previousVolume = errVolume;
-        previousAreaF = errAreaF;
-        previousVolumeF = errVolumeF;
-    }
+    expectTorusConverges(
+        "swept torus",
+        [](auto real, double R, double r, std::uint32_t n) {
+            auto torus = sweptTorus<decltype(real)>(R, r, n, n);
+            EXPECT_EQ(torus.mesh.positions.size(), static_cast<std::size_t>(n) * n);  // no seam copies
+            return torus;
+        },
+        [](double R, double r, std::uint32_t n) {
+            std::vector<Point2> rh;
+            const auto profile = sampleCircle(Circle{{0.0, 0.0}, r}, n);
+            for (std::size_t i = 0; i + 1 < profile.size(); ++i)
+                rh.push_back({R - profile[i].position.x, profile[i].position.y});
+            return revolvedPolygon(rh, true, n);
+        });
 }
 
 TEST(SweepAlong, SweptAndRevolvedToriAgree) {
