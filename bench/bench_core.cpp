@@ -18,6 +18,7 @@
 #include <streambuf>
 #include <vector>
 
+#include "bench_support.h"
 #include "swept/curve/bspline.h"
 #include "swept/curve/circle.h"
 #include "swept/curve/cubic_polynomial.h"
@@ -86,16 +87,8 @@ std::vector<CurveSample> wineglassProfile(std::uint32_t samples) {
                 {0.09, 1.30, 0}, {0.60, 1.45, 0}, {0.95, 1.90, 0}, {0.90, 2.60, 0}, {0.80, 3.00, 0}};
     c.knots = {0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 8, 8, 8};
     std::vector<CurveSample> profile(samples);
-    for (std::uint32_t i = 0; i < samples; ++i) {
-        const double u = static_cast<double>(8 * i) / static_cast<double>(samples - 1);
-        const PointDerivatives d = evalWithDerivatives(c, u);
-        CurveSample& s = profile[i];
-        s.u = u;
-        s.position = d.position;
-        s.d1 = d.d1;
-        s.d2 = d.d2;
-        s.tangent = s.tangentIn = *travelDirection(d.d1, d.d2, Vec3{0.0}, false, 1e-12);
-    }
+    for (std::uint32_t i = 0; i < samples; ++i)
+        profile[i] = bench::exactSample(c, static_cast<double>(8 * i) / static_cast<double>(samples - 1), 1e-12);
     return profile;
 }
 

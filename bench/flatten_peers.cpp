@@ -28,6 +28,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,6 +36,7 @@
 #include <cairo.h>
 #include <sys/stat.h>
 
+#include "bench_support.h"
 #include "swept/curve/bezier.h"
 #include "swept/sampling/flatten.h"
 
@@ -46,7 +48,9 @@ namespace {
 
 using swept::CubicBezier;
 using swept::Point2;
-using Clock = std::chrono::steady_clock;
+using swept::bench::Clock;
+using swept::bench::secondsSince;
+using swept::bench::Timing;
 
 [[noreturn]] void fail(const std::string& message) {
     std::fprintf(stderr, "swept-flatten-peers: %s\n", message.c_str());
@@ -55,31 +59,14 @@ using Clock = std::chrono::steady_clock;
 
 /// w6_cubics.txt: `#` lines, the row count, then x0 y0 x1 y1 x2 y2 x3 y3 per row (strtod).
 std::vector<CubicBezier<Point2>> readCubics(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) fail("cannot open " + path + " (set SWEPT_BENCH_DATA to the bench/data folder)");
-    std::string line;
-    long rows = -1;
+    std::string error;
+    const std::optional<std::vector<double>> v = swept::bench::readTable(path, 8, error);
+    if (!v) fail(error);
     std::vector<CubicBezier<Point2>> cubics;
-    while (std::getline(in, line)) {
-        const std::size_t first = line.find_first_not_of(" \t\r");
-        if (first == std::string::npos || line[first] == '#') continue;
-        const char* p = line.c_str();
-        char* end = nullptr;
-        if (rows < 0) {
-            rows = std::strtol(p, &end, 10);
-            if (end == p || rows <= 0) fail(path + ": expected the row count, found '" + line + "'");
-            continue;
-        }
-        std::array<double, 8> v{};
-        for (double& x : v) {
-            x = std::strtod(p, &end);
-            if (end == p) fail(path + ": expected 8 numbers in '" + line + "'");
-            p = end;
-        }
-        cubics.push_back({{Point2{v[0], v[1]}, Point2{v[2], v[3]}, Point2{v[4], v[5]}, Point2{v[6], v[7]}}});
+    for (std::size_t i = 0; i + 8 <= v->size(); i += 8) {
+        const double* x = v->data() + i;
+        cubics.push_back({{Point2{x[0], x[1]}, Point2{x[2], x[3]}, Point2{x[4], x[5]}, Point2{x[6], x[7]}}});
     }
-    if (rows < 0 || cubics.size() != static_cast<std::size_t>(rows))
-        fail(path + ": expected " + std::to_string(rows) + " rows, found " + std::to_string(cubics.size()));
     return cubics;
 }
 
@@ -95,17 +82,6 @@ struct Polylines {
     [[nodiscard]] std::size_t curves() const { return start.size() - 1; }
     [[nodiscard]] std::size_t segments() const { return points.size() - curves(); }
 };
-
-struct Timing {
-    std::array<double, 3> seconds{};
-    [[nodiscard]] double median() const {
-        std::array<double, 3> s = seconds;
-        std::sort(s.begin(), s.end());
-        return s[1];
-    }
-};
-
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // ---------------------------------------------------------------------------
 // The two peers, each filling `out` (its arrays reused across repetitions)

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -57,21 +58,26 @@ std::string referenceDir() {
     return env ? env : SWEPT_BENCH_REFERENCE_DIR;
 }
 
+/// The course's wineglass model; when it cannot be read or parsed, the
+/// benchmark is skipped with that error and nullopt returned.
+std::optional<SwpModel> wineglassOrSkip(benchmark::State& state) {
+    const std::string path = referenceDir() + "/swp/wineglass.swp";
+    std::ifstream in(path);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ParseResult parsed = parseSwp(text, path);
+    if (!parsed.model) state.SkipWithError(("cannot read " + path).c_str());
+    return std::move(parsed.model);
+}
+
 void WineglassEditFrame(benchmark::State& state) {
     Gl& g = gl();
     if (!g.renderer) {
         state.SkipWithError(g.error.c_str());
         return;
     }
-    const std::string path = referenceDir() + "/swp/wineglass.swp";
-    std::ifstream in(path);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    ParseResult parsed = parseSwp(text, path);
-    if (!parsed.model) {
-        state.SkipWithError(("cannot read " + path).c_str());
-        return;
-    }
-    SwpModel model = std::move(*parsed.model);
+    std::optional<SwpModel> wineglass = wineglassOrSkip(state);
+    if (!wineglass) return;
+    SwpModel& model = *wineglass;
     const std::size_t profile = 0;
     DrawOptions options;
     options.show.controls = true;
@@ -95,17 +101,11 @@ void WineglassEditFrame(benchmark::State& state) {
 BENCHMARK(WineglassEditFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void WineglassBuildDrawList(benchmark::State& state) {
-    const std::string path = referenceDir() + "/swp/wineglass.swp";
-    std::ifstream in(path);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    ParseResult parsed = parseSwp(text, path);
-    if (!parsed.model) {
-        state.SkipWithError(("cannot read " + path).c_str());
-        return;
-    }
+    const std::optional<SwpModel> model = wineglassOrSkip(state);
+    if (!model) return;
     DrawOptions options;
     options.show.controls = true;
-    for (auto _ : state) benchmark::DoNotOptimize(buildSceneDraw(*parsed.model, {}, options));
+    for (auto _ : state) benchmark::DoNotOptimize(buildSceneDraw(*model, {}, options));
 }
 BENCHMARK(WineglassBuildDrawList)->Unit(benchmark::kMillisecond);
 

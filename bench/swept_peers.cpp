@@ -54,6 +54,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include "bench_support.h"
 #include "swept/curve/bspline.h"
 #include "swept/curve/circle.h"
 #include "swept/curve/cubic_polynomial.h"
@@ -75,7 +76,9 @@
 namespace {
 
 using namespace swept;
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::secondsSince;
+using bench::Timing;
 
 // ---------------------------------------------------------------------------
 // Settings, output lines, timing
@@ -107,18 +110,6 @@ std::string peerName(std::string_view variant = {}) {
     if (!variant.empty()) name.append("-").append(variant);
     return name + SWEPT_BENCH_PEER_SUFFIX;
 }
-
-/// Wall times of the three repetitions and their median.
-struct Timing {
-    std::array<double, 3> seconds{};
-    [[nodiscard]] double median() const {
-        std::array<double, 3> s = seconds;
-        std::sort(s.begin(), s.end());
-        return s[1];
-    }
-};
-
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 /// Runs `rep(r)` three times; each call returns its own timed seconds (so
 /// that set-up and tear-down between repetitions stay outside).
@@ -180,38 +171,12 @@ void verdict(std::string_view what, double error, double limit) {
 // ---------------------------------------------------------------------------
 // Data files
 
-/// The rows of a workload data file: `#` comment lines, one line with the row
-/// count, then `cols` whitespace-separated decimals per row, read with strtod.
+/// The rows of a workload data file (bench::readTable), or the program ends.
 std::vector<double> readTable(const Settings& s, const char* name, std::size_t cols) {
-    const std::string path = s.dataDir + "/" + name;
-    std::ifstream in(path);
-    if (!in) fail("cannot open " + path + " (set SWEPT_BENCH_DATA to the bench/data folder)");
-    std::string line;
-    long rows = -1;
-    std::vector<double> values;
-    while (std::getline(in, line)) {
-        const std::size_t first = line.find_first_not_of(" \t\r");
-        if (first == std::string::npos || line[first] == '#') continue;
-        const char* p = line.c_str();
-        char* end = nullptr;
-        if (rows < 0) {
-            rows = std::strtol(p, &end, 10);
-            if (end == p || rows <= 0) fail(path + ": expected the row count, found '" + line + "'");
-            continue;
-        }
-        for (std::size_t c = 0; c < cols; ++c) {
-            errno = 0;
-            const double v = std::strtod(p, &end);
-            if (end == p || errno == ERANGE)
-                fail(path + ": expected " + std::to_string(cols) + " numbers in '" + line + "'");
-            values.push_back(v);
-            p = end;
-        }
-    }
-    if (rows < 0 || values.size() != static_cast<std::size_t>(rows) * cols)
-        fail(path + ": expected " + std::to_string(rows) + " rows of " + std::to_string(cols) + " numbers, found " +
-             std::to_string(values.size()) + " numbers");
-    return values;
+    std::string error;
+    std::optional<std::vector<double>> values = bench::readTable(s.dataDir + "/" + name, cols, error);
+    if (!values) fail(error);
+    return std::move(*values);
 }
 
 std::vector<Point3> readPoints3(const Settings& s, const char* name) {
@@ -498,16 +463,9 @@ void buildW3(const BSpline& curve, const W3Sizes& size, Stages& stages, bool fre
     const double zero = 1e-12 * extent;
 
     std::vector<CurveSample> profile(size.profileSamples);
-    for (std::uint32_t i = 0; i < size.profileSamples; ++i) {
-        const double u = static_cast<double>(Lint * i) / static_cast<double>(size.profileSamples - 1);
-        const PointDerivatives d = evalWithDerivatives(curve, u);
-        CurveSample& c = profile[i];
-        c.u = u;
-        c.position = d.position;
-        c.d1 = d.d1;
-        c.d2 = d.d2;
-        c.tangent = c.tangentIn = travelDirection(d.d1, d.d2, Vec3{0.0}, false, zero).value_or(Vec3{1.0, 0.0, 0.0});
-    }
+    for (std::uint32_t i = 0; i < size.profileSamples; ++i)
+        profile[i] = bench::exactSample(
+            curve, static_cast<double>(Lint * i) / static_cast<double>(size.profileSamples - 1), zero);
     stages.mark("profile");
 
     RevolveParams params;
