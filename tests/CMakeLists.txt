@@ -70,3 +70,12 @@ foreach(model ${example_models})
   add_test(NAME Examples.Check.${stem} COMMAND swept check -q ${model})
   set_tests_properties(Examples.Check.${stem} PROPERTIES LABELS examples)
 endforeach()
+
+# The front door: swept/swept.h alone compiles and is enough against
+# swept_core (nothing of swept_io linked), swept/io.h alone against swept_io.
+add_executable(test_front_door_core front_door/swept_h_test.cpp)
+target_link_libraries(test_front_door_core PRIVATE swept_core GTest::gtest_main)
+gtest_discover_tests(test_front_door_core DISCOVERY_TIMEOUT 60 PROPERTIES LABELS front_door)
+add_executable(test_front_door_io front_door/io_h_test.cpp)
+target_link_libraries(test_front_door_io PRIVATE swept_io GTest::gtest_main)
+gtest_discover_tests(test_front_door_io DISCOVERY_TIMEOUT 60 PROPERTIES LABELS front_door)

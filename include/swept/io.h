@@ -1,0 +1,15 @@
+// The SWP model and files, for programs that link swept::io: the core
+// (swept/swept.h), the SWP parser and formatter, building a model's curves
+// and surfaces, and the OBJ and SVG writers with atomic file replacement.
+#pragma once
+
+#include "swept/swept.h"
+
+#include "swept/scene/build.h"
+#include "swept/scene/swp_format.h"
+#include "swept/scene/swp_model.h"
+#include "swept/scene/swp_parse.h"
+
+#include "swept/io/atomic_file.h"
+#include "swept/io/obj.h"
+#include "swept/io/svg.h"
