@@ -1,0 +1,38 @@
+# Runs one example program and checks what it did: its exit status is 0, and
+# its standard output, its standard error and (optionally) a file it wrote
+# match the regular expressions given.
+#
+#   cmake -DPROGRAM=exe [-DARG=argument] [-DSTDOUT_REGEX=re] [-DSTDERR_REGEX=re]
+#         [-DFILE=path -DFILE_REGEX=re] -P run_example.cmake
+cmake_minimum_required(VERSION 3.20)
+if(NOT PROGRAM)
+  message(FATAL_ERROR "run_example.cmake: PROGRAM is not set")
+endif()
+if(FILE)
+  file(REMOVE "${FILE}")
+endif()
+if(DEFINED ARG)
+  execute_process(COMMAND "${PROGRAM}" "${ARG}" RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+else()
+  execute_process(COMMAND "${PROGRAM}" RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endif()
+message(STATUS "standard output:\n${out}")
+message(STATUS "standard error:\n${err}")
+if(NOT status STREQUAL "0")
+  message(FATAL_ERROR "${PROGRAM} exited with ${status}")
+endif()
+if(DEFINED STDOUT_REGEX AND NOT out MATCHES "${STDOUT_REGEX}")
+  message(FATAL_ERROR "standard output does not match: ${STDOUT_REGEX}")
+endif()
+if(DEFINED STDERR_REGEX AND NOT err MATCHES "${STDERR_REGEX}")
+  message(FATAL_ERROR "standard error does not match: ${STDERR_REGEX}")
+endif()
+if(FILE)
+  if(NOT EXISTS "${FILE}")
+    message(FATAL_ERROR "${PROGRAM} did not write ${FILE}")
+  endif()
+  file(READ "${FILE}" content)
+  if(DEFINED FILE_REGEX AND NOT content MATCHES "${FILE_REGEX}")
+    message(FATAL_ERROR "${FILE} does not match: ${FILE_REGEX}")
+  endif()
+endif()
