@@ -72,10 +72,14 @@ foreach(model ${example_models})
 endforeach()
 
 # The front door: swept/swept.h alone compiles and is enough against
-# swept_core (nothing of swept_io linked), swept/io.h alone against swept_io.
+# swept_core (nothing of swept_io linked), swept/io.h alone against swept_io;
+# and the umbrella headers and the example of docs/library.md stay whole.
 add_executable(test_front_door_core front_door/swept_h_test.cpp)
 target_link_libraries(test_front_door_core PRIVATE swept_core GTest::gtest_main)
 gtest_discover_tests(test_front_door_core DISCOVERY_TIMEOUT 60 PROPERTIES LABELS front_door)
 add_executable(test_front_door_io front_door/io_h_test.cpp)
 target_link_libraries(test_front_door_io PRIVATE swept_io GTest::gtest_main)
 gtest_discover_tests(test_front_door_io DISCOVERY_TIMEOUT 60 PROPERTIES LABELS front_door)
+add_test(NAME FrontDoor.UmbrellaHeadersAndLibraryDoc
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_front_door.cmake)
+set_tests_properties(FrontDoor.UmbrellaHeadersAndLibraryDoc PROPERTIES LABELS front_door)
