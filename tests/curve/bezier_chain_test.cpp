@@ -116,9 +116,7 @@ TEST(BezierChain, LocatePicksTheFollowingPieceAtBreaks) {
 TEST(BezierChain, ChainOfAPiecewiseCubicSamplesLikeTheCourseSampler) {
     Rng rng(104);
     for (int i = 0; i < 100; ++i) {
-        std::vector<Point3> cp;
-        const int pieces = rng.integer(1, 5);
-        for (int k = 0; k < 3 * pieces + 1; ++k) cp.push_back(rng.point(-2, 2));
+        const std::vector<Point3> cp = test::randomPiecewisePoints(rng, 5, -2, 2);
         const PiecewiseCubic curve = *piecewiseBezier(cp);
         const BezierChain chain = chainOf(curve);
         const auto steps = static_cast<std::uint32_t>(rng.integer(1, 12));

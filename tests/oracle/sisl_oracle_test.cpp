@@ -106,27 +106,22 @@ double compareWithSisl(Rng& rng, const Nurbs& c, bool rational, int samples) {
     return worst;
 }
 
-TEST(SislOracle, PolynomialBSplinesAgree) {
-    Rng rng(701);
+/// compareWithSisl on 1000 random curves drawn from `seed`, polynomial or
+/// rational; prints the largest relative difference found.
+void agreeOnRandomCurves(std::uint64_t seed, bool rational, const char* what) {
+    Rng rng(seed);
     double worst = 0.0;
     int count = 0;
     for (int trial = 0; trial < 1000; ++trial) {
-        worst = std::max(worst, compareWithSisl(rng, randomNurbs(rng, false), false, 30));
+        worst = std::max(worst, compareWithSisl(rng, randomNurbs(rng, rational), rational, 30));
         ++count;
     }
-    std::printf("SISL oracle, B-splines: %d curves, max relative difference %.3g\n", count, worst);
+    std::printf("SISL oracle, %s: %d curves, max relative difference %.3g\n", what, count, worst);
 }
 
-TEST(SislOracle, RationalCurvesAgree) {
-    Rng rng(702);
-    double worst = 0.0;
-    int count = 0;
-    for (int trial = 0; trial < 1000; ++trial) {
-        worst = std::max(worst, compareWithSisl(rng, randomNurbs(rng, true), true, 30));
-        ++count;
-    }
-    std::printf("SISL oracle, NURBS: %d curves, max relative difference %.3g\n", count, worst);
-}
+TEST(SislOracle, PolynomialBSplinesAgree) { agreeOnRandomCurves(701, false, "B-splines"); }
+
+TEST(SislOracle, RationalCurvesAgree) { agreeOnRandomCurves(702, true, "NURBS"); }
 
 TEST(SislOracle, KnotInsertionAgrees) {
     // One new knot (not already a knot) by swept's A5.1 and SISL's s1017:

@@ -14,11 +14,9 @@ using test::Rng;
 TEST(ChainSampling, EqualsSampleUniformOnPiecewiseCubics) {
     Rng rng(201);
     for (int i = 0; i < 200; ++i) {
-        std::vector<Point3> cp;
-        const int pieces = rng.integer(1, 5);
-        for (int k = 0; k < 3 * pieces + 1; ++k) cp.push_back(rng.point(-2, 2));
+        std::vector<Point3> cp = test::randomPiecewisePoints(rng, 5, -2, 2);
         if (i % 4 == 0) cp[1] = cp[0];  // a vanishing first derivative
-        if (i % 5 == 0 && pieces > 1) cp[4] = cp[3] + (cp[3] - cp[2]) * 0.0 + Vec3{0, 1, 0};  // a corner
+        if (i % 5 == 0 && cp.size() > 4) cp[4] = cp[3] + (cp[3] - cp[2]) * 0.0 + Vec3{0, 1, 0};  // a corner
         const PiecewiseCubic curve = *piecewiseBezier(cp);
         const auto steps = static_cast<std::uint32_t>(rng.integer(1, 9));
         const auto a = sampleUniform(curve, steps);

@@ -118,6 +118,15 @@ BSpline randomBSpline(Rng& rng, const RandomSplineShape& shape = {});
 /// drawn with the same numbers as randomBSpline).
 Nurbs randomNurbs(Rng& rng, bool rational, const RandomSplineShape& shape = {});
 
+/// Control points of a random piecewise cubic Bézier curve: 1..maxPieces
+/// pieces (3·pieces + 1 points), each point in [lo, hi]^3.
+inline std::vector<Point3> randomPiecewisePoints(Rng& rng, int maxPieces, double lo, double hi) {
+    std::vector<Point3> cp;
+    const int pieces = rng.integer(1, maxPieces);
+    for (int k = 0; k < 3 * pieces + 1; ++k) cp.push_back(rng.point(lo, hi));
+    return cp;
+}
+
 /// The shape of random Bézier chains: 1..maxPieces pieces of degree
 /// 1..maxDegree over breaks starting in [-firstBreak, firstBreak] with gaps
 /// in [minGap, maxGap]; when rational, each control point is followed by a
