@@ -1,6 +1,7 @@
 // The exact circle: a degree-2 NURBS curve of 9 control points (The NURBS
 // Book, A7.1) lies on the circle to rounding, where the classic four cubic
-// Bézier quarters are off by 2.7e-4 of the radius. Prints both errors.
+// Bézier quarters are off by 2.7e-4 of the radius. Prints both errors, and the
+// arc length of the NURBS circle, computed through the generic curve protocol.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
