@@ -176,13 +176,14 @@ if(BUILD_SHARED_LIBS)
   set_target_properties(swept PROPERTIES INSTALL_RPATH "$ORIGIN/${swept_bin_to_lib}")
 endif()
 
+if(SWEPT_BUILD_TESTS)
+  enable_testing()
+endif()
 # The library's examples (examples/CMakeLists.txt), which the tests run.
 if(SWEPT_BUILD_EXAMPLES OR SWEPT_BUILD_TESTS)
   add_subdirectory(examples)
 endif()
-
 if(SWEPT_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(SWEPT_BUILD_BENCH)
