@@ -13,24 +13,28 @@ Interval BSpline::domain() const noexcept {
     return {knots[static_cast<std::size_t>(degree)], knots[m - static_cast<std::size_t>(degree)]};
 }
 
-BSplineError validateKnots(int degree, Span<const double> U, std::size_t pointCount) noexcept {
-    if (degree < 1 || degree > kMaxBSplineDegree) return BSplineError::BadDegree;
+KnotCheck checkKnots(int degree, Span<const double> U, std::size_t pointCount) noexcept {
+    if (degree < 1 || degree > kMaxBSplineDegree) return {BSplineError::BadDegree};
     const std::size_t p = static_cast<std::size_t>(degree);
-    if (pointCount < p + 1) return BSplineError::TooFewPoints;
-    if (U.size() != pointCount + p + 1) return BSplineError::WrongKnotCount;
+    if (pointCount < p + 1) return {BSplineError::TooFewPoints};
+    if (U.size() != pointCount + p + 1) return {BSplineError::WrongKnotCount};
     for (std::size_t i = 0; i < U.size(); ++i) {
-        if (!std::isfinite(U[i])) return BSplineError::DecreasingKnots;
-        if (i > 0 && U[i] < U[i - 1]) return BSplineError::DecreasingKnots;
+        if (!std::isfinite(U[i]) || (i > 0 && U[i] < U[i - 1])) return {BSplineError::DecreasingKnots, i};
     }
     // Multiplicities and the domain use the tolerance relative to the range.
     const double tol = knotTolerance(U);
-    std::size_t run = 1;
-    for (std::size_t i = 1; i < U.size(); ++i) {
-        run = U[i] - U[i - 1] <= tol ? run + 1 : 1;
-        if (run > p + 1) return BSplineError::MultiplicityTooHigh;
+    std::size_t first = 0;
+    for (std::size_t i = 1; i <= U.size(); ++i) {
+        if (i < U.size() && U[i] - U[i - 1] <= tol) continue;
+        if (i - first > p + 1) return {BSplineError::MultiplicityTooHigh, first, i - first};
+        first = i;
     }
-    if (!(U[U.size() - 1 - p] - U[p] > tol)) return BSplineError::EmptyDomain;
-    return BSplineError::None;
+    if (!(U[U.size() - 1 - p] - U[p] > tol)) return {BSplineError::EmptyDomain};
+    return {};
+}
+
+BSplineError validateKnots(int degree, Span<const double> U, std::size_t pointCount) noexcept {
+    return checkKnots(degree, U, pointCount).error;
 }
 
 BSplineError validate(const BSpline& c) noexcept {

@@ -84,10 +84,14 @@ NurbsError validate(const Nurbs& c) noexcept {
         case BSplineError::EmptyDomain:
             return NurbsError::EmptyDomain;
     }
-    if (c.weights.size() != c.points.size()) return NurbsError::WrongWeightCount;
-    for (const double w : c.weights)
-        if (!(std::isfinite(w) && w > 0.0)) return NurbsError::BadWeight;
-    return NurbsError::None;
+    return checkWeights(c.weights, c.points.size()).error;
+}
+
+WeightCheck checkWeights(Span<const double> weights, std::size_t pointCount) noexcept {
+    if (weights.size() != pointCount) return {NurbsError::WrongWeightCount};
+    for (std::size_t i = 0; i < weights.size(); ++i)
+        if (!(std::isfinite(weights[i]) && weights[i] > 0.0)) return {NurbsError::BadWeight, i};
+    return {};
 }
 
 Nurbs toNurbs(const BSpline& b) {

@@ -47,6 +47,21 @@ enum class BSplineError {
 /// (it is C^{-1}), and each side is a valid clamped piece.
 [[nodiscard]] BSplineError validateKnots(int p, Span<const double> U, std::size_t pointCount) noexcept;
 
+/// The verdict of validateKnots with where in U it applies, for messages.
+struct KnotCheck {
+    BSplineError error = BSplineError::None;
+    /// DecreasingKnots: the first knot that is not finite or smaller than the
+    /// one before it. MultiplicityTooHigh: the first knot of the run that is
+    /// too long.
+    std::size_t knot = 0;
+    /// MultiplicityTooHigh: how many knots the run holds, all of them.
+    std::size_t multiplicity = 0;
+};
+
+/// validateKnots, saying where: the first rule U breaks, in the order the
+/// BSplineError values are listed.
+[[nodiscard]] KnotCheck checkKnots(int p, Span<const double> U, std::size_t pointCount) noexcept;
+
 /// Checks degree, counts and knots (validateKnots on the curve's data).
 [[nodiscard]] BSplineError validate(const BSpline& curve) noexcept;
 

@@ -49,8 +49,17 @@ enum class NurbsError {
     BadWeight,            ///< a weight that is not finite and > 0
 };
 
-/// Checks degree, counts, knots (validateKnots) and weights.
+/// Checks degree, counts, knots (validateKnots) and weights (checkWeights).
 [[nodiscard]] NurbsError validate(const Nurbs& curve) noexcept;
+
+/// The weights' part of validate, saying where: WrongWeightCount when there
+/// are not `pointCount` of them, else BadWeight at the first one that is not
+/// finite and > 0, else None.
+struct WeightCheck {
+    NurbsError error = NurbsError::None;
+    std::size_t weight = 0;  ///< BadWeight: its index
+};
+[[nodiscard]] WeightCheck checkWeights(Span<const double> weights, std::size_t pointCount) noexcept;
 
 /// The B-spline as a NURBS curve with unit weights (the same curve).
 [[nodiscard]] Nurbs toNurbs(const BSpline& curve);
