@@ -12,6 +12,7 @@
 #include "swept/curve/easing.h"
 #include "swept/io/svg.h"
 #include "swept/sampling/chain_sampling.h"
+#include "swept/scene/object_kinds.h"
 
 namespace swept::cli {
 
@@ -34,41 +35,6 @@ std::string pointText(const Point3& p, bool planar) {
     std::string s = "(" + readable(p.x) + ", " + readable(p.y);
     if (!planar) s += ", " + readable(p.z);
     return s + ")";
-}
-
-/// What a curve object is, in words.
-std::string describeKind(const SwpObject& o) {
-    switch (o.kind) {
-        case ObjectKind::Bez2:
-        case ObjectKind::Bez3:
-            return "piecewise cubic Bezier";
-        case ObjectKind::Bsp2:
-        case ObjectKind::Bsp3:
-            return "uniform cubic B-spline";
-        case ObjectKind::Circ:
-            return "circle (exact: rational quadratic quarter arcs)";
-        case ObjectKind::Bezier2:
-        case ObjectKind::Bezier3:
-            return "piecewise Bezier";
-        case ObjectKind::BSpline2:
-        case ObjectKind::BSpline3:
-            return "B-spline, " + std::string(nameOf(o.knotMode)) + " knots";
-        case ObjectKind::Nurbs2:
-        case ObjectKind::Nurbs3:
-            return "NURBS, " + std::string(nameOf(o.knotMode)) + " knots";
-        case ObjectKind::Hermite2:
-        case ObjectKind::Hermite3:
-            return "cubic Hermite spline";
-        case ObjectKind::Catmull2:
-        case ObjectKind::Catmull3:
-            return std::string(o.closed ? "closed " : "") + "Catmull-Rom spline, " + std::string(nameOf(o.param)) +
-                   " parameter";
-        case ObjectKind::Interp2:
-        case ObjectKind::Interp3:
-            return std::string(o.closed ? "periodic" : "natural") + " cubic spline through the points";
-        default:
-            return "surface";
-    }
 }
 
 void reportJoints(const std::vector<ChainJoint>& joints, std::ostream& out) {
@@ -187,9 +153,9 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
         SvgCurve c;
         c.name = o.anonymous() ? "curve-" + std::to_string(i + 1) : o.name;
         c.chain = chainOfObject(o);
-        if (o.kind == ObjectKind::Hermite2) {
+        if (familyOf(o.kind) == KindFamily::Hermite) {
             for (std::size_t k = 0; k < o.points.size(); k += 2) c.controlPolygon.push_back(o.points[k]);
-        } else if (o.kind != ObjectKind::Circ) {
+        } else if (familyOf(o.kind) != KindFamily::Circle) {
             c.controlPolygon = o.points;
         }
         if (args.samples)

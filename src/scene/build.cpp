@@ -18,6 +18,7 @@
 #include "swept/math/saturating.h"
 #include "swept/sampling/chain_sampling.h"
 #include "swept/sampling/uniform_sampling.h"
+#include "swept/scene/object_kinds.h"
 #include "swept/surface/revolve.h"
 #include "swept/surface/sweep.h"
 
@@ -31,25 +32,6 @@ FrameMode frameModeFor(const SwpModel& model, std::size_t curve, const SwpObject
 }
 
 namespace {
-
-bool isCatmull(ObjectKind k) { return k == ObjectKind::Catmull2 || k == ObjectKind::Catmull3; }
-bool isInterp(ObjectKind k) { return k == ObjectKind::Interp2 || k == ObjectKind::Interp3; }
-bool isHermite(ObjectKind k) { return k == ObjectKind::Hermite2 || k == ObjectKind::Hermite3; }
-bool isBezierN(ObjectKind k) { return k == ObjectKind::Bezier2 || k == ObjectKind::Bezier3; }
-bool isNurbs(ObjectKind k) { return k == ObjectKind::Nurbs2 || k == ObjectKind::Nurbs3; }
-bool isBSpline(ObjectKind k) { return k == ObjectKind::BSpline2 || k == ObjectKind::BSpline3 || isNurbs(k); }
-
-CatmullRomParam catmullParamOf(SplineParam p) {
-    switch (p) {
-        case SplineParam::Uniform:
-            return CatmullRomParam::Uniform;
-        case SplineParam::Chordal:
-            return CatmullRomParam::Chordal;
-        case SplineParam::Centripetal:
-            break;
-    }
-    return CatmullRomParam::Centripetal;
-}
 
 /// The B-spline or NURBS of a bspline/nurbs object. Clamped and uniform
 /// knots are spaced one unit apart, so each non-empty span has unit
@@ -96,19 +78,24 @@ Nurbs nurbsOfObject(const SwpObject& o) {
 /// The cubic pieces of a hermite, catmull or interp object.
 PiecewiseCubic cubicOfObject(const SwpObject& o) {
     std::optional<PiecewiseCubic> curve;
-    if (isHermite(o.kind)) {
-        std::vector<Point3> points;
-        std::vector<Vec3> tangents;
-        for (std::size_t i = 0; i + 1 < o.points.size(); i += 2) {
-            points.push_back(o.points[i]);
-            tangents.push_back(o.points[i + 1]);
+    switch (familyOf(o.kind)) {
+        case KindFamily::Hermite: {
+            std::vector<Point3> points;
+            std::vector<Vec3> tangents;
+            for (std::size_t i = 0; i + 1 < o.points.size(); i += 2) {
+                points.push_back(o.points[i]);
+                tangents.push_back(o.points[i + 1]);
+            }
+            curve = hermiteSpline(points, tangents);
+            break;
         }
-        curve = hermiteSpline(points, tangents);
-    } else if (isCatmull(o.kind)) {
-        curve = catmullRomSpline(o.points, catmullParamOf(o.param), o.closed);
-    } else {
-        assert(isInterp(o.kind));
-        curve = o.closed ? periodicCubicSpline(o.points) : naturalCubicSpline(o.points);
+        case KindFamily::CatmullRom:
+            curve = catmullRomSpline(o.points, o.param, o.closed);
+            break;
+        default:
+            assert(familyOf(o.kind) == KindFamily::Interpolating);
+            curve = o.closed ? periodicCubicSpline(o.points) : naturalCubicSpline(o.points);
+            break;
     }
     assert(curve);
     return std::move(*curve);
@@ -135,31 +122,37 @@ BezierChain circleChain(const SwpObject& o) {
 }  // namespace
 
 BezierChain chainOfObject(const SwpObject& o) {
-    switch (o.kind) {
-        case ObjectKind::Bez2:
-        case ObjectKind::Bez3:
+    switch (familyOf(o.kind)) {
+        case KindFamily::CourseBezier:
             return chainOf(*piecewiseBezier(o.points));
-        case ObjectKind::Bsp2:
-        case ObjectKind::Bsp3:
+        case KindFamily::CourseBSpline:
             return chainOf(*uniformCubicBSpline(o.points));
-        case ObjectKind::Circ:
+        case KindFamily::Circle:
             return circleChain(o);
-        default:
+        case KindFamily::Bezier:
+            return bezierChainThrough(o.points, static_cast<int>(o.degree));
+        case KindFamily::BSpline:
+        case KindFamily::Nurbs: {
+            const Nurbs curve = nurbsOfObject(o);
+            const std::vector<RationalBezier> pieces = decomposeToBezier(curve);
+            BezierChain chain;
+            chain.breaks = domainBreakpoints(curve.degree, curve.knots);
+            const bool rational = familyOf(o.kind) == KindFamily::Nurbs && !o.weights.empty();
+            for (const RationalBezier& b : pieces)
+                chain.pieces.push_back({b.cp, rational ? b.weights : std::vector<double>{}});
+            assert(chain.breaks.size() == chain.pieces.size() + 1);
+            return chain;
+        }
+        case KindFamily::Hermite:
+        case KindFamily::CatmullRom:
+        case KindFamily::Interpolating:
+            return chainOf(cubicOfObject(o));
+        case KindFamily::Revolution:
+        case KindFamily::Cylinder:
             break;
     }
-    if (isBezierN(o.kind)) return bezierChainThrough(o.points, static_cast<int>(o.degree));
-    if (isBSpline(o.kind)) {
-        const Nurbs curve = nurbsOfObject(o);
-        const std::vector<RationalBezier> pieces = decomposeToBezier(curve);
-        BezierChain chain;
-        chain.breaks = domainBreakpoints(curve.degree, curve.knots);
-        const bool rational = isNurbs(o.kind) && !o.weights.empty();
-        for (const RationalBezier& b : pieces)
-            chain.pieces.push_back({b.cp, rational ? b.weights : std::vector<double>{}});
-        assert(chain.breaks.size() == chain.pieces.size() + 1);
-        return chain;
-    }
-    return chainOf(cubicOfObject(o));
+    assert(!"chainOfObject needs a curve");
+    return {};
 }
 
 std::optional<double> toleranceFor(const SwpObject& curve, const BuildOptions& options) noexcept {
@@ -169,29 +162,30 @@ std::optional<double> toleranceFor(const SwpObject& curve, const BuildOptions& o
 
 std::vector<CurveSample> sampleObject(const SwpObject& o, const BuildOptions& options) {
     assert(isCurve(o.kind));
+    const KindFamily family = familyOf(o.kind);
     const std::optional<double> tolerance = toleranceFor(o, options);
     if (tolerance) {
-        if (o.kind == ObjectKind::Circ)
+        if (family == KindFamily::Circle)
             return sampleCircle(Circle{o.center, o.radius},
                                 static_cast<std::uint32_t>(std::min<std::uint64_t>(
                                     circleStepsWithin(o.radius, *tolerance, o.steps), 0xffffffffu)));
         const BezierChain chain = chainOfObject(o);
         return sampleChainAt(chain, flattenParams(chain, o.steps, *tolerance));
     }
-    switch (o.kind) {
-        case ObjectKind::Bez2:
-        case ObjectKind::Bez3:
+    switch (family) {
+        case KindFamily::CourseBezier:
             return sampleUniform(*piecewiseBezier(o.points), o.steps);
-        case ObjectKind::Bsp2:
-        case ObjectKind::Bsp3:
+        case KindFamily::CourseBSpline:
             return sampleUniform(*uniformCubicBSpline(o.points), o.steps);
-        case ObjectKind::Circ:
+        case KindFamily::Circle:
             return sampleCircle(Circle{o.center, o.radius}, o.steps);
+        case KindFamily::Hermite:
+        case KindFamily::CatmullRom:
+        case KindFamily::Interpolating:
+            return sampleUniform(cubicOfObject(o), o.steps);
         default:
-            break;
+            return sampleChain(chainOfObject(o), o.steps);
     }
-    if (isHermite(o.kind) || isCatmull(o.kind) || isInterp(o.kind)) return sampleUniform(cubicOfObject(o), o.steps);
-    return sampleChain(chainOfObject(o), o.steps);
 }
 
 SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOptions& options, const SwpObject* gcyl) {
@@ -230,14 +224,14 @@ template <class Real>
 SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const BuildOptions& options) {
     const SwpObject& s = model.objects[index];
     const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object], options);
-    if (s.kind == ObjectKind::Srev) {
+    if (familyOf(s.kind) == KindFamily::Revolution) {
         RevolveParams p;
         p.steps = s.steps;
         p.axis = s.axis;
         p.convention = options.convention;
         return revolveProfile<Real>(profile, p);
     }
-    assert(s.kind == ObjectKind::Gcyl);
+    assert(familyOf(s.kind) == KindFamily::Cylinder);
     const SampledCurve sweep = sampleCurve(model, s.sweep.object, options, &s);
     SweepParams p;
     p.convention = options.convention;
@@ -249,18 +243,16 @@ template SurfaceMesh<double> buildSurface<double>(const SwpModel&, std::size_t, 
 
 std::uint64_t sampleCountOf(const SwpObject& o, const BuildOptions& options) {
     const std::optional<double> tolerance = toleranceFor(o, options);
-    if (o.kind == ObjectKind::Circ)
+    if (familyOf(o.kind) == KindFamily::Circle)
         return saturatingAdd(tolerance ? circleStepsWithin(o.radius, *tolerance, o.steps) : std::uint64_t(o.steps), 1);
     if (tolerance) return saturatingAdd(flattenedSegmentBound(chainOfObject(o), o.steps, *tolerance), 1);
     std::uint64_t pieces = 0;
     const std::size_t n = o.points.size();
-    switch (o.kind) {
-        case ObjectKind::Bez2:
-        case ObjectKind::Bez3:
+    switch (familyOf(o.kind)) {
+        case KindFamily::CourseBezier:
             pieces = n < 4 ? 0 : (n - 1) / 3;
             break;
-        case ObjectKind::Bsp2:
-        case ObjectKind::Bsp3:
+        case KindFamily::CourseBSpline:
             pieces = n < 4 ? 0 : n - 3;
             break;
         default:
@@ -275,7 +267,7 @@ std::uint64_t estimatedBytes(const SwpModel& model, std::size_t index, const Bui
     const SwpObject& o = model.objects[index];
     if (isCurve(o.kind)) return saturatingMul(sampleCountOf(o, options), kPerSample);
     const std::uint64_t profile = sampleCountOf(model.objects[o.profile.object], options);
-    if (o.kind == ObjectKind::Srev)
+    if (familyOf(o.kind) == KindFamily::Revolution)
         return saturatingAdd(saturatingMul(profile, kPerSample), revolveBytes(profile, o.steps, sizeof(float)));
     const std::uint64_t rings = sampleCountOf(model.objects[o.sweep.object], options);
     return saturatingAdd(saturatingMul(saturatingAdd(profile, rings), kPerSample),
@@ -301,8 +293,8 @@ std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::stri
         // Meshes index vertices with 32 bits.
         std::uint64_t vertices = 0;
         const auto count = [&](const NameRef& r) { return sampleCountOf(model.objects[r.object], options); };
-        if (o.kind == ObjectKind::Srev) vertices = saturatingMul(count(o.profile), o.steps);
-        if (o.kind == ObjectKind::Gcyl) vertices = saturatingMul(count(o.profile), count(o.sweep));
+        if (familyOf(o.kind) == KindFamily::Revolution) vertices = saturatingMul(count(o.profile), o.steps);
+        if (familyOf(o.kind) == KindFamily::Cylinder) vertices = saturatingMul(count(o.profile), count(o.sweep));
         const std::string label = labelOf(o);
         if (vertices > 0xffffffffull) {
             out.push_back({Diagnostic::Severity::Error, file, o.nameLoc,
@@ -322,13 +314,13 @@ std::vector<std::string> explainSurface(const SwpModel& model, std::size_t index
     std::vector<std::string> out;
     const SwpObject& s = model.objects[index];
     if (check.triangles == 0) {
-        out.push_back(s.kind == ObjectKind::Gcyl
+        out.push_back(familyOf(s.kind) == KindFamily::Cylinder
                           ? "its profile or its sweep collapses to a single point (a circle of radius 0?)"
                           : "its profile collapses to a single point");
         return out;
     }
     const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object], options);
-    if (s.kind == ObjectKind::Srev) {
+    if (familyOf(s.kind) == KindFamily::Revolution) {
         bool negative = false, positive = false, onAxis = false;
         for (const CurveSample& c : profile) {
             const double rho = s.axis == Axis::X ? c.position.y : c.position.x;

@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "swept/scene/object_kinds.h"
+
 namespace swept {
 
 namespace {
@@ -49,41 +51,32 @@ std::string formatSwp(const SwpModel& model) {
         out += keywordOf(o.kind);
         out += ' ';
         out += o.name;
-        switch (o.kind) {
-            case ObjectKind::Bez2:
-            case ObjectKind::Bez3:
-            case ObjectKind::Bsp2:
-            case ObjectKind::Bsp3: {
-                const int dims = (o.kind == ObjectKind::Bez2 || o.kind == ObjectKind::Bsp2) ? 2 : 3;
-                out += ' ' + std::to_string(o.steps) + ' ' + std::to_string(o.points.size());
-                appendPoints(out, o.points, dims);
-                break;
-            }
-            case ObjectKind::Circ:
+        const ObjectKindInfo& row = kindInfo(o.kind);
+        switch (row.family) {
+            case KindFamily::Circle:
                 out += ' ' + std::to_string(o.steps) + ' ';
                 appendNumber(out, o.radius);
                 break;
-            case ObjectKind::Srev:
+            case KindFamily::Revolution:
                 out += ' ' + std::to_string(o.steps) + ' ' + o.profile.name;
                 break;
-            case ObjectKind::Gcyl:
+            case KindFamily::Cylinder:
                 out += ' ' + o.profile.name + ' ' + o.sweep.name;
                 break;
-            default: {  // swept's curve kinds
-                const int dims = isPlanarCurve(o.kind) ? 2 : 3;
+            default:  // STEPS [DEGREE] COUNT and the points
                 out += ' ' + std::to_string(o.steps);
-                if (hasDegree(o.kind)) out += ' ' + std::to_string(o.degree);
+                if (row.hasDegree) out += ' ' + std::to_string(o.degree);
                 out += ' ' + std::to_string(o.points.size());
-                appendPoints(out, o.points, dims);
+                appendPoints(out, o.points, row.dimension);
                 break;
-            }
         }
         // Options, on the object's last line.
-        if (o.kind == ObjectKind::Circ && (o.center.x != 0.0 || o.center.y != 0.0)) {
+        if (contains(row.options, OptionKey::Center) && (o.center.x != 0.0 || o.center.y != 0.0)) {
             out += " center=";
             appendVector(out, Vec3{o.center, 0.0}, 2);
         }
-        if (o.kind == ObjectKind::Srev && o.axis != Axis::Y) out += o.axis == Axis::X ? " axis=x" : " axis=z";
+        if (contains(row.options, OptionKey::Axis) && o.axis != Axis::Y)
+            out += o.axis == Axis::X ? " axis=x" : " axis=z";
         if (o.frames) {
             out += " frames=";
             out += nameOf(*o.frames);
@@ -107,7 +100,7 @@ std::string formatSwp(const SwpModel& model) {
             out += " weights=";
             appendList(out, o.weights);
         }
-        if ((o.kind == ObjectKind::Catmull2 || o.kind == ObjectKind::Catmull3) && o.param != SplineParam::Centripetal) {
+        if (contains(row.options, OptionKey::Param) && o.param != CatmullRomParam::Centripetal) {
             out += " param=";
             out += nameOf(o.param);
         }

@@ -1,5 +1,7 @@
 #include "swept/scene/swp_model.h"
 
+#include "swept/scene/object_kinds.h"
+
 namespace swept {
 
 // ---------------------------------------------------------------------------
@@ -13,49 +15,7 @@ std::string formatDiagnostic(const Diagnostic& d) {
            d.message;
 }
 
-std::string_view keywordOf(ObjectKind kind) noexcept {
-    switch (kind) {
-        case ObjectKind::Bez2:
-            return "bez2";
-        case ObjectKind::Bez3:
-            return "bez3";
-        case ObjectKind::Bsp2:
-            return "bsp2";
-        case ObjectKind::Bsp3:
-            return "bsp3";
-        case ObjectKind::Circ:
-            return "circ";
-        case ObjectKind::Srev:
-            return "srev";
-        case ObjectKind::Gcyl:
-            return "gcyl";
-        case ObjectKind::Bezier2:
-            return "bezier2";
-        case ObjectKind::Bezier3:
-            return "bezier3";
-        case ObjectKind::BSpline2:
-            return "bspline2";
-        case ObjectKind::BSpline3:
-            return "bspline3";
-        case ObjectKind::Nurbs2:
-            return "nurbs2";
-        case ObjectKind::Nurbs3:
-            return "nurbs3";
-        case ObjectKind::Hermite2:
-            return "hermite2";
-        case ObjectKind::Hermite3:
-            return "hermite3";
-        case ObjectKind::Catmull2:
-            return "catmull2";
-        case ObjectKind::Catmull3:
-            return "catmull3";
-        case ObjectKind::Interp2:
-            return "interp2";
-        case ObjectKind::Interp3:
-            return "interp3";
-    }
-    return "?";
-}
+std::string_view keywordOf(ObjectKind kind) noexcept { return kindInfo(kind).keyword; }
 
 std::string_view nameOf(KnotMode mode) noexcept {
     switch (mode) {
@@ -71,13 +31,13 @@ std::string_view nameOf(KnotMode mode) noexcept {
     return "?";
 }
 
-std::string_view nameOf(SplineParam param) noexcept {
+std::string_view nameOf(CatmullRomParam param) noexcept {
     switch (param) {
-        case SplineParam::Uniform:
+        case CatmullRomParam::Uniform:
             return "uniform";
-        case SplineParam::Chordal:
+        case CatmullRomParam::Chordal:
             return "chordal";
-        case SplineParam::Centripetal:
+        case CatmullRomParam::Centripetal:
             return "centripetal";
     }
     return "?";
@@ -102,31 +62,13 @@ std::optional<FrameMode> parseFrameMode(std::string_view text) noexcept {
     return std::nullopt;
 }
 
-bool isCurve(ObjectKind kind) noexcept { return kind != ObjectKind::Srev && kind != ObjectKind::Gcyl; }
+bool isCurve(ObjectKind kind) noexcept { return kindInfo(kind).dimension != 0; }
 
-bool isPlanarCurve(ObjectKind kind) noexcept {
-    switch (kind) {
-        case ObjectKind::Bez2:
-        case ObjectKind::Bsp2:
-        case ObjectKind::Circ:
-        case ObjectKind::Bezier2:
-        case ObjectKind::BSpline2:
-        case ObjectKind::Nurbs2:
-        case ObjectKind::Hermite2:
-        case ObjectKind::Catmull2:
-        case ObjectKind::Interp2:
-            return true;
-        default:
-            return false;
-    }
-}
+bool isPlanarCurve(ObjectKind kind) noexcept { return kindInfo(kind).dimension == 2; }
 
-bool isCourseKind(ObjectKind kind) noexcept { return kind <= ObjectKind::Gcyl; }
+bool isCourseKind(ObjectKind kind) noexcept { return kindInfo(kind).course; }
 
-bool hasDegree(ObjectKind kind) noexcept {
-    return kind == ObjectKind::Bezier2 || kind == ObjectKind::Bezier3 || kind == ObjectKind::BSpline2 ||
-           kind == ObjectKind::BSpline3 || kind == ObjectKind::Nurbs2 || kind == ObjectKind::Nurbs3;
-}
+bool hasDegree(ObjectKind kind) noexcept { return kindInfo(kind).hasDegree; }
 
 std::string labelOf(const SwpObject& object) { return std::string(keywordOf(object.kind)) + " '" + object.name + "'"; }
 

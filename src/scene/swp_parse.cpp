@@ -1,239 +1,27 @@
 #include "swept/scene/swp_parse.h"
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <map>
 #include <string>
 
 #include "swept/curve/bspline.h"
+#include "swept/curve/knot_vector.h"
+#include "swept/curve/nurbs.h"
+#include "swept/scene/object_kinds.h"
+#include "swp_messages.h"
+#include "swp_options.h"
+#include "swp_scanner.h"
 
 namespace swept {
 
 namespace {
 
-constexpr std::array<ObjectKind, 19> kKinds = {
-    ObjectKind::Bez2,     ObjectKind::Bez3,     ObjectKind::Bsp2,    ObjectKind::Bsp3,     ObjectKind::Circ,
-    ObjectKind::Srev,     ObjectKind::Gcyl,     ObjectKind::Bezier2, ObjectKind::Bezier3,  ObjectKind::BSpline2,
-    ObjectKind::BSpline3, ObjectKind::Nurbs2,   ObjectKind::Nurbs3,  ObjectKind::Hermite2, ObjectKind::Hermite3,
-    ObjectKind::Catmull2, ObjectKind::Catmull3, ObjectKind::Interp2, ObjectKind::Interp3};
-
-/// The longest keyword, "bspline2".
-constexpr std::size_t kMaxKeywordLength = 8;
+using namespace swp;
 
 constexpr std::uint32_t kMaxSteps = 0x7fffffffu;
-
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
-
-bool startsNumber(char c) { return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.'; }
-
-char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
-
-std::string lowercase(std::string_view s) {
-    std::string out(s);
-    for (char& c : out) c = lower(c);
-    return out;
-}
-
-std::optional<ObjectKind> kindOfKeyword(std::string_view word) {
-    for (ObjectKind k : kKinds) {
-        const std::string_view kw = keywordOf(k);
-        if (kw.size() != word.size()) continue;
-        bool same = true;
-        for (std::size_t i = 0; i < kw.size() && same; ++i) same = lower(word[i]) == kw[i];
-        if (same) return k;
-    }
-    return std::nullopt;
-}
-
-/// Levenshtein distance for "did you mean" hints, only between short words
-/// of similar length (anything else is no useful hint and would cost
-/// length² per pair).
-std::optional<std::size_t> editDistance(std::string_view a, std::string_view b) {
-    constexpr std::size_t kMaxLength = 32;
-    if (a.size() > kMaxLength || b.size() > kMaxLength) return std::nullopt;
-    if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) > 2) return std::nullopt;
-    std::array<std::size_t, kMaxLength + 1> row{};
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
-
-/// A piece of input shown in a message: 'abc', control and non-ASCII bytes
-/// escaped as \xNN, long words cut.
-std::string quoted(std::string_view text) {
-    constexpr std::size_t kMax = 24;
-    std::string s;
-    for (char c : text.substr(0, kMax)) {
-        const unsigned char u = static_cast<unsigned char>(c);
-        if (u < 0x20 || u >= 0x7f) {
-            static const char* hex = "0123456789abcdef";
-            s += "\\x";
-            s += hex[u >> 4];
-            s += hex[u & 15];
-        } else {
-            s += c;
-        }
-    }
-    if (text.size() > kMax) s += "...";
-    return "'" + s + "'";
-}
-
-/// "1 control point", "3 control points".
-std::string count(std::size_t n, const std::string& noun) {
-    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
-/// Shortest text that reads back as the same double.
-std::string numberText(double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
-
-std::string at(SourceLoc loc) { return std::to_string(loc.line) + ":" + std::to_string(loc.column); }
-
-/// Where '#' starts a comment. The course's program reads any non-blank
-/// character as a point delimiter and any word as a name, so to keep course
-/// files meaning what they mean there, '#' is a comment only where the
-/// course could not read it: where an object keyword or a number is
-/// expected, and at an opening delimiter unless a number follows it
-/// ("#1 2#" is a point, "# text" and "#text" are comments).
-enum class Comments {
-    Allowed,       ///< keyword, option and number positions
-    UnlessNumber,  ///< opening delimiter
-    None,          ///< names and closing delimiters: '#' is an ordinary character
-};
-
-/// Reads the text the way the course's C++ `>>` extraction does: blanks
-/// separate tokens, numbers end at the first character that cannot continue
-/// them.
-class Scanner {
-public:
-    explicit Scanner(std::string_view text) : text_(text) {}
-
-    [[nodiscard]] SourceLoc loc() const { return {line_, column_}; }
-    /// Byte offset of the current position in the text.
-    [[nodiscard]] std::size_t offset() const { return pos_; }
-    [[nodiscard]] bool atEnd() const { return pos_ >= text_.size(); }
-    /// Where the first comment was, if any.
-    [[nodiscard]] std::optional<SourceLoc> firstComment() const { return firstComment_; }
-
-    /// Skips blanks (and comments where `comments` allows); true if a
-    /// non-blank character follows.
-    bool skip(Comments comments) {
-        while (pos_ < text_.size()) {
-            const char c = text_[pos_];
-            if (isBlank(c)) {
-                advance(1);
-            } else if (c == '#' && commentHere(comments)) {
-                if (!firstComment_) firstComment_ = loc();
-                while (pos_ < text_.size() && text_[pos_] != '\n') advance(1);
-            } else {
-                return true;
-            }
-        }
-        return false;
-    }
-
-    [[nodiscard]] char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
-
-    /// The run of non-blank characters at the current position.
-    [[nodiscard]] std::string_view peekWord() const {
-        std::size_t end = pos_;
-        while (end < text_.size() && !isBlank(text_[end])) ++end;
-        return text_.substr(pos_, end - pos_);
-    }
-
-    std::string_view readWord() {
-        const std::string_view w = peekWord();
-        advance(w.size());
-        return w;
-    }
-
-    /// The object keyword standing at the current position as a whole word,
-    /// if any; looks at no more than kMaxKeywordLength + 1 bytes.
-    [[nodiscard]] std::optional<ObjectKind> keywordHere() const {
-        std::size_t end = pos_;
-        while (end < text_.size() && !isBlank(text_[end])) {
-            if (++end - pos_ > kMaxKeywordLength) return std::nullopt;
-        }
-        return kindOfKeyword(text_.substr(pos_, end - pos_));
-    }
-
-    /// A number at the current position: the longest prefix of the form
-    /// [+-]? (d+ (. d*)? | . d+) ([eE] [+-]? d+)?, as `>>` reads it.
-    /// `malformed` when an exponent mark follows without digits ("2e"),
-    /// where `>>` fails.
-    struct NumberText {
-        std::size_t length = 0;
-        bool malformed = false;
-    };
-    [[nodiscard]] NumberText scanNumber() const {
-        std::size_t i = pos_;
-        const std::size_t n = text_.size();
-        auto digit = [&](std::size_t k) { return k < n && text_[k] >= '0' && text_[k] <= '9'; };
-        if (i < n && (text_[i] == '+' || text_[i] == '-')) ++i;
-        std::size_t digits = 0;
-        while (digit(i)) ++i, ++digits;
-        if (i < n && text_[i] == '.') {
-            ++i;
-            while (digit(i)) ++i, ++digits;
-        }
-        if (digits == 0) return {};
-        if (i < n && (text_[i] == 'e' || text_[i] == 'E')) {
-            std::size_t k = i + 1;
-            if (k < n && (text_[k] == '+' || text_[k] == '-')) ++k;
-            if (!digit(k)) return {k - pos_, true};
-            while (digit(k)) ++k;
-            i = k;
-        }
-        return {i - pos_, false};
-    }
-
-    [[nodiscard]] std::string_view rest(std::size_t length) const { return text_.substr(pos_, length); }
-
-    void advance(std::size_t n) {
-        for (std::size_t k = 0; k < n && pos_ < text_.size(); ++k, ++pos_) {
-            if (text_[pos_] == '\n') {
-                ++line_;
-                column_ = 1;
-            } else {
-                ++column_;
-            }
-        }
-    }
-
-private:
-    [[nodiscard]] bool commentHere(Comments comments) const {
-        switch (comments) {
-            case Comments::Allowed:
-                return true;
-            case Comments::UnlessNumber:
-                return pos_ + 1 >= text_.size() || !startsNumber(text_[pos_ + 1]);
-            case Comments::None:
-                return false;
-        }
-        return false;
-    }
-
-    std::string_view text_;
-    std::size_t pos_ = 0;
-    int line_ = 1;
-    int column_ = 1;
-    std::optional<SourceLoc> firstComment_;
-};
 
 /// Thrown inside one object's parse to abandon it; caught per object.
 struct ObjectAbandoned {};
@@ -420,20 +208,15 @@ private:
 
     // --- objects ------------------------------------------------------------
     [[noreturn]] void unknownKeyword(SourceLoc loc, std::string_view word) {
-        std::string message = "unknown object type " + quoted(word) +
-                              "; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's "
-                              "bezier, bspline, nurbs, hermite, catmull or interp (each with 2 or 3)";
+        std::string message = "unknown object type " + quoted(word) + "; expected " + expectedKeywords();
         const std::string lowered = lowercase(word);
         if (lowered.rfind("cmr", 0) == 0) {
             message += " (swept writes Catmull-Rom splines as catmull2 and catmull3)";
         } else {
-            std::size_t best = 3;
-            std::string_view suggestion;
-            for (ObjectKind k : kKinds) {
-                const auto d = editDistance(lowered, keywordOf(k));
-                if (d && *d < best) best = *d, suggestion = keywordOf(k);
-            }
-            if (!suggestion.empty()) message += " (did you mean '" + std::string(suggestion) + "'?)";
+            std::vector<std::string_view> keywords;
+            for (const ObjectKindInfo& row : objectKinds()) keywords.push_back(row.keyword);
+            if (const auto suggestion = closestWord(lowered, keywords))
+                message += " (did you mean '" + std::string(*suggestion) + "'?)";
         }
         // The next word is most likely the object's name: surfaces that use
         // it should not report it again as undefined.
@@ -441,16 +224,39 @@ private:
         fail(loc, message);
     }
 
+    /// "bez2, bez3, ... or gcyl, or one of swept's bezier, ... or interp
+    /// (each with 2 or 3)": the course's keywords, then swept's by stem.
+    static std::string expectedKeywords() {
+        std::vector<std::string_view> course, paired, single;
+        for (const ObjectKindInfo& row : objectKinds()) {
+            if (row.course) {
+                course.push_back(row.keyword);
+                continue;
+            }
+            if (std::find(paired.begin(), paired.end(), row.stem) != paired.end()) continue;
+            std::size_t forms = 0;
+            for (const ObjectKindInfo& other : objectKinds()) forms += other.stem == row.stem;
+            if (forms > 1)
+                paired.push_back(row.stem);
+            else
+                single.push_back(row.keyword);
+        }
+        std::string out = listOf(course, "or");
+        if (!paired.empty()) out += ", or one of swept's " + listOf(paired, "or") + " (each with 2 or 3)";
+        if (!single.empty()) out += ", or " + listOf(single, "or");
+        return out;
+    }
+
     void parseObject() {
         SwpObject obj;
         obj.loc = in_.loc();
         const std::string_view word = in_.readWord();
-        const auto kind = kindOfKeyword(word);
-        if (!kind) unknownKeyword(obj.loc, word);
-        obj.kind = *kind;
-        if (word != keywordOf(obj.kind))
+        const ObjectKindInfo* row = kindOfKeyword(word);
+        if (!row) unknownKeyword(obj.loc, word);
+        obj.kind = row->kind;
+        if (word != row->keyword)
             extension(obj.loc, "keyword " + quoted(word) + " is not lowercase; the course's program rejects it");
-        const std::string kw(keywordOf(obj.kind));
+        const std::string kw(row->keyword);
 
         if (!in_.skip(Comments::None)) failAtEnd("a name after '" + kw + "'");
         obj.nameLoc = in_.loc();
@@ -461,52 +267,35 @@ private:
         const std::string nameHint = (startsNumber(obj.name[0]) && obj.name != ".")
                                          ? " (is the name missing? " + quoted(obj.name) + " stands where the name goes)"
                                          : "";
+        if (!row->course) extension(obj.loc, "'" + kw + "' is a swept curve type; the course's program rejects it");
 
-        switch (obj.kind) {
-            case ObjectKind::Bez2:
-            case ObjectKind::Bez3:
-            case ObjectKind::Bsp2:
-            case ObjectKind::Bsp3: {
-                SourceLoc stepsLoc, countLoc;
-                obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
-                const std::uint32_t total =
-                    expectWhole("the number of control points of " + label, 0, 0xffffffffu, countLoc, nameHint);
-                const int dims = (obj.kind == ObjectKind::Bez2 || obj.kind == ObjectKind::Bsp2) ? 2 : 3;
-                expectPoints(obj, label, total, dims);
-                checkPointCount(obj, label, total, countLoc);
-                break;
-            }
-            case ObjectKind::Circ: {
-                SourceLoc stepsLoc;
+        SourceLoc stepsLoc;
+        switch (row->family) {
+            case KindFamily::Circle:
                 obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
                 obj.radius = expectNumber("the radius of " + label);
                 break;
-            }
-            case ObjectKind::Srev: {
-                SourceLoc stepsLoc;
+            case KindFamily::Revolution:
                 obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
                 if (obj.steps < 3)
                     warning(stepsLoc, label + " has " + count(obj.steps, "step") +
                                           "; a surface of revolution needs at least 3 to enclose anything");
                 obj.profile = expectRef("the profile curve of " + label);
                 break;
-            }
-            case ObjectKind::Gcyl:
+            case KindFamily::Cylinder:
                 obj.profile = expectRef("the profile curve of " + label);
                 obj.sweep = expectRef("the sweep curve of " + label);
                 break;
-            default: {  // swept's curve kinds
-                extension(obj.loc, "'" + kw + "' is a swept curve type; the course's program rejects it");
-                SourceLoc stepsLoc, degreeLoc, countLoc;
+            default: {  // STEPS [DEGREE] COUNT and the control points
+                SourceLoc degreeLoc, countLoc;
                 obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
-                if (hasDegree(obj.kind))
+                if (row->hasDegree)
                     obj.degree = expectWhole("the DEGREE of " + label, 1, static_cast<std::uint32_t>(kMaxBSplineDegree),
                                              degreeLoc, nameHint);
                 const std::uint32_t total =
                     expectWhole("the number of control points of " + label, 0, 0xffffffffu, countLoc, nameHint);
-                const int dims = isPlanarCurve(obj.kind) ? 2 : 3;
-                expectPoints(obj, label, total, dims);
-                checkSweptPointCount(obj, label, total, countLoc);
+                expectPoints(obj, label, total, row->dimension);
+                checkPointCount(obj, label, total, countLoc);
                 break;
             }
         }
@@ -514,12 +303,28 @@ private:
         declare(std::move(obj));
     }
 
-    /// COUNT rules of swept's curve kinds (docs/swp-format.md).
-    void checkSweptPointCount(const SwpObject& obj, const std::string& label, std::uint32_t total, SourceLoc loc) {
+    /// The COUNT rule of the object's kind (docs/swp-format.md).
+    void checkPointCount(const SwpObject& obj, const std::string& label, std::uint32_t total, SourceLoc loc) {
         const std::uint32_t p = obj.degree;
-        switch (obj.kind) {
-            case ObjectKind::Bezier2:
-            case ObjectKind::Bezier3:
+        switch (kindInfo(obj.kind).pointRule) {
+            case PointRule::None:
+                break;
+            case PointRule::CubicBezier:
+                if (total < 4 || (total - 1) % 3 != 0) {
+                    const std::uint32_t below = total < 4 ? 1 : 3 * ((total - 1) / 3) + 1;
+                    const std::uint32_t above = below + 3 > 4 ? below + 3 : 4;
+                    const std::string fix = total < 4 ? "add " + std::to_string(4 - total)
+                                                      : "remove " + std::to_string(total - below) + " or add " +
+                                                            std::to_string(above - total);
+                    error(loc, label + " has " + count(total, "control point") +
+                                   "; a piecewise cubic Bezier needs 3k+1 (4, 7, 10, ...): " + fix);
+                }
+                break;
+            case PointRule::CubicBSpline:
+                if (total < 4)
+                    error(loc, label + " has " + count(total, "control point") + "; a cubic B-spline needs at least 4");
+                break;
+            case PointRule::BezierOfDegree:
                 if (total < p + 1 || (total - 1) % p != 0) {
                     const std::string d = std::to_string(p);
                     error(loc, label + " has " + count(total, "control point") + "; a piecewise Bezier of degree " + d +
@@ -527,108 +332,41 @@ private:
                                    ", " + std::to_string(3 * p + 1) + ", ...)");
                 }
                 break;
-            case ObjectKind::BSpline2:
-            case ObjectKind::BSpline3:
-            case ObjectKind::Nurbs2:
-            case ObjectKind::Nurbs3:
+            case PointRule::BSplineOfDegree:
                 if (total < p + 1)
                     error(loc, label + " has " + count(total, "control point") + "; a B-spline of degree " +
                                    std::to_string(p) + " needs at least " + std::to_string(p + 1));
                 break;
-            case ObjectKind::Hermite2:
-            case ObjectKind::Hermite3:
+            case PointRule::HermitePairs:
                 if (total < 4 || total % 2 != 0)
                     error(loc, label + " has " + std::to_string(total) +
                                    " points and tangents; a Hermite spline takes them in pairs (a point, then its "
                                    "tangent), at least 2 pairs: an even COUNT of 4 or more");
                 break;
-            default: {  // catmull, interp
+            case PointRule::ThroughPoints:
+            case PointRule::ThroughDistinctPoints: {
                 if (total < 2) {
                     error(loc, label + " has " + count(total, "point") + "; a spline through points needs at least 2");
                     break;
                 }
+                if (kindInfo(obj.kind).pointRule != PointRule::ThroughDistinctPoints) break;
                 // Catmull-Rom skips repeated points (a closed one also a last
                 // point equal to the first): what remains must still be a curve.
-                const bool catmull = obj.kind == ObjectKind::Catmull2 || obj.kind == ObjectKind::Catmull3;
                 std::size_t distinct = 1;
                 for (std::size_t i = 1; i < obj.points.size(); ++i) distinct += obj.points[i] != obj.points[i - 1];
-                if (catmull && obj.points.size() > 1 && obj.points.back() == obj.points.front()) --distinct;
-                if (catmull && distinct < 2)
+                if (obj.points.size() > 1 && obj.points.back() == obj.points.front()) --distinct;
+                if (distinct < 2)
                     error(loc, label + " has no two distinct points; a Catmull-Rom spline needs at least 2");
                 break;
             }
         }
     }
 
-    void checkPointCount(const SwpObject& obj, const std::string& label, std::uint32_t total, SourceLoc loc) {
-        const bool bezier = obj.kind == ObjectKind::Bez2 || obj.kind == ObjectKind::Bez3;
-        if (bezier && (total < 4 || (total - 1) % 3 != 0)) {
-            const std::uint32_t below = total < 4 ? 1 : 3 * ((total - 1) / 3) + 1;
-            const std::uint32_t above = below + 3 > 4 ? below + 3 : 4;
-            const std::string fix =
-                total < 4 ? "add " + std::to_string(4 - total)
-                          : "remove " + std::to_string(total - below) + " or add " + std::to_string(above - total);
-            error(loc, label + " has " + count(total, "control point") +
-                           "; a piecewise cubic Bezier needs 3k+1 (4, 7, 10, ...): " + fix);
-        } else if (!bezier && total < 4) {
-            error(loc, label + " has " + count(total, "control point") + "; a cubic B-spline needs at least 4");
-        }
-    }
-
-    /// The options an object of this kind takes, in the order messages list them.
-    static std::vector<std::string_view> optionsOf(ObjectKind kind) {
-        switch (kind) {
-            case ObjectKind::Srev:
-                return {"axis"};
-            case ObjectKind::Gcyl:
-                return {"frames", "up"};
-            case ObjectKind::Circ:
-                return {"frames", "up", "center", "tolerance"};
-            case ObjectKind::BSpline2:
-            case ObjectKind::BSpline3:
-                return {"frames", "up", "tolerance", "knots"};
-            case ObjectKind::Nurbs2:
-            case ObjectKind::Nurbs3:
-                return {"frames", "up", "tolerance", "knots", "weights"};
-            case ObjectKind::Catmull2:
-            case ObjectKind::Catmull3:
-                return {"frames", "up", "tolerance", "param", "closed"};
-            case ObjectKind::Interp2:
-            case ObjectKind::Interp3:
-                return {"frames", "up", "tolerance", "closed"};
-            default:
-                return {"frames", "up", "tolerance"};
-        }
-    }
-
-    /// "frames=, up= or tolerance=".
-    static std::string listOptions(const std::vector<std::string_view>& keys) {
-        std::string out;
-        for (std::size_t i = 0; i < keys.size(); ++i) {
-            if (i > 0) out += i + 1 == keys.size() ? " or " : ", ";
-            out += std::string(keys[i]) + "=";
-        }
-        return out;
-    }
-
-    /// The kinds an option applies to, for messages.
-    static const char* ownersOf(std::string_view key) {
-        if (key == "axis") return "srev";
-        if (key == "center") return "circ";
-        if (key == "frames" || key == "up") return "curves and gcyl";
-        if (key == "tolerance") return "curves";
-        if (key == "knots") return "bspline and nurbs";
-        if (key == "weights") return "nurbs";
-        if (key == "param") return "catmull";
-        return "catmull and interp";  // closed
-    }
-
     /// key=value options after the fields (docs/swp-format.md).
     void parseOptions(SwpObject& obj, const std::string& label) {
-        static const std::vector<std::string_view> kAll = {"frames", "up",      "axis",  "center", "tolerance",
-                                                           "knots",  "weights", "param", "closed"};
         std::map<std::string, SourceLoc> seen;
-        const std::vector<std::string_view> takes = optionsOf(obj.kind);
+        optionValueLocs_ = {};
+        const OptionSet takes = kindInfo(obj.kind).options;
         while (!capped_ && in_.skip(Comments::Allowed)) {
             if (in_.keywordHere()) break;
             const std::string_view word = in_.peekWord();
@@ -645,110 +383,28 @@ private:
                 continue;
             }
             seen.emplace(key, loc);
-            const bool known = std::find(kAll.begin(), kAll.end(), key) != kAll.end();
-            const bool applies = std::find(takes.begin(), takes.end(), key) != takes.end();
-            if (!known) {
+            const OptionInfo* option = optionNamed(key);
+            if (!option) {
                 error(loc, "unknown option " + quoted(key) + " for " + label + "; it takes " + listOptions(takes));
-            } else if (!applies) {
-                error(loc, key + "= applies only to " + ownersOf(key) + "; " + label + " takes " + listOptions(takes));
+            } else if (!contains(takes, option->key)) {
+                error(loc, key + "= applies only to " + ownersOf(option->key) + "; " + label + " takes " +
+                               listOptions(takes));
             } else {
-                applyOption(obj, label, key, value, valueLoc);
+                optionValueLocs_[static_cast<std::size_t>(option->key)] = valueLoc;
+                if (auto problem = option->apply(obj, label, value)) error(valueLoc, std::move(*problem));
             }
         }
         checkKnotsAndWeights(obj, label);
     }
 
-    void applyOption(SwpObject& obj, const std::string& label, const std::string& key, const std::string& value,
-                     SourceLoc valueLoc) {
-        if (key == "frames") {
-            if (const auto mode = parseFrameMode(value))
-                obj.frames = mode;
-            else
-                error(valueLoc, "frames= of " + label + " must be rmf, mit or frenet, found " + quoted(value));
-        } else if (key == "axis") {
-            if (value == "x")
-                obj.axis = Axis::X;
-            else if (value == "y")
-                obj.axis = Axis::Y;
-            else if (value == "z")
-                obj.axis = Axis::Z;
-            else
-                error(valueLoc, "axis= of " + label + " must be x, y or z, found " + quoted(value));
-        } else if (key == "tolerance") {
-            std::string problem;
-            const auto v = parseList(value, problem);
-            if (!v || v->size() != 1 || !((*v)[0] > 0.0))
-                error(valueLoc, "tolerance= of " + label + " must be one positive number (a distance in model units)" +
-                                    ", found " + quoted(value));
-            else
-                obj.tolerance = (*v)[0];
-        } else if (key == "param") {
-            if (value == "uniform")
-                obj.param = SplineParam::Uniform;
-            else if (value == "chordal")
-                obj.param = SplineParam::Chordal;
-            else if (value == "centripetal")
-                obj.param = SplineParam::Centripetal;
-            else
-                error(valueLoc,
-                      "param= of " + label + " must be uniform, chordal or centripetal, found " + quoted(value));
-        } else if (key == "closed") {
-            closedLoc_ = valueLoc;
-            if (value == "yes" || value == "true" || value == "1")
-                obj.closed = true;
-            else if (value == "no" || value == "false" || value == "0")
-                obj.closed = false;
-            else
-                error(valueLoc, "closed= of " + label + " must be yes or no, found " + quoted(value));
-        } else if (key == "knots") {
-            if (value == "clamped") {
-                obj.knotMode = KnotMode::Clamped;
-            } else if (value == "uniform") {
-                obj.knotMode = KnotMode::Uniform;
-            } else if (value == "closed") {
-                obj.knotMode = KnotMode::Closed;
-            } else {
-                std::string problem;
-                const auto v = parseList(value, problem);
-                if (!v) {
-                    error(valueLoc, "knots= of " + label +
-                                        " must be clamped, uniform, closed or a list of numbers separated by commas; " +
-                                        problem);
-                    return;
-                }
-                obj.knotMode = KnotMode::Explicit;
-                obj.knots = *v;
-                knotsLoc_ = valueLoc;
-            }
-        } else if (key == "weights") {
-            std::string problem;
-            const auto v = parseList(value, problem);
-            if (!v) {
-                error(valueLoc, "weights= of " + label + " must be numbers separated by commas; " + problem);
-                return;
-            }
-            obj.weights = *v;
-            weightsLoc_ = valueLoc;
-        } else {
-            const int dims = key == "up" ? 3 : 2;
-            const char* example = key == "up" ? "up=0,1,0" : "center=-2,0";
-            std::string problem;
-            const auto v = parseVector(value, dims, problem);
-            if (!v)
-                error(valueLoc, key + "= of " + label + " must be " + (dims == 3 ? "three" : "two") +
-                                    " numbers separated by commas, like " + example + "; " + problem);
-            else if (key == "up" && !(glm::length(*v) > 0.0))
-                error(valueLoc, "up= of " + label + " must not be the zero vector");
-            else if (key == "up")
-                obj.up = *v;
-            else
-                obj.center = {v->x, v->y};
-        }
+    /// Where the value of an option of the current object stands.
+    [[nodiscard]] SourceLoc valueLoc(OptionKey key) const {
+        return optionValueLocs_[static_cast<std::size_t>(key)].value_or(SourceLoc{});
     }
 
-    /// The knot vector and weights of a bspline/nurbs against its points:
-    /// The NURBS Book §2.2 (m + 1 = n + p + 2 non-decreasing knots, none
-    /// repeated more than p + 1 times, a non-empty domain) and positive weights.
+    /// The knot vector and weights of a bspline/nurbs against its points,
+    /// judged by the curve library's own rules (checkKnots, checkWeights),
+    /// and a closed spline's distinct points.
     void checkKnotsAndWeights(const SwpObject& obj, const std::string& label) {
         const std::size_t n = obj.points.size();
         if (obj.closed) {
@@ -756,108 +412,64 @@ private:
             for (std::size_t i = 1; i < n; ++i) distinct += obj.points[i] != obj.points[i - 1];
             if (n > 1 && obj.points.back() == obj.points.front()) --distinct;
             if (n >= 2 && distinct < 3)
-                error(closedLoc_, label + " is closed but has " + std::to_string(distinct) +
-                                      " distinct points; a closed spline needs at least 3");
+                error(valueLoc(OptionKey::Closed), label + " is closed but has " + std::to_string(distinct) +
+                                                       " distinct points; a closed spline needs at least 3");
         }
-        const std::size_t p = obj.degree;
-        if (obj.knotMode == KnotMode::Explicit) {
-            const std::vector<double>& U = obj.knots;
-            if (U.size() != n + p + 1) {
-                error(knotsLoc_, label + " has " + count(U.size(), "knot") + "; degree " + std::to_string(p) +
-                                     " with " + count(n, "control point") + " needs " + std::to_string(n + p + 1) +
-                                     " (points + degree + 1)");
-            } else {
-                const double range = U.back() - U.front();
-                std::size_t run = 1;
-                bool valid = true;
-                for (std::size_t i = 1; i < U.size() && valid; ++i) {
-                    valid = false;
-                    if (U[i] < U[i - 1]) {
-                        error(knotsLoc_, "knot " + std::to_string(i + 1) + " of " + label + " is smaller than knot " +
-                                             std::to_string(i) + ": knots must not decrease");
-                        break;
-                    }
-                    run = U[i] == U[i - 1] ? run + 1 : 1;
-                    if (run > p + 1) {
-                        error(knotsLoc_, "knot value " + numberText(U[i]) + " of " + label + " is repeated " +
-                                             std::to_string(run) + " times; degree " + std::to_string(p) +
-                                             " allows at most " + std::to_string(p + 1));
-                        break;
-                    }
-                    valid = true;
-                }
-                if (valid && n >= p + 1 && !(U[n] > U[p]))
-                    error(knotsLoc_, label + " has an empty domain: knots " + std::to_string(p + 1) + " and " +
-                                         std::to_string(n + 1) + " are equal" +
-                                         (range > 0.0 ? "" : " (all knots are equal)"));
-            }
-        }
+        if (obj.knotMode == KnotMode::Explicit) checkKnots(obj, label);
         if (!obj.weights.empty()) {
-            if (obj.weights.size() != n) {
-                error(weightsLoc_, label + " has " + count(obj.weights.size(), "weight") + " for " +
-                                       count(n, "control point") + "; give one weight per point");
-            } else {
-                for (std::size_t i = 0; i < n; ++i) {
-                    if (!(obj.weights[i] > 0.0)) {
-                        error(weightsLoc_, "weight " + std::to_string(i + 1) + " of " + label +
-                                               " must be positive (a NURBS needs weights > 0)");
-                        break;
-                    }
-                }
-            }
+            const WeightCheck check = swept::checkWeights(obj.weights, n);
+            const SourceLoc loc = valueLoc(OptionKey::Weights);
+            if (check.error == NurbsError::WrongWeightCount)
+                error(loc, label + " has " + count(obj.weights.size(), "weight") + " for " + count(n, "control point") +
+                               "; give one weight per point");
+            else if (check.error == NurbsError::BadWeight)
+                error(loc, "weight " + std::to_string(check.weight + 1) + " of " + label +
+                               " must be positive (a NURBS needs weights > 0)");
         }
     }
 
-    /// Comma-separated finite numbers.
-    static std::optional<std::vector<double>> parseList(const std::string& text, std::string& problem) {
-        std::vector<double> out;
-        std::size_t pos = 0;
-        while (true) {
-            const std::size_t end = std::min(text.find(',', pos), text.size());
-            const std::string part = text.substr(pos, end - pos);
-            char* stop = nullptr;
-            errno = 0;
-            const double x = std::strtod(part.c_str(), &stop);
-            if (part.empty() || stop != part.c_str() + part.size()) {
-                problem = "found " + quoted(part.empty() ? text : part);
-                return std::nullopt;
-            }
-            if ((errno == ERANGE && std::abs(x) > 1.0) || !std::isfinite(x)) {
-                problem = "number " + quoted(part) + " is out of range";
-                return std::nullopt;
-            }
-            out.push_back(x);
-            if (end == text.size()) break;
-            pos = end + 1;
+    /// The library's verdict on knots=LIST (The NURBS Book §2.2), as a
+    /// message at the list.
+    void checkKnots(const SwpObject& obj, const std::string& label) {
+        const std::vector<double>& U = obj.knots;
+        const std::size_t n = obj.points.size();
+        const std::size_t p = obj.degree;
+        const SourceLoc loc = valueLoc(OptionKey::Knots);
+        const KnotCheck check = swept::checkKnots(static_cast<int>(p), U, n);
+        // Knots closer than the tolerance count as one: say so where that
+        // decides the verdict.
+        const auto withinTolerance = [&](std::size_t first, std::size_t last) {
+            return U[first] != U[last] ? " (knots " + std::to_string(first + 1) + " to " + std::to_string(last + 1) +
+                                             " differ by less than " + numberText(kKnotRelativeTolerance) +
+                                             " of the knot range, so they count as one)"
+                                       : std::string();
+        };
+        switch (check.error) {
+            case BSplineError::None:
+            case BSplineError::BadDegree:     // the DEGREE field is read within range
+            case BSplineError::TooFewPoints:  // reported by the COUNT rule
+                break;
+            case BSplineError::WrongKnotCount:
+                error(loc, label + " has " + count(U.size(), "knot") + "; degree " + std::to_string(p) + " with " +
+                               count(n, "control point") + " needs " + std::to_string(n + p + 1) +
+                               " (points + degree + 1)");
+                break;
+            case BSplineError::DecreasingKnots:  // knots= holds finite numbers only
+                error(loc, "knot " + std::to_string(check.knot + 1) + " of " + label + " is smaller than knot " +
+                               std::to_string(check.knot) + ": knots must not decrease");
+                break;
+            case BSplineError::MultiplicityTooHigh:
+                error(loc, "knot value " + numberText(U[check.knot]) + " of " + label + " is repeated " +
+                               std::to_string(check.multiplicity) + " times" +
+                               withinTolerance(check.knot, check.knot + check.multiplicity - 1) + "; degree " +
+                               std::to_string(p) + " allows at most " + std::to_string(p + 1));
+                break;
+            case BSplineError::EmptyDomain:
+                error(loc, label + " has an empty domain: knots " + std::to_string(p + 1) + " and " +
+                               std::to_string(n + 1) + " are equal" +
+                               (U.back() > U.front() ? withinTolerance(p, n) : " (all knots are equal)"));
+                break;
         }
-        return out;
-    }
-
-    static std::optional<Vec3> parseVector(const std::string& text, int dims, std::string& problem) {
-        Vec3 v{0.0};
-        std::size_t pos = 0;
-        for (int k = 0; k < dims; ++k) {
-            const std::size_t end = k + 1 < dims ? text.find(',', pos) : text.size();
-            if (end == std::string::npos) {
-                problem = "found " + quoted(text);
-                return std::nullopt;
-            }
-            const std::string part = text.substr(pos, end - pos);
-            char* stop = nullptr;
-            errno = 0;
-            const double x = std::strtod(part.c_str(), &stop);
-            if (part.empty() || stop != part.c_str() + part.size()) {
-                problem = "found " + quoted(text);
-                return std::nullopt;
-            }
-            if ((errno == ERANGE && std::abs(x) > 1.0) || !std::isfinite(x)) {
-                problem = "number " + quoted(part) + " is out of range";
-                return std::nullopt;
-            }
-            v[k] = x;
-            pos = end + 1;
-        }
-        return v;
     }
 
     void declare(SwpObject obj) {
@@ -879,9 +491,10 @@ private:
         for (std::size_t i = 0; i < model_.objects.size() && !capped_; ++i) {
             SwpObject& obj = model_.objects[i];
             const std::string label = labelOf(obj);
-            if (obj.kind == ObjectKind::Srev || obj.kind == ObjectKind::Gcyl) {
+            const KindFamily family = familyOf(obj.kind);
+            if (family == KindFamily::Revolution || family == KindFamily::Cylinder) {
                 resolve(obj.profile, i, label, "profile", true);
-                if (obj.kind == ObjectKind::Gcyl) resolve(obj.sweep, i, label, "sweep", false);
+                if (family == KindFamily::Cylinder) resolve(obj.sweep, i, label, "sweep", false);
             }
         }
     }
@@ -897,14 +510,11 @@ private:
             if (std::find(broken_.begin(), broken_.end(), ref.name) != broken_.end())
                 return;  // already reported where that curve broke
             std::string message = what + " refers to '" + ref.name + "', which is not defined";
-            std::size_t best = 3;
-            std::string suggestion;
-            for (const auto& [name, index] : names_) {
-                if (index >= user || !isCurve(model_.objects[index].kind)) continue;
-                const auto d = editDistance(ref.name, name);
-                if (d && *d < best) best = *d, suggestion = name;
-            }
-            if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+            std::vector<std::string_view> curves;
+            for (const auto& [name, index] : names_)
+                if (index < user && isCurve(model_.objects[index].kind)) curves.push_back(name);
+            if (const auto suggestion = closestWord(ref.name, curves))
+                message += " (did you mean '" + std::string(*suggestion) + "'?)";
             error(ref.loc, message);
             return;
         }
@@ -926,9 +536,13 @@ private:
         }
         if (mustBePlanar && !isPlanarCurve(target.kind)) {
             const std::string targetKeyword(keywordOf(target.kind));
-            std::string message = "the profile of " + label + " must be a 2D curve (" +
-                                  (isCourseKind(target.kind) ? "bez2, bsp2 or circ" : "circ or a kind ending in 2") +
-                                  "), but '" + ref.name + "' at " + where + " is a " + targetKeyword;
+            std::vector<std::string_view> coursePlanar;
+            for (const ObjectKindInfo& row : objectKinds())
+                if (row.course && row.dimension == 2) coursePlanar.push_back(row.keyword);
+            std::string message =
+                "the profile of " + label + " must be a 2D curve (" +
+                (isCourseKind(target.kind) ? listOf(coursePlanar, "or") : "circ or a kind ending in 2") + "), but '" +
+                ref.name + "' at " + where + " is a " + targetKeyword;
             bool flat = !target.points.empty();
             for (const Point3& p : target.points) flat = flat && p.z == 0.0;
             if (flat)
@@ -945,10 +559,9 @@ private:
     ParseResult result_;
     SwpModel model_;
     std::map<std::string, std::size_t, std::less<>> names_;
-    std::string pendingName_;          ///< name of the object being parsed
-    SourceLoc knotsLoc_;               ///< of the value of the current object's knots= list
-    SourceLoc weightsLoc_;             ///< of the value of the current object's weights=
-    SourceLoc closedLoc_;              ///< of the value of the current object's closed=
+    std::string pendingName_;  ///< name of the object being parsed
+    /// Where the value of each option of the current object stands.
+    std::array<std::optional<SourceLoc>, 9> optionValueLocs_{};
     std::vector<std::string> broken_;  ///< names of objects abandoned on an error
     bool capped_ = false;              ///< kMaxParseErrors reached
 };

@@ -5,6 +5,7 @@
 #include <glm/vec4.hpp>
 
 #include "swept/scene/build.h"
+#include "swept/scene/object_kinds.h"
 
 namespace swept {
 
@@ -38,13 +39,23 @@ std::vector<std::vector<Point3>> deCasteljauLevels(Span<const Point3> cp, Span<c
     return levels;
 }
 
+namespace {
+
+/// Curves drawn from control points: all but the surfaces and the circle,
+/// which has no control polygon to show.
+bool hasBezierPieces(const SwpObject& object) {
+    return isCurve(object.kind) && familyOf(object.kind) != KindFamily::Circle;
+}
+
+}  // namespace
+
 std::size_t bezierPieceCount(const SwpObject& object) {
-    if (!isCurve(object.kind) || object.kind == ObjectKind::Circ) return 0;
+    if (!hasBezierPieces(object)) return 0;
     return chainOfObject(object).pieceCount();
 }
 
 std::optional<BezierPiece> bezierPiece(const SwpObject& object, std::size_t piece) {
-    if (!isCurve(object.kind) || object.kind == ObjectKind::Circ) return std::nullopt;
+    if (!hasBezierPieces(object)) return std::nullopt;
     BezierChain chain = chainOfObject(object);
     if (piece >= chain.pieceCount()) return std::nullopt;
     return std::move(chain.pieces[piece]);

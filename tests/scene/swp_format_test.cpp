@@ -189,7 +189,7 @@ void randomSweptCurve(Rng& rng, SwpObject& o) {
             o.closed = rng.integer(0, 1) == 1;
             count = static_cast<std::size_t>(rng.integer(o.closed ? 3 : 2, 9));
             if (o.kind == ObjectKind::Catmull2 || o.kind == ObjectKind::Catmull3)
-                o.param = static_cast<SplineParam>(rng.integer(0, 2));
+                o.param = static_cast<CatmullRomParam>(rng.integer(0, 2));
             break;
     }
     for (std::size_t k = 0; k < count; ++k)

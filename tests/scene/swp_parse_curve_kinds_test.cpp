@@ -50,12 +50,12 @@ TEST(SwpParseCurveKinds, ReadsEveryKindWithItsFields) {
     EXPECT_EQ(m.objects[3].points.size(), 4u);
 
     const SwpObject& c = m.objects[4];
-    EXPECT_EQ(c.param, SplineParam::Chordal);
+    EXPECT_EQ(c.param, CatmullRomParam::Chordal);
     EXPECT_TRUE(c.closed);
     EXPECT_EQ(c.frames, FrameMode::Frenet);
 
     const SwpObject& i = m.objects[5];
-    EXPECT_EQ(i.param, SplineParam::Centripetal);  // the default, unused by interp
+    EXPECT_EQ(i.param, CatmullRomParam::Centripetal);  // the default, unused by interp
     EXPECT_FALSE(i.closed);
     EXPECT_EQ(i.up, (Vec3{0, 0, 1}));
 
@@ -71,7 +71,7 @@ TEST(SwpParseCurveKinds, DefaultsAreClampedCentripetalOpen) {
     EXPECT_TRUE(m.objects[0].knots.empty());
     EXPECT_TRUE(m.objects[0].weights.empty());
     EXPECT_FALSE(m.objects[0].tolerance.has_value());
-    EXPECT_EQ(m.objects[1].param, SplineParam::Centripetal);
+    EXPECT_EQ(m.objects[1].param, CatmullRomParam::Centripetal);
     EXPECT_FALSE(m.objects[1].closed);
 }
 

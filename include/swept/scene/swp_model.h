@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "swept/curve/catmull_rom.h"
 #include "swept/math/vec.h"
 #include "swept/surface/revolve.h"
 
@@ -33,7 +34,8 @@ struct Diagnostic {
 [[nodiscard]] std::string formatDiagnostic(const Diagnostic& d);
 
 /// The object types of the format: the course's seven (reference README
-/// §6.1), then swept's curve families, each in a 2D and a 3D form.
+/// §6.1), then swept's curve families, each in a 2D and a 3D form. What each
+/// one is and takes is its row in swept/scene/object_kinds.h.
 enum class ObjectKind {
     Bez2,
     Bez3,
@@ -64,9 +66,6 @@ enum class KnotMode {
     Explicit,  ///< the list given in knots=
 };
 
-/// How a Catmull-Rom spline spaces its knots (option param=).
-enum class SplineParam { Uniform, Chordal, Centripetal };
-
 /// How the frames of a sweep are computed (see frame/).
 enum class FrameMode {
     Rmf,     ///< rotation-minimizing (double reflection), swept's default
@@ -78,7 +77,11 @@ enum class FrameMode {
 [[nodiscard]] std::string_view nameOf(FrameMode mode) noexcept;
 [[nodiscard]] std::optional<FrameMode> parseFrameMode(std::string_view text) noexcept;
 [[nodiscard]] std::string_view nameOf(KnotMode mode) noexcept;
-[[nodiscard]] std::string_view nameOf(SplineParam param) noexcept;
+/// How a Catmull-Rom spline spaces its knots (option param=): "uniform",
+/// "chordal", "centripetal".
+[[nodiscard]] std::string_view nameOf(CatmullRomParam param) noexcept;
+// Lookups in the table of kinds (swept/scene/object_kinds.h):
+/// A curve, not a surface.
 [[nodiscard]] bool isCurve(ObjectKind kind) noexcept;
 /// The 2D curve kinds (bez2, bsp2, circ, bezier2, ...): curves of the
 /// xy-plane, the only valid profiles.
@@ -125,16 +128,16 @@ struct SwpObject {
     NameRef profile;      ///< srev, gcyl
     NameRef sweep;        ///< gcyl
     // Options (key=value after the fields; docs/swp-format.md).
-    std::optional<FrameMode> frames;               ///< curves, gcyl
-    std::optional<Vec3> up;                        ///< curves, gcyl: direction of the first normal
-    Axis axis = Axis::Y;                           ///< srev
-    Point2 center{0.0, 0.0};                       ///< circ
-    std::optional<double> tolerance;               ///< curves: adaptive sampling within this distance
-    KnotMode knotMode = KnotMode::Clamped;         ///< bspline, nurbs
-    std::vector<double> knots;                     ///< bspline, nurbs with knots=LIST
-    std::vector<double> weights;                   ///< nurbs; empty = all 1
-    SplineParam param = SplineParam::Centripetal;  ///< catmull
-    bool closed = false;                           ///< catmull, interp
+    std::optional<FrameMode> frames;                       ///< curves, gcyl
+    std::optional<Vec3> up;                                ///< curves, gcyl: direction of the first normal
+    Axis axis = Axis::Y;                                   ///< srev
+    Point2 center{0.0, 0.0};                               ///< circ
+    std::optional<double> tolerance;                       ///< curves: adaptive sampling within this distance
+    KnotMode knotMode = KnotMode::Clamped;                 ///< bspline, nurbs
+    std::vector<double> knots;                             ///< bspline, nurbs with knots=LIST
+    std::vector<double> weights;                           ///< nurbs; empty = all 1
+    CatmullRomParam param = CatmullRomParam::Centripetal;  ///< catmull
+    bool closed = false;                                   ///< catmull, interp
 
     [[nodiscard]] bool anonymous() const noexcept { return name == "."; }
 };

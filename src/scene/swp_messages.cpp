@@ -1,0 +1,76 @@
+#include "swp_messages.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+
+namespace swept::swp {
+
+std::optional<std::size_t> editDistance(std::string_view a, std::string_view b) {
+    constexpr std::size_t kMaxLength = 32;
+    if (a.size() > kMaxLength || b.size() > kMaxLength) return std::nullopt;
+    if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) > 2) return std::nullopt;
+    std::array<std::size_t, kMaxLength + 1> row{};
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string quoted(std::string_view text) {
+    constexpr std::size_t kMax = 24;
+    std::string s;
+    for (char c : text.substr(0, kMax)) {
+        const unsigned char u = static_cast<unsigned char>(c);
+        if (u < 0x20 || u >= 0x7f) {
+            static const char* hex = "0123456789abcdef";
+            s += "\\x";
+            s += hex[u >> 4];
+            s += hex[u & 15];
+        } else {
+            s += c;
+        }
+    }
+    if (text.size() > kMax) s += "...";
+    return "'" + s + "'";
+}
+
+std::string count(std::size_t n, const std::string& noun) {
+    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+std::string numberText(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+std::string at(SourceLoc loc) { return std::to_string(loc.line) + ":" + std::to_string(loc.column); }
+
+std::optional<std::string_view> closestWord(std::string_view word, const std::vector<std::string_view>& candidates) {
+    std::size_t best = 3;
+    std::optional<std::string_view> closest;
+    for (const std::string_view c : candidates) {
+        const auto d = editDistance(word, c);
+        if (d && *d < best) best = *d, closest = c;
+    }
+    return closest;
+}
+
+std::string listOf(const std::vector<std::string_view>& items, std::string_view conjunction) {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        if (i > 0) out += i + 1 == items.size() ? " " + std::string(conjunction) + " " : ", ";
+        out += items[i];
+    }
+    return out;
+}
+
+}  // namespace swept::swp

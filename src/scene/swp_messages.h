@@ -1,0 +1,41 @@
+// The wording helpers of the SWP parser's messages: quoting input, counting
+// nouns, listing choices, "did you mean". Private to the parser.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "swept/scene/swp_model.h"
+
+namespace swept::swp {
+
+/// Levenshtein distance for "did you mean" hints, only between short words
+/// of similar length (anything else is no useful hint and would cost
+/// length² per pair); nullopt for such pairs.
+[[nodiscard]] std::optional<std::size_t> editDistance(std::string_view a, std::string_view b);
+
+/// The candidate closest to `word` by editDistance, if one is within 2
+/// edits; the first of equally close ones.
+[[nodiscard]] std::optional<std::string_view> closestWord(std::string_view word,
+                                                          const std::vector<std::string_view>& candidates);
+
+/// A piece of input shown in a message: 'abc', control and non-ASCII bytes
+/// escaped as \xNN, long words cut.
+[[nodiscard]] std::string quoted(std::string_view text);
+
+/// "1 control point", "3 control points".
+[[nodiscard]] std::string count(std::size_t n, const std::string& noun);
+
+/// Shortest text that reads back as the same double.
+[[nodiscard]] std::string numberText(double v);
+
+/// "line:column".
+[[nodiscard]] std::string at(SourceLoc loc);
+
+/// "a", "a or b", "a, b or c" (`conjunction` "or" or "and").
+[[nodiscard]] std::string listOf(const std::vector<std::string_view>& items, std::string_view conjunction);
+
+}  // namespace swept::swp

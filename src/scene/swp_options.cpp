@@ -1,0 +1,218 @@
+#include "swp_options.h"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "swp_messages.h"
+
+namespace swept::swp {
+
+namespace {
+
+/// One finite number of an option's value, or why not.
+std::optional<double> parseNumber(const std::string& part, const std::string& whole, std::string& problem) {
+    char* stop = nullptr;
+    errno = 0;
+    const double x = std::strtod(part.c_str(), &stop);
+    if (part.empty() || stop != part.c_str() + part.size()) {
+        problem = "found " + quoted(whole);
+        return std::nullopt;
+    }
+    if ((errno == ERANGE && std::abs(x) > 1.0) || !std::isfinite(x)) {
+        problem = "number " + quoted(part) + " is out of range";
+        return std::nullopt;
+    }
+    return x;
+}
+
+/// Exactly `dims` comma-separated finite numbers.
+std::optional<Vec3> parseVector(const std::string& text, int dims, std::string& problem) {
+    Vec3 v{0.0};
+    std::size_t pos = 0;
+    for (int k = 0; k < dims; ++k) {
+        const std::size_t end = k + 1 < dims ? text.find(',', pos) : text.size();
+        if (end == std::string::npos) {
+            problem = "found " + quoted(text);
+            return std::nullopt;
+        }
+        const auto x = parseNumber(text.substr(pos, end - pos), text, problem);
+        if (!x) return std::nullopt;
+        v[k] = *x;
+        pos = end + 1;
+    }
+    return v;
+}
+
+/// A value that must be one of `names`; the message lists them.
+template <class T, std::size_t N>
+std::optional<std::string> pick(T& into, const std::array<std::pair<std::string_view, T>, N>& names,
+                                const std::string& key, const std::string& label, const std::string& value) {
+    for (const auto& [name, v] : names) {
+        if (value == name) {
+            into = v;
+            return std::nullopt;
+        }
+    }
+    std::vector<std::string_view> choices;
+    for (const auto& entry : names) choices.push_back(entry.first);
+    return key + "= of " + label + " must be " + listOf(choices, "or") + ", found " + quoted(value);
+}
+
+std::optional<std::string> applyFrames(SwpObject& o, const std::string& label, const std::string& value) {
+    if (const auto mode = parseFrameMode(value)) {
+        o.frames = mode;
+        return std::nullopt;
+    }
+    return "frames= of " + label + " must be rmf, mit or frenet, found " + quoted(value);
+}
+
+std::optional<std::string> applyUp(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string problem;
+    const auto v = parseVector(value, 3, problem);
+    if (!v) return "up= of " + label + " must be three numbers separated by commas, like up=0,1,0; " + problem;
+    if (!(glm::length(*v) > 0.0)) return "up= of " + label + " must not be the zero vector";
+    o.up = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyAxis(SwpObject& o, const std::string& label, const std::string& value) {
+    static constexpr std::array<std::pair<std::string_view, Axis>, 3> kAxes{
+        {{"x", Axis::X}, {"y", Axis::Y}, {"z", Axis::Z}}};
+    return pick(o.axis, kAxes, "axis", label, value);
+}
+
+std::optional<std::string> applyCenter(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string problem;
+    const auto v = parseVector(value, 2, problem);
+    if (!v) return "center= of " + label + " must be two numbers separated by commas, like center=-2,0; " + problem;
+    o.center = {v->x, v->y};
+    return std::nullopt;
+}
+
+std::optional<std::string> applyTolerance(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string problem;
+    const auto v = parseList(value, problem);
+    if (!v || v->size() != 1 || !((*v)[0] > 0.0))
+        return "tolerance= of " + label + " must be one positive number (a distance in model units), found " +
+               quoted(value);
+    o.tolerance = (*v)[0];
+    return std::nullopt;
+}
+
+std::optional<std::string> applyKnots(SwpObject& o, const std::string& label, const std::string& value) {
+    static constexpr std::array<std::pair<std::string_view, KnotMode>, 3> kModes{
+        {{"clamped", KnotMode::Clamped}, {"uniform", KnotMode::Uniform}, {"closed", KnotMode::Closed}}};
+    for (const auto& [name, mode] : kModes) {
+        if (value == name) {
+            o.knotMode = mode;
+            return std::nullopt;
+        }
+    }
+    std::string problem;
+    const auto v = parseList(value, problem);
+    if (!v)
+        return "knots= of " + label + " must be clamped, uniform, closed or a list of numbers separated by commas; " +
+               problem;
+    o.knotMode = KnotMode::Explicit;
+    o.knots = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyWeights(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string problem;
+    const auto v = parseList(value, problem);
+    if (!v) return "weights= of " + label + " must be numbers separated by commas; " + problem;
+    o.weights = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyParam(SwpObject& o, const std::string& label, const std::string& value) {
+    static constexpr std::array<std::pair<std::string_view, CatmullRomParam>, 3> kParams{
+        {{"uniform", CatmullRomParam::Uniform},
+         {"chordal", CatmullRomParam::Chordal},
+         {"centripetal", CatmullRomParam::Centripetal}}};
+    return pick(o.param, kParams, "param", label, value);
+}
+
+std::optional<std::string> applyClosed(SwpObject& o, const std::string& label, const std::string& value) {
+    if (value == "yes" || value == "true" || value == "1") {
+        o.closed = true;
+        return std::nullopt;
+    }
+    if (value == "no" || value == "false" || value == "0") {
+        o.closed = false;
+        return std::nullopt;
+    }
+    return "closed= of " + label + " must be yes or no, found " + quoted(value);
+}
+
+constexpr std::array<OptionInfo, 9> kOptions = {{
+    {OptionKey::Frames, "frames", applyFrames},
+    {OptionKey::Up, "up", applyUp},
+    {OptionKey::Axis, "axis", applyAxis},
+    {OptionKey::Center, "center", applyCenter},
+    {OptionKey::Tolerance, "tolerance", applyTolerance},
+    {OptionKey::Knots, "knots", applyKnots},
+    {OptionKey::Weights, "weights", applyWeights},
+    {OptionKey::Param, "param", applyParam},
+    {OptionKey::Closed, "closed", applyClosed},
+}};
+
+constexpr bool rowsInOrder() {
+    for (std::size_t i = 0; i < kOptions.size(); ++i)
+        if (static_cast<std::size_t>(kOptions[i].key) != i) return false;
+    return true;
+}
+static_assert(rowsInOrder(), "kOptions lists the options in the order of OptionKey");
+
+}  // namespace
+
+Span<const OptionInfo> options() noexcept { return {kOptions.data(), kOptions.size()}; }
+
+const OptionInfo* optionNamed(std::string_view name) noexcept {
+    for (const OptionInfo& o : kOptions)
+        if (o.name == name) return &o;
+    return nullptr;
+}
+
+std::string listOptions(OptionSet set) {
+    std::vector<std::string> keys;
+    for (const OptionInfo& o : kOptions)
+        if (contains(set, o.key)) keys.push_back(std::string(o.name) + "=");
+    return listOf(std::vector<std::string_view>(keys.begin(), keys.end()), "or");
+}
+
+std::string ownersOf(OptionKey key) {
+    // Every curve takes it: "curves", and the surfaces that also do.
+    bool everyCurve = true;
+    std::vector<std::string_view> stems;
+    std::vector<std::string_view> surfaces;
+    for (const ObjectKindInfo& row : objectKinds()) {
+        const bool takes = contains(row.options, key);
+        if (row.dimension != 0 && !takes) everyCurve = false;
+        if (takes && std::find(stems.begin(), stems.end(), row.stem) == stems.end()) stems.push_back(row.stem);
+        if (takes && row.dimension == 0) surfaces.push_back(row.stem);
+    }
+    if (!everyCurve) return listOf(stems, "and");
+    return surfaces.empty() ? "curves" : "curves and " + listOf(surfaces, "and");
+}
+
+std::optional<std::vector<double>> parseList(const std::string& text, std::string& problem) {
+    std::vector<double> out;
+    std::size_t pos = 0;
+    while (true) {
+        const std::size_t end = std::min(text.find(',', pos), text.size());
+        const std::string part = text.substr(pos, end - pos);
+        const auto x = parseNumber(part, part.empty() ? text : part, problem);
+        if (!x) return std::nullopt;
+        out.push_back(*x);
+        if (end == text.size()) break;
+        pos = end + 1;
+    }
+    return out;
+}
+
+}  // namespace swept::swp
