@@ -1,5 +1,7 @@
 #include "swept/scene/swp_model.h"
 
+#include <array>
+
 #include "swept/scene/object_kinds.h"
 
 namespace swept {
@@ -17,48 +19,26 @@ std::string formatDiagnostic(const Diagnostic& d) {
 
 std::string_view keywordOf(ObjectKind kind) noexcept { return kindInfo(kind).keyword; }
 
-std::string_view nameOf(KnotMode mode) noexcept {
-    switch (mode) {
-        case KnotMode::Clamped:
-            return "clamped";
-        case KnotMode::Uniform:
-            return "uniform";
-        case KnotMode::Closed:
-            return "closed";
-        case KnotMode::Explicit:
-            return "explicit";
-    }
-    return "?";
-}
+namespace {
+
+// Names of the option values, indexed by the enums' values.
+constexpr std::array<std::string_view, 4> kKnotModeNames = {"clamped", "uniform", "closed", "explicit"};
+constexpr std::array<std::string_view, 3> kCatmullRomParamNames = {"uniform", "chordal", "centripetal"};
+constexpr std::array<std::string_view, 3> kFrameModeNames = {"rmf", "mit", "frenet"};
+
+}  // namespace
+
+std::string_view nameOf(KnotMode mode) noexcept { return kKnotModeNames[static_cast<std::size_t>(mode)]; }
 
 std::string_view nameOf(CatmullRomParam param) noexcept {
-    switch (param) {
-        case CatmullRomParam::Uniform:
-            return "uniform";
-        case CatmullRomParam::Chordal:
-            return "chordal";
-        case CatmullRomParam::Centripetal:
-            return "centripetal";
-    }
-    return "?";
+    return kCatmullRomParamNames[static_cast<std::size_t>(param)];
 }
 
-std::string_view nameOf(FrameMode mode) noexcept {
-    switch (mode) {
-        case FrameMode::Rmf:
-            return "rmf";
-        case FrameMode::Mit:
-            return "mit";
-        case FrameMode::Frenet:
-            return "frenet";
-    }
-    return "?";
-}
+std::string_view nameOf(FrameMode mode) noexcept { return kFrameModeNames[static_cast<std::size_t>(mode)]; }
 
 std::optional<FrameMode> parseFrameMode(std::string_view text) noexcept {
-    if (text == "rmf") return FrameMode::Rmf;
-    if (text == "mit") return FrameMode::Mit;
-    if (text == "frenet") return FrameMode::Frenet;
+    for (std::size_t i = 0; i < kFrameModeNames.size(); ++i)
+        if (text == kFrameModeNames[i]) return static_cast<FrameMode>(i);
     return std::nullopt;
 }
 

@@ -1,9 +1,11 @@
 #include "swept/view/control_handles.h"
 
+#include "swept/scene/object_kinds.h"
+
 namespace swept {
 
 bool isTangentItem(const SwpObject& object, std::size_t item) noexcept {
-    return (object.kind == ObjectKind::Hermite2 || object.kind == ObjectKind::Hermite3) && item % 2 == 1;
+    return familyOf(object.kind) == KindFamily::Hermite && item % 2 == 1;
 }
 
 Point3 handleOf(const SwpObject& object, std::size_t item) noexcept {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swept/scene/object_kinds.h"
 #include "swept/view/control_handles.h"
 #include "swept/view/de_casteljau.h"
 
@@ -25,7 +26,7 @@ double radiusAbout(const std::vector<Point3>& points, Axis axis) {
 /// Control points of a curve object, or a circle's box corners.
 Box3 curveBounds(const SwpObject& o) {
     Box3 b;
-    if (o.kind == ObjectKind::Circ) {
+    if (familyOf(o.kind) == KindFamily::Circle) {
         b.include(Point3{o.center.x - o.radius, o.center.y - o.radius, 0.0});
         b.include(Point3{o.center.x + o.radius, o.center.y + o.radius, 0.0});
         return b;
@@ -42,9 +43,9 @@ Box3 objectBounds(const SwpModel& model, std::size_t index) {
     const Box3 pb = curveBounds(profile);
     Box3 b;
     if (pb.empty()) return b;
-    if (o.kind == ObjectKind::Srev) {
+    if (familyOf(o.kind) == KindFamily::Revolution) {
         std::vector<Point3> corners = profile.points;
-        if (profile.kind == ObjectKind::Circ)
+        if (familyOf(profile.kind) == KindFamily::Circle)
             corners = {pb.lo, pb.hi, {pb.lo.x, pb.hi.y, 0.0}, {pb.hi.x, pb.lo.y, 0.0}};
         const double r = radiusAbout(corners, o.axis);
         const int k = o.axis == Axis::X ? 0 : o.axis == Axis::Y ? 1 : 2;
@@ -78,7 +79,7 @@ double aspectOf(const Viewport& v) { return v.height > 0.0 ? v.width / v.height 
 std::size_t pieceOfPoint(const SwpObject& o, std::size_t point) {
     const std::size_t count = bezierPieceCount(o);
     if (count == 0) return 0;
-    const bool bezier = o.kind == ObjectKind::Bez2 || o.kind == ObjectKind::Bez3;
+    const bool bezier = familyOf(o.kind) == KindFamily::CourseBezier;
     const std::size_t piece = bezier ? (point == 0 ? 0 : (point - 1) / 3) : (point >= 3 ? point - 3 : 0);
     return std::min(piece, count - 1);
 }

@@ -2,7 +2,7 @@
 // (checkKnots, checkWeights): what the parser accepts, the library accepts.
 #include <gtest/gtest.h>
 
-#include <charconv>
+#include <cstdio>
 
 #include "swept/curve/bspline.h"
 #include "swept/curve/knot_vector.h"
@@ -13,10 +13,11 @@
 namespace swept::test {
 namespace {
 
-std::string shortestText(double v) {
+/// "%.17g" reads back as the same double.
+std::string exactText(double v) {
     char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
 }
 
 TEST(SwpKnots, NearCoincidentKnotsCountAsOneAsTheLibrarySays) {
@@ -32,15 +33,6 @@ TEST(SwpKnots, NearCoincidentKnotsCountAsOneAsTheLibrarySays) {
     EXPECT_EQ(formatDiagnostic(r.errors[0]),
               "near.swp:1:42: error: knot value 0 of bspline2 'c' is repeated 3 times (knots 1 to 3 differ by less "
               "than 1e-12 of the knot range, so they count as one); degree 1 allows at most 2");
-}
-
-TEST(SwpKnots, NearlyEmptyDomainIsEmpty) {
-    const ParseResult r = parseSwp("bspline2 c 4 1 2 [0 0] [1 1] knots=0,1,1.0000000000001,2", "near.swp");
-    ASSERT_EQ(r.errors.size(), 1u) << describe(r.errors);
-    EXPECT_EQ(r.errors[0].loc.column, 36);
-    EXPECT_EQ(r.errors[0].message,
-              "bspline2 'c' has an empty domain: knots 2 and 3 are equal (knots 2 to 3 differ by less than 1e-12 of "
-              "the knot range, so they count as one)");
 }
 
 TEST(SwpKnots, ParserAndLibraryAgreeOnRandomKnotVectors) {
@@ -78,7 +70,7 @@ TEST(SwpKnots, ParserAndLibraryAgreeOnRandomKnotVectors) {
         std::string text = "bspline2 c 4 " + std::to_string(p) + " " + std::to_string(n);
         for (std::size_t i = 0; i < n; ++i) text += " [" + std::to_string(i) + " " + std::to_string(i % 2) + "]";
         text += " knots=";
-        for (std::size_t i = 0; i < U.size(); ++i) text += (i ? "," : "") + shortestText(U[i]);
+        for (std::size_t i = 0; i < U.size(); ++i) text += (i ? "," : "") + exactText(U[i]);
         SCOPED_TRACE(text);
         const ParseResult r = parseSwp(text, "random.swp");
         const bool libraryAccepts = validateKnots(p, U, n) == BSplineError::None;

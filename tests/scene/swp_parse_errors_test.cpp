@@ -223,6 +223,12 @@ const BrokenModel kBrokenModels[] = {
      "knot value 0 of bspline2 'a' is repeated 3 times; degree 1 allows at most 2"},
     {"knots= with an empty domain", "bspline2 a 8 1 2 [0 0] [1 0] knots=0,1,1,2", 1, 36,
      "bspline2 'a' has an empty domain: knots 2 and 3 are equal"},
+    {"knots= with a domain shorter than the knot tolerance", "bspline2 c 4 1 2 [0 0] [1 1] knots=0,1,1.0000000000001,2",
+     1, 36,
+     "bspline2 'c' has an empty domain: knots 2 and 3 are equal (knots 2 to 3 differ by less than 1e-12 of the knot "
+     "range, so they count as one)"},
+    {"name used twice", "circ . 4 1\n  circ c 4 1\nsrev s 4 c\n circ c 4 2", 4, 7,
+     "name 'c' is already used by the circ at 2:8"},
     {"knots= with a word", "bspline2 a 8 1 2 [0 0] [1 0] knots=open", 1, 36,
      "knots= of bspline2 'a' must be clamped, uniform, closed or a list of numbers separated by commas; found "
      "'open'"},

@@ -105,14 +105,6 @@ TEST(SwpResolve, CurvesAndSurfacesShareOneNamespace) {
     }
 }
 
-TEST(SwpResolve, DuplicatePointsAtTheFirstDefinition) {
-    const ParseResult r = parseSwp("circ . 4 1\n  circ c 4 1\nsrev s 4 c\n circ c 4 2", "dup.swp");
-    ASSERT_EQ(r.errors.size(), 1u) << describe(r.errors);
-    EXPECT_EQ(r.errors[0].loc.line, 4);
-    EXPECT_EQ(r.errors[0].loc.column, 7);
-    EXPECT_EQ(r.errors[0].message, "name 'c' is already used by the circ at 2:8");
-}
-
 TEST(SwpResolve, OnlyEarlierCurvesCount) {
     // The reference is to the curve defined before the surface, wherever it is.
     const SwpModel m = parseOk("circ a 4 1\ncirc b 4 2\nsrev s 4 b\ncirc c 4 3\nsrev t 4 c\nsrev u 4 a");
