@@ -18,12 +18,6 @@
 namespace swept::test {
 namespace {
 
-SwpModel parseOk(const std::string& text) {
-    const ParseResult r = parseSwp(text, "kinds.swp");
-    EXPECT_TRUE(r.model.has_value()) << text << "\n" << describe(r.errors);
-    return r.model.value_or(SwpModel{});
-}
-
 /// The only object of a one-object model.
 SwpObject objectOf(const std::string& text) {
     const SwpModel m = parseOk(text);

@@ -15,12 +15,6 @@ const char* kPlain =
     "srev s 6 a\n"
     "gcyl g c b\n";
 
-SwpModel parseOk(const std::string& text) {
-    const ParseResult r = parseSwp(text, "ext.swp");
-    EXPECT_TRUE(r.errors.empty()) << text << "\n" << describe(r.errors);
-    return r.model.value_or(SwpModel{});
-}
-
 void expectSame(const SwpModel& a, const SwpModel& b) {
     std::string why;
     EXPECT_TRUE(sameModel(a, b, &why)) << why;

@@ -7,23 +7,17 @@
 namespace swept::test {
 namespace {
 
-SwpModel parseOk(const std::string& text) {
-    const ParseResult r = parseSwp(text, "kinds.swp");
-    EXPECT_TRUE(r.model.has_value()) << describe(r.errors);
-    EXPECT_TRUE(r.warnings.empty()) << describe(r.warnings);
-    return r.model.value_or(SwpModel{});
-}
-
 TEST(SwpParseCurveKinds, ReadsEveryKindWithItsFields) {
-    const SwpModel m = parseOk(
-        "bezier2 quad 8 2 5 [0 0] [1 1] [2 0] [3 -1] [4 0]\n"
-        "BSpline3 spine 12 4 6 [0 0 0] [1 0 0] [1 1 0] [0 1 1] [0 0 2] [1 0 3] knots=uniform\n"
-        "nurbs2 arc 16 2 3 [1 0] [1 1] [0 1] knots=0,0,0,1,1,1 weights=1,0.7071067811865476,1 tolerance=1e-4\n"
-        "hermite3 h 10 4 [0 0 0] [1 0 0] [1 1 1] [0 2 0]\n"
-        "catmull2 c 10 4 [0 0] [1 0] [1 1] [0 1] param=chordal closed=yes frames=frenet\n"
-        "interp3 i 10 3 [0 0 0] [1 2 3] [4 5 6] closed=no up=0,0,1\n"
-        "srev s 20 arc\n"
-        "gcyl g quad spine\n");
+    const SwpModel m =
+        parseOk(Warnings::Forbidden,
+                "bezier2 quad 8 2 5 [0 0] [1 1] [2 0] [3 -1] [4 0]\n"
+                "BSpline3 spine 12 4 6 [0 0 0] [1 0 0] [1 1 0] [0 1 1] [0 0 2] [1 0 3] knots=uniform\n"
+                "nurbs2 arc 16 2 3 [1 0] [1 1] [0 1] knots=0,0,0,1,1,1 weights=1,0.7071067811865476,1 tolerance=1e-4\n"
+                "hermite3 h 10 4 [0 0 0] [1 0 0] [1 1 1] [0 2 0]\n"
+                "catmull2 c 10 4 [0 0] [1 0] [1 1] [0 1] param=chordal closed=yes frames=frenet\n"
+                "interp3 i 10 3 [0 0 0] [1 2 3] [4 5 6] closed=no up=0,0,1\n"
+                "srev s 20 arc\n"
+                "gcyl g quad spine\n");
     ASSERT_EQ(m.objects.size(), 8u);
     const SwpObject& quad = m.objects[0];
     EXPECT_EQ(quad.kind, ObjectKind::Bezier2);
@@ -65,7 +59,8 @@ TEST(SwpParseCurveKinds, ReadsEveryKindWithItsFields) {
 }
 
 TEST(SwpParseCurveKinds, DefaultsAreClampedCentripetalOpen) {
-    const SwpModel m = parseOk("bspline2 a 4 3 4 [0 0] [1 0] [1 1] [0 1]\ncatmull3 b 4 2 [0 0 0] [1 0 0]");
+    const SwpModel m =
+        parseOk(Warnings::Forbidden, "bspline2 a 4 3 4 [0 0] [1 0] [1 1] [0 1]\ncatmull3 b 4 2 [0 0 0] [1 0 0]");
     ASSERT_EQ(m.objects.size(), 2u);
     EXPECT_EQ(m.objects[0].knotMode, KnotMode::Clamped);
     EXPECT_TRUE(m.objects[0].knots.empty());

@@ -7,12 +7,6 @@
 namespace swept::test {
 namespace {
 
-SwpModel parseOk(const std::string& text) {
-    const ParseResult r = parseSwp(text, "resolve.swp");
-    EXPECT_TRUE(r.errors.empty()) << text << "\n" << describe(r.errors);
-    return r.model.value_or(SwpModel{});
-}
-
 TEST(SwpResolve, ReferencesPointAtTheNamedObjects) {
     const SwpModel m = parseOk(
         "circ small 8 0.5\n"                               // 0

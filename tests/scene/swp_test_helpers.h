@@ -115,6 +115,22 @@ inline std::string describe(const std::vector<Diagnostic>& list) {
     return s.empty() ? "(none)\n" : s;
 }
 
+/// Whether a model that must parse may draw warnings.
+enum class Warnings { Allowed, Forbidden };
+
+/// The model of a text that must parse without errors (and, if so asked,
+/// without warnings); an empty model, with the test failed, otherwise.
+inline SwpModel parseOk(Warnings warnings, const std::string& text) {
+    const ParseResult r = parseSwp(text, "test.swp");
+    EXPECT_TRUE(r.errors.empty()) << text << "\n" << describe(r.errors);
+    EXPECT_TRUE(r.model.has_value()) << text;
+    if (warnings == Warnings::Forbidden) {
+        EXPECT_TRUE(r.warnings.empty()) << text << "\n" << describe(r.warnings);
+    }
+    return r.model.value_or(SwpModel{});
+}
+inline SwpModel parseOk(const std::string& text) { return parseOk(Warnings::Allowed, text); }
+
 // ---------------------------------------------------------------------------
 // The course's parser, as an oracle.
 //
