@@ -2,7 +2,7 @@
 // (checkKnots, checkWeights): what the parser accepts, the library accepts.
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <algorithm>
 
 #include "swept/curve/bspline.h"
 #include "swept/curve/knot_vector.h"
@@ -12,13 +12,6 @@
 
 namespace swept::test {
 namespace {
-
-/// "%.17g" reads back as the same double.
-std::string exactText(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
-}
 
 TEST(SwpKnots, NearCoincidentKnotsCountAsOneAsTheLibrarySays) {
     // 0 and 1e-13 lie within 1e-12 of the knot range: three knots at 0, one
@@ -67,20 +60,32 @@ TEST(SwpKnots, ParserAndLibraryAgreeOnRandomKnotVectors) {
             }
             U.push_back(u);
         }
-        std::string text = "bspline2 c 4 " + std::to_string(p) + " " + std::to_string(n);
-        for (std::size_t i = 0; i < n; ++i) text += " [" + std::to_string(i) + " " + std::to_string(i % 2) + "]";
-        text += " knots=";
-        for (std::size_t i = 0; i < U.size(); ++i) text += (i ? "," : "") + exactText(U[i]);
+        // The model's text as the formatter writes it: numbers that read
+        // back as the same doubles, the knots on the last line.
+        SwpModel written;
+        SwpObject& c = written.objects.emplace_back();
+        c.kind = ObjectKind::BSpline2;
+        c.name = "c";
+        c.steps = 4;
+        c.degree = static_cast<std::uint32_t>(p);
+        for (std::size_t i = 0; i < n; ++i) c.points.push_back({double(i), double(i % 2), 0.0});
+        c.knotMode = KnotMode::Explicit;
+        c.knots = U;
+        const std::string text = formatSwp(written);
         SCOPED_TRACE(text);
         const ParseResult r = parseSwp(text, "random.swp");
         const bool libraryAccepts = validateKnots(p, U, n) == BSplineError::None;
         EXPECT_EQ(r.model.has_value(), libraryAccepts) << describe(r.errors);
         if (!r.model) {
             ++rejected;
-            // At the knots (or, with too few points, at COUNT).
-            const int knotsColumn = static_cast<int>(text.find("knots=")) + 7;
-            for (const Diagnostic& e : r.errors)
-                EXPECT_TRUE(e.loc.column == knotsColumn || e.loc.column == 16) << e.message;
+            // At the knots, or with too few points at COUNT (line 1, column 16).
+            const std::size_t knots = text.find("knots=") + 6;
+            const SourceLoc knotsLoc{static_cast<int>(std::count(text.begin(), text.begin() + knots, '\n')) + 1,
+                                     static_cast<int>(knots - text.rfind('\n', knots))};
+            for (const Diagnostic& e : r.errors) {
+                const bool atKnots = e.loc.line == knotsLoc.line && e.loc.column == knotsLoc.column;
+                EXPECT_TRUE(atKnots || (e.loc.line == 1 && e.loc.column == 16)) << formatDiagnostic(e);
+            }
             continue;
         }
         ++accepted;
