@@ -365,7 +365,7 @@ private:
     /// key=value options after the fields (docs/swp-format.md).
     void parseOptions(SwpObject& obj, const std::string& label) {
         std::map<std::string, SourceLoc> seen;
-        optionValueLocs_ = {};
+        optionValueLocs_.clear();
         const OptionSet takes = kindInfo(obj.kind).options;
         while (!capped_ && in_.skip(Comments::Allowed)) {
             if (in_.keywordHere()) break;
@@ -390,7 +390,7 @@ private:
                 error(loc, key + "= applies only to " + ownersOf(option->key) + "; " + label + " takes " +
                                listOptions(takes));
             } else {
-                optionValueLocs_[static_cast<std::size_t>(option->key)] = valueLoc;
+                optionValueLocs_[option->key] = valueLoc;
                 if (auto problem = option->apply(obj, label, value)) error(valueLoc, std::move(*problem));
             }
         }
@@ -399,7 +399,8 @@ private:
 
     /// Where the value of an option of the current object stands.
     [[nodiscard]] SourceLoc valueLoc(OptionKey key) const {
-        return optionValueLocs_[static_cast<std::size_t>(key)].value_or(SourceLoc{});
+        const auto it = optionValueLocs_.find(key);
+        return it != optionValueLocs_.end() ? it->second : SourceLoc{};
     }
 
     /// The knot vector and weights of a bspline/nurbs against its points,
@@ -561,7 +562,7 @@ private:
     std::map<std::string, std::size_t, std::less<>> names_;
     std::string pendingName_;  ///< name of the object being parsed
     /// Where the value of each option of the current object stands.
-    std::array<std::optional<SourceLoc>, 9> optionValueLocs_{};
+    std::map<OptionKey, SourceLoc> optionValueLocs_;
     std::vector<std::string> broken_;  ///< names of objects abandoned on an error
     bool capped_ = false;              ///< kMaxParseErrors reached
 };
