@@ -147,6 +147,13 @@ BezierChain chainOfObject(const SwpObject& o) {
         case KindFamily::CatmullRom:
         case KindFamily::Interpolating:
             return chainOf(cubicOfObject(o));
+        case KindFamily::Conic: {
+            // One quadratic rational Bézier piece on [0, 1], weights 1, w, 1.
+            BezierChain chain;
+            chain.pieces.push_back({o.points, o.weights.empty() ? std::vector<double>{1.0, 1.0, 1.0} : o.weights});
+            chain.breaks = {0.0, 1.0};
+            return chain;
+        }
         case KindFamily::Revolution:
         case KindFamily::Cylinder:
             break;

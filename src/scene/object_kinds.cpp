@@ -16,28 +16,29 @@ using F = KindFamily;
 using R = PointRule;
 
 // clang-format off
-constexpr std::array<ObjectKindInfo, 19> kObjectKinds = {{
-    // kind                  keyword     family            dim course degree options                                        points             stem        description
-    {ObjectKind::Bez2,     "bez2",     F::CourseBezier,  2, true,  false, kCurveOptions,                                   R::CubicBezier,    "bez2",     "piecewise cubic Bezier"},
-    {ObjectKind::Bez3,     "bez3",     F::CourseBezier,  3, true,  false, kCurveOptions,                                   R::CubicBezier,    "bez3",     "piecewise cubic Bezier"},
-    {ObjectKind::Bsp2,     "bsp2",     F::CourseBSpline, 2, true,  false, kCurveOptions,                                   R::CubicBSpline,   "bsp2",     "uniform cubic B-spline"},
-    {ObjectKind::Bsp3,     "bsp3",     F::CourseBSpline, 3, true,  false, kCurveOptions,                                   R::CubicBSpline,   "bsp3",     "uniform cubic B-spline"},
-    {ObjectKind::Circ,     "circ",     F::Circle,        2, true,  false, kSweepOptions | optionBit(OptionKey::Center) | optionBit(OptionKey::Tolerance),
+constexpr std::array<ObjectKindInfo, 20> kObjectKinds = {{
+    // kind                  keyword     family            dim course degree fixed options                                        points             stem        description
+    {ObjectKind::Bez2,     "bez2",     F::CourseBezier,  2, true,  false, 0, kCurveOptions,                                   R::CubicBezier,    "bez2",     "piecewise cubic Bezier"},
+    {ObjectKind::Bez3,     "bez3",     F::CourseBezier,  3, true,  false, 0, kCurveOptions,                                   R::CubicBezier,    "bez3",     "piecewise cubic Bezier"},
+    {ObjectKind::Bsp2,     "bsp2",     F::CourseBSpline, 2, true,  false, 0, kCurveOptions,                                   R::CubicBSpline,   "bsp2",     "uniform cubic B-spline"},
+    {ObjectKind::Bsp3,     "bsp3",     F::CourseBSpline, 3, true,  false, 0, kCurveOptions,                                   R::CubicBSpline,   "bsp3",     "uniform cubic B-spline"},
+    {ObjectKind::Circ,     "circ",     F::Circle,        2, true,  false, 0, kSweepOptions | optionBit(OptionKey::Center) | optionBit(OptionKey::Tolerance),
                                                                                                                            R::None,           "circ",     "circle (exact: rational quadratic quarter arcs)"},
-    {ObjectKind::Srev,     "srev",     F::Revolution,    0, true,  false, optionBit(OptionKey::Axis),                      R::None,           "srev",     "surface"},
-    {ObjectKind::Gcyl,     "gcyl",     F::Cylinder,      0, true,  false, kSweepOptions,                                   R::None,           "gcyl",     "surface"},
-    {ObjectKind::Bezier2,  "bezier2",  F::Bezier,        2, false, true,  kCurveOptions,                                   R::BezierOfDegree, "bezier",   "piecewise Bezier"},
-    {ObjectKind::Bezier3,  "bezier3",  F::Bezier,        3, false, true,  kCurveOptions,                                   R::BezierOfDegree, "bezier",   "piecewise Bezier"},
-    {ObjectKind::BSpline2, "bspline2", F::BSpline,       2, false, true,  kKnotOptions,                                    R::BSplineOfDegree, "bspline", "B-spline"},
-    {ObjectKind::BSpline3, "bspline3", F::BSpline,       3, false, true,  kKnotOptions,                                    R::BSplineOfDegree, "bspline", "B-spline"},
-    {ObjectKind::Nurbs2,   "nurbs2",   F::Nurbs,         2, false, true,  kKnotOptions | optionBit(OptionKey::Weights),    R::BSplineOfDegree, "nurbs",   "NURBS"},
-    {ObjectKind::Nurbs3,   "nurbs3",   F::Nurbs,         3, false, true,  kKnotOptions | optionBit(OptionKey::Weights),    R::BSplineOfDegree, "nurbs",   "NURBS"},
-    {ObjectKind::Hermite2, "hermite2", F::Hermite,       2, false, false, kCurveOptions,                                   R::HermitePairs,   "hermite",  "cubic Hermite spline"},
-    {ObjectKind::Hermite3, "hermite3", F::Hermite,       3, false, false, kCurveOptions,                                   R::HermitePairs,   "hermite",  "cubic Hermite spline"},
-    {ObjectKind::Catmull2, "catmull2", F::CatmullRom,    2, false, false, kThroughOptions | optionBit(OptionKey::Param),   R::ThroughDistinctPoints, "catmull",  "Catmull-Rom spline"},
-    {ObjectKind::Catmull3, "catmull3", F::CatmullRom,    3, false, false, kThroughOptions | optionBit(OptionKey::Param),   R::ThroughDistinctPoints, "catmull",  "Catmull-Rom spline"},
-    {ObjectKind::Interp2,  "interp2",  F::Interpolating, 2, false, false, kThroughOptions,                                 R::ThroughPoints,  "interp",   "cubic spline through the points"},
-    {ObjectKind::Interp3,  "interp3",  F::Interpolating, 3, false, false, kThroughOptions,                                 R::ThroughPoints,  "interp",   "cubic spline through the points"},
+    {ObjectKind::Srev,     "srev",     F::Revolution,    0, true,  false, 0, optionBit(OptionKey::Axis),                      R::None,           "srev",     "surface"},
+    {ObjectKind::Gcyl,     "gcyl",     F::Cylinder,      0, true,  false, 0, kSweepOptions,                                   R::None,           "gcyl",     "surface"},
+    {ObjectKind::Bezier2,  "bezier2",  F::Bezier,        2, false, true, 0,  kCurveOptions,                                   R::BezierOfDegree, "bezier",   "piecewise Bezier"},
+    {ObjectKind::Bezier3,  "bezier3",  F::Bezier,        3, false, true, 0,  kCurveOptions,                                   R::BezierOfDegree, "bezier",   "piecewise Bezier"},
+    {ObjectKind::BSpline2, "bspline2", F::BSpline,       2, false, true, 0,  kKnotOptions,                                    R::BSplineOfDegree, "bspline", "B-spline"},
+    {ObjectKind::BSpline3, "bspline3", F::BSpline,       3, false, true, 0,  kKnotOptions,                                    R::BSplineOfDegree, "bspline", "B-spline"},
+    {ObjectKind::Nurbs2,   "nurbs2",   F::Nurbs,         2, false, true, 0,  kKnotOptions | optionBit(OptionKey::Weights),    R::BSplineOfDegree, "nurbs",   "NURBS"},
+    {ObjectKind::Nurbs3,   "nurbs3",   F::Nurbs,         3, false, true, 0,  kKnotOptions | optionBit(OptionKey::Weights),    R::BSplineOfDegree, "nurbs",   "NURBS"},
+    {ObjectKind::Hermite2, "hermite2", F::Hermite,       2, false, false, 0, kCurveOptions,                                   R::HermitePairs,   "hermite",  "cubic Hermite spline"},
+    {ObjectKind::Hermite3, "hermite3", F::Hermite,       3, false, false, 0, kCurveOptions,                                   R::HermitePairs,   "hermite",  "cubic Hermite spline"},
+    {ObjectKind::Catmull2, "catmull2", F::CatmullRom,    2, false, false, 0, kThroughOptions | optionBit(OptionKey::Param),   R::ThroughDistinctPoints, "catmull",  "Catmull-Rom spline"},
+    {ObjectKind::Catmull3, "catmull3", F::CatmullRom,    3, false, false, 0, kThroughOptions | optionBit(OptionKey::Param),   R::ThroughDistinctPoints, "catmull",  "Catmull-Rom spline"},
+    {ObjectKind::Interp2,  "interp2",  F::Interpolating, 2, false, false, 0, kThroughOptions,                                 R::ThroughPoints,  "interp",   "cubic spline through the points"},
+    {ObjectKind::Interp3,  "interp3",  F::Interpolating, 3, false, false, 0, kThroughOptions,                                 R::ThroughPoints,  "interp",   "cubic spline through the points"},
+    {ObjectKind::Conic2,   "conic2",   F::Conic,         2, false, false, 3, kCurveOptions | optionBit(OptionKey::W),      R::None,           "conic2",   "conic arc (rational quadratic Bezier)"},
 }};
 // clang-format on
 
@@ -88,6 +89,10 @@ std::string describeKind(const SwpObject& o) {
             return (o.closed ? "closed " : "") + what + ", " + std::string(nameOf(o.param)) + " parameter";
         case KindFamily::Interpolating:
             return (o.closed ? "periodic " : "natural ") + what;
+        case KindFamily::Conic: {
+            const double w = o.weights.empty() ? 1.0 : o.weights[1];
+            return what + ": " + (w == 1.0 ? "a parabola" : w < 1.0 ? "an ellipse" : "a hyperbola");
+        }
         default:
             return what;
     }

@@ -66,7 +66,7 @@ std::string formatSwp(const SwpModel& model) {
             default:  // STEPS [DEGREE] COUNT and the points
                 out += ' ' + std::to_string(o.steps);
                 if (row.hasDegree) out += ' ' + std::to_string(o.degree);
-                out += ' ' + std::to_string(o.points.size());
+                if (row.fixedPoints == 0) out += ' ' + std::to_string(o.points.size());
                 appendPoints(out, o.points, row.dimension);
                 break;
         }
@@ -96,9 +96,13 @@ std::string formatSwp(const SwpModel& model) {
             out += " knots=";
             out += nameOf(o.knotMode);
         }
-        if (!o.weights.empty()) {
+        if (!o.weights.empty() && contains(row.options, OptionKey::Weights)) {
             out += " weights=";
             appendList(out, o.weights);
+        }
+        if (!o.weights.empty() && contains(row.options, OptionKey::W)) {
+            out += " w=";
+            appendNumber(out, o.weights[1]);
         }
         if (contains(row.options, OptionKey::Param) && o.param != CatmullRomParam::Centripetal) {
             out += " param=";

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "swept/curve/nurbs.h"
 #include "swp_messages.h"
 
 namespace swept::swp {
@@ -149,7 +150,20 @@ std::optional<std::string> applyClosed(SwpObject& o, const std::string& label, c
     return "closed= of " + label + " must be yes or no, found " + quoted(value);
 }
 
-constexpr std::array<OptionInfo, 9> kOptions = {{
+/// w= of a conic: the weight of the middle point, the others being 1;
+/// judged by the NURBS rule (checkWeights).
+std::optional<std::string> applyW(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string problem;
+    const auto v = parseList(value, problem);
+    const std::vector<double> weights = {1.0, v && v->size() == 1 ? (*v)[0] : 0.0, 1.0};
+    if (!v || v->size() != 1 || checkWeights(weights, 3).error != NurbsError::None)
+        return "w= of " + label + " must be one positive number (the weight of the middle point), found " +
+               quoted(value);
+    o.weights = weights;
+    return std::nullopt;
+}
+
+constexpr std::array<OptionInfo, 10> kOptions = {{
     {OptionKey::Frames, "frames", applyFrames},
     {OptionKey::Up, "up", applyUp},
     {OptionKey::Axis, "axis", applyAxis},
@@ -159,6 +173,7 @@ constexpr std::array<OptionInfo, 9> kOptions = {{
     {OptionKey::Weights, "weights", applyWeights},
     {OptionKey::Param, "param", applyParam},
     {OptionKey::Closed, "closed", applyClosed},
+    {OptionKey::W, "w", applyW},
 }};
 
 constexpr bool rowsInOrder() {

@@ -293,7 +293,9 @@ private:
                     obj.degree = expectWhole("the DEGREE of " + label, 1, static_cast<std::uint32_t>(kMaxBSplineDegree),
                                              degreeLoc, nameHint);
                 const std::uint32_t total =
-                    expectWhole("the number of control points of " + label, 0, 0xffffffffu, countLoc, nameHint);
+                    row->fixedPoints > 0
+                        ? static_cast<std::uint32_t>(row->fixedPoints)
+                        : expectWhole("the number of control points of " + label, 0, 0xffffffffu, countLoc, nameHint);
                 expectPoints(obj, label, total, row->dimension);
                 checkPointCount(obj, label, total, countLoc);
                 break;

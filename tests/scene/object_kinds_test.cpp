@@ -80,6 +80,7 @@ TEST(ObjectKinds, DescribeKindSaysWhatACurveIs) {
          "closed Catmull-Rom spline, uniform parameter"},
         {"interp2 a 4 2 [0 0] [1 0]", "natural cubic spline through the points"},
         {"interp3 a 4 3 [0 0 0] [1 0 0] [0 1 0] closed=yes", "periodic cubic spline through the points"},
+        {"conic2 a 4 [1 0] [1 1] [0 1] w=0.5", "conic arc (rational quadratic Bezier): an ellipse"},
     };
     std::set<ObjectKind> seen;
     for (const auto& c : cases) {

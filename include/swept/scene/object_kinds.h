@@ -27,12 +27,13 @@ enum class KindFamily {
     Hermite,        ///< cubic Hermite spline: points with their tangents
     CatmullRom,     ///< Catmull-Rom spline through the points
     Interpolating,  ///< natural (or periodic) cubic spline through the points
+    Conic,          ///< quadratic rational Bézier: a conic arc
     Revolution,     ///< srev
     Cylinder,       ///< gcyl
 };
 
 /// The key=value options of the format, in the order messages list them.
-enum class OptionKey { Frames, Up, Axis, Center, Tolerance, Knots, Weights, Param, Closed };
+enum class OptionKey { Frames, Up, Axis, Center, Tolerance, Knots, Weights, Param, Closed, W };
 
 /// A set of options, one bit per OptionKey.
 using OptionSet = std::uint32_t;
@@ -59,6 +60,7 @@ struct ObjectKindInfo {
     int dimension;      ///< 2 (points [x y], a possible profile) or 3; 0 for surfaces
     bool course;        ///< one of the course's seven (reference README §6.1)
     bool hasDegree;     ///< a DEGREE field follows STEPS
+    int fixedPoints;    ///< how many control points a kind always has (no COUNT field); 0: COUNT says
     OptionSet options;  ///< the options it accepts
     PointRule pointRule;
     std::string_view stem;         ///< how messages name the pair of kinds: "bspline" for bspline2/bspline3

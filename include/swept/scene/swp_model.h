@@ -56,6 +56,7 @@ enum class ObjectKind {
     Catmull3,
     Interp2,  ///< natural cubic spline through the points (C2)
     Interp3,
+    Conic2,  ///< quadratic rational Bézier: three points and the middle one's weight
 };
 
 /// Where the knots of a bspline/nurbs come from (option knots=).
@@ -135,7 +136,7 @@ struct SwpObject {
     std::optional<double> tolerance;                       ///< curves: adaptive sampling within this distance
     KnotMode knotMode = KnotMode::Clamped;                 ///< bspline, nurbs
     std::vector<double> knots;                             ///< bspline, nurbs with knots=LIST
-    std::vector<double> weights;                           ///< nurbs; empty = all 1
+    std::vector<double> weights;                           ///< nurbs, conic2 (1, w, 1); empty = all 1
     CatmullRomParam param = CatmullRomParam::Centripetal;  ///< catmull
     bool closed = false;                                   ///< catmull, interp
 
