@@ -8,6 +8,7 @@
 
 #include "model_input.h"
 #include "swept/io/svg.h"
+#include "swept/scene/object_kinds.h"
 
 namespace swept::cli {
 
@@ -47,9 +48,9 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
         SvgCurve c;
         c.name = o.anonymous() ? "curve-" + std::to_string(i + 1) : o.name;
         c.chain = chainOfObject(o);
-        if (o.kind == ObjectKind::Hermite2) {
+        if (familyOf(o.kind) == KindFamily::Hermite) {
             for (std::size_t k = 0; k < o.points.size(); k += 2) c.controlPolygon.push_back(o.points[k]);
-        } else if (o.kind != ObjectKind::Circ) {
+        } else if (familyOf(o.kind) != KindFamily::Circle) {
             c.controlPolygon = o.points;
         }
         if (args.samples)

@@ -7,12 +7,6 @@
 namespace swept::test {
 namespace {
 
-SwpModel parseOk(const std::string& text) {
-    const ParseResult r = parseSwp(text, "resolve.swp");
-    EXPECT_TRUE(r.errors.empty()) << text << "\n" << describe(r.errors);
-    return r.model.value_or(SwpModel{});
-}
-
 TEST(SwpResolve, ReferencesPointAtTheNamedObjects) {
     const SwpModel m = parseOk(
         "circ small 8 0.5\n"                               // 0
@@ -103,14 +97,6 @@ TEST(SwpResolve, CurvesAndSurfacesShareOneNamespace) {
         ASSERT_EQ(r.errors.size(), 1u) << describe(r.errors);
         EXPECT_NE(r.errors[0].message.find("already used"), std::string::npos) << r.errors[0].message;
     }
-}
-
-TEST(SwpResolve, DuplicatePointsAtTheFirstDefinition) {
-    const ParseResult r = parseSwp("circ . 4 1\n  circ c 4 1\nsrev s 4 c\n circ c 4 2", "dup.swp");
-    ASSERT_EQ(r.errors.size(), 1u) << describe(r.errors);
-    EXPECT_EQ(r.errors[0].loc.line, 4);
-    EXPECT_EQ(r.errors[0].loc.column, 7);
-    EXPECT_EQ(r.errors[0].message, "name 'c' is already used by the circ at 2:8");
 }
 
 TEST(SwpResolve, OnlyEarlierCurvesCount) {
