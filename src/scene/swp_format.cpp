@@ -95,7 +95,7 @@ std::string formatSwp(const SwpModel& model) {
         }
         if (!o.weights.empty() && contains(row.options, OptionKey::W)) {
             out += " w=";
-            appendNumber(out, o.weights[1]);
+            appendShortest(out, o.weights[1]);
         }
         if (contains(row.options, OptionKey::Param) && o.param != CatmullRomParam::Centripetal) {
             out += " param=";
