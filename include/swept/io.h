@@ -6,10 +6,13 @@
 #include "swept/swept.h"
 
 #include "swept/scene/build.h"
+#include "swept/scene/object_kinds.h"
 #include "swept/scene/swp_format.h"
 #include "swept/scene/swp_model.h"
 #include "swept/scene/swp_parse.h"
 
 #include "swept/io/atomic_file.h"
+#include "swept/io/expected.h"
 #include "swept/io/obj.h"
+#include "swept/io/read_file.h"
 #include "swept/io/svg.h"

@@ -6,6 +6,13 @@
 // docs/library.md says which header answers which question.
 #pragma once
 
+#include "swept/math/binomial.h"
+#include "swept/math/box.h"
+#include "swept/math/convex_hull.h"
+#include "swept/math/interval.h"
+#include "swept/math/jet.h"
+#include "swept/math/number_text.h"
+#include "swept/math/roots.h"
 #include "swept/math/saturating.h"
 #include "swept/math/span.h"
 #include "swept/math/turn.h"
@@ -15,6 +22,7 @@
 #include "swept/curve/bezier.h"
 #include "swept/curve/bezier_chain.h"
 #include "swept/curve/bezier_curve.h"
+#include "swept/curve/bezier_piece.h"
 #include "swept/curve/bspline.h"
 #include "swept/curve/catmull_rom.h"
 #include "swept/curve/chain_analysis.h"
