@@ -167,14 +167,22 @@ struct CourseResult {
 
 namespace detail {
 
-/// `in >> float`, plus the value of the consumed characters as a double.
-inline bool courseReadFloat(std::istringstream& in, const std::string& text, double& value, CourseResult& r) {
+/// `in >> std::ws`, as `>>` skips blanks before a field: where the field
+/// starts, or nullopt (and the stream failed) at the end of the text.
+inline std::optional<std::size_t> courseSkipBlanks(std::istringstream& in) {
     in >> std::ws;
     if (!in || in.eof()) {
         in.setstate(std::ios::failbit);
-        return false;
+        return std::nullopt;
     }
-    const auto start = static_cast<std::size_t>(in.tellg());
+    return static_cast<std::size_t>(in.tellg());
+}
+
+/// `in >> float`, plus the value of the consumed characters as a double.
+inline bool courseReadFloat(std::istringstream& in, const std::string& text, double& value, CourseResult& r) {
+    const std::optional<std::size_t> field = courseSkipBlanks(in);
+    if (!field) return false;
+    const std::size_t start = *field;
     float f = 0.0f;
     in >> f;
     if (in.fail()) {
@@ -201,17 +209,13 @@ inline bool courseReadUnsigned(std::istringstream& in, unsigned& u, CourseResult
 
 /// `in >> c` for a char, plus where it was.
 inline bool courseReadDelimiter(std::istringstream& in, CourseResult& r) {
-    in >> std::ws;
-    if (!in || in.eof()) {
-        in.setstate(std::ios::failbit);
-        return false;
-    }
-    const auto at = static_cast<std::size_t>(in.tellg());
+    const std::optional<std::size_t> at = courseSkipBlanks(in);
+    if (!at) return false;
     char c = 0;
     in >> c;
     if (!in) return false;
     r.delimiters += c;
-    r.delimiterOffsets.push_back(at);
+    r.delimiterOffsets.push_back(*at);
     return true;
 }
 
