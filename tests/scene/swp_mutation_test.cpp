@@ -227,17 +227,8 @@ private:
     }
 
     void swapLines(std::string& t) {
-        std::vector<std::string> lines;
-        std::size_t start = 0;
-        for (;;) {
-            const std::size_t nl = t.find('\n', start);
-            if (nl == std::string::npos) {
-                lines.push_back(t.substr(start));
-                break;
-            }
-            lines.push_back(t.substr(start, nl - start + 1));
-            start = nl + 1;
-        }
+        const std::vector<std::string_view> views = splitLinesKeepingEnds(t);
+        std::vector<std::string> lines(views.begin(), views.end());
         if (lines.size() < 2) return;
         std::swap(lines[index(lines.size())], lines[index(lines.size())]);
         t.clear();

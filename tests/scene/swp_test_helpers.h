@@ -38,8 +38,9 @@ inline std::vector<std::string> swpFilesIn(const std::string& referenceDir, cons
 /// The file name without its folders, for messages.
 inline std::string baseName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
-/// Lines of a text as a parser counts them: split at '\n' only.
-inline std::vector<std::string_view> splitLines(std::string_view text) {
+/// Lines of a text as a parser counts them: split at '\n' only, each line
+/// but the last with its '\n', so that they join back into the text.
+inline std::vector<std::string_view> splitLinesKeepingEnds(std::string_view text) {
     std::vector<std::string_view> lines;
     std::size_t start = 0;
     for (;;) {
@@ -48,9 +49,17 @@ inline std::vector<std::string_view> splitLines(std::string_view text) {
             lines.push_back(text.substr(start));
             return lines;
         }
-        lines.push_back(text.substr(start, nl - start));
+        lines.push_back(text.substr(start, nl + 1 - start));
         start = nl + 1;
     }
+}
+
+/// Lines of a text as a parser counts them: split at '\n' only, without it.
+inline std::vector<std::string_view> splitLines(std::string_view text) {
+    std::vector<std::string_view> lines = splitLinesKeepingEnds(text);
+    for (std::string_view& line : lines)
+        if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+    return lines;
 }
 
 /// True if the two doubles are the same value, sign of zero included.
