@@ -24,10 +24,8 @@ void expectRoundTrip(const SwpModel& model, const std::string& label) {
 TEST(SwpFormat, RoundTripsEveryAcceptedReferenceFile) {
     SWEPT_REQUIRE_REFERENCE(dir);
     std::size_t files = 0;
-    for (const std::string& file : swpFilesIn(dir, {"swp", "swp-derived", "swp-student", "edge"})) {
-        const ParseResult r = parseSwp(readFile(file).value_or(""), baseName(file));
-        if (!r.model) continue;
-        expectRoundTrip(*r.model, file);
+    for (const AcceptedSample& sample : acceptedSamples(dir)) {
+        expectRoundTrip(sample.model, sample.file);
         ++files;
     }
     EXPECT_GE(files, 39u);
@@ -37,16 +35,14 @@ TEST(SwpFormat, CourseFilesFormatToCourseFiles) {
     // Without options the canonical text is plain course syntax: the course's
     // parser (transcribed in swp_test_helpers.h) reads the same objects.
     SWEPT_REQUIRE_REFERENCE(dir);
-    for (const std::string& file : swpFilesIn(dir, {"swp", "swp-derived", "swp-student", "edge"})) {
-        const ParseResult r = parseSwp(readFile(file).value_or(""), baseName(file));
-        if (!r.model) continue;
-        SCOPED_TRACE(file);
-        const std::string text = formatSwp(*r.model);
+    for (const AcceptedSample& sample : acceptedSamples(dir)) {
+        SCOPED_TRACE(sample.file);
+        const std::string text = formatSwp(sample.model);
         EXPECT_TRUE(parseSwp(text, "f.swp").extensions.empty());
         const CourseResult course = courseParse(text);
         ASSERT_EQ(course.outcome, CourseResult::Outcome::Accepted);
         std::string why;
-        EXPECT_TRUE(sameAsCourse(*r.model, course, &why)) << why;
+        EXPECT_TRUE(sameAsCourse(sample.model, course, &why)) << why;
     }
 }
 

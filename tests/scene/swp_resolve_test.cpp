@@ -114,18 +114,16 @@ TEST(SwpResolve, ReferenceSampleFilesResolveAsNamed) {
     // In every accepted sample, a reference's index names the same object.
     SWEPT_REQUIRE_REFERENCE(dir);
     std::size_t refs = 0;
-    for (const std::string& file : swpFilesIn(dir, {"swp", "swp-derived", "swp-student", "edge"})) {
-        const ParseResult r = parseSwp(readFile(file).value_or(""), baseName(file));
-        if (!r.model) continue;
-        SCOPED_TRACE(file);
-        const auto& objects = r.model->objects;
+    for (const AcceptedSample& sample : acceptedSamples(dir)) {
+        SCOPED_TRACE(sample.file);
+        const auto& objects = sample.model.objects;
         for (std::size_t i = 0; i < objects.size(); ++i) {
             const SwpObject& o = objects[i];
             if (o.kind != ObjectKind::Srev && o.kind != ObjectKind::Gcyl) continue;
             ASSERT_LT(o.profile.object, i);
             EXPECT_EQ(objects[o.profile.object].name, o.profile.name);
             EXPECT_TRUE(isPlanarCurve(objects[o.profile.object].kind));
-            EXPECT_EQ(r.model->find(o.profile.name), std::optional<std::size_t>(o.profile.object));
+            EXPECT_EQ(sample.model.find(o.profile.name), std::optional<std::size_t>(o.profile.object));
             ++refs;
             if (o.kind == ObjectKind::Gcyl) {
                 ASSERT_LT(o.sweep.object, i);

@@ -140,6 +140,23 @@ inline SwpModel parseOk(Warnings warnings, const std::string& text) {
 }
 inline SwpModel parseOk(const std::string& text) { return parseOk(Warnings::Allowed, text); }
 
+/// A sample of the reference directory and the model parseSwp reads from it.
+struct AcceptedSample {
+    std::string file;
+    SwpModel model;
+};
+
+/// The samples of the reference directory (swp/, swp-derived/, swp-student/,
+/// edge/) that parseSwp accepts, sorted by path.
+inline std::vector<AcceptedSample> acceptedSamples(const std::string& referenceDir) {
+    std::vector<AcceptedSample> samples;
+    for (const std::string& file : swpFilesIn(referenceDir, {"swp", "swp-derived", "swp-student", "edge"})) {
+        ParseResult r = parseSwp(readFile(file).value_or(""), baseName(file));
+        if (r.model) samples.push_back({file, std::move(*r.model)});
+    }
+    return samples;
+}
+
 // ---------------------------------------------------------------------------
 // The course's parser, as an oracle.
 //
