@@ -23,20 +23,17 @@ std::optional<std::size_t> editDistance(std::string_view a, std::string_view b) 
     return row[b.size()];
 }
 
+std::string printableByte(char c) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f) return std::string(1, c);
+    static const char* hex = "0123456789abcdef";
+    return {'\\', 'x', hex[u >> 4], hex[u & 15]};
+}
+
 std::string quoted(std::string_view text) {
     constexpr std::size_t kMax = 24;
     std::string s;
-    for (char c : text.substr(0, kMax)) {
-        const unsigned char u = static_cast<unsigned char>(c);
-        if (u < 0x20 || u >= 0x7f) {
-            static const char* hex = "0123456789abcdef";
-            s += "\\x";
-            s += hex[u >> 4];
-            s += hex[u & 15];
-        } else {
-            s += c;
-        }
-    }
+    for (char c : text.substr(0, kMax)) s += printableByte(c);
     if (text.size() > kMax) s += "...";
     return "'" + s + "'";
 }

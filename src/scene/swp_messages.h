@@ -22,13 +22,16 @@ namespace swept::swp {
 [[nodiscard]] std::optional<std::string_view> closestWord(std::string_view word,
                                                           const std::vector<std::string_view>& candidates);
 
-/// A piece of input shown in a message: 'abc', control and non-ASCII bytes
-/// escaped as \xNN, long words cut.
+/// A byte of input as a message shows it: printable ASCII as itself,
+/// control and non-ASCII bytes as \xNN.
+[[nodiscard]] std::string printableByte(char c);
+
+/// A piece of input shown in a message: 'abc', each byte a printableByte,
+/// long words cut.
 [[nodiscard]] std::string quoted(std::string_view text);
 
 /// "1 control point", "3 control points".
 [[nodiscard]] std::string count(std::size_t n, const std::string& noun);
-
 
 /// "line:column".
 [[nodiscard]] std::string at(SourceLoc loc);

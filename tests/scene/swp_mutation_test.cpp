@@ -3,6 +3,7 @@
 // text, and what the course's program reads, swept reads the same.
 #include <gtest/gtest.h>
 
+#include "../../src/scene/swp_messages.h"  // the parser's own way of showing input
 #include "swp_test_helpers.h"
 
 namespace swept::test {
@@ -275,21 +276,11 @@ std::string misplaced(const Diagnostic& d, const std::vector<std::string_view>& 
     return "";
 }
 
+/// A mutated text for a failure message: its bytes as the parser's messages
+/// show them, each '\n' also kept as a line break, cut after `max` bytes.
 std::string printable(const std::string& s, std::size_t max = 600) {
     std::string out;
-    for (const char c : s.substr(0, max)) {
-        const auto u = static_cast<unsigned char>(c);
-        if (c == '\n') {
-            out += "\\n\n";
-        } else if (u < 0x20 || u >= 0x7f) {
-            static const char* hex = "0123456789abcdef";
-            out += "\\x";
-            out += hex[u >> 4];
-            out += hex[u & 15];
-        } else {
-            out += c;
-        }
-    }
+    for (const char c : s.substr(0, max)) out += c == '\n' ? "\\n\n" : swp::printableByte(c);
     return s.size() > max ? out + "..." : out;
 }
 
