@@ -112,104 +112,36 @@ public:
     }
 
 private:
-    static inline const std::vector<std::string> kTokens = {"bez2",
-                                                            "bez3",
-                                                            "bsp2",
-                                                            "bsp3",
-                                                            "circ",
-                                                            "srev",
-                                                            "gcyl",
-                                                            "BEZ2",
-                                                            "Srev",
-                                                            "GCYL",
-                                                            "cmr2",
-                                                            "bez",
-                                                            ".",
-                                                            "a",
-                                                            "profile",
-                                                            "sweep",
-                                                            "[",
-                                                            "]",
-                                                            "[0",
-                                                            "0]",
-                                                            "[1 2 3]",
-                                                            "[1,0]",
-                                                            "[]",
-                                                            "1e999",
-                                                            "-1e999",
-                                                            "1e-999",
-                                                            "nan",
-                                                            "inf",
-                                                            "0x10",
-                                                            "99999999999999999999",
-                                                            "-0",
-                                                            "+.5",
-                                                            "1.",
-                                                            ".e1",
-                                                            "1e",
-                                                            "4294967296",
-                                                            "2147483648",
-                                                            "0",
-                                                            "-1",
-                                                            "1.5",
-                                                            "4",
-                                                            "7",
-                                                            "3",
-                                                            "axis=x",
-                                                            "axis=w",
-                                                            "frames=rmf",
-                                                            "frames=MIT",
-                                                            "frames=bad",
-                                                            "up=0,1,0",
-                                                            "up=0,0,0",
-                                                            "up=1,2",
-                                                            "center=1,2",
-                                                            "center=1",
-                                                            "foo=1",
-                                                            "=",
-                                                            "#",
-                                                            "# c",
-                                                            "\n#x\n",
-                                                            std::string(1, '\0'),
-                                                            "\xff\xfe",
-                                                            "\r\n"};
-    static inline const std::vector<std::string> kNumbers = {"1e999",
-                                                             "-1e999",
-                                                             "1e-999",
-                                                             "1e39",
-                                                             "-1e39",
-                                                             "1e-45",
-                                                             "nan",
-                                                             "inf",
-                                                             "-inf",
-                                                             "0x10",
-                                                             "99999999999999999999",
-                                                             "-0",
-                                                             "+.5",
-                                                             "1.",
-                                                             ".e1",
-                                                             "1e",
-                                                             "1e+",
-                                                             "--1",
-                                                             "4294967295",
-                                                             "4294967296",
-                                                             "2147483648",
-                                                             "2147483647",
-                                                             "0",
-                                                             "-1",
-                                                             "-5",
-                                                             "1.5",
-                                                             "2.",
-                                                             "1e3",
-                                                             "00012",
-                                                             "+3",
-                                                             "1e308",
-                                                             "1.7976931348623157e308",
-                                                             "4.9e-324",
-                                                             "0.1e-310",
-                                                             "1,5",
-                                                             "1.2.3",
-                                                             "1e5e5"};
+    // What "insert a token" and "replace a token" draw from.
+    static inline const std::vector<std::string> kTokens = {
+        // keywords, also in capitals, misspelt or cut
+        "bez2", "bez3", "bsp2", "bsp3", "circ", "srev", "gcyl", "BEZ2", "Srev", "GCYL", "cmr2", "bez",
+        // names, references and delimiters
+        ".", "a", "profile", "sweep", "[", "]", "[0", "0]", "[1 2 3]", "[1,0]", "[]",
+        // numbers: out of range, not finite, oddly spelt, at the integer limits, plain
+        "1e999", "-1e999", "1e-999", "nan", "inf", "0x10", "99999999999999999999", "-0", "+.5", "1.", ".e1", "1e",
+        "4294967296", "2147483648", "0", "-1", "1.5", "4", "7", "3",
+        // options, good and bad
+        "axis=x", "axis=w", "frames=rmf", "frames=MIT", "frames=bad", "up=0,1,0", "up=0,0,0", "up=1,2", "center=1,2",
+        "center=1", "foo=1", "=",
+        // comments, odd bytes and line ends
+        "#", "# c", "\n#x\n", std::string(1, '\0'), "\xff\xfe", "\r\n"};
+    // What "a number in a huge or odd form" puts in place of a number.
+    static inline const std::vector<std::string> kNumbers = {
+        // beyond a double or a float, both ways
+        "1e999", "-1e999", "1e-999", "1e39", "-1e39", "1e-45",
+        // not finite
+        "nan", "inf", "-inf",
+        // oddly spelt
+        "0x10", "99999999999999999999", "-0", "+.5", "1.", ".e1", "1e", "1e+", "--1",
+        // at the limits of unsigned and int
+        "4294967295", "4294967296", "2147483648", "2147483647",
+        // not a positive whole number, or one spelt oddly
+        "0", "-1", "-5", "1.5", "2.", "1e3", "00012", "+3",
+        // at the ends of the doubles
+        "1e308", "1.7976931348623157e308", "4.9e-324", "0.1e-310",
+        // not one number
+        "1,5", "1.2.3", "1e5e5"};
 
     std::size_t index(std::size_t n) { return static_cast<std::size_t>(rng_.integer(0, static_cast<int>(n) - 1)); }
     std::size_t upTo(std::size_t n) { return static_cast<std::size_t>(rng_.integer(0, static_cast<int>(n))); }
