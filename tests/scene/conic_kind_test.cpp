@@ -37,21 +37,12 @@ TEST(ConicKind, QuarterCircleLiesOnTheUnitCircle) {
     for (const CurveSample& c : dense) EXPECT_NEAR(glm::length(c.position), 1.0, 1e-14);
 }
 
-TEST(ConicKind, TheWeightChoosesTheConic) {
-    const struct {
-        const char* w;
-        const char* description;
-    } cases[] = {
-        {"", "conic arc (rational quadratic Bezier): a parabola"},
-        {" w=1", "conic arc (rational quadratic Bezier): a parabola"},
-        {" w=0.5", "conic arc (rational quadratic Bezier): an ellipse"},
-        {" w=2", "conic arc (rational quadratic Bezier): a hyperbola"},
-    };
-    for (const auto& c : cases) {
-        const std::string text = std::string("conic2 c 16 [-1 0] [0 2] [1 0]") + c.w;
+TEST(ConicKind, TheWeightPlacesTheApex) {
+    // Which conic each weight gives is in ObjectKinds.DescribeKindSaysWhatACurveIs.
+    for (const char* option : {"", " w=1", " w=0.5", " w=2"}) {
+        const std::string text = std::string("conic2 c 16 [-1 0] [0 2] [1 0]") + option;
         SCOPED_TRACE(text);
         const SwpObject o = parseOk(text).objects[0];
-        EXPECT_EQ(describeKind(o), c.description);
         // The apex: at t = 1/2, C = (P0 + 2w P1 + P2) / (2 + 2w), so y = 2w / (1 + w).
         const double w = o.weights.empty() ? 1.0 : o.weights[1];
         const std::vector<CurveSample> s = sampleObject(o);

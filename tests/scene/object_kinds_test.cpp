@@ -81,6 +81,11 @@ TEST(ObjectKinds, DescribeKindSaysWhatACurveIs) {
         {"interp2 a 4 2 [0 0] [1 0]", "natural cubic spline through the points"},
         {"interp3 a 4 3 [0 0 0] [1 0 0] [0 1 0] closed=yes", "periodic cubic spline through the points"},
         {"conic2 a 4 [1 0] [1 1] [0 1] w=0.5", "conic arc (rational quadratic Bezier): an ellipse"},
+        // The weight chooses the conic; without w= it is 1.
+        {"conic2 c 16 [-1 0] [0 2] [1 0]", "conic arc (rational quadratic Bezier): a parabola"},
+        {"conic2 c 16 [-1 0] [0 2] [1 0] w=1", "conic arc (rational quadratic Bezier): a parabola"},
+        {"conic2 c 16 [-1 0] [0 2] [1 0] w=0.5", "conic arc (rational quadratic Bezier): an ellipse"},
+        {"conic2 c 16 [-1 0] [0 2] [1 0] w=2", "conic arc (rational quadratic Bezier): a hyperbola"},
     };
     std::set<ObjectKind> seen;
     for (const auto& c : cases) {

@@ -293,13 +293,16 @@ TEST(SwpParseErrors, EachBrokenModelGivesItsFirstErrorAtItsPlace) {
     EXPECT_GE(count, 40u);
 }
 
+/// A model of the table above and the same model repaired where its error is.
+struct Repair {
+    const char* broken;
+    const char* fixed;
+};
+
 TEST(SwpParseErrors, EveryBrokenModelIsFineOnceRepaired) {
     // The table's models differ from good ones only where the error is:
     // a check that the table exercises what it says.
-    const struct {
-        const char* broken;
-        const char* fixed;
-    } pairs[] = {
+    const Repair repairs[] = {
         {"bez2 a 4 5\n[0 0] [1 0] [1 1] [0 1] [0 2]", "bez2 a 4 4\n[0 0] [1 0] [1 1] [0 1]"},
         {"bez2 a 4 4\n[1,0] [1 0] [1 1] [0 1]", "bez2 a 4 4\n[1 0] [1 0] [1 1] [0 1]"},
         {"srev s 4 c\ncirc c 4 1", "circ c 4 1\nsrev s 4 c"},
@@ -308,7 +311,7 @@ TEST(SwpParseErrors, EveryBrokenModelIsFineOnceRepaired) {
         {"circ c 4 1\nsrev s 4 c axis=w", "circ c 4 1\nsrev s 4 c axis=z"},
         {"bez2 a 4 4 [0 0] [1 0]\nsrev s 4 a", "bez2 a 4 4 [0 0] [1 0] [1 1] [0 1]\nsrev s 4 a"},
     };
-    for (const auto& p : pairs) {
+    for (const Repair& p : repairs) {
         SCOPED_TRACE(p.fixed);
         EXPECT_FALSE(parseSwp(p.broken, "b.swp").errors.empty());
         const ParseResult r = parseSwp(p.fixed, "f.swp");
