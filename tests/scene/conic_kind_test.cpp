@@ -55,14 +55,10 @@ TEST(ConicKind, ABadWeightIsALocatedError) {
     for (const char* w : {"0", "-1", "abc", "1,2", "1e999"}) {
         const std::string text = std::string("conic2 c 16 [0 0] [1 1] [2 0] w=") + w;
         SCOPED_TRACE(text);
-        const ParseResult r = parseSwp(text, "conic.swp");
-        EXPECT_FALSE(r.model.has_value());
-        ASSERT_EQ(r.errors.size(), 1u) << describe(r.errors);
-        EXPECT_EQ(r.errors[0].loc.line, 1);
-        EXPECT_EQ(r.errors[0].loc.column, 33);
-        EXPECT_EQ(r.errors[0].message, std::string("w= of conic2 'c' must be one positive number (the weight of the "
-                                                   "middle point), found '") +
-                                           w + "'");
+        const std::string found = std::string("found '") + w + "'";
+        expectOnlyError(
+            parseSwp(text, "conic.swp"),
+            {1, 33, "w= of conic2 'c' must be one positive number (the weight of the middle point), " + found});
     }
     const ParseResult wrong = parseSwp("circ c 4 1 w=1", "conic.swp");
     ASSERT_EQ(wrong.errors.size(), 1u) << describe(wrong.errors);

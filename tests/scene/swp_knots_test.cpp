@@ -128,9 +128,7 @@ TEST(SwpKnots, WeightsAreJudgedByTheLibrary) {
         if (*c.message == '\0') {
             EXPECT_TRUE(r.model.has_value()) << describe(r.errors);
         } else {
-            ASSERT_EQ(r.errors.size(), 1u) << describe(r.errors);
-            EXPECT_EQ(r.errors[0].loc.column, 42);
-            EXPECT_EQ(r.errors[0].message, c.message);
+            expectOnlyError(r, {1, 42, c.message});
         }
     }
 }

@@ -360,23 +360,30 @@ TEST(SwpParse, EdgeErrorFilesAreRejectedWhereTheCourseFails) {
     struct Case {
         const char* file;
         const char* courseMessage;
-        int line, column;
-        const char* message;
+        LocatedError error;
     };
     const Case cases[] = {
-        {"err-bez-not-3n1.swp", "evalBezier must be called with 3n+1 control points.", 1, 11,
-         "bez2 'a' has 5 control points; a piecewise cubic Bezier needs 3k+1 (4, 7, 10, ...): remove 1 or add 2"},
-        {"err-bsp-too-few.swp", "evalBspline must be called with 4 or more control points.", 1, 11,
-         "bsp2 'a' has 3 control points; a cubic B-spline needs at least 4"},
-        {"err-duplicate-name.swp", "error, [a] already exists", 6, 6, "name 'a' is already used by the bez2 at 1:6"},
-        {"err-missing-profile.swp", "failed: [nosuch] doesn't exist!", 1, 11,
-         "the profile of srev 's' refers to 'nosuch', which is not defined"},
-        {"err-srev-3d-profile.swp", "failed: [a] isn't 2d!", 6, 11,
-         "the profile of srev 's' must be a 2D curve (bez2, bsp2 or circ), but 'a' at 1:6 is a bez3 (all its z are 0: "
-         "write it as a bez2)"},
-        {"bad-comma-separated.swp", nullptr, 2, 3,
-         "expected y coordinate of control point 1 of 4 of bez2 'a', found ',0]' (numbers are separated by blanks, not "
-         "commas)"},
+        {"err-bez-not-3n1.swp",
+         "evalBezier must be called with 3n+1 control points.",
+         {1, 11,
+          "bez2 'a' has 5 control points; a piecewise cubic Bezier needs 3k+1 (4, 7, 10, ...): remove 1 or add 2"}},
+        {"err-bsp-too-few.swp",
+         "evalBspline must be called with 4 or more control points.",
+         {1, 11, "bsp2 'a' has 3 control points; a cubic B-spline needs at least 4"}},
+        {"err-duplicate-name.swp", "error, [a] already exists", {6, 6, "name 'a' is already used by the bez2 at 1:6"}},
+        {"err-missing-profile.swp",
+         "failed: [nosuch] doesn't exist!",
+         {1, 11, "the profile of srev 's' refers to 'nosuch', which is not defined"}},
+        {"err-srev-3d-profile.swp",
+         "failed: [a] isn't 2d!",
+         {6, 11,
+          "the profile of srev 's' must be a 2D curve (bez2, bsp2 or circ), but 'a' at 1:6 is a bez3 (all its z are 0: "
+          "write it as a bez2)"}},
+        {"bad-comma-separated.swp",
+         nullptr,
+         {2, 3,
+          "expected y coordinate of control point 1 of 4 of bez2 'a', found ',0]' (numbers are separated by blanks, "
+          "not commas)"}},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.file);
@@ -385,12 +392,7 @@ TEST(SwpParse, EdgeErrorFilesAreRejectedWhereTheCourseFails) {
             const std::string log = readFile(path.substr(0, path.size() - 4) + ".stderr.txt").value_or("");
             EXPECT_NE(log.find(c.courseMessage), std::string::npos) << "the reference's own message";
         }
-        const ParseResult r = parseFile(path);
-        EXPECT_FALSE(r.model.has_value());
-        ASSERT_EQ(r.errors.size(), 1u) << describe(r.errors);
-        EXPECT_EQ(r.errors[0].loc.line, c.line);
-        EXPECT_EQ(r.errors[0].loc.column, c.column);
-        EXPECT_EQ(r.errors[0].message, c.message);
+        expectOnlyError(parseFile(path), c.error);
     }
 }
 

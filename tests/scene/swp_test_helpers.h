@@ -124,6 +124,22 @@ inline std::string describe(const std::vector<Diagnostic>& list) {
     return s.empty() ? "(none)\n" : s;
 }
 
+/// An error expected at a place: its line and column (from 1) and its whole message.
+struct LocatedError {
+    int line;
+    int column;
+    std::string message;
+};
+
+/// The parse gave no model and exactly this one error.
+inline void expectOnlyError(const ParseResult& r, const LocatedError& expected) {
+    EXPECT_FALSE(r.model.has_value());
+    ASSERT_EQ(r.errors.size(), 1u) << describe(r.errors);
+    EXPECT_EQ(r.errors[0].loc.line, expected.line);
+    EXPECT_EQ(r.errors[0].loc.column, expected.column);
+    EXPECT_EQ(r.errors[0].message, expected.message);
+}
+
 /// Whether a model that must parse may draw warnings.
 enum class Warnings { Allowed, Forbidden };
 
