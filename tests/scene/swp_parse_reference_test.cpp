@@ -83,11 +83,38 @@ const SwpObject& object(const ParseResult& r, std::size_t i) {
     return r.model->objects[i];
 }
 
-void expectPoint(const SwpObject& o, std::size_t i, double x, double y, double z = 0.0) {
-    ASSERT_LT(i, o.points.size()) << o.name;
-    EXPECT_EQ(o.points[i].x, x) << o.name << " point " << i;
-    EXPECT_EQ(o.points[i].y, y) << o.name << " point " << i;
-    EXPECT_EQ(o.points[i].z, z) << o.name << " point " << i;
+/// Whether the parse gave a model of `count` objects; if not, the errors or the count.
+testing::AssertionResult hasObjects(const ParseResult& r, std::size_t count) {
+    if (!r.model) return testing::AssertionFailure() << "no model\n" << describe(r.errors);
+    if (r.model->objects.size() != count)
+        return testing::AssertionFailure() << r.model->objects.size() << " objects, not " << count;
+    return testing::AssertionSuccess();
+}
+
+/// Whether the object is a curve of this kind, with these STEPS and this many control points.
+testing::AssertionResult curveIs(const SwpObject& o, ObjectKind kind, std::uint32_t steps, std::size_t count) {
+    if (o.kind != kind) return testing::AssertionFailure() << o.name << " is a " << keywordOf(o.kind);
+    if (o.steps != steps) return testing::AssertionFailure() << o.name << " has STEPS " << o.steps;
+    if (o.points.size() != count)
+        return testing::AssertionFailure() << o.name << " has " << o.points.size() << " control points";
+    return testing::AssertionSuccess();
+}
+
+/// A control point expected at an index; z is 0 for the 2D kinds.
+struct PointAt {
+    std::size_t i;
+    double x, y, z = 0.0;
+};
+
+/// The object's control points at these indices are exactly these.
+void expectPoints(const SwpObject& o, std::initializer_list<PointAt> points) {
+    for (const PointAt& p : points) {
+        EXPECT_LT(p.i, o.points.size()) << o.name;
+        if (p.i >= o.points.size()) continue;
+        EXPECT_EQ(o.points[p.i].x, p.x) << o.name << " point " << p.i;
+        EXPECT_EQ(o.points[p.i].y, p.y) << o.name << " point " << p.i;
+        EXPECT_EQ(o.points[p.i].z, p.z) << o.name << " point " << p.i;
+    }
 }
 
 TEST(SwpParse, AcceptsEveryCourseSample) {
@@ -172,8 +199,7 @@ TEST(SwpParse, MatchesTheCourseLogs) {
 TEST(SwpParse, CoreSampleInDetail) {
     SWEPT_REQUIRE_REFERENCE(dir);
     const ParseResult r = parseFile(dir + "/swp/core.swp");
-    ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
-    ASSERT_EQ(r.model->objects.size(), 4u);
+    ASSERT_TRUE(hasObjects(r, 4));
     const ObjectKind kinds[] = {ObjectKind::Bez2, ObjectKind::Bsp2, ObjectKind::Bez3, ObjectKind::Bsp3};
     for (std::size_t i = 0; i < 4; ++i) {
         const SwpObject& o = object(r, i);
@@ -185,16 +211,10 @@ TEST(SwpParse, CoreSampleInDetail) {
         EXPECT_FALSE(o.frames.has_value());
         EXPECT_FALSE(o.up.has_value());
     }
-    expectPoint(object(r, 0), 0, 3, 0);
-    expectPoint(object(r, 0), 2, 1, 1);  // "[1 1]        " with trailing blanks
-    expectPoint(object(r, 0), 3, 1, 0);
-    expectPoint(object(r, 1), 0, -1, 0);
-    expectPoint(object(r, 1), 3, -3, 0);
-    expectPoint(object(r, 2), 0, -1, -2, 0);
-    expectPoint(object(r, 2), 1, 0, -1, 1);
-    expectPoint(object(r, 2), 3, 1, -2, 0);
-    expectPoint(object(r, 3), 0, -2, 0, 1);
-    expectPoint(object(r, 3), 3, 2, 0, -1);
+    expectPoints(object(r, 0), {{0, 3, 0}, {2, 1, 1}, {3, 1, 0}});  // point 2 is "[1 1]        " with trailing blanks
+    expectPoints(object(r, 1), {{0, -1, 0}, {3, -3, 0}});
+    expectPoints(object(r, 2), {{0, -1, -2, 0}, {1, 0, -1, 1}, {3, 1, -2, 0}});
+    expectPoints(object(r, 3), {{0, -2, 0, 1}, {3, 2, 0, -1}});
     // Locations: the keyword and the name of each object.
     EXPECT_EQ(object(r, 0).loc.line, 1);
     EXPECT_EQ(object(r, 0).loc.column, 1);
@@ -208,17 +228,11 @@ TEST(SwpParse, CoreSampleInDetail) {
 TEST(SwpParse, NormSampleWithFourPointsOnOneLine) {
     SWEPT_REQUIRE_REFERENCE(dir);
     const ParseResult r = parseFile(dir + "/swp/norm.swp");
-    ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
-    ASSERT_EQ(r.model->objects.size(), 2u);
+    ASSERT_TRUE(hasObjects(r, 2));
     const SwpObject& profile = object(r, 0);
-    EXPECT_EQ(profile.kind, ObjectKind::Bez2);
+    ASSERT_TRUE(curveIs(profile, ObjectKind::Bez2, 50, 4));
     EXPECT_EQ(profile.name, "profile");
-    EXPECT_EQ(profile.steps, 50u);
-    ASSERT_EQ(profile.points.size(), 4u);
-    expectPoint(profile, 0, -2, 2);
-    expectPoint(profile, 1, -4, 0);
-    expectPoint(profile, 2, 0, 0);
-    expectPoint(profile, 3, -2, -2);
+    expectPoints(profile, {{0, -2, 2}, {1, -4, 0}, {2, 0, 0}, {3, -2, -2}});
     const SwpObject& srev = object(r, 1);
     EXPECT_EQ(srev.kind, ObjectKind::Srev);
     EXPECT_TRUE(srev.anonymous());
@@ -237,15 +251,11 @@ TEST(SwpParse, FlorusSampleWithCrlfAndNoFinalNewline) {
     ASSERT_NE(text.find("\r\n"), std::string::npos);
     ASSERT_NE(text.back(), '\n');
     const ParseResult r = parseSwp(text, "florus.swp");
-    ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
-    ASSERT_EQ(r.model->objects.size(), 3u);
+    ASSERT_TRUE(hasObjects(r, 3));
     const SwpObject& profile = object(r, 0);
-    EXPECT_EQ(profile.kind, ObjectKind::Bsp2);
+    ASSERT_TRUE(curveIs(profile, ObjectKind::Bsp2, 5, 28));
     EXPECT_EQ(profile.name, "profile");  // not "profile\r"
-    EXPECT_EQ(profile.steps, 5u);
-    ASSERT_EQ(profile.points.size(), 28u);
-    expectPoint(profile, 0, -0.173910, 0.213798);
-    expectPoint(profile, 27, -0.796679, -0.056800);
+    expectPoints(profile, {{0, -0.173910, 0.213798}, {27, -0.796679, -0.056800}});
     const SwpObject& sweep = object(r, 1);
     EXPECT_EQ(sweep.kind, ObjectKind::Circ);
     EXPECT_EQ(sweep.name, "sweep");
@@ -275,13 +285,8 @@ TEST(SwpParse, OddDelimitersAreReadLikeTheCourse) {
     EXPECT_TRUE(r.extensions.empty()) << describe(r.extensions);
     ASSERT_EQ(r.model->objects.size(), 2u);
     const SwpObject& a = object(r, 0);
-    EXPECT_EQ(a.kind, ObjectKind::Bez2);
-    EXPECT_EQ(a.steps, 4u);
-    ASSERT_EQ(a.points.size(), 4u);
-    expectPoint(a, 0, 1, 0);
-    expectPoint(a, 1, 2, 1);
-    expectPoint(a, 2, 2, 2);
-    expectPoint(a, 3, 1, 3);
+    ASSERT_TRUE(curveIs(a, ObjectKind::Bez2, 4, 4));
+    expectPoints(a, {{0, 1, 0}, {1, 2, 1}, {2, 2, 2}, {3, 1, 3}});
     const SwpObject& s = object(r, 1);
     EXPECT_EQ(s.kind, ObjectKind::Srev);
     EXPECT_EQ(s.name, "s");
@@ -295,25 +300,6 @@ TEST(SwpParse, MysteryMissingBracketIsSurvivedWithAWarning) {
     // next opener, so the next point reads ".000000 1.0000" = (0, 1).
     SWEPT_REQUIRE_REFERENCE(dir);
     const ParseResult r = parseFile(dir + "/swp-student/mystery.swp");
-    ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
-    ASSERT_EQ(r.model->objects.size(), 3u);
-    const SwpObject& profile = object(r, 0);
-    EXPECT_EQ(profile.kind, ObjectKind::Bsp2);
-    EXPECT_EQ(profile.steps, 8u);
-    ASSERT_EQ(profile.points.size(), 19u);
-    expectPoint(profile, 0, 0.0, -1.0);
-    expectPoint(profile, 7, 0.19134, 0.46194);
-    expectPoint(profile, 8, 0.0, 1.0);
-    expectPoint(profile, 9, -0.19134, 0.46194);
-    expectPoint(profile, 18, 0.707107, -0.707107);
-    const SwpObject& sweep = object(r, 1);
-    EXPECT_EQ(sweep.kind, ObjectKind::Bsp3);
-    ASSERT_EQ(sweep.points.size(), 14u);
-    expectPoint(sweep, 0, 0.0, 2.5, 0.0);
-    expectPoint(sweep, 3, 0.0, 0.0, -2.5);
-    expectPoint(sweep, 13, 2.5, 0.0, 0.0);
-    EXPECT_EQ(object(r, 2).kind, ObjectKind::Gcyl);
-
     ASSERT_EQ(r.warnings.size(), 1u) << describe(r.warnings);
     const Diagnostic& w = r.warnings[0];
     EXPECT_EQ(w.severity, Diagnostic::Severity::Warning);
@@ -323,6 +309,18 @@ TEST(SwpParse, MysteryMissingBracketIsSurvivedWithAWarning) {
     EXPECT_NE(w.message.find("control point 8 of 19"), std::string::npos) << w.message;
     EXPECT_NE(w.message.find("opened at 10:1"), std::string::npos) << w.message;
     EXPECT_NE(w.message.find("no closing delimiter"), std::string::npos) << w.message;
+    // What it reads:
+    ASSERT_TRUE(hasObjects(r, 3));
+    const SwpObject& profile = object(r, 0);
+    ASSERT_TRUE(curveIs(profile, ObjectKind::Bsp2, 8, 19));
+    expectPoints(
+        profile,
+        {{0, 0.0, -1.0}, {7, 0.19134, 0.46194}, {8, 0.0, 1.0}, {9, -0.19134, 0.46194}, {18, 0.707107, -0.707107}});
+    const SwpObject& sweep = object(r, 1);
+    EXPECT_EQ(sweep.kind, ObjectKind::Bsp3);
+    ASSERT_EQ(sweep.points.size(), 14u);
+    expectPoints(sweep, {{0, 0.0, 2.5, 0.0}, {3, 0.0, 0.0, -2.5}, {13, 2.5, 0.0, 0.0}});
+    EXPECT_EQ(object(r, 2).kind, ObjectKind::Gcyl);
 }
 
 TEST(SwpParse, RejectsPawn2WithALocatedError) {
