@@ -38,8 +38,9 @@ inline std::vector<std::string> swpFilesIn(const std::string& referenceDir, cons
 /// The file name without its folders, for messages.
 inline std::string baseName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
-/// Lines of a text as a parser counts them: split at '\n' only.
-inline std::vector<std::string_view> splitLines(std::string_view text) {
+/// Lines of a text as a parser counts them: split at '\n' only, each line
+/// but the last with its '\n', so that they join back into the text.
+inline std::vector<std::string_view> splitLinesKeepingEnds(std::string_view text) {
     std::vector<std::string_view> lines;
     std::size_t start = 0;
     for (;;) {
@@ -48,9 +49,17 @@ inline std::vector<std::string_view> splitLines(std::string_view text) {
             lines.push_back(text.substr(start));
             return lines;
         }
-        lines.push_back(text.substr(start, nl - start));
+        lines.push_back(text.substr(start, nl + 1 - start));
         start = nl + 1;
     }
+}
+
+/// Lines of a text as a parser counts them: split at '\n' only, without it.
+inline std::vector<std::string_view> splitLines(std::string_view text) {
+    std::vector<std::string_view> lines = splitLinesKeepingEnds(text);
+    for (std::string_view& line : lines)
+        if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+    return lines;
 }
 
 /// True if the two doubles are the same value, sign of zero included.
@@ -115,6 +124,22 @@ inline std::string describe(const std::vector<Diagnostic>& list) {
     return s.empty() ? "(none)\n" : s;
 }
 
+/// An error expected at a place: its line and column (from 1) and its whole message.
+struct LocatedError {
+    int line;
+    int column;
+    std::string message;
+};
+
+/// The parse gave no model and exactly this one error.
+inline void expectOnlyError(const ParseResult& r, const LocatedError& expected) {
+    EXPECT_FALSE(r.model.has_value());
+    ASSERT_EQ(r.errors.size(), 1u) << describe(r.errors);
+    EXPECT_EQ(r.errors[0].loc.line, expected.line);
+    EXPECT_EQ(r.errors[0].loc.column, expected.column);
+    EXPECT_EQ(r.errors[0].message, expected.message);
+}
+
 /// Whether a model that must parse may draw warnings.
 enum class Warnings { Allowed, Forbidden };
 
@@ -130,6 +155,23 @@ inline SwpModel parseOk(Warnings warnings, const std::string& text) {
     return r.model.value_or(SwpModel{});
 }
 inline SwpModel parseOk(const std::string& text) { return parseOk(Warnings::Allowed, text); }
+
+/// A sample of the reference directory and the model parseSwp reads from it.
+struct AcceptedSample {
+    std::string file;
+    SwpModel model;
+};
+
+/// The samples of the reference directory (swp/, swp-derived/, swp-student/,
+/// edge/) that parseSwp accepts, sorted by path.
+inline std::vector<AcceptedSample> acceptedSamples(const std::string& referenceDir) {
+    std::vector<AcceptedSample> samples;
+    for (const std::string& file : swpFilesIn(referenceDir, {"swp", "swp-derived", "swp-student", "edge"})) {
+        ParseResult r = parseSwp(readFile(file).value_or(""), baseName(file));
+        if (r.model) samples.push_back({file, std::move(*r.model)});
+    }
+    return samples;
+}
 
 // ---------------------------------------------------------------------------
 // The course's parser, as an oracle.
@@ -167,14 +209,22 @@ struct CourseResult {
 
 namespace detail {
 
-/// `in >> float`, plus the value of the consumed characters as a double.
-inline bool courseReadFloat(std::istringstream& in, const std::string& text, double& value, CourseResult& r) {
+/// `in >> std::ws`, as `>>` skips blanks before a field: where the field
+/// starts, or nullopt (and the stream failed) at the end of the text.
+inline std::optional<std::size_t> courseSkipBlanks(std::istringstream& in) {
     in >> std::ws;
     if (!in || in.eof()) {
         in.setstate(std::ios::failbit);
-        return false;
+        return std::nullopt;
     }
-    const auto start = static_cast<std::size_t>(in.tellg());
+    return static_cast<std::size_t>(in.tellg());
+}
+
+/// `in >> float`, plus the value of the consumed characters as a double.
+inline bool courseReadFloat(std::istringstream& in, const std::string& text, double& value, CourseResult& r) {
+    const std::optional<std::size_t> field = courseSkipBlanks(in);
+    if (!field) return false;
+    const std::size_t start = *field;
     float f = 0.0f;
     in >> f;
     if (in.fail()) {
@@ -201,17 +251,13 @@ inline bool courseReadUnsigned(std::istringstream& in, unsigned& u, CourseResult
 
 /// `in >> c` for a char, plus where it was.
 inline bool courseReadDelimiter(std::istringstream& in, CourseResult& r) {
-    in >> std::ws;
-    if (!in || in.eof()) {
-        in.setstate(std::ios::failbit);
-        return false;
-    }
-    const auto at = static_cast<std::size_t>(in.tellg());
+    const std::optional<std::size_t> at = courseSkipBlanks(in);
+    if (!at) return false;
     char c = 0;
     in >> c;
     if (!in) return false;
     r.delimiters += c;
-    r.delimiterOffsets.push_back(at);
+    r.delimiterOffsets.push_back(*at);
     return true;
 }
 
