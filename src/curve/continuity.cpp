@@ -1,29 +1,15 @@
 #include "swept/curve/continuity.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace swept {
 
-std::string_view nameOf(ContinuityLevel level) noexcept {
-    switch (level) {
-        case ContinuityLevel::None:
-            return "none";
-        case ContinuityLevel::C0:
-            return "C0";
-        case ContinuityLevel::G1:
-            return "G1";
-        case ContinuityLevel::C1:
-            return "C1";
-        case ContinuityLevel::G2:
-            return "G2";
-        case ContinuityLevel::C2:
-            return "C2";
-    }
-    return "none";
-}
-
 namespace {
+
+// The levels' names, indexed by ContinuityLevel's values (None < C0 < ... < C2).
+constexpr std::array<std::string_view, 6> kContinuityLevelNames = {"none", "C0", "G1", "C1", "G2", "C2"};
 
 /// The curvature vector k = (d2 - (d2·T) T)/|d1|^2, the component of the
 /// acceleration normal to the tangent over the squared speed (d1 != 0).
@@ -34,6 +20,10 @@ Vec3 curvatureVector(const Vec3& d1, const Vec3& d2) {
 }
 
 }  // namespace
+
+std::string_view nameOf(ContinuityLevel level) noexcept {
+    return kContinuityLevelNames[static_cast<std::size_t>(level)];
+}
 
 JointContinuity classifyJoint(const Jet& left, const Jet& right, double tol, double lengthScale) {
     JointContinuity r;
