@@ -338,8 +338,7 @@ TEST(BSpline, InsertKnotMatchesBoehmsFormulaOnce) {
     Rng rng(506);
     for (int trial = 0; trial < 500; ++trial) {
         const BSpline c = randomBSpline(rng);
-        const Interval d = c.domain();
-        const double u = rng.uniform(d.lo, d.hi);
+        const double u = rng.uniform(c.domain());
         if (knotMultiplicity(knotsOf(c), u) != 0) continue;
         const std::size_t p = static_cast<std::size_t>(c.degree);
         const std::size_t k = findSpan(c.degree, knotsOf(c), c.points.size() - 1, u);
@@ -416,8 +415,7 @@ TEST(BSpline, ElevateDegreePreservesTheCurveAndRaisesEachMultiplicityByT) {
                   1e-12 * scaleOf(c))
             << "degree " << c.degree << " + " << t;
         // Derivatives are the same functions too.
-        const Interval d = c.domain();
-        const double u = rng.uniform(d.lo, d.hi);
+        const double u = rng.uniform(c.domain());
         EXPECT_LE(maxAbs(derivativeAt(*e, u) - derivativeAt(c, u)), 1e-10 * (1.0 + maxAbs(derivativeAt(c, u))));
     }
     // Closed form: a quadratic Bézier elevated once has the control points

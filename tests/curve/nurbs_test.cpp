@@ -179,8 +179,7 @@ TEST(Nurbs, InsertKnotKeepsCurveAndWeights) {
     Rng rng(605);
     for (int trial = 0; trial < 1000; ++trial) {
         const Nurbs c = randomWeightedNurbs(rng);
-        const Interval d = c.domain();
-        const double u = rng.uniform(d.lo, d.hi);
+        const double u = rng.uniform(c.domain());
         const std::size_t s = knotMultiplicity(knotsOf(c), u);
         const int r = rng.integer(1, c.degree - static_cast<int>(s));
         if (r < 1) continue;

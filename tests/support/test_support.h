@@ -17,6 +17,7 @@
 #include "swept/curve/bspline.h"
 #include "swept/curve/nurbs.h"
 #include "swept/curve/piecewise_cubic.h"
+#include "swept/math/interval.h"
 #include "swept/math/vec.h"
 #include "swept/mesh/mesh.h"
 
@@ -79,6 +80,8 @@ class Rng {
 public:
     explicit Rng(std::uint64_t seed) : engine_(seed) {}
     double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(engine_); }
+    /// A parameter of [i.lo, i.hi), as uniform(i.lo, i.hi).
+    double uniform(const Interval& i) { return uniform(i.lo, i.hi); }
     int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(engine_); }
     glm::dvec3 point(double lo, double hi) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
     glm::dvec3 unitVector();
