@@ -72,9 +72,7 @@ TEST(CourseFrames, LoopCorrectionMakesTheEndsMeet) {
         const auto cp = trial % 2 == 0 ? closedLoop(randomPoints(rng, static_cast<std::size_t>(rng.integer(4, 9))))
                                        : wobblyLoopPoints(rng, static_cast<std::size_t>(rng.integer(5, 9)), 0.6);
         const auto samples = sampleUniform(*uniformCubicBSpline(cp), static_cast<std::uint32_t>(rng.integer(4, 24)));
-        CourseFrameParams open;
-        open.closeLoops = false;
-        const CourseFrames a = courseFrames(samples, open);
+        const CourseFrames a = courseFrames(samples, openLoops<CourseFrameParams>());
         const CourseFrames b = courseFrames(samples);
         EXPECT_FALSE(a.closed);
         ASSERT_TRUE(b.closed);
@@ -103,9 +101,7 @@ TEST(CourseFrames, OpenCurvesAreLeftUnchanged) {
     for (int trial = 0; trial < 300; ++trial) {
         const auto cp = randomPoints(rng, static_cast<std::size_t>(rng.integer(4, 9)));
         const auto samples = sampleUniform(*uniformCubicBSpline(cp), 10);
-        CourseFrameParams open;
-        open.closeLoops = false;
-        const CourseFrames a = courseFrames(samples, open);
+        const CourseFrames a = courseFrames(samples, openLoops<CourseFrameParams>());
         const CourseFrames b = courseFrames(samples);
         EXPECT_FALSE(b.closed);
         EXPECT_EQ(b.closureAngle, 0.0);

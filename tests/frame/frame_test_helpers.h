@@ -22,6 +22,21 @@ inline std::vector<Point3> randomPoints(Rng& rng, std::size_t n, double lo = -1.
     return p;
 }
 
+/// A uniform cubic B-spline on minPoints to maxPoints (drawn first) random
+/// control points of [-1, 1]^3.
+inline PiecewiseCubic randomUniformBSpline(Rng& rng, int minPoints, int maxPoints) {
+    return *uniformCubicBSpline(randomPoints(rng, static_cast<std::size_t>(rng.integer(minPoints, maxPoints))));
+}
+
+/// Frame parameters with closeLoops off: the frames before the loop
+/// correction.
+template <class Params>
+Params openLoops() {
+    Params p;
+    p.closeLoops = false;
+    return p;
+}
+
 /// Control points of a closed uniform B-spline: the first three repeated.
 inline std::vector<Point3> closedLoop(std::vector<Point3> p) {
     const std::vector<Point3> head(p.begin(), p.begin() + 3);

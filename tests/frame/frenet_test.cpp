@@ -16,8 +16,7 @@ TEST(FrenetFrames, OrthonormalWithThePrincipalNormal) {
     // N = normalize(C'' - (C''·T) T), B = T × N, written out.
     Rng rng(901);
     for (int trial = 0; trial < 500; ++trial) {
-        const auto samples =
-            sampleUniform(*uniformCubicBSpline(randomPoints(rng, static_cast<std::size_t>(rng.integer(4, 8)))), 12);
+        const auto samples = sampleUniform(randomUniformBSpline(rng, 4, 8), 12);
         const FrenetFrames f = frenetFrames(samples);
         ASSERT_EQ(f.frames.size(), samples.size());
         for (std::size_t i = 0; i < samples.size(); ++i) {

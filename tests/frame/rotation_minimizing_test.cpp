@@ -42,7 +42,7 @@ TEST(RotationMinimizingFrames, OrthonormalRightHandedAlongTheTangent) {
                 curve = *piecewiseBezier(randomPoints(rng, 3 * static_cast<std::size_t>(rng.integer(1, 4)) + 1));
                 break;
             case 1:
-                curve = *uniformCubicBSpline(randomPoints(rng, static_cast<std::size_t>(rng.integer(4, 9))));
+                curve = randomUniformBSpline(rng, 4, 9);
                 break;
             default:
                 curve =
@@ -75,7 +75,7 @@ TEST(RotationMinimizingFrames, CoarseFramesAgreeWithFineOnes) {
     Rng rng(702);
     int trials = 0;
     for (int trial = 0; trial < 60; ++trial) {
-        const auto curve = *uniformCubicBSpline(randomPoints(rng, static_cast<std::size_t>(rng.integer(4, 7))));
+        const auto curve = randomUniformBSpline(rng, 4, 7);
         const double g8 = coarseFineGap(curve, 8, 16);
         const double g16 = coarseFineGap(curve, 16, 16);
         const double g32 = coarseFineGap(curve, 32, 16);
@@ -96,8 +96,7 @@ TEST(RotationMinimizingFrames, NoAngularVelocityAboutTheTangent) {
     // curvature bounded so that h^2 is small in the curve's own scale; the
     // loop correction is off, so the frames are the plain RMF.
     Rng rng(703);
-    RmfParams plain;
-    plain.closeLoops = false;
+    const RmfParams plain = openLoops<RmfParams>();
     for (int trial = 0; trial < 100; ++trial) {
         const auto curve =
             *uniformCubicBSpline(wobblyLoopPoints(rng, static_cast<std::size_t>(rng.integer(5, 9)), 0.5));
@@ -149,9 +148,7 @@ TEST(RotationMinimizingFrames, TwistIsSpreadByArcLength) {
     for (int trial = 0; trial < 200; ++trial) {
         const auto cp = wobblyLoopPoints(rng, static_cast<std::size_t>(rng.integer(5, 10)), 0.6);
         const auto samples = sampleUniform(*uniformCubicBSpline(cp), 16);
-        RmfParams open;
-        open.closeLoops = false;
-        const RmfFrames a = rotationMinimizingFrames(samples, open);
+        const RmfFrames a = rotationMinimizingFrames(samples, openLoops<RmfParams>());
         const RmfFrames b = rotationMinimizingFrames(samples);
         EXPECT_FALSE(a.closed);
         ASSERT_TRUE(b.closed);
@@ -258,8 +255,7 @@ TEST(RotationMinimizingFrames, InvariantUnderRigidMotions) {
 TEST(RotationMinimizingFrames, FirstNormalIsThePrincipalNormal) {
     Rng rng(709);
     for (int trial = 0; trial < 500; ++trial) {
-        const auto samples =
-            sampleUniform(*uniformCubicBSpline(randomPoints(rng, static_cast<std::size_t>(rng.integer(4, 8)))), 8);
+        const auto samples = sampleUniform(randomUniformBSpline(rng, 4, 8), 8);
         const RmfFrames r = rotationMinimizingFrames(samples);
         ASSERT_EQ(r.rule, InitialFrameRule::PrincipalNormal);
         const Vec3& t = samples[0].tangent;
