@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <iomanip>
 #include <limits>
 #include <ostream>
@@ -34,6 +35,19 @@ std::vector<Point3> randomPoints(Rng& rng, std::size_t n, bool planar = false) {
         if (planar) q.z = 0.0;
     }
     return p;
+}
+
+/// Calls check(p, param, closed) on `trials` random polygons p of minPoints
+/// to maxPoints points (the count drawn first) from the seed, for every
+/// parameterization, open then closed.
+template <class Check>
+void forEachRandomSpline(std::uint64_t seed, int trials, int minPoints, int maxPoints, const Check& check) {
+    Rng rng(seed);
+    for (int trial = 0; trial < trials; ++trial) {
+        const auto p = randomPoints(rng, static_cast<std::size_t>(rng.integer(minPoints, maxPoints)));
+        for (const CatmullRomParam param : kParams)
+            for (const bool closed : {false, true}) check(p, param, closed);
+    }
 }
 
 /// The Barry–Goldman pyramid over P0..P3 with knots t0..t3 at t in [t1, t2]:
@@ -98,20 +112,15 @@ double minInteriorRelativeSpeed(const CubicBezier<Point3>& b, int samples = 2000
 }
 
 TEST(CatmullRom, KnotsFollowTheParameterization) {
-    Rng rng(1201);
-    for (int trial = 0; trial < 200; ++trial) {
-        const auto p = randomPoints(rng, static_cast<std::size_t>(rng.integer(2, 9)));
-        for (const CatmullRomParam param : kParams)
-            for (const bool closed : {false, true}) {
-                const auto t = catmullRomKnots(p, param, closed);
-                ASSERT_EQ(t.size(), p.size() + (closed ? 1 : 0));
-                EXPECT_EQ(t[0], 0.0);
-                for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-                    const double chord = glm::length(p[(i + 1) % p.size()] - p[i]);
-                    EXPECT_NEAR(t[i + 1] - t[i], alphaPower(chord, param), 1e-14);
-                }
-            }
-    }
+    forEachRandomSpline(1201, 200, 2, 9, [](const std::vector<Point3>& p, CatmullRomParam param, bool closed) {
+        const auto t = catmullRomKnots(p, param, closed);
+        ASSERT_EQ(t.size(), p.size() + (closed ? 1 : 0));
+        EXPECT_EQ(t[0], 0.0);
+        for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+            const double chord = glm::length(p[(i + 1) % p.size()] - p[i]);
+            EXPECT_NEAR(t[i + 1] - t[i], alphaPower(chord, param), 1e-14);
+        }
+    });
     EXPECT_EQ(alphaOf(CatmullRomParam::Uniform), 0.0);
     EXPECT_EQ(alphaOf(CatmullRomParam::Chordal), 1.0);
     EXPECT_EQ(alphaOf(CatmullRomParam::Centripetal), 0.5);
@@ -162,49 +171,44 @@ TEST(CatmullRom, PiecesAreTheBarryGoldmanPyramidWithReflectedEnds) {
     // Each piece k, at u = k + s, equals the pyramid over P_{k-1}..P_{k+2} at
     // t = t_k + s Δ_k; open ends use the phantom points 2P_0 - P_1 and
     // 2P_{n-1} - P_{n-2} with knot gaps equal to the end intervals.
-    Rng rng(1203);
-    for (int trial = 0; trial < 300; ++trial) {
-        const std::size_t n = static_cast<std::size_t>(rng.integer(2, 8));
-        const auto p = randomPoints(rng, n);
-        for (const CatmullRomParam param : kParams)
-            for (const bool closed : {false, true}) {
-                if (closed && n < 3) continue;
-                const auto curve = *catmullRomSpline(p, param, closed);
-                const auto t = catmullRomKnots(p, param, closed);
-                const double period = t.back();
-                for (std::size_t k = 0; k < curve.pieceCount(); ++k) {
-                    std::array<Point3, 4> P;
-                    std::array<double, 4> T;
-                    for (int j = -1; j <= 2; ++j) {
-                        const long i = static_cast<long>(k) + j;
-                        const std::size_t slot = static_cast<std::size_t>(j + 1);
-                        if (closed) {
-                            const long wrapped = (i + static_cast<long>(n)) % static_cast<long>(n);
-                            P[slot] = p[static_cast<std::size_t>(wrapped)];
-                            // Knots continue periodically past either end.
-                            T[slot] = i < 0                      ? t[static_cast<std::size_t>(wrapped)] - period
-                                      : i > static_cast<long>(n) ? t[static_cast<std::size_t>(wrapped)] + period
-                                                                 : t[static_cast<std::size_t>(i)];
-                        } else if (i < 0) {
-                            P[slot] = 2.0 * p[0] - p[1];
-                            T[slot] = t[0] - (t[1] - t[0]);
-                        } else if (i >= static_cast<long>(n)) {
-                            P[slot] = 2.0 * p[n - 1] - p[n - 2];
-                            T[slot] = t[n - 1] + (t[n - 1] - t[n - 2]);
-                        } else {
-                            P[slot] = p[static_cast<std::size_t>(i)];
-                            T[slot] = t[static_cast<std::size_t>(i)];
-                        }
-                    }
-                    for (int j = 0; j <= 10; ++j) {
-                        const double s = j / 10.0;
-                        const Point3 expected = barryGoldman(P, T, T[1] + s * (T[2] - T[1]));
-                        EXPECT_LE(maxAbs(curve.pieces[k].eval(s) - expected), 1e-13)
-                            << "param " << static_cast<int>(param) << " closed " << closed << " piece " << k;
-                    }
+    forEachRandomSpline(1203, 300, 2, 8, [](const std::vector<Point3>& p, CatmullRomParam param, bool closed) {
+        const std::size_t n = p.size();
+        if (closed && n < 3) return;
+        const auto curve = *catmullRomSpline(p, param, closed);
+        const auto t = catmullRomKnots(p, param, closed);
+        const double period = t.back();
+        for (std::size_t k = 0; k < curve.pieceCount(); ++k) {
+            std::array<Point3, 4> P;
+            std::array<double, 4> T;
+            for (int j = -1; j <= 2; ++j) {
+                const long i = static_cast<long>(k) + j;
+                const std::size_t slot = static_cast<std::size_t>(j + 1);
+                if (closed) {
+                    const long wrapped = (i + static_cast<long>(n)) % static_cast<long>(n);
+                    P[slot] = p[static_cast<std::size_t>(wrapped)];
+                    // Knots continue periodically past either end.
+                    T[slot] = i < 0                      ? t[static_cast<std::size_t>(wrapped)] - period
+                              : i > static_cast<long>(n) ? t[static_cast<std::size_t>(wrapped)] + period
+                                                         : t[static_cast<std::size_t>(i)];
+                } else if (i < 0) {
+                    P[slot] = 2.0 * p[0] - p[1];
+                    T[slot] = t[0] - (t[1] - t[0]);
+                } else if (i >= static_cast<long>(n)) {
+                    P[slot] = 2.0 * p[n - 1] - p[n - 2];
+                    T[slot] = t[n - 1] + (t[n - 1] - t[n - 2]);
+                } else {
+                    P[slot] = p[static_cast<std::size_t>(i)];
+                    T[slot] = t[static_cast<std::size_t>(i)];
                 }
             }
-    }
+            for (int j = 0; j <= 10; ++j) {
+                const double s = j / 10.0;
+                const Point3 expected = barryGoldman(P, T, T[1] + s * (T[2] - T[1]));
+                EXPECT_LE(maxAbs(curve.pieces[k].eval(s) - expected), 1e-13)
+                    << "param " << static_cast<int>(param) << " closed " << closed << " piece " << k;
+            }
+        }
+    });
 }
 
 TEST(CatmullRom, UniformEqualsTheMatrixForm) {
@@ -232,33 +236,27 @@ TEST(CatmullRom, C1InItsOwnParameterAndG1InU) {
     // dC/du = Δ_k dC/dt on piece k, so dividing the one-sided derivatives by
     // their pieces' knot intervals must give equal tangents; in u only the
     // directions agree, with speeds in the ratio Δ_k/Δ_{k-1}.
-    Rng rng(1205);
-    for (int trial = 0; trial < 500; ++trial) {
-        const std::size_t n = static_cast<std::size_t>(rng.integer(3, 9));
-        const auto p = randomPoints(rng, n);
-        for (const CatmullRomParam param : kParams)
-            for (const bool closed : {false, true}) {
-                const auto curve = *catmullRomSpline(p, param, closed);
-                const auto t = catmullRomKnots(p, param, closed);
-                const std::size_t pieces = curve.pieceCount();
-                const std::size_t joints = closed ? pieces : pieces - 1;
-                for (std::size_t j = 1; j <= joints; ++j) {
-                    const std::size_t left = j - 1, right = j % pieces;
-                    const double hl = t[left + 1] - t[left], hr = t[right + 1] - t[right];
-                    const Vec3 dl = curve.pieces[left].derivative().eval(1.0);
-                    const Vec3 dr = curve.pieces[right].derivative().eval(0.0);
-                    const double scale = std::max(glm::length(dl / hl), 1.0);
-                    EXPECT_LE(glm::length(dl / hl - dr / hr), 1e-13 * scale) << "joint " << j;
-                    if (param == CatmullRomParam::Uniform) {
-                        EXPECT_LE(glm::length(dl - dr), 1e-13 * scale);
-                    }
-                    // Second derivatives in t differ in general: not C2.
-                }
-                if (closed) {
-                    EXPECT_EQ(curve.pieces.back().cp[3], curve.pieces.front().cp[0]);
-                }
+    forEachRandomSpline(1205, 500, 3, 9, [](const std::vector<Point3>& p, CatmullRomParam param, bool closed) {
+        const auto curve = *catmullRomSpline(p, param, closed);
+        const auto t = catmullRomKnots(p, param, closed);
+        const std::size_t pieces = curve.pieceCount();
+        const std::size_t joints = closed ? pieces : pieces - 1;
+        for (std::size_t j = 1; j <= joints; ++j) {
+            const std::size_t left = j - 1, right = j % pieces;
+            const double hl = t[left + 1] - t[left], hr = t[right + 1] - t[right];
+            const Vec3 dl = curve.pieces[left].derivative().eval(1.0);
+            const Vec3 dr = curve.pieces[right].derivative().eval(0.0);
+            const double scale = std::max(glm::length(dl / hl), 1.0);
+            EXPECT_LE(glm::length(dl / hl - dr / hr), 1e-13 * scale) << "joint " << j;
+            if (param == CatmullRomParam::Uniform) {
+                EXPECT_LE(glm::length(dl - dr), 1e-13 * scale);
             }
-    }
+            // Second derivatives in t differ in general: not C2.
+        }
+        if (closed) {
+            EXPECT_EQ(curve.pieces.back().cp[3], curve.pieces.front().cp[0]);
+        }
+    });
 }
 
 TEST(CatmullRom, CentripetalHasNoCuspOrSelfIntersectionWhereUniformDoes) {
