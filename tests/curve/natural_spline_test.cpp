@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <iomanip>
 #include <limits>
 #include <optional>
@@ -107,6 +108,29 @@ void checkC2Joints(const PiecewiseCubic& c, bool closed, double tol) {
     }
 }
 
+/// Tolerance of the interpolation and joint checks of the random splines.
+constexpr double kInterpolantTol = 1e-12;
+
+/// For 500 random point sets p of minPoints to 30 points (the count drawn
+/// first) from the seed: the natural spline through p (closed: the periodic
+/// one) must exist and have n - 1 pieces (closed: n), with C(i) = P_i at every
+/// point and C2 joints (closed: at the seam too), to kInterpolantTol; then
+/// check(p, spline) tests the rest.
+template <class Check>
+void forEachRandomC2Spline(std::uint64_t seed, int minPoints, bool closed, const Check& check) {
+    Rng rng(seed);
+    for (int trial = 0; trial < 500; ++trial) {
+        const std::size_t n = static_cast<std::size_t>(rng.integer(minPoints, 30));
+        const auto p = randomPoints(rng, n);
+        const auto c = closed ? periodicCubicSpline(p) : naturalCubicSpline(p);
+        ASSERT_TRUE(c);
+        ASSERT_EQ(c->pieceCount(), closed ? n : n - 1);
+        for (std::size_t i = 0; i < n; ++i) EXPECT_LE(maxAbs(c->eval(static_cast<double>(i)) - p[i]), kInterpolantTol);
+        checkC2Joints(*c, closed, kInterpolantTol);
+        check(p, *c);
+    }
+}
+
 TEST(Tridiagonal, ThomasAndShermanMorrisonMatchDenseElimination) {
     Rng rng(1301);
     double worst = 0.0, worstCyclic = 0.0;
@@ -163,18 +187,10 @@ TEST(Tridiagonal, ThomasAndShermanMorrisonMatchDenseElimination) {
 }
 
 TEST(NaturalCubicSpline, InterpolatesWithC2JointsAndFlatEnds) {
-    Rng rng(1302);
-    for (int trial = 0; trial < 500; ++trial) {
-        const std::size_t n = static_cast<std::size_t>(rng.integer(2, 30));
-        const auto p = randomPoints(rng, n);
-        const auto c = naturalCubicSpline(p);
-        ASSERT_TRUE(c);
-        ASSERT_EQ(c->pieceCount(), n - 1);
-        const double tol = 1e-12;
-        for (std::size_t i = 0; i < n; ++i) EXPECT_LE(maxAbs(c->eval(static_cast<double>(i)) - p[i]), tol);
-        checkC2Joints(*c, false, tol);
-        EXPECT_LE(maxAbs(c->secondDerivative(0.0)), tol);
-        EXPECT_LE(maxAbs(c->secondDerivative(static_cast<double>(n - 1))), tol);
+    forEachRandomC2Spline(1302, 2, /*closed=*/false, [](const std::vector<Point3>& p, const PiecewiseCubic& c) {
+        const std::size_t n = p.size();
+        EXPECT_LE(maxAbs(c.secondDerivative(0.0)), kInterpolantTol);
+        EXPECT_LE(maxAbs(c.secondDerivative(static_cast<double>(n - 1))), kInterpolantTol);
         // Against the dense solve of the same conditions: C2 at interior
         // points, C'' = 0 at both ends.
         DenseSystem s(n);
@@ -186,9 +202,9 @@ TEST(NaturalCubicSpline, InterpolatesWithC2JointsAndFlatEnds) {
         s.at(n - 1, n - 1) = 4.0;  // C''_{n-2}(1) = 0
         s.b[n - 1] = 6.0 * (p[n - 1] - p[n - 2]);
         const auto expected = s.solve();
-        const auto d = tangentsOf(*c);
+        const auto d = tangentsOf(c);
         for (std::size_t i = 0; i < n; ++i) EXPECT_LE(maxAbs(d[i] - expected[i]), 1e-12) << "D_" << i;
-    }
+    });
     // Two points: the straight segment at constant speed.
     const std::vector<Point3> two{{1, 2, 3}, {4, 6, 3}};
     const auto line = *naturalCubicSpline(two);
@@ -235,23 +251,15 @@ TEST(NaturalCubicSpline, MinimizesBendingEnergyAmongInterpolants) {
 }
 
 TEST(PeriodicCubicSpline, ClosesWithC2AndMatchesTheDenseCyclicSolve) {
-    Rng rng(1303);
-    for (int trial = 0; trial < 500; ++trial) {
-        const std::size_t n = static_cast<std::size_t>(rng.integer(3, 30));
-        const auto p = randomPoints(rng, n);
-        const auto c = periodicCubicSpline(p);
-        ASSERT_TRUE(c);
-        ASSERT_EQ(c->pieceCount(), n);
-        const double tol = 1e-12;
-        for (std::size_t i = 0; i < n; ++i) EXPECT_LE(maxAbs(c->eval(static_cast<double>(i)) - p[i]), tol);
-        EXPECT_EQ(c->pieces.back().cp[3], p[0]);
-        checkC2Joints(*c, true, tol);
+    forEachRandomC2Spline(1303, 3, /*closed=*/true, [](const std::vector<Point3>& p, const PiecewiseCubic& c) {
+        const std::size_t n = p.size();
+        EXPECT_EQ(c.pieces.back().cp[3], p[0]);
         DenseSystem s(n);
         for (std::size_t i = 0; i < n; ++i) addC2Row(s, i, p, (i + n - 1) % n, i, (i + 1) % n);
         const auto expected = s.solve();
-        const auto d = tangentsOf(*c);
+        const auto d = tangentsOf(c);
         for (std::size_t i = 0; i < n; ++i) EXPECT_LE(maxAbs(d[i] - expected[i]), 1e-12) << "D_" << i;
-    }
+    });
     EXPECT_FALSE(periodicCubicSpline(std::vector<Point3>{{0, 0, 0}, {1, 0, 0}}));
 }
 
