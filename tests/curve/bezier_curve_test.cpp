@@ -303,8 +303,7 @@ TEST(BezierCurve, BoundingBoxAtFlatExtremaAndTangencies) {
 TEST(BezierCurve, ControlHullContainsTheCurve) {
     Rng rng(310);
     for (int trial = 0; trial < 200; ++trial) {
-        const int degree = rng.integer(1, 9);
-        const auto c = randomCurve<Point2>(rng, degree);
+        const auto c = randomCurve<Point2>(rng, rng.integer(1, 9));
         const auto hull = controlHull(c);
         ASSERT_GE(hull.size(), 2u);
         // Convex and counter-clockwise, with vertices among the control points.
