@@ -3,6 +3,7 @@
 // derivative vanishes, and circles that close bit for bit.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iomanip>
 #include <limits>
 #include <ostream>
@@ -28,6 +29,14 @@ std::vector<Point3> randomPoints(Rng& rng, std::size_t n, double repeat = 0.0) {
     return p;
 }
 
+/// randomPoints(rng, same.size()) with point i replaced by point same[i], an
+/// index that keeps its own point: a polygon with coincident control points.
+std::vector<Point3> randomPointsCoinciding(Rng& rng, const std::vector<std::size_t>& same) {
+    std::vector<Point3> p = randomPoints(rng, same.size());
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = p[same[i]];
+    return p;
+}
+
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 void expectUnitAndFinite(const CurveSample& s) {
@@ -39,13 +48,32 @@ void expectUnitAndFinite(const CurveSample& s) {
 
 Vec3 unit(const Vec3& v) { return v / glm::length(v); }
 
+/// A random piecewise Bézier curve and its uniform samples: the number of
+/// pieces drawn from [minPieces, maxPieces] first, then steps from [1,
+/// maxSteps], then the 3 pieces + 1 control points (randomPoints with
+/// `repeat`).
+struct SampledChain {
+    std::size_t pieces = 0;
+    std::uint32_t steps = 0;
+    std::vector<Point3> cp;
+    PiecewiseCubic curve;
+    std::vector<CurveSample> samples;
+};
+
+SampledChain randomSampledChain(Rng& rng, int minPieces, int maxPieces, int maxSteps, double repeat = 0.0) {
+    SampledChain c;
+    c.pieces = static_cast<std::size_t>(rng.integer(minPieces, maxPieces));
+    c.steps = static_cast<std::uint32_t>(rng.integer(1, maxSteps));
+    c.cp = randomPoints(rng, 3 * c.pieces + 1, repeat);
+    c.curve = *piecewiseBezier(c.cp);
+    c.samples = sampleUniform(c.curve, c.steps);
+    return c;
+}
+
 TEST(SampleUniform, CountIsPiecesTimesStepsPlusOne) {
     Rng rng(501);
     for (int trial = 0; trial < 500; ++trial) {
-        const std::size_t pieces = static_cast<std::size_t>(rng.integer(1, 8));
-        const std::uint32_t steps = static_cast<std::uint32_t>(rng.integer(1, 50));
-        const auto curve = *piecewiseBezier(randomPoints(rng, 3 * pieces + 1));
-        const auto samples = sampleUniform(curve, steps);
+        const auto [pieces, steps, cp, curve, samples] = randomSampledChain(rng, 1, 8, 50);
         EXPECT_EQ(samples.size(), pieces * steps + 1);
         EXPECT_EQ(samples.size(), uniformSampleCount(pieces, steps));
     }
@@ -55,10 +83,7 @@ TEST(SampleUniform, CountIsPiecesTimesStepsPlusOne) {
 TEST(SampleUniform, SamplesAreTheCurveAtUniformParameters) {
     Rng rng(502);
     for (int trial = 0; trial < 300; ++trial) {
-        const std::size_t pieces = static_cast<std::size_t>(rng.integer(1, 5));
-        const std::uint32_t steps = static_cast<std::uint32_t>(rng.integer(1, 30));
-        const auto curve = *piecewiseBezier(randomPoints(rng, 3 * pieces + 1));
-        const auto samples = sampleUniform(curve, steps);
+        const auto [pieces, steps, cp, curve, samples] = randomSampledChain(rng, 1, 5, 30);
         for (std::size_t i = 0; i < samples.size(); ++i) {
             // Piece k = i / steps (the last sample closes the last piece at t = 1).
             const std::size_t k = std::min(i / steps, pieces - 1);
@@ -83,10 +108,7 @@ TEST(SampleUniform, SamplesAreTheCurveAtUniformParameters) {
 TEST(SampleUniform, JointsAreNotRepeated) {
     Rng rng(503);
     for (int trial = 0; trial < 300; ++trial) {
-        const std::size_t pieces = static_cast<std::size_t>(rng.integer(2, 6));
-        const std::uint32_t steps = static_cast<std::uint32_t>(rng.integer(1, 20));
-        const auto cp = randomPoints(rng, 3 * pieces + 1);
-        const auto samples = sampleUniform(*piecewiseBezier(cp), steps);
+        const auto [pieces, steps, cp, curve, samples] = randomSampledChain(rng, 2, 6, 20);
         for (std::size_t i = 1; i < samples.size(); ++i) {
             EXPECT_NE(samples[i].position, samples[i - 1].position) << "sample " << i << " repeats";
         }
@@ -102,10 +124,7 @@ TEST(SampleUniform, JointCarriesFollowingPieceAndArrivingTangentIn) {
     // Independent handles on either side of every joint make corners.
     Rng rng(504);
     for (int trial = 0; trial < 500; ++trial) {
-        const std::size_t pieces = static_cast<std::size_t>(rng.integer(2, 6));
-        const std::uint32_t steps = static_cast<std::uint32_t>(rng.integer(1, 12));
-        const auto cp = randomPoints(rng, 3 * pieces + 1);
-        const auto samples = sampleUniform(*piecewiseBezier(cp), steps);
+        const auto [pieces, steps, cp, curve, samples] = randomSampledChain(rng, 2, 6, 12);
         for (std::size_t i = 0; i < samples.size(); ++i) {
             const CurveSample& s = samples[i];
             expectUnitAndFinite(s);
@@ -145,10 +164,8 @@ TEST(SampleUniform, TangentsAreUnitAndNeverNaN) {
     // that stand still.
     Rng rng(506);
     for (int trial = 0; trial < 2000; ++trial) {
-        const std::size_t pieces = static_cast<std::size_t>(rng.integer(1, 5));
-        const std::uint32_t steps = static_cast<std::uint32_t>(rng.integer(1, 16));
-        const auto cp = randomPoints(rng, 3 * pieces + 1, 0.4);
-        for (const CurveSample& s : sampleUniform(*piecewiseBezier(cp), steps)) expectUnitAndFinite(s);
+        const auto [pieces, steps, cp, curve, samples] = randomSampledChain(rng, 1, 5, 16, 0.4);
+        for (const CurveSample& s : samples) expectUnitAndFinite(s);
         if (cp.size() >= 4)
             for (const CurveSample& s : sampleUniform(*uniformCubicBSpline(cp), steps)) expectUnitAndFinite(s);
     }
@@ -170,14 +187,10 @@ TEST(SampleUniform, VanishingDerivativeTakesNextDerivativeWithTravelSign) {
     Rng rng(507);
     const double h = 1e-5;
     for (int trial = 0; trial < 1000; ++trial) {
-        auto cp = randomPoints(rng, 7);
         // Both pieces have the form (A, A, B, B): double points at both ends,
         // so C' vanishes at the start, on both sides of the joint and at the
         // end. C(t) - A = (3t^2 - 2t^3)(B - A): the chords point exactly along B - A.
-        cp[1] = cp[0];
-        cp[2] = cp[3];
-        cp[4] = cp[3];
-        cp[5] = cp[6];
+        const auto cp = randomPointsCoinciding(rng, {0, 0, 3, 3, 3, 6, 6});
         const auto curve = *piecewiseBezier(cp);
         const std::uint32_t steps = 4;
         const auto samples = sampleUniform(curve, steps);
@@ -207,9 +220,7 @@ TEST(SampleUniform, TriplePointTakesThirdDerivative) {
     Rng rng(508);
     const double h = 1e-2;
     for (int trial = 0; trial < 1000; ++trial) {
-        auto cp = randomPoints(rng, 4);
-        cp[1] = cp[0];
-        cp[2] = cp[0];
+        const auto cp = randomPointsCoinciding(rng, {0, 0, 0, 3});
         const auto curve = *piecewiseBezier(cp);
         const auto samples = sampleUniform(curve, 5);
         EXPECT_LE(maxAbs(samples[0].tangent - unit(cp[3] - cp[0])), 1e-12);
