@@ -92,6 +92,18 @@ inline std::size_t uvColumnsOf(const Profile& profile) {
     return profile.closed ? profile.points.size() + 1 : profile.points.size();
 }
 
+/// The grid of `rings` copies of `profile`, wrapping its points when the
+/// profile is closed, with uv indices into the rows that writeGridUvs writes
+/// when withUvs. Ring wrapping and winding are left to the generator.
+inline QuadGrid profileGrid(const Profile& profile, std::size_t rings, bool withUvs) {
+    QuadGrid g;
+    g.rings = rings;
+    g.points = profile.points.size();
+    g.wrapPoints = profile.closed;
+    g.uvColumns = withUvs ? uvColumnsOf(profile) : 0;
+    return g;
+}
+
 /// Texture coordinates of a grid: row j holds (u_i, v[j]) with u_i the
 /// arc-length fraction of profile point i, and for a closed profile one more
 /// column with u = 1 (the seam). Writes mesh.uvs; uvColumns of the grid is

@@ -168,13 +168,9 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     }
 
     // Triangles, ring by ring, band i fastest (the course's order).
-    detail::QuadGrid grid;
-    grid.rings = rings;
-    grid.points = q;
+    detail::QuadGrid grid = detail::profileGrid(profile, rings, withUvs);
     grid.wrapRings = true;
-    grid.wrapPoints = profile.closed;
     grid.forward = forward;
-    grid.uvColumns = withUvs ? detail::uvColumnsOf(profile) : 0;
     auto normalId = [&](std::size_t j, std::size_t i, bool arriving) -> std::uint32_t {
         const std::uint32_t slot = arriving ? slotIn[i] : slotOut[i];
         return pole[i] ? poleSlotBase + slot : static_cast<std::uint32_t>(j) * ringSlots + slot;

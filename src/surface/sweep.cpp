@@ -117,13 +117,9 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
         detail::writeGridUvs(profile, along, mesh);
     }
 
-    detail::QuadGrid grid;
-    grid.rings = r;
-    grid.points = q;
+    detail::QuadGrid grid = detail::profileGrid(profile, r, withUvs);
     grid.wrapRings = closedSweep;
-    grid.wrapPoints = profile.closed;
     grid.forward = forward;
-    grid.uvColumns = withUvs ? detail::uvColumnsOf(profile) : 0;
     detail::writeQuadGrid<false>(
         grid, [&](std::size_t j, std::size_t i) { return static_cast<std::uint32_t>(j * q + i); },
         [&](std::size_t j, std::size_t i, bool arriving) {
