@@ -409,16 +409,7 @@ TEST(RevolveProfile, Mit6837ReproducesTheCourseLayout) {
             }
         }
         ASSERT_EQ(m.triangleCount(), 2 * (P - 1) * p.steps);
-        std::size_t f = 0;
-        for (std::uint32_t j = 0; j < p.steps; ++j)
-            for (std::size_t i = 0; i + 1 < P; ++i, f += 2) {
-                const std::uint32_t a = static_cast<std::uint32_t>(j * P + i);
-                const std::uint32_t b = static_cast<std::uint32_t>(((j + 1) % p.steps) * P + i);
-                const std::vector<std::uint32_t> expected = {a, a + 1, b, a + 1, b + 1, b};
-                const std::vector<std::uint32_t> got(m.indices.begin() + static_cast<std::ptrdiff_t>(3 * f),
-                                                     m.indices.begin() + static_cast<std::ptrdiff_t>(3 * f + 6));
-                EXPECT_EQ(got, expected) << "ring " << j << ", band " << i;
-            }
+        expectCourseGridTriangles(m.indices, P, p.steps, /*wrapRings=*/true);
     }
 }
 

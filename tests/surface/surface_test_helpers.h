@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <iomanip>
 #include <ostream>
 #include <vector>
@@ -185,6 +187,25 @@ inline std::vector<Point3> piecewiseLinePoints(const std::vector<Point3>& corner
         cp.push_back(b);
     }
     return cp;
+}
+
+/// The course's triangles of a grid of `rings` rings of P points each (point
+/// i of ring j is vertex j P + i), every ring joined to the next and, with
+/// wrapRings, the last to the first: band i of ring j is (a, a + 1, b),
+/// (a + 1, b + 1, b) with a = j P + i and b the same point on the next ring.
+inline void expectCourseGridTriangles(const std::vector<std::uint32_t>& indices, std::size_t P, std::size_t rings,
+                                      bool wrapRings) {
+    const std::size_t bands = wrapRings ? rings : rings - 1;
+    std::size_t f = 0;
+    for (std::size_t j = 0; j < bands; ++j)
+        for (std::size_t i = 0; i + 1 < P; ++i, f += 2) {
+            const std::uint32_t a = static_cast<std::uint32_t>(j * P + i);
+            const std::uint32_t b = static_cast<std::uint32_t>(((j + 1) % rings) * P + i);
+            const std::vector<std::uint32_t> expected = {a, a + 1, b, a + 1, b + 1, b};
+            const std::vector<std::uint32_t> got(indices.begin() + static_cast<std::ptrdiff_t>(3 * f),
+                                                 indices.begin() + static_cast<std::ptrdiff_t>(3 * f + 6));
+            EXPECT_EQ(got, expected) << "ring " << j << ", band " << i;
+        }
 }
 
 }  // namespace swept::test

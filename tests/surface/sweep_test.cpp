@@ -313,16 +313,7 @@ TEST(SweepAlong, Mit6837ReproducesTheCourseLayout) {
             }
         }
         ASSERT_EQ(m.triangleCount(), 2 * (P - 1) * (R - 1));
-        std::size_t face = 0;
-        for (std::size_t j = 0; j + 1 < R; ++j)
-            for (std::size_t i = 0; i + 1 < P; ++i, face += 2) {
-                const std::uint32_t a = static_cast<std::uint32_t>(j * P + i);
-                const std::uint32_t b = static_cast<std::uint32_t>(a + P);
-                const std::vector<std::uint32_t> expected = {a, a + 1, b, a + 1, b + 1, b};
-                const std::vector<std::uint32_t> got(m.indices.begin() + static_cast<std::ptrdiff_t>(3 * face),
-                                                     m.indices.begin() + static_cast<std::ptrdiff_t>(3 * face + 6));
-                EXPECT_EQ(got, expected) << "ring " << j << ", band " << i;
-            }
+        expectCourseGridTriangles(m.indices, P, R, /*wrapRings=*/false);
     }
 }
 
