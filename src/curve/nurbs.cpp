@@ -80,29 +80,15 @@ void rationalDerivatives(const A& a, const W& w, std::size_t count, Out& ck) noe
 Interval Nurbs::domain() const noexcept { return spline::domainOf(degree, knots); }
 
 NurbsError validate(const Nurbs& c) noexcept {
-    switch (validateKnots(c.degree, knotsOf(c), c.points.size())) {
-        case BSplineError::None:
-            break;
-        case BSplineError::BadDegree:
-            return NurbsError::BadDegree;
-        case BSplineError::TooFewPoints:
-            return NurbsError::TooFewPoints;
-        case BSplineError::WrongKnotCount:
-            return NurbsError::WrongKnotCount;
-        case BSplineError::DecreasingKnots:
-            return NurbsError::DecreasingKnots;
-        case BSplineError::MultiplicityTooHigh:
-            return NurbsError::MultiplicityTooHigh;
-        case BSplineError::EmptyDomain:
-            return NurbsError::EmptyDomain;
-    }
-    return checkWeights(c.weights, c.points.size()).error;
+    const BSplineError knots = validateKnots(c.degree, knotsOf(c), c.points.size());
+    if (knots != BSplineError::None) return {knots};
+    return {BSplineError::None, checkWeights(c.weights, c.points.size()).error};
 }
 
 WeightCheck checkWeights(Span<const double> weights, std::size_t pointCount) noexcept {
-    if (weights.size() != pointCount) return {NurbsError::WrongWeightCount};
+    if (weights.size() != pointCount) return {WeightError::WrongWeightCount};
     for (std::size_t i = 0; i < weights.size(); ++i)
-        if (!(std::isfinite(weights[i]) && weights[i] > 0.0)) return {NurbsError::BadWeight, i};
+        if (!(std::isfinite(weights[i]) && weights[i] > 0.0)) return {WeightError::BadWeight, i};
     return {};
 }
 
@@ -116,7 +102,7 @@ Nurbs toNurbs(const BSpline& b) {
 }
 
 HomogeneousPoint evalHomogeneous(const Nurbs& c, double u) noexcept {
-    assert(validate(c) == NurbsError::None);
+    assert(validate(c) == NurbsError{});
     u = spline::clampToDomain(c, u);
     const std::size_t p = static_cast<std::size_t>(c.degree);
     const std::size_t span = spline::spanOf(c, u);
@@ -130,7 +116,7 @@ HomogeneousPoint evalHomogeneous(const Nurbs& c, double u) noexcept {
 }
 
 std::vector<Vec3> derivativesAt(const Nurbs& c, double u, int d) {
-    assert(validate(c) == NurbsError::None && d >= 0);
+    assert(validate(c) == NurbsError{} && d >= 0);
     u = spline::clampToDomain(c, u);
     const std::size_t span = spline::spanOf(c, u);
     const int nd = std::min(d, c.degree);
@@ -147,7 +133,7 @@ std::vector<Vec3> derivativesAt(const Nurbs& c, double u, int d) {
 }
 
 Jet evalWithDerivatives(const Nurbs& c, double u) noexcept {
-    assert(validate(c) == NurbsError::None);
+    assert(validate(c) == NurbsError{});
     u = spline::clampToDomain(c, u);
     const std::size_t span = spline::spanOf(c, u);
     const BasisDerivatives b = basisFunctionDerivatives(span, u, c.degree, knotsOf(c));
@@ -160,7 +146,7 @@ Jet evalWithDerivatives(const Nurbs& c, double u) noexcept {
 }
 
 std::optional<Nurbs> insertKnot(const Nurbs& c, double u, int r) {
-    assert(validate(c) == NurbsError::None);
+    assert(validate(c) == NurbsError{});
     const HomogeneousParts h = split(c);
     const std::optional<BSpline> a = insertKnot(h.weighted, u, r);
     const std::optional<BSpline> w = insertKnot(h.weights, u, r);
@@ -169,7 +155,7 @@ std::optional<Nurbs> insertKnot(const Nurbs& c, double u, int r) {
 }
 
 std::vector<BezierPiece> decomposeToBezier(const Nurbs& c) {
-    assert(validate(c) == NurbsError::None);
+    assert(validate(c) == NurbsError{});
     const HomogeneousParts h = split(c);
     const std::vector<std::vector<Point3>> a = decomposeToBezier(h.weighted);
     const std::vector<std::vector<Point3>> w = decomposeToBezier(h.weights);
@@ -184,7 +170,7 @@ std::vector<BezierPiece> decomposeToBezier(const Nurbs& c) {
 }
 
 std::optional<Nurbs> elevateDegree(const Nurbs& c, int t) {
-    assert(validate(c) == NurbsError::None);
+    assert(validate(c) == NurbsError{});
     if (t == 0) return c;
     const HomogeneousParts h = split(c);
     const std::optional<BSpline> a = elevateDegree(h.weighted, t);

@@ -156,7 +156,7 @@ std::optional<std::string> applyW(SwpObject& o, const std::string& label, const 
     std::string problem;
     const auto v = parseList(value, problem);
     const std::vector<double> weights = {1.0, v && v->size() == 1 ? (*v)[0] : 0.0, 1.0};
-    if (!v || v->size() != 1 || checkWeights(weights, 3).error != NurbsError::None)
+    if (!v || v->size() != 1 || checkWeights(weights, 3).error != WeightError::None)
         return "w= of " + label + " must be one positive number (the weight of the middle point), found " +
                quoted(value);
     o.weights = weights;

@@ -423,10 +423,10 @@ private:
         if (!obj.weights.empty()) {
             const WeightCheck check = swept::checkWeights(obj.weights, n);
             const SourceLoc loc = valueLoc(OptionKey::Weights);
-            if (check.error == NurbsError::WrongWeightCount)
+            if (check.error == WeightError::WrongWeightCount)
                 error(loc, label + " has " + count(obj.weights.size(), "weight") + " for " + count(n, "control point") +
                                "; give one weight per point");
-            else if (check.error == NurbsError::BadWeight)
+            else if (check.error == WeightError::BadWeight)
                 error(loc, "weight " + std::to_string(check.weight + 1) + " of " + label +
                                " must be positive (a NURBS needs weights > 0)");
         }

@@ -67,7 +67,7 @@ TEST(Nurbs, UnitWeightsAreTheBSpline) {
     for (int trial = 0; trial < 1000; ++trial) {
         const BSpline b = randomBSpline(rng);
         const Nurbs c = toNurbs(b);
-        ASSERT_EQ(validate(c), NurbsError::None);
+        ASSERT_EQ(validate(c), NurbsError{});
         EXPECT_EQ(domainOf(c).lo, domainOf(b).lo);
         EXPECT_EQ(domainOf(c).hi, domainOf(b).hi);
         const Interval d = c.domain();
@@ -185,7 +185,7 @@ TEST(Nurbs, InsertKnotKeepsCurveAndWeights) {
         if (r < 1) continue;
         const auto q = insertKnot(c, u, r);
         ASSERT_TRUE(q.has_value());
-        ASSERT_EQ(validate(*q), NurbsError::None);
+        ASSERT_EQ(validate(*q), NurbsError{});
         EXPECT_EQ(q->weights.size(), c.points.size() + static_cast<std::size_t>(r));
         EXPECT_LE(maxCurveDistance(denseParameters(rng, c, 200), *q, c), 1e-12 * scaleOf(c));
         EXPECT_FALSE(insertKnot(c, u, c.degree + 1).has_value());
@@ -240,7 +240,7 @@ TEST(Nurbs, ElevateDegreeKeepsCurveAndWeights) {
         const int t = rng.integer(1, 3);
         const auto e = elevateDegree(c, t);
         ASSERT_TRUE(e.has_value());
-        ASSERT_EQ(validate(*e), NurbsError::None);
+        ASSERT_EQ(validate(*e), NurbsError{});
         EXPECT_EQ(e->degree, c.degree + t);
         const std::vector<KnotRun> runs = knotRuns(knotsOf(*e));
         const std::vector<double> breaks = domainBreakpoints(c.degree, knotsOf(c));
@@ -264,32 +264,34 @@ TEST(Nurbs, ElevateDegreeKeepsCurveAndWeights) {
 
 TEST(Nurbs, ValidateReportsEachError) {
     Nurbs good = nurbsCircle(Point3(0.0), 1.0);
-    ASSERT_EQ(validate(good), NurbsError::None);
+    ASSERT_EQ(validate(good), NurbsError{});
     auto with = [&](auto change) {
         Nurbs c = good;
         change(c);
         return validate(c);
     };
-    EXPECT_EQ(with([](Nurbs& c) { c.degree = 0; }), NurbsError::BadDegree);
-    EXPECT_EQ(with([](Nurbs& c) { c.degree = 9; }), NurbsError::TooFewPoints);
-    EXPECT_EQ(with([](Nurbs& c) { c.knots.pop_back(); }), NurbsError::WrongKnotCount);
-    EXPECT_EQ(with([](Nurbs& c) { c.knots[4] = 0.1; }), NurbsError::DecreasingKnots);  // 0.25 0.1 0.5
+    EXPECT_EQ(with([](Nurbs& c) { c.degree = 0; }), NurbsError{BSplineError::BadDegree});
+    EXPECT_EQ(with([](Nurbs& c) { c.degree = 9; }), NurbsError{BSplineError::TooFewPoints});
+    EXPECT_EQ(with([](Nurbs& c) { c.knots.pop_back(); }), NurbsError{BSplineError::WrongKnotCount});
+    EXPECT_EQ(with([](Nurbs& c) { c.knots[4] = 0.1; }), NurbsError{BSplineError::DecreasingKnots});  // 0.25 0.1 0.5
     EXPECT_EQ(with([](Nurbs& c) { c.knots[5] = std::numeric_limits<double>::infinity(); }),
-              NurbsError::DecreasingKnots);
+              NurbsError{BSplineError::DecreasingKnots});
     EXPECT_EQ(with([](Nurbs& c) { c.knots[3] = c.knots[4] = c.knots[5] = c.knots[6] = 0.5; }),
-              NurbsError::MultiplicityTooHigh);
+              NurbsError{BSplineError::MultiplicityTooHigh});
     EXPECT_EQ(with([](Nurbs& c) {
                   c.degree = 1;
                   c.points.resize(2);
                   c.weights.resize(2);
                   c.knots = {0, 1, 1, 2};
               }),
-              NurbsError::EmptyDomain);
-    EXPECT_EQ(with([](Nurbs& c) { c.weights.pop_back(); }), NurbsError::WrongWeightCount);
-    EXPECT_EQ(with([](Nurbs& c) { c.weights[3] = 0.0; }), NurbsError::BadWeight);
-    EXPECT_EQ(with([](Nurbs& c) { c.weights[3] = -1.0; }), NurbsError::BadWeight);
-    EXPECT_EQ(with([](Nurbs& c) { c.weights[3] = std::nan(""); }), NurbsError::BadWeight);
-    EXPECT_EQ(with([](Nurbs& c) { c.weights[3] = std::numeric_limits<double>::infinity(); }), NurbsError::BadWeight);
+              NurbsError{BSplineError::EmptyDomain});
+    const NurbsError wrongWeightCount{BSplineError::None, WeightError::WrongWeightCount};
+    const NurbsError badWeight{BSplineError::None, WeightError::BadWeight};
+    EXPECT_EQ(with([](Nurbs& c) { c.weights.pop_back(); }), wrongWeightCount);
+    EXPECT_EQ(with([](Nurbs& c) { c.weights[3] = 0.0; }), badWeight);
+    EXPECT_EQ(with([](Nurbs& c) { c.weights[3] = -1.0; }), badWeight);
+    EXPECT_EQ(with([](Nurbs& c) { c.weights[3] = std::nan(""); }), badWeight);
+    EXPECT_EQ(with([](Nurbs& c) { c.weights[3] = std::numeric_limits<double>::infinity(); }), badWeight);
 }
 
 TEST(Nurbs, ProtocolClampsToTheDomain) {
@@ -326,7 +328,7 @@ TEST(NurbsCircle, ArcsAreExactCircles) {
         const double sweep = trial < 4 ? (trial + 1) * kPi / 2 : rng.uniform(1e-3, 2.0 * kPi);
         const auto arc = nurbsArc(center, r, a, a + sweep);
         ASSERT_TRUE(arc.has_value());
-        ASSERT_EQ(validate(*arc), NurbsError::None);
+        ASSERT_EQ(validate(*arc), NurbsError{});
         const int n = static_cast<int>(std::ceil(sweep / (kPi / 2) - 1e-12));
         ASSERT_EQ(arc->points.size(), static_cast<std::size_t>(2 * n + 1)) << "sweep " << sweep;
         EXPECT_EQ(arc->degree, 2);
@@ -368,7 +370,7 @@ TEST(NurbsCircle, ArcsAreExactCircles) {
 TEST(NurbsCircle, FullCircle) {
     const Point3 center(3.0, -2.0, 0.5);
     const Nurbs c = nurbsCircle(center, 4.0);
-    ASSERT_EQ(validate(c), NurbsError::None);
+    ASSERT_EQ(validate(c), NurbsError{});
     ASSERT_EQ(c.points.size(), 9u);
     EXPECT_EQ(c.knots, (std::vector<double>{0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1}));
     // Exact quarter points and corners; the loop closes bit for bit.

@@ -175,7 +175,7 @@ TEST(CurveKindsBuild, NurbsAgreesWithTheRationalBSpline) {
         SCOPED_TRACE(c.text);
         const SwpObject o = objectOf(c.text);
         const Nurbs reference{static_cast<int>(o.degree), c.knots, o.points, o.weights};
-        ASSERT_EQ(validate(reference), NurbsError::None);
+        ASSERT_EQ(validate(reference), NurbsError{});
         const BezierChain chain = chainOfObject(o);
         EXPECT_TRUE(chain.rational());
         EXPECT_EQ(chain.domain().lo, reference.domain().lo);

@@ -124,7 +124,7 @@ TEST(SwpKnots, WeightsAreJudgedByTheLibrary) {
             end = std::string_view(c.weights).find(',', pos);
             w.push_back(std::stod(std::string(c.weights).substr(pos, end - pos)));
         }
-        EXPECT_EQ(r.model.has_value(), checkWeights(w, 3).error == NurbsError::None);
+        EXPECT_EQ(r.model.has_value(), checkWeights(w, 3).error == WeightError::None);
         if (*c.message == '\0') {
             EXPECT_TRUE(r.model.has_value()) << describe(r.errors);
         } else {

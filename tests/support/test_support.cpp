@@ -134,7 +134,7 @@ glm::dvec3 Rng::unitVector() {
 namespace {
 
 bool isValid(const BSpline& c) { return validate(c) == BSplineError::None; }
-bool isValid(const Nurbs& c) { return validate(c) == NurbsError::None; }
+bool isValid(const Nurbs& c) { return validate(c) == NurbsError{}; }
 
 /// The knots and control points of a random spline of that shape; `weight`
 /// draws the weight that follows each control point (nullptr: none).

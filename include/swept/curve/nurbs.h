@@ -41,28 +41,34 @@ struct Nurbs {
     [[nodiscard]] Vec3 secondDerivative(double u) const noexcept;
 };
 
-/// Why a NURBS curve is invalid: the B-spline reasons (see BSplineError and
-/// validateKnots), then the weights.
-enum class NurbsError {
+/// Why a NURBS curve's weights are invalid.
+enum class WeightError {
     None,
-    BadDegree,            ///< p < 1 or p > kMaxBSplineDegree
-    TooFewPoints,         ///< fewer than p + 1 control points
-    WrongKnotCount,       ///< knots.size() != points.size() + p + 1
-    DecreasingKnots,      ///< U[i] > U[i+1] somewhere, or a non-finite knot
-    MultiplicityTooHigh,  ///< a knot repeated more than p + 1 times
-    EmptyDomain,          ///< U[p] == U[m-p]
-    WrongWeightCount,     ///< weights.size() != points.size()
-    BadWeight,            ///< a weight that is not finite and > 0
+    WrongWeightCount,  ///< weights.size() != points.size()
+    BadWeight,         ///< a weight that is not finite and > 0
 };
 
-/// Checks degree, counts, knots (validateKnots) and weights (checkWeights).
+/// Why a NURBS curve is invalid: the B-spline reason for its degree, counts
+/// and knots (BSplineError, validateKnots), else the reason for its weights.
+/// At most one of the two is not None; NurbsError{} means valid.
+struct NurbsError {
+    BSplineError knots = BSplineError::None;
+    WeightError weights = WeightError::None;
+
+    friend constexpr bool operator==(NurbsError a, NurbsError b) noexcept {
+        return a.knots == b.knots && a.weights == b.weights;
+    }
+    friend constexpr bool operator!=(NurbsError a, NurbsError b) noexcept { return !(a == b); }
+};
+
+/// Checks degree, counts, knots (validateKnots), then weights (checkWeights).
 [[nodiscard]] NurbsError validate(const Nurbs& curve) noexcept;
 
 /// The weights' part of validate, saying where: WrongWeightCount when there
 /// are not `pointCount` of them, else BadWeight at the first one that is not
 /// finite and > 0, else None.
 struct WeightCheck {
-    NurbsError error = NurbsError::None;
+    WeightError error = WeightError::None;
     std::size_t weight = 0;  ///< BadWeight: its index
 };
 [[nodiscard]] WeightCheck checkWeights(Span<const double> weights, std::size_t pointCount) noexcept;
