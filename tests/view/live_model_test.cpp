@@ -20,9 +20,15 @@ constexpr const char* kGood = "bez2 p 4 4 [0 0] [1 0] [1 1] [0 1]\nsrev s 8 p\n"
 constexpr const char* kOther = "bez2 p 4 4 [0 0] [2 0] [2 2] [0 2]\nsrev s 8 p\n";
 constexpr const char* kBroken = "bez2 p 4 4 [0 0] [2 0] [2 x] [0 2]\nsrev s 8 p\n";
 
-TEST(FileWatcher, ReportsAChangeOnceItHasSettled) {
+/// The path of m.swp, written with `text`, in a new temporary folder.
+std::string freshModelFile(const std::string& text) {
     const std::string path = test::makeTempDir() + "/m.swp";
-    write(path, kGood);
+    write(path, text);
+    return path;
+}
+
+TEST(FileWatcher, ReportsAChangeOnceItHasSettled) {
+    const std::string path = freshModelFile(kGood);
     FileWatcher w(path, 0.5);
     w.accept(kGood);
     EXPECT_FALSE(w.poll(0.0));
@@ -36,8 +42,7 @@ TEST(FileWatcher, ReportsAChangeOnceItHasSettled) {
 }
 
 TEST(FileWatcher, AChangeDuringTheWaitRestartsIt) {
-    const std::string path = test::makeTempDir() + "/m.swp";
-    write(path, kGood);
+    const std::string path = freshModelFile(kGood);
     FileWatcher w(path, 0.5);
     w.accept(kGood);
     write(path, "x");
@@ -51,8 +56,7 @@ TEST(FileWatcher, AChangeDuringTheWaitRestartsIt) {
 }
 
 TEST(FileWatcher, SameBytesAreNoChange) {
-    const std::string path = test::makeTempDir() + "/m.swp";
-    write(path, kGood);
+    const std::string path = freshModelFile(kGood);
     FileWatcher w(path, 0.0);
     w.accept(kGood);
     // Rewritten with the same bytes, and a later time: the stamp differs, the hash does not.
@@ -68,8 +72,7 @@ TEST(FileWatcher, SameBytesAreNoChange) {
 }
 
 TEST(FileWatcher, AMissingFileIsWaitedFor) {
-    const std::string path = test::makeTempDir() + "/m.swp";
-    write(path, kGood);
+    const std::string path = freshModelFile(kGood);
     FileWatcher w(path, 0.0);
     w.accept(kGood);
     std::remove(path.c_str());
@@ -89,8 +92,7 @@ TEST(ContentHash, IsFnv1a) {
 }
 
 TEST(LiveModel, ReloadsAndKeepsTheLastGoodModelOnErrors) {
-    const std::string path = test::makeTempDir() + "/m.swp";
-    write(path, kGood);
+    const std::string path = freshModelFile(kGood);
     std::string error;
     auto live = openLiveModel(path, error, 0.0);
     ASSERT_TRUE(live) << error;
@@ -112,8 +114,7 @@ TEST(LiveModel, ReloadsAndKeepsTheLastGoodModelOnErrors) {
 }
 
 TEST(LiveModel, UnsavedEditsAreNotOverwritten) {
-    const std::string path = test::makeTempDir() + "/m.swp";
-    write(path, kGood);
+    const std::string path = freshModelFile(kGood);
     std::string error;
     auto live = openLiveModel(path, error, 0.0);
     ASSERT_TRUE(live);
@@ -130,8 +131,7 @@ TEST(LiveModel, UnsavedEditsAreNotOverwritten) {
 }
 
 TEST(LiveModel, ABrokenFileOpensWithItsErrors) {
-    const std::string path = test::makeTempDir() + "/m.swp";
-    write(path, kBroken);
+    const std::string path = freshModelFile(kBroken);
     std::string error;
     auto live = openLiveModel(path, error, 0.0);
     ASSERT_TRUE(live);
