@@ -31,6 +31,8 @@ foreach(area math curve sampling frame surface mesh scene io view conformance cl
     gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
   endif()
 endforeach()
+# The scene tests also check the parser's private helpers (src/scene/).
+target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # `swept --version` and version.h against the version project() set.
 target_compile_definitions(test_cli PRIVATE SWEPT_PROJECT_VERSION="${PROJECT_VERSION}")
 if(TARGET test_view)

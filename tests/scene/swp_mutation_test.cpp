@@ -3,7 +3,7 @@
 // text, and what the course's program reads, swept reads the same.
 #include <gtest/gtest.h>
 
-#include "../../src/scene/swp_messages.h"  // the parser's own way of showing input
+#include "scene/swp_messages.h"  // the parser's own way of showing input
 #include "swp_test_helpers.h"
 
 namespace swept::test {
