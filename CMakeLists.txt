@@ -128,6 +128,13 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 # share); the viewer's files, in apps/swept/viewer/, are added below.
 file(GLOB swept_app_sources CONFIGURE_DEPENDS apps/swept/*.cpp)
 add_executable(swept ${swept_app_sources})
+# The sanitizer build checks the program's glue for memory errors, which
+# optimization does not help find; at -O2 with the sanitizers, CLI11's
+# header-only code makes each of these files take about four times as long
+# to compile as at -O0 (about 57 s against 14 s a file).
+if(SWEPT_SANITIZE)
+  set_source_files_properties(${swept_app_sources} PROPERTIES COMPILE_OPTIONS -O0)
+endif()
 target_include_directories(swept PRIVATE ${SWEPT_GENERATED} apps/swept)
 target_link_libraries(swept PRIVATE swept_io CLI11::CLI11)
 if(TARGET swept_render)
