@@ -22,8 +22,6 @@ bool hasPointText(const SwpModel& model) {
 
 }  // namespace
 
-std::string shortestNumber(double v) { return shortestText(v); }
-
 EditSession::EditSession(std::string path, std::string text, SwpModel model)
     : path_(std::move(path)), baseText_(std::move(text)), base_(std::move(model)) {
     keepsText_ = hasPointText(base_);
@@ -126,7 +124,7 @@ std::string EditSession::text() const {
             const PointSpan& where = was.pointText[i];
             for (int k = 0; k < where.dims; ++k)
                 if (now.points[i][k] != was.points[i][k])
-                    edits.push_back({where.coords[static_cast<std::size_t>(k)], shortestNumber(now.points[i][k])});
+                    edits.push_back({where.coords[static_cast<std::size_t>(k)], shortestText(now.points[i][k])});
         }
     }
     std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.span.offset < b.span.offset; });

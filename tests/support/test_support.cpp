@@ -16,6 +16,8 @@
 
 #include <tiny_obj_loader.h>
 
+#include "swept/io/read_file.h"
+
 extern char** environ;
 
 namespace glm {
@@ -36,9 +38,9 @@ std::optional<std::string> referenceDir() {
 }
 
 std::optional<std::string> readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    Expected<std::string, ReadError> contents = swept::readFile(path);
+    if (!contents) return std::nullopt;
+    return std::move(*contents);
 }
 
 std::string writeFile(const std::string& dir, const std::string& name, const std::string& text) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "swept/math/number_text.h"
 #include "swept/scene/swp_format.h"
 #include "swept/scene/swp_parse.h"
 #include "test_support.h"
@@ -198,10 +199,10 @@ TEST(ShortestNumber, RoundTrips) {
     test::Rng rng(2);
     for (int i = 0; i < 1000; ++i) {
         const double v = rng.uniform(-1e3, 1e3) * std::pow(10.0, rng.integer(-12, 12));
-        EXPECT_EQ(std::strtod(shortestNumber(v).c_str(), nullptr), v);
+        EXPECT_EQ(std::strtod(shortestText(v).c_str(), nullptr), v);
     }
-    EXPECT_EQ(shortestNumber(0.1), "0.1");
-    EXPECT_EQ(shortestNumber(-2.0), "-2");
+    EXPECT_EQ(shortestText(0.1), "0.1");
+    EXPECT_EQ(shortestText(-2.0), "-2");
 }
 
 }  // namespace

@@ -109,7 +109,4 @@ struct OpenResult {
 /// Parses `text` (diagnostics name `path`) and opens a session over it.
 [[nodiscard]] OpenResult openSession(const std::string& path, std::string text);
 
-/// Shortest decimal text of v that reads back as the same double.
-[[nodiscard]] std::string shortestNumber(double v);
-
 }  // namespace swept
