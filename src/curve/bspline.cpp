@@ -31,8 +31,15 @@ KnotCheck checkKnots(int degree, Span<const double> U, std::size_t pointCount) n
         if (i - first > p + 1) return {BSplineError::MultiplicityTooHigh, first, i - first};
         first = i;
     }
-    if (!(U[U.size() - 1 - p] - U[p] > tol)) return {BSplineError::EmptyDomain};
-    return {};
+    // The domain [U_p, U_{m-p}] is empty unless U_p and U_{m-p} fall in
+    // different runs, as knotRuns forms them: some consecutive pair inside
+    // differs by more than tol. (Comparing U_{m-p} - U_p with tol instead
+    // would let a chain of knots each within tol of the next pass as a
+    // domain that every later step, merging the chain into one knot, sees
+    // as empty: a size computed from it then wraps around.)
+    for (std::size_t i = p; i + 1 + p < U.size(); ++i)
+        if (U[i + 1] - U[i] > tol) return {};
+    return {BSplineError::EmptyDomain};
 }
 
 BSplineError validateKnots(int degree, Span<const double> U, std::size_t pointCount) noexcept {
@@ -162,8 +169,11 @@ namespace {
 /// the domain are dropped and the end knot is written p + 1 times.
 BSpline clampToDomain(const BSpline& c) {
     const std::size_t p = static_cast<std::size_t>(c.degree);
+    // Knots that count as one are made one, so that the runs found below
+    // and the spans the pieces come from agree.
     BSpline out = c;
-    const Interval d = c.domain();
+    out.knots = snapKnots(knotsOf(c));
+    const Interval d = out.domain();
     const std::size_t sLo = knotMultiplicity(knotsOf(out), d.lo);
     if (sLo < p) out = *insertKnot(out, d.lo, static_cast<int>(p - sLo));
     const std::size_t sHi = knotMultiplicity(knotsOf(out), d.hi);
@@ -173,8 +183,8 @@ BSpline clampToDomain(const BSpline& c) {
     std::size_t lastLo = 0, firstHi = 0;
     for (const KnotRun& r : runs) {
         const std::size_t last = r.first + r.multiplicity - 1;
-        if (d.lo >= out.knots[r.first] - tol && d.lo <= out.knots[last] + tol) lastLo = last;
-        if (d.hi >= out.knots[r.first] - tol && d.hi <= out.knots[last] + tol) firstHi = r.first;
+        if (withinRun(out.knots, r.first, last, d.lo, tol)) lastLo = last;
+        if (withinRun(out.knots, r.first, last, d.hi, tol)) firstHi = r.first;
     }
     // The first span [lo, ..) is span lastLo, whose control points start at
     // lastLo - p; the last span is firstHi - 1, whose points end there.
@@ -300,7 +310,7 @@ std::optional<BSpline> insertKnot(const BSpline& c, double u, int r) {
     std::size_t s = 0, k = 0;
     for (const KnotRun& run : knotRuns(knotsOf(c))) {
         const std::size_t last = run.first + run.multiplicity - 1;
-        if (u >= U[run.first] - tol && u <= U[last] + tol) {
+        if (withinRun(U, run.first, last, u, tol)) {
             u = run.value;
             s = run.multiplicity;
             k = last;

@@ -9,6 +9,10 @@ double knotTolerance(Span<const double> U) noexcept {
     return kKnotRelativeTolerance * (U.back() - U.front());
 }
 
+bool withinRun(Span<const double> U, std::size_t first, std::size_t last, double u, double tol) noexcept {
+    return U[first] - u <= tol && u - U[last] <= tol;
+}
+
 std::vector<KnotRun> knotRuns(Span<const double> U) {
     std::vector<KnotRun> runs;
     const double tol = knotTolerance(U);
@@ -22,6 +26,13 @@ std::vector<KnotRun> knotRuns(Span<const double> U) {
     return runs;
 }
 
+std::vector<double> snapKnots(Span<const double> U) {
+    std::vector<double> out(U.begin(), U.end());
+    for (const KnotRun& run : knotRuns(U))
+        for (std::size_t i = run.first; i < run.first + run.multiplicity; ++i) out[i] = run.value;
+    return out;
+}
+
 std::size_t knotMultiplicity(Span<const double> U, double u) noexcept {
     // The run whose knots, widened by the tolerance, hold u (consecutive
     // knots within the tolerance chain into one run, as in knotRuns).
@@ -30,7 +41,7 @@ std::size_t knotMultiplicity(Span<const double> U, double u) noexcept {
     while (i < U.size()) {
         std::size_t j = i;
         while (j + 1 < U.size() && U[j + 1] - U[j] <= tol) ++j;
-        if (u >= U[i] - tol && u <= U[j] + tol) return j - i + 1;
+        if (withinRun(U, i, j, u, tol)) return j - i + 1;
         i = j + 1;
     }
     return 0;

@@ -37,6 +37,17 @@ struct KnotRun {
 /// whose difference is at most knotTolerance(U) join one run.
 [[nodiscard]] std::vector<KnotRun> knotRuns(Span<const double> U);
 
+/// U with every knot replaced by the first knot of its run (knotRuns): the
+/// knots that count as one made equal, so that exact comparisons and the
+/// tolerance agree. A valid U stays valid, with the same runs.
+[[nodiscard]] std::vector<double> snapKnots(Span<const double> U);
+
+/// Whether u belongs to the run U[first..last]: within tol of it, judged by
+/// differences (U[first] - u <= tol, u - U[last] <= tol) as knotRuns judges
+/// consecutive knots, never by U[last] + tol, whose rounding could take in
+/// the first knot of the next run (and make the two runs overlap).
+[[nodiscard]] bool withinRun(Span<const double> U, std::size_t first, std::size_t last, double u, double tol) noexcept;
+
 /// The multiplicity of u in U: the size of the run of equal knots (as
 /// knotRuns forms them) that lies within knotTolerance(U) of u; 0 if u is
 /// not a knot.
