@@ -78,11 +78,16 @@ std::vector<ChainJoint> analyzeJoints(const BezierChain& chain, double tol) {
     return out;
 }
 
-double chainArcLength(const BezierChain& chain, double tol) {
-    double total = 0.0;
+double chainArcLength(const BezierChain& chain, double tol) { return chainArcLengthEstimate(chain, tol).length; }
+
+ArcLengthEstimate chainArcLengthEstimate(const BezierChain& chain, double tol) {
+    ArcLengthEstimate total;
     const double share = tol / static_cast<double>(std::max<std::size_t>(chain.pieceCount(), 1));
-    for (std::size_t k = 0; k < chain.pieceCount(); ++k)
-        total += arcLength(chain, chain.breaks[k], chain.breaks[k + 1], share);
+    for (std::size_t k = 0; k < chain.pieceCount(); ++k) {
+        const ArcLengthEstimate piece = arcLengthEstimate(chain, chain.breaks[k], chain.breaks[k + 1], share);
+        total.length += piece.length;
+        total.converged = total.converged && piece.converged;
+    }
     return total;
 }
 

@@ -41,13 +41,34 @@ inline constexpr double kDefaultArcLengthTolerance = 1e-9;
 /// sampling sees the sign change), unless tol is below the rounding level
 /// of about 1e-14 of the length (then the result is as accurate as double
 /// precision allows).
+///
+/// The work is bounded whatever the curve (detail::kArcLengthMaxSteps
+/// subdivisions in all, each piece at most detail::kArcLengthMaxDepth
+/// deep); arcLengthEstimate says whether the tolerance was met within it.
 template <class C>
-[[nodiscard]] double arcLength(const C& c, double t0, double t1, double tol = kDefaultArcLengthTolerance) noexcept {
+[[nodiscard]] double arcLength(const C& c, double t0, double t1, double tol = kDefaultArcLengthTolerance) noexcept;
+
+/// An arc length and whether it is known within the tolerance asked for.
+struct ArcLengthEstimate {
+    double length = 0.0;
+    /// False where the work bound stopped the refinement first or the speed
+    /// is not finite: `length` is then the best estimate, not within tol.
+    bool converged = true;
+};
+
+/// arcLength(c, t0, t1, tol), saying whether it converged.
+template <class C>
+[[nodiscard]] ArcLengthEstimate arcLengthEstimate(const C& c, double t0, double t1,
+                                                  double tol = kDefaultArcLengthTolerance) noexcept {
     const Interval d = domainOf(c);
     t0 = std::clamp(t0, d.lo, d.hi);
     t1 = std::clamp(t1, d.lo, d.hi);
-    if (t1 < t0) return -arcLength(c, t1, t0, tol);
-    if (!(t1 > t0)) return 0.0;
+    if (t1 < t0) {
+        ArcLengthEstimate e = arcLengthEstimate(c, t1, t0, tol);
+        e.length = -e.length;
+        return e;
+    }
+    if (!(t1 > t0)) return {};
     const int pieces = static_cast<int>(std::clamp(std::ceil(8.0 * (t1 - t0)), 1.0, 65536.0));
     const auto pieceEnd = [&](int k) { return k == pieces ? t1 : t0 + (t1 - t0) * (static_cast<double>(k) / pieces); };
     // (|C'|^2)'/2; a sign change from - to + is a local minimum of the speed.
@@ -55,10 +76,11 @@ template <class C>
     constexpr int kSamples = detail::kSpeedSamplesPerPiece;
 
     double length = 0.0;
+    detail::ArcLengthWork work;
     const auto integrate = [&](double a, double b) {
         if (b > a)
-            length +=
-                detail::adaptiveArcLength(c, a, b, detail::gaussSpeedIntegral(c, a, b), tol * ((b - a) / (t1 - t0)), 0);
+            length += detail::adaptiveArcLength(c, a, b, detail::gaussSpeedIntegral(c, a, b),
+                                                tol * ((b - a) / (t1 - t0)), 0, work);
     };
     for (int k = 0; k < pieces; ++k) {
         const double a = pieceEnd(k), b = pieceEnd(k + 1);
@@ -83,7 +105,12 @@ template <class C>
         }
         integrate(start, b);
     }
-    return length;
+    return {length, work.converged && std::isfinite(length)};
+}
+
+template <class C>
+double arcLength(const C& c, double t0, double t1, double tol) noexcept {
+    return arcLengthEstimate(c, t0, t1, tol).length;
 }
 
 /// Arc length of the whole curve, within tol (see the interval version).

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "swept/curve/arc_length.h"
 #include "swept/curve/bezier_chain.h"
 #include "swept/curve/continuity.h"
 #include "swept/math/box.h"
@@ -36,6 +37,10 @@ struct ChainJoint {
 /// (curve/arc_length.h), each piece integrated on its own so that the kinks
 /// of |C'| at joints never fall inside an interval; tol bounds the total.
 [[nodiscard]] double chainArcLength(const BezierChain& chain, double tol = 1e-9);
+
+/// chainArcLength, saying whether every piece met its share of tol within
+/// the work bound of arcLength (curve/arc_length.h).
+[[nodiscard]] ArcLengthEstimate chainArcLengthEstimate(const BezierChain& chain, double tol = 1e-9);
 
 /// The tight axis-aligned box: per piece and coordinate, the end points and
 /// the curve at every root in (0, 1) of the coordinate's derivative. For a

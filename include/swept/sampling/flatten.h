@@ -238,7 +238,10 @@ void flattenByHull(Span<const P> cp, Span<const double> weights, double tol, Sin
             worst = std::max(worst, glm::length(x - s * e));
         }
         const double tm = piece.t0 + 0.5 * (piece.t1 - piece.t0);
-        if (worst <= limit || !(tm > piece.t0 && tm < piece.t1)) {
+        // Depth is bounded by the resolution of t: a piece narrower than
+        // 2^-50 of the curve's parameter range is not split again.
+        constexpr double kNarrowest = 0x1p-50;
+        if (worst <= limit || !(tm > piece.t0 && tm < piece.t1) || piece.t1 - piece.t0 <= kNarrowest) {
             sink(piece.t1, piece.v1);
             v0 = piece.v1;
             stack.resize(stack.size() - n);

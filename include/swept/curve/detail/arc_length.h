@@ -25,6 +25,20 @@ inline constexpr std::array<double, 4> kGaussWeights = {0.36268378337836198297, 
 /// interval of 2^-50 of the starting piece).
 inline constexpr int kArcLengthMaxDepth = 50;
 
+/// Subdivision steps (each two 8-point integrals) one arc-length
+/// computation may take in all, whatever the curve: a bound on the total
+/// work, not only on the depth (2^kArcLengthMaxDepth steps would be a
+/// hang). A smooth piece needs a handful; 2^20 steps are about 3·10^7
+/// evaluations of C', a fraction of a second.
+inline constexpr long kArcLengthMaxSteps = 1L << 20;
+
+/// What one arc-length computation has left to spend, and whether every
+/// part met its share of the tolerance.
+struct ArcLengthWork {
+    long stepsLeft = kArcLengthMaxSteps;
+    bool converged = true;
+};
+
 /// Samples of C'·C'' per starting piece, to find the minima of the speed.
 inline constexpr int kSpeedSamplesPerPiece = 16;
 
@@ -47,18 +61,27 @@ template <class C>
 /// share of the tolerance, or at the level of rounding; otherwise each half
 /// recurses with half the share. The estimate is reliable where |C'| is
 /// smooth on [a, b]; arcLength cuts at the kinks of |C'| (cusps) first.
+///
+/// Work is bounded twice: by depth (kArcLengthMaxDepth) and in total
+/// (`work`, kArcLengthMaxSteps). Where a bound stops it, or where the speed
+/// is not finite (it overflowed), the value is the best estimate so far and
+/// work.converged turns false.
 template <class C>
-[[nodiscard]] double adaptiveArcLength(const C& c, double a, double b, double whole, double tol, int depth) noexcept {
+[[nodiscard]] double adaptiveArcLength(const C& c, double a, double b, double whole, double tol, int depth,
+                                       ArcLengthWork& work) noexcept {
     const double mid = 0.5 * (a + b);
     const double left = gaussSpeedIntegral(c, a, mid);
     const double right = gaussSpeedIntegral(c, mid, b);
     const double halves = left + right;
     const double estimate = std::abs(halves - whole);
     constexpr double kRoundingFloor = 64.0 * std::numeric_limits<double>::epsilon();
-    if (estimate <= tol || estimate <= kRoundingFloor * halves || depth >= kArcLengthMaxDepth || !(mid > a && mid < b))
+    if (estimate <= tol || estimate <= kRoundingFloor * halves) return halves;
+    if (!std::isfinite(halves) || depth >= kArcLengthMaxDepth || !(mid > a && mid < b) || --work.stepsLeft < 0) {
+        work.converged = work.converged && !(mid > a && mid < b) && std::isfinite(halves);
         return halves;
-    return adaptiveArcLength(c, a, mid, left, 0.5 * tol, depth + 1) +
-           adaptiveArcLength(c, mid, b, right, 0.5 * tol, depth + 1);
+    }
+    return adaptiveArcLength(c, a, mid, left, 0.5 * tol, depth + 1, work) +
+           adaptiveArcLength(c, mid, b, right, 0.5 * tol, depth + 1, work);
 }
 
 }  // namespace detail
