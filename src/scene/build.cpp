@@ -61,7 +61,7 @@ Nurbs nurbsOfObject(const SwpObject& o) {
         }
         case KnotMode::Explicit:
             curve.points = o.points;
-            curve.knots = o.knots;
+            curve.knots = snapKnots(o.knots);  // knots that count as one, made one
             break;
     }
     if (!o.weights.empty()) {

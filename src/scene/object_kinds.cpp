@@ -36,8 +36,8 @@ constexpr std::array<ObjectKindInfo, 20> kObjectKinds = {{
     {ObjectKind::Hermite3, "hermite3", F::Hermite,       3, false, false, 0, kCurveOptions,                                   R::HermitePairs,   "hermite",  "cubic Hermite spline"},
     {ObjectKind::Catmull2, "catmull2", F::CatmullRom,    2, false, false, 0, kThroughOptions | optionBit(OptionKey::Param),   R::ThroughDistinctPoints, "catmull",  "Catmull-Rom spline"},
     {ObjectKind::Catmull3, "catmull3", F::CatmullRom,    3, false, false, 0, kThroughOptions | optionBit(OptionKey::Param),   R::ThroughDistinctPoints, "catmull",  "Catmull-Rom spline"},
-    {ObjectKind::Interp2,  "interp2",  F::Interpolating, 2, false, false, 0, kThroughOptions,                                 R::ThroughPoints,  "interp",   "cubic spline through the points"},
-    {ObjectKind::Interp3,  "interp3",  F::Interpolating, 3, false, false, 0, kThroughOptions,                                 R::ThroughPoints,  "interp",   "cubic spline through the points"},
+    {ObjectKind::Interp2,  "interp2",  F::Interpolating, 2, false, false, 0, kThroughOptions,                                 R::ThroughDistinctPoints, "interp",   "cubic spline through the points"},
+    {ObjectKind::Interp3,  "interp3",  F::Interpolating, 3, false, false, 0, kThroughOptions,                                 R::ThroughDistinctPoints, "interp",   "cubic spline through the points"},
     {ObjectKind::Conic2,   "conic2",   F::Conic,         2, false, false, 3, kCurveOptions | optionBit(OptionKey::W),      R::None,           "conic2",   "conic arc (rational quadratic Bezier)"},
 }};
 // clang-format on

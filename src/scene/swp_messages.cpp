@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "swept/math/number_range.h"
+
 namespace swept::swp {
 
 std::optional<std::size_t> editDistance(std::string_view a, std::string_view b) {
@@ -40,6 +42,11 @@ std::string quoted(std::string_view text) {
 
 std::string count(std::size_t n, const std::string& noun) {
     return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+std::string acceptedRange() {
+    static_assert(kSmallestMagnitude == 1e-30 && kLargestMagnitude == 1e30, "the text below states the range");
+    return "swept takes 0 or a magnitude from 1e-30 to 1e30 (docs/swp-format.md, Numbers swept accepts)";
 }
 
 std::string at(SourceLoc loc) { return std::to_string(loc.line) + ":" + std::to_string(loc.column); }

@@ -33,6 +33,10 @@ namespace swept::swp {
 /// "1 control point", "3 control points".
 [[nodiscard]] std::string count(std::size_t n, const std::string& noun);
 
+/// "swept takes 0 or a magnitude from 1e-30 to 1e30": the rule of
+/// swept/math/number_range.h, for messages about a number outside it.
+[[nodiscard]] std::string acceptedRange();
+
 /// "line:column".
 [[nodiscard]] std::string at(SourceLoc loc);
 

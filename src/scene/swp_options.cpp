@@ -2,28 +2,34 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 
 #include "swept/curve/nurbs.h"
+#include "swept/math/number_range.h"
+#include "swept/math/number_text.h"
 #include "swp_messages.h"
 
 namespace swept::swp {
 
 namespace {
 
-/// One finite number of an option's value, or why not.
+/// One number of an option's value, decimal and within the accepted range
+/// (swept/math/number_range.h), or why not.
 std::optional<double> parseNumber(const std::string& part, const std::string& whole, std::string& problem) {
-    char* stop = nullptr;
-    errno = 0;
-    const double x = std::strtod(part.c_str(), &stop);
-    if (part.empty() || stop != part.c_str() + part.size()) {
-        problem = "found " + quoted(whole);
+    const std::optional<double> x = readDecimal(part);
+    if (!x) {
+        const DecimalPrefix prefix = decimalPrefix(part);
+        const bool hex = part.find_first_of("xX") != std::string::npos;
+        if (prefix.length == part.size() && !prefix.malformed && !part.empty())
+            problem = "number " + quoted(part) + " is out of range: " + acceptedRange();
+        else if (hex)
+            problem = "found " + quoted(whole) + " (numbers are decimal, as in the points: no hexadecimal)";
+        else
+            problem = "found " + quoted(whole);
         return std::nullopt;
     }
-    if ((errno == ERANGE && std::abs(x) > 1.0) || !std::isfinite(x)) {
-        problem = "number " + quoted(part) + " is out of range";
+    if (!isAcceptedNumber(*x)) {
+        problem = "number " + quoted(part) + " is out of range: " + acceptedRange();
         return std::nullopt;
     }
     return x;
@@ -96,9 +102,9 @@ std::optional<std::string> applyCenter(SwpObject& o, const std::string& label, c
 std::optional<std::string> applyTolerance(SwpObject& o, const std::string& label, const std::string& value) {
     std::string problem;
     const auto v = parseList(value, problem);
-    if (!v || v->size() != 1 || !((*v)[0] > 0.0))
-        return "tolerance= of " + label + " must be one positive number (a distance in model units), found " +
-               quoted(value);
+    const std::string rule = "tolerance= of " + label + " must be one positive number (a distance in model units)";
+    if (!v) return rule + "; " + problem;
+    if (v->size() != 1 || !((*v)[0] > 0.0)) return rule + ", found " + quoted(value);
     o.tolerance = (*v)[0];
     return std::nullopt;
 }

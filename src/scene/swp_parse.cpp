@@ -1,15 +1,15 @@
 #include "swept/scene/swp_parse.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <map>
 #include <string>
 
 #include "swept/curve/bspline.h"
 #include "swept/curve/knot_vector.h"
 #include "swept/curve/nurbs.h"
+#include "swept/math/box.h"
+#include "swept/math/number_range.h"
 #include "swept/math/number_text.h"
 #include "swept/scene/object_kinds.h"
 #include "swp_messages.h"
@@ -49,6 +49,10 @@ public:
             pendingName_.clear();
         }
         resolveReferences();
+        if (suppressedWarnings_ > 0)
+            report(result_.warnings, Diagnostic::Severity::Warning, firstSuppressed_,
+                   std::to_string(suppressedWarnings_) + " more " + (suppressedWarnings_ == 1 ? "warning" : "warnings") +
+                       " from here on, not shown (the first " + std::to_string(kMaxParseWarnings) + " are)");
         if (const auto c = in_.firstComment())
             extension(*c, "the model uses '#' comments, which the course's program rejects");
         if (result_.errors.empty()) result_.model = std::move(model_);
@@ -72,7 +76,13 @@ private:
         }
         report(result_.errors, Diagnostic::Severity::Error, loc, std::move(message));
     }
+    /// Records a warning; past kMaxParseWarnings they are only counted, and
+    /// run() adds one that says how many more there were.
     void warning(SourceLoc loc, std::string message) {
+        if (result_.warnings.size() >= kMaxParseWarnings) {
+            if (suppressedWarnings_++ == 0) firstSuppressed_ = loc;
+            return;
+        }
         report(result_.warnings, Diagnostic::Severity::Warning, loc, std::move(message));
     }
     void extension(SourceLoc loc, std::string message) {
@@ -139,14 +149,12 @@ private:
         const std::string lexeme(in_.rest(number.length));
         if (number.malformed)
             fail(loc, "malformed number " + quoted(lexeme) + ": an exponent needs digits (" + what + ")");
-        errno = 0;
-        const double value = std::strtod(lexeme.c_str(), nullptr);
-        // strtod reports underflow as ERANGE too; tiny values are fine.
-        if ((errno == ERANGE && std::abs(value) > 1.0) || !std::isfinite(value))
-            fail(loc, "number " + quoted(lexeme) + " is out of range (" + what + ")");
+        const std::optional<double> value = readDecimal(lexeme);
+        if (!value || !isAcceptedNumber(*value))
+            fail(loc, "number " + quoted(lexeme) + " is out of range (" + what + "): " + acceptedRange());
         if (span) *span = {in_.offset(), number.length};
         in_.advance(number.length);
-        return value;
+        return *value;
     }
 
     /// One control point: a delimiter, 2 or 3 numbers, a delimiter (§6.3).
@@ -199,11 +207,21 @@ private:
         }
     }
 
+    /// Names are UTF-8 without control characters: the object is abandoned
+    /// at the first bad byte (messages and file names never see it).
+    void checkName(std::string_view name, SourceLoc loc, const std::string& what) {
+        const std::optional<NameProblem> problem = nameProblem(name);
+        if (!problem) return;
+        fail({loc.line, loc.column + static_cast<int>(problem->offset)},
+             what + " contains " + problem->what + "; names are UTF-8 text without control characters");
+    }
+
     NameRef expectRef(const std::string& what) {
         if (!in_.skip(Comments::None)) failAtEnd(what);
         NameRef r;
         r.loc = in_.loc();
         r.name = std::string(in_.readWord());
+        checkName(r.name, r.loc, what);
         return r;
     }
 
@@ -262,6 +280,7 @@ private:
         if (!in_.skip(Comments::None)) failAtEnd("a name after '" + kw + "'");
         obj.nameLoc = in_.loc();
         obj.name = std::string(in_.readWord());
+        checkName(obj.name, obj.nameLoc, "the name of the " + kw + " at " + at(obj.loc));
         pendingName_ = obj.name;
         const std::string label = labelOf(obj);
         // "bez2 20 4 ..." forgets the name: say so where it shows.
@@ -354,12 +373,14 @@ private:
                 }
                 if (kindInfo(obj.kind).pointRule != PointRule::ThroughDistinctPoints) break;
                 // Catmull-Rom skips repeated points (a closed one also a last
-                // point equal to the first): what remains must still be a curve.
+                // point equal to the first), and a spline through one point
+                // repeated is that point: what remains must still be a curve.
                 std::size_t distinct = 1;
                 for (std::size_t i = 1; i < obj.points.size(); ++i) distinct += obj.points[i] != obj.points[i - 1];
                 if (obj.points.size() > 1 && obj.points.back() == obj.points.front()) --distinct;
                 if (distinct < 2)
-                    error(loc, label + " has no two distinct points; a Catmull-Rom spline needs at least 2");
+                    error(loc, label + " has no two distinct points; a " +
+                                   std::string(kindInfo(obj.kind).description) + " needs at least 2");
                 break;
             }
         }
@@ -420,6 +441,7 @@ private:
                                                        " distinct points; a closed spline needs at least 3");
         }
         if (obj.knotMode == KnotMode::Explicit) checkKnots(obj, label);
+        checkScale(obj, label);
         if (!obj.weights.empty()) {
             const WeightCheck check = swept::checkWeights(obj.weights, n);
             const SourceLoc loc = valueLoc(OptionKey::Weights);
@@ -430,6 +452,48 @@ private:
                 error(loc, "weight " + std::to_string(check.weight + 1) + " of " + label +
                                " must be positive (a NURBS needs weights > 0)");
         }
+    }
+
+    /// The ratios of the numbers of one object that double arithmetic
+    /// resolves (swept/math/number_range.h): the weights' spread, a knot
+    /// range against its knots' magnitude, a curve's extent against its
+    /// distance from the origin.
+    void checkScale(const SwpObject& obj, const std::string& label) {
+        if (!obj.weights.empty()) {
+            const auto [lo, hi] = std::minmax_element(obj.weights.begin(), obj.weights.end());
+            if (*lo > 0.0 && *hi / *lo > kLargestWeightRatio)
+                error(valueLoc(obj.kind == ObjectKind::Conic2 ? OptionKey::W : OptionKey::Weights),
+                      "the weights of " + label + " range from " + shortestText(*lo) + " to " + shortestText(*hi) +
+                          ", a ratio above " + shortestText(kLargestWeightRatio) +
+                          " that double arithmetic cannot follow; scale them closer together");
+        }
+        if (obj.knotMode == KnotMode::Explicit && !obj.knots.empty()) {
+            const double range = obj.knots.back() - obj.knots.front();
+            const double magnitude = std::max(std::abs(obj.knots.front()), std::abs(obj.knots.back()));
+            if (range > 0.0 && range < kFinestRelativeExtent * magnitude)
+                error(valueLoc(OptionKey::Knots), "the knots of " + label + " span only " + shortestText(range) +
+                                                      " at a magnitude of " + shortestText(magnitude) +
+                                                      ", below double precision there; shift them toward 0");
+        }
+        Box3 box;
+        double magnitude = 0.0;
+        const bool hermite = familyOf(obj.kind) == KindFamily::Hermite;
+        for (std::size_t i = 0; i < obj.points.size(); ++i) {
+            if (hermite && i % 2 == 1) continue;  // a tangent, not a position
+            box.include(obj.points[i]);
+            magnitude = std::max(magnitude, maxAbs(obj.points[i]));
+        }
+        if (familyOf(obj.kind) == KindFamily::Circle) {
+            const Point3 c{obj.center, 0.0};
+            box.include(c - Vec3(obj.radius));
+            box.include(c + Vec3(obj.radius));
+            magnitude = std::max(std::abs(obj.center.x), std::abs(obj.center.y)) + std::abs(obj.radius);
+        }
+        const double extent = box.empty() ? 0.0 : maxAbs(box.extent());
+        if (extent > 0.0 && extent < kFinestRelativeExtent * magnitude)
+            error(obj.loc, label + " is " + shortestText(extent) + " across at a distance of " +
+                               shortestText(magnitude) + " from the origin, below double precision there (" +
+                               shortestText(kFinestRelativeExtent) + " of it); move it toward the origin");
     }
 
     /// The library's verdict on knots=LIST (The NURBS Book §2.2), as a
@@ -568,6 +632,8 @@ private:
     std::map<OptionKey, SourceLoc> optionValueLocs_;
     std::vector<std::string> broken_;  ///< names of objects abandoned on an error
     bool capped_ = false;              ///< kMaxParseErrors reached
+    std::size_t suppressedWarnings_ = 0;  ///< warnings past kMaxParseWarnings
+    SourceLoc firstSuppressed_;
 };
 
 }  // namespace

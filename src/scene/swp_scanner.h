@@ -24,6 +24,17 @@ namespace swept::swp {
 /// ASCII lowercase (keywords, option keys and values are case-insensitive).
 [[nodiscard]] std::string lowercase(std::string_view s);
 
+/// What is wrong with a name's bytes, and where.
+struct NameProblem {
+    std::size_t offset = 0;  ///< of the first bad byte
+    std::string what;        ///< "a control character (\x01)", "invalid UTF-8 (\xff)"
+};
+
+/// The first problem of a name: names are UTF-8 text (RFC 3629: no
+/// overlong forms, no surrogates, nothing above U+10FFFF) without control
+/// characters (U+0000-U+001F, U+007F-U+009F); nullopt when there is none.
+[[nodiscard]] std::optional<NameProblem> nameProblem(std::string_view name);
+
 /// Where '#' starts a comment. The course's program reads any non-blank
 /// character as a point delimiter and any word as a name, so to keep course
 /// files meaning what they mean there, '#' is a comment only where the

@@ -2,7 +2,10 @@
 // double.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace swept {
 
@@ -15,5 +18,22 @@ namespace swept {
 
 /// Appends shortestText(v) to `out`, without a temporary string.
 void appendShortest(std::string& out, double v);
+
+/// The whole of `text` read as a decimal number, the form both the SWP
+/// format and the command line take:
+///   [+-]? (d+ (. d*)? | . d+) ([eE] [+-]? d+)?
+/// nullopt for anything else: no hexadecimal ("0x1p3"), "inf", "nan",
+/// blanks or trailing characters, and no number that rounds to infinity
+/// or to a subnormal or zero while its digits are not all zero ("1e-400").
+[[nodiscard]] std::optional<double> readDecimal(std::string_view text);
+
+/// The length of the longest prefix of `text` of the decimal form above,
+/// 0 if none; `malformed` when an exponent mark follows the digits without
+/// digits of its own ("2e", "2e+").
+struct DecimalPrefix {
+    std::size_t length = 0;
+    bool malformed = false;
+};
+[[nodiscard]] DecimalPrefix decimalPrefix(std::string_view text) noexcept;
 
 }  // namespace swept

@@ -49,7 +49,7 @@ enum class PointRule {
     BSplineOfDegree,        ///< at least p + 1, p the DEGREE
     HermitePairs,           ///< point-tangent pairs: even, at least 4
     ThroughPoints,          ///< at least 2
-    ThroughDistinctPoints,  ///< at least 2, and 2 distinct ones once repeats are skipped (Catmull-Rom)
+    ThroughDistinctPoints,  ///< at least 2, and 2 distinct ones once repeats are skipped (Catmull-Rom, interp)
 };
 
 /// One row of the table.
