@@ -1,6 +1,4 @@
 // swept ease: CSS cubic-bezier() timing functions.
-#include <charconv>
-#include <cmath>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -8,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "options.h"
 #include "subcommand.h"
 #include "swept/curve/easing.h"
 #include "swept/math/number_text.h"
@@ -18,15 +17,19 @@ namespace {
 
 struct EaseArgs {
     std::vector<std::string> values;  ///< a preset name or X1 Y1 X2 Y2, then the x to evaluate
-    int samples = 11;
+    std::string samplesText = "11";
 };
+
+/// What readNumber takes, for the messages.
+constexpr const char* kRule = "(decimal, and 0 or a magnitude from 1e-30 to 1e30)";
 
 int runEase(const EaseArgs& args, std::ostream& out, std::ostream& err) {
     std::optional<CubicBezierEasing> easing = presetEasing(args.values.front());
     std::size_t first = 1;
     auto number = [&](const std::string& text, double& v) {
-        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-        return r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(v);
+        const std::optional<double> read = readNumber(text);
+        if (read) v = *read;
+        return read.has_value();
     };
     if (!easing) {
         double c[4];
@@ -38,7 +41,8 @@ int runEase(const EaseArgs& args, std::ostream& out, std::ostream& err) {
         }
         for (int k = 0; k < 4; ++k)
             if (!number(args.values[static_cast<std::size_t>(k)], c[k])) {
-                err << "swept ease: '" << args.values[static_cast<std::size_t>(k)] << "' is not a number\n";
+                err << "swept ease: '" << args.values[static_cast<std::size_t>(k)] << "' is not a number " << kRule
+                    << '\n';
                 return kBadUsage;
             }
         easing = makeCubicBezierEasing(c[0], c[1], c[2], c[3]);
@@ -53,13 +57,20 @@ int runEase(const EaseArgs& args, std::ostream& out, std::ostream& err) {
     for (std::size_t k = first; k < args.values.size(); ++k) {
         double x = 0.0;
         if (!number(args.values[k], x)) {
-            err << "swept ease: x value '" << args.values[k] << "' is not a number\n";
+            err << "swept ease: x value '" << args.values[k] << "' is not a number " << kRule << '\n';
             return kBadUsage;
         }
         xs.push_back(x);
     }
+    const std::optional<long long> samples = readWhole(args.samplesText, 2, 100000000);
+    if (!samples) {
+        err << "swept ease: --samples: expected a whole number from 2 to 100000000, found '" << args.samplesText
+            << "'\n";
+        return kBadUsage;
+    }
     if (xs.empty())
-        for (int i = 0; i < args.samples; ++i) xs.push_back(static_cast<double>(i) / (args.samples - 1));
+        for (long long i = 0; i < *samples; ++i)
+            xs.push_back(static_cast<double>(i) / static_cast<double>(*samples - 1));
     std::string text = "x,y\n";
     for (double x : xs) text += shortestText(x) + ',' + shortestText(easing->y(x)) + '\n';
     out << text;
@@ -74,8 +85,8 @@ RunCommand setUpEase(CLI::App& cmd) {
                    "X1 Y1 X2 Y2 (x1, x2 in [0, 1]) or a preset (ease, ease-in, ease-out, ease-in-out, linear), "
                    "then the x to evaluate")
         ->required();
-    cmd.add_option("--samples", args->samples, "without x values: this many x evenly spaced in [0, 1]")
-        ->check(CLI::Range(2, 100000000));
+    cmd.add_option("--samples", args->samplesText, "without x values: this many x evenly spaced in [0, 1] (2 to 1e8)")
+        ->default_str("11");
     return [args](std::ostream& out, std::ostream& err) { return runEase(*args, out, err); };
 }
 

@@ -2,11 +2,12 @@
 
 #include <cctype>
 #include <charconv>
-#include <cmath>
-#include <cstdlib>
 #include <ostream>
 
 #include <CLI/CLI.hpp>
+
+#include "swept/math/number_range.h"
+#include "swept/math/number_text.h"
 
 namespace swept::cli {
 
@@ -25,10 +26,11 @@ void addModelOptions(CLI::App& cmd, ModelArgs& m) {
     cmd.add_option("--max-memory", m.maxMemoryText,
                    "refuse a model whose largest surface would need more than this (e.g. 512M, 4G)")
         ->default_str("2G");
-    cmd.add_option("--tolerance", m.tolerance,
+    // Read as text and converted after parsing (applyTolerance): one number
+    // reader for the model and the command line.
+    cmd.add_option("--tolerance", m.toleranceText,
                    "sample every curve so that its polyline stays within this distance (model units), "
-                   "overriding tolerance= in the model; STEPS remains a minimum")
-        ->check(CLI::PositiveNumber);
+                   "overriding tolerance= in the model; STEPS remains a minimum");
     cmd.add_flag("-q,--quiet", m.quiet, "print only problems");
 }
 
@@ -68,30 +70,47 @@ bool applyMaxMemory(ModelArgs& m, std::ostream& err) {
     return true;
 }
 
+bool applyTolerance(ModelArgs& m, std::ostream& err) {
+    if (m.toleranceText.empty()) return true;
+    const std::optional<double> t = readNumber(m.toleranceText);
+    if (!t || !(*t > 0.0)) {
+        err << "swept: --tolerance: expected a positive decimal number (a distance in model units, from 1e-30 "
+               "to 1e30), found '"
+            << m.toleranceText << "'\n";
+        return false;
+    }
+    m.tolerance = *t;
+    return true;
+}
+
+std::optional<double> readNumber(const std::string& text) {
+    const std::optional<double> v = readDecimal(text);
+    if (!v || !isAcceptedNumber(*v)) return std::nullopt;
+    return v;
+}
+
+std::optional<long long> readWhole(const std::string& text, long long lo, long long hi) {
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    long long v = 0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < lo || v > hi) return std::nullopt;
+    return v;
+}
+
 std::optional<std::pair<int, int>> parseImageSize(const std::string& text) {
     const std::size_t x = text.find('x');
-    if (x == std::string::npos || x == 0 || x + 1 >= text.size()) return std::nullopt;
-    int w = 0, h = 0;
-    const char* end = text.data() + text.size();
-    const auto rw = std::from_chars(text.data(), text.data() + x, w);
-    const auto rh = std::from_chars(text.data() + x + 1, end, h);
-    if (rw.ec != std::errc() || rw.ptr != text.data() + x || rh.ec != std::errc() || rh.ptr != end) return std::nullopt;
-    if (w < 1 || h < 1 || w > 16384 || h > 16384) return std::nullopt;
-    return std::pair<int, int>{w, h};
+    if (x == std::string::npos) return std::nullopt;
+    const std::optional<long long> w = readWhole(text.substr(0, x), 1, 16384);
+    const std::optional<long long> h = readWhole(text.substr(x + 1), 1, 16384);
+    if (!w || !h) return std::nullopt;
+    return std::pair<int, int>{static_cast<int>(*w), static_cast<int>(*h)};
 }
 
 std::optional<std::pair<double, double>> parseViewAngles(const std::string& text) {
     const std::size_t comma = text.find(',');
     if (comma == std::string::npos) return std::nullopt;
-    auto number = [](const std::string& s) -> std::optional<double> {
-        if (s.empty()) return std::nullopt;
-        char* end = nullptr;
-        const double v = std::strtod(s.c_str(), &end);
-        if (end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;
-        return v;
-    };
-    const std::optional<double> az = number(text.substr(0, comma));
-    const std::optional<double> el = number(text.substr(comma + 1));
+    const std::optional<double> az = readNumber(text.substr(0, comma));
+    const std::optional<double> el = readNumber(text.substr(comma + 1));
     if (!az || !el || *el < -89.9 || *el > 89.9) return std::nullopt;
     return std::pair<double, double>{*az, *el};
 }

@@ -21,6 +21,7 @@ struct ModelArgs {
     std::string frames;         ///< "" or rmf / mit / frenet
     std::string maxMemoryText;  ///< --max-memory as given; "" for the default
     std::uint64_t maxMemory = std::uint64_t(2) << 30;
+    std::string toleranceText;        ///< --tolerance as given; "" for none
     std::optional<double> tolerance;  ///< --tolerance: sample every curve within this distance
     bool quiet = false;
 };
@@ -32,6 +33,20 @@ void addModelOptions(CLI::App& cmd, ModelArgs& m);
 /// (CLI::AsSizeValue, powers of 1024): "2G", "512M", "64k", "1000000",
 /// "2 GiB". False, with a message on `err`, when it is no size.
 bool applyMaxMemory(ModelArgs& m, std::ostream& err);
+
+/// Sets m.tolerance from m.toleranceText, read by readNumber and > 0.
+/// False, with a message on `err`, when it is no such number.
+bool applyTolerance(ModelArgs& m, std::ostream& err);
+
+/// A number given on the command line, read by the one rule of the model's
+/// numbers (docs/swp-format.md, "Numbers swept accepts"): decimal digits
+/// (no hexadecimal, "inf" or "nan"), and 0 or a magnitude from 1e-30 to
+/// 1e30; nullopt for anything else.
+std::optional<double> readNumber(const std::string& text);
+
+/// A whole number in decimal digits within [lo, hi] (no sign, exponent or
+/// hexadecimal); nullopt for anything else.
+std::optional<long long> readWhole(const std::string& text, long long lo, long long hi);
 
 /// A model-reading command's options (an Args with a ModelArgs `model`),
 /// with the model options added to `cmd`.
@@ -47,14 +62,15 @@ std::shared_ptr<Args> withModelOptions(CLI::App& cmd) {
 template <class Args>
 RunCommand modelCommand(std::shared_ptr<Args> args, int (*run)(const Args&, std::ostream&, std::ostream&)) {
     return [args, run](std::ostream& out, std::ostream& err) {
-        if (!applyMaxMemory(args->model, err)) return int(kBadUsage);
+        if (!applyMaxMemory(args->model, err) || !applyTolerance(args->model, err)) return int(kBadUsage);
         return run(*args, out, err);
     };
 }
 
-/// "1280x960" (each side 1..16384); nullopt if malformed.
+/// "1280x960" (each side 1..16384, read by readWhole); nullopt if malformed.
 std::optional<std::pair<int, int>> parseImageSize(const std::string& text);
-/// "30,20" (azimuth, elevation in degrees; elevation in [-89.9, 89.9]); nullopt if malformed.
+/// "30,20" (azimuth, elevation in degrees, read by readNumber; elevation in
+/// [-89.9, 89.9]); nullopt if malformed.
 std::optional<std::pair<double, double>> parseViewAngles(const std::string& text);
 
 /// The view `swept render` and `swept demo` use when none is given.
