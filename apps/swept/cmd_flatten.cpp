@@ -1,4 +1,5 @@
 // swept flatten: one curve as a polyline within a tolerance of it.
+#include <cmath>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -31,6 +32,12 @@ int runFlatten(const FlattenArgs& args, std::ostream& out, std::ostream& err) {
     std::string csv = "i,u,x,y,z\n";
     for (std::size_t i = 0; i < samples.size(); ++i) {
         const CurveSample& s = samples[i];
+        // No NaN or infinity is ever written.
+        if (!std::isfinite(s.u) || !std::isfinite(s.position.x) || !std::isfinite(s.position.y) ||
+            !std::isfinite(s.position.z)) {
+            err << m->name << ": " << labelOf(o) << ": sample " << i << " is not finite; nothing written\n";
+            return kBadInput;
+        }
         csv += std::to_string(i) + ',' + shortestText(s.u) + ',' + shortestText(s.position.x) + ',' +
                shortestText(s.position.y) + ',' + shortestText(s.position.z) + '\n';
     }

@@ -86,8 +86,17 @@ int runInfo(const InfoArgs& args, std::ostream& out, std::ostream& err) {
             << (chain.pieceCount() == 1 ? " piece" : " pieces") << ", u in [" << readable(chain.domain().lo) << ", "
             << readable(chain.domain().hi) << "], " << sampleCountOf(o, m->options) << " samples\n";
         reportJoints(analyzeJoints(chain), out);
-        out << "  arc length " << readable(chainArcLength(chain, 1e-10)) << '\n';
         const Box3 box = chainBoundingBox(chain);
+        // Within 1e-10 of the curve's size: the same digits at any scale.
+        const double size = maxAbs(box.extent());
+        const double tol = 1e-10 * (size > 0.0 ? size : 1.0);
+        const ArcLengthEstimate length = chainArcLengthEstimate(chain, tol);
+        if (!length.converged) {
+            err << m->name << ": " << labelOf(o) << ": the arc length did not converge to " << readable(tol)
+                << " within the work bound\n";
+            return kBadInput;
+        }
+        out << "  arc length " << readable(length.length) << '\n';
         out << "  bounding box " << pointText(box.lo, planar) << " to " << pointText(box.hi, planar) << '\n';
         const ChainCurvatureMax k = chainMaxCurvature(chain);
         if (k.cusp)

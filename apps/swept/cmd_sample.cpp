@@ -1,4 +1,5 @@
 // swept sample: the samples and frames of one curve, as CSV.
+#include <cmath>
 #include <memory>
 #include <ostream>
 
@@ -28,6 +29,7 @@ int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
             << " needed a frame fallback (" << nameOf(curve.mode) << " frames are undefined there)\n";
 
     std::string csv = "i,x,y,z,tx,ty,tz,nx,ny,nz,bx,by,bz\n";
+    std::size_t nonFinite = 0;
     for (std::size_t i = 0; i < curve.frames.size(); ++i) {
         const Frame& f = curve.frames[i];
         csv += std::to_string(i);
@@ -35,8 +37,15 @@ int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
             for (int k = 0; k < 3; ++k) {
                 csv += ',';
                 appendShortest(csv, (*v)[k]);
+                nonFinite += std::isfinite((*v)[k]) ? 0 : 1;
             }
         csv += '\n';
+    }
+    // No NaN or infinity is ever written.
+    if (nonFinite > 0) {
+        err << m->name << ": " << labelOf(m->model.objects[*index]) << ": " << nonFinite
+            << " non-finite numbers in its frames; nothing written\n";
+        return kBadInput;
     }
     return writeText(csv, args.output, args.model.quiet, out, err);
 }

@@ -1,4 +1,5 @@
 // swept svg: the model's 2D curves as SVG paths.
+#include <algorithm>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -7,12 +8,18 @@
 #include <CLI/CLI.hpp>
 
 #include "model_input.h"
+#include "swept/curve/chain_analysis.h"
 #include "swept/io/svg.h"
+#include "swept/math/number_text.h"
+#include "swept/sampling/chain_sampling.h"
 #include "swept/scene/object_kinds.h"
 
 namespace swept::cli {
 
 namespace {
+
+/// Most polyline segments one drawing may have (about 25 bytes each).
+constexpr double kMaxSvgSegments = 1e7;
 
 struct SvgArgs {
     ModelArgs model;
@@ -60,7 +67,27 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
     SvgOptions options;
     options.controls = args.controls;
     options.samples = args.samples;
-    if (m->options.tolerance) options.tolerance = *m->options.tolerance;
+    // The default tolerance follows the drawing's size: a fifth of a pixel
+    // at its width, whatever the model's units (an absolute one made a
+    // circle of radius 1e30 a polyline of 10^17 segments).
+    double size = 0.0;
+    for (const SvgCurve& c : curves) size = std::max(size, maxAbs(chainBoundingBox(c.chain).extent()));
+    options.tolerance = m->options.tolerance ? *m->options.tolerance
+                        : size > 0.0         ? size / (5.0 * options.widthPixels)
+                                             : options.tolerance;
+    // Bounded output: the segments of the pieces drawn as polylines are
+    // counted (an upper bound, computed from the control points) before
+    // anything is flattened.
+    double segments = 0.0;
+    for (const SvgCurve& c : curves)
+        if (c.chain.rational() || c.chain.degree() > 3)
+            segments += static_cast<double>(flattenedSegmentBound(c.chain, 1, options.tolerance));
+    if (segments > kMaxSvgSegments) {
+        err << m->name << ": the drawing would need up to " << shortestText(segments)
+            << " polyline segments within a tolerance of " << shortestText(options.tolerance) << ", more than "
+            << shortestText(kMaxSvgSegments) << "; give a larger --tolerance; nothing written\n";
+        return kBadInput;
+    }
     return writeText(writeSvg(curves, options), args.output, args.model.quiet, out, err);
 }
 

@@ -59,7 +59,7 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
         }
         out << '\n';
     }
-    return {std::move(surface.mesh), verdict.ok};
+    return {std::move(surface.mesh), verdict.ok, check.nonFinite};
 }
 
 std::vector<std::size_t> namedSurfaces(const SwpModel& model) {
@@ -85,6 +85,13 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
         written.triangles += built.mesh.triangleCount();
         written.allChecksPassed = written.allChecksPassed && built.ok;
     };
+    // No NaN or infinity is ever written: such a mesh stops the whole run.
+    auto finite = [&](const Built& built, std::size_t index) {
+        if (built.nonFinite == 0) return true;
+        err << "swept: " << labelOf(m.model.objects[index]) << " has " << built.nonFinite
+            << " non-finite numbers; nothing written\n";
+        return false;
+    };
     auto finish = [&](ObjWriter& writer, const std::string& path) {
         if (writer.finish()) return true;
         err << "swept: cannot write '" << path << "'\n";
@@ -98,6 +105,7 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
             AtomicFile* file = files.open(path, err);
             if (!file) return std::nullopt;
             const Built built = buildAndReport(m, index, out, quiet);
+            if (!finite(built, index)) return std::nullopt;
             add(built);
             ObjWriter writer(file->stream(), flavor);
             writer.comment("swept: " + labelOf(s) + " from " + source);
@@ -115,6 +123,7 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
     writer.comment("swept: surfaces of " + source);
     for (std::size_t index : surfaces) {
         const Built built = buildAndReport(m, index, toStdout ? err : out, quiet);
+        if (!finite(built, index)) return std::nullopt;
         add(built);
         writer.write(built.mesh, m.model.objects[index].name);
     }

@@ -24,6 +24,7 @@ struct BuildArgs {
 struct Built {
     Mesh mesh;
     bool ok = true;
+    std::size_t nonFinite = 0;  ///< NaN or infinite numbers: such a mesh is never written
 };
 
 /// Builds and checks surface `index`; prints its line (only a failure when
