@@ -11,6 +11,7 @@
 #include "swept/math/convex_hull.h"
 #include "swept/math/interval.h"
 #include "swept/math/jet.h"
+#include "swept/math/number_range.h"
 #include "swept/math/number_text.h"
 #include "swept/math/roots.h"
 #include "swept/math/saturating.h"

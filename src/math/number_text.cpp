@@ -58,7 +58,8 @@ std::optional<double> readDecimal(std::string_view text) {
     const auto r = std::from_chars(body.data(), body.data() + body.size(), v, std::chars_format::general);
     if (r.ec != std::errc() || r.ptr != body.data() + body.size() || !std::isfinite(v)) return std::nullopt;
     // A value that lost its digits to underflow is not the number written.
-    const bool zeroDigits = body.substr(0, body.find_first_of("eE")).find_first_of("123456789") == std::string_view::npos;
+    const bool zeroDigits =
+        body.substr(0, body.find_first_of("eE")).find_first_of("123456789") == std::string_view::npos;
     if (!zeroDigits && std::abs(v) < std::numeric_limits<double>::min()) return std::nullopt;
     return negative ? -v : v;
 }

@@ -51,8 +51,9 @@ public:
         resolveReferences();
         if (suppressedWarnings_ > 0)
             report(result_.warnings, Diagnostic::Severity::Warning, firstSuppressed_,
-                   std::to_string(suppressedWarnings_) + " more " + (suppressedWarnings_ == 1 ? "warning" : "warnings") +
-                       " from here on, not shown (the first " + std::to_string(kMaxParseWarnings) + " are)");
+                   std::to_string(suppressedWarnings_) + " more " +
+                       (suppressedWarnings_ == 1 ? "warning" : "warnings") + " from here on, not shown (the first " +
+                       std::to_string(kMaxParseWarnings) + " are)");
         if (const auto c = in_.firstComment())
             extension(*c, "the model uses '#' comments, which the course's program rejects");
         if (result_.errors.empty()) result_.model = std::move(model_);
@@ -379,8 +380,8 @@ private:
                 for (std::size_t i = 1; i < obj.points.size(); ++i) distinct += obj.points[i] != obj.points[i - 1];
                 if (obj.points.size() > 1 && obj.points.back() == obj.points.front()) --distinct;
                 if (distinct < 2)
-                    error(loc, label + " has no two distinct points; a " +
-                                   std::string(kindInfo(obj.kind).description) + " needs at least 2");
+                    error(loc, label + " has no two distinct points; a " + std::string(kindInfo(obj.kind).description) +
+                                   " needs at least 2");
                 break;
             }
         }
@@ -630,8 +631,8 @@ private:
     std::string pendingName_;  ///< name of the object being parsed
     /// Where the value of each option of the current object stands.
     std::map<OptionKey, SourceLoc> optionValueLocs_;
-    std::vector<std::string> broken_;  ///< names of objects abandoned on an error
-    bool capped_ = false;              ///< kMaxParseErrors reached
+    std::vector<std::string> broken_;     ///< names of objects abandoned on an error
+    bool capped_ = false;                 ///< kMaxParseErrors reached
     std::size_t suppressedWarnings_ = 0;  ///< warnings past kMaxParseWarnings
     SourceLoc firstSuppressed_;
 };

@@ -26,10 +26,14 @@ std::optional<NameProblem> nameProblem(std::string_view name) {
         // The length of the sequence and the smallest code point it may encode.
         std::size_t n = 1;
         std::uint32_t cp = b, least = 0;
-        if (b >= 0xc0 && b < 0xe0) n = 2, cp = b & 0x1fu, least = 0x80;
-        else if (b >= 0xe0 && b < 0xf0) n = 3, cp = b & 0x0fu, least = 0x800;
-        else if (b >= 0xf0 && b < 0xf8) n = 4, cp = b & 0x07u, least = 0x10000;
-        else if (b >= 0x80) return NameProblem{i, "invalid UTF-8 (" + hexOf(i, 1) + ")"};
+        if (b >= 0xc0 && b < 0xe0)
+            n = 2, cp = b & 0x1fu, least = 0x80;
+        else if (b >= 0xe0 && b < 0xf0)
+            n = 3, cp = b & 0x0fu, least = 0x800;
+        else if (b >= 0xf0 && b < 0xf8)
+            n = 4, cp = b & 0x07u, least = 0x10000;
+        else if (b >= 0x80)
+            return NameProblem{i, "invalid UTF-8 (" + hexOf(i, 1) + ")"};
         if (i + n > name.size()) return NameProblem{i, "invalid UTF-8 (" + hexOf(i, n) + ", cut short)"};
         for (std::size_t k = 1; k < n; ++k) {
             if ((byte(i + k) & 0xc0u) != 0x80u) return NameProblem{i, "invalid UTF-8 (" + hexOf(i, k + 1) + ")"};
@@ -37,8 +41,7 @@ std::optional<NameProblem> nameProblem(std::string_view name) {
         }
         if (cp < least || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
             return NameProblem{i, "invalid UTF-8 (" + hexOf(i, n) + ")"};
-        if (cp < 0x20 || (cp >= 0x7f && cp <= 0x9f))
-            return NameProblem{i, "a control character (" + hexOf(i, n) + ")"};
+        if (cp < 0x20 || (cp >= 0x7f && cp <= 0x9f)) return NameProblem{i, "a control character (" + hexOf(i, n) + ")"};
         i += n;
     }
     return std::nullopt;
