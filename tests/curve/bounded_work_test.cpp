@@ -45,7 +45,10 @@ TEST(BoundedWork, ArcLengthOfAnOverflowingSpeedStopsAndSaysSo) {
 
 TEST(BoundedWork, ArcLengthOfAHugeDegreeFifteenCurveIsBounded) {
     std::vector<Point3> cp(16, Point3(0.0));
-    for (std::size_t i = 0; i < cp.size(); ++i) cp[i] = Point3(std::cos(i), std::sin(3.0 * i), 0.5 * i);
+    for (std::size_t i = 0; i < cp.size(); ++i) {
+        const double x = static_cast<double>(i);
+        cp[i] = Point3(std::cos(x), std::sin(3.0 * x), 0.5 * x);
+    }
     cp[5].y = 6e47;
     const BezierChain chain{{BezierPiece{cp, {}}}, {0.0, 1.0}};
     const ArcLengthEstimate e = finishesWithin(60, [&] { return chainArcLengthEstimate(chain, 1e-10); });
@@ -101,8 +104,8 @@ TEST(BoundedWork, TheIssuesKnotVectorIsInvalidByItsRuns) {
 TEST(BoundedWork, ADomainSpannedOnlyByAChainWithinTheToleranceIsEmpty) {
     // Each step is within the tolerance (1e-12 of the range 2), the whole
     // is not: the runs make it one knot, so the domain is empty.
-    const std::vector<double> U = {0, 1, 1.0000000000007, 1.0000000000014, 2};
-    EXPECT_EQ(checkKnots(1, U, 3).error, BSplineError::EmptyDomain);
+    const std::vector<double> U = {0, 0, 1, 1.0000000000015, 1.000000000003, 2, 2};
+    EXPECT_EQ(checkKnots(2, U, 4).error, BSplineError::EmptyDomain);
 }
 
 TEST(BoundedWork, SnappedKnotsAreEqualWithinARunAndKeepTheRuns) {

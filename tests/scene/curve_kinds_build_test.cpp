@@ -459,10 +459,14 @@ TEST(CurveKindsBuild, MemoryBudgetRejectsACircleNoStepCountCanFlatten) {
 // sample count must stay saturated too (adding the end sample once wrapped
 // it to 0).
 TEST(CurveKindsBuild, SampleCountWithAToleranceIsNeverBelowTheStepCount) {
-    for (const char* tol : {"1e-3", "1e-12", "1e-300"}) {
+    for (const char* tol : {"1e-3", "1e-12", "1e-30"}) {
         const SwpObject o = objectOf(std::string("bezier2 q 4 2 3 [0 0] [1 1] [2 0] tolerance=") + tol);
         EXPECT_GE(sampleCountOf(o), 5u) << tol;
     }
+    // Below what a model may say (docs/swp-format.md), through the library.
+    BuildOptions options;
+    options.tolerance = 1e-300;
+    EXPECT_GE(sampleCountOf(objectOf("bezier2 q 4 2 3 [0 0] [1 1] [2 0]"), options), 5u);
 }
 
 // ---------------------------------------------------------------------------

@@ -88,13 +88,13 @@ TEST(SwpFormat, ExactDoubles) {
     const double values[] = {0.1,
                              1.0 / 3.0,
                              -0.0,
-                             5e-324,  // smallest subnormal
-                             2.2250738585072014e-308,
-                             1.7976931348623157e308,
-                             -1.7976931348623157e308,
+                             2e-30,  // v / 2 is the smallest accepted magnitude
+                             2.0000000000000002e-30,
+                             9.999999999999999e29,
+                             -9.999999999999999e29,
                              123456789.12345679,
                              9007199254740993.0,
-                             -2.5e-300,
+                             -2.5e-29,
                              0.30000000000000004,
                              1e22,
                              1e23};
@@ -123,29 +123,30 @@ TEST(SwpFormat, ExactDoubles) {
 }
 
 TEST(SwpFormat, RoundTripsTinyOptionValues) {
-    // Option values are numbers like the others: a subnormal or a value
-    // near the limits must come back too.
+    // Option values are numbers like the others: values at the ends of the
+    // accepted range (docs/swp-format.md) must come back too.
     SwpModel m;
     SwpObject c;
     c.kind = ObjectKind::Circ;
     c.name = "c";
     c.steps = 8;
     c.radius = 1.0;
-    c.center = {1e-310, -4.9406564584124654e-324};
-    c.up = Vec3{1.0, 1e-320, 1.7976931348623157e308};
+    c.center = {1e-30, -1.0000000000000001e-30};
+    c.up = Vec3{1.0, 1.0000000000000002e-30, 9.999999999999999e29};
     m.objects.push_back(c);
-    expectRoundTrip(m, "subnormal option values");
+    expectRoundTrip(m, "option values at the ends of the range");
 }
 
-/// A random finite double: random bits (any exponent), or a "nice" number.
+/// A random double that swept accepts: random bits (sign, mantissa, and any
+/// binary exponent from -99 to 98, within 1e-30..1e30), or a "nice" number.
 double randomDouble(Rng& rng) {
     if (rng.integer(0, 3) == 0) return rng.integer(-1000, 1000) / 8.0;
-    for (;;) {
-        std::uint64_t bits = rng.engine()();
-        double d;
-        std::memcpy(&d, &bits, sizeof d);
-        if (std::isfinite(d)) return d;
-    }
+    std::uint64_t bits = rng.engine()();
+    const std::uint64_t exponent = static_cast<std::uint64_t>(1023 + rng.integer(-99, 98));
+    bits = (bits & 0x800fffffffffffffull) | (exponent << 52);
+    double d;
+    std::memcpy(&d, &bits, sizeof d);
+    return d;
 }
 
 /// Fields of one of swept's curve kinds that make a valid object.
@@ -218,7 +219,12 @@ SwpModel randomModel(Rng& rng) {
             }
             case ObjectKind::Circ:
                 o.radius = randomDouble(rng);
-                if (rng.integer(0, 2) == 0) o.center = {randomDouble(rng), randomDouble(rng)};
+                if (rng.integer(0, 2) == 0) {
+                    o.center = {randomDouble(rng), randomDouble(rng)};
+                    // A circle resolvable where it stands (docs/swp-format.md).
+                    const double far = std::max(std::abs(o.center.x), std::abs(o.center.y));
+                    if (o.radius != 0.0 && std::abs(o.radius) < 1e-14 * far) o.radius = 0.5 * far;
+                }
                 break;
             case ObjectKind::Srev:
                 o.profile.object =
@@ -238,7 +244,10 @@ SwpModel randomModel(Rng& rng) {
                 randomSweptCurve(rng, o);
                 break;
         }
-        if (isCurve(o.kind) && rng.integer(0, 3) == 0) o.tolerance = std::abs(randomDouble(rng)) + 1e-300;
+        if (isCurve(o.kind) && rng.integer(0, 3) == 0) {
+            const double t = std::abs(randomDouble(rng));
+            o.tolerance = t > 0.0 ? t : 1.0;
+        }
         if (frameable && rng.integer(0, 2) == 0) o.frames = static_cast<FrameMode>(rng.integer(0, 2));
         if (frameable && rng.integer(0, 2) == 0) {
             Vec3 up{0.0};

@@ -110,7 +110,7 @@ TEST(SwpKnots, WeightsAreJudgedByTheLibrary) {
         const char* message;  ///< empty: accepted
     } cases[] = {
         {"1,0.5,1", ""},
-        {"1,1e-300,1", ""},
+        {"1,1e-15,1", ""},  // the largest spread swept accepts (docs/swp-format.md)
         {"1,0,1", "weight 2 of nurbs2 'n' must be positive (a NURBS needs weights > 0)"},
         {"1,1,-2", "weight 3 of nurbs2 'n' must be positive (a NURBS needs weights > 0)"},
         {"1,1", "nurbs2 'n' has 2 weights for 3 control points; give one weight per point"},

@@ -3,7 +3,10 @@
 // text, and what the course's program reads, swept reads the same.
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include "scene/swp_messages.h"  // the parser's own way of showing input
+#include "scene/swp_scanner.h"   // nameProblem, the rule for names
 #include "swp_test_helpers.h"
 
 namespace swept::test {
@@ -280,6 +283,32 @@ bool documentedStricter(const std::string& text, const CourseResult& course) {
     if (course.cutNumber) return true;
     for (const CourseObject& o : course.objects)
         if (o.type != "gcyl" && (o.steps == 0 || o.steps > 0x7fffffffu)) return true;
+    // Numbers outside 0 or 1e-30..1e30, curves finer than 1e-15 of where
+    // they stand, and names that are not UTF-8 without control characters
+    // ("Numbers swept accepts", "Errors").
+    const auto outside = [](double v) { return v != 0.0 && !(std::abs(v) >= 1e-30 && std::abs(v) <= 1e30); };
+    // The text too: the course reads "1e-999" as 0, swept says it is out of range.
+    static const std::regex kNumber("[0-9]*\\.?[0-9]+[eE][+-]?[0-9]+|[0-9.]{30,}");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), kNumber); it != std::sregex_iterator(); ++it) {
+        const std::string lexeme = it->str();
+        const double v = std::strtod(lexeme.c_str(), nullptr);
+        if (outside(v) || (v == 0.0 && lexeme.find_first_of("123456789") < lexeme.find_first_of("eE"))) return true;
+    }
+    for (const CourseObject& o : course.objects) {
+        if (swp::nameProblem(o.name) || swp::nameProblem(o.profile) || swp::nameProblem(o.sweep)) return true;
+        if (outside(o.radius)) return true;
+        double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}, magnitude = 0.0;
+        for (const auto& p : o.points)
+            for (int k = 0; k < 3; ++k) {
+                if (outside(p[static_cast<std::size_t>(k)])) return true;
+                lo[k] = std::min(lo[k], p[static_cast<std::size_t>(k)]);
+                hi[k] = std::max(hi[k], p[static_cast<std::size_t>(k)]);
+                magnitude = std::max(magnitude, std::abs(p[static_cast<std::size_t>(k)]));
+            }
+        double extent = 0.0;
+        for (int k = 0; k < 3 && !o.points.empty(); ++k) extent = std::max(extent, hi[k] - lo[k]);
+        if (extent > 0.0 && extent < 1e-15 * magnitude) return true;
+    }
     for (std::size_t i = 0; i < course.delimiters.size(); ++i) {
         const char c = course.delimiters[i];
         if (i % 2 == 1 && std::string("0123456789+-.,").find(c) != std::string::npos) return true;

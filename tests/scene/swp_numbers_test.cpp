@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "scene/swp_scanner.h"  // nameProblem
 #include "swept/curve/chain_analysis.h"
 #include "swept/mesh/check.h"
 #include "swept/scene/build.h"
 #include "swept/scene/swp_parse.h"
-#include "swp_scanner.h"
 
 namespace swept {
 namespace {
@@ -44,14 +44,15 @@ TEST(SwpNumbers, BeyondTheRangeIsALocatedErrorNamingTheNumber) {
     expectOneError("bez2 p 8 4 [0 0] [1 0] [1 1] [3.5e38 1]\nsrev s 8 p\n", 1, 31, "'3.5e38' is out of range");
     expectOneError("bez2 p 8 4 [0 0] [1 0] [1 1] [1e300 1]\nsrev s 8 p\n", 1, 31, "'1e300' is out of range");
     expectOneError("circ p 8 1 center=1e308,1e308\nsrev s 8 p\n", 1, 19, "'1e308' is out of range");
-    expectOneError("circ c 8 0.1\nbez3 w 8 4 [0 0 0] [1e-170 0 0] [1e-170 1e-170 0] [0 1e-170 1e-170]\ngcyl g c w\n",
-                   2, 21, "'1e-170' is out of range");
+    expectOneError("circ c 8 0.1\nbez3 w 8 4 [0 0 0] [1e-170 0 0] [1e-170 1e-170 0] [0 1e-170 1e-170]\ngcyl g c w\n", 2,
+                   21, "'1e-170' is out of range");
     expectOneError("circ c 8 1e-200\nbez3 w 8 4 [0 0 0] [1 0 0] [1 1 0] [0 1 1]\ngcyl g c w\n", 1, 10,
                    "'1e-200' is out of range");
     expectOneError("nurbs2 n 8 2 3 [1 0] [1 1] [0 1] weights=1,1e-320,1\nsrev s 8 n\n", 1, 42,
                    "'1e-320' is out of range");
-    expectOneError("circ c 8 0.1\nbez3 w 8 4 [0 0 0] [1e160 0 0] [1e160 1e160 0] [0 1e160 1e160]\ngcyl g c w frames=mit\n",
-                   2, 21, "'1e160' is out of range");
+    expectOneError(
+        "circ c 8 0.1\nbez3 w 8 4 [0 0 0] [1e160 0 0] [1e160 1e160 0] [0 1e160 1e160]\ngcyl g c w frames=mit\n", 2, 21,
+        "'1e160' is out of range");
     // The speeds that made the arc length recurse without end.
     expectOneError("bez2 c 8 4 [0 0] [1e300 0] [1 1] [0 1]\n", 1, 19, "'1e300' is out of range");
     expectOneError("circ c 8 1e200\n", 1, 10, "'1e200' is out of range");
@@ -61,7 +62,7 @@ TEST(SwpNumbers, BeyondTheRangeIsALocatedErrorNamingTheNumber) {
     // Overflow and underflow of the text itself.
     expectOneError("circ c 8 1e400\n", 1, 10, "'1e400' is out of range");
     expectOneError("circ c 8 1e-400\n", 1, 10, "'1e-400' is out of range");
-    expectOneError("circ c 8 1 tolerance=1e-31\n", 1, 23, "'1e-31' is out of range");
+    expectOneError("circ c 8 1 tolerance=1e-31\n", 1, 22, "'1e-31' is out of range");
     expectOneError("bez3 c 8 4 [0 0 0] [1 0 0] [1 1 0] [0 1 1] up=1e31,0,0\n", 1, 47, "'1e31' is out of range");
 }
 
@@ -75,10 +76,10 @@ TEST(SwpNumbers, HexadecimalInfinityAndNanAreErrorsInPointsAndOptionsAlike) {
     // Points never took them (the course's >> reads no hexadecimal); options
     // took hexadecimal through strtod. Now neither does.
     expectOneError("bez2 c 8 4 [0x1p3 0] [1 0] [1 1] [0 1]\n", 1, 14, "found 'x1p3'");
-    expectOneError("circ c 8 1 tolerance=0x1p-3\n", 1, 23, "no hexadecimal");
+    expectOneError("circ c 8 1 tolerance=0x1p-3\n", 1, 22, "no hexadecimal");
     expectOneError("circ c 8 1 center=0x10,0\n", 1, 19, "no hexadecimal");
-    expectOneError("circ c 8 1 tolerance=inf\n", 1, 23, "found 'inf'");
-    expectOneError("circ c 8 1 tolerance=nan\n", 1, 23, "found 'nan'");
+    expectOneError("circ c 8 1 tolerance=inf\n", 1, 22, "found 'inf'");
+    expectOneError("circ c 8 1 tolerance=nan\n", 1, 22, "found 'nan'");
     expectOneError("nurbs2 n 8 2 3 [1 0] [1 1] [0 1] weights=1,nan,1\n", 1, 42, "found 'nan'");
     expectOneError("conic2 c 8 [1 0] [1 1] [0 1] w=infinity\n", 1, 32, "found 'infinity'");
     expectOneError("circ c 8 inf\n", 1, 10, "expected the radius");
@@ -92,7 +93,7 @@ TEST(SwpNumbers, WeightsWithinARatioOf1e15) {
 TEST(SwpNumbers, ExtentsAndKnotRangesBelowDoublePrecisionAreErrors) {
     expectOneError("bez2 c 8 4 [1e10 0] [1e10 1e-8] [1e10 2e-8] [1e10 3e-8]\n", 1, 1, "below double precision");
     expectOneError("circ c 8 1e-20 center=1e10,0\n", 1, 1, "below double precision");
-    expectOneError("bspline2 b 8 1 2 [0 0] [1 0] knots=1e10,1e10,10000000000.00001,10000000000.00001\n", 1, 35,
+    expectOneError("bspline2 b 8 1 2 [0 0] [1 0] knots=1e10,1e10,10000000000.00001,10000000000.00001\n", 1, 36,
                    "below double precision");
     // A curve of extent 0 is a point, allowed: its surfaces say they collapse.
     EXPECT_TRUE(errorsOf("bez2 c 8 4 [1e10 0] [1e10 0] [1e10 0] [1e10 0]\n").empty());
@@ -111,7 +112,8 @@ TEST(SwpNumbers, KnotsMergedByTheToleranceAreALocatedErrorNotACrash) {
 TEST(SwpNumbers, AChainOfKnotsWithinTheToleranceIsJudgedAsTheRunsFormIt) {
     // U_p and U_{m-p} differ by more than the tolerance, but through a knot
     // within the tolerance of each: one run, so an empty domain.
-    const std::string text = "bspline2 b 8 1 3 [0 0] [1 0] [1 1] knots=0,1,1.0000000000007,1.0000000000014,2\n";
+    const std::string text =
+        "bspline2 b 8 2 4 [0 0] [1 0] [1 1] [0 1] knots=0,0,1,1.0000000000015,1.000000000003,2,2\n";
     const std::vector<std::string> errors = errorsOf(text);
     ASSERT_EQ(errors.size(), 1u);
     EXPECT_NE(errors[0].find("empty domain"), std::string::npos) << errors[0];
@@ -127,10 +129,13 @@ TEST(SwpNumbers, InterpWithAllPointsEqualIsAnErrorAsCatmullIs) {
 
 TEST(SwpNumbers, NamesMustBeUtf8WithoutControlCharacters) {
     expectOneError("bez2 c\xff 1 4 [0 0] [1 0] [1 1] [0 1]\n", 1, 7, "invalid UTF-8 (\\xff)");
-    expectOneError("bez2 d\x01" "e 1 4 [0 0] [1 0] [1 1] [0 1]\n", 1, 7, "a control character (\\x01)");
+    expectOneError(
+        "bez2 d\x01"
+        "e 1 4 [0 0] [1 0] [1 1] [0 1]\n",
+        1, 7, "a control character (\\x01)");
     expectOneError(std::string("bez2 ab\0c 1 4 [0 0] [1 0] [1 1] [0 1]\n", 38), 1, 8, "a control character (\\x00)");
-    expectOneError("bez2 \xc0\xaf 1 4 [0 0] [1 0] [1 1] [0 1]\n", 1, 6, "invalid UTF-8");     // overlong '/'
-    expectOneError("bez2 \xed\xa0\x80 1 4 [0 0] [1 0] [1 1] [0 1]\n", 1, 6, "invalid UTF-8");  // a surrogate
+    expectOneError("bez2 \xc0\xaf 1 4 [0 0] [1 0] [1 1] [0 1]\n", 1, 6, "invalid UTF-8");       // overlong '/'
+    expectOneError("bez2 \xed\xa0\x80 1 4 [0 0] [1 0] [1 1] [0 1]\n", 1, 6, "invalid UTF-8");   // a surrogate
     expectOneError("bez2 x\xc2\x85 1 4 [0 0] [1 0] [1 1] [0 1]\n", 1, 7, "control character");  // U+0085
     expectOneError("circ c 8 1\nsrev s 8 c\x7f\n", 2, 11, "a control character (\\x7f)");
     // Non-ASCII text is a fine name.
@@ -148,13 +153,14 @@ TEST(SwpNumbers, NameProblemPointsAtTheFirstBadByte) {
 }
 
 TEST(SwpNumbers, WarningsAreCappedPerFile) {
-    std::string text;
-    for (int i = 0; i < 1000; ++i) text += "bez2 c" + std::to_string(i) + " 1 4 [0 0 [1 0] [1 1] [0 1]\n";
+    // A revolution of 2 steps is a warning: 1000 of them.
+    std::string text = "circ c 4 1\n";
+    for (int i = 0; i < 1000; ++i) text += "srev s" + std::to_string(i) + " 2 c\n";
     const ParseResult r = parseSwp(text, "m.swp");
     EXPECT_TRUE(r.errors.empty());
     ASSERT_EQ(r.warnings.size(), kMaxParseWarnings + 1);
     EXPECT_EQ(r.warnings.back().message, "900 more warnings from here on, not shown (the first 100 are)");
-    EXPECT_EQ(r.warnings.back().loc.line, 101);
+    EXPECT_EQ(r.warnings.back().loc.line, 102);
 }
 
 /// A model at the edges of the accepted range in every way at once, for
@@ -162,16 +168,22 @@ TEST(SwpNumbers, WarningsAreCappedPerFile) {
 TEST(SwpNumbers, ModelsAtTheEdgesOfTheRangeBuildFiniteMeshes) {
     const std::vector<std::string> scales = {"1e30", "1e-30", "1e-15", "1e25"};
     for (const std::string& s : scales) {
-        const std::string model =
-            "circ ring 16 " + s + "\n"
-            "bezier3 path 16 15 16 [0 0 0] [" + s + " 0 0] [" + s + " " + s + " 0] [0 " + s + " " + s +
-            "] [0 0 0] [" + s + " 0 0] [" + s + " " + s + " 0] [0 " + s + " " + s + "] [0 0 0] [" + s + " 0 0] [" +
-            s + " " + s + " 0] [0 " + s + " " + s + "] [0 0 0] [" + s + " 0 0] [" + s + " " + s + " 0] [0 " + s +
-            " " + s + "]\n"
-            "nurbs3 heavy 16 2 3 [0 0 0] [" + s + " 0 " + s + "] [" + s + " " + s + " 0] weights=1,1e15,1\n"
-            "bspline2 squeezed 16 3 5 [0 0] [" + s + " 0] [" + s + " " + s + "] [0 " + s + "] [0 0] "
-            "knots=0,0,0,0,1e-30,2e-30,2e-30,2e-30,2e-30\n"
-            "gcyl a ring path\ngcyl b ring heavy\nsrev c 16 squeezed\ngcyl d squeezed heavy\n";
+        const std::string model = "circ ring 16 " + s +
+                                  "\n"
+                                  "bezier3 path 16 15 16 [0 0 0] [" +
+                                  s + " 0 0] [" + s + " " + s + " 0] [0 " + s + " " + s + "] [0 0 0] [" + s +
+                                  " 0 0] [" + s + " " + s + " 0] [0 " + s + " " + s + "] [0 0 0] [" + s + " 0 0] [" +
+                                  s + " " + s + " 0] [0 " + s + " " + s + "] [0 0 0] [" + s + " 0 0] [" + s + " " + s +
+                                  " 0] [0 " + s + " " + s +
+                                  "]\n"
+                                  "nurbs3 heavy 16 2 3 [0 0 0] [" +
+                                  s + " 0 " + s + "] [" + s + " " + s +
+                                  " 0] weights=1,1e15,1\n"
+                                  "bspline2 squeezed 16 3 5 [0 0] [" +
+                                  s + " 0] [" + s + " " + s + "] [0 " + s +
+                                  "] [0 0] "
+                                  "knots=0,0,0,0,1e-30,2e-30,2e-30,2e-30,2e-30\n"
+                                  "gcyl a ring path\ngcyl b ring heavy\nsrev c 16 squeezed\ngcyl d squeezed heavy\n";
         const ParseResult r = parseSwp(model, "edge.swp");
         ASSERT_TRUE(r.model) << s << ": " << (r.errors.empty() ? "" : formatDiagnostic(r.errors.front()));
         for (FrameMode mode : {FrameMode::Rmf, FrameMode::Mit, FrameMode::Frenet}) {

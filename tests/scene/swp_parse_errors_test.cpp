@@ -113,8 +113,11 @@ const BrokenModel kBrokenModels[] = {
     {"letters for numbers", "bez2 a 4 4\n[a b] [1 0] [1 1] [0 1]", 2, 2,
      "expected x coordinate of control point 1 of 4 of bez2 'a', found 'a'"},
     {"x out of range", "bez2 a 4 4\n[1e999 0] [1 0] [1 1] [0 1]", 2, 2,
-     "number '1e999' is out of range (x coordinate of control point 1 of 4 of bez2 'a')"},
-    {"radius out of range", "circ c 4 -1e999", 1, 10, "number '-1e999' is out of range (the radius of circ 'c')"},
+     "number '1e999' is out of range (x coordinate of control point 1 of 4 of bez2 'a'): swept takes 0 or a magnitude "
+     "from 1e-30 to 1e30 (docs/swp-format.md, Numbers swept accepts)"},
+    {"radius out of range", "circ c 4 -1e999", 1, 10,
+     "number '-1e999' is out of range (the radius of circ 'c'): swept takes 0 or a magnitude from 1e-30 to 1e30 "
+     "(docs/swp-format.md, Numbers swept accepts)"},
     {"inf", "bez2 a 4 4\n[inf 0] [1 0] [1 1] [0 1]", 2, 2,
      "expected x coordinate of control point 1 of 4 of bez2 'a', found 'inf'"},
     {"nan radius", "circ c 4 nan", 1, 10, "expected the radius of circ 'c', found 'nan'"},
@@ -183,7 +186,8 @@ const BrokenModel kBrokenModels[] = {
     {"up= zero", "circ c 4 1 up=0,0,0", 1, 15, "up= of circ 'c' must not be the zero vector"},
     // The value is three numbers; the message should say that 1e999 is out of range.
     {"up= out of range", "circ c 4 1 up=1e999,0,0", 1, 15,
-     "up= of circ 'c' must be three numbers separated by commas, like up=0,1,0; number '1e999' is out of range"},
+     "up= of circ 'c' must be three numbers separated by commas, like up=0,1,0; number '1e999' is out of range: swept "
+     "takes 0 or a magnitude from 1e-30 to 1e30 (docs/swp-format.md, Numbers swept accepts)"},
     {"center= with one number", "circ c 4 1 center=1", 1, 19,
      "center= of circ 'c' must be two numbers separated by commas, like center=-2,0; found '1'"},
     {"center= with letters", "circ c 4 1 center=a,b", 1, 19,
