@@ -71,12 +71,14 @@ option(SWEPT_BENCH_X86_64_V2
   "Also build swept-peers-x86-64-v2: swept-peers with its own copy of the library compiled with -march=x86-64-v2 (the peers' target; bench only)"
   OFF)
 if(SWEPT_BENCH_X86_64_V2)
-  # The sources of swept_core plus the two swept_io files the workloads use,
+  # The sources of swept_core plus the swept_io files the workloads use,
   # compiled again for x86-64-v2 (SSE4.2, POPCNT; no AVX, no FMA). The
   # library targets themselves are left as they are.
   get_target_property(core_sources swept_core SOURCES)
   set(v2_sources)
-  foreach(source IN LISTS core_sources ITEMS src/io/obj.cpp src/io/atomic_file.cpp)
+  foreach(source IN LISTS core_sources ITEMS src/io/obj.cpp src/io/atomic_file.cpp
+      src/io/output_set.cpp src/io/output_target.cpp src/io/temporary_files.cpp src/io/fd_output.cpp
+      src/io/printable.cpp)
     if(IS_ABSOLUTE "${source}")
       list(APPEND v2_sources "${source}")
     else()

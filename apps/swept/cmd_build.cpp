@@ -27,10 +27,11 @@ int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err) {
             << "nothing written\n";
         return kBadInput;
     }
-    OutputSet files;
+    CommandOutputs files(err);
+    files.protect(args.model.model);
     const std::string source = args.model.model == "-" ? "standard input" : args.model.model;
     if (!writeSurfaces(*m, surfaces, args, source, files, out, err)) return kBadInput;
-    return files.commitAll(out, err, args.model.quiet) ? kOk : kBadInput;
+    return files.commit(out, args.model.quiet) ? kOk : kBadInput;
 }
 
 }  // namespace

@@ -20,47 +20,59 @@ struct DemoArgs {
     bool picture = true;  ///< also render swept-demo.png (skipped with a warning when no GL is available)
 };
 
-/// Stages the demo's picture in `files`; a missing GL context only warns.
-bool stageDemoPicture(const Loaded& m, const DemoArgs& args, OutputSet& files, std::ostream& err) {
+/// Stages the demo's picture in `files` as output `index`; a missing GL
+/// context only warns, and the output is dropped.
+bool stageDemoPicture(const Loaded& m, CommandOutputs& files, std::optional<std::size_t>& index, std::ostream& err) {
 #if SWEPT_HAVE_RENDER
     std::ostringstream why;
     const std::optional<Image> image =
         renderPicture(m, ShowLayers{}, kDefaultAzimuthDeg, kDefaultElevationDeg, 1280, 960, why, true);
     if (!image) {
         err << "swept demo: warning: no swept-demo.png: " << why.str();
+        files.drop(*index);
         return true;
     }
     const std::vector<std::uint8_t> png = encodePng(*image);
-    AtomicFile* file = files.open(joinPath(args.directory, "swept-demo.png"), err);
-    if (!file) return false;
-    file->stream().write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
-    return true;
+    if (png.empty()) {
+        err << "swept demo: cannot encode swept-demo.png\n";
+        return false;
+    }
+    return files.write(*index, [&](std::ostream& file) {
+        file.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    });
 #else
     (void)m;
-    (void)args;
     (void)files;
+    (void)index;
     (void)err;
     return true;
 #endif
 }
+
 int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err) {
-    if (!makeDirectories(args.directory, err)) return kBadInput;
     BuildArgs build;
     build.model.model = "swept-demo.swp";
     build.model.quiet = args.quiet;
     build.output = joinPath(args.directory, "swept-demo.obj");
     const std::optional<Loaded> m = loadText(kDemoModel, build.model.model, build.model, err);
     if (!m) return kBadInput;  // a broken built-in model is caught by the tests
-    OutputSet files;
-    AtomicFile* source = files.open(joinPath(args.directory, "swept-demo.swp"), err);
+    // All three targets checked before anything is written; the picture is
+    // staged last and dropped if there is no GL.
+    CommandOutputs files(err);
+    if (!files.makeFolders(args.directory)) return kBadInput;
+    const std::optional<std::size_t> source = files.add(joinPath(args.directory, "swept-demo.swp"));
     if (!source) return kBadInput;
-    source->stream() << kDemoModel;
+    std::optional<std::size_t> picture;
+#if SWEPT_HAVE_RENDER
+    if (args.picture && !(picture = files.add(joinPath(args.directory, "swept-demo.png")))) return kBadInput;
+#endif
+    if (!files.write(*source, [](std::ostream& file) { file << kDemoModel; })) return kBadInput;
     const std::optional<Written> written =
         writeSurfaces(*m, namedSurfaces(m->model), build, "the built-in demo model (swept-demo.swp beside this file)",
                       files, out, err);
     if (!written) return kBadInput;
-    if (args.picture && !stageDemoPicture(*m, args, files, err)) return kBadInput;
-    if (!files.commitAll(out, err, args.quiet)) return kBadInput;
+    if (picture && !stageDemoPicture(*m, files, picture, err)) return kBadInput;
+    if (!files.commit(out, args.quiet)) return kBadInput;
     if (!args.quiet)
         out << "swept demo: " << written->surfaces << " surfaces, " << written->vertices << " vertices, "
             << written->triangles << " triangles"

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "command_outputs.h"
 #include "model_input.h"
 #include "swept/math/number_text.h"
 
@@ -37,7 +38,7 @@ int runFlatten(const FlattenArgs& args, std::ostream& out, std::ostream& err) {
     if (!args.model.quiet)
         err << m->name << ": " << labelOf(o) << ": " << samples.size() - 1 << " segments within "
             << shortestText(*m->options.tolerance) << '\n';
-    return writeText(csv, args.output, args.model.quiet, out, err);
+    return writeText(csv, args.output, args.model.model, args.model.quiet, out, err);
 }
 
 }  // namespace
@@ -46,7 +47,7 @@ RunCommand setUpFlatten(CLI::App& cmd) {
     auto args = withModelOptions<FlattenArgs>(cmd);
     cmd.get_option("--tolerance")->required();
     cmd.add_option("--curve", args->curve, "the curve: its name, or @N for the N-th object")->required();
-    cmd.add_option("-o,--output", args->output, "CSV file (default: standard output)");
+    cmd.add_option("-o,--output", args->output, "CSV file, or - for standard output (the default)");
     return modelCommand(args, runFlatten);
 }
 

@@ -4,8 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "command_outputs.h"
 #include "model_input.h"
 #include "picture.h"
+#include "swept/io/printable.h"
 
 namespace swept::cli {
 
@@ -57,18 +59,34 @@ int runRender(const RenderArgs& args, std::ostream& out, std::ostream& err) {
     }
     const std::optional<Loaded> m = load(args.model, err);
     if (!m) return kBadInput;
+    // The target checked before the picture is drawn.
+    CommandOutputs files(err);
+    std::optional<std::size_t> index;
+    if (args.output != "-") {
+        files.protect(args.model.model);
+        if (!(index = files.add(args.output))) return kBadInput;
+    }
     const std::optional<Image> image =
         renderPicture(*m, show, angles.first, angles.second, size->first, size->second, err, args.model.quiet);
     if (!image) {
         err << "swept render: nothing written\n";
         return kBadInput;
     }
-    std::string error;
-    if (!writePng(args.output, *image, error)) {
-        err << "swept render: " << error << "; nothing written\n";
+    const std::vector<std::uint8_t> png = encodePng(*image);
+    if (png.empty()) {
+        err << "swept render: cannot encode the image as PNG; nothing written\n";
         return kBadInput;
     }
-    if (!args.model.quiet) out << "wrote " << args.output << " (" << size->first << "x" << size->second << ")\n";
+    const auto bytes = [&](std::ostream& file) {
+        file.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    };
+    if (args.output == "-") {
+        bytes(out);  // a write error is reported by main
+        return out ? kOk : kBadInput;
+    }
+    if (!files.write(*index, bytes) || !files.commit(out, true)) return kBadInput;
+    if (!args.model.quiet)
+        out << "wrote " << printableText(args.output) << " (" << size->first << "x" << size->second << ")\n";
     return kOk;
 #else
     (void)out;
@@ -81,7 +99,7 @@ int runRender(const RenderArgs& args, std::ostream& out, std::ostream& err) {
 
 RunCommand setUpRender(CLI::App& cmd) {
     auto args = withModelOptions<RenderArgs>(cmd);
-    cmd.add_option("-o,--output", args->output, "PNG file to write")->required();
+    cmd.add_option("-o,--output", args->output, "PNG file to write, or - for standard output")->required();
     cmd.add_option("--size", args->size, "image size in pixels, WIDTHxHEIGHT")->default_str("1280x960");
     cmd.add_option("--view", args->view,
                    "camera azimuth about +y and elevation, in degrees (0,0 looks down -z); the camera "

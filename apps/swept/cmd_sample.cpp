@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "command_outputs.h"
 #include "model_input.h"
 #include "swept/math/number_text.h"
 
@@ -38,7 +39,7 @@ int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
             }
         csv += '\n';
     }
-    return writeText(csv, args.output, args.model.quiet, out, err);
+    return writeText(csv, args.output, args.model.model, args.model.quiet, out, err);
 }
 
 }  // namespace
@@ -46,7 +47,7 @@ int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
 RunCommand setUpSample(CLI::App& cmd) {
     auto args = withModelOptions<SampleArgs>(cmd);
     cmd.add_option("--curve", args->curve, "the curve: its name, or @N for the N-th object of the file")->required();
-    cmd.add_option("-o,--output", args->output, "CSV file (default: standard output)");
+    cmd.add_option("-o,--output", args->output, "CSV file, or - for standard output (the default)");
     return modelCommand(args, runSample);
 }
 

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "command_outputs.h"
 #include "model_input.h"
 #include "swept/io/svg.h"
 #include "swept/scene/object_kinds.h"
@@ -46,7 +47,10 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
     for (std::size_t i : chosen) {
         const SwpObject& o = m->model.objects[i];
         SvgCurve c;
-        c.name = o.anonymous() ? "curve-" + std::to_string(i + 1) : o.name;
+        if (o.anonymous())
+            c.number = i + 1;  // id curve-N, N as in @N
+        else
+            c.name = o.name;
         c.chain = chainOfObject(o);
         if (familyOf(o.kind) == KindFamily::Hermite) {
             for (std::size_t k = 0; k < o.points.size(); k += 2) c.controlPolygon.push_back(o.points[k]);
@@ -61,14 +65,14 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
     options.controls = args.controls;
     options.samples = args.samples;
     if (m->options.tolerance) options.tolerance = *m->options.tolerance;
-    return writeText(writeSvg(curves, options), args.output, args.model.quiet, out, err);
+    return writeText(writeSvg(curves, options), args.output, args.model.model, args.model.quiet, out, err);
 }
 
 }  // namespace
 
 RunCommand setUpSvg(CLI::App& cmd) {
     auto args = withModelOptions<SvgArgs>(cmd);
-    cmd.add_option("-o,--output", args->output, "SVG file to write")->required();
+    cmd.add_option("-o,--output", args->output, "SVG file to write, or - for standard output")->required();
     cmd.add_option("--curve", args->curves, "only these curves (repeatable): names, or @N");
     cmd.add_flag("--controls", args->controls, "draw the control polygons and points");
     cmd.add_flag("--samples", args->samples, "draw the samples (STEPS, or --tolerance) as dots");

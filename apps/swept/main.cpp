@@ -1,5 +1,8 @@
 // swept: SWP models to meshes from the command line.
+#include <cerrno>
 #include <cstddef>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <string>
 
@@ -32,6 +35,18 @@ const Subcommand kSubcommands[] = {
 
 constexpr std::size_t kSubcommandCount = sizeof kSubcommands / sizeof kSubcommands[0];
 
+/// The command's status, or 1 when what it wrote to standard output did not
+/// all get there (a full disk, /dev/full, a closed descriptor): checked once
+/// for every command, after a last flush.
+int finishStandardOutput(int status) {
+    errno = 0;
+    std::cout.flush();
+    const int e = errno;
+    if (std::cout && std::fflush(stdout) == 0 && !std::ferror(stdout)) return status;
+    std::cerr << "swept: cannot write to standard output: " << std::strerror(e != 0 ? e : errno ? errno : EIO) << '\n';
+    return status == kOk ? kBadInput : status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,6 +70,6 @@ int main(int argc, char** argv) {
         return code == 0 ? kOk : kBadUsage;
     }
     for (std::size_t i = 0; i < kSubcommandCount; ++i)
-        if (*commands[i]) return runs[i](std::cout, std::cerr);
+        if (*commands[i]) return finishStandardOutput(runs[i](std::cout, std::cerr));
     return kBadUsage;
 }

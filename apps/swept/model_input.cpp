@@ -5,6 +5,7 @@
 #include <iostream>
 #include <system_error>
 
+#include "swept/io/printable.h"
 #include "swept/io/read_file.h"
 #include "swept/scene/swp_parse.h"
 
@@ -70,26 +71,14 @@ std::optional<std::size_t> findCurve(const Loaded& m, const std::string& spec, c
             index = n - 1;
     }
     if (index && isCurve(m.model.objects[*index].kind)) return index;
-    err << "swept " << command << ": " << m.name << " has no curve '" << spec << "'; its curves:";
+    err << "swept " << command << ": " << m.name << " has no curve '" << printableText(spec) << "'; its curves:";
     std::size_t k = 0;
     for (const SwpObject& o : m.model.objects) {
         ++k;
-        if (isCurve(o.kind)) err << ' ' << (o.anonymous() ? "@" + std::to_string(k) : o.name);
+        if (isCurve(o.kind)) err << ' ' << (o.anonymous() ? "@" + std::to_string(k) : printableText(o.name));
     }
     err << '\n';
     return std::nullopt;
-}
-
-int writeText(const std::string& text, const std::string& path, bool quiet, std::ostream& out, std::ostream& err) {
-    if (path.empty()) {
-        out << text;
-        return out ? kOk : kBadInput;
-    }
-    OutputSet files;
-    AtomicFile* file = files.open(path, err);
-    if (!file) return kBadInput;
-    file->stream() << text;
-    return files.commitAll(out, err, quiet) ? kOk : kBadInput;
 }
 
 }  // namespace swept::cli

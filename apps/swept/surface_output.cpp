@@ -2,11 +2,13 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <ostream>
 #include <system_error>
 
-#include "swept/io/atomic_file.h"
+#include "swept/io/file_names.h"
 #include "swept/io/obj.h"
+#include "swept/io/printable.h"
 #include "swept/mesh/check.h"
 
 namespace swept::cli {
@@ -17,15 +19,6 @@ std::string formatNumber(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", v);
     return buf;
-}
-
-/// A surface name made safe as a file name.
-std::string fileNameOf(const std::string& name) {
-    std::string out = name;
-    for (char& c : out)
-        if (c == '/' || c == '\\' || c == '\0') c = '_';
-    if (out == "..") out = "__";
-    return out;
 }
 
 bool isDirectory(const std::string& path) {
@@ -69,14 +62,51 @@ std::vector<std::size_t> namedSurfaces(const SwpModel& model) {
     return out;
 }
 
+namespace {
+
+/// The per-surface files of `-o DIR/` or `--prefix P`, in surface order;
+/// nullopt (reported) when a name cannot be made or two surfaces would
+/// share a file.
+std::optional<std::vector<std::string>> perSurfacePaths(const Loaded& m, const std::vector<std::size_t>& surfaces,
+                                                        const BuildArgs& args, std::ostream& err) {
+    // --prefix dir/run: dir/run_NAME.obj, "run_" counted in the file name's 255 bytes.
+    std::string folder = args.output, before;
+    if (!args.prefix.empty()) {
+        const std::size_t slash = args.prefix.rfind('/');
+        folder = slash == std::string::npos ? "." : args.prefix.substr(0, slash + 1);
+        before = (slash == std::string::npos ? args.prefix : args.prefix.substr(slash + 1)) + "_";
+    }
+    std::vector<std::string> paths;
+    std::map<std::string, std::size_t> owner;  // file name -> surface
+    for (std::size_t index : surfaces) {
+        const SwpObject& s = m.model.objects[index];
+        const std::string file = fileNameFor(s.name, before, ".obj");
+        if (file.empty()) {
+            err << "swept build: the prefix '" << printableText(before) << "' leaves no room for a file name ("
+                << kMaxFileNameBytes << " bytes at most); nothing written\n";
+            return std::nullopt;
+        }
+        const auto [it, fresh] = owner.emplace(file, index);
+        if (!fresh) {
+            err << "swept build: " << labelOf(m.model.objects[it->second]) << " and " << labelOf(s)
+                << " would both be written to '" << printableText(file) << "'; rename one; nothing written\n";
+            return std::nullopt;
+        }
+        paths.push_back(folder == "." || folder.empty() ? file : joinPath(folder, file));
+    }
+    return paths;
+}
+
+}  // namespace
+
 std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args,
-                                     const std::string& source, OutputSet& files, std::ostream& out,
+                                     const std::string& source, CommandOutputs& files, std::ostream& out,
                                      std::ostream& err) {
     const ObjFlavor flavor = m.options.convention == Convention::Mit6837 ? ObjFlavor::Mit6837 : ObjFlavor::Swept;
     const bool quiet = args.model.quiet;
+    const bool toStdout = args.prefix.empty() && args.output == "-";
     const bool perSurface =
-        !args.prefix.empty() || (!args.output.empty() && (args.output.back() == '/' || isDirectory(args.output)));
-    if (perSurface && args.prefix.empty() && !makeDirectories(args.output, err)) return std::nullopt;
+        !args.prefix.empty() || (!toStdout && (args.output.back() == '/' || isDirectory(args.output)));
 
     Written written;
     auto add = [&](const Built& built) {
@@ -85,66 +115,51 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
         written.triangles += built.mesh.triangleCount();
         written.allChecksPassed = written.allChecksPassed && built.ok;
     };
-    auto finish = [&](ObjWriter& writer, const std::string& path) {
-        if (writer.finish()) return true;
-        err << "swept: cannot write '" << path << "'\n";
-        return false;
-    };
     if (perSurface) {
-        for (std::size_t index : surfaces) {
-            const SwpObject& s = m.model.objects[index];
-            const std::string path = args.prefix.empty() ? joinPath(args.output, fileNameOf(s.name) + ".obj")
-                                                         : args.prefix + "_" + fileNameOf(s.name) + ".obj";
-            AtomicFile* file = files.open(path, err);
-            if (!file) return std::nullopt;
-            const Built built = buildAndReport(m, index, out, quiet);
+        // Every name and target checked before the first surface is built.
+        const std::optional<std::vector<std::string>> paths = perSurfacePaths(m, surfaces, args, err);
+        if (!paths) return std::nullopt;
+        if (args.prefix.empty() && !files.makeFolders(args.output)) return std::nullopt;
+        std::vector<std::size_t> outputs;
+        for (const std::string& path : *paths) {
+            const std::optional<std::size_t> index = files.add(path);
+            if (!index) return std::nullopt;
+            outputs.push_back(*index);
+        }
+        for (std::size_t k = 0; k < surfaces.size(); ++k) {
+            const SwpObject& s = m.model.objects[surfaces[k]];
+            const Built built = buildAndReport(m, surfaces[k], out, quiet);
             add(built);
-            ObjWriter writer(file->stream(), flavor);
-            writer.comment("swept: " + labelOf(s) + " from " + source);
-            writer.write(built.mesh);
-            if (!finish(writer, path)) return std::nullopt;
+            const bool ok = files.write(outputs[k], [&](std::ostream& file) {
+                ObjWriter writer(file, flavor);
+                writer.comment("swept: " + labelOf(s) + " from " + source);
+                writer.write(built.mesh);
+                writer.finish();
+            });
+            if (!ok) return std::nullopt;
         }
         return written;
     }
     // One OBJ: a file, or standard output for "-o -" (reports then go to
-    // standard error, so the OBJ text stays clean).
-    const bool toStdout = args.output == "-";
-    AtomicFile* file = toStdout ? nullptr : files.open(args.output, err);
-    if (!toStdout && !file) return std::nullopt;
-    ObjWriter writer(toStdout ? out : file->stream(), flavor);
-    writer.comment("swept: surfaces of " + source);
-    for (std::size_t index : surfaces) {
-        const Built built = buildAndReport(m, index, toStdout ? err : out, quiet);
-        add(built);
-        writer.write(built.mesh, m.model.objects[index].name);
+    // standard error, so the OBJ text stays clean; a write error there is
+    // reported by main).
+    std::ostream* stream = &out;
+    if (!toStdout) {
+        const std::optional<std::size_t> index = files.add(args.output);
+        if (!index || !(stream = files.begin(*index))) return std::nullopt;
     }
-    if (!finish(writer, toStdout ? std::string("standard output") : args.output)) return std::nullopt;
-    return written;
-}
-
-bool makeDirectories(const std::string& path, std::ostream& err) {
-    // One level at a time, to name the level that fails; one that exists
-    // (as anything) is passed over, and a file in the way is reported when
-    // the output inside it cannot be created.
-    std::string partial = !path.empty() && path[0] == '/' ? "/" : "";
-    for (const std::filesystem::path& part : std::filesystem::path(path)) {
-        const std::string name = part.string();
-        if (name.empty() || name == "/") continue;
-        partial += name;
-        std::error_code ec;
-        if (!isDirectory(partial) && !std::filesystem::create_directory(partial, ec) && ec &&
-            ec != std::errc::file_exists) {
-            err << "swept: cannot create directory '" << partial << "': " << ec.message() << '\n';
-            return false;
+    {
+        ObjWriter writer(*stream, flavor);
+        writer.comment("swept: surfaces of " + source);
+        for (std::size_t index : surfaces) {
+            const Built built = buildAndReport(m, index, toStdout ? err : out, quiet);
+            add(built);
+            writer.write(built.mesh, m.model.objects[index].name);
         }
-        partial += '/';
+        writer.finish();
     }
-    return true;
-}
-
-std::string joinPath(const std::string& dir, const std::string& file) {
-    if (dir.empty() || dir == ".") return file;
-    return (std::filesystem::path(dir) / file).string();
+    if (!toStdout && !files.finish()) return std::nullopt;
+    return written;
 }
 
 }  // namespace swept::cli

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "command_outputs.h"
 #include "model_input.h"
 #include "options.h"
 #include "swept/mesh/mesh.h"
@@ -41,15 +42,13 @@ struct Written {
 
 /// Builds the surfaces and stages their OBJ files in `files` (committed by
 /// the caller): one file with an object per surface, or a file per surface
-/// for `--prefix` and `-o DIR/`. nullopt on an I/O error (already reported).
+/// for `--prefix` and `-o DIR/`, named by fileNameFor (io/file_names.h).
+/// Every target is resolved and checked (a name collision, an input, a
+/// folder where a file goes) before the first surface is built; each file
+/// is written and closed before the next is opened. nullopt on an error
+/// (already reported).
 std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args,
-                                     const std::string& source, OutputSet& files, std::ostream& out, std::ostream& err);
-
-/// Creates `path` and the directories above it that are missing; false, with
-/// a message naming the one that could not be made, otherwise.
-bool makeDirectories(const std::string& path, std::ostream& err);
-
-/// FILE inside DIR ("." and "" mean the current directory: FILE itself).
-std::string joinPath(const std::string& dir, const std::string& file);
+                                     const std::string& source, CommandOutputs& files, std::ostream& out,
+                                     std::ostream& err);
 
 }  // namespace swept::cli

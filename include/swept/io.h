@@ -1,6 +1,7 @@
 // The SWP model and files, for programs that link swept::io: the core
 // (swept/swept.h), the SWP parser and formatter, building a model's curves
-// and surfaces, and the OBJ and SVG writers with atomic file replacement.
+// and surfaces, the OBJ and SVG writers, and the
+// outputs of a run written all or none (files, names, temporaries).
 #pragma once
 
 #include "swept/swept.h"
@@ -13,6 +14,11 @@
 
 #include "swept/io/atomic_file.h"
 #include "swept/io/expected.h"
+#include "swept/io/file_names.h"
 #include "swept/io/obj.h"
+#include "swept/io/output_set.h"
+#include "swept/io/output_target.h"
+#include "swept/io/printable.h"
 #include "swept/io/read_file.h"
 #include "swept/io/svg.h"
+#include "swept/io/temporary_files.h"

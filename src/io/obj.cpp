@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cstring>
 
+#include "swept/io/printable.h"
+
 namespace swept {
 
 namespace {
@@ -55,7 +57,7 @@ void ObjWriter::putIndex(std::uint64_t i) { cursor_ = std::to_chars(cursor_, buf
 void ObjWriter::comment(std::string_view text) {
     if (flavor_ != ObjFlavor::Swept) return;
     put("# ");
-    put(text);
+    put(printableText(text));  // one line, whatever the text holds
     put("\n");
 }
 
@@ -63,7 +65,7 @@ void ObjWriter::write(const Mesh& mesh, std::string_view name) {
     const bool course = flavor_ == ObjFlavor::Mit6837;
     if (!name.empty()) {
         put("o ");
-        put(name);
+        put(printableText(name));  // no newline, NUL or control character in the line
         put("\n");
     }
     // Short literals go in with single-byte stores; every line is shorter

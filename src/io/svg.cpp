@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <set>
+
+#include "swept/io/printable.h"
 #include "swept/math/box.h"
 #include "swept/math/number_text.h"
 #include "swept/sampling/chain_sampling.h"
@@ -37,10 +40,11 @@ private:
     std::string text_;
 };
 
-/// Text safe inside an XML attribute.
-std::string escaped(const std::string& s) {
+/// Text safe inside an XML attribute: valid UTF-8 without control
+/// characters (printableText), with the markup characters as entities.
+std::string escaped(const std::string& text) {
     std::string out;
-    for (char c : s) {
+    for (char c : printableText(text)) {
         switch (c) {
             case '&':
                 out += "&amp;";
@@ -54,8 +58,35 @@ std::string escaped(const std::string& s) {
             case '"':
                 out += "&quot;";
                 break;
+            case '\'':
+                out += "&apos;";
+                break;
             default:
-                out += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
+                out += c;
+        }
+    }
+    return out;
+}
+
+bool idStart(unsigned char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
+bool idPart(unsigned char c) { return idStart(c) || (c >= '0' && c <= '9') || c == '.' || c == '-'; }
+
+bool isIdAsItIs(const std::string& name) {
+    if (name.empty() || !idStart(static_cast<unsigned char>(name[0]))) return false;
+    return std::all_of(name.begin(), name.end(), [](char c) { return idPart(static_cast<unsigned char>(c)); });
+}
+
+std::string escapedId(const std::string& name) {
+    static const char kHex[] = "0123456789ABCDEF";
+    std::string out;
+    for (std::size_t i = 0; i < name.size(); ++i) {
+        const auto c = static_cast<unsigned char>(name[i]);
+        if (i == 0 ? idStart(c) : idPart(c)) {
+            out += static_cast<char>(c);
+        } else {
+            out += '_';
+            out += kHex[c >> 4];
+            out += kHex[c & 0xF];
         }
     }
     return out;
@@ -102,6 +133,23 @@ void dot(SvgText& out, const char* cls, const char* fill, const char* strokeWidt
 
 }  // namespace
 
+std::vector<std::string> svgIds(const std::vector<SvgCurve>& curves) {
+    std::vector<std::string> ids(curves.size());
+    std::set<std::string> taken;
+    for (std::size_t i = 0; i < curves.size(); ++i)
+        if (isIdAsItIs(curves[i].name) && taken.insert(curves[i].name).second) ids[i] = curves[i].name;
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        if (!ids[i].empty()) continue;
+        const SvgCurve& c = curves[i];
+        const std::string base =
+            c.name.empty() ? "curve-" + std::to_string(c.number ? c.number : i + 1) : escapedId(c.name);
+        std::string id = base;
+        for (std::size_t k = 2; !taken.insert(id).second; ++k) id = base + "-" + std::to_string(k);
+        ids[i] = id;
+    }
+    return ids;
+}
+
 std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& options) {
     // The view box: the control points hold every piece (convex hull), and
     // the drawn polygons and samples must fit too.
@@ -144,7 +192,9 @@ std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& opti
                       dash = shortestText(4.0 * pixel) + " " + shortestText(3.0 * pixel);
     static const char* kColours[] = {"#1f6fd1", "#d1451f", "#2e9e44", "#9b3fc4", "#c48a00", "#00899b"};
     std::size_t index = 0;
-    for (const SvgCurve& c : curves) {
+    const std::vector<std::string> ids = svgIds(curves);
+    for (std::size_t n = 0; n < curves.size(); ++n) {
+        const SvgCurve& c = curves[n];
         if (c.chain.pieces.empty()) continue;
         const char* colour = kColours[index++ % (sizeof kColours / sizeof kColours[0])];
         if (options.controls && c.controlPolygon.size() > 1) {
@@ -156,8 +206,10 @@ std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& opti
             }
             doc << "\"/>\n";
         }
-        doc << "  <path id=\"" << escaped(c.name) << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\""
-            << line << "\" stroke-linejoin=\"round\" d=\"";
+        doc << "  <path id=\"" << ids[n] << "\"";
+        if (!c.name.empty() && ids[n] != c.name) doc << " data-name=\"" << escaped(c.name) << "\"";
+        doc << " fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << line
+            << "\" stroke-linejoin=\"round\" d=\"";
         pathOf(c, options.tolerance, doc);
         doc << "\"/>\n";
         if (options.controls)

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "swept/io/printable.h"
 #include "swept/scene/object_kinds.h"
 
 namespace swept {
@@ -50,7 +51,9 @@ bool isCourseKind(ObjectKind kind) noexcept { return kindInfo(kind).course; }
 
 bool hasDegree(ObjectKind kind) noexcept { return kindInfo(kind).hasDegree; }
 
-std::string labelOf(const SwpObject& object) { return std::string(keywordOf(object.kind)) + " '" + object.name + "'"; }
+std::string labelOf(const SwpObject& object) {
+    return std::string(keywordOf(object.kind)) + " '" + printableText(object.name) + "'";
+}
 
 std::optional<std::size_t> SwpModel::find(std::string_view name) const noexcept {
     if (name == ".") return std::nullopt;

@@ -32,9 +32,12 @@ public:
     ObjWriter& operator=(const ObjWriter&) = delete;
     ~ObjWriter();
 
-    /// A `# text` line (swept flavor only; the course writes none).
+    /// A `# text` line (swept flavor only; the course writes none); the
+    /// text as printableText() shows it (printable.h), so always one line.
     void comment(std::string_view text);
-    /// Appends a mesh; a non-empty name starts an `o NAME` object.
+    /// Appends a mesh; a non-empty name starts an `o NAME` object, NAME as
+    /// printableText() shows it: control characters, NUL and invalid UTF-8
+    /// as \xNN, a backslash as \\.
     void write(const Mesh& mesh, std::string_view name = {});
     /// Writes out what is buffered; false if the stream failed.
     bool finish();

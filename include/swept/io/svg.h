@@ -11,7 +11,10 @@ namespace swept {
 /// One curve to draw: its pieces, and optionally its control polygon (the
 /// points as the model gives them) and its samples.
 struct SvgCurve {
-    std::string name;
+    std::string name;  ///< any bytes; "" for an unnamed curve
+    /// For an unnamed curve, the number its id carries (`curve-N`; the
+    /// command line gives the N of @N); 0 for its place in the list.
+    std::size_t number = 0;
     BezierChain chain;
     std::vector<Point3> controlPolygon;
     std::vector<Point3> samples;
@@ -30,10 +33,23 @@ struct SvgOptions {
 /// drawing flips SVG's downward y). Lines, quadratic and cubic polynomial
 /// pieces are written exactly as L, Q and C commands, with shortest
 /// round-trip numbers; other pieces as polylines within the tolerance. Each
-/// curve is one <path> with id = its name, so editors keep the pieces
-/// together. The view box holds every curve, control point and sample with
+/// curve is one <path>, so editors keep the pieces together, with an id
+/// that is a valid XML name and unique in the document (svgIds). The
+/// document is well-formed XML and valid UTF-8 whatever bytes the names
+/// hold. The view box holds every curve, control point and sample with
 /// a 5 % margin. Styles are presentation attributes, with widths in
 /// view-box units sized for widthPixels, so every SVG reader draws alike.
+/// The ids of the curves' paths, in order: a name that is already an XML
+/// name of ASCII characters ([A-Za-z_] then [A-Za-z0-9._-]) is its own id,
+/// taken first; any other name is escaped (each byte outside those as _XX,
+/// two uppercase hex digits, a leading digit, '.' or '-' too), and an
+/// unnamed curve is `curve-N`; one of these that an earlier id already
+/// holds gets -2, -3, ... appended until it is free. So a curve named
+/// `curve-1` keeps its id and an unnamed first curve becomes `curve-1-2`.
+/// A path whose id is not its name also carries data-name, the name as
+/// printableText() shows it (printable.h).
+[[nodiscard]] std::vector<std::string> svgIds(const std::vector<SvgCurve>& curves);
+
 [[nodiscard]] std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& options);
 
 }  // namespace swept

@@ -143,7 +143,8 @@ struct SwpObject {
     [[nodiscard]] bool anonymous() const noexcept { return name == "."; }
 };
 
-/// "bez2 'profile'": an object as messages name it.
+/// "bez2 'profile'": an object as messages name it (the name as
+/// printableText() shows it, io/printable.h: never a control character).
 [[nodiscard]] std::string labelOf(const SwpObject& object);
 
 /// A parsed, checked model: every reference resolves to an earlier curve,

@@ -1,0 +1,22 @@
+// Names and paths made safe to print: in messages, OBJ lines, SVG text.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace swept {
+
+/// `text` as a message may show it: printable ASCII and well-formed UTF-8
+/// pass as they are; every other byte is written as \xNN (two lowercase hex
+/// digits): control characters (0x00-0x1F, 0x7F), the bytes of malformed
+/// UTF-8 (stray continuation bytes, overlong forms, surrogates, values past
+/// U+10FFFF, truncated sequences), and the bytes of the code points that
+/// would change how a terminal shows the rest of the line or that XML does
+/// not allow: C1 controls (U+0080-U+009F), the bidirectional embeddings,
+/// overrides and isolates (U+202A-U+202E, U+2066-U+2069) and the
+/// noncharacters U+FFFE, U+FFFF. A backslash becomes \\ so that the
+/// result reads back unambiguously. The result never holds a newline, a
+/// NUL, or invalid UTF-8.
+[[nodiscard]] std::string printableText(std::string_view text);
+
+}  // namespace swept
