@@ -1,14 +1,16 @@
 // swept: SWP models to meshes from the command line.
 #include <cerrno>
 #include <cstddef>
-#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <string>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
 #include "subcommand.h"
+#include "swept/io/fd_output.h"
 #include "swept/version.h"
 
 namespace {
@@ -35,21 +37,41 @@ const Subcommand kSubcommands[] = {
 
 constexpr std::size_t kSubcommandCount = sizeof kSubcommands / sizeof kSubcommands[0];
 
-/// The command's status, or 1 when what it wrote to standard output did not
-/// all get there (a full disk, /dev/full, a closed descriptor): checked once
-/// for every command, after a last flush.
-int finishStandardOutput(int status) {
-    errno = 0;
-    std::cout.flush();
-    const int e = errno;
-    if (std::cout && std::fflush(stdout) == 0 && !std::ferror(stdout)) return status;
-    std::cerr << "swept: cannot write to standard output: " << std::strerror(e != 0 ? e : errno ? errno : EIO) << '\n';
-    return status == kOk ? kBadInput : status;
-}
+/// Standard output through a buffer that keeps the reason of the first
+/// failed write (flushed after every output on a terminal, so the viewer's
+/// messages show at once), restored and flushed when main ends.
+class StandardOutput {
+public:
+    StandardOutput() : previous_(std::cout.rdbuf(&buffer_)) {
+        if (::isatty(STDOUT_FILENO)) std::cout.setf(std::ios::unitbuf);
+    }
+    StandardOutput(const StandardOutput&) = delete;
+    StandardOutput& operator=(const StandardOutput&) = delete;
+    ~StandardOutput() {
+        std::cout.flush();
+        std::cout.rdbuf(previous_);
+    }
+
+    /// The command's status, or 1 when what it wrote to standard output did
+    /// not all get there (a full disk, /dev/full, a closed descriptor):
+    /// checked once for every command, after a last flush.
+    int finish(int status) {
+        std::cout.flush();
+        if (buffer_.error() == 0 && std::cout) return status;
+        std::cerr << "swept: cannot write to standard output: "
+                  << std::strerror(buffer_.error() != 0 ? buffer_.error() : EIO) << '\n';
+        return status == kOk ? kBadInput : status;
+    }
+
+private:
+    swept::FdOutputBuffer buffer_{STDOUT_FILENO};
+    std::streambuf* previous_;
+};
 
 }  // namespace
 
 int main(int argc, char** argv) {
+    StandardOutput standardOutput;
     CLI::App app{
         "swept: parametric curves and the surfaces swept from them.\n"
         "Reads SWP models (the MIT 6.837 format, extended; see docs/swp-format.md)."};
@@ -67,9 +89,9 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
-        return code == 0 ? kOk : kBadUsage;
+        return standardOutput.finish(code == 0 ? kOk : kBadUsage);
     }
     for (std::size_t i = 0; i < kSubcommandCount; ++i)
-        if (*commands[i]) return finishStandardOutput(runs[i](std::cout, std::cerr));
+        if (*commands[i]) return standardOutput.finish(runs[i](std::cout, std::cerr));
     return kBadUsage;
 }

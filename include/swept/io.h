@@ -14,6 +14,7 @@
 
 #include "swept/io/atomic_file.h"
 #include "swept/io/expected.h"
+#include "swept/io/fd_output.h"
 #include "swept/io/file_names.h"
 #include "swept/io/obj.h"
 #include "swept/io/output_set.h"

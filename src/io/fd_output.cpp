@@ -1,11 +1,11 @@
-#include "fd_output.h"
+#include "swept/io/fd_output.h"
 
 #include <cerrno>
 #include <cstring>
 
 #include <unistd.h>
 
-namespace swept::detail {
+namespace swept {
 
 namespace {
 constexpr std::size_t kBufferBytes = std::size_t(1) << 18;
@@ -58,4 +58,4 @@ std::streamsize FdOutputBuffer::xsputn(const char* s, std::streamsize n) {
 
 int FdOutputBuffer::sync() { return drain() ? 0 : -1; }
 
-}  // namespace swept::detail
+}  // namespace swept

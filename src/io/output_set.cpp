@@ -10,7 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "fd_output.h"
+#include "swept/io/fd_output.h"
 #include "swept/io/printable.h"
 #include "swept/io/temporary_files.h"
 
@@ -40,7 +40,7 @@ int closeChecked(int fd) {
 
 struct OutputSet::OpenFile {
     int fd = -1;
-    detail::FdOutputBuffer buffer;
+    FdOutputBuffer buffer;
     std::ostream stream;
     explicit OpenFile(int f) : fd(f), buffer(f), stream(&buffer) {}
 };

@@ -240,7 +240,9 @@ TEST(Svg, ViewBoxHoldsEveryControlPointAndWhatIsDrawn) {
 TEST(Svg, NamesAreEscaped) {
     SvgCurve c = curveOf("a<b>&\"c\"", {{{{0, 0, 0}, {1, 1, 0}}, {}}});
     const std::string doc = writeSvg({c}, SvgOptions{});
-    EXPECT_NE(doc.find("id=\"a&lt;b&gt;&amp;&quot;c&quot;\""), std::string::npos) << doc;
+    // The id an XML name, the name itself in data-name with entities.
+    EXPECT_NE(doc.find("id=\"a_3Cb_3E_26_22c_22\""), std::string::npos) << doc;
+    EXPECT_NE(doc.find("data-name=\"a&lt;b&gt;&amp;&quot;c&quot;\""), std::string::npos) << doc;
     EXPECT_EQ(doc.find("<b>"), std::string::npos);
     EXPECT_EQ(doc.find("\"c\""), std::string::npos);
 }

@@ -1,12 +1,17 @@
 // A std::streambuf that writes to a file descriptor and keeps the reason of
-// the first failed write (errno), which std::ofstream loses.
+// the first failed write (errno), which std::ofstream and std::cout lose.
 #pragma once
 
 #include <streambuf>
 #include <vector>
 
-namespace swept::detail {
+namespace swept {
 
+/// Buffers writes to `fd` (which it does not own or close) in 256 KiB
+/// blocks; a write of more than the room left goes straight through.
+/// After the first failed write(2) every later one fails too, and error()
+/// keeps its errno (ENOSPC, EFBIG, EPIPE, ...), so a stream over it can say
+/// why it went bad.
 class FdOutputBuffer : public std::streambuf {
 public:
     explicit FdOutputBuffer(int fd);
@@ -31,4 +36,4 @@ private:
     std::vector<char> buffer_;
 };
 
-}  // namespace swept::detail
+}  // namespace swept
