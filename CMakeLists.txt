@@ -23,6 +23,8 @@ option(SWEPT_BUILD_EXAMPLES "Build the library examples (always built with the t
 option(SWEPT_INSTALL "Generate the install rules and the CMake and pkg-config packages" ${SWEPT_TOP_LEVEL})
 option(SWEPT_WERROR "Treat warnings as errors" OFF)
 option(SWEPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets (fuzz/, docs/fuzzing.md); clang only.
+option(SWEPT_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
 # The oracles (SISL for the tests, cairo for a benchmark) are other people's
 # answers to the same questions; without them those tests and benchmarks are
 # skipped. scripts/setup.sh installs them and sets this, so there a missing
@@ -181,6 +183,14 @@ swept_target_warnings(swept)
 if(BUILD_SHARED_LIBS)
   file(RELATIVE_PATH swept_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
   set_target_properties(swept PROPERTIES INSTALL_RPATH "$ORIGIN/${swept_bin_to_lib}")
+endif()
+
+if(SWEPT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SWEPT_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+      "configure with -DCMAKE_CXX_COMPILER=clang++-14 (scripts/fuzz.sh does)")
+  endif()
+  add_subdirectory(fuzz)
 endif()
 
 if(SWEPT_BUILD_TESTS)
