@@ -83,6 +83,22 @@ foreach(model ${example_models})
   set_tests_properties(Examples.Check.${stem} PROPERTIES LABELS examples)
 endforeach()
 
+# The regressions (tests/regressions/*.swp): every model that fuzzing (or a
+# report) found to crash, hang or write a non-finite number, run through the
+# fuzz targets' own pipeline (fuzz/model_pipeline.h: parse, build, write to
+# memory, measure) and checked against the outcome its header expects
+# (error, or finite output). The runner stops a hang at its own time limit;
+# TIMEOUT is the backstop. Label regressions.
+add_executable(run_regression regressions/run_regression.cpp ${PROJECT_SOURCE_DIR}/fuzz/model_pipeline.cpp)
+target_include_directories(run_regression PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+target_link_libraries(run_regression PRIVATE swept_io)
+file(GLOB regression_models CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.swp)
+foreach(model ${regression_models})
+  get_filename_component(stem ${model} NAME_WE)
+  add_test(NAME Regressions.${stem} COMMAND run_regression ${model})
+  set_tests_properties(Regressions.${stem} PROPERTIES LABELS regressions TIMEOUT 60)
+endforeach()
+
 # The package: install into a prefix inside this build tree (emptied first),
 # then build examples/consumer against it, once with find_package(swept)
 # and once with pkg-config, and run both. Label install.
