@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs the whole test suite: a release build with warnings as errors, then
-# the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer.
+# the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer,
+# then each fuzz target for a bounded time (docs/fuzzing.md).
 # The conformance tests need the course's reference data: by default
 # ../shared/reference/mit6837 beside the checkout, or $SWEPT_REFERENCE_DIR.
 set -euo pipefail
@@ -29,3 +30,9 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWEPT_SANITIZE=ON -
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
+
+# A bounded fuzz step: a clang-14 build of fuzz/ in build-fuzz/, each target
+# for 45 seconds from the seeds (examples, the course's files, the
+# regressions) and the committed corpus; the first crash, hang or NaN-oracle
+# hit fails the run and its input is kept under build-fuzz/campaign/artifacts/.
+SWEPT_FUZZ_JOBS="$jobs" ./scripts/fuzz.sh ci 45
