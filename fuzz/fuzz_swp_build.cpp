@@ -10,26 +10,18 @@
 // none), so libFuzzer reports one escaping as a crash.
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "model_pipeline.h"
 
 namespace {
 
-/// Inputs beyond this many bytes are skipped (see fuzz_swp_parse.cpp).
-constexpr std::size_t kMaxInput = 4096;
+std::vector<std::string> wholeWay(std::string_view text) { return swept::fuzz::runPipeline(text).problems; }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    if (size > kMaxInput) return -1;  // not added to the corpus
-    const std::string_view text(reinterpret_cast<const char*>(data), size);
-    const swept::fuzz::PipelineReport report = swept::fuzz::runPipeline(text);
-    if (!report.problems.empty()) {
-        for (const std::string& p : report.problems) std::fprintf(stderr, "fuzz_swp_build: %s\n", p.c_str());
-        __builtin_trap();
-    }
-    return 0;
+    return swept::fuzz::fuzzOneInput("fuzz_swp_build", data, size, wholeWay);
 }

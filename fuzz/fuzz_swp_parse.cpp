@@ -8,7 +8,6 @@
 // crash.
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,21 +16,14 @@
 
 namespace {
 
-/// Inputs beyond this many bytes are skipped: they find nothing a small
-/// one does not, only more slowly.
-constexpr std::size_t kMaxInput = 4096;
+std::vector<std::string> parseOnly(std::string_view text) {
+    std::vector<std::string> problems;
+    swept::fuzz::checkParse(text, swept::parseSwp(text, swept::fuzz::kModelName), problems);
+    return problems;
+}
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    if (size > kMaxInput) return -1;  // not added to the corpus
-    const std::string_view text(reinterpret_cast<const char*>(data), size);
-    const swept::ParseResult parsed = swept::parseSwp(text, swept::fuzz::kModelName);
-    std::vector<std::string> problems;
-    swept::fuzz::checkParse(text, parsed, problems);
-    if (!problems.empty()) {
-        for (const std::string& p : problems) std::fprintf(stderr, "fuzz_swp_parse: %s\n", p.c_str());
-        __builtin_trap();
-    }
-    return 0;
+    return swept::fuzz::fuzzOneInput("fuzz_swp_parse", data, size, parseOnly);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -309,6 +310,15 @@ PipelineReport runPipeline(std::string_view text, const PipelineLimits& limits) 
     }
     writeSvgOfCurves(model, options, report.problems);
     return report;
+}
+
+int fuzzOneInput(const char* target, const std::uint8_t* data, std::size_t size,
+                 std::vector<std::string> (*check)(std::string_view text)) {
+    if (size > kMaxInputBytes) return -1;
+    const std::vector<std::string> problems = check(std::string_view(reinterpret_cast<const char*>(data), size));
+    if (problems.empty()) return 0;
+    for (const std::string& p : problems) std::fprintf(stderr, "%s: %s\n", target, p.c_str());
+    __builtin_trap();
 }
 
 std::size_t nonFiniteInObj(std::string_view obj) {

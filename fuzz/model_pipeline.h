@@ -22,6 +22,10 @@ namespace swept::fuzz {
 /// The name every model is parsed under, and that its diagnostics must carry.
 inline constexpr std::string_view kModelName = "fuzz.swp";
 
+/// Inputs beyond this many bytes are skipped by the targets: they find
+/// nothing a small one does not, only more slowly.
+inline constexpr std::size_t kMaxInputBytes = 4096;
+
 /// Budgets that bound the work of one model.
 struct PipelineLimits {
     /// BuildOptions::maxMemoryBytes: one surface (or curve) and what it needs.
@@ -62,6 +66,12 @@ void checkParse(std::string_view text, const ParseResult& parsed, std::vector<st
 /// memory. Exceptions from the library are not caught: none is documented,
 /// so one escaping is a failure for the caller to report.
 [[nodiscard]] PipelineReport runPipeline(std::string_view text, const PipelineLimits& limits = {});
+
+/// The body of a fuzz target: skips inputs over kMaxInputBytes (-1: not
+/// added to the corpus), runs `check` on the text, and when it reports
+/// problems prints them, prefixed by the target's name, and traps.
+int fuzzOneInput(const char* target, const std::uint8_t* data, std::size_t size,
+                 std::vector<std::string> (*check)(std::string_view text));
 
 /// Non-finite numbers ("nan", "inf", in any case and sign) in the lines of
 /// an OBJ text that hold numbers (all but `o` and `#` lines).
