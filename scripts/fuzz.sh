@@ -18,6 +18,7 @@
 # ../shared/reference/mit6837 or $SWEPT_REFERENCE_DIR, tests/regressions/),
 # artifacts/, logs/. The fuzzers run one at a time under nice -n 10, with
 # -rss_limit_mb=2048, inputs of at most 4 KiB and a time limit per input.
+# $SWEPT_FUZZ_TARGETS (words) picks the targets; default: all of them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -29,7 +30,7 @@ case "$mode" in
 esac
 if [ "$mode" = ci ]; then seconds="${1:-45}"; else seconds="${1:-1800}"; fi
 
-targets=(fuzz_swp_parse fuzz_swp_build)
+read -r -a targets <<< "${SWEPT_FUZZ_TARGETS:-fuzz_swp_parse fuzz_swp_build}"
 out="${SWEPT_FUZZ_OUT:-build-fuzz/campaign}"
 reference="${SWEPT_REFERENCE_DIR:-$(cd .. && pwd)/shared/reference/mit6837}"
 jobs="${SWEPT_FUZZ_JOBS:-2}"
@@ -48,7 +49,8 @@ configure() {
 }
 
 # The seed inputs, one folder: examples, the course's files, regressions
-# (in ci mode without the Pending ones, which fail until their fix is in).
+# (without the Pending ones, which fail until their fix is in: every session
+# would stop at them).
 gatherSeeds() {
   rm -rf "$out/seeds"
   mkdir -p "$out/seeds"
@@ -63,7 +65,7 @@ gatherSeeds() {
   fi
   for f in tests/regressions/*.swp; do
     [ -e "$f" ] || continue
-    if [ "$mode" = ci ] && grep -q '^# Pending:' "$f"; then continue; fi
+    if grep -q '^# Pending:' "$f"; then continue; fi
     cp "$f" "$out/seeds/regression-$(basename "$f")"
   done
 }
