@@ -14,7 +14,7 @@
 #        scripts/fuzz.sh merge            minimise build-fuzz/campaign/corpus/ into fuzz/corpus/
 #
 # Work goes to build-fuzz/campaign/ ($SWEPT_FUZZ_OUT): corpus/TARGET/ (what the
-# fuzzer found), seeds/ (examples/*.swp, the course's files from
+# fuzzer found), seeds/ (examples/*.swp, fuzz/seeds/*.swp, the course's files from
 # ../shared/reference/mit6837 or $SWEPT_REFERENCE_DIR, tests/regressions/),
 # artifacts/, logs/. The fuzzers run one at a time under nice -n 10, with
 # -rss_limit_mb=2048, inputs of at most 4 KiB and a time limit per input.
@@ -55,6 +55,7 @@ gatherSeeds() {
   rm -rf "$out/seeds"
   mkdir -p "$out/seeds"
   cp examples/*.swp "$out/seeds/"
+  cp fuzz/seeds/*.swp "$out/seeds/"
   if [ -d "$reference" ]; then
     find "$reference" -name '*.swp' | while read -r f; do
       local rel="${f#"$reference"/}"
