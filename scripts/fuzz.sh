@@ -131,7 +131,12 @@ case "$mode" in
       objects+=(-object "build-fuzz-cov/fuzz/$t")
     done
     llvm-profdata-14 merge -sparse "$out"/coverage/*.profraw -o "$out/coverage/all.profdata"
-    llvm-cov-14 report "${objects[@]:1}" -instr-profile="$out/coverage/all.profdata" src/scene src/curve src/sampling
+    llvm-cov-14 report "${objects[@]:1}" -instr-profile="$out/coverage/all.profdata" src/scene src/curve src/sampling \
+      | tee "$out/coverage/report.txt"
+    # Lines per folder (columns 8 and 9 of the report: lines, missed lines).
+    awk '$1 ~ /^(scene|curve|sampling)\// { split($1, p, "/"); lines[p[1]] += $8; missed[p[1]] += $9 }
+         END { for (f in lines) printf "line coverage of src/%s: %d of %d lines, %.1f %%\n", f, lines[f] - missed[f], lines[f], 100 * (lines[f] - missed[f]) / lines[f] }' \
+      "$out/coverage/report.txt" | sort
     ;;
   merge)
     configure build-fuzz
@@ -139,10 +144,14 @@ case "$mode" in
       mkdir -p "fuzz/corpus/$t"
       nice -n 10 "build-fuzz/fuzz/$t" -merge=1 -max_len=4096 -timeout="$(timeoutOf "$t")" -rss_limit_mb=2048 \
         "fuzz/corpus/$t" "$out/corpus/$t" > "$out/logs/$t-merge.log" 2>&1
-      # The course's files themselves are read from beside the checkout, never copied in.
+      # The course's files carry no licence to copy them: they are read from
+      # beside the checkout, and no input that holds one of their lines (of
+      # 16 characters or more) is kept in the tree.
       if [ -d "$reference" ]; then
-        find "$reference" -name '*.swp' -exec sha1sum {} + | cut -d' ' -f1 | while read -r sum; do
-          rm -f "fuzz/corpus/$t/$sum"
+        find "$reference" -name '*.swp' -exec cat {} + | tr -d '\r' | awk 'length($0) >= 16' | sort -u \
+          > "$out/course-lines.txt"
+        for f in "fuzz/corpus/$t"/*; do
+          if tr -d '\r' < "$f" | awk 'length($0) >= 16' | grep -qxFf "$out/course-lines.txt"; then rm -f "$f"; fi
         done
       fi
       echo "fuzz/corpus/$t: $(ls "fuzz/corpus/$t" | wc -l) inputs, $(du -sk "fuzz/corpus/$t" | cut -f1) KiB"
