@@ -56,6 +56,10 @@ public:
                        std::to_string(kMaxParseWarnings) + " are)");
         if (const auto c = in_.firstComment())
             extension(*c, "the model uses '#' comments, which the course's program rejects");
+        if (suppressedExtensions_ > 0)
+            report(result_.extensions, Diagnostic::Severity::Note, result_.extensions.back().loc,
+                   std::to_string(suppressedExtensions_) + " more uses of swept's extensions, not shown (the first " +
+                       std::to_string(kMaxParseWarnings) + " are)");
         if (result_.errors.empty()) result_.model = std::move(model_);
         return std::move(result_);
     }
@@ -86,7 +90,12 @@ private:
         }
         report(result_.warnings, Diagnostic::Severity::Warning, loc, std::move(message));
     }
+    /// Records a use of an extension; capped like the warnings.
     void extension(SourceLoc loc, std::string message) {
+        if (result_.extensions.size() >= kMaxParseWarnings) {
+            ++suppressedExtensions_;
+            return;
+        }
         report(result_.extensions, Diagnostic::Severity::Note, loc, std::move(message));
     }
     [[noreturn]] void fail(SourceLoc loc, std::string message) {
@@ -631,9 +640,10 @@ private:
     std::string pendingName_;  ///< name of the object being parsed
     /// Where the value of each option of the current object stands.
     std::map<OptionKey, SourceLoc> optionValueLocs_;
-    std::vector<std::string> broken_;     ///< names of objects abandoned on an error
-    bool capped_ = false;                 ///< kMaxParseErrors reached
-    std::size_t suppressedWarnings_ = 0;  ///< warnings past kMaxParseWarnings
+    std::vector<std::string> broken_;       ///< names of objects abandoned on an error
+    bool capped_ = false;                   ///< kMaxParseErrors reached
+    std::size_t suppressedWarnings_ = 0;    ///< warnings past kMaxParseWarnings
+    std::size_t suppressedExtensions_ = 0;  ///< extension notes past kMaxParseWarnings
     SourceLoc firstSuppressed_;
 };
 

@@ -163,6 +163,14 @@ TEST(SwpNumbers, WarningsAreCappedPerFile) {
     EXPECT_EQ(r.warnings.back().loc.line, 102);
 }
 
+TEST(SwpNumbers, ExtensionNotesAreCappedLikeWarnings) {
+    std::string text;
+    for (int i = 0; i < 500; ++i) text += "circ c" + std::to_string(i) + " 4 1 center=0,0\n";
+    const ParseResult r = parseSwp(text, "m.swp");
+    ASSERT_EQ(r.extensions.size(), kMaxParseWarnings + 1);
+    EXPECT_EQ(r.extensions.back().message, "400 more uses of swept's extensions, not shown (the first 100 are)");
+}
+
 /// A model at the edges of the accepted range in every way at once, for
 /// every frame mode: every mesh is finite.
 TEST(SwpNumbers, ModelsAtTheEdgesOfTheRangeBuildFiniteMeshes) {

@@ -22,8 +22,9 @@ struct ParseResult {
 /// Most errors reported for one file; the parser stops after that.
 inline constexpr std::size_t kMaxParseErrors = 100;
 
-/// Most warnings kept for one file; the rest are counted, in one last
-/// warning ("N more warnings from here on, not shown").
+/// Most warnings (and notes of extensions) kept for one file; the rest are
+/// counted, in one last warning ("N more warnings from here on, not shown")
+/// or note.
 inline constexpr std::size_t kMaxParseWarnings = 100;
 
 /// Parses SWP text (reference README §6; extensions in docs/swp-format.md).
