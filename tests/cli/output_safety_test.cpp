@@ -2,11 +2,14 @@
 // symbolic links followed, inputs and folders refused, modes without
 // set-ID bits, names mapped to files one to one, messages and OBJ lines
 // without raw control characters, write errors on standard output reported.
+#include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <fstream>
-#include <future>
 #include <set>
 #include <thread>
 
@@ -25,13 +28,47 @@ const char* kModel =
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-/// Reads a FIFO to its end on another thread (the writer blocks until it is opened).
-std::future<std::string> drainFifo(const std::string& path) {
-    return std::async(std::launch::async, [path] {
-        std::ifstream in(path, std::ios::binary);
-        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    });
-}
+/// Reads a FIFO on another thread, from before the writer starts until
+/// get() (called once the writer has ended): never blocks, even when the
+/// writer never opens the FIFO (a writer that replaced it instead).
+class FifoReader {
+public:
+    explicit FifoReader(const std::string& path) : fd_(::open(path.c_str(), O_RDONLY | O_NONBLOCK)) {
+        thread_ = std::thread([this] {
+            char buffer[65536];
+            for (;;) {
+                pollfd p{fd_, POLLIN, 0};
+                ::poll(&p, 1, 20);
+                const ssize_t n = fd_ >= 0 ? ::read(fd_, buffer, sizeof buffer) : 0;
+                if (n > 0) {
+                    text_.append(buffer, std::size_t(n));
+                    continue;
+                }
+                if (stop_.load()) return;
+                std::this_thread::sleep_for(std::chrono::milliseconds(2));  // no writer yet, or gone
+            }
+        });
+    }
+    FifoReader(const FifoReader&) = delete;
+    FifoReader& operator=(const FifoReader&) = delete;
+    ~FifoReader() {
+        if (thread_.joinable()) get();
+    }
+    /// What was read; the writer must have ended.
+    std::string get() {
+        stop_.store(true);
+        thread_.join();
+        if (fd_ >= 0) ::close(fd_);
+        fd_ = -1;
+        return text_;
+    }
+
+private:
+    int fd_;
+    std::atomic<bool> stop_{false};
+    std::string text_;
+    std::thread thread_;
+};
 
 /// Every command that takes -o with a file, as arguments with OUT where the target goes.
 std::vector<std::vector<std::string>> commandsWithOutput(const std::string& model) {
@@ -56,7 +93,7 @@ TEST(OutputSafety, FifoAndLinkToFifoAreWrittenInPlace) {
     for (const auto& command : commandsWithOutput(model))
         for (const std::string& target : {fifo, link}) {
             SCOPED_TRACE(command[0] + " -o " + target);
-            std::future<std::string> read = drainFifo(fifo);
+            FifoReader read(fifo);
             const RunResult r = runSwept(withTarget(command, target));
             EXPECT_EQ(r.status, 0) << r.err;
             EXPECT_FALSE(read.get().empty());
@@ -73,7 +110,7 @@ TEST(OutputSafety, DevNullStaysACharacterDevice) {
     const std::string fifo = dir + "/pipe";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     for (const auto& command : commandsWithOutput(model)) {
-        std::future<std::string> read = drainFifo(fifo);
+        FifoReader read(fifo);
         ASSERT_EQ(runSwept(withTarget(command, fifo)).status, 0);
         read.get();
         ASSERT_EQ(fileType(fifo), S_IFIFO) << command[0] << " replaced a FIFO: not trying /dev/null";
@@ -94,7 +131,7 @@ TEST(OutputSafety, DevFullIsAnErrorNamingTheReason) {
     const std::string model = writeFile(dir, "m.swp", kModel);
     const std::string fifo = dir + "/pipe";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-    std::future<std::string> read = drainFifo(fifo);
+    FifoReader read(fifo);
     ASSERT_EQ(runSwept({"build", model, "-o", fifo}).status, 0);
     read.get();
     ASSERT_EQ(fileType(fifo), S_IFIFO) << "not in place: not trying /dev/full";
