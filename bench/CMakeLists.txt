@@ -78,7 +78,7 @@ if(SWEPT_BENCH_X86_64_V2)
   set(v2_sources)
   foreach(source IN LISTS core_sources ITEMS src/io/obj.cpp src/io/atomic_file.cpp
       src/io/output_set.cpp src/io/output_target.cpp src/io/temporary_files.cpp src/io/fd_output.cpp
-      src/io/printable.cpp)
+      src/io/printable.cpp src/io/file_names.cpp)
     if(IS_ABSOLUTE "${source}")
       list(APPEND v2_sources "${source}")
     else()

@@ -15,6 +15,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "swept/io/file_names.h"
+
 namespace swept {
 
 namespace {
@@ -199,12 +201,8 @@ void installHandlers() {
 }  // namespace
 
 std::uint32_t targetNameHash(std::string_view targetName) noexcept {
-    std::uint32_t h = 2166136261u;
-    for (char c : targetName) {
-        h ^= static_cast<unsigned char>(c);
-        h *= 16777619u;
-    }
-    return h;
+    const std::uint64_t h = fnv1a64(targetName);
+    return std::uint32_t(h ^ (h >> 32));
 }
 
 std::string temporaryName(std::string_view targetName, std::uint32_t pid, std::uint32_t n) {

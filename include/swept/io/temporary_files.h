@@ -31,8 +31,8 @@
 namespace swept {
 
 /// Temporary names are `.swept-TTTTTTTT-PPPPPPPP-NNNN.tmp`, always
-/// kTemporaryNameLength bytes, whatever the target's name: T is the 32-bit
-/// FNV-1a hash of the target's file name (the last path component; the
+/// kTemporaryNameLength bytes, whatever the target's name: T is a 32-bit
+/// hash of the target's file name (targetNameHash) (the last path component; the
 /// temporary lies in the same folder), P the writing process's id and N a
 /// counter, all lowercase hex. So a 255-byte target name still has a
 /// temporary, and a later run can tell which target and which process a
@@ -51,7 +51,8 @@ struct TemporaryNameParts {
 };
 [[nodiscard]] TemporaryNameParts parseTemporaryName(std::string_view name) noexcept;
 
-/// The 32-bit FNV-1a hash temporaryName() writes for a target's file name.
+/// The hash temporaryName() writes for a target's file name: fnv1a64
+/// (file_names.h) folded to 32 bits, high half XOR low half.
 [[nodiscard]] std::uint32_t targetNameHash(std::string_view targetName) noexcept;
 
 /// Registers `path` (absolute, or relative to a directory the process never
