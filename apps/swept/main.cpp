@@ -1,6 +1,9 @@
 // swept: SWP models to meshes from the command line.
 #include <cstddef>
+#include <exception>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -32,6 +35,29 @@ const Subcommand kSubcommands[] = {
 
 constexpr std::size_t kSubcommandCount = sizeof kSubcommands / sizeof kSubcommands[0];
 
+/// Runs a subcommand so that nothing escapes it: memory running out (past
+/// what --max-memory let through, or under a ulimit) and any other exception
+/// become an error message and exit status 1. Catching, rather than letting
+/// std::terminate abort, unwinds the stack, so the temporary files of
+/// outputs not yet committed are removed by their destructors and no
+/// target is touched.
+int runGuarded(const char* name, const RunCommand& run) {
+    try {
+        return run(std::cout, std::cerr);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "swept " << name << ": out of memory (the system refused memory that --max-memory "
+                  << "allowed); nothing written\n";
+    } catch (const std::length_error& e) {
+        std::cerr << "swept " << name << ": a size beyond what can be allocated (" << e.what()
+                  << "); nothing written\n";
+    } catch (const std::exception& e) {
+        std::cerr << "swept " << name << ": internal error: " << e.what() << "; nothing written\n";
+    } catch (...) {
+        std::cerr << "swept " << name << ": internal error; nothing written\n";
+    }
+    return kBadInput;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,6 +81,6 @@ int main(int argc, char** argv) {
         return code == 0 ? kOk : kBadUsage;
     }
     for (std::size_t i = 0; i < kSubcommandCount; ++i)
-        if (*commands[i]) return runs[i](std::cout, std::cerr);
+        if (*commands[i]) return runGuarded(kSubcommands[i].name, runs[i]);
     return kBadUsage;
 }
