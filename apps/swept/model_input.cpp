@@ -1,9 +1,14 @@
 #include "model_input.h"
 
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <system_error>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "swept/io/read_file.h"
 #include "swept/scene/swp_parse.h"
@@ -39,13 +44,39 @@ std::optional<Loaded> loadText(const std::string& text, const std::string& name,
     return loaded;
 }
 
+namespace {
+
+/// All of standard input, read with read(2) so that every failure has its
+/// reason: a closed descriptor (`<&-`) or a directory (`< /`) is an error,
+/// not an empty model. An empty file or pipe is an empty model.
+std::optional<std::string> readStandardInput(std::ostream& err) {
+    const auto fail = [&](const char* why) {
+        err << "swept: cannot read standard input: " << why << "; nothing written\n";
+        return std::nullopt;
+    };
+    struct stat st {};
+    if (::fstat(STDIN_FILENO, &st) != 0) return fail(std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) return fail("it is a directory");
+    std::string text;
+    char buffer[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(STDIN_FILENO, buffer, sizeof buffer);
+        if (n > 0) {
+            text.append(buffer, static_cast<std::size_t>(n));
+        } else if (n == 0) {
+            return text;
+        } else if (errno != EINTR) {
+            return fail(std::strerror(errno));
+        }
+    }
+}
+
+}  // namespace
+
 std::optional<Loaded> load(const ModelArgs& args, std::ostream& err) {
     if (args.model == "-") {
-        const Expected<std::string, ReadError> text = readAll(std::cin, "standard input");
-        if (!text) {
-            err << "swept: " << text.error().message << '\n';
-            return std::nullopt;
-        }
+        const std::optional<std::string> text = readStandardInput(err);
+        if (!text) return std::nullopt;
         return loadText(*text, "<stdin>", args, err);
     }
     std::error_code ec;
