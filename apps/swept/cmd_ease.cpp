@@ -58,10 +58,20 @@ int runEase(const EaseArgs& args, std::ostream& out, std::ostream& err) {
         }
         xs.push_back(x);
     }
-    if (xs.empty())
-        for (int i = 0; i < args.samples; ++i) xs.push_back(static_cast<double>(i) / (args.samples - 1));
+    // Written a block at a time as the rows are computed, so that memory
+    // stays the same for any count: --samples 100000000 (the most) held as
+    // one text, with its x values, took 5.8 GB.
+    constexpr std::size_t kBlock = std::size_t(1) << 16;
     std::string text = "x,y\n";
-    for (double x : xs) text += shortestText(x) + ',' + shortestText(easing->y(x)) + '\n';
+    const auto row = [&](double x) {
+        text += shortestText(x) + ',' + shortestText(easing->y(x)) + '\n';
+        if (text.size() < kBlock) return;
+        out << text;
+        text.clear();
+    };
+    if (xs.empty())
+        for (int i = 0; i < args.samples && out; ++i) row(static_cast<double>(i) / (args.samples - 1));
+    for (std::size_t k = 0; k < xs.size() && out; ++k) row(xs[k]);
     out << text;
     return out ? kOk : kBadInput;
 }
