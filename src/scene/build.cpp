@@ -269,53 +269,6 @@ std::uint64_t sampleCountOf(const SwpObject& o, const BuildOptions& options) {
     return saturatingAdd(saturatingMul(pieces, o.steps), 1);
 }
 
-std::uint64_t estimatedBytes(const SwpModel& model, std::size_t index, const BuildOptions& options) {
-    constexpr std::uint64_t kPerSample = sizeof(CurveSample) + sizeof(Frame);
-    const SwpObject& o = model.objects[index];
-    if (isCurve(o.kind)) return saturatingMul(sampleCountOf(o, options), kPerSample);
-    const std::uint64_t profile = sampleCountOf(model.objects[o.profile.object], options);
-    if (familyOf(o.kind) == KindFamily::Revolution)
-        return saturatingAdd(saturatingMul(profile, kPerSample), revolveBytes(profile, o.steps, sizeof(float)));
-    const std::uint64_t rings = sampleCountOf(model.objects[o.sweep.object], options);
-    return saturatingAdd(saturatingMul(saturatingAdd(profile, rings), kPerSample),
-                         sweepBytes(profile, rings, sizeof(float)));
-}
-
-std::string formatBytes(std::uint64_t bytes) {
-    char buf[64];
-    if (bytes >= (std::uint64_t(1) << 30))
-        std::snprintf(buf, sizeof buf, "%.2f GiB", static_cast<double>(bytes) / double(1 << 30));
-    else if (bytes >= (std::uint64_t(1) << 20))
-        std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(bytes) / double(1 << 20));
-    else
-        std::snprintf(buf, sizeof buf, "%llu bytes", static_cast<unsigned long long>(bytes));
-    return buf;
-}
-
-std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::string& file, const BuildOptions& options) {
-    std::vector<Diagnostic> out;
-    for (std::size_t i = 0; i < model.objects.size(); ++i) {
-        const SwpObject& o = model.objects[i];
-        const std::uint64_t bytes = estimatedBytes(model, i, options);
-        // Meshes index vertices with 32 bits.
-        std::uint64_t vertices = 0;
-        const auto count = [&](const NameRef& r) { return sampleCountOf(model.objects[r.object], options); };
-        if (familyOf(o.kind) == KindFamily::Revolution) vertices = saturatingMul(count(o.profile), o.steps);
-        if (familyOf(o.kind) == KindFamily::Cylinder) vertices = saturatingMul(count(o.profile), count(o.sweep));
-        const std::string label = labelOf(o);
-        if (vertices > 0xffffffffull) {
-            out.push_back({Diagnostic::Severity::Error, file, o.nameLoc,
-                           label + " would have " + std::to_string(vertices) +
-                               " vertices, more than a mesh can index (2^32 - 1); use fewer steps"});
-        } else if (bytes > options.maxMemoryBytes) {
-            out.push_back({Diagnostic::Severity::Error, file, o.nameLoc,
-                           label + " would need about " + formatBytes(bytes) + ", more than the memory budget of " +
-                               formatBytes(options.maxMemoryBytes) + " (--max-memory); use fewer steps"});
-        }
-    }
-    return out;
-}
-
 std::vector<std::string> explainSurface(const SwpModel& model, std::size_t index, const BuildOptions& options,
                                         const MeshCheck& check) {
     std::vector<std::string> out;

@@ -6,7 +6,6 @@
 
 #include "grid.h"
 #include "profile.h"
-#include "swept/math/saturating.h"
 #include "swept/math/turn.h"
 
 namespace swept {
@@ -35,14 +34,6 @@ AxisBasis basisOf(Axis axis) {
 }
 
 }  // namespace
-
-std::uint64_t revolveBytes(std::uint64_t profileSamples, std::uint64_t steps, std::uint64_t realSize) {
-    // In double, so that absurd counts saturate instead of wrapping around.
-    const double p = double(profileSamples), n = double(steps), r = double(realSize);
-    const double v = p * n;
-    // positions + normals (up to two per point at creases) + uvs + three index arrays
-    return saturatingCount(v * 3 * r * 3 + (p + 1) * (n + 1) * 2 * r + 6 * v * 4 * 3 + p * 64);
-}
 
 template <class Real>
 void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& params, SurfaceMesh<Real>& out) {

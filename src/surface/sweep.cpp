@@ -6,19 +6,11 @@
 
 #include "grid.h"
 #include "profile.h"
-#include "swept/math/saturating.h"
 
 namespace swept {
 
 using detail::leftNormal;
 using detail::Profile;
-
-std::uint64_t sweepBytes(std::uint64_t profileSamples, std::uint64_t rings, std::uint64_t realSize) {
-    // In double, so that absurd counts saturate instead of wrapping around.
-    const double p = double(profileSamples), n = double(rings), r = double(realSize);
-    const double v = p * n;
-    return saturatingCount(v * 3 * r * 3 + (p + 1) * (n + 1) * 2 * r + 6 * v * 4 * 3 + n * 96 + p * 64);
-}
 
 namespace {
 

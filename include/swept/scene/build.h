@@ -20,7 +20,8 @@ struct BuildOptions {
     Convention convention = Convention::Swept;
     /// Overrides every frames= of the model (the command line's --frames).
     std::optional<FrameMode> frames;
-    /// Largest number of bytes one surface (with its curves) may need.
+    /// Largest peak memory a run may need, in bytes (the command line's
+    /// --max-memory; scene/budget.h).
     std::uint64_t maxMemoryBytes = std::uint64_t(2) << 30;
     /// Overrides every tolerance= of the model (the command line's
     /// --tolerance): curves are sampled within this distance.
@@ -67,13 +68,16 @@ template <class Real>
 /// tolerance an upper bound (the count uniform subdivision would need).
 [[nodiscard]] std::uint64_t sampleCountOf(const SwpObject& curve, const BuildOptions& options = {});
 
-/// Bytes that building object `index` (a curve's samples and frames, or a
-/// surface with its curves and mesh) needs at most, computed from counts
-/// alone.
+/// Bytes that building object `index` on its own needs at its peak (a
+/// curve's samples and frames; a surface's mesh with what building and
+/// checking it hold besides), computed from counts alone (scene/budget.h).
 [[nodiscard]] std::uint64_t estimatedBytes(const SwpModel& model, std::size_t index, const BuildOptions& options = {});
 
-/// An error for every object whose estimated size exceeds the budget,
-/// at the object's name; empty when the model fits.
+/// An error for every object that cannot be built on its own: a surface
+/// with more vertices than 32-bit indices reach, an object whose estimated
+/// size exceeds the budget; at the object's name, empty when every object
+/// fits. A command holds the whole run to the budget with checkRunMemory
+/// (scene/budget.h).
 [[nodiscard]] std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::string& file,
                                                         const BuildOptions& options);
 

@@ -55,9 +55,4 @@ template <class Real>
 template <class Real>
 void revolveProfileInto(Span<const CurveSample> profile, const RevolveParams& params, SurfaceMesh<Real>& out);
 
-/// Upper bound of the bytes revolveProfile allocates for `profileSamples`
-/// samples and `steps` rings (for memory budgets, computed before anything
-/// is allocated).
-[[nodiscard]] std::uint64_t revolveBytes(std::uint64_t profileSamples, std::uint64_t steps, std::uint64_t realSize);
-
 }  // namespace swept

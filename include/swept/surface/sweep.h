@@ -45,7 +45,4 @@ template <class Real>
 void sweepAlongInto(Span<const CurveSample> profile, Span<const Frame> sweep, const SweepParams& params,
                     SurfaceMesh<Real>& out);
 
-/// Upper bound of the bytes sweepAlong allocates (see revolveBytes).
-[[nodiscard]] std::uint64_t sweepBytes(std::uint64_t profileSamples, std::uint64_t rings, std::uint64_t realSize);
-
 }  // namespace swept

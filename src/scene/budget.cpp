@@ -1,0 +1,235 @@
+#include "swept/scene/budget.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "swept/frame/frame.h"
+#include "swept/math/saturating.h"
+#include "swept/sampling/curve_sample.h"
+#include "swept/scene/object_kinds.h"
+
+namespace swept {
+
+void MemoryEstimate::consider(const MemoryPart& part) {
+    if (part.bytes > largest_.bytes || largest_.what.empty()) largest_ = part;
+    if (part.object && (part.bytes > largestObject_.bytes || largestObject_.what.empty())) largestObject_ = part;
+}
+
+void MemoryEstimate::hold(MemoryPart part) {
+    held_ = saturatingAdd(held_, part.bytes);
+    consider(part);
+}
+
+void MemoryEstimate::peak(MemoryPart part) {
+    consider(part);
+    if (part.bytes > peak_.bytes) peak_ = std::move(part);
+}
+
+void MemoryEstimate::addBaseline(std::uint64_t bytes) { baseline_ = saturatingAdd(baseline_, bytes); }
+
+std::uint64_t MemoryEstimate::bytes() const noexcept {
+    return saturatingAdd(saturatingAdd(baseline_, held_), peak_.bytes);
+}
+
+std::uint64_t SurfaceMemory::peak() const noexcept { return saturatingAdd(mesh, std::max(building, checking)); }
+
+namespace {
+
+// Sizes of what the generators allocate per element (src/surface): a float
+// position or normal, a uv, an index; a profile point of makeProfile.
+constexpr double kVec3f = 12.0, kVec2f = 8.0, kIndex = 4.0;
+constexpr double kProfilePoint = 64.0;
+constexpr double kSample = sizeof(CurveSample), kFrame = sizeof(Frame);
+
+/// What makeProfile will make of a curve's samples, told from its Bézier
+/// pieces: whether it closes (its end meets its start), and how many of
+/// its joints may be creases (tangents that differ on the two sides).
+struct ProfileShape {
+    bool closed = false;
+    std::uint64_t creases = 0;
+};
+
+/// The direction in the xy-plane in which a piece leaves its start (or
+/// arrives at its end): along its first (last) control point that differs.
+Vec2 endDirection(const BezierPiece& piece, bool atEnd) {
+    const std::size_t n = piece.cp.size();
+    const Point3& end = atEnd ? piece.cp[n - 1] : piece.cp[0];
+    for (std::size_t k = 1; k < n; ++k) {
+        const Point3& next = atEnd ? piece.cp[n - 1 - k] : piece.cp[k];
+        const Vec3 d = atEnd ? end - next : next - end;
+        const Vec2 planar{d.x, d.y};
+        const double len = glm::length(planar);
+        if (len > 0.0) return planar / len;
+    }
+    return {1.0, 0.0};
+}
+
+double planarReach(const Vec3& v) { return std::max(std::abs(v.x), std::abs(v.y)); }
+
+bool differ(const Vec2& a, const Vec2& b) {
+    // makeProfile marks a crease above 1e-6; a little less here, so that the
+    // estimate keeps the crease's normals whenever rounding might make one.
+    return std::max(std::abs(a.x - b.x), std::abs(a.y - b.y)) > 1e-7;
+}
+
+ProfileShape profileShape(const SwpObject& o, Convention convention) {
+    ProfileShape shape;
+    if (convention == Convention::Mit6837) return shape;  // every sample kept, one tangent each
+    if (familyOf(o.kind) == KindFamily::Circle) {
+        shape.closed = true;
+        return shape;
+    }
+    const BezierChain chain = chainOfObject(o);
+    if (chain.pieces.empty() || chain.pieces.front().cp.empty()) return shape;
+    for (std::size_t k = 1; k < chain.pieces.size(); ++k)
+        if (differ(endDirection(chain.pieces[k - 1], true), endDirection(chain.pieces[k], false))) ++shape.creases;
+    const Point3 start = chain.pieces.front().cp.front(), end = chain.pieces.back().cp.back();
+    double extent = 0.0;
+    for (const BezierPiece& piece : chain.pieces)
+        for (const Point3& p : piece.cp) extent = std::max(extent, planarReach(p - start));
+    shape.closed = planarReach(end - start) <= 1e-9 * extent;
+    if (shape.closed && differ(endDirection(chain.pieces.back(), true), endDirection(chain.pieces.front(), false)))
+        ++shape.creases;
+    return shape;
+}
+
+}  // namespace
+
+std::uint64_t curveBytes(const SwpObject& curve, const BuildOptions& options, bool withFrames) {
+    const double samples = double(sampleCountOf(curve, options));
+    return saturatingCount(samples * (kSample + (withFrames ? kFrame : 0.0)));
+}
+
+std::uint64_t modelBytes(const SwpModel& model) {
+    double bytes = double(model.objects.capacity() * sizeof(SwpObject));
+    for (const SwpObject& o : model.objects)
+        bytes += double(o.points.capacity() * sizeof(Point3) + o.pointText.capacity() * sizeof(PointSpan) +
+                        (o.knots.capacity() + o.weights.capacity()) * sizeof(double) + o.name.capacity());
+    return saturatingCount(bytes);
+}
+
+SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const BuildOptions& options) {
+    const SwpObject& s = model.objects[index];
+    const SwpObject& profileCurve = model.objects[s.profile.object];
+    const bool swept = options.convention == Convention::Swept;
+    const bool revolution = familyOf(s.kind) == KindFamily::Revolution;
+    const ProfileShape shape = profileShape(profileCurve, options.convention);
+
+    // Counts, in double so that absurd models saturate instead of wrapping.
+    // A closed profile drops its last point and wraps around instead: the
+    // same bands and uv columns, one point fewer, so an open one bounds it.
+    const double p = double(sampleCountOf(profileCurve, options));
+    const double q = p;
+    const double pointBands = std::max(0.0, q - 1.0);
+    double rings = 0.0, ringBands = 0.0, uvRows = 0.0;
+    if (revolution) {
+        rings = double(s.steps);
+        ringBands = rings;  // the last ring joins the first
+        uvRows = rings + 1.0;
+    } else {
+        // A closed sweep drops its last frame and wraps around instead:
+        // the same bands and uv rows, one ring fewer, so an open sweep bounds it.
+        rings = double(sampleCountOf(model.objects[s.sweep.object], options));
+        ringBands = std::max(0.0, rings - 1.0);
+        uvRows = rings;
+    }
+    const double creases = double(shape.creases);
+    const double vertices = rings * q;
+    const double normals = rings * (q + creases);
+    const double corners = 6.0 * ringBands * pointBands;
+    const bool separateNormals = creases > 0.0;
+    const double uvs = swept ? q * uvRows : 0.0;
+    const double indexArrays = 1.0 + (separateNormals ? 1.0 : 0.0) + (swept ? 1.0 : 0.0);
+
+    SurfaceMemory m;
+    m.vertices = saturatingCount(vertices);
+    m.normals = saturatingCount(normals);
+    m.corners = saturatingCount(corners);
+    m.separateNormals = separateNormals;
+    m.mesh = saturatingCount(kVec3f * (vertices + normals) + kVec2f * uvs + kIndex * corners * indexArrays);
+    // While it is built: the profile's samples and profile points (makeProfile
+    // holds two copies for a moment), per-point normals and slots; for a
+    // sweep its samples, frames and the frames kept; for a revolution its
+    // ring directions.
+    double building = p * kSample + 2.0 * q * kProfilePoint + q * 72.0;
+    if (revolution)
+        building += rings * 32.0;
+    else
+        building += rings * (kSample + 2.0 * kFrame + 8.0);
+    m.building = saturatingCount(building);
+    // checkMesh sorts two arrays of 64-bit edge keys, one per corner.
+    m.checking = saturatingCount(16.0 * corners);
+    return m;
+}
+
+std::string formatBytes(std::uint64_t bytes) {
+    char buf[64];
+    if (bytes >= (std::uint64_t(1) << 30))
+        std::snprintf(buf, sizeof buf, "%.2f GiB", static_cast<double>(bytes) / double(1 << 30));
+    else if (bytes >= (std::uint64_t(1) << 20))
+        std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(bytes) / double(1 << 20));
+    else
+        std::snprintf(buf, sizeof buf, "%llu bytes", static_cast<unsigned long long>(bytes));
+    return buf;
+}
+
+std::uint64_t estimatedBytes(const SwpModel& model, std::size_t index, const BuildOptions& options) {
+    const SwpObject& o = model.objects[index];
+    if (isCurve(o.kind)) return curveBytes(o, options, true);
+    return surfaceMemory(model, index, options).peak();
+}
+
+namespace {
+
+/// Meshes index vertices with 32 bits.
+std::optional<Diagnostic> vertexLimit(const SwpModel& model, const std::string& file, const BuildOptions& options,
+                                      std::size_t index) {
+    const SwpObject& o = model.objects[index];
+    const SurfaceMemory m = surfaceMemory(model, index, options);
+    if (m.vertices <= 0xffffffffull && m.normals <= 0xffffffffull) return std::nullopt;
+    return Diagnostic{Diagnostic::Severity::Error, file, o.nameLoc,
+                      labelOf(o) + " would have " + std::to_string(m.vertices) +
+                          " vertices, more than a mesh can index (2^32 - 1); use fewer steps"};
+}
+
+}  // namespace
+
+std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::string& file, const BuildOptions& options) {
+    std::vector<Diagnostic> out;
+    for (std::size_t i = 0; i < model.objects.size(); ++i) {
+        const SwpObject& o = model.objects[i];
+        if (!isCurve(o.kind))
+            if (std::optional<Diagnostic> d = vertexLimit(model, file, options, i)) {
+                out.push_back(std::move(*d));
+                continue;
+            }
+        const std::uint64_t bytes = estimatedBytes(model, i, options);
+        if (bytes > options.maxMemoryBytes)
+            out.push_back({Diagnostic::Severity::Error, file, o.nameLoc,
+                           labelOf(o) + " would need about " + formatBytes(bytes) +
+                               ", more than the memory budget of " + formatBytes(options.maxMemoryBytes) +
+                               " (--max-memory); use fewer steps"});
+    }
+    return out;
+}
+
+std::vector<Diagnostic> checkRunMemory(const SwpModel& model, const std::string& file, const BuildOptions& options,
+                                       const std::vector<std::size_t>& surfaces, const MemoryEstimate& estimate) {
+    std::vector<Diagnostic> out;
+    for (const std::size_t i : surfaces)
+        if (std::optional<Diagnostic> d = vertexLimit(model, file, options, i)) out.push_back(std::move(*d));
+    if (!out.empty() || estimate.bytes() <= options.maxMemoryBytes) return out;
+    const MemoryPart& largest = estimate.largest();
+    Diagnostic d;
+    d.file = file;
+    if (const MemoryPart& at = estimate.largestObject(); at.object) d.loc = model.objects[*at.object].nameLoc;
+    d.message = "the run would need about " + formatBytes(estimate.bytes());
+    if (!largest.what.empty()) d.message += " (" + largest.what + ": " + formatBytes(largest.bytes) + " of it)";
+    d.message += ", more than the memory budget of " + formatBytes(options.maxMemoryBytes) +
+                 " (--max-memory); use fewer steps, a coarser tolerance or a larger --max-memory";
+    out.push_back(std::move(d));
+    return out;
+}
+
+}  // namespace swept

@@ -1,0 +1,92 @@
+// The memory estimate of scene/budget.h against what building really holds:
+// the mesh a surface gets, and how a run's parts add up.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "swept/mesh/check.h"
+#include "swept/scene/budget.h"
+#include "swept/scene/swp_parse.h"
+
+namespace swept {
+namespace {
+
+SwpModel parsed(const std::string& text) {
+    ParseResult r = parseSwp(text, "m.swp");
+    EXPECT_TRUE(r.model) << (r.errors.empty() ? "" : r.errors.front().message);
+    return r.model ? *r.model : SwpModel{};
+}
+
+/// The estimate of the last object's mesh bounds the mesh it gets, and is
+/// within 3 % of it (the vertices of poles and of a closing seam are the
+/// only slack); the check's edge arrays are what the estimate says.
+void expectMeshEstimate(const std::string& text, Convention convention) {
+    SCOPED_TRACE(text);
+    const SwpModel model = parsed(text);
+    BuildOptions options;
+    options.convention = convention;
+    const std::size_t last = model.objects.size() - 1;
+    const SurfaceMemory estimate = surfaceMemory(model, last, options);
+    const SurfaceMesh<float> surface = buildSurface<float>(model, last, options);
+    const double bytes = double(surface.mesh.byteSize());
+    EXPECT_LE(bytes, double(estimate.mesh));
+    EXPECT_GE(bytes, 0.97 * double(estimate.mesh));
+    EXPECT_EQ(estimate.separateNormals, !surface.mesh.normalIndices.empty());
+    EXPECT_LE(surface.mesh.indices.size(), estimate.corners);
+    EXPECT_GE(double(surface.mesh.indices.size()), 0.97 * double(estimate.corners));
+    EXPECT_EQ(estimate.checking, 16 * estimate.corners);
+}
+
+TEST(MemoryEstimate, SurfaceMeshesAreBoundedClosely) {
+    const char* tube = "circ ring 60 0.2\ncirc path 90 2\ngcyl tube ring path\n";
+    // Corners in the profile: a second normal per ring, separate indices.
+    const char* vase =
+        "bez2 profile 40 10 [0 -1] [0.8 -1] [1 -0.5] [0.4 0] [0.3 0.3] [0.6 0.8] [0.7 1] [0.6 1] [0.5 0.9] "
+        "[0.4 0.9]\nsrev vase 50 profile\n";
+    // Smooth joints: no creases, normals per vertex.
+    const char* smooth = "bsp2 profile 30 6 [1 0] [2 1] [1 2] [2 3] [1 4] [2 5]\nsrev s 40 profile\n";
+    const char* swept3d =
+        "circ ring 24 0.1\nbsp3 path 30 5 [0 0 0] [1 0 0] [1 1 0] [1 1 1] [2 1 1]\ngcyl g ring path\n";
+    for (const char* text : {tube, vase, smooth, swept3d}) {
+        expectMeshEstimate(text, Convention::Swept);
+        expectMeshEstimate(text, Convention::Mit6837);
+    }
+}
+
+TEST(MemoryEstimate, PartsHeldAddUpAndOnlyTheLargestPassingOneCounts) {
+    MemoryEstimate e(100);
+    e.hold({"a", std::nullopt, 10});
+    e.hold({"b", 3, 20});
+    e.peak({"c", 4, 50});
+    e.peak({"d", std::nullopt, 70});
+    e.peak({"e", 5, 5});
+    EXPECT_EQ(e.bytes(), 100u + 10 + 20 + 70);
+    EXPECT_EQ(e.largest().what, "d");
+    EXPECT_EQ(e.largestObject().what, "c");
+    e.addBaseline(1);
+    EXPECT_EQ(e.bytes(), 201u);
+    e.hold({"huge", std::nullopt, ~std::uint64_t(0)});
+    EXPECT_EQ(e.bytes(), ~std::uint64_t(0));  // saturates, never wraps
+}
+
+TEST(MemoryEstimate, ARunAboveTheBudgetIsReportedAtTheObjectThatNeedsTheMost) {
+    const SwpModel model = parsed("circ ring 600 0.2\ncirc path 600 2\ngcyl tube ring path\n");
+    BuildOptions options;
+    options.maxMemoryBytes = std::uint64_t(16) << 20;
+    MemoryEstimate e(std::uint64_t(7) << 20);
+    e.peak({"gcyl 'tube'", 2, surfaceMemory(model, 2, options).peak()});
+    const std::vector<Diagnostic> d = checkRunMemory(model, "m.swp", options, {2}, e);
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d[0].loc.line, 3);
+    EXPECT_EQ(d[0].loc.column, 6);
+    // 601 x 601 vertices: a mesh of 80 bytes a vertex, then the check's 96.
+    EXPECT_NE(d[0].message.find("the run would need about 67.5 MiB (gcyl 'tube': 60.5 MiB of it)"), std::string::npos)
+        << d[0].message;
+    EXPECT_NE(d[0].message.find("more than the memory budget of 16.0 MiB (--max-memory)"), std::string::npos)
+        << d[0].message;
+    options.maxMemoryBytes = std::uint64_t(2) << 30;
+    EXPECT_TRUE(checkRunMemory(model, "m.swp", options, {2}, e).empty());
+}
+
+}  // namespace
+}  // namespace swept
