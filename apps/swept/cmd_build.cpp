@@ -27,6 +27,10 @@ int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err) {
             << "nothing written\n";
         return kBadInput;
     }
+    MemoryEstimate estimate = baseEstimate(*m);
+    addObjWriter(estimate);
+    addSurfacesOneAtATime(*m, surfaces, estimate);
+    if (!fitsBudget(*m, surfaces, estimate, err)) return kBadInput;
     OutputSet files;
     const std::string source = args.model.model == "-" ? "standard input" : args.model.model;
     if (!writeSurfaces(*m, surfaces, args, source, files, out, err)) return kBadInput;

@@ -17,14 +17,15 @@ struct CheckArgs {
 int runCheck(const CheckArgs& args, std::ostream& out, std::ostream& err) {
     const std::optional<Loaded> m = load(args.model, err);
     if (!m) return kBadInput;
+    std::vector<std::size_t> surfaces;
+    for (std::size_t i = 0; i < m->model.objects.size(); ++i)
+        if (!isCurve(m->model.objects[i].kind)) surfaces.push_back(i);
+    MemoryEstimate estimate = baseEstimate(*m);
+    addSurfacesOneAtATime(*m, surfaces, estimate);
+    if (!fitsBudget(*m, surfaces, estimate, err)) return kBadInput;
     bool ok = true;
-    std::size_t surfaces = 0;
-    for (std::size_t i = 0; i < m->model.objects.size(); ++i) {
-        if (isCurve(m->model.objects[i].kind)) continue;
-        ++surfaces;
-        ok = buildAndReport(*m, i, out, args.model.quiet).ok && ok;
-    }
-    if (surfaces == 0) out << m->name << ": no surfaces to check\n";
+    for (const std::size_t i : surfaces) ok = buildAndReport(*m, i, out, args.model.quiet).ok && ok;
+    if (surfaces.empty()) out << m->name << ": no surfaces to check\n";
     return ok ? kOk : kBadInput;
 }
 

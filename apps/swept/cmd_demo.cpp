@@ -14,6 +14,9 @@ namespace swept::cli {
 
 namespace {
 
+/// The size of swept-demo.png.
+constexpr int kDemoWidth = 1280, kDemoHeight = 960;
+
 struct DemoArgs {
     std::string directory = ".";
     bool quiet = false;
@@ -25,7 +28,7 @@ bool stageDemoPicture(const Loaded& m, const DemoArgs& args, OutputSet& files, s
 #if SWEPT_HAVE_RENDER
     std::ostringstream why;
     const std::optional<Image> image =
-        renderPicture(m, ShowLayers{}, kDefaultAzimuthDeg, kDefaultElevationDeg, 1280, 960, why, true);
+        renderPicture(m, ShowLayers{}, kDefaultAzimuthDeg, kDefaultElevationDeg, kDemoWidth, kDemoHeight, why, true);
     if (!image) {
         err << "swept demo: warning: no swept-demo.png: " << why.str();
         return true;
@@ -51,6 +54,20 @@ int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err) {
     build.output = joinPath(args.directory, "swept-demo.obj");
     const std::optional<Loaded> m = loadText(kDemoModel, build.model.model, build.model, err);
     if (!m) return kBadInput;  // a broken built-in model is caught by the tests
+    // The OBJ's surfaces one at a time, then the picture's all at once.
+    MemoryEstimate objEstimate = baseEstimate(*m);
+    addObjWriter(objEstimate);
+    const std::vector<std::size_t> surfaces = namedSurfaces(m->model);
+    addSurfacesOneAtATime(*m, surfaces, objEstimate);
+    if (!fitsBudget(*m, surfaces, objEstimate, err)) return kBadInput;
+#if SWEPT_HAVE_RENDER
+    MemoryEstimate pictureEstimate = baseEstimate(*m);
+    if (args.picture) {
+        const std::vector<std::size_t> drawn =
+            addPictureMemory(*m, ShowLayers{}, kDemoWidth, kDemoHeight, pictureEstimate);
+        if (!fitsBudget(*m, drawn, pictureEstimate, err)) return kBadInput;
+    }
+#endif
     OutputSet files;
     AtomicFile* source = files.open(joinPath(args.directory, "swept-demo.swp"), err);
     if (!source) return kBadInput;

@@ -7,6 +7,7 @@
 
 #include "model_input.h"
 #include "swept/math/number_text.h"
+#include "swept/math/saturating.h"
 
 namespace swept::cli {
 
@@ -27,8 +28,18 @@ int runFlatten(const FlattenArgs& args, std::ostream& out, std::ostream& err) {
     // tolerance asks for.
     SwpObject o = m->model.objects[*index];
     o.steps = 1;
+    // Only this curve is computed, so only it counts: its samples, the
+    // parameters they are taken at, and the CSV text.
+    const std::uint64_t count = sampleCountOf(o, m->options);
+    const std::uint64_t csvBound = csvBytes(count, 4);
+    MemoryEstimate estimate = baseEstimate(*m);
+    estimate.hold({labelOf(o), *index, saturatingAdd(curveBytes(o, m->options, false), saturatingMul(count, 8))});
+    estimate.hold({"the CSV text", std::nullopt, csvBound});
+    if (!fitsBudget(*m, {}, estimate, err)) return kBadInput;
     const std::vector<CurveSample> samples = sampleObject(o, m->options);
-    std::string csv = "i,u,x,y,z\n";
+    std::string csv;
+    csv.reserve(csvBound);  // once, as budgeted: growing by doubling would hold two copies for a moment
+    csv += "i,u,x,y,z\n";
     for (std::size_t i = 0; i < samples.size(); ++i) {
         const CurveSample& s = samples[i];
         csv += std::to_string(i) + ',' + shortestText(s.u) + ',' + shortestText(s.position.x) + ',' +

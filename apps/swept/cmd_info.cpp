@@ -63,7 +63,7 @@ void reportJoints(const std::vector<ChainJoint>& joints, std::ostream& out) {
 
 int runInfo(const InfoArgs& args, std::ostream& out, std::ostream& err) {
     const std::optional<Loaded> m = load(args.model, err);
-    if (!m) return kBadInput;
+    if (!m || !fitsBudget(*m, {}, baseEstimate(*m), err)) return kBadInput;
     std::vector<std::size_t> curves;
     if (!args.curve.empty()) {
         const auto index = findCurve(*m, args.curve, "info", err);

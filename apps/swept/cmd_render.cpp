@@ -57,6 +57,10 @@ int runRender(const RenderArgs& args, std::ostream& out, std::ostream& err) {
     }
     const std::optional<Loaded> m = load(args.model, err);
     if (!m) return kBadInput;
+    // A picture holds every surface at once, with its copy in GL.
+    MemoryEstimate estimate = baseEstimate(*m);
+    const std::vector<std::size_t> surfaces = addPictureMemory(*m, show, size->first, size->second, estimate);
+    if (!fitsBudget(*m, surfaces, estimate, err)) return kBadInput;
     const std::optional<Image> image =
         renderPicture(*m, show, angles.first, angles.second, size->first, size->second, err, args.model.quiet);
     if (!image) {

@@ -22,12 +22,20 @@ int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
     if (!m) return kBadInput;
     const std::optional<std::size_t> index = findCurve(*m, args.curve, "sample", err);
     if (!index) return kBadUsage;
+    const SwpObject& o = m->model.objects[*index];
+    const std::uint64_t csvBound = csvBytes(sampleCountOf(o, m->options), 12);
+    MemoryEstimate estimate = baseEstimate(*m);
+    estimate.hold({labelOf(o), *index, curveBytes(o, m->options, true)});
+    estimate.hold({"the CSV text", std::nullopt, csvBound});
+    if (!fitsBudget(*m, {}, estimate, err)) return kBadInput;
     const SampledCurve curve = sampleCurve(m->model, *index, m->options);
     if (curve.frameFallbacks > 0)
         err << m->name << ": note: " << curve.frameFallbacks << " samples of " << labelOf(m->model.objects[*index])
             << " needed a frame fallback (" << nameOf(curve.mode) << " frames are undefined there)\n";
 
-    std::string csv = "i,x,y,z,tx,ty,tz,nx,ny,nz,bx,by,bz\n";
+    std::string csv;
+    csv.reserve(csvBound);  // once, as budgeted: growing by doubling would hold two copies for a moment
+    csv += "i,x,y,z,tx,ty,tz,nx,ny,nz,bx,by,bz\n";
     for (std::size_t i = 0; i < curve.frames.size(); ++i) {
         const Frame& f = curve.frames[i];
         csv += std::to_string(i);

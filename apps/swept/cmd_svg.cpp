@@ -8,6 +8,8 @@
 
 #include "model_input.h"
 #include "swept/io/svg.h"
+#include "swept/math/saturating.h"
+#include "swept/sampling/chain_sampling.h"
 #include "swept/scene/object_kinds.h"
 
 namespace swept::cli {
@@ -21,6 +23,29 @@ struct SvgArgs {
     bool controls = false;
     bool samples = false;
 };
+
+/// Bytes a curve's part of the drawing needs at most: its pieces, the
+/// parameters of those drawn as polylines, its samples, and its text (at
+/// most 50 characters a point; twice that, as the text grows by doubling).
+std::uint64_t svgBytes(const SwpObject& o, const SvgOptions& svg, const BuildOptions& build) {
+    const BezierChain chain = chainOfObject(o);
+    std::uint64_t points = 0, bytes = 0;
+    if (chain.rational() || chain.degree() > 3) {
+        const std::uint64_t segments = flattenedSegmentBound(chain, 1, svg.tolerance);
+        points = saturatingAdd(segments, chain.pieceCount());
+        bytes = saturatingMul(points, 8);
+    } else {
+        for (const BezierPiece& piece : chain.pieces) points += piece.cp.size();
+    }
+    std::uint64_t text = saturatingMul(points, 50);
+    if (svg.controls) text = saturatingAdd(text, saturatingMul(o.points.size(), 50 + 200));
+    if (svg.samples) {
+        const std::uint64_t samples = sampleCountOf(o, build);
+        bytes = saturatingAdd(bytes, saturatingMul(samples, sizeof(CurveSample) + sizeof(Point3)));
+        text = saturatingAdd(text, saturatingMul(samples, 200));
+    }
+    return saturatingAdd(bytes, saturatingMul(text, 2));
+}
 
 int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
     const std::optional<Loaded> m = load(args.model, err);
@@ -42,6 +67,14 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
         err << m->name << ": the model has no 2D curves to draw; nothing written\n";
         return kBadInput;
     }
+    SvgOptions options;
+    options.controls = args.controls;
+    options.samples = args.samples;
+    if (m->options.tolerance) options.tolerance = *m->options.tolerance;
+    MemoryEstimate estimate = baseEstimate(*m);
+    for (const std::size_t i : chosen)
+        estimate.hold({labelOf(m->model.objects[i]), i, svgBytes(m->model.objects[i], options, m->options)});
+    if (!fitsBudget(*m, {}, estimate, err)) return kBadInput;
     std::vector<SvgCurve> curves;
     for (std::size_t i : chosen) {
         const SwpObject& o = m->model.objects[i];
@@ -57,10 +90,6 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
             for (const CurveSample& s : sampleObject(o, m->options)) c.samples.push_back(s.position);
         curves.push_back(std::move(c));
     }
-    SvgOptions options;
-    options.controls = args.controls;
-    options.samples = args.samples;
-    if (m->options.tolerance) options.tolerance = *m->options.tolerance;
     return writeText(writeSvg(curves, options), args.output, args.model.quiet, out, err);
 }
 

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "swept/io/read_file.h"
+#include "swept/math/saturating.h"
 #include "swept/scene/swp_parse.h"
 
 namespace swept::cli {
@@ -35,13 +36,37 @@ std::optional<Loaded> loadText(const std::string& text, const std::string& name,
         return std::nullopt;
     }
     loaded.model = std::move(*parsed.model);
-    const std::vector<Diagnostic> budget = checkMemoryBudget(loaded.model, name, loaded.options);
-    for (const Diagnostic& d : budget) err << formatDiagnostic(d) << '\n';
-    if (!budget.empty()) {
-        err << name << ": the model is too large for the memory budget; nothing written\n";
-        return std::nullopt;
-    }
+    loaded.textBytes = text.size();
     return loaded;
+}
+
+MemoryEstimate baseEstimate(const Loaded& m) {
+    MemoryEstimate estimate(kProcessBaselineBytes);
+    // The text and the model parsed from it, both alive while it is parsed.
+    estimate.hold({"the model", std::nullopt, saturatingAdd(m.textBytes, modelBytes(m.model))});
+    return estimate;
+}
+
+void addSurfacesOneAtATime(const Loaded& m, const std::vector<std::size_t>& surfaces, MemoryEstimate& estimate) {
+    for (const std::size_t i : surfaces)
+        estimate.peak({labelOf(m.model.objects[i]), i, surfaceMemory(m.model, i, m.options).peak()});
+}
+
+void addObjWriter(MemoryEstimate& estimate) {
+    estimate.hold({"the OBJ writer's buffer", std::nullopt, (std::uint64_t(1) << 20) + 256});
+}
+
+bool fitsBudget(const Loaded& m, const std::vector<std::size_t>& surfaces, const MemoryEstimate& estimate,
+                std::ostream& err) {
+    const std::vector<Diagnostic> errors = checkRunMemory(m.model, m.name, m.options, surfaces, estimate);
+    for (const Diagnostic& d : errors) err << formatDiagnostic(d) << '\n';
+    if (errors.empty()) return true;
+    err << m.name << ": the run is too large for the memory budget; nothing written\n";
+    return false;
+}
+
+std::uint64_t csvBytes(std::uint64_t rows, std::uint64_t numbers) {
+    return saturatingMul(rows, saturatingAdd(21, saturatingMul(numbers, 25)));
 }
 
 namespace {

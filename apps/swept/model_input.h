@@ -10,25 +10,56 @@
 
 #include "options.h"
 #include "swept/io/atomic_file.h"
+#include "swept/scene/budget.h"
 #include "swept/scene/build.h"
 #include "swept/scene/swp_model.h"
 
 namespace swept::cli {
 
-/// A model read, parsed and checked against the memory budget.
+/// A model read and parsed. Each command then holds what it will compute
+/// to the memory budget (fitsBudget) before it does any of it.
 struct Loaded {
     std::string name;  ///< as shown in messages
     SwpModel model;
     BuildOptions options;
+    std::uint64_t textBytes = 0;  ///< size of the model's text
 };
 
-/// Reads MODEL (a path, or - for standard input), parses it with the
-/// command's options and checks the memory budget; diagnostics go to `err`.
+/// Reads MODEL (a path, or - for standard input: a closed or directory
+/// standard input is an error) and parses it with the command's options;
+/// diagnostics go to `err`.
 std::optional<Loaded> load(const ModelArgs& args, std::ostream& err);
 
 /// The model read from text named `name` in messages.
 std::optional<Loaded> loadText(const std::string& text, const std::string& name, const ModelArgs& args,
                                std::ostream& err);
+
+/// Peak resident memory of the program before it reads a model: the
+/// executable, the C++ runtime and CLI11's parsed command line (measured
+/// by /usr/bin/time as `swept info` of a one-line model: 5.9 MiB), and 1 MiB
+/// for the allocator's slack (arenas, the unused tails of pages).
+inline constexpr std::uint64_t kProcessBaselineBytes = std::uint64_t(7) << 20;
+
+/// A run's estimate with the process's baseline and the parsed model held.
+MemoryEstimate baseEstimate(const Loaded& m);
+
+/// Adds building `surfaces` one at a time, each built, checked, used and
+/// dropped before the next (build, check).
+void addSurfacesOneAtATime(const Loaded& m, const std::vector<std::size_t>& surfaces, MemoryEstimate& estimate);
+
+/// Adds the OBJ writer's buffer (io/obj.h: 1 MiB and a line, written
+/// through, so touched whole), held while surfaces are written.
+void addObjWriter(MemoryEstimate& estimate);
+
+/// Holds the run to the memory budget: true when `estimate` fits it and the
+/// meshes of `surfaces` can be indexed; otherwise the errors (at the
+/// object that needs the most) and "nothing written" on `err`.
+bool fitsBudget(const Loaded& m, const std::vector<std::size_t>& surfaces, const MemoryEstimate& estimate,
+                std::ostream& err);
+
+/// Bytes of CSV text of `rows` rows of `numbers` shortest-form numbers
+/// after a row index, at most (24 characters a number, 20 an index).
+std::uint64_t csvBytes(std::uint64_t rows, std::uint64_t numbers);
 
 /// The curve named `spec` (a name, or @N for the N-th object of the file);
 /// otherwise a message that lists the model's curves.

@@ -23,7 +23,8 @@ void addModelOptions(CLI::App& cmd, ModelArgs& m) {
     // Read as text and converted after parsing (applyMaxMemory), so that a
     // bad size gets this program's message rather than CLI11's.
     cmd.add_option("--max-memory", m.maxMemoryText,
-                   "refuse a model whose largest surface would need more than this (e.g. 512M, 4G)")
+                   "refuse a run whose peak memory, estimated before any work, would exceed this (e.g. 512M, "
+                   "4G)")
         ->default_str("2G");
     cmd.add_option("--tolerance", m.tolerance,
                    "sample every curve so that its polyline stays within this distance (model units), "

@@ -1,9 +1,12 @@
 #include "swept/render/gpu_mesh.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
+
+#include "swept/math/saturating.h"
 
 namespace swept {
 
@@ -72,6 +75,20 @@ void expandForGpu(const Mesh& mesh, GpuMesh& out) {
         if (inserted) out.vertices.push_back({mesh.positions[p], mesh.normals[n]});
         out.indices[c] = it->second;
     }
+}
+
+GpuMeshBytes gpuMeshBytes(std::uint64_t positions, std::uint64_t normals, std::uint64_t corners,
+                          bool separateNormals) noexcept {
+    const double p = double(positions), n = double(normals), c = double(corners);
+    const double vertices = separateNormals ? std::max(p, n) : p;
+    GpuMeshBytes bytes;
+    bytes.result = saturatingCount(double(sizeof(GpuVertex)) * vertices + 4.0 * c);
+    if (separateNormals)
+        // firstNormal and firstVertex; the reserved vertex array copied once
+        // into a larger one when creases add vertices; a hash node and a
+        // bucket per crease vertex.
+        bytes.expanding = saturatingCount(8.0 * p + (n > p ? double(sizeof(GpuVertex)) * p + 48.0 * (n - p) : 0.0));
+    return bytes;
 }
 
 GpuMesh expandForGpu(const Mesh& mesh) {

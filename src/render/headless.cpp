@@ -10,6 +10,8 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+#include "swept/math/saturating.h"
+
 namespace swept {
 
 namespace {
@@ -250,6 +252,20 @@ Image OffscreenTarget::read() const {
                     row);
     for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;  // an opaque picture
     return image;
+}
+
+std::uint64_t offscreenBytes(int width, int height, int samples) noexcept {
+    const auto padded = [](int n) { return double((std::max(n, 1) + 63) / 64 * 64); };
+    const double pixels = padded(width) * padded(height);
+    const double perSample = std::max(samples, 1);
+    // RGBA8 and a 32-bit depth word per sample, the resolved RGBA8, then the
+    // bottom-up rows read back and the top-down image made from them.
+    return saturatingCount(pixels * (perSample * 8.0 + 4.0) + 8.0 * double(width) * double(height));
+}
+
+std::uint64_t meshDrawBytes(std::uint64_t triangles) noexcept {
+    if (triangles == 0) return 0;
+    return saturatingAdd(std::uint64_t(30) << 20, saturatingMul(triangles, 150));
 }
 
 Image renderImage(Renderer& renderer, const DrawList& list, const OrbitCamera& camera, int width, int height,

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "swept/io/atomic_file.h"
+#include "swept/math/saturating.h"
 
 #if defined(__GNUC__)
 #pragma GCC diagnostic push
@@ -38,6 +39,14 @@ void appendBytes(void* context, void* data, int size) {
 }
 
 }  // namespace
+
+std::uint64_t pngEncodeBytes(int width, int height) noexcept {
+    // stb_image_write: the filtered rows (a filter byte and 4 bytes a
+    // pixel), the deflate stream (at most about the rows' size), the PNG
+    // around it, and the copy of it in encodePng's vector.
+    const double rows = (4.0 * double(width) + 1.0) * double(height);
+    return saturatingCount(4.0 * rows);
+}
 
 std::vector<std::uint8_t> encodePng(const Image& image) {
     std::vector<std::uint8_t> out;

@@ -36,7 +36,9 @@ TEST(MaxMemoryCli, UnitsArePowersOf1024) {
     const std::string model = vaseModel();
     const RunResult r = runSwept({"check", model, "--max-memory", "2k"});
     EXPECT_NE(r.err.find("memory budget of 2048 bytes"), std::string::npos) << r.err;
-    for (const char* size : {"1m", "1M", "1mb", "1g", "2G", "1gib", "1t", "1TB", "1tib"}) {
+    // The budget bounds the run's peak memory, the program's own included,
+    // so it starts at tens of megabytes.
+    for (const char* size : {"64m", "64M", "64mb", "1g", "2G", "1gib", "1t", "1TB", "1tib"}) {
         SCOPED_TRACE(size);
         const RunResult big = runSwept({"check", model, "--max-memory", size});
         EXPECT_EQ(big.status, 0) << big.err;

@@ -33,4 +33,16 @@ struct GpuMesh {
 /// Same as expandForGpu, writing into `out` and reusing its storage.
 void expandForGpu(const Mesh& mesh, GpuMesh& out);
 
+/// Memory of expandForGpu for a mesh of these counts, in bytes, for a
+/// budget computed before the mesh exists: what its result holds (at most
+/// one vertex per normal when normals are indexed apart) and the most it
+/// holds besides while it runs (the tables of first normals, the vertex
+/// array outgrowing its reserve, the map of crease vertices).
+struct GpuMeshBytes {
+    std::uint64_t result = 0;
+    std::uint64_t expanding = 0;
+};
+[[nodiscard]] GpuMeshBytes gpuMeshBytes(std::uint64_t positions, std::uint64_t normals, std::uint64_t corners,
+                                        bool separateNormals) noexcept;
+
 }  // namespace swept

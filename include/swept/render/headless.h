@@ -1,6 +1,7 @@
 // Rendering without a display: an EGL context and a multisampled offscreen target.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -64,6 +65,27 @@ private:
     unsigned drawFbo_ = 0, colorRb_ = 0, depthRb_ = 0;
     unsigned resolveFbo_ = 0, resolveRb_ = 0;
 };
+
+/// Host memory of a width x height OffscreenTarget with `samples` x MSAA and
+/// of reading it back, in bytes, for a budget computed before any GL call:
+/// colour and depth at every sample and the resolved colour (on Mesa's
+/// software rasteriser, llvmpipe, all of it in host memory, in rows padded to
+/// 64 pixels), then the pixels read back and the image flipped from them.
+[[nodiscard]] std::uint64_t offscreenBytes(int width, int height, int samples = 4) noexcept;
+
+/// Host memory of a current HeadlessContext that draws lines only: the EGL
+/// and GL libraries, llvmpipe's compiler (LLVM), its threads and shaders
+/// (peak RSS of `swept render` of a one-curve model at 16x16 on Mesa 22.3
+/// llvmpipe, less the program's own: 88.5 MiB).
+inline constexpr std::uint64_t kHeadlessContextBytes = std::uint64_t(90) << 20;
+
+/// Host memory llvmpipe takes to draw meshes of `triangles` triangles in
+/// all, besides their buffers: the shaders compiled for shaded meshes and
+/// its vertex processing and binning: 30 MiB and 150 bytes a triangle, the
+/// most measured (peak RSS at 640x480 to 2560x1920, meshes of 340 k to 3.4 M
+/// triangles took 90 to 145 bytes a triangle besides 30 MiB, more when the
+/// triangles come in several meshes); 0 without triangles.
+[[nodiscard]] std::uint64_t meshDrawBytes(std::uint64_t triangles) noexcept;
 
 /// One call for a picture: uploads the list into `renderer`, draws it with
 /// the camera into a fresh width x height target (`samples` x MSAA) and reads

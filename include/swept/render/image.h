@@ -23,6 +23,10 @@ struct Image {
 /// The image as a PNG file's bytes (stb_image_write); empty on failure.
 [[nodiscard]] std::vector<std::uint8_t> encodePng(const Image& image);
 
+/// Host memory encodePng and writePng hold besides the image, in bytes, for
+/// a budget computed before the image exists (see image.cpp).
+[[nodiscard]] std::uint64_t pngEncodeBytes(int width, int height) noexcept;
+
 /// Writes the image as PNG through an AtomicFile: the file is complete or
 /// untouched. False with `error` set on failure.
 [[nodiscard]] bool writePng(const std::string& path, const Image& image, std::string& error);
