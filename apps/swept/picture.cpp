@@ -17,7 +17,6 @@ std::vector<std::size_t> addPictureMemory(const Loaded& m, const ShowLayers& sho
     // What buildSceneDraw makes and Renderer::upload copies into GL, one
     // item per object, as the layers shown ask for.
     std::vector<std::size_t> surfaces;
-    std::uint64_t triangles = 0;
     const bool meshes = show.surfaces || show.wireframe || show.normals;
     const bool curves = show.curves || show.frames || show.controls;
     for (std::size_t i = 0; i < m.model.objects.size(); ++i) {
@@ -40,10 +39,10 @@ std::vector<std::size_t> addPictureMemory(const Loaded& m, const ShowLayers& sho
         surfaces.push_back(i);
         const SurfaceMemory s = surfaceMemory(m.model, i, m.options);
         const GpuMeshBytes gpu = gpuMeshBytes(s.vertices, s.normals, s.corners, s.separateNormals);
-        triangles = saturatingAdd(triangles, s.corners / 3);
-        // Held: the mesh and its vertices and indices in GL; vertex normals
-        // drawn as segments (two float points per distinct pair) with theirs.
-        std::uint64_t held = saturatingAdd(s.mesh, gpu.result);
+        // Held: the mesh, its vertices and indices in GL, what drawing it
+        // takes in llvmpipe; vertex normals drawn as segments (two float
+        // points per distinct pair) with theirs.
+        std::uint64_t held = saturatingAdd(saturatingAdd(s.mesh, gpu.result), meshDrawBytes(s.corners / 3));
         if (show.normals) held = saturatingAdd(held, saturatingMul(s.normals, 2 * 2 * 12));
         estimate.hold({label, i, held});
         // For a while: building or checking it, or expanding it for the GPU
@@ -54,7 +53,7 @@ std::vector<std::size_t> addPictureMemory(const Loaded& m, const ShowLayers& sho
         estimate.peak({label, i, passing});
     }
     estimate.addBaseline(kHeadlessContextBytes);
-    estimate.hold({"drawing the meshes", std::nullopt, meshDrawBytes(triangles)});
+    if (!surfaces.empty()) estimate.addBaseline(kMeshShaderBytes);
     // The PNG is encoded after the context, its framebuffers and the meshes
     // are gone: only the image is left, and the larger of the two counts.
     const std::uint64_t image = 4 * std::uint64_t(width) * std::uint64_t(height);

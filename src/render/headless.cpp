@@ -264,8 +264,8 @@ std::uint64_t offscreenBytes(int width, int height, int samples) noexcept {
 }
 
 std::uint64_t meshDrawBytes(std::uint64_t triangles) noexcept {
-    if (triangles == 0) return 0;
-    return saturatingAdd(std::uint64_t(30) << 20, saturatingMul(triangles, 150));
+    const std::uint64_t perTriangle = saturatingMul(triangles, 100);
+    return saturatingAdd(perTriangle, std::min(perTriangle, std::uint64_t(8) << 20));
 }
 
 Image renderImage(Renderer& renderer, const DrawList& list, const OrbitCamera& camera, int width, int height,

@@ -169,6 +169,9 @@ TEST(MemoryBudget, PeakResidentMemoryIsWithinTenPercentOfTheEstimate) {
     const std::string tubeModel = writeFile(dir, "tube.swp", tube(400, 1000));
     const std::string vaseModel = writeFile(dir, "vase.swp", vase(1000, 150));
     const std::string small = writeFile(dir, "small.swp", "bez2 p 4 4 [0 0] [1 1] [2 -1] [3 0]\n");
+    std::string fourText = "circ r 200 0.2\ncirc p 300 2\n";
+    for (const char* name : {"a", "b", "c", "d"}) fourText += std::string("gcyl ") + name + " r p\n";
+    const std::string four = writeFile(dir, "four.swp", fourText);
     struct Case {
         std::vector<std::string> args;
         bool picture;
@@ -179,6 +182,8 @@ TEST(MemoryBudget, PeakResidentMemoryIsWithinTenPercentOfTheEstimate) {
         {{"check", vaseModel}, false},
         {{"build", vaseModel, "-o", dir + "/vase/"}, false},
         {{"render", small, "-o", dir + "/big.png", "--size", "2048x2048"}, true},
+        // Four surfaces held at once, each with its GL copy and llvmpipe's share.
+        {{"render", four, "-o", dir + "/four.png"}, true},
     };
     for (const Case& c : cases) {
         std::string line;
@@ -274,6 +279,20 @@ TEST(MemoryBudget, AnUnrelatedLargeSurfaceDoesNotStopACurveCommand) {
     EXPECT_EQ(build.status, 1);
     EXPECT_NE(build.err.find("m.swp:3:6: error: srev 'huge' would have"), std::string::npos) << build.err;
     EXPECT_FALSE(fileExists(dir + "/m.obj"));
+}
+
+// svg is budgeted too: a circle of radius 1e9 drawn within the default
+// 1e-3 is millions of segments (a 156 MB drawing, held while it is made).
+TEST(MemoryBudget, SvgCountsItsSegmentsAndText) {
+    const std::string dir = makeTempDir();
+    const std::string model = writeFile(dir, "c.swp", "circ c 8 1e9\n");
+    const RunResult r = runSwept({"svg", model, "-o", dir + "/c.svg", "--max-memory", "256M"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("c.swp:1:6: error: the run would need about"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(circ 'c': "), std::string::npos) << r.err;
+    EXPECT_FALSE(fileExists(dir + "/c.svg"));
+    const RunResult small = runSwept({"svg", writeFile(dir, "s.swp", "circ c 8 1\n"), "-o", dir + "/s.svg"});
+    EXPECT_EQ(small.status, 0) << small.err;
 }
 
 // `ease --samples N` writes its rows as it computes them: its memory does

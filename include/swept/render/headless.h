@@ -79,12 +79,13 @@ private:
 /// llvmpipe, less the program's own: 88.5 MiB).
 inline constexpr std::uint64_t kHeadlessContextBytes = std::uint64_t(90) << 20;
 
-/// Host memory llvmpipe takes to draw meshes of `triangles` triangles in
-/// all, besides their buffers: the shaders compiled for shaded meshes and
-/// its vertex processing and binning: 30 MiB and 150 bytes a triangle, the
-/// most measured (peak RSS at 640x480 to 2560x1920, meshes of 340 k to 3.4 M
-/// triangles took 90 to 145 bytes a triangle besides 30 MiB, more when the
-/// triangles come in several meshes); 0 without triangles.
+/// Host memory llvmpipe takes to draw shaded meshes, besides their buffers,
+/// fitted to the peak RSS of pictures at 640x480 to 2560x1920 of one to
+/// four meshes of 120 k to 3.4 M triangles (Mesa 22.3) and rounded up: 30
+/// MiB once, for the shaders compiled for meshes (kMeshShaderBytes), and
+/// per mesh, for its vertex processing and binning, 100 bytes a triangle and
+/// as much again up to 8 MiB (meshDrawBytes; 0 for no triangles).
+inline constexpr std::uint64_t kMeshShaderBytes = std::uint64_t(30) << 20;
 [[nodiscard]] std::uint64_t meshDrawBytes(std::uint64_t triangles) noexcept;
 
 /// One call for a picture: uploads the list into `renderer`, draws it with
