@@ -1,10 +1,12 @@
 // The SWP model and files, for programs that link swept::io: the core
 // (swept/swept.h), the SWP parser and formatter, building a model's curves
-// and surfaces, and the OBJ and SVG writers with atomic file replacement.
+// and surfaces and estimating their memory, and the OBJ and SVG writers with
+// atomic file replacement.
 #pragma once
 
 #include "swept/swept.h"
 
+#include "swept/scene/budget.h"
 #include "swept/scene/build.h"
 #include "swept/scene/object_kinds.h"
 #include "swept/scene/swp_format.h"

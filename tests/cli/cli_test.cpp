@@ -137,9 +137,16 @@ TEST(Cli, MemoryBudgetRefusesBeforeBuilding) {
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find(model + ":2:6: error: srev 'huge' would have"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("more than a mesh can index"), std::string::npos) << r.err;
-    // 40 million vertices with their normals, uvs and index arrays: over 2 GiB.
-    EXPECT_NE(r.err.find(model + ":4:6: error: srev 'big' would need about"), std::string::npos) << r.err;
     EXPECT_FALSE(fileExists(dir + "/huge.obj"));
+    // 40 million vertices with their normals, uvs and index arrays: over 2 GiB.
+    const std::string big = writeFile(dir, "big.swp",
+                                      "bez2 q 20000 4 [-1 0] [-1 1] [-2 1] [-2 2]\n"
+                                      "srev big 2000 q\n");
+    const RunResult b = runSwept({"build", big, "-o", dir + "/big.obj"});
+    EXPECT_EQ(b.status, 1);
+    EXPECT_NE(b.err.find(big + ":2:6: error: the run would need about"), std::string::npos) << b.err;
+    EXPECT_NE(b.err.find("(srev 'big': "), std::string::npos) << b.err;
+    EXPECT_FALSE(fileExists(dir + "/big.obj"));
     const RunResult small = runSwept({"check", writeFile(dir, "v.swp", kVase), "--max-memory", "1k"});
     EXPECT_EQ(small.status, 1);
     EXPECT_NE(small.err.find("more than the memory budget of 1024 bytes (--max-memory)"), std::string::npos)
