@@ -27,6 +27,10 @@ int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err) {
             << "nothing written\n";
         return kBadInput;
     }
+    MemoryEstimate estimate = baseEstimate(*m);
+    addObjWriter(estimate);
+    addSurfacesOneAtATime(*m, surfaces, estimate);
+    if (!fitsBudget(*m, surfaces, estimate, err)) return kBadInput;
     CommandOutputs files(err);
     files.protect(args.model.model);
     const std::string source = args.model.model == "-" ? "standard input" : args.model.model;

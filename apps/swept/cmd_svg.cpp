@@ -12,6 +12,7 @@
 #include "swept/curve/chain_analysis.h"
 #include "swept/io/svg.h"
 #include "swept/math/number_text.h"
+#include "swept/math/saturating.h"
 #include "swept/sampling/chain_sampling.h"
 #include "swept/scene/object_kinds.h"
 
@@ -29,6 +30,29 @@ struct SvgArgs {
     bool controls = false;
     bool samples = false;
 };
+
+/// Bytes a curve's part of the drawing needs at most: its pieces, the
+/// parameters of those drawn as polylines, its samples, and its text (at
+/// most 50 characters a point; twice that, as the text grows by doubling).
+std::uint64_t svgBytes(const SwpObject& o, const SvgOptions& svg, const BuildOptions& build) {
+    const BezierChain chain = chainOfObject(o);
+    std::uint64_t points = 0, bytes = 0;
+    if (chain.rational() || chain.degree() > 3) {
+        const std::uint64_t segments = flattenedSegmentBound(chain, 1, svg.tolerance);
+        points = saturatingAdd(segments, chain.pieceCount());
+        bytes = saturatingMul(points, 8);
+    } else {
+        for (const BezierPiece& piece : chain.pieces) points += piece.cp.size();
+    }
+    std::uint64_t text = saturatingMul(points, 50);
+    if (svg.controls) text = saturatingAdd(text, saturatingMul(o.points.size(), 50 + 200));
+    if (svg.samples) {
+        const std::uint64_t samples = sampleCountOf(o, build);
+        bytes = saturatingAdd(bytes, saturatingMul(samples, sizeof(CurveSample) + sizeof(Point3)));
+        text = saturatingAdd(text, saturatingMul(samples, 200));
+    }
+    return saturatingAdd(bytes, saturatingMul(text, 2));
+}
 
 int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
     const std::optional<Loaded> m = load(args.model, err);
@@ -50,6 +74,37 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
         err << m->name << ": the model has no 2D curves to draw; nothing written\n";
         return kBadInput;
     }
+    SvgOptions options;
+    options.controls = args.controls;
+    options.samples = args.samples;
+    // The default tolerance follows the drawing's size: a fifth of a pixel
+    // at its width, whatever the model's units (an absolute one made a
+    // circle of radius 1e30 a polyline of 10^17 segments).
+    double size = 0.0;
+    for (const std::size_t i : chosen)
+        size = std::max(size, maxAbs(chainBoundingBox(chainOfObject(m->model.objects[i])).extent()));
+    options.tolerance = m->options.tolerance ? *m->options.tolerance
+                        : size > 0.0         ? size / (5.0 * options.widthPixels)
+                                             : options.tolerance;
+    // Bounded output: the segments of the pieces drawn as polylines are
+    // counted (an upper bound, computed from the control points) before
+    // anything is flattened.
+    double segments = 0.0;
+    for (const std::size_t i : chosen) {
+        const BezierChain chain = chainOfObject(m->model.objects[i]);
+        if (chain.rational() || chain.degree() > 3)
+            segments += static_cast<double>(flattenedSegmentBound(chain, 1, options.tolerance));
+    }
+    if (segments > kMaxSvgSegments) {
+        err << m->name << ": the drawing would need up to " << shortestText(segments)
+            << " polyline segments within a tolerance of " << shortestText(options.tolerance) << ", more than "
+            << shortestText(kMaxSvgSegments) << "; give a larger --tolerance; nothing written\n";
+        return kBadInput;
+    }
+    MemoryEstimate estimate = baseEstimate(*m);
+    for (const std::size_t i : chosen)
+        estimate.hold({labelOf(m->model.objects[i]), i, svgBytes(m->model.objects[i], options, m->options)});
+    if (!fitsBudget(*m, {}, estimate, err)) return kBadInput;
     std::vector<SvgCurve> curves;
     for (std::size_t i : chosen) {
         const SwpObject& o = m->model.objects[i];
@@ -67,30 +122,6 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
         if (args.samples)
             for (const CurveSample& s : sampleObject(o, m->options)) c.samples.push_back(s.position);
         curves.push_back(std::move(c));
-    }
-    SvgOptions options;
-    options.controls = args.controls;
-    options.samples = args.samples;
-    // The default tolerance follows the drawing's size: a fifth of a pixel
-    // at its width, whatever the model's units (an absolute one made a
-    // circle of radius 1e30 a polyline of 10^17 segments).
-    double size = 0.0;
-    for (const SvgCurve& c : curves) size = std::max(size, maxAbs(chainBoundingBox(c.chain).extent()));
-    options.tolerance = m->options.tolerance ? *m->options.tolerance
-                        : size > 0.0         ? size / (5.0 * options.widthPixels)
-                                             : options.tolerance;
-    // Bounded output: the segments of the pieces drawn as polylines are
-    // counted (an upper bound, computed from the control points) before
-    // anything is flattened.
-    double segments = 0.0;
-    for (const SvgCurve& c : curves)
-        if (c.chain.rational() || c.chain.degree() > 3)
-            segments += static_cast<double>(flattenedSegmentBound(c.chain, 1, options.tolerance));
-    if (segments > kMaxSvgSegments) {
-        err << m->name << ": the drawing would need up to " << shortestText(segments)
-            << " polyline segments within a tolerance of " << shortestText(options.tolerance) << ", more than "
-            << shortestText(kMaxSvgSegments) << "; give a larger --tolerance; nothing written\n";
-        return kBadInput;
     }
     return writeText(writeSvg(curves, options), args.output, args.model.model, args.model.quiet, out, err);
 }

@@ -2,7 +2,10 @@
 #include <cerrno>
 #include <cstddef>
 #include <cstring>
+#include <exception>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include <unistd.h>
@@ -68,6 +71,29 @@ private:
     std::streambuf* previous_;
 };
 
+/// Runs a subcommand so that nothing escapes it: memory running out (past
+/// what --max-memory let through, or under a ulimit) and any other exception
+/// become an error message and exit status 1. Catching, rather than letting
+/// std::terminate abort, unwinds the stack, so the temporary files of
+/// outputs not yet committed are removed by their destructors and no
+/// target is touched.
+int runGuarded(const char* name, const RunCommand& run) {
+    try {
+        return run(std::cout, std::cerr);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "swept " << name << ": out of memory (the system refused memory that --max-memory "
+                  << "allowed); nothing written\n";
+    } catch (const std::length_error& e) {
+        std::cerr << "swept " << name << ": a size beyond what can be allocated (" << e.what()
+                  << "); nothing written\n";
+    } catch (const std::exception& e) {
+        std::cerr << "swept " << name << ": internal error: " << e.what() << "; nothing written\n";
+    } catch (...) {
+        std::cerr << "swept " << name << ": internal error; nothing written\n";
+    }
+    return kBadInput;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -92,6 +118,6 @@ int main(int argc, char** argv) {
         return standardOutput.finish(code == 0 ? kOk : kBadUsage);
     }
     for (std::size_t i = 0; i < kSubcommandCount; ++i)
-        if (*commands[i]) return standardOutput.finish(runs[i](std::cout, std::cerr));
+        if (*commands[i]) return standardOutput.finish(runGuarded(kSubcommands[i].name, runs[i]));
     return kBadUsage;
 }

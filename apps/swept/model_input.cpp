@@ -1,12 +1,18 @@
 #include "model_input.h"
 
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <system_error>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "swept/io/printable.h"
 #include "swept/io/read_file.h"
+#include "swept/math/saturating.h"
 #include "swept/scene/swp_parse.h"
 
 namespace swept::cli {
@@ -31,22 +37,72 @@ std::optional<Loaded> loadText(const std::string& text, const std::string& name,
         return std::nullopt;
     }
     loaded.model = std::move(*parsed.model);
-    const std::vector<Diagnostic> budget = checkMemoryBudget(loaded.model, name, loaded.options);
-    for (const Diagnostic& d : budget) err << formatDiagnostic(d) << '\n';
-    if (!budget.empty()) {
-        err << name << ": the model is too large for the memory budget; nothing written\n";
-        return std::nullopt;
-    }
+    loaded.textBytes = text.size();
     return loaded;
 }
 
+MemoryEstimate baseEstimate(const Loaded& m) {
+    MemoryEstimate estimate(kProcessBaselineBytes);
+    // The text and the model parsed from it, both alive while it is parsed.
+    estimate.hold({"the model", std::nullopt, saturatingAdd(m.textBytes, modelBytes(m.model))});
+    return estimate;
+}
+
+void addSurfacesOneAtATime(const Loaded& m, const std::vector<std::size_t>& surfaces, MemoryEstimate& estimate) {
+    for (const std::size_t i : surfaces)
+        estimate.peak({labelOf(m.model.objects[i]), i, surfaceMemory(m.model, i, m.options).peak()});
+}
+
+void addObjWriter(MemoryEstimate& estimate) {
+    estimate.hold({"the OBJ writer's buffer", std::nullopt, (std::uint64_t(1) << 20) + 256});
+}
+
+bool fitsBudget(const Loaded& m, const std::vector<std::size_t>& surfaces, const MemoryEstimate& estimate,
+                std::ostream& err) {
+    const std::vector<Diagnostic> errors = checkRunMemory(m.model, m.name, m.options, surfaces, estimate);
+    for (const Diagnostic& d : errors) err << formatDiagnostic(d) << '\n';
+    if (errors.empty()) return true;
+    err << m.name << ": the run is too large for the memory budget; nothing written\n";
+    return false;
+}
+
+std::uint64_t csvBytes(std::uint64_t rows, std::uint64_t numbers) {
+    return saturatingMul(rows, saturatingAdd(21, saturatingMul(numbers, 25)));
+}
+
+namespace {
+
+/// All of standard input, read with read(2) so that every failure has its
+/// reason: a closed descriptor (`<&-`) or a directory (`< /`) is an error,
+/// not an empty model. An empty file or pipe is an empty model.
+std::optional<std::string> readStandardInput(std::ostream& err) {
+    const auto fail = [&](const char* why) {
+        err << "swept: cannot read standard input: " << why << "; nothing written\n";
+        return std::nullopt;
+    };
+    struct stat st {};
+    if (::fstat(STDIN_FILENO, &st) != 0) return fail(std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) return fail("it is a directory");
+    std::string text;
+    char buffer[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(STDIN_FILENO, buffer, sizeof buffer);
+        if (n > 0) {
+            text.append(buffer, static_cast<std::size_t>(n));
+        } else if (n == 0) {
+            return text;
+        } else if (errno != EINTR) {
+            return fail(std::strerror(errno));
+        }
+    }
+}
+
+}  // namespace
+
 std::optional<Loaded> load(const ModelArgs& args, std::ostream& err) {
     if (args.model == "-") {
-        const Expected<std::string, ReadError> text = readAll(std::cin, "standard input");
-        if (!text) {
-            err << "swept: " << text.error().message << '\n';
-            return std::nullopt;
-        }
+        const std::optional<std::string> text = readStandardInput(err);
+        if (!text) return std::nullopt;
         return loadText(*text, "<stdin>", args, err);
     }
     std::error_code ec;

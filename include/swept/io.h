@@ -1,11 +1,12 @@
 // The SWP model and files, for programs that link swept::io: the core
 // (swept/swept.h), the SWP parser and formatter, building a model's curves
-// and surfaces, the OBJ and SVG writers, and the
-// outputs of a run written all or none (files, names, temporaries).
+// and surfaces and estimating their memory, the OBJ and SVG writers, and
+// the outputs of a run written all or none (files, names, temporaries).
 #pragma once
 
 #include "swept/swept.h"
 
+#include "swept/scene/budget.h"
 #include "swept/scene/build.h"
 #include "swept/scene/object_kinds.h"
 #include "swept/scene/swp_format.h"
