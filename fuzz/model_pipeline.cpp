@@ -198,7 +198,10 @@ void writeSvgOfCurves(const SwpModel& model, const BuildOptions& options, std::v
         const SwpObject& o = model.objects[i];
         if (!isPlanarCurve(o.kind)) continue;
         SvgCurve c;
-        c.name = o.anonymous() ? "curve-" + std::to_string(i + 1) : o.name;
+        if (o.anonymous())
+            c.number = i + 1;
+        else
+            c.name = o.name;
         c.chain = chainOfObject(o);
         if (familyOf(o.kind) == KindFamily::Hermite) {
             for (std::size_t k = 0; k < o.points.size(); k += 2) c.controlPolygon.push_back(o.points[k]);
@@ -212,7 +215,11 @@ void writeSvgOfCurves(const SwpModel& model, const BuildOptions& options, std::v
     SvgOptions svg;
     svg.controls = true;
     svg.samples = true;
-    if (options.tolerance) svg.tolerance = *options.tolerance;
+    // The tolerance and the bound of `swept svg`.
+    std::vector<BezierChain> chains;
+    for (const SvgCurve& c : curves) chains.push_back(c.chain);
+    svg.tolerance = options.tolerance ? *options.tolerance : svgDefaultTolerance(chains, svg);
+    if (svgSegmentBound(chains, svg.tolerance) > kMaxSvgSegments) return;
     const std::size_t bad = nonFiniteInSvg(writeSvg(curves, svg));
     if (bad > 0 && problems.size() < kMaxProblems)
         problems.push_back(std::to_string(bad) + " non-finite numbers in the SVG text");

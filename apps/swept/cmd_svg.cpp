@@ -1,5 +1,4 @@
 // swept svg: the model's 2D curves as SVG paths.
-#include <algorithm>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -9,7 +8,6 @@
 
 #include "command_outputs.h"
 #include "model_input.h"
-#include "swept/curve/chain_analysis.h"
 #include "swept/io/svg.h"
 #include "swept/math/number_text.h"
 #include "swept/math/saturating.h"
@@ -19,9 +17,6 @@
 namespace swept::cli {
 
 namespace {
-
-/// Most polyline segments one drawing may have (about 25 bytes each).
-constexpr double kMaxSvgSegments = 1e7;
 
 struct SvgArgs {
     ModelArgs model;
@@ -77,24 +72,11 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
     SvgOptions options;
     options.controls = args.controls;
     options.samples = args.samples;
-    // The default tolerance follows the drawing's size: a fifth of a pixel
-    // at its width, whatever the model's units (an absolute one made a
-    // circle of radius 1e30 a polyline of 10^17 segments).
-    double size = 0.0;
-    for (const std::size_t i : chosen)
-        size = std::max(size, maxAbs(chainBoundingBox(chainOfObject(m->model.objects[i])).extent()));
-    options.tolerance = m->options.tolerance ? *m->options.tolerance
-                        : size > 0.0         ? size / (5.0 * options.widthPixels)
-                                             : options.tolerance;
-    // Bounded output: the segments of the pieces drawn as polylines are
-    // counted (an upper bound, computed from the control points) before
-    // anything is flattened.
-    double segments = 0.0;
-    for (const std::size_t i : chosen) {
-        const BezierChain chain = chainOfObject(m->model.objects[i]);
-        if (chain.rational() || chain.degree() > 3)
-            segments += static_cast<double>(flattenedSegmentBound(chain, 1, options.tolerance));
-    }
+    std::vector<BezierChain> chains;
+    for (const std::size_t i : chosen) chains.push_back(chainOfObject(m->model.objects[i]));
+    options.tolerance = m->options.tolerance ? *m->options.tolerance : svgDefaultTolerance(chains, options);
+    // Bounded output: counted before anything is flattened.
+    const double segments = svgSegmentBound(chains, options.tolerance);
     if (segments > kMaxSvgSegments) {
         err << m->name << ": the drawing would need up to " << shortestText(segments)
             << " polyline segments within a tolerance of " << shortestText(options.tolerance) << ", more than "

@@ -5,6 +5,7 @@
 
 #include <set>
 
+#include "swept/curve/chain_analysis.h"
 #include "swept/io/printable.h"
 #include "swept/math/box.h"
 #include "swept/math/number_text.h"
@@ -219,6 +220,20 @@ std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& opti
     }
     doc << "</svg>\n";
     return doc.take();
+}
+
+double svgDefaultTolerance(const std::vector<BezierChain>& chains, const SvgOptions& options) {
+    double size = 0.0;
+    for (const BezierChain& chain : chains) size = std::max(size, maxAbs(chainBoundingBox(chain).extent()));
+    return size > 0.0 ? size / (5.0 * options.widthPixels) : options.tolerance;
+}
+
+double svgSegmentBound(const std::vector<BezierChain>& chains, double tolerance) {
+    double segments = 0.0;
+    for (const BezierChain& chain : chains)
+        if (chain.rational() || chain.degree() > 3)
+            segments += static_cast<double>(flattenedSegmentBound(chain, 1, tolerance));
+    return segments;
 }
 
 }  // namespace swept

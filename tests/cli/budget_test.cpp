@@ -281,12 +281,12 @@ TEST(MemoryBudget, AnUnrelatedLargeSurfaceDoesNotStopACurveCommand) {
     EXPECT_FALSE(fileExists(dir + "/m.obj"));
 }
 
-// svg is budgeted too: a circle of radius 1e9 drawn within the default
-// 1e-3 is millions of segments (a 156 MB drawing, held while it is made).
+// svg is budgeted too: a circle of radius 1e9 drawn within 1e-3 is
+// millions of segments (a 156 MB drawing, held while it is made).
 TEST(MemoryBudget, SvgCountsItsSegmentsAndText) {
     const std::string dir = makeTempDir();
     const std::string model = writeFile(dir, "c.swp", "circ c 8 1e9\n");
-    const RunResult r = runSwept({"svg", model, "-o", dir + "/c.svg", "--max-memory", "256M"});
+    const RunResult r = runSwept({"svg", model, "-o", dir + "/c.svg", "--tolerance", "1e-3", "--max-memory", "256M"});
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("c.swp:1:6: error: the run would need about"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("(circ 'c': "), std::string::npos) << r.err;

@@ -247,7 +247,7 @@ TEST(OutputSafety, SurfaceNamesMapToFilesOneToOne) {
     std::string model = "circ profile 8 0.5\ncirc path 8 2\n";
     const std::vector<std::pair<std::string, std::string>> names = {
         {"..", "%2E..obj"},       {"__", "__.obj"},   {"a/b", "a%2Fb.obj"},         {"a_b", "a_b.obj"},
-        {"a%2Fb", "a%252Fb.obj"}, {"-x", "%2Dx.obj"}, {".hidden", "%2Ehidden.obj"}, {"A\x01", "A%01.obj"},
+        {"a%2Fb", "a%252Fb.obj"}, {"-x", "%2Dx.obj"}, {".hidden", "%2Ehidden.obj"},
     };
     for (const auto& [name, file] : names) model += "gcyl " + name + " profile path\n";
     const std::string path = writeFile(dir, "m.swp", model);

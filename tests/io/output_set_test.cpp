@@ -9,6 +9,7 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <ctime>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -193,7 +194,12 @@ TEST(TemporaryFiles, TheNextRunRemovesOnlyStaleTemporariesOfItsTargets) {
     const std::string live = makeOld(dir, temporaryName("t.obj", std::uint32_t(::getppid()), 2));
     const std::string otherTarget = makeOld(dir, temporaryName("u.obj", dead, 3));
     const std::string lookalike = makeOld(dir, "t.obj.tmp-123456");
-    const std::string fresh = writeFile(dir, temporaryName("t.obj", dead, 4), "being written");  // newer than the run
+    // Newer than the run: its time set ahead, since a file's time comes from
+    // the kernel's coarse clock and one written just after the run began can
+    // carry a time a few milliseconds before it.
+    const std::string fresh = writeFile(dir, temporaryName("t.obj", dead, 4), "being written");
+    const timespec ahead[2] = {{std::time(nullptr) + 3600, 0}, {std::time(nullptr) + 3600, 0}};
+    ::utimensat(AT_FDCWD, fresh.c_str(), ahead, 0);
     OutputSet set;
     ASSERT_TRUE(set.write(*set.add(dir + "/t.obj"), [](std::ostream& s) { s << "new"; }));
     ASSERT_TRUE(set.commit());

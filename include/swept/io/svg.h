@@ -52,4 +52,19 @@ struct SvgOptions {
 
 [[nodiscard]] std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& options);
 
+/// The tolerance a drawing of `chains` is flattened within when the user
+/// gives none: a fifth of a pixel at options.widthPixels, so the same in any
+/// units (an absolute default made a circle of radius 1e30 a polyline of
+/// 10^17 segments); options.tolerance when every chain is a point.
+[[nodiscard]] double svgDefaultTolerance(const std::vector<BezierChain>& chains, const SvgOptions& options);
+
+/// Most polyline segments one drawing may have (about 25 bytes each):
+/// `swept svg` refuses a drawing that would need more.
+inline constexpr double kMaxSvgSegments = 1e7;
+
+/// The polyline segments that the pieces drawn as polylines (rational, or of
+/// degree above 3) need at most within `tolerance`: an upper bound computed
+/// from the control points, before anything is flattened.
+[[nodiscard]] double svgSegmentBound(const std::vector<BezierChain>& chains, double tolerance);
+
 }  // namespace swept
