@@ -80,8 +80,7 @@ int runEase(const EaseArgs& args, std::ostream& out, std::ostream& err) {
         text.clear();
     };
     if (xs.empty())
-        for (long long i = 0; i < *samples && out; ++i)
-            row(static_cast<double>(i) / static_cast<double>(*samples - 1));
+        for (long long i = 0; i < *samples && out; ++i) row(static_cast<double>(i) / static_cast<double>(*samples - 1));
     for (std::size_t k = 0; k < xs.size() && out; ++k) row(xs[k]);
     out << text;
     return out ? kOk : kBadInput;
