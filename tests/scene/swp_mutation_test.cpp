@@ -3,6 +3,12 @@
 // text, and what the course's program reads, swept reads the same.
 #include <gtest/gtest.h>
 
+// GCC 12 warns, wrongly, that std::regex's std::function members may be
+// used uninitialized when it is built with the sanitizers (-O1 and -Werror
+// make that a failed build): the warning is off for this file alone.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <regex>
 
 #include "scene/swp_messages.h"  // the parser's own way of showing input
