@@ -127,7 +127,8 @@ std::optional<double> estimateMiB(std::vector<std::string> args) {
     return value / (1024.0 * 1024.0);  // " bytes"
 }
 
-std::vector<std::string> filesIn(const std::string& dir) {
+/// The files in `dir` (used by the RLIMIT_AS test, which sanitizer builds skip).
+[[maybe_unused]] std::vector<std::string> filesIn(const std::string& dir) {
     std::vector<std::string> names;
     if (DIR* d = ::opendir(dir.c_str())) {
         while (const dirent* e = ::readdir(d))
