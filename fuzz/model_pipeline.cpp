@@ -140,8 +140,10 @@ void measureCurve(const SwpObject& o, const BuildOptions& options, FiniteCheck& 
         check.number(c.speedRatio, o, "a joint's speed ratio");
         check.number(c.curvatureDifference, o, "a joint's curvature difference");
     }
-    check.number(chainArcLength(chain, 1e-10), o, "the arc length");
     const Box3 box = chainBoundingBox(chain);
+    // Within 1e-10 of the curve's size, as `swept info` asks.
+    const double size = maxAbs(box.extent());
+    check.number(chainArcLengthEstimate(chain, 1e-10 * (size > 0.0 ? size : 1.0)).length, o, "the arc length");
     check.vector(box.lo, o, "the bounding box");
     check.vector(box.hi, o, "the bounding box");
     const ChainCurvatureMax k = chainMaxCurvature(chain);

@@ -166,6 +166,9 @@ bool renderUnavailable(const MeasuredRun& r) {
 // include the program's baseline (7 MiB) and, for pictures, the GL
 // context's (90 MiB); see docs/cli.md, --max-memory.
 TEST(MemoryBudget, PeakResidentMemoryIsWithinTenPercentOfTheEstimate) {
+#ifdef SWEPT_TEST_ASAN
+    GTEST_SKIP() << "peak memory is the sanitizer's there, not swept's";
+#endif
     const std::string dir = makeTempDir();
     const std::string tubeModel = writeFile(dir, "tube.swp", tube(400, 1000));
     const std::string vaseModel = writeFile(dir, "vase.swp", vase(1000, 150));
@@ -225,6 +228,9 @@ TEST(MemoryBudget, ARunThatPassesTheBudgetStaysWithinIt) {
 // A refusal comes before any work: nothing is written and the run's peak is
 // the program's own.
 TEST(MemoryBudget, ARefusalComesBeforeAnyWorkAndWritesNothing) {
+#ifdef SWEPT_TEST_ASAN
+    GTEST_SKIP() << "peak memory is the sanitizer's there, not swept's";
+#endif
     const std::string dir = makeTempDir();
     const std::string model = writeFile(dir, "tube.swp", tube(2000, 4000));
     const MeasuredRun r = runMeasured({"build", model, "-o", dir + "/out/tube.obj", "--max-memory", "512M"});
@@ -300,6 +306,9 @@ TEST(MemoryBudget, SvgCountsItsSegmentsAndText) {
 // not grow with N (it held every x and the whole text: 5.8 GB for the
 // documented maximum of 100000000).
 TEST(MemoryBudget, EaseStreamsItsSamples) {
+#ifdef SWEPT_TEST_ASAN
+    GTEST_SKIP() << "peak memory is the sanitizer's there, not swept's";
+#endif
     const MeasuredRun r = runMeasured({"ease", "ease-in-out", "--samples", "1000000"});
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_LT(r.peakMiB, 16.0);
