@@ -196,23 +196,8 @@ void buildAndWrite(const SwpModel& model, std::size_t index, const BuildOptions&
 /// What `swept svg --controls --samples` draws: every 2D curve.
 void writeSvgOfCurves(const SwpModel& model, const BuildOptions& options, std::vector<std::string>& problems) {
     std::vector<SvgCurve> curves;
-    for (std::size_t i = 0; i < model.objects.size(); ++i) {
-        const SwpObject& o = model.objects[i];
-        if (!isPlanarCurve(o.kind)) continue;
-        SvgCurve c;
-        if (o.anonymous())
-            c.number = i + 1;
-        else
-            c.name = o.name;
-        c.chain = chainOfObject(o);
-        if (familyOf(o.kind) == KindFamily::Hermite) {
-            for (std::size_t k = 0; k < o.points.size(); k += 2) c.controlPolygon.push_back(o.points[k]);
-        } else if (familyOf(o.kind) != KindFamily::Circle) {
-            c.controlPolygon = o.points;
-        }
-        for (const CurveSample& s : sampleObject(o, options)) c.samples.push_back(s.position);
-        curves.push_back(std::move(c));
-    }
+    for (std::size_t i = 0; i < model.objects.size(); ++i)
+        if (isPlanarCurve(model.objects[i].kind)) curves.push_back(svgCurveOf(model, i, true, options));
     if (curves.empty()) return;
     SvgOptions svg;
     svg.controls = true;

@@ -88,23 +88,7 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
         estimate.hold({labelOf(m->model.objects[i]), i, svgBytes(m->model.objects[i], options, m->options)});
     if (!fitsBudget(*m, {}, estimate, err)) return kBadInput;
     std::vector<SvgCurve> curves;
-    for (std::size_t i : chosen) {
-        const SwpObject& o = m->model.objects[i];
-        SvgCurve c;
-        if (o.anonymous())
-            c.number = i + 1;  // id curve-N, N as in @N
-        else
-            c.name = o.name;
-        c.chain = chainOfObject(o);
-        if (familyOf(o.kind) == KindFamily::Hermite) {
-            for (std::size_t k = 0; k < o.points.size(); k += 2) c.controlPolygon.push_back(o.points[k]);
-        } else if (familyOf(o.kind) != KindFamily::Circle) {
-            c.controlPolygon = o.points;
-        }
-        if (args.samples)
-            for (const CurveSample& s : sampleObject(o, m->options)) c.samples.push_back(s.position);
-        curves.push_back(std::move(c));
-    }
+    for (const std::size_t i : chosen) curves.push_back(svgCurveOf(m->model, i, args.samples, m->options));
     return writeText(writeSvg(curves, options), args.output, args.model.model, args.model.quiet, out, err);
 }
 

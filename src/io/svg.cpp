@@ -10,6 +10,7 @@
 #include "swept/math/box.h"
 #include "swept/math/number_text.h"
 #include "swept/sampling/chain_sampling.h"
+#include "swept/scene/object_kinds.h"
 
 namespace swept {
 
@@ -234,6 +235,24 @@ double svgSegmentBound(const std::vector<BezierChain>& chains, double tolerance)
         if (chain.rational() || chain.degree() > 3)
             segments += static_cast<double>(flattenedSegmentBound(chain, 1, tolerance));
     return segments;
+}
+
+SvgCurve svgCurveOf(const SwpModel& model, std::size_t index, bool withSamples, const BuildOptions& options) {
+    const SwpObject& o = model.objects[index];
+    SvgCurve c;
+    if (o.anonymous())
+        c.number = index + 1;  // id curve-N, N as in @N
+    else
+        c.name = o.name;
+    c.chain = chainOfObject(o);
+    if (familyOf(o.kind) == KindFamily::Hermite) {
+        for (std::size_t k = 0; k < o.points.size(); k += 2) c.controlPolygon.push_back(o.points[k]);
+    } else if (familyOf(o.kind) != KindFamily::Circle) {
+        c.controlPolygon = o.points;
+    }
+    if (withSamples)
+        for (const CurveSample& s : sampleObject(o, options)) c.samples.push_back(s.position);
+    return c;
 }
 
 }  // namespace swept

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "swept/curve/bezier_chain.h"
+#include "swept/scene/build.h"
+#include "swept/scene/swp_model.h"
 
 namespace swept {
 
@@ -49,6 +51,13 @@ struct SvgOptions {
 /// A path whose id is not its name also carries data-name, the name as
 /// printableText() shows it (printable.h).
 [[nodiscard]] std::vector<std::string> svgIds(const std::vector<SvgCurve>& curves);
+
+/// Object `index` of `model` (a 2D curve) as `swept svg` draws it: its
+/// pieces, its control polygon as the model gives it (a Hermite curve's
+/// points, not its tangents; none for a circle), and its samples when
+/// `withSamples`; an unnamed curve carries its number in the file (@N).
+[[nodiscard]] SvgCurve svgCurveOf(const SwpModel& model, std::size_t index, bool withSamples,
+                                  const BuildOptions& options);
 
 [[nodiscard]] std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& options);
 
