@@ -16,7 +16,7 @@
 # Work goes to build-fuzz/campaign/ ($SWEPT_FUZZ_OUT): corpus/TARGET/ (what the
 # fuzzer found), seeds/ (examples/*.swp, fuzz/seeds/*.swp, the course's files from
 # ../shared/reference/mit6837 or $SWEPT_REFERENCE_DIR, tests/regressions/),
-# artifacts/, logs/. The fuzzers run one at a time under nice -n 10, with
+# artifacts/, logs/. The fuzzers run one at a time under nice -n 10 ($SWEPT_FUZZ_NICE), with
 # -rss_limit_mb=2048, inputs of at most 4 KiB and a time limit per input.
 # $SWEPT_FUZZ_TARGETS (words) picks the targets; default: all of them.
 set -euo pipefail
@@ -35,6 +35,7 @@ out="${SWEPT_FUZZ_OUT:-build-fuzz/campaign}"
 reference="${SWEPT_REFERENCE_DIR:-$(cd .. && pwd)/shared/reference/mit6837}"
 jobs="${SWEPT_FUZZ_JOBS:-2}"
 cxx="${SWEPT_FUZZ_CXX:-clang++-14}"
+niceness="${SWEPT_FUZZ_NICE:-10}"
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
@@ -101,7 +102,7 @@ case "$mode" in
       # stops at the first.
       while [ "$(date +%s)" -lt "$deadline" ]; do
         echo "fuzz: session at $(date -u +%T), $((deadline - $(date +%s))) s left" >> "$log"
-        if nice -n 10 "build-fuzz/fuzz/$t" "${flags[@]}" -max_total_time=$((deadline - $(date +%s))) \
+        if nice -n "$niceness" "build-fuzz/fuzz/$t" "${flags[@]}" -max_total_time=$((deadline - $(date +%s))) \
           "$out/corpus/$t" "fuzz/corpus/$t" "$out/seeds" >> "$log" 2>&1; then
           break
         fi
@@ -142,7 +143,7 @@ case "$mode" in
     configure build-fuzz
     for t in "${targets[@]}"; do
       mkdir -p "fuzz/corpus/$t"
-      nice -n 10 "build-fuzz/fuzz/$t" -merge=1 -max_len=4096 -timeout="$(timeoutOf "$t")" -rss_limit_mb=2048 \
+      nice -n "$niceness" "build-fuzz/fuzz/$t" -merge=1 -max_len=4096 -timeout="$(timeoutOf "$t")" -rss_limit_mb=2048 \
         "fuzz/corpus/$t" "$out/corpus/$t" > "$out/logs/$t-merge.log" 2>&1
       # The course's files carry no licence to copy them: they are read from
       # beside the checkout, and no input that holds one of their lines (of
