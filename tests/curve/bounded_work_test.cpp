@@ -34,13 +34,29 @@ auto finishesWithin(int seconds, F f) {
 }
 
 TEST(BoundedWork, ArcLengthOfAnOverflowingSpeedStopsAndSaysSo) {
-    // A control point at 1e300: |C'| overflows to infinity, the error
-    // estimate is NaN, and the integrator recursed to depth 50 everywhere
-    // (2^50 steps) before.
-    const BezierChain chain{{BezierPiece{{Point3(0.0), Point3(1e300, 0, 0), Point3(1, 1, 0), Point3(0, 1, 0)}, {}}},
-                            {0.0, 1.0}};
+    // A rational piece with a control point at 1e300 and weights too far
+    // apart for the exact path (measured as any curve): |C'| overflows to
+    // infinity, the error estimate is NaN, and the integrator recursed to
+    // depth 50 everywhere (2^50 steps) before.
+    const BezierChain chain{
+        {BezierPiece{{Point3(0.0), Point3(1e300, 0, 0), Point3(1, 1, 0), Point3(0, 1, 0)}, {1.0, 1e7, 1.0, 1.0}}},
+        {0.0, 1.0}};
     const ArcLengthEstimate e = finishesWithin(60, [&] { return chainArcLengthEstimate(chain, 1e-10); });
     EXPECT_FALSE(e.converged);
+}
+
+TEST(BoundedWork, ArcLengthOfAPolynomialPieceAt1e300IsMeasured) {
+    // The same control points without weights: a polynomial piece is
+    // normalised by its size before its speed is formed, so nothing
+    // overflows and the length is measured. x(t) = 3e300 t (1 - t)^2 + ...
+    // peaks near 4/9 e300 at t = 1/3: the curve goes out and back, at least
+    // twice that, and at most the control polygon.
+    const BezierChain chain{{BezierPiece{{Point3(0.0), Point3(1e300, 0, 0), Point3(1, 1, 0), Point3(0, 1, 0)}, {}}},
+                            {0.0, 1.0}};
+    const ArcLengthEstimate e = finishesWithin(60, [&] { return chainArcLengthEstimate(chain, 1e290); });
+    EXPECT_TRUE(e.converged);
+    EXPECT_GE(e.length, 2 * (4.0 / 9.0) * 1e300 * (1 - 1e-12));
+    EXPECT_LE(e.length, 2e300 * (1 + 1e-12));
 }
 
 TEST(BoundedWork, ArcLengthOfAHugeDegreeFifteenCurveIsBounded) {

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <vector>
 
+#include "swept/curve/arc_length.h"
+#include "swept/curve/differential.h"
 #include "swept/curve/piecewise_cubic.h"
 #include "test_support.h"
 
@@ -252,6 +254,161 @@ TEST(ChainAnalysis, OnlyAClosedChainHasAClosingJoint) {
     EXPECT_TRUE(analyzeJoints(bezierChainThrough(std::vector<Point3>{{0, 0, 0}, {1, 1, 0}, {2, 0, 0}}, 2)).empty());
 }
 
+/// The k-th derivative at t of sum_i B_i^n(t) c_i, from forward differences:
+/// n!/(n-k)! sum_i B_i^{n-k}(t) Δ^k c_i, the Bernstein sum written out.
+template <class T>
+T bernsteinDerivativeAt(std::vector<T> c, int k, double t) {
+    const int n = static_cast<int>(c.size()) - 1;
+    if (k > n) return T(0.0);
+    double factor = 1.0;
+    for (int j = 0; j < k; ++j) {
+        factor *= n - j;
+        for (int i = 0; i + 1 < static_cast<int>(c.size()) - j; ++i) c[i] = c[i + 1] - c[i];
+    }
+    const int m = n - k;
+    T sum(0.0);
+    for (int i = 0; i <= m; ++i) {
+        double binom = 1.0;
+        for (int j = 1; j <= i; ++j) binom = binom * (m - i + j) / j;
+        sum += binom * std::pow(t, i) * std::pow(1.0 - t, m - i) * c[i];
+    }
+    return factor * sum;
+}
+
+/// Curvature of a piece at t by the quotient rule on C = H / w, with H, w
+/// and their derivatives from the explicit Bernstein sums: independent of
+/// the library's hodographs and of its form A = H'w - Hw'.
+double directCurvature(const BezierPiece& piece, double t) {
+    std::vector<Vec3> h;
+    std::vector<double> w;
+    for (std::size_t i = 0; i < piece.cp.size(); ++i) {
+        w.push_back(piece.rational() ? piece.weights[i] : 1.0);
+        h.push_back(w.back() * piece.cp[i]);
+    }
+    const Vec3 h0 = bernsteinDerivativeAt(h, 0, t), h1 = bernsteinDerivativeAt(h, 1, t),
+               h2 = bernsteinDerivativeAt(h, 2, t);
+    const double w0 = bernsteinDerivativeAt(w, 0, t), w1 = bernsteinDerivativeAt(w, 1, t),
+                 w2 = bernsteinDerivativeAt(w, 2, t);
+    const Vec3 d1 = (h1 * w0 - h0 * w1) / (w0 * w0);
+    const Vec3 d2 = (h2 * w0 - h0 * w2) / (w0 * w0) - 2.0 * w1 * (h1 * w0 - h0 * w1) / (w0 * w0 * w0);
+    return glm::length(glm::cross(d1, d2)) / std::pow(glm::length(d1), 3);
+}
+
+/// Random joined chains of degrees 2..7 (2..5 when rational, weights in
+/// [0.2, 5]), no lines: those have no curvature to find.
+BezierChain randomCurvedChain(Rng& rng, bool rational = false) {
+    test::RandomChainShape shape;
+    if (rational) shape.maxDegree = 5;
+    BezierChain chain;
+    do {
+        chain = test::randomChain(rng, rational, shape, [&] { return rng.point(-3, 3); });
+    } while (
+        std::any_of(chain.pieces.begin(), chain.pieces.end(), [](const BezierPiece& p) { return p.degree() < 2; }));
+    return chain;
+}
+
+TEST(ChainAnalysis, MaxCurvatureIsNeverBelowDenseSampling) {
+    // The exact maximum (roots of N'P - 3NP', or of its rational form)
+    // against a 4000-point grid and golden-section refinement of
+    // differenced curvature, polynomial and rational chains: never below it,
+    // and the value reported is the curvature where it is reported.
+    Rng rng(3110);
+    int compared = 0;
+    for (int i = 0; i < 160; ++i) {
+        const BezierChain chain = randomCurvedChain(rng, i % 2 == 1);
+        const ChainCurvatureMax k = chainMaxCurvature(chain);
+        if (k.cusp) continue;
+        ++compared;
+        double sampled = 0.0;
+        for (const BezierPiece& piece : chain.pieces)
+            sampled = std::max(sampled, -test::minimumOnGrid([&](double t) { return -directCurvature(piece, t); }, 0.0,
+                                                             1.0, 4000, 60));
+        EXPECT_GE(k.curvature, sampled * (1 - 1e-9)) << i;
+        EXPECT_LE(k.curvature, sampled * (1 + 1e-9)) << i;
+        // Where it is: a piece holding u (either, at a joint), at its own
+        // parameter, has that curvature there and is there.
+        bool found = false;
+        for (std::size_t piece = 0; piece < chain.pieceCount(); ++piece) {
+            const double b0 = chain.breaks[piece], b1 = chain.breaks[piece + 1];
+            if (k.u < b0 || k.u > b1) continue;
+            const double t = std::clamp((k.u - b0) / (b1 - b0), 0.0, 1.0);
+            found = found || (std::abs(directCurvature(chain.pieces[piece], t) - k.curvature) <= 1e-9 * k.curvature &&
+                              maxAbs(k.position - bernsteinPoint(chain.pieces[piece], t)) <= 1e-11);
+        }
+        EXPECT_TRUE(found) << i << " u = " << k.u;
+    }
+    EXPECT_GE(compared, 120);
+}
+
+TEST(ChainAnalysis, AnyNarrowCurvaturePeakIsFound) {
+    // y = a x^2 on [-1, 1] with a up to 1e5: curvature 2a at the vertex,
+    // falling to half within |x| ~ 0.4/a, a peak of width 1e-5 in t that
+    // sampling misses. The exact maximum finds it to the last digits. (At
+    // a = 1e6 the speed at the vertex is 1e-6 of the size: a cusp.)
+    for (double a : {10.0, 1e3, 1e5}) {
+        BezierChain c{{{{{-1, a, 0}, {0, -a, 0}, {1, a, 0}}, {}}}, {0.0, 1.0}};
+        const ChainCurvatureMax k = chainMaxCurvature(c);
+        EXPECT_FALSE(k.cusp);
+        EXPECT_NEAR(k.curvature, 2 * a, 1e-10 * a) << a;
+        EXPECT_NEAR(k.u, 0.5, 1e-12) << a;
+    }
+    // A cubic near a cusp: the arch's inner points almost swapped, so the
+    // curvature peaks at 2.7e4 near t = 1/2; the sampler of any curve gives
+    // no more.
+    BezierChain near{{{{{0, 0, 0}, {1, 1, 0}, {0.02, 1, 0}, {1, 0, 0}}, {}}}, {0.0, 1.0}};
+    const ChainCurvatureMax k = chainMaxCurvature(near);
+    EXPECT_FALSE(k.cusp);
+    const CurvatureMax sampled = maxCurvature(near);
+    EXPECT_GE(k.curvature, sampled.curvature * (1 - 1e-9));
+    // Its neighbours, from the explicit Bernstein derivatives, are lower.
+    const auto direct = [&](double t) { return directCurvature(near.pieces[0], t); };
+    EXPECT_NEAR(direct(k.u), k.curvature, 1e-9 * k.curvature);
+    for (double dt : {-1e-5, -1e-7, 1e-7, 1e-5}) EXPECT_LE(direct(k.u + dt), k.curvature * (1 + 1e-12)) << dt;
+}
+
+TEST(ChainAnalysis, ArcLengthAgreesWithTheCurveProtocolsQuadrature) {
+    // The exact path (hodograph speed, cuts at the roots of the speed's
+    // derivative) against arcLengthEstimate over the chain as any curve:
+    // within the tolerance, polynomial and rational.
+    Rng rng(3111);
+    for (int i = 0; i < 120; ++i) {
+        const BezierChain chain = randomCurvedChain(rng, i % 2 == 1);
+        const ArcLengthEstimate fast = chainArcLengthEstimate(chain, 1e-11);
+        double generic = 0.0;
+        for (std::size_t k = 0; k < chain.pieceCount(); ++k)
+            generic += arcLengthEstimate(chain, chain.breaks[k], chain.breaks[k + 1], 1e-12).length;
+        EXPECT_TRUE(fast.converged) << i;
+        EXPECT_NEAR(fast.length, generic, 1e-10 * generic) << i;
+    }
+}
+
+TEST(ChainAnalysis, LengthAndCurvatureScaleWithTheModelAtAnyMagnitude) {
+    // Scaling a chain by s multiplies its length by s and divides its
+    // curvature by s, exactly up to rounding, from 1e-200 to 1e200, where
+    // the squared speed and the curvature's numerator (|B'|^2 |B''|^2)
+    // would underflow or overflow without normalising.
+    Rng rng(3112);
+    for (int i = 0; i < 40; ++i) {
+        const BezierChain chain = randomCurvedChain(rng, i % 2 == 1);
+        const double length = chainArcLength(chain, 1e-11);
+        const ChainCurvatureMax k = chainMaxCurvature(chain);
+        for (double s : {1e-200, 1e-80, 1e80, 1e200}) {
+            BezierChain scaled = chain;
+            for (BezierPiece& piece : scaled.pieces)
+                for (Point3& p : piece.cp) p *= s;
+            const ArcLengthEstimate l = chainArcLengthEstimate(scaled, 1e-11 * s);
+            EXPECT_TRUE(l.converged) << i << " " << s;
+            EXPECT_NEAR(l.length / s, length, 1e-9 * length) << i << " " << s;
+            const ChainCurvatureMax ks = chainMaxCurvature(scaled);
+            EXPECT_EQ(ks.cusp, k.cusp) << i << " " << s;
+            if (!k.cusp) {
+                EXPECT_NEAR(ks.curvature * s, k.curvature, 1e-9 * k.curvature) << i << " " << s;
+            }
+            EXPECT_NEAR(ks.u, k.u, 1e-9 * (1 + std::abs(k.u))) << i << " " << s;
+        }
+    }
+}
+
 TEST(ChainAnalysis, MaxCurvatureOfACircleIsOneOverR) {
     for (double r : {0.5, 1.0, 4.0}) {
         const BezierChain circle = oneQuarterArcChain(r, {1, 2, 0});
@@ -260,6 +417,8 @@ TEST(ChainAnalysis, MaxCurvatureOfACircleIsOneOverR) {
         EXPECT_NEAR(k.curvature, 1.0 / r, 1e-9 / r) << r;
         EXPECT_NEAR(glm::length(k.position - Point3{1, 2, 0}), r, 1e-12 * r);
         EXPECT_LE(maxAbs(k.position - evalAt(circle, k.u)), 1e-12 * r);
+        // Constant curvature: the first place it is reached, the start.
+        EXPECT_EQ(k.u, circle.breaks.front()) << r;
     }
 }
 

@@ -75,11 +75,12 @@ template <class C>
     const auto speedSlope = [&c](double t) { return glm::dot(derivativeAt(c, t), secondDerivativeAt(c, t)); };
     constexpr int kSamples = detail::kSpeedSamplesPerPiece;
 
+    const auto speed = [&c](double t) { return glm::length(derivativeAt(c, t)); };
     double length = 0.0;
     detail::ArcLengthWork work;
     const auto integrate = [&](double a, double b) {
         if (b > a)
-            length += detail::adaptiveArcLength(c, a, b, detail::gaussSpeedIntegral(c, a, b),
+            length += detail::adaptiveArcLength(speed, a, b, detail::gaussSpeedIntegral(speed, a, b),
                                                 tol * ((b - a) / (t1 - t0)), 0, work);
     };
     for (int k = 0; k < pieces; ++k) {

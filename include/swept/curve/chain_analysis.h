@@ -36,6 +36,11 @@ struct ChainJoint {
 /// Arc length: the sum over pieces of adaptive Gauss–Legendre quadrature
 /// (curve/arc_length.h), each piece integrated on its own so that the kinks
 /// of |C'| at joints never fall inside an interval; tol bounds the total.
+/// A piece of degree 2 or more (rational with weights within 1e6 of each
+/// other and degree at most 5, or polynomial) is cut at the exact
+/// stationary points of its speed (the roots of a Bernstein polynomial)
+/// instead of sampled ones, and its speed is read from its hodograph: the
+/// same guarantee, at a fraction of the work.
 [[nodiscard]] double chainArcLength(const BezierChain& chain, double tol = 1e-9);
 
 /// chainArcLength, saying whether every piece met its share of tol within
@@ -49,11 +54,18 @@ struct ChainJoint {
 /// 2n - 1 formed exactly by the product rule of Bernstein bases.
 [[nodiscard]] Box3 chainBoundingBox(const BezierChain& chain);
 
-/// The largest curvature, where it is and its value. Each piece is searched
-/// on its own (curve/differential.h maxCurvature), so a corner at a joint is
-/// no curvature. A cusp (speed zero inside a piece) has unbounded
-/// curvature: it is reported with its position and a value that is only
-/// large, and `cusp` set.
+/// The largest curvature, where it is first reached (to a relative 1e-12:
+/// a circle's is at its start) and its value. Each piece is searched
+/// on its own, so a corner at a joint is no curvature. A polynomial piece of
+/// degree 2 or more is solved exactly: κ^2 = |B' × B''|^2 / |B'|^6 is
+/// stationary at the roots of a Bernstein polynomial of degree 6n - 9
+/// (N'P - 3NP', with N and P the numerator and |B'|^2), so no peak, however
+/// narrow, is missed; a rational piece likewise (degree 13n - 9, from
+/// C' = A / w^2, A = H'w - Hw') where its weights are within 1e6 of each
+/// other and its degree at most 5. Other pieces are sampled and refined
+/// (curve/differential.h maxCurvature). A cusp (speed within 1e-6 of the
+/// piece's size inside it) has unbounded curvature: it is reported with its
+/// position and a value that is only large, and `cusp` set.
 struct ChainCurvatureMax {
     double u = 0.0;
     Point3 position{0.0};

@@ -42,14 +42,15 @@ struct ArcLengthWork {
 /// Samples of C'·C'' per starting piece, to find the minima of the speed.
 inline constexpr int kSpeedSamplesPerPiece = 16;
 
-/// ∫_a^b |C'(t)| dt by the 8-point rule.
-template <class C>
-[[nodiscard]] double gaussSpeedIntegral(const C& c, double a, double b) noexcept {
+/// ∫_a^b speed(t) dt by the 8-point rule, for any callable speed(t) >= 0:
+/// |C'(t)| of a curve, or a piece's own faster form of it.
+template <class Speed>
+[[nodiscard]] double gaussSpeedIntegral(const Speed& speed, double a, double b) noexcept {
     const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
     double sum = 0.0;
     for (std::size_t k = 0; k < kGaussNodes.size(); ++k) {
         const double dt = half * kGaussNodes[k];
-        sum += kGaussWeights[k] * (glm::length(derivativeAt(c, mid - dt)) + glm::length(derivativeAt(c, mid + dt)));
+        sum += kGaussWeights[k] * (speed(mid - dt) + speed(mid + dt));
     }
     return half * sum;
 }
@@ -66,12 +67,12 @@ template <class C>
 /// (`work`, kArcLengthMaxSteps). Where a bound stops it, or where the speed
 /// is not finite (it overflowed), the value is the best estimate so far and
 /// work.converged turns false.
-template <class C>
-[[nodiscard]] double adaptiveArcLength(const C& c, double a, double b, double whole, double tol, int depth,
+template <class Speed>
+[[nodiscard]] double adaptiveArcLength(const Speed& speed, double a, double b, double whole, double tol, int depth,
                                        ArcLengthWork& work) noexcept {
     const double mid = 0.5 * (a + b);
-    const double left = gaussSpeedIntegral(c, a, mid);
-    const double right = gaussSpeedIntegral(c, mid, b);
+    const double left = gaussSpeedIntegral(speed, a, mid);
+    const double right = gaussSpeedIntegral(speed, mid, b);
     const double halves = left + right;
     const double estimate = std::abs(halves - whole);
     constexpr double kRoundingFloor = 64.0 * std::numeric_limits<double>::epsilon();
@@ -80,8 +81,8 @@ template <class C>
         work.converged = work.converged && !(mid > a && mid < b) && std::isfinite(halves);
         return halves;
     }
-    return adaptiveArcLength(c, a, mid, left, 0.5 * tol, depth + 1, work) +
-           adaptiveArcLength(c, mid, b, right, 0.5 * tol, depth + 1, work);
+    return adaptiveArcLength(speed, a, mid, left, 0.5 * tol, depth + 1, work) +
+           adaptiveArcLength(speed, mid, b, right, 0.5 * tol, depth + 1, work);
 }
 
 }  // namespace detail
