@@ -35,6 +35,13 @@ AxisBasis basisOf(Axis axis) {
 
 }  // namespace
 
+Point3 placeOnRevolution(const Point3& profilePoint, Axis axis, std::uint32_t ring, std::uint32_t rings) noexcept {
+    const AxisBasis basis = basisOf(axis);
+    const Vec2 rh = toRadiusHeight(Vec2(profilePoint), axis);
+    const CosSin t = cosSinTurn(ring, rings > 0 ? rings : 1);
+    return rh.y * basis.axis + rh.x * (t.cos * basis.a + t.sin * basis.b);
+}
+
 template <class Real>
 void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& params, SurfaceMesh<Real>& out) {
     using V3 = typename BasicMesh<Real>::Vec3R;

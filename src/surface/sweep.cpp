@@ -70,8 +70,7 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
     mesh.positions.resize(r * q);
     V3* position = mesh.positions.data();
     for (const Frame& f : sweep)
-        for (const auto& p : profile.points)
-            *position++ = V3(f.origin + p.position.x * f.normal + p.position.y * f.binormal);
+        for (const auto& p : profile.points) *position++ = V3(placeInFrame(Point3(p.position, 0.0), f));
 
     // Normals: the profile's unit normal placed in the frame, sigma·(m_x N +
     // m_y B); m is unit and N, B orthonormal, so it is unit as it is. Creased

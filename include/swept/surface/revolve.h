@@ -48,6 +48,12 @@ struct RevolveParams {
 template <class Real>
 [[nodiscard]] SurfaceMesh<Real> revolveProfile(Span<const CurveSample> profile, const RevolveParams& params);
 
+/// Where revolveProfile places a profile point (its xy) on ring j of
+/// `rings`: X(ρ, h, θ_j) above, with (ρ, h) read from the point as the
+/// axis says. Ring 0 is where a profile is drawn on its surface.
+[[nodiscard]] Point3 placeOnRevolution(const Point3& profilePoint, Axis axis, std::uint32_t ring = 0,
+                                       std::uint32_t rings = 1) noexcept;
+
 /// revolveProfile into an existing mesh, reusing the capacity of its arrays
 /// (no allocation and no page faults when it was as large before): for
 /// rebuilding a surface again and again, as an editor does while a control

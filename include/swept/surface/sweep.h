@@ -39,6 +39,12 @@ template <class Real>
 [[nodiscard]] SurfaceMesh<Real> sweepAlong(Span<const CurveSample> profile, Span<const Frame> sweep,
                                            const SweepParams& params);
 
+/// Where sweepAlong places a profile point (its xy) in a frame:
+/// V + x·N + y·B. The first frame's is where a profile is drawn on its surface.
+[[nodiscard]] inline Point3 placeInFrame(const Point3& profilePoint, const Frame& frame) noexcept {
+    return frame.origin + profilePoint.x * frame.normal + profilePoint.y * frame.binormal;
+}
+
 /// sweepAlong into an existing mesh, reusing the capacity of its arrays
 /// (see revolveProfileInto).
 template <class Real>
