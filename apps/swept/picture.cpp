@@ -64,8 +64,18 @@ std::vector<std::size_t> addPictureMemory(const Loaded& m, const ShowLayers& sho
 
 std::optional<Image> renderPicture(const Loaded& m, const ShowLayers& show, double azimuthDeg, double elevationDeg,
                                    int width, int height, std::ostream& err, bool quiet) {
+    CameraSetup camera;
+    camera.azimuthDeg = azimuthDeg;
+    camera.elevationDeg = elevationDeg;
+    return renderPicture(m, show, camera, width, height, err, quiet);
+}
+
+std::optional<Image> renderPicture(const Loaded& m, const ShowLayers& show, const CameraSetup& setup, int width,
+                                   int height, std::ostream& err, bool quiet) {
     DrawOptions options;
     options.show = show;
+    options.up = setup.up;
+    options.placeProfiles = true;
     const SceneDraw scene = buildSceneDraw(m.model, m.options, options);
     for (const SurfaceReport& r : scene.surfaces) {
         const std::string label = labelOf(m.model.objects[r.object]);
@@ -86,8 +96,7 @@ std::optional<Image> renderPicture(const Loaded& m, const ShowLayers& show, doub
     }
     try {
         Renderer renderer;
-        const OrbitCamera camera =
-            frameBox(scene.list.bounds, azimuthDeg, elevationDeg, double(width) / double(height));
+        const OrbitCamera camera = placeCamera(setup, scene.list.bounds, double(width) / double(height));
         return renderImage(renderer, scene.list, camera, width, height);
     } catch (const RenderError& e) {
         err << "swept: rendering failed: " << e.what() << '\n';

@@ -22,6 +22,9 @@ namespace swept::cli {
 std::vector<std::size_t> addPictureMemory(const Loaded& m, const ShowLayers& show, int width, int height,
                                           MemoryEstimate& estimate);
 
+std::optional<Image> renderPicture(const Loaded& m, const ShowLayers& show, const CameraSetup& camera, int width,
+                                   int height, std::ostream& err, bool quiet);
+/// The same from (azimuth, elevation), fitted to 85 %, +y up, in perspective.
 std::optional<Image> renderPicture(const Loaded& m, const ShowLayers& show, double azimuthDeg, double elevationDeg,
                                    int width, int height, std::ostream& err, bool quiet);
 

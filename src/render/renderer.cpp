@@ -1,11 +1,13 @@
 #include "swept/render/renderer.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <epoxy/gl.h>
+#include <glm/ext/matrix_clip_space.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -26,7 +28,8 @@ namespace {
 
 // Surfaces: smooth shading with a key light that moves with the camera and a
 // headlight fill. Two-sided: a face seen from behind is lit with its normal
-// flipped, in the back colour, so a wrongly oriented face stands out.
+// turned towards the eye, in the back colour (the draw list's choice: the
+// front colour, or orange where orientation is to be shown).
 constexpr const char* kMeshVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
@@ -52,12 +55,15 @@ uniform float uAmbient;
 out vec4 fragColor;
 void main() {
     vec3 n = normalize(vNormal);
+    vec3 toEye = normalize(-vEye);
     vec4 base = uFront;
     if (!gl_FrontFacing) {
-        n = -n;
+        // Lit from the side seen: the inside of an open surface (normals
+        // pointing away) and a face whose winding is against its normals
+        // (normals pointing here) alike.
+        if (dot(n, toEye) < 0.0) n = -n;
         base = uBack;
     }
-    vec3 toEye = normalize(-vEye);
     float key = max(dot(n, uLight), 0.0);
     float fill = max(dot(n, toEye), 0.0);
     vec3 h = normalize(uLight + toEye);
@@ -280,7 +286,9 @@ struct Renderer::Impl {
     GLint front = -1, back = -1, light = -1, ambient = -1;
     GLint pointSize = -1, pointDisc = -1, pointSizeFs = -1;
     std::vector<MeshSlot> meshes;
-    std::vector<StreamSlot> lines, points;
+    std::vector<StreamSlot> lines, points, shades;
+    StreamSlot gizmoLines, gizmoTips;
+    AxesGizmo gizmo;
     GpuMesh scratch;
     std::size_t buffersCreated = 0;
 
@@ -288,9 +296,38 @@ struct Renderer::Impl {
         releaseFrom(meshes, 0);
         releaseFrom(lines, 0);
         releaseFrom(points, 0);
+        releaseFrom(shades, 0);
+        gizmoLines.vao.release();
+        gizmoLines.positions.release();
+        gizmoLines.colors.release();
+        gizmoTips.vao.release();
+        gizmoTips.positions.release();
+        gizmoTips.colors.release();
         if (mesh.name) glDeleteProgram(mesh.name);
         if (flat.name) glDeleteProgram(flat.name);
         if (point.name) glDeleteProgram(point.name);
+    }
+
+    /// The axes gizmo in the bottom-left corner, in its own viewport: the
+    /// camera's rotation only, seen orthographically, over everything.
+    void drawGizmo(const RenderView& view) const {
+        const int side = std::clamp(std::min(view.width, view.height) / 6, 24, 160);
+        const int margin = std::max(side / 10, 2);
+        glViewport(margin, margin, side, side);
+        glm::mat4 rotation(glm::mat3(glm::mat4(view.view)));
+        rotation[3] = glm::vec4(0.0f, 0.0f, -3.0f, 1.0f);
+        const glm::mat4 ortho = glm::ortho(-1.35f, 1.35f, -1.35f, 1.35f, 0.5f, 5.5f);
+        setMatrices(flat, rotation, ortho);
+        bindStream(gizmoLines);
+        glDrawArrays(GL_LINES, 0, gizmoLines.count);
+        setMatrices(point, rotation, ortho);
+        const float size = std::max(4.0f, float(side) / 9.0f);
+        glUniform1f(pointSize, size);
+        glUniform1f(pointSizeFs, size);
+        glUniform1i(pointDisc, 1);
+        bindStream(gizmoTips);
+        glDrawArrays(GL_POINTS, 0, gizmoTips.count);
+        glViewport(0, 0, view.width, view.height);
     }
 
     void drawStreams(const std::vector<StreamSlot>& slots, bool onTop, bool arePoints) const {
@@ -366,6 +403,26 @@ void Renderer::upload(const DrawList& list) {
         slot.onTop = l.onTop;
     }
 
+    releaseFrom(r.shades, list.shades.size());
+    r.shades.resize(list.shades.size());
+    for (std::size_t i = 0; i < list.shades.size(); ++i) {
+        uploadStream(r.shades[i], list.shades[i].points, list.shades[i].colors, r.buffersCreated);
+        r.shades[i].mode = GL_TRIANGLES;
+    }
+
+    // The gizmo: three unit axes from the origin with a disc at each tip,
+    // drawn in a corner by draw().
+    r.gizmo = list.gizmo;
+    if (list.gizmo.shown) {
+        const glm::vec3 o(0.0f), x(1.0f, 0.0f, 0.0f), y(0.0f, 1.0f, 0.0f), z(0.0f, 0.0f, 1.0f);
+        const Rgba &cx = list.gizmo.x, &cy = list.gizmo.y, &cz = list.gizmo.z;
+        uploadStream(r.gizmoLines, {o, x, o, y, o, z}, {cx, cx, cy, cy, cz, cz}, r.buffersCreated);
+        r.gizmoLines.mode = GL_LINES;
+        uploadStream(r.gizmoTips, {x, y, z}, {cx, cy, cz}, r.buffersCreated);
+        r.gizmoTips.mode = GL_POINTS;
+        r.gizmoTips.disc = true;
+    }
+
     releaseFrom(r.points, list.points.size());
     r.points.resize(list.points.size());
     for (std::size_t i = 0; i < list.points.size(); ++i) {
@@ -399,6 +456,13 @@ void Renderer::draw(const RenderView& view, const RenderStyle& style) const {
     glEnable(GL_MULTISAMPLE);
     glEnable(GL_PROGRAM_POINT_SIZE);
     glFrontFace(GL_CCW);
+
+    // Shades on the ground: blended, behind whatever is drawn later at their
+    // depth, and writing no depth, so that the grid on them still shows.
+    setMatrices(r.flat, v, p);
+    glDepthMask(GL_FALSE);
+    r.drawStreams(r.shades, false, false);
+    glDepthMask(GL_TRUE);
 
     // Faces, pushed back a little so that lines on them (profiles, wires) win.
     setMatrices(r.mesh, v, p);
@@ -451,6 +515,8 @@ void Renderer::draw(const RenderView& view, const RenderStyle& style) const {
     r.drawStreams(r.lines, true, false);
     setMatrices(r.point, v, p);
     r.drawStreams(r.points, true, true);
+
+    if (r.gizmo.shown) r.drawGizmo(view);
 
     glBindVertexArray(0);
     glUseProgram(0);

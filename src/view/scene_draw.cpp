@@ -8,6 +8,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "swept/scene/object_kinds.h"
+#include "swept/surface/sweep.h"
 #include "swept/view/control_handles.h"
 
 namespace swept {
@@ -20,9 +22,16 @@ struct LayerName {
     bool ShowLayers::*flag;
 };
 constexpr LayerName kLayerNames[] = {
-    {"surfaces", &ShowLayers::surfaces}, {"wireframe", &ShowLayers::wireframe}, {"normals", &ShowLayers::normals},
-    {"curves", &ShowLayers::curves},     {"frames", &ShowLayers::frames},       {"controls", &ShowLayers::controls},
-    {"grid", &ShowLayers::grid},         {"axes", &ShowLayers::axes},
+    {"surfaces", &ShowLayers::surfaces},
+    {"wireframe", &ShowLayers::wireframe},
+    {"normals", &ShowLayers::normals},
+    {"curves", &ShowLayers::curves},
+    {"frames", &ShowLayers::frames},
+    {"controls", &ShowLayers::controls},
+    {"grid", &ShowLayers::grid},
+    {"axes", &ShowLayers::axes},
+    {"orientation", &ShowLayers::orientation},
+    {"shadow", &ShowLayers::shadow},
 };
 
 }  // namespace
@@ -64,10 +73,15 @@ double niceStep(double x) noexcept {
     return (m <= 1.0 ? 1.0 : m <= 2.0 ? 2.0 : m <= 5.0 ? 5.0 : 10.0) * p;
 }
 
-/// One sampled curve waiting for the box to be known.
+/// One sampled curve waiting for the box to be known, placed where its
+/// surface puts it.
 struct CurveItem {
     std::size_t object = 0;
     SampledCurve sampled;
+    std::optional<ProfilePlacement> placement;
+    [[nodiscard]] Point3 place(const Point3& p) const noexcept {
+        return placement ? placeProfilePoint(*placement, p) : p;
+    }
 };
 
 void addSegment(DrawLines& lines, const glm::vec3& a, const glm::vec3& b, const Rgba& color) {
@@ -77,66 +91,233 @@ void addSegment(DrawLines& lines, const glm::vec3& a, const glm::vec3& b, const 
     lines.colors.push_back(color);
 }
 
-DrawLines vertexNormals(const Mesh& mesh, float length, const Rgba& color) {
-    DrawLines lines;
-    lines.topology = DrawLines::Topology::Segments;
-    lines.colors = {color};
-    auto add = [&](std::uint32_t p, std::uint32_t n) {
-        lines.points.push_back(mesh.positions[p]);
-        lines.points.push_back(mesh.positions[p] + length * mesh.normals[n]);
-    };
-    if (mesh.normals.empty()) return lines;
+/// The median length of the mesh's triangle edges (each edge counted once
+/// per triangle); 0 for a mesh without triangles.
+double medianEdgeLength(const Mesh& mesh) {
+    std::vector<double> lengths;
+    lengths.reserve(mesh.indices.size());
+    for (std::size_t c = 0; c + 2 < mesh.indices.size(); c += 3)
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3& a = mesh.positions[mesh.indices[c + k]];
+            const glm::vec3& b = mesh.positions[mesh.indices[c + (k + 1) % 3]];
+            lengths.push_back(double(glm::length(b - a)));
+        }
+    if (lengths.empty()) return 0.0;
+    auto mid = lengths.begin() + std::ptrdiff_t(lengths.size() / 2);
+    std::nth_element(lengths.begin(), mid, lengths.end());
+    return *mid;
+}
+
+/// The distinct (position, normal) pairs of a mesh's corners, in order.
+std::vector<std::uint64_t> normalPairs(const Mesh& mesh) {
+    std::vector<std::uint64_t> pairs;
     if (mesh.normalIndices.empty()) {
-        lines.points.reserve(2 * mesh.positions.size());
-        for (std::uint32_t v = 0; v < mesh.positions.size() && v < mesh.normals.size(); ++v) add(v, v);
-        return lines;
+        for (std::uint32_t v = 0; v < mesh.positions.size() && v < mesh.normals.size(); ++v)
+            pairs.push_back((std::uint64_t(v) << 32) | v);
+        return pairs;
     }
-    std::vector<std::uint64_t> pairs(mesh.indices.size());
+    pairs.resize(mesh.indices.size());
     for (std::size_t c = 0; c < mesh.indices.size(); ++c)
         pairs[c] = (std::uint64_t(mesh.indices[c]) << 32) | mesh.normalIndices[c];
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-    lines.points.reserve(2 * pairs.size());
-    for (const std::uint64_t key : pairs) add(std::uint32_t(key >> 32), std::uint32_t(key & 0xffffffffu));
+    return pairs;
+}
+
+/// Vertex normals as segments `length` long, every k-th pair so that at most
+/// `most` are drawn (pairs run along the mesh's rings, so every k-th is
+/// spread over the whole surface).
+DrawLines vertexNormals(const Mesh& mesh, float length, std::size_t most, const Rgba& color) {
+    DrawLines lines;
+    lines.topology = DrawLines::Topology::Segments;
+    lines.colors = {color};
+    if (mesh.normals.empty()) return lines;
+    const std::vector<std::uint64_t> pairs = normalPairs(mesh);
+    const std::size_t stride = most == 0 ? pairs.size() + 1 : (pairs.size() + most - 1) / most;
+    lines.points.reserve(2 * (pairs.size() / std::max<std::size_t>(stride, 1) + 1));
+    for (std::size_t k = 0; k < pairs.size(); k += std::max<std::size_t>(stride, 1)) {
+        const auto p = std::uint32_t(pairs[k] >> 32), n = std::uint32_t(pairs[k] & 0xffffffffu);
+        lines.points.push_back(mesh.positions[p]);
+        lines.points.push_back(mesh.positions[p] + length * mesh.normals[n]);
+    }
     return lines;
 }
 
-void addGrid(DrawList& list, const Box3& box, const DrawPalette& palette) {
+/// The ground's height along the up axis and the two axes across it.
+struct Ground {
+    int up = 1, a = 0, b = 2;  // coordinates: up, and the plane's two
+};
+
+Ground groundOf(UpAxis up) noexcept { return up == UpAxis::Z ? Ground{2, 0, 1} : Ground{1, 0, 2}; }
+
+glm::vec3 groundPoint(const Ground& g, double a, double b, double h) noexcept {
+    glm::vec3 p(0.0f);
+    p[g.a] = float(a);
+    p[g.b] = float(b);
+    p[g.up] = float(h);
+    return p;
+}
+
+/// A soft shadow under the box: an ellipse over the box's footprint, 15 %
+/// larger, darkest at the centre and fading to nothing at its rim
+/// (opacity (1 - r^2)^2, r the ellipse's radius fraction).
+void addShadow(DrawList& list, const Box3& box, const Ground& g, const Rgba& color) {
     const Point3 c = box.center();
-    const double size = std::max({box.hi.x - box.lo.x, box.hi.z - box.lo.z, 0.5 * (box.hi.y - box.lo.y), 1e-6});
+    const double ra = std::max(0.575 * (box.hi[g.a] - box.lo[g.a]), 1e-9);
+    const double rb = std::max(0.575 * (box.hi[g.b] - box.lo[g.b]), 1e-9);
+    const double h = box.lo[g.up];
+    constexpr int kRings = 12, kSectors = 64;
+    constexpr double kTwoPi = 6.283185307179586;
+    DrawShade shade;
+    auto vertex = [&](int ring, int sector) {
+        const double r = double(ring) / kRings, t = kTwoPi * sector / kSectors;
+        shade.points.push_back(groundPoint(g, c[g.a] + r * ra * std::cos(t), c[g.b] + r * rb * std::sin(t), h));
+        Rgba k = color;
+        k.a = float(color.a * (1.0 - r * r) * (1.0 - r * r));
+        shade.colors.push_back(k);
+    };
+    for (int ring = 0; ring < kRings; ++ring)
+        for (int sector = 0; sector < kSectors; ++sector) {
+            vertex(ring, sector);
+            vertex(ring + 1, sector);
+            vertex(ring + 1, sector + 1);
+            if (ring == 0) continue;
+            vertex(ring, sector);
+            vertex(ring + 1, sector + 1);
+            vertex(ring, sector + 1);
+        }
+    list.shades.push_back(std::move(shade));
+}
+
+void addGrid(DrawList& list, const Box3& box, const Ground& g, const DrawPalette& palette) {
+    const Point3 c = box.center();
+    const double size =
+        std::max({box.hi[g.a] - box.lo[g.a], box.hi[g.b] - box.lo[g.b], 0.5 * (box.hi[g.up] - box.lo[g.up]), 1e-6});
     const double step = niceStep(size / 8.0);
     const auto half = int(std::ceil(0.75 * size / step));
-    const double x0 = std::round(c.x / step) * step, z0 = std::round(c.z / step) * step;
-    const auto y = float(box.lo.y);
+    const double a0 = std::round(c[g.a] / step) * step, b0 = std::round(c[g.b] / step) * step;
+    const double h = box.lo[g.up];
     DrawLines grid;
     grid.topology = DrawLines::Topology::Segments;
     for (int k = -half; k <= half; ++k) {
-        const double x = x0 + k * step, z = z0 + k * step;
-        const bool majorX = std::fmod(std::abs(std::round(x / step)), 5.0) == 0.0;
-        const bool majorZ = std::fmod(std::abs(std::round(z / step)), 5.0) == 0.0;
+        const double a = a0 + k * step, b = b0 + k * step;
+        const bool majorA = std::fmod(std::abs(std::round(a / step)), 5.0) == 0.0;
+        const bool majorB = std::fmod(std::abs(std::round(b / step)), 5.0) == 0.0;
         const double lo = -half * step, hi = half * step;
-        addSegment(grid, {float(x), y, float(z0 + lo)}, {float(x), y, float(z0 + hi)},
-                   majorX ? palette.gridMajor : palette.grid);
-        addSegment(grid, {float(x0 + lo), y, float(z)}, {float(x0 + hi), y, float(z)},
-                   majorZ ? palette.gridMajor : palette.grid);
+        addSegment(grid, groundPoint(g, a, b0 + lo, h), groundPoint(g, a, b0 + hi, h),
+                   majorA ? palette.gridMajor : palette.grid);
+        addSegment(grid, groundPoint(g, a0 + lo, b, h), groundPoint(g, a0 + hi, b, h),
+                   majorB ? palette.gridMajor : palette.grid);
     }
     list.lines.push_back(std::move(grid));
 }
 
-void addAxes(DrawList& list, const Box3& box, const DrawPalette& palette) {
-    const double extent = std::max({std::abs(box.lo.x), std::abs(box.hi.x), std::abs(box.lo.y), std::abs(box.hi.y),
-                                    std::abs(box.lo.z), std::abs(box.hi.z), 1e-6});
-    const auto len = float(1.1 * extent);
-    DrawLines axes;
-    axes.topology = DrawLines::Topology::Segments;
-    const glm::vec3 o(0.0f);
-    addSegment(axes, o, {len, 0.0f, 0.0f}, palette.axisX);
-    addSegment(axes, o, {0.0f, len, 0.0f}, palette.axisY);
-    addSegment(axes, o, {0.0f, 0.0f, len}, palette.axisZ);
-    list.lines.push_back(std::move(axes));
+}  // namespace
+
+std::vector<std::size_t> orientationFaults(const Mesh& mesh) {
+    std::vector<std::size_t> faces;
+    const std::size_t nf = mesh.triangleCount();
+    const bool normals = mesh.normalIndices.empty() ? mesh.normals.size() == mesh.positions.size()
+                                                    : mesh.normalIndices.size() == mesh.indices.size();
+    for (const std::uint32_t i : mesh.indices)
+        if (i >= mesh.positions.size()) return faces;  // not a mesh to judge face by face
+    // Inverted: the geometric normal against the mean of the vertex normals.
+    for (std::size_t f = 0; f < nf && normals; ++f) {
+        const glm::dvec3 a(mesh.positions[mesh.indices[3 * f]]), b(mesh.positions[mesh.indices[3 * f + 1]]),
+            d(mesh.positions[mesh.indices[3 * f + 2]]);
+        glm::dvec3 mean(0.0);
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t n = mesh.normalIndex(3 * f + std::size_t(k));
+            if (n < mesh.normals.size()) mean += glm::dvec3(mesh.normals[n]);
+        }
+        if (glm::dot(glm::cross(b - a, d - a), mean) < 0.0) faces.push_back(f);
+    }
+    if (!faces.empty()) return faces;
+    // Misoriented: a directed edge (from, to) used by two faces.
+    std::vector<std::pair<std::uint64_t, std::size_t>> edges;
+    edges.reserve(mesh.indices.size());
+    for (std::size_t f = 0; f < nf; ++f)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t from = mesh.indices[3 * f + std::size_t(k)];
+            const std::uint32_t to = mesh.indices[3 * f + std::size_t(k + 1) % 3];
+            if (from != to) edges.push_back({std::uint64_t(from) << 32 | to, f});
+        }
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t e = 1; e < edges.size(); ++e)
+        if (edges[e].first == edges[e - 1].first) {
+            faces.push_back(edges[e - 1].second);
+            faces.push_back(edges[e].second);
+        }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    return faces;
 }
 
-}  // namespace
+void markOrientationFaults(DrawList& list, std::size_t mesh, const std::vector<std::size_t>& faces,
+                           const DrawPalette& palette) {
+    if (faces.empty() || mesh >= list.meshes.size()) return;
+    DrawMesh faulty = list.meshes[mesh];
+    Mesh& keep = list.meshes[mesh].mesh;
+    Mesh& bad = faulty.mesh;
+    const bool normals = !keep.normalIndices.empty(), uvs = !keep.uvIndices.empty();
+    bad.indices.clear();
+    bad.normalIndices.clear();
+    bad.uvIndices.clear();
+    std::vector<char> isBad(keep.triangleCount(), 0);
+    for (const std::size_t f : faces)
+        if (f < isBad.size()) isBad[f] = 1;
+    // The kept faces move down in place (face f to slot kept <= f, so no
+    // face is overwritten before it is read); the faulty ones are appended.
+    std::size_t kept = 0;
+    for (std::size_t f = 0; f < isBad.size(); ++f) {
+        if (isBad[f]) {
+            for (std::size_t k = 0; k < 3; ++k) {
+                bad.indices.push_back(keep.indices[3 * f + k]);
+                if (normals) bad.normalIndices.push_back(keep.normalIndices[3 * f + k]);
+                if (uvs) bad.uvIndices.push_back(keep.uvIndices[3 * f + k]);
+            }
+            continue;
+        }
+        for (std::size_t k = 0; k < 3; ++k) {
+            keep.indices[3 * kept + k] = keep.indices[3 * f + k];
+            if (normals) keep.normalIndices[3 * kept + k] = keep.normalIndices[3 * f + k];
+            if (uvs) keep.uvIndices[3 * kept + k] = keep.uvIndices[3 * f + k];
+        }
+        ++kept;
+    }
+    keep.indices.resize(3 * kept);
+    if (normals) keep.normalIndices.resize(3 * kept);
+    if (uvs) keep.uvIndices.resize(3 * kept);
+    faulty.front = faulty.back = palette.surfaceBack;
+    list.meshes.push_back(std::move(faulty));
+}
+
+std::optional<ProfilePlacement> profilePlacement(const SwpModel& model, std::size_t curve, const BuildOptions& build,
+                                                 const std::vector<std::size_t>& hidden) {
+    for (std::size_t i = 0; i < model.objects.size(); ++i) {
+        const SwpObject& s = model.objects[i];
+        const KindFamily family = familyOf(s.kind);
+        if (isCurve(s.kind) || s.profile.object != curve) continue;
+        if (family != KindFamily::Revolution && family != KindFamily::Cylinder) continue;
+        if (std::find(hidden.begin(), hidden.end(), i) != hidden.end()) continue;
+        ProfilePlacement p;
+        p.surface = i;
+        if (family == KindFamily::Revolution) {
+            p.axis = s.axis;
+            return p;
+        }
+        const SampledCurve sweep = sampleCurve(model, s.sweep.object, build, &s);
+        if (sweep.frames.empty()) continue;
+        p.revolution = false;
+        p.frame = sweep.frames.front();
+        return p;
+    }
+    return std::nullopt;
+}
+
+Point3 placeProfilePoint(const ProfilePlacement& placement, const Point3& p) noexcept {
+    return placement.revolution ? placeOnRevolution(p, placement.axis) : placeInFrame(p, placement.frame);
+}
 
 SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const DrawOptions& options) {
     SceneDraw out;
@@ -158,11 +339,25 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
         if (hidden[i]) continue;
         const SwpObject& o = model.objects[i];
         if (isCurve(o.kind)) {
-            for (const Point3& p : handlesOf(o)) box.include(p);
-            if (!wantCurves) continue;
             CurveItem item;
             item.object = i;
+            if (options.placeProfiles) item.placement = profilePlacement(model, i, build, options.hidden);
+            for (const Point3& p : handlesOf(o)) box.include(item.place(p));
+            if (!wantCurves) continue;
             item.sampled = sampleCurve(model, i, build);
+            if (item.placement) {
+                // The samples and their frames moved with the profile: the
+                // placement is affine, so vectors move by its linear part.
+                const Point3 origin = item.place(Point3(0.0));
+                auto turn = [&](const Vec3& v) { return item.place(Point3(v)) - origin; };
+                for (CurveSample& s : item.sampled.samples) s.position = item.place(s.position);
+                for (Frame& f : item.sampled.frames) {
+                    f.origin = item.place(f.origin);
+                    f.normal = turn(f.normal);
+                    f.binormal = turn(f.binormal);
+                    f.tangent = turn(f.tangent);
+                }
+            }
             for (const CurveSample& s : item.sampled.samples) box.include(s.position);
             curves.push_back(std::move(item));
             continue;
@@ -172,8 +367,10 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
         report.object = i;
         try {
             SurfaceMesh<float> surface = buildSurface<float>(model, i, build);
+            MeshCheck check;
             if (options.checkMeshes) {
-                report.verdict = judge(checkMesh(surface.mesh), surface.closed);
+                check = checkMesh(surface.mesh);
+                report.verdict = judge(check, surface.closed);
                 report.checked = true;
             }
             for (const glm::vec3& p : surface.mesh.positions) box.include(Point3(p));
@@ -181,10 +378,12 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
             m.object = i;
             m.mesh = std::move(surface.mesh);
             m.front = selected(i) ? pal.surfaceSelected : pal.surfaceFront;
-            m.back = pal.surfaceBack;
+            m.back = show.orientation ? pal.surfaceBack : m.front;
             m.filled = show.surfaces;
             m.wireframe = show.wireframe;
             list.meshes.push_back(std::move(m));
+            if (check.invertedFaces > 0 || check.misorientedEdges > 0)
+                markOrientationFaults(list, list.meshes.size() - 1, orientationFaults(list.meshes.back().mesh), pal);
         } catch (const std::exception& e) {
             report.verdict.ok = false;
             report.error = e.what();
@@ -195,9 +394,9 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
     const double diagonal = box.empty() ? 1.0 : std::max(glm::length(box.hi - box.lo), 1e-9);
 
     if (show.normals) {
-        const auto length = float(options.normalLength * diagonal);
         for (const DrawMesh& m : list.meshes) {
-            DrawLines lines = vertexNormals(m.mesh, length, pal.normal);
+            const auto length = float(options.normalLength * medianEdgeLength(m.mesh));
+            DrawLines lines = vertexNormals(m.mesh, length, options.maxNormals, pal.normal);
             lines.object = m.object;
             list.lines.push_back(std::move(lines));
         }
@@ -232,7 +431,8 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
         if (show.controls && !o.points.empty()) {
             // The control polygon; for a Hermite spline the polygon of its
             // points and a segment from each point to its tangent's handle.
-            const std::vector<Point3> handles = handlesOf(o);
+            std::vector<Point3> handles = handlesOf(o);
+            for (Point3& p : handles) p = c.place(p);
             DrawLines polygon;
             polygon.object = c.object;
             if (isTangentItem(o, 1)) {
@@ -269,7 +469,11 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
         if (isCurve(o.kind) && *options.selectedPoint < o.points.size()) {
             DrawPoints point;
             point.object = *options.selectedObject;
-            point.points = {toFloat(handleOf(o, *options.selectedPoint))};
+            const CurveItem* item = nullptr;
+            for (const CurveItem& c : curves)
+                if (c.object == *options.selectedObject) item = &c;
+            const Point3 p = handleOf(o, *options.selectedPoint);
+            point.points = {toFloat(item ? item->place(p) : p)};
             point.colors = {pal.selectedPoint};
             point.sizePixels = 1.6f * options.controlPointPixels;
             point.shape = DrawPoints::Shape::Disc;
@@ -277,8 +481,13 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
         }
     }
 
-    if (show.grid) addGrid(list, box.empty() ? Box3{Point3(-1.0), Point3(1.0)} : box, pal);
-    if (show.axes) addAxes(list, box.empty() ? Box3{Point3(-1.0), Point3(1.0)} : box, pal);
+    const Box3 ground = box.empty() ? Box3{Point3(-1.0), Point3(1.0)} : box;
+    if (show.grid) addGrid(list, ground, groundOf(options.up), pal);
+    if (show.shadow && !list.meshes.empty()) addShadow(list, ground, groundOf(options.up), pal.shadow);
+    list.gizmo.shown = show.axes;
+    list.gizmo.x = pal.axisX;
+    list.gizmo.y = pal.axisY;
+    list.gizmo.z = pal.axisZ;
     return out;
 }
 

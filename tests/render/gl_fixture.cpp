@@ -36,11 +36,33 @@ SwpModel parseOrFail(const std::string& text, const std::string& name) {
 
 Image renderModel(const SwpModel& model, const ShowLayers& show, double azimuthDeg, double elevationDeg, int width,
                   int height, const BuildOptions& build) {
+    CameraSetup setup;
+    setup.azimuthDeg = azimuthDeg;
+    setup.elevationDeg = elevationDeg;
+    return renderModel(model, show, setup, width, height, build);
+}
+
+Image renderModel(const SwpModel& model, const ShowLayers& show, const CameraSetup& setup, int width, int height,
+                  const BuildOptions& build) {
     DrawOptions options;
     options.show = show;
+    options.up = setup.up;
+    options.placeProfiles = true;
     const SceneDraw scene = buildSceneDraw(model, build, options);
-    const OrbitCamera camera = frameBox(scene.list.bounds, azimuthDeg, elevationDeg, double(width) / double(height));
+    const OrbitCamera camera = placeCamera(setup, scene.list.bounds, double(width) / double(height));
     return renderImage(*glEnvironment().renderer, scene.list, camera, width, height);
+}
+
+int countOrange(const Image& image) {
+    int n = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) n += isOrange(image.pixel(x, y)) ? 1 : 0;
+    return n;
+}
+
+bool isOrange(const std::uint8_t* p) {
+    const int r = p[0], g = p[1], b = p[2];
+    return r > 60 && 5 * r > 8 * g && g > b + 6;
 }
 
 void expectMatchesGolden(const Image& actual, const std::string& name) {

@@ -1,6 +1,7 @@
 // A headless GL context shared by the render tests, and model rendering helpers.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -37,6 +38,17 @@ SwpModel parseOrFail(const std::string& text, const std::string& name);
 /// Renders a model framed on its box from (azimuth, elevation).
 Image renderModel(const SwpModel& model, const ShowLayers& show, double azimuthDeg, double elevationDeg, int width,
                   int height, const BuildOptions& build = {});
+
+/// Renders a model as `swept render` does, with this camera set-up.
+Image renderModel(const SwpModel& model, const ShowLayers& show, const CameraSetup& setup, int width, int height,
+                  const BuildOptions& build = {});
+
+/// The orange of wrongly oriented faces, however lit: red well above green,
+/// green above blue (which tells it from the red of the x axis and of
+/// frames, whose green and blue are equal).
+bool isOrange(const std::uint8_t* rgba);
+/// Pixels of the image that are orange.
+int countOrange(const Image& image);
 
 /// Compares with tests/golden/render/NAME.png under the tolerance; with
 /// SWEPT_UPDATE_GOLDEN=1 writes the golden instead. On failure the expected,

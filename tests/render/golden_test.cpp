@@ -90,5 +90,66 @@ TEST(GoldenRender, CurveWithControlsAndFrames) {
                         "curve-controls");
 }
 
+SwpModel exampleModel(const std::string& file) {
+    const std::optional<std::string> text = readFile(std::string(SWEPT_SOURCE_DIR) + "/examples/" + file);
+    EXPECT_TRUE(text) << "cannot read examples/" << file;
+    return text ? parseOrFail(*text, file) : SwpModel{};
+}
+
+TEST(GoldenRender, CameraIsoOrthographicZoomed) {
+    // The camera's options: a named view, a parallel projection, a zoom into
+    // the fitted picture (the knot's tube and the vase cut by the frame).
+    SWEPT_REQUIRE_GL(gl);
+    CameraSetup setup;
+    setup.azimuthDeg = 45.0;  // iso
+    setup.elevationDeg = 35.264389682754654;
+    setup.orthographic = true;
+    setup.zoom = 1.4;
+    expectMatchesGolden(renderModel(exampleModel("vase-and-knot.swp"), ShowLayers{}, setup, kWidth, kHeight),
+                        "camera-iso-ortho-zoom");
+}
+
+TEST(GoldenRender, OrientationLayerShowsBackFaces) {
+    // Seen from above, the open vase's inside and the ribbon's underside
+    // are back faces: orange in the orientation layer (and only there).
+    SWEPT_REQUIRE_GL(gl);
+    CameraSetup setup;
+    setup.azimuthDeg = 30.0;
+    setup.elevationDeg = 60.0;
+    expectMatchesGolden(
+        renderModel(exampleModel("curve-kinds.swp"), layers("surfaces,orientation,grid"), setup, kWidth, kHeight),
+        "orientation-layer");
+}
+
+TEST(GoldenRender, ProfileInPlaceAboutZ) {
+    // A vase about z, with +z up: its profile and control polygon stand in
+    // the xz-plane on the surface (angle 0 about the axis), not in the
+    // xy-plane through the solid; the camera's front view with +z up.
+    SWEPT_REQUIRE_GL(gl);
+    const SwpModel model = parseOrFail(
+        "bez2 profile 12 7 [0.3 0] [1 0] [1 0.6] [0.6 1] [0.3 1.4] [0.8 1.8] [0.7 2]\nsrev vase 48 profile axis=z\n",
+        "vase.swp");
+    CameraSetup setup;
+    setup.azimuthDeg = 20.0;
+    setup.elevationDeg = 15.0;
+    setup.up = UpAxis::Z;
+    expectMatchesGolden(renderModel(model, layers("surfaces,curves,controls,grid,axes,shadow"), setup, kWidth, kHeight),
+                        "profile-in-place-axis-z");
+}
+
+TEST(GoldenRender, ProfileInPlaceOnASweep) {
+    // A gcyl's profile on the sweep's first frame, with its control points.
+    SWEPT_REQUIRE_GL(gl);
+    const SwpModel model = parseOrFail(
+        "bez2 section 6 7 [0.3 0] [0.3 0.25] [0 0.3] [-0.3 0.3] [-0.3 0] [-0.3 -0.3] [0.3 0]\n"
+        "bez3 path 16 4 [0 0 0] [1 1.5 0] [2 -1 1] [3 0.5 1]\ngcyl tube section path\n",
+        "sweep.swp");
+    CameraSetup setup;
+    setup.azimuthDeg = -50.0;
+    setup.elevationDeg = 20.0;
+    expectMatchesGolden(renderModel(model, layers("surfaces,curves,controls,grid,axes,shadow"), setup, kWidth, kHeight),
+                        "profile-in-place-sweep");
+}
+
 }  // namespace
 }  // namespace swept::test

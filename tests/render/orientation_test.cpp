@@ -1,5 +1,5 @@
-// Front faces face the camera: the back-face colour shows only where a
-// surface is seen from behind.
+// Front faces face the camera: in the orientation layer the back-face
+// colour shows only where a surface is seen from behind.
 #include <cmath>
 #include <cstdlib>
 #include <utility>
@@ -54,7 +54,8 @@ Coverage coverage(const Image& image) {
 
 ShowLayers surfacesOnly() {
     ShowLayers show;
-    show.curves = show.grid = show.axes = false;
+    show.curves = show.grid = show.axes = show.shadow = false;
+    show.orientation = true;
     return show;
 }
 
@@ -69,11 +70,12 @@ TEST(Orientation, SphereShowsOnlyFrontFacesFromEveryView) {
     }
 }
 
-TEST(Orientation, ReversedWindingShowsTheBackColour) {
+TEST(Orientation, ReversedWindingShowsTheBackColourInTheOrientationLayer) {
     SWEPT_REQUIRE_GL(gl);
     const SwpModel model = parseOrFail(kSphere, "sphere.swp");
     DrawOptions options;
     options.show = surfacesOnly();
+    options.show.orientation = true;
     SceneDraw scene = buildSceneDraw(model, BuildOptions{}, options);
     ASSERT_EQ(scene.list.meshes.size(), 1u);
     Mesh& mesh = scene.list.meshes[0].mesh;

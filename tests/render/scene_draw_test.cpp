@@ -31,6 +31,7 @@ SwpModel model(double scale = 1.0) {
 ShowLayers none() {
     ShowLayers s;
     s.surfaces = s.wireframe = s.normals = s.curves = s.frames = s.controls = s.grid = s.axes = false;
+    s.shadow = s.orientation = false;
     return s;
 }
 
@@ -48,7 +49,17 @@ TEST(SceneDraw, MeshChecksCanWait) {
     const SceneDraw unchecked = buildSceneDraw(*parsed.model, BuildOptions{}, o);
     EXPECT_FALSE(unchecked.surfaces[0].checked);
     EXPECT_TRUE(unchecked.surfaces[0].verdict.failures.empty());
-    EXPECT_EQ(unchecked.list.meshes.size(), checked.list.meshes.size());
+    // Drawn all the same; checked, the faces the checks find wrongly
+    // oriented are moved into an orange mesh of their own.
+    auto triangles = [](const SceneDraw& d) {
+        std::size_t n = 0;
+        for (const DrawMesh& m : d.list.meshes) n += m.mesh.triangleCount();
+        return n;
+    };
+    ASSERT_EQ(unchecked.list.meshes.size(), 1u);
+    EXPECT_EQ(triangles(unchecked), triangles(checked));
+    ASSERT_EQ(checked.list.meshes.size(), 2u);
+    EXPECT_EQ(checked.list.meshes[1].front, o.palette.surfaceBack);
 }
 
 TEST(SceneDraw, CurvesAndSurfacesWithDefaultLayers) {
@@ -61,14 +72,16 @@ TEST(SceneDraw, CurvesAndSurfacesWithDefaultLayers) {
     EXPECT_TRUE(d.surfaces[0].verdict.ok);
     EXPECT_TRUE(d.surfaces[0].checked);
     EXPECT_TRUE(d.surfaces[0].error.empty());
-    // Two curve strips, then the grid and the axes.
-    ASSERT_EQ(d.list.lines.size(), 4u);
+    // Two curve strips, then the grid; the axes are a gizmo, not lines
+    // through the model, and a shadow lies under it.
+    ASSERT_EQ(d.list.lines.size(), 3u);
     EXPECT_EQ(d.list.lines[0].object, 0u);
     EXPECT_EQ(d.list.lines[0].points.size(), 9u);
     EXPECT_EQ(d.list.lines[1].object, 2u);
     EXPECT_EQ(d.list.lines[1].points.size(), 11u);
-    EXPECT_EQ(d.list.lines[3].points.size(), 6u);  // three axes
-    EXPECT_TRUE(d.list.points.empty());            // controls are off by default
+    EXPECT_TRUE(d.list.gizmo.shown);
+    EXPECT_EQ(d.list.shades.size(), 1u);
+    EXPECT_TRUE(d.list.points.empty());  // controls are off by default
     EXPECT_FALSE(d.list.bounds.empty());
     EXPECT_NEAR(d.list.bounds.lo.x, -1.0, 1e-6);
     EXPECT_NEAR(d.list.bounds.hi.x, 3.0, 1e-6);
@@ -123,7 +136,7 @@ TEST(SceneDraw, HiddenObjectsAreLeftOut) {
     const SceneDraw d = buildSceneDraw(model(), BuildOptions{}, o);
     EXPECT_TRUE(d.list.meshes.empty());
     EXPECT_TRUE(d.surfaces.empty());
-    ASSERT_EQ(d.list.lines.size(), 3u);  // the profile, grid, axes
+    ASSERT_EQ(d.list.lines.size(), 2u);  // the profile and the grid; the axes are a gizmo
     EXPECT_EQ(d.list.lines[0].object, 0u);
     EXPECT_NEAR(d.list.bounds.hi.x, 0.0, 1e-9);  // the hidden surface and path do not count
 }

@@ -31,7 +31,9 @@ struct DrawMesh {
     std::size_t object = kNoObject;
     Mesh mesh;
     Rgba front{0.70f, 0.76f, 0.86f, 1.0f};  ///< faces seen from the side their normals point to
-    Rgba back{0.86f, 0.30f, 0.18f, 1.0f};   ///< faces seen from behind: a wrongly oriented face shows
+    /// Faces seen from behind, lit alike (their normal turned to the eye):
+    /// the front colour, or orange where orientation is to be shown.
+    Rgba back{0.70f, 0.76f, 0.86f, 1.0f};
     bool filled = true;                     ///< draw the shaded faces
     bool wireframe = false;                 ///< draw the triangle edges over them
     Rgba wire{0.06f, 0.06f, 0.08f, 0.45f};  ///< blended over the faces
@@ -64,12 +66,31 @@ struct DrawPoints {
     bool onTop = true;  ///< drawn without depth test, so hidden control points stay grabbable
 };
 
-/// Everything one frame shows. Meshes are drawn first, then lines, then
-/// points; items marked onTop after all others.
+/// Unlit triangles with a colour per vertex, blended, tested against depth
+/// but not writing it, drawn before everything else: a soft shadow on the
+/// ground, which lines on the ground (the grid) and the model still cover.
+struct DrawShade {
+    std::vector<glm::vec3> points;  ///< triangles: points 3k, 3k+1, 3k+2
+    std::vector<Rgba> colors;       ///< one per point
+};
+
+/// The world axes as a small gizmo in a corner of the picture, in its own
+/// viewport: it turns with the camera and never crosses the model.
+struct AxesGizmo {
+    bool shown = false;
+    Rgba x{0.90f, 0.25f, 0.25f, 1.0f};
+    Rgba y{0.30f, 0.85f, 0.30f, 1.0f};
+    Rgba z{0.30f, 0.45f, 0.95f, 1.0f};
+};
+
+/// Everything one frame shows. Shades are drawn first, then meshes, lines
+/// and points; items marked onTop after all others, the gizmo last.
 struct DrawList {
+    std::vector<DrawShade> shades;
     std::vector<DrawMesh> meshes;
     std::vector<DrawLines> lines;
     std::vector<DrawPoints> points;
+    AxesGizmo gizmo;
     /// Box of the model's geometry (surfaces, curves and control points),
     /// without grid and axes: what a camera frames.
     Box3 bounds;
