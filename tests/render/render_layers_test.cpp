@@ -121,6 +121,26 @@ TEST(RenderLayers, AnInvertedPatchIsOrangeExactlyThere) {
     EXPECT_EQ(changed, 0) << "the rest of the surface drawn otherwise than without the patch";
 }
 
+TEST(RenderLayers, AModelWithInvertedFacesShowsThemInOrange) {
+    SWEPT_REQUIRE_GL(gl);
+    // The profile crosses the axis of revolution: the part at negative
+    // radius is wound against its normals, which check reports and the
+    // default render shows.
+    const std::string dir = makeTempDir();
+    const std::string file = writeFile(dir, "crossing.swp", "bez2 a 4 4 [-1 0] [1 0] [1 1] [-1 1]\nsrev s 16 a\n");
+    const RunResult check = runSwept({"check", file});
+    EXPECT_EQ(check.status, 1);
+    EXPECT_NE(check.out.find("inverted faces"), std::string::npos) << check.out;
+    const std::string out = dir + "/out.png";
+    const RunResult r = runSwept({"render", file, "--size", "320x240", "-o", out});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: mesh check failed"), std::string::npos) << r.err;
+    std::string error;
+    const Image image = readPng(out, error);
+    ASSERT_FALSE(image.empty()) << error;
+    EXPECT_GT(countOrange(image), 500);
+}
+
 /// Pixels clearly darker than the background.
 int darker(const Image& image) {
     const Rgba bg = RenderStyle{}.background;
