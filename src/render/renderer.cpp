@@ -39,7 +39,10 @@ out vec3 vNormal;
 out vec3 vEye;
 void main() {
     vec4 eye = uView * vec4(aPosition, 1.0);
-    vEye = eye.xyz;
+    // The direction to the eye is -vEye: from the point to the eye in
+    // perspective, along the view everywhere in an orthographic projection
+    // (whose last row is (0, 0, 0, 1)).
+    vEye = uProjection[3][3] == 1.0 ? vec3(0.0, 0.0, -1.0) : eye.xyz;
     vNormal = mat3(uView) * aNormal;
     gl_Position = uProjection * eye;
 }
