@@ -185,6 +185,53 @@ TEST(RenderLayers, AxesAreAGizmoInTheCorner) {
     EXPECT_EQ(elsewhere, 0);
 }
 
+/// The centroid of the pixels of one axis's colour (0 x red, 1 y green,
+/// 2 z blue): that channel well above the other two.
+glm::dvec2 axisCentroid(const Image& image, int axis) {
+    glm::dvec2 sum(0.0);
+    int n = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.pixel(x, y);
+            const int c = p[axis], o1 = p[(axis + 1) % 3], o2 = p[(axis + 2) % 3];
+            if (c > o1 + 60 && c > o2 + 60) {
+                sum += glm::dvec2(x, y);
+                ++n;
+            }
+        }
+    EXPECT_GT(n, 0) << "axis " << axis;
+    return n > 0 ? sum / double(n) : glm::dvec2(-1e9);
+}
+
+TEST(RenderLayers, TheAxesGizmoTurnsWithTheCamera) {
+    SWEPT_REQUIRE_GL(gl);
+    const std::string file = writeFile(makeTempDir(), "s.swp", kSphere);
+    auto gizmo = [&](const char* view, const char* up) {
+        const Image image = renderCli({file, "--size", "600x600", "--show", "axes", "--view", view, "--up", up});
+        return std::vector<glm::dvec2>{axisCentroid(image, 0), axisCentroid(image, 1), axisCentroid(image, 2)};
+    };
+    // Front with +y up: x to the right, y up, z at the origin towards the eye.
+    std::vector<glm::dvec2> c = gizmo("front", "y");
+    EXPECT_GT(c[0].x, c[2].x + 10);
+    EXPECT_NEAR(c[0].y, c[2].y, 2.0);
+    EXPECT_LT(c[1].y, c[2].y - 10);
+    EXPECT_NEAR(c[1].x, c[2].x, 2.0);
+    // Top with +y up: looking down -y, x to the right and z down the picture.
+    // (x's line runs level from the origin, so its centroid is at the
+    // origin's height.)
+    c = gizmo("top", "y");
+    EXPECT_GT(c[0].x, c[1].x + 10);
+    EXPECT_NEAR(c[1].y, c[0].y, 2.0);
+    EXPECT_GT(c[2].y, c[0].y + 10);
+    // Front with +z up: looking along +y, x to the right, z up, y at the
+    // origin.
+    c = gizmo("front", "z");
+    EXPECT_GT(c[0].x, c[1].x + 10);
+    EXPECT_NEAR(c[1].y, c[0].y, 2.0);
+    EXPECT_LT(c[2].y, c[0].y - 10);
+    EXPECT_NEAR(c[2].x, c[1].x, 2.0);
+}
+
 TEST(RenderCamera, OptionsAreCheckedAndNamed) {
     SWEPT_REQUIRE_GL(gl);
     const std::string dir = makeTempDir();
