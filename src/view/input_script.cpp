@@ -14,7 +14,7 @@ struct KeyName {
     ViewerKey key;
 };
 
-constexpr std::array<KeyName, 17> kKeyNames = {{
+constexpr std::array<KeyName, 23> kKeyNames = {{
     {"c", ViewerKey::Curves},
     {"p", ViewerKey::Controls},
     {"s", ViewerKey::SurfaceMode},
@@ -32,6 +32,12 @@ constexpr std::array<KeyName, 17> kKeyNames = {{
     {"ctrl+y", ViewerKey::Redo},
     {"ctrl+shift+z", ViewerKey::Redo},
     {"ctrl+s", ViewerKey::Save},
+    {"esc", ViewerKey::Quit},
+    {"insert", ViewerKey::AddPoint},
+    {"delete", ViewerKey::DeletePoint},
+    {"backspace", ViewerKey::DeletePoint},
+    {"h", ViewerKey::HandleType},
+    {"k", ViewerKey::Split},
 }};
 
 /// The words of a line, with their 1-based columns; stops at '#'.
@@ -90,6 +96,11 @@ public:
             if (!arity(2, 2) || !number(1, e.x) || !number(2, e.y)) return error_;
             e.type = InputEvent::Type::Pick;
         } else if (command == "drag") {
+            // The last word may be `ctrl`: Control held throughout.
+            if (words_.size() >= 6 && words_.back().text == "ctrl") {
+                e.ctrl = true;
+                words_.pop_back();
+            }
             if (!arity(4, 5)) return error_;
             double x0 = 0, y0 = 0, x1 = 0, y1 = 0, steps = kDefaultDragSteps;
             if (!number(1, x0) || !number(2, y0) || !number(3, x1) || !number(4, y1)) return error_;
@@ -126,10 +137,25 @@ public:
         } else if (command == "quit") {
             if (!arity(0, 0)) return error_;
             e.type = InputEvent::Type::Quit;
+        } else if (command == "answer") {
+            if (!arity(1, 1)) return error_;
+            const std::string_view a = words_[1].text;
+            if (a != "save" && a != "discard" && a != "cancel")
+                return fail(1, "unknown answer '" + std::string(a) + "'; expected save, discard or cancel");
+            e.type = InputEvent::Type::Answer;
+            e.answer = a == "save" ? QuitAnswer::Save : a == "discard" ? QuitAnswer::Discard : QuitAnswer::Cancel;
+        } else if (command == "set") {
+            if (!arity(2, 2)) return error_;
+            const std::string_view axis = words_[1].text;
+            if (axis != "x" && axis != "y" && axis != "z")
+                return fail(1, "unknown coordinate '" + std::string(axis) + "'; expected x, y or z");
+            e.type = InputEvent::Type::SetCoordinate;
+            e.count = axis[0] - 'x';
+            if (!number(2, e.amount)) return error_;
         } else {
             return fail(0, "unknown command '" + std::string(command) +
                                "'; expected orbit, pan, zoom, key, pick, drag, undo, redo, save, screenshot, "
-                               "frames or quit");
+                               "frames, answer, set or quit");
         }
         out.push_back(e);
         return std::nullopt;

@@ -1,7 +1,16 @@
 #include "swept/view/viewer_draw.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
+#include "swept/curve/differential.h"
+#include "swept/scene/build.h"
+#include "swept/view/control_handles.h"
 #include "swept/view/de_casteljau.h"
 
 namespace swept {
@@ -67,8 +76,112 @@ void appendDeCasteljau(DrawList& list, const BezierPiece& piece, double t, std::
     }
 }
 
+namespace {
+
+/// The parameters of `perPiece` + 1 equally spaced points of each piece.
+template <class F>
+void forEachSample(const BezierChain& chain, std::size_t perPiece, F&& f) {
+    const std::size_t n = std::max<std::size_t>(perPiece, 1);
+    for (std::size_t k = 0; k < chain.pieceCount(); ++k)
+        for (std::size_t i = 0; i <= n; ++i) {
+            if (k > 0 && i == 0) continue;  // the joint was the last of the piece before
+            f(chain.breaks[k] + (chain.breaks[k + 1] - chain.breaks[k]) * double(i) / double(n));
+        }
+}
+
+constexpr Rgba kCombColor{0.95f, 0.55f, 0.85f, 1.0f};
+constexpr Rgba kTangentColor{0.35f, 0.85f, 0.75f, 1.0f};
+
+}  // namespace
+
+void appendCurvatureComb(DrawList& list, const BezierChain& chain, double maxLength, std::size_t perPiece,
+                         std::size_t object) {
+    struct Tooth {
+        Point3 at;
+        Vec3 away;  ///< -N times κ
+    };
+    std::vector<Tooth> teeth;
+    double largest = 0.0;
+    forEachSample(chain, perPiece, [&](double u) {
+        const Point3 p = chain.eval(u);
+        const Vec3 d1 = chain.derivative(u), d2 = chain.secondDerivative(u);
+        const double kappa = curvature(d1, d2);
+        const double speed = glm::length(d1);
+        Vec3 away{0.0};
+        if (kappa > 0.0 && speed > 0.0) {
+            const Vec3 t = d1 / speed;
+            const Vec3 n = d2 - glm::dot(d2, t) * t;  // towards the centre of curvature
+            if (glm::length(n) > 0.0) away = -kappa * glm::normalize(n);
+        }
+        largest = std::max(largest, kappa);
+        teeth.push_back({p, away});
+    });
+    if (!(largest > 0.0) || !std::isfinite(largest)) return;
+    const double scale = maxLength / largest;
+    DrawLines comb, envelope;
+    comb.object = envelope.object = object;
+    comb.topology = DrawLines::Topology::Segments;
+    comb.colors = envelope.colors = {kCombColor};
+    comb.onTop = envelope.onTop = true;
+    for (const Tooth& t : teeth) {
+        const Point3 end = t.at + scale * t.away;
+        comb.points.push_back(toFloat(t.at));
+        comb.points.push_back(toFloat(end));
+        envelope.points.push_back(toFloat(end));
+    }
+    list.lines.push_back(std::move(comb));
+    list.lines.push_back(std::move(envelope));
+}
+
+void appendTangents(DrawList& list, const BezierChain& chain, double length, std::size_t perPiece, std::size_t object) {
+    DrawLines lines;
+    lines.object = object;
+    lines.topology = DrawLines::Topology::Segments;
+    lines.colors = {kTangentColor};
+    lines.onTop = true;
+    forEachSample(chain, perPiece, [&](double u) {
+        const Vec3 d1 = chain.derivative(u);
+        const double speed = glm::length(d1);
+        if (!(speed > 0.0) || !std::isfinite(speed)) return;
+        const Point3 p = chain.eval(u);
+        lines.points.push_back(toFloat(p));
+        lines.points.push_back(toFloat(p + (length / speed) * d1));
+    });
+    if (!lines.points.empty()) list.lines.push_back(std::move(lines));
+}
+
+std::vector<CanvasLabel> canvasLabels(const SwpModel& model, const ViewerState& state) {
+    std::vector<CanvasLabel> labels;
+    if (!state.deCasteljau || !state.selected || state.selected->object >= model.objects.size()) return labels;
+    const SwpObject& o = model.objects[state.selected->object];
+    const auto piece = bezierPiece(o, state.piece);
+    if (!piece) return labels;
+    const std::vector<Point3> handles = handlesOf(o);
+    for (std::size_t i = 0; i < handles.size(); ++i) labels.push_back({handles[i], "P" + std::to_string(i)});
+    const std::vector<std::vector<Point3>> levels =
+        deCasteljauLevels(Span<const Point3>(piece->cp), Span<const double>(piece->weights), state.t);
+    if (!levels.empty() && !levels.back().empty()) {
+        char t[32];
+        std::snprintf(t, sizeof t, "%.2f", state.t);
+        labels.push_back({levels.back()[0], "piece " + std::to_string(state.piece) + ", t = " + t});
+    }
+    return labels;
+}
+
 SceneDraw viewerSceneDraw(const SwpModel& model, const ViewerState& state) {
     SceneDraw draw = buildSceneDraw(model, displayBuildOptions(state), drawOptionsOf(state));
+    if (state.display.comb || state.display.tangents) {
+        const Box3 box = modelBounds(model);
+        const double size = box.empty() ? 1.0 : std::max(glm::length(box.hi - box.lo), 1e-9);
+        for (std::size_t i = 0; i < model.objects.size(); ++i) {
+            const SwpObject& o = model.objects[i];
+            if (!isCurve(o.kind) || (i < state.visible.size() && !state.visible[i])) continue;
+            const BezierChain chain = chainOfObject(o);
+            if (chain.pieceCount() == 0) continue;
+            if (state.display.comb) appendCurvatureComb(draw.list, chain, 0.2 * size, 16, i);
+            if (state.display.tangents) appendTangents(draw.list, chain, 0.05 * size, 4, i);
+        }
+    }
     if (state.deCasteljau && state.selected && state.selected->object < model.objects.size())
         if (const auto piece = bezierPiece(model.objects[state.selected->object], state.piece))
             appendDeCasteljau(draw.list, *piece, state.t, state.selected->object);

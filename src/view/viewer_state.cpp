@@ -2,7 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <string>
 
+#include <glm/common.hpp>
+
+#include "swept/curve/bezier_curve.h"
+#include "swept/math/number_text.h"
 #include "swept/scene/object_kinds.h"
 #include "swept/view/control_handles.h"
 #include "swept/view/de_casteljau.h"
@@ -113,9 +119,175 @@ Box3 selectionBounds(const SwpModel& model, const ViewerState& state) {
     return objectBounds(model, state.selected->object);
 }
 
+namespace {
+
+/// How many points a piece adds (p for a Bézier curve of degree p, 2 for a
+/// Hermite pair, else 1), and the least number the kind allows; 0, 0 for
+/// kinds whose count cannot change.
+struct CountRule {
+    std::size_t step = 0;
+    std::size_t minimum = 0;
+    bool bezier = false;
+};
+
+CountRule countRule(const SwpObject& o) {
+    const ObjectKindInfo& info = kindInfo(o.kind);
+    if (info.fixedPoints > 0) return {};
+    switch (info.pointRule) {
+        case PointRule::CubicBezier:
+            return {3, 4, true};
+        case PointRule::BezierOfDegree:
+            return {o.degree, o.degree + 1, true};
+        case PointRule::CubicBSpline:
+            return {1, 4, false};
+        case PointRule::BSplineOfDegree:
+            return {1, std::size_t(o.degree) + 1, false};
+        case PointRule::HermitePairs:
+            return {2, 4, false};
+        case PointRule::ThroughPoints:
+        case PointRule::ThroughDistinctPoints:
+            return {1, 2, false};
+        case PointRule::None:
+            break;
+    }
+    return {};
+}
+
+PointEdit refused(std::string why) {
+    PointEdit e;
+    e.error = std::move(why);
+    return e;
+}
+
+/// Why points of `o` cannot be added or deleted; "" when they can.
+std::string countProblem(const SwpObject& o, const CountRule& rule) {
+    if (rule.step == 0) {
+        const int fixed = kindInfo(o.kind).fixedPoints;
+        return fixed > 0 ? labelOf(o) + " always has " + std::to_string(fixed) + " control points"
+                         : labelOf(o) + " has no control points";
+    }
+    if (o.knotMode == KnotMode::Explicit || !o.weights.empty())
+        return labelOf(o) + " has a knots= or weights= list, which would have to change too: edit it in the file";
+    return "";
+}
+
+}  // namespace
+
+PointEdit addPointsAfter(const SwpObject& o, std::size_t point) {
+    const CountRule rule = countRule(o);
+    if (const std::string why = countProblem(o, rule); !why.empty()) return refused(why);
+    const std::vector<Point3>& cp = o.points;
+    const std::size_t n = cp.size();
+    if (point >= n || n < 2) return refused("no such control point");
+    PointEdit e;
+    const bool last = rule.bezier || rule.step == 1 ? point == n - 1 : point / 2 == n / 2 - 1;
+    if (rule.bezier) {
+        const std::size_t p = rule.step;
+        if (last) {
+            // A piece along the end tangent, its points equally spaced: C1.
+            const Vec3 d = cp[n - 1] - cp[n - 2];
+            e.first = n;
+            for (std::size_t j = 1; j <= p; ++j) e.points.push_back(cp[n - 1] + double(j) * d);
+            e.select = n + p - 1;
+            return e;
+        }
+        return splitPiece(o, std::min(point / p, (n - 1) / p - 1), 0.5);
+    }
+    if (rule.step == 2) {  // Hermite: items P0 m0 P1 m1 ...
+        const std::size_t j = point / 2;
+        const Point3 p0 = cp[2 * j];
+        const Vec3 m0 = cp[2 * j + 1];
+        e.first = 2 * j + 2;
+        e.select = 2 * j + 2;
+        if (last) {
+            e.points = {p0 + m0, m0};
+            return e;
+        }
+        const Point3 p1 = cp[2 * j + 2];
+        const Vec3 m1 = cp[2 * j + 3];
+        // H(1/2) and H'(1/2) of the cubic Hermite piece; the new pieces span
+        // half the parameter, so the tangent there is halved.
+        const Point3 mid = 0.5 * (p0 + p1) + 0.125 * (m0 - m1);
+        const Vec3 tangent = 1.5 * (p1 - p0) - 0.25 * (m0 + m1);
+        e.points = {mid, 0.5 * tangent};
+        return e;
+    }
+    e.first = point + 1;
+    e.select = point + 1;
+    e.points = {last ? cp[n - 1] + (cp[n - 1] - cp[n - 2]) : 0.5 * (cp[point] + cp[point + 1])};
+    return e;
+}
+
+PointEdit splitPiece(const SwpObject& o, std::size_t piece, double t) {
+    const CountRule rule = countRule(o);
+    if (!rule.bezier)
+        return refused(labelOf(o) + " is not a piecewise Bézier curve: only those split without changing shape here");
+    if (!(t > 0.0 && t < 1.0)) return refused("t must lie inside (0, 1) to split a piece");
+    const std::size_t p = rule.step;
+    if ((piece + 1) * p >= o.points.size()) return refused("no such piece");
+    BezierCurve<Point3> b;
+    b.cp.assign(o.points.begin() + std::ptrdiff_t(piece * p), o.points.begin() + std::ptrdiff_t(piece * p + p + 1));
+    const auto halves = splitAt(b, t);
+    PointEdit e;
+    e.first = piece * p;
+    e.count = p + 1;
+    e.points = halves.first.cp;
+    e.points.insert(e.points.end(), halves.second.cp.begin() + 1, halves.second.cp.end());
+    e.select = piece * p + p;
+    return e;
+}
+
+PointEdit deletePoint(const SwpObject& o, std::size_t point) {
+    const CountRule rule = countRule(o);
+    if (const std::string why = countProblem(o, rule); !why.empty()) return refused(why);
+    const std::size_t n = o.points.size();
+    if (point >= n) return refused("no such control point");
+    if (n < rule.minimum + rule.step)
+        return refused(labelOf(o) + " keeps at least " + std::to_string(rule.minimum) + " control points" +
+                       (rule.bezier ? " (one piece)" : ""));
+    PointEdit e;
+    e.count = rule.step;
+    if (rule.bezier) {
+        const std::size_t p = rule.step;
+        const std::size_t joint = std::min((point + p / 2) / p * p, n - 1);  // the nearest joint
+        e.first = joint == 0 ? 0 : joint == n - 1 ? n - p : joint - (p - 1) / 2;
+    } else {
+        e.first = rule.step == 2 ? point / 2 * 2 : point;
+    }
+    e.select = std::min(e.first, n - rule.step - 1);
+    return e;
+}
+
+HandleType handleTypeAt(const ViewerState& state, const SwpModel& model, std::size_t object, std::size_t joint) {
+    const auto it = state.handleTypes.find({object, joint});
+    return it != state.handleTypes.end() ? it->second : handleTypeOf(model.objects[object], joint);
+}
+
+double snapStepFor(const SwpModel& model) {
+    const Box3 b = modelBounds(model);
+    const double extent = b.empty() ? 0.0 : std::max({b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z});
+    if (!(extent > 0.0) || !std::isfinite(extent)) return 0.1;
+    // Of 1, 2, 5 times 10^k, the one nearest extent / 20 (in ratio).
+    const double target = extent / 20.0;
+    const double decade = std::pow(10.0, std::floor(std::log10(target)));
+    double best = decade;
+    for (const double m : {1.0, 2.0, 5.0, 10.0})
+        if (std::abs(std::log(m * decade / target)) < std::abs(std::log(best / target))) best = m * decade;
+    return best;
+}
+
+std::string windowTitle(const std::string& path, bool dirty) {
+    const std::size_t slash = path.find_last_of('/');
+    std::string title = slash == std::string::npos ? path : path.substr(slash + 1);
+    if (dirty) title += '*';
+    if (slash != std::string::npos) title += " (" + (slash == 0 ? std::string("/") : path.substr(0, slash)) + ")";
+    return title + " - swept view";
+}
+
 ViewerState initialState(const SwpModel& model, Viewport viewport) {
     ViewerState s;
     s.viewport = viewport;
+    s.snapStep = snapStepFor(model);
     fitToModel(s, model);
     s.camera = frameBox(modelBounds(model), kHomeAzimuthDeg, kHomeElevationDeg, aspectOf(viewport));
     return s;
@@ -129,6 +301,7 @@ void fitToModel(ViewerState& state, const SwpModel& model) {
         (state.selected->object >= n || state.selected->point >= model.objects[state.selected->object].points.size()))
         state.selected.reset();
     if (state.gesture == ViewerState::Gesture::DragPoint) state.gesture = ViewerState::Gesture::None;
+    state.handleTypes.clear();
     if (state.selected) {
         const std::size_t count = bezierPieceCount(model.objects[state.selected->object]);
         state.piece = count == 0 ? 0 : std::min(state.piece, count - 1);
@@ -168,6 +341,9 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
                 pick = pickControlPoint(model, state.camera, at, state.viewport, kPickRadiusPixels, &state.visible);
             if (pick && session.beginDrag(pick->ref)) {
                 select(state, model, pick->ref);
+                state.dragJoint = jointOf(model.objects[pick->ref.object], pick->ref.point);
+                state.dragHandles =
+                    state.dragJoint ? handleTypeAt(state, model, pick->ref.object, *state.dragJoint) : HandleType::Free;
                 state.dragOrigin = handleOf(model.objects[pick->ref.object], pick->ref.point);
                 state.gesture = Gesture::DragPoint;
             } else {
@@ -185,9 +361,23 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
             } else if (state.gesture == Gesture::DragPoint && session.dragged()) {
                 const PointRef ref = *session.dragged();
                 const bool planar = isPlanarCurve(model.objects[ref.object].kind);
-                if (const auto p =
-                        dragPoint(state.camera, state.dragOrigin, state.pressAt, at, state.viewport, planar)) {
-                    session.dragTo(itemFromHandle(model.objects[ref.object], ref.point, *p));
+                if (auto p = dragPoint(state.camera, state.dragOrigin, state.pressAt, at, state.viewport, planar)) {
+                    const SwpObject& o = model.objects[ref.object];
+                    const Point3 from = o.points[ref.point];
+                    if (!e.ctrl) {
+                        session.dragTo(itemFromHandle(o, ref.point, *p));
+                    } else if (isTangentItem(o, ref.point)) {
+                        // A tangent's handle snaps, not the tangent.
+                        *p = glm::round(*p / state.snapStep) * state.snapStep;
+                        session.dragTo(itemFromHandle(o, ref.point, *p));
+                    } else {
+                        session.dragTo(*p, state.snapStep);
+                    }
+                    // The joint's other points follow the point as it now is.
+                    if (state.dragJoint)
+                        for (const LinkedMove& m :
+                             linkedMoves(o, *state.dragJoint, ref.point, from, o.points[ref.point], state.dragHandles))
+                            session.dragAlong(m.point, m.to);
                     fx.geometryChanged = true;
                 }
             }
@@ -231,6 +421,39 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
         case Type::Quit:
             fx.quit = true;
             break;
+        case Type::Answer:
+            if (!state.confirmingQuit) {
+                fx.message = "no question to answer";
+                break;
+            }
+            if (e.answer == QuitAnswer::Cancel) {
+                state.confirmingQuit = false;
+                fx.message = "kept the unsaved edits";
+            } else if (e.answer == QuitAnswer::Discard) {
+                fx.quit = true;
+                fx.message = "discarded the unsaved edits";
+            } else {
+                const SaveResult r = saveLive(live);
+                fx.quit = r.ok;
+                fx.message = r.ok ? "saved " + session.path() : "cannot save: " + r.error;
+            }
+            break;
+        case Type::SetCoordinate: {
+            if (!state.selected) {
+                fx.message = "no point selected to set " + std::string(1, char('x' + e.count)) + " of";
+                break;
+            }
+            if (e.count == 2 && isPlanarCurve(model.objects[state.selected->object].kind)) {
+                fx.message = "a point of a 2D curve has no z";
+                break;
+            }
+            // A Hermite tangent is typed as the tangent, as the file writes it.
+            if (session.setCoordinate(*state.selected, e.count, e.amount)) {
+                fx.geometryChanged = true;
+                fx.message = "set a coordinate";
+            }
+            break;
+        }
         case Type::Key: {
             DisplayOptions& d = state.display;
             fx.geometryChanged = true;
@@ -289,6 +512,81 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
                     fx.geometryChanged = false;
                     break;
                 }
+                case ViewerKey::AddPoint:
+                case ViewerKey::DeletePoint:
+                case ViewerKey::Split: {
+                    if (!state.selected) {
+                        fx.message = "select a control point first";
+                        break;
+                    }
+                    const PointRef ref = *state.selected;
+                    const SwpObject& o = model.objects[ref.object];
+                    const bool adding = e.key != ViewerKey::DeletePoint;
+                    const PointEdit edit = e.key == ViewerKey::Split      ? splitPiece(o, state.piece, state.t)
+                                           : e.key == ViewerKey::AddPoint ? addPointsAfter(o, ref.point)
+                                                                          : deletePoint(o, ref.point);
+                    const std::size_t added = edit.points.size(), removed = edit.count, piece = state.piece;
+                    const EditResult r = edit.error.empty()
+                                             ? session.replacePoints(ref.object, edit.first, edit.count, edit.points)
+                                             : EditResult{false, edit.error};
+                    if (!r.ok) {
+                        fx.message = std::string(e.key == ViewerKey::Split ? "cannot split: "
+                                                 : adding                  ? "cannot add: "
+                                                                           : "cannot delete: ") +
+                                     r.error;
+                        break;
+                    }
+                    select(state, session.model(), {ref.object, edit.select});
+                    // Joints moved with the points: their types are found again.
+                    for (auto it = state.handleTypes.begin(); it != state.handleTypes.end();)
+                        it = it->first.first == ref.object ? state.handleTypes.erase(it) : std::next(it);
+                    fx.message =
+                        e.key == ViewerKey::Split
+                            ? "split piece " + std::to_string(piece) + " at t = " + shortestText(state.t)
+                        : adding ? "added " + std::to_string(added - removed) + " control point" +
+                                       (added - removed == 1 ? "" : "s")
+                                 : "deleted " + std::to_string(removed) + " control point" + (removed == 1 ? "" : "s");
+                    break;
+                }
+                case ViewerKey::HandleType: {
+                    const std::optional<std::size_t> joint =
+                        state.selected ? jointOf(model.objects[state.selected->object], state.selected->point)
+                                       : std::nullopt;
+                    if (!joint) {
+                        fx.message = "select a joint of a Bézier curve, or a handle next to one";
+                        break;
+                    }
+                    const std::size_t object = state.selected->object;
+                    const HandleType now = handleTypeAt(state, model, object, *joint);
+                    const HandleType next = now == HandleType::Aligned    ? HandleType::Mirrored
+                                            : now == HandleType::Mirrored ? HandleType::Free
+                                                                          : HandleType::Aligned;
+                    state.handleTypes[{object, *joint}] = next;
+                    // Made so at once: the other handle follows the selected one
+                    // (the one after the joint when the joint is selected).
+                    const std::size_t lead = state.selected->point == *joint - 1 ? *joint - 1 : *joint + 1;
+                    const Point3 leadAt = model.objects[object].points[lead];
+                    if (session.beginDrag({object, lead})) {
+                        for (const LinkedMove& m :
+                             linkedMoves(model.objects[object], *joint, lead, leadAt, leadAt, next))
+                            session.dragAlong(m.point, m.to);
+                        session.endDrag();
+                    }
+                    fx.message = std::string("handles ") + nameOf(next);
+                    break;
+                }
+                case ViewerKey::Quit:
+                    fx.geometryChanged = false;
+                    if (state.confirmingQuit) {
+                        state.confirmingQuit = false;  // a second Esc cancels the question
+                        fx.message = "kept the unsaved edits";
+                    } else if (session.dirty()) {
+                        state.confirmingQuit = true;
+                        fx.message = "unsaved edits: save, discard or cancel?";
+                    } else {
+                        fx.quit = true;
+                    }
+                    break;
             }
             break;
         }

@@ -75,7 +75,7 @@ TEST(InputScript, ErrorsNameTheirLineAndColumn) {
     for (std::size_t i = 0; i < s.errors.size(); ++i) EXPECT_EQ(s.errors[i].loc.line, int(i) + 2);
     EXPECT_EQ(formatDiagnostic(s.errors[0]),
               "s.txt:2:1: error: unknown command 'jump'; expected orbit, pan, zoom, key, pick, drag, undo, redo, "
-              "save, screenshot, frames or quit");
+              "save, screenshot, frames, answer, set or quit");
     EXPECT_EQ(s.errors[1].message, "zoom factor must be positive");
     EXPECT_EQ(s.errors[1].loc.column, 6);
     EXPECT_NE(s.errors[2].message.find("unknown key 'q'"), std::string::npos);
@@ -85,6 +85,37 @@ TEST(InputScript, ErrorsNameTheirLineAndColumn) {
     EXPECT_NE(s.errors[5].message.find("whole number"), std::string::npos);
     EXPECT_EQ(s.errors[6].message, "'quit' takes 0 arguments, found 1");
     EXPECT_EQ(s.errors[6].loc.column, 6);
+}
+
+TEST(InputScript, QuitQuestionTypedCoordinatesAndSnappingDrags) {
+    const InputScript s = parseInputScript(
+        "key esc\n"
+        "answer save\nanswer discard\nanswer cancel\n"
+        "set x 0.1\nset z -2.5e-3\n"
+        "drag 1 2 3 4 2 ctrl\n",
+        "s.txt");
+    ASSERT_TRUE(s.errors.empty()) << formatDiagnostic(s.errors[0]);
+    ASSERT_EQ(s.events.size(), 6u + 4u);
+    EXPECT_EQ(s.events[0].type, Type::Key);
+    EXPECT_EQ(s.events[0].key, ViewerKey::Quit);
+    EXPECT_EQ(s.events[1].type, Type::Answer);
+    EXPECT_EQ(s.events[1].answer, QuitAnswer::Save);
+    EXPECT_EQ(s.events[2].answer, QuitAnswer::Discard);
+    EXPECT_EQ(s.events[3].answer, QuitAnswer::Cancel);
+    EXPECT_EQ(s.events[4].type, Type::SetCoordinate);
+    EXPECT_EQ(s.events[4].count, 0);
+    EXPECT_EQ(s.events[4].amount, 0.1);
+    EXPECT_EQ(s.events[5].count, 2);
+    EXPECT_EQ(s.events[5].amount, -2.5e-3);
+    for (std::size_t i = 6; i < 10; ++i) EXPECT_TRUE(s.events[i].ctrl);
+    EXPECT_EQ(s.events[7].x, 2);  // two motions: halfway first
+
+    const InputScript bad = parseInputScript("answer maybe\nset w 1\nset x\n", "s.txt");
+    ASSERT_EQ(bad.errors.size(), 3u);
+    EXPECT_EQ(formatDiagnostic(bad.errors[0]),
+              "s.txt:1:8: error: unknown answer 'maybe'; expected save, discard or cancel");
+    EXPECT_EQ(bad.errors[1].message, "unknown coordinate 'w'; expected x, y or z");
+    EXPECT_EQ(bad.errors[2].message, "'set' takes 2 arguments, found 1");
 }
 
 TEST(InputScript, KeyNames) {

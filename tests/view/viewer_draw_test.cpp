@@ -4,7 +4,10 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
+
 #include "swept/curve/bezier.h"
+#include "swept/scene/build.h"
 #include "swept/scene/swp_parse.h"
 
 namespace swept {
@@ -57,6 +60,84 @@ TEST(ViewerDraw, OptionsFollowTheState) {
     EXPECT_EQ(statsOf(viewerSceneDraw(m, s).list).meshes, 0u);
     s.visible[1] = true;
     EXPECT_EQ(statsOf(viewerSceneDraw(m, s).list).meshes, 1u);
+}
+
+TEST(ViewerDraw, CurvatureCombOfAParabolaIsItsClosedForm) {
+    // y = x^2 on [-1, 1] as a quadratic Bezier: kappa(x) = 2 / (1 + 4x^2)^(3/2),
+    // largest (2) at the vertex, the centre of curvature above the curve.
+    const SwpModel m = parse("bezier2 par 8 2 3 [-1 1] [0 -1] [1 1]\n");
+    const BezierChain chain = chainOfObject(m.objects[0]);
+    DrawList list;
+    appendCurvatureComb(list, chain, 0.5, 16);
+    ASSERT_EQ(list.lines.size(), 2u);
+    const DrawLines& teeth = list.lines[0];
+    ASSERT_EQ(teeth.points.size(), 2u * 17u);
+    EXPECT_EQ(list.lines[1].points.size(), 17u);  // the envelope through the ends
+    double longest = 0.0;
+    for (std::size_t i = 0; i < teeth.points.size(); i += 2) {
+        const glm::dvec3 base(teeth.points[i]), end(teeth.points[i + 1]);
+        const double x = base.x;
+        EXPECT_NEAR(base.y, x * x, 1e-6);
+        const double kappa = 2.0 / std::pow(1.0 + 4.0 * x * x, 1.5);
+        const glm::dvec3 tooth = end - base;
+        EXPECT_NEAR(glm::length(tooth), 0.5 * kappa / 2.0, 1e-6) << x;
+        // Along the normal, away from the centre: below the parabola.
+        const glm::dvec3 inward = glm::normalize(glm::dvec3(-2.0 * x, 1.0, 0.0));
+        EXPECT_NEAR(glm::dot(glm::normalize(tooth), inward), -1.0, 1e-6) << x;
+        longest = std::max(longest, glm::length(tooth));
+    }
+    EXPECT_NEAR(longest, 0.5, 1e-6);
+    // A straight line has no comb.
+    DrawList line;
+    appendCurvatureComb(line, chainOfObject(parse("bezier2 l 8 1 2 [0 0] [1 1]\n").objects[0]), 0.5);
+    EXPECT_TRUE(line.lines.empty());
+}
+
+TEST(ViewerDraw, TangentsAreUnitDirectionsOfTheDerivative) {
+    const SwpModel m = parse("bezier2 par 8 2 3 [-1 1] [0 -1] [1 1]\n");
+    DrawList list;
+    appendTangents(list, chainOfObject(m.objects[0]), 0.25, 4);
+    ASSERT_EQ(list.lines.size(), 1u);
+    ASSERT_EQ(list.lines[0].points.size(), 10u);
+    for (std::size_t i = 0; i < 10; i += 2) {
+        const glm::dvec3 base(list.lines[0].points[i]), end(list.lines[0].points[i + 1]);
+        const glm::dvec3 expected = 0.25 * glm::normalize(glm::dvec3(1.0, 2.0 * base.x, 0.0));
+        EXPECT_NEAR(glm::length(end - base - expected), 0.0, 1e-6) << base.x;
+    }
+}
+
+TEST(ViewerDraw, OverlaysFollowTheDisplayOptions) {
+    const SwpModel m = parse("bez3 c 8 4 [0 0 0] [1 2 0] [3 2 1] [4 0 1]\ncirc r 8 0.5\n");
+    ViewerState s = initialState(m, {640, 480});
+    const std::size_t plain = viewerSceneDraw(m, s).list.lines.size();
+    s.display.comb = true;
+    EXPECT_EQ(viewerSceneDraw(m, s).list.lines.size(), plain + 4);  // teeth and envelope of both curves
+    s.display.tangents = true;
+    EXPECT_EQ(viewerSceneDraw(m, s).list.lines.size(), plain + 6);
+    s.visible = {false, true};
+    const std::size_t withOverlays = viewerSceneDraw(m, s).list.lines.size();
+    s.display.comb = s.display.tangents = false;
+    EXPECT_EQ(withOverlays, viewerSceneDraw(m, s).list.lines.size() + 3);  // the hidden curve has none
+}
+
+TEST(ViewerDraw, DeCasteljauLabelsNameThePointsThePieceAndT) {
+    const SwpModel m = parse("bez3 c 8 7 [0 0 0] [1 2 0] [3 2 1] [4 0 1] [5 -2 1] [7 -2 0] [8 0 0]\n");
+    ViewerState s = initialState(m, {640, 480});
+    s.selected = PointRef{0, 5};
+    EXPECT_TRUE(canvasLabels(m, s).empty());  // not in de Casteljau mode
+    s.deCasteljau = true;
+    s.piece = 1;
+    s.t = 0.25;
+    const std::vector<CanvasLabel> labels = canvasLabels(m, s);
+    ASSERT_EQ(labels.size(), 8u);
+    for (std::size_t i = 0; i < 7; ++i) {
+        EXPECT_EQ(labels[i].text, "P" + std::to_string(i));
+        EXPECT_EQ(labels[i].at, m.objects[0].points[i]);
+    }
+    EXPECT_EQ(labels[7].text, "piece 1, t = 0.25");
+    const CubicBezier<Point3> piece{
+        {m.objects[0].points[3], m.objects[0].points[4], m.objects[0].points[5], m.objects[0].points[6]}};
+    EXPECT_NEAR(glm::length(labels[7].at - piece.eval(0.25)), 0.0, 1e-12);
 }
 
 }  // namespace

@@ -3,10 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include <glm/glm.hpp>
 
+#include "swept/math/number_text.h"
 #include "swept/scene/build.h"
 #include "swept/scene/swp_parse.h"
 #include "test_support.h"
@@ -234,6 +238,203 @@ TEST(ViewerState, ScriptEffects) {
     const double d = f.state.camera.distance;
     applyEvent(f.state, f.live, e);
     EXPECT_NEAR(f.state.camera.distance, d / 2, 1e-12);
+}
+
+InputEvent answer(QuitAnswer a) {
+    InputEvent e;
+    e.type = InputEvent::Type::Answer;
+    e.answer = a;
+    return e;
+}
+
+/// Drags point `ref` by `by` pixels in 8 motions (Control held when `ctrl`).
+void dragBy(Fixture& f, PointRef ref, glm::dvec2 by, bool ctrl = false) {
+    const glm::dvec2 from = screenOf(f.state, f.live.session.model().objects[ref.object].points[ref.point]);
+    applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerDown, from));
+    ASSERT_EQ(f.state.gesture, ViewerState::Gesture::DragPoint);
+    for (int k = 1; k <= 8; ++k) {
+        InputEvent move = pointer(InputEvent::Type::PointerMove, from + by * (k / 8.0));
+        move.ctrl = ctrl;
+        applyEvent(f.state, f.live, move);
+    }
+    applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerUp, from + by));
+}
+
+TEST(ViewerQuit, EscWithUnsavedEditsAsksAndCancelKeepsThem) {
+    Fixture f = openModel();
+    EXPECT_TRUE(applyEvent(f.state, f.live, key(ViewerKey::Quit)).quit);  // nothing to lose: quits at once
+    dragBy(f, {3, 2}, {30, 10});
+    ASSERT_TRUE(f.live.session.dirty());
+    const Point3 edited = f.live.session.model().objects[3].points[2];
+    const Effects asked = applyEvent(f.state, f.live, key(ViewerKey::Quit));
+    EXPECT_FALSE(asked.quit);
+    EXPECT_TRUE(f.state.confirmingQuit);
+    EXPECT_EQ(test::readFile(f.path).value_or(""), kModel);
+    const Effects cancelled = applyEvent(f.state, f.live, answer(QuitAnswer::Cancel));
+    EXPECT_FALSE(cancelled.quit);
+    EXPECT_FALSE(f.state.confirmingQuit);
+    EXPECT_TRUE(f.live.session.dirty());
+    EXPECT_EQ(f.live.session.model().objects[3].points[2], edited);
+    EXPECT_EQ(test::readFile(f.path).value_or(""), kModel);
+    // A second Esc while asking cancels too.
+    applyEvent(f.state, f.live, key(ViewerKey::Quit));
+    EXPECT_FALSE(applyEvent(f.state, f.live, key(ViewerKey::Quit)).quit);
+    EXPECT_FALSE(f.state.confirmingQuit);
+    EXPECT_TRUE(f.live.session.dirty());
+}
+
+TEST(ViewerQuit, DiscardQuitsAndLeavesTheFile) {
+    Fixture f = openModel();
+    dragBy(f, {3, 2}, {30, 10});
+    EXPECT_FALSE(applyEvent(f.state, f.live, answer(QuitAnswer::Discard)).quit);  // nothing was asked
+    applyEvent(f.state, f.live, key(ViewerKey::Quit));
+    EXPECT_TRUE(applyEvent(f.state, f.live, answer(QuitAnswer::Discard)).quit);
+    EXPECT_EQ(test::readFile(f.path).value_or(""), kModel);
+}
+
+TEST(ViewerQuit, SaveWritesThenQuits) {
+    Fixture f = openModel();
+    dragBy(f, {3, 2}, {30, 10});
+    const std::string text = f.live.session.text();
+    ASSERT_NE(text, kModel);
+    applyEvent(f.state, f.live, key(ViewerKey::Quit));
+    EXPECT_EQ(test::readFile(f.path).value_or(""), kModel);
+    EXPECT_TRUE(applyEvent(f.state, f.live, answer(QuitAnswer::Save)).quit);
+    EXPECT_EQ(test::readFile(f.path).value_or(""), text);
+    EXPECT_FALSE(f.live.session.dirty());
+}
+
+TEST(ViewerQuit, AFailedSaveKeepsAsking) {
+    Fixture f = openModel();
+    dragBy(f, {3, 2}, {30, 10});
+    applyEvent(f.state, f.live, key(ViewerKey::Quit));
+    f.live.session = EditSession(f.path + "/not-a-folder/m.swp", f.live.session.model());
+    f.live.session.movePoint({3, 1}, Point3{9, 9, 9});
+    const Effects fx = applyEvent(f.state, f.live, answer(QuitAnswer::Save));
+    EXPECT_FALSE(fx.quit);
+    EXPECT_TRUE(f.state.confirmingQuit);
+    EXPECT_EQ(fx.message.rfind("cannot save", 0), 0u) << fx.message;
+}
+
+TEST(ViewerTitle, NamesTheFileAndMarksEdits) {
+    EXPECT_EQ(windowTitle("examples/vase.swp", false), "vase.swp (examples) - swept view");
+    EXPECT_EQ(windowTitle("examples/vase.swp", true), "vase.swp* (examples) - swept view");
+    EXPECT_EQ(windowTitle("vase.swp", true), "vase.swp* - swept view");
+    EXPECT_EQ(windowTitle("/vase.swp", false), "vase.swp (/) - swept view");
+}
+
+InputEvent setCoordinate(int axis, double v) {
+    InputEvent e;
+    e.type = InputEvent::Type::SetCoordinate;
+    e.count = axis;
+    e.amount = v;
+    return e;
+}
+
+TEST(ViewerCoordinates, TypedNumbersLandExactlyAndSaveAsTyped) {
+    Fixture f = openModel();
+    EXPECT_FALSE(applyEvent(f.state, f.live, setCoordinate(0, 0.1)).geometryChanged);  // nothing selected
+    f.state.selected = PointRef{3, 1};
+    applyEvent(f.state, f.live, setCoordinate(0, 0.1));
+    applyEvent(f.state, f.live, setCoordinate(2, -2.675));
+    const Point3 p = f.live.session.model().objects[3].points[1];
+    EXPECT_EQ(p.x, 0.1);  // the double 0.1, bit for bit
+    EXPECT_EQ(p.y, 1.0);
+    EXPECT_EQ(p.z, -2.675);
+    EXPECT_EQ(f.live.session.undoCount(), 2u);
+    ASSERT_TRUE(saveLive(f.live).ok);
+    const std::string saved = test::readFile(f.path).value_or("");
+    EXPECT_NE(saved.find("[0 0 0] [0.1 1 -2.675] [2 1 1]"), std::string::npos) << saved;
+    // A profile point has no z to type.
+    f.state.selected = PointRef{0, 1};
+    EXPECT_FALSE(applyEvent(f.state, f.live, setCoordinate(2, 0.5)).geometryChanged);
+    EXPECT_EQ(f.live.session.model().objects[0].points[1].z, 0.0);
+}
+
+/// The significant digits of a number's text ("-0.035" has 2).
+int significantDigits(const std::string& text) {
+    const std::string mantissa = text.substr(0, text.find_first_of("eE"));
+    std::string digits;
+    for (const char c : mantissa)
+        if (c >= '0' && c <= '9') digits += c;
+    const std::size_t first = digits.find_first_not_of('0');
+    if (first == std::string::npos) return 1;
+    const std::size_t last = digits.find_last_not_of('0');
+    return int(last - first + 1);
+}
+
+/// The numbers of control point `i` of object `object` as a text writes them.
+std::vector<std::string> numbersOfPoint(const std::string& text, std::size_t object, std::size_t i) {
+    ParseResult r = parseSwp(text, "m.swp");
+    EXPECT_TRUE(r.model);
+    std::vector<std::string> out;
+    if (!r.model) return out;
+    const PointSpan& span = r.model->objects[object].pointText[i];
+    for (int k = 0; k < span.dims; ++k)
+        out.push_back(text.substr(span.coords[std::size_t(k)].offset, span.coords[std::size_t(k)].length));
+    return out;
+}
+
+TEST(ViewerCoordinates, DragsSaveTheShortestNumbersWithinTheBound) {
+    // Random drags (fixed seed): the model holds what the file says, each
+    // coordinate within 1e-9 of the model's size of where the pointer put
+    // it, in at most 11 significant digits (the size is about 3.3 here).
+    test::Rng rng(20261217);
+    for (int round = 0; round < 20; ++round) {
+        Fixture f = openModel();
+        const double bound = kDragPrecision * f.live.session.modelSize();
+        const PointRef ref{3, std::size_t(rng.integer(0, 3))};
+        const Point3 start = f.live.session.model().objects[3].points[ref.point];
+        const glm::dvec2 from = screenOf(f.state, start);
+        const glm::dvec2 by{rng.uniform(-80, 80), rng.uniform(-80, 80)};
+        const glm::dvec2 to = from + by;
+        dragBy(f, ref, by);
+        const Point3 exact = *dragPoint(f.state.camera, start, from, to, f.state.viewport, false);
+        const Point3 got = f.live.session.model().objects[3].points[ref.point];
+        ASSERT_TRUE(saveLive(f.live).ok);
+        const std::string saved = test::readFile(f.path).value_or("");
+        const std::vector<std::string> numbers = numbersOfPoint(saved, 3, ref.point);
+        ASSERT_EQ(numbers.size(), 3u);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_LE(std::abs(got[k] - exact[k]), bound);
+            EXPECT_EQ(*readDecimal(numbers[std::size_t(k)]), got[k]);  // the file says what the model holds
+            EXPECT_LE(significantDigits(numbers[std::size_t(k)]), 11) << numbers[std::size_t(k)];
+            // No shorter number would do: one digit fewer leaves the bound.
+            const int n = significantDigits(numbers[std::size_t(k)]);
+            if (n > 1) {
+                char buf[40];
+                std::snprintf(buf, sizeof buf, "%.*e", n - 2, exact[k]);
+                EXPECT_GT(std::abs(std::strtod(buf, nullptr) - exact[k]), bound) << numbers[std::size_t(k)];
+            }
+        }
+    }
+}
+
+TEST(ViewerCoordinates, ControlDragSnapsToTheGridAndSavesGridNumbers) {
+    Fixture f = openModel();
+    EXPECT_EQ(f.state.snapStep, 0.2);  // the model is 4.2 wide: a twentieth is 0.21
+    f.state.snapStep = 0.1;
+    dragBy(f, {3, 2}, {37, -23}, true);
+    const Point3 p = f.live.session.model().objects[3].points[2];
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(p[k] / 0.1, std::round(p[k] / 0.1), 1e-9) << p[k];
+    ASSERT_TRUE(saveLive(f.live).ok);
+    for (const std::string& n : numbersOfPoint(test::readFile(f.path).value_or(""), 3, 2))
+        EXPECT_LE(significantDigits(n), 2) << n;  // "0.3", "-1.2", never "0.30000000000000004"
+}
+
+TEST(ShortestWithin, FewestDigitsInTheInterval) {
+    EXPECT_EQ(shortestWithin(0.30000000000000004, 1e-12), 0.3);
+    EXPECT_EQ(shortestWithin(1.23456789, 1e-3), 1.235);
+    EXPECT_EQ(shortestWithin(1.23456789, 0.0), 1.23456789);
+    EXPECT_EQ(shortestWithin(-0.00123456, 1e-5), -0.00123);
+    EXPECT_EQ(shortestWithin(1e-12, 1e-9), 0.0);
+    EXPECT_EQ(shortestWithin(123456.7, 0.5), 123457.0);
+    test::Rng rng(7);
+    for (int i = 0; i < 1000; ++i) {
+        const double v = rng.uniform(-10, 10) * std::pow(10.0, rng.integer(-5, 5));
+        const double tol = std::pow(10.0, rng.uniform(-15, 0)) * std::abs(v);
+        EXPECT_LE(std::abs(shortestWithin(v, tol) - v), tol);
+    }
 }
 
 }  // namespace

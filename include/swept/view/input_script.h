@@ -28,7 +28,16 @@ enum class ViewerKey {
     Undo,            ///< ctrl+z
     Redo,            ///< ctrl+y or ctrl+shift+z
     Save,            ///< ctrl+s
+    Quit,            ///< esc: quit; with unsaved edits, ask first (save, discard, cancel)
+    AddPoint,        ///< insert: add control points after the selected one (a piece, or one point)
+    DeletePoint,     ///< delete, backspace: delete the selected control point (a Bézier curve: its joint's piece)
+    HandleType,      ///< h: the selected Bézier joint's handles: aligned -> mirrored -> free
+    Split,           ///< k: split the selected curve's piece at the de Casteljau t
 };
+
+/// The answers to the question "unsaved edits: save, discard or cancel?"
+/// that closing the viewer asks.
+enum class QuitAnswer { Save, Discard, Cancel };
 
 /// The key of a name as scripts write it ("c", "space", "f12", "ctrl+z");
 /// nullopt for a name the viewer does not know.
@@ -43,18 +52,20 @@ enum class PointerButton { Left, Right, Middle };
 /// reacts to. Pixels count from the top left of the window.
 struct InputEvent {
     enum class Type {
-        PointerDown,  ///< button pressed at (x, y); `shift` held
-        PointerMove,  ///< pointer now at (x, y)
-        PointerUp,    ///< button released at (x, y)
-        Scroll,       ///< wheel by `amount` notches (positive: away from the user, zooms in)
-        Key,          ///< key command
-        Orbit,        ///< turn the camera by (x, y) degrees of azimuth and elevation
-        Pan,          ///< move the view by (x, y) pixels
-        Zoom,         ///< divide the camera distance by `amount`
-        Pick,         ///< select the control point nearest (x, y)
-        Screenshot,   ///< write a PNG to `path`
-        Frames,       ///< draw `count` frames before the next event
-        Quit,
+        PointerDown,    ///< button pressed at (x, y); `shift` held
+        PointerMove,    ///< pointer now at (x, y)
+        PointerUp,      ///< button released at (x, y)
+        Scroll,         ///< wheel by `amount` notches (positive: away from the user, zooms in)
+        Key,            ///< key command
+        Orbit,          ///< turn the camera by (x, y) degrees of azimuth and elevation
+        Pan,            ///< move the view by (x, y) pixels
+        Zoom,           ///< divide the camera distance by `amount`
+        Pick,           ///< select the control point nearest (x, y)
+        Screenshot,     ///< write a PNG to `path`
+        Frames,         ///< draw `count` frames before the next event
+        Quit,           ///< stop at once (a script's quit; never asks)
+        Answer,         ///< answer the quit question with `answer`
+        SetCoordinate,  ///< set coordinate `count` (0 x, 1 y, 2 z) of the selected point to `amount`
     };
     Type type = Type::Frames;
     double x = 0.0;
@@ -62,9 +73,11 @@ struct InputEvent {
     double amount = 0.0;
     PointerButton button = PointerButton::Left;
     bool shift = false;
+    bool ctrl = false;  ///< Control held: a point drag snaps to the grid
     ViewerKey key = ViewerKey::Curves;
     std::string path;
     int count = 1;
+    QuitAnswer answer = QuitAnswer::Cancel;
     int line = 0;  ///< script line, 0 for window events
 };
 
@@ -86,8 +99,13 @@ struct InputScript {
 ///   zoom F                   divide the distance by F (> 0)
 ///   key NAME                 a key command (keyOfName)
 ///   pick X Y                 select the control point nearest pixel (X, Y)
-///   drag X0 Y0 X1 Y1 [STEPS] press the left button at (X0, Y0), move to
-///                            (X1, Y1) in STEPS equal steps (default 10), release
+///   drag X0 Y0 X1 Y1 [STEPS] [ctrl]
+///                            press the left button at (X0, Y0), move to
+///                            (X1, Y1) in STEPS equal steps (default 10),
+///                            release; with `ctrl` Control is held (snap)
+///   set x|y|z VALUE          type a coordinate of the selected point
+///   answer save|discard|cancel  answer the question an esc with unsaved
+///                            edits asks
 ///   undo | redo | save       as ctrl+z, ctrl+y, ctrl+s
 ///   screenshot PATH          write a PNG of the view
 ///   frames N                 draw N frames (N >= 1)

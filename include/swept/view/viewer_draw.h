@@ -3,6 +3,8 @@
 #pragma once
 
 #include <array>
+#include <string>
+#include <vector>
 
 #include "swept/view/draw_list.h"
 #include "swept/view/scene_draw.h"
@@ -19,9 +21,38 @@ namespace swept {
 /// all on top of the surfaces.
 void appendDeCasteljau(DrawList& list, const BezierPiece& piece, double t, std::size_t object = kNoObject);
 
+/// A curvature comb of `chain` (do Carmo §1-5): at `perPiece` + 1 equally
+/// spaced parameters of each piece a tooth from C(u) along -N, the side
+/// away from the centre of curvature, of length κ(u) · scale, with κ and N
+/// from the exact C' and C'' (curve/differential.h); then the strip joining
+/// the teeth's ends. scale makes the longest tooth `maxLength`. Nothing
+/// for a straight chain.
+void appendCurvatureComb(DrawList& list, const BezierChain& chain, double maxLength, std::size_t perPiece = 16,
+                         std::size_t object = kNoObject);
+
+/// Tangent vectors of `chain`: at `perPiece` + 1 equally spaced parameters of
+/// each piece a segment from C(u) to C(u) + length · T(u), T = C'/|C'| (none
+/// where C' = 0).
+void appendTangents(DrawList& list, const BezierChain& chain, double length, std::size_t perPiece = 4,
+                    std::size_t object = kNoObject);
+
+/// A text drawn on the canvas beside a point of the scene.
+struct CanvasLabel {
+    Point3 at{0.0};
+    std::string text;
+};
+
+/// In de Casteljau mode with a curve selected: "P0" ... "Pn" at its control
+/// points (where they are shown: a Hermite tangent at its handle), and at
+/// the construction's point on the curve "piece K, t = T" (T with two
+/// decimals). Empty otherwise.
+[[nodiscard]] std::vector<CanvasLabel> canvasLabels(const SwpModel& model, const ViewerState& state);
+
 /// The viewer's picture of `model` (the displayed model, see displayModel):
 /// buildSceneDraw with drawOptionsOf(state), plus, in de Casteljau mode with
-/// a curve selected, the construction of its selected piece at state.t.
+/// a curve selected, the construction of its selected piece at state.t;
+/// the curvature combs (longest tooth a fifth of the model's size) and the
+/// tangents (a twentieth) of the visible curves when display asks.
 [[nodiscard]] SceneDraw viewerSceneDraw(const SwpModel& model, const ViewerState& state);
 
 }  // namespace swept

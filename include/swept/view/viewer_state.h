@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 
 #include "swept/scene/build.h"
 #include "swept/view/camera.h"
+#include "swept/view/control_handles.h"
 #include "swept/view/input_script.h"
 #include "swept/view/live_model.h"
 #include "swept/view/pick.h"
@@ -33,6 +35,8 @@ struct DisplayOptions {
     bool frames = false;
     bool controls = true;
     bool grid = true;
+    bool comb = false;      ///< curvature combs of the visible curves
+    bool tangents = false;  ///< unit tangent vectors along the visible curves
 };
 
 /// Steps the surface mode on and sets surfaces / wireframe / normals to match.
@@ -67,6 +71,21 @@ struct ViewerState {
     glm::dvec2 last{0.0};
     Point3 dragOrigin{0.0};
 
+    /// The handle type of each Bézier joint set with the h key, by (object,
+    /// joint); a joint without an entry is what handleTypeOf finds.
+    std::map<std::pair<std::size_t, std::size_t>, HandleType> handleTypes;
+    /// Of the drag in progress: the joint the dragged point belongs to and
+    /// how its handles follow.
+    std::optional<std::size_t> dragJoint;
+    HandleType dragHandles = HandleType::Free;
+
+    /// Esc (or closing the window) with unsaved edits asks "save, discard or
+    /// cancel?": true while the question waits for its answer.
+    bool confirmingQuit = false;
+    /// The grid that a drag with Control held snaps coordinates to (model
+    /// units; snapStepFor).
+    double snapStep = 0.1;
+
     // de Casteljau mode: the selected object's piece, at t.
     bool deCasteljau = false;
     std::size_t piece = 0;
@@ -91,6 +110,60 @@ struct Effects {
 /// The box of the selected object (or all when nothing is selected).
 [[nodiscard]] Box3 selectionBounds(const SwpModel& model, const ViewerState& state);
 
+/// The snapping grid for a model: the 1, 2, 5 × 10^k step nearest a
+/// twentieth of the largest extent of modelBounds (0.1 for a model 2 wide).
+[[nodiscard]] double snapStepFor(const SwpModel& model);
+
+/// The window's title: the file's name, "*" when it has unsaved edits, and
+/// the folder it is in: "vase.swp* (examples) - swept view".
+[[nodiscard]] std::string windowTitle(const std::string& path, bool dirty);
+
+/// An edit of the number of a curve's control points: points [first,
+/// first + count) become `points`; `select` is the point to select after it.
+/// `error` (and nothing else) when the kind's rule does not allow it.
+struct PointEdit {
+    std::size_t first = 0;
+    std::size_t count = 0;
+    std::vector<Point3> points;
+    std::size_t select = 0;
+    std::string error;
+};
+
+/// Adding after control point `point`, by the kind's rule (the kinds table,
+/// swept/scene/object_kinds.h):
+/// - piecewise Bézier (bez2, bez3, bezier of degree p): a piece, p points.
+///   Inside the curve the piece holding the point is split in two at its
+///   middle by de Casteljau subdivision (the shape does not change); at the
+///   last point a piece continues the curve along its end tangent (C1).
+/// - Hermite: a point and its tangent, the piece's middle and half its
+///   tangent there (after the last pair: one tangent further on).
+/// - B-splines, Catmull-Rom, interpolating splines: one point, halfway to
+///   the next (after the last: as far again beyond it).
+/// Not for kinds of a fixed count (conic2), circles and surfaces, nor for
+/// curves with knots= or weights= lists (which would have to change too).
+[[nodiscard]] PointEdit addPointsAfter(const SwpObject& object, std::size_t point);
+
+/// Deleting control point `point` by the kind's rule: a Bézier curve loses
+/// the piece at the joint nearest the point (the joint and its two handles
+/// for a cubic: p points of degree p), a Hermite spline the point with its
+/// tangent, the others the point; never below the kind's minimum (one
+/// piece; p + 1 points of degree p; 4 for the course's B-splines; 2 pairs
+/// of a Hermite spline; 2 points through which a spline passes).
+[[nodiscard]] PointEdit deletePoint(const SwpObject& object, std::size_t point);
+
+/// Splitting piece `piece` of a piecewise Bézier curve (bez2, bez3,
+/// bezier2/3 of degree p) at t in (0, 1) by de Casteljau subdivision: its
+/// p + 1 points become the 2p + 1 of the two halves, the shape unchanged
+/// (left(u) = B(t u), right(u) = B(t + (1 - t) u)). `select` is the new
+/// joint. Other kinds refuse: their pieces cannot be split without changing
+/// their knots or the curve.
+[[nodiscard]] PointEdit splitPiece(const SwpObject& object, std::size_t piece, double t);
+
+/// The handle type of a joint: as set in state.handleTypes, else as the
+/// points are now (handleTypeOf).
+[[nodiscard]] HandleType handleTypeAt(const ViewerState& state, const SwpModel& model, std::size_t object,
+                                      std::size_t joint);
+
 /// A fresh state for a model: everything visible, the home view framing it.
 [[nodiscard]] ViewerState initialState(const SwpModel& model, Viewport viewport);
 
@@ -105,7 +178,15 @@ void fitToModel(ViewerState& state, const SwpModel& model);
 [[nodiscard]] BuildOptions displayBuildOptions(const ViewerState& state);
 
 /// Applies one event to the state and the model: camera gestures, picks and
-/// drags (a drag is one undo step), keys, undo / redo / save.
+/// drags (a drag is one undo step; with ctrl it snaps to snapStep), keys,
+/// undo / redo / save, typed coordinates of the selected point.
+///
+/// Quitting: the Quit key quits at once when there are no unsaved edits;
+/// otherwise it sets confirmingQuit and nothing else happens until an
+/// Answer: Save saves and quits (a failed save keeps the question and says
+/// why), Discard quits leaving the file as it is, Cancel (or Quit again)
+/// closes the question and keeps the edits. A script's Quit event stops at
+/// once.
 Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& event);
 
 /// Advances time by `seconds`: moves t while playing.
