@@ -10,6 +10,8 @@
 
 #include "swept/render/image.h"
 #include "swept/scene/swp_parse.h"
+#include "swept/view/input_script.h"
+#include "swept/view/live_model.h"
 #include "swept/view/viewer_state.h"
 #include "test_support.h"
 
@@ -113,6 +115,147 @@ TEST(ViewerSmoke, ScriptedSessionDragsSavesAndScreenshots) {
     EXPECT_EQ(saved->substr(0, begin), text.substr(0, begin));
     EXPECT_EQ(saved->substr(saved->size() - tail), text.substr(end));
     EXPECT_NE(*saved, text);
+}
+
+/// Runs `swept view vase.swp` in `dir` under xvfb-run with `script`; the
+/// exit status (stderr in `err`).
+int runViewer(const std::string& dir, const std::string& script, std::string& err) {
+    std::ofstream(dir + "/script.txt") << script;
+    const std::string command = "cd " + dir + " && xvfb-run -a -s \"-screen 0 1280x1024x24\" " + SWEPT_CLI_PATH +
+                                " view vase.swp --size " + std::to_string(kWidth) + "x" + std::to_string(kHeight) +
+                                " --script script.txt > out.txt 2> err.txt";
+    const int status = run(command);
+    err = test::readFile(dir + "/err.txt").value_or("");
+    return status;
+}
+
+/// A drag of profile point 3 by (-40, -25) pixels from the home view.
+std::string dragProfilePoint() {
+    ParseResult parsed = parseSwp(kModel, "vase.swp");
+    const ViewerState state = initialState(*parsed.model, {double(kWidth), double(kHeight)});
+    const glm::dvec2 from = projectToScreen(state.camera, parsed.model->objects[0].points[2], kWidth, kHeight).pixel;
+    const glm::dvec2 to = from + glm::dvec2{-40.0, -25.0};
+    return "drag " + std::to_string(from.x) + ' ' + std::to_string(from.y) + ' ' + std::to_string(to.x) + ' ' +
+           std::to_string(to.y) + " 6\n";
+}
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+TEST(ViewerQuit, EscWithUnsavedEditsAsksAndTheFileWaitsForTheAnswer) {
+    if (run("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+    const std::string dir = test::makeTempDir();
+    const std::string model = dir + "/vase.swp";
+
+    // Esc asks; the viewer runs on (it takes screenshots) with the file as
+    // it was; cancel keeps the edits (a later save writes them); a second
+    // Esc, answered "discard", quits: the last screenshot is never taken.
+    std::ofstream(model, std::ios::binary) << kModel;
+    std::string err;
+    ASSERT_EQ(runViewer(dir,
+                        dragProfilePoint() + "key esc\nframes 3\nscreenshot asked.png\n"
+                                             "answer cancel\nscreenshot kept.png\n"
+                                             "key esc\nanswer discard\nscreenshot never.png\n",
+                        err),
+              0)
+        << err;
+    EXPECT_TRUE(exists(dir + "/asked.png")) << err;
+    EXPECT_TRUE(exists(dir + "/kept.png")) << err;
+    EXPECT_FALSE(exists(dir + "/never.png")) << err;
+    EXPECT_EQ(test::readFile(model).value_or(""), kModel);  // discarded: untouched
+
+    // "save" writes the edits, then quits.
+    ASSERT_EQ(
+        runViewer(dir, dragProfilePoint() + "key esc\nscreenshot asked2.png\nanswer save\nscreenshot never2.png\n",
+                  err),
+        0)
+        << err;
+    EXPECT_TRUE(exists(dir + "/asked2.png"));
+    EXPECT_FALSE(exists(dir + "/never2.png"));
+    const std::string saved = test::readFile(model).value_or("");
+    EXPECT_NE(saved, kModel);
+    ParseResult reread = parseSwp(saved, model);
+    ASSERT_TRUE(reread.model) << saved;
+    EXPECT_NE(reread.model->objects[0].points[2], parseSwp(kModel, model).model->objects[0].points[2]);
+
+    // Without unsaved edits Esc quits at once.
+    ASSERT_EQ(runViewer(dir, "key esc\nscreenshot never3.png\n", err), 0) << err;
+    EXPECT_FALSE(exists(dir + "/never3.png"));
+}
+
+/// The fenced block of `markdown` that follows the first line containing
+/// `marker`.
+std::string blockAfter(const std::string& markdown, const std::string& marker) {
+    const std::size_t at = markdown.find(marker);
+    if (at == std::string::npos) return "";
+    const std::size_t open = markdown.find("```", at);
+    const std::size_t start = markdown.find('\n', open) + 1;
+    const std::size_t close = markdown.find("\n```", start);
+    return markdown.substr(start, close + 1 - start);
+}
+
+TEST(ViewerDocs, TheScriptOfTheDocsDragsAPointOfItsModel) {
+    const auto doc = test::readFile(std::string(SWEPT_SOURCE_DIR) + "/docs/viewer.md");
+    ASSERT_TRUE(doc);
+    const std::string commands = blockAfter(*doc, "This one works on a copy of the example model");
+    const std::string script = blockAfter(*doc, "with `vase.txt`:");
+    ASSERT_NE(commands.find("cp examples/vase-and-knot.swp vase.swp"), std::string::npos) << commands;
+    ASSERT_NE(commands.find("swept view vase.swp --script vase.txt"), std::string::npos) << commands;
+    const std::string modelText =
+        test::readFile(std::string(SWEPT_SOURCE_DIR) + "/examples/vase-and-knot.swp").value_or("");
+    ASSERT_FALSE(modelText.empty());
+
+    // Without a window: the script's events up to its drag, from the
+    // viewer's default state in the default window, and the drag must
+    // press on a control point (the one the docs name).
+    const std::string dir = test::makeTempDir();
+    std::ofstream(dir + "/vase.swp", std::ios::binary) << modelText;
+    std::string error;
+    auto live = openLiveModel(dir + "/vase.swp", error);
+    ASSERT_TRUE(live) << error;
+    ViewerState state = initialState(live->session.model(), {1280.0, 800.0});
+    const InputScript parsed = parseInputScript(script, "vase.txt");
+    ASSERT_TRUE(parsed.errors.empty()) << formatDiagnostic(parsed.errors[0]);
+    bool pressed = false;
+    for (const InputEvent& e : parsed.events) {
+        if (e.type == InputEvent::Type::PointerDown) {
+            (void)applyEvent(state, *live, e);
+            std::string where;
+            const SwpObject& profile = live->session.model().objects[0];
+            for (std::size_t i = 0; i < profile.points.size(); ++i) {
+                const glm::dvec2 px = projectToScreen(state.camera, profile.points[i], 1280, 800).pixel;
+                where += " P" + std::to_string(i) + " at (" + std::to_string(px.x) + ", " + std::to_string(px.y) + ")";
+            }
+            ASSERT_EQ(state.gesture, ViewerState::Gesture::DragPoint)
+                << "the drag misses; the profile's points are" << where;
+            EXPECT_EQ(*state.selected, (PointRef{0, 3})) << where;
+            pressed = true;
+            break;
+        }
+        if (e.type == InputEvent::Type::Key || e.type == InputEvent::Type::Orbit) (void)applyEvent(state, *live, e);
+    }
+    ASSERT_TRUE(pressed) << "the script has no drag";
+
+    // In the window, as the docs run it.
+    if (run("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+    std::ofstream(dir + "/vase.txt") << script;
+    const int status = run("cd " + dir + " && xvfb-run -a -s \"-screen 0 1280x1024x24\" " + SWEPT_CLI_PATH +
+                           " view vase.swp --script vase.txt > out.txt 2> err.txt");
+    const std::string err = test::readFile(dir + "/err.txt").value_or("");
+    ASSERT_EQ(status, 0) << err;
+    EXPECT_NE(err.find("moved a control point"), std::string::npos) << err;
+    EXPECT_TRUE(exists(dir + "/vase.png")) << err;
+    const std::string saved = test::readFile(dir + "/vase.swp").value_or("");
+    ParseResult reread = parseSwp(saved, "vase.swp");
+    ASSERT_TRUE(reread.model) << saved;
+    const SwpModel original = *parseSwp(modelText, "vase.swp").model;
+    EXPECT_NE(reread.model->objects[0].points[3], original.objects[0].points[3]);
+    // Its two numbers changed, every other byte as it was.
+    const PointSpan& was = original.objects[0].pointText[3];
+    const PointSpan& now = reread.model->objects[0].pointText[3];
+    const std::size_t from = was.coords[0].offset, to = was.coords[1].offset + was.coords[1].length;
+    ASSERT_EQ(now.coords[0].offset, from);
+    EXPECT_EQ(saved.substr(0, from), modelText.substr(0, from));
+    EXPECT_EQ(saved.substr(now.coords[1].offset + now.coords[1].length), modelText.substr(to));
 }
 
 }  // namespace

@@ -2,7 +2,9 @@
 // the renderer of swept_render). The state and its reactions to input are
 // in view/viewer_state.h; this file turns window events into InputEvents,
 // draws the panels and the picture.
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <iostream>
@@ -19,9 +21,11 @@
 
 #include "options.h"
 #include "swept/io/read_file.h"
+#include "swept/math/number_text.h"
 #include "swept/render/headless.h"
 #include "swept/render/image.h"
 #include "swept/render/renderer.h"
+#include "swept/view/control_handles.h"
 #include "swept/view/de_casteljau.h"
 #include "swept/view/input_script.h"
 #include "swept/view/live_model.h"
@@ -47,6 +51,10 @@ struct App {
     std::string status;
     bool failed = false;           ///< a scripted save or screenshot failed: exit 1
     glm::dvec2 pointerScale{1.0};  ///< framebuffer pixels per window coordinate
+    /// The selected point's coordinates as typed in the panel; a field being
+    /// edited keeps its text, the others follow the model.
+    std::array<std::array<char, 64>, 3> coordText{};
+    int editingAxis = -1;
 };
 
 App& appOf(GLFWwindow* window) { return *static_cast<App*>(glfwGetWindowUserPointer(window)); }
@@ -73,9 +81,15 @@ void onMouseButton(GLFWwindow* window, int button, int action, int mods) {
     app.windowEvents.push_back(e);
 }
 
+bool controlHeld(GLFWwindow* window) {
+    return glfwGetKey(window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+           glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+}
+
 void onCursor(GLFWwindow* window, double, double) {
     InputEvent e;
     e.type = InputEvent::Type::PointerMove;
+    e.ctrl = controlHeld(window);
     const glm::dvec2 at = pointerOf(window);
     e.x = at.x;
     e.y = at.y;
@@ -96,6 +110,9 @@ std::string keyName(int key) {
     if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, static_cast<char>('a' + (key - GLFW_KEY_A)));
     if (key == GLFW_KEY_SPACE) return "space";
     if (key == GLFW_KEY_F12) return "f12";
+    if (key == GLFW_KEY_INSERT) return "insert";
+    if (key == GLFW_KEY_DELETE) return "delete";
+    if (key == GLFW_KEY_BACKSPACE) return "backspace";
     return "";
 }
 
@@ -113,16 +130,24 @@ std::optional<ViewerKey> keyOf(int key, int mods) {
 
 void onKey(GLFWwindow* window, int key, int, int action, int mods) {
     if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
-    if (key == GLFW_KEY_ESCAPE) {
-        glfwSetWindowShouldClose(window, GLFW_TRUE);
-        return;
-    }
-    if (const auto k = keyOf(key, mods)) {
+    const auto k = key == GLFW_KEY_ESCAPE ? std::optional<ViewerKey>(ViewerKey::Quit) : keyOf(key, mods);
+    if (k) {
         InputEvent e;
         e.type = InputEvent::Type::Key;
         e.key = *k;
         appOf(window).windowEvents.push_back(e);
     }
+}
+
+/// The window's close button: with unsaved edits, ask instead (as Esc does).
+void onClose(GLFWwindow* window) {
+    App& app = appOf(window);
+    glfwSetWindowShouldClose(window, GLFW_FALSE);
+    if (app.state.confirmingQuit) return;  // already asking
+    InputEvent e;
+    e.type = InputEvent::Type::Key;
+    e.key = ViewerKey::Quit;
+    app.windowEvents.push_back(e);
 }
 
 std::string nextScreenshotPath(App& app) {
@@ -154,14 +179,74 @@ void apply(App& app, const InputEvent& e, std::optional<std::string>& screenshot
 
 // --- panels -----------------------------------------------------------------
 
+/// Coloured text that wraps at the panel's edge.
+void wrappedColored(const ImVec4& color, const std::string& text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, color);
+    ImGui::TextWrapped("%s", text.c_str());
+    ImGui::PopStyleColor();
+}
+
+/// The selected point: its coordinates, typed exactly (Enter applies: the
+/// number is read as the model reads it and saved as typed), and the grid
+/// a Ctrl drag snaps to.
+void selectedPointPanel(App& app) {
+    if (!ImGui::CollapsingHeader("Selected point", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const SwpModel& m = app.live.session.model();
+    const std::optional<PointRef> sel = app.state.selected;
+    if (!sel || sel->object >= m.objects.size() || sel->point >= m.objects[sel->object].points.size()) {
+        ImGui::TextDisabled("click a control point to select it");
+    } else {
+        const SwpObject& o = m.objects[sel->object];
+        ImGui::TextWrapped("%s, %s P%zu", labelOf(o).c_str(), isTangentItem(o, sel->point) ? "tangent of" : "point",
+                           isTangentItem(o, sel->point) ? sel->point - 1 : sel->point);
+        const int dims = isPlanarCurve(o.kind) ? 2 : 3;
+        int editing = -1;
+        for (int k = 0; k < dims; ++k) {
+            auto& buffer = app.coordText[static_cast<std::size_t>(k)];
+            if (app.editingAxis != k) {
+                const std::string text = shortestText(o.points[sel->point][k]);
+                std::snprintf(buffer.data(), buffer.size(), "%s", text.c_str());
+            }
+            const char label[] = {char('x' + k), '\0'};
+            ImGui::SetNextItemWidth(200);
+            if (ImGui::InputText(label, buffer.data(), buffer.size(), ImGuiInputTextFlags_EnterReturnsTrue)) {
+                if (const auto v = readDecimal(buffer.data())) {
+                    InputEvent e;
+                    e.type = InputEvent::Type::SetCoordinate;
+                    e.count = k;
+                    e.amount = *v;
+                    app.windowEvents.push_back(e);
+                } else {
+                    app.status = "not a number: '" + std::string(buffer.data()) + "'";
+                }
+            } else if (ImGui::IsItemActive()) {
+                editing = k;
+            }
+        }
+        app.editingAxis = editing;
+        for (const auto& [label, key] : {std::pair{"Add points (Insert)", ViewerKey::AddPoint},
+                                         std::pair{"Delete (Del)", ViewerKey::DeletePoint}}) {
+            if (key == ViewerKey::DeletePoint) ImGui::SameLine();
+            if (ImGui::Button(label)) {
+                InputEvent e;
+                e.type = InputEvent::Type::Key;
+                e.key = key;
+                app.windowEvents.push_back(e);
+            }
+        }
+    }
+    ImGui::SetNextItemWidth(120);
+    double step = app.state.snapStep;
+    if (ImGui::InputDouble("snap grid (Ctrl + drag)", &step, 0.0, 0.0, "%g") && step > 0.0 && std::isfinite(step))
+        app.state.snapStep = step;
+}
+
 void modelPanel(App& app) {
     EditSession& s = app.live.session;
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("Model");
-    ImGui::TextUnformatted(s.path().c_str());
-    ImGui::SameLine();
-    ImGui::TextUnformatted(s.dirty() ? "(modified)" : "");
+    ImGui::TextWrapped("%s%s", s.path().c_str(), s.dirty() ? " (modified)" : "");
     if (ImGui::Button("Save (Ctrl+S)")) {
         const SaveResult r = saveLive(app.live);
         app.status = r.ok ? "saved " + s.path() : "cannot save: " + r.error;
@@ -173,7 +258,9 @@ void modelPanel(App& app) {
     ImGui::SameLine();
     ImGui::Text("%zu / %zu", s.undoCount(), s.redoCount());
     if (app.live.deferredText) {
-        ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "The file changed on disk.");
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.3f, 1));
+        ImGui::TextWrapped("The file changed on disk.");
+        ImGui::PopStyleColor();
         if (ImGui::Button("Reload (drops the edits)")) {
             (void)applyText(app.live, *app.live.deferredText);
             fitToModel(app.state, app.live.session.model());
@@ -205,13 +292,12 @@ void modelPanel(App& app) {
         }
         for (const SurfaceReport& r : app.draw.surfaces) {
             if (!r.error.empty())
-                ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s: %s", labelOf(m.objects[r.object]).c_str(),
-                                   r.error.c_str());
+                wrappedColored(ImVec4(1, 0.4f, 0.3f, 1), labelOf(m.objects[r.object]) + ": " + r.error);
             for (const std::string& failure : r.verdict.failures)
-                ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "%s: %s", labelOf(m.objects[r.object]).c_str(),
-                                   failure.c_str());
+                wrappedColored(ImVec4(1, 0.7f, 0.3f, 1), labelOf(m.objects[r.object]) + ": " + failure);
         }
     }
+    selectedPointPanel(app);
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
         DisplayOptions& d = app.state.display;
         bool changed = false;
@@ -227,6 +313,9 @@ void modelPanel(App& app) {
         changed |= ImGui::Checkbox("controls", &d.controls);
         ImGui::SameLine();
         changed |= ImGui::Checkbox("grid", &d.grid);
+        changed |= ImGui::Checkbox("curvature comb", &d.comb);
+        ImGui::SameLine();
+        changed |= ImGui::Checkbox("tangents", &d.tangents);
         int mode = app.state.frames ? 1 + static_cast<int>(*app.state.frames) : 0;
         const char* modes[] = {"as in the model", "rmf", "mit", "frenet"};
         if (ImGui::Combo("frames mode", &mode, modes, 4)) {
@@ -242,7 +331,9 @@ void modelPanel(App& app) {
                                        ? bezierPieceCount(m.objects[st.selected->object])
                                        : 0;
         if (pieces == 0) {
+            ImGui::PushTextWrapPos(0.0f);
             ImGui::TextDisabled("select a control point of a Bezier or B-spline curve");
+            ImGui::PopTextWrapPos();
         } else {
             int piece = static_cast<int>(st.piece);
             if (ImGui::SliderInt("piece", &piece, 0, static_cast<int>(pieces) - 1)) {
@@ -259,16 +350,60 @@ void modelPanel(App& app) {
         }
     }
     if (ImGui::CollapsingHeader("Keys")) {
-        ImGui::TextUnformatted(
-            "left drag: orbit, or move a control point\n"
-            "right / middle / shift drag: pan   wheel: zoom\n"
-            "c curves+frames  p control points  s surface mode\n"
-            "space reset view  f frame selection  z frame all\n"
-            "g grid  w wireframe  n normals  d de Casteljau  t play\n"
-            "Ctrl+Z undo  Ctrl+Y / Ctrl+Shift+Z redo  Ctrl+S save\n"
-            "o / F12 screenshot  Esc quit");
+        ImGui::TextWrapped("%s",
+                           "left drag: orbit, or move a control point\n"
+                           "right / middle / shift drag: pan   wheel: zoom\n"
+                           "c curves+frames  p control points  s surface mode\n"
+                           "space reset view  f frame selection  z frame all\n"
+                           "g grid  w wireframe  n normals  d de Casteljau  t play\n"
+                           "Ctrl+Z undo  Ctrl+Y / Ctrl+Shift+Z redo  Ctrl+S save\n"
+                           "Insert add points  Delete / Backspace delete the point\n"
+                           "h joint handles: aligned / mirrored / free  k split the piece at t\n"
+                           "Ctrl + drag: snap to the grid\n"
+                           "o / F12 screenshot  Esc quit (asks when there are unsaved edits)");
     }
     ImGui::End();
+}
+
+/// The question Esc or closing the window asks while there are unsaved edits.
+void quitQuestion(App& app) {
+    constexpr const char* kTitle = "Unsaved edits";
+    if (!app.state.confirmingQuit) return;
+    if (!ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
+    const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::TextWrapped("%s has unsaved edits.", app.live.session.path().c_str());
+    if (!app.status.empty()) ImGui::TextWrapped("%s", app.status.c_str());
+    std::optional<QuitAnswer> answer;
+    if (ImGui::Button("Save and quit")) answer = QuitAnswer::Save;
+    ImGui::SameLine();
+    if (ImGui::Button("Discard and quit")) answer = QuitAnswer::Discard;
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGuiKey_Escape)) answer = QuitAnswer::Cancel;
+    if (answer) {
+        InputEvent e;
+        e.type = InputEvent::Type::Answer;
+        e.answer = *answer;
+        app.windowEvents.push_back(e);
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+/// The labels of the de Casteljau mode, over the picture.
+void drawLabels(const App& app) {
+    const std::vector<CanvasLabel> labels = canvasLabels(app.live.session.model(), app.state);
+    if (labels.empty()) return;
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const Viewport& v = app.state.viewport;
+    for (const CanvasLabel& label : labels) {
+        const ScreenPoint at = projectToScreen(app.state.camera, label.at, v.width, v.height);
+        if (!(at.depth > 0.0)) continue;  // behind the eye
+        const ImVec2 pos(float(at.pixel.x / app.pointerScale.x) + 7.0f, float(at.pixel.y / app.pointerScale.y) - 18.0f);
+        draw->AddText(ImVec2(pos.x + 1, pos.y + 1), IM_COL32(0, 0, 0, 200), label.text.c_str());
+        draw->AddText(pos, IM_COL32(255, 240, 200, 255), label.text.c_str());
+    }
 }
 
 void problemsPanel(const App& app) {
@@ -276,9 +411,8 @@ void problemsPanel(const App& app) {
     ImGui::SetNextWindowPos(ImVec2(350, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(600, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("Problems");
-    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "The file does not parse; showing the last good model.");
-    for (const Diagnostic& d : app.live.errors)
-        ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", formatDiagnostic(d).c_str());
+    wrappedColored(ImVec4(1, 0.8f, 0.3f, 1), "The file does not parse; showing the last good model.");
+    for (const Diagnostic& d : app.live.errors) wrappedColored(ImVec4(1, 0.45f, 0.4f, 1), formatDiagnostic(d));
     ImGui::End();
 }
 
@@ -348,8 +482,8 @@ int runView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SAMPLES, 4);
-    const std::string title = "swept view - " + args.model;
-    GLFWwindow* window = glfwCreateWindow(size->first, size->second, title.c_str(), nullptr, nullptr);
+    GLFWwindow* window =
+        glfwCreateWindow(size->first, size->second, windowTitle(args.model, false).c_str(), nullptr, nullptr);
     if (!window) {
         err << "swept view: cannot create a window with an OpenGL 3.3 core context\n";
         return kBadInput;
@@ -362,6 +496,7 @@ int runView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
     glfwSetCursorPosCallback(window, onCursor);
     glfwSetScrollCallback(window, onScroll);
     glfwSetKeyCallback(window, onKey);
+    glfwSetWindowCloseCallback(window, onClose);
 
     int status = kOk;
     {
@@ -450,6 +585,8 @@ int runView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
             ImGui::NewFrame();
             modelPanel(*app);
             problemsPanel(*app);
+            quitQuestion(*app);
+            drawLabels(*app);
             ImGui::Render();
 
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -460,7 +597,7 @@ int runView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
             glfwSwapBuffers(window);
             if (app->live.session.dirty() != shownDirty) {
                 shownDirty = !shownDirty;
-                glfwSetWindowTitle(window, ((shownDirty ? "* " : "") + title).c_str());
+                glfwSetWindowTitle(window, windowTitle(app->live.session.path(), shownDirty).c_str());
             }
         }
         if (app->failed) status = kBadInput;
