@@ -14,7 +14,7 @@ struct KeyName {
     ViewerKey key;
 };
 
-constexpr std::array<KeyName, 23> kKeyNames = {{
+constexpr std::array<KeyName, 26> kKeyNames = {{
     {"c", ViewerKey::Curves},
     {"p", ViewerKey::Controls},
     {"s", ViewerKey::SurfaceMode},
@@ -38,6 +38,9 @@ constexpr std::array<KeyName, 23> kKeyNames = {{
     {"backspace", ViewerKey::DeletePoint},
     {"h", ViewerKey::HandleType},
     {"k", ViewerKey::Split},
+    {"1", ViewerKey::ViewFront},
+    {"3", ViewerKey::ViewSide},
+    {"7", ViewerKey::ViewTop},
 }};
 
 /// The words of a line, with their 1-based columns; stops at '#'.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <string>
 
 #include <glm/common.hpp>
@@ -171,6 +172,19 @@ std::string countProblem(const SwpObject& o, const CountRule& rule) {
     return "";
 }
 
+/// The points of an edit as the shortest decimals within two units in the
+/// last place of each coordinate: a point computed from others keeps what
+/// the arithmetic meant (1.6, not the 1.5999999999999999 of 1.2 + 2 * 0.2),
+/// and moves by no more than its rounding.
+PointEdit tidied(PointEdit e) {
+    for (Point3& p : e.points)
+        for (int k = 0; k < 3; ++k) {
+            const double a = std::abs(p[k]);
+            p[k] = shortestWithin(p[k], 2.0 * (std::nextafter(a, std::numeric_limits<double>::infinity()) - a));
+        }
+    return e;
+}
+
 }  // namespace
 
 PointEdit addPointsAfter(const SwpObject& o, std::size_t point) {
@@ -189,7 +203,7 @@ PointEdit addPointsAfter(const SwpObject& o, std::size_t point) {
             e.first = n;
             for (std::size_t j = 1; j <= p; ++j) e.points.push_back(cp[n - 1] + double(j) * d);
             e.select = n + p - 1;
-            return e;
+            return tidied(std::move(e));
         }
         return splitPiece(o, std::min(point / p, (n - 1) / p - 1), 0.5);
     }
@@ -201,7 +215,7 @@ PointEdit addPointsAfter(const SwpObject& o, std::size_t point) {
         e.select = 2 * j + 2;
         if (last) {
             e.points = {p0 + m0, m0};
-            return e;
+            return tidied(std::move(e));
         }
         const Point3 p1 = cp[2 * j + 2];
         const Vec3 m1 = cp[2 * j + 3];
@@ -210,12 +224,12 @@ PointEdit addPointsAfter(const SwpObject& o, std::size_t point) {
         const Point3 mid = 0.5 * (p0 + p1) + 0.125 * (m0 - m1);
         const Vec3 tangent = 1.5 * (p1 - p0) - 0.25 * (m0 + m1);
         e.points = {mid, 0.5 * tangent};
-        return e;
+        return tidied(std::move(e));
     }
     e.first = point + 1;
     e.select = point + 1;
     e.points = {last ? cp[n - 1] + (cp[n - 1] - cp[n - 2]) : 0.5 * (cp[point] + cp[point + 1])};
-    return e;
+    return tidied(std::move(e));
 }
 
 PointEdit splitPiece(const SwpObject& o, std::size_t piece, double t) {
@@ -234,6 +248,11 @@ PointEdit splitPiece(const SwpObject& o, std::size_t piece, double t) {
     e.points = halves.first.cp;
     e.points.insert(e.points.end(), halves.second.cp.begin() + 1, halves.second.cp.end());
     e.select = piece * p + p;
+    // The piece's ends are the points they were; the new ones are tidied.
+    const Point3 first = e.points.front(), last = e.points.back();
+    e = tidied(std::move(e));
+    e.points.front() = first;
+    e.points.back() = last;
     return e;
 }
 
@@ -473,6 +492,21 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
                         frameBox(modelBounds(model), kHomeAzimuthDeg, kHomeElevationDeg, aspectOf(state.viewport));
                     fx.geometryChanged = false;
                     break;
+                case ViewerKey::ViewFront:
+                case ViewerKey::ViewSide:
+                case ViewerKey::ViewTop: {
+                    const double azimuth = e.key == ViewerKey::ViewSide ? 90.0 : 0.0;
+                    const double elevation = e.key == ViewerKey::ViewTop ? 90.0 : 0.0;
+                    state.camera = frameBox(modelBounds(model), azimuth, elevation, aspectOf(state.viewport), 0.05,
+                                            state.camera.fovyDeg);
+                    // frameBox keeps the elevation off the pole; straight down
+                    // is well defined (right() does not depend on the
+                    // elevation, up = right x forward = -z there), and the
+                    // bounding-sphere fit is the same at any angle.
+                    state.camera.elevationDeg = elevation;
+                    fx.geometryChanged = false;
+                    break;
+                }
                 case ViewerKey::FrameSelection:
                 case ViewerKey::FrameAll: {
                     const Box3 box = e.key == ViewerKey::FrameAll ? modelBounds(model) : selectionBounds(model, state);

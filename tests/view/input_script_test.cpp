@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
+#include "test_support.h"
+
 namespace swept {
 namespace {
 
@@ -126,6 +130,28 @@ TEST(InputScript, KeyNames) {
     EXPECT_FALSE(keyOfName("C"));
     EXPECT_FALSE(keyOfName(""));
     EXPECT_NE(keyNames().find("space"), std::string::npos);
+    EXPECT_EQ(keyOfName("1"), ViewerKey::ViewFront);
+    EXPECT_EQ(keyOfName("3"), ViewerKey::ViewSide);
+    EXPECT_EQ(keyOfName("7"), ViewerKey::ViewTop);
+    EXPECT_EQ(keyOfName("h"), ViewerKey::HandleType);
+    EXPECT_EQ(keyOfName("k"), ViewerKey::Split);
+}
+
+TEST(InputScript, TheDocsListEveryKeyAScriptTakes) {
+    // docs/viewer.md's row for `key NAME` names the keys in one code span.
+    const auto doc = test::readFile(std::string(SWEPT_SOURCE_DIR) + "/docs/viewer.md");
+    ASSERT_TRUE(doc);
+    const std::string row = "| `key NAME` | a key: `";
+    const std::size_t at = doc->find(row);
+    ASSERT_NE(at, std::string::npos);
+    const std::size_t start = at + row.size();
+    std::istringstream documented(doc->substr(start, doc->find('`', start) - start));
+    std::string listed;
+    for (std::string name; documented >> name;) {
+        EXPECT_TRUE(keyOfName(name)) << name;
+        listed += (listed.empty() ? "" : ", ") + name;
+    }
+    EXPECT_EQ(listed, keyNames());  // all of them, in the table's order
 }
 
 }  // namespace

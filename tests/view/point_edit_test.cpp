@@ -103,6 +103,8 @@ TEST(PointEdit, ABezierPieceAddsThreePointsAndKeepsTheShape) {
     EXPECT_NE(text.find("bez2 profile 8 10   # two pieces\n"), std::string::npos) << text;
     EXPECT_NE(text.find("# one of each kind whose count can change\n"), std::string::npos);
     EXPECT_NE(text.find("srev vase 24 profile\nbsp3 path 8 5 [0 0 0]"), std::string::npos) << text;
+    // The halves' points as short as the arithmetic allows: (0.2 + 1) / 2 is 0.6.
+    EXPECT_NE(text.find("[0.2 -1] [0.6 -0.75] "), std::string::npos) << text;
 }
 
 TEST(PointEdit, AtTheLastPointAPieceContinuesTheCurve) {
@@ -114,6 +116,9 @@ TEST(PointEdit, AtTheLastPointAPieceContinuesTheCurve) {
     // C1 at the old end: the new first handle mirrors the old last one.
     EXPECT_NEAR(glm::length((cp[7] - cp[6]) - (cp[6] - cp[5])), 0.0, 1e-15);
     EXPECT_EQ(savedModel(f).objects[0].points.size(), 10u);
+    // Saved as the arithmetic meant them: 0.4 + 0.3 is 0.7, not 0.7000000000000001.
+    const std::string text = test::readFile(f.path).value_or("");
+    EXPECT_NE(text.find("[0.4 1.6] [0.7 1.8] [1 2] [1.3 2.2]\n"), std::string::npos) << text;
 }
 
 TEST(PointEdit, DeletingAJointRemovesItsPieceNeverTheLast) {

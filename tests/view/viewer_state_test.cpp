@@ -240,6 +240,40 @@ TEST(ViewerState, ScriptEffects) {
     EXPECT_NEAR(f.state.camera.distance, d / 2, 1e-12);
 }
 
+TEST(ViewerState, FrontSideAndTopKeysLookAlongTheAxesAndFrameTheModel) {
+    struct View {
+        ViewerKey key;
+        Vec3 forward, right, up;
+    };
+    const View views[] = {
+        {ViewerKey::ViewFront, {0, 0, -1}, {1, 0, 0}, {0, 1, 0}},  // from +z: x right, y up
+        {ViewerKey::ViewSide, {-1, 0, 0}, {0, 0, -1}, {0, 1, 0}},  // from +x: -z right, y up
+        {ViewerKey::ViewTop, {0, -1, 0}, {1, 0, 0}, {0, 0, -1}},   // from +y: x right, -z up
+    };
+    for (const View& v : views) {
+        Fixture f = openModel();
+        orbit(f.state.camera, 77, -33);
+        zoom(f.state.camera, 5);
+        EXPECT_FALSE(applyEvent(f.state, f.live, key(v.key)).geometryChanged);
+        const OrbitCamera& c = f.state.camera;
+        EXPECT_LE(glm::length(c.forward() - v.forward), 1e-15);
+        EXPECT_LE(glm::length(c.right() - v.right), 1e-15);
+        EXPECT_LE(glm::length(c.up() - v.up), 1e-15);
+        // The whole model in the picture, its box's centre at the centre.
+        const Box3 box = modelBounds(f.live.session.model());
+        EXPECT_LE(glm::length(c.target - 0.5 * (box.lo + box.hi)), 1e-12);
+        for (const SwpObject& o : f.live.session.model().objects)
+            for (const Point3& p : o.points) {
+                const glm::dvec2 at = screenOf(f.state, p);
+                EXPECT_GT(at.x, 0.0);
+                EXPECT_LT(at.x, 800.0);
+                EXPECT_GT(at.y, 0.0);
+                EXPECT_LT(at.y, 600.0);
+            }
+        EXPECT_FALSE(f.live.session.dirty());
+    }
+}
+
 InputEvent answer(QuitAnswer a) {
     InputEvent e;
     e.type = InputEvent::Type::Answer;

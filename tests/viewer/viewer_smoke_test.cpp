@@ -182,6 +182,73 @@ TEST(ViewerQuit, EscWithUnsavedEditsAsksAndTheFileWaitsForTheAnswer) {
     EXPECT_FALSE(exists(dir + "/never3.png"));
 }
 
+TEST(ViewerEdits, HandlesAddedDeletedAndTypedPointsThroughTheWindow) {
+    if (run("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+    const std::string dir = test::makeTempDir();
+    std::ofstream(dir + "/vase.swp", std::ios::binary) << kModel;
+    std::ofstream(dir + "/twin.swp", std::ios::binary) << kModel;
+    const SwpModel original = *parseSwp(kModel, "vase.swp").model;
+
+    // The script, written step by step from where the viewer's own state
+    // logic (a twin without a window) puts the points; the twin runs it too.
+    std::string error;
+    auto twin = openLiveModel(dir + "/twin.swp", error);
+    ASSERT_TRUE(twin) << error;
+    ViewerState state = initialState(twin->session.model(), {double(kWidth), double(kHeight)});
+    std::string script;
+    const auto step = [&](const std::string& line) {
+        const InputScript parsed = parseInputScript(line, "script.txt");
+        ASSERT_TRUE(parsed.errors.empty()) << line;
+        for (const InputEvent& e : parsed.events) (void)applyEvent(state, *twin, e);
+        script += line + "\n";
+    };
+    const auto pixel = [&](std::size_t i) {
+        return projectToScreen(state.camera, twin->session.model().objects[0].points[i], kWidth, kHeight).pixel;
+    };
+    const auto pickAt = [&](std::size_t i) {
+        step("pick " + std::to_string(pixel(i).x) + ' ' + std::to_string(pixel(i).y));
+        ASSERT_EQ(*state.selected, (PointRef{0, i}));
+    };
+    // The handle after joint P3 aligned (P2 turns onto its line), then dragged.
+    pickAt(4);
+    step("key h");
+    const glm::dvec2 from = pixel(4), to = from + glm::dvec2{30.0, -20.0};
+    step("drag " + std::to_string(from.x) + ' ' + std::to_string(from.y) + ' ' + std::to_string(to.x) + ' ' +
+         std::to_string(to.y) + " 6");
+    // A piece after the last point; its end typed; the new joint P6's piece deleted.
+    pickAt(6);
+    step("key insert");
+    ASSERT_EQ(twin->session.model().objects[0].points.size(), 10u);
+    step("set x 0.1");
+    step("set y -2.675");
+    pickAt(7);
+    step("key delete");
+    ASSERT_EQ(twin->session.model().objects[0].points.size(), 7u);
+    step("save");
+
+    ASSERT_EQ(runViewer(dir, script, error), 0) << error;
+    const std::string saved = test::readFile(dir + "/vase.swp").value_or("");
+    EXPECT_EQ(saved, twin->session.text());  // the window did what the state logic does
+    ParseResult reread = parseSwp(saved, "vase.swp");
+    ASSERT_TRUE(reread.model) << saved;
+    const std::vector<Point3>& cp = reread.model->objects[0].points;
+    ASSERT_EQ(cp.size(), 7u) << saved;
+    EXPECT_EQ(cp[0], original.objects[0].points[0]);
+    EXPECT_EQ(cp[1], original.objects[0].points[1]);
+    EXPECT_EQ(cp[3], original.objects[0].points[3]);  // the joint stays
+    EXPECT_NE(cp[4], original.objects[0].points[4]);  // the handle moved
+    // G1 at the joint: P2, P3, P4 collinear, the handles on opposite sides.
+    const Vec3 in = cp[3] - cp[2], out = cp[4] - cp[3];
+    EXPECT_LE(glm::length(glm::cross(in, out)) / (glm::length(in) * glm::length(out)), 1e-12) << saved;
+    EXPECT_GT(glm::dot(in, out), 0.0);
+    // The typed numbers land exactly and are saved as typed.
+    EXPECT_EQ(cp[6], (Point3{0.1, -2.675, 0.0}));
+    // The added point kept: 1.6, not the 1.5999999999999999 of 1.2 + 2 * 0.2.
+    EXPECT_NE(saved.find("[-1.1 1.6] [0.1 -2.675]\n"), std::string::npos) << saved;
+    EXPECT_NE(saved.find("bez2 profile 16 7\n"), std::string::npos) << saved;
+    EXPECT_NE(saved.find("srev vase 48 profile   # about y\n"), std::string::npos) << saved;
+}
+
 /// The fenced block of `markdown` that follows the first line containing
 /// `marker`.
 std::string blockAfter(const std::string& markdown, const std::string& marker) {

@@ -108,6 +108,9 @@ void onScroll(GLFWwindow* window, double, double dy) {
 /// that has no name there.
 std::string keyName(int key) {
     if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, static_cast<char>('a' + (key - GLFW_KEY_A)));
+    if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) return std::string(1, static_cast<char>('0' + (key - GLFW_KEY_0)));
+    if (key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_9)
+        return std::string(1, static_cast<char>('0' + (key - GLFW_KEY_KP_0)));
     if (key == GLFW_KEY_SPACE) return "space";
     if (key == GLFW_KEY_F12) return "f12";
     if (key == GLFW_KEY_INSERT) return "insert";
@@ -355,6 +358,7 @@ void modelPanel(App& app) {
                            "right / middle / shift drag: pan   wheel: zoom\n"
                            "c curves+frames  p control points  s surface mode\n"
                            "space reset view  f frame selection  z frame all\n"
+                           "1 front view  3 side view  7 top view\n"
                            "g grid  w wireframe  n normals  d de Casteljau  t play\n"
                            "Ctrl+Z undo  Ctrl+Y / Ctrl+Shift+Z redo  Ctrl+S save\n"
                            "Insert add points  Delete / Backspace delete the point\n"

@@ -33,6 +33,9 @@ enum class ViewerKey {
     DeletePoint,     ///< delete, backspace: delete the selected control point (a Bézier curve: its joint's piece)
     HandleType,      ///< h: the selected Bézier joint's handles: aligned -> mirrored -> free
     Split,           ///< k: split the selected curve's piece at the de Casteljau t
+    ViewFront,       ///< 1: from +z, the xy-plane face on (azimuth 0, elevation 0), whole model framed
+    ViewSide,        ///< 3: from +x (azimuth 90, elevation 0), whole model framed
+    ViewTop,         ///< 7: from +y, straight down (azimuth 0, elevation 90), whole model framed
 };
 
 /// The answers to the question "unsaved edits: save, discard or cancel?"
