@@ -34,7 +34,13 @@ Point3 OrbitCamera::eye() const noexcept { return target - distance * forward();
 
 glm::dmat4 OrbitCamera::view() const noexcept { return glm::lookAt(eye(), target, up()); }
 
+double OrbitCamera::halfHeightAtTarget() const noexcept { return distance * std::tan(0.5 * radians(fovyDeg)); }
+
 glm::dmat4 OrbitCamera::projection(double aspect) const noexcept {
+    if (orthographic) {
+        const double h = halfHeightAtTarget(), w = h * aspect;
+        return glm::ortho(-w, w, -h, h, -distance * 100.0, distance * 100.0);
+    }
     return glm::perspective(radians(fovyDeg), aspect, distance / 100.0, distance * 100.0);
 }
 
@@ -83,6 +89,11 @@ Ray rayThroughPixel(const OrbitCamera& camera, double x, double y, double width,
     // Normalized device coordinates of the pixel, y up.
     const double ndcX = width > 0.0 ? 2.0 * x / width - 1.0 : 0.0;
     const double ndcY = height > 0.0 ? 1.0 - 2.0 * y / height : 0.0;
+    if (camera.orthographic) {
+        // Parallel rays from the eye's plane.
+        const double h = camera.halfHeightAtTarget();
+        return {camera.eye() + ndcX * h * aspect * camera.right() + ndcY * h * camera.up(), camera.forward()};
+    }
     const Vec3 d = camera.forward() + ndcX * tanY * aspect * camera.right() + ndcY * tanY * camera.up();
     return {camera.eye(), glm::normalize(d)};
 }
@@ -92,6 +103,12 @@ ScreenPoint projectToScreen(const OrbitCamera& camera, const Point3& p, double w
     const double depth = glm::dot(rel, camera.forward());
     const double tanY = std::tan(0.5 * radians(camera.fovyDeg));
     const double aspect = height > 0.0 ? width / height : 1.0;
+    if (camera.orthographic) {
+        const double h = camera.halfHeightAtTarget();
+        const double ndcX = glm::dot(rel, camera.right()) / (h * aspect);
+        const double ndcY = glm::dot(rel, camera.up()) / h;
+        return {{0.5 * (ndcX + 1.0) * width, 0.5 * (1.0 - ndcY) * height}, depth};
+    }
     if (depth == 0.0) return {{0.0, 0.0}, 0.0};
     const double ndcX = glm::dot(rel, camera.right()) / (depth * tanY * aspect);
     const double ndcY = glm::dot(rel, camera.up()) / (depth * tanY);

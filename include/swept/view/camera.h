@@ -26,6 +26,9 @@ struct OrbitCamera {
     double azimuthDeg = 0.0;    ///< about +y, counter-clockwise seen from above
     double elevationDeg = 0.0;  ///< in [-89.9, 89.9]: never looks straight down the up axis
     double fovyDeg = 35.0;      ///< vertical field of view
+    /// Parallel projection: the view is as high as the perspective view is at
+    /// the target's depth, 2 distance tan(fovy / 2), whatever the distance.
+    bool orthographic = false;
 
     [[nodiscard]] Point3 eye() const noexcept;
     /// Unit vectors of the view: forward (eye to target), right and up.
@@ -35,8 +38,11 @@ struct OrbitCamera {
 
     [[nodiscard]] glm::dmat4 view() const noexcept;
     /// Perspective projection; near and far planes bracket the target's
-    /// neighbourhood (distance / 100 to distance * 100).
+    /// neighbourhood (distance / 100 to distance * 100). Orthographic: from
+    /// distance * 100 behind the eye to as far in front of it.
     [[nodiscard]] glm::dmat4 projection(double aspect) const noexcept;
+    /// Half the height of the view at the target's depth: distance tan(fovy / 2).
+    [[nodiscard]] double halfHeightAtTarget() const noexcept;
 };
 
 /// Turns the camera about its target by the given angles (degrees); the
