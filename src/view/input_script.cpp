@@ -14,7 +14,7 @@ struct KeyName {
     ViewerKey key;
 };
 
-constexpr std::array<KeyName, 26> kKeyNames = {{
+constexpr std::array<KeyName, 28> kKeyNames = {{
     {"c", ViewerKey::Curves},
     {"p", ViewerKey::Controls},
     {"s", ViewerKey::SurfaceMode},
@@ -41,6 +41,8 @@ constexpr std::array<KeyName, 26> kKeyNames = {{
     {"1", ViewerKey::ViewFront},
     {"3", ViewerKey::ViewSide},
     {"7", ViewerKey::ViewTop},
+    {"5", ViewerKey::Orthographic},
+    {"2", ViewerKey::Canvas2D},
 }};
 
 /// The words of a line, with their 1-based columns; stops at '#'.

@@ -39,7 +39,7 @@ DrawOptions drawOptionsOf(const ViewerState& state) {
     o.show.curves = d.curves;
     o.show.frames = d.frames;
     o.show.controls = d.controls;
-    o.show.grid = d.grid;
+    o.show.grid = d.grid && !state.canvas2D;  // the 2D canvas has its own, in the xy-plane
     o.show.axes = d.grid;
     o.checkMeshes = state.gesture != ViewerState::Gesture::DragPoint;
     for (std::size_t i = 0; i < state.visible.size(); ++i)
@@ -168,8 +168,39 @@ std::vector<CanvasLabel> canvasLabels(const SwpModel& model, const ViewerState& 
     return labels;
 }
 
+void appendCanvasGrid(DrawList& list, const Box3& box, double step, const DrawPalette& palette) {
+    if (!(step > 0.0) || !std::isfinite(step)) return;
+    Box3 b = box;
+    if (b.empty()) {
+        b.lo = Point3{-1.0};
+        b.hi = Point3{1.0};
+    }
+    const double margin = 0.25 * std::max({b.hi.x - b.lo.x, b.hi.y - b.lo.y, 4.0 * step});
+    const double x0 = std::floor((b.lo.x - margin) / step), x1 = std::ceil((b.hi.x + margin) / step);
+    const double y0 = std::floor((b.lo.y - margin) / step), y1 = std::ceil((b.hi.y + margin) / step);
+    if (x1 - x0 > 400.0 || y1 - y0 > 400.0) return;  // a step far too fine to show
+    DrawLines grid;
+    grid.topology = DrawLines::Topology::Segments;
+    const auto line = [&](double k, bool vertical) {
+        const Rgba c = std::fmod(std::abs(k), 5.0) == 0.0 ? palette.gridMajor : palette.grid;
+        const double at = k * step;  // the multiple a Ctrl drag snaps to
+        grid.points.push_back(vertical ? glm::vec3(float(at), float(y0 * step), 0.0f)
+                                       : glm::vec3(float(x0 * step), float(at), 0.0f));
+        grid.points.push_back(vertical ? glm::vec3(float(at), float(y1 * step), 0.0f)
+                                       : glm::vec3(float(x1 * step), float(at), 0.0f));
+        grid.colors.push_back(c);
+        grid.colors.push_back(c);
+    };
+    for (double k = x0; k <= x1; ++k) line(k, true);
+    for (double k = y0; k <= y1; ++k) line(k, false);
+    list.lines.push_back(std::move(grid));
+}
+
 SceneDraw viewerSceneDraw(const SwpModel& model, const ViewerState& state) {
-    SceneDraw draw = buildSceneDraw(model, displayBuildOptions(state), drawOptionsOf(state));
+    const DrawOptions options = drawOptionsOf(state);
+    SceneDraw draw = buildSceneDraw(model, displayBuildOptions(state), options);
+    if (state.canvas2D && state.display.grid)
+        appendCanvasGrid(draw.list, modelBounds(model), state.snapStep, options.palette);
     if (state.display.comb || state.display.tangents) {
         const Box3 box = modelBounds(model);
         const double size = box.empty() ? 1.0 : std::max(glm::length(box.hi - box.lo), 1e-9);

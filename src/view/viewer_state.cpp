@@ -340,6 +340,18 @@ BuildOptions displayBuildOptions(const ViewerState& state) {
     return o;
 }
 
+namespace {
+
+/// Leaves the 2D canvas (for a key that turns the camera); whether the
+/// camera to come is orthographic: as the 3D view was before the canvas.
+bool leave2D(ViewerState& state) {
+    if (!state.canvas2D) return state.camera.orthographic;
+    state.canvas2D = false;
+    return state.cameraBefore2D.orthographic;
+}
+
+}  // namespace
+
 Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
     Effects fx;
     EditSession& session = live.session;
@@ -366,7 +378,7 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
                 state.dragOrigin = handleOf(model.objects[pick->ref.object], pick->ref.point);
                 state.gesture = Gesture::DragPoint;
             } else {
-                state.gesture = Gesture::Orbit;
+                state.gesture = state.canvas2D ? Gesture::Pan : Gesture::Orbit;
             }
             break;
         }
@@ -413,6 +425,10 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
             zoom(state.camera, std::pow(kZoomPerNotch, e.amount));
             break;
         case Type::Orbit:
+            if (state.canvas2D) {
+                fx.message = "the 2D canvas does not turn (2 leaves it)";
+                break;
+            }
             orbit(state.camera, e.x, e.y);
             break;
         case Type::Pan:
@@ -487,14 +503,43 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
                 case ViewerKey::SurfaceMode:
                     cycleSurfaceMode(d);
                     break;
-                case ViewerKey::ResetView:
+                case ViewerKey::ResetView: {
+                    const bool was2D = state.canvas2D;  // then the grid changes
+                    const bool ortho = leave2D(state);
                     state.camera =
                         frameBox(modelBounds(model), kHomeAzimuthDeg, kHomeElevationDeg, aspectOf(state.viewport));
+                    state.camera.orthographic = ortho;
+                    fx.geometryChanged = was2D;
+                    break;
+                }
+                case ViewerKey::Orthographic:
                     fx.geometryChanged = false;
+                    if (state.canvas2D) {
+                        fx.message = "the 2D canvas is orthographic (2 leaves it)";
+                        break;
+                    }
+                    state.camera.orthographic = !state.camera.orthographic;
+                    fx.message = state.camera.orthographic ? "orthographic" : "perspective";
+                    break;
+                case ViewerKey::Canvas2D:
+                    if (state.canvas2D) {
+                        state.camera = state.cameraBefore2D;
+                        state.canvas2D = false;
+                        fx.message = "3D view";
+                        break;
+                    }
+                    state.cameraBefore2D = state.camera;
+                    state.canvas2D = true;
+                    state.camera =
+                        frameBox(modelBounds(model), 0.0, 0.0, aspectOf(state.viewport), 0.05, state.camera.fovyDeg);
+                    state.camera.orthographic = true;
+                    fx.message = "2D canvas: the xy-plane";
                     break;
                 case ViewerKey::ViewFront:
                 case ViewerKey::ViewSide:
                 case ViewerKey::ViewTop: {
+                    const bool was2D = state.canvas2D;  // then the grid changes
+                    const bool ortho = leave2D(state);
                     const double azimuth = e.key == ViewerKey::ViewSide ? 90.0 : 0.0;
                     const double elevation = e.key == ViewerKey::ViewTop ? 90.0 : 0.0;
                     state.camera = frameBox(modelBounds(model), azimuth, elevation, aspectOf(state.viewport), 0.05,
@@ -504,14 +549,17 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
                     // elevation, up = right x forward = -z there), and the
                     // bounding-sphere fit is the same at any angle.
                     state.camera.elevationDeg = elevation;
-                    fx.geometryChanged = false;
+                    state.camera.orthographic = ortho;
+                    fx.geometryChanged = was2D;
                     break;
                 }
                 case ViewerKey::FrameSelection:
                 case ViewerKey::FrameAll: {
                     const Box3 box = e.key == ViewerKey::FrameAll ? modelBounds(model) : selectionBounds(model, state);
+                    const bool ortho = state.camera.orthographic;
                     state.camera = frameBox(box, state.camera.azimuthDeg, state.camera.elevationDeg,
                                             aspectOf(state.viewport), 0.05, state.camera.fovyDeg);
+                    state.camera.orthographic = ortho;
                     fx.geometryChanged = false;
                     break;
                 }

@@ -120,6 +120,40 @@ TEST(ViewerDraw, OverlaysFollowTheDisplayOptions) {
     EXPECT_EQ(withOverlays, viewerSceneDraw(m, s).list.lines.size() + 3);  // the hidden curve has none
 }
 
+TEST(ViewerDraw, TheCanvasGridLinesAreTheSnappingMultiplesInTheXyPlane) {
+    Box3 box;
+    box.include(Point3{-0.3, -1.0, 0.0});
+    box.include(Point3{1.0, 1.2, 0.0});
+    DrawList list;
+    appendCanvasGrid(list, box, 0.25);
+    ASSERT_EQ(list.lines.size(), 1u);
+    const DrawLines& grid = list.lines[0];
+    ASSERT_EQ(grid.points.size() % 2, 0u);
+    std::size_t vertical = 0, horizontal = 0;
+    for (std::size_t i = 0; i < grid.points.size(); i += 2) {
+        const glm::vec3 a = grid.points[i], b = grid.points[i + 1];
+        EXPECT_EQ(a.z, 0.0f);
+        EXPECT_EQ(b.z, 0.0f);
+        const bool isVertical = a.x == b.x;
+        EXPECT_TRUE(isVertical || a.y == b.y);
+        const float at = isVertical ? a.x : a.y;
+        EXPECT_NEAR(at / 0.25f, std::round(at / 0.25f), 1e-5f) << at;
+        (isVertical ? vertical : horizontal) += 1;
+        // Over the box and a quarter of its size (0.55) around it.
+        if (isVertical) {
+            EXPECT_LE(std::min(a.y, b.y), -1.0f - 0.55f);
+            EXPECT_GE(std::max(a.y, b.y), 1.2f + 0.55f);
+        }
+    }
+    // x from floor((-0.3 - 0.55) / 0.25) = -4 to ceil((1 + 0.55) / 0.25) = 7.
+    EXPECT_EQ(vertical, 12u);
+    // y from floor(-1.55 / 0.25) = -7 to ceil(1.75 / 0.25) = 7.
+    EXPECT_EQ(horizontal, 15u);
+    DrawList tooFine;
+    appendCanvasGrid(tooFine, box, 1e-4);
+    EXPECT_TRUE(tooFine.lines.empty());
+}
+
 TEST(ViewerDraw, DeCasteljauLabelsNameThePointsThePieceAndT) {
     const SwpModel m = parse("bez3 c 8 7 [0 0 0] [1 2 0] [3 2 1] [4 0 1] [5 -2 1] [7 -2 0] [8 0 0]\n");
     ViewerState s = initialState(m, {640, 480});

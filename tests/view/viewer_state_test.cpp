@@ -294,6 +294,92 @@ void dragBy(Fixture& f, PointRef ref, glm::dvec2 by, bool ctrl = false) {
     applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerUp, from + by));
 }
 
+TEST(ViewerState, OrthographicProjectsAlongTheViewAndDragsFollowThePointer) {
+    Fixture f = openModel();
+    const OrbitCamera before = f.state.camera;
+    EXPECT_EQ(applyEvent(f.state, f.live, key(ViewerKey::Orthographic)).message, "orthographic");
+    const OrbitCamera& c = f.state.camera;
+    ASSERT_TRUE(c.orthographic);
+    EXPECT_EQ(c.target, before.target);
+    EXPECT_EQ(c.distance, before.distance);
+    // Parallel projection: moving a point along the view does not move its
+    // pixel; one pixel is 2 h / height of the view plane, h = d tan(fovy/2).
+    const Point3 p = f.live.session.model().objects[3].points[2];
+    const glm::dvec2 at = screenOf(f.state, p);
+    EXPECT_LE(glm::length(screenOf(f.state, p + 3.0 * c.forward()) - at), 1e-9);
+    const double perPixel = 2.0 * c.distance * std::tan(0.5 * glm::radians(c.fovyDeg)) / 600.0;
+    EXPECT_NEAR(screenOf(f.state, p + 10.0 * perPixel * c.right()).x - at.x, 10.0, 1e-9);
+    // The ray through a pixel runs along the view and through the point there.
+    const Ray r = rayThroughPixel(c, at.x, at.y, 800, 600);
+    EXPECT_LE(glm::length(r.direction - c.forward()), 1e-15);
+    const Vec3 off = p - r.origin;
+    EXPECT_LE(glm::length(off - glm::dot(off, r.direction) * r.direction), 1e-12);
+    // A drag moves a 3D point in the view plane by the pointer's motion.
+    dragBy(f, {3, 2}, {40, -24});
+    const Vec3 moved = f.live.session.model().objects[3].points[2] - p;
+    const double bound = kDragPrecision * f.live.session.modelSize() * 4.0;
+    EXPECT_NEAR(glm::dot(moved, c.right()), 40.0 * perPixel, bound);
+    EXPECT_NEAR(glm::dot(moved, c.up()), 24.0 * perPixel, bound);
+    EXPECT_NEAR(glm::dot(moved, c.forward()), 0.0, bound);
+    EXPECT_EQ(applyEvent(f.state, f.live, key(ViewerKey::Orthographic)).message, "perspective");
+    EXPECT_FALSE(f.state.camera.orthographic);
+}
+
+TEST(ViewerState, TheCanvas2DShowsTheXyPlaneFlatPansAndGoesBack) {
+    Fixture f = openModel();
+    orbit(f.state.camera, 40, 15);
+    const OrbitCamera before = f.state.camera;
+    EXPECT_TRUE(applyEvent(f.state, f.live, key(ViewerKey::Canvas2D)).geometryChanged);  // its own grid
+    ASSERT_TRUE(f.state.canvas2D);
+    const OrbitCamera c2 = f.state.camera;
+    EXPECT_TRUE(c2.orthographic);
+    EXPECT_LE(glm::length(c2.forward() - Vec3{0, 0, -1}), 1e-15);
+    EXPECT_LE(glm::length(c2.up() - Vec3{0, 1, 0}), 1e-15);
+    EXPECT_FALSE(drawOptionsOf(f.state).show.grid);  // no ground grid
+    // The profile's points keep their x and y on screen, whatever z.
+    const Point3 q = f.live.session.model().objects[0].points[1];
+    EXPECT_LE(glm::length(screenOf(f.state, q + Vec3{0, 0, 5}) - screenOf(f.state, q)), 1e-9);
+    // The camera never turns: orbits are refused, a left drag off the points pans.
+    EXPECT_NE(applyEvent(f.state, f.live,
+                         [] {
+                             InputEvent e;
+                             e.type = InputEvent::Type::Orbit;
+                             e.x = 30;
+                             return e;
+                         }())
+                  .message.find("does not turn"),
+              std::string::npos);
+    applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerDown, {5, 5}));
+    EXPECT_EQ(f.state.gesture, ViewerState::Gesture::Pan);
+    applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerMove, {45, 5}));
+    applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerUp, {45, 5}));
+    EXPECT_EQ(f.state.camera.azimuthDeg, c2.azimuthDeg);
+    EXPECT_EQ(f.state.camera.elevationDeg, c2.elevationDeg);
+    EXPECT_LT(f.state.camera.target.x, c2.target.x);  // dragged right: the scene follows
+    EXPECT_FALSE(applyEvent(f.state, f.live, key(ViewerKey::Orthographic)).geometryChanged);
+    EXPECT_TRUE(f.state.camera.orthographic);  // the canvas stays orthographic
+    // A Ctrl drag of a profile point lands on the canvas grid.
+    dragBy(f, {0, 1}, {23, -31}, true);
+    const Point3 snapped = f.live.session.model().objects[0].points[1];
+    EXPECT_NE(snapped, q);
+    EXPECT_EQ(snapped.x, shortestWithin(std::round(snapped.x / f.state.snapStep) * f.state.snapStep, 1e-12));
+    EXPECT_EQ(snapped.y, shortestWithin(std::round(snapped.y / f.state.snapStep) * f.state.snapStep, 1e-12));
+    EXPECT_EQ(snapped.z, 0.0);
+    // 2 again: back to the camera before it.
+    applyEvent(f.state, f.live, key(ViewerKey::Canvas2D));
+    EXPECT_FALSE(f.state.canvas2D);
+    EXPECT_EQ(f.state.camera.azimuthDeg, before.azimuthDeg);
+    EXPECT_EQ(f.state.camera.elevationDeg, before.elevationDeg);
+    EXPECT_EQ(f.state.camera.target, before.target);
+    EXPECT_FALSE(f.state.camera.orthographic);
+    // A view key leaves the canvas for that view, perspective as before.
+    applyEvent(f.state, f.live, key(ViewerKey::Canvas2D));
+    applyEvent(f.state, f.live, key(ViewerKey::ViewSide));
+    EXPECT_FALSE(f.state.canvas2D);
+    EXPECT_FALSE(f.state.camera.orthographic);
+    EXPECT_LE(glm::length(f.state.camera.forward() - Vec3{-1, 0, 0}), 1e-15);
+}
+
 TEST(ViewerQuit, EscWithUnsavedEditsAsksAndCancelKeepsThem) {
     Fixture f = openModel();
     EXPECT_TRUE(applyEvent(f.state, f.live, key(ViewerKey::Quit)).quit);  // nothing to lose: quits at once

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include <epoxy/gl.h>
 // epoxy first: GLFW must not include the system GL header.
@@ -319,6 +320,18 @@ void modelPanel(App& app) {
         changed |= ImGui::Checkbox("curvature comb", &d.comb);
         ImGui::SameLine();
         changed |= ImGui::Checkbox("tangents", &d.tangents);
+        // The projection and the 2D canvas go through their keys' events.
+        bool ortho = app.state.camera.orthographic, canvas = app.state.canvas2D;
+        for (const auto& [label, value, key] : {std::tuple{"orthographic (5)", &ortho, ViewerKey::Orthographic},
+                                                std::tuple{"2D canvas (2)", &canvas, ViewerKey::Canvas2D}}) {
+            if (key == ViewerKey::Canvas2D) ImGui::SameLine();
+            if (ImGui::Checkbox(label, value)) {
+                InputEvent e;
+                e.type = InputEvent::Type::Key;
+                e.key = key;
+                app.windowEvents.push_back(e);
+            }
+        }
         int mode = app.state.frames ? 1 + static_cast<int>(*app.state.frames) : 0;
         const char* modes[] = {"as in the model", "rmf", "mit", "frenet"};
         if (ImGui::Combo("frames mode", &mode, modes, 4)) {
@@ -358,7 +371,8 @@ void modelPanel(App& app) {
                            "right / middle / shift drag: pan   wheel: zoom\n"
                            "c curves+frames  p control points  s surface mode\n"
                            "space reset view  f frame selection  z frame all\n"
-                           "1 front view  3 side view  7 top view\n"
+                           "1 front view  3 side view  7 top view  5 orthographic\n"
+                           "2 the 2D canvas (the xy-plane, orthographic; left drag pans)\n"
                            "g grid  w wireframe  n normals  d de Casteljau  t play\n"
                            "Ctrl+Z undo  Ctrl+Y / Ctrl+Shift+Z redo  Ctrl+S save\n"
                            "Insert add points  Delete / Backspace delete the point\n"

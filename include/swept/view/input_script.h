@@ -36,6 +36,8 @@ enum class ViewerKey {
     ViewFront,       ///< 1: from +z, the xy-plane face on (azimuth 0, elevation 0), whole model framed
     ViewSide,        ///< 3: from +x (azimuth 90, elevation 0), whole model framed
     ViewTop,         ///< 7: from +y, straight down (azimuth 0, elevation 90), whole model framed
+    Orthographic,    ///< 5: orthographic / perspective projection
+    Canvas2D,        ///< 2: the 2D canvas (the xy-plane face on, orthographic, no orbit) on / off
 };
 
 /// The answers to the question "unsaved edits: save, discard or cancel?"

@@ -48,10 +48,17 @@ struct CanvasLabel {
 /// decimals). Empty otherwise.
 [[nodiscard]] std::vector<CanvasLabel> canvasLabels(const SwpModel& model, const ViewerState& state);
 
+/// The 2D canvas's grid: the lines x = k step and y = k step of the plane
+/// z = 0 (the multiples a Ctrl drag snaps to) over `box` and a quarter of its
+/// size around it, every fifth line in the major colour. Nothing for a step
+/// that would need more than 400 lines across.
+void appendCanvasGrid(DrawList& list, const Box3& box, double step, const DrawPalette& palette = {});
+
 /// The viewer's picture of `model` (the displayed model, see displayModel):
 /// buildSceneDraw with drawOptionsOf(state), plus, in de Casteljau mode with
 /// a curve selected, the construction of its selected piece at state.t;
-/// the curvature combs (longest tooth a fifth of the model's size) and the
+/// in the 2D canvas the grid of appendCanvasGrid at state.snapStep instead
+/// of the ground grid; the curvature combs (longest tooth a fifth of the model's size) and the
 /// tangents (a twentieth) of the visible curves when display asks.
 [[nodiscard]] SceneDraw viewerSceneDraw(const SwpModel& model, const ViewerState& state);
 

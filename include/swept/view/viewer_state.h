@@ -79,6 +79,12 @@ struct ViewerState {
     std::optional<std::size_t> dragJoint;
     HandleType dragHandles = HandleType::Free;
 
+    /// The 2D canvas: the xy-plane seen face on (from +z), orthographic, a
+    /// grid in that plane at snapStep; a left drag off the points pans, the
+    /// camera never turns. cameraBefore2D is the camera to go back to.
+    bool canvas2D = false;
+    OrbitCamera cameraBefore2D;
+
     /// Esc (or closing the window) with unsaved edits asks "save, discard or
     /// cancel?": true while the question waits for its answer.
     bool confirmingQuit = false;
