@@ -2,12 +2,14 @@
 // modes, drags a control point, saves, takes a screenshot and quits.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
 
 #include <sys/wait.h>
 
+#include "swept/math/number_text.h"
 #include "swept/render/image.h"
 #include "swept/scene/swp_parse.h"
 #include "swept/view/input_script.h"
@@ -247,6 +249,42 @@ TEST(ViewerEdits, HandlesAddedDeletedAndTypedPointsThroughTheWindow) {
     EXPECT_NE(saved.find("[-1.1 1.6] [0.1 -2.675]\n"), std::string::npos) << saved;
     EXPECT_NE(saved.find("bez2 profile 16 7\n"), std::string::npos) << saved;
     EXPECT_NE(saved.find("srev vase 48 profile   # about y\n"), std::string::npos) << saved;
+}
+
+TEST(ViewerEdits, ACtrlDragOnThe2DCanvasSavesGridNumbers) {
+    if (run("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+    const std::string dir = test::makeTempDir();
+    std::ofstream(dir + "/vase.swp", std::ios::binary) << kModel;
+    std::ofstream(dir + "/twin.swp", std::ios::binary) << kModel;
+    std::string error;
+    auto twin = openLiveModel(dir + "/twin.swp", error);
+    ASSERT_TRUE(twin) << error;
+    ViewerState state = initialState(twin->session.model(), {double(kWidth), double(kHeight)});
+    std::string script = "key 2\n";
+    for (const InputEvent& e : parseInputScript(script, "script.txt").events) (void)applyEvent(state, *twin, e);
+    ASSERT_TRUE(state.canvas2D);
+    const glm::dvec2 from =
+        projectToScreen(state.camera, twin->session.model().objects[0].points[4], kWidth, kHeight).pixel;
+    const glm::dvec2 to = from + glm::dvec2{57.0, -43.0};
+    script += "drag " + std::to_string(from.x) + ' ' + std::to_string(from.y) + ' ' + std::to_string(to.x) + ' ' +
+              std::to_string(to.y) + " 5 ctrl\nsave\n";
+    for (const InputEvent& e : parseInputScript(script.substr(6), "script.txt").events)
+        (void)applyEvent(state, *twin, e);
+
+    ASSERT_EQ(runViewer(dir, script, error), 0) << error;
+    const std::string saved = test::readFile(dir + "/vase.swp").value_or("");
+    EXPECT_EQ(saved, twin->session.text());
+    const SwpModel model = *parseSwp(saved, "vase.swp").model;
+    const Point3 p = model.objects[0].points[4];
+    EXPECT_NE(p, parseSwp(kModel, "vase.swp").model->objects[0].points[4]);
+    // On the grid (a step of 0.1 for this model), written as such.
+    EXPECT_EQ(state.snapStep, 0.1);
+    const PointSpan& span = parseSwp(saved, "vase.swp").model->objects[0].pointText[4];
+    for (int k = 0; k < 2; ++k) {
+        const std::string text = saved.substr(span.coords[std::size_t(k)].offset, span.coords[std::size_t(k)].length);
+        EXPECT_EQ(text, shortestText(std::round(p[k] / 0.1) / 10.0)) << text;
+        EXPECT_LE(text.size(), 4u) << text;  // "-0.1", "0.4"
+    }
 }
 
 /// The fenced block of `markdown` that follows the first line containing
