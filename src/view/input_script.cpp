@@ -14,7 +14,7 @@ struct KeyName {
     ViewerKey key;
 };
 
-constexpr std::array<KeyName, 28> kKeyNames = {{
+constexpr std::array<KeyName, 30> kKeyNames = {{
     {"c", ViewerKey::Curves},
     {"p", ViewerKey::Controls},
     {"s", ViewerKey::SurfaceMode},
@@ -43,6 +43,8 @@ constexpr std::array<KeyName, 28> kKeyNames = {{
     {"7", ViewerKey::ViewTop},
     {"5", ViewerKey::Orthographic},
     {"2", ViewerKey::Canvas2D},
+    {"b", ViewerKey::Comb},
+    {"v", ViewerKey::Tangents},
 }};
 
 /// The words of a line, with their 1-based columns; stops at '#'.

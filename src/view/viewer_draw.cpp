@@ -202,15 +202,18 @@ SceneDraw viewerSceneDraw(const SwpModel& model, const ViewerState& state) {
     if (state.canvas2D && state.display.grid)
         appendCanvasGrid(draw.list, modelBounds(model), state.snapStep, options.palette);
     if (state.display.comb || state.display.tangents) {
-        const Box3 box = modelBounds(model);
-        const double size = box.empty() ? 1.0 : std::max(glm::length(box.hi - box.lo), 1e-9);
         for (std::size_t i = 0; i < model.objects.size(); ++i) {
             const SwpObject& o = model.objects[i];
             if (!isCurve(o.kind) || (i < state.visible.size() && !state.visible[i])) continue;
             const BezierChain chain = chainOfObject(o);
             if (chain.pieceCount() == 0) continue;
+            // Sized from the curve itself (the diagonal of the box of its
+            // points), so a small section beside a long path is readable.
+            Box3 box;
+            forEachSample(chain, 16, [&](double u) { box.include(chain.eval(u)); });
+            const double size = std::max(glm::length(box.hi - box.lo), 1e-9);
             if (state.display.comb) appendCurvatureComb(draw.list, chain, 0.2 * size, 16, i);
-            if (state.display.tangents) appendTangents(draw.list, chain, 0.05 * size, 4, i);
+            if (state.display.tangents) appendTangents(draw.list, chain, 0.1 * size, 4, i);
         }
     }
     if (state.deCasteljau && state.selected && state.selected->object < model.objects.size())

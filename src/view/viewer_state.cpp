@@ -566,6 +566,12 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
                 case ViewerKey::Grid:
                     d.grid = !d.grid;
                     break;
+                case ViewerKey::Comb:
+                    d.comb = !d.comb;
+                    break;
+                case ViewerKey::Tangents:
+                    d.tangents = !d.tangents;
+                    break;
                 case ViewerKey::Wireframe:
                     d.wireframe = !d.wireframe;
                     break;

@@ -135,6 +135,8 @@ TEST(InputScript, KeyNames) {
     EXPECT_EQ(keyOfName("7"), ViewerKey::ViewTop);
     EXPECT_EQ(keyOfName("h"), ViewerKey::HandleType);
     EXPECT_EQ(keyOfName("k"), ViewerKey::Split);
+    EXPECT_EQ(keyOfName("b"), ViewerKey::Comb);
+    EXPECT_EQ(keyOfName("v"), ViewerKey::Tangents);
 }
 
 TEST(InputScript, TheDocsListEveryKeyAScriptTakes) {

@@ -294,6 +294,21 @@ void dragBy(Fixture& f, PointRef ref, glm::dvec2 by, bool ctrl = false) {
     applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerUp, from + by));
 }
 
+TEST(ViewerState, CombAndTangentKeysToggleTheOverlays) {
+    Fixture f = openModel();
+    const std::size_t plain = viewerSceneDraw(f.live.session.model(), f.state).list.lines.size();
+    EXPECT_TRUE(applyEvent(f.state, f.live, key(ViewerKey::Comb)).geometryChanged);
+    EXPECT_TRUE(f.state.display.comb);
+    const std::size_t combed = viewerSceneDraw(f.live.session.model(), f.state).list.lines.size();
+    EXPECT_GT(combed, plain);
+    applyEvent(f.state, f.live, key(ViewerKey::Tangents));
+    EXPECT_TRUE(f.state.display.tangents);
+    EXPECT_GT(viewerSceneDraw(f.live.session.model(), f.state).list.lines.size(), combed);
+    applyEvent(f.state, f.live, key(ViewerKey::Comb));
+    applyEvent(f.state, f.live, key(ViewerKey::Tangents));
+    EXPECT_EQ(viewerSceneDraw(f.live.session.model(), f.state).list.lines.size(), plain);
+}
+
 TEST(ViewerState, OrthographicProjectsAlongTheViewAndDragsFollowThePointer) {
     Fixture f = openModel();
     const OrbitCamera before = f.state.camera;

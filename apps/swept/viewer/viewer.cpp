@@ -374,6 +374,7 @@ void modelPanel(App& app) {
                            "1 front view  3 side view  7 top view  5 orthographic\n"
                            "2 the 2D canvas (the xy-plane, orthographic; left drag pans)\n"
                            "g grid  w wireframe  n normals  d de Casteljau  t play\n"
+                           "b curvature comb  v tangents\n"
                            "Ctrl+Z undo  Ctrl+Y / Ctrl+Shift+Z redo  Ctrl+S save\n"
                            "Insert add points  Delete / Backspace delete the point\n"
                            "h joint handles: aligned / mirrored / free  k split the piece at t\n"

@@ -38,6 +38,8 @@ enum class ViewerKey {
     ViewTop,         ///< 7: from +y, straight down (azimuth 0, elevation 90), whole model framed
     Orthographic,    ///< 5: orthographic / perspective projection
     Canvas2D,        ///< 2: the 2D canvas (the xy-plane face on, orthographic, no orbit) on / off
+    Comb,            ///< b: curvature combs of the visible curves on / off
+    Tangents,        ///< v: tangent vectors of the visible curves on / off
 };
 
 /// The answers to the question "unsaved edits: save, discard or cancel?"

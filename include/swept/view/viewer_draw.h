@@ -58,8 +58,10 @@ void appendCanvasGrid(DrawList& list, const Box3& box, double step, const DrawPa
 /// buildSceneDraw with drawOptionsOf(state), plus, in de Casteljau mode with
 /// a curve selected, the construction of its selected piece at state.t;
 /// in the 2D canvas the grid of appendCanvasGrid at state.snapStep instead
-/// of the ground grid; the curvature combs (longest tooth a fifth of the model's size) and the
-/// tangents (a twentieth) of the visible curves when display asks.
+/// of the ground grid; the curvature combs and the tangents of the visible
+/// curves when display asks, each sized from its curve's own extent (the
+/// diagonal of the box of its points): the longest tooth a fifth of it, the
+/// tangents a tenth.
 [[nodiscard]] SceneDraw viewerSceneDraw(const SwpModel& model, const ViewerState& state);
 
 }  // namespace swept
