@@ -170,16 +170,16 @@ std::optional<std::string> applyW(SwpObject& o, const std::string& label, const 
 }
 
 constexpr std::array<OptionInfo, 10> kOptions = {{
-    {OptionKey::Frames, "frames", applyFrames},
-    {OptionKey::Up, "up", applyUp},
-    {OptionKey::Axis, "axis", applyAxis},
-    {OptionKey::Center, "center", applyCenter},
-    {OptionKey::Tolerance, "tolerance", applyTolerance},
-    {OptionKey::Knots, "knots", applyKnots},
-    {OptionKey::Weights, "weights", applyWeights},
-    {OptionKey::Param, "param", applyParam},
-    {OptionKey::Closed, "closed", applyClosed},
-    {OptionKey::W, "w", applyW},
+    {OptionKey::Frames, "frames", applyFrames, "rmf"},
+    {OptionKey::Up, "up", applyUp, "0,0,1"},
+    {OptionKey::Axis, "axis", applyAxis, "z"},
+    {OptionKey::Center, "center", applyCenter, "-2,0"},
+    {OptionKey::Tolerance, "tolerance", applyTolerance, "1e-3"},
+    {OptionKey::Knots, "knots", applyKnots, "uniform"},
+    {OptionKey::Weights, "weights", applyWeights, "1,2,1"},
+    {OptionKey::Param, "param", applyParam, "chordal"},
+    {OptionKey::Closed, "closed", applyClosed, "yes"},
+    {OptionKey::W, "w", applyW, "0.5"},
 }};
 
 constexpr bool rowsInOrder() {

@@ -25,6 +25,7 @@ struct OptionInfo {
     OptionKey key;
     std::string_view name;  ///< as written before '='
     ApplyOption apply;
+    std::string_view example;  ///< a value, for messages: "z" for axis=z
 };
 
 /// Every option, in the order of OptionKey.

@@ -60,12 +60,26 @@ public:
             report(result_.extensions, Diagnostic::Severity::Note, result_.extensions.back().loc,
                    std::to_string(suppressedExtensions_) + " more uses of swept's extensions, not shown (the first " +
                        std::to_string(kMaxParseWarnings) + " are)");
+        // In the order of the text: reference errors are found after the
+        // whole file is read, and an object's own checks after its options.
+        inLineOrder(result_.errors, capped_);
+        inLineOrder(result_.warnings, suppressedWarnings_ > 0);
+        inLineOrder(result_.extensions, suppressedExtensions_ > 0);
         if (result_.errors.empty()) result_.model = std::move(model_);
         return std::move(result_);
     }
 
 private:
     // --- diagnostics --------------------------------------------------------
+    /// Sorts `list` by line and column, keeping the order of diagnostics at
+    /// one place; a closing summary ("too many errors", "N more warnings")
+    /// stays last.
+    static void inLineOrder(std::vector<Diagnostic>& list, bool summaryLast) {
+        const auto end = summaryLast && !list.empty() ? list.end() - 1 : list.end();
+        std::stable_sort(list.begin(), end, [](const Diagnostic& a, const Diagnostic& b) {
+            return a.loc.line != b.loc.line ? a.loc.line < b.loc.line : a.loc.column < b.loc.column;
+        });
+    }
     void report(std::vector<Diagnostic>& list, Diagnostic::Severity s, SourceLoc loc, std::string message) {
         list.push_back({s, std::string(file_), loc, std::move(message)});
     }
@@ -239,7 +253,10 @@ private:
     [[noreturn]] void unknownKeyword(SourceLoc loc, std::string_view word) {
         std::string message = "unknown object type " + quoted(word) + "; expected " + expectedKeywords();
         const std::string lowered = lowercase(word);
-        if (lowered.rfind("cmr", 0) == 0) {
+        if (const OptionInfo* option = optionNamed(lowered)) {
+            message += " (" + quoted(word) + " is an option: write it key=value after the object's fields, like " +
+                       lowered + "=" + std::string(option->example) + ")";
+        } else if (lowered.rfind("cmr", 0) == 0) {
             message += " (swept writes Catmull-Rom splines as catmull2 and catmull3)";
         } else {
             std::vector<std::string_view> keywords;
@@ -403,14 +420,13 @@ private:
         const OptionSet takes = kindInfo(obj.kind).options;
         while (!capped_ && in_.skip(Comments::Allowed)) {
             if (in_.keywordHere()) break;
-            const std::string_view word = in_.peekWord();
-            const std::size_t eq = word.find('=');
-            if (eq == std::string_view::npos) break;
             const SourceLoc loc = in_.loc();
-            in_.readWord();
-            const std::string key = lowercase(word.substr(0, eq));
-            const std::string value = lowercase(word.substr(eq + 1));
-            const SourceLoc valueLoc{loc.line, loc.column + static_cast<int>(eq) + 1};
+            const std::optional<OptionText> text = readOption();
+            if (!text) break;
+            const std::string& word = text->whole;
+            const std::string key = lowercase(text->key);
+            const std::string value = lowercase(text->value);
+            const SourceLoc valueLoc = text->valueLoc;
             extension(loc, "option " + quoted(word) + " is a swept extension; the course's program rejects it");
             if (const auto first = seen.find(key); first != seen.end()) {
                 error(loc, "option " + key + "= is given twice for " + label + " (first at " + at(first->second) + ")");
@@ -429,6 +445,53 @@ private:
             }
         }
         checkKnotsAndWeights(obj, label);
+    }
+
+    /// An option as written: "key=value", or with blanks around the '='
+    /// ("key = value", "key =value", "key= value").
+    struct OptionText {
+        std::string key, value;
+        std::string whole;  ///< "key=value", without the blanks
+        SourceLoc valueLoc;
+    };
+
+    /// Reads the option at the current position; nullopt (reading nothing)
+    /// where none stands.
+    std::optional<OptionText> readOption() {
+        Scanner ahead = in_;
+        const std::string_view first = ahead.readWord();
+        const std::size_t eq = first.find('=');
+        OptionText option;
+        if (eq == std::string_view::npos) {
+            // "key = value" or "key =value": a word, then one that starts with '='.
+            if (!ahead.skip(Comments::None) || ahead.peek() != '=') return std::nullopt;
+            option.key = std::string(first);
+            ahead.advance(1);
+        } else {
+            option.key = std::string(first.substr(0, eq));
+            if (eq + 1 < first.size()) {
+                option.value = std::string(first.substr(eq + 1));
+                option.valueLoc = {in_.loc().line, in_.loc().column + static_cast<int>(eq) + 1};
+                option.whole = std::string(first);
+                in_ = ahead;
+                return option;
+            }
+        }
+        // The value follows the '=' directly, or after blanks on the same
+        // footing: a word that is neither a keyword nor another option.
+        Scanner value = ahead;
+        const bool joined = !value.atEnd() && !isBlank(value.peek());
+        if (joined || (value.skip(Comments::None) && !value.keywordHere() &&
+                       value.peekWord().find('=') == std::string_view::npos)) {
+            option.valueLoc = value.loc();
+            option.value = std::string(value.readWord());
+            ahead = value;
+        } else {
+            option.valueLoc = ahead.loc();
+        }
+        option.whole = option.key + "=" + option.value;
+        in_ = ahead;
+        return option;
     }
 
     /// Where the value of an option of the current object stands.
@@ -614,18 +677,17 @@ private:
         }
         if (mustBePlanar && !isPlanarCurve(target.kind)) {
             const std::string targetKeyword(keywordOf(target.kind));
-            std::vector<std::string_view> coursePlanar;
+            std::vector<std::string_view> planar;
             for (const ObjectKindInfo& row : objectKinds())
-                if (row.course && row.dimension == 2) coursePlanar.push_back(row.keyword);
-            std::string message =
-                "the profile of " + label + " must be a 2D curve (" +
-                (isCourseKind(target.kind) ? listOf(coursePlanar, "or") : "circ or a kind ending in 2") + "), but '" +
-                ref.name + "' at " + where + " is a " + targetKeyword;
+                if (row.dimension == 2) planar.push_back(row.keyword);
+            std::string message = "the profile of " + label + " must be a 2D curve (" + listOf(planar, "or") +
+                                  "), but '" + ref.name + "' at " + where + " is a " + targetKeyword;
             bool flat = !target.points.empty();
             for (const Point3& p : target.points) flat = flat && p.z == 0.0;
-            if (flat)
-                message +=
-                    " (all its z are 0: write it as a " + targetKeyword.substr(0, targetKeyword.size() - 1) + "2)";
+            const ObjectKindInfo* twin = nullptr;
+            for (const ObjectKindInfo& row : objectKinds())
+                if (row.family == familyOf(target.kind) && row.dimension == 2) twin = &row;
+            if (flat && twin) message += " (all its z are 0: write it as a " + std::string(twin->keyword) + ")";
             error(ref.loc, message);
             return;
         }

@@ -95,9 +95,11 @@ const BrokenModel kBrokenModels[] = {
     {"sweep is '.'", "circ c 4 1\nbez3 . 4 4 [0 0 0] [1 0 0] [1 1 0] [0 1 1]\ngcyl g c .", 3, 10,
      "the sweep of gcyl 'g' is '.', which is anonymous and cannot be referred to; give the curve a name"},
     {"3D profile of srev", "bez3 a 4 4 [0 0 0] [1 0 1] [1 1 0] [0 1 0]\nsrev s 4 a", 2, 10,
-     "the profile of srev 's' must be a 2D curve (bez2, bsp2 or circ), but 'a' at 1:6 is a bez3"},
+     "the profile of srev 's' must be a 2D curve (bez2, bsp2, circ, bezier2, bspline2, nurbs2, hermite2, catmull2, "
+     "interp2 or conic2), but 'a' at 1:6 is a bez3"},
     {"flat 3D profile of gcyl", "bsp3 a 4 4 [0 0 0] [1 0 0] [1 1 0] [0 1 0]\ngcyl g a a", 2, 8,
-     "the profile of gcyl 'g' must be a 2D curve (bez2, bsp2 or circ), but 'a' at 1:6 is a bsp3 (all its z are 0: "
+     "the profile of gcyl 'g' must be a 2D curve (bez2, bsp2, circ, bezier2, bspline2, nurbs2, hermite2, catmull2, "
+     "interp2 or conic2), but 'a' at 1:6 is a bsp3 (all its z are 0: "
      "write it as a bsp2)"},
 
     // --- coordinates --------------------------------------------------------------
@@ -181,8 +183,8 @@ const BrokenModel kBrokenModels[] = {
     {"axis= with two axes", "circ c 4 1\nsrev s 4 c axis=xy", 2, 17, "axis= of srev 's' must be x, y or z, found 'xy'"},
     {"up= with two numbers", "circ c 4 1 up=1,2", 1, 15,
      "up= of circ 'c' must be three numbers separated by commas, like up=0,1,0; found '1,2'"},
-    {"up= with four numbers", "gcyl g p s up=1,2,3,4", 1, 15,
-     "up= of gcyl 'g' must be three numbers separated by commas, like up=0,1,0; found '1,2,3,4'", false, 3},
+    {"up= with four numbers", "circ c 4 1\ngcyl g c c up=1,2,3,4", 2, 15,
+     "up= of gcyl 'g' must be three numbers separated by commas, like up=0,1,0; found '1,2,3,4'"},
     {"up= zero", "circ c 4 1 up=0,0,0", 1, 15, "up= of circ 'c' must not be the zero vector"},
     // The value is three numbers; the message should say that 1e999 is out of range.
     {"up= out of range", "circ c 4 1 up=1e999,0,0", 1, 15,
@@ -264,7 +266,8 @@ const BrokenModel kBrokenModels[] = {
     {"tolerance= on a srev", "circ c 4 1\nsrev s 4 c tolerance=0.1", 2, 12,
      "tolerance= applies only to curves; srev 's' takes axis="},
     {"3D swept kind as a profile", "bezier3 a 8 1 2 [0 0 1] [1 0 0]\nsrev s 4 a", 2, 10,
-     "the profile of srev 's' must be a 2D curve (circ or a kind ending in 2), but 'a' at 1:9 is a bezier3"},
+     "the profile of srev 's' must be a 2D curve (bez2, bsp2, circ, bezier2, bspline2, nurbs2, hermite2, catmull2, "
+     "interp2 or conic2), but 'a' at 1:9 is a bezier3"},
     {"cmr2", "cmr2 p 8 4 [0 0] [1 0] [1 1] [0 1]", 1, 1,
      "unknown object type 'cmr2'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
      "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2 (swept writes Catmull-Rom splines as "

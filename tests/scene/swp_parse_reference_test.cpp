@@ -375,7 +375,8 @@ TEST(SwpParse, EdgeErrorFilesAreRejectedWhereTheCourseFails) {
         {"err-srev-3d-profile.swp",
          "failed: [a] isn't 2d!",
          {6, 11,
-          "the profile of srev 's' must be a 2D curve (bez2, bsp2 or circ), but 'a' at 1:6 is a bez3 (all its z are 0: "
+          "the profile of srev 's' must be a 2D curve (bez2, bsp2, circ, bezier2, bspline2, nurbs2, hermite2, "
+          "catmull2, interp2 or conic2), but 'a' at 1:6 is a bez3 (all its z are 0: "
           "write it as a bez2)"}},
         {"bad-comma-separated.swp",
          nullptr,
