@@ -236,12 +236,14 @@ SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const B
         p.steps = s.steps;
         p.axis = s.axis;
         p.convention = options.convention;
+        p.uvMode = s.uv;
         return revolveProfile<Real>(profile, p);
     }
     assert(familyOf(s.kind) == KindFamily::Cylinder);
     const SampledCurve sweep = sampleCurve(model, s.sweep.object, options, &s);
     SweepParams p;
     p.convention = options.convention;
+    p.uvMode = s.uv;
     return sweepAlong<Real>(profile, sweep.frames, p);
 }
 

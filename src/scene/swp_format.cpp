@@ -102,6 +102,7 @@ std::string formatSwp(const SwpModel& model) {
             out += nameOf(o.param);
         }
         if (o.closed) out += " closed=yes";
+        if (contains(row.options, OptionKey::Uv) && o.uv == UvMode::Unit) out += " uv=unit";
         out += '\n';
     }
     return out;

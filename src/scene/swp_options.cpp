@@ -169,7 +169,13 @@ std::optional<std::string> applyW(SwpObject& o, const std::string& label, const 
     return std::nullopt;
 }
 
-constexpr std::array<OptionInfo, 10> kOptions = {{
+std::optional<std::string> applyUv(SwpObject& o, const std::string& label, const std::string& value) {
+    static constexpr std::array<std::pair<std::string_view, UvMode>, 2> kModes{
+        {{"arclength", UvMode::ArcLength}, {"unit", UvMode::Unit}}};
+    return pick(o.uv, kModes, "uv", label, value);
+}
+
+constexpr std::array<OptionInfo, 11> kOptions = {{
     {OptionKey::Frames, "frames", applyFrames, "rmf"},
     {OptionKey::Up, "up", applyUp, "0,0,1"},
     {OptionKey::Axis, "axis", applyAxis, "z"},
@@ -180,6 +186,7 @@ constexpr std::array<OptionInfo, 10> kOptions = {{
     {OptionKey::Param, "param", applyParam, "chordal"},
     {OptionKey::Closed, "closed", applyClosed, "yes"},
     {OptionKey::W, "w", applyW, "0.5"},
+    {OptionKey::Uv, "uv", applyUv, "unit"},
 }};
 
 constexpr bool rowsInOrder() {

@@ -104,20 +104,22 @@ inline QuadGrid profileGrid(const Profile& profile, std::size_t rings, bool with
     return g;
 }
 
-/// Texture coordinates of a grid: row j holds (u_i, v[j]) with u_i the
-/// arc-length fraction of profile point i, and for a closed profile one more
-/// column with u = 1 (the seam). Writes mesh.uvs; uvColumns of the grid is
+/// Texture coordinates of a grid: row j holds (u_i, v[j]) with u_i the arc
+/// length of profile point i (UvMode::ArcLength) or its fraction of the
+/// profile's length (UvMode::Unit), and for a closed profile one more column
+/// at the whole length (the seam). Writes mesh.uvs; uvColumns of the grid is
 /// then uvColumnsOf(profile).
 template <class Real>
-void writeGridUvs(const Profile& profile, const std::vector<double>& v, BasicMesh<Real>& mesh) {
+void writeGridUvs(const Profile& profile, UvMode mode, const std::vector<double>& v, BasicMesh<Real>& mesh) {
     using V2 = typename BasicMesh<Real>::Vec2R;
     const std::size_t q = profile.points.size();
     const std::size_t columns = uvColumnsOf(profile);
-    const double length = profile.length > 0.0 ? profile.length : 1.0;
+    const double length = mode == UvMode::Unit ? (profile.length > 0.0 ? profile.length : 1.0) : 1.0;
+    const double whole = mode == UvMode::Unit ? 1.0 : profile.length;
     mesh.uvs.resize(columns * v.size());
     for (std::size_t j = 0; j < v.size(); ++j)
         for (std::size_t i = 0; i < columns; ++i)
-            mesh.uvs[j * columns + i] = V2(i < q ? profile.points[i].arcLength / length : 1.0, v[j]);
+            mesh.uvs[j * columns + i] = V2(i < q ? profile.points[i].arcLength / length : whole, v[j]);
 }
 
 }  // namespace swept::detail

@@ -148,14 +148,19 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
         if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].y * basis.axis);
     }
 
-    // Texture coordinates: u = arc length fraction along the profile, v =
-    // angle fraction; one extra column and row for the seams.
+    // Texture coordinates: u = arc length along the profile, v = angle
+    // times the largest radius (or both as fractions); one extra column and
+    // row for the seams.
     const bool withUvs = swept && params.uvs;
     mesh.uvs.clear();
     if (withUvs) {
+        constexpr double kTwoPi = 6.283185307179586476925286766559;
+        double widest = 0.0;
+        for (const Vec2& p : rh) widest = std::max(widest, std::abs(p.x));
+        const double turn = params.uvMode == UvMode::Unit || widest == 0.0 ? 1.0 : kTwoPi * widest;
         std::vector<double> v(static_cast<std::size_t>(rings) + 1);
-        for (std::uint32_t j = 0; j <= rings; ++j) v[j] = static_cast<double>(j) / rings;
-        detail::writeGridUvs(profile, v, mesh);
+        for (std::uint32_t j = 0; j <= rings; ++j) v[j] = turn * static_cast<double>(j) / rings;
+        detail::writeGridUvs(profile, params.uvMode, v, mesh);
     }
 
     // Triangles, ring by ring, band i fastest (the course's order).

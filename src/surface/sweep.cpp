@@ -96,17 +96,19 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
             if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].x * f.normal + nIn[i].y * f.binormal);
         }
 
-    // Texture coordinates: arc length fractions of the profile and the sweep;
-    // a closed sweep has a seam row with v = 1.
+    // Texture coordinates: arc lengths of the profile and the sweep (or
+    // their fractions); a closed sweep has a seam row at the whole length.
     const bool withUvs = swept && params.uvs;
     mesh.uvs.clear();
     if (withUvs) {
         std::vector<double> along(closedSweep ? r + 1 : r, 0.0);
         for (std::size_t j = 1; j < along.size(); ++j)
             along[j] = along[j - 1] + glm::length(sweep[j % r].origin - sweep[j - 1].origin);
-        const double total = along.back() > 0.0 ? along.back() : 1.0;
-        for (double& v : along) v /= total;
-        detail::writeGridUvs(profile, along, mesh);
+        if (params.uvMode == UvMode::Unit) {
+            const double total = along.back() > 0.0 ? along.back() : 1.0;
+            for (double& v : along) v /= total;
+        }
+        detail::writeGridUvs(profile, params.uvMode, along, mesh);
     }
 
     detail::QuadGrid grid = detail::profileGrid(profile, r, withUvs);

@@ -272,5 +272,22 @@ TEST(SwpFormat, RoundTripsRandomModels) {
     }
 }
 
+TEST(SwpFormat, WritesUvOnlyWhenItIsNotTheDefault) {
+    const char* text = "circ c 8 1\nsrev a 8 c uv=unit\nsrev b 8 c uv=arclength\ngcyl g c c uv=unit\n";
+    const ParseResult r = parseSwp(text, "uv.swp");
+    ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
+    EXPECT_EQ(r.model->objects[1].uv, UvMode::Unit);
+    EXPECT_EQ(r.model->objects[2].uv, UvMode::ArcLength);
+    EXPECT_EQ(r.model->objects[3].uv, UvMode::Unit);
+    EXPECT_EQ(formatSwp(*r.model), "circ c 8 1\n\nsrev a 8 c uv=unit\n\nsrev b 8 c\n\ngcyl g c c uv=unit\n");
+    const ParseResult bad = parseSwp("circ c 8 1\nsrev a 8 c uv=square\n", "uv.swp");
+    ASSERT_EQ(bad.errors.size(), 1u);
+    EXPECT_EQ(bad.errors[0].message, "uv= of srev 'a' must be arclength or unit, found 'square'");
+    const ParseResult curve = parseSwp("circ c 8 1 uv=unit\n", "uv.swp");
+    ASSERT_EQ(curve.errors.size(), 1u);
+    EXPECT_EQ(curve.errors[0].message,
+              "uv= applies only to srev and gcyl; circ 'c' takes frames=, up=, center= or tolerance=");
+}
+
 }  // namespace
 }  // namespace swept::test

@@ -274,8 +274,8 @@ TEST(RevolveProfile, AxisPlacesRingsAsDocumented) {
 /// a - b reduced to (-1/2, 1/2]: parameters that agree modulo 1.
 double wrapUnit(double a, double b) { return a - b - std::round(a - b); }
 
-TEST(RevolveProfile, UvsAreArcLengthAndAngleWithSeams) {
-    // Swept's uvs: u = arc length fraction along the profile, v = fraction of
+TEST(RevolveProfile, UnitUvsAreArcLengthAndAngleFractionsWithSeams) {
+    // uv=unit: u = arc length fraction along the profile, v = fraction of
     // the turn. On a torus (profile circle centred at (R, 0), so the angle can
     // be read back from each position) both are the angles over 2π, and no
     // triangle spans the seam: its uvs jump from 1 back to 0 there, not inside it.
@@ -283,6 +283,7 @@ TEST(RevolveProfile, UvsAreArcLengthAndAngleWithSeams) {
     const auto profile = sampleCircle(Circle{{R, 0.0}, r}, 18);
     RevolveParams p;
     p.steps = 22;
+    p.uvMode = UvMode::Unit;
     const auto s = revolveProfile<double>(profile, p);
     const auto& m = s.mesh;
     ASSERT_FALSE(m.uvs.empty());

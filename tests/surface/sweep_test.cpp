@@ -191,11 +191,15 @@ TEST(SweepAlong, InvariantUnderRigidMotions) {
     }
 }
 
-TEST(SweepAlong, UvsAreArcLengthWithSeams) {
-    // u = arc length fraction along the profile, v = along the sweep; on
-    // the swept torus both are angles over 2π, and no triangle spans a seam.
+TEST(SweepAlong, UnitUvsAreArcLengthFractionsWithSeams) {
+    // uv=unit: u = arc length fraction along the profile, v = along the
+    // sweep; on the swept torus both are angles over 2π, and no triangle
+    // spans a seam.
     const double R = 3.0, r = 1.0;
-    const auto s = sweptTorus<double>(R, r, 14, 26);
+    SweepParams params;
+    params.uvMode = UvMode::Unit;
+    const auto s = sweepAlong<double>(sampleCircle(Circle{{0.0, 0.0}, r}, 14),
+                                      rotationMinimizingFrames(sampleCircle(Circle{{0.0, 0.0}, R}, 26)).frames, params);
     const auto& m = s.mesh;
     ASSERT_EQ(m.uvIndices.size(), m.indices.size());
     auto wrapUnit = [](double a, double b) { return a - b - std::round(a - b); };

@@ -132,6 +132,7 @@ struct SwpObject {
     std::optional<FrameMode> frames;                       ///< curves, gcyl
     std::optional<Vec3> up;                                ///< curves, gcyl: direction of the first normal
     Axis axis = Axis::Y;                                   ///< srev
+    UvMode uv = UvMode::ArcLength;                         ///< srev, gcyl: uv=arclength or uv=unit
     Point2 center{0.0, 0.0};                               ///< circ
     std::optional<double> tolerance;                       ///< curves: adaptive sampling within this distance
     KnotMode knotMode = KnotMode::Clamped;                 ///< bspline, nurbs

@@ -18,6 +18,7 @@ struct RevolveParams {
     Axis axis = Axis::Y;
     Convention convention = Convention::Swept;
     bool uvs = true;  ///< texture coordinates (swept's convention only)
+    UvMode uvMode = UvMode::ArcLength;
 };
 
 /// Revolves a profile (the xy of the samples) about an axis through the

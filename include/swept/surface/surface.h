@@ -20,6 +20,19 @@ enum class Convention {
     Mit6837,
 };
 
+/// What a surface's texture coordinates measure (swept's convention only).
+enum class UvMode {
+    /// u along the profile and v along the sweep, both in model units, so a
+    /// texture keeps its aspect however long the surface is: u is the
+    /// profile's arc length; v the sweep's arc length for a generalized
+    /// cylinder, and for a revolution the angle times the profile's largest
+    /// distance from the axis (true lengths on the widest ring).
+    ArcLength,
+    /// u and v in [0, 1]: the fractions of those lengths (of the turn for a
+    /// revolution).
+    Unit,
+};
+
 /// A generated surface and whether it is meant to be closed (watertight).
 template <class Real>
 struct SurfaceMesh {

@@ -14,6 +14,7 @@ namespace swept {
 struct SweepParams {
     Convention convention = Convention::Swept;
     bool uvs = true;  ///< texture coordinates (swept's convention only)
+    UvMode uvMode = UvMode::ArcLength;
 };
 
 /// Sweeps a profile (the xy of the samples) along a sequence of frames: one
