@@ -8,6 +8,7 @@
 
 #include "command_outputs.h"
 #include "model_input.h"
+#include "options.h"
 #include "swept/io/svg.h"
 #include "swept/math/number_text.h"
 #include "swept/math/saturating.h"
@@ -24,7 +25,32 @@ struct SvgArgs {
     std::vector<std::string> curves;  ///< empty for every 2D curve
     bool controls = false;
     bool samples = false;
+    std::string unit;       ///< "" (800 px wide), or px, mm, cm, in
+    std::string scaleText;  ///< --scale as given; "" for 1
 };
+
+/// --unit and --scale into `options`; false, with a message, when --scale
+/// is no positive number or is given without --unit.
+bool applyUnit(const SvgArgs& args, SvgOptions& options, std::ostream& err) {
+    static const std::pair<const char*, SvgUnit> kUnits[] = {
+        {"px", SvgUnit::Px}, {"mm", SvgUnit::Mm}, {"cm", SvgUnit::Cm}, {"in", SvgUnit::In}};
+    for (const auto& [name, unit] : kUnits)
+        if (args.unit == name) options.unit = unit;
+    if (args.scaleText.empty()) return true;
+    const std::optional<double> scale = readNumber(args.scaleText);
+    if (!scale || !(*scale > 0.0)) {
+        err << "swept svg: --scale: expected a positive decimal number (units of --unit per model unit, from 1e-30 "
+               "to 1e30), found '"
+            << args.scaleText << "'\n";
+        return false;
+    }
+    if (!options.unit) {
+        err << "swept svg: --scale needs --unit (mm, cm, in or px): it says how many of them one model unit is\n";
+        return false;
+    }
+    options.scale = *scale;
+    return true;
+}
 
 /// Bytes a curve's part of the drawing needs at most: its pieces, the
 /// parameters of those drawn as polylines, its samples, and its text (at
@@ -70,6 +96,7 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
         return kBadInput;
     }
     SvgOptions options;
+    if (!applyUnit(args, options, err)) return kBadUsage;
     options.controls = args.controls;
     options.samples = args.samples;
     std::vector<BezierChain> chains;
@@ -100,6 +127,12 @@ RunCommand setUpSvg(CLI::App& cmd) {
     cmd.add_option("--curve", args->curves, "only these curves (repeatable): names, or @N");
     cmd.add_flag("--controls", args->controls, "draw the control polygons and points");
     cmd.add_flag("--samples", args->samples, "draw the samples (STEPS, or --tolerance) as dots");
+    cmd.add_option("--unit", args->unit,
+                   "give the drawing a size in this unit, one model unit being one of it (or --scale of it): "
+                   "mm, cm, in or px; without it the drawing is 800 px wide")
+        ->check(CLI::IsMember({"mm", "cm", "in", "px"}));
+    // Read as text and converted in the run (applyUnit): the model's number reader.
+    cmd.add_option("--scale", args->scaleText, "with --unit: how many of the unit one model unit is (default 1)");
     return modelCommand(args, runSvg);
 }
 

@@ -1,8 +1,8 @@
 #include "swept/io/svg.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-
 #include <set>
 
 #include "swept/curve/chain_analysis.h"
@@ -16,12 +16,44 @@ namespace swept {
 
 namespace {
 
+/// The shortest text of v that reads back within `within` of it (the
+/// precision %.*g gives), or the shortest that reads back exactly when that
+/// is no longer; never "-0".
+void appendWithin(std::string& out, double v, double within) {
+    if (v == 0.0) v = 0.0;  // no "-0" (shortestText keeps the sign)
+    std::string exact = shortestText(v);
+    if (!(within > 0.0) || !std::isfinite(v) || v == 0.0) {
+        out += exact;
+        return;
+    }
+    // %.*g with p digits is within half a unit of its last digit: start
+    // one below the digits from the magnitude down to `within`.
+    const int estimate = static_cast<int>(std::floor(std::log10(std::abs(v))) - std::floor(std::log10(within)));
+    char buf[40];
+    for (int p = std::max(1, estimate - 1); p <= 17; ++p) {
+        const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, p);
+        double back = 0.0;
+        std::from_chars(buf, r.ptr, back);
+        if (std::abs(back - v) <= within) {
+            const std::size_t length = static_cast<std::size_t>(r.ptr - buf);
+            if (length < exact.size()) {
+                // A value that rounds to zero is written "0", not "-0".
+                out += back == 0.0 ? std::string("0") : std::string(buf, length);
+                return;
+            }
+            break;
+        }
+    }
+    out += exact;
+}
+
 class SvgText {
 public:
-    void number(double v) {
-        if (v == 0.0) v = 0.0;  // no "-0" in coordinates (shortestText keeps the sign)
-        appendShortest(text_, v);
-    }
+    /// Numbers written with within() of their value: coordinates, and the
+    /// view box.
+    explicit SvgText(double within = 0.0) : within_(within) {}
+
+    void number(double v) { appendWithin(text_, v, within_); }
     /// x and y of a model point, y flipped.
     void point(const Point3& p) {
         number(p.x);
@@ -40,7 +72,22 @@ public:
 
 private:
     std::string text_;
+    double within_;
 };
+
+/// `v` as the shortest text within `within`.
+std::string textWithin(double v, double within) {
+    std::string out;
+    appendWithin(out, v, within);
+    return out;
+}
+
+/// The largest extent of the chains' bounding boxes.
+double sizeOf(const std::vector<BezierChain>& chains) {
+    double size = 0.0;
+    for (const BezierChain& chain : chains) size = std::max(size, maxAbs(chainBoundingBox(chain).extent()));
+    return size;
+}
 
 /// Text safe inside an XML attribute: valid UTF-8 without control
 /// characters (printableText), with the markup characters as entities.
@@ -98,8 +145,10 @@ void pathOf(const SvgCurve& curve, double tolerance, SvgText& out) {
     const BezierChain& chain = curve.chain;
     out << "M ";
     out.point(chain.pieces.front().cp.front());
+    // Within 0.9 of the tolerance: the vertices' rounding takes up to
+    // 1/20 of it in x and y, so sqrt(2)/20 < 0.1 of it in the plane.
     const std::vector<std::vector<double>> flat = chain.rational() || chain.degree() > 3
-                                                      ? flattenParams(chain, 1, tolerance)
+                                                      ? flattenParams(chain, 1, 0.9 * tolerance)
                                                       : std::vector<std::vector<double>>(chain.pieceCount());
     for (std::size_t k = 0; k < chain.pieceCount(); ++k) {
         const BezierPiece& piece = chain.pieces[k];
@@ -121,16 +170,15 @@ void pathOf(const SvgCurve& curve, double tolerance, SvgText& out) {
     }
 }
 
-void dot(SvgText& out, const char* cls, const char* fill, const char* strokeWidth, const Point3& p, double r) {
+void dot(SvgText& out, const char* cls, const char* fill, const char* strokeWidth, const Point3& p,
+         const std::string& r) {
     out << "  <circle class=\"" << cls << "\" fill=\"" << fill << "\"";
     if (strokeWidth) out << " stroke=\"#555555\" stroke-width=\"" << strokeWidth << "\"";
     out << " cx=\"";
     out.number(p.x);
     out << "\" cy=\"";
     out.number(-p.y);
-    out << "\" r=\"";
-    out.number(r);
-    out << "\"/>\n";
+    out << "\" r=\"" << r << "\"/>\n";
 }
 
 }  // namespace
@@ -170,14 +218,31 @@ std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& opti
     const double w = std::max(extent.x, 1e-3 * size);
     const double h = std::max(extent.y, 1e-3 * size);
     const double margin = 0.05 * std::max(w, h);
-    const double vx = bounds.lo.x - margin, vy = -bounds.hi.y - margin, vw = w + 2 * margin, vh = h + 2 * margin;
-    const double radius = 3.0 * vw / options.widthPixels;  // dots six pixels across
+    // Model units per CSS pixel.
+    const double pixel =
+        options.unit ? 1.0 / (options.scale * pixelsPerUnit(*options.unit)) : (w + 2 * margin) / options.widthPixels;
+    // Coordinates within a twentieth of the tolerance or of half a pixel,
+    // whichever is finer; the view box too, so its numbers are as short
+    // (its margin is a twentieth of its size). A drawing only a few pixels
+    // across (a tiny --scale) still keeps a thousandth of its size, so it
+    // keeps its shape when a reader zooms in.
+    const double within = std::min({options.tolerance, 0.5 * pixel, 1e-3 * size}) / 20.0;
+    const auto rounded = [&](double v) { return readDecimal(textWithin(v, within)).value_or(v); };
+    const double vx = rounded(bounds.lo.x - margin), vy = rounded(-bounds.hi.y - margin), vw = rounded(w + 2 * margin),
+                 vh = rounded(h + 2 * margin);
+    const SvgUnit unit = options.unit.value_or(SvgUnit::Px);
+    const double perUnit = pixelsPerUnit(unit) * pixel;  // model units per unit of the size
+    const double hundredth = 0.01 * pixel;               // line widths and dots within a hundredth of a pixel
 
-    SvgText doc;
+    SvgText doc(within);
     doc << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"";
-    doc.number(std::round(options.widthPixels));
-    doc << "\" height=\"";
-    doc.number(std::round(options.widthPixels * vh / vw));
+    if (options.unit) {
+        doc << textWithin(vw / perUnit, 0.01 / pixelsPerUnit(unit)) << unitName(unit) << "\" height=\""
+            << textWithin(vh / perUnit, 0.01 / pixelsPerUnit(unit)) << unitName(unit);
+    } else {
+        doc << shortestText(std::round(options.widthPixels)) << "px\" height=\""
+            << shortestText(std::max(1.0, std::round(options.widthPixels * vh / vw))) << "px";
+    }
     doc << "\" viewBox=\"";
     doc.number(vx);
     doc << " ";
@@ -189,9 +254,10 @@ std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& opti
     doc << "\">\n";
     // Presentation attributes, not CSS, so that every SVG reader (browsers,
     // librsvg, Inkscape) draws the same; widths in view-box units.
-    const double pixel = vw / options.widthPixels;
-    const std::string line = shortestText(2.0 * pixel), thin = shortestText(pixel),
-                      dash = shortestText(4.0 * pixel) + " " + shortestText(3.0 * pixel);
+    const std::string line = textWithin(2.0 * pixel, hundredth), thin = textWithin(pixel, hundredth),
+                      dash = textWithin(4.0 * pixel, hundredth) + " " + textWithin(3.0 * pixel, hundredth),
+                      radius = textWithin(3.0 * pixel, hundredth),  // dots six pixels across
+        sampleRadius = textWithin(1.8 * pixel, hundredth);
     static const char* kColours[] = {"#1f6fd1", "#d1451f", "#2e9e44", "#9b3fc4", "#c48a00", "#00899b"};
     std::size_t index = 0;
     const std::vector<std::string> ids = svgIds(curves);
@@ -217,16 +283,48 @@ std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& opti
         if (options.controls)
             for (const Point3& p : c.controlPolygon) dot(doc, "control", "#ffffff", thin.c_str(), p, radius);
         if (options.samples)
-            for (const Point3& p : c.samples) dot(doc, "sample", colour, nullptr, p, 0.6 * radius);
+            for (const Point3& p : c.samples) dot(doc, "sample", colour, nullptr, p, sampleRadius);
     }
     doc << "</svg>\n";
     return doc.take();
 }
 
+double pixelsPerUnit(SvgUnit unit) noexcept {
+    switch (unit) {
+        case SvgUnit::Mm:
+            return 96.0 / 25.4;
+        case SvgUnit::Cm:
+            return 96.0 / 2.54;
+        case SvgUnit::In:
+            return 96.0;
+        case SvgUnit::Px:
+            break;
+    }
+    return 1.0;
+}
+
+const char* unitName(SvgUnit unit) noexcept {
+    switch (unit) {
+        case SvgUnit::Mm:
+            return "mm";
+        case SvgUnit::Cm:
+            return "cm";
+        case SvgUnit::In:
+            return "in";
+        case SvgUnit::Px:
+            break;
+    }
+    return "px";
+}
+
+double svgModelUnitsPerPixel(const std::vector<BezierChain>& chains, const SvgOptions& options) {
+    if (options.unit) return 1.0 / (options.scale * pixelsPerUnit(*options.unit));
+    return sizeOf(chains) / options.widthPixels;
+}
+
 double svgDefaultTolerance(const std::vector<BezierChain>& chains, const SvgOptions& options) {
-    double size = 0.0;
-    for (const BezierChain& chain : chains) size = std::max(size, maxAbs(chainBoundingBox(chain).extent()));
-    return size > 0.0 ? size / (5.0 * options.widthPixels) : options.tolerance;
+    const double pixel = svgModelUnitsPerPixel(chains, options);
+    return pixel > 0.0 ? pixel / 5.0 : options.tolerance;
 }
 
 double svgSegmentBound(const std::vector<BezierChain>& chains, double tolerance) {

@@ -1,5 +1,7 @@
 // The OBJ writer, read back by an independent parser (tinyobjloader).
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -129,6 +131,41 @@ TEST(ObjWriter, CourseFlavorMatchesTheReferenceLayout) {
               "vn 0 1 0\n"
               "vt  0 0 0\n"
               "f  1/1/1 2/1/2 3/1/3 \n");
+}
+
+TEST(ObjWriter, NumbersAreTheShortestTextOfTheirFloat) {
+    // Random floats of every magnitude: each reads back to the same float
+    // and is never longer than %.9g writes it.
+    Rng rng(9);
+    Mesh mesh;
+    for (int i = 0; i < 3000; ++i) {
+        glm::vec3 p;
+        for (int a = 0; a < 3; ++a)
+            p[a] = static_cast<float>((rng.integer(0, 1) ? -1 : 1) * rng.uniform(1, 10) *
+                                      std::pow(10.0, rng.integer(-30, 30)));
+        mesh.positions.push_back(p);
+    }
+    std::ostringstream out;
+    ObjWriter writer(out, ObjFlavor::Swept);
+    writer.write(mesh);
+    ASSERT_TRUE(writer.finish());
+    std::istringstream lines(out.str());
+    std::size_t n = 0;
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("v ", 0) != 0) continue;
+        std::istringstream words(line.substr(2));
+        for (int a = 0; a < 3; ++a) {
+            std::string word;
+            words >> word;
+            const float expected = mesh.positions[n][a];
+            char longest[32];
+            std::snprintf(longest, sizeof longest, "%.9g", static_cast<double>(expected));
+            EXPECT_EQ(std::strtof(word.c_str(), nullptr), expected) << word;
+            EXPECT_LE(word.size(), std::strlen(longest)) << word << " against " << longest;
+        }
+        ++n;
+    }
+    EXPECT_EQ(n, mesh.positions.size());
 }
 
 TEST(ObjWriter, LargeMeshSpansManyBufferFlushes) {

@@ -1,6 +1,7 @@
-// writeSvg: exact path commands for lines, quadratics and cubics, vertices on
-// the curve for the other pieces, a view box that holds everything drawn,
-// escaped names, and the optional control polygons and samples.
+// writeSvg: path commands for lines, quadratics and cubics, vertices on the
+// curve for the other pieces, numbers as short as the drawing allows, a view
+// box that holds everything drawn, a size in a unit, escaped names, and the
+// optional control polygons and samples.
 #include "swept/io/svg.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "swept/math/number_text.h"
 #include "test_support.h"
 
 namespace swept {
@@ -122,17 +124,21 @@ SvgCurve curveOf(const std::string& name, std::vector<BezierPiece> pieces) {
     return c;
 }
 
-TEST(Svg, LinesQuadraticsAndCubicsAreWrittenExactly) {
-    // Numbers that need all their digits (0.1, 1/3) and a y of 0.
+TEST(Svg, LinesQuadraticsAndCubicsAreWrittenWithinATwentiethOfTheTolerance) {
+    // Numbers that need all their digits to read back exactly (0.1, 1/3)
+    // and a y of 0.
     const SvgCurve c = curveOf("mixed", {{{{0.1, 0, 0}, {1.0 / 3, 0.5, 0}}, {}},
                                          {{{1.0 / 3, 0.5, 0}, {2, 1.5, 0}, {3, 0.25, 0}}, {}},
                                          {{{3, 0.25, 0}, {3.5, -1, 0}, {4.25, 2.0 / 3, 0}, {5, 0.1, 0}}, {}},
                                          {{{5, 0.1, 0}, {6, -7e-5, 0}}, {}}});
-    const std::string doc = writeSvg({c}, SvgOptions{});
+    const SvgOptions options;  // tolerance 1e-3, finer than half a pixel here
+    const double within = options.tolerance / 20;
+    const std::string doc = writeSvg({c}, options);
     const std::vector<std::string> paths = tagsOf(doc, "<path ");
     ASSERT_EQ(paths.size(), 1u);
-    const std::vector<PathCommand> cmds = parsePath(attribute(paths[0], "d"));
-    ASSERT_EQ(cmds.size(), 5u) << attribute(paths[0], "d");
+    const std::string d = attribute(paths[0], "d");
+    const std::vector<PathCommand> cmds = parsePath(d);
+    ASSERT_EQ(cmds.size(), 5u) << d;
     const char letters[] = {'M', 'L', 'Q', 'C', 'L'};
     for (std::size_t i = 0; i < cmds.size(); ++i) EXPECT_EQ(cmds[i].letter, letters[i]) << i;
     ASSERT_EQ(cmds[0].points.size(), 1u);
@@ -140,9 +146,152 @@ TEST(Svg, LinesQuadraticsAndCubicsAreWrittenExactly) {
     for (std::size_t k = 0; k < 4; ++k) {
         const std::vector<Point3>& cp = c.chain.pieces[k].cp;
         ASSERT_EQ(cmds[k + 1].points.size(), cp.size() - 1) << k;
-        for (std::size_t i = 1; i < cp.size(); ++i) EXPECT_EQ(cmds[k + 1].points[i - 1], cp[i]) << k << " " << i;
+        for (std::size_t i = 1; i < cp.size(); ++i) {
+            EXPECT_LE(std::abs(cmds[k + 1].points[i - 1].x - cp[i].x), within) << k << " " << i;
+            EXPECT_LE(std::abs(cmds[k + 1].points[i - 1].y - cp[i].y), within) << k << " " << i;
+        }
     }
-    EXPECT_NE(attribute(paths[0], "d").find("-0.5"), std::string::npos);  // y = 0.5 flipped
+    // 1/3 and 2/3 in four digits; 7e-5 is more than 5e-5 from 0, so it stays.
+    EXPECT_NE(d.find("0.3333 -0.5"), std::string::npos) << d;
+    EXPECT_NE(d.find("4.25 -0.6667"), std::string::npos) << d;
+    EXPECT_NE(d.find("6 7e-05"), std::string::npos) << d;
+}
+
+/// The significant digits of a number's text: "0.00166" has 3, "1.5e-05" 2.
+std::size_t significantDigits(const std::string& text) {
+    std::string mantissa = text.substr(0, text.find_first_of("eE"));
+    std::string digits;
+    for (char ch : mantissa)
+        if (ch >= '0' && ch <= '9') digits += ch;
+    const std::size_t first = digits.find_first_not_of('0');
+    if (first == std::string::npos) return 1;
+    digits = digits.substr(first);
+    // Trailing zeros of an integer count as written; %g writes none after a point.
+    return digits.size();
+}
+
+TEST(Svg, WidthsAndDotsAreShortAndWithinAHundredthOfAPixel) {
+    // The width of a drawing of a 1.26-wide curve gave a line width of
+    // 0.0016562500000000002 view-box units.
+    Rng rng(6837);
+    for (int i = 0; i < 60; ++i) {
+        const double scale = std::pow(10.0, rng.uniform(-6, 6));
+        SvgCurve c = curveOf(
+            "c",
+            {{{scale * rng.point(-1, 1), scale * rng.point(-1, 1), scale * rng.point(-1, 1), scale * rng.point(-1, 1)},
+              {}}});
+        for (Point3& p : c.chain.pieces[0].cp) p.z = 0.0;
+        c.controlPolygon = c.chain.pieces[0].cp;
+        c.samples = {c.chain.pieces[0].cp[0]};
+        SvgOptions options;
+        options.controls = options.samples = true;
+        options.tolerance = svgDefaultTolerance({c.chain}, options);
+        const std::string doc = writeSvg({c}, options);
+        const ViewBox box = viewBoxOf(doc);
+        const double pixel = box.w / options.widthPixels;
+        const std::string path = tagsOf(doc, "<path ").front();
+        // Within a hundredth of a pixel of 2, 3 or 4 pixels takes at most
+        // four significant digits (three where the leading digit allows).
+        const std::string width = attribute(path, "stroke-width");
+        EXPECT_LE(significantDigits(width), 4u) << width;
+        EXPECT_NEAR(numberOf(width), 2 * pixel, 0.011 * pixel) << width;
+        for (const std::string& circle : tagsOf(doc, "<circle ")) {
+            const std::string r = attribute(circle, "r");
+            EXPECT_LE(significantDigits(r), 4u) << r;
+            EXPECT_TRUE(std::abs(numberOf(r) - 3 * pixel) <= 0.011 * pixel ||
+                        std::abs(numberOf(r) - 1.8 * pixel) <= 0.011 * pixel)
+                << r;
+        }
+        const std::string polyline = tagsOf(doc, "<polyline ").front();
+        const std::vector<std::string> dash = words(attribute(polyline, "stroke-dasharray"));
+        ASSERT_EQ(dash.size(), 2u);
+        EXPECT_NEAR(numberOf(dash[0]), 4 * pixel, 0.011 * pixel) << dash[0];
+        EXPECT_NEAR(numberOf(dash[1]), 3 * pixel, 0.011 * pixel) << dash[1];
+        for (const std::string& w : dash) EXPECT_LE(significantDigits(w), 4u) << w;
+    }
+}
+
+TEST(Svg, CoordinatesAreNeverLongerThanTheirExactText) {
+    // Random cubics at random magnitudes and tolerances: each coordinate
+    // within a twentieth of the tolerance (or of half a pixel) and never
+    // longer than the shortest text that reads back exactly.
+    Rng rng(2026);
+    for (int i = 0; i < 200; ++i) {
+        const double scale = std::pow(10.0, rng.uniform(-8, 8));
+        BezierPiece cubic;
+        for (int k = 0; k < 4; ++k) cubic.cp.push_back(scale * rng.point(-1, 1));
+        for (Point3& p : cubic.cp) p.z = 0.0;
+        SvgOptions options;
+        options.tolerance = scale * std::pow(10.0, rng.uniform(-12, 0));
+        const std::string doc = writeSvg({curveOf("c", {cubic})}, options);
+        const ViewBox box = viewBoxOf(doc);
+        const double within = std::min(options.tolerance, 0.5 * box.w / options.widthPixels) / 20;
+        const std::vector<std::string> d = words(attribute(tagsOf(doc, "<path ").front(), "d"));
+        // M x y C x y x y x y
+        ASSERT_EQ(d.size(), 10u);
+        const std::size_t at[] = {1, 4, 6, 8};
+        for (std::size_t k = 0; k < 4; ++k) {
+            for (int axis = 0; axis < 2; ++axis) {
+                const double exact = axis == 0 ? cubic.cp[k].x : -cubic.cp[k].y;
+                const std::string& text = d[at[k] + static_cast<std::size_t>(axis)];
+                EXPECT_LE(std::abs(numberOf(text) - exact), within) << text << " for " << shortestText(exact);
+                EXPECT_LE(text.size(), shortestText(exact == 0.0 ? 0.0 : exact).size()) << text;
+            }
+        }
+    }
+}
+
+TEST(Svg, WithoutAUnitTheDrawingIs800PixelsWide) {
+    const std::string doc = writeSvg({curveOf("l", {{{{0, 0, 0}, {4, 1, 0}}, {}}})}, SvgOptions{});
+    const std::string svg = tagsOf(doc, "<svg ").front();
+    EXPECT_EQ(attribute(svg, "width"), "800px");
+    const ViewBox box = viewBoxOf(doc);
+    EXPECT_EQ(attribute(svg, "height"), shortestText(std::round(800 * box.h / box.w)) + "px");
+}
+
+/// A length attribute "12.5mm": its number, after checking its unit.
+double lengthIn(const std::string& text, const std::string& unit) {
+    EXPECT_GE(text.size(), unit.size()) << text;
+    if (text.size() < unit.size()) return 0.0;
+    EXPECT_EQ(text.substr(text.size() - unit.size()), unit) << text;
+    return numberOf(text.substr(0, text.size() - unit.size()));
+}
+
+TEST(Svg, AUnitGivesTheViewBoxItsSizeTimesTheScale) {
+    const SvgCurve c = curveOf("c", {{{{-1, 0, 0}, {0, 2, 0}, {2, 2, 0}, {3, 0.5, 0}}, {}}});
+    const struct {
+        SvgUnit unit;
+        const char* name;
+        double pixels;  // CSS px in one unit
+    } units[] = {{SvgUnit::Mm, "mm", 96 / 25.4},
+                 {SvgUnit::Cm, "cm", 96 / 2.54},
+                 {SvgUnit::In, "in", 96},
+                 {SvgUnit::Px, "px", 1}};
+    for (const auto& u : units) {
+        for (double scale : {1.0, 2.5, 1e-3, 40.0}) {
+            SCOPED_TRACE(std::string(u.name) + " scale " + std::to_string(scale));
+            EXPECT_EQ(pixelsPerUnit(u.unit), u.pixels);
+            EXPECT_STREQ(unitName(u.unit), u.name);
+            SvgOptions options;
+            options.unit = u.unit;
+            options.scale = scale;
+            options.tolerance = svgDefaultTolerance({c.chain}, options);
+            // A fifth of a pixel, in model units.
+            EXPECT_DOUBLE_EQ(options.tolerance, 1 / (5 * scale * u.pixels));
+            const std::string doc = writeSvg({c}, options);
+            const std::string svg = tagsOf(doc, "<svg ").front();
+            const ViewBox box = viewBoxOf(doc);
+            // The view box in model units: the curve's box, 4 by 2, and a margin.
+            EXPECT_NEAR(box.w, 4 * 1.1, 1e-9);
+            EXPECT_NEAR(box.h, 2 + 0.4, 1e-9);
+            const double hundredthPixel = 0.01 / u.pixels;
+            EXPECT_NEAR(lengthIn(attribute(svg, "width"), u.name), box.w * scale, hundredthPixel);
+            EXPECT_NEAR(lengthIn(attribute(svg, "height"), u.name), box.h * scale, hundredthPixel);
+            // Lines two CSS pixels wide whatever the unit: 2 px in model units.
+            const double pixel = 1 / (scale * u.pixels);
+            EXPECT_NEAR(numberOf(attribute(tagsOf(doc, "<path ").front(), "stroke-width")), 2 * pixel, 0.01 * pixel);
+        }
+    }
 }
 
 TEST(Svg, HigherDegreesAndRationalPiecesBecomePolylinesOnTheCurve) {
@@ -168,10 +317,12 @@ TEST(Svg, HigherDegreesAndRationalPiecesBecomePolylinesOnTheCurve) {
         // Each polyline ends exactly at its piece's end and has vertices on it.
         ASSERT_GE(cmds[1].points.size(), 2u);
         ASSERT_GE(cmds[2].points.size(), 2u);
+        // Every vertex within a twentieth of the tolerance in x and y.
+        const double within = std::sqrt(2.0) * tol / 20;
         EXPECT_EQ(cmds[1].points.back(), quartic.cp.back());
-        EXPECT_LE(maxAbs(cmds[2].points.back() - quarter.cp.back()), 1e-14);
-        for (const Point3& v : cmds[1].points) EXPECT_LE(distanceToPiece(quartic, v), 1e-12);
-        for (const Point3& v : cmds[2].points) EXPECT_NEAR(glm::length(v - Point3{4, 2, 0}), 2.0, 1e-14);
+        EXPECT_LE(maxAbs(cmds[2].points.back() - quarter.cp.back()), tol / 20);
+        for (const Point3& v : cmds[1].points) EXPECT_LE(distanceToPiece(quartic, v), within);
+        for (const Point3& v : cmds[2].points) EXPECT_NEAR(glm::length(v - Point3{4, 2, 0}), 2.0, within);
         // The chords are within the tolerance: for the circle, each chord
         // of angle θ sags 2 (1 - cos(θ/2)); for the quartic, its midpoints.
         Point3 from = cmds[0].points[0];
@@ -188,7 +339,7 @@ TEST(Svg, HigherDegreesAndRationalPiecesBecomePolylinesOnTheCurve) {
             angle += theta;
             from = v;
         }
-        EXPECT_NEAR(angle, M_PI / 2, 1e-12);
+        EXPECT_NEAR(angle, M_PI / 2, 1e-9);
         // The cubic stays exact whatever the tolerance.
         ASSERT_EQ(cmds[3].points.size(), 3u);
         for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(cmds[3].points[i], cubic.cp[i + 1]);
@@ -316,8 +467,8 @@ TEST(Svg, DocumentIsWellFormed) {
     // The size follows the width and the view box's aspect.
     const std::string svg = tagsOf(doc, "<svg ").front();
     const ViewBox box = viewBoxOf(doc);
-    EXPECT_EQ(numberOf(attribute(svg, "width")), 640.0);
-    EXPECT_EQ(numberOf(attribute(svg, "height")), std::round(640.0 * box.h / box.w));
+    EXPECT_EQ(attribute(svg, "width"), "640px");
+    EXPECT_EQ(attribute(svg, "height"), shortestText(std::round(640.0 * box.h / box.w)) + "px");
     EXPECT_EQ(attribute(svg, "xmlns"), "http://www.w3.org/2000/svg");
 }
 

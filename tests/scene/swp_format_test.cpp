@@ -1,7 +1,9 @@
 // formatSwp: canonical text that parses back to the same model.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
+#include <sstream>
 
 #include "swp_test_helpers.h"
 
@@ -269,6 +271,45 @@ TEST(SwpFormat, RoundTripsRandomModels) {
         const SwpModel m = randomModel(rng);
         expectRoundTrip(m, "random model " + std::to_string(i));
         if (HasFailure()) break;
+    }
+}
+
+TEST(SwpFormat, NumbersAreNeverLongerThan17SignificantDigits) {
+    // Random doubles of every accepted magnitude: each number of the text
+    // reads back to the same double and is no longer than %.17g writes it.
+    Rng rng(1710);
+    SwpModel m;
+    std::vector<double> values;
+    for (int i = 0; i < 400; ++i) {
+        SwpObject c;
+        c.kind = ObjectKind::Bez3;
+        c.name = ".";
+        c.steps = 1;
+        for (int k = 0; k < 4; ++k) {
+            Point3 p;
+            for (int a = 0; a < 3; ++a) {
+                const double v =
+                    (rng.integer(0, 1) ? -1 : 1) * rng.uniform(1, 10) * std::pow(10.0, rng.integer(-30, 29));
+                p[a] = v;
+                values.push_back(v);
+            }
+            c.points.push_back(p);
+        }
+        m.objects.push_back(c);
+    }
+    // The numbers of the text: the words between '[' and ']', in order.
+    const std::string text = formatSwp(m);
+    std::vector<std::string> words;
+    for (std::size_t open = text.find('['); open != std::string::npos; open = text.find('[', open + 1)) {
+        std::istringstream point(text.substr(open + 1, text.find(']', open) - open - 1));
+        for (std::string word; point >> word;) words.push_back(word);
+    }
+    ASSERT_EQ(words.size(), values.size()) << text.substr(0, 400);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        char longest[40];
+        std::snprintf(longest, sizeof longest, "%.17g", values[i]);
+        EXPECT_EQ(std::strtod(words[i].c_str(), nullptr), values[i]) << words[i];
+        EXPECT_LE(words[i].size(), std::strlen(longest)) << words[i] << " against " << longest;
     }
 }
 

@@ -1,6 +1,7 @@
 // Planar curves as an SVG drawing: exact path commands where SVG has them.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,19 +23,47 @@ struct SvgCurve {
     std::vector<Point3> samples;
 };
 
+/// The unit of an SVG drawing's width and height (CSS absolute units:
+/// 96 px to the inch, 25.4 mm to the inch).
+enum class SvgUnit { Px, Mm, Cm, In };
+
+/// CSS pixels in one `unit`: 1, 96/25.4, 96/2.54, 96.
+[[nodiscard]] double pixelsPerUnit(SvgUnit unit) noexcept;
+
+/// The unit as SVG writes it after a length: "px", "mm", "cm", "in".
+[[nodiscard]] const char* unitName(SvgUnit unit) noexcept;
+
 struct SvgOptions {
     bool controls = false;  ///< draw the control polygons and points
     bool samples = false;   ///< draw the samples as dots
     /// Pieces SVG has no command for (degree above 3, rational) become
     /// polylines within this distance of the curve, in model units.
     double tolerance = 1e-3;
-    double widthPixels = 800.0;  ///< the drawing's width; the height follows the aspect
+    /// Without a unit: the drawing is this many CSS pixels wide (width and
+    /// height in px), whatever the model's size.
+    double widthPixels = 800.0;
+    /// With a unit: one model unit is `scale` of it, so width and height are
+    /// the view box's times `scale`, in `unit`; line widths and dots keep
+    /// their size in CSS pixels.
+    std::optional<SvgUnit> unit;
+    double scale = 1.0;
 };
+
+/// Model units per CSS pixel of the drawing of `chains`: the extent over
+/// widthPixels without a unit, 1 / (scale * pixelsPerUnit(unit)) with one;
+/// 0 when nothing has an extent and there is no unit.
+[[nodiscard]] double svgModelUnitsPerPixel(const std::vector<BezierChain>& chains, const SvgOptions& options);
 
 /// An SVG document of the curves' xy-projection, y up as in the model (the
 /// drawing flips SVG's downward y). Lines, quadratic and cubic polynomial
 /// pieces are written exactly as L, Q and C commands, with shortest
-/// round-trip numbers; other pieces as polylines within the tolerance. Each
+/// numbers; other pieces as polylines. Every number is the shortest text
+/// within the precision the drawing needs: coordinates within a twentieth
+/// of the tolerance, of half a pixel or of a thousandth of the drawing's
+/// size, whichever is finest (so with the polylines, flattened within 0.9
+/// of the tolerance, everything drawn is within it), line widths and
+/// dots within a hundredth of a pixel, and never longer than the shortest
+/// text that reads back exactly. Each
 /// curve is one <path>, so editors keep the pieces together, with an id
 /// that is a valid XML name and unique in the document (svgIds). The
 /// document is well-formed XML and valid UTF-8 whatever bytes the names
@@ -62,9 +91,10 @@ struct SvgOptions {
 [[nodiscard]] std::string writeSvg(const std::vector<SvgCurve>& curves, const SvgOptions& options);
 
 /// The tolerance a drawing of `chains` is flattened within when the user
-/// gives none: a fifth of a pixel at options.widthPixels, so the same in any
-/// units (an absolute default made a circle of radius 1e30 a polyline of
-/// 10^17 segments); options.tolerance when every chain is a point.
+/// gives none: a fifth of a pixel of the drawing (svgModelUnitsPerPixel), so
+/// the same in any units (an absolute default made a circle of radius 1e30
+/// a polyline of 10^17 segments); options.tolerance when every chain is a
+/// point and there is no unit.
 [[nodiscard]] double svgDefaultTolerance(const std::vector<BezierChain>& chains, const SvgOptions& options);
 
 /// Most polyline segments one drawing may have (about 25 bytes each):
