@@ -20,7 +20,7 @@ target_compile_definitions(swept_test_support PUBLIC
 add_dependencies(swept_test_support swept)
 
 # One test program per folder of tests/, made of every .cpp in it.
-foreach(area math curve sampling frame surface mesh scene io view conformance cli render)
+foreach(area math curve sampling frame surface mesh scene io view conformance cli render docs)
   if(area STREQUAL "render" AND NOT TARGET swept_render)
     continue()  # built without the renderer
   endif()
