@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 #include "swp_test_helpers.h"
@@ -49,14 +50,19 @@ TEST(SwpFormat, CourseFilesFormatToCourseFiles) {
 }
 
 TEST(SwpFormat, RoundTripsTheExamples) {
-    for (const char* name : {"demo.swp", "vase-and-knot.swp"}) {
-        const std::string path = std::string(SWEPT_SOURCE_DIR) + "/examples/" + name;
+    std::size_t models = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(SWEPT_SOURCE_DIR) + "/examples")) {
+        if (entry.path().extension() != ".swp") continue;
+        ++models;
+        const std::string path = entry.path().string();
+        const std::string name = entry.path().filename().string();
         const auto text = readFile(path);
         ASSERT_TRUE(text.has_value()) << path;
         const ParseResult r = parseSwp(*text, name);
         ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
         expectRoundTrip(*r.model, name);
     }
+    EXPECT_GE(models, 6u);
 }
 
 TEST(SwpFormat, CanonicalText) {

@@ -1,0 +1,72 @@
+// The README's pictures tell the truth: the models they are rendered from
+// (examples/) are what their captions say.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "swept/io.h"
+#include "test_support.h"
+
+namespace swept::test {
+namespace {
+
+/// The model of examples/NAME, parsed without errors.
+SwpModel example(const std::string& name) {
+    const std::optional<std::string> text = readFile(std::string(SWEPT_SOURCE_DIR) + "/examples/" + name);
+    EXPECT_TRUE(text.has_value()) << name;
+    ParseResult r = parseSwp(text.value_or(""), name);
+    EXPECT_TRUE(r.model.has_value()) << name;
+    return r.model.value_or(SwpModel{});
+}
+
+const SwpObject* objectNamed(const SwpModel& model, const std::string& name) {
+    for (const SwpObject& o : model.objects)
+        if (o.name == name) return &o;
+    return nullptr;
+}
+
+TEST(DocGalleryModels, TheDeCasteljauPictureIsTheConstructionAtOneHalf) {
+    const SwpModel m = example("de-casteljau.swp");
+    const SwpObject* curve = objectNamed(m, "curve");
+    const SwpObject* level1 = objectNamed(m, "level1");
+    const SwpObject* level2 = objectNamed(m, "level2");
+    const SwpObject* point = objectNamed(m, "point");
+    ASSERT_TRUE(curve && level1 && level2 && point);
+    ASSERT_EQ(curve->kind, ObjectKind::Bez2);
+    ASSERT_EQ(curve->points.size(), 4u);
+    // Each level: the midpoints of the one above (t = 1/2; the model's
+    // numbers are exact binary fractions, so equality is exact).
+    const std::vector<Point3>* levels[] = {&curve->points, &level1->points, &level2->points};
+    for (std::size_t k = 1; k < 3; ++k) {
+        const std::vector<Point3>& above = *levels[k - 1];
+        ASSERT_EQ(levels[k]->size(), above.size() - 1) << "level " << k;
+        for (std::size_t i = 0; i + 1 < above.size(); ++i)
+            EXPECT_EQ((*levels[k])[i], 0.5 * (above[i] + above[i + 1])) << "level " << k << ", point " << i;
+    }
+    // The last level is the curve's point at 1/2 in Bernstein form,
+    // (P0 + 3 P1 + 3 P2 + P3) / 8, where the small circle is centred.
+    const std::vector<Point3>& p = curve->points;
+    const Point3 half = (p[0] + 3.0 * p[1] + 3.0 * p[2] + p[3]) / 8.0;
+    EXPECT_EQ(0.5 * (level2->points[0] + level2->points[1]), half);
+    ASSERT_EQ(point->kind, ObjectKind::Circ);
+    EXPECT_EQ(point->center, Point2(half.x, half.y));
+}
+
+TEST(DocGalleryModels, TheKnotIsTheTrefoilThroughItsTwelvePoints) {
+    // (sin t + 2 sin 2t, cos t - 2 cos 2t, -sin 3t) at t = 2 pi k / 12, to
+    // the three decimals the model gives.
+    const SwpModel m = example("knot.swp");
+    const SwpObject* path = objectNamed(m, "trefoil");
+    ASSERT_TRUE(path);
+    EXPECT_TRUE(path->closed);
+    ASSERT_EQ(path->points.size(), 12u);
+    for (std::size_t k = 0; k < 12; ++k) {
+        const double t = 2 * M_PI * static_cast<double>(k) / 12;
+        const Point3 expected{std::sin(t) + 2 * std::sin(2 * t), std::cos(t) - 2 * std::cos(2 * t), -std::sin(3 * t)};
+        EXPECT_LE(maxAbs(path->points[k] - expected), 5e-4 + 1e-12) << "point " << k;
+    }
+}
+
+}  // namespace
+}  // namespace swept::test
