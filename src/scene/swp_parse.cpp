@@ -257,7 +257,10 @@ private:
             message += " (" + quoted(word) + " is an option: write it key=value after the object's fields, like " +
                        lowered + "=" + std::string(option->example) + ")";
         } else if (lowered.rfind("cmr", 0) == 0) {
-            message += " (swept writes Catmull-Rom splines as catmull2 and catmull3)";
+            std::vector<std::string_view> catmull;
+            for (const ObjectKindInfo& row : objectKinds())
+                if (row.family == KindFamily::CatmullRom) catmull.push_back(row.keyword);
+            message += " (swept writes Catmull-Rom splines as " + listOf(catmull, "and") + ")";
         } else {
             std::vector<std::string_view> keywords;
             for (const ObjectKindInfo& row : objectKinds()) keywords.push_back(row.keyword);
