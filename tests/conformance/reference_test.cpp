@@ -246,7 +246,7 @@ TEST(Conformance, EdgeCasesGiveLocatedErrorsInsteadOfSilence) {
         {"err-bsp-too-few", ":1:11: error: ", "has 3 control points; a cubic B-spline needs at least 4"},
         {"err-duplicate-name", ":6:6: error: ", "name 'a' is already used by the bez2 at 1:6"},
         {"err-missing-profile", ":1:11: error: ", "refers to 'nosuch', which is not defined"},
-        {"err-srev-3d-profile", ":6:11: error: ", "must be a 2D curve (bez2, bsp2 or circ)"},
+        {"err-srev-3d-profile", ":6:11: error: ", "must be a 2D curve (bez2, bsp2, circ, bezier2, "},
     };
     const std::string out = makeTempDir();
     for (const Edge& e : edges) {
