@@ -71,6 +71,32 @@ TEST(SwpOptionSpacing, AnOptionWithoutItsEqualsSignIsCalledAnOption) {
     for (const Diagnostic& d : r.errors) EXPECT_EQ(d.message.find("did you mean"), std::string::npos) << d.message;
 }
 
+TEST(SwpOptionSpacing, RandomSpacingAroundEqualsSignsIsReadOrReportedInPlace) {
+    // Options, '=' signs, values, keywords, comments and line breaks in
+    // random order after a valid object: the parser never stops without a
+    // model or an error, and every error lies inside the text.
+    const char* const tokens[] = {"axis", "=", "z",  "=z",   "axis=",      "frames", "= rmf", "up", "0,0,1", "#c\n",
+                                  "\n",   " ", "\t", "srev", "circ d 4 1", "uv",     "unit",  "==", "=\n"};
+    Rng rng(2610);
+    for (int round = 0; round < 2000; ++round) {
+        std::string text = "circ c 4 1\nsrev s 4 c ";
+        const int n = rng.integer(1, 10);
+        for (int i = 0; i < n; ++i) {
+            text += tokens[rng.integer(0, static_cast<int>(std::size(tokens)) - 1)];
+            if (rng.integer(0, 1)) text += ' ';
+        }
+        const ParseResult r = parseSwp(text, "random.swp");
+        EXPECT_TRUE(r.model.has_value() || !r.errors.empty()) << text;
+        int lines = 1;
+        for (char ch : text) lines += ch == '\n';
+        for (const Diagnostic& d : r.errors) {
+            EXPECT_GE(d.loc.line, 1) << text << describe(r.errors);
+            EXPECT_LE(d.loc.line, lines) << text << describe(r.errors);
+            EXPECT_GE(d.loc.column, 1) << text << describe(r.errors);
+        }
+    }
+}
+
 /// Every keyword of the table with `dimension` coordinates, as a message lists them.
 std::vector<std::string> keywordsOfDimension(int dimension) {
     std::vector<std::string> out;
