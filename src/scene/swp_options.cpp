@@ -169,17 +169,24 @@ std::optional<std::string> applyW(SwpObject& o, const std::string& label, const 
     return std::nullopt;
 }
 
-constexpr std::array<OptionInfo, 10> kOptions = {{
-    {OptionKey::Frames, "frames", applyFrames},
-    {OptionKey::Up, "up", applyUp},
-    {OptionKey::Axis, "axis", applyAxis},
-    {OptionKey::Center, "center", applyCenter},
-    {OptionKey::Tolerance, "tolerance", applyTolerance},
-    {OptionKey::Knots, "knots", applyKnots},
-    {OptionKey::Weights, "weights", applyWeights},
-    {OptionKey::Param, "param", applyParam},
-    {OptionKey::Closed, "closed", applyClosed},
-    {OptionKey::W, "w", applyW},
+std::optional<std::string> applyUv(SwpObject& o, const std::string& label, const std::string& value) {
+    static constexpr std::array<std::pair<std::string_view, UvMode>, 2> kModes{
+        {{"arclength", UvMode::ArcLength}, {"unit", UvMode::Unit}}};
+    return pick(o.uv, kModes, "uv", label, value);
+}
+
+constexpr std::array<OptionInfo, 11> kOptions = {{
+    {OptionKey::Frames, "frames", applyFrames, "rmf"},
+    {OptionKey::Up, "up", applyUp, "0,0,1"},
+    {OptionKey::Axis, "axis", applyAxis, "z"},
+    {OptionKey::Center, "center", applyCenter, "-2,0"},
+    {OptionKey::Tolerance, "tolerance", applyTolerance, "1e-3"},
+    {OptionKey::Knots, "knots", applyKnots, "uniform"},
+    {OptionKey::Weights, "weights", applyWeights, "1,2,1"},
+    {OptionKey::Param, "param", applyParam, "chordal"},
+    {OptionKey::Closed, "closed", applyClosed, "yes"},
+    {OptionKey::W, "w", applyW, "0.5"},
+    {OptionKey::Uv, "uv", applyUv, "unit"},
 }};
 
 constexpr bool rowsInOrder() {

@@ -1,7 +1,10 @@
 // formatSwp: canonical text that parses back to the same model.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <sstream>
 
 #include "swp_test_helpers.h"
 
@@ -47,14 +50,19 @@ TEST(SwpFormat, CourseFilesFormatToCourseFiles) {
 }
 
 TEST(SwpFormat, RoundTripsTheExamples) {
-    for (const char* name : {"demo.swp", "vase-and-knot.swp"}) {
-        const std::string path = std::string(SWEPT_SOURCE_DIR) + "/examples/" + name;
+    std::size_t models = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(SWEPT_SOURCE_DIR) + "/examples")) {
+        if (entry.path().extension() != ".swp") continue;
+        ++models;
+        const std::string path = entry.path().string();
+        const std::string name = entry.path().filename().string();
         const auto text = readFile(path);
         ASSERT_TRUE(text.has_value()) << path;
         const ParseResult r = parseSwp(*text, name);
         ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
         expectRoundTrip(*r.model, name);
     }
+    EXPECT_GE(models, 6u);
 }
 
 TEST(SwpFormat, CanonicalText) {
@@ -270,6 +278,62 @@ TEST(SwpFormat, RoundTripsRandomModels) {
         expectRoundTrip(m, "random model " + std::to_string(i));
         if (HasFailure()) break;
     }
+}
+
+TEST(SwpFormat, NumbersAreNeverLongerThan17SignificantDigits) {
+    // Random doubles of every accepted magnitude: each number of the text
+    // reads back to the same double and is no longer than %.17g writes it.
+    Rng rng(1710);
+    SwpModel m;
+    std::vector<double> values;
+    for (int i = 0; i < 400; ++i) {
+        SwpObject c;
+        c.kind = ObjectKind::Bez3;
+        c.name = ".";
+        c.steps = 1;
+        for (int k = 0; k < 4; ++k) {
+            Point3 p;
+            for (int a = 0; a < 3; ++a) {
+                const double v =
+                    (rng.integer(0, 1) ? -1 : 1) * rng.uniform(1, 10) * std::pow(10.0, rng.integer(-30, 29));
+                p[a] = v;
+                values.push_back(v);
+            }
+            c.points.push_back(p);
+        }
+        m.objects.push_back(c);
+    }
+    // The numbers of the text: the words between '[' and ']', in order.
+    const std::string text = formatSwp(m);
+    std::vector<std::string> words;
+    for (std::size_t open = text.find('['); open != std::string::npos; open = text.find('[', open + 1)) {
+        std::istringstream point(text.substr(open + 1, text.find(']', open) - open - 1));
+        for (std::string word; point >> word;) words.push_back(word);
+    }
+    ASSERT_EQ(words.size(), values.size()) << text.substr(0, 400);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        char longest[40];
+        std::snprintf(longest, sizeof longest, "%.17g", values[i]);
+        EXPECT_EQ(std::strtod(words[i].c_str(), nullptr), values[i]) << words[i];
+        EXPECT_LE(words[i].size(), std::strlen(longest)) << words[i] << " against " << longest;
+    }
+}
+
+TEST(SwpFormat, WritesUvOnlyWhenItIsNotTheDefault) {
+    const char* text = "circ c 8 1\nsrev a 8 c uv=unit\nsrev b 8 c uv=arclength\ngcyl g c c uv=unit\n";
+    const ParseResult r = parseSwp(text, "uv.swp");
+    ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
+    EXPECT_EQ(r.model->objects[1].uv, UvMode::Unit);
+    EXPECT_EQ(r.model->objects[2].uv, UvMode::ArcLength);
+    EXPECT_EQ(r.model->objects[3].uv, UvMode::Unit);
+    EXPECT_EQ(formatSwp(*r.model), "circ c 8 1\n\nsrev a 8 c uv=unit\n\nsrev b 8 c\n\ngcyl g c c uv=unit\n");
+    const ParseResult bad = parseSwp("circ c 8 1\nsrev a 8 c uv=square\n", "uv.swp");
+    ASSERT_EQ(bad.errors.size(), 1u);
+    EXPECT_EQ(bad.errors[0].message, "uv= of srev 'a' must be arclength or unit, found 'square'");
+    const ParseResult curve = parseSwp("circ c 8 1 uv=unit\n", "uv.swp");
+    ASSERT_EQ(curve.errors.size(), 1u);
+    EXPECT_EQ(curve.errors[0].message,
+              "uv= applies only to srev and gcyl; circ 'c' takes frames=, up=, center= or tolerance=");
 }
 
 }  // namespace
