@@ -234,10 +234,11 @@ struct ExactPiece {
 };
 
 /// Largest over smallest weight up to which a rational piece takes the
-/// exact path: beyond, the powers of w in |C'| and κ lose the small
-/// weights' digits (or underflow), and the generic path, which divides
-/// the homogeneous point by its weight at every sample, is the safer one.
-constexpr double kExactWeightRatio = 1e6;
+/// exact path: the curvature's numerator holds the weights to the eighth
+/// power, which must not underflow (1e-240 at this ratio); beyond, the
+/// generic path, which divides the homogeneous point by its weight at
+/// every sample, is the one that can.
+constexpr double kExactWeightRatio = 1e30;
 
 /// Whether a piece takes the exact path (ExactPiece): degree 2 or more,
 /// and, if rational, weights within kExactWeightRatio of each other and a
@@ -251,6 +252,12 @@ bool exactPath(const BezierPiece& piece) {
     const auto [lo, hi] = std::minmax_element(piece.weights.begin(), piece.weights.end());
     return *lo > 0.0 && *hi <= kExactWeightRatio * *lo;
 }
+
+/// Subdivision steps one piece's arc length may take on the exact path: a
+/// smooth piece needs a few dozen, and a piece whose speed changes by many
+/// orders of magnitude (extreme weights) that fails to converge stops here,
+/// 16 times sooner than the generic bound (detail::kArcLengthMaxSteps).
+constexpr long kExactArcLengthSteps = 1L << 14;
 
 /// Pieces of [0, 1] a piece's arc length is integrated on, 8 as in
 /// arcLength (curve/arc_length.h), so that the halves-against-whole estimate
@@ -269,7 +276,7 @@ ArcLengthEstimate exactArcLength(const ExactPiece& p, double tol) {
     cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
     const auto speed = [&p](double t) { return p.speed(t); };
     const double normalTol = tol / p.scale;
-    detail::ArcLengthWork work;
+    detail::ArcLengthWork work{kExactArcLengthSteps};
     double length = 0.0;
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
         const double a = cuts[k], b = cuts[k + 1];
@@ -355,9 +362,17 @@ ArcLengthEstimate chainArcLengthEstimate(const BezierChain& chain, double tol) {
     ArcLengthEstimate total;
     const double share = tol / static_cast<double>(std::max<std::size_t>(chain.pieceCount(), 1));
     for (std::size_t k = 0; k < chain.pieceCount(); ++k) {
-        const ArcLengthEstimate piece = exactPath(chain.pieces[k])
-                                            ? exactArcLength(ExactPiece(chain.pieces[k]), share)
-                                            : arcLengthEstimate(chain, chain.breaks[k], chain.breaks[k + 1], share);
+        // Once a piece has failed the total cannot be claimed, and the rest
+        // get one 8-point rule each: a chain of many pieces that each spend
+        // the work bound would take as many times as long.
+        const double a = chain.breaks[k], b = chain.breaks[k + 1];
+        if (!total.converged) {
+            total.length +=
+                detail::gaussSpeedIntegral([&](double t) { return glm::length(derivativeAt(chain, t)); }, a, b);
+            continue;
+        }
+        const ArcLengthEstimate piece = exactPath(chain.pieces[k]) ? exactArcLength(ExactPiece(chain.pieces[k]), share)
+                                                                   : arcLengthEstimate(chain, a, b, share);
         total.length += piece.length;
         total.converged = total.converged && piece.converged;
     }

@@ -39,7 +39,7 @@ TEST(BoundedWork, ArcLengthOfAnOverflowingSpeedStopsAndSaysSo) {
     // infinity, the error estimate is NaN, and the integrator recursed to
     // depth 50 everywhere (2^50 steps) before.
     const BezierChain chain{
-        {BezierPiece{{Point3(0.0), Point3(1e300, 0, 0), Point3(1, 1, 0), Point3(0, 1, 0)}, {1.0, 1e7, 1.0, 1.0}}},
+        {BezierPiece{{Point3(0.0), Point3(1e300, 0, 0), Point3(1, 1, 0), Point3(0, 1, 0)}, {1.0, 1e31, 1.0, 1.0}}},
         {0.0, 1.0}};
     const ArcLengthEstimate e = finishesWithin(60, [&] { return chainArcLengthEstimate(chain, 1e-10); });
     EXPECT_FALSE(e.converged);

@@ -36,7 +36,7 @@ struct ChainJoint {
 /// Arc length: the sum over pieces of adaptive Gauss–Legendre quadrature
 /// (curve/arc_length.h), each piece integrated on its own so that the kinks
 /// of |C'| at joints never fall inside an interval; tol bounds the total.
-/// A piece of degree 2 or more (rational with weights within 1e6 of each
+/// A piece of degree 2 or more (rational with weights within 1e30 of each
 /// other and degree at most 5, or polynomial) is cut at the exact
 /// stationary points of its speed (the roots of a Bernstein polynomial)
 /// instead of sampled ones, and its speed is read from its hodograph: the
@@ -44,7 +44,9 @@ struct ChainJoint {
 [[nodiscard]] double chainArcLength(const BezierChain& chain, double tol = 1e-9);
 
 /// chainArcLength, saying whether every piece met its share of tol within
-/// the work bound of arcLength (curve/arc_length.h).
+/// the work bound of arcLength (curve/arc_length.h). After the first piece
+/// that does not, the others are estimated by one 8-point rule each, so the
+/// work stays bounded for the whole chain, not per piece.
 [[nodiscard]] ArcLengthEstimate chainArcLengthEstimate(const BezierChain& chain, double tol = 1e-9);
 
 /// The tight axis-aligned box: per piece and coordinate, the end points and
@@ -61,7 +63,7 @@ struct ChainJoint {
 /// stationary at the roots of a Bernstein polynomial of degree 6n - 9
 /// (N'P - 3NP', with N and P the numerator and |B'|^2), so no peak, however
 /// narrow, is missed; a rational piece likewise (degree 13n - 9, from
-/// C' = A / w^2, A = H'w - Hw') where its weights are within 1e6 of each
+/// C' = A / w^2, A = H'w - Hw') where its weights are within 1e30 of each
 /// other and its degree at most 5. Other pieces are sampled and refined
 /// (curve/differential.h maxCurvature). A cusp (speed within 1e-6 of the
 /// piece's size inside it) has unbounded curvature: it is reported with its

@@ -28,9 +28,9 @@ inline constexpr int kArcLengthMaxDepth = 50;
 /// Subdivision steps (each two 8-point integrals) one arc-length
 /// computation may take in all, whatever the curve: a bound on the total
 /// work, not only on the depth (2^kArcLengthMaxDepth steps would be a
-/// hang). A smooth piece needs a handful; 2^20 steps are about 3·10^7
+/// hang). A smooth piece needs a handful; 2^18 steps are about 8·10^6
 /// evaluations of C', a fraction of a second.
-inline constexpr long kArcLengthMaxSteps = 1L << 20;
+inline constexpr long kArcLengthMaxSteps = 1L << 18;
 
 /// What one arc-length computation has left to spend, and whether every
 /// part met its share of the tolerance.
