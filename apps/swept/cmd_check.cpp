@@ -1,10 +1,12 @@
-// swept check: build every surface and check its mesh.
+// swept check: build every surface of each model and check its mesh.
+#include <algorithm>
 #include <memory>
 #include <ostream>
 
 #include <CLI/CLI.hpp>
 
 #include "surface_output.h"
+#include "swept/io/printable.h"
 
 namespace swept::cli {
 
@@ -14,8 +16,9 @@ struct CheckArgs {
     ModelArgs model;
 };
 
-int runCheck(const CheckArgs& args, std::ostream& out, std::ostream& err) {
-    const std::optional<Loaded> m = load(args.model, err);
+/// One model checked: kOk when every surface passes.
+int checkModel(const ModelArgs& input, std::ostream& out, std::ostream& err) {
+    const std::optional<Loaded> m = load(input, err);
     if (!m) return kBadInput;
     std::vector<std::size_t> surfaces;
     for (std::size_t i = 0; i < m->model.objects.size(); ++i)
@@ -24,13 +27,42 @@ int runCheck(const CheckArgs& args, std::ostream& out, std::ostream& err) {
     addSurfacesOneAtATime(*m, surfaces, estimate);
     if (!fitsBudget(*m, surfaces, estimate, err)) return kBadInput;
     bool ok = true;
-    for (const std::size_t i : surfaces) ok = buildAndReport(*m, i, out, args.model.quiet).ok && ok;
-    if (surfaces.empty()) out << m->name << ": no surfaces to check\n";
+    for (const std::size_t i : surfaces) ok = buildAndReport(*m, i, out, input.quiet).ok && ok;
+    if (surfaces.empty() && !input.quiet) out << m->name << ": no surfaces to check\n";
     return ok ? kOk : kBadInput;
+}
+
+/// Every model given, one after another (each line of a report starts with
+/// its model's name); with several, a last line that names those that
+/// failed. The worst status.
+int runCheck(const CheckArgs& args, std::ostream& out, std::ostream& err) {
+    int status = kOk;
+    std::vector<std::string> failed;
+    for (const std::string& model : args.model.models) {
+        ModelArgs input = args.model;
+        input.model = model;
+        const int s = checkModel(input, out, err);
+        if (s != kOk) failed.push_back(printableText(model == "-" ? "<stdin>" : model));
+        status = std::max(status, s);
+    }
+    const std::size_t n = args.model.models.size();
+    if (n > 1 && (!failed.empty() || !args.model.quiet)) {
+        out << n << " models checked: ";
+        if (failed.empty()) {
+            out << "all passed\n";
+        } else {
+            out << failed.size() << " failed:";
+            for (const std::string& f : failed) out << ' ' << f;
+            out << '\n';
+        }
+    }
+    return status;
 }
 
 }  // namespace
 
-RunCommand setUpCheck(CLI::App& cmd) { return modelCommand(withModelOptions<CheckArgs>(cmd), runCheck); }
+RunCommand setUpCheck(CLI::App& cmd) {
+    return modelCommand(withModelOptions<CheckArgs>(cmd, kAllModelOptions | kSeveralModels), runCheck);
+}
 
 }  // namespace swept::cli

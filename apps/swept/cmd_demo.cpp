@@ -19,8 +19,8 @@ constexpr int kDemoWidth = 1280, kDemoHeight = 960;
 
 struct DemoArgs {
     std::string directory = ".";
-    bool quiet = false;
-    bool picture = true;  ///< also render swept-demo.png (skipped with a warning when no GL is available)
+    bool quiet = false;      ///< -q (console().quiet)
+    bool noPicture = false;  ///< --no-png: no swept-demo.png (skipped with a warning anyway when no GL is available)
 };
 
 /// Stages the demo's picture in `files` as output `index`; a missing GL
@@ -31,7 +31,7 @@ bool stageDemoPicture(const Loaded& m, CommandOutputs& files, std::optional<std:
     const std::optional<Image> image =
         renderPicture(m, ShowLayers{}, kDefaultAzimuthDeg, kDefaultElevationDeg, kDemoWidth, kDemoHeight, why, true);
     if (!image) {
-        err << "swept demo: warning: no swept-demo.png: " << why.str();
+        if (!console().quiet) err << "swept demo: warning: no swept-demo.png: " << why.str();
         files.drop(*index);
         return true;
     }
@@ -67,7 +67,7 @@ int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err) {
     if (!fitsBudget(*m, surfaces, objEstimate, err)) return kBadInput;
 #if SWEPT_HAVE_RENDER
     MemoryEstimate pictureEstimate = baseEstimate(*m);
-    if (args.picture) {
+    if (!args.noPicture) {
         const std::vector<std::size_t> drawn =
             addPictureMemory(*m, ShowLayers{}, kDemoWidth, kDemoHeight, pictureEstimate);
         if (!fitsBudget(*m, drawn, pictureEstimate, err)) return kBadInput;
@@ -81,7 +81,7 @@ int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err) {
     if (!source) return kBadInput;
     std::optional<std::size_t> picture;
 #if SWEPT_HAVE_RENDER
-    if (args.picture && !(picture = files.add(joinPath(args.directory, "swept-demo.png")))) return kBadInput;
+    if (!args.noPicture && !(picture = files.add(joinPath(args.directory, "swept-demo.png")))) return kBadInput;
 #endif
     if (!files.write(*source, [](std::ostream& file) { file << kDemoModel; })) return kBadInput;
     const std::optional<Written> written =
@@ -103,9 +103,11 @@ RunCommand setUpDemo(CLI::App& cmd) {
     auto args = std::make_shared<DemoArgs>();
     cmd.add_option("-o,--output", args->directory, "directory for swept-demo.obj, swept-demo.swp and swept-demo.png")
         ->default_str(".");
-    cmd.add_flag("-q,--quiet", args->quiet, "print only problems");
-    cmd.add_flag("!--no-png", args->picture, "do not render swept-demo.png");
-    return [args](std::ostream& out, std::ostream& err) { return runDemo(*args, out, err); };
+    cmd.add_flag("--no-png", args->noPicture, "do not render swept-demo.png");
+    return [args](std::ostream& out, std::ostream& err) {
+        args->quiet = console().quiet;
+        return runDemo(*args, out, err);
+    };
 }
 
 }  // namespace swept::cli

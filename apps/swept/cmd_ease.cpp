@@ -8,7 +8,9 @@
 
 #include "options.h"
 #include "subcommand.h"
+#include "suggest.h"
 #include "swept/curve/easing.h"
+#include "swept/io/printable.h"
 #include "swept/math/number_text.h"
 
 namespace swept::cli {
@@ -23,6 +25,11 @@ struct EaseArgs {
 /// What readNumber takes, for the messages.
 constexpr const char* kRule = "(decimal, and 0 or a magnitude from 1e-30 to 1e30)";
 
+/// The presets of presetEasing, for the messages.
+constexpr const char* kPresets = "ease, ease-in, ease-out, ease-in-out, linear";
+
+std::vector<std::string> presetNames() { return {"ease", "ease-in", "ease-out", "ease-in-out", "linear"}; }
+
 int runEase(const EaseArgs& args, std::ostream& out, std::ostream& err) {
     std::optional<CubicBezierEasing> easing = presetEasing(args.values.front());
     std::size_t first = 1;
@@ -33,10 +40,17 @@ int runEase(const EaseArgs& args, std::ostream& out, std::ostream& err) {
     };
     if (!easing) {
         double c[4];
+        if (!readNumber(args.values.front())) {
+            err << "swept ease: '" << printableText(args.values.front()) << "' is neither a number " << kRule
+                << " nor a preset (" << kPresets << ")";
+            const std::vector<std::string> close = closeMatches(args.values.front(), presetNames());
+            if (!close.empty()) err << "; did you mean " << quotedAlternatives(close) << "?";
+            err << '\n';
+            return kBadUsage;
+        }
         if (args.values.size() < 4) {
-            err << "swept ease: expected X1 Y1 X2 Y2 or a preset (ease, ease-in, ease-out, ease-in-out, linear), "
-                   "found '"
-                << args.values.front() << "'\n";
+            err << "swept ease: expected 4 numbers X1 Y1 X2 Y2 (or a preset: " << kPresets << "), got "
+                << args.values.size() << '\n';
             return kBadUsage;
         }
         for (int k = 0; k < 4; ++k)

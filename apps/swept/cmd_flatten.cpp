@@ -62,9 +62,13 @@ int runFlatten(const FlattenArgs& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 RunCommand setUpFlatten(CLI::App& cmd) {
-    auto args = withModelOptions<FlattenArgs>(cmd);
-    cmd.get_option("--tolerance")->required();
-    cmd.add_option("--curve", args->curve, "the curve: its name, or @N for the N-th object")->required();
+    auto args = withModelOptions<FlattenArgs>(cmd, kMaxMemory | kTolerance);
+    cmd.get_option("--tolerance")
+        ->required()
+        ->description(
+            "the largest distance from the curve to the polyline, in model units (required); the curve's STEPS "
+            "and tolerance= are ignored: the vertices are as few as this distance allows");
+    cmd.add_option("--curve", args->curve, std::string("the curve: ") + kCurveHelp)->required();
     cmd.add_option("-o,--output", args->output, "CSV file, or - for standard output (the default)");
     return modelCommand(args, runFlatten);
 }

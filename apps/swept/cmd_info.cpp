@@ -1,4 +1,5 @@
 // swept info: what each curve of a model is, and its measures.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -10,6 +11,7 @@
 
 #include "model_input.h"
 #include "swept/curve/chain_analysis.h"
+#include "swept/io/printable.h"
 #include "swept/sampling/chain_sampling.h"
 #include "swept/scene/object_kinds.h"
 
@@ -61,9 +63,13 @@ void reportJoints(const std::vector<ChainJoint>& joints, std::ostream& out) {
     }
 }
 
-int runInfo(const InfoArgs& args, std::ostream& out, std::ostream& err) {
-    const std::optional<Loaded> m = load(args.model, err);
-    if (!m || !fitsBudget(*m, {}, baseEstimate(*m), err)) return kBadInput;
+/// One model's description; exit status.
+int describeModel(const InfoArgs& args, const ModelArgs& input, std::ostream& out, std::ostream& err) {
+    // What info computes per curve (its Bézier pieces, a few numbers) is
+    // small beside the parsed model, which is already held: there is no
+    // budget to check, and no --max-memory.
+    const std::optional<Loaded> m = load(input, err);
+    if (!m) return kBadInput;
     std::vector<std::size_t> curves;
     if (!args.curve.empty()) {
         const auto index = findCurve(*m, args.curve, "info", err);
@@ -110,11 +116,29 @@ int runInfo(const InfoArgs& args, std::ostream& out, std::ostream& err) {
     return out ? kOk : kBadInput;
 }
 
+/// Every model given, one after another, each headed by its name when
+/// there are several (as head(1) heads files); the worst status.
+int runInfo(const InfoArgs& args, std::ostream& out, std::ostream& err) {
+    int status = kOk;
+    const bool several = args.model.models.size() > 1;
+    for (std::size_t k = 0; k < args.model.models.size(); ++k) {
+        ModelArgs input = args.model;
+        input.model = args.model.models[k];
+        if (several) out << (k > 0 ? "\n" : "") << "==> " << printableText(input.model) << " <==\n";
+        status = std::max(status, describeModel(args, input, out, err));
+    }
+    return status;
+}
+
 }  // namespace
 
 RunCommand setUpInfo(CLI::App& cmd) {
-    auto args = withModelOptions<InfoArgs>(cmd);
-    cmd.add_option("--curve", args->curve, "only this curve: its name, or @N for the N-th object");
+    auto args = withModelOptions<InfoArgs>(cmd, kTolerance | kSeveralModels);
+    cmd.get_option("--tolerance")
+        ->description(
+            "count the samples (the 'samples' of each curve) as if every curve were sampled within this "
+            "distance (model units), overriding tolerance= in the model; STEPS remains a minimum");
+    cmd.add_option("--curve", args->curve, std::string("only this curve, in every model: ") + kCurveHelp);
     return modelCommand(args, runInfo);
 }
 

@@ -15,7 +15,7 @@ namespace {
 
 struct SampleArgs {
     ModelArgs model;
-    std::string curve;   ///< name, or @N for the N-th object of the file
+    std::string curve;   ///< name, or @N for the N-th curve of the file
     std::string output;  ///< "" for standard output
 };
 
@@ -63,7 +63,7 @@ int runSample(const SampleArgs& args, std::ostream& out, std::ostream& err) {
 
 RunCommand setUpSample(CLI::App& cmd) {
     auto args = withModelOptions<SampleArgs>(cmd);
-    cmd.add_option("--curve", args->curve, "the curve: its name, or @N for the N-th object of the file")->required();
+    cmd.add_option("--curve", args->curve, std::string("the curve: ") + kCurveHelp)->required();
     cmd.add_option("-o,--output", args->output, "CSV file, or - for standard output (the default)");
     return modelCommand(args, runSample);
 }

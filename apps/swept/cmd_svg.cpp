@@ -88,16 +88,24 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
         estimate.hold({labelOf(m->model.objects[i]), i, svgBytes(m->model.objects[i], options, m->options)});
     if (!fitsBudget(*m, {}, estimate, err)) return kBadInput;
     std::vector<SvgCurve> curves;
-    for (const std::size_t i : chosen) curves.push_back(svgCurveOf(m->model, i, args.samples, m->options));
+    for (const std::size_t i : chosen) {
+        curves.push_back(svgCurveOf(m->model, i, args.samples, m->options));
+        if (curves.back().name.empty()) curves.back().number = curveNumber(m->model, i);  // id curve-N, N as in @N
+    }
     return writeText(writeSvg(curves, options), args.output, args.model.model, args.model.quiet, out, err);
 }
 
 }  // namespace
 
 RunCommand setUpSvg(CLI::App& cmd) {
-    auto args = withModelOptions<SvgArgs>(cmd);
+    auto args = withModelOptions<SvgArgs>(cmd, kMaxMemory | kTolerance);
+    cmd.get_option("--tolerance")
+        ->description(
+            "the largest distance from a curve to the polyline drawn for it where SVG has no exact path (other "
+            "degrees than 1 to 3, rational pieces: NURBS, circles), in model units; also the sampling of "
+            "--samples (STEPS remains a minimum there). Default: a fifth of a pixel of the 800-pixel drawing");
     cmd.add_option("-o,--output", args->output, "SVG file to write, or - for standard output")->required();
-    cmd.add_option("--curve", args->curves, "only these curves (repeatable): names, or @N");
+    cmd.add_option("--curve", args->curves, std::string("only these curves (repeatable): ") + kCurveHelp);
     cmd.add_flag("--controls", args->controls, "draw the control polygons and points");
     cmd.add_flag("--samples", args->samples, "draw the samples (STEPS, or --tolerance) as dots");
     return modelCommand(args, runSvg);

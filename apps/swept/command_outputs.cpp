@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "console.h"
 #include "subcommand.h"
 #include "swept/io/printable.h"
 
@@ -74,8 +75,14 @@ bool CommandOutputs::finish() { return set_.finish() || report(); }
 bool CommandOutputs::commit(std::ostream& out, bool quiet) {
     if (!set_.commit()) return report();
     committed_ = true;
-    if (!quiet)
-        for (const std::string& path : set_.paths()) out << "wrote " << printableText(path) << '\n';
+    if (quiet) return true;
+    for (const std::string& path : set_.paths()) {
+        out << "wrote " << printableText(path);
+        struct stat st {};
+        if (console().verbose && ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode))
+            out << " (" << bytesText(static_cast<std::uint64_t>(st.st_size)) << ")";
+        out << '\n';
+    }
     return true;
 }
 

@@ -1,19 +1,27 @@
 // swept: SWP models to meshes from the command line.
 #include <cerrno>
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
+#include "completions.h"
+#include "console.h"
 #include "subcommand.h"
+#include "suggest.h"
 #include "swept/io/fd_output.h"
+#include "swept/io/printable.h"
 #include "swept/version.h"
 
 namespace {
@@ -94,6 +102,73 @@ int runGuarded(const char* name, const RunCommand& run) {
     return kBadInput;
 }
 
+/// The subcommands' names, in the table's order.
+std::vector<std::string> subcommandNames() {
+    std::vector<std::string> names;
+    for (const Subcommand& s : kSubcommands) names.emplace_back(s.name);
+    return names;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+
+/// What `swept` alone prints: how to go on.
+void printShortUsage(std::ostream& err) {
+    err << "usage: swept COMMAND [ARGS...]\n"
+        << "commands: " << joined(subcommandNames()) << "\n"
+        << "'swept help' says what each does; 'swept help COMMAND' (or 'swept COMMAND --help') lists its "
+           "options.\n";
+}
+
+/// "unknown subcommand 'bulid' (did you mean 'build'?)", or the list of
+/// subcommands when none is close.
+void reportUnknownSubcommand(const std::string& typed, std::ostream& err) {
+    const std::vector<std::string> close = closeMatches(typed, subcommandNames());
+    err << "swept: unknown subcommand '" << swept::printableText(typed) << "'";
+    if (!close.empty())
+        err << " (did you mean " << quotedAlternatives(close) << "?)\n";
+    else
+        err << "; the subcommands are: " << joined(subcommandNames()) << "\n";
+    err << "Run 'swept help' for what each does.\n";
+}
+
+/// The subcommand of `app` named `name`; nullptr if there is none.
+CLI::App* findSubcommand(CLI::App& app, const std::string& name) {
+    for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+        if (sub->get_name() == name) return sub;
+    return nullptr;
+}
+
+/// `swept help [COMMAND]`: the program's help (its subcommands), or one
+/// subcommand's.
+int runHelp(CLI::App& app, const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    if (args.size() == 1) {
+        out << app.help();
+        return kOk;
+    }
+    if (args.size() > 2) {
+        err << "swept help: expected at most one COMMAND, got " << args.size() - 1 << "\n";
+        return kBadUsage;
+    }
+    CLI::App* sub = findSubcommand(app, args[1]);
+    if (!sub) {
+        reportUnknownSubcommand(args[1], err);
+        return kBadUsage;
+    }
+    out << sub->help("swept");
+    return kOk;
+}
+
+/// Peak resident memory so far, for -v.
+std::string peakMemoryText() {
+    rusage usage{};
+    if (::getrusage(RUSAGE_SELF, &usage) != 0) return "unknown";
+    return bytesText(static_cast<std::uint64_t>(usage.ru_maxrss) * 1024);  // kilobytes on Linux
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,6 +176,7 @@ int main(int argc, char** argv) {
     CLI::App app{
         "swept: parametric curves and the surfaces swept from them.\n"
         "Reads SWP models (the MIT 6.837 format, extended; see docs/swp-format.md)."};
+    app.name("swept");
     app.set_version_flag("--version", std::string("swept ") + SWEPT_VERSION_STRING);
     app.require_subcommand(1);
 
@@ -109,6 +185,29 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < kSubcommandCount; ++i) {
         commands[i] = app.add_subcommand(kSubcommands[i].name, kSubcommands[i].description);
         runs[i] = kSubcommands[i].setUp(*commands[i]);
+        addConsoleOptions(*commands[i]);
+    }
+    // Set after the subcommands, which would inherit it.
+    app.footer(
+        "Run 'swept help COMMAND' or 'swept COMMAND --help' for a command's options (all of them: "
+        "docs/cli.md, man swept).");
+
+    // What CLI11 would answer with "A subcommand is required": nothing, a
+    // help request, a misspelt subcommand; and the hidden generators of the
+    // completions and the man page (docs/cli.md, "Shell completions").
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) {
+        printShortUsage(std::cerr);
+        return standardOutput.finish(kBadUsage);
+    }
+    if (args[0] == "help") return standardOutput.finish(runHelp(app, args, std::cout, std::cerr));
+    if (args[0] == "--generate-completions" || args[0] == "--generate-man")
+        return standardOutput.finish(runGenerator(app, args, std::cout, std::cerr));
+    if (args[0].empty() || args[0][0] != '-') {
+        if (!findSubcommand(app, args[0])) {
+            reportUnknownSubcommand(args[0], std::cerr);
+            return standardOutput.finish(kBadUsage);
+        }
     }
 
     try {
@@ -117,7 +216,30 @@ int main(int argc, char** argv) {
         const int code = app.exit(e);
         return standardOutput.finish(code == 0 ? kOk : kBadUsage);
     }
+    Console& c = console();
+    ColorWhen when = ColorWhen::Auto;
+    parseColorWhen(c.colorText, when);  // checked by the option
+    std::unique_ptr<ColorLines> colored;
+    std::streambuf* plainError = std::cerr.rdbuf();
+    if (wantColor(when, ::isatty(STDERR_FILENO) != 0, std::getenv("NO_COLOR"))) {
+        colored = std::make_unique<ColorLines>(plainError);
+        std::cerr.rdbuf(colored.get());
+    }
+    int status = kBadUsage;
     for (std::size_t i = 0; i < kSubcommandCount; ++i)
-        if (*commands[i]) return standardOutput.finish(runGuarded(kSubcommands[i].name, runs[i]));
-    return kBadUsage;
+        if (*commands[i]) {
+            c.command = kSubcommands[i].name;
+            if (c.quiet && c.verbose) {
+                std::cerr << "swept " << c.command << ": give -q or -v, not both\n";
+                status = kBadUsage;
+                break;
+            }
+            status = runGuarded(kSubcommands[i].name, runs[i]);
+            verboseNote(std::cerr, std::string(status == kOk ? "done" : "failed") + " in " + elapsedText() +
+                                       ", peak memory " + peakMemoryText());
+            break;
+        }
+    std::cerr.flush();
+    std::cerr.rdbuf(plainError);
+    return standardOutput.finish(status);
 }

@@ -25,8 +25,13 @@ struct Loaded {
 
 /// Reads MODEL (a path, or - for standard input: a closed or directory
 /// standard input is an error) and parses it with the command's options;
-/// diagnostics go to `err`.
+/// diagnostics go to `err`, in line order (warnings only without -q), and
+/// with -v what was read.
 std::optional<Loaded> load(const ModelArgs& args, std::ostream& err);
+
+/// Whether `path` can be opened for reading; if not, "swept: cannot open
+/// 'PATH': REASON" on `err` (what load says too).
+bool canOpen(const std::string& path, std::ostream& err);
 
 /// The model read from text named `name` in messages.
 std::optional<Loaded> loadText(const std::string& text, const std::string& name, const ModelArgs& args,
@@ -59,8 +64,17 @@ bool fitsBudget(const Loaded& m, const std::vector<std::size_t>& surfaces, const
 /// after a row index, at most (24 characters a number, 20 an index).
 std::uint64_t csvBytes(std::uint64_t rows, std::uint64_t numbers);
 
-/// The curve named `spec` (a name, or @N for the N-th object of the file);
-/// otherwise a message that lists the model's curves.
+/// The N of @N for the curve that is object `index`: its place among the
+/// model's curves, from 1.
+std::size_t curveNumber(const SwpModel& model, std::size_t index);
+
+/// What --curve's help says it takes.
+inline constexpr const char* kCurveHelp =
+    "a curve's name, or @N for the N-th curve of the file (counting curves only, from 1)";
+
+/// The curve named `spec` (a name, or @N for the N-th curve of the file,
+/// counting curves only, from 1); otherwise a message that says how many
+/// curves the model has and lists them.
 std::optional<std::size_t> findCurve(const Loaded& m, const std::string& spec, const char* command, std::ostream& err);
 
 }  // namespace swept::cli

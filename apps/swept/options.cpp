@@ -1,5 +1,6 @@
 #include "options.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <ostream>
@@ -11,28 +12,34 @@
 
 namespace swept::cli {
 
-void addModelOptions(CLI::App& cmd, ModelArgs& m) {
-    cmd.add_option("MODEL", m.model, "SWP model file, or - to read standard input")->required();
-    cmd.add_option("--compat", m.compat,
-                   "follow another program's conventions: mit6837 reproduces the MIT 6.837 reference "
-                   "solution vertex for vertex")
-        ->check(CLI::IsMember({"mit6837"}));
-    cmd.add_option("--frames", m.frames,
-                   "frames for every sweep, overriding frames= in the model: rmf (rotation-minimizing, "
-                   "the default), mit (the course's), frenet")
-        ->check(CLI::IsMember({"rmf", "mit", "frenet"}));
+void addModelOptions(CLI::App& cmd, ModelArgs& m, unsigned which) {
+    if (which & kSeveralModels)
+        cmd.add_option("MODEL", m.models, "SWP model files, one or more (- reads standard input)")->required();
+    else
+        cmd.add_option("MODEL", m.model, "SWP model file, or - to read standard input")->required();
+    if (which & kCompat)
+        cmd.add_option("--compat", m.compat,
+                       "follow another program's conventions: mit6837 reproduces the MIT 6.837 reference "
+                       "solution vertex for vertex (and lists the model's uses of swept's extensions)")
+            ->check(CLI::IsMember({"mit6837"}));
+    if (which & kFrames)
+        cmd.add_option("--frames", m.frames,
+                       "frames for every sweep, overriding frames= in the model: rmf (rotation-minimizing, "
+                       "the default), mit (the course's), frenet")
+            ->check(CLI::IsMember({"rmf", "mit", "frenet"}));
     // Read as text and converted after parsing (applyMaxMemory), so that a
     // bad size gets this program's message rather than CLI11's.
-    cmd.add_option("--max-memory", m.maxMemoryText,
-                   "refuse a run whose peak memory, estimated before any work, would exceed this (e.g. 512M, "
-                   "4G)")
-        ->default_str("2G");
+    if (which & kMaxMemory)
+        cmd.add_option("--max-memory", m.maxMemoryText,
+                       "refuse a run whose peak memory, estimated before any work, would exceed this (e.g. 512M, "
+                       "4G)")
+            ->default_str("2G");
     // Read as text and converted after parsing (applyTolerance): one number
     // reader for the model and the command line.
-    cmd.add_option("--tolerance", m.toleranceText,
-                   "sample every curve so that its polyline stays within this distance (model units), "
-                   "overriding tolerance= in the model; STEPS remains a minimum");
-    cmd.add_flag("-q,--quiet", m.quiet, "print only problems");
+    if (which & kTolerance)
+        cmd.add_option("--tolerance", m.toleranceText,
+                       "sample every curve so that its polyline stays within this distance (model units), "
+                       "overriding tolerance= in the model; STEPS remains a minimum");
 }
 
 namespace {
@@ -60,6 +67,12 @@ std::optional<std::uint64_t> byteSize(std::string text) {
 
 }  // namespace
 
+bool checkModels(const ModelArgs& m, std::ostream& err) {
+    if (std::count(m.models.begin(), m.models.end(), "-") <= 1) return true;
+    err << "swept: MODEL: standard input (-) can be read only once\n";
+    return false;
+}
+
 bool applyMaxMemory(ModelArgs& m, std::ostream& err) {
     if (m.maxMemoryText.empty()) return true;
     const std::optional<std::uint64_t> bytes = byteSize(m.maxMemoryText);
@@ -74,9 +87,15 @@ bool applyMaxMemory(ModelArgs& m, std::ostream& err) {
 bool applyTolerance(ModelArgs& m, std::ostream& err) {
     if (m.toleranceText.empty()) return true;
     const std::optional<double> t = readNumber(m.toleranceText);
-    if (!t || !(*t > 0.0)) {
-        err << "swept: --tolerance: expected a positive decimal number (a distance in model units, from 1e-30 "
-               "to 1e30), found '"
+    if (!t) {
+        err << "swept: --tolerance: expected a decimal number (a distance in model units, from 1e-30 to 1e30), "
+               "found '"
+            << m.toleranceText << "'\n";
+        return false;
+    }
+    if (!(*t > 0.0)) {
+        err << "swept: --tolerance: must be greater than 0 (a distance in model units, from 1e-30 to 1e30), "
+               "found '"
             << m.toleranceText << "'\n";
         return false;
     }

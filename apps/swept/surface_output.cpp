@@ -62,11 +62,6 @@ std::vector<std::size_t> namedSurfaces(const SwpModel& model) {
     return out;
 }
 
-namespace {
-
-/// The per-surface files of `-o DIR/` or `--prefix P`, in surface order;
-/// nullopt (reported) when a name cannot be made or two surfaces would
-/// share a file.
 std::optional<std::vector<std::string>> perSurfacePaths(const Loaded& m, const std::vector<std::size_t>& surfaces,
                                                         const BuildArgs& args, std::ostream& err) {
     // --prefix dir/run: dir/run_NAME.obj, "run_" counted in the file name's 255 bytes.
@@ -97,7 +92,10 @@ std::optional<std::vector<std::string>> perSurfacePaths(const Loaded& m, const s
     return paths;
 }
 
-}  // namespace
+bool writesOneFilePerSurface(const BuildArgs& args) {
+    if (!args.prefix.empty()) return true;
+    return !args.output.empty() && args.output != "-" && (args.output.back() == '/' || isDirectory(args.output));
+}
 
 std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args,
                                      const std::string& source, CommandOutputs& files, std::ostream& out,
@@ -105,8 +103,7 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
     const ObjFlavor flavor = m.options.convention == Convention::Mit6837 ? ObjFlavor::Mit6837 : ObjFlavor::Swept;
     const bool quiet = args.model.quiet;
     const bool toStdout = args.prefix.empty() && args.output == "-";
-    const bool perSurface =
-        !args.prefix.empty() || (!toStdout && (args.output.back() == '/' || isDirectory(args.output)));
+    const bool perSurface = writesOneFilePerSurface(args);
 
     Written written;
     auto add = [&](const Built& built) {

@@ -35,6 +35,16 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
 /// The model's surfaces that have a name (those named '.' are never written).
 std::vector<std::size_t> namedSurfaces(const SwpModel& model);
 
+/// Whether `args` asks for a file per surface (`--prefix`, `-o DIR/`, or
+/// `-o` of an existing folder) rather than one OBJ.
+bool writesOneFilePerSurface(const BuildArgs& args);
+
+/// The per-surface files of `-o DIR/` or `--prefix P`, in surface order;
+/// nullopt (reported) when a name cannot be made or two surfaces would
+/// share a file.
+std::optional<std::vector<std::string>> perSurfacePaths(const Loaded& m, const std::vector<std::size_t>& surfaces,
+                                                        const BuildArgs& args, std::ostream& err);
+
 /// What writing produced, for a summary.
 struct Written {
     std::size_t surfaces = 0, vertices = 0, triangles = 0;

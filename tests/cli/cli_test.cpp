@@ -122,7 +122,8 @@ TEST(Cli, ErrorsNameFileLineColumnAndLeaveExistingOutputUntouched) {
 TEST(Cli, MissingModelFileIsBadInput) {
     const RunResult r = runSwept({"check", "/nonexistent/model.swp"});
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("cannot read '/nonexistent/model.swp'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("swept: cannot open '/nonexistent/model.swp': No such file or directory"), std::string::npos)
+        << r.err;
 }
 
 TEST(Cli, MemoryBudgetRefusesBeforeBuilding) {
