@@ -2,13 +2,14 @@
 # Installs what swept needs on Debian 12 (only the packages that are
 # missing) and builds it into build/ with warnings as errors. clang-14,
 # libfuzzer-14-dev and llvm-14 (llvm-cov, llvm-profdata) are for the fuzz
-# targets (scripts/fuzz.sh, docs/fuzzing.md).
+# targets (scripts/fuzz.sh, docs/fuzzing.md); zsh, fish, man-db and
+# bsdextrautils (col) for the tests of the shell completions and the man page.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config clang-format libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libepoxy-dev libglfw3-dev libimgui-dev libstb-dev xvfb xauth
-  libsisl-dev libcairo2-dev clang-14 libfuzzer-14-dev llvm-14)
+  libsisl-dev libcairo2-dev clang-14 libfuzzer-14-dev llvm-14 zsh fish man-db bsdextrautils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

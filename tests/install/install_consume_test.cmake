@@ -61,7 +61,12 @@ if(STEP STREQUAL "install")
   endif()
   run(install ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} ${config_args})
 
+  # The shell completions and the man page, under the data root (DOCDIR's
+  # share/doc/swept less doc/swept).
+  string(REGEX REPLACE "/doc/swept$" "" datarootdir "${DOCDIR}")
   foreach(file
+      ${datarootdir}/bash-completion/completions/swept ${datarootdir}/zsh/site-functions/_swept
+      ${datarootdir}/fish/vendor_completions.d/swept.fish ${datarootdir}/man/man1/swept.1
       ${INCLUDEDIR}/swept/version.h ${INCLUDEDIR}/swept/curve/bezier.h ${INCLUDEDIR}/swept/scene/swp_parse.h
       ${LIBDIR}/cmake/swept/sweptConfig.cmake ${LIBDIR}/cmake/swept/sweptConfigVersion.cmake
       ${LIBDIR}/cmake/swept/sweptTargets.cmake ${LIBDIR}/pkgconfig/swept.pc ${DOCDIR}/LICENSE ${BINDIR}/swept)
