@@ -12,9 +12,9 @@ Console& console() {
     return c;
 }
 
-void addConsoleOptions(CLI::App& cmd) {
+void addConsoleOptions(CLI::App& cmd, bool quiet) {
     Console& c = console();
-    cmd.add_flag("-q,--quiet", c.quiet, "print only errors");
+    if (quiet) cmd.add_flag("-q,--quiet", c.quiet, "print only errors");
     cmd.add_flag("-v,--verbose", c.verbose, "also print timings, sizes and what was written (on standard error)");
     cmd.add_option("--color", c.colorText,
                    "colour 'error:' and 'warning:' on standard error: auto (on a terminal, unless NO_COLOR is set), "

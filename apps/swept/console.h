@@ -1,6 +1,6 @@
 // How the program talks to its user: how much it says (-q, -v) and whether
 // "error:" and "warning:" are coloured (--color, NO_COLOR), the options
-// every subcommand takes.
+// every subcommand takes (view all but -q).
 #pragma once
 
 #include <chrono>
@@ -32,8 +32,9 @@ struct Console {
 /// The program's one Console.
 Console& console();
 
-/// Adds -q/--quiet, -v/--verbose and --color to `cmd`, stored in console().
-void addConsoleOptions(CLI::App& cmd);
+/// Adds -q/--quiet (when `quiet`), -v/--verbose and --color to `cmd`,
+/// stored in console().
+void addConsoleOptions(CLI::App& cmd, bool quiet = true);
 
 /// Whether standard error gets colour: `when` with the terminal and the
 /// environment (NO_COLOR) as given.

@@ -31,19 +31,19 @@ using namespace swept::cli;
 /// Every subcommand, in the order --help lists them. Adding one is a row
 /// here and its cmd_NAME.cpp.
 const Subcommand kSubcommands[] = {
-    {"build", "build the named surfaces of a model and write them as OBJ", setUpBuild},
+    {"build", "build the named surfaces of one or more models and write them as OBJ", setUpBuild},
     {"sample", "print the samples and frames of one curve as CSV", setUpSample},
-    {"check", "build every surface and check its mesh; exit 1 if any check fails", setUpCheck},
+    {"check", "build every surface of each model given and check its mesh; exit 1 if any check fails", setUpCheck},
     {"render", "render a model to a PNG image without a display (OpenGL through EGL)", setUpRender},
     {"demo", "build the built-in demo model and write it with its source", setUpDemo},
     {"info",
-     "describe each curve: type, degree, pieces, continuity at every joint, arc length, tight bounding box, "
-     "largest curvature",
+     "describe each curve of each model given: type, degree, pieces, continuity at every joint, arc length, "
+     "tight bounding box, largest curvature",
      setUpInfo},
     {"flatten", "print one curve as a polyline within --tolerance of it (CSV of u, x, y, z)", setUpFlatten},
     {"svg", "write the model's 2D curves as SVG paths", setUpSvg},
     {"ease", "evaluate a CSS cubic-bezier() timing function: print x,y pairs", setUpEase},
-    {"view", "open a model in the interactive viewer; drag control points, save with Ctrl+S", setUpView},
+    {"view", "open a model in the interactive viewer; drag control points, save with Ctrl+S", setUpView, false},
 };
 
 constexpr std::size_t kSubcommandCount = sizeof kSubcommands / sizeof kSubcommands[0];
@@ -185,7 +185,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < kSubcommandCount; ++i) {
         commands[i] = app.add_subcommand(kSubcommands[i].name, kSubcommands[i].description);
         runs[i] = kSubcommands[i].setUp(*commands[i]);
-        addConsoleOptions(*commands[i]);
+        addConsoleOptions(*commands[i], kSubcommands[i].hasQuiet);
     }
     // Set after the subcommands, which would inherit it.
     app.footer(

@@ -26,6 +26,7 @@ struct Subcommand {
     const char* name;
     const char* description;
     RunCommand (*setUp)(CLI::App& cmd);
+    bool hasQuiet = true;  ///< takes -q: it prints reports or warnings that -q can hold back
 };
 
 RunCommand setUpBuild(CLI::App& cmd);

@@ -68,6 +68,7 @@ const Row kRows[] = {
     {{"demo", "--help"}, 0, "-o,--output", "--frames"},
     {{"ease", "--help"}, 0, "--samples", "--tolerance"},
     {{"view", "--help"}, 0, "--script", "--max-memory"},
+    {{"view", "--help"}, 0, "-v,--verbose", "--quiet"},  // the viewer has nothing for -q to hold back
     // 3. Messages: plain numbers, counts, @N, reasons.
     {{"flatten", "{torus}", "--curve", "path", "--tolerance", "0"}, 2, "--tolerance: must be greater than 0", "179769"},
     {{"build", "{torus}", "-o", "{dir}/t.obj", "--tolerance", "-1"}, 2, "--tolerance: must be greater than 0", ""},
