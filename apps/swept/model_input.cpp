@@ -143,9 +143,16 @@ int openForReading(const std::string& path) {
 
 bool canOpen(const std::string& path, std::ostream& err) {
     const Descriptor file(openForReading(path));
-    if (file.fd >= 0) return true;
-    err << "swept: cannot open '" << printableText(path) << "': " << std::strerror(errno) << '\n';
-    return false;
+    if (file.fd < 0) {
+        err << "swept: cannot open '" << printableText(path) << "': " << std::strerror(errno) << '\n';
+        return false;
+    }
+    struct stat st {};
+    if (::fstat(file.fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+        err << "swept: cannot read '" << printableText(path) << "': it is a directory\n";
+        return false;
+    }
+    return true;
 }
 
 std::optional<Loaded> load(const ModelArgs& args, std::ostream& err) {

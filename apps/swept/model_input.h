@@ -29,8 +29,9 @@ struct Loaded {
 /// with -v what was read.
 std::optional<Loaded> load(const ModelArgs& args, std::ostream& err);
 
-/// Whether `path` can be opened for reading; if not, "swept: cannot open
-/// 'PATH': REASON" on `err` (what load says too).
+/// Whether `path` can be opened for reading and is no directory; if not,
+/// "swept: cannot open 'PATH': REASON" or "swept: cannot read 'PATH': it
+/// is a directory" on `err` (what load says too).
 bool canOpen(const std::string& path, std::ostream& err);
 
 /// The model read from text named `name` in messages.

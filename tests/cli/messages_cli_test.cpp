@@ -93,6 +93,8 @@ const Row kRows[] = {
     {{"view", "nope.swp"}, 1, "swept: cannot open 'nope.swp': No such file or directory", ""},
     {{"info", "nope.swp"}, 1, "swept: cannot open 'nope.swp': No such file or directory", ""},
     {{"check", "{dir}/nope.swp"}, 1, "/nope.swp': No such file or directory", ""},
+    {{"view", "{dir}"}, 1, "': it is a directory", "internal error"},
+    {{"check", "{dir}"}, 1, "': it is a directory", ""},
     // 4. Several models per call.
     {{"check", "{torus}", "{vase}"}, 0, "2 models checked: all passed", ""},
     {{"check", "{torus}", "{fold}", "{vase}"}, 1, "3 models checked: 1 failed: ", ""},
