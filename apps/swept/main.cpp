@@ -145,7 +145,7 @@ CLI::App* findSubcommand(CLI::App& app, const std::string& name) {
 /// `swept help [COMMAND]`: the program's help (its subcommands), or one
 /// subcommand's.
 int runHelp(CLI::App& app, const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-    if (args.size() == 1) {
+    if (args.size() == 1 || (args.size() == 2 && (args[1] == "--help" || args[1] == "-h"))) {
         out << app.help();
         return kOk;
     }

@@ -51,6 +51,8 @@ const Row kRows[] = {
     {{"help"}, 0, "Subcommands:", "A subcommand is required"},
     {{"help"}, 0, "  flatten ", ""},
     {{"help", "build"}, 0, "--prefix", "Subcommands:"},
+    {{"help", "--help"}, 0, "Subcommands:", "unknown subcommand"},
+    {{"help", "build", "check"}, 2, "swept help: expected at most one COMMAND, got 2", ""},
     {{"help", "bulid"}, 2, "unknown subcommand 'bulid' (did you mean 'build'?)", ""},
     {{}, 2, "usage: swept COMMAND [ARGS...]", "A subcommand is required"},
     // 2. A command's help lists the options it uses, and only those.
