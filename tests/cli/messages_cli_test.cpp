@@ -91,6 +91,7 @@ const Row kRows[] = {
     {{"info", "--help"}, 0, "@N for the N-th curve of the file (counting curves only, from 1)", ""},
     {{"flatten", "--help"}, 0, "@N for the N-th curve of the file (counting curves only, from 1)", ""},
     {{"svg", "--help"}, 0, "@N for the N-th curve of the file (counting curves only, from 1)", ""},
+    {{"svg", "{mixed}", "-o", "-"}, 0, "id=\"curve-3\"", "curve-4"},  // an unnamed curve's id carries its @N
     {{"info", "{mixed}", "--curve", "@3"}, 0, "bez2 '.' (line 4)", ""},
     {{"view", "nope.swp"}, 1, "swept: cannot open 'nope.swp': No such file or directory", ""},
     {{"info", "nope.swp"}, 1, "swept: cannot open 'nope.swp': No such file or directory", ""},
