@@ -1,4 +1,5 @@
 // swept: SWP models to meshes from the command line.
+#include <algorithm>
 #include <cerrno>
 #include <cstddef>
 #include <cstdlib>
@@ -162,6 +163,32 @@ int runHelp(CLI::App& app, const std::vector<std::string>& args, std::ostream& o
     return kOk;
 }
 
+/// "swept build: unknown option '--tolerence' (did you mean
+/// '--tolerance'?)" for the first long option of `args` that the
+/// subcommand args[0] does not have; false (nothing said) when there is
+/// none, and CLI11's message stands.
+bool reportUnknownOption(CLI::App& app, const std::vector<std::string>& args, std::ostream& err) {
+    CLI::App* sub = args.empty() ? nullptr : findSubcommand(app, args[0]);
+    if (!sub) return false;
+    std::vector<std::string> known;
+    for (const CLI::Option* o : sub->get_options())
+        for (const std::string& l : o->get_lnames()) known.push_back("--" + l);
+    for (std::size_t k = 1; k < args.size(); ++k) {
+        if (args[k] == "--") break;  // what follows is positional
+        if (args[k].rfind("--", 0) != 0 || args[k].size() == 2) continue;
+        const std::string typed = args[k].substr(0, args[k].find('='));
+        if (std::find(known.begin(), known.end(), typed) != known.end()) continue;
+        err << "swept " << args[0] << ": unknown option '" << swept::printableText(typed) << "'";
+        const std::vector<std::string> close = closeMatches(typed, known);
+        if (!close.empty())
+            err << " (did you mean " << quotedAlternatives(close) << "?)\n";
+        else
+            err << "; 'swept help " << args[0] << "' lists its options\n";
+        return true;
+    }
+    return false;
+}
+
 /// Peak resident memory so far, for -v.
 std::string peakMemoryText() {
     rusage usage{};
@@ -213,6 +240,8 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
+        if (dynamic_cast<const CLI::ExtrasError*>(&e) && reportUnknownOption(app, args, std::cerr))
+            return standardOutput.finish(kBadUsage);
         const int code = app.exit(e);
         return standardOutput.finish(code == 0 ? kOk : kBadUsage);
     }

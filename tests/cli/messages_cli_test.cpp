@@ -55,6 +55,12 @@ const Row kRows[] = {
     {{"help", "build", "check"}, 2, "swept help: expected at most one COMMAND, got 2", ""},
     {{"help", "bulid"}, 2, "unknown subcommand 'bulid' (did you mean 'build'?)", ""},
     {{}, 2, "usage: swept COMMAND [ARGS...]", "A subcommand is required"},
+    {{"build", "{torus}", "--tolerence", "0.1", "-o", "{dir}/t.obj"},
+     2,
+     "swept build: unknown option '--tolerence' (did you mean '--tolerance'?)",
+     "not expected"},
+    {{"info", "{torus}", "--frames", "rmf"}, 2, "swept info: unknown option '--frames'; 'swept help info' lists", ""},
+    {{"sample", "{torus}", "--curve=path", "--output=-", "extra"}, 2, "not expected: extra", "unknown option"},
     // 2. A command's help lists the options it uses, and only those.
     {{"info", "--help"}, 0, "--tolerance", "--frames"},
     {{"info", "--help"}, 0, "--curve", "--max-memory"},
