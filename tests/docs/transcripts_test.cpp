@@ -258,6 +258,13 @@ TEST(DocModels, EveryModelADocRendersOrViewsIsInTheRepository) {
                 for (std::string w; words >> w;) {
                     if (w.size() < 5 || w.substr(w.size() - 4) != ".swp") continue;
                     if (w == "MODEL.swp") continue;  // a synopsis names no file
+                    // A copy the block makes first (`cp examples/a.swp b.swp`,
+                    // for a script that saves) stands for its source.
+                    for (std::size_t j = 0; j < i; ++j) {
+                        std::istringstream earlier(block.lines[j]);
+                        std::string cp, from, to;
+                        if (earlier >> cp >> from >> to && cp == "cp" && to == w) w = from;
+                    }
                     ++seen;
                     EXPECT_EQ(w.rfind("examples/", 0), 0u) << file << ":" << block.firstLine + static_cast<int>(i)
                                                            << ": " << w << " is not under examples/";
