@@ -10,6 +10,7 @@
 #include "swept/view/control_handles.h"
 #include "swept/view/viewer_state.h"
 #include "test_support.h"
+#include "viewer_fixture.h"
 
 namespace swept {
 namespace {
@@ -27,24 +28,9 @@ constexpr const char* kModel =
     "catmull3 c 8 2 [0 0 0] [1 2 3]\n"
     "conic2 arc 8 [1 0] [1 1] [0 1] w=0.7\n";
 
-struct Fixture {
-    std::string path;
-    LiveModel live;
-    ViewerState state;
-};
+using Fixture = test::ViewerFixture;
 
-Fixture openModel(const char* text = kModel) {
-    Fixture f;
-    f.path = test::makeTempDir() + "/m.swp";
-    std::ofstream(f.path, std::ios::binary) << text;
-    std::string error;
-    auto live = openLiveModel(f.path, error);
-    EXPECT_TRUE(live) << error;
-    EXPECT_TRUE(live->errors.empty()) << formatDiagnostic(live->errors[0]);
-    f.live = std::move(*live);
-    f.state = initialState(f.live.session.model(), {800, 600});
-    return f;
-}
+Fixture openModel(const char* text = kModel) { return test::openViewerModel(text); }
 
 Effects press(Fixture& f, PointRef ref, ViewerKey k) {
     f.state.selected = ref;

@@ -14,6 +14,7 @@
 #include "swept/scene/build.h"
 #include "swept/scene/swp_parse.h"
 #include "test_support.h"
+#include "viewer_fixture.h"
 
 namespace swept {
 namespace {
@@ -25,23 +26,9 @@ constexpr const char* kModel =
     "bez3 path 8 4 [0 0 0] [1 1 0] [2 1 1] [3 0 1]\n"
     "gcyl tube ring path\n";
 
-struct Fixture {
-    std::string path;
-    LiveModel live;
-    ViewerState state;
-};
+using Fixture = test::ViewerFixture;
 
-Fixture openModel(const char* text = kModel) {
-    Fixture f;
-    f.path = test::makeTempDir() + "/m.swp";
-    std::ofstream(f.path, std::ios::binary) << text;
-    std::string error;
-    auto live = openLiveModel(f.path, error);
-    EXPECT_TRUE(live) << error;
-    f.live = std::move(*live);
-    f.state = initialState(f.live.session.model(), {800, 600});
-    return f;
-}
+Fixture openModel(const char* text = kModel) { return test::openViewerModel(text); }
 
 InputEvent pointer(InputEvent::Type type, glm::dvec2 at, PointerButton button = PointerButton::Left) {
     InputEvent e;
