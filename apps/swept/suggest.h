@@ -6,13 +6,8 @@
 
 namespace swept::cli {
 
-/// Edit distance of `a` and `b` counting insertions, deletions,
-/// substitutions and swaps of neighbouring letters, one each (optimal
-/// string alignment: "bulid" is one swap from "build").
-std::size_t editDistance(const std::string& a, const std::string& b);
-
 /// The names of `names` that `typed` may have meant, closest first: those
-/// within an edit distance of 1 (2 for words of 5 or more letters, at most
+/// within an edit distance (math/edit_distance.h) of 1 (2 for words of 5 or more letters, at most
 /// a third of the word), and those that start with it.
 std::vector<std::string> closeMatches(const std::string& typed, const std::vector<std::string>& names);
 

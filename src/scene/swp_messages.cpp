@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "swept/math/edit_distance.h"
 #include "swept/math/number_range.h"
 
 namespace swept::swp {
@@ -11,18 +12,7 @@ std::optional<std::size_t> editDistance(std::string_view a, std::string_view b) 
     constexpr std::size_t kMaxLength = 32;
     if (a.size() > kMaxLength || b.size() > kMaxLength) return std::nullopt;
     if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) > 2) return std::nullopt;
-    std::array<std::size_t, kMaxLength + 1> row{};
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
+    return swept::editDistance(a, b);
 }
 
 std::string printableByte(char c) {

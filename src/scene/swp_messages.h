@@ -12,9 +12,9 @@
 
 namespace swept::swp {
 
-/// Levenshtein distance for "did you mean" hints, only between short words
-/// of similar length (anything else is no useful hint and would cost
-/// length² per pair); nullopt for such pairs.
+/// The edit distance (math/edit_distance.h) for "did you mean" hints, only
+/// between short words of similar length (anything else is no useful hint
+/// and would cost length² per pair); nullopt for such pairs.
 [[nodiscard]] std::optional<std::size_t> editDistance(std::string_view a, std::string_view b);
 
 /// The candidate closest to `word` by editDistance, if one is within 2
