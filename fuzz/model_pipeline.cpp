@@ -324,13 +324,20 @@ std::size_t nonFiniteInObj(std::string_view obj) {
 }
 
 std::size_t nonFiniteInSvg(std::string_view svg) {
+    // The attributes that hold a curve's name, escaped (id) or as written
+    // (data-name): a curve may be called "nan".
+    constexpr std::string_view kNames[] = {" id=\"", " data-name=\""};
     std::size_t n = 0;
     std::size_t pos = 0;
     while (true) {
-        const std::size_t id = svg.find(" id=\"", pos);
-        n += nonFiniteWords(svg.substr(pos, id == std::string_view::npos ? std::string_view::npos : id - pos));
-        if (id == std::string_view::npos) return n;
-        const std::size_t close = svg.find('"', id + 5);
+        std::size_t at = std::string_view::npos, length = 0;
+        for (const std::string_view marker : kNames) {
+            const std::size_t found = svg.find(marker, pos);
+            if (found < at) at = found, length = marker.size();
+        }
+        n += nonFiniteWords(svg.substr(pos, at == std::string_view::npos ? std::string_view::npos : at - pos));
+        if (at == std::string_view::npos) return n;
+        const std::size_t close = svg.find('"', at + length);
         if (close == std::string_view::npos) return n;
         pos = close + 1;
     }

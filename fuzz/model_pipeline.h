@@ -77,8 +77,8 @@ int fuzzOneInput(const char* target, const std::uint8_t* data, std::size_t size,
 /// an OBJ text that hold numbers (all but `o` and `#` lines).
 [[nodiscard]] std::size_t nonFiniteInObj(std::string_view obj);
 
-/// Non-finite numbers in an SVG text, outside the id attributes (which hold
-/// curve names).
+/// Non-finite numbers in an SVG text, outside the id and data-name
+/// attributes (which hold curve names).
 [[nodiscard]] std::size_t nonFiniteInSvg(std::string_view svg);
 
 }  // namespace swept::fuzz
