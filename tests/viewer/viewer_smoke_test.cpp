@@ -279,7 +279,7 @@ TEST(ViewerEdits, ACtrlDragOnThe2DCanvasSavesGridNumbers) {
     EXPECT_NE(p, parseSwp(kModel, "vase.swp").model->objects[0].points[4]);
     // On the grid (a step of 0.1 for this model), written as such.
     EXPECT_EQ(state.snapStep, 0.1);
-    const PointSpan& span = parseSwp(saved, "vase.swp").model->objects[0].pointText[4];
+    const PointSpan& span = model.objects[0].pointText[4];
     for (int k = 0; k < 2; ++k) {
         const std::string text = saved.substr(span.coords[std::size_t(k)].offset, span.coords[std::size_t(k)].length);
         EXPECT_EQ(text, shortestText(std::round(p[k] / 0.1) / 10.0)) << text;
