@@ -42,6 +42,7 @@ DrawOptions drawOptionsOf(const ViewerState& state) {
     o.show.grid = d.grid && !state.canvas2D;  // the 2D canvas has its own, in the xy-plane
     o.show.axes = d.grid;
     o.checkMeshes = state.gesture != ViewerState::Gesture::DragPoint;
+    o.placeProfiles = !state.canvas2D;  // as viewerPlacements: the canvas shows curves in their own plane
     for (std::size_t i = 0; i < state.visible.size(); ++i)
         if (!state.visible[i]) o.hidden.push_back(i);
     if (state.selected) {
@@ -165,6 +166,9 @@ std::vector<CanvasLabel> canvasLabels(const SwpModel& model, const ViewerState& 
         std::snprintf(t, sizeof t, "%.2f", state.t);
         labels.push_back({levels.back()[0], "piece " + std::to_string(state.piece) + ", t = " + t});
     }
+    // Where the curve is drawn.
+    if (const std::optional<ProfilePlacement> placement = viewerPlacements(model, state)[state.selected->object])
+        for (CanvasLabel& label : labels) label.at = placeProfilePoint(*placement, label.at);
     return labels;
 }
 
@@ -196,9 +200,31 @@ void appendCanvasGrid(DrawList& list, const Box3& box, double step, const DrawPa
     list.lines.push_back(std::move(grid));
 }
 
+namespace {
+
+/// Where a list stands: how many lines and point sets it holds.
+struct ListMark {
+    std::size_t lines = 0, points = 0;
+};
+ListMark markOf(const DrawList& list) { return {list.lines.size(), list.points.size()}; }
+
+/// Moves what was appended to `list` after `mark` for a profile to where
+/// the profile is drawn.
+void placeSince(DrawList& list, ListMark mark, const std::optional<ProfilePlacement>& placement) {
+    if (!placement) return;
+    const auto place = [&](glm::vec3& p) { p = toFloat(placeProfilePoint(*placement, Point3(p))); };
+    for (std::size_t k = mark.lines; k < list.lines.size(); ++k)
+        for (glm::vec3& p : list.lines[k].points) place(p);
+    for (std::size_t k = mark.points; k < list.points.size(); ++k)
+        for (glm::vec3& p : list.points[k].points) place(p);
+}
+
+}  // namespace
+
 SceneDraw viewerSceneDraw(const SwpModel& model, const ViewerState& state) {
     const DrawOptions options = drawOptionsOf(state);
     SceneDraw draw = buildSceneDraw(model, displayBuildOptions(state), options);
+    const std::vector<std::optional<ProfilePlacement>> placements = viewerPlacements(model, state);
     if (state.canvas2D && state.display.grid)
         appendCanvasGrid(draw.list, modelBounds(model), state.snapStep, options.palette);
     if (state.display.comb || state.display.tangents) {
@@ -212,13 +238,18 @@ SceneDraw viewerSceneDraw(const SwpModel& model, const ViewerState& state) {
             Box3 box;
             forEachSample(chain, 16, [&](double u) { box.include(chain.eval(u)); });
             const double size = std::max(glm::length(box.hi - box.lo), 1e-9);
+            const ListMark mark = markOf(draw.list);
             if (state.display.comb) appendCurvatureComb(draw.list, chain, 0.2 * size, 16, i);
             if (state.display.tangents) appendTangents(draw.list, chain, 0.1 * size, 4, i);
+            placeSince(draw.list, mark, placements[i]);
         }
     }
     if (state.deCasteljau && state.selected && state.selected->object < model.objects.size())
-        if (const auto piece = bezierPiece(model.objects[state.selected->object], state.piece))
+        if (const auto piece = bezierPiece(model.objects[state.selected->object], state.piece)) {
+            const ListMark mark = markOf(draw.list);
             appendDeCasteljau(draw.list, *piece, state.t, state.selected->object);
+            placeSince(draw.list, mark, placements[state.selected->object]);
+        }
     return draw;
 }
 

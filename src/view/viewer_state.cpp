@@ -340,7 +340,29 @@ BuildOptions displayBuildOptions(const ViewerState& state) {
     return o;
 }
 
+std::vector<std::optional<ProfilePlacement>> viewerPlacements(const SwpModel& model, const ViewerState& state) {
+    std::vector<std::optional<ProfilePlacement>> out(model.objects.size());
+    if (state.canvas2D) return out;
+    std::vector<std::size_t> hidden;
+    for (std::size_t i = 0; i < state.visible.size(); ++i)
+        if (!state.visible[i]) hidden.push_back(i);
+    const BuildOptions build = displayBuildOptions(state);
+    for (std::size_t i = 0; i < model.objects.size(); ++i)
+        if (isCurve(model.objects[i].kind)) out[i] = profilePlacement(model, i, build, hidden);
+    return out;
+}
+
 namespace {
+
+/// The control point under the pointer, among the points where they are
+/// drawn (profiles on their surfaces).
+std::optional<Pick> pickDrawn(const ViewerState& state, const SwpModel& model, glm::dvec2 at) {
+    const std::vector<std::optional<ProfilePlacement>> placements = viewerPlacements(model, state);
+    const PointPlacement place = [&](std::size_t object, const Point3& p) {
+        return object < placements.size() && placements[object] ? placeProfilePoint(*placements[object], p) : p;
+    };
+    return pickControlPoint(model, state.camera, at, state.viewport, kPickRadiusPixels, &state.visible, place);
+}
 
 /// Leaves the 2D canvas (for a key that turns the camera); whether the
 /// camera to come is orthographic: as the 3D view was before the canvas.
@@ -368,14 +390,14 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
                 break;
             }
             std::optional<Pick> pick;
-            if (state.display.controls)
-                pick = pickControlPoint(model, state.camera, at, state.viewport, kPickRadiusPixels, &state.visible);
+            if (state.display.controls) pick = pickDrawn(state, model, at);
             if (pick && session.beginDrag(pick->ref)) {
                 select(state, model, pick->ref);
                 state.dragJoint = jointOf(model.objects[pick->ref.object], pick->ref.point);
                 state.dragHandles =
                     state.dragJoint ? handleTypeAt(state, model, pick->ref.object, *state.dragJoint) : HandleType::Free;
                 state.dragOrigin = handleOf(model.objects[pick->ref.object], pick->ref.point);
+                state.dragPlacement = viewerPlacements(model, state)[pick->ref.object];
                 state.gesture = Gesture::DragPoint;
             } else {
                 state.gesture = state.canvas2D ? Gesture::Pan : Gesture::Orbit;
@@ -392,7 +414,17 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
             } else if (state.gesture == Gesture::DragPoint && session.dragged()) {
                 const PointRef ref = *session.dragged();
                 const bool planar = isPlanarCurve(model.objects[ref.object].kind);
-                if (auto p = dragPoint(state.camera, state.dragOrigin, state.pressAt, at, state.viewport, planar)) {
+                std::optional<Point3> p;
+                if (planar && state.dragPlacement) {
+                    const ProfilePlacement& placement = *state.dragPlacement;
+                    p = dragPlacedPoint(
+                        state.camera, state.dragOrigin,
+                        [&](const Point3& q) { return placeProfilePoint(placement, q); }, state.pressAt, at,
+                        state.viewport);
+                } else {
+                    p = dragPoint(state.camera, state.dragOrigin, state.pressAt, at, state.viewport, planar);
+                }
+                if (p) {
                     const SwpObject& o = model.objects[ref.object];
                     const Point3 from = o.points[ref.point];
                     if (!e.ctrl) {
@@ -438,8 +470,7 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
             zoom(state.camera, e.amount);
             break;
         case Type::Pick: {
-            const auto pick =
-                pickControlPoint(model, state.camera, at, state.viewport, kPickRadiusPixels, &state.visible);
+            const auto pick = pickDrawn(state, model, at);
             if (pick)
                 select(state, model, pick->ref);
             else

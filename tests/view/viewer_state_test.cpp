@@ -382,6 +382,67 @@ TEST(ViewerState, TheCanvas2DShowsTheXyPlaneFlatPansAndGoesBack) {
     EXPECT_LE(glm::length(f.state.camera.forward() - Vec3{-1, 0, 0}), 1e-15);
 }
 
+TEST(ViewerInPlace, AProfileIsPickedAndDraggedWhereItIsDrawn) {
+    // A revolution about z stands its profile in the xz-plane, and a gcyl's
+    // section lies in the path's first frame: each point is picked where it
+    // is drawn, and a drag from the drawn point to the drawn place of
+    // P + (0.1, 0.2) moves P by exactly that (to rounding).
+    Fixture f = openModel(
+        "bez2 profile 8 4 [0.2 -1] [1 -0.5] [1 0.5] [0.3 1]\n"
+        "srev vase 24 profile axis=z\n"
+        "bez2 ring 8 4 [0.3 0] [0.3 0.3] [-0.3 0.3] [-0.3 0]\n"
+        "bez3 path 8 4 [2 0 0] [3 1 0] [4 1 1] [5 0 1]\n"
+        "gcyl tube ring path\n");
+    const std::vector<std::optional<ProfilePlacement>> placements = viewerPlacements(f.live.session.model(), f.state);
+    ASSERT_EQ(placements.size(), 5u);
+    ASSERT_TRUE(placements[0] && placements[2]);
+    EXPECT_FALSE(placements[3]);  // a path is drawn where it is
+    for (const std::size_t object : {std::size_t(0), std::size_t(2)}) {
+        SCOPED_TRACE(object);
+        const std::size_t point = object == 0 ? 2 : 1;
+        const Point3 p = f.live.session.model().objects[object].points[point];
+        const ProfilePlacement& place = *placements[object];
+        if (object == 0) {
+            EXPECT_LE(glm::length(placeProfilePoint(place, p) - Point3(p.x, 0.0, p.y)), 1e-12);
+        }
+        const glm::dvec2 from = screenOf(f.state, placeProfilePoint(place, p));
+        const Point3 target = p + Vec3(0.1, 0.2, 0.0);
+        const glm::dvec2 to = screenOf(f.state, placeProfilePoint(place, target));
+        applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerDown, from));
+        ASSERT_EQ(f.state.gesture, ViewerState::Gesture::DragPoint);
+        EXPECT_EQ(*f.state.selected, (PointRef{object, point}));
+        applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerMove, to));
+        applyEvent(f.state, f.live, pointer(InputEvent::Type::PointerUp, to));
+        const Point3 q = f.live.session.model().objects[object].points[point];
+        EXPECT_EQ(q.z, 0.0);
+        EXPECT_LE(glm::length(q - target), 1e-9) << q.x << " " << q.y;
+    }
+    // On the 2D canvas every curve is where it is.
+    applyEvent(f.state, f.live, key(ViewerKey::Canvas2D));
+    for (const auto& placement : viewerPlacements(f.live.session.model(), f.state)) EXPECT_FALSE(placement);
+}
+
+TEST(ViewerInPlace, OverlaysOfAProfileAreDrawnWithIt) {
+    // The de Casteljau construction of the profile of a revolution about z
+    // lies in the xz-plane, as the profile does: every point has y = 0.
+    Fixture f = openModel(
+        "bez2 profile 8 4 [0.2 -1] [1 -0.5] [1 0.5] [0.3 1]\n"
+        "srev vase 24 profile axis=z\n");
+    f.state.selected = PointRef{0, 1};
+    applyEvent(f.state, f.live, key(ViewerKey::DeCasteljau));
+    ASSERT_TRUE(f.state.deCasteljau);
+    const SceneDraw draw = viewerSceneDraw(f.live.session.model(), f.state);
+    std::size_t seen = 0;
+    for (const DrawPoints& points : draw.list.points)
+        if (points.object == 0)
+            for (const glm::vec3& p : points.points) {
+                EXPECT_EQ(p.y, 0.0f);
+                ++seen;
+            }
+    EXPECT_GE(seen, 10u);  // 4 + 3 + 2 + 1 points of the construction, and the control points
+    for (const CanvasLabel& label : canvasLabels(f.live.session.model(), f.state)) EXPECT_EQ(label.at.y, 0.0);
+}
+
 TEST(ViewerQuit, EscWithUnsavedEditsAsksAndCancelKeepsThem) {
     Fixture f = openModel();
     EXPECT_TRUE(applyEvent(f.state, f.live, key(ViewerKey::Quit)).quit);  // nothing to lose: quits at once

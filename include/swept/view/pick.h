@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -41,14 +42,20 @@ struct Pick {
 /// which the point nearer the eye wins.
 inline constexpr double kPickTiePixels = 0.5;
 
+/// Where an object's point is drawn, for the points not drawn where they
+/// are (a profile on its surface: view/scene_draw.h profilePlacement).
+using PointPlacement = std::function<Point3(std::size_t object, const Point3& point)>;
+
 /// The control point whose projection is nearest to `pointer`, within
 /// `radiusPixels`; of those whose distances are within kPickTiePixels of the
 /// nearest, the one with the smallest depth. Points behind the eye are never
 /// picked. `visible` (optional, one flag per object) leaves hidden objects
-/// out. nullopt when no point is close enough.
+/// out; `place` (optional) says where each point is drawn. nullopt when no
+/// point is close enough.
 [[nodiscard]] std::optional<Pick> pickControlPoint(const SwpModel& model, const OrbitCamera& camera, glm::dvec2 pointer,
                                                    Viewport viewport, double radiusPixels,
-                                                   const std::vector<bool>* visible = nullptr);
+                                                   const std::vector<bool>* visible = nullptr,
+                                                   const PointPlacement& place = {});
 
 /// A plane through `point` with unit `normal`.
 struct Plane {
@@ -74,5 +81,14 @@ struct Plane {
 /// last position).
 [[nodiscard]] std::optional<Point3> dragPoint(const OrbitCamera& camera, const Point3& original, glm::dvec2 from,
                                               glm::dvec2 to, Viewport viewport, bool planar) noexcept;
+
+/// dragPoint for a point of a planar curve drawn through an affine map
+/// `place` of its plane (a profile on its surface): the drawn point moves in
+/// the plane `place` maps z = 0 to (the view plane where that is seen
+/// almost edge-on), and the point by the map's inverse, so it stays under
+/// the pointer and keeps z = 0 exactly.
+[[nodiscard]] std::optional<Point3> dragPlacedPoint(const OrbitCamera& camera, const Point3& original,
+                                                    const std::function<Point3(const Point3&)>& place, glm::dvec2 from,
+                                                    glm::dvec2 to, Viewport viewport);
 
 }  // namespace swept

@@ -18,6 +18,7 @@
 #include "swept/view/input_script.h"
 #include "swept/view/live_model.h"
 #include "swept/view/pick.h"
+#include "swept/view/scene_draw.h"
 
 namespace swept {
 
@@ -70,6 +71,10 @@ struct ViewerState {
     glm::dvec2 pressAt{0.0};
     glm::dvec2 last{0.0};
     Point3 dragOrigin{0.0};
+    /// Where the dragged point is drawn (a profile on its surface), found at
+    /// the press: it does not depend on the profile's own points, so it
+    /// holds for the whole drag.
+    std::optional<ProfilePlacement> dragPlacement;
 
     /// The handle type of each Bézier joint set with the h key, by (object,
     /// joint); a joint without an entry is what handleTypeOf finds.
@@ -182,6 +187,13 @@ void fitToModel(ViewerState& state, const SwpModel& model);
 
 /// Build options for display (frames override).
 [[nodiscard]] BuildOptions displayBuildOptions(const ViewerState& state);
+
+/// Where the viewer draws each object's points, one entry per object: a
+/// profile on its surface (profilePlacement) in the 3D view; nullopt, where
+/// they are, for the other objects, for the profiles of hidden surfaces and
+/// on the 2D canvas (which shows the curves in their own plane).
+[[nodiscard]] std::vector<std::optional<ProfilePlacement>> viewerPlacements(const SwpModel& model,
+                                                                            const ViewerState& state);
 
 /// Applies one event to the state and the model: camera gestures, picks and
 /// drags (a drag is one undo step; with ctrl it snaps to snapStep), keys,
