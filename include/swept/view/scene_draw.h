@@ -80,8 +80,9 @@ struct DrawOptions {
     UpAxis up = UpAxis::Y;
     /// Draw each profile curve, with its control points, where its surface
     /// places it (profilePlacement) instead of where its points are. Off by
-    /// default: a viewer that picks and drags control points by their model
-    /// coordinates turns it on only once it picks them where they are drawn.
+    /// default: whoever turns it on must pick and drag the points where they
+    /// are drawn (swept render; the viewer outside its 2D canvas, through
+    /// viewerPlacements).
     bool placeProfiles = false;
     float controlPointPixels = 7.0f;
     DrawPalette palette;
