@@ -224,7 +224,10 @@ void placeSince(DrawList& list, ListMark mark, const std::optional<ProfilePlacem
 SceneDraw viewerSceneDraw(const SwpModel& model, const ViewerState& state) {
     const DrawOptions options = drawOptionsOf(state);
     SceneDraw draw = buildSceneDraw(model, displayBuildOptions(state), options);
-    const std::vector<std::optional<ProfilePlacement>> placements = viewerPlacements(model, state);
+    // Only the overlays below need the placements (buildSceneDraw places the
+    // profiles themselves): found once, and only when one of them is on.
+    std::vector<std::optional<ProfilePlacement>> placements;
+    if (state.display.comb || state.display.tangents || state.deCasteljau) placements = viewerPlacements(model, state);
     if (state.canvas2D && state.display.grid)
         appendCanvasGrid(draw.list, modelBounds(model), state.snapStep, options.palette);
     if (state.display.comb || state.display.tangents) {

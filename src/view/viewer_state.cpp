@@ -355,9 +355,9 @@ std::vector<std::optional<ProfilePlacement>> viewerPlacements(const SwpModel& mo
 namespace {
 
 /// The control point under the pointer, among the points where they are
-/// drawn (profiles on their surfaces).
-std::optional<Pick> pickDrawn(const ViewerState& state, const SwpModel& model, glm::dvec2 at) {
-    const std::vector<std::optional<ProfilePlacement>> placements = viewerPlacements(model, state);
+/// drawn (profiles on their surfaces, `placements`: viewerPlacements).
+std::optional<Pick> pickDrawn(const ViewerState& state, const SwpModel& model, glm::dvec2 at,
+                              const std::vector<std::optional<ProfilePlacement>>& placements) {
     const PointPlacement place = [&](std::size_t object, const Point3& p) {
         return object < placements.size() && placements[object] ? placeProfilePoint(*placements[object], p) : p;
     };
@@ -390,14 +390,17 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
                 break;
             }
             std::optional<Pick> pick;
-            if (state.display.controls) pick = pickDrawn(state, model, at);
+            const std::vector<std::optional<ProfilePlacement>> placements =
+                state.display.controls ? viewerPlacements(model, state)
+                                       : std::vector<std::optional<ProfilePlacement>>{};
+            if (state.display.controls) pick = pickDrawn(state, model, at, placements);
             if (pick && session.beginDrag(pick->ref)) {
                 select(state, model, pick->ref);
                 state.dragJoint = jointOf(model.objects[pick->ref.object], pick->ref.point);
                 state.dragHandles =
                     state.dragJoint ? handleTypeAt(state, model, pick->ref.object, *state.dragJoint) : HandleType::Free;
                 state.dragOrigin = handleOf(model.objects[pick->ref.object], pick->ref.point);
-                state.dragPlacement = viewerPlacements(model, state)[pick->ref.object];
+                state.dragPlacement = placements[pick->ref.object];
                 state.gesture = Gesture::DragPoint;
             } else {
                 state.gesture = state.canvas2D ? Gesture::Pan : Gesture::Orbit;
@@ -470,7 +473,7 @@ Effects applyEvent(ViewerState& state, LiveModel& live, const InputEvent& e) {
             zoom(state.camera, e.amount);
             break;
         case Type::Pick: {
-            const auto pick = pickDrawn(state, model, at);
+            const auto pick = pickDrawn(state, model, at, viewerPlacements(model, state));
             if (pick)
                 select(state, model, pick->ref);
             else
