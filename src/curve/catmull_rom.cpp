@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "swept/curve/hermite.h"
+#include "swept/math/vec.h"
 
 namespace swept {
 namespace {
@@ -19,17 +20,24 @@ std::vector<Point3> distinctPoints(Span<const Point3> points, bool closed) {
     return q;
 }
 
+/// |d|, scaled first so that its square cannot overflow (chords beyond 1e154)
+/// or underflow (below 1e-154).
+double chordLength(const Vec3& d) {
+    const double scale = maxAbs(d);
+    return scale == 0.0 ? 0.0 : scale * glm::length(d / scale);
+}
+
 /// Δ = |b - a|^alpha for a != b.
 double knotInterval(const Point3& a, const Point3& b, CatmullRomParam param) {
     switch (param) {
         case CatmullRomParam::Uniform:
             return 1.0;
         case CatmullRomParam::Chordal:
-            return glm::length(b - a);
+            return chordLength(b - a);
         case CatmullRomParam::Centripetal:
             break;
     }
-    return std::sqrt(glm::length(b - a));
+    return std::sqrt(chordLength(b - a));
 }
 
 /// Knot intervals Δ_i between q_i and q_{i+1}, wrapping once if closed.
@@ -63,7 +71,7 @@ std::vector<double> catmullRomKnots(Span<const Point3> points, CatmullRomParam p
 }
 
 std::optional<PiecewiseCubic> catmullRomSpline(Span<const Point3> points, CatmullRomParam param, bool closed) {
-    std::vector<Point3> q = distinctPoints(points, closed);
+    const std::vector<Point3> q = distinctPoints(points, closed);
     const std::size_t n = q.size();
     if (!enoughPoints(n, closed)) return std::nullopt;
     const std::vector<double> h = knotIntervals(q, param, closed);
@@ -81,15 +89,17 @@ std::optional<PiecewiseCubic> catmullRomSpline(Span<const Point3> points, Catmul
         }
     }
 
-    // Knots, and for a closed curve the return to the first point, then
-    // Hermite pieces with the tangents scaled to each piece's unit interval.
-    std::vector<double> t(h.size() + 1, 0.0);
-    for (std::size_t i = 0; i < h.size(); ++i) t[i + 1] = t[i] + h[i];
-    if (closed) {
-        q.push_back(q.front());
-        m.push_back(m.front());
+    // Hermite pieces with the tangents scaled to each piece's knot interval
+    // (d/du = Δ_k d/dt). The intervals are used as they are, never as
+    // differences of summed knots: beside a chord of 1e29 a chord of 0.3
+    // vanishes from the sum, and its piece would have no length.
+    PiecewiseCubic curve;
+    curve.pieces.reserve(h.size());
+    for (std::size_t k = 0; k < h.size(); ++k) {
+        const std::size_t next = (k + 1) % n;  // closed: the last piece returns to q_0
+        curve.pieces.push_back(CubicHermite<Point3>{q[k], h[k] * m[k], q[next], h[k] * m[next]}.toBezier());
     }
-    return hermiteSpline(q, m, t);
+    return curve;
 }
 
 }  // namespace swept

@@ -182,6 +182,18 @@ std::uint64_t estimatedBytes(const SwpModel& model, std::size_t index, const Bui
 
 namespace {
 
+/// What to change for fewer samples: the steps, and where a tolerance
+/// decides the sampling of the object or of a curve it sweeps, that too.
+std::string fewerSamplesHint(const SwpModel& model, const SwpObject& o, const BuildOptions& options) {
+    bool tolerance = toleranceFor(o, options).has_value();
+    if (!isCurve(o.kind)) {
+        tolerance = toleranceFor(model.objects[o.profile.object], options).has_value();
+        if (familyOf(o.kind) == KindFamily::Cylinder)
+            tolerance = tolerance || toleranceFor(model.objects[o.sweep.object], options).has_value();
+    }
+    return tolerance ? "use fewer steps or a coarser tolerance" : "use fewer steps";
+}
+
 /// Meshes index vertices with 32 bits.
 std::optional<Diagnostic> vertexLimit(const SwpModel& model, const std::string& file, const BuildOptions& options,
                                       std::size_t index) {
@@ -190,7 +202,7 @@ std::optional<Diagnostic> vertexLimit(const SwpModel& model, const std::string& 
     if (m.vertices <= 0xffffffffull && m.normals <= 0xffffffffull) return std::nullopt;
     return Diagnostic{Diagnostic::Severity::Error, file, o.nameLoc,
                       labelOf(o) + " would have " + std::to_string(m.vertices) +
-                          " vertices, more than a mesh can index (2^32 - 1); use fewer steps"};
+                          " vertices, more than a mesh can index (2^32 - 1); " + fewerSamplesHint(model, o, options)};
 }
 
 }  // namespace
@@ -209,7 +221,7 @@ std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::stri
             out.push_back({Diagnostic::Severity::Error, file, o.nameLoc,
                            labelOf(o) + " would need about " + formatBytes(bytes) +
                                ", more than the memory budget of " + formatBytes(options.maxMemoryBytes) +
-                               " (--max-memory); use fewer steps"});
+                               " (--max-memory); " + fewerSamplesHint(model, o, options)});
     }
     return out;
 }

@@ -64,6 +64,21 @@ Point3 barryGoldman(const std::array<Point3, 4>& P, const std::array<double, 4>&
     return lerp(b1, b2, t[1], t[2]);
 }
 
+/// The same pyramid on local knots -h0, 0, h1, h1 + h2 at t = s h1, each
+/// blend written with the intervals themselves, from the end nearer the
+/// piece, as a + f (b - a): summed knots would lose a short interval beside
+/// a long one (1e29 + 1.5 == 1e29), a far point would swamp a near one, and
+/// products of a far point and a long interval would overflow.
+Point3 barryGoldmanLocal(const std::array<Point3, 4>& P, double h0, double h1, double h2, double s) {
+    const double x = s * h1;
+    const Point3 a1 = P[1] + (x / h0) * (P[1] - P[0]);
+    const Point3 a2 = P[1] + s * (P[2] - P[1]);
+    const Point3 a3 = P[2] + (((s - 1.0) * h1) / h2) * (P[3] - P[2]);
+    const Point3 b1 = a2 + ((h1 - x) / (h0 + h1)) * (a1 - a2);
+    const Point3 b2 = a2 + (x / (h1 + h2)) * (a3 - a2);
+    return b1 + s * (b2 - b1);
+}
+
 /// Textbook uniform Catmull–Rom, C(s) = [1 s s^2 s^3] M [P0 P1 P2 P3]^T.
 Point3 uniformMatrixForm(const std::array<Point3, 4>& P, double s) {
     constexpr double M[4][4] = {{0, 2, 0, 0}, {-1, 0, 1, 0}, {2, -5, 4, -1}, {-1, 3, -3, 1}};
@@ -209,6 +224,59 @@ TEST(CatmullRom, PiecesAreTheBarryGoldmanPyramidWithReflectedEnds) {
             }
         }
     });
+}
+
+TEST(CatmullRom, AShortChordBesideAnyLongOneKeepsItsPiece) {
+    // One point moved out by up to 1e200 beside chords of about 1: summed
+    // knots would lose the short chords (1e29 + 0.3 == 1e29), so each piece
+    // must take its own interval. Every piece, at every magnitude, is the
+    // pyramid over its own intervals, to 1e-12 of its own extent; the
+    // chords beyond 1e154, whose squares overflow, are measured too.
+    Rng rng(1207);
+    for (int trial = 0; trial < 40; ++trial) {
+        const std::size_t n = static_cast<std::size_t>(rng.integer(3, 7));
+        auto p = randomPoints(rng, n);
+        const std::size_t far = static_cast<std::size_t>(rng.integer(0, static_cast<int>(n) - 1));
+        p[far] *= std::pow(10.0, rng.uniform(10.0, 200.0));
+        for (const CatmullRomParam param : kParams)
+            for (const bool closed : {false, true}) {
+                const auto curve = catmullRomSpline(p, param, closed);
+                ASSERT_TRUE(curve);
+                ASSERT_EQ(curve->pieceCount(), closed ? n : n - 1);
+                const auto h = [&](long i) {  // Δ_i, reflected past an open end
+                    if (closed)
+                        i = (i + static_cast<long>(n)) % static_cast<long>(n);
+                    else
+                        i = std::clamp(i, 0L, static_cast<long>(n) - 2);
+                    const std::size_t a = static_cast<std::size_t>(i);
+                    const Vec3 d = p[(a + 1) % n] - p[a];
+                    return alphaPower(maxAbs(d) * glm::length(d / maxAbs(d)), param);
+                };
+                const auto point = [&](long i) {
+                    if (closed) return p[static_cast<std::size_t>((i + static_cast<long>(n)) % static_cast<long>(n))];
+                    if (i < 0) return 2.0 * p[0] - p[1];
+                    if (i >= static_cast<long>(n)) return 2.0 * p[n - 1] - p[n - 2];
+                    return p[static_cast<std::size_t>(i)];
+                };
+                for (std::size_t k = 0; k < curve->pieceCount(); ++k) {
+                    const long i = static_cast<long>(k);
+                    const std::array<Point3, 4> P{point(i - 1), point(i), point(i + 1), point(i + 2)};
+                    EXPECT_EQ(curve->pieces[k].cp[0], P[1]);
+                    EXPECT_EQ(curve->pieces[k].cp[3], P[2]);
+                    std::array<Point3, 11> expected;
+                    double extent = maxAbs(P[2] - P[1]);
+                    for (std::size_t j = 0; j < expected.size(); ++j) {
+                        expected[j] = barryGoldmanLocal(P, h(i - 1), h(i), h(i + 1), static_cast<double>(j) / 10.0);
+                        extent = std::max(extent, maxAbs(expected[j] - P[1]));
+                    }
+                    for (std::size_t j = 0; j < expected.size(); ++j)
+                        EXPECT_LE(maxAbs(curve->pieces[k].eval(static_cast<double>(j) / 10.0) - expected[j]),
+                                  1e-12 * extent)
+                            << "trial " << trial << " param " << static_cast<int>(param) << " closed " << closed
+                            << " piece " << k;
+                }
+            }
+    }
 }
 
 TEST(CatmullRom, UniformEqualsTheMatrixForm) {
