@@ -39,11 +39,14 @@ niceness="${SWEPT_FUZZ_NICE:-10}"
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
-# configure DIR [CMAKE ARGS]: a clang build of the fuzz targets and nothing else.
+# configure DIR [CMAKE ARGS]: a clang build of the fuzz targets and nothing
+# else, optimised but with the assertions kept (no -DNDEBUG): a broken
+# invariant is a finding where it breaks, not a crash somewhere later.
 configure() {
   local dir="$1"
   shift
-  cmake -S . -B "$dir" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release -DSWEPT_FUZZ=ON -DSWEPT_WERROR=ON \
+  cmake -S . -B "$dir" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2" \
+    -DSWEPT_FUZZ=ON -DSWEPT_WERROR=ON \
     -DSWEPT_BUILD_TESTS=OFF -DSWEPT_BUILD_BENCH=OFF -DSWEPT_BUILD_EXAMPLES=OFF -DSWEPT_BUILD_RENDER=OFF \
     -DSWEPT_BUILD_VIEWER=OFF -DSWEPT_INSTALL=OFF "${launcher[@]}" "$@" > /dev/null
   cmake --build "$dir" -j"$jobs" --target "${targets[@]}"

@@ -25,8 +25,11 @@ git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 
 ctest --test-dir build --output-on-failure -j"$jobs"
 
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWEPT_SANITIZE=ON -DSWEPT_WERROR=ON \
-  -DSWEPT_REQUIRE_GL=ON -DSWEPT_REQUIRE_ORACLES=ON -DSWEPT_BUILD_BENCH=OFF > /dev/null
+# The sanitizer build keeps the assertions (no -DNDEBUG): an invariant
+# that breaks there stops the test at the break, not at a later crash.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
+  -DSWEPT_SANITIZE=ON -DSWEPT_WERROR=ON -DSWEPT_REQUIRE_GL=ON -DSWEPT_REQUIRE_ORACLES=ON \
+  -DSWEPT_BUILD_BENCH=OFF > /dev/null
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
