@@ -158,7 +158,7 @@ BezierChain chainOfObject(const SwpObject& o) {
         case KindFamily::Cylinder:
             break;
     }
-    assert(!"chainOfObject needs a curve");
+    assert(false && "chainOfObject needs a curve");
     return {};
 }
 
