@@ -222,7 +222,13 @@ private:
 
     /// COUNT control points into obj.points, with where their numbers are.
     void expectPoints(SwpObject& obj, const std::string& label, std::uint32_t total, int dims) {
-        obj.points.reserve(std::min<std::size_t>(total, 1u << 16));
+        // Room for the points the declared count asks for, but no more than
+        // the rest of the text can hold (each takes at least dims numbers
+        // and the blanks between them), and at most 4096 at first: a count
+        // of 4e9 reserves nothing it cannot fill, and each of many objects
+        // that declare too many allocates little before its error.
+        const std::size_t fit = in_.remaining() / (2 * static_cast<std::size_t>(dims) - 1);
+        obj.points.reserve(std::min<std::size_t>({total, fit, 4096}));
         obj.pointText.reserve(obj.points.capacity());
         for (std::size_t i = 0; i < total; ++i) {
             PointSpan text;

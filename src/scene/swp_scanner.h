@@ -58,6 +58,8 @@ public:
     /// Byte offset of the current position in the text.
     [[nodiscard]] std::size_t offset() const { return pos_; }
     [[nodiscard]] bool atEnd() const { return pos_ >= text_.size(); }
+    /// Bytes of text after the current position.
+    [[nodiscard]] std::size_t remaining() const { return atEnd() ? 0 : text_.size() - pos_; }
     /// Where the first comment was, if any.
     [[nodiscard]] std::optional<SourceLoc> firstComment() const { return firstComment_; }
 
