@@ -52,8 +52,12 @@
 #include "swept/frame/frenet.h"
 #include "swept/frame/rotation_minimizing.h"
 
+#include "swept/surface/bezier_patch.h"
+#include "swept/surface/nurbs_surface.h"
 #include "swept/surface/revolve.h"
 #include "swept/surface/surface.h"
+#include "swept/surface/surface_differential.h"
+#include "swept/surface/surface_error.h"
 #include "swept/surface/sweep.h"
 
 #include "swept/mesh/check.h"
