@@ -56,14 +56,15 @@ if(SWEPT_HAVE_VIEWER)
   gtest_discover_tests(test_viewer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer TIMEOUT 300 ${viewer_environment})
 endif()
 
-# The SISL oracle: swept's B-splines and NURBS compared with SISL, a C
-# library used by this test program only (never by the library or the CLI).
+# The SISL oracle: swept's B-splines and NURBS, curves and surfaces,
+# compared with SISL, a C library used by this test program only (never by
+# the library or the CLI).
 # Optional like GL: without libsisl-dev these tests are skipped, unless
 # SWEPT_REQUIRE_ORACLES (set by scripts/setup.sh) makes that an error.
 find_path(SISL_INCLUDE_DIR sisl.h)
 find_library(SISL_LIBRARY NAMES sisl)
 if(SISL_INCLUDE_DIR AND SISL_LIBRARY)
-  add_executable(test_sisl_oracle oracle/sisl_oracle_test.cpp)
+  add_executable(test_sisl_oracle oracle/sisl_oracle_test.cpp oracle/sisl_surface_oracle_test.cpp)
   target_include_directories(test_sisl_oracle PRIVATE ${SISL_INCLUDE_DIR})
   target_link_libraries(test_sisl_oracle PRIVATE swept_test_support GTest::gtest_main ${SISL_LIBRARY} m)
   gtest_discover_tests(test_sisl_oracle DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
