@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "patch_test_helpers.h"
+#include "swept/curve/circle_nurbs.h"
 #include "swept/math/binomial.h"
 #include "swept/surface/bezier_patch.h"
 #include "swept/surface/nurbs_surface.h"
@@ -158,6 +159,37 @@ TEST(BezierPatch, NormalAtACollapsedEdgeIsTheLimitFromInside) {
         }
     }
     std::printf("Bezier patch, collapsed edge: largest angle to the normal 1e-6 inside %.3g rad\n", worst);
+}
+
+TEST(BezierPatch, NormalAtTheTopOfALidIsVertical) {
+    // A quarter of a lid in the manner of the Utah teapot's: a bicubic whose
+    // row 0 is the apex four times over, row 1 level with it (a horizontal
+    // tangent plane there), the rows turned about z along the classic cubic
+    // quarter circle. S_u runs outward from the apex and S_v around
+    // counter-clockwise, so every normal has z > 0, and at the apex, where
+    // S_v = 0 for every v, the limit is +z exactly.
+    const double k = kBezierCircleHandle;
+    const double radius[] = {0.0, 0.8, 0.2, 0.6}, height[] = {3.15, 3.15, 2.85, 2.7};
+    BezierPatch lid;
+    lid.degreeU = lid.degreeV = 3;
+    for (int i = 0; i < 4; ++i) {
+        const double r = radius[i], z = height[i];
+        for (const Point2 xy : {Point2(1, 0), Point2(1, k), Point2(k, 1), Point2(0, 1)})
+            lid.points.push_back({r * xy.x, r * xy.y, z});
+    }
+    ASSERT_TRUE(validate(lid).ok());
+    for (int j = 0; j <= 10; ++j) {
+        const double v = j / 10.0;
+        const SurfaceNormal top = normalAt(lid, 0.0, v);
+        EXPECT_GE(top.order, 1);
+        EXPECT_LE(maxAbs(top.normal - Vec3(0, 0, 1)), 1e-15) << "v " << v;
+        for (const double u : {1e-6, 1e-3, 0.3, 0.7, 1.0}) {
+            const SurfaceNormal n = normalAt(lid, u, v);
+            EXPECT_EQ(n.order, 0);
+            EXPECT_GT(n.normal.z, 0.0) << u << ", " << v;
+        }
+        EXPECT_LT(angleBetween(top.normal, normalAt(lid, 1e-6, v).normal), 1e-5);
+    }
 }
 
 TEST(BezierPatch, NormalAtADegenerateCornerIsTheLimitFromInside) {
