@@ -1,6 +1,7 @@
 #include "swept/surface/bezier_patch.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 
 #include "swept/curve/bspline.h"
@@ -27,13 +28,16 @@ std::vector<Homogeneous> homogeneousNet(const BezierPatch& s) {
     return net;
 }
 
-/// de Casteljau along v in each of `rows` rows of `cols` points, then along
-/// u through the row results.
-template <class V>
-V evalNet(const std::vector<V>& net, std::size_t rows, std::size_t cols, double u, double v) {
-    std::vector<V> column(rows), row(cols);
+/// de Casteljau along v in each of `rows` rows of `cols` points (net(k) is
+/// point k of the row-major net, of type V), then along u through the row
+/// results; rows and cols at most kMaxBSplineDegree + 1 (a valid patch), so
+/// the work fits on the stack.
+template <class V, class Net>
+V evalNet(const Net& net, std::size_t rows, std::size_t cols, double u, double v) noexcept {
+    assert(rows <= kMaxBSplineDegree + 1 && cols <= kMaxBSplineDegree + 1);
+    std::array<V, kMaxBSplineDegree + 1> column, row;
     for (std::size_t i = 0; i < rows; ++i) {
-        std::copy_n(net.begin() + static_cast<std::ptrdiff_t>(i * cols), cols, row.begin());
+        for (std::size_t j = 0; j < cols; ++j) row[j] = net(i * cols + j);
         column[i] = detail::deCasteljauInPlace(row.data(), cols, v);
     }
     return detail::deCasteljauInPlace(column.data(), rows, u);
@@ -83,8 +87,9 @@ Point3 BezierPatch::eval(double u, double v) const noexcept {
     assert(validate(*this).ok());
     u = clampTo(kUnit, u);
     v = clampTo(kUnit, v);
-    if (!rational()) return evalNet(points, countU(), countV(), u, v);
-    const Homogeneous h = evalNet(homogeneousNet(*this), countU(), countV(), u, v);
+    if (!rational()) return evalNet<Point3>([this](std::size_t k) { return points[k]; }, countU(), countV(), u, v);
+    const auto homogeneous = [this](std::size_t k) { return Homogeneous(weights[k] * points[k], weights[k]); };
+    const Homogeneous h = evalNet<Homogeneous>(homogeneous, countU(), countV(), u, v);
     return Point3(h) / h.w;
 }
 

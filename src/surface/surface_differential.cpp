@@ -11,8 +11,12 @@ namespace swept {
 namespace {
 
 /// Whether the cross product c of two vectors whose sizes are at most g
-/// counts as vanishing (kNormalTolerance).
-bool vanishes(const Vec3& c, double g) noexcept { return glm::length(c) <= kNormalTolerance * g * g; }
+/// counts as vanishing (kNormalTolerance); one that is not finite (an
+/// overflow) counts as vanishing too, so that no NaN is ever normalised.
+bool vanishes(const Vec3& c, double g) noexcept {
+    const double length = glm::length(c);
+    return !(std::isfinite(length) && length > kNormalTolerance * g * g);
+}
 
 }  // namespace
 

@@ -112,7 +112,7 @@ TEST(BezierPatch, PartialsAgreeWithCentralDifferences) {
         const BezierPatch s = randomPatch(rng, rational);
         for (int k = 0; k < 4; ++k) {
             const double u = rng.uniform(0.01, 0.99), v = rng.uniform(0.01, 0.99);
-            worst[rational] = std::max(worst[rational], compareWithDifferences(s, u, v, 1e-5, 4));
+            worst[rational] = std::max(worst[rational], compareWithDifferences(s, u, v, 2e-6, 4));
         }
     }
     std::printf("Bezier patch partials (orders 1-4) against central differences: polynomial %.3g, rational %.3g\n",

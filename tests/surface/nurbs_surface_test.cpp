@@ -108,7 +108,7 @@ TEST(NurbsSurface, RowsAndColumnsAreTheIsoparametricCurves) {
 TEST(NurbsSurface, PartialsAgreeWithCentralDifferences) {
     Rng rng(1202);
     double worst[2] = {0.0, 0.0};
-    const double h = 1e-5;
+    const double h = 2e-6;
     for (int trial = 0; trial < 600; ++trial) {
         const bool rational = trial % 2 == 1;
         const NurbsSurface s = randomSurface(rng, rational);
