@@ -68,8 +68,9 @@ std::optional<NurbsSurface> revolveNurbs(const Nurbs& profile, const Point3& axi
     // The NURBS Book, A8.1: as many arcs of at most 90 degrees as nurbsArc takes.
     const int arcs = angle <= kHalfPi ? 1 : angle <= 2.0 * kHalfPi ? 2 : angle <= 3.0 * kHalfPi ? 3 : 4;
     const std::vector<RingCoefficients> rings = ringCoefficients(arcs, angle);
-    const double middleWeight = std::cos(0.5 * angle / arcs);
     const bool fullTurn = angle == kTwoPi;
+    // cos(Δ/2); for a full turn cos 45°, as nurbsCircle takes it.
+    const double middleWeight = fullTurn ? cosSinTurn(1, 8).cos : std::cos(0.5 * angle / arcs);
 
     NurbsSurface s;
     s.degreeU = 2;
