@@ -1,6 +1,6 @@
 // swept's B-spline and NURBS surfaces against SISL's tensor-product
 // surfaces: positions and partial derivatives of random surfaces of degree
-// 1 to 7 in each direction, polynomial and rational.
+// 1 to 7 in each direction, polynomial and rational, and knot insertion.
 //
 // SISL describes a surface by its orders k1 = p + 1 and k2 = q + 1, the
 // counts n1 and n2 of vertices in its first and second parameter
@@ -12,7 +12,8 @@
 // for i <= ider1, j <= ider2 from the right or the left in each direction
 // (eder[(j (ider1 + 1) + i) idim + c]); s1421 evaluates from the right every
 // partial of total order <= ider, as (0,0), (1,0), (0,1), (2,0), (1,1),
-// (0,2), ..., and the unnormalised normal S_u × S_v.
+// (0,2), ..., and the unnormalised normal S_u × S_v; s1025 inserts knots in
+// both directions.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -170,6 +171,55 @@ void agreeOnRandomSurfaces(std::uint64_t seed, bool rational, const char* what) 
 TEST(SislSurfaceOracle, PolynomialSurfacesAgree) { agreeOnRandomSurfaces(1401, false, "B-spline surfaces"); }
 
 TEST(SislSurfaceOracle, RationalSurfacesAgree) { agreeOnRandomSurfaces(1402, true, "NURBS surfaces"); }
+
+TEST(SislSurfaceOracle, KnotInsertionAgrees) {
+    // One new knot in each direction (not already a knot) by swept's
+    // insertKnot, u then v, and by SISL's s1025: the same knot vectors and
+    // the same (homogeneous) control points.
+    Rng rng(1403);
+    double worst = 0.0;
+    int compared = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        const NurbsSurface s = randomSislSurface(rng, trial % 2 == 1);
+        double tu = rng.uniform(s.domainU()), tv = rng.uniform(s.domainV());
+        if (knotMultiplicity(Span<const double>(s.knotsU.data(), s.knotsU.size()), tu) != 0 ||
+            knotMultiplicity(Span<const double>(s.knotsV.data(), s.knotsV.size()), tv) != 0)
+            continue;
+        const std::optional<NurbsSurface> inU = insertKnot(s, SurfaceDirection::U, tu, 1);
+        ASSERT_TRUE(inU.has_value());
+        const std::optional<NurbsSurface> q = insertKnot(*inU, SurfaceDirection::V, tv, 1);
+        ASSERT_TRUE(q.has_value());
+        SISLSurf* ss = toSisl(s);
+        SISLSurf* refined = nullptr;
+        int status = 0;
+        s1025(ss, &tu, 1, &tv, 1, &refined, &status);
+        ASSERT_GE(status, 0);
+        ASSERT_NE(refined, nullptr);
+        ASSERT_EQ(refined->in1, static_cast<int>(q->countU()));
+        ASSERT_EQ(refined->in2, static_cast<int>(q->countV()));
+        for (std::size_t i = 0; i < q->knotsU.size(); ++i) EXPECT_EQ(refined->et1[i], q->knotsU[i]) << "u knot " << i;
+        for (std::size_t j = 0; j < q->knotsV.size(); ++j) EXPECT_EQ(refined->et2[j], q->knotsV[j]) << "v knot " << j;
+        const std::size_t stride = s.rational() ? 4 : 3;
+        const double* coef = s.rational() ? refined->rcoef : refined->ecoef;
+        for (std::size_t j = 0; j < q->countV(); ++j)
+            for (std::size_t i = 0; i < q->countU(); ++i) {
+                const std::size_t k = i * q->countV() + j;
+                const double* c = coef + stride * (j * q->countU() + i);
+                const double w = s.rational() ? q->weights[k] : 1.0;
+                const double diff = maxAbs(Vec3(c[0], c[1], c[2]) - w * q->points[k]);
+                worst = std::max(worst, diff);
+                EXPECT_LE(diff, 1e-13) << "point " << i << ", " << j;
+                if (s.rational()) {
+                    EXPECT_NEAR(c[3], w, 1e-13) << "weight " << i << ", " << j;
+                }
+            }
+        freeSurf(refined);
+        freeSurf(ss);
+        ++compared;
+    }
+    EXPECT_GT(compared, 300);
+    std::printf("SISL oracle, surface knot insertion: %d surfaces, max difference %.3g\n", compared, worst);
+}
 
 }  // namespace
 }  // namespace swept::test
