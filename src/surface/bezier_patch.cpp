@@ -95,9 +95,14 @@ Point3 BezierPatch::eval(double u, double v) const noexcept {
 
 SurfaceError validate(const BezierPatch& s) noexcept {
     SurfaceError e;
-    if (s.degreeU < 1 || s.degreeU > kMaxBSplineDegree) e.u = BSplineError::BadDegree;
-    if (s.degreeV < 1 || s.degreeV > kMaxBSplineDegree) e.v = BSplineError::BadDegree;
-    if (!e.ok()) return e;
+    if (s.degreeU < 1 || s.degreeU > kMaxBSplineDegree) {
+        e.u = BSplineError::BadDegree;
+        return e;
+    }
+    if (s.degreeV < 1 || s.degreeV > kMaxBSplineDegree) {
+        e.v = BSplineError::BadDegree;
+        return e;
+    }
     const std::size_t count = s.countU() * s.countV();
     if (s.points.size() != count) {
         e.pointCount = true;
