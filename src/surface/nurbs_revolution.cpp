@@ -99,6 +99,11 @@ std::optional<NurbsSurface> revolveNurbs(const Nurbs& profile, const Point3& axi
     return s;
 }
 
+std::optional<NurbsSurface> revolveNurbs(const BSpline& profile, const Point3& axisPoint, const Vec3& axisDirection,
+                                         double angle) {
+    return revolveNurbs(toNurbs(profile), axisPoint, axisDirection, angle);
+}
+
 NurbsSurface nurbsSphere(const Point3& center, double radius) {
     assert(std::isfinite(radius) && radius > 0.0);
     const double w = cosSinTurn(1, 8).cos;  // √2/2

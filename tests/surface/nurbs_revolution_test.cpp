@@ -255,6 +255,13 @@ TEST(NurbsRevolution, PartialTurnsAndRefusals) {
         EXPECT_NEAR(end.x, std::cos(angle), 1e-15);
         EXPECT_NEAR(end.y, std::sin(angle), 1e-15);
     }
+    // The same segment as a B-spline profile gives the same surface.
+    const std::optional<NurbsSurface> fromBSpline =
+        revolveNurbs(BSpline{1, segment.knots, segment.points}, Point3(0.0), Vec3(0, 0, 1), kPi);
+    const std::optional<NurbsSurface> fromNurbs = revolveNurbs(segment, Point3(0.0), Vec3(0, 0, 1), kPi);
+    ASSERT_TRUE(fromBSpline.has_value() && fromNurbs.has_value());
+    EXPECT_EQ(fromBSpline->points, fromNurbs->points);
+    EXPECT_EQ(fromBSpline->weights, fromNurbs->weights);
     EXPECT_FALSE(revolveNurbs(segment, Point3(0.0), Vec3(0.0), kPi).has_value());
     EXPECT_FALSE(revolveNurbs(segment, Point3(NAN, 0, 0), Vec3(0, 0, 1), kPi).has_value());
     EXPECT_FALSE(revolveNurbs(segment, Point3(0.0), Vec3(0, 0, 1), 0.0).has_value());

@@ -43,6 +43,11 @@ namespace swept {
 [[nodiscard]] std::optional<NurbsSurface> revolveNurbs(const Nurbs& profile, const Point3& axisPoint,
                                                        const Vec3& axisDirection, double angle);
 
+/// revolveNurbs of a B-spline profile, as the NURBS curve with unit weights
+/// (toNurbs): the surface is rational through its circle direction only.
+[[nodiscard]] std::optional<NurbsSurface> revolveNurbs(const BSpline& profile, const Point3& axisPoint,
+                                                       const Vec3& axisDirection, double angle);
+
 /// The exact sphere of radius r > 0 about `center`: the half circle from the
 /// south pole center - r z through center + r x to the north pole
 /// center + r z (degree 2, 5 points, weights 1, √2/2, 1, √2/2, 1, knots
