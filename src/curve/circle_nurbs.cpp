@@ -11,8 +11,9 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr double kHalfPi = 1.5707963267948966192313216916398;
 
-/// Knots 0,0,0, 1/n,1/n, ..., (n-1)/n,(n-1)/n, 1,1,1 of n quadratic arcs.
-std::vector<double> arcKnots(int n) {
+}  // namespace
+
+std::vector<double> quadraticArcKnots(int n) {
     std::vector<double> U = {0.0, 0.0, 0.0};
     for (int i = 1; i < n; ++i) {
         const double u = static_cast<double>(i) / static_cast<double>(n);
@@ -21,8 +22,6 @@ std::vector<double> arcKnots(int n) {
     U.insert(U.end(), {1.0, 1.0, 1.0});
     return U;
 }
-
-}  // namespace
 
 std::optional<Nurbs> nurbsArc(const Point3& center, double radius, double startAngle, double endAngle,
                               const Vec3& xAxis, const Vec3& yAxis) {
@@ -39,7 +38,7 @@ std::optional<Nurbs> nurbsArc(const Point3& center, double radius, double startA
     };
     Nurbs c;
     c.degree = 2;
-    c.knots = arcKnots(arcs);
+    c.knots = quadraticArcKnots(arcs);
     c.points.push_back(onCircle(startAngle, radius));
     c.weights.push_back(1.0);
     for (int i = 1; i <= arcs; ++i) {
@@ -61,7 +60,7 @@ Nurbs nurbsCircle(const Point3& center, double radius) {
     // the middle weight is cos 45° = √2/2.
     Nurbs c;
     c.degree = 2;
-    c.knots = arcKnots(4);
+    c.knots = quadraticArcKnots(4);
     const double w1 = cosSinTurn(1, 8).cos;
     for (std::int64_t k = 0; k <= 8; ++k) {
         const CosSin cs = cosSinTurn(k, 8);

@@ -103,12 +103,7 @@ SurfaceError validate(const BezierPatch& s) noexcept {
         e.v = BSplineError::BadDegree;
         return e;
     }
-    const std::size_t count = s.countU() * s.countV();
-    if (s.points.size() != count) {
-        e.pointCount = true;
-        return e;
-    }
-    e.weights = tensor::checkSurfaceWeights(s.weights, count);
+    tensor::checkNet(e, s.points.size(), s.weights, s.countU() * s.countV());
     return e;
 }
 

@@ -46,17 +46,6 @@ std::vector<RingCoefficients> ringCoefficients(int arcs, double angle) {
     return rings;
 }
 
-/// Knots 0,0,0, 1/n,1/n, ..., 1,1,1 of n quadratic arcs (those of nurbsArc).
-std::vector<double> arcKnots(int n) {
-    std::vector<double> U = {0.0, 0.0, 0.0};
-    for (int i = 1; i < n; ++i) {
-        const double u = static_cast<double>(i) / static_cast<double>(n);
-        U.insert(U.end(), {u, u});
-    }
-    U.insert(U.end(), {1.0, 1.0, 1.0});
-    return U;
-}
-
 }  // namespace
 
 std::optional<NurbsSurface> revolveNurbs(const Nurbs& profile, const Point3& axisPoint, const Vec3& axisDirection,
@@ -75,7 +64,7 @@ std::optional<NurbsSurface> revolveNurbs(const Nurbs& profile, const Point3& axi
     NurbsSurface s;
     s.degreeU = 2;
     s.degreeV = profile.degree;
-    s.knotsU = arcKnots(arcs);
+    s.knotsU = quadraticArcKnots(arcs);
     s.knotsV = profile.knots;
     const std::size_t cols = profile.points.size();
     s.points.resize(rings.size() * cols);

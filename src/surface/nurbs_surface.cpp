@@ -204,12 +204,7 @@ SurfaceError validate(const NurbsSurface& s) noexcept {
     if (e.u != BSplineError::None) return e;
     e.v = validateKnots(s.degreeV, spanOf(s.knotsV), s.countV());
     if (e.v != BSplineError::None) return e;
-    const std::size_t count = s.countU() * s.countV();
-    if (s.points.size() != count) {
-        e.pointCount = true;
-        return e;
-    }
-    e.weights = tensor::checkSurfaceWeights(s.weights, count);
+    tensor::checkNet(e, s.points.size(), s.weights, s.countU() * s.countV());
     return e;
 }
 

@@ -70,11 +70,15 @@ template <class PartialsAt>
     return normalFromPartials(partialsAt(kMaxNormalOrder + 1), inwardDirection(U, V, u, v));
 }
 
-/// The weights' part of a surface check: none (polynomial) or one finite
-/// weight > 0 per point.
-[[nodiscard]] inline WeightError checkSurfaceWeights(const std::vector<double>& weights, std::size_t count) noexcept {
-    if (weights.empty()) return WeightError::None;
-    return checkWeights(weights, count).error;
+/// The net's part of a surface check, after the degrees and knots: `count`
+/// points, then no weights (polynomial) or one finite weight > 0 per point.
+inline void checkNet(SurfaceError& e, std::size_t pointCount, const std::vector<double>& weights,
+                     std::size_t count) noexcept {
+    if (pointCount != count) {
+        e.pointCount = true;
+        return;
+    }
+    if (!weights.empty()) e.weights = checkWeights(weights, count).error;
 }
 
 }  // namespace swept::tensor

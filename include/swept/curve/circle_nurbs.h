@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "swept/curve/nurbs.h"
 #include "swept/curve/piecewise_cubic.h"
@@ -22,6 +23,11 @@ namespace swept {
 /// nullopt unless radius >= 0, the inputs are finite and 0 < Δ <= 2π.
 [[nodiscard]] std::optional<Nurbs> nurbsArc(const Point3& center, double radius, double startAngle, double endAngle,
                                             const Vec3& xAxis = {1.0, 0.0, 0.0}, const Vec3& yAxis = {0.0, 1.0, 0.0});
+
+/// The knots 0,0,0, 1/n,1/n, ..., (n-1)/n,(n-1)/n, 1,1,1 of n >= 1 quadratic
+/// arcs joined end to end (those of nurbsArc, and of a surface revolved
+/// through n arcs).
+[[nodiscard]] std::vector<double> quadraticArcKnots(int n);
 
 /// The full circle of the given radius >= 0 in the xy-plane, counter-clockwise
 /// from (center.x + r, center.y): nurbsArc(center, radius, 0, 2π), 9 control
