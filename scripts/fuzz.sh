@@ -137,8 +137,10 @@ case "$mode" in
     llvm-profdata-14 merge -sparse "$out"/coverage/*.profraw -o "$out/coverage/all.profdata"
     llvm-cov-14 report "${objects[@]:1}" -instr-profile="$out/coverage/all.profdata" src/scene src/curve src/sampling \
       | tee "$out/coverage/report.txt"
-    # Lines per folder (columns 8 and 9 of the report: lines, missed lines).
-    awk '$1 ~ /^(scene|curve|sampling)\// { split($1, p, "/"); lines[p[1]] += $8; missed[p[1]] += $9 }
+    # Lines per folder (columns 8 and 9 of the report: lines, missed lines);
+    # llvm-cov names the files with or without the leading src/.
+    awk '{ f = $1; sub(/^src\//, "", f) }
+         f ~ /^(scene|curve|sampling)\// { split(f, p, "/"); lines[p[1]] += $8; missed[p[1]] += $9 }
          END { for (f in lines) printf "line coverage of src/%s: %d of %d lines, %.1f %%\n", f, lines[f] - missed[f], lines[f], 100 * (lines[f] - missed[f]) / lines[f] }' \
       "$out/coverage/report.txt" | sort
     ;;
