@@ -66,8 +66,11 @@ function(swept_library target name)
   swept_target_warnings(${target})
 endfunction()
 
-# swept_core: math, curves, sampling, frames, surfaces, meshes. Standard library and glm only.
-# One folder per layer; every .cpp in it belongs to the library.
+# swept_core: math, curves, sampling, frames, surfaces, meshes. The standard
+# library, glm, and GLU's tessellator for the caps (libglu1-mesa-dev; it needs
+# no GL context). One folder per layer; every .cpp in it belongs to the library.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
 file(GLOB swept_core_sources CONFIGURE_DEPENDS
   src/math/*.cpp src/curve/*.cpp src/sampling/*.cpp src/frame/*.cpp src/surface/*.cpp src/mesh/*.cpp)
 add_library(swept_core ${swept_core_sources})
@@ -76,7 +79,7 @@ target_include_directories(swept_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${SWEPT_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(swept_core PUBLIC cxx_std_17)
-target_link_libraries(swept_core PUBLIC glm::glm)
+target_link_libraries(swept_core PUBLIC glm::glm PRIVATE PkgConfig::GLU)
 
 # swept_io: the SWP model, its parser and formatter, building, and file writers.
 file(GLOB swept_io_sources CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp)

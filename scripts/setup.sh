@@ -3,13 +3,15 @@
 # missing) and builds it into build/ with warnings as errors. clang-14,
 # libfuzzer-14-dev and llvm-14 (llvm-cov, llvm-profdata) are for the fuzz
 # targets (scripts/fuzz.sh, docs/fuzzing.md); zsh, fish, man-db and
-# bsdextrautils (col) for the tests of the shell completions and the man page.
+# bsdextrautils (col) for the tests of the shell completions and the man page;
+# libglu1-mesa-dev for the caps (GLU's tessellator), python3-mapbox-earcut as
+# the caps tests' independent triangulator.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config clang-format libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libepoxy-dev libglfw3-dev libimgui-dev libstb-dev xvfb xauth
-  libsisl-dev libcairo2-dev clang-14 libfuzzer-14-dev llvm-14 zsh fish man-db bsdextrautils)
+  libglu1-mesa-dev libsisl-dev libcairo2-dev python3-mapbox-earcut clang-14 libfuzzer-14-dev llvm-14 zsh fish man-db bsdextrautils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

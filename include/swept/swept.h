@@ -53,6 +53,7 @@
 #include "swept/frame/rotation_minimizing.h"
 
 #include "swept/surface/bezier_patch.h"
+#include "swept/surface/cap.h"
 #include "swept/surface/nurbs_revolution.h"
 #include "swept/surface/nurbs_surface.h"
 #include "swept/surface/revolve.h"

@@ -94,6 +94,23 @@ ProfileShape profileShape(const SwpObject& o, Convention convention) {
     return shape;
 }
 
+/// Whether a sweep keeps its ends apart (and so gets caps): its curve ends
+/// away from its start. Where it closes, its last frame meets its first in
+/// every frame mode (rotation-minimizing frames spread the twist, the
+/// course's rule corrects the loop, Frenet's frames are periodic), and the
+/// surface wraps around instead.
+bool sweepStaysOpen(const SwpModel& model, std::size_t gcyl) {
+    const SwpObject& sweep = model.objects[model.objects[gcyl].sweep.object];
+    if (familyOf(sweep.kind) == KindFamily::Circle) return false;
+    const BezierChain chain = chainOfObject(sweep);
+    if (chain.pieces.empty() || chain.pieces.front().cp.empty()) return true;
+    const Point3 start = chain.pieces.front().cp.front(), end = chain.pieces.back().cp.back();
+    double extent = 0.0;
+    for (const BezierPiece& piece : chain.pieces)
+        for (const Point3& p : piece.cp) extent = std::max(extent, maxAbs(p - start));
+    return maxAbs(end - start) > 1e-9 * extent;
+}
+
 }  // namespace
 
 std::uint64_t curveBytes(const SwpObject& curve, const BuildOptions& options, bool withFrames) {
@@ -135,11 +152,16 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
         uvRows = rings;
     }
     const double creases = double(shape.creases);
+    // The caps of a closed profile on a sweep that may stay open: q - 2
+    // triangles each (a profile that crosses itself adds a point and about
+    // two triangles per crossing, not counted), two normals, one uv per point.
+    const bool caps = !revolution && swept && s.caps && shape.closed && q >= 3.0 && sweepStaysOpen(model, index);
+    const double capTriangles = caps ? 2.0 * (q - 2.0) : 0.0;
     const double vertices = rings * q;
-    const double normals = rings * (q + creases);
-    const double corners = 6.0 * ringBands * pointBands;
-    const bool separateNormals = creases > 0.0;
-    const double uvs = swept ? q * uvRows : 0.0;
+    const double normals = rings * (q + creases) + (caps ? 2.0 : 0.0);
+    const double corners = 6.0 * ringBands * pointBands + 3.0 * capTriangles;
+    const bool separateNormals = creases > 0.0 || caps;
+    const double uvs = swept ? q * uvRows + (caps ? q : 0.0) : 0.0;
     const double indexArrays = 1.0 + (separateNormals ? 1.0 : 0.0) + (swept ? 1.0 : 0.0);
 
     SurfaceMemory m;
@@ -153,6 +175,9 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     // sweep its samples, frames and the frames kept; for a revolution its
     // ring directions.
     double building = p * kSample + 2.0 * q * kProfilePoint + q * 72.0;
+    // GLU's tessellator holds a half-edge mesh of the contour while it fills
+    // a cap: a few hundred bytes a point.
+    if (caps) building += q * 512.0;
     if (revolution)
         building += rings * 32.0;
     else

@@ -244,6 +244,7 @@ SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const B
     SweepParams p;
     p.convention = options.convention;
     p.uvMode = s.uv;
+    p.caps = s.caps;
     return sweepAlong<Real>(profile, sweep.frames, p);
 }
 

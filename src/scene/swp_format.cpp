@@ -103,6 +103,7 @@ std::string formatSwp(const SwpModel& model) {
         }
         if (o.closed) out += " closed=yes";
         if (contains(row.options, OptionKey::Uv) && o.uv == UvMode::Unit) out += " uv=unit";
+        if (contains(row.options, OptionKey::Caps) && !o.caps) out += " caps=no";
         out += '\n';
     }
     return out;

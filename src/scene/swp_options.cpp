@@ -144,16 +144,26 @@ std::optional<std::string> applyParam(SwpObject& o, const std::string& label, co
     return pick(o.param, kParams, "param", label, value);
 }
 
-std::optional<std::string> applyClosed(SwpObject& o, const std::string& label, const std::string& value) {
+/// A yes/no option (also true/false, 1/0) into `flag`.
+std::optional<std::string> applyYesNo(bool& flag, std::string_view key, const std::string& label,
+                                      const std::string& value) {
     if (value == "yes" || value == "true" || value == "1") {
-        o.closed = true;
+        flag = true;
         return std::nullopt;
     }
     if (value == "no" || value == "false" || value == "0") {
-        o.closed = false;
+        flag = false;
         return std::nullopt;
     }
-    return "closed= of " + label + " must be yes or no, found " + quoted(value);
+    return std::string(key) + "= of " + label + " must be yes or no, found " + quoted(value);
+}
+
+std::optional<std::string> applyClosed(SwpObject& o, const std::string& label, const std::string& value) {
+    return applyYesNo(o.closed, "closed", label, value);
+}
+
+std::optional<std::string> applyCaps(SwpObject& o, const std::string& label, const std::string& value) {
+    return applyYesNo(o.caps, "caps", label, value);
 }
 
 /// w= of a conic: the weight of the middle point, the others being 1;
@@ -175,7 +185,7 @@ std::optional<std::string> applyUv(SwpObject& o, const std::string& label, const
     return pick(o.uv, kModes, "uv", label, value);
 }
 
-constexpr std::array<OptionInfo, 11> kOptions = {{
+constexpr std::array<OptionInfo, 12> kOptions = {{
     {OptionKey::Frames, "frames", applyFrames, "rmf"},
     {OptionKey::Up, "up", applyUp, "0,0,1"},
     {OptionKey::Axis, "axis", applyAxis, "z"},
@@ -187,6 +197,7 @@ constexpr std::array<OptionInfo, 11> kOptions = {{
     {OptionKey::Closed, "closed", applyClosed, "yes"},
     {OptionKey::W, "w", applyW, "0.5"},
     {OptionKey::Uv, "uv", applyUv, "unit"},
+    {OptionKey::Caps, "caps", applyCaps, "no"},
 }};
 
 constexpr bool rowsInOrder() {

@@ -47,7 +47,16 @@ TEST(MemoryEstimate, SurfaceMeshesAreBoundedClosely) {
     const char* smooth = "bsp2 profile 30 6 [1 0] [2 1] [1 2] [2 3] [1 4] [2 5]\nsrev s 40 profile\n";
     const char* swept3d =
         "circ ring 24 0.1\nbsp3 path 30 5 [0 0 0] [1 0 0] [1 1 0] [1 1 1] [2 1 1]\ngcyl g ring path\n";
-    for (const char* text : {tube, vase, smooth, swept3d}) {
+    // The same, uncapped, and a star on an open path: caps with separate
+    // normals, and a loop swept with Frenet frames, which wraps uncapped.
+    const char* uncapped =
+        "circ ring 24 0.1\nbsp3 path 30 5 [0 0 0] [1 0 0] [1 1 0] [1 1 1] [2 1 1]\ngcyl g ring path caps=no\n";
+    const char* star =
+        "bez2 star 6 13 [1 0] [0.3 0.3] [0.3 0.3] [0 1] [-0.3 0.3] [-0.3 0.3] [-1 0] [-0.3 -0.3] [-0.3 -0.3] "
+        "[0 -1] [0.3 -0.3] [0.3 -0.3] [1 0]\nbsp3 path 30 5 [0 0 0] [1 0 0] [1 1 0] [1 1 1] [2 1 1]\ngcyl g star "
+        "path\n";
+    const char* frenetLoop = "circ ring 24 0.1\ncirc path 40 2\ngcyl g ring path frames=frenet\n";
+    for (const char* text : {tube, vase, smooth, swept3d, uncapped, star, frenetLoop}) {
         expectMeshEstimate(text, Convention::Swept);
         expectMeshEstimate(text, Convention::Mit6837);
     }

@@ -336,5 +336,23 @@ TEST(SwpFormat, WritesUvOnlyWhenItIsNotTheDefault) {
               "uv= applies only to srev and gcyl; circ 'c' takes frames=, up=, center= or tolerance=");
 }
 
+TEST(SwpFormat, WritesCapsOnlyWhenTheyAreOff) {
+    const char* text =
+        "circ c 8 1\nbez3 p 4 4 [0 0 0] [1 0 0] [2 0 0] [3 0 1]\ngcyl a c p caps=no\ngcyl b c p caps=yes\n";
+    const ParseResult r = parseSwp(text, "caps.swp");
+    ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
+    EXPECT_FALSE(r.model->objects[2].caps);
+    EXPECT_TRUE(r.model->objects[3].caps);
+    const std::string formatted = formatSwp(*r.model);
+    EXPECT_NE(formatted.find("gcyl a c p caps=no\n"), std::string::npos) << formatted;
+    EXPECT_NE(formatted.find("gcyl b c p\n"), std::string::npos) << formatted;
+    const ParseResult bad = parseSwp("circ c 8 1\ngcyl g c c caps=maybe\n", "caps.swp");
+    ASSERT_EQ(bad.errors.size(), 1u);
+    EXPECT_EQ(bad.errors[0].message, "caps= of gcyl 'g' must be yes or no, found 'maybe'");
+    const ParseResult onSrev = parseSwp("circ c 8 1\nsrev s 8 c caps=no\n", "caps.swp");
+    ASSERT_EQ(onSrev.errors.size(), 1u);
+    EXPECT_EQ(onSrev.errors[0].message, "caps= applies only to gcyl; srev 's' takes axis= or uv=");
+}
+
 }  // namespace
 }  // namespace swept::test

@@ -207,7 +207,7 @@ const BrokenModel kBrokenModels[] = {
     {"frames= on a srev", "circ c 4 1\nsrev s 4 c frames=rmf", 2, 12,
      "frames= applies only to curves and gcyl; srev 's' takes axis= or uv="},
     {"axis= on a gcyl", "circ c 4 1\ngcyl g c c axis=y", 2, 12,
-     "axis= applies only to srev; gcyl 'g' takes frames=, up= or uv="},
+     "axis= applies only to srev; gcyl 'g' takes frames=, up=, uv= or caps="},
 
     // --- swept's curve kinds -----------------------------------------------------------------
     {"bezier2 of degree 2 with 4 points", "bezier2 a 8 2 4 [0 0] [1 0] [1 1] [0 1]", 1, 15,

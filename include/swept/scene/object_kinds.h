@@ -33,7 +33,7 @@ enum class KindFamily {
 };
 
 /// The key=value options of the format, in the order messages list them.
-enum class OptionKey { Frames, Up, Axis, Center, Tolerance, Knots, Weights, Param, Closed, W, Uv };
+enum class OptionKey { Frames, Up, Axis, Center, Tolerance, Knots, Weights, Param, Closed, W, Uv, Caps };
 
 /// A set of options, one bit per OptionKey.
 using OptionSet = std::uint32_t;

@@ -140,6 +140,7 @@ struct SwpObject {
     std::vector<double> weights;                           ///< nurbs, conic2 (1, w, 1); empty = all 1
     CatmullRomParam param = CatmullRomParam::Centripetal;  ///< catmull
     bool closed = false;                                   ///< catmull, interp
+    bool caps = true;  ///< gcyl: cap the ends of a closed profile on an open sweep (swept's convention)
 
     [[nodiscard]] bool anonymous() const noexcept { return name == "."; }
 };

@@ -15,6 +15,11 @@ struct SweepParams {
     Convention convention = Convention::Swept;
     bool uvs = true;  ///< texture coordinates (swept's convention only)
     UvMode uvMode = UvMode::ArcLength;
+    /// Planar caps on both ends where a closed profile is swept along an open
+    /// sweep (swept's convention only): the profile's region (fillContours,
+    /// non-zero winding) in the first and the last frame, sharing the end
+    /// rings' vertices, facing -T and +T, so that the surface is closed.
+    bool caps = false;
 };
 
 /// Sweeps a profile (the xy of the samples) along a sequence of frames: one
@@ -35,7 +40,8 @@ struct SweepParams {
 /// vertices, drops repeated rings, and splits normals at profile corners.
 /// The course's convention negates the left normal and keeps every ring.
 ///
-/// Returns `closed` when both the profile and the sweep close (a torus).
+/// Returns `closed` when the profile closes and the sweep closes too (a
+/// torus) or the ends are capped.
 template <class Real>
 [[nodiscard]] SurfaceMesh<Real> sweepAlong(Span<const CurveSample> profile, Span<const Frame> sweep,
                                            const SweepParams& params);

@@ -1,0 +1,308 @@
+// Planar caps (surface/cap.h) and capped sweeps (SweepParams::caps): the
+// fill covers exactly the region its contours bound, by either winding
+// rule, with holes and crossings, against mapbox's earcut as an independent
+// triangulator; a capped tube is closed, with the exact volume and area of
+// its polyhedron, whichever way its profile runs.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "surface_test_helpers.h"
+#include "swept/surface/cap.h"
+
+namespace swept::test {
+namespace {
+
+double turn(const Point2& a, const Point2& b, const Point2& c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+/// Sum of the triangles' areas; every triangle counter-clockwise (or flat)
+/// and its indices in range.
+double filledArea(const PlanarFill& fill) {
+    double area = 0.0;
+    for (std::size_t c = 0; c < fill.triangles.size(); c += 3) {
+        for (std::size_t k = 0; k < 3; ++k) EXPECT_LT(fill.triangles[c + k], fill.points.size());
+        const double t = turn(fill.points[fill.triangles[c]], fill.points[fill.triangles[c + 1]],
+                              fill.points[fill.triangles[c + 2]]);
+        EXPECT_GE(t, 0.0);
+        area += 0.5 * t;
+    }
+    return area;
+}
+
+/// A star-shaped polygon of n >= 3 points about c, counter-clockwise: angle
+/// k within 0.4 of a step of 2πk/n (so no gap reaches half a turn and c is
+/// inside), radius in [0.3, 1] r.
+std::vector<Point2> randomStar(Rng& rng, std::size_t n, const Point2& c, double r) {
+    std::vector<Point2> p;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double a = 2.0 * M_PI * (static_cast<double>(k) + rng.uniform(0.0, 0.4)) / static_cast<double>(n);
+        p.push_back(c + r * rng.uniform(0.3, 1.0) * Point2(std::cos(a), std::sin(a)));
+    }
+    return p;
+}
+
+TEST(FillContours, ASquareWithAHoleByEitherRule) {
+    const std::vector<Point2> outer{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+    const std::vector<Point2> innerCw{{1, 1}, {1, 3}, {3, 3}, {3, 1}};
+    const std::vector<Point2> innerCcw{{1, 1}, {3, 1}, {3, 3}, {1, 3}};
+    struct Case {
+        const std::vector<Point2>* inner;
+        FillRule rule;
+        double area;
+    };
+    // The hole is a hole when it winds the other way (non-zero) or at all
+    // (even-odd); winding the same way, non-zero fills it.
+    for (const Case& c : {Case{&innerCw, FillRule::NonZero, 12.0}, Case{&innerCcw, FillRule::EvenOdd, 12.0},
+                          Case{&innerCw, FillRule::EvenOdd, 12.0}, Case{&innerCcw, FillRule::NonZero, 16.0}}) {
+        const std::vector<std::vector<Point2>> contours{outer, *c.inner};
+        const auto fill = fillContours(contours, c.rule);
+        ASSERT_TRUE(fill);
+        EXPECT_EQ(fill->points.size(), 8u);  // no point added
+        EXPECT_NEAR(filledArea(*fill), c.area, 1e-12);
+    }
+    EXPECT_DOUBLE_EQ(signedArea(outer), 16.0);
+    EXPECT_DOUBLE_EQ(signedArea(innerCw), -4.0);
+}
+
+TEST(FillContours, EveryPolygonIsCoveredOnceByItsOwnPoints) {
+    // A simple polygon of n points, either way round: n - 2 triangles on its
+    // own points whose areas sum to its area, each polygon edge in one
+    // triangle and every other edge in two (no gap, no overlap).
+    Rng rng(1301);
+    for (int trial = 0; trial < 200; ++trial) {
+        const std::size_t n = static_cast<std::size_t>(rng.integer(3, 60));
+        std::vector<Point2> p = randomStar(rng, n, {rng.uniform(-5, 5), rng.uniform(-5, 5)}, rng.uniform(0.1, 10));
+        if (rng.integer(0, 1) == 1) std::reverse(p.begin(), p.end());
+        const std::vector<std::vector<Point2>> contours{p};
+        const auto fill = fillContours(contours);
+        ASSERT_TRUE(fill);
+        ASSERT_EQ(fill->points.size(), n);
+        EXPECT_EQ(fill->triangles.size(), 3 * (n - 2));
+        const double area = std::abs(signedArea(p));
+        EXPECT_NEAR(filledArea(*fill), area, 1e-12 * area);
+        std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+        for (std::size_t c = 0; c < fill->triangles.size(); c += 3)
+            for (std::size_t k = 0; k < 3; ++k) {
+                const std::uint32_t a = fill->triangles[c + k], b = fill->triangles[c + (k + 1) % 3];
+                ++uses[{std::min(a, b), std::max(a, b)}];
+            }
+        for (const auto& [edge, count] : uses) {
+            const bool boundary = edge.second == edge.first + 1 || (edge.first == 0 && edge.second == n - 1);
+            EXPECT_EQ(count, boundary ? 1 : 2) << "trial " << trial;
+        }
+    }
+}
+
+TEST(FillContours, ACrossingBecomesAPoint) {
+    // A bow tie: its two halves meet at (1, 1), which the fill adds.
+    const std::vector<std::vector<Point2>> bowTie{{{0, 0}, {2, 2}, {2, 0}, {0, 2}}};
+    const auto fill = fillContours(bowTie);
+    ASSERT_TRUE(fill);
+    ASSERT_EQ(fill->points.size(), 5u);
+    EXPECT_NEAR(fill->points[4].x, 1.0, 1e-15);
+    EXPECT_NEAR(fill->points[4].y, 1.0, 1e-15);
+    EXPECT_NEAR(filledArea(*fill), 2.0, 1e-15);
+}
+
+TEST(FillContours, RefusesNonFinitePoints) {
+    const std::vector<std::vector<Point2>> bad{{{0, 0}, {1, 0}, {0, NAN}}};
+    EXPECT_FALSE(fillContours(bad));
+    const std::vector<std::vector<Point2>> none;
+    const auto empty = fillContours(none);
+    ASSERT_TRUE(empty);
+    EXPECT_TRUE(empty->triangles.empty());
+}
+
+/// The triangles earcut (mapbox's, Python binding) makes of each case (an
+/// outer ring with holes), in one run of Python; nothing where it is not
+/// installed.
+std::optional<std::vector<std::vector<std::uint32_t>>> earcut(
+    const std::vector<std::vector<std::vector<Point2>>>& cases) {
+    const std::string dir = makeTempDir();
+    const std::string in = dir + "/rings.txt", out = dir + "/triangles.txt";
+    {
+        std::ofstream f(in);
+        f.precision(17);
+        for (const auto& rings : cases) {
+            f << rings.size() << '\n';
+            for (const auto& ring : rings) {
+                f << ring.size() << '\n';
+                for (const Point2& p : ring) f << p.x << ' ' << p.y << '\n';
+            }
+        }
+    }
+    const std::string script =
+        "import sys, numpy, mapbox_earcut as e\n"
+        "w = iter(open(sys.argv[1]).read().split())\n"
+        "out = open(sys.argv[2], 'w')\n"
+        "for rings in w:\n"
+        "    pts, ends = [], []\n"
+        "    for r in range(int(rings)):\n"
+        "        for k in range(int(next(w))): pts.append((float(next(w)), float(next(w))))\n"
+        "        ends.append(len(pts))\n"
+        "    t = e.triangulate_float64(numpy.array(pts, dtype=numpy.float64).reshape(-1, 2), "
+        "numpy.array(ends, dtype=numpy.uint32))\n"
+        "    out.write(' '.join(str(int(x)) for x in t) + '\\n')\n";
+    {
+        std::ofstream f(dir + "/earcut.py");
+        f << script;
+    }
+    const std::string command = "/usr/bin/python3 " + dir + "/earcut.py " + in + " " + out + " 2> /dev/null";
+    if (std::system(command.c_str()) != 0) return std::nullopt;
+    std::ifstream f(out);
+    std::vector<std::vector<std::uint32_t>> all;
+    for (std::string line; std::getline(f, line);) {
+        std::istringstream words(line);
+        all.emplace_back();
+        for (std::uint32_t k; words >> k;) all.back().push_back(k);
+    }
+    if (all.size() != cases.size()) return std::nullopt;
+    return all;
+}
+
+TEST(FillContours, CoversWhatEarcutCovers) {
+    // Random polygons with a random star hole inside (winding the other
+    // way): both triangulations cover the same area, the outer's less the
+    // hole's, with as many triangles.
+    Rng rng(1302);
+    std::vector<std::vector<std::vector<Point2>>> cases;
+    for (int trial = 0; trial < 40; ++trial) {
+        const Point2 c{rng.uniform(-3, 3), rng.uniform(-3, 3)};
+        const double r = rng.uniform(0.5, 5.0);
+        std::vector<Point2> outer;
+        for (int k = 0; k < 40; ++k) {
+            const double a = 2.0 * M_PI * k / 40.0;
+            outer.push_back(c + r * rng.uniform(0.8, 1.0) * Point2(std::cos(a), std::sin(a)));
+        }
+        std::vector<Point2> hole = randomStar(rng, static_cast<std::size_t>(rng.integer(3, 20)), c, 0.7 * r);
+        std::reverse(hole.begin(), hole.end());
+        cases.push_back({outer, hole});
+    }
+    const auto theirs = earcut(cases);
+    if (!theirs) {
+        if (std::getenv("SWEPT_REQUIRE_ORACLES")) FAIL() << "python3-mapbox-earcut is needed";
+        GTEST_SKIP() << "python3-mapbox-earcut is not installed";
+    }
+    for (std::size_t trial = 0; trial < cases.size(); ++trial) {
+        const auto& rings = cases[trial];
+        const auto ours = fillContours(rings);
+        ASSERT_TRUE(ours);
+        const std::vector<std::uint32_t>& t = (*theirs)[trial];
+        ASSERT_EQ(t.size() % 3, 0u);
+        std::vector<Point2> all = rings[0];
+        all.insert(all.end(), rings[1].begin(), rings[1].end());
+        PlanarFill earcutFill{all, {}};
+        for (std::size_t k = 0; k < t.size(); k += 3) {
+            const bool ccw = turn(all[t[k]], all[t[k + 1]], all[t[k + 2]]) >= 0.0;
+            earcutFill.triangles.insert(earcutFill.triangles.end(),
+                                        {t[k], ccw ? t[k + 1] : t[k + 2], ccw ? t[k + 2] : t[k + 1]});
+        }
+        const double expected = signedArea(rings[0]) + signedArea(rings[1]);
+        EXPECT_NEAR(filledArea(*ours), expected, 1e-12 * expected) << "trial " << trial;
+        EXPECT_NEAR(filledArea(earcutFill), expected, 1e-12 * expected) << "trial " << trial;
+        EXPECT_EQ(ours->triangles.size(), earcutFill.triangles.size()) << "trial " << trial;
+    }
+}
+
+/// Frames along the z-axis from 0 to h in `rings` rings.
+std::vector<Frame> straightFrames(double h, int rings) {
+    std::vector<Frame> f(static_cast<std::size_t>(rings));
+    for (int j = 0; j < rings; ++j) {
+        Frame& k = f[static_cast<std::size_t>(j)];
+        k.origin = {0.0, 0.0, h * j / (rings - 1)};
+        k.tangent = {0, 0, 1};
+        k.normal = {1, 0, 0};
+        k.binormal = {0, 1, 0};
+    }
+    return f;
+}
+
+TEST(CappedSweep, ACylinderIsClosedWithThePrismsVolumeAndArea) {
+    // A regular m-gon of circumradius r swept straight up h: a prism of
+    // volume (m/2) r² sin(2π/m) h and area m·2r sin(π/m)·h + 2 of its base,
+    // converging to π r² h and 2π r h + 2π r² at second order.
+    const double r = 0.7, h = 2.5;
+    double previousError = 0.0;
+    for (const int m : {8, 16, 32, 64, 128}) {
+        SweepParams params;
+        params.caps = true;
+        for (const bool reverse : {false, true}) {
+            const auto circle = sampleCircle(Circle{{0.0, 0.0}, r}, static_cast<std::uint32_t>(m));
+            const auto s = sweepAlong<double>(reverse ? reversed(circle) : circle, straightFrames(h, 5), params);
+            EXPECT_TRUE(s.closed);
+            const MeshCheck c = checkMesh(s.mesh);
+            EXPECT_TRUE(c.watertight());
+            EXPECT_EQ(c.misorientedEdges, 0u);
+            EXPECT_EQ(c.invertedFaces, 0u);
+            EXPECT_EQ(c.nonManifoldEdges, 0u);
+            EXPECT_TRUE(judge(c, true).ok);
+            const double base = 0.5 * m * r * r * std::sin(2.0 * M_PI / m);
+            EXPECT_NEAR(c.signedVolume, base * h, 1e-12 * base * h);
+            const double area = m * 2.0 * r * std::sin(M_PI / m) * h + 2.0 * base;
+            EXPECT_NEAR(c.area, area, 1e-12 * area);
+            EXPECT_EQ(c.triangles, 2u * m * 4u + 2u * (m - 2u));
+        }
+        const double error = std::abs(0.5 * m * r * r * std::sin(2.0 * M_PI / m) * h - M_PI * r * r * h);
+        if (previousError > 0.0) {
+            EXPECT_NEAR(previousError / error, 4.0, 0.1);
+        }
+        previousError = error;
+    }
+}
+
+TEST(CappedSweep, AnyOpenPathWithAnyProfileIsClosedAndOutward) {
+    // Random stars along random B-spline paths: closed, oriented, volume
+    // positive; without caps the same tube is open at both ends.
+    Rng rng(1303);
+    for (int trial = 0; trial < 30; ++trial) {
+        std::vector<Point3> cp;
+        for (int i = 0; i < 6; ++i)
+            cp.push_back({static_cast<double>(i), rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)});
+        const auto path = sampleUniform(*uniformCubicBSpline(cp), 10);
+        const RmfFrames frames = rotationMinimizingFrames(path);
+        std::vector<Point2> star = randomStar(rng, static_cast<std::size_t>(rng.integer(3, 16)), {0, 0}, 0.1);
+        if (rng.integer(0, 1) == 1) std::reverse(star.begin(), star.end());
+        std::vector<Point3> loop;
+        for (const Point2& p : star) loop.push_back({p, 0.0});
+        loop.push_back(loop.front());
+        std::vector<CurveSample> profile;
+        for (std::size_t k = 0; k + 1 < loop.size(); ++k) {
+            const Vec3 d = glm::normalize(loop[k + 1] - loop[k]);
+            const Vec3 in = glm::normalize(loop[k] - loop[(k + loop.size() - 2) % (loop.size() - 1)]);
+            CurveSample s;
+            s.position = loop[k];
+            s.tangent = d;
+            s.tangentIn = in;
+            profile.push_back(s);
+        }
+        CurveSample last = profile.front();
+        profile.push_back(last);
+        SweepParams params;
+        params.caps = true;
+        const auto capped = sweepAlong<double>(profile, frames.frames, params);
+        EXPECT_TRUE(capped.closed);
+        const MeshCheck c = checkMesh(capped.mesh);
+        EXPECT_TRUE(c.watertight()) << "trial " << trial;
+        EXPECT_EQ(c.misorientedEdges, 0u);
+        EXPECT_EQ(c.invertedFaces, 0u);
+        EXPECT_GT(c.signedVolume, 0.0);
+        const auto open = sweepAlong<double>(profile, frames.frames, SweepParams{});
+        EXPECT_FALSE(open.closed);
+        EXPECT_EQ(checkMesh(open.mesh).boundaryEdges, 2 * star.size());
+    }
+}
+
+}  // namespace
+}  // namespace swept::test
