@@ -9,12 +9,15 @@ include(GoogleTest)
 # checkout); tests read SWEPT_REFERENCE_DIR at run time and fall back to this.
 get_filename_component(SWEPT_DEFAULT_REFERENCE_DIR
   "${PROJECT_SOURCE_DIR}/../shared/reference/mit6837" ABSOLUTE)
+# The shared models (../shared/data: teapot.bpt); SWEPT_DATA_DIR overrides it.
+get_filename_component(SWEPT_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
 add_library(swept_test_support STATIC support/test_support.cpp)
 target_include_directories(swept_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(swept_test_support PUBLIC swept_io GTest::gtest tinyobjloader::tinyobjloader)
 target_compile_definitions(swept_test_support PUBLIC
   SWEPT_DEFAULT_REFERENCE_DIR="${SWEPT_DEFAULT_REFERENCE_DIR}"
+  SWEPT_DEFAULT_DATA_DIR="${SWEPT_DEFAULT_DATA_DIR}"
   SWEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SWEPT_CLI_PATH="$<TARGET_FILE:swept>")
 add_dependencies(swept_test_support swept)

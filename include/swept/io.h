@@ -14,6 +14,7 @@
 #include "swept/scene/swp_parse.h"
 
 #include "swept/io/atomic_file.h"
+#include "swept/io/bpt.h"
 #include "swept/io/expected.h"
 #include "swept/io/fd_output.h"
 #include "swept/io/file_names.h"

@@ -37,6 +37,14 @@ std::optional<std::string> referenceDir() {
     return dir;
 }
 
+std::optional<std::string> dataDir() {
+    const char* env = std::getenv("SWEPT_DATA_DIR");
+    const std::string dir = (env && *env) ? env : SWEPT_DEFAULT_DATA_DIR;
+    struct stat st {};
+    if (::stat((dir + "/README.md").c_str(), &st) != 0) return std::nullopt;
+    return dir;
+}
+
 std::optional<std::string> readFile(const std::string& path) {
     Expected<std::string, ReadError> contents = swept::readFile(path);
     if (!contents) return std::nullopt;

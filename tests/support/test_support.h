@@ -39,6 +39,16 @@ std::optional<std::string> referenceDir();
     if (!dirVar##Opt) GTEST_SKIP() << "reference data not found (set SWEPT_REFERENCE_DIR)"; \
     const std::string dirVar = *dirVar##Opt
 
+/// The shared models: $SWEPT_DATA_DIR, else the shared data folder beside
+/// the checkout; nullopt if it is not there (no README.md in it).
+std::optional<std::string> dataDir();
+
+/// Skips the current test (with a message) when the data folder is absent.
+#define SWEPT_REQUIRE_DATA(dirVar)                                                  \
+    const auto dirVar##Opt = ::swept::test::dataDir();                              \
+    if (!dirVar##Opt) GTEST_SKIP() << "shared data not found (set SWEPT_DATA_DIR)"; \
+    const std::string dirVar = *dirVar##Opt
+
 /// Whole file as a string; empty optional if unreadable.
 std::optional<std::string> readFile(const std::string& path);
 
