@@ -1,0 +1,318 @@
+// Newell's teapot (the shared teapot.bpt) read and meshed: welded without
+// cracks or duplicate vertices, one vertex at each collapsed centre, the
+// normals with the winding everywhere and outward, the counts of its grid,
+// an area that converges to that of the patches, and what checkMesh says
+// about it: four open shells (body, lid, handle, spout), not a solid.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "swept/io/bpt.h"
+#include "swept/io/obj.h"
+#include "swept/mesh/check.h"
+#include "swept/surface/patch_mesh.h"
+#include "test_support.h"
+
+namespace swept::test {
+namespace {
+
+std::vector<BezierPatch> readTeapot(const std::string& dir) {
+    const std::optional<std::string> text = readFile(dir + "/teapot.bpt");
+    if (!text) return {};
+    BptResult r = readBpt(*text, "teapot.bpt");
+    return std::move(r.patches);
+}
+
+template <class Real>
+std::optional<PatchMesh<Real>> meshTeapot(const std::vector<BezierPatch>& patches, std::uint32_t n, std::uint32_t m) {
+    PatchMeshParams p;
+    p.samplesU = n;
+    p.samplesV = m;
+    return meshPatches<Real>(Span<const BezierPatch>(patches.data(), patches.size()), p);
+}
+
+/// The vertices of a mesh within `distance` of p.
+template <class Real>
+std::vector<std::uint32_t> verticesNear(const BasicMesh<Real>& mesh, const Point3& p, double distance) {
+    std::vector<std::uint32_t> near;
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+        if (glm::length(glm::dvec3(mesh.positions[v]) - p) <= distance) near.push_back(static_cast<std::uint32_t>(v));
+    return near;
+}
+
+/// The normals of the corners at vertex v.
+template <class Real>
+std::vector<Vec3> normalsAt(const BasicMesh<Real>& mesh, std::uint32_t v) {
+    std::vector<Vec3> normals;
+    for (std::size_t c = 0; c < mesh.indices.size(); ++c)
+        if (mesh.indices[c] == v) normals.push_back(Vec3(mesh.normals[mesh.normalIndex(c)]));
+    return normals;
+}
+
+/// The smallest distance between two vertices: sorted by x, each compared
+/// with the ones after it that are closer in x than the best so far.
+template <class Real>
+double closestPair(const BasicMesh<Real>& mesh) {
+    std::vector<glm::dvec3> p(mesh.positions.begin(), mesh.positions.end());
+    std::sort(p.begin(), p.end(), [](const glm::dvec3& a, const glm::dvec3& b) { return a.x < b.x; });
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a < p.size(); ++a)
+        for (std::size_t b = a + 1; b < p.size() && p[b].x - p[a].x < best; ++b)
+            best = std::min(best, glm::length(p[b] - p[a]));
+    return best;
+}
+
+/// The area of the patches, ∫∫ |S_u × S_v| du dv, by a 5-point
+/// Gauss-Legendre rule on each of 16 × 16 squares of every patch (the
+/// integrand is smooth on the closed square, collapsed edges included:
+/// there it vanishes linearly).
+double patchArea(const std::vector<BezierPatch>& patches) {
+    // Nodes and weights on [-1, 1] (Abramowitz & Stegun, table 25.4).
+    const std::array<double, 5> x = {0.0, 0.5384693101056831, -0.5384693101056831, 0.9061798459386640,
+                                     -0.9061798459386640};
+    const std::array<double, 5> w = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891,
+                                     0.2369268850561891};
+    constexpr int kSquares = 16;
+    const double h = 0.5 / kSquares;
+    double sum = 0.0;
+    for (const BezierPatch& s : patches)
+        for (int a = 0; a < kSquares; ++a)
+            for (int b = 0; b < kSquares; ++b)
+                for (std::size_t i = 0; i < 5; ++i)
+                    for (std::size_t j = 0; j < 5; ++j) {
+                        const double u = (2 * a + 1 + x[i]) * h, v = (2 * b + 1 + x[j]) * h;
+                        const SurfacePartials d = partialDerivatives(s, u, v, 1);
+                        sum += w[i] * w[j] * h * h * glm::length(glm::cross(d(1, 0), d(0, 1)));
+                    }
+    return sum;
+}
+
+/// The counts of the teapot's mesh at N × M samples per patch (u along the
+/// rows of each patch: down the profile of the body and the lid, along the
+/// handle and the spout; v around).
+///   Body (rim, upper and lower body, bottom: 16 patches, 4 around): the
+///   profile has 4N - 3 sample rings (neighbours share one), the bottom's
+///   centre is one vertex and each other ring 4(M - 1) vertices.
+///   Lid (knob and lid, 8 patches): 2N - 1 rings, the top one vertex.
+///   Handle and spout (4 patches each, two halves around, two along):
+///   2N - 1 rings of 2(M - 1) vertices.
+///   Less one: the handle's lower end touches the body at (-2, 0, 0.9), a
+///   vertex of both.
+/// V = (4N - 4)·4(M - 1) + 1 + (2N - 2)·4(M - 1) + 1 + 2·(2N - 1)·2(M - 1) - 1
+///   = 24 (N - 1)(M - 1) + 4 (2N - 1)(M - 1) + 1.
+/// Triangles: 2 per quad, less one per quad along the 8 collapsed edges
+/// (4 knob patches, 4 bottom patches): T = 64 (N - 1)(M - 1) - 8 (M - 1).
+/// Boundary edges: the body's opening (inside the rim), the lid's edge,
+/// and both ends of the handle and of the spout: 4 + 4 + 2·2 + 2·2 rings
+/// of M - 1 edges, B = 16 (M - 1).
+struct TeapotCounts {
+    std::size_t vertices, triangles, boundaryEdges;
+};
+TeapotCounts teapotCounts(std::size_t N, std::size_t M) {
+    return {24 * (N - 1) * (M - 1) + 4 * (2 * N - 1) * (M - 1) + 1, 64 * (N - 1) * (M - 1) - 8 * (M - 1), 16 * (M - 1)};
+}
+
+TEST(Teapot, MeshIsWeldedOrientedAndOpen) {
+    SWEPT_REQUIRE_DATA(data);
+    const std::vector<BezierPatch> patches = readTeapot(data);
+    ASSERT_EQ(patches.size(), 32u);
+    for (const auto& [n, m] : {std::pair<std::uint32_t, std::uint32_t>{5, 5}, {9, 9}, {17, 17}, {5, 9}, {9, 4}}) {
+        const auto result = meshTeapot<double>(patches, n, m);
+        ASSERT_TRUE(result);
+        const Mesh64& mesh = result->mesh;
+        const MeshCheck c = checkMesh(mesh);
+        const TeapotCounts expected = teapotCounts(n, m);
+        std::printf(
+            "teapot %u x %u: %zu vertices, %zu normals, %zu triangles; checkMesh: %zu boundary edges, %zu "
+            "non-manifold, %zu misoriented, %zu inverted, %zu degenerate, %zu slivers, area %.6f, signed volume "
+            "%.6f (not a solid: meaningless)\n",
+            n, m, c.vertices, mesh.normals.size(), c.triangles, c.boundaryEdges, c.nonManifoldEdges, c.misorientedEdges,
+            c.invertedFaces, c.degenerate, c.slivers, c.area, c.signedVolume);
+        EXPECT_EQ(c.vertices, expected.vertices);
+        EXPECT_EQ(c.triangles, expected.triangles);
+        EXPECT_EQ(c.boundaryEdges, expected.boundaryEdges);
+        EXPECT_EQ(c.nonFinite + c.badIndices + c.nonUnitNormals, 0u);
+        EXPECT_EQ(c.degenerate, 0u);
+        EXPECT_EQ(c.nonManifoldEdges, 0u);
+        EXPECT_EQ(c.misorientedEdges, 0u);
+        EXPECT_EQ(c.invertedFaces, 0u);
+        // The truth: open shells, not a closed solid.
+        EXPECT_FALSE(c.watertight());
+        EXPECT_FALSE(judge(c, true).ok);
+        EXPECT_TRUE(judge(c, false).ok);
+        // Four shells: body (rim, body, bottom), lid (knob, lid), handle, spout.
+        EXPECT_EQ(result->components, 4u);
+        const std::vector<std::uint32_t> shells = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1,
+                                                   2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 0, 0, 0, 0};
+        EXPECT_EQ(result->component, shells);
+        EXPECT_EQ(result->orientationConflicts, 0u);
+        for (const std::uint8_t decided : result->outwardDecided) EXPECT_TRUE(decided);
+        // Every patch of the file has S_u × S_v inward, so all are turned.
+        EXPECT_EQ(std::count(result->turned.begin(), result->turned.end(), 1), 32);
+        // No two vertices within the weld distance (none doubled on a patch edge).
+        EXPECT_GT(closestPair(mesh), result->weldDistance);
+        // Smooth joins everywhere: one normal per vertex, except at the
+        // point where the handle touches the body (two surfaces, two normals).
+        EXPECT_EQ(mesh.normals.size(), c.vertices + 1);
+        const std::vector<std::uint32_t> touch = verticesNear(mesh, {-2, 0, 0.9}, 1e-9);
+        ASSERT_EQ(touch.size(), 1u);
+        std::vector<Vec3> touchNormals = normalsAt(mesh, touch[0]);
+        std::sort(touchNormals.begin(), touchNormals.end(), [](const Vec3& a, const Vec3& b) { return a.x < b.x; });
+        EXPECT_NEAR(touchNormals.front().x, -1.0, 1e-12) << "the body's, outward";
+        EXPECT_GT(touchNormals.back().x, 0.3) << "the handle's end";
+    }
+}
+
+TEST(Teapot, CollapsedCentresAreOneVertexWithTheLimitNormal) {
+    SWEPT_REQUIRE_DATA(data);
+    const std::vector<BezierPatch> patches = readTeapot(data);
+    for (const std::uint32_t n : {4u, 9u, 16u}) {
+        const auto result = meshTeapot<double>(patches, n, n);
+        ASSERT_TRUE(result);
+        const Mesh64& mesh = result->mesh;
+        // The lid's top and the bottom's centre: 4n samples each (n along
+        // the collapsed edge of each of 4 patches) weld into one vertex.
+        for (const auto& [centre, up] : {std::pair<Point3, double>{{0, 0, 3.15}, 1.0}, {{0, 0, 0}, -1.0}}) {
+            const std::vector<std::uint32_t> near = verticesNear(mesh, centre, 1e-3);
+            ASSERT_EQ(near.size(), 1u) << centre.z;
+            const std::vector<Vec3> normals = normalsAt(mesh, near[0]);
+            EXPECT_EQ(normals.size(), 4u * (n - 1)) << "a fan of one triangle per quad on the edge";
+            for (const Vec3& normal : normals) EXPECT_LE(maxAbs(normal - Vec3(0, 0, up)), 1e-12);
+            // The fan's own winding faces the same way.
+            for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
+                const std::uint32_t* t = &mesh.indices[3 * f];
+                if (t[0] != near[0] && t[1] != near[0] && t[2] != near[0]) continue;
+                const Vec3 face = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                             mesh.positions[t[2]] - mesh.positions[t[0]]);
+                EXPECT_GT(face.z * up, 0.0);
+            }
+        }
+    }
+}
+
+TEST(Teapot, NormalsPointOutOfEachShell) {
+    SWEPT_REQUIRE_DATA(data);
+    const std::vector<BezierPatch> patches = readTeapot(data);
+    const auto result = meshTeapot<double>(patches, 9, 9);
+    ASSERT_TRUE(result);
+    const Mesh64& mesh = result->mesh;
+    // Corners of the patches, with the way out there.
+    const std::vector<std::pair<Point3, Vec3>> probes = {
+        {{2, 0, 0.9}, {1, 0, 0}},       // the body's widest ring
+        {{0, -1.5, 0.15}, {0, -1, 0}},  // where the body meets the bottom
+        {{-3, 0, 1.8}, {-1, 0, 0}},     // the handle's outer side
+        {{-2.7, 0, 1.8}, {1, 0, 0}},    // the handle's inner side, towards the body
+        {{0, 0, 3.15}, {0, 0, 1}},      // the knob's top
+        {{0, 0, 0}, {0, 0, -1}},        // the bottom's centre
+    };
+    for (const auto& [p, out] : probes) {
+        const std::vector<std::uint32_t> near = verticesNear(mesh, p, 1e-9);
+        ASSERT_EQ(near.size(), 1u) << p.x << " " << p.y << " " << p.z;
+        for (const Vec3& normal : normalsAt(mesh, near[0])) EXPECT_GT(glm::dot(normal, out), 0.5) << p.x << " " << p.z;
+    }
+}
+
+TEST(Teapot, AreaConvergesToThatOfThePatches) {
+    SWEPT_REQUIRE_DATA(data);
+    const std::vector<BezierPatch> patches = readTeapot(data);
+    // 52.883303 (the handle's and the spout's ends inside the body included).
+    const double exact = patchArea(patches);
+    EXPECT_NEAR(exact, 52.883303, 1e-6);
+    std::vector<double> errors;
+    for (const std::uint32_t n : {5u, 9u, 17u, 33u}) {
+        const auto result = meshTeapot<double>(patches, n, n);
+        ASSERT_TRUE(result);
+        const double area = checkMesh(result->mesh).area;
+        errors.push_back((exact - area) / exact);
+        std::printf("teapot %u x %u: area %.6f of %.6f, relative error %.3e\n", n, n, area, exact, errors.back());
+        EXPECT_GT(errors.back(), 0.0) << "flat triangles inscribed in curved patches";
+    }
+    for (std::size_t k = 1; k < errors.size(); ++k) {
+        EXPECT_GT(errors[k - 1] / errors[k], 3.5);
+        EXPECT_LT(errors[k - 1] / errors[k], 4.5);
+    }
+}
+
+TEST(Teapot, PatchesGivenEitherWayGiveTheSameMesh) {
+    // Reversed patches (u backwards: the other orientation) are turned back:
+    // the same counts, the same checks, the same normals at the same places.
+    SWEPT_REQUIRE_DATA(data);
+    const std::vector<BezierPatch> patches = readTeapot(data);
+    const auto plain = meshTeapot<double>(patches, 7, 7);
+    ASSERT_TRUE(plain);
+    Rng rng(3232);
+    for (int trial = 0; trial < 8; ++trial) {
+        std::vector<BezierPatch> mixed = patches;
+        std::vector<std::uint8_t> reversed(patches.size(), 0);
+        for (std::size_t k = 0; k < mixed.size(); ++k)
+            if (rng.integer(0, 1) == 1) {
+                mixed[k] = reversedU(mixed[k]);
+                reversed[k] = 1;
+            }
+        const auto result = meshTeapot<double>(mixed, 7, 7);
+        ASSERT_TRUE(result);
+        const MeshCheck a = checkMesh(plain->mesh), b = checkMesh(result->mesh);
+        EXPECT_EQ(b.vertices, a.vertices);
+        EXPECT_EQ(b.triangles, a.triangles);
+        EXPECT_EQ(b.boundaryEdges, a.boundaryEdges);
+        EXPECT_EQ(b.misorientedEdges + b.invertedFaces + b.degenerate, 0u);
+        // A reversed patch cuts each quad along its other diagonal (the
+        // triangles follow the patch's own u and v), which moves the area
+        // by a second-order term: 1e-6 of it here.
+        EXPECT_NEAR(b.area, a.area, 1e-5 * a.area);
+        for (std::size_t k = 0; k < patches.size(); ++k) EXPECT_EQ(result->turned[k], reversed[k] ? 0 : 1) << k;
+        // The normal at each vertex of the plain mesh is one of the mixed
+        // mesh's at the same position.
+        for (std::size_t corner = 0; corner < plain->mesh.indices.size(); corner += 97) {
+            const Point3 p = plain->mesh.positions[plain->mesh.indices[corner]];
+            const Vec3 n = plain->mesh.normals[plain->mesh.normalIndex(corner)];
+            const std::vector<std::uint32_t> near = verticesNear(result->mesh, p, 1e-9);
+            ASSERT_EQ(near.size(), 1u);
+            double best = 2.0;
+            for (const Vec3& m : normalsAt(result->mesh, near[0])) best = std::min(best, maxAbs(m - n));
+            EXPECT_LE(best, 1e-9);
+        }
+    }
+}
+
+TEST(Teapot, ObjReadBackByTinyObjLoader) {
+    SWEPT_REQUIRE_DATA(data);
+    const std::vector<BezierPatch> patches = readTeapot(data);
+    const auto result = meshTeapot<float>(patches, 9, 9);
+    ASSERT_TRUE(result);
+    const Mesh& mesh = result->mesh;
+    // In float too, no two vertices round to one.
+    EXPECT_GT(closestPair(mesh), result->weldDistance);
+    const std::string path = makeTempDir() + "/teapot.obj";
+    {
+        std::ofstream file(path, std::ios::binary);
+        ObjWriter writer(file, ObjFlavor::Swept);
+        writer.write(mesh, "teapot");
+        ASSERT_TRUE(writer.finish());
+    }
+    std::string error;
+    const std::optional<ObjMesh> obj = readObj(path, &error);
+    ASSERT_TRUE(obj) << error;
+    const TeapotCounts expected = teapotCounts(9, 9);
+    EXPECT_EQ(obj->positions.size(), expected.vertices);
+    EXPECT_EQ(obj->normals.size(), expected.vertices + 1);
+    EXPECT_EQ(obj->uvs.size(), 32u * 9 * 9);
+    ASSERT_EQ(obj->corners.size(), 3 * expected.triangles);
+    for (std::size_t c = 0; c < obj->corners.size(); ++c) {
+        EXPECT_EQ(obj->corners[c].v, static_cast<int>(mesh.indices[c]));
+        EXPECT_EQ(obj->corners[c].n, static_cast<int>(mesh.normalIndex(c)));
+    }
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+        EXPECT_EQ(glm::vec3(obj->positions[v]), mesh.positions[v]) << v;
+}
+
+}  // namespace
+}  // namespace swept::test
