@@ -190,7 +190,9 @@ bool readPatch(Reader& in, std::uint32_t k, std::uint32_t total, BezierPatch& pa
 }  // namespace
 
 BptResult readBpt(std::string_view text, std::string_view fileName) {
-    Reader in(text, fileName);
+    // A UTF-8 byte order mark, as some editors write it, is not text.
+    const std::size_t bom = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+    Reader in(text.substr(bom), fileName);
     BptResult result;
     if (!in.skip()) {
         in.fail(in.loc(), "the file is empty: expected the count of patches");

@@ -103,7 +103,7 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
     using V3 = typename BasicMesh<Real>::Vec3R;
     using V2 = typename BasicMesh<Real>::Vec2R;
     const std::size_t N = params.samplesU, M = params.samplesV, P = patches.size();
-    if (N < 2 || M < 2) return std::nullopt;
+    if (N < 2 || M < 2 || std::isnan(params.weldTolerance) || std::isnan(params.smoothAngle)) return std::nullopt;
     for (const BezierPatch& s : patches)
         if (!validate(s).ok()) return std::nullopt;
     const std::size_t perPatch = N * M;

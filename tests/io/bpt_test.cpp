@@ -52,6 +52,16 @@ TEST(BptRead, DegreesAreRowsThenPointsPerRow) {
     EXPECT_EQ(s.point(1, 1), Point3(1, 1, 0));
 }
 
+TEST(BptRead, ByteOrderMarkIsSkipped) {
+    const BptResult r = readBpt(std::string("\xEF\xBB\xBF"
+                                            "1\n1 1\n") +
+                                    kBilinear,
+                                "f.bpt");
+    EXPECT_TRUE(r.errors.empty());
+    EXPECT_EQ(r.patches.size(), 1u);
+    EXPECT_EQ(errorOf("\xEF\xBB\xBF"), "f.bpt:1:1: error: the file is empty: expected the count of patches");
+}
+
 TEST(BptRead, NoPatches) {
     const BptResult r = readBpt("0\n", "f.bpt");
     EXPECT_TRUE(r.errors.empty());

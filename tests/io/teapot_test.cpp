@@ -171,6 +171,37 @@ TEST(Teapot, MeshIsWeldedOrientedAndOpen) {
     }
 }
 
+TEST(Teapot, CoarseGridsFoldAndCheckMeshSaysSo) {
+    // From 5 samples along u and 3 around (v), every triangle faces the way
+    // its normals do and every edge is manifold and consistently wound.
+    // Coarser grids are not the surface, and checkMesh says so rather than
+    // this mesh hiding it: with 4 or fewer along u the triangles across the
+    // spout's lip (its tip curls over within one patch) fold against the
+    // normals (2 faces at 3 × 3, 1 at 4 × 7); with 2 around, each half of
+    // the handle and of the spout is a single strip between the same two
+    // rows of vertices as the other half, so their edges are used four times.
+    SWEPT_REQUIRE_DATA(data);
+    const std::vector<BezierPatch> patches = readTeapot(data);
+    for (std::uint32_t n = 2; n <= 8; ++n)
+        for (std::uint32_t m = 2; m <= 8; ++m) {
+            const auto result = meshTeapot<float>(patches, n, m);
+            ASSERT_TRUE(result);
+            const MeshCheck c = checkMesh(result->mesh);
+            EXPECT_EQ(c.triangles, teapotCounts(n, m).triangles);
+            EXPECT_EQ(c.vertices, teapotCounts(n, m).vertices);
+            const std::size_t edgeFaults = c.misorientedEdges + c.degenerate + c.nonManifoldEdges;
+            if (n >= 5 && m >= 3) {
+                EXPECT_EQ(c.invertedFaces + edgeFaults, 0u) << n << " x " << m;
+            } else if (m == 2) {
+                EXPECT_GT(c.nonManifoldEdges, 0u) << n << " x " << m;
+            }
+            if ((n == 3 && m == 3) || (n == 4 && m == 7)) {
+                EXPECT_EQ(c.invertedFaces, n == 3 ? 2u : 1u);
+                std::printf("teapot %u x %u: %zu inverted faces (at the spout's lip)\n", n, m, c.invertedFaces);
+            }
+        }
+}
+
 TEST(Teapot, CollapsedCentresAreOneVertexWithTheLimitNormal) {
     SWEPT_REQUIRE_DATA(data);
     const std::vector<BezierPatch> patches = readTeapot(data);

@@ -215,6 +215,12 @@ TEST(PatchMesh, RefusesWhatItCannotMesh) {
     huge.points[3] = Point3(1e308, 0, 0);
     huge.points[2] = Point3(-1e308, 0, 0);
     EXPECT_FALSE(meshOf({huge}, 4, 4)) << "a sample overflows";
+    PatchMeshParams nan;
+    nan.weldTolerance = std::nan("");
+    EXPECT_FALSE(meshPatches<float>(Span<const BezierPatch>(&square, 1), nan));
+    nan = {};
+    nan.smoothAngle = std::nan("");
+    EXPECT_FALSE(meshPatches<float>(Span<const BezierPatch>(&square, 1), nan));
     const auto empty = meshOf({}, 4, 4);
     ASSERT_TRUE(empty);
     EXPECT_EQ(empty->mesh.vertexCount(), 0u);

@@ -9,7 +9,8 @@
 //   1 0 0   1 1 0
 //
 // Numbers are separated by blanks (spaces, tabs, line breaks); there are no
-// comments and no weights.
+// comments and no weights. A UTF-8 byte order mark at the start is skipped
+// (columns on the first line then count from after it).
 #pragma once
 
 #include <ostream>

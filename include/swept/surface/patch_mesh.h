@@ -105,6 +105,7 @@ struct PatchMesh {
 /// teapot has boundary edges, a NURBS sphere none).
 ///
 /// nullopt when a patch is invalid (validate), samplesU or samplesV < 2,
+/// weldTolerance or smoothAngle is NaN,
 /// the samples are more than 2^32 - 1, or a sample or the diagonal of their
 /// bounding box is not finite.
 template <class Real>
