@@ -251,6 +251,24 @@ TEST(Teapot, NormalsPointOutOfEachShell) {
     }
 }
 
+TEST(Teapot, WithoutOrientingEachPatchKeepsItsOwn) {
+    // orient = false: no patch turned. The file's patches already agree
+    // along their shared edges, all with S_u × S_v pointing in.
+    SWEPT_REQUIRE_DATA(data);
+    const std::vector<BezierPatch> patches = readTeapot(data);
+    PatchMeshParams params;
+    params.orient = false;
+    const auto result = meshPatches<double>(Span<const BezierPatch>(patches.data(), patches.size()), params);
+    ASSERT_TRUE(result);
+    EXPECT_EQ(std::count(result->turned.begin(), result->turned.end(), 0), 32);
+    EXPECT_EQ(result->orientationConflicts, 0u);
+    const MeshCheck c = checkMesh(result->mesh);
+    EXPECT_EQ(c.misorientedEdges + c.invertedFaces, 0u);
+    const std::vector<std::uint32_t> widest = verticesNear(result->mesh, {2, 0, 0.9}, 1e-9);
+    ASSERT_EQ(widest.size(), 1u);
+    for (const Vec3& normal : normalsAt(result->mesh, widest[0])) EXPECT_LT(normal.x, -0.5) << "inward";
+}
+
 TEST(Teapot, AreaConvergesToThatOfThePatches) {
     SWEPT_REQUIRE_DATA(data);
     const std::vector<BezierPatch> patches = readTeapot(data);

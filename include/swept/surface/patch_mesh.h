@@ -19,11 +19,13 @@ namespace swept {
 /// Positions closer than this fraction of the diagonal of the model's
 /// bounding box weld into one vertex. Two evaluations of a shared patch edge
 /// (in opposite directions, by different nets) differ by rounding, about
-/// 1e-15 of the model's size; samples of one patch lie at least about
-/// size / samples apart (closer only right next to a collapsed edge, where
-/// they approach a pole at the rate of the patch's derivatives). 1e-7 sits
-/// between the two, and above the float resolution the mesh is stored in
-/// (6e-8 of a coordinate), so no two output vertices round to one float.
+/// 1e-15 of the model's size; samples of one patch lie about size / samples
+/// apart (closer only right next to a collapsed edge, where they approach
+/// the pole at the rate of the patch's derivatives). 1e-7 sits between the
+/// two, with room for data whose shared points were written with fewer
+/// digits than a double has. It is about the resolution of the float a Mesh
+/// stores (3e-8 of a coordinate): a model far from the origin may have
+/// vertices that round to one float, the double mesh never.
 inline constexpr double kDefaultWeldTolerance = 1e-7;
 
 /// Parameters of meshPatches.
@@ -56,8 +58,10 @@ struct PatchMesh {
     /// Per patch: whether its winding and normals were turned around (its
     /// orientation is that of -S_u × S_v in the mesh).
     std::vector<std::uint8_t> turned;
-    /// Per patch: its connected set (patches joined through welded edges),
-    /// numbered from 0 in the order of their lowest patch.
+    /// Per patch: its connected set (patches joined through welded edges,
+    /// each shared by exactly two triangles of two patches; patches that
+    /// only touch at a vertex stay apart), numbered from 0 in the order of
+    /// their lowest patch.
     std::vector<std::uint32_t> component;
     std::size_t components = 0;
     /// Per connected set: whether its outward side was decided (by its
