@@ -68,18 +68,11 @@ public:
     /// A whole number in [lo, hi] (the count, a degree).
     std::optional<std::uint32_t> whole(const std::string& what, std::uint32_t lo, std::uint32_t hi,
                                        const std::string& atEnd) {
-        if (!skip()) {
-            failAtEnd(what + atEnd);
-            return std::nullopt;
-        }
+        const std::optional<std::string_view> numeral = numberToken(what, atEnd);
+        if (!numeral) return std::nullopt;
         const SourceLoc at = loc();
-        const std::string_view t = token();
-        const DecimalPrefix prefix = decimalPrefix(t);
-        if (prefix.length > 0 && prefix.malformed) {
-            fail(at, "malformed number " + quoted(t) + ": an exponent needs digits (" + what + ")");
-            return std::nullopt;
-        }
-        if (prefix.length == 0 || prefix.length != t.size()) {
+        const std::string_view t = *numeral;
+        if (decimalPrefix(t).length != t.size()) {
             fail(at, "expected " + what + " (a whole number), found " + quoted(t));
             return std::nullopt;
         }
@@ -108,18 +101,11 @@ public:
 
     /// A decimal number in the range swept accepts.
     std::optional<double> number(const std::string& what, const std::string& atEnd) {
-        if (!skip()) {
-            failAtEnd(what + atEnd);
-            return std::nullopt;
-        }
+        const std::optional<std::string_view> numeral = numberToken(what, atEnd);
+        if (!numeral) return std::nullopt;
         const SourceLoc at = loc();
-        const std::string_view t = token();
-        const DecimalPrefix prefix = decimalPrefix(t);
-        if (prefix.length > 0 && prefix.malformed) {
-            fail(at, "malformed number " + quoted(t) + ": an exponent needs digits (" + what + ")");
-            return std::nullopt;
-        }
-        if (prefix.length == 0 || prefix.length != t.size()) {
+        const std::string_view t = *numeral;
+        if (decimalPrefix(t).length != t.size()) {
             std::string why;
             if (t.find(',') != std::string_view::npos)
                 why = " (numbers are separated by blanks, not commas)";
@@ -138,6 +124,22 @@ public:
     }
 
 private:
+    /// The token where a number is expected, or nullopt after an error: at
+    /// the end of the text, or a number whose exponent has no digits.
+    std::optional<std::string_view> numberToken(const std::string& what, const std::string& atEnd) {
+        if (!skip()) {
+            failAtEnd(what + atEnd);
+            return std::nullopt;
+        }
+        const std::string_view t = token();
+        const DecimalPrefix prefix = decimalPrefix(t);
+        if (prefix.length > 0 && prefix.malformed) {
+            fail(loc(), "malformed number " + quoted(t) + ": an exponent needs digits (" + what + ")");
+            return std::nullopt;
+        }
+        return t;
+    }
+
     void advance(std::size_t n) {
         for (std::size_t k = 0; k < n && pos_ < text_.size(); ++k, ++pos_) {
             if (text_[pos_] == '\n') {
