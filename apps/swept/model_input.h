@@ -39,10 +39,11 @@ std::optional<Loaded> loadText(const std::string& text, const std::string& name,
                                std::ostream& err);
 
 /// Peak resident memory of the program before it reads a model: the
-/// executable, the C++ runtime and CLI11's parsed command line (measured
-/// by /usr/bin/time as `swept info` of a one-line model: 5.9 MiB), and 1 MiB
+/// executable, the C++ runtime, GLU (the caps' tessellator) with the GL
+/// dispatch library it loads, and CLI11's parsed command line (measured by
+/// /usr/bin/time as `swept check` of a one-line model: 7.0 MiB), and 1 MiB
 /// for the allocator's slack (arenas, the unused tails of pages).
-inline constexpr std::uint64_t kProcessBaselineBytes = std::uint64_t(7) << 20;
+inline constexpr std::uint64_t kProcessBaselineBytes = std::uint64_t(8) << 20;
 
 /// A run's estimate with the process's baseline and the parsed model held.
 MemoryEstimate baseEstimate(const Loaded& m);
