@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "patch_mesh_support.h"
 #include "swept/io/bpt.h"
 #include "swept/io/obj.h"
 #include "swept/mesh/check.h"
@@ -29,14 +30,6 @@ std::vector<BezierPatch> readTeapot(const std::string& dir) {
     if (!text) return {};
     BptResult r = readBpt(*text, "teapot.bpt");
     return std::move(r.patches);
-}
-
-template <class Real>
-std::optional<PatchMesh<Real>> meshTeapot(const std::vector<BezierPatch>& patches, std::uint32_t n, std::uint32_t m) {
-    PatchMeshParams p;
-    p.samplesU = n;
-    p.samplesV = m;
-    return meshPatches<Real>(Span<const BezierPatch>(patches.data(), patches.size()), p);
 }
 
 /// The vertices of a mesh within `distance` of p.
@@ -55,19 +48,6 @@ std::vector<Vec3> normalsAt(const BasicMesh<Real>& mesh, std::uint32_t v) {
     for (std::size_t c = 0; c < mesh.indices.size(); ++c)
         if (mesh.indices[c] == v) normals.push_back(Vec3(mesh.normals[mesh.normalIndex(c)]));
     return normals;
-}
-
-/// The smallest distance between two vertices: sorted by x, each compared
-/// with the ones after it that are closer in x than the best so far.
-template <class Real>
-double closestPair(const BasicMesh<Real>& mesh) {
-    std::vector<glm::dvec3> p(mesh.positions.begin(), mesh.positions.end());
-    std::sort(p.begin(), p.end(), [](const glm::dvec3& a, const glm::dvec3& b) { return a.x < b.x; });
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t a = 0; a < p.size(); ++a)
-        for (std::size_t b = a + 1; b < p.size() && p[b].x - p[a].x < best; ++b)
-            best = std::min(best, glm::length(p[b] - p[a]));
-    return best;
 }
 
 /// The area of the patches, ∫∫ |S_u × S_v| du dv, by a 5-point
@@ -125,7 +105,7 @@ TEST(Teapot, MeshIsWeldedOrientedAndOpen) {
     const std::vector<BezierPatch> patches = readTeapot(data);
     ASSERT_EQ(patches.size(), 32u);
     for (const auto& [n, m] : {std::pair<std::uint32_t, std::uint32_t>{5, 5}, {9, 9}, {17, 17}, {5, 9}, {9, 4}}) {
-        const auto result = meshTeapot<double>(patches, n, m);
+        const auto result = meshOfPatches<double>(patches, n, m);
         ASSERT_TRUE(result);
         const Mesh64& mesh = result->mesh;
         const MeshCheck c = checkMesh(mesh);
@@ -158,7 +138,7 @@ TEST(Teapot, MeshIsWeldedOrientedAndOpen) {
         // Every patch of the file has S_u × S_v inward, so all are turned.
         EXPECT_EQ(std::count(result->turned.begin(), result->turned.end(), 1), 32);
         // No two vertices within the weld distance (none doubled on a patch edge).
-        EXPECT_GT(closestPair(mesh), result->weldDistance);
+        EXPECT_GT(closestVertexPair(mesh), result->weldDistance);
         // Smooth joins everywhere: one normal per vertex, except at the
         // point where the handle touches the body (two surfaces, two normals).
         EXPECT_EQ(mesh.normals.size(), c.vertices + 1);
@@ -184,7 +164,7 @@ TEST(Teapot, CoarseGridsFoldAndCheckMeshSaysSo) {
     const std::vector<BezierPatch> patches = readTeapot(data);
     for (std::uint32_t n = 2; n <= 8; ++n)
         for (std::uint32_t m = 2; m <= 8; ++m) {
-            const auto result = meshTeapot<float>(patches, n, m);
+            const auto result = meshOfPatches<float>(patches, n, m);
             ASSERT_TRUE(result);
             const MeshCheck c = checkMesh(result->mesh);
             EXPECT_EQ(c.triangles, teapotCounts(n, m).triangles);
@@ -206,7 +186,7 @@ TEST(Teapot, CollapsedCentresAreOneVertexWithTheLimitNormal) {
     SWEPT_REQUIRE_DATA(data);
     const std::vector<BezierPatch> patches = readTeapot(data);
     for (const std::uint32_t n : {4u, 9u, 16u}) {
-        const auto result = meshTeapot<double>(patches, n, n);
+        const auto result = meshOfPatches<double>(patches, n, n);
         ASSERT_TRUE(result);
         const Mesh64& mesh = result->mesh;
         // The lid's top and the bottom's centre: 4n samples each (n along
@@ -232,7 +212,7 @@ TEST(Teapot, CollapsedCentresAreOneVertexWithTheLimitNormal) {
 TEST(Teapot, NormalsPointOutOfEachShell) {
     SWEPT_REQUIRE_DATA(data);
     const std::vector<BezierPatch> patches = readTeapot(data);
-    const auto result = meshTeapot<double>(patches, 9, 9);
+    const auto result = meshOfPatches<double>(patches, 9, 9);
     ASSERT_TRUE(result);
     const Mesh64& mesh = result->mesh;
     // Corners of the patches, with the way out there.
@@ -277,7 +257,7 @@ TEST(Teapot, AreaConvergesToThatOfThePatches) {
     EXPECT_NEAR(exact, 52.883303, 1e-6);
     std::vector<double> errors;
     for (const std::uint32_t n : {5u, 9u, 17u, 33u}) {
-        const auto result = meshTeapot<double>(patches, n, n);
+        const auto result = meshOfPatches<double>(patches, n, n);
         ASSERT_TRUE(result);
         const double area = checkMesh(result->mesh).area;
         errors.push_back((exact - area) / exact);
@@ -295,7 +275,7 @@ TEST(Teapot, PatchesGivenEitherWayGiveTheSameMesh) {
     // the same counts, the same checks, the same normals at the same places.
     SWEPT_REQUIRE_DATA(data);
     const std::vector<BezierPatch> patches = readTeapot(data);
-    const auto plain = meshTeapot<double>(patches, 7, 7);
+    const auto plain = meshOfPatches<double>(patches, 7, 7);
     ASSERT_TRUE(plain);
     Rng rng(3232);
     for (int trial = 0; trial < 8; ++trial) {
@@ -306,7 +286,7 @@ TEST(Teapot, PatchesGivenEitherWayGiveTheSameMesh) {
                 mixed[k] = reversedU(mixed[k]);
                 reversed[k] = 1;
             }
-        const auto result = meshTeapot<double>(mixed, 7, 7);
+        const auto result = meshOfPatches<double>(mixed, 7, 7);
         ASSERT_TRUE(result);
         const MeshCheck a = checkMesh(plain->mesh), b = checkMesh(result->mesh);
         EXPECT_EQ(b.vertices, a.vertices);
@@ -335,11 +315,11 @@ TEST(Teapot, PatchesGivenEitherWayGiveTheSameMesh) {
 TEST(Teapot, ObjReadBackByTinyObjLoader) {
     SWEPT_REQUIRE_DATA(data);
     const std::vector<BezierPatch> patches = readTeapot(data);
-    const auto result = meshTeapot<float>(patches, 9, 9);
+    const auto result = meshOfPatches<float>(patches, 9, 9);
     ASSERT_TRUE(result);
     const Mesh& mesh = result->mesh;
     // In float too, no two vertices round to one.
-    EXPECT_GT(closestPair(mesh), result->weldDistance);
+    EXPECT_GT(closestVertexPair(mesh), result->weldDistance);
     const std::string path = makeTempDir() + "/teapot.obj";
     {
         std::ofstream file(path, std::ios::binary);

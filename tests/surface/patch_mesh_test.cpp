@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "patch_mesh_support.h"
 #include "swept/mesh/check.h"
 #include "swept/surface/nurbs_revolution.h"
 #include "swept/surface/patch_mesh.h"
@@ -20,23 +21,6 @@ namespace swept::test {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::optional<PatchMesh<double>> meshOf(const std::vector<BezierPatch>& patches, std::uint32_t n, std::uint32_t m) {
-    PatchMeshParams p;
-    p.samplesU = n;
-    p.samplesV = m;
-    return meshPatches<double>(Span<const BezierPatch>(patches.data(), patches.size()), p);
-}
-
-/// The smallest distance between two vertices of the mesh (brute force).
-template <class Real>
-double closestPair(const BasicMesh<Real>& mesh) {
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t a = 0; a < mesh.positions.size(); ++a)
-        for (std::size_t b = a + 1; b < mesh.positions.size(); ++b)
-            best = std::min(best, glm::length(glm::dvec3(mesh.positions[a]) - glm::dvec3(mesh.positions[b])));
-    return best;
-}
 
 /// A bilinear patch with these corners: S(0,0) = a, S(0,1) = b, S(1,0) = c, S(1,1) = d.
 BezierPatch bilinear(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
@@ -65,7 +49,7 @@ TEST(PatchMesh, SphereIsClosedWhateverPatchesAreReversed) {
         std::vector<BezierPatch> patches = sphere;
         for (std::size_t k = 0; k < 8; ++k)
             if (mask & (1u << k)) patches[k] = reversedU(patches[k]);
-        const auto result = meshOf(patches, N, M);
+        const auto result = meshOfPatches<double>(patches, N, M);
         ASSERT_TRUE(result);
         const MeshCheck c = checkMesh(result->mesh);
         EXPECT_EQ(c.vertices, vertices) << "mask " << mask;
@@ -88,7 +72,7 @@ TEST(PatchMesh, SphereIsClosedWhateverPatchesAreReversed) {
         for (std::size_t k = 0; k < 8; ++k) EXPECT_EQ(result->turned[k] != 0, (mask & (1u << k)) != 0);
         if (mask == 0) volume0 = c.signedVolume;
         EXPECT_NEAR(c.signedVolume, volume0, 1e-12 * volume0);
-        EXPECT_GT(closestPair(result->mesh), 100.0 * result->weldDistance);
+        EXPECT_GT(closestVertexPair(result->mesh), 100.0 * result->weldDistance);
         // Every normal points away from the centre.
         for (const auto& n : result->mesh.normals) EXPECT_GT(glm::length(n), 0.999);
         for (std::size_t corner = 0; corner < result->mesh.indices.size(); ++corner) {
@@ -107,7 +91,7 @@ TEST(PatchMesh, SphereVolumeConvergesAtSecondOrder) {
     const double exact = 4.0 / 3.0 * kPi * r * r * r;
     std::vector<double> errors;
     for (const std::uint32_t n : {5u, 9u, 17u, 33u}) {
-        const auto result = meshOf(sphere, n, n);
+        const auto result = meshOfPatches<double>(sphere, n, n);
         ASSERT_TRUE(result);
         const MeshCheck c = checkMesh(result->mesh);
         EXPECT_TRUE(c.watertight());
@@ -141,7 +125,7 @@ TEST(PatchMesh, CreaseKeepsTwoNormalsSmoothJoinOne) {
     // A fold of 90° along x = 1: the floor z = 0 and the wall x = 1.
     const BezierPatch floor = bilinear({0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0});
     const BezierPatch wall = bilinear({1, 0, 0}, {1, 1, 0}, {1, 0, 1}, {1, 1, 1});
-    const auto creased = meshOf({floor, wall}, n, n);
+    const auto creased = meshOfPatches<double>({floor, wall}, n, n);
     ASSERT_TRUE(creased);
     const MeshCheck c = checkMesh(creased->mesh);
     EXPECT_EQ(c.vertices, 2u * n * n - n);
@@ -164,7 +148,7 @@ TEST(PatchMesh, CreaseKeepsTwoNormalsSmoothJoinOne) {
     // its first patch's orientation (S_u × S_v = +z), turning the second
     // one given the other way round.
     const BezierPatch next = reversedU(bilinear({1, 0, 0}, {1, 1, 0}, {2, 0, 0}, {2, 1, 0}));
-    const auto smooth = meshOf({floor, next}, n, n);
+    const auto smooth = meshOfPatches<double>({floor, next}, n, n);
     ASSERT_TRUE(smooth);
     EXPECT_EQ(smooth->mesh.normals.size(), 2u * n * n - n);
     EXPECT_EQ(smooth->turned, (std::vector<std::uint8_t>{0, 1}));
@@ -176,7 +160,7 @@ TEST(PatchMesh, CreaseKeepsTwoNormalsSmoothJoinOne) {
 
     // A slight bend (5°, under smoothAngle): the normals on the edge are averaged.
     const double t = std::tan(5.0 * kPi / 180.0);
-    const auto bent = meshOf({floor, bilinear({1, 0, 0}, {1, 1, 0}, {2, 0, t}, {2, 1, t})}, n, n);
+    const auto bent = meshOfPatches<double>({floor, bilinear({1, 0, 0}, {1, 1, 0}, {2, 0, t}, {2, 1, t})}, n, n);
     ASSERT_TRUE(bent);
     EXPECT_EQ(bent->mesh.normals.size(), 2u * n * n - n);
     for (std::size_t corner = 0; corner < bent->mesh.indices.size(); ++corner)
@@ -193,7 +177,7 @@ TEST(PatchMesh, WeldsWithinTheToleranceOnly) {
     const BezierPatch left = bilinear({0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0});
     for (const double gap : {1e-9, 1e-4}) {
         const BezierPatch right = bilinear({1 + gap, 0, 0}, {1 + gap, 1, 0}, {2, 0, 0}, {2, 1, 0});
-        const auto result = meshOf({left, right}, n, n);
+        const auto result = meshOfPatches<double>({left, right}, n, n);
         ASSERT_TRUE(result);
         const MeshCheck c = checkMesh(result->mesh);
         const bool welded = gap < result->weldDistance;
@@ -206,22 +190,22 @@ TEST(PatchMesh, WeldsWithinTheToleranceOnly) {
 
 TEST(PatchMesh, RefusesWhatItCannotMesh) {
     const BezierPatch square = bilinear({0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0});
-    EXPECT_FALSE(meshOf({square}, 1, 4));
-    EXPECT_FALSE(meshOf({square}, 4, 1));
+    EXPECT_FALSE(meshOfPatches<double>({square}, 1, 4));
+    EXPECT_FALSE(meshOfPatches<double>({square}, 4, 1));
     BezierPatch broken = square;
     broken.points.pop_back();
-    EXPECT_FALSE(meshOf({square, broken}, 4, 4));
+    EXPECT_FALSE(meshOfPatches<double>({square, broken}, 4, 4));
     BezierPatch huge = square;
     huge.points[3] = Point3(1e308, 0, 0);
     huge.points[2] = Point3(-1e308, 0, 0);
-    EXPECT_FALSE(meshOf({huge}, 4, 4)) << "a sample overflows";
+    EXPECT_FALSE(meshOfPatches<double>({huge}, 4, 4)) << "a sample overflows";
     PatchMeshParams nan;
     nan.weldTolerance = std::nan("");
     EXPECT_FALSE(meshPatches<float>(Span<const BezierPatch>(&square, 1), nan));
     nan = {};
     nan.smoothAngle = std::nan("");
     EXPECT_FALSE(meshPatches<float>(Span<const BezierPatch>(&square, 1), nan));
-    const auto empty = meshOf({}, 4, 4);
+    const auto empty = meshOfPatches<double>({}, 4, 4);
     ASSERT_TRUE(empty);
     EXPECT_EQ(empty->mesh.vertexCount(), 0u);
     EXPECT_EQ(empty->components, 0u);
