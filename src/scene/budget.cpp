@@ -67,6 +67,17 @@ Vec2 endDirection(const BezierPiece& piece, bool atEnd) {
 
 double planarReach(const Vec3& v) { return std::max(std::abs(v.x), std::abs(v.y)); }
 
+/// Whether a chain ends where it starts, within 1e-9 of its extent, as
+/// `reach` measures distances (in the plane for a profile, in space for a
+/// sweep).
+bool endsMeet(const BezierChain& chain, double (*reach)(const Vec3&)) {
+    const Point3 start = chain.pieces.front().cp.front(), end = chain.pieces.back().cp.back();
+    double extent = 0.0;
+    for (const BezierPiece& piece : chain.pieces)
+        for (const Point3& p : piece.cp) extent = std::max(extent, reach(p - start));
+    return reach(end - start) <= 1e-9 * extent;
+}
+
 bool differ(const Vec2& a, const Vec2& b) {
     // makeProfile marks a crease above 1e-6; a little less here, so that the
     // estimate keeps the crease's normals whenever rounding might make one.
@@ -84,11 +95,7 @@ ProfileShape profileShape(const SwpObject& o, Convention convention) {
     if (chain.pieces.empty() || chain.pieces.front().cp.empty()) return shape;
     for (std::size_t k = 1; k < chain.pieces.size(); ++k)
         if (differ(endDirection(chain.pieces[k - 1], true), endDirection(chain.pieces[k], false))) ++shape.creases;
-    const Point3 start = chain.pieces.front().cp.front(), end = chain.pieces.back().cp.back();
-    double extent = 0.0;
-    for (const BezierPiece& piece : chain.pieces)
-        for (const Point3& p : piece.cp) extent = std::max(extent, planarReach(p - start));
-    shape.closed = planarReach(end - start) <= 1e-9 * extent;
+    shape.closed = endsMeet(chain, planarReach);
     if (shape.closed && differ(endDirection(chain.pieces.back(), true), endDirection(chain.pieces.front(), false)))
         ++shape.creases;
     return shape;
@@ -104,11 +111,7 @@ bool sweepStaysOpen(const SwpModel& model, std::size_t gcyl) {
     if (familyOf(sweep.kind) == KindFamily::Circle) return false;
     const BezierChain chain = chainOfObject(sweep);
     if (chain.pieces.empty() || chain.pieces.front().cp.empty()) return true;
-    const Point3 start = chain.pieces.front().cp.front(), end = chain.pieces.back().cp.back();
-    double extent = 0.0;
-    for (const BezierPiece& piece : chain.pieces)
-        for (const Point3& p : piece.cp) extent = std::max(extent, maxAbs(p - start));
-    return maxAbs(end - start) > 1e-9 * extent;
+    return !endsMeet(chain, [](const Vec3& v) { return maxAbs(v); });
 }
 
 }  // namespace
@@ -219,11 +222,11 @@ std::string fewerSamplesHint(const SwpModel& model, const SwpObject& o, const Bu
     return tolerance ? "use fewer steps or a coarser tolerance" : "use fewer steps";
 }
 
-/// Meshes index vertices with 32 bits.
+/// Meshes index vertices with 32 bits: an error where the surface's
+/// estimate `m` has more.
 std::optional<Diagnostic> vertexLimit(const SwpModel& model, const std::string& file, const BuildOptions& options,
-                                      std::size_t index) {
+                                      std::size_t index, const SurfaceMemory& m) {
     const SwpObject& o = model.objects[index];
-    const SurfaceMemory m = surfaceMemory(model, index, options);
     if (m.vertices <= 0xffffffffull && m.normals <= 0xffffffffull) return std::nullopt;
     return Diagnostic{Diagnostic::Severity::Error, file, o.nameLoc,
                       labelOf(o) + " would have " + std::to_string(m.vertices) +
@@ -236,12 +239,17 @@ std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::stri
     std::vector<Diagnostic> out;
     for (std::size_t i = 0; i < model.objects.size(); ++i) {
         const SwpObject& o = model.objects[i];
-        if (!isCurve(o.kind))
-            if (std::optional<Diagnostic> d = vertexLimit(model, file, options, i)) {
+        std::uint64_t bytes = 0;
+        if (isCurve(o.kind)) {
+            bytes = curveBytes(o, options, true);
+        } else {
+            const SurfaceMemory m = surfaceMemory(model, i, options);
+            if (std::optional<Diagnostic> d = vertexLimit(model, file, options, i, m)) {
                 out.push_back(std::move(*d));
                 continue;
             }
-        const std::uint64_t bytes = estimatedBytes(model, i, options);
+            bytes = m.peak();
+        }
         if (bytes > options.maxMemoryBytes)
             out.push_back({Diagnostic::Severity::Error, file, o.nameLoc,
                            labelOf(o) + " would need about " + formatBytes(bytes) +
@@ -255,7 +263,8 @@ std::vector<Diagnostic> checkRunMemory(const SwpModel& model, const std::string&
                                        const std::vector<std::size_t>& surfaces, const MemoryEstimate& estimate) {
     std::vector<Diagnostic> out;
     for (const std::size_t i : surfaces)
-        if (std::optional<Diagnostic> d = vertexLimit(model, file, options, i)) out.push_back(std::move(*d));
+        if (std::optional<Diagnostic> d = vertexLimit(model, file, options, i, surfaceMemory(model, i, options)))
+            out.push_back(std::move(*d));
     if (!out.empty() || estimate.bytes() <= options.maxMemoryBytes) return out;
     const MemoryPart& largest = estimate.largest();
     Diagnostic d;
