@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "end_caps.h"
 #include "grid.h"
 #include "profile.h"
 #include "swept/math/turn.h"
@@ -33,7 +34,30 @@ AxisBasis basisOf(Axis axis) {
     }
 }
 
+/// cos and sin of the angle of ring j of b bands over `turns` turns: exact
+/// like cosSinTurn where turns·360 is a whole number of degrees.
+CosSin ringAngle(double turns, std::uint64_t j, std::uint64_t b) {
+    const double degrees = turns * 360.0;
+    if (degrees == std::nearbyint(degrees) && std::abs(degrees) <= 1e12 && j <= (std::uint64_t(1) << 32))
+        return cosSinTurn(static_cast<std::int64_t>(degrees) * static_cast<std::int64_t>(j),
+                          360 * static_cast<std::int64_t>(b));
+    constexpr double kTwoPi = 6.283185307179586476925286766559;
+    const double theta = kTwoPi * turns * static_cast<double>(j) / static_cast<double>(b);
+    return {std::cos(theta), std::sin(theta)};
+}
+
 }  // namespace
+
+bool revolutionWraps(const RevolveParams& params) noexcept {
+    return params.convention == Convention::Mit6837 || (params.turns == 1.0 && params.pitch == 0.0);
+}
+
+std::uint64_t revolutionRings(const RevolveParams& params) noexcept {
+    if (revolutionWraps(params)) return params.steps;
+    const double bands = std::ceil(static_cast<double>(params.steps) * std::abs(params.turns));
+    if (!(bands < 4294967294.0)) return 0xffffffffu;
+    return std::max<std::uint64_t>(static_cast<std::uint64_t>(bands), 1) + 1;
+}
 
 Point3 placeOnRevolution(const Point3& profilePoint, Axis axis, std::uint32_t ring, std::uint32_t rings) noexcept {
     const AxisBasis basis = basisOf(axis);
@@ -49,7 +73,17 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     const bool swept = params.convention == Convention::Swept;
     const Profile profile = detail::makeProfile(samples, swept);
     const std::size_t q = profile.points.size();
-    const std::uint32_t rings = params.steps;
+    const bool wraps = revolutionWraps(params);
+    const std::uint64_t ringCount = revolutionRings(params);
+    assert(ringCount <= 0xffffffffu);
+    const auto rings = static_cast<std::uint32_t>(ringCount);
+    const std::uint32_t ringBands = wraps ? rings : rings - 1;
+    const double turns = wraps ? 1.0 : params.turns;
+    const double turnSign = turns < 0.0 ? -1.0 : 1.0;
+    const double pitch = wraps ? 0.0 : params.pitch;
+    // dh/dθ along the screw.
+    constexpr double kTwoPi = 6.283185307179586476925286766559;
+    const double rise = turnSign * pitch / kTwoPi;
     const AxisBasis basis = basisOf(params.axis);
     auto& mesh = out.mesh;
     out.closed = false;
@@ -63,7 +97,7 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     std::vector<char> pole(q, 0);
     for (std::size_t i = 0; i < q; ++i) {
         rh[i] = toRadiusHeight(profile.points[i].position, params.axis);
-        if (swept && std::abs(rh[i].x) <= 1e-12 * profile.extent) {
+        if (swept && pitch == 0.0 && std::abs(rh[i].x) <= 1e-12 * profile.extent) {
             pole[i] = 1;
             rh[i].x = 0.0;
         }
@@ -82,7 +116,9 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     const double sigma = swept ? (outward >= 0.0 ? 1.0 : -1.0) : -1.0;
     // A ring-major quad (A, B, C) has face normal along ρ·m (m the left
     // normal); it agrees with sigma·m where sigma·ρ > 0.
-    const bool forward = swept ? sigma * (side >= 0.0 ? 1.0 : -1.0) > 0.0 : true;
+    // Turning the other way reverses the rings, and the winding with them.
+    const double sideSign = side >= 0.0 ? 1.0 : -1.0;
+    const bool forward = swept ? sigma * sideSign * turnSign > 0.0 : true;
 
     // Unit normals in the (ρ, h) plane, for the leaving and the arriving side.
     std::vector<Vec2> nOut(q), nIn(q);
@@ -117,16 +153,21 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     const std::uint32_t cols = static_cast<std::uint32_t>(ordinary.size());
     const std::uint32_t poleBase = rings * cols;
 
-    std::vector<Vec3> radial(rings);
+    // Ring j: the radial direction e_ρ, the direction of turning e_⊥ and
+    // the height the screw has risen to.
+    std::vector<Vec3> radial(rings), around(rings);
+    std::vector<double> lift(rings, 0.0);
     for (std::uint32_t j = 0; j < rings; ++j) {
-        const CosSin t = cosSinTurn(j, rings);
+        const CosSin t = wraps ? cosSinTurn(j, rings) : ringAngle(turns, j, ringBands);
         radial[j] = t.cos * basis.a + t.sin * basis.b;
+        around[j] = -t.sin * basis.a + t.cos * basis.b;
+        if (pitch != 0.0) lift[j] = pitch * std::abs(turns) * static_cast<double>(j) / ringBands;
     }
 
     mesh.positions.resize(static_cast<std::size_t>(poleBase) + poleList.size());
     V3* position = mesh.positions.data();
     for (std::uint32_t j = 0; j < rings; ++j)
-        for (const std::size_t i : ordinary) *position++ = V3(rh[i].y * basis.axis + rh[i].x * radial[j]);
+        for (const std::size_t i : ordinary) *position++ = V3((rh[i].y + lift[j]) * basis.axis + rh[i].x * radial[j]);
     for (const std::size_t i : poleList) *position++ = V3(rh[i].y * basis.axis);
 
     // Normals, numbered like the vertices: ring-major slots for ordinary
@@ -145,8 +186,23 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     const std::uint32_t poleSlotBase = rings * ringSlots;
     mesh.normals.resize(static_cast<std::size_t>(poleSlotBase) + poleSlots);
     V3* normal = mesh.normals.data();
+    // Along a screw, ±(∂X/∂s × ∂X/∂θ) = ρ ρ' axis - c ρ' e_⊥ - ρ h' e_ρ for
+    // the unit tangent (ρ', h'), its sign that of the turned profile normal
+    // (sigma times the side the profile lies on).
+    auto screwNormal = [&](const Vec2& tangent, double rho, std::uint32_t j) {
+        const Vec3 n = rho * tangent.x * basis.axis - rise * tangent.x * around[j] - rho * tangent.y * radial[j];
+        const double length = glm::length(n);
+        return length > 0.0 ? (sigma * sideSign / length) * n : Vec3(sigma * sideSign * basis.axis);
+    };
     for (std::uint32_t j = 0; j < rings; ++j)
         for (const std::size_t i : ordinary) {
+            if (pitch != 0.0) {
+                const auto& p = profile.points[i];
+                *normal++ = V3(screwNormal(toRadiusHeight(p.tangentOut, params.axis), rh[i].x, j));
+                if (slotIn[i] != slotOut[i])
+                    *normal++ = V3(screwNormal(toRadiusHeight(p.tangentIn, params.axis), rh[i].x, j));
+                continue;
+            }
             *normal++ = V3(nOut[i].x * radial[j] + nOut[i].y * basis.axis);
             if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].x * radial[j] + nIn[i].y * basis.axis);
         }
@@ -161,36 +217,57 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     const bool withUvs = swept && params.uvs;
     mesh.uvs.clear();
     if (withUvs) {
-        constexpr double kTwoPi = 6.283185307179586476925286766559;
         double widest = 0.0;
         for (const Vec2& p : rh) widest = std::max(widest, std::abs(p.x));
         const double turn = params.uvMode == UvMode::Unit || widest == 0.0 ? 1.0 : kTwoPi * widest;
-        std::vector<double> v(static_cast<std::size_t>(rings) + 1);
-        for (std::uint32_t j = 0; j <= rings; ++j) v[j] = turn * static_cast<double>(j) / rings;
+        // A whole turn has a seam row at 2π; a partial one ends at its last ring.
+        std::vector<double> v(static_cast<std::size_t>(ringBands) + 1);
+        for (std::uint32_t j = 0; j <= ringBands; ++j)
+            v[j] = turn * std::abs(turns) * static_cast<double>(j) / ringBands;
         detail::writeGridUvs(profile, params.uvMode, v, mesh);
     }
 
+    // Caps need normals of their own, so corners index normals separately.
+    const bool capped = swept && params.caps && !wraps && profile.closed && q >= 3;
+    const bool separateNormals = anyCrease || capped;
+
     // Triangles, ring by ring, band i fastest (the course's order).
     detail::QuadGrid grid = detail::profileGrid(profile, rings, withUvs);
-    grid.wrapRings = true;
+    grid.wrapRings = wraps;
     grid.forward = forward;
     auto normalId = [&](std::size_t j, std::size_t i, bool arriving) -> std::uint32_t {
         const std::uint32_t slot = arriving ? slotIn[i] : slotOut[i];
         return pole[i] ? poleSlotBase + slot : static_cast<std::uint32_t>(j) * ringSlots + slot;
     };
-    if (poleList.empty()) {
-        detail::writeQuadGrid<false>(
-            grid, [&](std::size_t j, std::size_t i) { return static_cast<std::uint32_t>(j * cols + i); }, normalId,
-            anyCrease, mesh);
-    } else {
-        detail::writeQuadGrid<true>(
-            grid,
-            [&](std::size_t j, std::size_t i) {
-                return pole[i] ? poleBase + column[i] : static_cast<std::uint32_t>(j) * cols + column[i];
+    auto vertexId = [&](std::size_t j, std::size_t i) {
+        return pole[i] ? poleBase + column[i] : static_cast<std::uint32_t>(j) * cols + column[i];
+    };
+    if (poleList.empty())
+        detail::writeQuadGrid<false>(grid, vertexId, normalId, separateNormals, mesh);
+    else
+        detail::writeQuadGrid<true>(grid, vertexId, normalId, separateNormals, mesh);
+
+    bool caps = false;
+    if (capped) {
+        // Out of the solid: back along the turn at the first ring, forward at
+        // the last (the turn runs along turnSign·sideSign·e_⊥ through the
+        // profile's plane). A counter-clockwise triangle of the profile's
+        // plane faces e_ρ × axis = -e_⊥ where (ρ, h) = (x, y), axis × e_ρ =
+        // e_⊥ where (ρ, h) = (y, x).
+        const double travel = turnSign * sideSign;
+        const double ccw = params.axis == Axis::X ? 1.0 : -1.0;
+        const detail::CapEnd ends[2] = {{-travel * around[0], ccw == -travel},
+                                        {travel * around[rings - 1], ccw == travel}};
+        caps = detail::appendEndCaps(
+            profile, ends, withUvs, params.uvMode,
+            [&](bool end, const Point2& p) {
+                const std::uint32_t j = end ? rings - 1 : 0;
+                const Vec2 at = toRadiusHeight(p, params.axis);
+                return (at.y + lift[j]) * basis.axis + at.x * radial[j];
             },
-            normalId, anyCrease, mesh);
+            [&](bool end, std::uint32_t k) { return vertexId(end ? rings - 1 : 0, k); }, mesh);
     }
-    out.closed = swept && (profile.closed || (pole.front() && pole.back()));
+    out.closed = swept && ((profile.closed && (wraps || caps)) || (wraps && pole.front() && pole.back()));
 }
 
 template <class Real>

@@ -6,9 +6,9 @@
 #include <optional>
 #include <vector>
 
+#include "end_caps.h"
 #include "grid.h"
 #include "profile.h"
-#include "swept/surface/cap.h"
 
 namespace swept {
 
@@ -20,61 +20,6 @@ namespace {
 bool framesMeet(const Frame& a, const Frame& b, double extent) {
     return maxAbs(a.origin - b.origin) <= 1e-9 * extent && maxAbs(a.tangent - b.tangent) <= 1e-9 &&
            maxAbs(a.normal - b.normal) <= 1e-9 && maxAbs(a.binormal - b.binormal) <= 1e-9;
-}
-
-/// Appends the two end caps of a sweep of r >= 2 rings of the closed
-/// profile's q points (vertex j q + i): the profile's region in the first
-/// frame, facing -T, and in the last, facing +T (a counter-clockwise
-/// triangle of the profile's plane faces N × B = T). Points the fill adds
-/// where the profile crosses itself become new vertices of both caps. The
-/// caps' uvs are the profile's coordinates from its lower left corner (in
-/// model units, or as fractions of its larger side for UvMode::Unit).
-/// Returns false, leaving the mesh as it was, where the fill fails.
-template <class Real>
-bool appendCaps(const Profile& profile, Span<const Frame> sweep, bool withUvs, UvMode uvMode, BasicMesh<Real>& mesh) {
-    using V3 = typename BasicMesh<Real>::Vec3R;
-    using V2 = typename BasicMesh<Real>::Vec2R;
-    const std::size_t q = profile.points.size(), r = sweep.size();
-    std::vector<std::vector<Point2>> contour(1);
-    contour[0].reserve(q);
-    for (const auto& p : profile.points) contour[0].push_back(p.position);
-    const std::optional<PlanarFill> fill = fillContours(contour);
-    if (!fill) return false;
-
-    const std::size_t added = fill->points.size() - q;
-    const auto startExtra = static_cast<std::uint32_t>(mesh.positions.size());
-    const auto endExtra = static_cast<std::uint32_t>(startExtra + added);
-    for (const Frame* f : {&sweep[0], &sweep[r - 1]})
-        for (std::size_t k = q; k < fill->points.size(); ++k)
-            mesh.positions.push_back(V3(placeInFrame(Point3(fill->points[k], 0.0), *f)));
-    const auto startNormal = static_cast<std::uint32_t>(mesh.normals.size());
-    mesh.normals.push_back(V3(-sweep[0].tangent));
-    mesh.normals.push_back(V3(sweep[r - 1].tangent));
-    const auto uvBase = static_cast<std::uint32_t>(mesh.uvs.size());
-    if (withUvs) {
-        Point2 low = fill->points[0], high = fill->points[0];
-        for (const Point2& p : fill->points) low = glm::min(low, p), high = glm::max(high, p);
-        const double side = std::max(high.x - low.x, high.y - low.y);
-        const double scale = uvMode == UvMode::Unit && side > 0.0 ? 1.0 / side : 1.0;
-        for (const Point2& p : fill->points) mesh.uvs.push_back(V2(scale * (p - low)));
-    }
-
-    auto vertex = [&](std::uint32_t k, bool end) {
-        if (k < q) return static_cast<std::uint32_t>((end ? (r - 1) * q : 0) + k);
-        return static_cast<std::uint32_t>((end ? endExtra : startExtra) + (k - q));
-    };
-    const std::vector<std::uint32_t>& t = fill->triangles;
-    for (const bool end : {false, true})
-        for (std::size_t c = 0; c < t.size(); c += 3) {
-            // The start cap faces -T: its triangles run the other way.
-            const std::uint32_t corners[3] = {t[c], end ? t[c + 1] : t[c + 2], end ? t[c + 2] : t[c + 1]};
-            for (const std::uint32_t k : corners) {
-                mesh.indices.push_back(vertex(k, end));
-                mesh.normalIndices.push_back(startNormal + (end ? 1u : 0u));
-                if (withUvs) mesh.uvIndices.push_back(uvBase + k);
-            }
-        }
-    return true;
 }
 
 }  // namespace
@@ -179,7 +124,16 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
             return static_cast<std::uint32_t>(j * slots + (arriving ? slotIn[i] : slotOut[i]));
         },
         anyCrease || capped, mesh);
-    const bool caps = capped && appendCaps(profile, sweep, withUvs, params.uvMode, mesh);
+    bool caps = false;
+    if (capped) {
+        // A counter-clockwise triangle of the profile's plane faces N × B = T:
+        // the end cap keeps its order, the start cap (facing -T) reverses it.
+        const detail::CapEnd ends[2] = {{-sweep[0].tangent, false}, {sweep[r - 1].tangent, true}};
+        caps = detail::appendEndCaps(
+            profile, ends, withUvs, params.uvMode,
+            [&](bool end, const Point2& p) { return placeInFrame(Point3(p, 0.0), sweep[end ? r - 1 : 0]); },
+            [&](bool end, std::uint32_t k) { return static_cast<std::uint32_t>((end ? (r - 1) * q : 0) + k); }, mesh);
+    }
     out.closed = swept && profile.closed && (closedSweep || caps);
 }
 

@@ -19,11 +19,37 @@ struct RevolveParams {
     Convention convention = Convention::Swept;
     bool uvs = true;  ///< texture coordinates (swept's convention only)
     UvMode uvMode = UvMode::ArcLength;
+    /// How far the profile turns, in full turns: 1 for a whole revolution,
+    /// 0.25 for a quarter; negative turns the other way (clockwise about the
+    /// axis). A fraction that is a whole number of degrees (turns·360
+    /// integral) is placed exactly like cosSinTurn places its angles. Swept's
+    /// convention only; the course's always turns once.
+    double turns = 1.0;
+    /// Rise along the axis per full turn (a screw): ring j stands pitch·|θ_j|/2π
+    /// higher, whichever way it turns. 0 for a revolution.
+    double pitch = 0.0;
+    /// Planar caps at both ends where a closed profile turns less than a
+    /// whole turn or along a screw: the profile's region (fillContours,
+    /// non-zero winding) in the first and the last ring, sharing their
+    /// vertices, facing back along the turn and forward, so that the surface
+    /// is closed.
+    bool caps = false;
 };
+
+/// Whether a revolution of these parameters comes back to its first ring (a
+/// whole turn without pitch in swept's convention, or the course's).
+[[nodiscard]] bool revolutionWraps(const RevolveParams& params) noexcept;
+
+/// The number of rings of a revolution: `steps` for one that wraps, else
+/// ceil(steps·|turns|) + 1 (at least 2), saturated at 2^32 - 1.
+[[nodiscard]] std::uint64_t revolutionRings(const RevolveParams& params) noexcept;
 
 /// Revolves a profile (the xy of the samples) about an axis through the
 /// origin, in `steps` rings at θ_j = 2π·j/steps, j = 0 .. steps-1, the last
-/// ring connecting back to the first (no duplicate seam ring).
+/// ring connecting back to the first (no duplicate seam ring). A partial
+/// turn or a screw (params.turns, params.pitch) has b = ceil(steps·|turns|)
+/// bands instead, rings j = 0 .. b at θ_j = 2π·turns·j/b, raised by
+/// pitch·|θ_j|/2π along the axis, open at both ends unless capped.
 ///
 /// The profile's coordinates are read as (radius ρ, height h) and placed at
 ///   X(ρ, h, θ) = h·axis + ρ·(cos θ·a + sin θ·b),
@@ -43,9 +69,16 @@ struct RevolveParams {
 /// The course's convention always negates the left normal, which is outward
 /// for its profiles (at negative x, running downward).
 ///
-/// Returns `closed` for a closed profile or one that starts and ends on the
-/// axis (poles); a profile that crosses the axis gives a self-intersecting
-/// surface, which the mesh checks report.
+/// Along a screw the surface X(s, θ) rises by c = dh/dθ = ±pitch/2π, and
+/// the normal is the exact one, ±(∂X/∂s × ∂X/∂θ) normalised: with (ρ', h')
+/// the profile's unit tangent, ρ ρ' axis - c ρ' e_⊥ - ρ h' e_ρ, which
+/// for c = 0 is ρ times the turned profile normal. Points on the axis are
+/// poles only when nothing rises (a screw's axis points trace a segment).
+///
+/// Returns `closed` for a closed profile that wraps or is capped, or one
+/// that starts and ends on the axis (poles) and wraps; a profile that
+/// crosses the axis gives a self-intersecting surface, which the mesh
+/// checks report.
 template <class Real>
 [[nodiscard]] SurfaceMesh<Real> revolveProfile(Span<const CurveSample> profile, const RevolveParams& params);
 
