@@ -22,7 +22,21 @@ bool framesMeet(const Frame& a, const Frame& b, double extent) {
            maxAbs(a.normal - b.normal) <= 1e-9 && maxAbs(a.binormal - b.binormal) <= 1e-9;
 }
 
+/// Shapes at the ends of a closed sweep that join without a seam: the same
+/// scale, and twists a whole number of turns apart.
+bool shapesMeet(const SweepShape& a, const SweepShape& b) {
+    constexpr double kTwoPi = 6.283185307179586476925286766559;
+    return std::abs(a.scale - b.scale) <= 1e-12 * std::max(a.scale, b.scale) &&
+           std::abs(std::remainder(b.twist - a.twist, kTwoPi)) <= 1e-12;
+}
+
+Vec2 turned(const Vec2& v, double c, double s) { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
+
 }  // namespace
+
+Point2 shapePoint(const Point2& p, const SweepShape& shape) noexcept {
+    return shape.scale * turned(p, std::cos(shape.twist), std::sin(shape.twist));
+}
 
 template <class Real>
 void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, const SweepParams& params,
@@ -36,16 +50,30 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
 
     // Rings: in swept's convention repeated frames are dropped and a sweep
     // whose last frame meets its first wraps around.
+    // Shapes and curvatures follow the frames that are kept.
+    const bool shaped = swept && !params.shape.empty();
+    assert(!shaped || params.shape.size() == sweep.size());
+    assert(!shaped || params.curvature.empty() || params.curvature.size() == sweep.size());
     std::vector<Frame> kept;
+    std::vector<SweepShape> shapes;
+    std::vector<Vec3> curvatures;
     bool closedSweep = false;
     if (swept && !sweep.empty()) {
         double extent = 0.0;
         for (const Frame& f : sweep) extent = std::max(extent, maxAbs(f.origin - sweep.front().origin));
         kept.reserve(sweep.size());
-        for (const Frame& f : sweep)
-            if (kept.empty() || maxAbs(f.origin - kept.back().origin) > 1e-12 * extent) kept.push_back(f);
-        if (kept.size() >= 4 && framesMeet(kept.front(), kept.back(), extent)) {
+        for (std::size_t j = 0; j < sweep.size(); ++j) {
+            const Frame& f = sweep[j];
+            if (!kept.empty() && maxAbs(f.origin - kept.back().origin) <= 1e-12 * extent) continue;
+            kept.push_back(f);
+            if (!shaped) continue;
+            shapes.push_back(params.shape[j]);
+            curvatures.push_back(params.curvature.empty() ? Vec3(0.0) : params.curvature[j]);
+        }
+        if (kept.size() >= 4 && framesMeet(kept.front(), kept.back(), extent) &&
+            (!shaped || shapesMeet(shapes.front(), shapes.back()))) {
             kept.pop_back();
+            if (shaped) shapes.pop_back(), curvatures.pop_back();
             closedSweep = true;
         }
         sweep = Span<const Frame>(kept.data(), kept.size());
@@ -70,10 +98,13 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
     // agrees with sigma·m for sigma = -1.
     const bool forward = sigma < 0.0;
 
+    // The profile in each frame's plane: as it is, or scaled and turned.
+    auto inPlane = [&](std::size_t j, const Point2& p) { return shaped ? shapePoint(p, shapes[j]) : p; };
     mesh.positions.resize(r * q);
     V3* position = mesh.positions.data();
-    for (const Frame& f : sweep)
-        for (const auto& p : profile.points) *position++ = V3(placeInFrame(Point3(p.position, 0.0), f));
+    for (std::size_t j = 0; j < r; ++j)
+        for (const auto& p : profile.points)
+            *position++ = V3(placeInFrame(Point3(inPlane(j, p.position), 0.0), sweep[j]));
 
     // Normals: the profile's unit normal placed in the frame, sigma·(m_x N +
     // m_y B); m is unit and N, B orthonormal, so it is unit as it is. Creased
@@ -92,11 +123,38 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
     }
     mesh.normals.resize(r * slots);
     V3* normal = mesh.normals.data();
-    for (const Frame& f : sweep)
-        for (std::size_t i = 0; i < q; ++i) {
-            *normal++ = V3(nOut[i].x * f.normal + nOut[i].y * f.binormal);
-            if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].x * f.normal + nIn[i].y * f.binormal);
+    if (!shaped) {
+        for (const Frame& f : sweep)
+            for (std::size_t i = 0; i < q; ++i) {
+                *normal++ = V3(nOut[i].x * f.normal + nOut[i].y * f.binormal);
+                if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].x * f.normal + nIn[i].y * f.binormal);
+            }
+    } else {
+        // sigma·normalised(left(a) - (s' a×r + s φ' a·r)/(1 - s r·κ) T), a and
+        // r the turned tangent and point (sweep.h); left(a) = R(φ) m for the
+        // profile's unit normal m, which carries sigma already.
+        for (std::size_t j = 0; j < r; ++j) {
+            const Frame& f = sweep[j];
+            const SweepShape& shape = shapes[j];
+            const double c = std::cos(shape.twist), sn = std::sin(shape.twist);
+            const Vec2 kappa{glm::dot(curvatures[j], f.normal), glm::dot(curvatures[j], f.binormal)};
+            for (std::size_t i = 0; i < q; ++i) {
+                const Vec2 rp = turned(profile.points[i].position, c, sn);
+                const double along = 1.0 - shape.scale * glm::dot(rp, kappa);
+                auto shapedNormal = [&](const Vec2& m) {
+                    const Vec2 n = turned(m, c, sn);  // sigma·left(a)
+                    const Vec2 a{n.y, -n.x};          // sigma·a
+                    const double tilt =
+                        shape.scaleRate * (a.x * rp.y - a.y * rp.x) + shape.scale * shape.twistRate * glm::dot(a, rp);
+                    const Vec3 in = n.x * f.normal + n.y * f.binormal;
+                    if (!(along > 1e-12)) return in;
+                    return glm::normalize(in - (tilt / along) * f.tangent);
+                };
+                *normal++ = V3(shapedNormal(nOut[i]));
+                if (slotIn[i] != slotOut[i]) *normal++ = V3(shapedNormal(nIn[i]));
+            }
         }
+    }
 
     // Texture coordinates: arc lengths of the profile and the sweep (or
     // their fractions); a closed sweep has a seam row at the whole length.
@@ -131,7 +189,10 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
         const detail::CapEnd ends[2] = {{-sweep[0].tangent, false}, {sweep[r - 1].tangent, true}};
         caps = detail::appendEndCaps(
             profile, ends, withUvs, params.uvMode,
-            [&](bool end, const Point2& p) { return placeInFrame(Point3(p, 0.0), sweep[end ? r - 1 : 0]); },
+            [&](bool end, const Point2& p) {
+                const std::size_t j = end ? r - 1 : 0;
+                return placeInFrame(Point3(inPlane(j, p), 0.0), sweep[j]);
+            },
             [&](bool end, std::uint32_t k) { return static_cast<std::uint32_t>((end ? (r - 1) * q : 0) + k); }, mesh);
     }
     out.closed = swept && profile.closed && (closedSweep || caps);

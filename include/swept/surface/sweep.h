@@ -10,6 +10,16 @@
 
 namespace swept {
 
+/// How the profile is shaped at one frame of a sweep: scaled about the
+/// frame's origin, then turned about its tangent, with the rates at which
+/// both change per unit arc length of the sweep (for the exact normal).
+struct SweepShape {
+    double scale = 1.0;  ///< > 0
+    double scaleRate = 0.0;
+    double twist = 0.0;  ///< radians, counter-clockwise from N towards B
+    double twistRate = 0.0;
+};
+
 /// Parameters of sweepAlong.
 struct SweepParams {
     Convention convention = Convention::Swept;
@@ -20,11 +30,29 @@ struct SweepParams {
     /// non-zero winding) in the first and the last frame, sharing the end
     /// rings' vertices, facing -T and +T, so that the surface is closed.
     bool caps = false;
+    /// One shape per frame (scale and twist along the sweep); empty for the
+    /// profile as it is everywhere. Swept's convention only.
+    Span<const SweepShape> shape;
+    /// With a shape: the curvature vector dT/dσ of the sweep at each frame
+    /// (the derivative of the unit tangent by arc length), which the exact
+    /// normal of a scaled or twisted profile needs; empty for a straight
+    /// sweep.
+    Span<const Vec3> curvature;
 };
 
 /// Sweeps a profile (the xy of the samples) along a sequence of frames: one
 /// ring per frame, profile point (x, y) placed at V + x·N + y·B (the course's
-/// matrix [N B T V], reference README §8.7).
+/// matrix [N B T V], reference README §8.7); with a shape, at V + s (x'·N +
+/// y'·B) for (x', y') the point turned by the twist φ.
+///
+/// Shaped normal: for the surface S(u, σ) = V + s R(φ) p(u) along a
+/// rotation-minimizing frame (N' = -κ_N T, B' = -κ_B T), with a = R(φ) p'
+/// and r = R(φ) p,
+///   ∂S/∂u = s a,   ∂S/∂σ = (1 - s r·κ) T + s' r + s φ' J r   (J r = (-r_y, r_x)),
+/// so the normal is ± normalised(left(a) - (s' a×r + s φ' a·r) / (1 - s r·κ) T):
+/// the profile's normal tilted along T where the profile grows, shrinks or
+/// turns. Where 1 - s r·κ <= 0 the sweep folds and the untilted normal is
+/// kept (the faces invert, which the mesh checks report).
 ///
 /// Normal: the profile's left normal (m_x, m_y) placed the same way,
 /// ±(m_x N + m_y B). With rotation-minimizing frames this is the exact
@@ -51,6 +79,10 @@ template <class Real>
 [[nodiscard]] inline Point3 placeInFrame(const Point3& profilePoint, const Frame& frame) noexcept {
     return frame.origin + profilePoint.x * frame.normal + profilePoint.y * frame.binormal;
 }
+
+/// The profile point (its xy) scaled and turned as `shape` says, still in
+/// the profile's plane: s R(φ) (x, y).
+[[nodiscard]] Point2 shapePoint(const Point2& p, const SweepShape& shape) noexcept;
 
 /// sweepAlong into an existing mesh, reusing the capacity of its arrays
 /// (see revolveProfileInto).
