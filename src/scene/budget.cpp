@@ -116,6 +116,8 @@ bool sweepStaysOpen(const SwpModel& model, std::size_t gcyl) {
 
 }  // namespace
 
+bool curveCloses(const SwpObject& curve) { return profileShape(curve, Convention::Swept).closed; }
+
 std::uint64_t curveBytes(const SwpObject& curve, const BuildOptions& options, bool withFrames) {
     const double samples = double(sampleCountOf(curve, options));
     return saturatingCount(samples * (kSample + (withFrames ? kFrame : 0.0)));
@@ -143,10 +145,13 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     const double q = p;
     const double pointBands = std::max(0.0, q - 1.0);
     double rings = 0.0, ringBands = 0.0, uvRows = 0.0;
+    const RevolveParams turn = revolveParamsOf(s, options);
+    const bool wraps = !revolution || revolutionWraps(turn);
     if (revolution) {
-        rings = double(s.steps);
-        ringBands = rings;  // the last ring joins the first
-        uvRows = rings + 1.0;
+        rings = double(revolutionRings(turn));
+        // A whole turn joins its last ring to the first, with a seam row of uvs.
+        ringBands = wraps ? rings : rings - 1.0;
+        uvRows = wraps ? rings + 1.0 : rings;
     } else {
         // A closed sweep drops its last frame and wraps around instead:
         // the same bands and uv rows, one ring fewer, so an open sweep bounds it.
@@ -158,7 +163,8 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     // The caps of a closed profile on a sweep that may stay open: q - 2
     // triangles each (a profile that crosses itself adds a point and about
     // two triangles per crossing, not counted), two normals, one uv per point.
-    const bool caps = !revolution && swept && s.caps && shape.closed && q >= 3.0 && sweepStaysOpen(model, index);
+    const bool caps = swept && s.caps && shape.closed && q >= 3.0 &&
+                      (revolution ? !wraps : sweepStaysOpen(model, index) || shapesProfile(s));
     const double capTriangles = caps ? 2.0 * (q - 2.0) : 0.0;
     const double vertices = rings * q;
     const double normals = rings * (q + creases) + (caps ? 2.0 : 0.0);

@@ -227,24 +227,150 @@ SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOp
     return out;
 }
 
+RevolveParams revolveParamsOf(const SwpObject& srev, const BuildOptions& options) {
+    RevolveParams p;
+    p.steps = srev.steps;
+    p.axis = srev.axis;
+    p.convention = options.convention;
+    p.uvMode = srev.uv;
+    p.turns = srev.turns;
+    p.pitch = srev.pitch;
+    p.caps = srev.caps;
+    return p;
+}
+
+bool shapesProfile(const SwpObject& gcyl) noexcept {
+    return !gcyl.scale.empty() || !gcyl.scaleCurve.name.empty() || gcyl.twist != 0.0 || gcyl.twistRate != 0.0;
+}
+
+namespace {
+
+constexpr double kDegree = 0.017453292519943295769236907684886;
+
+/// A scale law of a gcyl as a function of the fraction f of the sweep:
+/// the value and its derivative by f.
+struct ScaleLaw {
+    enum class Kind { One, Constant, Spline, Graph } kind = Kind::One;
+    double constant = 1.0;
+    PiecewiseCubic spline;  // through (k/(n-1), v_k), piece k on [k, k+1]
+    BezierChain graph;      // y over x
+    double x0 = 0.0, x1 = 1.0;
+
+    [[nodiscard]] std::pair<double, double> at(double f) const {
+        switch (kind) {
+            case Kind::One:
+                return {1.0, 0.0};
+            case Kind::Constant:
+                return {constant, 0.0};
+            case Kind::Spline: {
+                const double n = static_cast<double>(spline.pieceCount());
+                return {spline.eval(f * n).y, spline.derivative(f * n).y * n};
+            }
+            case Kind::Graph: {
+                // The u where x(u) = x0 + f (x1 - x0), by bisection on the
+                // chain (its x runs one way: the parser checks its points).
+                const double target = x0 + f * (x1 - x0);
+                const bool rising = x1 > x0;
+                double lo = graph.domain().lo, hi = graph.domain().hi;
+                for (int k = 0; k < 200 && lo < hi; ++k) {
+                    const double mid = 0.5 * (lo + hi);
+                    if (mid <= lo || mid >= hi) break;
+                    ((graph.eval(mid).x < target) == rising ? lo : hi) = mid;
+                }
+                const double u = 0.5 * (lo + hi);
+                const Vec3 d = graph.derivative(u);
+                return {graph.eval(u).y, d.x != 0.0 ? d.y / d.x * (x1 - x0) : 0.0};
+            }
+        }
+        return {1.0, 0.0};
+    }
+};
+
+ScaleLaw scaleLawOf(const SwpModel& model, const SwpObject& gcyl) {
+    ScaleLaw law;
+    if (!gcyl.scaleCurve.name.empty()) {
+        law.kind = ScaleLaw::Kind::Graph;
+        law.graph = chainOfObject(model.objects[gcyl.scaleCurve.object]);
+        law.x0 = law.graph.eval(law.graph.domain().lo).x;
+        law.x1 = law.graph.eval(law.graph.domain().hi).x;
+    } else if (gcyl.scale.size() == 1) {
+        law.kind = ScaleLaw::Kind::Constant;
+        law.constant = gcyl.scale[0];
+    } else if (gcyl.scale.size() >= 2) {
+        std::vector<Point3> points;
+        for (std::size_t k = 0; k < gcyl.scale.size(); ++k) points.push_back({double(k), gcyl.scale[k], 0.0});
+        std::optional<PiecewiseCubic> spline = naturalCubicSpline(points);
+        assert(spline);
+        law.kind = ScaleLaw::Kind::Spline;
+        law.spline = std::move(*spline);
+    }
+    return law;
+}
+
+}  // namespace
+
+SweepShaping shapeAlong(const SwpModel& model, const SwpObject& gcyl, Span<const CurveSample> samples) {
+    SweepShaping out;
+    const std::size_t n = samples.size();
+    if (n == 0) return out;
+    // Arc length along the samples' polyline, and the fraction of the sweep.
+    std::vector<double> sigma(n, 0.0);
+    for (std::size_t j = 1; j < n; ++j)
+        sigma[j] = sigma[j - 1] + glm::length(samples[j].position - samples[j - 1].position);
+    const double length = sigma.back();
+    const double u0 = samples.front().u, span = samples.back().u - u0;
+    const ScaleLaw law = scaleLawOf(model, gcyl);
+    out.shape.resize(n);
+    out.curvature.resize(n);
+    for (std::size_t j = 0; j < n; ++j) {
+        const CurveSample& c = samples[j];
+        const double speed = glm::length(c.d1);
+        // f and df/dσ.
+        double f = 0.0, rate = 0.0;
+        if (gcyl.alongParameter && span > 0.0) {
+            f = (c.u - u0) / span;
+            rate = speed > 0.0 ? 1.0 / (span * speed) : 0.0;
+        } else if (length > 0.0) {
+            f = sigma[j] / length;
+            rate = 1.0 / length;
+        }
+        const auto [scale, dScale] = law.at(std::clamp(f, 0.0, 1.0));
+        SweepShape& shape = out.shape[j];
+        shape.scale = scale;
+        shape.scaleRate = dScale * rate;
+        if (gcyl.twistRate != 0.0) {
+            shape.twist = gcyl.twistRate * kDegree * sigma[j];
+            shape.twistRate = gcyl.twistRate * kDegree;
+        } else {
+            shape.twist = gcyl.twist * kDegree * f;
+            shape.twistRate = gcyl.twist * kDegree * rate;
+        }
+        // dT/dσ = (C'' - (C''·T) T) / |C'|².
+        if (speed > 0.0) {
+            const Vec3 t = c.d1 / speed;
+            out.curvature[j] = (c.d2 - glm::dot(c.d2, t) * t) / (speed * speed);
+        }
+    }
+    return out;
+}
+
 template <class Real>
 SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const BuildOptions& options) {
     const SwpObject& s = model.objects[index];
     const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object], options);
-    if (familyOf(s.kind) == KindFamily::Revolution) {
-        RevolveParams p;
-        p.steps = s.steps;
-        p.axis = s.axis;
-        p.convention = options.convention;
-        p.uvMode = s.uv;
-        return revolveProfile<Real>(profile, p);
-    }
+    if (familyOf(s.kind) == KindFamily::Revolution) return revolveProfile<Real>(profile, revolveParamsOf(s, options));
     assert(familyOf(s.kind) == KindFamily::Cylinder);
     const SampledCurve sweep = sampleCurve(model, s.sweep.object, options, &s);
     SweepParams p;
     p.convention = options.convention;
     p.uvMode = s.uv;
     p.caps = s.caps;
+    SweepShaping shaping;
+    if (shapesProfile(s) && sweep.samples.size() == sweep.frames.size()) {
+        shaping = shapeAlong(model, s, sweep.samples);
+        p.shape = shaping.shape;
+        p.curvature = shaping.curvature;
+    }
     return sweepAlong<Real>(profile, sweep.frames, p);
 }
 

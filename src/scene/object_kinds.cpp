@@ -11,6 +11,12 @@ constexpr OptionSet kSweepOptions = optionBit(OptionKey::Frames) | optionBit(Opt
 constexpr OptionSet kCurveOptions = kSweepOptions | optionBit(OptionKey::Tolerance);
 constexpr OptionSet kKnotOptions = kCurveOptions | optionBit(OptionKey::Knots);
 constexpr OptionSet kThroughOptions = kCurveOptions | optionBit(OptionKey::Closed);
+constexpr OptionSet kRevolutionOptions = optionBit(OptionKey::Axis) | optionBit(OptionKey::Uv) |
+                                         optionBit(OptionKey::Caps) | optionBit(OptionKey::Angle) |
+                                         optionBit(OptionKey::Turns) | optionBit(OptionKey::Pitch);
+constexpr OptionSet kCylinderOptions = kSweepOptions | optionBit(OptionKey::Uv) | optionBit(OptionKey::Caps) |
+                                       optionBit(OptionKey::Scale) | optionBit(OptionKey::Twist) |
+                                       optionBit(OptionKey::TwistRate) | optionBit(OptionKey::Along);
 
 using F = KindFamily;
 using R = PointRule;
@@ -24,8 +30,8 @@ constexpr std::array<ObjectKindInfo, 20> kObjectKinds = {{
     {ObjectKind::Bsp3,     "bsp3",     F::CourseBSpline, 3, true,  false, 0, kCurveOptions,                                   R::CubicBSpline,   "bsp3",     "uniform cubic B-spline"},
     {ObjectKind::Circ,     "circ",     F::Circle,        2, true,  false, 0, kSweepOptions | optionBit(OptionKey::Center) | optionBit(OptionKey::Tolerance),
                                                                                                                            R::None,           "circ",     "circle (exact: rational quadratic quarter arcs)"},
-    {ObjectKind::Srev,     "srev",     F::Revolution,    0, true,  false, 0, optionBit(OptionKey::Axis) | optionBit(OptionKey::Uv), R::None,    "srev",     "surface"},
-    {ObjectKind::Gcyl,     "gcyl",     F::Cylinder,      0, true,  false, 0, kSweepOptions | optionBit(OptionKey::Uv) | optionBit(OptionKey::Caps),
+    {ObjectKind::Srev,     "srev",     F::Revolution,    0, true,  false, 0, kRevolutionOptions, R::None,    "srev",     "surface"},
+    {ObjectKind::Gcyl,     "gcyl",     F::Cylinder,      0, true,  false, 0, kCylinderOptions,
                                                                                                                            R::None,           "gcyl",     "surface"},
     {ObjectKind::Bezier2,  "bezier2",  F::Bezier,        2, false, true, 0,  kCurveOptions,                                   R::BezierOfDegree, "bezier",   "piecewise Bezier"},
     {ObjectKind::Bezier3,  "bezier3",  F::Bezier,        3, false, true, 0,  kCurveOptions,                                   R::BezierOfDegree, "bezier",   "piecewise Bezier"},

@@ -1,5 +1,7 @@
 #include "swept/scene/swp_format.h"
 
+#include <cmath>
+
 #include "swept/math/number_text.h"
 
 #include "swept/scene/object_kinds.h"
@@ -104,6 +106,32 @@ std::string formatSwp(const SwpModel& model) {
         if (o.closed) out += " closed=yes";
         if (contains(row.options, OptionKey::Uv) && o.uv == UvMode::Unit) out += " uv=unit";
         if (contains(row.options, OptionKey::Caps) && !o.caps) out += " caps=no";
+        if (contains(row.options, OptionKey::Turns) && o.turns != 1.0) {
+            // A whole number of degrees within a turn reads best as an angle.
+            const double degrees = o.turns * 360.0;
+            const bool asAngle = std::abs(o.turns) <= 1.0 && degrees == std::nearbyint(degrees);
+            out += asAngle ? " angle=" : " turns=";
+            appendShortest(out, asAngle ? degrees : o.turns);
+        }
+        if (contains(row.options, OptionKey::Pitch) && o.pitch != 0.0) {
+            out += " pitch=";
+            appendShortest(out, o.pitch);
+        }
+        if (contains(row.options, OptionKey::Scale) && !o.scaleCurve.name.empty()) {
+            out += " scale=" + o.scaleCurve.name;
+        } else if (contains(row.options, OptionKey::Scale) && !o.scale.empty()) {
+            out += " scale=";
+            appendList(out, o.scale);
+        }
+        if (contains(row.options, OptionKey::Twist) && o.twist != 0.0) {
+            out += " twist=";
+            appendShortest(out, o.twist);
+        }
+        if (contains(row.options, OptionKey::TwistRate) && o.twistRate != 0.0) {
+            out += " twist_rate=";
+            appendShortest(out, o.twistRate);
+        }
+        if (contains(row.options, OptionKey::Along) && o.alongParameter) out += " along=parameter";
         out += '\n';
     }
     return out;

@@ -8,6 +8,7 @@
 #include "swept/math/number_range.h"
 #include "swept/math/number_text.h"
 #include "swp_messages.h"
+#include "swp_scanner.h"
 
 namespace swept::swp {
 
@@ -185,7 +186,92 @@ std::optional<std::string> applyUv(SwpObject& o, const std::string& label, const
     return pick(o.uv, kModes, "uv", label, value);
 }
 
-constexpr std::array<OptionInfo, 12> kOptions = {{
+/// One finite number, for the option `key` of `label`; `rule` says what it must be.
+std::optional<double> oneNumber(const std::string& value, const std::string& rule, std::string& message) {
+    std::string problem;
+    const auto v = parseList(value, problem);
+    if (!v) {
+        message = rule + "; " + problem;
+        return std::nullopt;
+    }
+    if (v->size() != 1) {
+        message = rule + ", found " + quoted(value);
+        return std::nullopt;
+    }
+    return (*v)[0];
+}
+
+std::optional<std::string> applyAngle(SwpObject& o, const std::string& label, const std::string& value) {
+    const std::string rule =
+        "angle= of " + label + " must be one number of degrees, not 0, at most 360 either way (for more, use turns=)";
+    std::string message;
+    const auto v = oneNumber(value, rule, message);
+    if (!v) return message;
+    if (*v == 0.0 || std::abs(*v) > 360.0) return rule + ", found " + quoted(value);
+    o.turns = *v / 360.0;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyTurns(SwpObject& o, const std::string& label, const std::string& value) {
+    const std::string rule = "turns= of " + label + " must be one number of turns, not 0, at most 1e6 either way";
+    std::string message;
+    const auto v = oneNumber(value, rule, message);
+    if (!v) return message;
+    if (*v == 0.0 || std::abs(*v) > 1e6) return rule + ", found " + quoted(value);
+    o.turns = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyPitch(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string message;
+    const auto v = oneNumber(value, "pitch= of " + label + " must be one number (the rise per turn)", message);
+    if (!v) return message;
+    o.pitch = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyScale(SwpObject& o, const std::string& label, const std::string& value) {
+    // A name (of a 2D curve defined before) where no number starts.
+    if (!value.empty() && !startsNumber(value[0])) {
+        o.scaleCurve.name = value;
+        return std::nullopt;
+    }
+    std::string problem;
+    const auto v = parseList(value, problem);
+    const std::string rule = "scale= of " + label +
+                             " must be a positive number, positive numbers separated by commas, or the name of a "
+                             "2D curve";
+    if (!v) return rule + "; " + problem;
+    for (const double x : *v)
+        if (!(x > 0.0)) return rule + ", found " + quoted(value);
+    o.scale = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyTwist(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string message;
+    const auto v =
+        oneNumber(value, "twist= of " + label + " must be one number (degrees over the whole sweep)", message);
+    if (!v) return message;
+    o.twist = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyTwistRate(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string message;
+    const auto v =
+        oneNumber(value, "twist_rate= of " + label + " must be one number (degrees per unit of length)", message);
+    if (!v) return message;
+    o.twistRate = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyAlong(SwpObject& o, const std::string& label, const std::string& value) {
+    static constexpr std::array<std::pair<std::string_view, bool>, 2> kModes{{{"length", false}, {"parameter", true}}};
+    return pick(o.alongParameter, kModes, "along", label, value);
+}
+
+constexpr std::array<OptionInfo, 19> kOptions = {{
     {OptionKey::Frames, "frames", applyFrames, "rmf"},
     {OptionKey::Up, "up", applyUp, "0,0,1"},
     {OptionKey::Axis, "axis", applyAxis, "z"},
@@ -198,6 +284,13 @@ constexpr std::array<OptionInfo, 12> kOptions = {{
     {OptionKey::W, "w", applyW, "0.5"},
     {OptionKey::Uv, "uv", applyUv, "unit"},
     {OptionKey::Caps, "caps", applyCaps, "no"},
+    {OptionKey::Angle, "angle", applyAngle, "90"},
+    {OptionKey::Turns, "turns", applyTurns, "3"},
+    {OptionKey::Pitch, "pitch", applyPitch, "0.5"},
+    {OptionKey::Scale, "scale", applyScale, "1,0.5", true},
+    {OptionKey::Twist, "twist", applyTwist, "90"},
+    {OptionKey::TwistRate, "twist_rate", applyTwistRate, "15"},
+    {OptionKey::Along, "along", applyAlong, "parameter"},
 }};
 
 constexpr bool rowsInOrder() {

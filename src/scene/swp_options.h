@@ -15,7 +15,7 @@
 
 namespace swept::swp {
 
-/// Reads an option's value (already lowercased) into `object`; the error
+/// Reads an option's value (lowercased unless the option keepsCase) into `object`; the error
 /// message when the value is not one the option takes (`label` names the
 /// object, as labelOf does).
 using ApplyOption = std::optional<std::string> (*)(SwpObject& object, const std::string& label,
@@ -26,6 +26,7 @@ struct OptionInfo {
     std::string_view name;  ///< as written before '='
     ApplyOption apply;
     std::string_view example;  ///< a value, for messages: "z" for axis=z
+    bool keepsCase = false;    ///< the value is read as written (it may be a name), not lowercased
 };
 
 /// Every option, in the order of OptionKey.

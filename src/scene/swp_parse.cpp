@@ -11,6 +11,7 @@
 #include "swept/math/box.h"
 #include "swept/math/number_range.h"
 #include "swept/math/number_text.h"
+#include "swept/scene/build.h"
 #include "swept/scene/object_kinds.h"
 #include "swp_messages.h"
 #include "swp_options.h"
@@ -434,7 +435,8 @@ private:
             if (!text) break;
             const std::string& word = text->whole;
             const std::string key = lowercase(text->key);
-            const std::string value = lowercase(text->value);
+            const OptionInfo* option = optionNamed(key);
+            const std::string value = option && option->keepsCase ? text->value : lowercase(text->value);
             const SourceLoc valueLoc = text->valueLoc;
             extension(loc, "option " + quoted(word) + " is a swept extension; the course's program rejects it");
             if (const auto first = seen.find(key); first != seen.end()) {
@@ -442,7 +444,6 @@ private:
                 continue;
             }
             seen.emplace(key, loc);
-            const OptionInfo* option = optionNamed(key);
             if (!option) {
                 error(loc, "unknown option " + quoted(key) + " for " + label + "; it takes " + listOptions(takes));
             } else if (!contains(takes, option->key)) {
@@ -451,9 +452,36 @@ private:
             } else {
                 optionValueLocs_[option->key] = valueLoc;
                 if (auto problem = option->apply(obj, label, value)) error(valueLoc, std::move(*problem));
+                if (option->key == OptionKey::Scale) obj.scaleCurve.loc = valueLoc;
+                if (option->key == OptionKey::Caps && obj.caps)
+                    capsAsked_.emplace_back(model_.objects.size(), valueLoc);
             }
         }
         checkKnotsAndWeights(obj, label);
+        checkTurnsAndShape(obj, label);
+    }
+
+    /// Whether an error of the current object stands at `loc` already.
+    [[nodiscard]] bool reportedAt(SourceLoc loc) const {
+        for (const Diagnostic& d : result_.errors)
+            if (d.loc.line == loc.line && d.loc.column == loc.column) return true;
+        return false;
+    }
+
+    /// Options that exclude each other, or need another: angle= or turns=,
+    /// more than one turn only as a screw, twist= or twist_rate=.
+    void checkTurnsAndShape(const SwpObject& obj, const std::string& label) {
+        const bool angle = optionValueLocs_.count(OptionKey::Angle) > 0;
+        const bool turns = optionValueLocs_.count(OptionKey::Turns) > 0;
+        if (angle && turns)
+            error(valueLoc(OptionKey::Turns), label + " has both angle= and turns=; give one (angle=90 is turns=0.25)");
+        else if (turns && std::abs(obj.turns) > 1.0 && obj.pitch == 0.0 && !reportedAt(valueLoc(OptionKey::Pitch)))
+            error(valueLoc(OptionKey::Turns), label + " turns " + shortestText(obj.turns) +
+                                                  " times without pitch=, over itself; a revolution turns at most "
+                                                  "once, or give pitch= (the rise per turn) for a screw");
+        if (optionValueLocs_.count(OptionKey::Twist) > 0 && optionValueLocs_.count(OptionKey::TwistRate) > 0)
+            error(valueLoc(OptionKey::TwistRate),
+                  label + " has both twist= (over the whole sweep) and twist_rate= (per unit of length); give one");
     }
 
     /// An option as written: "key=value", or with blanks around the '='
@@ -645,8 +673,43 @@ private:
             if (family == KindFamily::Revolution || family == KindFamily::Cylinder) {
                 resolve(obj.profile, i, label, "profile", true);
                 if (family == KindFamily::Cylinder) resolve(obj.sweep, i, label, "sweep", false);
+                if (!obj.scaleCurve.name.empty()) resolveScaleCurve(obj, i, label);
             }
         }
+        // caps=yes where the profile does not close: nothing to cap.
+        for (const auto& [index, loc] : capsAsked_) {
+            if (capped_ || index >= model_.objects.size()) break;
+            const SwpObject& obj = model_.objects[index];
+            const SwpObject& profile = model_.objects[obj.profile.object];
+            if (obj.profile.object >= index || profile.name != obj.profile.name || !isPlanarCurve(profile.kind))
+                continue;  // not resolved: reported already
+            if (!curveCloses(profile))
+                error(loc, "caps=yes of " + labelOf(obj) + " needs a closed profile, but " + labelOf(profile) +
+                               " ends away from where it starts; close it or drop caps=");
+        }
+    }
+
+    /// scale=NAME: an earlier 2D curve whose control points run one way in
+    /// x, so that its y is a function of its x.
+    void resolveScaleCurve(SwpObject& obj, std::size_t user, const std::string& label) {
+        const std::size_t before = result_.errors.size();
+        resolve(obj.scaleCurve, user, label, "scale curve", true);
+        if (result_.errors.size() != before) return;
+        const SwpObject& curve = model_.objects[obj.scaleCurve.object];
+        const bool hermite = familyOf(curve.kind) == KindFamily::Hermite;
+        const std::size_t stride = hermite ? 2 : 1;
+        int direction = 0;
+        bool oneWay = familyOf(curve.kind) != KindFamily::Circle && !curve.closed;
+        for (std::size_t k = stride; oneWay && k < curve.points.size(); k += stride) {
+            const double dx = curve.points[k].x - curve.points[k - stride].x;
+            const int d = dx > 0.0 ? 1 : (dx < 0.0 ? -1 : 0);
+            if (d == 0 || (direction != 0 && d != direction)) oneWay = false;
+            direction = d;
+        }
+        if (!oneWay)
+            error(obj.scaleCurve.loc, "the scale curve of " + label + ", " + labelOf(curve) +
+                                          ", must be a graph: its points' x must strictly increase or decrease, "
+                                          "so that its y is the scale at each fraction of the sweep");
     }
 
     void resolve(NameRef& ref, std::size_t user, const std::string& label, const char* role, bool mustBePlanar) {
@@ -689,8 +752,8 @@ private:
             std::vector<std::string_view> planar;
             for (const ObjectKindInfo& row : objectKinds())
                 if (row.dimension == 2) planar.push_back(row.keyword);
-            std::string message = "the profile of " + label + " must be a 2D curve (" + listOf(planar, "or") +
-                                  "), but '" + ref.name + "' at " + where + " is a " + targetKeyword;
+            std::string message = what + " must be a 2D curve (" + listOf(planar, "or") + "), but '" + ref.name +
+                                  "' at " + where + " is a " + targetKeyword;
             bool flat = !target.points.empty();
             for (const Point3& p : target.points) flat = flat && p.z == 0.0;
             const ObjectKindInfo* twin = nullptr;
@@ -711,7 +774,9 @@ private:
     std::string pendingName_;  ///< name of the object being parsed
     /// Where the value of each option of the current object stands.
     std::map<OptionKey, SourceLoc> optionValueLocs_;
-    std::vector<std::string> broken_;       ///< names of objects abandoned on an error
+    std::vector<std::string> broken_;  ///< names of objects abandoned on an error
+    /// Objects (by index) where caps=yes was written, and where.
+    std::vector<std::pair<std::size_t, SourceLoc>> capsAsked_;
     bool capped_ = false;                   ///< kMaxParseErrors reached
     std::size_t suppressedWarnings_ = 0;    ///< warnings past kMaxParseWarnings
     std::size_t suppressedExtensions_ = 0;  ///< extension notes past kMaxParseWarnings

@@ -56,7 +56,17 @@ TEST(MemoryEstimate, SurfaceMeshesAreBoundedClosely) {
         "[0 -1] [0.3 -0.3] [0.3 -0.3] [1 0]\nbsp3 path 30 5 [0 0 0] [1 0 0] [1 1 0] [1 1 1] [2 1 1]\ngcyl g star "
         "path\n";
     const char* frenetLoop = "circ ring 24 0.1\ncirc path 40 2\ngcyl g ring path frames=frenet\n";
-    for (const char* text : {tube, vase, smooth, swept3d, uncapped, star, frenetLoop}) {
+    // Partial revolutions and screws, capped and not; a twisted loop that
+    // does not join up, so it keeps its last ring and gets caps.
+    const char* wedge = "circ ring 24 0.3 center=1,0\nsrev w 40 ring angle=135\n";
+    const char* screw = "circ ring 24 0.3 center=1,0\nsrev w 40 ring turns=2.5 pitch=0.8\n";
+    const char* openWedge = "circ ring 24 0.3 center=1,0\nsrev w 40 ring angle=-200 caps=no\n";
+    const char* vaseWedge =
+        "bez2 profile 40 10 [0 -1] [0.8 -1] [1 -0.5] [0.4 0] [0.3 0.3] [0.6 0.8] [0.7 1] [0.6 1] [0.5 0.9] "
+        "[0.4 0.9]\nsrev vase 50 profile angle=90\n";
+    const char* twistedLoop = "circ ring 24 0.1\ncirc path 40 2\ngcyl g ring path twist=90 scale=1,2\n";
+    for (const char* text :
+         {tube, vase, smooth, swept3d, uncapped, star, frenetLoop, wedge, screw, openWedge, vaseWedge, twistedLoop}) {
         expectMeshEstimate(text, Convention::Swept);
         expectMeshEstimate(text, Convention::Mit6837);
     }

@@ -349,9 +349,31 @@ TEST(SwpFormat, WritesCapsOnlyWhenTheyAreOff) {
     const ParseResult bad = parseSwp("circ c 8 1\ngcyl g c c caps=maybe\n", "caps.swp");
     ASSERT_EQ(bad.errors.size(), 1u);
     EXPECT_EQ(bad.errors[0].message, "caps= of gcyl 'g' must be yes or no, found 'maybe'");
-    const ParseResult onSrev = parseSwp("circ c 8 1\nsrev s 8 c caps=no\n", "caps.swp");
-    ASSERT_EQ(onSrev.errors.size(), 1u);
-    EXPECT_EQ(onSrev.errors[0].message, "caps= applies only to gcyl; srev 's' takes axis= or uv=");
+    const ParseResult onCurve = parseSwp("circ c 8 1 caps=no\n", "caps.swp");
+    ASSERT_EQ(onCurve.errors.size(), 1u);
+    EXPECT_EQ(onCurve.errors[0].message,
+              "caps= applies only to srev and gcyl; circ 'c' takes frames=, up=, center= or tolerance=");
+}
+
+TEST(SwpFormat, TurnsPitchScaleAndTwistRoundTrip) {
+    const char* text =
+        "circ c 8 0.2 center=1,0\nbez2 g 4 4 [0 1] [1 0.5] [2 0.5] [3 1]\n"
+        "bez3 p 4 4 [0 0 0] [1 0 0] [2 0 0] [3 0 1]\n"
+        "srev quarter 8 c angle=90\nsrev part 8 c turns=0.3\nsrev part2 8 c turns=0.3001\nsrev screw 8 c turns=2.5 "
+        "pitch=0.75 caps=no\n"
+        "gcyl ribbon c p scale=1,0.5,2 twist=-90 along=parameter\ngcyl graph c p scale=g twist_rate=15\n"
+        "gcyl constant c p scale=0.5\n";
+    const ParseResult r = parseSwp(text, "shape.swp");
+    ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
+    const std::string formatted = formatSwp(*r.model);
+    for (const char* line :
+         {"srev quarter 8 c angle=90\n", "srev part 8 c angle=108\n", "srev part2 8 c turns=0.3001\n",
+          "srev screw 8 c caps=no turns=2.5 pitch=0.75\n", "gcyl ribbon c p scale=1,0.5,2 twist=-90 along=parameter\n",
+          "gcyl graph c p scale=g twist_rate=15\n", "gcyl constant c p scale=0.5\n"})
+        EXPECT_NE(formatted.find(line), std::string::npos) << line << " in\n" << formatted;
+    const ParseResult again = parseSwp(formatted, "again.swp");
+    ASSERT_TRUE(again.model.has_value()) << describe(again.errors);
+    EXPECT_EQ(formatSwp(*again.model), formatted);
 }
 
 }  // namespace

@@ -205,9 +205,50 @@ const BrokenModel kBrokenModels[] = {
     {"center= on a bez2", "bez2 a 4 4 [0 0] [1 0] [1 1] [0 1] center=1,1", 1, 36,
      "center= applies only to circ; bez2 'a' takes frames=, up= or tolerance="},
     {"frames= on a srev", "circ c 4 1\nsrev s 4 c frames=rmf", 2, 12,
-     "frames= applies only to curves and gcyl; srev 's' takes axis= or uv="},
+     "frames= applies only to curves and gcyl; srev 's' takes axis=, uv=, caps=, angle=, turns= or pitch="},
     {"axis= on a gcyl", "circ c 4 1\ngcyl g c c axis=y", 2, 12,
-     "axis= applies only to srev; gcyl 'g' takes frames=, up=, uv= or caps="},
+     "axis= applies only to srev; gcyl 'g' takes frames=, up=, uv=, caps=, scale=, twist=, twist_rate= or along="},
+
+    // --- partial revolutions, screws, scale and twist -------------------------------------------
+    {"angle= of 0", "circ c 4 1\nsrev s 4 c angle=0", 2, 18,
+     "angle= of srev 's' must be one number of degrees, not 0, at most 360 either way (for more, use turns=), found "
+     "'0'"},
+    {"angle= past a turn", "circ c 4 1\nsrev s 4 c angle=400", 2, 18,
+     "angle= of srev 's' must be one number of degrees, not 0, at most 360 either way (for more, use turns=), found "
+     "'400'"},
+    {"angle= and turns=", "circ c 4 1\nsrev s 4 c angle=90 turns=0.5", 2, 27,
+     "srev 's' has both angle= and turns=; give one (angle=90 is turns=0.25)"},
+    {"turns= past one without pitch=", "circ c 4 1 center=2,0\nsrev s 4 c turns=2", 2, 18,
+     "srev 's' turns 2 times without pitch=, over itself; a revolution turns at most once, or give pitch= (the "
+     "rise per turn) for a screw"},
+    {"pitch= with letters", "circ c 4 1\nsrev s 4 c turns=2 pitch=up", 2, 26,
+     "pitch= of srev 's' must be one number (the rise per turn); found 'up'"},
+    {"scale= of 0", "circ c 4 1\nbez3 p 4 4 [0 0 0] [0 0 1] [0 0 2] [0 0 3]\ngcyl g c p scale=1,0", 3, 18,
+     "scale= of gcyl 'g' must be a positive number, positive numbers separated by commas, or the name of a 2D "
+     "curve, found '1,0'"},
+    {"scale= names no curve", "circ c 4 1\nbez3 p 4 4 [0 0 0] [0 0 1] [0 0 2] [0 0 3]\ngcyl g c p scale=taper", 3, 18,
+     "the scale curve of gcyl 'g' refers to 'taper', which is not defined"},
+    {"scale= curve that is no graph",
+     "circ c 4 1\nbez3 p 4 4 [0 0 0] [0 0 1] [0 0 2] [0 0 3]\nbez2 Taper 4 4 [0 1] [1 2] [0.5 1] [2 1]\n"
+     "gcyl g c p scale=Taper",
+     4, 18,
+     "the scale curve of gcyl 'g', bez2 'Taper', must be a graph: its points' x must strictly increase or "
+     "decrease, so that its y is the scale at each fraction of the sweep"},
+    {"twist= and twist_rate=",
+     "circ c 4 1\nbez3 p 4 4 [0 0 0] [0 0 1] [0 0 2] [0 0 3]\ngcyl g c p twist=90 twist_rate=10", 3, 32,
+     "gcyl 'g' has both twist= (over the whole sweep) and twist_rate= (per unit of length); give one"},
+    {"twist= of two numbers", "circ c 4 1\nbez3 p 4 4 [0 0 0] [0 0 1] [0 0 2] [0 0 3]\ngcyl g c p twist=1,2", 3, 18,
+     "twist= of gcyl 'g' must be one number (degrees over the whole sweep), found '1,2'"},
+    {"along= of something else", "circ c 4 1\nbez3 p 4 4 [0 0 0] [0 0 1] [0 0 2] [0 0 3]\ngcyl g c p along=time", 3, 18,
+     "along= of gcyl 'g' must be length or parameter, found 'time'"},
+    {"caps=yes on an open profile",
+     "bez2 arc 4 4 [1 0] [1 1] [0 1] [-1 1]\nbez3 p 4 4 [0 0 0] [0 0 1] [0 0 2] [0 0 3]\ngcyl g arc p caps=yes", 3, 19,
+     "caps=yes of gcyl 'g' needs a closed profile, but bez2 'arc' ends away from where it starts; close it or drop "
+     "caps="},
+    {"caps=yes on an open profile of a srev", "bez2 arc 4 4 [1 0] [2 1] [1 2] [1 3]\nsrev s 8 arc angle=90 caps=yes", 2,
+     28,
+     "caps=yes of srev 's' needs a closed profile, but bez2 'arc' ends away from where it starts; close it or drop "
+     "caps="},
 
     // --- swept's curve kinds -----------------------------------------------------------------
     {"bezier2 of degree 2 with 4 points", "bezier2 a 8 2 4 [0 0] [1 0] [1 1] [0 1]", 1, 15,
@@ -264,7 +305,7 @@ const BrokenModel kBrokenModels[] = {
     {"bad tolerance=", "bez2 a 4 4 [0 0] [1 0] [1 1] [0 1] tolerance=-1", 1, 46,
      "tolerance= of bez2 'a' must be one positive number (a distance in model units), found '-1'"},
     {"tolerance= on a srev", "circ c 4 1\nsrev s 4 c tolerance=0.1", 2, 12,
-     "tolerance= applies only to curves; srev 's' takes axis= or uv="},
+     "tolerance= applies only to curves; srev 's' takes axis=, uv=, caps=, angle=, turns= or pitch="},
     {"3D swept kind as a profile", "bezier3 a 8 1 2 [0 0 1] [1 0 0]\nsrev s 4 a", 2, 10,
      "the profile of srev 's' must be a 2D curve (bez2, bsp2, circ, bezier2, bspline2, nurbs2, hermite2, catmull2, "
      "interp2 or conic2), but 'a' at 1:9 is a bezier3"},

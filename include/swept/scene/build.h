@@ -11,7 +11,9 @@
 #include "swept/mesh/check.h"
 #include "swept/sampling/curve_sample.h"
 #include "swept/scene/swp_model.h"
+#include "swept/surface/revolve.h"
 #include "swept/surface/surface.h"
+#include "swept/surface/sweep.h"
 
 namespace swept {
 
@@ -60,9 +62,36 @@ struct SampledCurve {
 [[nodiscard]] SampledCurve sampleCurve(const SwpModel& model, std::size_t curve, const BuildOptions& options,
                                        const SwpObject* gcyl = nullptr);
 
+/// The parameters an srev revolves its profile with (steps, axis, uv=,
+/// angle= or turns=, pitch=, caps=).
+[[nodiscard]] RevolveParams revolveParamsOf(const SwpObject& srev, const BuildOptions& options);
+
+/// Whether a gcyl scales or twists its profile along the sweep.
+[[nodiscard]] bool shapesProfile(const SwpObject& gcyl) noexcept;
+
+/// The profile's shape at each sample of a gcyl's sweep, with the sweep's
+/// curvature vectors there (SweepParams::shape, ::curvature).
+struct SweepShaping {
+    std::vector<SweepShape> shape;
+    std::vector<Vec3> curvature;
+};
+
+/// scale= and twist= of a gcyl at its sweep's samples: functions of the
+/// fraction f of the sweep, by the arc length of the samples' polyline or,
+/// with along=parameter, by the curve's parameter. scale= is 1, a constant,
+/// the natural cubic spline through its values at f = k/(n-1), or the y of
+/// its 2D curve where that curve's x is the same fraction of its span;
+/// twist= grows linearly in f to its degrees, twist_rate= by its degrees
+/// per unit of arc length. Rates are per unit of arc length.
+[[nodiscard]] SweepShaping shapeAlong(const SwpModel& model, const SwpObject& gcyl, Span<const CurveSample> samples);
+
 /// The mesh of a surface object (srev or gcyl).
 template <class Real>
 [[nodiscard]] SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t surface, const BuildOptions& options);
+
+/// Whether a curve object ends where it starts (a profile that caps can
+/// close), judged on its exact pieces without sampling it.
+[[nodiscard]] bool curveCloses(const SwpObject& curve);
 
 /// Sample count of a curve object, computed without sampling; with a
 /// tolerance an upper bound (the count uniform subdivision would need).

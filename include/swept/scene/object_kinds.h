@@ -33,7 +33,27 @@ enum class KindFamily {
 };
 
 /// The key=value options of the format, in the order messages list them.
-enum class OptionKey { Frames, Up, Axis, Center, Tolerance, Knots, Weights, Param, Closed, W, Uv, Caps };
+enum class OptionKey {
+    Frames,
+    Up,
+    Axis,
+    Center,
+    Tolerance,
+    Knots,
+    Weights,
+    Param,
+    Closed,
+    W,
+    Uv,
+    Caps,
+    Angle,
+    Turns,
+    Pitch,
+    Scale,
+    Twist,
+    TwistRate,
+    Along,
+};
 
 /// A set of options, one bit per OptionKey.
 using OptionSet = std::uint32_t;

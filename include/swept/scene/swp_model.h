@@ -140,7 +140,16 @@ struct SwpObject {
     std::vector<double> weights;                           ///< nurbs, conic2 (1, w, 1); empty = all 1
     CatmullRomParam param = CatmullRomParam::Centripetal;  ///< catmull
     bool closed = false;                                   ///< catmull, interp
-    bool caps = true;  ///< gcyl: cap the ends of a closed profile on an open sweep (swept's convention)
+    bool caps = true;    ///< gcyl, srev: cap the ends of a closed profile on an open sweep or turn (swept's convention)
+    double turns = 1.0;  ///< srev: how far it turns (angle= / 360, or turns=)
+    double pitch = 0.0;  ///< srev: rise along the axis per turn (a screw)
+    /// gcyl: the profile's scale along the sweep: empty for 1, one value for
+    /// a constant, several for a natural spline through them at even steps.
+    std::vector<double> scale;
+    NameRef scaleCurve;           ///< gcyl: scale=NAME, the y of that 2D curve over its x (name empty if unused)
+    double twist = 0.0;           ///< gcyl: degrees over the whole sweep (twist=)
+    double twistRate = 0.0;       ///< gcyl: degrees per unit of arc length (twist_rate=)
+    bool alongParameter = false;  ///< gcyl: scale and twist follow the sweep's parameter, not its arc length
 
     [[nodiscard]] bool anonymous() const noexcept { return name == "."; }
 };
