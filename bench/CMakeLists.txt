@@ -10,6 +10,9 @@
 #   swept-flatten-peers  workload W6 (cubic flattening): swept and cairo in one
 #                 run; cairo is linked into this program only, never into the
 #                 library
+#   swept-patch-peers  the patch workloads P1 (Utah teapot) and P2 (a
+#                 1000 x 1000 B-spline grid): swept and OpenCASCADE in one
+#                 run; OCCT is linked into this program only
 #
 # All are built with the project's flags (Release: -O3, no -march), so that
 # what users run works on any x86-64. SWEPT_BENCH_X86_64_V2 adds a copy of
@@ -67,6 +70,38 @@ else()
   message(STATUS "cairo not found (pkg-config cairo): swept-flatten-peers is not built")
 endif()
 
+# The OpenCASCADE oracle (libocct-foundation-dev, libocct-modeling-data-dev)
+# is optional like cairo: without it swept-patch-peers is not built, unless
+# SWEPT_REQUIRE_ORACLES makes that an error. Its headers and the four
+# toolkits the program uses are found directly (OCCT's CMake package wants
+# every installed module's targets).
+find_path(OCCT_INCLUDE_DIR Geom_BSplineSurface.hxx PATH_SUFFIXES opencascade)
+set(OCCT_LIBRARIES)
+set(OCCT_FOUND TRUE)
+foreach(toolkit TKGeomBase TKG3d TKMath TKernel)
+  find_library(OCCT_${toolkit}_LIBRARY NAMES ${toolkit})
+  if(OCCT_${toolkit}_LIBRARY)
+    list(APPEND OCCT_LIBRARIES ${OCCT_${toolkit}_LIBRARY})
+  else()
+    set(OCCT_FOUND FALSE)
+  endif()
+endforeach()
+if(NOT OCCT_INCLUDE_DIR)
+  set(OCCT_FOUND FALSE)
+endif()
+get_filename_component(SWEPT_BENCH_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+if(OCCT_FOUND)
+  add_executable(swept-patch-peers patch_peers.cpp)
+  # OCCT's headers are not ours to keep warning-free.
+  target_include_directories(swept-patch-peers SYSTEM PRIVATE ${OCCT_INCLUDE_DIR})
+  target_link_libraries(swept-patch-peers PRIVATE swept_io ${OCCT_LIBRARIES})
+  target_compile_definitions(swept-patch-peers PRIVATE SWEPT_BENCH_DEFAULT_DATA_DIR="${SWEPT_BENCH_DEFAULT_DATA_DIR}")
+elseif(SWEPT_REQUIRE_ORACLES)
+  message(FATAL_ERROR "OpenCASCADE (libocct-foundation-dev, libocct-modeling-data-dev) is needed by swept-patch-peers: run scripts/setup.sh")
+else()
+  message(STATUS "OpenCASCADE not found (Geom_BSplineSurface.hxx, TKG3d): swept-patch-peers is not built")
+endif()
+
 option(SWEPT_BENCH_X86_64_V2
   "Also build swept-peers-x86-64-v2: swept-peers with its own copy of the library compiled with -march=x86-64-v2 (the peers' target; bench only)"
   OFF)
@@ -109,4 +144,10 @@ endif()
 if(SWEPT_BUILD_TESTS AND CAIRO_FOUND AND EXISTS "${SWEPT_BENCH_DEFAULT_DATA}/w6_cubics.txt")
   add_test(NAME Bench.FlattenPeersQuickChecks COMMAND swept-flatten-peers)
   set_tests_properties(Bench.FlattenPeersQuickChecks PROPERTIES ENVIRONMENT "PEERS_QUICK=1" LABELS bench)
+endif()
+# P1/P2 at PEERS_QUICK size: swept's mesh and grid agree with OCCT at the
+# checked samples (the program's exit status says so).
+if(SWEPT_BUILD_TESTS AND OCCT_FOUND AND EXISTS "${SWEPT_BENCH_DEFAULT_DATA_DIR}/teapot.bpt")
+  add_test(NAME Bench.PatchPeersQuickChecks COMMAND swept-patch-peers)
+  set_tests_properties(Bench.PatchPeersQuickChecks PROPERTIES ENVIRONMENT "PEERS_QUICK=1" LABELS bench)
 endif()

@@ -5,13 +5,17 @@
 # targets (scripts/fuzz.sh, docs/fuzzing.md); zsh, fish, man-db and
 # bsdextrautils (col) for the tests of the shell completions and the man page;
 # libglu1-mesa-dev for the caps (GLU's tessellator), python3-mapbox-earcut as
-# the caps tests' independent triangulator.
+# the caps tests' independent triangulator; libsisl-dev, libcairo2-dev,
+# libocct-foundation-dev and libocct-modeling-data-dev are oracles for the
+# tests and benchmarks only (SISL for the oracle tests, cairo for
+# swept-flatten-peers, OpenCASCADE for swept-patch-peers), never linked into
+# the library or the CLI.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config clang-format libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libepoxy-dev libglfw3-dev libimgui-dev libstb-dev xvfb xauth
-  libglu1-mesa-dev libsisl-dev libcairo2-dev python3-mapbox-earcut clang-14 libfuzzer-14-dev llvm-14 zsh fish man-db bsdextrautils)
+  libglu1-mesa-dev libsisl-dev libcairo2-dev libocct-foundation-dev libocct-modeling-data-dev python3-mapbox-earcut clang-14 libfuzzer-14-dev llvm-14 zsh fish man-db bsdextrautils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
