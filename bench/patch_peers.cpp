@@ -156,9 +156,10 @@ TColgp_Array2OfPnt occtPoles(const std::vector<Point3>& points, int rows, int co
     return poles;
 }
 
-/// D1 on the grid u × v into out from `offset` on.
+/// D1 on the grid u × v into out from `offset` on; crossRatio too when
+/// `forChecks` (an untimed run, so the timed ones do OCCT's work only).
 void occtGrid(const GeomAdaptor_Surface& surface, const std::vector<double>& u, const std::vector<double>& v,
-              std::size_t offset, OcctSamples& out) {
+              std::size_t offset, OcctSamples& out, bool forChecks) {
     gp_Pnt P;
     gp_Vec du, dv;
     std::size_t k = offset;
@@ -167,29 +168,31 @@ void occtGrid(const GeomAdaptor_Surface& surface, const std::vector<double>& u, 
             surface.D1(a, b, P, du, dv);
             const gp_Vec c = du.Crossed(dv);
             const double length = c.Magnitude();
-            const double g = std::max(du.Magnitude(), dv.Magnitude());
             out.positions[k] = Point3(P.X(), P.Y(), P.Z());
             out.normals[k] = length > 0.0 ? Vec3(c.X(), c.Y(), c.Z()) / length : Vec3(0.0);
-            out.crossRatio[k] = g > 0.0 ? length / (g * g) : 0.0;
+            if (forChecks) {
+                const double g = std::max(du.Magnitude(), dv.Magnitude());
+                out.crossRatio[k] = g > 0.0 ? length / (g * g) : 0.0;
+            }
             ++k;
         }
 }
 
 void occtTeapot(const std::vector<BezierPatch>& patches, const std::vector<double>& u, const std::vector<double>& v,
-                OcctSamples& out) {
+                OcctSamples& out, bool forChecks) {
     std::size_t offset = 0;
     for (const BezierPatch& p : patches) {
         const TColgp_Array2OfPnt poles =
             occtPoles(p.points, static_cast<int>(p.countU()), static_cast<int>(p.countV()));
         const Handle(Geom_BezierSurface) surface = new Geom_BezierSurface(poles);
         const GeomAdaptor_Surface adaptor(surface);
-        occtGrid(adaptor, u, v, offset, out);
+        occtGrid(adaptor, u, v, offset, out, forChecks);
         offset += u.size() * v.size();
     }
 }
 
 void occtHeightField(const NurbsSurface& s, const std::vector<double>& u, const std::vector<double>& v,
-                     OcctSamples& out) {
+                     OcctSamples& out, bool forChecks) {
     const TColgp_Array2OfPnt poles = occtPoles(s.points, kNetSide, kNetSide);
     TColStd_Array1OfReal knots(1, kSpans + 1);
     TColStd_Array1OfInteger mults(1, kSpans + 1);
@@ -199,7 +202,7 @@ void occtHeightField(const NurbsSurface& s, const std::vector<double>& u, const 
     }
     const Handle(Geom_BSplineSurface) surface = new Geom_BSplineSurface(poles, knots, knots, mults, mults, 3, 3);
     const GeomAdaptor_Surface adaptor(surface);
-    occtGrid(adaptor, u, v, 0, out);
+    occtGrid(adaptor, u, v, 0, out, forChecks);
 }
 
 // ---------------------------------------------------------------------------
@@ -341,7 +344,8 @@ bool runTeapot(const Settings& s) {
     occt.positions.resize(count * n * n);
     occt.normals.resize(count * n * n);
     occt.crossRatio.resize(count * n * n);
-    const Timing occtTime = timeIt([&] { occtTeapot(patches, t, t, occt); });
+    const Timing occtTime = timeIt([&] { occtTeapot(patches, t, t, occt, false); });
+    occtTeapot(patches, t, t, occt, true);
 
     swept::PatchMeshParams params;
     params.samplesU = params.samplesV = static_cast<std::uint32_t>(n);
@@ -384,7 +388,8 @@ bool runHeightField(const Settings& s) {
     occt.positions.resize(n * n);
     occt.normals.resize(n * n);
     occt.crossRatio.resize(n * n);
-    const Timing occtTime = timeIt([&] { occtHeightField(surface, t, t, occt); });
+    const Timing occtTime = timeIt([&] { occtHeightField(surface, t, t, occt, false); });
+    occtHeightField(surface, t, t, occt, true);
 
     swept::PatchMeshParams params;
     params.samplesU = params.samplesV = static_cast<std::uint32_t>(perSpan);

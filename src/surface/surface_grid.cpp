@@ -1,6 +1,7 @@
 #include "swept/surface/surface_grid.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -70,6 +71,35 @@ struct RowScratch {
     }
 };
 
+/// A, A_u, A_v of the grid columns j0..j1 - 1, whose parameters share the
+/// span with first basis function f: sums over the qw basis functions of v.
+/// Width is qw known at compile time (the sum unrolls into registers and the
+/// loop over j vectorises) or 0 for any qw.
+template <std::size_t Width, bool Rational>
+[[gnu::always_inline]] inline void sumRun(RowScratch& s, const BasisTable& bv, std::size_t f, std::size_t j0,
+                                          std::size_t j1, std::size_t qw) {
+    const std::size_t M = bv.count, width = Width > 0 ? Width : qw;
+    const double* value = bv.value.data();
+    const double* slope = bv.slope.data();
+    const double *rx = s.rx.data() + f, *ry = s.ry.data() + f, *rz = s.rz.data() + f, *rw = s.rw.data() + f;
+    const double *ux = s.ux.data() + f, *uy = s.uy.data() + f, *uz = s.uz.data() + f, *uw = s.uw.data() + f;
+    for (std::size_t j = j0; j < j1; ++j) {
+        double ax = 0.0, ay = 0.0, az = 0.0, aw = 0.0, aux = 0.0, auy = 0.0, auz = 0.0, auw = 0.0;
+        double avx = 0.0, avy = 0.0, avz = 0.0, avw = 0.0;
+        for (std::size_t l = 0; l < width; ++l) {
+            const double a = value[l * M + j], b = slope[l * M + j];
+            ax += a * rx[l], ay += a * ry[l], az += a * rz[l];
+            aux += a * ux[l], auy += a * uy[l], auz += a * uz[l];
+            avx += b * rx[l], avy += b * ry[l], avz += b * rz[l];
+            if (Rational) aw += a * rw[l], auw += a * uw[l], avw += b * rw[l];
+        }
+        s.ax[j] = ax, s.ay[j] = ay, s.az[j] = az;
+        s.aux[j] = aux, s.auy[j] = auy, s.auz[j] = auz;
+        s.avx[j] = avx, s.avy[j] = avy, s.avz[j] = avz;
+        if (Rational) s.aw[j] = aw, s.auw[j] = auw, s.avw[j] = avw;
+    }
+}
+
 /// |S_u × S_v|² at or below this times max(|S_u|², |S_v|²)² sends a point to
 /// normalAt: (1e-6)², a hundred times normalAt's own kNormalTolerance, so
 /// every point where normalAt takes a limit is among them, and everywhere
@@ -79,8 +109,9 @@ constexpr double kPointwiseNormal2 = 1e-12;
 /// The grid of a net with the two basis tables; `pointwiseNormal(u, v)` is
 /// normalAt of the surface.
 template <bool Rational, class PointwiseNormal>
-void evalNetGrid(const NetView& net, int p, int q, const BasisTable& bu, const BasisTable& bv, Span<const double> u,
-                 Span<const double> v, const PointwiseNormal& pointwiseNormal, SurfaceGrid& out) {
+[[gnu::always_inline]] inline void evalNetGrid(const NetView& net, int p, int q, const BasisTable& bu,
+                                               const BasisTable& bv, Span<const double> u, Span<const double> v,
+                                               const PointwiseNormal& pointwiseNormal, SurfaceGrid& out) {
     const std::size_t N = bu.count, M = bv.count, cols = net.cols;
     const std::size_t pw = static_cast<std::size_t>(p) + 1, qw = static_cast<std::size_t>(q) + 1;
     RowScratch s;
@@ -108,31 +139,10 @@ void evalNetGrid(const NetView& net, int p, int q, const BasisTable& bu, const B
             const std::size_t f = bv.first[j0];
             std::size_t j1 = j0 + 1;
             while (j1 < M && bv.first[j1] == f) ++j1;
-            for (std::size_t l = 0; l < qw; ++l) {
-                const double* a = bv.value.data() + l * M;
-                const double* b = bv.slope.data() + l * M;
-                const std::size_t c = f + l;
-                const double rx = s.rx[c], ry = s.ry[c], rz = s.rz[c], rw = s.rw[c];
-                const double ux = s.ux[c], uy = s.uy[c], uz = s.uz[c], uw = s.uw[c];
-                const bool start = l == 0;
-                for (std::size_t j = j0; j < j1; ++j) {
-                    const double aj = a[j], bj = b[j];
-                    s.ax[j] = (start ? 0.0 : s.ax[j]) + aj * rx;
-                    s.ay[j] = (start ? 0.0 : s.ay[j]) + aj * ry;
-                    s.az[j] = (start ? 0.0 : s.az[j]) + aj * rz;
-                    s.aux[j] = (start ? 0.0 : s.aux[j]) + aj * ux;
-                    s.auy[j] = (start ? 0.0 : s.auy[j]) + aj * uy;
-                    s.auz[j] = (start ? 0.0 : s.auz[j]) + aj * uz;
-                    s.avx[j] = (start ? 0.0 : s.avx[j]) + bj * rx;
-                    s.avy[j] = (start ? 0.0 : s.avy[j]) + bj * ry;
-                    s.avz[j] = (start ? 0.0 : s.avz[j]) + bj * rz;
-                    if (Rational) {
-                        s.aw[j] = (start ? 0.0 : s.aw[j]) + aj * rw;
-                        s.auw[j] = (start ? 0.0 : s.auw[j]) + aj * uw;
-                        s.avw[j] = (start ? 0.0 : s.avw[j]) + bj * rw;
-                    }
-                }
-            }
+            if (qw == 4)
+                sumRun<4, Rational>(s, bv, f, j0, j1, qw);
+            else
+                sumRun<0, Rational>(s, bv, f, j0, j1, qw);
             j0 = j1;
         }
 
@@ -173,6 +183,31 @@ void evalNetGrid(const NetView& net, int p, int q, const BasisTable& bu, const B
     }
 }
 
+// The same loops compiled for AVX2 (four doubles a vector instead of
+// SSE2's two), chosen at run time where the processor has it: the library
+// itself is built for any x86-64. Both give the same sums in the same order
+// (no contraction into FMAs: the project compiles ISO C++, which keeps
+// them apart).
+#if defined(__GNUC__) && defined(__x86_64__)
+#define SWEPT_GRID_AVX2 1
+template <bool Rational, class PointwiseNormal>
+__attribute__((target("avx2"))) void evalNetGridAvx2(const NetView& net, int p, int q, const BasisTable& bu,
+                                                     const BasisTable& bv, Span<const double> u, Span<const double> v,
+                                                     const PointwiseNormal& pointwiseNormal, SurfaceGrid& out) {
+    evalNetGrid<Rational>(net, p, q, bu, bv, u, v, pointwiseNormal, out);
+}
+#endif
+
+template <bool Rational, class PointwiseNormal>
+void evalNetGridBest(const NetView& net, int p, int q, const BasisTable& bu, const BasisTable& bv, Span<const double> u,
+                     Span<const double> v, const PointwiseNormal& pointwiseNormal, SurfaceGrid& out) {
+#ifdef SWEPT_GRID_AVX2
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2) return evalNetGridAvx2<Rational>(net, p, q, bu, bv, u, v, pointwiseNormal, out);
+#endif
+    evalNetGrid<Rational>(net, p, q, bu, bv, u, v, pointwiseNormal, out);
+}
+
 void resizeGrid(SurfaceGrid& out, std::size_t n, std::size_t m) {
     out.countU = n;
     out.countV = m;
@@ -185,22 +220,68 @@ void resizeGrid(SurfaceGrid& out, std::size_t n, std::size_t m) {
 
 void clearGrid(SurfaceGrid& out) { resizeGrid(out, 0, 0); }
 
+/// normalAt(s, u, v) for a point where S_u × S_v nearly vanishes, faster:
+/// normalAt normalises S_u × S_v if it does not vanish, and otherwise takes
+/// the first Taylor term of the cross product that does not (from partials
+/// up to order kMaxNormalOrder + 1). The terms up to c_1 need the partials
+/// up to order 2 only, and each partial does not depend on the order of
+/// the table it is computed in, so the answer from those is normalAt's
+/// wherever it stops there (order 0 or 1: every collapsed edge whose
+/// neighbours are not flat); otherwise normalAt itself.
 template <class Surface>
-void evalWithTables(const Surface& s, const NetView& net, int p, int q, const BasisTable& bu, const BasisTable& bv,
-                    Span<const double> u, Span<const double> v, SurfaceGrid& out) {
-    resizeGrid(out, u.size(), v.size());
-    const auto pointwise = [&s](double a, double b) { return normalAt(s, a, b).normal; };
-    if (net.weights)
-        evalNetGrid<true>(net, p, q, bu, bv, u, v, pointwise, out);
-    else
-        evalNetGrid<false>(net, p, q, bu, bv, u, v, pointwise, out);
+Vec3 limitNormal(const Surface& s, const Interval& U, const Interval& V, double u, double v) {
+    u = clampTo(U, u);
+    v = clampTo(V, v);
+    const SurfaceNormal n = normalFromPartials(partialDerivatives(s, u, v, 2), inwardDirection(U, V, u, v));
+    if (n.order == 0 || n.order == 1) return n.normal;
+    return normalAt(s, u, v).normal;
 }
 
-/// Clamped knots of a Bézier curve of degree p on [0, 1].
-std::vector<double> bezierKnots(int p) {
-    std::vector<double> knots(2 * (static_cast<std::size_t>(p) + 1), 0.0);
-    std::fill(knots.begin() + p + 1, knots.end(), 1.0);
-    return knots;
+template <class Surface>
+void evalWithTables(const Surface& s, const NetView& net, int p, int q, const BasisTable& bu, const BasisTable& bv,
+                    const Interval& U, const Interval& V, Span<const double> u, Span<const double> v,
+                    SurfaceGrid& out) {
+    resizeGrid(out, u.size(), v.size());
+    const auto pointwise = [&](double a, double b) { return limitNormal(s, U, V, a, b); };
+    if (net.weights)
+        evalNetGridBest<true>(net, p, q, bu, bv, u, v, pointwise, out);
+    else
+        evalNetGridBest<false>(net, p, q, bu, bv, u, v, pointwise, out);
+}
+
+/// The Bernstein polynomials B_{k,p}(t) and their derivatives
+/// p (B_{k-1,p-1}(t) - B_{k,p-1}(t)) at each parameter (clamped to [0, 1]),
+/// by the triangular scheme B_{k,r} = (1 - t) B_{k,r-1} + t B_{k-1,r-1}
+/// (The NURBS Book, A1.3): the basis of a Bézier patch, one span.
+BasisTable bernsteinTable(int p, Span<const double> t) {
+    constexpr Interval kUnit{0.0, 1.0};
+    BasisTable b;
+    const std::size_t n = t.size(), width = static_cast<std::size_t>(p) + 1;
+    b.count = n;
+    b.first.assign(n, 0);
+    b.value.resize(width * n);
+    b.slope.resize(width * n);
+    std::array<double, kMaxBSplineDegree + 1> B{}, lower{};
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = clampTo(kUnit, t[i]), x1 = 1.0 - x;
+        B[0] = 1.0;
+        for (std::size_t r = 1; r < width; ++r) {
+            if (r + 1 == width) lower = B;  // degree p - 1, for the derivatives
+            double saved = 0.0;
+            for (std::size_t k = 0; k < r; ++k) {
+                const double temp = B[k];
+                B[k] = saved + x1 * temp;
+                saved = x * temp;
+            }
+            B[r] = saved;
+        }
+        for (std::size_t k = 0; k < width; ++k) {
+            const double left = k > 0 ? lower[k - 1] : 0.0, right = k + 1 < width ? lower[k] : 0.0;
+            b.value[k * n + i] = B[k];
+            b.slope[k * n + i] = static_cast<double>(p) * (left - right);
+        }
+    }
+    return b;
 }
 
 }  // namespace
@@ -211,11 +292,10 @@ bool evalGridInto(const BezierPatch& patch, Span<const double> u, Span<const dou
         return false;
     }
     constexpr Interval kUnit{0.0, 1.0};
-    const std::vector<double> knotsU = bezierKnots(patch.degreeU), knotsV = bezierKnots(patch.degreeV);
-    const BasisTable bu = basisTable(patch.degreeU, knotsU, patch.countU(), kUnit, u);
-    const BasisTable bv = basisTable(patch.degreeV, knotsV, patch.countV(), kUnit, v);
+    const BasisTable bu = bernsteinTable(patch.degreeU, u);
+    const BasisTable bv = bernsteinTable(patch.degreeV, v);
     const NetView net{patch.points.data(), patch.rational() ? patch.weights.data() : nullptr, patch.countV()};
-    evalWithTables(patch, net, patch.degreeU, patch.degreeV, bu, bv, u, v, out);
+    evalWithTables(patch, net, patch.degreeU, patch.degreeV, bu, bv, kUnit, kUnit, u, v, out);
     return true;
 }
 
@@ -227,7 +307,8 @@ bool evalGridInto(const NurbsSurface& surface, Span<const double> u, Span<const 
     const BasisTable bu = basisTable(surface.degreeU, surface.knotsU, surface.countU(), surface.domainU(), u);
     const BasisTable bv = basisTable(surface.degreeV, surface.knotsV, surface.countV(), surface.domainV(), v);
     const NetView net{surface.points.data(), surface.rational() ? surface.weights.data() : nullptr, surface.countV()};
-    evalWithTables(surface, net, surface.degreeU, surface.degreeV, bu, bv, u, v, out);
+    evalWithTables(surface, net, surface.degreeU, surface.degreeV, bu, bv, surface.domainU(), surface.domainV(), u, v,
+                   out);
     return true;
 }
 
