@@ -36,6 +36,7 @@
 #include "swept/curve/differential.h"
 #include "swept/curve/easing.h"
 #include "swept/curve/hermite.h"
+#include "swept/curve/interpolate.h"
 #include "swept/curve/knot_vector.h"
 #include "swept/curve/natural_spline.h"
 #include "swept/curve/nearest.h"
@@ -54,6 +55,7 @@
 
 #include "swept/surface/bezier_patch.h"
 #include "swept/surface/cap.h"
+#include "swept/surface/loft.h"
 #include "swept/surface/nurbs_revolution.h"
 #include "swept/surface/nurbs_surface.h"
 #include "swept/surface/patch_mesh.h"
@@ -61,6 +63,7 @@
 #include "swept/surface/surface.h"
 #include "swept/surface/surface_differential.h"
 #include "swept/surface/surface_error.h"
+#include "swept/surface/surface_grid.h"
 #include "swept/surface/sweep.h"
 
 #include "swept/mesh/check.h"
