@@ -4,6 +4,7 @@
 // where that is decidable.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -31,9 +32,18 @@ inline constexpr double kDefaultWeldTolerance = 1e-7;
 /// Parameters of meshPatches.
 struct PatchMeshParams {
     /// Samples per patch along u (N >= 2) and along v (M >= 2): the patch is
-    /// evaluated at u_i = i/(N-1), v_j = j/(M-1).
+    /// evaluated at u_i = i/(N-1), v_j = j/(M-1). With a tolerance, the
+    /// fewest samples each way (2 lets the tolerance alone decide).
     std::uint32_t samplesU = 9;
     std::uint32_t samplesV = 9;
+    /// An absolute distance tolerance in model units (> 0), or none: a
+    /// uniform N × M grid on every patch. With one, each patch gets its own
+    /// N × M from the bound of its interpolation error (see meshPatches and
+    /// interpolationErrorBound), shared edges the larger of their two
+    /// patches' counts, and the mesh lies within the tolerance of the
+    /// patches and they within it of the mesh (in double; a float mesh adds
+    /// the rounding of its coordinates, which the tolerance also covers).
+    std::optional<double> tolerance;
     /// Relative weld tolerance (kDefaultWeldTolerance); values below 1e-14,
     /// the rounding of an evaluation, are taken as 1e-14.
     double weldTolerance = kDefaultWeldTolerance;
@@ -72,7 +82,86 @@ struct PatchMesh {
     std::size_t orientationConflicts = 0;
     /// The weld distance used, in model units.
     double weldDistance = 0.0;
+    /// Per triangle of the mesh: the patch it samples.
+    std::vector<std::uint32_t> trianglePatch;
+    /// Per patch: the samples of its grid along u and v, (N, M) (with a
+    /// tolerance its own; its edges may have more, see meshPatches).
+    std::vector<std::array<std::uint32_t, 2>> grid;
 };
+
+/// Bounds on the second partial derivatives of a patch over [0, 1]²:
+/// |S_uu| <= uu, |S_uv| <= uv, |S_vv| <= vv (Euclidean norms) everywhere.
+struct SecondDerivativeBound {
+    double uu = 0.0, uv = 0.0, vv = 0.0;
+};
+
+/// The bound, the largest over the 8 × 8 cells of [0, 1]² of a bound on
+/// each cell, from the cell's own control net (the patch on the cell, by
+/// blossoming the homogeneous net), in the cell's parameters (s, t), of side
+/// 1/8: a derivative of order r is 8^r times smaller there than in (u, v).
+///
+/// Polynomial (Farin §16.5): S_ss = m(m-1) sum Δ^{2,0}P_ij B_{i,m-2} B_{j,n}
+/// is a convex combination of the second differences times m(m-1), so
+/// |S_ss| <= m(m-1) max |Δ^{2,0}P_ij|, likewise |S_st| <= mn max |Δ^{1,1}P_ij|,
+/// |S_tt| <= n(n-1) max |Δ^{0,2}P_ij|, and the third derivatives with
+/// m(m-1)(m-2), m(m-1)n, ... and the third differences.
+///
+/// Rational: translation changes no derivative, so take c, the centre of the
+/// box of the cell's P_ij, R = max |P_ij - c| (|S - c| <= R: S is a convex
+/// combination of the P_ij), and the homogeneous patch A = w (S - c), the
+/// polynomial patch of the net Q_ij = w_ij (P_ij - c), with w = sum w_ij B B
+/// >= w_min = min w_ij > 0. By the Leibniz rule on A = w (S - c):
+///   A_s   = w_s (S - c) + w S_s
+///   A_ss  = w_ss (S - c) + 2 w_s S_s + w S_ss
+///   A_st  = w_st (S - c) + w_s S_t + w_t S_s + w S_st
+///   A_sss = w_sss (S - c) + 3 w_ss S_s + 3 w_s S_ss + w S_sss
+///   A_sst = w_sst (S - c) + w_ss S_t + 2 w_st S_s + 2 w_s S_st + w_t S_ss + w S_sst,
+/// each solved for its last term: with a_kl and w_kl the polynomial bounds
+/// above for the nets Q and w (a_10 = m max |Δ^{1,0}Q_ij|, w_10 = m max
+/// |Δ^{1,0}w_ij|, a_20 = m(m-1) max |Δ^{2,0}Q_ij|, ...),
+///   |S_s|   <= D_s = (a_10 + w_10 R) / w_min   (D_t the same in t)
+///   |S_ss|  <= E_ss = (a_20 + 2 w_10 D_s + w_20 R) / w_min
+///   |S_st|  <= E_st = (a_11 + w_10 D_t + w_01 D_s + w_11 R) / w_min
+///   |S_sss| <= (a_30 + 3 w_10 E_ss + 3 w_20 D_s + w_30 R) / w_min
+///   |S_sst| <= (a_21 + w_20 D_t + 2 w_11 D_s + 2 w_10 E_st + w_01 E_ss + w_21 R) / w_min
+/// and their mirrors in t. (With every w_ij = 1 these are the polynomial
+/// bounds.) Each chained step adds what A's own bound already holds, so
+/// alone they overestimate by a factor that subdivision does not remove;
+/// hence per cell, in (u, v), the smaller of E and the exact second
+/// derivative at the cell's centre plus what the third derivatives can add
+/// within half a cell (1/16) each way:
+///   M_uu(cell) = min(64 E_ss, |S_uu(centre)| + (1/16) (512 |S_sss| + 512 |S_sst|)),
+/// the third-derivative term shrinking with the cell, so the bound tends to
+/// the true maximum of |S_uu|. The same for S_uv and S_vv.
+[[nodiscard]] SecondDerivativeBound secondDerivativeBound(const BezierPatch& patch);
+
+/// The bound on |S(u, v) - L(u, v)|, between a patch and its piecewise-linear
+/// interpolant L on any triangulation of its parameter square whose every
+/// triangle spans at most hu = 1/(N-1) in u and hv = 1/(M-1) in v (Filip,
+/// Magedson & Markot 1986):
+///   (1/8) (hu² M_uu + 2 hu hv M_uv + hv² M_vv).
+/// Why: at (u, v) in a triangle with corners x_k and barycentric weights λ_k,
+/// Taylor's theorem with the integral remainder at each corner gives
+/// L - S = (1/2) sum λ_k r_k, |r_k| <= du_k² M_uu + 2 |du_k dv_k| M_uv + dv_k² M_vv
+/// (d = x_k - (u, v)), the linear terms cancelling as sum λ_k d_k = 0;
+/// sum λ_k du_k² is the variance of u over the corners, at most hu²/4 for
+/// values in an interval of length hu, and by Cauchy-Schwarz
+/// sum λ_k |du_k dv_k| <= hu hv / 4. So both triangles of a grid quad, and
+/// the stitching triangles of meshPatches (which span no more), obey it.
+/// A bound at equal parameters bounds the distance both ways (each point of
+/// the patch within it of the mesh and each point of the mesh within it of
+/// the patch), but it also counts the acceleration along the surface that a
+/// rational parametrisation has (moving no point off the surface), so
+/// there the mesh is closer than the bound: a third of it on nurbsSphere.
+[[nodiscard]] double interpolationErrorBound(const SecondDerivativeBound& bound, std::uint32_t N, std::uint32_t M);
+
+/// The (N, M) with N >= minN, M >= minM, N, M >= 2, that brings
+/// interpolationErrorBound within `tolerance` with the fewest quads
+/// (N-1)(M-1) (then the fewest N + M), or nullopt when the tolerance is
+/// not > 0 or the bound not finite, or N or M would exceed 2^31.
+[[nodiscard]] std::optional<std::array<std::uint32_t, 2>> samplesForTolerance(const SecondDerivativeBound& bound,
+                                                                              double tolerance, std::uint32_t minN,
+                                                                              std::uint32_t minM);
 
 /// Samples every patch on its N × M grid (positions by eval, normals by
 /// normalAt, which takes the limit at a collapsed edge) and joins them:
@@ -105,11 +194,42 @@ struct PatchMesh {
 ///   a crease keeps several. The mesh then has normalIndices (and
 ///   uvIndices when params.uvs: uvs holds every sample's (u, v)).
 ///
+/// With params.tolerance t (a Bézier patch lies in the convex hull of its
+/// net, so all of this is decided before sampling):
+/// - Each patch's (N, M) = samplesForTolerance(secondDerivativeBound(patch),
+///   t', samplesU, samplesV), t' = t - (weldTolerance × the diagonal of the
+///   box of all control points: what welding can move a vertex) - (for a
+///   float mesh, 2^-24 of the largest |corner| of that box: what rounding
+///   a coordinate can move it); nullopt when t' <= 0 or a count is refused.
+/// - Edges: the sides of two patches whose control polygons (and weights,
+///   up to one factor) are equal within that weld distance, either way
+///   round, found by their welded end points, are one edge, sampled by all
+///   of them at the largest count any asks for along it (so at the same
+///   points: the same curve at the same parameters). A side whose polygon
+///   is one point (a collapsed edge: the teapot's lid and bottom, a
+///   sphere's poles) is no edge; its samples weld into its pole, whose
+///   normals stay normalAt's limits. A side shared with no other keeps its
+///   patch's count.
+/// - A patch whose sides all have its own counts is its N × M grid as
+///   above. Otherwise (N, M raised to at least 3) its core, samples 1..N-2 ×
+///   1..M-2 of the grid, is triangulated as the grid, and each side's
+///   samples are joined to the core's outer row by a zipper (each step
+///   advances the row whose next sample comes first), the strips meeting on
+///   the diagonals from the corners. No triangle spans more than 1/(N-1) in
+///   u or 1/(M-1) in v, so the bound holds on every one, and every segment
+///   between two samples of a shared side is used by one triangle of each
+///   patch: no T-junction.
+/// - The result: every point of the patches within t of the mesh and every
+///   point of the mesh within t of its patch.
+/// Shared edges must be whole sides: a side that meets two sides of
+/// another patch (a T-shaped layout of the patches themselves) is not
+/// matched and may leave a crack of up to twice the tolerance.
+///
 /// The result says nothing about closure: checkMesh tells (the Utah
 /// teapot has boundary edges, a NURBS sphere none).
 ///
 /// nullopt when a patch is invalid (validate), samplesU or samplesV < 2,
-/// weldTolerance or smoothAngle is NaN,
+/// weldTolerance or smoothAngle is NaN, the tolerance is refused (above),
 /// the samples are more than 2^32 - 1, or a sample or the diagonal of their
 /// bounding box is not finite.
 template <class Real>
@@ -117,7 +237,9 @@ template <class Real>
                                                          const PatchMeshParams& params = {});
 
 /// meshPatches of the surface's Bézier patches (decomposeToBezierPatches):
-/// N × M samples per knot span pair, so the grid follows the knots. nullopt
+/// N × M samples per knot span pair, so the grid follows the knots (with a
+/// tolerance, each span pair its own, its neighbours sharing its edges by
+/// construction). nullopt
 /// also when the surface is invalid.
 template <class Real>
 [[nodiscard]] std::optional<PatchMesh<Real>> meshSurface(const NurbsSurface& surface,
