@@ -2,13 +2,15 @@
 // cracks or duplicate vertices, one vertex at each collapsed centre, the
 // normals with the winding everywhere and outward, the counts of its grid,
 // an area that converges to that of the patches, and what checkMesh says
-// about it: four open shells (body, lid, handle, spout), not a solid.
+// about it: four open shells (body, lid, handle, spout), not a solid; and
+// within a tolerance, with fewer triangles than a uniform grid as close.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -341,6 +343,90 @@ TEST(Teapot, ObjReadBackByTinyObjLoader) {
     }
     for (std::size_t v = 0; v < mesh.positions.size(); ++v)
         EXPECT_EQ(glm::vec3(obj->positions[v]), mesh.positions[v]) << v;
+}
+
+/// The distance from p to the segment [a, b].
+double distanceToSegment(const Point3& p, const Point3& a, const Point3& b) {
+    const Vec3 ab = b - a;
+    const double t = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0);
+    return glm::length(a + t * ab - p);
+}
+
+/// The edges of a mesh used by one triangle.
+template <class Real>
+std::vector<std::pair<std::uint32_t, std::uint32_t>> boundaryEdges(const BasicMesh<Real>& mesh) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+    for (std::size_t c = 0; c < mesh.indices.size(); ++c) {
+        const std::uint32_t a = mesh.indices[c], b = mesh.indices[c - c % 3 + (c + 1) % 3];
+        ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> once;
+    for (const auto& [edge, count] : uses)
+        if (count == 1) once.push_back(edge);
+    return once;
+}
+
+TEST(Teapot, WithinToleranceWithFewerTrianglesThanAGrid) {
+    // At 1e-2, 1e-3 and 1e-4 of the teapot's size: every point of the
+    // patches within the tolerance of the mesh and every point of the mesh
+    // within it of its patch; patches of different counts stitched (no edge
+    // used once but on the open rims, none more than twice), the collapsed
+    // centres still one vertex with the limit normal; and fewer triangles
+    // than the one uniform grid that comes as close.
+    SWEPT_REQUIRE_DATA(data);
+    const std::vector<BezierPatch> patches = readTeapot(data);
+    ASSERT_EQ(patches.size(), 32u);
+    const double size = sizeOf(patches);
+    // The open rims, as the boundary of a fine uniform mesh (within 1e-4 of them).
+    const auto fine = meshOfPatches<double>(patches, 65, 65);
+    ASSERT_TRUE(fine);
+    const auto rims = boundaryEdges(fine->mesh);
+    ASSERT_EQ(rims.size(), teapotCounts(65, 65).boundaryEdges);
+    for (const double relative : {1e-2, 1e-3, 1e-4}) {
+        const double tolerance = relative * size;
+        const auto result = meshWithin<double>(patches, tolerance);
+        ASSERT_TRUE(result);
+        const Mesh64& mesh = result->mesh;
+        const double toMesh = surfaceToMesh(patches, mesh, 2.0 * tolerance),
+                     toSurface = meshToSurface(patches, *result);
+        EXPECT_LE(toMesh, tolerance) << relative;
+        EXPECT_LE(toSurface, tolerance) << relative;
+        const MeshCheck c = checkMesh(mesh);
+        EXPECT_EQ(c.nonManifoldEdges + c.misorientedEdges + c.degenerate + c.invertedFaces, 0u) << relative;
+        EXPECT_EQ(c.nonFinite + c.badIndices + c.nonUnitNormals, 0u);
+        EXPECT_EQ(result->components, 4u);
+        EXPECT_EQ(result->orientationConflicts, 0u);
+        std::size_t stitched = 0;
+        for (const auto& g : result->grid) stitched += g != result->grid[0];
+        EXPECT_GT(stitched, 0u) << "patches of different counts";
+        const auto open = boundaryEdges(mesh);
+        EXPECT_EQ(open.size(), c.boundaryEdges);
+        // Their ends lie on the rims, their midpoints within the tolerance.
+        const auto fromRims = [&](const Point3& p) {
+            double nearest = std::numeric_limits<double>::infinity();
+            for (const auto& [x, y] : rims)
+                nearest = std::min(nearest, distanceToSegment(p, fine->mesh.positions[x], fine->mesh.positions[y]));
+            return nearest;
+        };
+        for (const auto& [a, b] : open) {
+            const Point3 mid = 0.5 * (mesh.positions[a] + mesh.positions[b]);
+            EXPECT_LE(fromRims(mesh.positions[a]), 2e-4) << "an edge used once away from the rims";
+            EXPECT_LE(fromRims(mid), tolerance + 2e-4) << mid.x << " " << mid.y << " " << mid.z;
+        }
+        for (const auto& [centre, up] : {std::pair<Point3, double>{{0, 0, 3.15}, 1.0}, {{0, 0, 0}, -1.0}}) {
+            const std::vector<std::uint32_t> near = verticesNear(mesh, centre, 1e-3);
+            ASSERT_EQ(near.size(), 1u) << centre.z;
+            for (const Vec3& normal : normalsAt(mesh, near[0])) EXPECT_LE(maxAbs(normal - Vec3(0, 0, up)), 1e-12);
+        }
+        const std::uint32_t n = uniformReaching(patches, toMesh, largestGrid(*result));
+        const std::size_t uniform = teapotCounts(n, n).triangles;
+        std::printf(
+            "teapot, tolerance %.0e of its size (%.3e): surface to mesh %.3e, mesh to surface %.3e; %zu triangles, "
+            "%zu vertices, %zu boundary edges; uniform %u x %u reaching %.3e: %zu triangles (%.2f times)\n",
+            relative, tolerance, toMesh, toSurface, c.triangles, c.vertices, c.boundaryEdges, n, n, toMesh, uniform,
+            static_cast<double>(uniform) / static_cast<double>(c.triangles));
+        EXPECT_LT(c.triangles, uniform) << relative;
+    }
 }
 
 }  // namespace

@@ -50,6 +50,14 @@ std::optional<PatchMesh<Real>> meshWithin(const std::vector<BezierPatch>& patche
     return meshPatches<Real>(Span<const BezierPatch>(patches.data(), patches.size()), p);
 }
 
+/// The diagonal of the box of the patches' control points.
+inline double sizeOf(const std::vector<BezierPatch>& patches) {
+    Box3 box;
+    for (const BezierPatch& s : patches)
+        for (const Point3& p : s.points) box.include(p);
+    return glm::length(box.extent());
+}
+
 /// The point of triangle (a, b, c) closest to p (Ericson, Real-Time
 /// Collision Detection, §5.1.5: by the Voronoi regions of the corners and
 /// edges).
@@ -196,6 +204,42 @@ double meshToSurface(const std::vector<BezierPatch>& patches, const PatchMesh<Re
         }
     }
     return worst;
+}
+
+/// The smallest N whose uniform N × N grid on every patch brings the surface
+/// within `target` of its mesh (surfaceToMesh), searched from `guess`: by
+/// steps of a quarter up or down to a bracket, then by bisection (the error
+/// falls with N).
+inline std::uint32_t uniformReaching(const std::vector<BezierPatch>& patches, double target, std::uint32_t guess) {
+    const auto reaches = [&](std::uint32_t n) {
+        const auto mesh = meshOfPatches<double>(patches, n, n);
+        return mesh && surfaceToMesh(patches, mesh->mesh, target) <= target;
+    };
+    std::uint32_t lo = 0, hi = 0;  // lo fails (or is below 2), hi reaches
+    guess = std::max<std::uint32_t>(guess, 2);
+    if (reaches(guess)) {
+        hi = guess;
+        for (lo = std::max<std::uint32_t>(hi * 3 / 4, 1); lo >= 2 && reaches(lo);
+             lo = std::max<std::uint32_t>(lo * 3 / 4, 1))
+            hi = lo;
+    } else {
+        lo = guess;
+        for (hi = lo + std::max<std::uint32_t>(lo / 4, 1); !reaches(hi); hi += std::max<std::uint32_t>(hi / 4, 1))
+            lo = hi;
+    }
+    while (hi - lo > 1) {
+        const std::uint32_t mid = lo + (hi - lo) / 2;
+        (reaches(mid) ? hi : lo) = mid;
+    }
+    return hi;
+}
+
+/// The largest of the grid counts that meshPatches chose.
+template <class Real>
+std::uint32_t largestGrid(const PatchMesh<Real>& result) {
+    std::uint32_t n = 2;
+    for (const auto& g : result.grid) n = std::max({n, g[0], g[1]});
+    return n;
 }
 
 }  // namespace swept::test

@@ -25,29 +25,6 @@
 namespace swept::test {
 namespace {
 
-double sizeOf(const std::vector<BezierPatch>& patches) {
-    Box3 box;
-    for (const BezierPatch& s : patches)
-        for (const Point3& p : s.points) box.include(p);
-    return glm::length(box.extent());
-}
-
-/// The smallest N whose uniform N × N grid on every patch brings the surface
-/// within `target` of its mesh (surfaceToMesh), by doubling then bisection.
-std::uint32_t uniformReaching(const std::vector<BezierPatch>& patches, double target) {
-    const auto reaches = [&](std::uint32_t n) {
-        const auto mesh = meshOfPatches<double>(patches, n, n);
-        return mesh && surfaceToMesh(patches, mesh->mesh, target) <= target;
-    };
-    std::uint32_t lo = 1, hi = 2;  // lo fails (or is below 2), hi is tried next
-    while (!reaches(hi)) lo = hi, hi *= 2;
-    while (hi - lo > 1) {
-        const std::uint32_t mid = lo + (hi - lo) / 2;
-        (reaches(mid) ? hi : lo) = mid;
-    }
-    return hi;
-}
-
 /// The errors both ways and the counts of the tolerance mesh of a model.
 struct Measured {
     double toMesh = 0.0, toSurface = 0.0;
@@ -139,7 +116,7 @@ TEST(PatchTolerance, SphereWithinToleranceAndClosed) {
         for (const auto& p : result->mesh.positions)
             radial = std::max(radial, std::abs(glm::length(p - Point3(0.5, -1, 2)) - r));
         EXPECT_LE(radial, tolerance);
-        const std::uint32_t n = uniformReaching(sphere, m.toMesh);
+        const std::uint32_t n = uniformReaching(sphere, m.toMesh, largestGrid(*result));
         const std::size_t uniform = checkMesh(meshOfPatches<double>(sphere, n, n)->mesh).triangles;
         std::printf(
             "sphere, tolerance %.0e of its size (%.3e): surface to mesh %.3e, mesh to surface %.3e; %zu triangles "
@@ -171,7 +148,7 @@ TEST(PatchTolerance, RandomRationalPatchWithinTolerance) {
         const std::uint32_t N = result->grid[0][0], M = result->grid[0][1];
         EXPECT_EQ(m.check.boundaryEdges, 2u * (N - 1) + 2u * (M - 1));
         EXPECT_EQ(m.check.nonManifoldEdges + m.check.degenerate + m.check.invertedFaces, 0u);
-        const std::uint32_t n = uniformReaching(patches, m.toMesh);
+        const std::uint32_t n = uniformReaching(patches, m.toMesh, largestGrid(*result));
         std::printf(
             "rational patch, tolerance %.0e of its size (%.3e): surface to mesh %.3e, mesh to surface %.3e; %zu "
             "triangles (%u x %u); uniform %u x %u reaching %.3e: %zu triangles\n",
