@@ -334,7 +334,8 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
                 layout[p] = gridLayout(nm[0], nm[1]);
             } else {
                 const std::size_t N = std::max<std::size_t>(nm[0], 3), M = std::max<std::size_t>(nm[1], 3);
-                if (N * M > std::numeric_limits<std::uint32_t>::max() / 2) return std::nullopt;
+                if (N * M + edge[0] + edge[1] + edge[2] + edge[3] > std::numeric_limits<std::uint32_t>::max())
+                    return std::nullopt;
                 grid[p] = {static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(M)};
                 layout[p] = stitchedLayout(N, M, edge);
             }

@@ -19,7 +19,7 @@ namespace swept {
 namespace {
 
 /// Splits per direction of the bound's sub-patches.
-constexpr int kBoundSplits = 8;
+constexpr int kBoundSplits = 16;
 
 /// The control points of the curve of `cp` on [a, b] (of its [0, 1]): the
 /// blossom at (a^(d-k), b^k), each by de Casteljau with the parameters

@@ -176,7 +176,7 @@ inline double distanceToPatch(const BezierPatch& s, const glm::dvec3& x, glm::dv
             const double distance = glm::length(s.eval(next.x, next.y) - x);
             if (distance < best) best = distance, uv = next, improved = true;
         }
-        if (!improved) break;
+        if (!improved || glm::length(step) < 1e-15) break;
     }
     return best;
 }

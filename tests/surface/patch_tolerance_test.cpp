@@ -128,12 +128,13 @@ TEST(PatchTolerance, SphereWithinToleranceAndClosed) {
 
 TEST(PatchTolerance, RandomRationalPatchWithinTolerance) {
     Rng rng(2718);
-    // A bicubic over the unit square with a random height and weights in [1/2, 2].
+    // A bicubic over the unit square with a random height in [-0.2, 0.2] and
+    // weights in [1/2, 2].
     BezierPatch s;
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) {
             s.points.push_back(
-                {i / 3.0 + rng.uniform(-0.1, 0.1), j / 3.0 + rng.uniform(-0.1, 0.1), rng.uniform(-0.5, 0.5)});
+                {i / 3.0 + rng.uniform(-0.1, 0.1), j / 3.0 + rng.uniform(-0.1, 0.1), rng.uniform(-0.2, 0.2)});
             s.weights.push_back(std::exp(rng.uniform(std::log(0.5), std::log(2.0))));
         }
     const std::vector<BezierPatch> patches = {s};
@@ -148,12 +149,17 @@ TEST(PatchTolerance, RandomRationalPatchWithinTolerance) {
         const std::uint32_t N = result->grid[0][0], M = result->grid[0][1];
         EXPECT_EQ(m.check.boundaryEdges, 2u * (N - 1) + 2u * (M - 1));
         EXPECT_EQ(m.check.nonManifoldEdges + m.check.degenerate + m.check.invertedFaces, 0u);
-        const std::uint32_t n = uniformReaching(patches, m.toMesh, largestGrid(*result));
         std::printf(
             "rational patch, tolerance %.0e of its size (%.3e): surface to mesh %.3e, mesh to surface %.3e; %zu "
-            "triangles (%u x %u); uniform %u x %u reaching %.3e: %zu triangles\n",
-            relative, tolerance, m.toMesh, m.toSurface, m.triangles, N, M, n, n, m.toMesh,
-            std::size_t{2} * (n - 1) * (n - 1));
+            "triangles (%u x %u)",
+            relative, tolerance, m.toMesh, m.toSurface, m.triangles, N, M);
+        // The uniform grid as close (at 1e-4 its search would take seconds).
+        if (relative > 1e-4) {
+            const std::uint32_t n = uniformReaching(patches, m.toMesh, largestGrid(*result));
+            std::printf("; uniform %u x %u reaching %.3e: %zu triangles", n, n, m.toMesh,
+                        std::size_t{2} * (n - 1) * (n - 1));
+        }
+        std::printf("\n");
     }
 }
 

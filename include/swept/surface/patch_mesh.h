@@ -95,10 +95,11 @@ struct SecondDerivativeBound {
     double uu = 0.0, uv = 0.0, vv = 0.0;
 };
 
-/// The bound, the largest over the 8 × 8 cells of [0, 1]² of a bound on
-/// each cell, from the cell's own control net (the patch on the cell, by
-/// blossoming the homogeneous net), in the cell's parameters (s, t), of side
-/// 1/8: a derivative of order r is 8^r times smaller there than in (u, v).
+/// The bound, the largest over the k × k cells of [0, 1]² (k = 16) of a
+/// bound on each cell, from the cell's own control net (the patch on the
+/// cell, by blossoming the homogeneous net), in the cell's parameters
+/// (s, t), of side 1/k: a derivative of order r is k^r times smaller there
+/// than in (u, v).
 ///
 /// Polynomial (Farin §16.5): S_ss = m(m-1) sum Δ^{2,0}P_ij B_{i,m-2} B_{j,n}
 /// is a convex combination of the second differences times m(m-1), so
@@ -129,8 +130,8 @@ struct SecondDerivativeBound {
 /// alone they overestimate by a factor that subdivision does not remove;
 /// hence per cell, in (u, v), the smaller of E and the exact second
 /// derivative at the cell's centre plus what the third derivatives can add
-/// within half a cell (1/16) each way:
-///   M_uu(cell) = min(64 E_ss, |S_uu(centre)| + (1/16) (512 |S_sss| + 512 |S_sst|)),
+/// within half a cell, 1/(2k), each way:
+///   M_uu(cell) = min(k² E_ss, |S_uu(centre)| + (1/(2k)) k³ (|S_sss| + |S_sst|)),
 /// the third-derivative term shrinking with the cell, so the bound tends to
 /// the true maximum of |S_uu|. The same for S_uv and S_vv.
 [[nodiscard]] SecondDerivativeBound secondDerivativeBound(const BezierPatch& patch);
@@ -152,7 +153,8 @@ struct SecondDerivativeBound {
 /// the patch within it of the mesh and each point of the mesh within it of
 /// the patch), but it also counts the acceleration along the surface that a
 /// rational parametrisation has (moving no point off the surface), so
-/// there the mesh is closer than the bound: a third of it on nurbsSphere.
+/// there the mesh is closer than the bound: 0.4 of it on nurbsSphere, under
+/// 0.1 on random rational bicubics (polynomial patches: about 0.6).
 [[nodiscard]] double interpolationErrorBound(const SecondDerivativeBound& bound, std::uint32_t N, std::uint32_t M);
 
 /// The (N, M) with N >= minN, M >= minM, N, M >= 2, that brings
