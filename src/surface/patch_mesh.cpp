@@ -317,7 +317,10 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
 
     // Each patch's samples and triangles: the same grid everywhere, or with
     // a tolerance each patch's own, stitched to its edges where they differ.
-    std::vector<PatchLayout> layout(P);
+    // Layouts are shared: one per grid size, one per stitched patch.
+    std::vector<PatchLayout> layouts;
+    std::vector<std::size_t> layoutOf(P, 0);
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> gridLayouts;
     std::vector<std::array<std::uint32_t, 2>> grid(P, {params.samplesU, params.samplesV});
     if (params.tolerance) {
         // A float mesh rounds each coordinate by at most 2^-24 of it.
@@ -331,27 +334,30 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
             if (plain) {
                 grid[p] = {static_cast<std::uint32_t>(nm[0]), static_cast<std::uint32_t>(nm[1])};
                 if (nm[0] * nm[1] > std::numeric_limits<std::uint32_t>::max()) return std::nullopt;
-                layout[p] = gridLayout(nm[0], nm[1]);
+                const auto [it, added] = gridLayouts.try_emplace({nm[0], nm[1]}, layouts.size());
+                if (added) layouts.push_back(gridLayout(nm[0], nm[1]));
+                layoutOf[p] = it->second;
             } else {
                 const std::size_t N = std::max<std::size_t>(nm[0], 3), M = std::max<std::size_t>(nm[1], 3);
                 if (N * M + edge[0] + edge[1] + edge[2] + edge[3] > std::numeric_limits<std::uint32_t>::max())
                     return std::nullopt;
                 grid[p] = {static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(M)};
-                layout[p] = stitchedLayout(N, M, edge);
+                layoutOf[p] = layouts.size();
+                layouts.push_back(stitchedLayout(N, M, edge));
             }
         }
     } else if (P > 0) {
         const std::size_t perPatch = std::size_t{params.samplesU} * params.samplesV;
         if (perPatch > std::numeric_limits<std::uint32_t>::max() / P) return std::nullopt;
-        const PatchLayout uniform = gridLayout(params.samplesU, params.samplesV);
-        for (std::size_t p = 0; p < P; ++p) layout[p] = uniform;
+        layouts.push_back(gridLayout(params.samplesU, params.samplesV));
     }
+    const auto layout = [&](std::size_t p) -> const PatchLayout& { return layouts[layoutOf[p]]; };
     std::vector<std::size_t> firstSample(P + 1, 0);
     std::size_t triangleCount = 0;
     for (std::size_t p = 0; p < P; ++p) {
-        firstSample[p + 1] = firstSample[p] + layout[p].uv.size();
+        firstSample[p + 1] = firstSample[p] + layout(p).uv.size();
         if (firstSample[p + 1] > std::numeric_limits<std::uint32_t>::max()) return std::nullopt;
-        triangleCount += layout[p].triangles.size();
+        triangleCount += layout(p).triangles.size();
     }
     const std::size_t samples = firstSample[P];
     std::vector<std::uint32_t> patchOf(samples);
@@ -364,9 +370,9 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
     std::vector<Vec3> normal(samples);
     Box3 box;
     for (std::size_t p = 0; p < P; ++p)
-        for (std::size_t l = 0; l < layout[p].uv.size(); ++l) {
+        for (std::size_t l = 0; l < layout(p).uv.size(); ++l) {
             const std::size_t k = firstSample[p] + l;
-            const Point2 uv = layout[p].uv[l];
+            const Point2 uv = layout(p).uv[l];
             position[k] = patches[p].eval(uv.x, uv.y);
             normal[k] = normalAt(patches[p], uv.x, uv.y).normal;
             if (!std::isfinite(position[k].x + position[k].y + position[k].z)) return std::nullopt;
@@ -394,7 +400,7 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
     std::vector<Triangle> triangles;
     triangles.reserve(triangleCount);
     for (std::size_t p = 0; p < P; ++p)
-        for (const std::array<std::uint32_t, 3>& local : layout[p].triangles) {
+        for (const std::array<std::uint32_t, 3>& local : layout(p).triangles) {
             const auto base = static_cast<std::uint32_t>(firstSample[p]);
             const std::array<std::uint32_t, 3> t = {base + local[0], base + local[1], base + local[2]};
             const std::uint32_t v0 = vertexOf[t[0]], v1 = vertexOf[t[1]], v2 = vertexOf[t[2]];
@@ -553,7 +559,7 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
     if (params.uvs) {
         mesh.uvs.resize(samples);
         for (std::size_t p = 0; p < P; ++p)
-            for (std::size_t l = 0; l < layout[p].uv.size(); ++l) mesh.uvs[firstSample[p] + l] = V2(layout[p].uv[l]);
+            for (std::size_t l = 0; l < layout(p).uv.size(); ++l) mesh.uvs[firstSample[p] + l] = V2(layout(p).uv[l]);
     }
     out.trianglePatch.resize(triangles.size());
     for (std::size_t f = 0; f < triangles.size(); ++f) out.trianglePatch[f] = triangles[f].patch;
