@@ -210,6 +210,19 @@ TEST(PatchTolerance, NeighboursOfDifferentCountsAreStitched) {
         EXPECT_LE(std::abs(fromSide), 1e-12) << mid.x << " " << mid.y;
     }
     EXPECT_EQ(boundary, m.check.boundaryEdges);
+    // The same patches with every other one reversed (u backwards): its
+    // edges match the other way round, and the mesh is the same.
+    std::vector<BezierPatch> mixed = patches;
+    for (std::size_t p = 0; p < mixed.size(); p += 2) mixed[p] = reversedU(mixed[p]);
+    const auto again = meshWithin<double>(mixed, tolerance);
+    ASSERT_TRUE(again);
+    const MeshCheck c = checkMesh(again->mesh);
+    EXPECT_EQ(c.triangles, m.check.triangles);
+    EXPECT_EQ(c.vertices, m.check.vertices);
+    EXPECT_EQ(c.boundaryEdges, m.check.boundaryEdges);
+    EXPECT_EQ(c.nonManifoldEdges + c.misorientedEdges + c.degenerate + c.invertedFaces, 0u);
+    EXPECT_EQ(again->components, 1u);
+    EXPECT_EQ(again->orientationConflicts, 0u);
     std::printf("stitched height field: %zu triangles, %zu boundary edges, errors %.3e and %.3e of %.3e\n", m.triangles,
                 boundary, m.toMesh, m.toSurface, tolerance);
 }
