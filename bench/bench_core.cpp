@@ -32,22 +32,11 @@
 namespace {
 
 using namespace swept;
+using bench::SplitMix64;
 
 // ---------------------------------------------------------------------------
 // Inputs
 
-/// SplitMix64 (Steele, Lea, Flood 2014), the generator of the workload data.
-struct SplitMix64 {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    /// Uniform in [a, b).
-    double uniform(double a, double b) { return a + (b - a) * static_cast<double>(next() >> 11) * 0x1p-53; }
-};
 
 /// n points of a random walk with steps in [-1, 1)^3.
 std::vector<Point3> randomWalk(std::size_t n, std::uint64_t seed) {

@@ -7,6 +7,7 @@
 #include <array>
 #include <cerrno>
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
@@ -17,6 +18,22 @@
 #include "swept/sampling/uniform_sampling.h"
 
 namespace swept::bench {
+
+/// SplitMix64 (Steele, Lea, Flood 2014), the generator of the workload data
+/// (../shared/bench/data/gen_data.py: u = (z >> 11) 2^-53).
+struct SplitMix64 {
+    std::uint64_t state;
+    std::uint64_t next() {
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    /// A double in [0, 1) from the top 53 bits.
+    double unit() { return static_cast<double>(next() >> 11) * 0x1p-53; }
+    /// Uniform in [a, b).
+    double uniform(double a, double b) { return a + (b - a) * unit(); }
+};
 
 using Clock = std::chrono::steady_clock;
 

@@ -86,6 +86,7 @@ using swept::SurfaceGrid;
 using swept::Vec3;
 using swept::bench::Clock;
 using swept::bench::secondsSince;
+using swept::bench::SplitMix64;
 using swept::bench::Timing;
 
 [[noreturn]] void fail(const std::string& message) {
@@ -104,18 +105,6 @@ std::vector<BezierPatch> readTeapot(const std::string& dir) {
     return std::move(r.patches);
 }
 
-/// SplitMix64 (Steele, Lea, Flood 2014), as WORKLOADS.md's generators use it.
-struct SplitMix64 {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    /// A double in [0, 1) from the top 53 bits.
-    double unit() { return static_cast<double>(next() >> 11) * 0x1p-53; }
-};
 
 constexpr int kNetSide = 40;           // P2: control points a side
 constexpr int kSpans = kNetSide - 3;   // 37 spans of a cubic
