@@ -67,4 +67,5 @@
 #include "swept/surface/sweep.h"
 
 #include "swept/mesh/check.h"
+#include "swept/mesh/intersections.h"
 #include "swept/mesh/mesh.h"
