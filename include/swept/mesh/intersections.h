@@ -36,7 +36,13 @@ struct MeshIntersections {
 /// Whether triangles a and b (corners in any order) intersect, the rule of
 /// findSelfIntersections, decided exactly (orientation predicates in double
 /// with an exact fallback by floating-point expansions, Shewchuk 1997;
-/// exact unless products of coordinates overflow or underflow).
+/// exact unless products of coordinates overflow or underflow). After the
+/// plane-side rejection of Möller (1997), the closed triangles meet exactly
+/// when an edge of one meets the other (segment against triangle: the
+/// crossing point by three orientations, or in the plane, for coplanar
+/// ones, by 2D orientations): a few predicates more than Guigue–Devillers
+/// (2003) for the pairs that get that far, with no special cases for
+/// corners on edges or planes.
 ///
 /// Both are closed sets, so touching counts: a corner of one on the other,
 /// an edge across an edge. What the two share as a mesh does not count:
