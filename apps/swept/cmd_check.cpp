@@ -24,10 +24,10 @@ int checkModel(const ModelArgs& input, std::ostream& out, std::ostream& err) {
     for (std::size_t i = 0; i < m->model.objects.size(); ++i)
         if (!isCurve(m->model.objects[i].kind)) surfaces.push_back(i);
     MemoryEstimate estimate = baseEstimate(*m);
-    addSurfacesOneAtATime(*m, surfaces, estimate);
+    addSurfacesOneAtATime(*m, surfaces, estimate, true);
     if (!fitsBudget(*m, surfaces, estimate, err)) return kBadInput;
     bool ok = true;
-    for (const std::size_t i : surfaces) ok = buildAndReport(*m, i, out, input.quiet).ok && ok;
+    for (const std::size_t i : surfaces) ok = buildAndReport(*m, i, out, input.quiet, true).ok && ok;
     if (surfaces.empty() && !input.quiet) out << m->name << ": no surfaces to check\n";
     return ok ? kOk : kBadInput;
 }

@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "swept/io/model_files.h"
 #include "swept/io/printable.h"
 #include "swept/math/saturating.h"
 #include "swept/scene/swp_parse.h"
@@ -49,6 +50,14 @@ std::optional<Loaded> loadText(const std::string& text, const std::string& name,
         return std::nullopt;
     }
     loaded.model = std::move(*parsed.model);
+    // The files it refers to (bpt objects' patches), beside the model.
+    const std::vector<Diagnostic> fileErrors = loadModelFiles(loaded.model, name);
+    for (const Diagnostic& d : fileErrors) err << formatDiagnostic(d) << '\n';
+    if (!fileErrors.empty()) {
+        err << name << ": " << fileErrors.size() << (fileErrors.size() == 1 ? " error" : " errors")
+            << "; nothing written\n";
+        return std::nullopt;
+    }
     loaded.textBytes = text.size();
     if (console().verbose) {
         std::size_t curves = 0;
@@ -69,9 +78,12 @@ MemoryEstimate baseEstimate(const Loaded& m) {
     return estimate;
 }
 
-void addSurfacesOneAtATime(const Loaded& m, const std::vector<std::size_t>& surfaces, MemoryEstimate& estimate) {
-    for (const std::size_t i : surfaces)
-        estimate.peak({labelOf(m.model.objects[i]), i, surfaceMemory(m.model, i, m.options).peak()});
+void addSurfacesOneAtATime(const Loaded& m, const std::vector<std::size_t>& surfaces, MemoryEstimate& estimate,
+                           bool searched) {
+    for (const std::size_t i : surfaces) {
+        const SurfaceMemory memory = surfaceMemory(m.model, i, m.options);
+        estimate.peak({labelOf(m.model.objects[i]), i, searched ? memory.peakWhenSearched() : memory.peak()});
+    }
 }
 
 void addObjWriter(MemoryEstimate& estimate) {

@@ -49,8 +49,10 @@ inline constexpr std::uint64_t kProcessBaselineBytes = std::uint64_t(8) << 20;
 MemoryEstimate baseEstimate(const Loaded& m);
 
 /// Adds building `surfaces` one at a time, each built, checked, used and
-/// dropped before the next (build, check).
-void addSurfacesOneAtATime(const Loaded& m, const std::vector<std::size_t>& surfaces, MemoryEstimate& estimate);
+/// dropped before the next (build, check); `searched` when each is also
+/// searched for self-intersections (check).
+void addSurfacesOneAtATime(const Loaded& m, const std::vector<std::size_t>& surfaces, MemoryEstimate& estimate,
+                           bool searched = false);
 
 /// Adds the OBJ writer's buffer (io/obj.h: 1 MiB and a line, written
 /// through, so touched whole), held while surfaces are written.

@@ -10,6 +10,7 @@
 #include "swept/io/obj.h"
 #include "swept/io/printable.h"
 #include "swept/mesh/check.h"
+#include "swept/mesh/intersections.h"
 
 namespace swept::cli {
 
@@ -28,11 +29,27 @@ bool isDirectory(const std::string& path) {
 
 }  // namespace
 
-Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool quiet) {
+Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool quiet, bool intersections) {
     const SwpObject& s = m.model.objects[index];
     SurfaceMesh<float> surface = buildSurface<float>(m.model, index, m.options);
     const MeshCheck check = checkMesh(surface.mesh);
-    const MeshVerdict verdict = judge(check, surface.closed);
+    MeshVerdict verdict = judge(check, surface.closed);
+    if (intersections && check.nonFinite == 0 && check.badIndices == 0) {
+        const MeshIntersections x = findSelfIntersections(surface.mesh);
+        if (x.intersects()) {
+            const std::string what = "it passes through itself: " + std::to_string(x.pairs) +
+                                     (x.pairs == 1 ? " pair" : " pairs") + " of triangles intersect, within (" +
+                                     formatNumber(x.where.lo.x) + ", " + formatNumber(x.where.lo.y) + ", " +
+                                     formatNumber(x.where.lo.z) + ") to (" + formatNumber(x.where.hi.x) + ", " +
+                                     formatNumber(x.where.hi.y) + ", " + formatNumber(x.where.hi.z) + ")";
+            if (surface.closed) {
+                verdict.ok = false;
+                verdict.failures.push_back(what);
+            } else {
+                verdict.warnings.push_back(what);
+            }
+        }
+    }
     if (!quiet || !verdict.ok) {
         out << m.name << ": " << labelOf(s) << ": " << check.vertices << " vertices, " << check.triangles
             << " triangles, ";

@@ -29,8 +29,10 @@ struct Built {
 };
 
 /// Builds and checks surface `index`; prints its line (only a failure when
-/// quiet) on `out`.
-Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool quiet);
+/// quiet) on `out`. With `intersections` (swept check) it also searches the
+/// mesh for triangles that pass through each other (mesh/intersections.h):
+/// a failure for a surface that encloses a volume, a warning otherwise.
+Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool quiet, bool intersections = false);
 
 /// The model's surfaces that have a name (those named '.' are never written).
 std::vector<std::size_t> namedSurfaces(const SwpModel& model);

@@ -18,6 +18,7 @@
 #include "swept/io/expected.h"
 #include "swept/io/fd_output.h"
 #include "swept/io/file_names.h"
+#include "swept/io/model_files.h"
 #include "swept/io/obj.h"
 #include "swept/io/output_set.h"
 #include "swept/io/output_target.h"

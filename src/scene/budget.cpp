@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "swept/frame/frame.h"
+#include "swept/math/box.h"
 #include "swept/math/saturating.h"
 #include "swept/sampling/curve_sample.h"
 #include "swept/scene/object_kinds.h"
@@ -33,6 +34,10 @@ std::uint64_t MemoryEstimate::bytes() const noexcept {
 }
 
 std::uint64_t SurfaceMemory::peak() const noexcept { return saturatingAdd(mesh, std::max(building, checking)); }
+
+std::uint64_t SurfaceMemory::peakWhenSearched() const noexcept {
+    return saturatingAdd(mesh, std::max({building, checking, searching}));
+}
 
 namespace {
 
@@ -131,8 +136,77 @@ std::uint64_t modelBytes(const SwpModel& model) {
     return saturatingCount(bytes);
 }
 
+namespace {
+
+/// The patches of a patch-like surface (patch, nsurf, bpt, loft) and the
+/// samples each gets, computed without sampling: an upper bound on the
+/// mesh (welding only merges).
+SurfaceMemory patchMemory(const SwpModel& model, const SwpObject& s, const BuildOptions& options) {
+    std::vector<BezierPatch> patches;
+    if (familyOf(s.kind) == KindFamily::Lofted) {
+        if (const std::optional<Loft> lofted = loftOfObject(model, s))
+            patches = decomposeToBezierPatches(lofted->surface);
+    } else {
+        patches = patchesOfObject(s);
+    }
+    const PatchMeshParams params = patchParamsOf(s, options);
+    // The tolerance the mesher meets after what welding and float rounding
+    // may move a vertex (patch_mesh.h): the control points' box decides both.
+    double tolerance = params.tolerance.value_or(0.0);
+    if (params.tolerance) {
+        Box3 box;
+        for (const BezierPatch& patch : patches)
+            for (const Point3& p : patch.points) box.include(p);
+        if (!box.empty())
+            tolerance -=
+                params.weldTolerance * glm::length(box.extent()) + 0x1p-24 * std::max(maxAbs(box.lo), maxAbs(box.hi));
+    }
+    double samples = 0.0, quads = 0.0;
+    for (const BezierPatch& patch : patches) {
+        double n = params.samplesU, m = params.samplesV;
+        if (params.tolerance && validate(patch).ok()) {
+            const auto counts = tolerance > 0.0 ? samplesForTolerance(secondDerivativeBound(patch), tolerance,
+                                                                      params.samplesU, params.samplesV)
+                                                : std::nullopt;
+            // Refused: as many as a count may be, which the budget refuses.
+            n = counts ? double((*counts)[0]) : 4294967296.0;
+            m = counts ? double((*counts)[1]) : 4294967296.0;
+        }
+        // A side stitched to a neighbour's finer count gets that many samples
+        // more: at most the side again.
+        samples += n * m + 2.0 * (n + m);
+        // Stitching a side to a neighbour's count adds at most that side's
+        // samples in triangles: bounded by one more row and column of quads.
+        quads += (n - 1.0 + 1.0) * (m - 1.0 + 1.0);
+    }
+    const double corners = 6.0 * quads;
+    SurfaceMemory m;
+    m.vertices = saturatingCount(samples);
+    m.normals = saturatingCount(samples);
+    m.corners = saturatingCount(corners);
+    m.separateNormals = true;
+    m.mesh = saturatingCount(kVec3f * 2.0 * samples + kVec2f * samples + kIndex * corners * 3.0);
+    // The samples in double (position, normal, uv) and the weld's hash and
+    // maps, and the patches themselves.
+    m.building = saturatingCount(samples * 160.0 + double(patches.size()) * 1024.0);
+    m.checking = saturatingCount(16.0 * corners);
+    m.searching = saturatingCount(40.0 * corners);
+    return m;
+}
+
+}  // namespace
+
 SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const BuildOptions& options) {
     const SwpObject& s = model.objects[index];
+    switch (familyOf(s.kind)) {
+        case KindFamily::PatchSet:
+        case KindFamily::SplineSurface:
+        case KindFamily::PatchFile:
+        case KindFamily::Lofted:
+            return patchMemory(model, s, options);
+        default:
+            break;
+    }
     const SwpObject& profileCurve = model.objects[s.profile.object];
     const bool swept = options.convention == Convention::Swept;
     const bool revolution = familyOf(s.kind) == KindFamily::Revolution;
@@ -192,8 +266,11 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     else
         building += rings * (kSample + 2.0 * kFrame + 8.0);
     m.building = saturatingCount(building);
-    // checkMesh sorts two arrays of 64-bit edge keys, one per corner.
+    // checkMesh sorts two arrays of 64-bit edge keys, one per corner; the
+    // search for self-intersections (swept check) holds a box, two indices
+    // and a share of the tree per triangle: 35 bytes a corner measured.
     m.checking = saturatingCount(16.0 * corners);
+    m.searching = saturatingCount(40.0 * corners);
     return m;
 }
 
@@ -220,7 +297,8 @@ namespace {
 /// decides the sampling of the object or of a curve it sweeps, that too.
 std::string fewerSamplesHint(const SwpModel& model, const SwpObject& o, const BuildOptions& options) {
     bool tolerance = toleranceFor(o, options).has_value();
-    if (!isCurve(o.kind)) {
+    const KindFamily family = familyOf(o.kind);
+    if (family == KindFamily::Revolution || family == KindFamily::Cylinder) {
         tolerance = toleranceFor(model.objects[o.profile.object], options).has_value();
         if (familyOf(o.kind) == KindFamily::Cylinder)
             tolerance = tolerance || toleranceFor(model.objects[o.sweep.object], options).has_value();

@@ -19,6 +19,7 @@
 #include "swept/sampling/chain_sampling.h"
 #include "swept/sampling/uniform_sampling.h"
 #include "swept/scene/object_kinds.h"
+#include "swept/surface/loft.h"
 #include "swept/surface/revolve.h"
 #include "swept/surface/sweep.h"
 
@@ -156,6 +157,10 @@ BezierChain chainOfObject(const SwpObject& o) {
         }
         case KindFamily::Revolution:
         case KindFamily::Cylinder:
+        case KindFamily::PatchSet:
+        case KindFamily::SplineSurface:
+        case KindFamily::PatchFile:
+        case KindFamily::Lofted:
             break;
     }
     assert(false && "chainOfObject needs a curve");
@@ -354,9 +359,145 @@ SweepShaping shapeAlong(const SwpModel& model, const SwpObject& gcyl, Span<const
     return out;
 }
 
+Nurbs nurbsOfChain(const BezierChain& chain) {
+    // Every piece raised to the highest degree, then joined with knots of
+    // multiplicity p at the breaks (C0 joints: the pieces share their end
+    // points and, rational, their end weights).
+    int p = 1;
+    for (const BezierPiece& piece : chain.pieces) p = std::max(p, static_cast<int>(piece.cp.size()) - 1);
+    Nurbs curve;
+    curve.degree = p;
+    const bool rational = chain.rational();
+    for (std::size_t k = 0; k < chain.pieces.size(); ++k) {
+        const BezierPiece& piece = chain.pieces[k];
+        const int degree = static_cast<int>(piece.cp.size()) - 1;
+        Nurbs one;
+        one.degree = degree;
+        one.points = piece.cp;
+        one.weights = rational && !piece.weights.empty() ? piece.weights : std::vector<double>(piece.cp.size(), 1.0);
+        one.knots.assign(static_cast<std::size_t>(degree) + 1, 0.0);
+        one.knots.resize(2 * static_cast<std::size_t>(degree) + 2, 1.0);
+        if (degree < p) {
+            const std::optional<Nurbs> raised = elevateDegree(one, p - degree);
+            assert(raised);
+            one = *raised;
+        }
+        const std::size_t first = k == 0 ? 0 : 1;  // the joint point is the previous piece's last
+        for (std::size_t i = first; i < one.points.size(); ++i) {
+            curve.points.push_back(one.points[i]);
+            curve.weights.push_back(one.weights[i]);
+        }
+    }
+    const std::vector<double>& b = chain.breaks;
+    curve.knots.assign(static_cast<std::size_t>(p) + 1, b.front());
+    for (std::size_t k = 1; k + 1 < b.size(); ++k)
+        curve.knots.insert(curve.knots.end(), static_cast<std::size_t>(p), b[k]);
+    curve.knots.insert(curve.knots.end(), static_cast<std::size_t>(p) + 1, b.back());
+    return curve;
+}
+
+std::vector<BezierPatch> patchesOfObject(const SwpObject& o) {
+    switch (familyOf(o.kind)) {
+        case KindFamily::PatchSet: {
+            const std::size_t each = (std::size_t(o.degree) + 1) * (std::size_t(o.degreeV) + 1);
+            std::vector<BezierPatch> patches(each > 0 ? o.points.size() / each : 0);
+            for (std::size_t k = 0; k < patches.size(); ++k) {
+                BezierPatch& patch = patches[k];
+                patch.degreeU = static_cast<int>(o.degree);
+                patch.degreeV = static_cast<int>(o.degreeV);
+                patch.points.assign(o.points.begin() + std::ptrdiff_t(k * each),
+                                    o.points.begin() + std::ptrdiff_t((k + 1) * each));
+                if (!o.weights.empty())
+                    patch.weights.assign(o.weights.begin() + std::ptrdiff_t(k * each),
+                                         o.weights.begin() + std::ptrdiff_t((k + 1) * each));
+            }
+            return patches;
+        }
+        case KindFamily::PatchFile:
+            return o.patches;
+        case KindFamily::SplineSurface:
+            return decomposeToBezierPatches(surfaceOfObject(o));
+        default:
+            return {};
+    }
+}
+
+NurbsSurface surfaceOfObject(const SwpObject& o) {
+    NurbsSurface surface;
+    surface.degreeU = static_cast<int>(o.degree);
+    surface.degreeV = static_cast<int>(o.degreeV);
+    auto knots = [](KnotMode mode, const std::vector<double>& list, std::size_t count, int p) {
+        switch (mode) {
+            case KnotMode::Explicit:
+                return snapKnots(list);
+            case KnotMode::Uniform:
+                return uniformKnots(count, p);
+            default: {
+                // Clamped, each span of unit length, as for curves.
+                std::vector<double> U = clampedUniformKnots(count, p);
+                const double spans = static_cast<double>(count) - p;
+                for (double& u : U) u *= spans;
+                return U;
+            }
+        }
+    };
+    surface.knotsU = knots(o.knotModeU, o.knotsU, o.countU, surface.degreeU);
+    surface.knotsV = knots(o.knotModeV, o.knotsV, o.countV, surface.degreeV);
+    surface.points = o.points;
+    surface.weights = o.weights;
+    return surface;
+}
+
+std::optional<Loft> loftOfObject(const SwpModel& model, const SwpObject& o) {
+    std::vector<Nurbs> sections;
+    sections.reserve(o.sections.size());
+    for (const NameRef& ref : o.sections) sections.push_back(nurbsOfChain(chainOfObject(model.objects[ref.object])));
+    LoftParams params;
+    params.degreeV = static_cast<int>(o.degree);
+    params.closed = o.closed;
+    return loft(sections, params);
+}
+
+namespace {
+
+/// A patch mesh as a surface: closed when every edge has two triangles
+/// that run it opposite ways.
+template <class Real>
+SurfaceMesh<Real> surfaceOfPatchMesh(std::optional<PatchMesh<Real>> patched) {
+    SurfaceMesh<Real> out;
+    if (!patched) return out;
+    out.mesh = std::move(patched->mesh);
+    const MeshCheck c = checkMesh(out.mesh);
+    out.closed = c.triangles > 0 && c.boundaryEdges == 0 && c.nonManifoldEdges == 0 && c.misorientedEdges == 0;
+    return out;
+}
+
+}  // namespace
+
+PatchMeshParams patchParamsOf(const SwpObject& o, const BuildOptions& options) {
+    PatchMeshParams p;
+    p.samplesU = p.samplesV = o.steps < 0xffffffffu ? o.steps + 1 : o.steps;
+    p.tolerance = toleranceFor(o, options);  // STEPS remains a minimum
+    return p;
+}
+
 template <class Real>
 SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const BuildOptions& options) {
     const SwpObject& s = model.objects[index];
+    switch (familyOf(s.kind)) {
+        case KindFamily::PatchSet:
+        case KindFamily::PatchFile:
+            return surfaceOfPatchMesh(meshPatches<Real>(patchesOfObject(s), patchParamsOf(s, options)));
+        case KindFamily::SplineSurface:
+            return surfaceOfPatchMesh(meshSurface<Real>(surfaceOfObject(s), patchParamsOf(s, options)));
+        case KindFamily::Lofted: {
+            const std::optional<Loft> lofted = loftOfObject(model, s);
+            if (!lofted) return {};
+            return surfaceOfPatchMesh(meshSurface<Real>(lofted->surface, patchParamsOf(s, options)));
+        }
+        default:
+            break;
+    }
     const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object], options);
     if (familyOf(s.kind) == KindFamily::Revolution) return revolveProfile<Real>(profile, revolveParamsOf(s, options));
     assert(familyOf(s.kind) == KindFamily::Cylinder);
@@ -402,6 +543,16 @@ std::vector<std::string> explainSurface(const SwpModel& model, std::size_t index
                                         const MeshCheck& check) {
     std::vector<std::string> out;
     const SwpObject& s = model.objects[index];
+    const KindFamily family = familyOf(s.kind);
+    if (family != KindFamily::Revolution && family != KindFamily::Cylinder) {
+        if (check.triangles == 0)
+            out.push_back(
+                family == KindFamily::Lofted
+                    ? "its sections could not be lofted (equal consecutive sections, or weights that "
+                      "interpolate to zero between them)"
+                    : "its patches could not be meshed within the tolerance (too fine for the mesh to index?)");
+        return out;
+    }
     if (check.triangles == 0) {
         out.push_back(familyOf(s.kind) == KindFamily::Cylinder
                           ? "its profile or its sweep collapses to a single point (a circle of radius 0?)"

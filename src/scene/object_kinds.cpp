@@ -14,6 +14,7 @@ constexpr OptionSet kThroughOptions = kCurveOptions | optionBit(OptionKey::Close
 constexpr OptionSet kRevolutionOptions = optionBit(OptionKey::Axis) | optionBit(OptionKey::Uv) |
                                          optionBit(OptionKey::Caps) | optionBit(OptionKey::Angle) |
                                          optionBit(OptionKey::Turns) | optionBit(OptionKey::Pitch);
+constexpr OptionSet kPatchOptions = optionBit(OptionKey::Tolerance);
 constexpr OptionSet kCylinderOptions = kSweepOptions | optionBit(OptionKey::Uv) | optionBit(OptionKey::Caps) |
                                        optionBit(OptionKey::Scale) | optionBit(OptionKey::Twist) |
                                        optionBit(OptionKey::TwistRate) | optionBit(OptionKey::Along);
@@ -22,7 +23,7 @@ using F = KindFamily;
 using R = PointRule;
 
 // clang-format off
-constexpr std::array<ObjectKindInfo, 20> kObjectKinds = {{
+constexpr std::array<ObjectKindInfo, 24> kObjectKinds = {{
     // kind                  keyword     family            dim course degree fixed options                                        points             stem        description
     {ObjectKind::Bez2,     "bez2",     F::CourseBezier,  2, true,  false, 0, kCurveOptions,                                   R::CubicBezier,    "bez2",     "piecewise cubic Bezier"},
     {ObjectKind::Bez3,     "bez3",     F::CourseBezier,  3, true,  false, 0, kCurveOptions,                                   R::CubicBezier,    "bez3",     "piecewise cubic Bezier"},
@@ -46,6 +47,11 @@ constexpr std::array<ObjectKindInfo, 20> kObjectKinds = {{
     {ObjectKind::Interp2,  "interp2",  F::Interpolating, 2, false, false, 0, kThroughOptions,                                 R::ThroughDistinctPoints, "interp",   "cubic spline through the points"},
     {ObjectKind::Interp3,  "interp3",  F::Interpolating, 3, false, false, 0, kThroughOptions,                                 R::ThroughDistinctPoints, "interp",   "cubic spline through the points"},
     {ObjectKind::Conic2,   "conic2",   F::Conic,         2, false, false, 3, kCurveOptions | optionBit(OptionKey::W),      R::None,           "conic2",   "conic arc (rational quadratic Bezier)"},
+    {ObjectKind::Patch,    "patch",    F::PatchSet,      0, false, false, 0, kPatchOptions | optionBit(OptionKey::Weights), R::None,          "patch",    "Bezier patches"},
+    {ObjectKind::Nsurf,    "nsurf",    F::SplineSurface, 0, false, false, 0, kPatchOptions | optionBit(OptionKey::Weights) | optionBit(OptionKey::KnotsU) | optionBit(OptionKey::KnotsV),
+                                                                                                                           R::None,           "nsurf",    "B-spline surface"},
+    {ObjectKind::Bpt,      "bpt",      F::PatchFile,     0, false, false, 0, kPatchOptions,                                   R::None,           "bpt",      "Bezier patches from a BPT file"},
+    {ObjectKind::Loft,     "loft",     F::Lofted,        0, false, false, 0, kPatchOptions | optionBit(OptionKey::Closed),    R::None,           "loft",     "surface through section curves"},
 }};
 // clang-format on
 

@@ -1,6 +1,7 @@
 #include "swept/scene/swp_format.h"
 
 #include <cmath>
+#include <tuple>
 
 #include "swept/math/number_text.h"
 
@@ -57,6 +58,24 @@ std::string formatSwp(const SwpModel& model) {
                 break;
             case KindFamily::Cylinder:
                 out += ' ' + o.profile.name + ' ' + o.sweep.name;
+                break;
+            case KindFamily::PatchSet:
+                out += ' ' + std::to_string(o.steps) + ' ' + std::to_string(o.degree) + ' ' +
+                       std::to_string(o.degreeV) + ' ' + std::to_string(o.points.size());
+                appendPoints(out, o.points, 3);
+                break;
+            case KindFamily::SplineSurface:
+                out += ' ' + std::to_string(o.steps) + ' ' + std::to_string(o.degree) + ' ' +
+                       std::to_string(o.degreeV) + ' ' + std::to_string(o.countU) + ' ' + std::to_string(o.countV);
+                appendPoints(out, o.points, 3);
+                break;
+            case KindFamily::PatchFile:
+                out += ' ' + std::to_string(o.steps) + ' ' + o.file;
+                break;
+            case KindFamily::Lofted:
+                out += ' ' + std::to_string(o.steps) + ' ' + std::to_string(o.degree) + ' ' +
+                       std::to_string(o.sections.size());
+                for (const NameRef& section : o.sections) out += ' ' + section.name;
                 break;
             default:  // STEPS [DEGREE] COUNT and the points
                 out += ' ' + std::to_string(o.steps);
@@ -132,6 +151,15 @@ std::string formatSwp(const SwpModel& model) {
             appendShortest(out, o.twistRate);
         }
         if (contains(row.options, OptionKey::Along) && o.alongParameter) out += " along=parameter";
+        for (const auto& [key, mode, list] : {std::tuple(OptionKey::KnotsU, o.knotModeU, &o.knotsU),
+                                              std::tuple(OptionKey::KnotsV, o.knotModeV, &o.knotsV)}) {
+            if (!contains(row.options, key) || mode == KnotMode::Clamped) continue;
+            out += key == OptionKey::KnotsU ? " knots_u=" : " knots_v=";
+            if (mode == KnotMode::Explicit)
+                appendList(out, *list);
+            else
+                out += nameOf(mode);
+        }
         out += '\n';
     }
     return out;

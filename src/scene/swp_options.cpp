@@ -271,7 +271,32 @@ std::optional<std::string> applyAlong(SwpObject& o, const std::string& label, co
     return pick(o.alongParameter, kModes, "along", label, value);
 }
 
-constexpr std::array<OptionInfo, 19> kOptions = {{
+/// knots_u= or knots_v= of an nsurf: clamped, uniform or a list.
+std::optional<std::string> applySurfaceKnots(KnotMode& mode, std::vector<double>& knots, const char* key,
+                                             const std::string& label, const std::string& value) {
+    if (value == "clamped" || value == "uniform") {
+        mode = value == "clamped" ? KnotMode::Clamped : KnotMode::Uniform;
+        return std::nullopt;
+    }
+    std::string problem;
+    const auto v = parseList(value, problem);
+    if (!v)
+        return std::string(key) + "= of " + label +
+               " must be clamped, uniform or a list of numbers separated by commas; " + problem;
+    mode = KnotMode::Explicit;
+    knots = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyKnotsU(SwpObject& o, const std::string& label, const std::string& value) {
+    return applySurfaceKnots(o.knotModeU, o.knotsU, "knots_u", label, value);
+}
+
+std::optional<std::string> applyKnotsV(SwpObject& o, const std::string& label, const std::string& value) {
+    return applySurfaceKnots(o.knotModeV, o.knotsV, "knots_v", label, value);
+}
+
+constexpr std::array<OptionInfo, 21> kOptions = {{
     {OptionKey::Frames, "frames", applyFrames, "rmf"},
     {OptionKey::Up, "up", applyUp, "0,0,1"},
     {OptionKey::Axis, "axis", applyAxis, "z"},
@@ -291,6 +316,8 @@ constexpr std::array<OptionInfo, 19> kOptions = {{
     {OptionKey::Twist, "twist", applyTwist, "90"},
     {OptionKey::TwistRate, "twist_rate", applyTwistRate, "15"},
     {OptionKey::Along, "along", applyAlong, "parameter"},
+    {OptionKey::KnotsU, "knots_u", applyKnotsU, "uniform"},
+    {OptionKey::KnotsV, "knots_v", applyKnotsV, "0,0,0,1,2,2,2"},
 }};
 
 constexpr bool rowsInOrder() {

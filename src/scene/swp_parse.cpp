@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <tuple>
 
 #include "swept/curve/bspline.h"
 #include "swept/curve/knot_vector.h"
@@ -343,6 +344,81 @@ private:
                 obj.profile = expectRef("the profile curve of " + label);
                 obj.sweep = expectRef("the sweep curve of " + label);
                 break;
+            case KindFamily::PatchSet: {  // STEPS DEGREE_U DEGREE_V COUNT and the points
+                SourceLoc degreeLoc, countLoc;
+                obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
+                obj.degree = expectWhole("the DEGREE in u of " + label, 1,
+                                         static_cast<std::uint32_t>(kMaxBSplineDegree), degreeLoc, nameHint);
+                obj.degreeV = expectWhole("the DEGREE in v of " + label, 1,
+                                          static_cast<std::uint32_t>(kMaxBSplineDegree), degreeLoc, nameHint);
+                const std::uint32_t total =
+                    expectWhole("the number of control points of " + label, 1, 0xffffffffu, countLoc, nameHint);
+                expectPoints(obj, label, total, 3);
+                const std::uint32_t each = (obj.degree + 1) * (obj.degreeV + 1);
+                if (total % each != 0)
+                    error(countLoc, label + " has " + count(total, "control point") + "; a patch of degrees " +
+                                        std::to_string(obj.degree) + " x " + std::to_string(obj.degreeV) + " has " +
+                                        std::to_string(each) + ", so give a multiple of " + std::to_string(each) +
+                                        " (" + std::to_string(each) + " for one patch, " + std::to_string(2 * each) +
+                                        " for two, ...)");
+                break;
+            }
+            case KindFamily::SplineSurface: {  // STEPS DEGREE_U DEGREE_V COUNT_U COUNT_V and the net
+                SourceLoc degreeLoc, countLoc;
+                obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
+                obj.degree = expectWhole("the DEGREE in u of " + label, 1,
+                                         static_cast<std::uint32_t>(kMaxBSplineDegree), degreeLoc, nameHint);
+                obj.degreeV = expectWhole("the DEGREE in v of " + label, 1,
+                                          static_cast<std::uint32_t>(kMaxBSplineDegree), degreeLoc, nameHint);
+                obj.countU =
+                    expectWhole("the number of control points in u of " + label, 1, 0xffffffffu, countLoc, nameHint);
+                SourceLoc countVLoc;
+                obj.countV =
+                    expectWhole("the number of control points in v of " + label, 1, 0xffffffffu, countVLoc, nameHint);
+                const std::uint64_t total = std::uint64_t(obj.countU) * obj.countV;
+                if (total > 0xffffffffu)
+                    fail(countVLoc, label + " declares " + std::to_string(obj.countU) + " x " +
+                                        std::to_string(obj.countV) + " control points, more than 2^32 - 1");
+                expectPoints(obj, label, static_cast<std::uint32_t>(total), 3);
+                for (const auto& [n, p, where, dir] : {std::tuple(obj.countU, obj.degree, countLoc, "u"),
+                                                       std::tuple(obj.countV, obj.degreeV, countVLoc, "v")})
+                    if (n < p + 1)
+                        error(where, label + " has " + count(n, "control point") + " in " + dir + "; degree " +
+                                         std::to_string(p) + " needs at least " + std::to_string(p + 1));
+                break;
+            }
+            case KindFamily::PatchFile: {  // STEPS FILE
+                obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
+                if (!in_.skip(Comments::None)) failAtEnd("the BPT file of " + label);
+                obj.fileLoc = in_.loc();
+                if (in_.keywordHere())
+                    fail(obj.fileLoc, "expected the BPT file of " + label + ", found " + quoted(in_.peekWord()));
+                obj.file = std::string(in_.readWord());
+                checkName(obj.file, obj.fileLoc, "the file name of " + label);
+                break;
+            }
+            case KindFamily::Lofted: {  // STEPS DEGREE COUNT and the section names
+                SourceLoc degreeLoc, countLoc;
+                obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
+                obj.degree = expectWhole("the DEGREE across the sections of " + label, 1,
+                                         static_cast<std::uint32_t>(kMaxBSplineDegree), degreeLoc, nameHint);
+                const std::uint32_t total =
+                    expectWhole("the number of sections of " + label, 0, 0xffffffffu, countLoc, nameHint);
+                if (total < 2)
+                    fail(countLoc,
+                         label + " has " + count(total, "section") + "; a loft goes through at least 2 section curves");
+                obj.sections.reserve(std::min<std::size_t>({total, in_.remaining() / 2 + 1, 4096}));
+                for (std::uint32_t k = 0; k < total; ++k) {
+                    const std::string what =
+                        "section " + std::to_string(k + 1) + " of " + std::to_string(total) + " of " + label;
+                    if (!in_.skip(Comments::None)) failAtEnd(what);
+                    if (in_.keywordHere() || in_.peekWord().find('=') != std::string_view::npos)
+                        fail(in_.loc(), label + " declares " + count(total, "section") + " but only " +
+                                            std::to_string(k) + " come before " + quoted(in_.peekWord()));
+                    obj.sections.push_back(expectRef(what));
+                }
+                break;
+            }
             default: {  // STEPS [DEGREE] COUNT and the control points
                 SourceLoc degreeLoc, countLoc;
                 obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
@@ -551,6 +627,10 @@ private:
                                                        " distinct points; a closed spline needs at least 3");
         }
         if (obj.knotMode == KnotMode::Explicit) checkKnots(obj, label);
+        if (obj.knotModeU == KnotMode::Explicit)
+            checkKnotList(obj.knotsU, obj.degree, obj.countU, valueLoc(OptionKey::KnotsU), label + " (in u)");
+        if (obj.knotModeV == KnotMode::Explicit)
+            checkKnotList(obj.knotsV, obj.degreeV, obj.countV, valueLoc(OptionKey::KnotsV), label + " (in v)");
         checkScale(obj, label);
         if (!obj.weights.empty()) {
             const WeightCheck check = swept::checkWeights(obj.weights, n);
@@ -609,10 +689,13 @@ private:
     /// The library's verdict on knots=LIST (The NURBS Book §2.2), as a
     /// message at the list.
     void checkKnots(const SwpObject& obj, const std::string& label) {
-        const std::vector<double>& U = obj.knots;
-        const std::size_t n = obj.points.size();
-        const std::size_t p = obj.degree;
-        const SourceLoc loc = valueLoc(OptionKey::Knots);
+        checkKnotList(obj.knots, obj.degree, obj.points.size(), valueLoc(OptionKey::Knots), label);
+    }
+
+    /// The verdict on one knot vector U of degree p for n control points
+    /// (`label` names the object, and for a surface the direction).
+    void checkKnotList(const std::vector<double>& U, std::size_t p, std::size_t n, SourceLoc loc,
+                       const std::string& label) {
         const KnotCheck check = swept::checkKnots(static_cast<int>(p), U, n);
         // Knots closer than the tolerance count as one: say so where that
         // decides the verdict.
@@ -675,6 +758,8 @@ private:
                 if (family == KindFamily::Cylinder) resolve(obj.sweep, i, label, "sweep", false);
                 if (!obj.scaleCurve.name.empty()) resolveScaleCurve(obj, i, label);
             }
+            if (family == KindFamily::Lofted)
+                for (NameRef& section : obj.sections) resolve(section, i, label, "section", false);
         }
         // caps=yes where the profile does not close: nothing to cap.
         for (const auto& [index, loc] : capsAsked_) {

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "swept/io/atomic_file.h"
+#include "swept/io/model_files.h"
 #include "swept/math/number_text.h"
 #include "swept/scene/object_kinds.h"
 #include "swept/scene/swp_format.h"
@@ -308,6 +309,7 @@ EditResult EditSession::replacePoints(std::size_t object, std::size_t first, std
         ParseResult reread = parseSwp(now, path_);
         if (!reread.model) return {false, reread.errors.empty() ? "invalid model" : reread.errors[0].message};
         next.baseText = std::move(now);
+        (void)loadModelFiles(*reread.model, path_);  // read without errors when the session opened
         next.base = std::move(*reread.model);
         next.model = next.base;
     } else {
@@ -368,6 +370,7 @@ SaveResult EditSession::save() {
     if (keepsText_) {
         ParseResult reread = parseSwp(content, path_);
         if (reread.model && hasPointText(*reread.model)) {
+            (void)loadModelFiles(*reread.model, path_);
             base_ = std::move(*reread.model);
             baseText_ = std::move(content);
             for (std::size_t o = 0; o < model_.objects.size(); ++o)
@@ -386,7 +389,10 @@ OpenResult openSession(const std::string& path, std::string text) {
     OpenResult result;
     result.errors = std::move(parsed.errors);
     result.warnings = std::move(parsed.warnings);
-    if (parsed.model) result.session.emplace(path, std::move(text), std::move(*parsed.model));
+    if (!parsed.model) return result;
+    // The files it refers to (bpt patches), beside the model.
+    result.errors = loadModelFiles(*parsed.model, path);
+    if (result.errors.empty()) result.session.emplace(path, std::move(text), std::move(*parsed.model));
     return result;
 }
 

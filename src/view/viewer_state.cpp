@@ -45,6 +45,29 @@ Box3 curveBounds(const SwpObject& o) {
 Box3 objectBounds(const SwpModel& model, std::size_t index) {
     const SwpObject& o = model.objects[index];
     if (isCurve(o.kind)) return curveBounds(o);
+    switch (familyOf(o.kind)) {
+        case KindFamily::PatchSet:
+        case KindFamily::SplineSurface:
+            return curveBounds(o);  // the net's box holds the surface (positive weights)
+        case KindFamily::PatchFile: {
+            Box3 b;
+            for (const BezierPatch& patch : o.patches)
+                for (const Point3& p : patch.points) b.include(p);
+            return b;
+        }
+        case KindFamily::Lofted: {
+            // The sections' boxes (the loft may bulge a little between them).
+            Box3 b;
+            for (const NameRef& section : o.sections)
+                if (section.object < model.objects.size()) {
+                    const Box3 sb = curveBounds(model.objects[section.object]);
+                    if (!sb.empty()) b.include(sb.lo), b.include(sb.hi);
+                }
+            return b;
+        }
+        default:
+            break;
+    }
     if (o.profile.object >= model.objects.size()) return {};
     const SwpObject& profile = model.objects[o.profile.object];
     const Box3 pb = curveBounds(profile);
@@ -57,9 +80,11 @@ Box3 objectBounds(const SwpModel& model, std::size_t index) {
         const double r = radiusAbout(corners, o.axis);
         const int k = o.axis == Axis::X ? 0 : o.axis == Axis::Y ? 1 : 2;
         Point3 lo{-r}, hi{r};
-        // Along the axis, the profile's extent in that coordinate.
-        lo[k] = pb.lo[k];
-        hi[k] = pb.hi[k];
+        // Along the axis, the profile's extent in that coordinate, and what
+        // a screw rises.
+        const double rise = o.pitch * std::abs(o.turns);
+        lo[k] = pb.lo[k] + std::min(0.0, rise);
+        hi[k] = pb.hi[k] + std::max(0.0, rise);
         b.include(lo);
         b.include(hi);
         return b;
@@ -68,7 +93,13 @@ Box3 objectBounds(const SwpModel& model, std::size_t index) {
     if (o.sweep.object >= model.objects.size()) return b;
     const Box3 sb = curveBounds(model.objects[o.sweep.object]);
     if (sb.empty()) return b;
-    const double reach = std::max(glm::length(pb.lo), glm::length(pb.hi));
+    // A scale= widens it: its largest value (a spline or a curve may pass a
+    // little above its points).
+    double scale = 1.0;
+    if (!o.scale.empty()) scale = *std::max_element(o.scale.begin(), o.scale.end());
+    if (!o.scaleCurve.name.empty() && o.scaleCurve.object < model.objects.size())
+        for (const Point3& p : model.objects[o.scaleCurve.object].points) scale = std::max(scale, std::abs(p.y));
+    const double reach = scale * std::max(glm::length(pb.lo), glm::length(pb.hi));
     b.include(sb.lo - Vec3{reach});
     b.include(sb.hi + Vec3{reach});
     return b;

@@ -35,6 +35,7 @@ void expectMeshEstimate(const std::string& text, Convention convention) {
     EXPECT_LE(surface.mesh.indices.size(), estimate.corners);
     EXPECT_GE(double(surface.mesh.indices.size()), 0.97 * double(estimate.corners));
     EXPECT_EQ(estimate.checking, 16 * estimate.corners);
+    EXPECT_EQ(estimate.searching, 40 * estimate.corners);
 }
 
 TEST(MemoryEstimate, SurfaceMeshesAreBoundedClosely) {
@@ -105,6 +106,40 @@ TEST(MemoryEstimate, ARunAboveTheBudgetIsReportedAtTheObjectThatNeedsTheMost) {
         << d[0].message;
     options.maxMemoryBytes = std::uint64_t(2) << 30;
     EXPECT_TRUE(checkRunMemory(model, "m.swp", options, {2}, e).empty());
+}
+
+}  // namespace
+}  // namespace swept
+
+namespace swept {
+namespace {
+
+TEST(MemoryEstimate, PatchSurfacesAreBoundedFromAbove) {
+    // Patches sampled apart, before welding merges their shared edges: the
+    // estimate bounds the mesh, within twice of it; with a tolerance, from
+    // the same bound the mesher uses.
+    const char* saddle = "patch p 10 2 2 9 [0 0 0] [1 0 1] [2 0 0] [0 1 1] [1 1 0] [2 1 1] [0 2 0] [1 2 1] [2 2 0]";
+    const char* hill =
+        "nsurf s 6 3 3 5 5 [0 0 0] [0 1 0] [0 2 0] [0 3 0] [0 4 0] [1 0 0] [1 1 1] [1 2 1] [1 3 1] [1 4 0] "
+        "[2 0 0] [2 1 1] [2 2 3] [2 3 1] [2 4 0] [3 0 0] [3 1 1] [3 2 1] [3 3 1] [3 4 0] [4 0 0] [4 1 0] [4 2 0] "
+        "[4 3 0] [4 4 0]";
+    const char* fine =
+        "patch p 2 2 2 9 [0 0 0] [1 0 1] [2 0 0] [0 1 1] [1 1 0] [2 1 1] [0 2 0] [1 2 1] [2 2 0] "
+        "tolerance=1e-4";
+    const char* lofted = "circ a 16 1\ncirc b 16 2 center=0.5,0\ncirc c 16 1\nloft l 6 2 3 a b c";
+    for (const char* text : {saddle, hill, fine, lofted}) {
+        SCOPED_TRACE(text);
+        const SwpModel model = parsed(text);
+        const std::size_t last = model.objects.size() - 1;
+        const SurfaceMemory estimate = surfaceMemory(model, last, BuildOptions{});
+        const SurfaceMesh<float> surface = buildSurface<float>(model, last, BuildOptions{});
+        ASSERT_GT(surface.mesh.indices.size(), 0u);
+        const double bytes = double(surface.mesh.byteSize());
+        EXPECT_LE(bytes, double(estimate.mesh));
+        EXPECT_GE(2.0 * bytes, double(estimate.mesh));
+        EXPECT_LE(surface.mesh.positions.size(), estimate.vertices);
+        EXPECT_LE(surface.mesh.indices.size(), estimate.corners);
+    }
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ TEST(ConicKind, ABadWeightIsALocatedError) {
     const ParseResult unknown = parseSwp("conic2 c 16 [0 0] [1 1] [2 0] weights=1,2,1", "conic.swp");
     ASSERT_EQ(unknown.errors.size(), 1u) << describe(unknown.errors);
     EXPECT_EQ(unknown.errors[0].message,
-              "weights= applies only to nurbs; conic2 'c' takes frames=, up=, tolerance= or w=");
+              "weights= applies only to nurbs, patch and nsurf; conic2 'c' takes frames=, up=, tolerance= or w=");
 }
 
 TEST(ConicKind, FormatsAndReadsBack) {

@@ -30,9 +30,12 @@ TEST(ObjectKinds, EveryKeywordNamesItsRow) {
         EXPECT_EQ(isCourseKind(row.kind), row.course);
         EXPECT_EQ(hasDegree(row.kind), row.hasDegree);
         // A kind's 2D and 3D forms share a stem and differ only in dimension.
-        if (!row.course) {
+        if (!row.course && row.dimension != 0) {
             EXPECT_EQ(row.keyword.substr(0, row.stem.size()), row.stem);
             EXPECT_EQ(row.keyword.back(), row.dimension == 2 ? '2' : '3');
+        }
+        if (row.dimension == 0) {
+            EXPECT_EQ(row.keyword, row.stem);
         }
     }
     EXPECT_EQ(kindOfKeyword("bez"), nullptr);
@@ -48,11 +51,15 @@ TEST(ObjectKinds, TheCourseHasSeven) {
     EXPECT_EQ(course, (std::vector<std::string_view>{"bez2", "bez3", "bsp2", "bsp3", "circ", "srev", "gcyl"}));
 }
 
-TEST(ObjectKinds, OnlyCurvesTakeTolerance) {
+TEST(ObjectKinds, CurvesAndPatchesTakeTolerance) {
+    // A revolution or a sweep is as fine as its curves are (their own
+    // tolerance=, or --tolerance); a patch-like surface has a tolerance of
+    // its own. Frames belong to curves and the sweeps along them.
     for (const ObjectKindInfo& row : objectKinds()) {
         SCOPED_TRACE(std::string(row.keyword));
-        EXPECT_EQ(contains(row.options, OptionKey::Tolerance), row.dimension != 0);
-        EXPECT_EQ(contains(row.options, OptionKey::Frames), row.family != KindFamily::Revolution);
+        const bool sweepOrTurn = row.family == KindFamily::Revolution || row.family == KindFamily::Cylinder;
+        EXPECT_EQ(contains(row.options, OptionKey::Tolerance), !sweepOrTurn);
+        EXPECT_EQ(contains(row.options, OptionKey::Frames), row.dimension != 0 || row.family == KindFamily::Cylinder);
     }
 }
 

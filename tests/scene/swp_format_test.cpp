@@ -378,3 +378,27 @@ TEST(SwpFormat, TurnsPitchScaleAndTwistRoundTrip) {
 
 }  // namespace
 }  // namespace swept::test
+
+namespace swept::test {
+namespace {
+
+TEST(SwpFormat, PatchesSurfacesFilesAndLoftsRoundTrip) {
+    const char* text =
+        "patch p 4 1 1 8 [0 0 0] [1 0 0] [0 1 0] [1 1 0] [1 0 0] [2 0 0] [1 1 0] [2 1 1] weights=1,2,1,1,1,1,1,1\n"
+        "nsurf s 6 2 1 3 2 [0 0 0] [0 1 0] [1 0 1] [1 1 1] [2 0 0] [2 1 0] knots_u=uniform knots_v=0,0,2,2 "
+        "tolerance=0.01\n"
+        "bpt t 8 teapot.bpt\ncirc a 8 1\ncirc b 8 2\nloft l 5 1 2 a b closed=yes\n";
+    const ParseResult r = parseSwp(text, "surfaces.swp");
+    ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
+    const std::string formatted = formatSwp(*r.model);
+    for (const char* part :
+         {"patch p 4 1 1 8\n", "weights=1,2,1,1,1,1,1,1\n", "nsurf s 6 2 1 3 2\n",
+          "tolerance=0.01 knots_u=uniform knots_v=0,0,2,2\n", "bpt t 8 teapot.bpt\n", "loft l 5 1 2 a b closed=yes\n"})
+        EXPECT_NE(formatted.find(part), std::string::npos) << part << " in\n" << formatted;
+    const ParseResult again = parseSwp(formatted, "again.swp");
+    ASSERT_TRUE(again.model.has_value()) << describe(again.errors);
+    EXPECT_EQ(formatSwp(*again.model), formatted);
+}
+
+}  // namespace
+}  // namespace swept::test

@@ -52,16 +52,19 @@ const BrokenModel kBrokenModels[] = {
     // --- unknown keywords -------------------------------------------------------
     {"bez4", "bez4 a 4 4", 1, 1,
      "unknown object type 'bez4'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2 (did you mean 'bez2'?)"},
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt or loft (did you "
+     "mean 'bez2'?)"},
     {"circle", "circle c 4 1", 1, 1,
      "unknown object type 'circle'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2 (did you mean 'circ'?)"},
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt or loft (did you "
+     "mean 'circ'?)"},
     {"srve after a good object", "circ c 4 1\nsrve s 4 c", 2, 1,
      "unknown object type 'srve'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2 (did you mean 'srev'?)"},
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt or loft (did you "
+     "mean 'srev'?)"},
     {"a word far from any keyword", "surface s 4 c", 1, 1,
      "unknown object type 'surface'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2"},
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt or loft"},
 
     // --- names ------------------------------------------------------------------
     {"duplicate curve", "circ c 4 1\ncirc c 4 2", 2, 6, "name 'c' is already used by the circ at 1:6"},
@@ -250,6 +253,34 @@ const BrokenModel kBrokenModels[] = {
      "caps=yes of srev 's' needs a closed profile, but bez2 'arc' ends away from where it starts; close it or drop "
      "caps="},
 
+    // --- patches, surfaces, BPT files and lofts ------------------------------------------------
+    {"patch with a count that is no multiple", "patch p 4 1 1 5 [0 0 0] [1 0 0] [0 1 0] [1 1 0] [2 2 0]", 1, 15,
+     "patch 'p' has 5 control points; a patch of degrees 1 x 1 has 4, so give a multiple of 4 (4 for one patch, 8 "
+     "for two, ...)"},
+    {"patch of degree 0", "patch p 4 0 1 4 [0 0 0] [1 0 0] [0 1 0] [1 1 0]", 1, 11,
+     "the DEGREE in u of patch 'p' must be at least 1, found '0'"},
+    {"patch with 2D points", "patch p 4 1 1 4 [0 0] [1 0] [0 1] [1 1]", 1, 21,
+     "expected z coordinate of control point 1 of 4 of patch 'p', found ']' (a patch point has 3 coordinates)"},
+    {"patch with a weight too few", "patch p 4 1 1 4 [0 0 0] [1 0 0] [0 1 0] [1 1 0] weights=1,2,1", 1, 57,
+     "patch 'p' has 3 weights for 4 control points; give one weight per point"},
+    {"nsurf too few points in v", "nsurf s 4 2 2 3 2 [0 0 0] [0 1 0] [1 0 0] [1 1 0] [2 0 0] [2 1 0]", 1, 17,
+     "nsurf 's' has 2 control points in v; degree 2 needs at least 3"},
+    {"nsurf knots_u of the wrong count", "nsurf s 4 1 1 2 2 [0 0 0] [0 1 0] [1 0 0] [1 1 0] knots_u=0,0,1,1,1", 1, 59,
+     "nsurf 's' (in u) has 5 knots; degree 1 with 2 control points needs 4 (points + degree + 1)"},
+    {"nsurf knots_v decreasing", "nsurf s 4 1 1 2 2 [0 0 0] [0 1 0] [1 0 0] [1 1 0] knots_v=0,1,0.5,1", 1, 59,
+     "knot 3 of nsurf 's' (in v) is smaller than knot 2: knots must not decrease"},
+    {"nsurf knots_u of letters", "nsurf s 4 1 1 2 2 [0 0 0] [0 1 0] [1 0 0] [1 1 0] knots_u=closed", 1, 59,
+     "knots_u= of nsurf 's' must be clamped, uniform or a list of numbers separated by commas; found 'closed'"},
+    {"bpt without a file", "bpt t 4", 1, 8, "unexpected end of file: expected the BPT file of bpt 't'"},
+    {"loft of one section", "circ a 8 1\nloft l 4 3 1 a", 2, 12,
+     "loft 'l' has 1 section; a loft goes through at least 2 section curves"},
+    {"loft with a section missing", "circ a 8 1\nloft l 4 3 3 a a", 2, 17,
+     "unexpected end of file: expected section 3 of 3 of loft 'l'"},
+    {"loft of an undefined section", "circ a 8 1\nloft l 4 3 2 a b", 2, 16,
+     "the section of loft 'l' refers to 'b', which is not defined (did you mean 'a'?)"},
+    {"loft through a surface", "circ a 8 1\nsrev s 8 a\nloft l 4 3 2 a s", 3, 16,
+     "the section of loft 'l' refers to 's', the srev at 2:6, which is a surface, not a curve"},
+
     // --- swept's curve kinds -----------------------------------------------------------------
     {"bezier2 of degree 2 with 4 points", "bezier2 a 8 2 4 [0 0] [1 0] [1 1] [0 1]", 1, 15,
      "bezier2 'a' has 4 control points; a piecewise Bezier of degree 2 needs 2k+1 (3, 5, 7, ...)"},
@@ -282,7 +313,7 @@ const BrokenModel kBrokenModels[] = {
     {"closed knots with too few points", "bspline2 a 8 3 3 [0 0] [1 0] [1 1] knots=closed", 1, 16,
      "bspline2 'a' has 3 control points; a B-spline of degree 3 needs at least 4"},
     {"weights= on a bspline", "bspline2 a 8 1 2 [0 0] [1 0] weights=1,1", 1, 30,
-     "weights= applies only to nurbs; bspline2 'a' takes frames=, up=, tolerance= or knots="},
+     "weights= applies only to nurbs, patch and nsurf; bspline2 'a' takes frames=, up=, tolerance= or knots="},
     {"weights= count", "nurbs2 a 8 1 2 [0 0] [1 0] weights=1,1,1", 1, 36,
      "nurbs2 'a' has 3 weights for 2 control points; give one weight per point"},
     {"weights= zero", "nurbs3 a 8 1 2 [0 0 0] [1 0 0] weights=1,0", 1, 40,
@@ -305,18 +336,21 @@ const BrokenModel kBrokenModels[] = {
     {"bad tolerance=", "bez2 a 4 4 [0 0] [1 0] [1 1] [0 1] tolerance=-1", 1, 46,
      "tolerance= of bez2 'a' must be one positive number (a distance in model units), found '-1'"},
     {"tolerance= on a srev", "circ c 4 1\nsrev s 4 c tolerance=0.1", 2, 12,
-     "tolerance= applies only to curves; srev 's' takes axis=, uv=, caps=, angle=, turns= or pitch="},
+     "tolerance= applies only to curves and patch, nsurf, bpt and loft; srev 's' takes axis=, uv=, caps=, angle=, "
+     "turns= or pitch="},
     {"3D swept kind as a profile", "bezier3 a 8 1 2 [0 0 1] [1 0 0]\nsrev s 4 a", 2, 10,
      "the profile of srev 's' must be a 2D curve (bez2, bsp2, circ, bezier2, bspline2, nurbs2, hermite2, catmull2, "
      "interp2 or conic2), but 'a' at 1:9 is a bezier3"},
     {"cmr2", "cmr2 p 8 4 [0 0] [1 0] [1 1] [0 1]", 1, 1,
      "unknown object type 'cmr2'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2 (swept writes Catmull-Rom splines as "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt or loft (swept "
+     "writes Catmull-Rom splines as "
      "catmull2 "
      "and catmull3)"},
     {"bspline without its number", "bspline a 8 3 4 [0 0] [1 0] [1 1] [0 1]", 1, 1,
      "unknown object type 'bspline'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2 (did you mean 'bspline2'?)"},
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt or loft (did you "
+     "mean 'bspline2'?)"},
 };
 
 TEST(SwpParseErrors, EachBrokenModelGivesItsFirstErrorAtItsPlace) {

@@ -70,9 +70,12 @@ struct SurfaceMemory {
     bool separateNormals = false;
     std::uint64_t mesh = 0;      ///< the finished mesh's arrays
     std::uint64_t building = 0;  ///< besides the mesh, while it is built: samples, frames, profile
-    std::uint64_t checking = 0;  ///< besides the mesh, while it is checked: the edge arrays
+    std::uint64_t checking = 0;   ///< besides the mesh, while it is checked: the edge arrays
+    std::uint64_t searching = 0;  ///< besides the mesh, while it is searched for self-intersections (swept check)
     /// The mesh and the larger of building and checking: one surface's peak.
     [[nodiscard]] std::uint64_t peak() const noexcept;
+    /// The peak when the mesh is also searched for self-intersections.
+    [[nodiscard]] std::uint64_t peakWhenSearched() const noexcept;
 };
 
 /// The memory of surface object `surface` (srev or gcyl) of the model.

@@ -7,10 +7,15 @@
 #include <vector>
 
 #include "swept/curve/bezier_chain.h"
+#include "swept/curve/nurbs.h"
 #include "swept/frame/frame.h"
 #include "swept/mesh/check.h"
 #include "swept/sampling/curve_sample.h"
 #include "swept/scene/swp_model.h"
+#include "swept/surface/bezier_patch.h"
+#include "swept/surface/loft.h"
+#include "swept/surface/nurbs_surface.h"
+#include "swept/surface/patch_mesh.h"
 #include "swept/surface/revolve.h"
 #include "swept/surface/surface.h"
 #include "swept/surface/sweep.h"
@@ -61,6 +66,29 @@ struct SampledCurve {
 /// own frames= and up=, which win over the curve's.
 [[nodiscard]] SampledCurve sampleCurve(const SwpModel& model, std::size_t curve, const BuildOptions& options,
                                        const SwpObject* gcyl = nullptr);
+
+/// A curve's chain as one NURBS curve: its pieces raised to a common degree
+/// p and joined with knots of multiplicity p at the breaks (the same
+/// parameter, exactly the same curve).
+[[nodiscard]] Nurbs nurbsOfChain(const BezierChain& chain);
+
+/// The Bézier patches of a patch, bpt or nsurf object (an nsurf cut into
+/// its patches at its knots).
+[[nodiscard]] std::vector<BezierPatch> patchesOfObject(const SwpObject& surface);
+
+/// The B-spline or NURBS surface of an nsurf: clamped knots (each span of
+/// unit length), uniform ones (0, 1, 2, ...) or the list given, per direction.
+[[nodiscard]] NurbsSurface surfaceOfObject(const SwpObject& nsurf);
+
+/// The loft of a loft object through its sections (each as nurbsOfChain),
+/// of its DEGREE across them, closed= for a ring; nullopt where loft()
+/// refuses the sections.
+[[nodiscard]] std::optional<Loft> loftOfObject(const SwpModel& model, const SwpObject& loft);
+
+/// How a patch, nsurf, bpt or loft is meshed: STEPS + 1 samples a patch
+/// side, or within its tolerance (tolerance= or --tolerance) as
+/// meshPatches does it (the fewest samples the error bound allows).
+[[nodiscard]] PatchMeshParams patchParamsOf(const SwpObject& surface, const BuildOptions& options);
 
 /// The parameters an srev revolves its profile with (steps, axis, uv=,
 /// angle= or turns=, pitch=, caps=).

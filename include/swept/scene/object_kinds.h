@@ -30,6 +30,10 @@ enum class KindFamily {
     Conic,          ///< quadratic rational Bézier: a conic arc
     Revolution,     ///< srev
     Cylinder,       ///< gcyl
+    PatchSet,       ///< patch: Bézier patches written in the model
+    SplineSurface,  ///< nsurf: a B-spline or NURBS surface
+    PatchFile,      ///< bpt: Bézier patches read from a file
+    Lofted,         ///< loft: a surface through section curves
 };
 
 /// The key=value options of the format, in the order messages list them.
@@ -53,6 +57,8 @@ enum class OptionKey {
     Twist,
     TwistRate,
     Along,
+    KnotsU,
+    KnotsV,
 };
 
 /// A set of options, one bit per OptionKey.

@@ -11,6 +11,7 @@
 
 #include "swept/curve/catmull_rom.h"
 #include "swept/math/vec.h"
+#include "swept/surface/bezier_patch.h"
 #include "swept/surface/revolve.h"
 
 namespace swept {
@@ -57,6 +58,10 @@ enum class ObjectKind {
     Interp2,  ///< natural cubic spline through the points (C2)
     Interp3,
     Conic2,  ///< quadratic rational Bézier: three points and the middle one's weight
+    Patch,   ///< Bézier patches of any degrees, their control points in the model
+    Nsurf,   ///< B-spline or NURBS surface: a net of control points, knots in u and v
+    Bpt,     ///< Bézier patches read from a file in Newell's BPT format
+    Loft,    ///< the surface through a list of section curves
 };
 
 /// Where the knots of a bspline/nurbs come from (option knots=).
@@ -125,9 +130,20 @@ struct SwpObject {
     /// Where each control point's numbers stand in the parsed text (one per
     /// point); empty for models not read from text.
     std::vector<PointSpan> pointText;
-    double radius = 0.0;  ///< circ
-    NameRef profile;      ///< srev, gcyl
-    NameRef sweep;        ///< gcyl
+    double radius = 0.0;                     ///< circ
+    NameRef profile;                         ///< srev, gcyl
+    NameRef sweep;                           ///< gcyl
+    std::uint32_t degreeV = 3;               ///< patch, nsurf: the degree in v (degree is the one in u)
+    std::uint32_t countU = 0;                ///< nsurf: control points along u (rows of the net)
+    std::uint32_t countV = 0;                ///< nsurf: control points along v (points of a row)
+    KnotMode knotModeU = KnotMode::Clamped;  ///< nsurf
+    KnotMode knotModeV = KnotMode::Clamped;  ///< nsurf
+    std::vector<double> knotsU;              ///< nsurf with knots_u=LIST
+    std::vector<double> knotsV;              ///< nsurf with knots_v=LIST
+    std::string file;                        ///< bpt: the file, as written (relative to the model's folder)
+    SourceLoc fileLoc;                       ///< bpt: where its name is written
+    std::vector<BezierPatch> patches;        ///< bpt: the file's patches, once read (loadModelFiles, io/model_files.h)
+    std::vector<NameRef> sections;           ///< loft: its section curves in order
     // Options (key=value after the fields; docs/swp-format.md).
     std::optional<FrameMode> frames;                       ///< curves, gcyl
     std::optional<Vec3> up;                                ///< curves, gcyl: direction of the first normal
