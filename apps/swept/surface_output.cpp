@@ -34,6 +34,10 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
     SurfaceMesh<float> surface = buildSurface<float>(m.model, index, m.options);
     const MeshCheck check = checkMesh(surface.mesh);
     MeshVerdict verdict = judge(check, surface.closed);
+    // Where the curves make the surface fold, with the numbers: always for
+    // check, and with the reasons of a failure otherwise.
+    if (intersections || !verdict.ok)
+        for (std::string& w : foldingWarnings(m.model, index, m.options)) verdict.warnings.push_back(std::move(w));
     if (intersections && check.nonFinite == 0 && check.badIndices == 0) {
         const MeshIntersections x = findSelfIntersections(surface.mesh);
         if (x.intersects()) {

@@ -561,40 +561,158 @@ std::vector<std::string> explainSurface(const SwpModel& model, std::size_t index
     }
     const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object], options);
     if (familyOf(s.kind) == KindFamily::Revolution) {
-        bool negative = false, positive = false, onAxis = false;
-        for (const CurveSample& c : profile) {
-            const double rho = s.axis == Axis::X ? c.position.y : c.position.x;
-            negative = negative || rho < 0.0;
-            positive = positive || rho > 0.0;
-            onAxis = onAxis || rho == 0.0;
-        }
-        if (negative && positive)
-            out.push_back("its profile crosses the axis of revolution, so the surface passes through itself");
+        bool onAxis = false;
+        for (const CurveSample& c : profile)
+            onAxis = onAxis || (s.axis == Axis::X ? c.position.y : c.position.x) == 0.0;
         if (onAxis && check.degenerate > 0 && options.convention == Convention::Mit6837)
             out.push_back(
                 "profile points on the axis give zero-area triangles in the course's layout "
                 "(swept's default convention welds them into a pole)");
     } else {
-        // Folding: the profile reaches past the sweep's radius of curvature.
-        double reach = 0.0;
-        for (const CurveSample& c : profile) reach = std::max(reach, std::hypot(c.position.x, c.position.y));
-        const std::vector<CurveSample> sweep = sampleObject(model.objects[s.sweep.object], options);
-        double kappa = 0.0;
-        for (const CurveSample& c : sweep) {
-            const double speed = glm::length(c.d1);
-            if (speed > 0.0) kappa = std::max(kappa, glm::length(glm::cross(c.d1, c.d2)) / (speed * speed * speed));
-        }
-        if (reach * kappa > 1.0 && check.invertedFaces > 0) {
-            char buf[160];
-            std::snprintf(buf, sizeof buf,
-                          "the sweep bends tighter (radius of curvature %.3g) than the profile reaches (%.3g), so "
-                          "the tube folds over itself there",
-                          1.0 / kappa, reach);
-            out.push_back(buf);
-        }
         if (options.convention == Convention::Mit6837 && check.boundaryEdges > 0)
             out.push_back("the course's layout leaves duplicate seam vertices (open edges where the surface closes)");
     }
+    return out;
+}
+
+}  // namespace swept
+
+namespace swept {
+
+namespace {
+
+/// "0.312": numbers in the warnings, to 3 significant digits.
+std::string short3(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+    return buf;
+}
+
+/// The parameter intervals of a chain where f > 0, from the signs of f at
+/// the samples' parameters, each end refined by bisection on the chain to
+/// 1e-12 of the domain (f is evaluated on the exact curve, not the
+/// polyline).
+template <class F>
+std::vector<Interval> positiveRanges(const std::vector<double>& us, const F& f, double domainLength) {
+    std::vector<Interval> out;
+    auto crossing = [&](double a, double b) {  // f(a) and f(b) of opposite signs
+        const bool aPositive = f(a) > 0.0;
+        for (int k = 0; k < 200 && b - a > 1e-12 * domainLength; ++k) {
+            const double m = 0.5 * (a + b);
+            ((f(m) > 0.0) == aPositive ? a : b) = m;
+        }
+        return 0.5 * (a + b);
+    };
+    bool inside = false;
+    double start = 0.0;
+    for (std::size_t i = 0; i < us.size(); ++i) {
+        const bool positive = f(us[i]) > 0.0;
+        if (positive && !inside) start = i == 0 ? us[0] : crossing(us[i - 1], us[i]);
+        if (!positive && inside) out.push_back({start, crossing(us[i - 1], us[i])});
+        inside = positive;
+    }
+    if (inside) out.push_back({start, us.back()});
+    return out;
+}
+
+std::string rangesText(const std::vector<Interval>& ranges) {
+    std::string text;
+    const std::size_t shown = std::min<std::size_t>(ranges.size(), 4);
+    for (std::size_t k = 0; k < shown; ++k)
+        text += (k == 0                                     ? ""
+                 : k + 1 == shown && shown == ranges.size() ? " and "
+                                                            : ", ") +
+                std::string("[") + short3(ranges[k].lo) + ", " + short3(ranges[k].hi) + "]";
+    if (ranges.size() > shown) text += " and " + std::to_string(ranges.size() - shown) + " more";
+    return text;
+}
+
+}  // namespace
+
+std::vector<std::string> foldingWarnings(const SwpModel& model, std::size_t index, const BuildOptions& options) {
+    std::vector<std::string> out;
+    const SwpObject& s = model.objects[index];
+    const KindFamily family = familyOf(s.kind);
+    if (family != KindFamily::Revolution && family != KindFamily::Cylinder) return out;
+    const SwpObject& profileCurve = model.objects[s.profile.object];
+    const std::vector<CurveSample> profile = sampleObject(profileCurve, options);
+    if (profile.empty()) return out;
+    if (family == KindFamily::Revolution) {
+        // The profile's distance from the axis, ρ(u), on the exact curve; the
+        // side with less of the profile is where it has crossed.
+        const BezierChain chain = profileCurve.kind == ObjectKind::Circ ? BezierChain{} : chainOfObject(profileCurve);
+        const bool aboutX = s.axis == Axis::X;
+        std::vector<double> us;
+        double positive = 0.0, negative = 0.0, extent = 0.0;
+        for (const CurveSample& c : profile) {
+            us.push_back(c.u);
+            const double rho = aboutX ? c.position.y : c.position.x;
+            (rho > 0.0 ? positive : negative) += rho > 0.0 ? 1.0 : (rho < 0.0 ? 1.0 : 0.0);
+            extent = std::max(extent, maxAbs(c.position));
+        }
+        if (positive == 0.0 || negative == 0.0) return out;
+        const double side = positive >= negative ? -1.0 : 1.0;  // the minority's sign
+        const double span = us.back() - us.front();
+        auto rho = [&](double u) {
+            Point3 p;
+            if (profileCurve.kind == ObjectKind::Circ)
+                p = Point3(profileCurve.center, 0.0) + profileCurve.radius * Point3(std::cos(u), std::sin(u), 0.0);
+            else
+                p = chain.eval(u);
+            const double r = aboutX ? p.y : p.x;
+            return std::abs(r) <= 1e-12 * extent ? 0.0 : side * r;
+        };
+        const std::vector<Interval> ranges = positiveRanges(us, rho, span > 0.0 ? span : 1.0);
+        if (ranges.empty()) return out;
+        out.push_back("its profile " + labelOf(profileCurve) + " crosses the axis of revolution (to " +
+                      std::string(side > 0.0 ? "positive" : "negative") + (aboutX ? " y" : " x") + ") for u in " +
+                      rangesText(ranges) + ", so the surface passes through itself there");
+        return out;
+    }
+    // A sweep folds where the profile reaches farther than the radius of
+    // curvature 1/κ(u): s(u)·R·κ(u) > 1, R the profile's largest distance
+    // from its origin, s the scale there, κ of the exact sweep curve.
+    double reach = 0.0;
+    for (const CurveSample& c : profile) reach = std::max(reach, std::hypot(c.position.x, c.position.y));
+    const SwpObject& sweepCurve = model.objects[s.sweep.object];
+    const std::vector<CurveSample> sweep = sampleObject(sweepCurve, options);
+    if (sweep.size() < 2 || reach == 0.0) return out;
+    const bool circle = familyOf(sweepCurve.kind) == KindFamily::Circle;
+    const BezierChain chain = circle ? BezierChain{} : chainOfObject(sweepCurve);
+    std::vector<double> us, scales;
+    const SweepShaping shaping = shapesProfile(s) ? shapeAlong(model, s, sweep) : SweepShaping{};
+    for (std::size_t j = 0; j < sweep.size(); ++j) {
+        us.push_back(sweep[j].u);
+        scales.push_back(shaping.shape.empty() ? 1.0 : std::abs(shaping.shape[j].scale));
+    }
+    auto curvature = [&](double u) {
+        if (circle) return sweepCurve.radius != 0.0 ? 1.0 / std::abs(sweepCurve.radius) : 0.0;
+        const Vec3 d1 = chain.derivative(u), d2 = chain.secondDerivative(u);
+        const double speed = glm::length(d1);
+        return speed > 0.0 ? glm::length(glm::cross(d1, d2)) / (speed * speed * speed) : 0.0;
+    };
+    auto scaleAt = [&](double u) {  // linear between the samples' scales
+        const auto it = std::upper_bound(us.begin(), us.end(), u);
+        if (it == us.begin()) return scales.front();
+        if (it == us.end()) return scales.back();
+        const std::size_t j = static_cast<std::size_t>(it - us.begin());
+        const double t = (u - us[j - 1]) / (us[j] - us[j - 1]);
+        return scales[j - 1] + t * (scales[j] - scales[j - 1]);
+    };
+    const double span = us.back() - us.front();
+    const std::vector<Interval> ranges = positiveRanges(
+        us, [&](double u) { return scaleAt(u) * reach * curvature(u) - 1.0; }, span > 0.0 ? span : 1.0);
+    if (ranges.empty()) return out;
+    double tightest = 0.0, at = ranges.front().lo;
+    for (const Interval& r : ranges)
+        for (int k = 0; k <= 32; ++k) {
+            const double u = r.lo + (r.hi - r.lo) * k / 32.0;
+            if (curvature(u) > tightest) tightest = curvature(u), at = u;
+        }
+    out.push_back("its sweep " + labelOf(sweepCurve) + " bends tighter than the profile reaches (" + short3(reach) +
+                  (shaping.shape.empty() ? "" : ", times the scale") + ") for u in " + rangesText(ranges) +
+                  " (radius of curvature down to " + short3(1.0 / tightest) + " at u = " + short3(at) +
+                  "), so the tube folds through itself there");
     return out;
 }
 

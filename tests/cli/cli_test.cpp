@@ -168,7 +168,8 @@ TEST(Cli, CheckReportsEachSurfaceAndFailsOnABadOne) {
     EXPECT_EQ(bad.status, 1);
     EXPECT_NE(bad.out.find("FAIL"), std::string::npos) << bad.out;
     EXPECT_NE(bad.out.find("inverted faces"), std::string::npos) << bad.out;
-    EXPECT_NE(bad.out.find("tube folds over itself"), std::string::npos) << bad.out;
+    EXPECT_NE(bad.out.find("bends tighter than the profile reaches (1.5) for u in ["), std::string::npos) << bad.out;
+    EXPECT_NE(bad.out.find("so the tube folds through itself there"), std::string::npos) << bad.out;
 }
 
 TEST(Cli, SampleWritesCsvOfSamplesAndFrames) {

@@ -143,6 +143,15 @@ template <class Real>
 [[nodiscard]] std::vector<std::string> explainSurface(const SwpModel& model, std::size_t surface,
                                                       const BuildOptions& options, const MeshCheck& check);
 
+/// Where a revolution or a sweep passes through itself, found from the
+/// curves (not from the mesh): the parameter ranges of the profile where it
+/// has crossed the axis of revolution, and those of the sweep where its
+/// radius of curvature is smaller than the profile reaches (times the
+/// scale), each end found by bisection on the exact curve. One sentence
+/// each, with the numbers; empty when there is none.
+[[nodiscard]] std::vector<std::string> foldingWarnings(const SwpModel& model, std::size_t surface,
+                                                       const BuildOptions& options);
+
 /// "1.50 GiB", "12.0 MiB", "512 bytes".
 [[nodiscard]] std::string formatBytes(std::uint64_t bytes);
 
