@@ -27,3 +27,7 @@ render vase examples/vase.swp
 render knot examples/knot.swp --view 0,15
 render curve-kinds examples/curve-kinds.swp
 render de-casteljau examples/de-casteljau.swp --view 0,0 --show curves,controls
+render teapot examples/teapot.swp --up z
+render ribbon examples/ribbon.swp
+render screw examples/screw.swp --show surfaces,grid,axes,shadow
+render bottle examples/bottle.swp --up z --show surfaces,grid,axes,shadow

@@ -70,3 +70,70 @@ TEST(DocGalleryModels, TheKnotIsTheTrefoilThroughItsTwelvePoints) {
 
 }  // namespace
 }  // namespace swept::test
+
+namespace swept::test {
+namespace {
+
+/// examples/NAME read as the command line reads it (its files beside it),
+/// and the mesh of its surface `surface`.
+SurfaceMesh<double> exampleSurface(const std::string& name, const std::string& surface, SwpModel& model) {
+    const std::string path = std::string(SWEPT_SOURCE_DIR) + "/examples/" + name;
+    model = example(name);
+    const std::vector<Diagnostic> errors = loadModelFiles(model, path);
+    EXPECT_TRUE(errors.empty()) << (errors.empty() ? "" : formatDiagnostic(errors.front()));
+    const std::optional<std::size_t> index = model.find(surface);
+    EXPECT_TRUE(index.has_value()) << surface;
+    return index ? buildSurface<double>(model, *index, BuildOptions{}) : SurfaceMesh<double>{};
+}
+
+TEST(DocGalleryModels, TheSurfacesOfThisReleaseAreWhatTheirCommentsSay) {
+    SwpModel m;
+    // The ribbon and the screw's thread are capped: closed solids.
+    for (const auto& [name, surface] : {std::pair("ribbon.swp", "ribbon"), std::pair("screw.swp", "thread-helix"),
+                                        std::pair("screw.swp", "core-and-head"), std::pair("demo.swp", "straw")}) {
+        SCOPED_TRACE(surface);
+        const SurfaceMesh<double> s = exampleSurface(name, surface, m);
+        const MeshCheck c = checkMesh(s.mesh);
+        EXPECT_TRUE(s.closed);
+        EXPECT_TRUE(judge(c, true).ok);
+        EXPECT_GT(c.signedVolume, 0.0);
+        EXPECT_FALSE(findSelfIntersections(s.mesh).intersects());
+    }
+    // The ribbon turns half a turn: its first and last cross-sections are
+    // the same rectangle turned by 180 degrees about the path.
+    const SwpObject* ribbon = m.find("ribbon") ? &m.objects[*m.find("ribbon")] : nullptr;
+    if (ribbon) {
+        EXPECT_EQ(ribbon->twist, 180.0);
+        EXPECT_EQ(ribbon->scale, (std::vector<double>{1.0, 0.5, 1.0}));
+    }
+    // The screw climbs 0.5 a turn six times.
+    exampleSurface("screw.swp", "thread-helix", m);
+    EXPECT_EQ(m.objects[*m.find("thread-helix")].turns, 6.0);
+    EXPECT_EQ(m.objects[*m.find("thread-helix")].pitch, 0.5);
+    // The teapot: its 32 patches, open, the spout and handle through the
+    // body, and within the tolerance every patch meshes finer than STEPS.
+    const SurfaceMesh<double> teapot = exampleSurface("teapot.swp", "teapot", m);
+    EXPECT_EQ(m.objects[0].patches.size(), 32u);
+    const MeshCheck c = checkMesh(teapot.mesh);
+    EXPECT_FALSE(teapot.closed);
+    EXPECT_TRUE(judge(c, false).ok);
+    EXPECT_TRUE(findSelfIntersections(teapot.mesh).intersects());
+    EXPECT_GT(c.triangles, 32u * 2u * 4u * 4u);
+    // The bottle starts at its foot and ends at its lip: its first and last
+    // rows of vertices lie on those sections (z = 0 and 4, on the circles
+    // of radius 1 and 0.36); between sections the spline may bulge a
+    // little past them.
+    const SurfaceMesh<double> bottle = exampleSurface("bottle.swp", "bottle", m);
+    EXPECT_EQ(m.objects.back().sections.size(), 5u);
+    std::size_t foot = 0, lip = 0;
+    for (const auto& p : bottle.mesh.positions) {
+        const double r = std::hypot(p.x, p.y);
+        if (std::abs(p.z) < 1e-12 && std::abs(r - 1.0) < 1e-12) ++foot;
+        if (std::abs(p.z - 4.0) < 1e-12 && std::abs(r - 0.36) < 1e-12) ++lip;
+    }
+    EXPECT_GE(foot, 4u * 12u);
+    EXPECT_GE(lip, 4u * 12u);
+}
+
+}  // namespace
+}  // namespace swept::test
