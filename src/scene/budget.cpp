@@ -215,11 +215,12 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     // Counts, in double so that absurd models saturate instead of wrapping.
     // A closed profile drops its last point and wraps around instead: the
     // same bands and uv columns, one point fewer, so an open one bounds it.
-    const double p = double(sampleCountOf(profileCurve, options));
+    const BuildOptions curves = curveOptionsFor(s, options);
+    const double p = double(sampleCountOf(profileCurve, curves));
     const double q = p;
     const double pointBands = std::max(0.0, q - 1.0);
     double rings = 0.0, ringBands = 0.0, uvRows = 0.0;
-    const RevolveParams turn = revolveParamsOf(s, options);
+    const RevolveParams turn = revolution ? revolveParamsOf(model, index, options) : RevolveParams{};
     const bool wraps = !revolution || revolutionWraps(turn);
     if (revolution) {
         rings = double(revolutionRings(turn));
@@ -229,7 +230,7 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     } else {
         // A closed sweep drops its last frame and wraps around instead:
         // the same bands and uv rows, one ring fewer, so an open sweep bounds it.
-        rings = double(sampleCountOf(model.objects[s.sweep.object], options));
+        rings = double(sampleCountOf(model.objects[s.sweep.object], curves));
         ringBands = std::max(0.0, rings - 1.0);
         uvRows = rings;
     }
@@ -299,6 +300,7 @@ std::string fewerSamplesHint(const SwpModel& model, const SwpObject& o, const Bu
     bool tolerance = toleranceFor(o, options).has_value();
     const KindFamily family = familyOf(o.kind);
     if (family == KindFamily::Revolution || family == KindFamily::Cylinder) {
+        if (surfaceTolerance(o, options)) return "use fewer steps or a coarser tolerance";
         tolerance = toleranceFor(model.objects[o.profile.object], options).has_value();
         if (familyOf(o.kind) == KindFamily::Cylinder)
             tolerance = tolerance || toleranceFor(model.objects[o.sweep.object], options).has_value();

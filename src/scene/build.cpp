@@ -232,9 +232,47 @@ SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOp
     return out;
 }
 
-RevolveParams revolveParamsOf(const SwpObject& srev, const BuildOptions& options) {
+std::optional<double> surfaceTolerance(const SwpObject& surface, const BuildOptions& options) noexcept {
+    if (options.tolerance) return options.tolerance;
+    return surface.tolerance;
+}
+
+BuildOptions curveOptionsFor(const SwpObject& surface, const BuildOptions& options) {
+    BuildOptions out = options;
+    const std::optional<double> t = surfaceTolerance(surface, options);
+    if (!t) return out;
+    // A revolution shares its tolerance between the profile's polyline and
+    // the rings' polygons; a sweep's curves each get all of it.
+    out.tolerance = familyOf(surface.kind) == KindFamily::Revolution ? *t / 2 : *t;
+    return out;
+}
+
+double largestRadius(const SwpObject& profile, Axis axis) {
+    // A Bézier piece lies in the hull of its control points (weights > 0), so
+    // the largest distance of a control point from the axis bounds the
+    // curve's; a circle's is its centre's distance plus its radius.
+    const bool aboutX = axis == Axis::X;
+    if (familyOf(profile.kind) == KindFamily::Circle)
+        return std::abs(aboutX ? profile.center.y : profile.center.x) + std::abs(profile.radius);
+    double widest = 0.0;
+    for (const BezierPiece& piece : chainOfObject(profile).pieces)
+        for (const Point3& p : piece.cp) widest = std::max(widest, std::abs(aboutX ? p.y : p.x));
+    return widest;
+}
+
+RevolveParams revolveParamsOf(const SwpModel& model, std::size_t index, const BuildOptions& options) {
+    const SwpObject& srev = model.objects[index];
     RevolveParams p;
     p.steps = srev.steps;
+    if (const std::optional<double> t = surfaceTolerance(srev, options); t && options.convention == Convention::Swept) {
+        // Rings close enough that the widest one's polygon stays within half
+        // the tolerance of its circle: a chord of angle Δθ at radius ρ is
+        // ρ (1 - cos(Δθ/2)) from its arc (circleStepsWithin); a screw's
+        // helix projects onto that circle and rises linearly, no farther.
+        const double widest = largestRadius(model.objects[srev.profile.object], srev.axis);
+        p.steps = static_cast<std::uint32_t>(
+            std::min<std::uint64_t>(circleStepsWithin(widest, *t / 2, srev.steps), 0x7fffffffu));
+    }
     p.axis = srev.axis;
     p.convention = options.convention;
     p.uvMode = srev.uv;
@@ -498,10 +536,12 @@ SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const B
         default:
             break;
     }
-    const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object], options);
-    if (familyOf(s.kind) == KindFamily::Revolution) return revolveProfile<Real>(profile, revolveParamsOf(s, options));
+    const BuildOptions curves = curveOptionsFor(s, options);
+    const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object], curves);
+    if (familyOf(s.kind) == KindFamily::Revolution)
+        return revolveProfile<Real>(profile, revolveParamsOf(model, index, options));
     assert(familyOf(s.kind) == KindFamily::Cylinder);
-    const SampledCurve sweep = sampleCurve(model, s.sweep.object, options, &s);
+    const SampledCurve sweep = sampleCurve(model, s.sweep.object, curves, &s);
     SweepParams p;
     p.convention = options.convention;
     p.uvMode = s.uv;

@@ -51,14 +51,12 @@ TEST(ObjectKinds, TheCourseHasSeven) {
     EXPECT_EQ(course, (std::vector<std::string_view>{"bez2", "bez3", "bsp2", "bsp3", "circ", "srev", "gcyl"}));
 }
 
-TEST(ObjectKinds, CurvesAndPatchesTakeTolerance) {
-    // A revolution or a sweep is as fine as its curves are (their own
-    // tolerance=, or --tolerance); a patch-like surface has a tolerance of
-    // its own. Frames belong to curves and the sweeps along them.
+TEST(ObjectKinds, EveryKindTakesTolerance) {
+    // Curves are sampled within it, surfaces meshed within it. Frames belong
+    // to curves and the sweeps along them.
     for (const ObjectKindInfo& row : objectKinds()) {
         SCOPED_TRACE(std::string(row.keyword));
-        const bool sweepOrTurn = row.family == KindFamily::Revolution || row.family == KindFamily::Cylinder;
-        EXPECT_EQ(contains(row.options, OptionKey::Tolerance), !sweepOrTurn);
+        EXPECT_TRUE(contains(row.options, OptionKey::Tolerance));
         EXPECT_EQ(contains(row.options, OptionKey::Frames), row.dimension != 0 || row.family == KindFamily::Cylinder);
     }
 }

@@ -208,9 +208,10 @@ const BrokenModel kBrokenModels[] = {
     {"center= on a bez2", "bez2 a 4 4 [0 0] [1 0] [1 1] [0 1] center=1,1", 1, 36,
      "center= applies only to circ; bez2 'a' takes frames=, up= or tolerance="},
     {"frames= on a srev", "circ c 4 1\nsrev s 4 c frames=rmf", 2, 12,
-     "frames= applies only to curves and gcyl; srev 's' takes axis=, uv=, caps=, angle=, turns= or pitch="},
+     "frames= applies only to curves and gcyl; srev 's' takes axis=, tolerance=, uv=, caps=, angle=, turns= or pitch="},
     {"axis= on a gcyl", "circ c 4 1\ngcyl g c c axis=y", 2, 12,
-     "axis= applies only to srev; gcyl 'g' takes frames=, up=, uv=, caps=, scale=, twist=, twist_rate= or along="},
+     "axis= applies only to srev; gcyl 'g' takes frames=, up=, tolerance=, uv=, caps=, scale=, twist=, twist_rate= or "
+     "along="},
 
     // --- partial revolutions, screws, scale and twist -------------------------------------------
     {"angle= of 0", "circ c 4 1\nsrev s 4 c angle=0", 2, 18,
@@ -335,9 +336,7 @@ const BrokenModel kBrokenModels[] = {
      "closed= of interp3 'c' must be yes or no, found 'maybe'"},
     {"bad tolerance=", "bez2 a 4 4 [0 0] [1 0] [1 1] [0 1] tolerance=-1", 1, 46,
      "tolerance= of bez2 'a' must be one positive number (a distance in model units), found '-1'"},
-    {"tolerance= on a srev", "circ c 4 1\nsrev s 4 c tolerance=0.1", 2, 12,
-     "tolerance= applies only to curves and patch, nsurf, bpt and loft; srev 's' takes axis=, uv=, caps=, angle=, "
-     "turns= or pitch="},
+
     {"3D swept kind as a profile", "bezier3 a 8 1 2 [0 0 1] [1 0 0]\nsrev s 4 a", 2, 10,
      "the profile of srev 's' must be a 2D curve (bez2, bsp2, circ, bezier2, bspline2, nurbs2, hermite2, catmull2, "
      "interp2 or conic2), but 'a' at 1:9 is a bezier3"},

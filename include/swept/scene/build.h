@@ -90,9 +90,27 @@ struct SampledCurve {
 /// meshPatches does it (the fewest samples the error bound allows).
 [[nodiscard]] PatchMeshParams patchParamsOf(const SwpObject& surface, const BuildOptions& options);
 
-/// The parameters an srev revolves its profile with (steps, axis, uv=,
-/// angle= or turns=, pitch=, caps=).
-[[nodiscard]] RevolveParams revolveParamsOf(const SwpObject& srev, const BuildOptions& options);
+/// The tolerance a surface is meshed within, if any: --tolerance, else its
+/// own tolerance=.
+[[nodiscard]] std::optional<double> surfaceTolerance(const SwpObject& surface, const BuildOptions& options) noexcept;
+
+/// The options a surface samples its curves with: under a tolerance t, an
+/// srev's profile within t/2 (the rings take the other half), a gcyl's
+/// profile and sweep within t; otherwise the curves' own.
+[[nodiscard]] BuildOptions curveOptionsFor(const SwpObject& surface, const BuildOptions& options);
+
+/// The largest distance from the axis of any point of a profile curve,
+/// bounded from its control points (exact for a circle).
+[[nodiscard]] double largestRadius(const SwpObject& profile, Axis axis);
+
+/// The parameters srev `index` revolves its profile with (steps, axis, uv=,
+/// angle= or turns=, pitch=, caps=). Under a tolerance t (swept's
+/// convention), as many rings per turn as keep the widest ring's polygon
+/// within t/2 of its circle, STEPS at least: with the profile within t/2,
+/// every point of the mesh is then within t of the surface and every point
+/// of the surface within t of the mesh (for a screw, up to the bend of a
+/// band between its diagonal's two triangles).
+[[nodiscard]] RevolveParams revolveParamsOf(const SwpModel& model, std::size_t index, const BuildOptions& options);
 
 /// Whether a gcyl scales or twists its profile along the sweep.
 [[nodiscard]] bool shapesProfile(const SwpObject& gcyl) noexcept;
