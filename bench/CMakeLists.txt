@@ -10,6 +10,8 @@
 #   swept-flatten-peers  workload W6 (cubic flattening): swept and cairo in one
 #                 run; cairo is linked into this program only, never into the
 #                 library
+#   swept-surface-overhead  caps and tolerance tessellation over the
+#                 uncapped uniform mesh of about the same size, in one run
 #   swept-patch-peers  the patch workloads P1 (Utah teapot) and P2 (a
 #                 1000 x 1000 B-spline grid): swept and OpenCASCADE in one
 #                 run; OCCT is linked into this program only
@@ -101,6 +103,12 @@ elseif(SWEPT_REQUIRE_ORACLES)
 else()
   message(STATUS "OpenCASCADE not found (Geom_BSplineSurface.hxx, TKG3d): swept-patch-peers is not built")
 endif()
+
+# swept-surface-overhead: caps and tolerance tessellation against the
+# uniform, uncapped mesh of about as many triangles, in one run.
+add_executable(swept-surface-overhead surface_overhead.cpp)
+target_link_libraries(swept-surface-overhead PRIVATE swept_io)
+target_compile_definitions(swept-surface-overhead PRIVATE SWEPT_BENCH_DEFAULT_DATA_DIR="${SWEPT_BENCH_DEFAULT_DATA_DIR}")
 
 option(SWEPT_BENCH_X86_64_V2
   "Also build swept-peers-x86-64-v2: swept-peers with its own copy of the library compiled with -march=x86-64-v2 (the peers' target; bench only)"
