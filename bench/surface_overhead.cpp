@@ -14,7 +14,10 @@
 // Timing as in ../shared/bench/WORKLOADS.md: 3 repetitions in this process,
 // the median steady_clock wall time, one thread. A repetition of C1 and C2
 // builds the mesh kBatch times (into one mesh kept across them, as an editor
-// rebuilds a surface), so that it lasts long enough to time; the variants of
+// rebuilds a surface; rows `-uvs` and `-no-uvs`) or into a new mesh each time
+// from cold pages (rows `-fresh`: the previous mesh is freed and its pages
+// given back to the kernel outside the timed region, so that both variants
+// pay their first touches), so that it lasts long enough to time; the variants of
 // a workload alternate repetition by repetition, so that a slower moment of
 // the machine falls on both. Reading the data is outside the timed region.
 //
@@ -39,6 +42,10 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "bench_support.h"
 #include "swept/frame/rotation_minimizing.h"
@@ -113,18 +120,59 @@ std::vector<BezierPatch> readTeapot(const std::string& dir) {
     return std::move(r.patches);
 }
 
+/// What one repetition of a variant measured: its timed seconds and the
+/// triangles of its mesh.
+struct Run {
+    double seconds = 0.0;
+    std::size_t triangles = 0;
+};
+
 /// Times two variants of one workload, alternating: first(), second(), three
-/// times each. Each call returns its triangle count.
+/// times each.
 template <class First, class Second>
 void timePair(First first, Second second, Timing& a, Timing& b, std::size_t& trianglesA, std::size_t& trianglesB) {
     for (int rep = 0; rep < 3; ++rep) {
-        Clock::time_point start = Clock::now();
-        trianglesA = first();
-        a.seconds[rep] = secondsSince(start);
-        start = Clock::now();
-        trianglesB = second();
-        b.seconds[rep] = secondsSince(start);
+        const Run ra = first();
+        a.seconds[rep] = ra.seconds;
+        trianglesA = ra.triangles;
+        const Run rb = second();
+        b.seconds[rep] = rb.seconds;
+        trianglesB = rb.triangles;
     }
+}
+
+/// Gives memory freed earlier back to the kernel, so that a new mesh starts
+/// from cold pages whatever was freed before it (glibc keeps freed blocks
+/// below its trim threshold warm, and whether a block stays depends on the
+/// sizes of everything else freed: without this a fresh row measures the
+/// allocator's bookkeeping more than the library).
+void releaseFreedPages() {
+#if defined(__GLIBC__)
+    malloc_trim(0);
+#endif
+}
+
+/// kBatch builds of a variant: `build(mesh)` into one mesh kept across them,
+/// or (fresh) into a new one from cold pages each time, the old mesh freed
+/// and its pages released outside the timed region.
+template <class Real, class Into, class Fresh>
+Run buildBatch(bool fresh, SurfaceMesh<Real>& mesh, Into into, Fresh make) {
+    Run run;
+    for (int k = 0; k < kBatch; ++k) {
+        if (fresh) {
+            mesh = {};
+            releaseFreedPages();
+        }
+        const Clock::time_point start = Clock::now();
+        if (fresh) {
+            mesh = make();
+        } else {
+            into(mesh);
+        }
+        run.seconds += secondsSince(start);
+    }
+    run.triangles = mesh.mesh.triangleCount();
+    return run;
 }
 
 void printResult(const char* workload, const char* row, const Timing& t, double builds, std::size_t triangles,
@@ -133,6 +181,7 @@ void printResult(const char* workload, const char* row, const Timing& t, double 
     std::printf("RESULT\t%s\t%s\ttriangles/s\t%.6g\t%.6g\t%.6g,%.6g,%.6g\t%zu\t%s\n", workload, row,
                 static_cast<double>(triangles) / median, median, t.seconds[0] / builds, t.seconds[1] / builds,
                 t.seconds[2] / builds, triangles, note.c_str());
+    std::fflush(stdout);
 }
 
 /// The second row's cost over the first's: per triangle and whole.
@@ -163,14 +212,9 @@ void sweepWorkload() {
         Timing ta, tb;
         std::size_t na = 0, nb = 0;
         auto build = [&](const SweepParams& p, SurfaceMesh<float>& m) {
-            for (int k = 0; k < kBatch; ++k) {
-                if (v.fresh) {
-                    m = sweepAlong<float>(star, frames.frames, p);
-                } else {
-                    sweepAlongInto<float>(star, frames.frames, p, m);
-                }
-            }
-            return m.mesh.triangleCount();
+            return buildBatch(
+                v.fresh, m, [&](SurfaceMesh<float>& into) { sweepAlongInto<float>(star, frames.frames, p, into); },
+                [&] { return sweepAlong<float>(star, frames.frames, p); });
         };
         timePair([&] { return build(params, a); }, [&] { return build(capped, b); }, ta, tb, na, nb);
         if (!b.closed) fail("the capped sweep is not closed");
@@ -194,14 +238,9 @@ void screwWorkload() {
         Timing ta, tb;
         std::size_t na = 0, nb = 0;
         auto build = [&](const RevolveParams& p, SurfaceMesh<float>& m) {
-            for (int k = 0; k < kBatch; ++k) {
-                if (v.fresh) {
-                    m = revolveProfile<float>(star, p);
-                } else {
-                    revolveProfileInto<float>(star, p, m);
-                }
-            }
-            return m.mesh.triangleCount();
+            return buildBatch(
+                v.fresh, m, [&](SurfaceMesh<float>& into) { revolveProfileInto<float>(star, p, into); },
+                [&] { return revolveProfile<float>(star, p); });
         };
         timePair([&] { return build(params, a); }, [&] { return build(capped, b); }, ta, tb, na, nb);
         if (!b.closed) fail("the capped screw is not closed");
@@ -249,7 +288,12 @@ void teapotWorkload(const std::string& dataDir) {
     Timing ta, tb;
     std::size_t na = 0, nb = 0;
     const PatchMeshParams grid = uniform(n);
-    timePair([&] { return mesh(grid); }, [&] { return mesh(tolerant); }, ta, tb, na, nb);
+    auto timed = [&](const PatchMeshParams& p) {
+        const Clock::time_point start = Clock::now();
+        const std::size_t triangles = mesh(p);
+        return Run{secondsSince(start), triangles};
+    };
+    timePair([&] { return timed(grid); }, [&] { return timed(tolerant); }, ta, tb, na, nb);
     const std::string uniformNote = "N=" + std::to_string(n) + " double";
     printResult("C3", "uniform", ta, 1.0, na, uniformNote);
     printResult("C3", "tolerance", tb, 1.0, nb, ratioNote(ta, na, tb, nb, "C3 teapot tolerance"));

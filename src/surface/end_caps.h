@@ -22,50 +22,81 @@ struct CapEnd {
     bool keepOrder = true;
 };
 
+/// The region of a closed profile (fillContours of its points, non-zero
+/// winding) that both caps of appendEndCaps triangulate; nullopt where the
+/// fill fails. Made before the surface, so that the mesh's arrays can be
+/// sized once for the caps too (reserveEndCaps).
+inline std::optional<PlanarFill> fillProfile(const Profile& profile) {
+    std::vector<std::vector<Point2>> contour(1);
+    contour[0].reserve(profile.points.size());
+    for (const auto& p : profile.points) contour[0].push_back(p.position);
+    return fillContours(contour);
+}
+
+/// Reserves room in the mesh for the caps of `fill` beyond what the surface
+/// of `positions` vertices, `normals` normals, `uvs` uvs and `corners`
+/// triangle corners takes, so that neither writing the surface nor
+/// appending the caps reallocates an array (a reallocation copies all that
+/// was written and touches fresh pages: for a new mesh it cost more than
+/// the surface itself).
+template <class Real>
+void reserveEndCaps(const PlanarFill& fill, std::size_t q, bool withUvs, std::size_t positions, std::size_t normals,
+                    std::size_t uvs, std::size_t corners, BasicMesh<Real>& mesh) {
+    const std::size_t capCorners = 2 * fill.triangles.size();
+    mesh.positions.reserve(positions + 2 * (fill.points.size() - q));
+    mesh.normals.reserve(normals + 2);
+    if (withUvs) mesh.uvs.reserve(uvs + fill.points.size());
+    mesh.indices.reserve(corners + capCorners);
+    mesh.normalIndices.reserve(corners + capCorners);
+    if (withUvs) mesh.uvIndices.reserve(corners + capCorners);
+}
+
+/// Normal indices for a surface written without them whose normals are
+/// numbered like its vertices (no creased points): a copy of its vertex
+/// indices, for the caps to extend. One copy of the array costs a fraction
+/// of what the grid writer spends producing normal indices corner by corner.
+template <class Real>
+void indexNormalsLikeVertices(BasicMesh<Real>& mesh) {
+    mesh.normalIndices.assign(mesh.indices.begin(), mesh.indices.end());
+}
+
 /// Appends the two planar caps of a closed profile of q points: its region
-/// (fillContours, non-zero winding) at the start and at the end of the
-/// surface, sharing the end rings' vertices. place(end, p) is where profile
-/// point p (its xy) stands at that end (false: start), ringVertex(end, k)
-/// the mesh vertex of profile point k there. Points the fill adds where the
-/// profile crosses itself become new vertices of both caps. The caps' uvs
-/// are the profile's coordinates from its lower left corner (model units, or
-/// fractions of its larger side for UvMode::Unit). The mesh must index its
-/// normals separately. Returns false, leaving the mesh as it was, where the
-/// fill fails.
+/// `fill` (fillProfile) at the start and at the end of the surface, sharing
+/// the end rings' vertices. place(end, p) is where profile point p (its xy)
+/// stands at that end (false: start), ringVertex(end, k) the mesh vertex of
+/// profile point k there. Points the fill adds where the profile crosses
+/// itself become new vertices of both caps. The caps' uvs are the profile's
+/// coordinates from its lower left corner (model units, or fractions of its
+/// larger side for UvMode::Unit). The mesh must index its normals
+/// separately.
 template <class Real, class Place, class RingVertex>
-bool appendEndCaps(const Profile& profile, const CapEnd (&ends)[2], bool withUvs, UvMode uvMode, Place place,
-                   RingVertex ringVertex, BasicMesh<Real>& mesh) {
+void appendEndCaps(const Profile& profile, const PlanarFill& fill, const CapEnd (&ends)[2], bool withUvs, UvMode uvMode,
+                   Place place, RingVertex ringVertex, BasicMesh<Real>& mesh) {
     using V3 = typename BasicMesh<Real>::Vec3R;
     using V2 = typename BasicMesh<Real>::Vec2R;
     const std::size_t q = profile.points.size();
-    std::vector<std::vector<Point2>> contour(1);
-    contour[0].reserve(q);
-    for (const auto& p : profile.points) contour[0].push_back(p.position);
-    const std::optional<PlanarFill> fill = fillContours(contour);
-    if (!fill) return false;
-
-    const std::size_t added = fill->points.size() - q;
+    const std::size_t added = fill.points.size() - q;
     const auto startExtra = static_cast<std::uint32_t>(mesh.positions.size());
     const auto endExtra = static_cast<std::uint32_t>(startExtra + added);
     for (const bool end : {false, true})
-        for (std::size_t k = q; k < fill->points.size(); ++k) mesh.positions.push_back(V3(place(end, fill->points[k])));
+        for (std::size_t k = q; k < fill.points.size(); ++k) mesh.positions.push_back(V3(place(end, fill.points[k])));
     const auto startNormal = static_cast<std::uint32_t>(mesh.normals.size());
     mesh.normals.push_back(V3(ends[0].normal));
     mesh.normals.push_back(V3(ends[1].normal));
     const auto uvBase = static_cast<std::uint32_t>(mesh.uvs.size());
     if (withUvs) {
-        Point2 low = fill->points[0], high = fill->points[0];
-        for (const Point2& p : fill->points) low = glm::min(low, p), high = glm::max(high, p);
+        Point2 low = fill.points[0], high = fill.points[0];
+        for (const Point2& p : fill.points) low = glm::min(low, p), high = glm::max(high, p);
         const double side = std::max(high.x - low.x, high.y - low.y);
         const double scale = uvMode == UvMode::Unit && side > 0.0 ? 1.0 / side : 1.0;
-        for (const Point2& p : fill->points) mesh.uvs.push_back(V2(scale * (p - low)));
+        for (const Point2& p : fill.points) mesh.uvs.push_back(V2(scale * (p - low)));
     }
 
     auto vertex = [&](std::uint32_t k, bool end) -> std::uint32_t {
         if (k < q) return ringVertex(end, k);
         return static_cast<std::uint32_t>((end ? endExtra : startExtra) + (k - q));
     };
-    const std::vector<std::uint32_t>& t = fill->triangles;
+    const std::vector<std::uint32_t>& t = fill.triangles;
     for (const bool end : {false, true}) {
         const bool keep = ends[end ? 1 : 0].keepOrder;
         for (std::size_t c = 0; c < t.size(); c += 3) {
@@ -77,7 +108,6 @@ bool appendEndCaps(const Profile& profile, const CapEnd (&ends)[2], bool withUvs
             }
         }
     }
-    return true;
 }
 
 }  // namespace swept::detail

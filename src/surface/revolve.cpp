@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <optional>
 
 #include "end_caps.h"
 #include "grid.h"
@@ -164,6 +165,21 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
         if (pitch != 0.0) lift[j] = pitch * std::abs(turns) * static_cast<double>(j) / ringBands;
     }
 
+    // Caps: their region is filled first, so that every array is sized
+    // once for the surface and the caps (the bounds below hold for poles and
+    // creases); a fill that fails leaves the surface uncapped.
+    std::size_t creases = 0;
+    for (const auto& p : profile.points) creases += p.crease ? 1 : 0;
+    const bool anyCrease = creases > 0;
+    const bool withUvs = swept && params.uvs;
+    std::optional<PlanarFill> fill;
+    if (swept && params.caps && !wraps && profile.closed && q >= 3) fill = detail::fillProfile(profile);
+    const bool capped = fill.has_value();
+    if (capped)
+        detail::reserveEndCaps(*fill, q, withUvs, std::size_t(rings) * q, std::size_t(rings) * (q + creases),
+                               std::size_t(rings) * detail::uvColumnsOf(profile), 6 * (std::size_t(rings) - 1) * q,
+                               mesh);
+
     mesh.positions.resize(static_cast<std::size_t>(poleBase) + poleList.size());
     V3* position = mesh.positions.data();
     for (std::uint32_t j = 0; j < rings; ++j)
@@ -174,8 +190,6 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     // points (a second slot at creases), then the slots of the poles. n is
     // unit and e_ρ is a unit vector perpendicular to the axis, so the
     // normals are unit without renormalising.
-    bool anyCrease = false;
-    for (const auto& p : profile.points) anyCrease = anyCrease || p.crease;
     std::vector<std::uint32_t> slotOut(q), slotIn(q);
     std::uint32_t ringSlots = 0, poleSlots = 0;
     for (std::size_t i = 0; i < q; ++i) {
@@ -214,7 +228,6 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     // Texture coordinates: u = arc length along the profile, v = angle
     // times the largest radius (or both as fractions); one extra column and
     // row for the seams.
-    const bool withUvs = swept && params.uvs;
     mesh.uvs.clear();
     if (withUvs) {
         double widest = 0.0;
@@ -227,9 +240,10 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
         detail::writeGridUvs(profile, params.uvMode, v, mesh);
     }
 
-    // Caps need normals of their own, so corners index normals separately.
-    const bool capped = swept && params.caps && !wraps && profile.closed && q >= 3;
-    const bool separateNormals = anyCrease || capped;
+    // Caps need normals of their own, so corners index normals separately;
+    // without creases the grid's normals are numbered like its vertices
+    // (ordinary points ring-major, then the poles), and its normal indices
+    // are a copy of its vertex indices.
 
     // Triangles, ring by ring, band i fastest (the course's order).
     detail::QuadGrid grid = detail::profileGrid(profile, rings, withUvs);
@@ -243,12 +257,12 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
         return pole[i] ? poleBase + column[i] : static_cast<std::uint32_t>(j) * cols + column[i];
     };
     if (poleList.empty())
-        detail::writeQuadGrid<false>(grid, vertexId, normalId, separateNormals, mesh);
+        detail::writeQuadGrid<false>(grid, vertexId, normalId, anyCrease, mesh);
     else
-        detail::writeQuadGrid<true>(grid, vertexId, normalId, separateNormals, mesh);
+        detail::writeQuadGrid<true>(grid, vertexId, normalId, anyCrease, mesh);
 
-    bool caps = false;
     if (capped) {
+        if (!anyCrease) detail::indexNormalsLikeVertices(mesh);
         // Out of the solid: back along the turn at the first ring, forward at
         // the last (the turn runs along turnSign·sideSign·e_⊥ through the
         // profile's plane). A counter-clockwise triangle of the profile's
@@ -258,8 +272,8 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
         const double ccw = params.axis == Axis::X ? 1.0 : -1.0;
         const detail::CapEnd ends[2] = {{-travel * around[0], ccw == -travel},
                                         {travel * around[rings - 1], ccw == travel}};
-        caps = detail::appendEndCaps(
-            profile, ends, withUvs, params.uvMode,
+        detail::appendEndCaps(
+            profile, *fill, ends, withUvs, params.uvMode,
             [&](bool end, const Point2& p) {
                 const std::uint32_t j = end ? rings - 1 : 0;
                 const Vec2 at = toRadiusHeight(p, params.axis);
@@ -267,7 +281,7 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
             },
             [&](bool end, std::uint32_t k) { return vertexId(end ? rings - 1 : 0, k); }, mesh);
     }
-    out.closed = swept && ((profile.closed && (wraps || caps)) || (wraps && pole.front() && pole.back()));
+    out.closed = swept && ((profile.closed && (wraps || capped)) || (wraps && pole.front() && pole.back()));
 }
 
 template <class Real>

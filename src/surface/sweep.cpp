@@ -100,6 +100,21 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
 
     // The profile in each frame's plane: as it is, or scaled and turned.
     auto inPlane = [&](std::size_t j, const Point2& p) { return shaped ? shapePoint(p, shapes[j]) : p; };
+
+    // Caps: their region is filled first, so that every array is sized
+    // once for the surface and the caps; a fill that fails leaves the
+    // surface uncapped.
+    std::size_t creases = 0;
+    for (const auto& p : profile.points) creases += p.crease ? 1 : 0;
+    const bool anyCrease = creases > 0;
+    const bool withUvs = swept && params.uvs;
+    std::optional<PlanarFill> fill;
+    if (swept && params.caps && profile.closed && !closedSweep && r >= 2 && q >= 3) fill = detail::fillProfile(profile);
+    const bool capped = fill.has_value();
+    if (capped)
+        detail::reserveEndCaps(*fill, q, withUvs, r * q, r * (q + creases), r * detail::uvColumnsOf(profile),
+                               6 * (r - 1) * q, mesh);
+
     mesh.positions.resize(r * q);
     V3* position = mesh.positions.data();
     for (std::size_t j = 0; j < r; ++j)
@@ -109,8 +124,6 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
     // Normals: the profile's unit normal placed in the frame, sigma·(m_x N +
     // m_y B); m is unit and N, B orthonormal, so it is unit as it is. Creased
     // points have a second slot for the arriving side.
-    bool anyCrease = false;
-    for (const auto& p : profile.points) anyCrease = anyCrease || p.crease;
     std::vector<Vec2> nOut(q), nIn(q);
     std::vector<std::uint32_t> slotOut(q), slotIn(q);
     std::uint32_t slots = 0;
@@ -158,7 +171,6 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
 
     // Texture coordinates: arc lengths of the profile and the sweep (or
     // their fractions); a closed sweep has a seam row at the whole length.
-    const bool withUvs = swept && params.uvs;
     mesh.uvs.clear();
     if (withUvs) {
         std::vector<double> along(closedSweep ? r + 1 : r, 0.0);
@@ -171,8 +183,9 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
         detail::writeGridUvs(profile, params.uvMode, along, mesh);
     }
 
-    // Caps need normals of their own, so corners index normals separately.
-    const bool capped = swept && params.caps && profile.closed && !closedSweep && r >= 2 && q >= 3;
+    // Caps need normals of their own, so corners index normals separately;
+    // without creases the grid's normals are numbered like its vertices, and
+    // its normal indices are a copy of its vertex indices.
     detail::QuadGrid grid = detail::profileGrid(profile, r, withUvs);
     grid.wrapRings = closedSweep;
     grid.forward = forward;
@@ -181,21 +194,21 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
         [&](std::size_t j, std::size_t i, bool arriving) {
             return static_cast<std::uint32_t>(j * slots + (arriving ? slotIn[i] : slotOut[i]));
         },
-        anyCrease || capped, mesh);
-    bool caps = false;
+        anyCrease, mesh);
     if (capped) {
+        if (!anyCrease) detail::indexNormalsLikeVertices(mesh);
         // A counter-clockwise triangle of the profile's plane faces N × B = T:
         // the end cap keeps its order, the start cap (facing -T) reverses it.
         const detail::CapEnd ends[2] = {{-sweep[0].tangent, false}, {sweep[r - 1].tangent, true}};
-        caps = detail::appendEndCaps(
-            profile, ends, withUvs, params.uvMode,
+        detail::appendEndCaps(
+            profile, *fill, ends, withUvs, params.uvMode,
             [&](bool end, const Point2& p) {
                 const std::size_t j = end ? r - 1 : 0;
                 return placeInFrame(Point3(inPlane(j, p), 0.0), sweep[j]);
             },
             [&](bool end, std::uint32_t k) { return static_cast<std::uint32_t>((end ? (r - 1) * q : 0) + k); }, mesh);
     }
-    out.closed = swept && profile.closed && (closedSweep || caps);
+    out.closed = swept && profile.closed && (closedSweep || capped);
 }
 
 template <class Real>
