@@ -12,14 +12,16 @@
 //       close as they come
 //
 // Timing as in ../shared/bench/WORKLOADS.md: 3 repetitions in this process,
-// the median steady_clock wall time, one thread. A repetition of C1 and C2
-// builds the mesh kBatch times (into one mesh kept across them, as an editor
-// rebuilds a surface; rows `-uvs` and `-no-uvs`) or into a new mesh each time
-// from cold pages (rows `-fresh`: the previous mesh is freed and its pages
-// given back to the kernel outside the timed region, so that both variants
-// pay their first touches), so that it lasts long enough to time; the variants of
-// a workload alternate repetition by repetition, so that a slower moment of
-// the machine falls on both. Reading the data is outside the timed region.
+// the median steady_clock wall time, one thread; the two variants of a
+// workload alternate repetition by repetition, so that a slower moment of
+// the machine falls on both. So that a repetition lasts long enough to
+// time, it builds kBatch meshes (C3: kPatchBatch), and the times printed
+// are per mesh. C1 and C2 build either into one mesh kept across the builds
+// (the *Into functions, as an editor rebuilds a surface: rows -uvs and
+// -no-uvs) or a new mesh from cold pages each time (rows -fresh: the old
+// mesh is freed and its pages given back to the kernel outside the timed
+// region, so that both variants pay for all their first touches). Reading
+// the data is outside the timed region.
 //
 // stdout: one line per row,
 //   RESULT <W> <row> triangles/s <rate at median> <median s> <t1,t2,t3> <triangles> <note>
@@ -67,6 +69,7 @@ using bench::secondsSince;
 using bench::Timing;
 
 constexpr int kBatch = 20;      // C1, C2: builds per repetition
+constexpr int kPatchBatch = 3;  // C3: meshes per repetition
 constexpr double kLimit = 1.2;  // the bound on the ratio
 
 /// How C1 and C2 build their meshes: with or without uvs, into one mesh kept
@@ -289,14 +292,16 @@ void teapotWorkload(const std::string& dataDir) {
     std::size_t na = 0, nb = 0;
     const PatchMeshParams grid = uniform(n);
     auto timed = [&](const PatchMeshParams& p) {
+        Run run;
         const Clock::time_point start = Clock::now();
-        const std::size_t triangles = mesh(p);
-        return Run{secondsSince(start), triangles};
+        for (int k = 0; k < kPatchBatch; ++k) run.triangles = mesh(p);
+        run.seconds = secondsSince(start);
+        return run;
     };
     timePair([&] { return timed(grid); }, [&] { return timed(tolerant); }, ta, tb, na, nb);
     const std::string uniformNote = "N=" + std::to_string(n) + " double";
-    printResult("C3", "uniform", ta, 1.0, na, uniformNote);
-    printResult("C3", "tolerance", tb, 1.0, nb, ratioNote(ta, na, tb, nb, "C3 teapot tolerance"));
+    printResult("C3", "uniform", ta, kPatchBatch, na, uniformNote);
+    printResult("C3", "tolerance", tb, kPatchBatch, nb, ratioNote(ta, na, tb, nb, "C3 teapot tolerance"));
 }
 
 }  // namespace
