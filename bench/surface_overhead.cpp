@@ -254,6 +254,9 @@ void screwWorkload() {
 }
 
 void teapotWorkload(const std::string& dataDir) {
+    // From a trimmed heap, so that the result does not depend on what C1 and
+    // C2 left warm (meshPatches allocates as much as it writes).
+    releaseFreedPages();
     const std::vector<BezierPatch> patches = readTeapot(dataDir);
     const Span<const BezierPatch> all(patches.data(), patches.size());
     Point3 low = patches[0].points[0], high = low;
