@@ -345,12 +345,8 @@ private:
                 obj.sweep = expectRef("the sweep curve of " + label);
                 break;
             case KindFamily::PatchSet: {  // STEPS DEGREE_U DEGREE_V COUNT and the points
-                SourceLoc degreeLoc, countLoc;
-                obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
-                obj.degree = expectWhole("the DEGREE in u of " + label, 1,
-                                         static_cast<std::uint32_t>(kMaxBSplineDegree), degreeLoc, nameHint);
-                obj.degreeV = expectWhole("the DEGREE in v of " + label, 1,
-                                          static_cast<std::uint32_t>(kMaxBSplineDegree), degreeLoc, nameHint);
+                SourceLoc countLoc;
+                expectStepsAndDegrees(obj, label, nameHint);
                 const std::uint32_t total =
                     expectWhole("the number of control points of " + label, 1, 0xffffffffu, countLoc, nameHint);
                 expectPoints(obj, label, total, 3);
@@ -364,12 +360,8 @@ private:
                 break;
             }
             case KindFamily::SplineSurface: {  // STEPS DEGREE_U DEGREE_V COUNT_U COUNT_V and the net
-                SourceLoc degreeLoc, countLoc;
-                obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
-                obj.degree = expectWhole("the DEGREE in u of " + label, 1,
-                                         static_cast<std::uint32_t>(kMaxBSplineDegree), degreeLoc, nameHint);
-                obj.degreeV = expectWhole("the DEGREE in v of " + label, 1,
-                                          static_cast<std::uint32_t>(kMaxBSplineDegree), degreeLoc, nameHint);
+                SourceLoc countLoc;
+                expectStepsAndDegrees(obj, label, nameHint);
                 obj.countU =
                     expectWhole("the number of control points in u of " + label, 1, 0xffffffffu, countLoc, nameHint);
                 SourceLoc countVLoc;
@@ -436,6 +428,15 @@ private:
         }
         parseOptions(obj, label);
         declare(std::move(obj));
+    }
+
+    /// STEPS DEGREE_U DEGREE_V of a patch or an nsurf.
+    void expectStepsAndDegrees(SwpObject& obj, const std::string& label, const std::string& nameHint) {
+        SourceLoc loc;
+        obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, loc, nameHint);
+        const auto most = static_cast<std::uint32_t>(kMaxBSplineDegree);
+        obj.degree = expectWhole("the DEGREE in u of " + label, 1, most, loc, nameHint);
+        obj.degreeV = expectWhole("the DEGREE in v of " + label, 1, most, loc, nameHint);
     }
 
     /// The COUNT rule of the object's kind (docs/swp-format.md).

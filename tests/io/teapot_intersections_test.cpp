@@ -18,13 +18,6 @@
 namespace swept::test {
 namespace {
 
-std::vector<BezierPatch> readTeapot(const std::string& dir) {
-    const std::optional<std::string> text = readFile(dir + "/teapot.bpt");
-    if (!text) return {};
-    BptResult r = readBpt(*text, "teapot.bpt");
-    return std::move(r.patches);
-}
-
 // The classic order of the 32 patches (its shells are checked in
 // teapot_test.cpp): rim 0-3, body 4-11, handle 12-15, spout 16-19, lid
 // 20-27, bottom 28-31.

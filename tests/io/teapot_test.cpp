@@ -27,13 +27,6 @@
 namespace swept::test {
 namespace {
 
-std::vector<BezierPatch> readTeapot(const std::string& dir) {
-    const std::optional<std::string> text = readFile(dir + "/teapot.bpt");
-    if (!text) return {};
-    BptResult r = readBpt(*text, "teapot.bpt");
-    return std::move(r.patches);
-}
-
 /// The vertices of a mesh within `distance` of p.
 template <class Real>
 std::vector<std::uint32_t> verticesNear(const BasicMesh<Real>& mesh, const Point3& p, double distance) {

@@ -10,11 +10,20 @@
 #include <unordered_map>
 #include <vector>
 
+#include "swept/io/bpt.h"
 #include "swept/math/box.h"
 #include "swept/surface/patch_mesh.h"
 #include "test_support.h"
 
 namespace swept::test {
+
+/// The patches of DIR/teapot.bpt, or none when it cannot be read.
+inline std::vector<BezierPatch> readTeapot(const std::string& dir) {
+    const std::optional<std::string> text = readFile(dir + "/teapot.bpt");
+    if (!text) return {};
+    BptResult r = readBpt(*text, "teapot.bpt");
+    return std::move(r.patches);
+}
 
 /// The patches meshed with n × m samples each and the default welding.
 template <class Real>
