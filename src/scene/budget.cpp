@@ -216,9 +216,20 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     // A closed profile drops its last point and wraps around instead: the
     // same bands and uv columns, one point fewer, so an open one bounds it.
     const BuildOptions curves = curveOptionsFor(s, options);
-    const double p = double(sampleCountOf(profileCurve, curves));
+    // holes= adds a tube per hole with the same rings: its points count with
+    // the profile's.
+    double p = double(sampleCountOf(profileCurve, curves)), pointBands = std::max(0.0, p - 1.0);
+    double holeCreases = 0.0;
+    bool holesClose = true;
+    for (const NameRef& hole : swept ? s.holes : std::vector<NameRef>{}) {
+        const double h = double(sampleCountOf(model.objects[hole.object], curves));
+        p += h;
+        pointBands += std::max(0.0, h - 1.0);
+        const ProfileShape holeShape = profileShape(model.objects[hole.object], options.convention);
+        holeCreases += double(holeShape.creases);
+        holesClose = holesClose && holeShape.closed;
+    }
     const double q = p;
-    const double pointBands = std::max(0.0, q - 1.0);
     double rings = 0.0, ringBands = 0.0, uvRows = 0.0;
     const RevolveParams turn = revolution ? revolveParamsOf(model, index, options) : RevolveParams{};
     const bool wraps = !revolution || revolutionWraps(turn);
@@ -234,17 +245,19 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
         ringBands = std::max(0.0, rings - 1.0);
         uvRows = rings;
     }
-    const double creases = double(shape.creases);
+    const double creases = double(shape.creases) + holeCreases;
     // The caps of a closed profile on a sweep that may stay open: q - 2
     // triangles each (a profile that crosses itself adds a point and about
     // two triangles per crossing, not counted), two normals, one uv per point.
-    const bool caps = swept && s.caps && shape.closed && q >= 3.0 &&
+    const bool caps = swept && s.caps && shape.closed && holesClose && q >= 3.0 &&
                       (revolution ? !wraps : sweepStaysOpen(model, index) || shapesProfile(s));
-    const double capTriangles = caps ? 2.0 * (q - 2.0) : 0.0;
+    // A polygon of n points with h holes fills with n + 2h - 2 triangles.
+    const double holes = swept ? double(s.holes.size()) : 0.0;
+    const double capTriangles = caps ? 2.0 * (q + 2.0 * holes - 2.0) : 0.0;
     const double vertices = rings * q;
     const double normals = rings * (q + creases) + (caps ? 2.0 : 0.0);
     const double corners = 6.0 * ringBands * pointBands + 3.0 * capTriangles;
-    const bool separateNormals = creases > 0.0 || caps;
+    const bool separateNormals = creases > 0.0 || caps || holes > 0.0;
     const double uvs = swept ? q * uvRows + (caps ? q : 0.0) : 0.0;
     const double indexArrays = 1.0 + (separateNormals ? 1.0 : 0.0) + (swept ? 1.0 : 0.0);
 

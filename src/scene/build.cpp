@@ -552,6 +552,11 @@ SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const B
         p.shape = shaping.shape;
         p.curvature = shaping.curvature;
     }
+    if (!s.holes.empty()) {
+        std::vector<std::vector<CurveSample>> holes;
+        for (const NameRef& hole : s.holes) holes.push_back(sampleObject(model.objects[hole.object], curves));
+        return sweepWithHoles<Real>(profile, holes, sweep.frames, p);
+    }
     return sweepAlong<Real>(profile, sweep.frames, p);
 }
 

@@ -11,14 +11,15 @@ constexpr OptionSet kSweepOptions = optionBit(OptionKey::Frames) | optionBit(Opt
 constexpr OptionSet kCurveOptions = kSweepOptions | optionBit(OptionKey::Tolerance);
 constexpr OptionSet kKnotOptions = kCurveOptions | optionBit(OptionKey::Knots);
 constexpr OptionSet kThroughOptions = kCurveOptions | optionBit(OptionKey::Closed);
-constexpr OptionSet kRevolutionOptions = optionBit(OptionKey::Axis) | optionBit(OptionKey::Uv) | optionBit(OptionKey::Tolerance) |
-                                         optionBit(OptionKey::Caps) | optionBit(OptionKey::Angle) |
-                                         optionBit(OptionKey::Turns) | optionBit(OptionKey::Pitch);
+constexpr OptionSet kRevolutionOptions = optionBit(OptionKey::Axis) | optionBit(OptionKey::Uv) |
+                                         optionBit(OptionKey::Tolerance) | optionBit(OptionKey::Caps) |
+                                         optionBit(OptionKey::Angle) | optionBit(OptionKey::Turns) |
+                                         optionBit(OptionKey::Pitch);
 constexpr OptionSet kPatchOptions = optionBit(OptionKey::Tolerance);
 constexpr OptionSet kCylinderOptions = kSweepOptions | optionBit(OptionKey::Uv) | optionBit(OptionKey::Tolerance) |
-                                       optionBit(OptionKey::Caps) |
-                                       optionBit(OptionKey::Scale) | optionBit(OptionKey::Twist) |
-                                       optionBit(OptionKey::TwistRate) | optionBit(OptionKey::Along);
+                                       optionBit(OptionKey::Caps) | optionBit(OptionKey::Scale) |
+                                       optionBit(OptionKey::Twist) | optionBit(OptionKey::TwistRate) |
+                                       optionBit(OptionKey::Along) | optionBit(OptionKey::Holes);
 
 using F = KindFamily;
 using R = PointRule;

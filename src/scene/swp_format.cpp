@@ -151,6 +151,7 @@ std::string formatSwp(const SwpModel& model) {
             appendShortest(out, o.twistRate);
         }
         if (contains(row.options, OptionKey::Along) && o.alongParameter) out += " along=parameter";
+        for (std::size_t h = 0; h < o.holes.size(); ++h) out += (h == 0 ? " holes=" : ",") + o.holes[h].name;
         for (const auto& [key, mode, list] : {std::tuple(OptionKey::KnotsU, o.knotModeU, &o.knotsU),
                                               std::tuple(OptionKey::KnotsV, o.knotModeV, &o.knotsV)}) {
             if (!contains(row.options, key) || mode == KnotMode::Clamped) continue;

@@ -296,7 +296,27 @@ std::optional<std::string> applyKnotsV(SwpObject& o, const std::string& label, c
     return applySurfaceKnots(o.knotModeV, o.knotsV, "knots_v", label, value);
 }
 
-constexpr std::array<OptionInfo, 21> kOptions = {{
+/// holes= of a gcyl: names of curves, separated by commas.
+std::optional<std::string> applyHoles(SwpObject& o, const std::string& label, const std::string& value) {
+    o.holes.clear();
+    std::size_t pos = 0;
+    while (true) {
+        const std::size_t end = std::min(value.find(',', pos), value.size());
+        NameRef ref;
+        ref.name = value.substr(pos, end - pos);
+        if (ref.name.empty()) {
+            o.holes.clear();
+            return "holes= of " + label + " must be names of closed 2D curves separated by commas, found " +
+                   quoted(value);
+        }
+        o.holes.push_back(std::move(ref));
+        if (end == value.size()) break;
+        pos = end + 1;
+    }
+    return std::nullopt;
+}
+
+constexpr std::array<OptionInfo, 22> kOptions = {{
     {OptionKey::Frames, "frames", applyFrames, "rmf"},
     {OptionKey::Up, "up", applyUp, "0,0,1"},
     {OptionKey::Axis, "axis", applyAxis, "z"},
@@ -318,6 +338,7 @@ constexpr std::array<OptionInfo, 21> kOptions = {{
     {OptionKey::Along, "along", applyAlong, "parameter"},
     {OptionKey::KnotsU, "knots_u", applyKnotsU, "uniform"},
     {OptionKey::KnotsV, "knots_v", applyKnotsV, "0,0,0,1,2,2,2"},
+    {OptionKey::Holes, "holes", applyHoles, "window", true},
 }};
 
 constexpr bool rowsInOrder() {

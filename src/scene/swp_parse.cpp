@@ -530,6 +530,13 @@ private:
                 optionValueLocs_[option->key] = valueLoc;
                 if (auto problem = option->apply(obj, label, value)) error(valueLoc, std::move(*problem));
                 if (option->key == OptionKey::Scale) obj.scaleCurve.loc = valueLoc;
+                if (option->key == OptionKey::Holes) {
+                    int column = valueLoc.column;  // each name where it stands in the value
+                    for (NameRef& hole : obj.holes) {
+                        hole.loc = {valueLoc.line, column};
+                        column += static_cast<int>(hole.name.size()) + 1;
+                    }
+                }
                 if (option->key == OptionKey::Caps && obj.caps)
                     capsAsked_.emplace_back(model_.objects.size(), valueLoc);
             }
@@ -758,6 +765,13 @@ private:
                 resolve(obj.profile, i, label, "profile", true);
                 if (family == KindFamily::Cylinder) resolve(obj.sweep, i, label, "sweep", false);
                 if (!obj.scaleCurve.name.empty()) resolveScaleCurve(obj, i, label);
+                for (NameRef& hole : obj.holes) {
+                    const std::size_t before = result_.errors.size();
+                    resolve(hole, i, label, "hole", true);
+                    if (result_.errors.size() == before && !curveCloses(model_.objects[hole.object]))
+                        error(hole.loc, "the hole " + labelOf(model_.objects[hole.object]) + " of " + label +
+                                            " ends away from where it starts; a hole must be a closed curve");
+                }
             }
             if (family == KindFamily::Lofted)
                 for (NameRef& section : obj.sections) resolve(section, i, label, "section", false);

@@ -218,6 +218,115 @@ SurfaceMesh<Real> sweepAlong(Span<const CurveSample> samples, Span<const Frame> 
     return out;
 }
 
+namespace {
+
+/// The mesh with every index array filled (normals and uvs numbered like the
+/// vertices where it had none), so that meshes can be joined.
+template <class Real>
+void indexEverything(BasicMesh<Real>& mesh) {
+    if (mesh.normalIndices.empty()) mesh.normalIndices = mesh.indices;
+    if (!mesh.uvs.empty() && mesh.uvIndices.empty()) mesh.uvIndices = mesh.indices;
+}
+
+/// Appends `part` to `mesh` (both indexEverything'd).
+template <class Real>
+void appendMesh(const BasicMesh<Real>& part, BasicMesh<Real>& mesh) {
+    const auto v = static_cast<std::uint32_t>(mesh.positions.size());
+    const auto n = static_cast<std::uint32_t>(mesh.normals.size());
+    const auto t = static_cast<std::uint32_t>(mesh.uvs.size());
+    mesh.positions.insert(mesh.positions.end(), part.positions.begin(), part.positions.end());
+    mesh.normals.insert(mesh.normals.end(), part.normals.begin(), part.normals.end());
+    mesh.uvs.insert(mesh.uvs.end(), part.uvs.begin(), part.uvs.end());
+    for (const std::uint32_t i : part.indices) mesh.indices.push_back(v + i);
+    for (const std::uint32_t i : part.normalIndices) mesh.normalIndices.push_back(n + i);
+    for (const std::uint32_t i : part.uvIndices) mesh.uvIndices.push_back(t + i);
+}
+
+/// Turns a mesh inside out: every triangle's winding and every normal.
+template <class Real>
+void turnInsideOut(BasicMesh<Real>& mesh) {
+    for (std::size_t c = 0; c + 2 < mesh.indices.size(); c += 3) {
+        std::swap(mesh.indices[c + 1], mesh.indices[c + 2]);
+        if (!mesh.normalIndices.empty()) std::swap(mesh.normalIndices[c + 1], mesh.normalIndices[c + 2]);
+        if (!mesh.uvIndices.empty()) std::swap(mesh.uvIndices[c + 1], mesh.uvIndices[c + 2]);
+    }
+    for (auto& normal : mesh.normals) normal = -normal;
+}
+
+}  // namespace
+
+template <class Real>
+SurfaceMesh<Real> sweepWithHoles(Span<const CurveSample> outer, Span<const std::vector<CurveSample>> holes,
+                                 Span<const Frame> sweep, const SweepParams& params) {
+    if (holes.empty() || params.convention != Convention::Swept) return sweepAlong<Real>(outer, sweep, params);
+    SweepParams tube = params;
+    tube.caps = false;
+    // Each contour's tube, its vertices ring by ring (vertex j q + i).
+    std::vector<Profile> contours;
+    contours.push_back(detail::makeProfile(outer, true));
+    for (const std::vector<CurveSample>& hole : holes) contours.push_back(detail::makeProfile(hole, true));
+    SurfaceMesh<Real> out = sweepAlong<Real>(outer, sweep, tube);
+    indexEverything(out.mesh);
+    const std::size_t q0 = contours[0].points.size();
+    const std::size_t rings = q0 > 0 ? out.mesh.positions.size() / q0 : 0;
+    std::vector<std::uint32_t> vertexBase{0};
+    bool allClosed = contours[0].closed && q0 >= 3;
+    for (std::size_t h = 0; h < holes.size(); ++h) {
+        SurfaceMesh<Real> inner = sweepAlong<Real>(holes[h], sweep, tube);
+        // A hole's tube faces into the hole: out of the solid.
+        indexEverything(inner.mesh);
+        turnInsideOut(inner.mesh);
+        vertexBase.push_back(static_cast<std::uint32_t>(out.mesh.positions.size()));
+        appendMesh(inner.mesh, out.mesh);
+        const Profile& c = contours[h + 1];
+        allClosed =
+            allClosed && c.closed && c.points.size() >= 3 && c.points.size() * rings == inner.mesh.positions.size();
+        out.closed = out.closed && inner.closed;
+    }
+    // Caps: the region between the outer contour and the holes (even-odd:
+    // inside the outer one, outside every hole), in the first and the last
+    // frame, sharing the tubes' end rings.
+    if (!params.caps || !allClosed || out.closed || rings < 2 || sweep.empty()) return out;
+    std::vector<std::vector<Point2>> loops;
+    Profile joined;
+    std::vector<std::size_t> pointBase;
+    for (const Profile& c : contours) {
+        pointBase.push_back(joined.points.size());
+        loops.emplace_back();
+        for (const auto& p : c.points) {
+            loops.back().push_back(p.position);
+            joined.points.push_back(p);
+        }
+    }
+    const std::optional<PlanarFill> fill = fillContours(loops, FillRule::EvenOdd);
+    if (!fill) return out;
+    const Frame& first = sweep.front();
+    const Frame& last = sweep.back();
+    const SweepShape none;
+    const SweepShape& startShape = params.shape.empty() ? none : params.shape.front();
+    const SweepShape& endShape = params.shape.empty() ? none : params.shape.back();
+    const detail::CapEnd ends[2] = {{-first.tangent, false}, {last.tangent, true}};
+    detail::appendEndCaps(
+        joined, *fill, ends, params.uvs, params.uvMode,
+        [&](bool end, const Point2& p) {
+            return placeInFrame(Point3(shapePoint(p, end ? endShape : startShape), 0.0), end ? last : first);
+        },
+        [&](bool end, std::uint32_t k) {
+            std::size_t c = pointBase.size() - 1;
+            while (pointBase[c] > k) --c;
+            const std::size_t q = contours[c].points.size();
+            return static_cast<std::uint32_t>(vertexBase[c] + (end ? (rings - 1) * q : 0) + (k - pointBase[c]));
+        },
+        out.mesh);
+    out.closed = true;
+    return out;
+}
+
+template SurfaceMesh<float> sweepWithHoles<float>(Span<const CurveSample>, Span<const std::vector<CurveSample>>,
+                                                  Span<const Frame>, const SweepParams&);
+template SurfaceMesh<double> sweepWithHoles<double>(Span<const CurveSample>, Span<const std::vector<CurveSample>>,
+                                                    Span<const Frame>, const SweepParams&);
+
 template SurfaceMesh<float> sweepAlong<float>(Span<const CurveSample>, Span<const Frame>, const SweepParams&);
 template SurfaceMesh<double> sweepAlong<double>(Span<const CurveSample>, Span<const Frame>, const SweepParams&);
 template void sweepAlongInto<float>(Span<const CurveSample>, Span<const Frame>, const SweepParams&,

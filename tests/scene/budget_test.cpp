@@ -66,8 +66,11 @@ TEST(MemoryEstimate, SurfaceMeshesAreBoundedClosely) {
         "bez2 profile 40 10 [0 -1] [0.8 -1] [1 -0.5] [0.4 0] [0.3 0.3] [0.6 0.8] [0.7 1] [0.6 1] [0.5 0.9] "
         "[0.4 0.9]\nsrev vase 50 profile angle=90\n";
     const char* twistedLoop = "circ ring 24 0.1\ncirc path 40 2\ngcyl g ring path twist=90 scale=1,2\n";
-    for (const char* text :
-         {tube, vase, smooth, swept3d, uncapped, star, frenetLoop, wedge, screw, openWedge, vaseWedge, twistedLoop}) {
+    const char* pipe =
+        "circ ring 24 1\ncirc hole 16 0.5\nbsp3 path 30 5 [0 0 0] [1 0 0] [1 1 0] [1 1 1] [2 1 1]\ngcyl g ring path "
+        "holes=hole\n";
+    for (const char* text : {tube, vase, smooth, swept3d, uncapped, star, frenetLoop, wedge, screw, openWedge,
+                             vaseWedge, twistedLoop, pipe}) {
         expectMeshEstimate(text, Convention::Swept);
         expectMeshEstimate(text, Convention::Mit6837);
     }

@@ -362,14 +362,14 @@ TEST(SwpFormat, TurnsPitchScaleAndTwistRoundTrip) {
         "srev quarter 8 c angle=90\nsrev part 8 c turns=0.3\nsrev part2 8 c turns=0.3001\nsrev screw 8 c turns=2.5 "
         "pitch=0.75 caps=no\n"
         "gcyl ribbon c p scale=1,0.5,2 twist=-90 along=parameter\ngcyl graph c p scale=g twist_rate=15\n"
-        "gcyl constant c p scale=0.5\n";
+        "gcyl constant c p scale=0.5\ncirc h 8 0.1 center=1,0\ngcyl pipe c p holes=h,h\n";
     const ParseResult r = parseSwp(text, "shape.swp");
     ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
     const std::string formatted = formatSwp(*r.model);
     for (const char* line :
          {"srev quarter 8 c angle=90\n", "srev part 8 c angle=108\n", "srev part2 8 c turns=0.3001\n",
           "srev screw 8 c caps=no turns=2.5 pitch=0.75\n", "gcyl ribbon c p scale=1,0.5,2 twist=-90 along=parameter\n",
-          "gcyl graph c p scale=g twist_rate=15\n", "gcyl constant c p scale=0.5\n"})
+          "gcyl graph c p scale=g twist_rate=15\n", "gcyl constant c p scale=0.5\n", "gcyl pipe c p holes=h,h\n"})
         EXPECT_NE(formatted.find(line), std::string::npos) << line << " in\n" << formatted;
     const ParseResult again = parseSwp(formatted, "again.swp");
     ASSERT_TRUE(again.model.has_value()) << describe(again.errors);

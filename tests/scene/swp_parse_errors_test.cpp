@@ -210,8 +210,8 @@ const BrokenModel kBrokenModels[] = {
     {"frames= on a srev", "circ c 4 1\nsrev s 4 c frames=rmf", 2, 12,
      "frames= applies only to curves and gcyl; srev 's' takes axis=, tolerance=, uv=, caps=, angle=, turns= or pitch="},
     {"axis= on a gcyl", "circ c 4 1\ngcyl g c c axis=y", 2, 12,
-     "axis= applies only to srev; gcyl 'g' takes frames=, up=, tolerance=, uv=, caps=, scale=, twist=, twist_rate= or "
-     "along="},
+     "axis= applies only to srev; gcyl 'g' takes frames=, up=, tolerance=, uv=, caps=, scale=, twist=, twist_rate=, "
+     "along= or holes="},
 
     // --- partial revolutions, screws, scale and twist -------------------------------------------
     {"angle= of 0", "circ c 4 1\nsrev s 4 c angle=0", 2, 18,
@@ -253,6 +253,15 @@ const BrokenModel kBrokenModels[] = {
      28,
      "caps=yes of srev 's' needs a closed profile, but bez2 'arc' ends away from where it starts; close it or drop "
      "caps="},
+    {"holes= of an open curve",
+     "circ o 8 1\nbez2 arc 4 4 [0 0] [0.2 0.2] [0.3 0] [0.4 0.2]\nbez3 p 4 4 [0 0 0] [0 0 1] [0 0 2] [0 0 3]\n"
+     "gcyl g o p holes=arc",
+     4, 18, "the hole bez2 'arc' of gcyl 'g' ends away from where it starts; a hole must be a closed curve"},
+    {"holes= naming no curve",
+     "circ o 8 1\ncirc i 8 0.5\nbez3 p 4 4 [0 0 0] [0 0 1] [0 0 2] [0 0 3]\ngcyl g o p holes=i,j", 4, 20,
+     "the hole of gcyl 'g' refers to 'j', which is not defined (did you mean 'i'?)"},
+    {"holes= with an empty name", "circ o 8 1\nbez3 p 4 4 [0 0 0] [0 0 1] [0 0 2] [0 0 3]\ngcyl g o p holes=a,,b", 3,
+     18, "holes= of gcyl 'g' must be names of closed 2D curves separated by commas, found 'a,,b'"},
 
     // --- patches, surfaces, BPT files and lofts ------------------------------------------------
     {"patch with a count that is no multiple", "patch p 4 1 1 5 [0 0 0] [1 0 0] [0 1 0] [1 1 0] [2 2 0]", 1, 15,

@@ -306,3 +306,70 @@ TEST(CappedSweep, AnyOpenPathWithAnyProfileIsClosedAndOutward) {
 
 }  // namespace
 }  // namespace swept::test
+
+namespace swept::test {
+namespace {
+
+TEST(SweepWithHoles, APipeIsClosedWithTheWashersVolume) {
+    // An m-gon of circumradius 1 with a hole of radius 0.6 (k-gon, off the
+    // centre or not, either way round) swept straight up h: closed,
+    // outward, the volume (area of the m-gon - area of the k-gon) h
+    // exactly, the hole's normals pointing into the hole.
+    const double h = 2.0;
+    for (const Point2 centre : {Point2{0.0, 0.0}, Point2{0.2, -0.1}})
+        for (const bool reverseHole : {false, true}) {
+            const auto outer = sampleCircle(Circle{{0.0, 0.0}, 1.0}, 32);
+            auto inner = sampleCircle(Circle{centre, 0.6}, 20);
+            if (reverseHole) inner = reversed(inner);
+            SweepParams params;
+            params.caps = true;
+            const std::vector<std::vector<CurveSample>> holes{inner};
+            const auto s = sweepWithHoles<double>(outer, holes, straightFrames(h, 6), params);
+            EXPECT_TRUE(s.closed);
+            expectWatertightOutward(s.mesh, "pipe");
+            const double outerArea = 0.5 * 32 * std::sin(2 * M_PI / 32);
+            const double innerArea = 0.5 * 20 * 0.36 * std::sin(2 * M_PI / 20);
+            EXPECT_NEAR(checkMesh(s.mesh).signedVolume, (outerArea - innerArea) * h, 1e-12);
+            // The inner wall's normals point towards the hole's axis.
+            const std::size_t outerVertices = 32 * 6;
+            for (std::size_t k = 0; k < s.mesh.indices.size(); ++k) {
+                const std::uint32_t v = s.mesh.indices[k];
+                if (v < outerVertices || v >= outerVertices + 20 * 6) continue;
+                const glm::dvec3 p = s.mesh.positions[v];
+                const glm::dvec3 n = s.mesh.normals[s.mesh.normalIndex(k)];
+                const glm::dvec3 towards = glm::dvec3(centre.x, centre.y, p.z) - p;
+                if (std::abs(n.z) < 0.5) {
+                    EXPECT_GT(glm::dot(n, towards), 0.0);
+                }
+            }
+        }
+}
+
+TEST(SweepWithHoles, TwoWindowsInATwistedBeam) {
+    // A square with two round holes, twisted along a curved path: closed and
+    // outward, with two more tubes than the square alone.
+    std::vector<Point3> corners = {{0.5, -0.5, 0}, {0.5, 0.5, 0}, {-0.5, 0.5, 0}, {-0.5, -0.5, 0}, {0.5, -0.5, 0}};
+    const auto square = sampleUniform(*piecewiseBezier(piecewiseLinePoints(corners)), 1);
+    const std::vector<std::vector<CurveSample>> holes{sampleCircle(Circle{{-0.2, -0.2}, 0.2}, 16),
+                                                      sampleCircle(Circle{{0.25, 0.25}, 0.1}, 12)};
+    std::vector<Point3> cp;
+    for (int i = 0; i < 6; ++i) cp.push_back({static_cast<double>(i), 0.3 * std::sin(i), 0.2 * i});
+    const auto path = sampleUniform(*uniformCubicBSpline(cp), 10);
+    const RmfFrames frames = rotationMinimizingFrames(path);
+    std::vector<SweepShape> shape;
+    for (std::size_t j = 0; j < path.size(); ++j)
+        shape.push_back({1.0, 0.0, 1.5 * static_cast<double>(j) / static_cast<double>(path.size() - 1), 0.0});
+    SweepParams params;
+    params.caps = true;
+    params.shape = shape;
+    const auto s = sweepWithHoles<double>(square, holes, frames.frames, params);
+    EXPECT_TRUE(s.closed);
+    expectWatertightOutward(s.mesh, "beam");
+    EXPECT_EQ(s.mesh.positions.size(), path.size() * (4 + 16 + 12));
+    params.caps = false;
+    EXPECT_EQ(checkMesh(sweepWithHoles<double>(square, holes, frames.frames, params).mesh).boundaryEdges,
+              2u * (4 + 16 + 12));
+}
+
+}  // namespace
+}  // namespace swept::test

@@ -68,8 +68,8 @@ struct SurfaceMemory {
     std::uint64_t normals = 0;   ///< normals (one per vertex, two at creases)
     std::uint64_t corners = 0;   ///< triangle corners (3 per triangle), at most
     bool separateNormals = false;
-    std::uint64_t mesh = 0;      ///< the finished mesh's arrays
-    std::uint64_t building = 0;  ///< besides the mesh, while it is built: samples, frames, profile
+    std::uint64_t mesh = 0;       ///< the finished mesh's arrays
+    std::uint64_t building = 0;   ///< besides the mesh, while it is built: samples, frames, profile
     std::uint64_t checking = 0;   ///< besides the mesh, while it is checked: the edge arrays
     std::uint64_t searching = 0;  ///< besides the mesh, while it is searched for self-intersections (swept check)
     /// The mesh and the larger of building and checking: one surface's peak.

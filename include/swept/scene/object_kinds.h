@@ -59,6 +59,7 @@ enum class OptionKey {
     Along,
     KnotsU,
     KnotsV,
+    Holes,
 };
 
 /// A set of options, one bit per OptionKey.

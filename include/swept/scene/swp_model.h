@@ -144,6 +144,7 @@ struct SwpObject {
     SourceLoc fileLoc;                       ///< bpt: where its name is written
     std::vector<BezierPatch> patches;        ///< bpt: the file's patches, once read (loadModelFiles, io/model_files.h)
     std::vector<NameRef> sections;           ///< loft: its section curves in order
+    std::vector<NameRef> holes;              ///< gcyl: closed 2D curves cut out of its profile (holes=)
     // Options (key=value after the fields; docs/swp-format.md).
     std::optional<FrameMode> frames;                       ///< curves, gcyl
     std::optional<Vec3> up;                                ///< curves, gcyl: direction of the first normal

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "swept/frame/frame.h"
 #include "swept/math/span.h"
@@ -73,6 +74,18 @@ struct SweepParams {
 template <class Real>
 [[nodiscard]] SurfaceMesh<Real> sweepAlong(Span<const CurveSample> profile, Span<const Frame> sweep,
                                            const SweepParams& params);
+
+/// sweepAlong of a profile with holes: the outer profile's tube, and for
+/// each closed hole profile (inside it, in the same plane) a tube turned
+/// inside out, facing into the hole, all with the same frames, shape and
+/// uvs; caps fill the region inside the outer profile and outside the holes
+/// (fillContours, even-odd), sharing every tube's end rings, so that a
+/// capped tube with holes is closed (a pipe's wall, a profile with
+/// windows). Without holes, or in the course's convention, sweepAlong.
+template <class Real>
+[[nodiscard]] SurfaceMesh<Real> sweepWithHoles(Span<const CurveSample> outer,
+                                               Span<const std::vector<CurveSample>> holes, Span<const Frame> sweep,
+                                               const SweepParams& params);
 
 /// Where sweepAlong places a profile point (its xy) in a frame:
 /// V + x·N + y·B. The first frame's is where a profile is drawn on its surface.
