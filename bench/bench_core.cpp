@@ -37,7 +37,6 @@ using bench::SplitMix64;
 // ---------------------------------------------------------------------------
 // Inputs
 
-
 /// n points of a random walk with steps in [-1, 1)^3.
 std::vector<Point3> randomWalk(std::size_t n, std::uint64_t seed) {
     SplitMix64 g{seed};

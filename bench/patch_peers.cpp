@@ -105,7 +105,6 @@ std::vector<BezierPatch> readTeapot(const std::string& dir) {
     return std::move(r.patches);
 }
 
-
 constexpr int kNetSide = 40;           // P2: control points a side
 constexpr int kSpans = kNetSide - 3;   // 37 spans of a cubic
 constexpr double kSpanCount = kSpans;  // the knots are k / 37
