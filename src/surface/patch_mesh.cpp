@@ -5,72 +5,140 @@
 #include <cassert>
 #include <cmath>
 #include <deque>
-#include <functional>
 #include <limits>
 #include <map>
+#include <memory>
+#include <numeric>
 #include <tuple>
 #include <type_traits>
-#include <unordered_map>
 #include <utility>
 
+#include "surface_grid_points.h"
 #include "swept/math/box.h"
 
 namespace swept {
 
 namespace {
 
-/// A cell of the spatial hash: floor((p - lo) / h) per coordinate.
-struct Cell {
-    std::int64_t x = 0, y = 0, z = 0;
-    bool operator==(const Cell& o) const noexcept { return x == o.x && y == o.y && z == o.z; }
-};
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
-struct CellHash {
-    std::size_t operator()(const Cell& c) const noexcept {
-        // Three large odd multipliers (as in Teschner et al. 2003's spatial
-        // hash), mixed by xor.
-        const auto h = static_cast<std::uint64_t>(c.x) * 73856093u ^ static_cast<std::uint64_t>(c.y) * 19349663u ^
-                       static_cast<std::uint64_t>(c.z) * 83492791u;
-        return static_cast<std::size_t>(h);
-    }
-};
-
-/// Welds points within `distance` of each other: each new point becomes the
-/// lowest-numbered vertex within reach, or a new vertex.
+/// Welds points within `distance` of each other: each point asked for
+/// becomes the lowest-numbered vertex within reach, or none (and the caller
+/// adds it as a new vertex). A spatial hash of cells of kCellsPerDistance
+/// times the distance: each vertex is entered in every cell that the cube
+/// of twice the distance about it meets (nearly always one), so a point
+/// looks in its own cell only, and every vertex within reach is there
+/// (the margin covers the rounding of the cell coordinates).
 class Welder {
 public:
-    Welder(const Box3& box, double distance) : lo_(box.lo), distance_(distance), cell_(distance) {}
-
-    std::uint32_t add(const Point3& p) {
-        const Cell c = cellOf(p);
-        std::uint32_t best = std::numeric_limits<std::uint32_t>::max();
-        for (std::int64_t dx = -1; dx <= 1; ++dx)
-            for (std::int64_t dy = -1; dy <= 1; ++dy)
-                for (std::int64_t dz = -1; dz <= 1; ++dz) {
-                    const auto it = cells_.find({c.x + dx, c.y + dy, c.z + dz});
-                    if (it == cells_.end()) continue;
-                    for (const std::uint32_t v : it->second)
-                        if (v < best && glm::length(vertices_[v] - p) <= distance_) best = v;
-                }
-        if (best != std::numeric_limits<std::uint32_t>::max()) return best;
-        const auto v = static_cast<std::uint32_t>(vertices_.size());
-        vertices_.push_back(p);
-        cells_[c].push_back(v);
-        return v;
+    /// `expected`: about how many vertices will be added (sizes the table once).
+    Welder(const Box3& box, double distance, std::size_t expected)
+        : lo_(box.lo), distance_(distance), inverseCell_(1.0 / (distance * kCellsPerDistance)) {
+        if (!std::isfinite(inverseCell_)) inverseCell_ = 0.0;  // one cell for all
+        std::size_t capacity = 16;
+        while (capacity < 2 * expected + 2) capacity *= 2;
+        slots_.assign(capacity, Slot{});
+        mask_ = capacity - 1;
+        points_.reserve(expected);
+        ids_.reserve(expected);
+        nodes_.reserve(expected + expected / 4);
     }
-    [[nodiscard]] const std::vector<Point3>& vertices() const noexcept { return vertices_; }
+
+    /// The first added of the vertices within reach of p (its number in
+    /// this welder, 0, 1, ... in the order of add; id gives its own), or kNone.
+    [[nodiscard]] std::uint32_t find(const Point3& p) const noexcept {
+        const Cell c = cellOf(p);
+        std::uint32_t best = kNone;
+        for (std::size_t s = slotOf(c); slots_[s].head != kNone; s = (s + 1) & mask_) {
+            if (!(slots_[s].cell == c)) continue;
+            for (std::uint32_t n = slots_[s].head; n != kNone; n = nodes_[n].next) {
+                const std::uint32_t v = nodes_[n].vertex;
+                if (v < best && glm::length(points_[v] - p) <= distance_) best = v;
+            }
+            break;
+        }
+        return best;
+    }
+    /// Adds p as the vertex numbered `id` (ids must increase from one call to the next).
+    void add(const Point3& p, std::uint32_t id) {
+        const auto v = static_cast<std::uint32_t>(points_.size());
+        points_.push_back(p);
+        ids_.push_back(id);
+        const double margin = 2.0 * distance_;
+        const Cell a = cellOf(p - Vec3(margin)), b = cellOf(p + Vec3(margin));
+        for (std::int64_t x = a.x; x <= b.x; ++x)
+            for (std::int64_t y = a.y; y <= b.y; ++y)
+                for (std::int64_t z = a.z; z <= b.z; ++z) enter({x, y, z}, v);
+    }
+    /// find, or else add (with its number in this welder as its id).
+    std::uint32_t weld(const Point3& p) {
+        const std::uint32_t v = find(p);
+        if (v != kNone) return v;
+        add(p, static_cast<std::uint32_t>(ids_.size()));
+        return ids_.back();
+    }
+    [[nodiscard]] std::size_t size() const noexcept { return points_.size(); }
+    [[nodiscard]] std::uint32_t id(std::size_t v) const noexcept { return ids_[v]; }
+    [[nodiscard]] const Point3& point(std::size_t v) const noexcept { return points_[v]; }
 
 private:
+    static constexpr double kCellsPerDistance = 64.0;
+    struct Cell {
+        std::int64_t x = 0, y = 0, z = 0;
+        bool operator==(const Cell& o) const noexcept { return x == o.x && y == o.y && z == o.z; }
+    };
+    struct Slot {
+        Cell cell;
+        std::uint32_t head = kNone;
+    };
+    struct Node {
+        std::uint32_t vertex, next;
+    };
+
     [[nodiscard]] Cell cellOf(const Point3& p) const noexcept {
-        const Point3 q = (p - lo_) / cell_;
+        const Point3 q = (p - lo_) * inverseCell_;
         return {static_cast<std::int64_t>(std::floor(q.x)), static_cast<std::int64_t>(std::floor(q.y)),
                 static_cast<std::int64_t>(std::floor(q.z))};
     }
+    [[nodiscard]] std::size_t slotOf(const Cell& c) const noexcept {
+        // Three large odd multipliers (as in Teschner et al. 2003's spatial
+        // hash), mixed by xor, then spread by a multiplicative hash.
+        const std::uint64_t h = (static_cast<std::uint64_t>(c.x) * 73856093u) ^
+                                (static_cast<std::uint64_t>(c.y) * 19349663u) ^
+                                (static_cast<std::uint64_t>(c.z) * 83492791u);
+        return static_cast<std::size_t>((h * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
+    }
+    void enter(const Cell& c, std::uint32_t v) {
+        if (2 * (used_ + 1) > slots_.size()) grow();
+        std::size_t s = slotOf(c);
+        while (slots_[s].head != kNone && !(slots_[s].cell == c)) s = (s + 1) & mask_;
+        if (slots_[s].head == kNone) {
+            slots_[s].cell = c;
+            ++used_;
+        }
+        // Appended at the front: the list runs from the newest vertex.
+        nodes_.push_back({v, slots_[s].head});
+        slots_[s].head = static_cast<std::uint32_t>(nodes_.size() - 1);
+    }
+    void grow() {
+        std::vector<Slot> old = std::move(slots_);
+        slots_.assign(2 * old.size(), Slot{});
+        mask_ = slots_.size() - 1;
+        for (const Slot& o : old) {
+            if (o.head == kNone) continue;
+            std::size_t s = slotOf(o.cell);
+            while (slots_[s].head != kNone) s = (s + 1) & mask_;
+            slots_[s] = o;
+        }
+    }
 
     Point3 lo_;
-    double distance_, cell_;
-    std::vector<Point3> vertices_;
-    std::unordered_map<Cell, std::vector<std::uint32_t>, CellHash> cells_;
+    double distance_, inverseCell_;
+    std::vector<Point3> points_;
+    std::vector<std::uint32_t> ids_;
+    std::vector<Slot> slots_;
+    std::vector<Node> nodes_;
+    std::size_t mask_ = 0, used_ = 0;
 };
 
 /// One use of a welded edge by a triangle of a patch.
@@ -91,6 +159,9 @@ struct Triangle {
 struct PatchLayout {
     std::vector<Point2> uv;
     std::vector<std::array<std::uint32_t, 3>> triangles;
+    /// For gridLayout, its N × M (its samples are the grid, row by row, and
+    /// its triangles those of the quads in order); 0 × 0 for other layouts.
+    std::size_t gridN = 0, gridM = 0;
 };
 
 /// i/(n-1), exactly 1 at the end.
@@ -102,6 +173,8 @@ double gridParameter(std::size_t i, std::size_t n) {
 /// (P_ij, P_i+1,j, P_i+1,j+1) and (P_ij, P_i+1,j+1, P_i,j+1).
 PatchLayout gridLayout(std::size_t N, std::size_t M) {
     PatchLayout layout;
+    layout.gridN = N;
+    layout.gridM = M;
     layout.uv.reserve(N * M);
     for (std::size_t i = 0; i < N; ++i)
         for (std::size_t j = 0; j < M; ++j) layout.uv.emplace_back(gridParameter(i, N), gridParameter(j, M));
@@ -262,7 +335,7 @@ std::optional<ToleranceCounts> countsForTolerance(Span<const BezierPatch> patche
     const std::size_t sides = 4 * P;
     std::vector<EdgePolygon> polygon(sides);
     std::vector<char> collapsed(sides, 0);
-    Welder ends(box, diagonal > 0.0 ? weldBound : 1.0);
+    Welder ends(box, diagonal > 0.0 ? weldBound : 1.0, 2 * sides);
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> byEnds;
     for (std::size_t e = 0; e < sides; ++e) {
         polygon[e] = edgePolygon(patches[e / 4], static_cast<int>(e % 4));
@@ -270,7 +343,7 @@ std::optional<ToleranceCounts> countsForTolerance(Span<const BezierPatch> patche
         collapsed[e] =
             std::all_of(q.begin(), q.end(), [&](const Point3& x) { return glm::length(x - q[0]) <= weldBound; });
         if (collapsed[e]) continue;
-        const std::uint32_t a = ends.add(q.front()), b = ends.add(q.back());
+        const std::uint32_t a = ends.weld(q.front()), b = ends.weld(q.back());
         byEnds[{std::min(a, b), std::max(a, b)}].push_back(static_cast<std::uint32_t>(e));
     }
     DisjointSets same(sides);
@@ -291,6 +364,197 @@ std::optional<ToleranceCounts> countsForTolerance(Span<const BezierPatch> patche
     return out;
 }
 
+/// Samples a side of the blocks (tiles) that decide which samples inside a
+/// patch go through the welder.
+constexpr std::size_t kTile = 8;
+
+/// The first look at a patch's samples: the box of all of them, and the
+/// smallest squared distance between two samples next to each other along
+/// u or v of which one at least is inside (off the patch's sides: a grid's
+/// rows and columns 1 .. N-2, 1 .. M-2).
+struct PatchLook {
+    Box3 all;
+    double closest = std::numeric_limits<double>::infinity();
+};
+
+/// A block of kTile × kTile samples of a grid (fewer at its far ends): the
+/// box of all its samples, and of those inside the patch (empty if none).
+struct Tile {
+    Box3 all, inside;
+    std::uint32_t patch = 0;
+};
+
+double distance2(const Point3& a, const Point3& b) {
+    const Vec3 d = a - b;
+    return glm::dot(d, d);
+}
+
+/// The look at patch p's N × M grid of samples, its tiles appended to
+/// `tiles` (by rows of tiles); false if a sample is not finite.
+bool lookAtGrid(const Point3* pos, std::size_t N, std::size_t M, std::uint32_t p, PatchLook& look,
+                std::vector<Tile>& tiles) {
+    const std::size_t rowsOfTiles = (N + kTile - 1) / kTile, columnsOfTiles = (M + kTile - 1) / kTile;
+    const std::size_t firstTile = tiles.size();
+    for (std::size_t ti = 0; ti < rowsOfTiles; ++ti)
+        for (std::size_t tj = 0; tj < columnsOfTiles; ++tj) tiles.push_back({Box3{}, Box3{}, p});
+    for (std::size_t i = 0; i < N; ++i) {
+        const Point3* row = pos + i * M;
+        Tile* tileRow = tiles.data() + firstTile + (i / kTile) * columnsOfTiles;
+        const bool insideRow = i > 0 && i + 1 < N;
+        for (std::size_t j0 = 0; j0 < M; j0 += kTile) {
+            Tile& tile = tileRow[j0 / kTile];
+            const std::size_t j1 = std::min(M, j0 + kTile);
+            for (std::size_t j = j0; j < j1; ++j) {
+                if (!std::isfinite(row[j].x + row[j].y + row[j].z)) return false;
+                tile.all.include(row[j]);
+                if (insideRow && j > 0 && j + 1 < M) tile.inside.include(row[j]);
+            }
+        }
+    }
+    for (std::size_t t = firstTile; t < tiles.size(); ++t) look.all.merge(tiles[t].all);
+    if (N < 3 || M < 3) return true;
+    double closest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < N; ++i) {
+        const Point3* row = pos + i * M;
+        const Point3* next = row + M;
+        if (i >= 1)
+            for (std::size_t j = 0; j + 1 < M; ++j) closest = std::min(closest, distance2(row[j], row[j + 1]));
+        for (std::size_t j = 1; j + 1 < M; ++j) closest = std::min(closest, distance2(row[j], next[j]));
+    }
+    look.closest = closest;
+    return true;
+}
+
+bool overlap(const Box3& a, const Box3& b) {
+    return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y && a.lo.z <= b.hi.z &&
+           b.lo.z <= a.hi.z;
+}
+
+/// Which tiles' inside samples go through the welder (see meshPatches,
+/// welding): those whose inside box, grown by the reach, meets the box of a
+/// tile of another patch. (Twice the reach, for the rounding of these tests: welding more
+/// samples than needed changes nothing.) The tiles' boxes are found through
+/// a uniform grid of cells about as large as the typical tile.
+std::vector<std::uint8_t> tilesToWeld(const std::vector<Tile>& tiles, const Box3& box, double reach) {
+    const std::size_t T = tiles.size();
+    std::vector<std::uint8_t> weld(T, 0);
+    if (T < 2) return weld;
+    const double margin = 2.0 * reach;
+    std::vector<double> sizes(T);
+    for (std::size_t t = 0; t < T; ++t) {
+        const Vec3 e = tiles[t].all.extent();
+        sizes[t] = std::max({e.x, e.y, e.z});
+    }
+    std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(T / 2), sizes.end());
+    const Vec3 extent = box.extent();
+    const double cell = std::max({sizes[T / 2], 4.0 * margin, std::max({extent.x, extent.y, extent.z}) * 0x1p-20});
+    const auto cellOf = [&](const Point3& p) {
+        const Point3 q = glm::clamp((p - box.lo) / cell, Point3(0.0), Point3(0x1p21 - 1));
+        return glm::u64vec3(static_cast<std::uint64_t>(q.x), static_cast<std::uint64_t>(q.y),
+                            static_cast<std::uint64_t>(q.z));
+    };
+    const auto key = [](std::uint64_t x, std::uint64_t y, std::uint64_t z) { return x << 42 | y << 21 | z; };
+    constexpr std::uint64_t kMaxCells = 64;                        // a tile over more is tested against every tile
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;  // (cell, tile)
+    std::vector<std::uint32_t> large;
+    entries.reserve(2 * T);
+    for (std::size_t t = 0; t < T; ++t) {
+        const glm::u64vec3 a = cellOf(tiles[t].all.lo), b = cellOf(tiles[t].all.hi);
+        const glm::u64vec3 n = b - a + glm::u64vec3(1);
+        if (n.x * n.y * n.z > kMaxCells) {
+            large.push_back(static_cast<std::uint32_t>(t));
+            continue;
+        }
+        for (std::uint64_t x = a.x; x <= b.x; ++x)
+            for (std::uint64_t y = a.y; y <= b.y; ++y)
+                for (std::uint64_t z = a.z; z <= b.z; ++z) entries.emplace_back(key(x, y, z), t);
+    }
+    std::sort(entries.begin(), entries.end());
+    const auto meets = [&](std::size_t t, const Box3& a, std::uint32_t other) {
+        return tiles[other].patch != tiles[t].patch && overlap(a, tiles[other].all);
+    };
+    for (std::size_t t = 0; t < T; ++t) {
+        if (tiles[t].inside.empty()) continue;
+        Box3 a = tiles[t].inside;
+        a.lo -= Vec3(margin);
+        a.hi += Vec3(margin);
+        bool found = false;
+        for (const std::uint32_t other : large)
+            if (meets(t, a, other)) found = true;
+        const glm::u64vec3 lo = cellOf(a.lo), hi = cellOf(a.hi);
+        for (std::uint64_t x = lo.x; x <= hi.x && !found; ++x)
+            for (std::uint64_t y = lo.y; y <= hi.y && !found; ++y)
+                for (std::uint64_t z = lo.z; z <= hi.z && !found; ++z) {
+                    const std::uint64_t k = key(x, y, z);
+                    auto it = std::lower_bound(entries.begin(), entries.end(), std::make_pair(k, std::uint32_t{0}));
+                    for (; it != entries.end() && it->first == k && !found; ++it) found = meets(t, a, it->second);
+                }
+        weld[t] = found ? 1 : 0;
+    }
+    return weld;
+}
+
+/// A sample that went through the welder: its number, its welded vertex
+/// (the welder's own number) and its patch.
+struct HashedSample {
+    std::uint32_t sample, local, patch;
+};
+
+/// A group of normals at a welded vertex: its first normal, their sum, the
+/// next group at the vertex, and its number among the mesh's normals.
+struct WeldedGroup {
+    Vec3 first, sum;
+    std::uint32_t next, group;
+};
+
+/// Appends points (or uvs) to an array of the mesh's precision.
+template <class To, class From>
+void appendPoints(std::vector<To>& to, const From* from, std::size_t n) {
+    if constexpr (std::is_same_v<To, From>)
+        to.insert(to.end(), from, from + n);
+    else
+        for (std::size_t k = 0; k < n; ++k) to.push_back(To(from[k]));
+}
+
+/// Writes triangles into a mesh (indices, normalIndices, uvIndices) and
+/// their patches, a batch at a time.
+template <class Real>
+class TriangleWriter {
+public:
+    TriangleWriter(BasicMesh<Real>& mesh, std::vector<std::uint32_t>& patchOf, bool uvs)
+        : mesh_(mesh), patchOf_(patchOf), uvs_(uvs) {}
+    ~TriangleWriter() { flush(); }
+    TriangleWriter(const TriangleWriter&) = delete;
+    TriangleWriter& operator=(const TriangleWriter&) = delete;
+
+    void add(const std::array<std::uint32_t, 3>& samples, const std::array<std::uint32_t, 3>& vertices,
+             const std::array<std::uint32_t, 3>& normals, std::uint32_t patch) {
+        for (std::size_t c = 0; c < 3; ++c) {
+            vertices_[3 * count_ + c] = vertices[c];
+            normals_[3 * count_ + c] = normals[c];
+            samples_[3 * count_ + c] = samples[c];
+        }
+        patches_[count_] = patch;
+        if (++count_ == kBatch) flush();
+    }
+    void flush() {
+        mesh_.indices.insert(mesh_.indices.end(), vertices_.begin(), vertices_.begin() + 3 * count_);
+        mesh_.normalIndices.insert(mesh_.normalIndices.end(), normals_.begin(), normals_.begin() + 3 * count_);
+        if (uvs_) mesh_.uvIndices.insert(mesh_.uvIndices.end(), samples_.begin(), samples_.begin() + 3 * count_);
+        patchOf_.insert(patchOf_.end(), patches_.begin(), patches_.begin() + count_);
+        count_ = 0;
+    }
+
+private:
+    static constexpr std::ptrdiff_t kBatch = 256;
+    BasicMesh<Real>& mesh_;
+    std::vector<std::uint32_t>& patchOf_;
+    bool uvs_;
+    std::ptrdiff_t count_ = 0;
+    std::array<std::uint32_t, 3 * kBatch> vertices_{}, normals_{}, samples_{};
+    std::array<std::uint32_t, kBatch> patches_{};
+};
+
 }  // namespace
 
 BezierPatch reversedU(const BezierPatch& s) {
@@ -307,7 +571,6 @@ BezierPatch reversedU(const BezierPatch& s) {
 template <class Real>
 std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, const PatchMeshParams& params) {
     using V3 = typename BasicMesh<Real>::Vec3R;
-    using V2 = typename BasicMesh<Real>::Vec2R;
     const std::size_t P = patches.size();
     if (params.samplesU < 2 || params.samplesV < 2 || std::isnan(params.weldTolerance) ||
         std::isnan(params.smoothAngle))
@@ -360,24 +623,43 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
         triangleCount += layout(p).triangles.size();
     }
     const std::size_t samples = firstSample[P];
-    std::vector<std::uint32_t> patchOf(samples);
-    for (std::size_t p = 0; p < P; ++p)
-        std::fill(patchOf.begin() + static_cast<std::ptrdiff_t>(firstSample[p]),
-                  patchOf.begin() + static_cast<std::ptrdiff_t>(firstSample[p + 1]), static_cast<std::uint32_t>(p));
 
-    // Sample every patch: positions and normals (limits at collapsed edges).
-    std::vector<Point3> position(samples);
-    std::vector<Vec3> normal(samples);
+    // Sample every patch: positions and normals (limits at collapsed edges),
+    // a grid through the grid evaluator, a stitched layout point by point.
+    // A first look at each patch's samples: their boxes, and how close two
+    // neighbours on its grid come (see meshPatches, welding).
+    std::unique_ptr<Point3[]> position(new Point3[samples]);
+    std::unique_ptr<Vec3[]> normal(new Vec3[samples]);
+    std::vector<PatchLook> look(P);
+    std::vector<Tile> tiles;
+    std::vector<std::size_t> firstTile(P + 1, 0);
+    std::vector<double> tu, tv;
     Box3 box;
-    for (std::size_t p = 0; p < P; ++p)
-        for (std::size_t l = 0; l < layout(p).uv.size(); ++l) {
-            const std::size_t k = firstSample[p] + l;
-            const Point2 uv = layout(p).uv[l];
-            position[k] = patches[p].eval(uv.x, uv.y);
-            normal[k] = normalAt(patches[p], uv.x, uv.y).normal;
-            if (!std::isfinite(position[k].x + position[k].y + position[k].z)) return std::nullopt;
-            box.include(position[k]);
+    for (std::size_t p = 0; p < P; ++p) {
+        const PatchLayout& l = layout(p);
+        Point3* pos = position.get() + firstSample[p];
+        Vec3* nrm = normal.get() + firstSample[p];
+        if (l.gridN > 0) {
+            const auto parameters = [](std::vector<double>& t, std::size_t n) {
+                if (t.size() == n) return;
+                t.resize(n);
+                for (std::size_t i = 0; i < n; ++i) t[i] = gridParameter(i, n);
+            };
+            parameters(tu, l.gridN);
+            parameters(tv, l.gridM);
+            detail::evalGridPoints(patches[p], tu, tv, pos, nrm);
+            if (!lookAtGrid(pos, l.gridN, l.gridM, static_cast<std::uint32_t>(p), look[p], tiles)) return std::nullopt;
+        } else {
+            for (std::size_t k = 0; k < l.uv.size(); ++k) {
+                pos[k] = patches[p].eval(l.uv[k].x, l.uv[k].y);
+                nrm[k] = normalAt(patches[p], l.uv[k].x, l.uv[k].y).normal;
+                if (!std::isfinite(pos[k].x + pos[k].y + pos[k].z)) return std::nullopt;
+                look[p].all.include(pos[k]);
+            }
         }
+        box.merge(look[p].all);
+        firstTile[p + 1] = tiles.size();
+    }
 
     PatchMesh<Real> out;
     out.turned.assign(P, 0);
@@ -390,32 +672,146 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
     if (!std::isfinite(diagonal)) return std::nullopt;
     const double tolerance = std::max(params.weldTolerance, 1e-14);
     out.weldDistance = diagonal > 0.0 ? tolerance * diagonal : 0.0;
-    Welder welder(box, diagonal > 0.0 ? out.weldDistance : 1.0);
-    std::vector<std::uint32_t> vertexOf(samples);
-    for (std::size_t k = 0; k < samples; ++k) vertexOf[k] = welder.add(position[k]);
-    const std::vector<Point3>& vertices = welder.vertices();
+    const double reach = diagonal > 0.0 ? out.weldDistance : 1.0;
 
-    // The layouts' triangles, counter-clockwise about S_u × S_v, without
-    // those that welding turns into a line (at a collapsed edge).
-    std::vector<Triangle> triangles;
-    triangles.reserve(triangleCount);
-    for (std::size_t p = 0; p < P; ++p)
-        for (const std::array<std::uint32_t, 3>& local : layout(p).triangles) {
-            const auto base = static_cast<std::uint32_t>(firstSample[p]);
-            const std::array<std::uint32_t, 3> t = {base + local[0], base + local[1], base + local[2]};
-            const std::uint32_t v0 = vertexOf[t[0]], v1 = vertexOf[t[1]], v2 = vertexOf[t[2]];
-            if (v0 != v1 && v1 != v2 && v0 != v2) triangles.push_back({t, static_cast<std::uint32_t>(p)});
+    // Which samples go through the welder (see meshPatches, welding): those
+    // on a patch's sides, all of a stitched patch or of one with two
+    // neighbouring samples within reach, and those of the tiles whose inside
+    // comes within reach of another tile. The others are vertices of their own.
+    std::unique_ptr<std::uint8_t[]> welds(new std::uint8_t[samples]);
+    const std::vector<std::uint8_t> tileWelds = tilesToWeld(tiles, box, reach);
+    std::size_t expected = 0;
+    for (std::size_t p = 0; p < P; ++p) {
+        const PatchLayout& l = layout(p);
+        std::uint8_t* w = welds.get() + firstSample[p];
+        const double margin = 2.0 * reach;
+        if (l.gridN == 0 || look[p].closest <= margin * margin) {
+            std::fill(w, w + l.uv.size(), std::uint8_t{1});
+            expected += l.uv.size();
+            continue;
         }
+        const std::size_t N = l.gridN, M = l.gridM, columnsOfTiles = (M + kTile - 1) / kTile;
+        for (std::size_t i = 0; i < N; ++i) {
+            const std::uint8_t* tileRow = tileWelds.data() + firstTile[p] + (i / kTile) * columnsOfTiles;
+            const bool sideRow = i == 0 || i + 1 == N;
+            for (std::size_t j = 0; j < M; ++j)
+                w[i * M + j] = sideRow || j == 0 || j + 1 == M || tileRow[j / kTile] ? 1 : 0;
+        }
+        for (std::size_t k = 0; k < N * M; ++k) expected += w[k];
+    }
+    Welder welder(box, reach, expected);
+    BasicMesh<Real>& mesh = out.mesh;
+    mesh.positions.reserve(samples);
+    std::unique_ptr<std::uint32_t[]> vertexOf(new std::uint32_t[samples]);
+    std::vector<HashedSample> hashed;  // in the order of the samples
+    hashed.reserve(expected);
+    std::uint32_t vertexCount = 0;
+    std::vector<Point3> ownSum(P, Point3(0.0));  // per patch: the sum of its own vertices
+    std::vector<std::size_t> ownCount(P, 0);
+    std::vector<Box3> ownBox(P);
+    std::vector<std::uint32_t> owner;          // per welded vertex: the patch of its first sample,
+    std::vector<std::uint8_t> severalPatches;  // and whether samples of others welded into it
+    owner.reserve(expected);
+    severalPatches.reserve(expected);
+    const auto weldOne = [&](std::size_t k, std::size_t p) {
+        std::uint32_t local = welder.find(position[k]);
+        if (local == kNone) {
+            local = static_cast<std::uint32_t>(welder.size());
+            welder.add(position[k], vertexCount++);
+            mesh.positions.push_back(V3(position[k]));
+            owner.push_back(static_cast<std::uint32_t>(p));
+            severalPatches.push_back(0);
+        } else if (owner[local] != p) {
+            severalPatches[local] = 1;
+        }
+        vertexOf[k] = welder.id(local);
+        position[k] = welder.point(local);  // the sample now stands at its vertex
+        hashed.push_back({static_cast<std::uint32_t>(k), local, static_cast<std::uint32_t>(p)});
+    };
+    for (std::size_t p = 0; p < P; ++p) {
+        Box3 own;
+        for (std::size_t k = firstSample[p]; k < firstSample[p + 1];) {
+            if (welds[k]) {
+                weldOne(k++, p);
+                continue;
+            }
+            // A run of samples of their own: new vertices.
+            std::size_t end = k + 1;
+            while (end < firstSample[p + 1] && !welds[end]) ++end;
+            Point3 sum(0.0);
+            for (std::size_t r = k; r < end; ++r) {
+                vertexOf[r] = vertexCount++;
+                sum += position[r];
+                own.include(position[r]);
+            }
+            appendPoints(mesh.positions, position.get() + k, end - k);
+            ownSum[p] += sum;
+            ownCount[p] += end - k;
+            k = end;
+        }
+        ownBox[p] = own;
+    }
+
+    // The layouts' triangles, counter-clockwise about S_u × S_v, less those
+    // that welding turns into a line (at a collapsed edge): per patch how
+    // many, its signed volume about the box's centre o and its area vector
+    // (to move the volume to any other centre, below), and the uses of the
+    // edges that can be shared by two patches: both ends vertices that
+    // samples of several patches welded into.
+    std::vector<std::uint8_t> shareable(vertexCount, 0);  // per vertex: of several patches
+    for (std::size_t v = 0; v < welder.size(); ++v) shareable[welder.id(v)] = severalPatches[v];
+    const Point3 o = box.center();
+    std::vector<std::size_t> kept(P, 0);
+    std::vector<double> patchVolume(P, 0.0);
+    std::vector<Vec3> patchArea(P, Vec3(0.0));
+    std::vector<EdgeUse> uses;
+    const auto addTriangle = [&](std::size_t p, std::uint32_t s0, std::uint32_t s1, std::uint32_t s2) {
+        const std::uint32_t v0 = vertexOf[s0], v1 = vertexOf[s1], v2 = vertexOf[s2];
+        if (v0 == v1 || v1 == v2 || v0 == v2) return;
+        const bool hashed0 = shareable[v0] != 0, hashed1 = shareable[v1] != 0, hashed2 = shareable[v2] != 0;
+        ++kept[p];
+        const Vec3 a = position[s0] - o, b = position[s1] - o, d = position[s2] - o;
+        patchVolume[p] += glm::dot(a, glm::cross(b, d));
+        patchArea[p] += glm::cross(b - a, d - a);
+        const auto patch = static_cast<std::uint32_t>(p);
+        if (hashed0 && hashed1) uses.push_back({std::min(v0, v1), std::max(v0, v1), patch, v0 < v1});
+        if (hashed1 && hashed2) uses.push_back({std::min(v1, v2), std::max(v1, v2), patch, v1 < v2});
+        if (hashed2 && hashed0) uses.push_back({std::min(v2, v0), std::max(v2, v0), patch, v2 < v0});
+    };
+    for (std::size_t p = 0; p < P; ++p) {
+        const PatchLayout& l = layout(p);
+        const auto first = static_cast<std::uint32_t>(firstSample[p]);
+        if (l.gridN == 0) {
+            for (const std::array<std::uint32_t, 3>& t : l.triangles)
+                addTriangle(p, first + t[0], first + t[1], first + t[2]);
+            continue;
+        }
+        const std::size_t N = l.gridN, M = l.gridM;
+        const std::uint8_t* w = welds.get();
+        for (std::size_t i = 0; i + 1 < N; ++i) {
+            for (std::size_t j = 0; j + 1 < M; ++j) {
+                const auto k00 = static_cast<std::uint32_t>(first + i * M + j),
+                           k10 = k00 + static_cast<std::uint32_t>(M);
+                const std::uint32_t k11 = k10 + 1, k01 = k00 + 1;
+                const bool h00 = w[k00] != 0, h10 = w[k10] != 0, h11 = w[k11] != 0, h01 = w[k01] != 0;
+                if (!(h00 || h10 || h11 || h01)) {
+                    // A quad of the patch's own vertices: both triangles,
+                    // (A, B, C) and (A, C, D), at once.
+                    const Vec3 A = position[k00] - o, B = position[k10] - o, C = position[k11] - o,
+                               D = position[k01] - o;
+                    patchVolume[p] += glm::dot(A, glm::cross(C, D - B));
+                    patchArea[p] += glm::cross(C - A, D - B);
+                    kept[p] += 2;
+                    continue;
+                }
+                addTriangle(p, k00, k10, k11);
+                addTriangle(p, k00, k11, k01);
+            }
+        }
+    }
 
     // The edges that two triangles of different patches share, sorted so
     // that each edge's uses are together (and the order is the input's).
-    std::vector<EdgeUse> uses;
-    uses.reserve(3 * triangles.size());
-    for (const Triangle& t : triangles)
-        for (int e = 0; e < 3; ++e) {
-            const std::uint32_t from = vertexOf[t.sample[e]], to = vertexOf[t.sample[(e + 1) % 3]];
-            uses.push_back({std::min(from, to), std::max(from, to), t.patch, from < to});
-        }
     std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
         return std::tie(x.lo, x.hi, x.patch, x.forward) < std::tie(y.lo, y.hi, y.patch, y.forward);
     });
@@ -460,30 +856,37 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
         }
     }
 
-    // Each set outward: the sign of its signed volume about its centroid.
+    // Each set outward: the sign of its signed volume about its centroid c,
+    // the mean of its vertices (each once). About c each triangle adds
+    // (a-c)·((b-c)×(d-c)) = (a-o)·((b-o)×(d-o)) - (c-o)·((b-a)×(d-a)), so
+    // the patches' sums about o give it.
     out.outwardDecided.assign(out.components, 0);
     if (params.orient) {
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> members;  // (set, vertex), each once
-        members.reserve(samples);
-        for (std::size_t k = 0; k < samples; ++k) members.emplace_back(out.component[patchOf[k]], vertexOf[k]);
-        std::sort(members.begin(), members.end());
-        members.erase(std::unique(members.begin(), members.end()), members.end());
         std::vector<Point3> centroid(out.components, Point3(0.0));
         std::vector<std::size_t> count(out.components, 0);
         std::vector<Box3> extent(out.components);
-        for (const auto& [c, v] : members) {
-            centroid[c] += vertices[v];
+        for (std::size_t p = 0; p < P; ++p) {
+            const std::uint32_t c = out.component[p];
+            centroid[c] += ownSum[p];
+            count[c] += ownCount[p];
+            extent[c].merge(ownBox[p]);
+        }
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> members;  // (set, welded vertex), each once
+        members.reserve(hashed.size());
+        for (const HashedSample& h : hashed) members.emplace_back(out.component[h.patch], h.local);
+        std::sort(members.begin(), members.end());
+        members.erase(std::unique(members.begin(), members.end()), members.end());
+        for (const auto& [c, local] : members) {
+            centroid[c] += welder.point(local);
             ++count[c];
-            extent[c].include(vertices[v]);
+            extent[c].include(welder.point(local));
         }
         for (std::size_t c = 0; c < out.components; ++c) centroid[c] /= static_cast<double>(count[c]);
         std::vector<double> volume(out.components, 0.0);
-        for (const Triangle& t : triangles) {
-            const std::uint32_t c = out.component[t.patch];
-            const Point3 a = vertices[vertexOf[t.sample[0]]] - centroid[c];
-            Point3 b = vertices[vertexOf[t.sample[1]]] - centroid[c], d = vertices[vertexOf[t.sample[2]]] - centroid[c];
-            if (out.turned[t.patch]) std::swap(b, d);
-            volume[c] += glm::dot(a, glm::cross(b, d)) / 6.0;
+        for (std::size_t p = 0; p < P; ++p) {
+            const std::uint32_t c = out.component[p];
+            const double v = (patchVolume[p] - glm::dot(centroid[c] - o, patchArea[p])) / 6.0;
+            volume[c] += out.turned[p] ? -v : v;
         }
         for (std::size_t c = 0; c < out.components; ++c) {
             const double size = glm::length(extent[c].extent());
@@ -499,70 +902,122 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
             ++out.orientationConflicts;
 
     // Normals per vertex: groups of the samples' normals (turned with their
-    // patch) within smoothAngle of the group's first.
+    // patch) within smoothAngle of the group's first. A vertex of a patch's
+    // own has one sample, so one group: its normal.
     const double cosSmooth = std::cos(params.smoothAngle);
-    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> firstGroup(vertices.size(), kNone), nextGroup, groupOf(samples);
-    std::vector<Vec3> groupFirst, groupSum;
-    for (std::size_t k = 0; k < samples; ++k) {
-        const Vec3 n = out.turned[patchOf[k]] ? -normal[k] : normal[k];
-        const bool zero = n == Vec3(0.0);
-        const std::uint32_t v = vertexOf[k];
-        std::uint32_t g = firstGroup[v], last = kNone;
-        for (; g != kNone; last = g, g = nextGroup[g]) {
-            if (zero) break;  // a normal with no direction joins the first group
-            if (groupFirst[g] == Vec3(0.0)) {
-                groupFirst[g] = n;
-                break;
+    std::unique_ptr<std::uint32_t[]> groupOf(new std::uint32_t[samples]);
+    std::vector<std::uint32_t> firstGroup(welder.size(), kNone);  // per welded vertex
+    std::vector<WeldedGroup> welded;                              // groups at welded vertices
+    std::vector<std::uint32_t> directionless;                     // groups whose normal is zero
+    mesh.normals.reserve(samples);
+    std::size_t next = 0;  // the next of `hashed`
+    for (std::size_t p = 0; p < P; ++p) {
+        const bool turned = out.turned[p] != 0;
+        for (std::size_t k = firstSample[p]; k < firstSample[p + 1]; ++k) {
+            const Vec3 n = turned ? -normal[k] : normal[k];
+            const bool zero = n == Vec3(0.0);
+            const auto fresh = static_cast<std::uint32_t>(mesh.normals.size());
+            if (!welds[k]) {
+                groupOf[k] = fresh;
+                mesh.normals.push_back(V3(n));
+                if (zero) directionless.push_back(fresh);
+                continue;
             }
-            if (glm::dot(groupFirst[g], n) >= cosSmooth) break;
+            const std::uint32_t v = hashed[next++].local;
+            std::uint32_t g = firstGroup[v], last = kNone;
+            for (; g != kNone; last = g, g = welded[g].next) {
+                if (zero) break;  // a normal with no direction joins the first group
+                if (welded[g].first == Vec3(0.0)) {
+                    welded[g].first = n;
+                    break;
+                }
+                if (glm::dot(welded[g].first, n) >= cosSmooth) break;
+            }
+            if (g == kNone) {
+                g = static_cast<std::uint32_t>(welded.size());
+                welded.push_back({n, Vec3(0.0), kNone, fresh});
+                mesh.normals.push_back(V3(0.0));
+                (last == kNone ? firstGroup[v] : welded[last].next) = g;
+            }
+            welded[g].sum += n;
+            groupOf[k] = welded[g].group;
         }
-        if (g == kNone) {
-            g = static_cast<std::uint32_t>(groupFirst.size());
-            groupFirst.push_back(n);
-            groupSum.push_back(Vec3(0.0));
-            nextGroup.push_back(kNone);
-            (last == kNone ? firstGroup[v] : nextGroup[last]) = g;
-        }
-        groupSum[g] += n;
-        groupOf[k] = g;
     }
 
-    // The mesh: vertices, normals, uvs, and the triangles turned with their patch.
-    BasicMesh<Real>& mesh = out.mesh;
-    mesh.positions.resize(vertices.size());
-    for (std::size_t v = 0; v < vertices.size(); ++v) mesh.positions[v] = V3(vertices[v]);
-    const std::size_t corners = 3 * triangles.size();
-    mesh.indices.resize(corners);
-    mesh.normalIndices.resize(corners);
-    if (params.uvs) mesh.uvIndices.resize(corners);
-    std::vector<Vec3> faceSum(groupSum.size(), Vec3(0.0));  // for groups without a direction
-    for (std::size_t f = 0; f < triangles.size(); ++f) {
-        std::array<std::uint32_t, 3> s = triangles[f].sample;
-        if (out.turned[triangles[f].patch]) std::swap(s[1], s[2]);
-        const Vec3 cross = glm::cross(vertices[vertexOf[s[1]]] - vertices[vertexOf[s[0]]],
-                                      vertices[vertexOf[s[2]]] - vertices[vertexOf[s[0]]]);
-        for (std::size_t c = 0; c < 3; ++c) {
-            mesh.indices[3 * f + c] = vertexOf[s[c]];
-            mesh.normalIndices[3 * f + c] = groupOf[s[c]];
-            if (params.uvs) mesh.uvIndices[3 * f + c] = s[c];
-            faceSum[groupOf[s[c]]] += cross;
+    // The triangles, turned with their patch: vertices, normals, uvs.
+    std::size_t triangles = 0;
+    for (std::size_t p = 0; p < P; ++p) triangles += kept[p];
+    mesh.indices.reserve(3 * triangles);
+    mesh.normalIndices.reserve(3 * triangles);
+    if (params.uvs) mesh.uvIndices.reserve(3 * triangles);
+    out.trianglePatch.reserve(triangles);
+    TriangleWriter<Real> writer(mesh, out.trianglePatch, params.uvs);
+    for (std::size_t p = 0; p < P; ++p) {
+        const PatchLayout& l = layout(p);
+        const auto first = static_cast<std::uint32_t>(firstSample[p]);
+        const bool turned = out.turned[p] != 0;
+        const auto patch = static_cast<std::uint32_t>(p);
+        const auto emit = [&](std::uint32_t s0, std::uint32_t s1, std::uint32_t s2) {
+            const std::uint32_t v0 = vertexOf[s0], v1 = vertexOf[s1], v2 = vertexOf[s2];
+            if (v0 == v1 || v1 == v2 || v0 == v2) return;
+            if (turned)
+                writer.add({s0, s2, s1}, {v0, v2, v1}, {groupOf[s0], groupOf[s2], groupOf[s1]}, patch);
+            else
+                writer.add({s0, s1, s2}, {v0, v1, v2}, {groupOf[s0], groupOf[s1], groupOf[s2]}, patch);
+        };
+        if (l.gridN == 0) {
+            for (const std::array<std::uint32_t, 3>& t : l.triangles) emit(first + t[0], first + t[1], first + t[2]);
+            writer.flush();
+            continue;
+        }
+        const std::size_t N = l.gridN, M = l.gridM;
+        for (std::size_t i = 0; i + 1 < N; ++i) {
+            for (std::size_t j = 0; j + 1 < M; ++j) {
+                const auto k00 = static_cast<std::uint32_t>(first + i * M + j),
+                           k10 = k00 + static_cast<std::uint32_t>(M);
+                emit(k00, k10, k10 + 1);
+                emit(k00, k10 + 1, k00 + 1);
+            }
+            writer.flush();
         }
     }
-    mesh.normals.resize(groupSum.size());
-    for (std::size_t g = 0; g < groupSum.size(); ++g) {
-        Vec3 n = groupSum[g];
-        if (!(glm::length(n) > 0.0)) n = faceSum[g];
+
+    // The normals of the welded groups: their normalised mean; a group
+    // without a direction (its samples' normals all zero) takes that of its
+    // triangles, and (0, 0, 1) if they have none either.
+    std::vector<std::uint32_t> needFaces;
+    for (const WeldedGroup& w : welded)
+        if (!(glm::length(w.sum) > 0.0)) needFaces.push_back(w.group);
+    needFaces.insert(needFaces.end(), directionless.begin(), directionless.end());
+    std::vector<Vec3> faceSum;
+    std::vector<std::uint32_t> slot;
+    if (!needFaces.empty()) {
+        slot.assign(mesh.normals.size(), kNone);
+        faceSum.assign(needFaces.size(), Vec3(0.0));
+        for (std::size_t s = 0; s < needFaces.size(); ++s) slot[needFaces[s]] = static_cast<std::uint32_t>(s);
+        for (std::size_t f = 0; f < triangles; ++f) {
+            const std::uint32_t* t = &mesh.indices[3 * f];
+            const Point3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), d(mesh.positions[t[2]]);
+            const Vec3 cross = glm::cross(b - a, d - a);
+            for (std::size_t c = 0; c < 3; ++c)
+                if (const std::uint32_t s = slot[mesh.normalIndices[3 * f + c]]; s != kNone) faceSum[s] += cross;
+        }
+    }
+    const auto finish = [](Vec3 n, const Vec3& faces) {
+        if (!(glm::length(n) > 0.0)) n = faces;
         const double length = glm::length(n);
-        mesh.normals[g] = length > 0.0 && std::isfinite(length) ? V3(n / length) : V3(0, 0, 1);
+        return length > 0.0 && std::isfinite(length) ? V3(n / length) : V3(0, 0, 1);
+    };
+    for (const WeldedGroup& w : welded) {
+        const bool none = !(glm::length(w.sum) > 0.0);
+        mesh.normals[w.group] = finish(w.sum, none ? faceSum[slot[w.group]] : Vec3(0.0));
     }
+    for (const std::uint32_t g : directionless) mesh.normals[g] = finish(Vec3(0.0), faceSum[slot[g]]);
+
     if (params.uvs) {
-        mesh.uvs.resize(samples);
-        for (std::size_t p = 0; p < P; ++p)
-            for (std::size_t l = 0; l < layout(p).uv.size(); ++l) mesh.uvs[firstSample[p] + l] = V2(layout(p).uv[l]);
+        mesh.uvs.reserve(samples);
+        for (std::size_t p = 0; p < P; ++p) appendPoints(mesh.uvs, layout(p).uv.data(), layout(p).uv.size());
     }
-    out.trianglePatch.resize(triangles.size());
-    for (std::size_t f = 0; f < triangles.size(); ++f) out.trianglePatch[f] = triangles[f].patch;
     return out;
 }
 

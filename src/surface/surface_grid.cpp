@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "surface_grid_points.h"
 #include "swept/curve/bspline.h"
 #include "swept/curve/curve.h"
 
@@ -108,10 +109,20 @@ constexpr double kPointwiseNormal2 = 1e-12;
 
 /// The grid of a net with the two basis tables; `pointwiseNormal(u, v)` is
 /// normalAt of the surface.
-template <bool Rational, class PointwiseNormal>
+/// Where evalNetGrid writes: point (i, j) is element i·countV + j of each
+/// array; du and dv are null when only positions and normals are wanted.
+struct GridOutput {
+    Point3* positions = nullptr;
+    Vec3* du = nullptr;
+    Vec3* dv = nullptr;
+    Vec3* normals = nullptr;
+    std::size_t pointwiseNormals = 0;
+};
+
+template <bool Rational, bool Partials, class PointwiseNormal>
 [[gnu::always_inline]] inline void evalNetGrid(const NetView& net, int p, int q, const BasisTable& bu,
                                                const BasisTable& bv, Span<const double> u, Span<const double> v,
-                                               const PointwiseNormal& pointwiseNormal, SurfaceGrid& out) {
+                                               const PointwiseNormal& pointwiseNormal, GridOutput& out) {
     const std::size_t N = bu.count, M = bv.count, cols = net.cols;
     const std::size_t pw = static_cast<std::size_t>(p) + 1, qw = static_cast<std::size_t>(q) + 1;
     RowScratch s;
@@ -147,10 +158,10 @@ template <bool Rational, class PointwiseNormal>
         }
 
         // Project (eq. 4.20), cross, normalise; write the row.
-        Point3* position = out.positions.data() + i * M;
-        Vec3* du = out.du.data() + i * M;
-        Vec3* dv = out.dv.data() + i * M;
-        Vec3* normal = out.normals.data() + i * M;
+        Point3* position = out.positions + i * M;
+        Vec3* du = Partials ? out.du + i * M : nullptr;
+        Vec3* dv = Partials ? out.dv + i * M : nullptr;
+        Vec3* normal = out.normals + i * M;
         std::size_t nearlyZero = 0;
         for (std::size_t j = 0; j < M; ++j) {
             double x = s.ax[j], y = s.ay[j], z = s.az[j];
@@ -168,8 +179,10 @@ template <bool Rational, class PointwiseNormal>
             const bool tiny = !(cc > kPointwiseNormal2 * g2 * g2);
             const double inv = tiny ? 0.0 : 1.0 / std::sqrt(cc);
             position[j] = Point3(x, y, z);
-            du[j] = Vec3(sux, suy, suz);
-            dv[j] = Vec3(svx, svy, svz);
+            if (Partials) {
+                du[j] = Vec3(sux, suy, suz);
+                dv[j] = Vec3(svx, svy, svz);
+            }
             normal[j] = Vec3(cx * inv, cy * inv, cz * inv);
             s.nearlyZero[j] = tiny ? 1 : 0;
             nearlyZero += tiny ? 1 : 0;
@@ -190,22 +203,22 @@ template <bool Rational, class PointwiseNormal>
 // them apart).
 #if defined(__GNUC__) && defined(__x86_64__)
 #define SWEPT_GRID_AVX2 1
-template <bool Rational, class PointwiseNormal>
+template <bool Rational, bool Partials, class PointwiseNormal>
 __attribute__((target("avx2"))) void evalNetGridAvx2(const NetView& net, int p, int q, const BasisTable& bu,
                                                      const BasisTable& bv, Span<const double> u, Span<const double> v,
-                                                     const PointwiseNormal& pointwiseNormal, SurfaceGrid& out) {
-    evalNetGrid<Rational>(net, p, q, bu, bv, u, v, pointwiseNormal, out);
+                                                     const PointwiseNormal& pointwiseNormal, GridOutput& out) {
+    evalNetGrid<Rational, Partials>(net, p, q, bu, bv, u, v, pointwiseNormal, out);
 }
 #endif
 
-template <bool Rational, class PointwiseNormal>
+template <bool Rational, bool Partials, class PointwiseNormal>
 void evalNetGridBest(const NetView& net, int p, int q, const BasisTable& bu, const BasisTable& bv, Span<const double> u,
-                     Span<const double> v, const PointwiseNormal& pointwiseNormal, SurfaceGrid& out) {
+                     Span<const double> v, const PointwiseNormal& pointwiseNormal, GridOutput& out) {
 #ifdef SWEPT_GRID_AVX2
     static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2) return evalNetGridAvx2<Rational>(net, p, q, bu, bv, u, v, pointwiseNormal, out);
+    if (avx2) return evalNetGridAvx2<Rational, Partials>(net, p, q, bu, bv, u, v, pointwiseNormal, out);
 #endif
-    evalNetGrid<Rational>(net, p, q, bu, bv, u, v, pointwiseNormal, out);
+    evalNetGrid<Rational, Partials>(net, p, q, bu, bv, u, v, pointwiseNormal, out);
 }
 
 void resizeGrid(SurfaceGrid& out, std::size_t n, std::size_t m) {
@@ -237,16 +250,24 @@ Vec3 limitNormal(const Surface& s, const Interval& U, const Interval& V, double 
     return normalAt(s, u, v).normal;
 }
 
+template <bool Partials, class Surface>
+void evalWithTables(const Surface& s, const NetView& net, int p, int q, const BasisTable& bu, const BasisTable& bv,
+                    const Interval& U, const Interval& V, Span<const double> u, Span<const double> v, GridOutput& out) {
+    const auto pointwise = [&](double a, double b) { return limitNormal(s, U, V, a, b); };
+    if (net.weights)
+        evalNetGridBest<true, Partials>(net, p, q, bu, bv, u, v, pointwise, out);
+    else
+        evalNetGridBest<false, Partials>(net, p, q, bu, bv, u, v, pointwise, out);
+}
+
 template <class Surface>
 void evalWithTables(const Surface& s, const NetView& net, int p, int q, const BasisTable& bu, const BasisTable& bv,
                     const Interval& U, const Interval& V, Span<const double> u, Span<const double> v,
                     SurfaceGrid& out) {
     resizeGrid(out, u.size(), v.size());
-    const auto pointwise = [&](double a, double b) { return limitNormal(s, U, V, a, b); };
-    if (net.weights)
-        evalNetGridBest<true>(net, p, q, bu, bv, u, v, pointwise, out);
-    else
-        evalNetGridBest<false>(net, p, q, bu, bv, u, v, pointwise, out);
+    GridOutput to{out.positions.data(), out.du.data(), out.dv.data(), out.normals.data(), 0};
+    evalWithTables<true>(s, net, p, q, bu, bv, U, V, u, v, to);
+    out.pointwiseNormals = to.pointwiseNormals;
 }
 
 /// The Bernstein polynomials B_{k,p}(t) and their derivatives
@@ -323,6 +344,22 @@ std::optional<SurfaceGrid> evalGrid(const NurbsSurface& surface, Span<const doub
     if (!evalGridInto(surface, u, v, out)) return std::nullopt;
     return out;
 }
+
+namespace detail {
+
+bool evalGridPoints(const BezierPatch& patch, Span<const double> u, Span<const double> v, Point3* positions,
+                    Vec3* normals) {
+    if (!validate(patch).ok()) return false;
+    constexpr Interval kUnit{0.0, 1.0};
+    const BasisTable bu = bernsteinTable(patch.degreeU, u);
+    const BasisTable bv = bernsteinTable(patch.degreeV, v);
+    const NetView net{patch.points.data(), patch.rational() ? patch.weights.data() : nullptr, patch.countV()};
+    GridOutput to{positions, nullptr, nullptr, normals, 0};
+    evalWithTables<false>(patch, net, patch.degreeU, patch.degreeV, bu, bv, kUnit, kUnit, u, v, to);
+    return true;
+}
+
+}  // namespace detail
 
 std::vector<double> uniformParameters(const Interval& domain, std::size_t n) {
     std::vector<double> t(n);

@@ -165,16 +165,28 @@ struct SecondDerivativeBound {
                                                                               double tolerance, std::uint32_t minN,
                                                                               std::uint32_t minM);
 
-/// Samples every patch on its N × M grid (positions by eval, normals by
-/// normalAt, which takes the limit at a collapsed edge) and joins them:
+/// Samples every patch on its N × M grid (positions and normals as
+/// evalGridInto gives them, surface/surface_grid.h: normalAt's limit at a
+/// collapsed edge; a stitched patch, below, by eval and normalAt) and joins
+/// them:
 ///
 /// - Welding: samples within weldDistance = weldTolerance × (diagonal of the
 ///   bounding box of all samples) of an earlier vertex become that vertex
-///   (the lowest-numbered one within reach), found through a spatial hash
-///   of cells of that size, in the order of the patches and of their
-///   samples (row by row), so the result depends on nothing but the input.
-///   Shared edges weld into one row of vertices, a collapsed edge into one
-///   vertex, and triangles with a repeated vertex are dropped.
+///   (the lowest-numbered one within reach), in the order of the patches
+///   and of their samples (row by row), so the result depends on nothing
+///   but the input. Shared edges weld into one row of vertices, a collapsed
+///   edge into one vertex, and triangles with a repeated vertex are dropped.
+///   Two samples inside one patch (off its sides) that are not next to each
+///   other along u or v are not compared: patches meet each other, and
+///   themselves (a collapsed edge, a seam), along their sides, while the
+///   samples inside a patch lie about size / samples apart; so a patch that
+///   folds back onto itself to within weldDistance keeps both layers.
+///   How: the samples on the sides of every patch go through a spatial
+///   hash; those inside a patch do only where a tile of 8 × 8 of them,
+///   grown by the weld distance, meets the box of a tile of another patch,
+///   or where two neighbouring samples of the patch are within reach (a
+///   degenerate parametrisation); every other sample inside a patch is a
+///   vertex of its own (it is farther than weldDistance from all others).
 /// - Triangles: quad (i, j) of a patch gives (P_ij, P_i+1,j, P_i+1,j+1)
 ///   and (P_ij, P_i+1,j+1, P_i,j+1), counter-clockwise seen from S_u × S_v.
 /// - Orientation (params.orient): patches sharing a welded edge must run
