@@ -31,14 +31,24 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 /// (the margin covers the rounding of the cell coordinates).
 class Welder {
 public:
+    Welder() = default;
     /// `expected`: about how many vertices will be added (sizes the table once).
-    Welder(const Box3& box, double distance, std::size_t expected)
-        : lo_(box.lo), distance_(distance), inverseCell_(1.0 / (distance * kCellsPerDistance)) {
+    Welder(const Box3& box, double distance, std::size_t expected) { reset(box, distance, expected); }
+
+    /// Empties the welder for a new set of points (keeping its arrays).
+    void reset(const Box3& box, double distance, std::size_t expected) {
+        lo_ = box.lo;
+        distance_ = distance;
+        inverseCell_ = 1.0 / (distance * kCellsPerDistance);
         if (!std::isfinite(inverseCell_)) inverseCell_ = 0.0;  // one cell for all
         std::size_t capacity = 16;
         while (capacity < 2 * expected + 2) capacity *= 2;
         slots_.assign(capacity, Slot{});
         mask_ = capacity - 1;
+        used_ = 0;
+        points_.clear();
+        ids_.clear();
+        nodes_.clear();
         points_.reserve(expected);
         ids_.reserve(expected);
         nodes_.reserve(expected + expected / 4);
@@ -132,8 +142,8 @@ private:
         }
     }
 
-    Point3 lo_;
-    double distance_, inverseCell_;
+    Point3 lo_{0.0};
+    double distance_ = 0.0, inverseCell_ = 0.0;
     std::vector<Point3> points_;
     std::vector<std::uint32_t> ids_;
     std::vector<Slot> slots_;
@@ -148,25 +158,32 @@ struct EdgeUse {
     bool forward = false;  ///< the triangle runs lo -> hi
 };
 
-/// A triangle: its three samples (global sample numbers) and its patch.
-struct Triangle {
-    std::array<std::uint32_t, 3> sample;
-    std::uint32_t patch;
-};
-
 /// One patch's samples, as parameters, and its triangles, as local sample
 /// numbers, counter-clockwise in (u, v) (so about S_u × S_v).
 struct PatchLayout {
     std::vector<Point2> uv;
     std::vector<std::array<std::uint32_t, 3>> triangles;
-    /// For gridLayout, its N × M (its samples are the grid, row by row, and
-    /// its triangles those of the quads in order); 0 × 0 for other layouts.
+    /// For gridLayout, its N × M, and uv and triangles are left empty: its
+    /// samples are the grid, (i/(N-1), j/(M-1)) row by row, its triangles
+    /// those of the quads in order. 0 × 0 for other layouts.
     std::size_t gridN = 0, gridM = 0;
+
+    [[nodiscard]] std::size_t sampleCount() const noexcept { return gridN > 0 ? gridN * gridM : uv.size(); }
+    [[nodiscard]] std::size_t triangleCount() const noexcept {
+        return gridN > 0 ? 2 * (gridN - 1) * (gridM - 1) : triangles.size();
+    }
 };
 
 /// i/(n-1), exactly 1 at the end.
 double gridParameter(std::size_t i, std::size_t n) {
     return i + 1 == n ? 1.0 : static_cast<double>(i) / static_cast<double>(n - 1);
+}
+
+/// t = gridParameter(i, n) for i = 0 .. n-1 (t kept when it already has n).
+void gridParameters(std::vector<double>& t, std::size_t n) {
+    if (t.size() == n) return;
+    t.resize(n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = gridParameter(i, n);
 }
 
 /// The N × M grid, sample (i, j) numbered i M + j, quad (i, j) cut into
@@ -175,16 +192,6 @@ PatchLayout gridLayout(std::size_t N, std::size_t M) {
     PatchLayout layout;
     layout.gridN = N;
     layout.gridM = M;
-    layout.uv.reserve(N * M);
-    for (std::size_t i = 0; i < N; ++i)
-        for (std::size_t j = 0; j < M; ++j) layout.uv.emplace_back(gridParameter(i, N), gridParameter(j, M));
-    layout.triangles.reserve(2 * (N - 1) * (M - 1));
-    const auto at = [M](std::size_t i, std::size_t j) { return static_cast<std::uint32_t>(i * M + j); };
-    for (std::size_t i = 0; i + 1 < N; ++i)
-        for (std::size_t j = 0; j + 1 < M; ++j) {
-            layout.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-            layout.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-        }
     return layout;
 }
 
@@ -432,67 +439,62 @@ bool overlap(const Box3& a, const Box3& b) {
 
 /// Which tiles' inside samples go through the welder (see meshPatches,
 /// welding): those whose inside box, grown by the reach, meets the box of a
-/// tile of another patch. (Twice the reach, for the rounding of these tests: welding more
-/// samples than needed changes nothing.) The tiles' boxes are found through
-/// a uniform grid of cells about as large as the typical tile.
-std::vector<std::uint8_t> tilesToWeld(const std::vector<Tile>& tiles, const Box3& box, double reach) {
-    const std::size_t T = tiles.size();
-    std::vector<std::uint8_t> weld(T, 0);
-    if (T < 2) return weld;
+/// tile of another patch. (Twice the reach, for the rounding of these
+/// tests: welding more samples than needed changes nothing.) First the
+/// patches whose boxes meet, by a sweep along x; then their tiles.
+/// `order` is a working array.
+void tilesToWeld(const std::vector<Tile>& tiles, const std::vector<std::size_t>& firstTile,
+                 const std::vector<PatchLook>& look, double reach, std::vector<std::uint8_t>& weld,
+                 std::vector<std::uint32_t>& order) {
+    const std::size_t P = look.size();
+    weld.assign(tiles.size(), 0);
     const double margin = 2.0 * reach;
-    std::vector<double> sizes(T);
-    for (std::size_t t = 0; t < T; ++t) {
-        const Vec3 e = tiles[t].all.extent();
-        sizes[t] = std::max({e.x, e.y, e.z});
-    }
-    std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(T / 2), sizes.end());
-    const Vec3 extent = box.extent();
-    const double cell = std::max({sizes[T / 2], 4.0 * margin, std::max({extent.x, extent.y, extent.z}) * 0x1p-20});
-    const auto cellOf = [&](const Point3& p) {
-        const Point3 q = glm::clamp((p - box.lo) / cell, Point3(0.0), Point3(0x1p21 - 1));
-        return glm::u64vec3(static_cast<std::uint64_t>(q.x), static_cast<std::uint64_t>(q.y),
-                            static_cast<std::uint64_t>(q.z));
+    const auto grown = [margin](Box3 b) {
+        b.lo -= Vec3(margin);
+        b.hi += Vec3(margin);
+        return b;
     };
-    const auto key = [](std::uint64_t x, std::uint64_t y, std::uint64_t z) { return x << 42 | y << 21 | z; };
-    constexpr std::uint64_t kMaxCells = 64;                        // a tile over more is tested against every tile
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;  // (cell, tile)
-    std::vector<std::uint32_t> large;
-    entries.reserve(2 * T);
-    for (std::size_t t = 0; t < T; ++t) {
-        const glm::u64vec3 a = cellOf(tiles[t].all.lo), b = cellOf(tiles[t].all.hi);
-        const glm::u64vec3 n = b - a + glm::u64vec3(1);
-        if (n.x * n.y * n.z > kMaxCells) {
-            large.push_back(static_cast<std::uint32_t>(t));
-            continue;
+    order.resize(P);
+    std::iota(order.begin(), order.end(), 0u);
+    std::sort(order.begin(), order.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return look[a].all.lo.x < look[b].all.lo.x; });
+    double widest = 0.0;
+    for (std::size_t q = 0; q < P; ++q) widest = std::max(widest, look[q].all.hi.x - look[q].all.lo.x);
+    for (std::size_t p = 0; p < P; ++p) {
+        Box3 inside;
+        for (std::size_t t = firstTile[p]; t < firstTile[p + 1]; ++t) inside.merge(tiles[t].inside);
+        if (inside.empty()) continue;
+        const Box3 a = grown(inside);
+        // The patches q by the low x of their boxes: from a.lo.x - widest on.
+        std::size_t lo = 0, hi = P;
+        while (lo < hi) {
+            const std::size_t mid = (lo + hi) / 2;
+            if (look[order[mid]].all.lo.x < a.lo.x - widest)
+                lo = mid + 1;
+            else
+                hi = mid;
         }
-        for (std::uint64_t x = a.x; x <= b.x; ++x)
-            for (std::uint64_t y = a.y; y <= b.y; ++y)
-                for (std::uint64_t z = a.z; z <= b.z; ++z) entries.emplace_back(key(x, y, z), t);
+        for (std::size_t k = lo; k < P && look[order[k]].all.lo.x <= a.hi.x; ++k) {
+            const std::uint32_t q = order[k];
+            if (q == p || !overlap(a, look[q].all)) continue;
+            for (std::size_t t = firstTile[p]; t < firstTile[p + 1]; ++t) {
+                if (weld[t] || tiles[t].inside.empty()) continue;
+                const Box3 x = grown(tiles[t].inside);
+                if (!overlap(x, look[q].all)) continue;
+                for (std::size_t u = firstTile[q]; u < firstTile[q + 1] && !weld[t]; ++u)
+                    if (overlap(x, tiles[u].all)) weld[t] = 1;
+            }
+        }
     }
-    std::sort(entries.begin(), entries.end());
-    const auto meets = [&](std::size_t t, const Box3& a, std::uint32_t other) {
-        return tiles[other].patch != tiles[t].patch && overlap(a, tiles[other].all);
-    };
-    for (std::size_t t = 0; t < T; ++t) {
-        if (tiles[t].inside.empty()) continue;
-        Box3 a = tiles[t].inside;
-        a.lo -= Vec3(margin);
-        a.hi += Vec3(margin);
-        bool found = false;
-        for (const std::uint32_t other : large)
-            if (meets(t, a, other)) found = true;
-        const glm::u64vec3 lo = cellOf(a.lo), hi = cellOf(a.hi);
-        for (std::uint64_t x = lo.x; x <= hi.x && !found; ++x)
-            for (std::uint64_t y = lo.y; y <= hi.y && !found; ++y)
-                for (std::uint64_t z = lo.z; z <= hi.z && !found; ++z) {
-                    const std::uint64_t k = key(x, y, z);
-                    auto it = std::lower_bound(entries.begin(), entries.end(), std::make_pair(k, std::uint32_t{0}));
-                    for (; it != entries.end() && it->first == k && !found; ++it) found = meets(t, a, it->second);
-                }
-        weld[t] = found ? 1 : 0;
-    }
-    return weld;
 }
+
+/// The uses of one edge, in the hash of meshPatches: the edge (lo << 32 |
+/// hi), how many uses, and the first two.
+struct EdgeUses {
+    std::uint64_t key = 0;
+    std::uint32_t count = 0;
+    std::array<std::uint32_t, 2> use{};
+};
 
 /// A sample that went through the welder: its number, its welded vertex
 /// (the welder's own number) and its patch.
@@ -555,6 +557,79 @@ private:
     std::array<std::uint32_t, kBatch> patches_{};
 };
 
+/// An array of at least n elements, left uninitialised, kept from one use
+/// to the next (no allocation, no page faults, once it was as large).
+template <class T>
+class Buffer {
+public:
+    T* ensure(std::size_t n) {
+        if (n > capacity_) {
+            data_.reset(new T[n]);
+            capacity_ = n;
+        }
+        return data_.get();
+    }
+
+private:
+    std::unique_ptr<T[]> data_;
+    std::size_t capacity_ = 0;
+};
+
+}  // namespace
+
+/// The working arrays of meshPatchesInto (see PatchMeshWorkspace).
+struct detail::PatchMeshWork {
+    Buffer<Point3> position;
+    Buffer<Vec3> normal;
+    Buffer<std::uint8_t> welds;
+    Buffer<std::uint32_t> vertexOf, groupOf;
+    std::vector<PatchLook> look;
+    std::vector<Tile> tiles;
+    std::vector<std::size_t> firstTile;
+    std::vector<double> tu, tv;
+    std::vector<std::uint32_t> order, componentOf;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> members;
+    std::vector<std::uint8_t> tileWelds, severalPatches, shareable;
+    Welder welder;
+    std::vector<HashedSample> hashed;
+    std::vector<std::uint32_t> owner, firstGroup, directionless;
+    std::vector<EdgeUse> uses;
+    std::vector<EdgeUses> edges;
+    std::vector<std::pair<EdgeUse, EdgeUse>> shared;
+    std::vector<WeldedGroup> welded;
+};
+
+PatchMeshWorkspace::PatchMeshWorkspace() noexcept = default;
+PatchMeshWorkspace::~PatchMeshWorkspace() = default;
+PatchMeshWorkspace::PatchMeshWorkspace(const PatchMeshWorkspace&) noexcept {}
+PatchMeshWorkspace& PatchMeshWorkspace::operator=(const PatchMeshWorkspace&) noexcept { return *this; }
+PatchMeshWorkspace::PatchMeshWorkspace(PatchMeshWorkspace&&) noexcept = default;
+PatchMeshWorkspace& PatchMeshWorkspace::operator=(PatchMeshWorkspace&&) noexcept = default;
+detail::PatchMeshWork& PatchMeshWorkspace::work() {
+    if (!work_) work_ = std::make_unique<detail::PatchMeshWork>();
+    return *work_;
+}
+
+namespace {}  // namespace
+
+namespace {
+
+/// Empties a result, keeping the capacity of its arrays; false.
+template <class Real>
+bool clear(PatchMesh<Real>& out) {
+    BasicMesh<Real>& m = out.mesh;
+    for (auto* v : {&m.positions, &m.normals}) v->clear();
+    for (auto* v : {&m.indices, &m.normalIndices, &m.uvIndices, &out.trianglePatch, &out.component}) v->clear();
+    m.uvs.clear();
+    out.turned.clear();
+    out.outwardDecided.clear();
+    out.grid.clear();
+    out.components = 0;
+    out.orientationConflicts = 0;
+    out.weldDistance = 0.0;
+    return false;
+}
+
 }  // namespace
 
 BezierPatch reversedU(const BezierPatch& s) {
@@ -569,14 +644,15 @@ BezierPatch reversedU(const BezierPatch& s) {
 }
 
 template <class Real>
-std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, const PatchMeshParams& params) {
+bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& params, PatchMesh<Real>& out) {
     using V3 = typename BasicMesh<Real>::Vec3R;
+    using V2 = typename BasicMesh<Real>::Vec2R;
     const std::size_t P = patches.size();
     if (params.samplesU < 2 || params.samplesV < 2 || std::isnan(params.weldTolerance) ||
         std::isnan(params.smoothAngle))
-        return std::nullopt;
+        return clear(out);
     for (const BezierPatch& s : patches)
-        if (!validate(s).ok()) return std::nullopt;
+        if (!validate(s).ok()) return clear(out);
 
     // Each patch's samples and triangles: the same grid everywhere, or with
     // a tolerance each patch's own, stitched to its edges where they differ.
@@ -589,21 +665,21 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
         // A float mesh rounds each coordinate by at most 2^-24 of it.
         const double floatRounding = std::is_same_v<Real, float> ? 0x1p-24 : 0.0;
         const std::optional<ToleranceCounts> counts = countsForTolerance(patches, params, floatRounding);
-        if (!counts) return std::nullopt;
+        if (!counts) return clear(out);
         for (std::size_t p = 0; p < P; ++p) {
             const std::array<std::size_t, 2> nm = counts->grid[p];
             const std::array<std::size_t, 4>& edge = counts->edge[p];
             const bool plain = edge[0] == nm[0] && edge[1] == nm[0] && edge[2] == nm[1] && edge[3] == nm[1];
             if (plain) {
                 grid[p] = {static_cast<std::uint32_t>(nm[0]), static_cast<std::uint32_t>(nm[1])};
-                if (nm[0] * nm[1] > std::numeric_limits<std::uint32_t>::max()) return std::nullopt;
+                if (nm[0] * nm[1] > std::numeric_limits<std::uint32_t>::max()) return clear(out);
                 const auto [it, added] = gridLayouts.try_emplace({nm[0], nm[1]}, layouts.size());
                 if (added) layouts.push_back(gridLayout(nm[0], nm[1]));
                 layoutOf[p] = it->second;
             } else {
                 const std::size_t N = std::max<std::size_t>(nm[0], 3), M = std::max<std::size_t>(nm[1], 3);
                 if (N * M + edge[0] + edge[1] + edge[2] + edge[3] > std::numeric_limits<std::uint32_t>::max())
-                    return std::nullopt;
+                    return clear(out);
                 grid[p] = {static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(M)};
                 layoutOf[p] = layouts.size();
                 layouts.push_back(stitchedLayout(N, M, edge));
@@ -611,49 +687,48 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
         }
     } else if (P > 0) {
         const std::size_t perPatch = std::size_t{params.samplesU} * params.samplesV;
-        if (perPatch > std::numeric_limits<std::uint32_t>::max() / P) return std::nullopt;
+        if (perPatch > std::numeric_limits<std::uint32_t>::max() / P) return clear(out);
         layouts.push_back(gridLayout(params.samplesU, params.samplesV));
     }
     const auto layout = [&](std::size_t p) -> const PatchLayout& { return layouts[layoutOf[p]]; };
     std::vector<std::size_t> firstSample(P + 1, 0);
     std::size_t triangleCount = 0;
     for (std::size_t p = 0; p < P; ++p) {
-        firstSample[p + 1] = firstSample[p] + layout(p).uv.size();
-        if (firstSample[p + 1] > std::numeric_limits<std::uint32_t>::max()) return std::nullopt;
-        triangleCount += layout(p).triangles.size();
+        firstSample[p + 1] = firstSample[p] + layout(p).sampleCount();
+        if (firstSample[p + 1] > std::numeric_limits<std::uint32_t>::max()) return clear(out);
+        triangleCount += layout(p).triangleCount();
     }
     const std::size_t samples = firstSample[P];
+    detail::PatchMeshWork& work = out.workspace.work();
 
     // Sample every patch: positions and normals (limits at collapsed edges),
     // a grid through the grid evaluator, a stitched layout point by point.
     // A first look at each patch's samples: their boxes, and how close two
     // neighbours on its grid come (see meshPatches, welding).
-    std::unique_ptr<Point3[]> position(new Point3[samples]);
-    std::unique_ptr<Vec3[]> normal(new Vec3[samples]);
-    std::vector<PatchLook> look(P);
-    std::vector<Tile> tiles;
-    std::vector<std::size_t> firstTile(P + 1, 0);
-    std::vector<double> tu, tv;
+    Point3* const position = work.position.ensure(samples);
+    Vec3* const normal = work.normal.ensure(samples);
+    std::vector<PatchLook>& look = work.look;
+    look.assign(P, PatchLook{});
+    std::vector<Tile>& tiles = work.tiles;
+    tiles.clear();
+    std::vector<std::size_t>& firstTile = work.firstTile;
+    firstTile.assign(P + 1, 0);
+    std::vector<double>&tu = work.tu, &tv = work.tv;
     Box3 box;
     for (std::size_t p = 0; p < P; ++p) {
         const PatchLayout& l = layout(p);
-        Point3* pos = position.get() + firstSample[p];
-        Vec3* nrm = normal.get() + firstSample[p];
+        Point3* pos = position + firstSample[p];
+        Vec3* nrm = normal + firstSample[p];
         if (l.gridN > 0) {
-            const auto parameters = [](std::vector<double>& t, std::size_t n) {
-                if (t.size() == n) return;
-                t.resize(n);
-                for (std::size_t i = 0; i < n; ++i) t[i] = gridParameter(i, n);
-            };
-            parameters(tu, l.gridN);
-            parameters(tv, l.gridM);
+            gridParameters(tu, l.gridN);
+            gridParameters(tv, l.gridM);
             detail::evalGridPoints(patches[p], tu, tv, pos, nrm);
-            if (!lookAtGrid(pos, l.gridN, l.gridM, static_cast<std::uint32_t>(p), look[p], tiles)) return std::nullopt;
+            if (!lookAtGrid(pos, l.gridN, l.gridM, static_cast<std::uint32_t>(p), look[p], tiles)) return clear(out);
         } else {
             for (std::size_t k = 0; k < l.uv.size(); ++k) {
                 pos[k] = patches[p].eval(l.uv[k].x, l.uv[k].y);
                 nrm[k] = normalAt(patches[p], l.uv[k].x, l.uv[k].y).normal;
-                if (!std::isfinite(pos[k].x + pos[k].y + pos[k].z)) return std::nullopt;
+                if (!std::isfinite(pos[k].x + pos[k].y + pos[k].z)) return clear(out);
                 look[p].all.include(pos[k]);
             }
         }
@@ -661,15 +736,15 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
         firstTile[p + 1] = tiles.size();
     }
 
-    PatchMesh<Real> out;
+    clear(out);
     out.turned.assign(P, 0);
     out.component.assign(P, 0);
     out.grid = grid;
-    if (P == 0) return out;
+    if (P == 0) return true;
 
     // Weld within a distance relative to the model's size.
     const double diagonal = glm::length(box.extent());
-    if (!std::isfinite(diagonal)) return std::nullopt;
+    if (!std::isfinite(diagonal)) return clear(out);
     const double tolerance = std::max(params.weldTolerance, 1e-14);
     out.weldDistance = diagonal > 0.0 ? tolerance * diagonal : 0.0;
     const double reach = diagonal > 0.0 ? out.weldDistance : 1.0;
@@ -678,16 +753,17 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
     // on a patch's sides, all of a stitched patch or of one with two
     // neighbouring samples within reach, and those of the tiles whose inside
     // comes within reach of another tile. The others are vertices of their own.
-    std::unique_ptr<std::uint8_t[]> welds(new std::uint8_t[samples]);
-    const std::vector<std::uint8_t> tileWelds = tilesToWeld(tiles, box, reach);
+    std::uint8_t* const welds = work.welds.ensure(samples);
+    std::vector<std::uint8_t>& tileWelds = work.tileWelds;
+    tilesToWeld(tiles, firstTile, look, reach, tileWelds, work.order);
     std::size_t expected = 0;
     for (std::size_t p = 0; p < P; ++p) {
         const PatchLayout& l = layout(p);
-        std::uint8_t* w = welds.get() + firstSample[p];
+        std::uint8_t* w = welds + firstSample[p];
         const double margin = 2.0 * reach;
         if (l.gridN == 0 || look[p].closest <= margin * margin) {
-            std::fill(w, w + l.uv.size(), std::uint8_t{1});
-            expected += l.uv.size();
+            std::fill(w, w + l.sampleCount(), std::uint8_t{1});
+            expected += l.sampleCount();
             continue;
         }
         const std::size_t N = l.gridN, M = l.gridM, columnsOfTiles = (M + kTile - 1) / kTile;
@@ -699,18 +775,22 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
         }
         for (std::size_t k = 0; k < N * M; ++k) expected += w[k];
     }
-    Welder welder(box, reach, expected);
+    Welder& welder = work.welder;
+    welder.reset(box, reach, expected);
     BasicMesh<Real>& mesh = out.mesh;
     mesh.positions.reserve(samples);
-    std::unique_ptr<std::uint32_t[]> vertexOf(new std::uint32_t[samples]);
-    std::vector<HashedSample> hashed;  // in the order of the samples
+    std::uint32_t* const vertexOf = work.vertexOf.ensure(samples);
+    std::vector<HashedSample>& hashed = work.hashed;  // in the order of the samples
+    hashed.clear();
     hashed.reserve(expected);
     std::uint32_t vertexCount = 0;
     std::vector<Point3> ownSum(P, Point3(0.0));  // per patch: the sum of its own vertices
     std::vector<std::size_t> ownCount(P, 0);
     std::vector<Box3> ownBox(P);
-    std::vector<std::uint32_t> owner;          // per welded vertex: the patch of its first sample,
-    std::vector<std::uint8_t> severalPatches;  // and whether samples of others welded into it
+    std::vector<std::uint32_t>& owner = work.owner;  // per welded vertex: the patch of its first sample,
+    std::vector<std::uint8_t>& severalPatches = work.severalPatches;  // and whether others welded into it
+    owner.clear();
+    severalPatches.clear();
     owner.reserve(expected);
     severalPatches.reserve(expected);
     const auto weldOne = [&](std::size_t k, std::size_t p) {
@@ -744,7 +824,7 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
                 sum += position[r];
                 own.include(position[r]);
             }
-            appendPoints(mesh.positions, position.get() + k, end - k);
+            appendPoints(mesh.positions, position + k, end - k);
             ownSum[p] += sum;
             ownCount[p] += end - k;
             k = end;
@@ -758,13 +838,15 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
     // (to move the volume to any other centre, below), and the uses of the
     // edges that can be shared by two patches: both ends vertices that
     // samples of several patches welded into.
-    std::vector<std::uint8_t> shareable(vertexCount, 0);  // per vertex: of several patches
+    std::vector<std::uint8_t>& shareable = work.shareable;  // per vertex: of several patches
+    shareable.assign(vertexCount, 0);
     for (std::size_t v = 0; v < welder.size(); ++v) shareable[welder.id(v)] = severalPatches[v];
     const Point3 o = box.center();
     std::vector<std::size_t> kept(P, 0);
     std::vector<double> patchVolume(P, 0.0);
     std::vector<Vec3> patchArea(P, Vec3(0.0));
-    std::vector<EdgeUse> uses;
+    std::vector<EdgeUse>& uses = work.uses;
+    uses.clear();
     const auto addTriangle = [&](std::size_t p, std::uint32_t s0, std::uint32_t s1, std::uint32_t s2) {
         const std::uint32_t v0 = vertexOf[s0], v1 = vertexOf[s1], v2 = vertexOf[s2];
         if (v0 == v1 || v1 == v2 || v0 == v2) return;
@@ -787,7 +869,7 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
             continue;
         }
         const std::size_t N = l.gridN, M = l.gridM;
-        const std::uint8_t* w = welds.get();
+        const std::uint8_t* w = welds;
         for (std::size_t i = 0; i + 1 < N; ++i) {
             for (std::size_t j = 0; j + 1 < M; ++j) {
                 const auto k00 = static_cast<std::uint32_t>(first + i * M + j),
@@ -810,17 +892,29 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
         }
     }
 
-    // The edges that two triangles of different patches share, sorted so
-    // that each edge's uses are together (and the order is the input's).
-    std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-        return std::tie(x.lo, x.hi, x.patch, x.forward) < std::tie(y.lo, y.hi, y.patch, y.forward);
-    });
-    std::vector<std::pair<EdgeUse, EdgeUse>> shared;  // manifold edges between two patches
-    for (std::size_t e = 0; e < uses.size();) {
-        std::size_t k = e;
-        while (k < uses.size() && uses[k].lo == uses[e].lo && uses[k].hi == uses[e].hi) ++k;
-        if (k - e == 2 && uses[e].patch != uses[e + 1].patch) shared.emplace_back(uses[e], uses[e + 1]);
-        e = k;
+    // The edges that two triangles of different patches share (each pair
+    // in the order of (patch, forward)), found through a hash of the edges.
+    std::vector<EdgeUses>& table = work.edges;
+    std::size_t capacity = 16;
+    while (capacity < 2 * uses.size()) capacity *= 2;
+    table.assign(capacity, EdgeUses{});
+    for (std::size_t e = 0; e < uses.size(); ++e) {
+        const std::uint64_t key = std::uint64_t{uses[e].lo} << 32 | uses[e].hi;
+        std::size_t slot = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & (capacity - 1);
+        while (table[slot].count > 0 && table[slot].key != key) slot = (slot + 1) & (capacity - 1);
+        EdgeUses& t = table[slot];
+        t.key = key;
+        if (t.count < 2) t.use[t.count] = static_cast<std::uint32_t>(e);
+        ++t.count;
+    }
+    std::vector<std::pair<EdgeUse, EdgeUse>>& shared = work.shared;  // manifold edges between two patches
+    shared.clear();
+    for (const EdgeUses& t : table) {
+        if (t.count != 2) continue;
+        EdgeUse x = uses[t.use[0]], y = uses[t.use[1]];
+        if (x.patch == y.patch) continue;
+        if (std::tie(y.patch, y.forward) < std::tie(x.patch, x.forward)) std::swap(x, y);
+        shared.emplace_back(x, y);
     }
 
     // Votes per pair of patches: how many shared edges run the same way
@@ -871,16 +965,29 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
             count[c] += ownCount[p];
             extent[c].merge(ownBox[p]);
         }
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> members;  // (set, welded vertex), each once
-        members.reserve(hashed.size());
-        for (const HashedSample& h : hashed) members.emplace_back(out.component[h.patch], h.local);
-        std::sort(members.begin(), members.end());
-        members.erase(std::unique(members.begin(), members.end()), members.end());
-        for (const auto& [c, local] : members) {
+        // Each welded vertex once per set: the set of its first sample, and
+        // (rarely: sets touching at a vertex) the others, sorted.
+        std::vector<std::uint32_t>& firstSet = work.componentOf;
+        firstSet.assign(welder.size(), kNone);
+        std::vector<std::pair<std::uint32_t, std::uint32_t>>& members = work.members;  // (set, welded vertex)
+        members.clear();
+        const auto addMember = [&](std::uint32_t c, std::uint32_t local) {
             centroid[c] += welder.point(local);
             ++count[c];
             extent[c].include(welder.point(local));
+        };
+        for (const HashedSample& h : hashed) {
+            const std::uint32_t c = out.component[h.patch];
+            if (firstSet[h.local] == kNone) {
+                firstSet[h.local] = c;
+                addMember(c, h.local);
+            } else if (firstSet[h.local] != c) {
+                members.emplace_back(c, h.local);
+            }
         }
+        std::sort(members.begin(), members.end());
+        members.erase(std::unique(members.begin(), members.end()), members.end());
+        for (const auto& [c, local] : members) addMember(c, local);
         for (std::size_t c = 0; c < out.components; ++c) centroid[c] /= static_cast<double>(count[c]);
         std::vector<double> volume(out.components, 0.0);
         for (std::size_t p = 0; p < P; ++p) {
@@ -905,10 +1012,13 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
     // patch) within smoothAngle of the group's first. A vertex of a patch's
     // own has one sample, so one group: its normal.
     const double cosSmooth = std::cos(params.smoothAngle);
-    std::unique_ptr<std::uint32_t[]> groupOf(new std::uint32_t[samples]);
-    std::vector<std::uint32_t> firstGroup(welder.size(), kNone);  // per welded vertex
-    std::vector<WeldedGroup> welded;                              // groups at welded vertices
-    std::vector<std::uint32_t> directionless;                     // groups whose normal is zero
+    std::uint32_t* const groupOf = work.groupOf.ensure(samples);
+    std::vector<std::uint32_t>& firstGroup = work.firstGroup;  // per welded vertex
+    firstGroup.assign(welder.size(), kNone);
+    std::vector<WeldedGroup>& welded = work.welded;  // groups at welded vertices
+    welded.clear();
+    std::vector<std::uint32_t>& directionless = work.directionless;  // groups whose normal is zero
+    directionless.clear();
     mesh.normals.reserve(samples);
     std::size_t next = 0;  // the next of `hashed`
     for (std::size_t p = 0; p < P; ++p) {
@@ -1016,21 +1126,50 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
 
     if (params.uvs) {
         mesh.uvs.reserve(samples);
-        for (std::size_t p = 0; p < P; ++p) appendPoints(mesh.uvs, layout(p).uv.data(), layout(p).uv.size());
+        for (std::size_t p = 0; p < P; ++p) {
+            const PatchLayout& l = layout(p);
+            if (l.gridN == 0) {
+                appendPoints(mesh.uvs, l.uv.data(), l.uv.size());
+                continue;
+            }
+            gridParameters(tu, l.gridN);
+            gridParameters(tv, l.gridM);
+            for (const double u : tu)
+                for (const double v : tv) mesh.uvs.push_back(V2(u, v));
+        }
     }
+    return true;
+}
+
+template <class Real>
+std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, const PatchMeshParams& params) {
+    PatchMesh<Real> out;
+    if (!meshPatchesInto(patches, params, out)) return std::nullopt;
     return out;
 }
 
 template <class Real>
-std::optional<PatchMesh<Real>> meshSurface(const NurbsSurface& surface, const PatchMeshParams& params) {
-    if (!validate(surface).ok()) return std::nullopt;
+bool meshSurfaceInto(const NurbsSurface& surface, const PatchMeshParams& params, PatchMesh<Real>& out) {
+    if (!validate(surface).ok()) return clear(out);
     const std::vector<BezierPatch> patches = decomposeToBezierPatches(surface);
-    return meshPatches<Real>(Span<const BezierPatch>(patches.data(), patches.size()), params);
+    return meshPatchesInto<Real>(Span<const BezierPatch>(patches.data(), patches.size()), params, out);
+}
+
+template <class Real>
+std::optional<PatchMesh<Real>> meshSurface(const NurbsSurface& surface, const PatchMeshParams& params) {
+    PatchMesh<Real> out;
+    if (!meshSurfaceInto(surface, params, out)) return std::nullopt;
+    return out;
 }
 
 template std::optional<PatchMesh<float>> meshPatches<float>(Span<const BezierPatch>, const PatchMeshParams&);
 template std::optional<PatchMesh<double>> meshPatches<double>(Span<const BezierPatch>, const PatchMeshParams&);
 template std::optional<PatchMesh<float>> meshSurface<float>(const NurbsSurface&, const PatchMeshParams&);
 template std::optional<PatchMesh<double>> meshSurface<double>(const NurbsSurface&, const PatchMeshParams&);
+
+template bool meshPatchesInto<float>(Span<const BezierPatch>, const PatchMeshParams&, PatchMesh<float>&);
+template bool meshPatchesInto<double>(Span<const BezierPatch>, const PatchMeshParams&, PatchMesh<double>&);
+template bool meshSurfaceInto<float>(const NurbsSurface&, const PatchMeshParams&, PatchMesh<float>&);
+template bool meshSurfaceInto<double>(const NurbsSurface&, const PatchMeshParams&, PatchMesh<double>&);
 
 }  // namespace swept

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -61,6 +62,30 @@ struct PatchMeshParams {
     bool uvs = true;
 };
 
+namespace detail {
+struct PatchMeshWork;
+}  // namespace detail
+
+/// The working arrays of meshPatchesInto (per sample: positions, normals,
+/// vertex and normal numbers; the spatial hash), kept with a result so that
+/// meshing into it again allocates nothing once it was as large. It holds
+/// nothing of the result: a copy starts empty, and assigning keeps its own.
+class PatchMeshWorkspace {
+public:
+    PatchMeshWorkspace() noexcept;
+    ~PatchMeshWorkspace();
+    PatchMeshWorkspace(const PatchMeshWorkspace&) noexcept;
+    PatchMeshWorkspace& operator=(const PatchMeshWorkspace&) noexcept;
+    PatchMeshWorkspace(PatchMeshWorkspace&&) noexcept;
+    PatchMeshWorkspace& operator=(PatchMeshWorkspace&&) noexcept;
+
+    /// The arrays (made on first use).
+    detail::PatchMeshWork& work();
+
+private:
+    std::unique_ptr<detail::PatchMeshWork> work_;
+};
+
 /// A mesh of patches and what was done to make it.
 template <class Real>
 struct PatchMesh {
@@ -87,6 +112,8 @@ struct PatchMesh {
     /// Per patch: the samples of its grid along u and v, (N, M) (with a
     /// tolerance its own; its edges may have more, see meshPatches).
     std::vector<std::array<std::uint32_t, 2>> grid;
+    /// meshPatchesInto's working arrays, kept for the next call.
+    PatchMeshWorkspace workspace;
 };
 
 /// Bounds on the second partial derivatives of a patch over [0, 1]²:
@@ -250,6 +277,14 @@ template <class Real>
 [[nodiscard]] std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches,
                                                          const PatchMeshParams& params = {});
 
+/// meshPatches into an existing result, reusing the capacity of its arrays
+/// and of its workspace (no allocation and no page faults when it was as
+/// large before): for meshing again and again, as an editor does while a
+/// control point is dragged. The same result as meshPatches; false, and
+/// `out` emptied, where meshPatches gives nullopt.
+template <class Real>
+bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& params, PatchMesh<Real>& out);
+
 /// meshPatches of the surface's Bézier patches (decomposeToBezierPatches):
 /// N × M samples per knot span pair, so the grid follows the knots (with a
 /// tolerance, each span pair its own, its neighbours sharing its edges by
@@ -258,6 +293,10 @@ template <class Real>
 template <class Real>
 [[nodiscard]] std::optional<PatchMesh<Real>> meshSurface(const NurbsSurface& surface,
                                                          const PatchMeshParams& params = {});
+
+/// meshSurface into an existing result, as meshPatchesInto.
+template <class Real>
+bool meshSurfaceInto(const NurbsSurface& surface, const PatchMeshParams& params, PatchMesh<Real>& out);
 
 /// The patch with u reversed, S'(u, v) = S(1 - u, v): the same surface with
 /// its rows in the opposite order and the opposite orientation.
