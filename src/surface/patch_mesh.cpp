@@ -557,6 +557,44 @@ private:
     std::array<std::uint32_t, kBatch> patches_{};
 };
 
+/// The normals of the welded groups: their normalised mean (negated when
+/// `negate`); a group without a direction (its samples' normals all zero,
+/// and those in `directionless`) takes that of its triangles, and (0, 0, 1)
+/// if they have none either.
+template <class Real>
+void finishNormals(BasicMesh<Real>& mesh, const std::vector<WeldedGroup>& welded,
+                   const std::vector<std::uint32_t>& directionless, bool negate) {
+    using V3 = typename BasicMesh<Real>::Vec3R;
+    std::vector<std::uint32_t> needFaces;
+    for (const WeldedGroup& w : welded)
+        if (!(glm::length(w.sum) > 0.0)) needFaces.push_back(w.group);
+    needFaces.insert(needFaces.end(), directionless.begin(), directionless.end());
+    std::vector<Vec3> faceSum;
+    std::vector<std::uint32_t> slot;
+    if (!needFaces.empty()) {
+        slot.assign(mesh.normals.size(), kNone);
+        faceSum.assign(needFaces.size(), Vec3(0.0));
+        for (std::size_t s = 0; s < needFaces.size(); ++s) slot[needFaces[s]] = static_cast<std::uint32_t>(s);
+        for (std::size_t f = 0; f < mesh.indices.size() / 3; ++f) {
+            const std::uint32_t* t = &mesh.indices[3 * f];
+            const Point3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), d(mesh.positions[t[2]]);
+            const Vec3 cross = glm::cross(b - a, d - a);
+            for (std::size_t c = 0; c < 3; ++c)
+                if (const std::uint32_t s = slot[mesh.normalIndices[3 * f + c]]; s != kNone) faceSum[s] += cross;
+        }
+    }
+    const auto finish = [](Vec3 n, const Vec3& faces) {
+        if (!(glm::length(n) > 0.0)) n = faces;
+        const double length = glm::length(n);
+        return length > 0.0 && std::isfinite(length) ? V3(n / length) : V3(0, 0, 1);
+    };
+    for (const WeldedGroup& w : welded) {
+        const bool none = !(glm::length(w.sum) > 0.0);
+        mesh.normals[w.group] = finish(negate ? -w.sum : w.sum, none ? faceSum[slot[w.group]] : Vec3(0.0));
+    }
+    for (const std::uint32_t g : directionless) mesh.normals[g] = finish(Vec3(0.0), faceSum[slot[g]]);
+}
+
 /// An array of at least n elements, left uninitialised, kept from one use
 /// to the next (no allocation, no page faults, once it was as large).
 template <class T>
@@ -1092,37 +1130,7 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
         }
     }
 
-    // The normals of the welded groups: their normalised mean; a group
-    // without a direction (its samples' normals all zero) takes that of its
-    // triangles, and (0, 0, 1) if they have none either.
-    std::vector<std::uint32_t> needFaces;
-    for (const WeldedGroup& w : welded)
-        if (!(glm::length(w.sum) > 0.0)) needFaces.push_back(w.group);
-    needFaces.insert(needFaces.end(), directionless.begin(), directionless.end());
-    std::vector<Vec3> faceSum;
-    std::vector<std::uint32_t> slot;
-    if (!needFaces.empty()) {
-        slot.assign(mesh.normals.size(), kNone);
-        faceSum.assign(needFaces.size(), Vec3(0.0));
-        for (std::size_t s = 0; s < needFaces.size(); ++s) slot[needFaces[s]] = static_cast<std::uint32_t>(s);
-        for (std::size_t f = 0; f < triangles; ++f) {
-            const std::uint32_t* t = &mesh.indices[3 * f];
-            const Point3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), d(mesh.positions[t[2]]);
-            const Vec3 cross = glm::cross(b - a, d - a);
-            for (std::size_t c = 0; c < 3; ++c)
-                if (const std::uint32_t s = slot[mesh.normalIndices[3 * f + c]]; s != kNone) faceSum[s] += cross;
-        }
-    }
-    const auto finish = [](Vec3 n, const Vec3& faces) {
-        if (!(glm::length(n) > 0.0)) n = faces;
-        const double length = glm::length(n);
-        return length > 0.0 && std::isfinite(length) ? V3(n / length) : V3(0, 0, 1);
-    };
-    for (const WeldedGroup& w : welded) {
-        const bool none = !(glm::length(w.sum) > 0.0);
-        mesh.normals[w.group] = finish(w.sum, none ? faceSum[slot[w.group]] : Vec3(0.0));
-    }
-    for (const std::uint32_t g : directionless) mesh.normals[g] = finish(Vec3(0.0), faceSum[slot[g]]);
+    finishNormals(mesh, welded, directionless, false);
 
     if (params.uvs) {
         mesh.uvs.reserve(samples);
@@ -1148,9 +1156,303 @@ std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches, cons
     return out;
 }
 
+namespace {
+
+/// The ends of the knot spans of one direction (its distinct knots within
+/// the domain: meshSurface's patches are the span pairs), or nothing when
+/// an interior knot has multiplicity of the degree or more (the surface may
+/// crease there, and meshPatches' grouping of normals decides).
+std::vector<double> smoothSpanEnds(int degree, const std::vector<double>& knots, const Interval& domain) {
+    std::vector<double> ends;
+    for (std::size_t k = 0; k < knots.size();) {
+        std::size_t e = k;
+        while (e < knots.size() && knots[e] == knots[k]) ++e;
+        const double t = knots[k];
+        if (t >= domain.lo && t <= domain.hi) {
+            if (t > domain.lo && t < domain.hi && e - k >= static_cast<std::size_t>(degree)) return {};
+            ends.push_back(t);
+        }
+        k = e;
+    }
+    return ends;
+}
+
+/// meshSurface on the surface's own sample grid (see meshSurface): the
+/// grid point (I, J) at (u_I, v_J) is one vertex of every patch it lies
+/// in, and only the points on the grid's border go through the welder.
+/// False, with nothing promised about `out`, where this does not apply
+/// and meshPatches of the surface's patches decides: with a tolerance,
+/// fewer than 3 samples a side, a knot of multiplicity >= the degree
+/// inside, a sample that is not finite, two neighbouring samples within the
+/// weld distance, or a seam whose patches run the same way along it.
+template <class Real>
+bool meshSurfaceGrid(const NurbsSurface& surface, const PatchMeshParams& params, PatchMesh<Real>& out) {
+    using V3 = typename BasicMesh<Real>::Vec3R;
+    using V2 = typename BasicMesh<Real>::Vec2R;
+    if (params.tolerance || params.samplesU < 3 || params.samplesV < 3 || std::isnan(params.weldTolerance) ||
+        std::isnan(params.smoothAngle))
+        return false;
+    const std::vector<double> endsU = smoothSpanEnds(surface.degreeU, surface.knotsU, surface.domainU());
+    const std::vector<double> endsV = smoothSpanEnds(surface.degreeV, surface.knotsV, surface.domainV());
+    if (endsU.size() < 2 || endsV.size() < 2) return false;
+    const std::size_t SU = endsU.size() - 1, SV = endsV.size() - 1, N = params.samplesU, M = params.samplesV;
+    const std::size_t P = SU * SV, WU = SU * (N - 1) + 1, WV = SV * (M - 1) + 1;
+    if (N * M > std::numeric_limits<std::uint32_t>::max() / P) return false;
+    const std::size_t points = WU * WV;
+
+    // The grid's parameters: span a's samples u_a + (u_a+1 - u_a) i/(N-1),
+    // its ends exactly the knots.
+    detail::PatchMeshWork& work = out.workspace.work();
+    std::vector<double>&gu = work.tu, &gv = work.tv;
+    const auto spread = [](std::vector<double>& t, const std::vector<double>& ends, std::size_t n) {
+        t.resize((ends.size() - 1) * (n - 1) + 1);
+        for (std::size_t a = 0; a + 1 < ends.size(); ++a)
+            for (std::size_t i = 0; i + 1 < n; ++i)
+                t[a * (n - 1) + i] = i == 0 ? ends[a] : ends[a] + (ends[a + 1] - ends[a]) * gridParameter(i, n);
+        t.back() = ends.back();
+    };
+    spread(gu, endsU, N);
+    spread(gv, endsV, M);
+    Point3* const position = work.position.ensure(points);
+    Vec3* const normal = work.normal.ensure(points);
+    detail::evalGridPoints(surface, gu, gv, position, normal);
+    Box3 box;
+    for (std::size_t g = 0; g < points; ++g) {
+        if (!std::isfinite(position[g].x + position[g].y + position[g].z)) return false;
+        box.include(position[g]);
+    }
+
+    clear(out);
+    out.turned.assign(P, 0);
+    out.component.assign(P, 0);
+    out.grid.assign(P, {static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(M)});
+    const double diagonal = glm::length(box.extent());
+    if (!std::isfinite(diagonal)) return false;
+    out.weldDistance = diagonal > 0.0 ? std::max(params.weldTolerance, 1e-14) * diagonal : 0.0;
+    const double reach = diagonal > 0.0 ? out.weldDistance : 1.0;
+    // Two neighbouring points within reach, one inside: a degenerate
+    // parametrisation, which meshPatches welds.
+    double closest = std::numeric_limits<double>::infinity();
+    for (std::size_t I = 0; I + 1 < WU; ++I) {
+        const Point3* row = position + I * WV;
+        if (I > 0)
+            for (std::size_t J = 0; J + 1 < WV; ++J) closest = std::min(closest, distance2(row[J], row[J + 1]));
+        for (std::size_t J = 1; J + 1 < WV; ++J) closest = std::min(closest, distance2(row[J], row[J + WV]));
+    }
+    if (closest <= 4.0 * reach * reach) return false;
+
+    // Vertices in the order meshPatches makes them: patch by patch, row by
+    // row, each point at its first patch (the one where it is not on the
+    // first row or column, unless that is the grid's own); the border
+    // through the welder, each vertex's normals grouped as meshPatches does.
+    Welder& welder = work.welder;
+    welder.reset(box, reach, 2 * (WU + WV));
+    std::uint32_t* const id = work.vertexOf.ensure(points);
+    std::uint32_t* const gid = work.groupOf.ensure(points);
+    std::vector<std::uint32_t>& firstGroup = work.firstGroup;  // per welded vertex
+    firstGroup.clear();
+    std::vector<WeldedGroup>& welded = work.welded;
+    welded.clear();
+    std::vector<std::uint32_t>& directionless = work.directionless;
+    directionless.clear();
+    BasicMesh<Real>& mesh = out.mesh;
+    mesh.positions.reserve(points);
+    mesh.normals.reserve(points);
+    const double cosSmooth = std::cos(params.smoothAngle);
+    Point3 sum(0.0);
+    Box3 extent;
+    const auto border = [&](std::size_t I, std::size_t J) { return I == 0 || I + 1 == WU || J == 0 || J + 1 == WV; };
+    const auto weldBorder = [&](std::size_t g) {
+        const Vec3& n = normal[g];
+        const bool zero = n == Vec3(0.0);
+        const auto fresh = static_cast<std::uint32_t>(mesh.normals.size());
+        std::uint32_t local = welder.find(position[g]);
+        if (local == kNone) {
+            local = static_cast<std::uint32_t>(welder.size());
+            welder.add(position[g], static_cast<std::uint32_t>(mesh.positions.size()));
+            mesh.positions.push_back(V3(position[g]));
+            sum += position[g];
+            extent.include(position[g]);
+            firstGroup.push_back(kNone);
+        }
+        id[g] = welder.id(local);
+        position[g] = welder.point(local);  // the point now stands at its vertex
+        std::uint32_t w = firstGroup[local], last = kNone;
+        for (; w != kNone; last = w, w = welded[w].next) {
+            if (zero) break;  // a normal with no direction joins the first group
+            if (welded[w].first == Vec3(0.0)) {
+                welded[w].first = n;
+                break;
+            }
+            if (glm::dot(welded[w].first, n) >= cosSmooth) break;
+        }
+        if (w == kNone) {
+            w = static_cast<std::uint32_t>(welded.size());
+            welded.push_back({n, Vec3(0.0), kNone, fresh});
+            mesh.normals.push_back(V3(0.0));
+            (last == kNone ? firstGroup[local] : welded[last].next) = w;
+        }
+        welded[w].sum += n;
+        gid[g] = welded[w].group;
+    };
+    for (std::size_t a = 0; a < SU; ++a)
+        for (std::size_t b = 0; b < SV; ++b)
+            for (std::size_t I = a * (N - 1) + (a > 0 ? 1 : 0); I <= (a + 1) * (N - 1); ++I) {
+                std::size_t J = b * (M - 1) + (b > 0 ? 1 : 0);
+                const std::size_t end = (b + 1) * (M - 1) + 1;
+                if (I == 0 || I + 1 == WU) {
+                    for (; J < end; ++J) weldBorder(I * WV + J);
+                    continue;
+                }
+                if (J == 0) weldBorder(I * WV + J++);
+                // A run of points inside: vertices and normals of their own.
+                const std::size_t stop = end == WV ? end - 1 : end, g0 = I * WV + J, count = stop - J;
+                const auto v0 = static_cast<std::uint32_t>(mesh.positions.size());
+                const auto n0 = static_cast<std::uint32_t>(mesh.normals.size());
+                for (std::size_t k = 0; k < count; ++k) {
+                    id[g0 + k] = v0 + static_cast<std::uint32_t>(k);
+                    gid[g0 + k] = n0 + static_cast<std::uint32_t>(k);
+                    sum += position[g0 + k];
+                    extent.include(position[g0 + k]);
+                    if (normal[g0 + k] == Vec3(0.0)) directionless.push_back(n0 + static_cast<std::uint32_t>(k));
+                }
+                appendPoints(mesh.positions, position + g0, count);
+                appendPoints(mesh.normals, normal + g0, count);
+                if (stop < end) weldBorder(I * WV + stop);
+            }
+
+    // Along a seam (the border welded to itself) the patches must run
+    // opposite ways, as they do across the knot lines inside: else
+    // meshPatches decides. The uses of the edges between welded vertices
+    // of two patches, paired through a hash as in meshPatches.
+    std::vector<EdgeUse>& uses = work.uses;
+    uses.clear();
+    const auto patchOf = [&](std::size_t I, std::size_t J) {
+        return static_cast<std::uint32_t>(std::min(I / (N - 1), SU - 1) * SV + std::min(J / (M - 1), SV - 1));
+    };
+    const auto borderUse = [&](std::size_t g0, std::size_t g1, bool b0, bool b1, std::uint32_t p) {
+        if (!b0 || !b1) return;
+        const std::uint32_t v0 = id[g0], v1 = id[g1];
+        if (v0 != v1) uses.push_back({std::min(v0, v1), std::max(v0, v1), p, v0 < v1});
+    };
+    const Point3 o = box.center();
+    double volume = 0.0;
+    Vec3 area(0.0);
+    for (std::size_t I = 0; I + 1 < WU; ++I)
+        for (std::size_t J = 0; J + 1 < WV; ++J) {
+            const std::size_t g00 = I * WV + J, g10 = g00 + WV, g11 = g10 + 1, g01 = g00 + 1;
+            const bool b00 = border(I, J), b10 = border(I + 1, J), b11 = border(I + 1, J + 1), b01 = border(I, J + 1);
+            if (!(b00 || b10 || b11 || b01)) {
+                // Four vertices of their own: both triangles at once (see meshPatches).
+                const Vec3 A = position[g00] - o, B = position[g10] - o, C = position[g11] - o, D = position[g01] - o;
+                volume += glm::dot(A, glm::cross(C, D - B));
+                area += glm::cross(C - A, D - B);
+                continue;
+            }
+            const std::uint32_t p = patchOf(I, J);
+            for (const std::array<std::size_t, 3>& t :
+                 {std::array<std::size_t, 3>{g00, g10, g11}, std::array<std::size_t, 3>{g00, g11, g01}}) {
+                const std::uint32_t v0 = id[t[0]], v1 = id[t[1]], v2 = id[t[2]];
+                if (v0 == v1 || v1 == v2 || v0 == v2) continue;
+                const Vec3 x = position[t[0]] - o, y = position[t[1]] - o, z = position[t[2]] - o;
+                volume += glm::dot(x, glm::cross(y, z));
+                area += glm::cross(y - x, z - x);
+                const auto on = [&](std::size_t g) { return border(g / WV, g % WV); };
+                borderUse(t[0], t[1], on(t[0]), on(t[1]), p);
+                borderUse(t[1], t[2], on(t[1]), on(t[2]), p);
+                borderUse(t[2], t[0], on(t[2]), on(t[0]), p);
+            }
+        }
+    std::vector<EdgeUses>& table = work.edges;
+    std::size_t capacity = 16;
+    while (capacity < 2 * uses.size()) capacity *= 2;
+    table.assign(capacity, EdgeUses{});
+    for (std::size_t e = 0; e < uses.size(); ++e) {
+        const std::uint64_t key = std::uint64_t{uses[e].lo} << 32 | uses[e].hi;
+        std::size_t slot = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & (capacity - 1);
+        while (table[slot].count > 0 && table[slot].key != key) slot = (slot + 1) & (capacity - 1);
+        EdgeUses& t = table[slot];
+        t.key = key;
+        if (t.count < 2) t.use[t.count] = static_cast<std::uint32_t>(e);
+        ++t.count;
+    }
+    for (const EdgeUses& t : table)
+        if (t.count == 2 && uses[t.use[0]].patch != uses[t.use[1]].patch &&
+            uses[t.use[0]].forward == uses[t.use[1]].forward)
+            return false;
+
+    // One connected set (N, M >= 3: neighbouring patches share an edge
+    // with an end inside), outward by its signed volume about its centroid.
+    out.components = 1;
+    out.outwardDecided.assign(1, 0);
+    bool turned = false;
+    if (params.orient) {
+        const Point3 centroid = sum / static_cast<double>(mesh.positions.size());
+        const double v = (volume - glm::dot(centroid - o, area)) / 6.0;
+        const double size = glm::length(extent.extent());
+        if (std::abs(v) > 1e-9 * size * size * size) {
+            out.outwardDecided[0] = 1;
+            turned = v < 0.0;
+        }
+    }
+    std::fill(out.turned.begin(), out.turned.end(), static_cast<std::uint8_t>(turned ? 1 : 0));
+    if (turned)
+        for (V3& n : mesh.normals) n = -n;
+
+    // The triangles, patch by patch as meshPatches writes them, and the uvs.
+    const std::size_t triangles = 2 * P * (N - 1) * (M - 1);
+    mesh.indices.reserve(3 * triangles);
+    mesh.normalIndices.reserve(3 * triangles);
+    if (params.uvs) mesh.uvIndices.reserve(3 * triangles);
+    out.trianglePatch.reserve(triangles);
+    {
+        TriangleWriter<Real> writer(mesh, out.trianglePatch, params.uvs);
+        for (std::size_t a = 0; a < SU; ++a)
+            for (std::size_t b = 0; b < SV; ++b) {
+                const auto patch = static_cast<std::uint32_t>(a * SV + b);
+                const auto first = static_cast<std::uint32_t>(patch * N * M);
+                const auto emit = [&](std::uint32_t s0, std::uint32_t s1, std::uint32_t s2, std::size_t g0,
+                                      std::size_t g1, std::size_t g2) {
+                    const std::uint32_t v0 = id[g0], v1 = id[g1], v2 = id[g2];
+                    if (v0 == v1 || v1 == v2 || v0 == v2) return;
+                    if (turned)
+                        writer.add({s0, s2, s1}, {v0, v2, v1}, {gid[g0], gid[g2], gid[g1]}, patch);
+                    else
+                        writer.add({s0, s1, s2}, {v0, v1, v2}, {gid[g0], gid[g1], gid[g2]}, patch);
+                };
+                for (std::size_t i = 0; i + 1 < N; ++i) {
+                    for (std::size_t j = 0; j + 1 < M; ++j) {
+                        const auto k00 = static_cast<std::uint32_t>(first + i * M + j),
+                                   k10 = k00 + static_cast<std::uint32_t>(M);
+                        const std::size_t g00 = (a * (N - 1) + i) * WV + b * (M - 1) + j, g10 = g00 + WV;
+                        emit(k00, k10, k10 + 1, g00, g10, g10 + 1);
+                        emit(k00, k10 + 1, k00 + 1, g00, g10 + 1, g00 + 1);
+                    }
+                    writer.flush();
+                }
+            }
+    }
+    finishNormals(mesh, welded, directionless, turned);
+    if (params.uvs) {
+        std::vector<double> lu(N), lv(M);
+        for (std::size_t i = 0; i < N; ++i) lu[i] = gridParameter(i, N);
+        for (std::size_t j = 0; j < M; ++j) lv[j] = gridParameter(j, M);
+        std::vector<V2> block;  // one patch's uvs: every patch has the same
+        block.reserve(N * M);
+        for (const double u : lu)
+            for (const double v : lv) block.push_back(V2(u, v));
+        mesh.uvs.reserve(P * N * M);
+        for (std::size_t p = 0; p < P; ++p) mesh.uvs.insert(mesh.uvs.end(), block.begin(), block.end());
+    }
+    return true;
+}
+
+}  // namespace
+
 template <class Real>
 bool meshSurfaceInto(const NurbsSurface& surface, const PatchMeshParams& params, PatchMesh<Real>& out) {
     if (!validate(surface).ok()) return clear(out);
+    if (meshSurfaceGrid(surface, params, out)) return true;
     const std::vector<BezierPatch> patches = decomposeToBezierPatches(surface);
     return meshPatchesInto<Real>(Span<const BezierPatch>(patches.data(), patches.size()), params, out);
 }

@@ -359,6 +359,18 @@ bool evalGridPoints(const BezierPatch& patch, Span<const double> u, Span<const d
     return true;
 }
 
+bool evalGridPoints(const NurbsSurface& surface, Span<const double> u, Span<const double> v, Point3* positions,
+                    Vec3* normals) {
+    if (!validate(surface).ok()) return false;
+    const BasisTable bu = basisTable(surface.degreeU, surface.knotsU, surface.countU(), surface.domainU(), u);
+    const BasisTable bv = basisTable(surface.degreeV, surface.knotsV, surface.countV(), surface.domainV(), v);
+    const NetView net{surface.points.data(), surface.rational() ? surface.weights.data() : nullptr, surface.countV()};
+    GridOutput to{positions, nullptr, nullptr, normals, 0};
+    evalWithTables<false>(surface, net, surface.degreeU, surface.degreeV, bu, bv, surface.domainU(), surface.domainV(),
+                          u, v, to);
+    return true;
+}
+
 }  // namespace detail
 
 std::vector<double> uniformParameters(const Interval& domain, std::size_t n) {

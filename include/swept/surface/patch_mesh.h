@@ -288,8 +288,21 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
 /// meshPatches of the surface's Bézier patches (decomposeToBezierPatches):
 /// N × M samples per knot span pair, so the grid follows the knots (with a
 /// tolerance, each span pair its own, its neighbours sharing its edges by
-/// construction). nullopt
-/// also when the surface is invalid.
+/// construction). nullopt also when the surface is invalid.
+///
+/// Without a tolerance, with N, M >= 3 and no interior knot of multiplicity
+/// of the degree or more (the surface is C1 across its knot lines), the
+/// same mesh (vertices, normals, triangles and uvs, numbered in the same
+/// order) comes straight from the surface's own sample grid: a grid point
+/// is one vertex of every patch it lies in by construction, and only the
+/// points on the grid's border (seams, poles) go through the welder. So
+/// the surface is not compared with itself inside: one that touches itself
+/// away from its border is not welded there. Positions and normals are the
+/// surface's on the grid (evalGridInto), which differ from its patches' by
+/// rounding, and where patches meet the normal is the surface's rather than
+/// the mean of the patches' (the same, to rounding, on a C1 surface). Where
+/// two neighbouring samples are within the weld distance, or along a seam
+/// the patches run the same way (a Möbius band), meshPatches decides.
 template <class Real>
 [[nodiscard]] std::optional<PatchMesh<Real>> meshSurface(const NurbsSurface& surface,
                                                          const PatchMeshParams& params = {});
