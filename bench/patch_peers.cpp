@@ -20,6 +20,10 @@
 //               the 37 spans give 37 · 27 + 1 = 1000 vertices a side at the
 //               same parameters): the welded, oriented double-precision mesh
 //               with positions, normals and uvs, returned anew every time.
+//   swept-mesh-into  meshPatchesInto / meshSurfaceInto: the same mesh into
+//               one result kept across the repetitions (its arrays and
+//               working arrays reused: no allocation, no page faults after
+//               the first), as OCCT's rows keep their arrays.
 //   swept-grid  evalGridInto (surface/surface_grid.h) of each patch, or of
 //               the surface, on the same grid: positions, S_u, S_v and unit
 //               normals into grids kept across the repetitions. No welding,
@@ -33,7 +37,8 @@
 //               swept's mesh against.
 // The note of each swept row says its rate over OCCT's in the same run.
 //
-// CHECKs: at a few fixed interior samples, swept's mesh vertex (and its
+// CHECKs: the kept result of swept-mesh-into is the mesh of swept-mesh
+// (every array equal: into_mismatches); at a few fixed interior samples, swept's mesh vertex (and its
 // normal, negated where meshPatches turned the patch) and swept's grid
 // against OCCT, positions to 1e-12 (relative to max(1, |p|)), normals to
 // 1e-9; and the largest difference between the grid and OCCT over every
@@ -104,7 +109,6 @@ std::vector<BezierPatch> readTeapot(const std::string& dir) {
     if (!r.errors.empty()) fail(path + ": " + r.errors.front().message);
     return std::move(r.patches);
 }
-
 
 constexpr int kNetSide = 40;           // P2: control points a side
 constexpr int kSpans = kNetSide - 3;   // 37 spans of a cubic
@@ -241,6 +245,19 @@ bool check(const char* w, const char* peer, const char* key, double value, doubl
 
 double positionError(const Point3& a, const Point3& b) { return glm::length(a - b) / std::max(1.0, glm::length(b)); }
 
+/// How many elements of the two results' arrays differ (or differ in number).
+std::size_t mismatches(const swept::PatchMesh<double>& a, const swept::PatchMesh<double>& b) {
+    const auto count = [](const auto& x, const auto& y) {
+        std::size_t n = x.size() > y.size() ? x.size() - y.size() : y.size() - x.size();
+        for (std::size_t k = 0; k < std::min(x.size(), y.size()); ++k) n += x[k] == y[k] ? 0 : 1;
+        return n;
+    };
+    return count(a.mesh.positions, b.mesh.positions) + count(a.mesh.normals, b.mesh.normals) +
+           count(a.mesh.uvs, b.mesh.uvs) + count(a.mesh.indices, b.mesh.indices) +
+           count(a.mesh.normalIndices, b.mesh.normalIndices) + count(a.mesh.uvIndices, b.mesh.uvIndices) +
+           count(a.turned, b.turned) + count(a.trianglePatch, b.trianglePatch);
+}
+
 /// The mesh vertex nearest to p, and the normal of one corner at it.
 struct MeshSample {
     Point3 position{0.0};
@@ -344,6 +361,15 @@ bool runTeapot(const Settings& s) {
     });
     if (!mesh) fail("meshPatches failed on the teapot");
 
+    swept::PatchMesh<double> kept;
+    bool intoOk = true;
+    const Timing intoTime = timeIt([&] {
+        intoOk = swept::meshPatchesInto<double>(swept::Span<const BezierPatch>(patches.data(), patches.size()), params,
+                                                kept) &&
+                 intoOk;
+    });
+    if (!intoOk) fail("meshPatchesInto failed on the teapot");
+
     std::vector<SurfaceGrid> grids(count);
     const Timing gridTime = timeIt([&] {
         const std::vector<double> u = swept::uniformParameters({0.0, 1.0}, n);
@@ -355,6 +381,7 @@ bool runTeapot(const Settings& s) {
                 ratioNote(s.quick, meshTime, occtTime,
                           "mesh_triangles=" + std::to_string(mesh->mesh.triangleCount()) +
                               " vertices=" + std::to_string(mesh->mesh.vertexCount()) + " double"));
+    printResult("P1", "swept-mesh-into", intoTime, triangles, ratioNote(s.quick, intoTime, occtTime, "double kept"));
     char points[64];
     std::snprintf(points, sizeof points, "points/s=%.6f", double(count * n * n) / gridTime.median());
     printResult("P1", "swept-grid", gridTime, triangles, ratioNote(s.quick, gridTime, occtTime, points));
@@ -363,7 +390,8 @@ bool runTeapot(const Settings& s) {
     std::vector<std::size_t> patchOf;
     for (const std::size_t p : {std::size_t(0), std::size_t(5), std::size_t(17), count - 1})
         for (const auto& ij : fixedSamples(n, n)) samples.push_back({p, ij[0], ij[1]}), patchOf.push_back(p);
-    return checkWorkload("P1", *mesh, grids, occt, samples, patchOf);
+    const bool same = check("P1", "swept-mesh-into", "into_mismatches", double(mismatches(*mesh, kept)), 0.0);
+    return checkWorkload("P1", *mesh, grids, occt, samples, patchOf) && same;
 }
 
 bool runHeightField(const Settings& s) {
@@ -386,6 +414,11 @@ bool runHeightField(const Settings& s) {
     const Timing meshTime = timeIt([&] { mesh = swept::meshSurface<double>(surface, params); });
     if (!mesh) fail("meshSurface failed on P2's surface");
 
+    swept::PatchMesh<double> kept;
+    bool intoOk = true;
+    const Timing intoTime = timeIt([&] { intoOk = swept::meshSurfaceInto<double>(surface, params, kept) && intoOk; });
+    if (!intoOk) fail("meshSurfaceInto failed on P2's surface");
+
     std::vector<SurfaceGrid> grids(1);
     const Timing gridTime = timeIt([&] {
         const std::vector<double> u = swept::uniformParameters({0.0, 1.0}, n);
@@ -397,6 +430,7 @@ bool runHeightField(const Settings& s) {
                 ratioNote(s.quick, meshTime, occtTime,
                           "mesh_triangles=" + std::to_string(mesh->mesh.triangleCount()) +
                               " vertices=" + std::to_string(mesh->mesh.vertexCount()) + " double"));
+    printResult("P2", "swept-mesh-into", intoTime, triangles, ratioNote(s.quick, intoTime, occtTime, "double kept"));
     char points[64];
     std::snprintf(points, sizeof points, "points/s=%.6f", double(n * n) / gridTime.median());
     printResult("P2", "swept-grid", gridTime, triangles, ratioNote(s.quick, gridTime, occtTime, points));
@@ -412,7 +446,8 @@ bool runHeightField(const Settings& s) {
         samples.push_back({0, ij[0], ij[1]});
         patchOf.push_back(ij[0] / (perSpan - 1) * kSpans + ij[1] / (perSpan - 1));
     }
-    return checkWorkload("P2", *mesh, grids, occt, samples, patchOf);
+    const bool same = check("P2", "swept-mesh-into", "into_mismatches", double(mismatches(*mesh, kept)), 0.0);
+    return checkWorkload("P2", *mesh, grids, occt, samples, patchOf) && same;
 }
 
 }  // namespace

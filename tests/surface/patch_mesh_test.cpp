@@ -14,6 +14,7 @@
 #include "patch_mesh_support.h"
 #include "swept/mesh/check.h"
 #include "swept/surface/nurbs_revolution.h"
+#include "swept/surface/nurbs_surface.h"
 #include "swept/surface/patch_mesh.h"
 #include "test_support.h"
 
@@ -186,6 +187,152 @@ TEST(PatchMesh, WeldsWithinTheToleranceOnly) {
         EXPECT_EQ(c.boundaryEdges, welded ? 6u * (n - 1) : 8u * (n - 1));
         EXPECT_EQ(result->components, welded ? 1u : 2u);
     }
+}
+
+/// How many elements of two results' arrays differ (or differ in number);
+/// positions and normals within `tolerance`.
+template <class Real>
+std::size_t differences(const PatchMesh<Real>& a, const PatchMesh<Real>& b, double tolerance = 0.0) {
+    const auto count = [](const auto& x, const auto& y, const auto& same) {
+        std::size_t n = x.size() > y.size() ? x.size() - y.size() : y.size() - x.size();
+        for (std::size_t k = 0; k < std::min(x.size(), y.size()); ++k) n += same(x[k], y[k]) ? 0 : 1;
+        return n;
+    };
+    const auto equal = [](const auto& x, const auto& y) { return x == y; };
+    const auto near = [tolerance](const auto& x, const auto& y) { return maxAbs(Vec3(x) - Vec3(y)) <= tolerance; };
+    return count(a.mesh.positions, b.mesh.positions, near) + count(a.mesh.normals, b.mesh.normals, near) +
+           count(a.mesh.uvs, b.mesh.uvs, equal) + count(a.mesh.indices, b.mesh.indices, equal) +
+           count(a.mesh.normalIndices, b.mesh.normalIndices, equal) + count(a.mesh.uvIndices, b.mesh.uvIndices, equal) +
+           count(a.trianglePatch, b.trianglePatch, equal) + count(a.turned, b.turned, equal) +
+           count(a.component, b.component, equal) + count(a.outwardDecided, b.outwardDecided, equal) +
+           count(a.grid, b.grid, equal) + (a.components != b.components) +
+           (a.orientationConflicts != b.orientationConflicts);
+}
+
+/// A bicubic B-spline height field on [0, 1]² with pseudo-random heights
+/// (uniform clamped knots: C2 across its knot lines).
+NurbsSurface heightField(std::size_t rows, std::size_t cols) {
+    std::vector<Point3> points;
+    Rng rng(17);
+    for (std::size_t i = 0; i < rows; ++i)
+        for (std::size_t j = 0; j < cols; ++j)
+            points.emplace_back(double(i) / double(rows - 1), double(j) / double(cols - 1), rng.uniform(-0.3, 0.3));
+    const auto knots = [](std::size_t n) {
+        std::vector<double> k(4, 0.0);
+        for (std::size_t s = 1; s + 3 < n; ++s) k.push_back(double(s) / double(n - 3));
+        k.insert(k.end(), 4, 1.0);
+        return k;
+    };
+    const std::optional<NurbsSurface> s = bsplineSurface(3, 3, knots(rows), knots(cols), points);
+    EXPECT_TRUE(s);
+    return s.value_or(NurbsSurface{});
+}
+
+/// A closed tube: a clamped cubic B-spline around (u) through an octagon's
+/// corners, its first control point repeated last (a seam at u = 0, 1,
+/// where the tangents meet at an angle: a crease), quadratic along z (v).
+NurbsSurface tube() {
+    std::vector<Point3> points;
+    for (int i = 0; i <= 8; ++i) {
+        const double a = 2.0 * kPi * (i % 8) / 8.0;
+        for (int j = 0; j < 3; ++j) points.emplace_back(std::cos(a), std::sin(a), 0.5 * j);
+    }
+    const std::vector<double> knotsU = {0, 0, 0, 0, 1 / 6.0, 2 / 6.0, 0.5, 4 / 6.0, 5 / 6.0, 1, 1, 1, 1};
+    const std::vector<double> knotsV = {0, 0, 0, 1, 1, 1};
+    const std::optional<NurbsSurface> s = bsplineSurface(3, 2, knotsU, knotsV, points);
+    EXPECT_TRUE(s);
+    return s.value_or(NurbsSurface{});
+}
+
+TEST(PatchMesh, SurfaceOnItsGridIsTheMeshOfItsPatches) {
+    // meshSurface meshes a C1 surface on its own grid; meshPatches of its
+    // Bézier patches welds them: the same vertices, triangles, normals and
+    // uvs in the same order, positions and normals to rounding.
+    for (const NurbsSurface& surface : {heightField(9, 7), tube()}) {
+        for (const auto& [n, m] : {std::pair<std::uint32_t, std::uint32_t>{3, 3}, {5, 4}, {9, 9}}) {
+            PatchMeshParams params;
+            params.samplesU = n;
+            params.samplesV = m;
+            const auto grid = meshSurface<double>(surface, params);
+            const std::vector<BezierPatch> patches = decomposeToBezierPatches(surface);
+            const auto welded = meshPatches<double>(Span<const BezierPatch>(patches.data(), patches.size()), params);
+            ASSERT_TRUE(grid && welded);
+            EXPECT_EQ(differences(*grid, *welded, 1e-12), 0u) << n << " x " << m;
+            EXPECT_NEAR(grid->weldDistance, welded->weldDistance, 1e-12 * welded->weldDistance);
+            const MeshCheck c = checkMesh(grid->mesh);
+            EXPECT_EQ(c.misorientedEdges + c.nonManifoldEdges + c.degenerate + c.invertedFaces, 0u);
+        }
+    }
+    // The tube's seam is welded: its only open edges are its two end rings.
+    PatchMeshParams params;
+    params.samplesU = params.samplesV = 6;
+    const auto result = meshSurface<float>(tube(), params);
+    ASSERT_TRUE(result);
+    const MeshCheck c = checkMesh(result->mesh);
+    const std::size_t around = 6 * (params.samplesU - 1);  // 6 knot spans around
+    EXPECT_EQ(c.boundaryEdges, 2 * around);
+    EXPECT_EQ(c.vertices, around * params.samplesV);
+    EXPECT_EQ(c.misorientedEdges + c.nonManifoldEdges, 0u);
+    EXPECT_GT(result->mesh.normals.size(), c.vertices) << "the seam is a crease: two normals there";
+}
+
+TEST(PatchMesh, IntoReusesTheResultAndGivesTheSame) {
+    // One result meshed into again and again, with different inputs: each
+    // time what meshPatches / meshSurface return anew.
+    const std::vector<BezierPatch> sphere = decomposeToBezierPatches(nurbsSphere({0, 0, 0}, 1.0));
+    const BezierPatch floor = bilinear({0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0});
+    const BezierPatch wall = bilinear({1, 0, 0}, {1, 1, 0}, {1, 0, 1}, {1, 1, 1});
+    const std::vector<std::vector<BezierPatch>> sets = {sphere, {floor, wall}, sphere, {}, {floor}};
+    PatchMesh<float> kept;
+    for (const std::uint32_t n : {7u, 3u, 12u})
+        for (const std::vector<BezierPatch>& set : sets) {
+            PatchMeshParams params;
+            params.samplesU = n;
+            params.samplesV = n + 1;
+            const Span<const BezierPatch> span(set.data(), set.size());
+            ASSERT_TRUE(meshPatchesInto<float>(span, params, kept));
+            const auto fresh = meshPatches<float>(span, params);
+            ASSERT_TRUE(fresh);
+            EXPECT_EQ(differences(kept, *fresh), 0u) << set.size() << " patches, " << n;
+        }
+    PatchMesh<double> surfaceKept;
+    for (const NurbsSurface& surface :
+         {heightField(12, 9), nurbsTorus({1, 2, 3}, 3.0, 1.0), tube(), heightField(5, 5)}) {
+        PatchMeshParams params;
+        params.samplesU = 6;
+        params.samplesV = 5;
+        ASSERT_TRUE(meshSurfaceInto<double>(surface, params, surfaceKept));
+        const auto fresh = meshSurface<double>(surface, params);
+        ASSERT_TRUE(fresh);
+        EXPECT_EQ(differences(surfaceKept, *fresh), 0u);
+    }
+    // A failure empties the result.
+    PatchMeshParams bad;
+    bad.samplesU = 1;
+    EXPECT_FALSE(meshPatchesInto<float>(Span<const BezierPatch>(sphere.data(), sphere.size()), bad, kept));
+    EXPECT_EQ(kept.mesh.vertexCount(), 0u);
+    EXPECT_TRUE(kept.mesh.indices.empty());
+    // A copy of a result has its data (and a workspace of its own).
+    ASSERT_TRUE(meshSurfaceInto<double>(heightField(6, 6), PatchMeshParams{}, surfaceKept));
+    PatchMesh<double> copy = surfaceKept;
+    EXPECT_EQ(differences(copy, surfaceKept), 0u);
+}
+
+TEST(PatchMesh, PatchesMeetingInsideWeldThere) {
+    // A patch given twice, and one lying on another's inside: their inside
+    // samples meet other patches' samples and weld into them.
+    const std::uint32_t n = 9;
+    const BezierPatch floor = bilinear({0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0});
+    const auto twice = meshOfPatches<double>({floor, floor}, n, n);
+    ASSERT_TRUE(twice);
+    EXPECT_EQ(twice->mesh.vertexCount(), std::size_t{n} * n) << "the copy welds onto the first";
+    // The middle quarter of the floor, both at 9 × 5 samples: the floor's
+    // 1/8 apart along u and 1/4 along v, the middle's 1/16 and 1/8 from
+    // (1/4, 1/4), so 5 × 3 of the middle's are samples of the floor.
+    const BezierPatch middle = bilinear({0.25, 0.25, 0}, {0.25, 0.75, 0}, {0.75, 0.25, 0}, {0.75, 0.75, 0});
+    const auto inside = meshOfPatches<double>({floor, middle}, n, 5);
+    ASSERT_TRUE(inside);
+    EXPECT_EQ(inside->mesh.vertexCount(), 2 * std::size_t{n} * 5 - 5 * 3);
 }
 
 TEST(PatchMesh, RefusesWhatItCannotMesh) {
