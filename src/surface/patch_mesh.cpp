@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -404,30 +403,46 @@ bool lookAtGrid(const Point3* pos, std::size_t N, std::size_t M, std::uint32_t p
     const std::size_t firstTile = tiles.size();
     for (std::size_t ti = 0; ti < rowsOfTiles; ++ti)
         for (std::size_t tj = 0; tj < columnsOfTiles; ++tj) tiles.push_back({Box3{}, Box3{}, p});
+    const bool hasInside = N >= 3 && M >= 3;
+    double closest = std::numeric_limits<double>::infinity();
+    double notFinite = 0.0;  // stays 0 while every x + y + z is finite
     for (std::size_t i = 0; i < N; ++i) {
         const Point3* row = pos + i * M;
         Tile* tileRow = tiles.data() + firstTile + (i / kTile) * columnsOfTiles;
         const bool insideRow = i > 0 && i + 1 < N;
         for (std::size_t j0 = 0; j0 < M; j0 += kTile) {
-            Tile& tile = tileRow[j0 / kTile];
             const std::size_t j1 = std::min(M, j0 + kTile);
+            Point3 lo = row[j0], hi = row[j0];
             for (std::size_t j = j0; j < j1; ++j) {
-                if (!std::isfinite(row[j].x + row[j].y + row[j].z)) return false;
-                tile.all.include(row[j]);
-                if (insideRow && j > 0 && j + 1 < M) tile.inside.include(row[j]);
+                const double sum = row[j].x + row[j].y + row[j].z;
+                notFinite += sum - sum;
+                lo = glm::min(lo, row[j]);
+                hi = glm::max(hi, row[j]);
+            }
+            Tile& tile = tileRow[j0 / kTile];
+            tile.all.include(lo);
+            tile.all.include(hi);
+            if (insideRow && hasInside) {
+                const std::size_t k0 = std::max<std::size_t>(j0, 1), k1 = std::min(j1, M - 1);
+                if (k0 < k1) {
+                    Point3 a = row[k0], b = row[k0];
+                    for (std::size_t j = k0; j < k1; ++j) {
+                        a = glm::min(a, row[j]);
+                        b = glm::max(b, row[j]);
+                    }
+                    tile.inside.include(a);
+                    tile.inside.include(b);
+                }
             }
         }
-    }
-    for (std::size_t t = firstTile; t < tiles.size(); ++t) look.all.merge(tiles[t].all);
-    if (N < 3 || M < 3) return true;
-    double closest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i + 1 < N; ++i) {
-        const Point3* row = pos + i * M;
+        if (!(notFinite == 0.0)) return false;
+        if (!hasInside || i + 1 == N) continue;
         const Point3* next = row + M;
         if (i >= 1)
             for (std::size_t j = 0; j + 1 < M; ++j) closest = std::min(closest, distance2(row[j], row[j + 1]));
         for (std::size_t j = 1; j + 1 < M; ++j) closest = std::min(closest, distance2(row[j], next[j]));
     }
+    for (std::size_t t = firstTile; t < tiles.size(); ++t) look.all.merge(tiles[t].all);
     look.closest = closest;
     return true;
 }
@@ -1216,12 +1231,27 @@ bool meshSurfaceGrid(const NurbsSurface& surface, const PatchMeshParams& params,
     Point3* const position = work.position.ensure(points);
     Vec3* const normal = work.normal.ensure(points);
     detail::evalGridPoints(surface, gu, gv, position, normal);
-    Box3 box;
-    for (std::size_t g = 0; g < points; ++g) {
-        if (!std::isfinite(position[g].x + position[g].y + position[g].z)) return false;
-        box.include(position[g]);
+    // Its box, and how close two neighbouring points come (one inside).
+    Point3 lo = position[0], hi = position[0];
+    double notFinite = 0.0;  // stays 0 while every x + y + z is finite
+    double closest = std::numeric_limits<double>::infinity();
+    for (std::size_t I = 0; I < WU; ++I) {
+        const Point3* row = position + I * WV;
+        for (std::size_t J = 0; J < WV; ++J) {
+            const double sum = row[J].x + row[J].y + row[J].z;
+            notFinite += sum - sum;
+            lo = glm::min(lo, row[J]);
+            hi = glm::max(hi, row[J]);
+        }
+        if (!(notFinite == 0.0)) return false;
+        if (I + 1 == WU) continue;
+        if (I > 0)
+            for (std::size_t J = 0; J + 1 < WV; ++J) closest = std::min(closest, distance2(row[J], row[J + 1]));
+        for (std::size_t J = 1; J + 1 < WV; ++J) closest = std::min(closest, distance2(row[J], row[J + WV]));
     }
-
+    Box3 box;
+    box.include(lo);
+    box.include(hi);
     clear(out);
     out.turned.assign(P, 0);
     out.component.assign(P, 0);
@@ -1232,13 +1262,6 @@ bool meshSurfaceGrid(const NurbsSurface& surface, const PatchMeshParams& params,
     const double reach = diagonal > 0.0 ? out.weldDistance : 1.0;
     // Two neighbouring points within reach, one inside: a degenerate
     // parametrisation, which meshPatches welds.
-    double closest = std::numeric_limits<double>::infinity();
-    for (std::size_t I = 0; I + 1 < WU; ++I) {
-        const Point3* row = position + I * WV;
-        if (I > 0)
-            for (std::size_t J = 0; J + 1 < WV; ++J) closest = std::min(closest, distance2(row[J], row[J + 1]));
-        for (std::size_t J = 1; J + 1 < WV; ++J) closest = std::min(closest, distance2(row[J], row[J + WV]));
-    }
     if (closest <= 4.0 * reach * reach) return false;
 
     // Vertices in the order meshPatches makes them: patch by patch, row by
