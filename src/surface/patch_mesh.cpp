@@ -387,6 +387,8 @@ struct PatchLook {
 /// box of all its samples, and of those inside the patch (empty if none).
 struct Tile {
     Box3 all, inside;
+    Point3 insideSum{0.0};  ///< the sum of its samples inside the patch
+    std::size_t insideCount = 0;
     std::uint32_t patch = 0;
 };
 
@@ -402,7 +404,7 @@ bool lookAtGrid(const Point3* pos, std::size_t N, std::size_t M, std::uint32_t p
     const std::size_t rowsOfTiles = (N + kTile - 1) / kTile, columnsOfTiles = (M + kTile - 1) / kTile;
     const std::size_t firstTile = tiles.size();
     for (std::size_t ti = 0; ti < rowsOfTiles; ++ti)
-        for (std::size_t tj = 0; tj < columnsOfTiles; ++tj) tiles.push_back({Box3{}, Box3{}, p});
+        for (std::size_t tj = 0; tj < columnsOfTiles; ++tj) tiles.push_back({Box3{}, Box3{}, Point3(0.0), 0, p});
     const bool hasInside = N >= 3 && M >= 3;
     double closest = std::numeric_limits<double>::infinity();
     double notFinite = 0.0;  // stays 0 while every x + y + z is finite
@@ -425,13 +427,16 @@ bool lookAtGrid(const Point3* pos, std::size_t N, std::size_t M, std::uint32_t p
             if (insideRow && hasInside) {
                 const std::size_t k0 = std::max<std::size_t>(j0, 1), k1 = std::min(j1, M - 1);
                 if (k0 < k1) {
-                    Point3 a = row[k0], b = row[k0];
+                    Point3 a = row[k0], b = row[k0], sum(0.0);
                     for (std::size_t j = k0; j < k1; ++j) {
                         a = glm::min(a, row[j]);
                         b = glm::max(b, row[j]);
+                        sum += row[j];
                     }
                     tile.inside.include(a);
                     tile.inside.include(b);
+                    tile.insideSum += sum;
+                    tile.insideCount += k1 - k0;
                 }
             }
         }
@@ -809,6 +814,11 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
     std::uint8_t* const welds = work.welds.ensure(samples);
     std::vector<std::uint8_t>& tileWelds = work.tileWelds;
     tilesToWeld(tiles, firstTile, look, reach, tileWelds, work.order);
+    // Per patch, its own vertices (the samples inside it of the tiles that
+    // do not weld): their sum, count and box.
+    std::vector<Point3> ownSum(P, Point3(0.0));
+    std::vector<std::size_t> ownCount(P, 0);
+    std::vector<Box3> ownBox(P);
     std::size_t expected = 0;
     for (std::size_t p = 0; p < P; ++p) {
         const PatchLayout& l = layout(p);
@@ -827,6 +837,12 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
                 w[i * M + j] = sideRow || j == 0 || j + 1 == M || tileRow[j / kTile] ? 1 : 0;
         }
         for (std::size_t k = 0; k < N * M; ++k) expected += w[k];
+        for (std::size_t t = firstTile[p]; t < firstTile[p + 1]; ++t)
+            if (!tileWelds[t]) {
+                ownSum[p] += tiles[t].insideSum;
+                ownCount[p] += tiles[t].insideCount;
+                ownBox[p].merge(tiles[t].inside);
+            }
     }
     Welder& welder = work.welder;
     welder.reset(box, reach, expected);
@@ -837,9 +853,6 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
     hashed.clear();
     hashed.reserve(expected);
     std::uint32_t vertexCount = 0;
-    std::vector<Point3> ownSum(P, Point3(0.0));  // per patch: the sum of its own vertices
-    std::vector<std::size_t> ownCount(P, 0);
-    std::vector<Box3> ownBox(P);
     std::vector<std::uint32_t>& owner = work.owner;  // per welded vertex: the patch of its first sample,
     std::vector<std::uint8_t>& severalPatches = work.severalPatches;  // and whether others welded into it
     owner.clear();
@@ -862,7 +875,6 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
         hashed.push_back({static_cast<std::uint32_t>(k), local, static_cast<std::uint32_t>(p)});
     };
     for (std::size_t p = 0; p < P; ++p) {
-        Box3 own;
         for (std::size_t k = firstSample[p]; k < firstSample[p + 1];) {
             if (welds[k]) {
                 weldOne(k++, p);
@@ -871,18 +883,10 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
             // A run of samples of their own: new vertices.
             std::size_t end = k + 1;
             while (end < firstSample[p + 1] && !welds[end]) ++end;
-            Point3 sum(0.0);
-            for (std::size_t r = k; r < end; ++r) {
-                vertexOf[r] = vertexCount++;
-                sum += position[r];
-                own.include(position[r]);
-            }
+            for (std::size_t r = k; r < end; ++r) vertexOf[r] = vertexCount++;
             appendPoints(mesh.positions, position + k, end - k);
-            ownSum[p] += sum;
-            ownCount[p] += end - k;
             k = end;
         }
-        ownBox[p] = own;
     }
 
     // The layouts' triangles, counter-clockwise about S_u × S_v, less those
@@ -1081,9 +1085,18 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
             const bool zero = n == Vec3(0.0);
             const auto fresh = static_cast<std::uint32_t>(mesh.normals.size());
             if (!welds[k]) {
-                groupOf[k] = fresh;
-                mesh.normals.push_back(V3(n));
-                if (zero) directionless.push_back(fresh);
+                // A run of samples of their own: a group each, in order.
+                std::size_t end = k + 1;
+                while (end < firstSample[p + 1] && !welds[end]) ++end;
+                for (std::size_t r = k; r < end; ++r) {
+                    groupOf[r] = fresh + static_cast<std::uint32_t>(r - k);
+                    if (normal[r] == Vec3(0.0)) directionless.push_back(groupOf[r]);
+                }
+                if (turned)
+                    for (std::size_t r = k; r < end; ++r) mesh.normals.push_back(V3(-normal[r]));
+                else
+                    appendPoints(mesh.normals, normal + k, end - k);
+                k = end - 1;
                 continue;
             }
             const std::uint32_t v = hashed[next++].local;
