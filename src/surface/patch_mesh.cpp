@@ -651,6 +651,7 @@ struct detail::PatchMeshWork {
     Welder welder;
     std::vector<HashedSample> hashed;
     std::vector<std::uint32_t> owner, firstGroup, directionless;
+    std::vector<Point3> points;
     std::vector<EdgeUse> uses;
     std::vector<EdgeUses> edges;
     std::vector<std::pair<EdgeUse, EdgeUse>> shared;
@@ -1205,6 +1206,207 @@ std::vector<double> smoothSpanEnds(int degree, const std::vector<double>& knots,
     return ends;
 }
 
+/// t: the n samples of each span between consecutive ends,
+/// ends[a] + (ends[a+1] - ends[a]) i/(n-1), the ends exactly, each shared
+/// end once.
+void spreadOverSpans(std::vector<double>& t, const std::vector<double>& ends, std::size_t n) {
+    t.resize((ends.size() - 1) * (n - 1) + 1);
+    for (std::size_t a = 0; a + 1 < ends.size(); ++a)
+        for (std::size_t i = 0; i + 1 < n; ++i)
+            t[a * (n - 1) + i] = i == 0 ? ends[a] : ends[a] + (ends[a + 1] - ends[a]) * gridParameter(i, n);
+    t.back() = ends.back();
+}
+
+/// The triangles of the SU × SV patches of N × M samples on a surface grid
+/// (point (I, J) is vertex id[I·WV + J], its normal gid[...]), patch by
+/// patch as meshPatches writes them, turned if `turned`; uv index: the
+/// sample's number, patch by patch.
+template <class Real>
+void emitGridTriangles(BasicMesh<Real>& mesh, std::vector<std::uint32_t>& trianglePatch, bool uvs, std::size_t SU,
+                       std::size_t SV, std::size_t N, std::size_t M, const std::uint32_t* id, const std::uint32_t* gid,
+                       bool turned) {
+    const std::size_t WV = SV * (M - 1) + 1, P = SU * SV;
+    const std::size_t triangles = 2 * P * (N - 1) * (M - 1);
+    mesh.indices.reserve(3 * triangles);
+    mesh.normalIndices.reserve(3 * triangles);
+    if (uvs) mesh.uvIndices.reserve(3 * triangles);
+    trianglePatch.reserve(triangles);
+    TriangleWriter<Real> writer(mesh, trianglePatch, uvs);
+    for (std::size_t a = 0; a < SU; ++a)
+        for (std::size_t b = 0; b < SV; ++b) {
+            const auto patch = static_cast<std::uint32_t>(a * SV + b);
+            const auto first = static_cast<std::uint32_t>(patch * N * M);
+            const auto emit = [&](std::uint32_t s0, std::uint32_t s1, std::uint32_t s2, std::size_t g0, std::size_t g1,
+                                  std::size_t g2) {
+                const std::uint32_t v0 = id[g0], v1 = id[g1], v2 = id[g2];
+                if (v0 == v1 || v1 == v2 || v0 == v2) return;
+                if (turned)
+                    writer.add({s0, s2, s1}, {v0, v2, v1}, {gid[g0], gid[g2], gid[g1]}, patch);
+                else
+                    writer.add({s0, s1, s2}, {v0, v1, v2}, {gid[g0], gid[g1], gid[g2]}, patch);
+            };
+            for (std::size_t i = 0; i + 1 < N; ++i) {
+                for (std::size_t j = 0; j + 1 < M; ++j) {
+                    const auto k00 = static_cast<std::uint32_t>(first + i * M + j),
+                               k10 = k00 + static_cast<std::uint32_t>(M);
+                    const std::size_t g00 = (a * (N - 1) + i) * WV + b * (M - 1) + j, g10 = g00 + WV;
+                    emit(k00, k10, k10 + 1, g00, g10, g10 + 1);
+                    emit(k00, k10 + 1, k00 + 1, g00, g10 + 1, g00 + 1);
+                }
+                writer.flush();
+            }
+        }
+}
+
+/// The uvs of P patches of N × M samples each: each patch's own (u, v).
+template <class V2>
+void gridUvs(std::vector<V2>& uvs, std::size_t P, std::size_t N, std::size_t M) {
+    std::vector<V2> block;  // one patch's: every patch has the same
+    block.reserve(N * M);
+    for (std::size_t i = 0; i < N; ++i)
+        for (std::size_t j = 0; j < M; ++j) block.push_back(V2(gridParameter(i, N), gridParameter(j, M)));
+    uvs.reserve(P * N * M);
+    for (std::size_t p = 0; p < P; ++p) uvs.insert(uvs.end(), block.begin(), block.end());
+}
+
+/// meshSurfaceGrid for an open surface, a strip of patches at a time: the
+/// rows of one strip (a knot span along u) are evaluated into a small
+/// buffer, and its vertices, normals, box and signed volume taken from
+/// there while it is in the cache, straight into the mesh. Every border
+/// point is taken as a vertex of its own; when one turns out to weld
+/// (a seam, a pole) this gives up (false) and meshSurfaceGrid decides.
+template <class Real>
+bool meshSurfaceStrips(const NurbsSurface& surface, const PatchMeshParams& params, PatchMesh<Real>& out) {
+    using V3 = typename BasicMesh<Real>::Vec3R;
+    using V2 = typename BasicMesh<Real>::Vec2R;
+    if (params.tolerance || params.samplesU < 3 || params.samplesV < 3 || std::isnan(params.weldTolerance) ||
+        std::isnan(params.smoothAngle))
+        return false;
+    const std::vector<double> endsU = smoothSpanEnds(surface.degreeU, surface.knotsU, surface.domainU());
+    const std::vector<double> endsV = smoothSpanEnds(surface.degreeV, surface.knotsV, surface.domainV());
+    if (endsU.size() < 2 || endsV.size() < 2) return false;
+    const std::size_t SU = endsU.size() - 1, SV = endsV.size() - 1, N = params.samplesU, M = params.samplesV;
+    const std::size_t P = SU * SV, WU = SU * (N - 1) + 1, WV = SV * (M - 1) + 1;
+    if (N * M > std::numeric_limits<std::uint32_t>::max() / P) return false;
+    const std::size_t points = WU * WV;
+
+    detail::PatchMeshWork& work = out.workspace.work();
+    std::vector<double>&gu = work.tu, &gv = work.tv;
+    spreadOverSpans(gu, endsU, N);
+    spreadOverSpans(gv, endsV, M);
+    const detail::SurfaceGridRows grid(surface, gu, gv);
+    Point3* const position = work.position.ensure(N * WV);  // one strip's rows
+    Vec3* const normal = work.normal.ensure(N * WV);
+    std::uint32_t* const id = work.vertexOf.ensure(points);
+
+    clear(out);
+    BasicMesh<Real>& mesh = out.mesh;
+    mesh.positions.reserve(points);
+    mesh.normals.reserve(points);
+    std::vector<std::uint32_t>& directionless = work.directionless;
+    directionless.clear();
+    std::vector<std::uint32_t>& border = work.owner;  // the border's vertices, in order
+    border.clear();
+    std::vector<Point3>& borderPoint = work.points;  // and where they are
+    borderPoint.clear();
+    Point3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity()), sum(0.0);
+    double notFinite = 0.0, closest = std::numeric_limits<double>::infinity();
+    // The signed volume about the first point (the box's centre is not
+    // known yet) and the area vector: moved to the centroid below.
+    Point3 o(0.0);
+    double volume = 0.0;
+    Vec3 area(0.0);
+    const auto onBorder = [&](std::size_t I, std::size_t J) { return I == 0 || I + 1 == WU || J == 0 || J + 1 == WV; };
+    for (std::size_t a = 0; a < SU; ++a) {
+        const std::size_t r0 = a * (N - 1);
+        grid.rows(r0, r0 + N, position, normal);
+        if (a == 0) o = position[0];
+        for (std::size_t i = a > 0 ? 1 : 0; i < N; ++i) {
+            const Point3* row = position + i * WV;
+            for (std::size_t J = 0; J < WV; ++J) {
+                const double s = row[J].x + row[J].y + row[J].z;
+                notFinite += s - s;
+                lo = glm::min(lo, row[J]);
+                hi = glm::max(hi, row[J]);
+            }
+            const std::size_t I = r0 + i;
+            if (I > 0 && I + 1 < WU)
+                for (std::size_t J = 0; J + 1 < WV; ++J) closest = std::min(closest, distance2(row[J], row[J + 1]));
+        }
+        if (!(notFinite == 0.0)) return false;
+        for (std::size_t i = 0; i + 1 < N; ++i) {
+            const Point3* row = position + i * WV;
+            for (std::size_t J = 1; J + 1 < WV; ++J) closest = std::min(closest, distance2(row[J], row[J + WV]));
+            // Every quad of the strip: no point welds, so no triangle is lost.
+            for (std::size_t J = 0; J + 1 < WV; ++J) {
+                const Vec3 A = row[J] - o, B = row[J + WV] - o, C = row[J + WV + 1] - o, D = row[J + 1] - o;
+                volume += glm::dot(A, glm::cross(C, D - B));
+                area += glm::cross(C - A, D - B);
+            }
+        }
+        // The strip's patches in order, each its new points row by row.
+        for (std::size_t b = 0; b < SV; ++b)
+            for (std::size_t i = a > 0 ? 1 : 0; i < N; ++i) {
+                const std::size_t I = r0 + i, J0 = b * (M - 1) + (b > 0 ? 1 : 0), J1 = (b + 1) * (M - 1) + 1;
+                const Point3* row = position + i * WV;
+                const Vec3* rowNormal = normal + i * WV;
+                const auto v0 = static_cast<std::uint32_t>(mesh.positions.size());
+                for (std::size_t J = J0; J < J1; ++J) {
+                    const auto v = v0 + static_cast<std::uint32_t>(J - J0);
+                    id[I * WV + J] = v;
+                    sum += row[J];
+                    if (rowNormal[J] == Vec3(0.0)) directionless.push_back(v);
+                    if (onBorder(I, J)) {
+                        border.push_back(v);
+                        borderPoint.push_back(row[J]);
+                    }
+                }
+                appendPoints(mesh.positions, row + J0, J1 - J0);
+                appendPoints(mesh.normals, rowNormal + J0, J1 - J0);
+            }
+    }
+
+    // Now the box and the weld distance: no two neighbours and no two
+    // border points may be within reach, else meshSurfaceGrid decides.
+    Box3 box;
+    box.include(lo);
+    box.include(hi);
+    const double diagonal = glm::length(box.extent());
+    if (!std::isfinite(diagonal)) return false;
+    out.weldDistance = diagonal > 0.0 ? std::max(params.weldTolerance, 1e-14) * diagonal : 0.0;
+    const double reach = diagonal > 0.0 ? out.weldDistance : 1.0;
+    if (closest <= 4.0 * reach * reach) return false;
+    Welder& welder = work.welder;
+    welder.reset(box, reach, border.size());
+    for (std::size_t k = 0; k < border.size(); ++k) {
+        if (welder.find(borderPoint[k]) != kNone) return false;
+        welder.add(borderPoint[k], border[k]);
+    }
+
+    out.turned.assign(P, 0);
+    out.component.assign(P, 0);
+    out.grid.assign(P, {static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(M)});
+    out.components = 1;
+    out.outwardDecided.assign(1, 0);
+    bool turned = false;
+    if (params.orient) {
+        const Point3 centroid = sum / static_cast<double>(mesh.positions.size());
+        const double v = (volume - glm::dot(centroid - o, area)) / 6.0;
+        const double size = diagonal;  // the vertices are the samples: the same box
+        if (std::abs(v) > 1e-9 * size * size * size) {
+            out.outwardDecided[0] = 1;
+            turned = v < 0.0;
+        }
+    }
+    std::fill(out.turned.begin(), out.turned.end(), static_cast<std::uint8_t>(turned ? 1 : 0));
+    if (turned)
+        for (V3& n : mesh.normals) n = -n;
+    emitGridTriangles(mesh, out.trianglePatch, params.uvs, SU, SV, N, M, id, id, turned);
+    finishNormals(mesh, std::vector<WeldedGroup>{}, directionless, turned);
+    if (params.uvs) gridUvs<V2>(mesh.uvs, P, N, M);
+    return true;
+}
+
 /// meshSurface on the surface's own sample grid (see meshSurface): the
 /// grid point (I, J) at (u_I, v_J) is one vertex of every patch it lies
 /// in, and only the points on the grid's border go through the welder.
@@ -1216,7 +1418,6 @@ std::vector<double> smoothSpanEnds(int degree, const std::vector<double>& knots,
 template <class Real>
 bool meshSurfaceGrid(const NurbsSurface& surface, const PatchMeshParams& params, PatchMesh<Real>& out) {
     using V3 = typename BasicMesh<Real>::Vec3R;
-    using V2 = typename BasicMesh<Real>::Vec2R;
     if (params.tolerance || params.samplesU < 3 || params.samplesV < 3 || std::isnan(params.weldTolerance) ||
         std::isnan(params.smoothAngle))
         return false;
@@ -1232,15 +1433,8 @@ bool meshSurfaceGrid(const NurbsSurface& surface, const PatchMeshParams& params,
     // its ends exactly the knots.
     detail::PatchMeshWork& work = out.workspace.work();
     std::vector<double>&gu = work.tu, &gv = work.tv;
-    const auto spread = [](std::vector<double>& t, const std::vector<double>& ends, std::size_t n) {
-        t.resize((ends.size() - 1) * (n - 1) + 1);
-        for (std::size_t a = 0; a + 1 < ends.size(); ++a)
-            for (std::size_t i = 0; i + 1 < n; ++i)
-                t[a * (n - 1) + i] = i == 0 ? ends[a] : ends[a] + (ends[a + 1] - ends[a]) * gridParameter(i, n);
-        t.back() = ends.back();
-    };
-    spread(gu, endsU, N);
-    spread(gv, endsV, M);
+    spreadOverSpans(gu, endsU, N);
+    spreadOverSpans(gv, endsV, M);
     Point3* const position = work.position.ensure(points);
     Vec3* const normal = work.normal.ensure(points);
     detail::evalGridPoints(surface, gu, gv, position, normal);
@@ -1435,51 +1629,9 @@ bool meshSurfaceGrid(const NurbsSurface& surface, const PatchMeshParams& params,
     if (turned)
         for (V3& n : mesh.normals) n = -n;
 
-    // The triangles, patch by patch as meshPatches writes them, and the uvs.
-    const std::size_t triangles = 2 * P * (N - 1) * (M - 1);
-    mesh.indices.reserve(3 * triangles);
-    mesh.normalIndices.reserve(3 * triangles);
-    if (params.uvs) mesh.uvIndices.reserve(3 * triangles);
-    out.trianglePatch.reserve(triangles);
-    {
-        TriangleWriter<Real> writer(mesh, out.trianglePatch, params.uvs);
-        for (std::size_t a = 0; a < SU; ++a)
-            for (std::size_t b = 0; b < SV; ++b) {
-                const auto patch = static_cast<std::uint32_t>(a * SV + b);
-                const auto first = static_cast<std::uint32_t>(patch * N * M);
-                const auto emit = [&](std::uint32_t s0, std::uint32_t s1, std::uint32_t s2, std::size_t g0,
-                                      std::size_t g1, std::size_t g2) {
-                    const std::uint32_t v0 = id[g0], v1 = id[g1], v2 = id[g2];
-                    if (v0 == v1 || v1 == v2 || v0 == v2) return;
-                    if (turned)
-                        writer.add({s0, s2, s1}, {v0, v2, v1}, {gid[g0], gid[g2], gid[g1]}, patch);
-                    else
-                        writer.add({s0, s1, s2}, {v0, v1, v2}, {gid[g0], gid[g1], gid[g2]}, patch);
-                };
-                for (std::size_t i = 0; i + 1 < N; ++i) {
-                    for (std::size_t j = 0; j + 1 < M; ++j) {
-                        const auto k00 = static_cast<std::uint32_t>(first + i * M + j),
-                                   k10 = k00 + static_cast<std::uint32_t>(M);
-                        const std::size_t g00 = (a * (N - 1) + i) * WV + b * (M - 1) + j, g10 = g00 + WV;
-                        emit(k00, k10, k10 + 1, g00, g10, g10 + 1);
-                        emit(k00, k10 + 1, k00 + 1, g00, g10 + 1, g00 + 1);
-                    }
-                    writer.flush();
-                }
-            }
-    }
+    emitGridTriangles(mesh, out.trianglePatch, params.uvs, SU, SV, N, M, id, gid, turned);
     finishNormals(mesh, welded, directionless, turned);
-    if (params.uvs) {
-        std::vector<double> lu(N), lv(M);
-        for (std::size_t i = 0; i < N; ++i) lu[i] = gridParameter(i, N);
-        for (std::size_t j = 0; j < M; ++j) lv[j] = gridParameter(j, M);
-        std::vector<V2> block;  // one patch's uvs: every patch has the same
-        block.reserve(N * M);
-        for (const double u : lu)
-            for (const double v : lv) block.push_back(V2(u, v));
-        mesh.uvs.reserve(P * N * M);
-        for (std::size_t p = 0; p < P; ++p) mesh.uvs.insert(mesh.uvs.end(), block.begin(), block.end());
-    }
+    if (params.uvs) gridUvs(mesh.uvs, P, N, M);
     return true;
 }
 
@@ -1488,7 +1640,7 @@ bool meshSurfaceGrid(const NurbsSurface& surface, const PatchMeshParams& params,
 template <class Real>
 bool meshSurfaceInto(const NurbsSurface& surface, const PatchMeshParams& params, PatchMesh<Real>& out) {
     if (!validate(surface).ok()) return clear(out);
-    if (meshSurfaceGrid(surface, params, out)) return true;
+    if (meshSurfaceStrips(surface, params, out) || meshSurfaceGrid(surface, params, out)) return true;
     const std::vector<BezierPatch> patches = decomposeToBezierPatches(surface);
     return meshPatchesInto<Real>(Span<const BezierPatch>(patches.data(), patches.size()), params, out);
 }

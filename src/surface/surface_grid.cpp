@@ -371,6 +371,41 @@ bool evalGridPoints(const NurbsSurface& surface, Span<const double> u, Span<cons
     return true;
 }
 
+struct SurfaceGridRows::Tables {
+    BasisTable bu, bv;
+    NetView net;
+};
+
+SurfaceGridRows::SurfaceGridRows(const NurbsSurface& surface, Span<const double> u, Span<const double> v)
+    : tables_(std::make_unique<Tables>()), surface_(&surface), u_(u), v_(v) {
+    tables_->bu = basisTable(surface.degreeU, surface.knotsU, surface.countU(), surface.domainU(), u);
+    tables_->bv = basisTable(surface.degreeV, surface.knotsV, surface.countV(), surface.domainV(), v);
+    tables_->net = {surface.points.data(), surface.rational() ? surface.weights.data() : nullptr, surface.countV()};
+}
+
+SurfaceGridRows::~SurfaceGridRows() = default;
+
+void SurfaceGridRows::rows(std::size_t i0, std::size_t i1, Point3* positions, Vec3* normals) const {
+    // The table of u for these rows: a slice of the whole one.
+    const BasisTable& bu = tables_->bu;
+    const std::size_t n = i1 - i0, width = bu.value.size() / std::max<std::size_t>(bu.count, 1);
+    BasisTable band;
+    band.count = n;
+    band.first.assign(bu.first.begin() + static_cast<std::ptrdiff_t>(i0),
+                      bu.first.begin() + static_cast<std::ptrdiff_t>(i1));
+    band.value.resize(width * n);
+    band.slope.resize(width * n);
+    for (std::size_t k = 0; k < width; ++k)
+        for (std::size_t i = 0; i < n; ++i) {
+            band.value[k * n + i] = bu.value[k * bu.count + i0 + i];
+            band.slope[k * n + i] = bu.slope[k * bu.count + i0 + i];
+        }
+    const NurbsSurface& s = *surface_;
+    GridOutput to{positions, nullptr, nullptr, normals, 0};
+    evalWithTables<false>(s, tables_->net, s.degreeU, s.degreeV, band, tables_->bv, s.domainU(), s.domainV(),
+                          Span<const double>(u_.data() + i0, n), v_, to);
+}
+
 }  // namespace detail
 
 std::vector<double> uniformParameters(const Interval& domain, std::size_t n) {
