@@ -112,7 +112,8 @@ struct PatchMesh {
     /// Per patch: the samples of its grid along u and v, (N, M) (with a
     /// tolerance its own; its edges may have more, see meshPatches).
     std::vector<std::array<std::uint32_t, 2>> grid;
-    /// meshPatchesInto's working arrays, kept for the next call.
+    /// meshPatchesInto's working arrays, kept for the next call (not part
+    /// of the result; a copy of the result gets an empty one).
     PatchMeshWorkspace workspace;
 };
 
@@ -203,17 +204,19 @@ struct SecondDerivativeBound {
 ///   and of their samples (row by row), so the result depends on nothing
 ///   but the input. Shared edges weld into one row of vertices, a collapsed
 ///   edge into one vertex, and triangles with a repeated vertex are dropped.
-///   Two samples inside one patch (off its sides) that are not next to each
-///   other along u or v are not compared: patches meet each other, and
-///   themselves (a collapsed edge, a seam), along their sides, while the
-///   samples inside a patch lie about size / samples apart; so a patch that
-///   folds back onto itself to within weldDistance keeps both layers.
-///   How: the samples on the sides of every patch go through a spatial
-///   hash; those inside a patch do only where a tile of 8 × 8 of them,
-///   grown by the weld distance, meets the box of a tile of another patch,
-///   or where two neighbouring samples of the patch are within reach (a
-///   degenerate parametrisation); every other sample inside a patch is a
-///   vertex of its own (it is farther than weldDistance from all others).
+///   One exception: a sample inside a patch (off its sides) is compared
+///   with the other samples of its own patch only where they are its
+///   neighbours along u or v. Patches meet each other, and themselves (a
+///   collapsed edge, a seam), along their sides, while the samples inside
+///   a patch lie about size / samples apart; so only a patch that folds
+///   back onto itself to within weldDistance is meshed differently (it
+///   keeps both layers). How: the samples on the sides of every patch go
+///   through a spatial hash; those inside a patch do only where a tile of
+///   8 × 8 of them, grown by the weld distance, meets the box of a tile of
+///   another patch, or where two neighbouring samples of the patch are
+///   within reach (a degenerate parametrisation, where all its samples do);
+///   every other sample inside a patch is farther than weldDistance from
+///   every sample of the other patches, and a vertex of its own.
 /// - Triangles: quad (i, j) of a patch gives (P_ij, P_i+1,j, P_i+1,j+1)
 ///   and (P_ij, P_i+1,j+1, P_i,j+1), counter-clockwise seen from S_u × S_v.
 /// - Orientation (params.orient): patches sharing a welded edge must run
