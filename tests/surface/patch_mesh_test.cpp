@@ -295,6 +295,15 @@ TEST(PatchMesh, IntoReusesTheResultAndGivesTheSame) {
             ASSERT_TRUE(fresh);
             EXPECT_EQ(differences(kept, *fresh), 0u) << set.size() << " patches, " << n;
         }
+    for (const double tolerance : {1e-2, 1e-3}) {  // stitched patches, each its own grid
+        PatchMeshParams params;
+        params.tolerance = tolerance;
+        const Span<const BezierPatch> span(sphere.data(), sphere.size());
+        ASSERT_TRUE(meshPatchesInto<float>(span, params, kept));
+        const auto fresh = meshPatches<float>(span, params);
+        ASSERT_TRUE(fresh);
+        EXPECT_EQ(differences(kept, *fresh), 0u) << tolerance;
+    }
     PatchMesh<double> surfaceKept;
     for (const NurbsSurface& surface :
          {heightField(12, 9), nurbsTorus({1, 2, 3}, 3.0, 1.0), tube(), heightField(5, 5)}) {
