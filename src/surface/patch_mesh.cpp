@@ -549,13 +549,45 @@ public:
     TriangleWriter(const TriangleWriter&) = delete;
     TriangleWriter& operator=(const TriangleWriter&) = delete;
 
-    void add(const std::array<std::uint32_t, 3>& samples, const std::array<std::uint32_t, 3>& vertices,
-             const std::array<std::uint32_t, 3>& normals, std::uint32_t patch) {
-        for (std::size_t c = 0; c < 3; ++c) {
-            vertices_[3 * count_ + c] = vertices[c];
-            normals_[3 * count_ + c] = normals[c];
-            samples_[3 * count_ + c] = samples[c];
+    /// The triangle of samples s0, s1, s2 (its corners' vertices and normals
+    /// vertexOf[s] and normalOf[s]; turned: s0, s2, s1), unless two of its
+    /// vertices are one.
+    [[gnu::always_inline]] void add(const std::uint32_t* vertexOf, const std::uint32_t* normalOf, std::uint32_t s0,
+                                    std::uint32_t s1, std::uint32_t s2, std::uint32_t patch, bool turned) {
+        std::uint32_t v0 = vertexOf[s0], v1 = vertexOf[s1], v2 = vertexOf[s2];
+        if (v0 == v1 || v1 == v2 || v0 == v2) return;
+        if (turned) {
+            std::swap(s1, s2);
+            std::swap(v1, v2);
         }
+        std::uint32_t* v = vertices_.data() + 3 * count_;
+        std::uint32_t* n = normals_.data() + 3 * count_;
+        std::uint32_t* t = samples_.data() + 3 * count_;
+        v[0] = v0, v[1] = v1, v[2] = v2;
+        n[0] = normalOf[s0], n[1] = normalOf[s1], n[2] = normalOf[s2];
+        t[0] = s0, t[1] = s1, t[2] = s2;
+        patches_[count_] = patch;
+        if (++count_ == kBatch) flush();
+    }
+    /// The same for grid points g0, g1, g2 (vertexOf[g], normalOf[g]) whose
+    /// uv indices are s0, s1, s2.
+    [[gnu::always_inline]] void addAt(const std::uint32_t* vertexOf, const std::uint32_t* normalOf, std::size_t g0,
+                                      std::size_t g1, std::size_t g2, std::uint32_t s0, std::uint32_t s1,
+                                      std::uint32_t s2, std::uint32_t patch, bool turned) {
+        std::uint32_t v0 = vertexOf[g0], v1 = vertexOf[g1], v2 = vertexOf[g2];
+        if (v0 == v1 || v1 == v2 || v0 == v2) return;
+        std::uint32_t n0 = normalOf[g0], n1 = normalOf[g1], n2 = normalOf[g2];
+        if (turned) {
+            std::swap(v1, v2);
+            std::swap(n1, n2);
+            std::swap(s1, s2);
+        }
+        std::uint32_t* v = vertices_.data() + 3 * count_;
+        std::uint32_t* n = normals_.data() + 3 * count_;
+        std::uint32_t* t = samples_.data() + 3 * count_;
+        v[0] = v0, v[1] = v1, v[2] = v2;
+        n[0] = n0, n[1] = n1, n[2] = n2;
+        t[0] = s0, t[1] = s1, t[2] = s2;
         patches_[count_] = patch;
         if (++count_ == kBatch) flush();
     }
@@ -576,6 +608,17 @@ private:
     std::array<std::uint32_t, 3 * kBatch> vertices_{}, normals_{}, samples_{};
     std::array<std::uint32_t, kBatch> patches_{};
 };
+
+/// The uvs of P patches of N × M samples each: each patch's own (u, v).
+template <class V2>
+void gridUvs(std::vector<V2>& uvs, std::size_t P, std::size_t N, std::size_t M) {
+    std::vector<V2> block;  // one patch's: every patch has the same
+    block.reserve(N * M);
+    for (std::size_t i = 0; i < N; ++i)
+        for (std::size_t j = 0; j < M; ++j) block.push_back(V2(gridParameter(i, N), gridParameter(j, M)));
+    uvs.reserve(P * N * M);
+    for (std::size_t p = 0; p < P; ++p) uvs.insert(uvs.end(), block.begin(), block.end());
+}
 
 /// The normals of the welded groups: their normalised mean (negated when
 /// `negate`); a group without a direction (its samples' normals all zero,
@@ -1134,16 +1177,9 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
         const auto first = static_cast<std::uint32_t>(firstSample[p]);
         const bool turned = out.turned[p] != 0;
         const auto patch = static_cast<std::uint32_t>(p);
-        const auto emit = [&](std::uint32_t s0, std::uint32_t s1, std::uint32_t s2) {
-            const std::uint32_t v0 = vertexOf[s0], v1 = vertexOf[s1], v2 = vertexOf[s2];
-            if (v0 == v1 || v1 == v2 || v0 == v2) return;
-            if (turned)
-                writer.add({s0, s2, s1}, {v0, v2, v1}, {groupOf[s0], groupOf[s2], groupOf[s1]}, patch);
-            else
-                writer.add({s0, s1, s2}, {v0, v1, v2}, {groupOf[s0], groupOf[s1], groupOf[s2]}, patch);
-        };
         if (l.gridN == 0) {
-            for (const std::array<std::uint32_t, 3>& t : l.triangles) emit(first + t[0], first + t[1], first + t[2]);
+            for (const std::array<std::uint32_t, 3>& t : l.triangles)
+                writer.add(vertexOf, groupOf, first + t[0], first + t[1], first + t[2], patch, turned);
             writer.flush();
             continue;
         }
@@ -1152,8 +1188,8 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
             for (std::size_t j = 0; j + 1 < M; ++j) {
                 const auto k00 = static_cast<std::uint32_t>(first + i * M + j),
                            k10 = k00 + static_cast<std::uint32_t>(M);
-                emit(k00, k10, k10 + 1);
-                emit(k00, k10 + 1, k00 + 1);
+                writer.add(vertexOf, groupOf, k00, k10, k10 + 1, patch, turned);
+                writer.add(vertexOf, groupOf, k00, k10 + 1, k00 + 1, patch, turned);
             }
             writer.flush();
         }
@@ -1163,16 +1199,20 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
 
     if (params.uvs) {
         mesh.uvs.reserve(samples);
+        std::vector<V2> block;
+        std::size_t blockM = 0;
         for (std::size_t p = 0; p < P; ++p) {
             const PatchLayout& l = layout(p);
             if (l.gridN == 0) {
                 appendPoints(mesh.uvs, l.uv.data(), l.uv.size());
                 continue;
             }
-            gridParameters(tu, l.gridN);
-            gridParameters(tv, l.gridM);
-            for (const double u : tu)
-                for (const double v : tv) mesh.uvs.push_back(V2(u, v));
+            if (block.size() != l.gridN * l.gridM || blockM != l.gridM) {  // one patch's uvs, shared by its size
+                block.clear();
+                gridUvs(block, 1, l.gridN, l.gridM);
+                blockM = l.gridM;
+            }
+            mesh.uvs.insert(mesh.uvs.end(), block.begin(), block.end());
         }
     }
     return true;
@@ -1236,37 +1276,21 @@ void emitGridTriangles(BasicMesh<Real>& mesh, std::vector<std::uint32_t>& triang
         for (std::size_t b = 0; b < SV; ++b) {
             const auto patch = static_cast<std::uint32_t>(a * SV + b);
             const auto first = static_cast<std::uint32_t>(patch * N * M);
-            const auto emit = [&](std::uint32_t s0, std::uint32_t s1, std::uint32_t s2, std::size_t g0, std::size_t g1,
-                                  std::size_t g2) {
-                const std::uint32_t v0 = id[g0], v1 = id[g1], v2 = id[g2];
-                if (v0 == v1 || v1 == v2 || v0 == v2) return;
-                if (turned)
-                    writer.add({s0, s2, s1}, {v0, v2, v1}, {gid[g0], gid[g2], gid[g1]}, patch);
-                else
-                    writer.add({s0, s1, s2}, {v0, v1, v2}, {gid[g0], gid[g1], gid[g2]}, patch);
-            };
             for (std::size_t i = 0; i + 1 < N; ++i) {
+                // Row i of the patch: its samples' vertices and normals
+                // through the grid (point (I, J) at I·WV + J), the uv index
+                // the sample's own number.
+                const std::size_t g0 = (a * (N - 1) + i) * WV + b * (M - 1);
+                const auto k0 = static_cast<std::uint32_t>(first + i * M);
                 for (std::size_t j = 0; j + 1 < M; ++j) {
-                    const auto k00 = static_cast<std::uint32_t>(first + i * M + j),
-                               k10 = k00 + static_cast<std::uint32_t>(M);
-                    const std::size_t g00 = (a * (N - 1) + i) * WV + b * (M - 1) + j, g10 = g00 + WV;
-                    emit(k00, k10, k10 + 1, g00, g10, g10 + 1);
-                    emit(k00, k10 + 1, k00 + 1, g00, g10 + 1, g00 + 1);
+                    const std::size_t g00 = g0 + j, g10 = g00 + WV;
+                    const auto k00 = k0 + static_cast<std::uint32_t>(j), k10 = k00 + static_cast<std::uint32_t>(M);
+                    writer.addAt(id, gid, g00, g10, g10 + 1, k00, k10, k10 + 1, patch, turned);
+                    writer.addAt(id, gid, g00, g10 + 1, g00 + 1, k00, k10 + 1, k00 + 1, patch, turned);
                 }
                 writer.flush();
             }
         }
-}
-
-/// The uvs of P patches of N × M samples each: each patch's own (u, v).
-template <class V2>
-void gridUvs(std::vector<V2>& uvs, std::size_t P, std::size_t N, std::size_t M) {
-    std::vector<V2> block;  // one patch's: every patch has the same
-    block.reserve(N * M);
-    for (std::size_t i = 0; i < N; ++i)
-        for (std::size_t j = 0; j < M; ++j) block.push_back(V2(gridParameter(i, N), gridParameter(j, M)));
-    uvs.reserve(P * N * M);
-    for (std::size_t p = 0; p < P; ++p) uvs.insert(uvs.end(), block.begin(), block.end());
 }
 
 /// meshSurfaceGrid for an open surface, a strip of patches at a time: the
