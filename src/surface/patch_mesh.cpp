@@ -1136,10 +1136,16 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
                     groupOf[r] = fresh + static_cast<std::uint32_t>(r - k);
                     if (normal[r] == Vec3(0.0)) directionless.push_back(groupOf[r]);
                 }
-                if (turned)
-                    for (std::size_t r = k; r < end; ++r) mesh.normals.push_back(V3(-normal[r]));
-                else
+                if (turned) {
+                    std::array<Vec3, 64> negated;  // a batch at a time
+                    for (std::size_t r = k; r < end; r += negated.size()) {
+                        const std::size_t count = std::min(negated.size(), end - r);
+                        for (std::size_t q = 0; q < count; ++q) negated[q] = -normal[r + q];
+                        appendPoints(mesh.normals, negated.data(), count);
+                    }
+                } else {
                     appendPoints(mesh.normals, normal + k, end - k);
+                }
                 k = end - 1;
                 continue;
             }
