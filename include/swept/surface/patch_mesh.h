@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -61,6 +62,30 @@ struct PatchMeshParams {
     bool uvs = true;
 };
 
+namespace detail {
+struct PatchMeshWork;
+}  // namespace detail
+
+/// The working arrays of meshPatchesInto (per sample: positions, normals,
+/// vertex and normal numbers; the spatial hash), kept with a result so that
+/// meshing into it again allocates nothing once it was as large. It holds
+/// nothing of the result: a copy starts empty, and assigning keeps its own.
+class PatchMeshWorkspace {
+public:
+    PatchMeshWorkspace() noexcept;
+    ~PatchMeshWorkspace();
+    PatchMeshWorkspace(const PatchMeshWorkspace&) noexcept;
+    PatchMeshWorkspace& operator=(const PatchMeshWorkspace&) noexcept;
+    PatchMeshWorkspace(PatchMeshWorkspace&&) noexcept;
+    PatchMeshWorkspace& operator=(PatchMeshWorkspace&&) noexcept;
+
+    /// The arrays (made on first use).
+    detail::PatchMeshWork& work();
+
+private:
+    std::unique_ptr<detail::PatchMeshWork> work_;
+};
+
 /// A mesh of patches and what was done to make it.
 template <class Real>
 struct PatchMesh {
@@ -87,6 +112,9 @@ struct PatchMesh {
     /// Per patch: the samples of its grid along u and v, (N, M) (with a
     /// tolerance its own; its edges may have more, see meshPatches).
     std::vector<std::array<std::uint32_t, 2>> grid;
+    /// meshPatchesInto's working arrays, kept for the next call (not part
+    /// of the result; a copy of the result gets an empty one).
+    PatchMeshWorkspace workspace;
 };
 
 /// Bounds on the second partial derivatives of a patch over [0, 1]²:
@@ -165,16 +193,30 @@ struct SecondDerivativeBound {
                                                                               double tolerance, std::uint32_t minN,
                                                                               std::uint32_t minM);
 
-/// Samples every patch on its N × M grid (positions by eval, normals by
-/// normalAt, which takes the limit at a collapsed edge) and joins them:
+/// Samples every patch on its N × M grid (positions and normals as
+/// evalGridInto gives them, surface/surface_grid.h: normalAt's limit at a
+/// collapsed edge; a stitched patch, below, by eval and normalAt) and joins
+/// them:
 ///
 /// - Welding: samples within weldDistance = weldTolerance × (diagonal of the
 ///   bounding box of all samples) of an earlier vertex become that vertex
-///   (the lowest-numbered one within reach), found through a spatial hash
-///   of cells of that size, in the order of the patches and of their
-///   samples (row by row), so the result depends on nothing but the input.
-///   Shared edges weld into one row of vertices, a collapsed edge into one
-///   vertex, and triangles with a repeated vertex are dropped.
+///   (the lowest-numbered one within reach), in the order of the patches
+///   and of their samples (row by row), so the result depends on nothing
+///   but the input. Shared edges weld into one row of vertices, a collapsed
+///   edge into one vertex, and triangles with a repeated vertex are dropped.
+///   One exception: a sample inside a patch (off its sides) is compared
+///   with the other samples of its own patch only where they are its
+///   neighbours along u or v. Patches meet each other, and themselves (a
+///   collapsed edge, a seam), along their sides, while the samples inside
+///   a patch lie about size / samples apart; so only a patch that folds
+///   back onto itself to within weldDistance is meshed differently (it
+///   keeps both layers). How: the samples on the sides of every patch go
+///   through a spatial hash; those inside a patch do only where a tile of
+///   8 × 8 of them, grown by the weld distance, meets the box of a tile of
+///   another patch, or where two neighbouring samples of the patch are
+///   within reach (a degenerate parametrisation, where all its samples do);
+///   every other sample inside a patch is farther than weldDistance from
+///   every sample of the other patches, and a vertex of its own.
 /// - Triangles: quad (i, j) of a patch gives (P_ij, P_i+1,j, P_i+1,j+1)
 ///   and (P_ij, P_i+1,j+1, P_i,j+1), counter-clockwise seen from S_u × S_v.
 /// - Orientation (params.orient): patches sharing a welded edge must run
@@ -238,14 +280,39 @@ template <class Real>
 [[nodiscard]] std::optional<PatchMesh<Real>> meshPatches(Span<const BezierPatch> patches,
                                                          const PatchMeshParams& params = {});
 
+/// meshPatches into an existing result, reusing the capacity of its arrays
+/// and of its workspace (no allocation and no page faults when it was as
+/// large before): for meshing again and again, as an editor does while a
+/// control point is dragged. The same result as meshPatches; false, and
+/// `out` emptied, where meshPatches gives nullopt.
+template <class Real>
+bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& params, PatchMesh<Real>& out);
+
 /// meshPatches of the surface's Bézier patches (decomposeToBezierPatches):
 /// N × M samples per knot span pair, so the grid follows the knots (with a
 /// tolerance, each span pair its own, its neighbours sharing its edges by
-/// construction). nullopt
-/// also when the surface is invalid.
+/// construction). nullopt also when the surface is invalid.
+///
+/// Without a tolerance, with N, M >= 3 and no interior knot of multiplicity
+/// of the degree or more (the surface is C1 across its knot lines), the
+/// same mesh (vertices, normals, triangles and uvs, numbered in the same
+/// order) comes straight from the surface's own sample grid: a grid point
+/// is one vertex of every patch it lies in by construction, and only the
+/// points on the grid's border (seams, poles) go through the welder. So
+/// the surface is not compared with itself inside: one that touches itself
+/// away from its border is not welded there. Positions and normals are the
+/// surface's on the grid (evalGridInto), which differ from its patches' by
+/// rounding, and where patches meet the normal is the surface's rather than
+/// the mean of the patches' (the same, to rounding, on a C1 surface). Where
+/// two neighbouring samples are within the weld distance, or along a seam
+/// the patches run the same way (a Möbius band), meshPatches decides.
 template <class Real>
 [[nodiscard]] std::optional<PatchMesh<Real>> meshSurface(const NurbsSurface& surface,
                                                          const PatchMeshParams& params = {});
+
+/// meshSurface into an existing result, as meshPatchesInto.
+template <class Real>
+bool meshSurfaceInto(const NurbsSurface& surface, const PatchMeshParams& params, PatchMesh<Real>& out);
 
 /// The patch with u reversed, S'(u, v) = S(1 - u, v): the same surface with
 /// its rows in the opposite order and the opposite orientation.
