@@ -54,6 +54,7 @@
 #include "swept/frame/rotation_minimizing.h"
 
 #include "swept/surface/bezier_patch.h"
+#include "swept/surface/boundary_caps.h"
 #include "swept/surface/cap.h"
 #include "swept/surface/loft.h"
 #include "swept/surface/nurbs_revolution.h"

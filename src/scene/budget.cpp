@@ -161,7 +161,7 @@ SurfaceMemory patchMemory(const SwpModel& model, const SwpObject& s, const Build
             tolerance -=
                 params.weldTolerance * glm::length(box.extent()) + 0x1p-24 * std::max(maxAbs(box.lo), maxAbs(box.hi));
     }
-    double samples = 0.0, quads = 0.0;
+    double samples = 0.0, quads = 0.0, sides = 0.0;
     for (const BezierPatch& patch : patches) {
         double n = params.samplesU, m = params.samplesV;
         if (params.tolerance && validate(patch).ok()) {
@@ -175,11 +175,14 @@ SurfaceMemory patchMemory(const SwpModel& model, const SwpObject& s, const Build
         // A side stitched to a neighbour's finer count gets that many samples
         // more: at most the side again.
         samples += n * m + 2.0 * (n + m);
+        sides += n + m;
         // Stitching a side to a neighbour's count adds at most that side's
         // samples in triangles: bounded by one more row and column of quads.
         quads += (n - 1.0 + 1.0) * (m - 1.0 + 1.0);
     }
-    const double corners = 6.0 * quads;
+    // A loft's caps: a triangle per boundary sample, at most the patches' sides.
+    const double capCorners = familyOf(s.kind) == KindFamily::Lofted && s.caps && !s.closed ? 3.0 * sides : 0.0;
+    const double corners = 6.0 * quads + capCorners;
     SurfaceMemory m;
     m.vertices = saturatingCount(samples);
     m.normals = saturatingCount(samples);

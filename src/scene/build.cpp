@@ -19,6 +19,7 @@
 #include "swept/sampling/chain_sampling.h"
 #include "swept/sampling/uniform_sampling.h"
 #include "swept/scene/object_kinds.h"
+#include "swept/surface/boundary_caps.h"
 #include "swept/surface/loft.h"
 #include "swept/surface/revolve.h"
 #include "swept/surface/sweep.h"
@@ -531,7 +532,11 @@ SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const B
         case KindFamily::Lofted: {
             const std::optional<Loft> lofted = loftOfObject(model, s);
             if (!lofted) return {};
-            return surfaceOfPatchMesh(meshSurface<Real>(lofted->surface, patchParamsOf(s, options)));
+            std::optional<PatchMesh<Real>> patched = meshSurface<Real>(lofted->surface, patchParamsOf(s, options));
+            // Flat closed end sections get caps (caps=, the default).
+            if (patched && s.caps && !s.closed && options.convention == Convention::Swept)
+                (void)capPlanarBoundaries(patched->mesh);
+            return surfaceOfPatchMesh(std::move(patched));
         }
         default:
             break;

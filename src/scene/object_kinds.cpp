@@ -53,7 +53,7 @@ constexpr std::array<ObjectKindInfo, 24> kObjectKinds = {{
     {ObjectKind::Nsurf,    "nsurf",    F::SplineSurface, 0, false, false, 0, kPatchOptions | optionBit(OptionKey::Weights) | optionBit(OptionKey::KnotsU) | optionBit(OptionKey::KnotsV),
                                                                                                                            R::None,           "nsurf",    "B-spline surface"},
     {ObjectKind::Bpt,      "bpt",      F::PatchFile,     0, false, false, 0, kPatchOptions,                                   R::None,           "bpt",      "Bezier patches from a BPT file"},
-    {ObjectKind::Loft,     "loft",     F::Lofted,        0, false, false, 0, kPatchOptions | optionBit(OptionKey::Closed),    R::None,           "loft",     "surface through section curves"},
+    {ObjectKind::Loft,     "loft",     F::Lofted,        0, false, false, 0, kPatchOptions | optionBit(OptionKey::Closed) | optionBit(OptionKey::Caps), R::None, "loft",     "surface through section curves"},
 }};
 // clang-format on
 

@@ -121,10 +121,12 @@ TEST(DocGalleryModels, TheSurfacesOfThisReleaseAreWhatTheirCommentsSay) {
     EXPECT_GT(c.triangles, 32u * 2u * 4u * 4u);
     // The bottle starts at its foot and ends at its lip: its first and last
     // rows of vertices lie on those sections (z = 0 and 4, on the circles
-    // of radius 1 and 0.36); between sections the spline may bulge a
-    // little past them.
+    // of radius 1 and 0.36), capped there into a closed solid.
     const SurfaceMesh<double> bottle = exampleSurface("bottle.swp", "bottle", m);
-    EXPECT_EQ(m.objects.back().sections.size(), 5u);
+    EXPECT_EQ(m.objects.back().sections.size(), 6u);
+    EXPECT_TRUE(bottle.closed);
+    EXPECT_TRUE(judge(checkMesh(bottle.mesh), true).ok);
+    EXPECT_FALSE(findSelfIntersections(bottle.mesh).intersects());
     std::size_t foot = 0, lip = 0;
     for (const auto& p : bottle.mesh.positions) {
         const double r = std::hypot(p.x, p.y);
