@@ -762,27 +762,23 @@ private:
             const std::string label = labelOf(obj);
             const KindFamily family = familyOf(obj.kind);
             if (family == KindFamily::Revolution || family == KindFamily::Cylinder) {
-                resolve(obj.profile, i, label, "profile", true);
-                if (family == KindFamily::Cylinder) resolve(obj.sweep, i, label, "sweep", false);
+                resolvedProfile_[i] = resolve(obj.profile, i, label, "profile", true);
+                if (family == KindFamily::Cylinder) (void)resolve(obj.sweep, i, label, "sweep", false);
                 if (!obj.scaleCurve.name.empty()) resolveScaleCurve(obj, i, label);
-                for (NameRef& hole : obj.holes) {
-                    const std::size_t before = result_.errors.size();
-                    resolve(hole, i, label, "hole", true);
-                    if (result_.errors.size() == before && !curveCloses(model_.objects[hole.object]))
+                for (NameRef& hole : obj.holes)
+                    if (resolve(hole, i, label, "hole", true) && !curveCloses(model_.objects[hole.object]))
                         error(hole.loc, "the hole " + labelOf(model_.objects[hole.object]) + " of " + label +
                                             " ends away from where it starts; a hole must be a closed curve");
-                }
             }
             if (family == KindFamily::Lofted)
-                for (NameRef& section : obj.sections) resolve(section, i, label, "section", false);
+                for (NameRef& section : obj.sections) (void)resolve(section, i, label, "section", false);
         }
         // caps=yes where the profile does not close: nothing to cap.
         for (const auto& [index, loc] : capsAsked_) {
             if (capped_ || index >= model_.objects.size()) break;
             const SwpObject& obj = model_.objects[index];
+            if (!resolvedProfile_[index]) continue;  // a lofted surface, or reported already
             const SwpObject& profile = model_.objects[obj.profile.object];
-            if (obj.profile.object >= index || profile.name != obj.profile.name || !isPlanarCurve(profile.kind))
-                continue;  // not resolved: reported already
             if (!curveCloses(profile))
                 error(loc, "caps=yes of " + labelOf(obj) + " needs a closed profile, but " + labelOf(profile) +
                                " ends away from where it starts; close it or drop caps=");
@@ -792,9 +788,7 @@ private:
     /// scale=NAME: an earlier 2D curve whose control points run one way in
     /// x, so that its y is a function of its x.
     void resolveScaleCurve(SwpObject& obj, std::size_t user, const std::string& label) {
-        const std::size_t before = result_.errors.size();
-        resolve(obj.scaleCurve, user, label, "scale curve", true);
-        if (result_.errors.size() != before) return;
+        if (!resolve(obj.scaleCurve, user, label, "scale curve", true)) return;
         const SwpObject& curve = model_.objects[obj.scaleCurve.object];
         const bool hermite = familyOf(curve.kind) == KindFamily::Hermite;
         const std::size_t stride = hermite ? 2 : 1;
@@ -812,16 +806,18 @@ private:
                                           "so that its y is the scale at each fraction of the sweep");
     }
 
-    void resolve(NameRef& ref, std::size_t user, const std::string& label, const char* role, bool mustBePlanar) {
+    /// Whether the reference now names its curve (ref.object); false after
+    /// an error, or where the curve it names was abandoned on one.
+    bool resolve(NameRef& ref, std::size_t user, const std::string& label, const char* role, bool mustBePlanar) {
         const std::string what = std::string("the ") + role + " of " + label;
         if (ref.name == ".") {
             error(ref.loc, what + " is '.', which is anonymous and cannot be referred to; give the curve a name");
-            return;
+            return false;
         }
         const auto it = names_.find(ref.name);
         if (it == names_.end()) {
             if (std::find(broken_.begin(), broken_.end(), ref.name) != broken_.end())
-                return;  // already reported where that curve broke
+                return false;  // already reported where that curve broke
             std::string message = what + " refers to '" + ref.name + "', which is not defined";
             std::vector<std::string_view> curves;
             for (const auto& [name, index] : names_)
@@ -829,23 +825,23 @@ private:
             if (const auto suggestion = closestWord(ref.name, curves))
                 message += " (did you mean '" + std::string(*suggestion) + "'?)";
             error(ref.loc, message);
-            return;
+            return false;
         }
         const SwpObject& target = model_.objects[it->second];
         const std::string where = at(target.nameLoc);
         if (it->second == user) {
             error(ref.loc, what + " refers to itself; it must name a curve defined before it");
-            return;
+            return false;
         }
         if (it->second > user) {
             error(ref.loc, what + " refers to '" + ref.name + "', which is defined only later, at " + where +
                                "; curves must be defined before the surfaces that use them");
-            return;
+            return false;
         }
         if (!isCurve(target.kind)) {
             error(ref.loc, what + " refers to '" + ref.name + "', the " + std::string(keywordOf(target.kind)) + " at " +
                                where + ", which is a surface, not a curve");
-            return;
+            return false;
         }
         if (mustBePlanar && !isPlanarCurve(target.kind)) {
             const std::string targetKeyword(keywordOf(target.kind));
@@ -861,9 +857,10 @@ private:
                 if (row.family == familyOf(target.kind) && row.dimension == 2) twin = &row;
             if (flat && twin) message += " (all its z are 0: write it as a " + std::string(twin->keyword) + ")";
             error(ref.loc, message);
-            return;
+            return false;
         }
         ref.object = it->second;
+        return true;
     }
 
     Scanner in_;
@@ -875,6 +872,8 @@ private:
     /// Where the value of each option of the current object stands.
     std::map<OptionKey, SourceLoc> optionValueLocs_;
     std::vector<std::string> broken_;  ///< names of objects abandoned on an error
+    /// Surfaces (by index) whose profile= resolved to a 2D curve.
+    std::map<std::size_t, bool> resolvedProfile_;
     /// Objects (by index) where caps=yes was written, and where.
     std::vector<std::pair<std::size_t, SourceLoc>> capsAsked_;
     bool capped_ = false;                   ///< kMaxParseErrors reached
