@@ -275,6 +275,7 @@ RevolveParams revolveParamsOf(const SwpModel& model, std::size_t index, const Bu
             std::min<std::uint64_t>(circleStepsWithin(widest, *t / 2, srev.steps), 0x7fffffffu));
     }
     p.axis = srev.axis;
+    p.direction = srev.axisDirection.value_or(Vec3(0.0));
     p.convention = options.convention;
     p.uvMode = srev.uv;
     p.turns = srev.turns;

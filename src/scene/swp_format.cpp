@@ -89,8 +89,12 @@ std::string formatSwp(const SwpModel& model) {
             out += " center=";
             appendVector(out, Vec3{o.center, 0.0}, 2);
         }
-        if (contains(row.options, OptionKey::Axis) && o.axis != Axis::Y)
+        if (contains(row.options, OptionKey::Axis) && o.axisDirection) {
+            out += " axis=";
+            appendVector(out, *o.axisDirection, 3);
+        } else if (contains(row.options, OptionKey::Axis) && o.axis != Axis::Y) {
             out += o.axis == Axis::X ? " axis=x" : " axis=z";
+        }
         if (o.frames) {
             out += " frames=";
             out += nameOf(*o.frames);

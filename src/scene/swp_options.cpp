@@ -89,6 +89,18 @@ std::optional<std::string> applyUp(SwpObject& o, const std::string& label, const
 std::optional<std::string> applyAxis(SwpObject& o, const std::string& label, const std::string& value) {
     static constexpr std::array<std::pair<std::string_view, Axis>, 3> kAxes{
         {{"x", Axis::X}, {"y", Axis::Y}, {"z", Axis::Z}}};
+    if (value.find(',') != std::string::npos) {
+        std::string problem;
+        const auto v = parseVector(value, 3, problem);
+        if (!v)
+            return "axis= of " + label + " must be x, y, z or a direction of three numbers, like axis=1,1,0; " +
+                   problem;
+        if (!(glm::length(*v) > 0.0)) return "axis= of " + label + " must not be the zero vector";
+        o.axis = Axis::Z;
+        o.axisDirection = *v;
+        return std::nullopt;
+    }
+    o.axisDirection.reset();
     return pick(o.axis, kAxes, "axis", label, value);
 }
 

@@ -49,6 +49,23 @@ CosSin ringAngle(double turns, std::uint64_t j, std::uint64_t b) {
 
 }  // namespace
 
+AxisTurn axisTurnTo(const Vec3& direction) noexcept {
+    AxisTurn t;
+    const double length = glm::length(direction);
+    if (!(length > 0.0)) return t;
+    t.z = direction / length;
+    const Vec3 seed = std::abs(t.z.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    t.x = glm::normalize(seed - glm::dot(seed, t.z) * t.z);
+    t.y = glm::cross(t.z, t.x);
+    if (t.z == Vec3{0, 0, 1}) t.x = {1, 0, 0}, t.y = {0, 1, 0};  // exactly axis=z
+    return t;
+}
+
+Point3 placeOnRevolution(const Point3& profilePoint, const Vec3& direction, std::uint32_t ring,
+                         std::uint32_t rings) noexcept {
+    return axisTurnTo(direction)(placeOnRevolution(profilePoint, Axis::Z, ring, rings));
+}
+
 bool revolutionWraps(const RevolveParams& params) noexcept {
     return params.convention == Convention::Mit6837 || (params.turns == 1.0 && params.pitch == 0.0);
 }
@@ -67,8 +84,35 @@ Point3 placeOnRevolution(const Point3& profilePoint, Axis axis, std::uint32_t ri
     return rh.y * basis.axis + rh.x * (t.cos * basis.a + t.sin * basis.b);
 }
 
+namespace {
+/// revolveProfileInto about params.axis, a coordinate axis.
+template <class Real>
+void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& params, SurfaceMesh<Real>& out);
+}  // namespace
+
 template <class Real>
 void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& params, SurfaceMesh<Real>& out) {
+    using V3 = typename BasicMesh<Real>::Vec3R;
+    if (params.direction == Vec3(0.0) || params.convention != Convention::Swept) {
+        revolveAboutAxisInto(samples, params, out);
+        return;
+    }
+    // About z, then turned rigidly onto the direction (positions and
+    // normals alike: a rotation keeps normals unit and outward).
+    RevolveParams aboutZ = params;
+    aboutZ.axis = Axis::Z;
+    aboutZ.direction = Vec3(0.0);
+    revolveAboutAxisInto(samples, aboutZ, out);
+    const AxisTurn turn = axisTurnTo(params.direction);
+    if (turn.z == Vec3{0, 0, 1}) return;  // z itself: nothing to turn (and no -0 from multiplying by 0)
+    for (auto& p : out.mesh.positions) p = V3(turn(Vec3(p)));
+    for (auto& n : out.mesh.normals) n = V3(turn(Vec3(n)));
+}
+
+namespace {
+
+template <class Real>
+void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& params, SurfaceMesh<Real>& out) {
     using V3 = typename BasicMesh<Real>::Vec3R;
     assert(params.steps >= 1);
     const bool swept = params.convention == Convention::Swept;
@@ -283,6 +327,8 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     }
     out.closed = swept && ((profile.closed && (wraps || capped)) || (wraps && pole.front() && pole.back()));
 }
+
+}  // namespace
 
 template <class Real>
 SurfaceMesh<Real> revolveProfile(Span<const CurveSample> samples, const RevolveParams& params) {

@@ -304,6 +304,7 @@ std::optional<ProfilePlacement> profilePlacement(const SwpModel& model, std::siz
         p.surface = i;
         if (family == KindFamily::Revolution) {
             p.axis = s.axis;
+            p.direction = s.axisDirection.value_or(Vec3(0.0));
             return p;
         }
         const SampledCurve sweep = sampleCurve(model, s.sweep.object, build, &s);
@@ -316,7 +317,9 @@ std::optional<ProfilePlacement> profilePlacement(const SwpModel& model, std::siz
 }
 
 Point3 placeProfilePoint(const ProfilePlacement& placement, const Point3& p) noexcept {
-    return placement.revolution ? placeOnRevolution(p, placement.axis) : placeInFrame(p, placement.frame);
+    if (!placement.revolution) return placeInFrame(p, placement.frame);
+    return placement.direction != Vec3(0.0) ? placeOnRevolution(p, placement.direction)
+                                            : placeOnRevolution(p, placement.axis);
 }
 
 SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const DrawOptions& options) {

@@ -73,6 +73,17 @@ Box3 objectBounds(const SwpModel& model, std::size_t index) {
     const Box3 pb = curveBounds(profile);
     Box3 b;
     if (pb.empty()) return b;
+    if (familyOf(o.kind) == KindFamily::Revolution && o.axisDirection) {
+        // About a direction: every point within the profile's reach of the
+        // origin (a ball, its box), risen along the axis by a screw.
+        double reach = 0.0;
+        for (const Point3& c : {pb.lo, pb.hi, Point3{pb.lo.x, pb.hi.y, 0.0}, Point3{pb.hi.x, pb.lo.y, 0.0}})
+            reach = std::max(reach, glm::length(c));
+        reach += std::abs(o.pitch * o.turns);
+        b.include(Point3{-reach});
+        b.include(Point3{reach});
+        return b;
+    }
     if (familyOf(o.kind) == KindFamily::Revolution) {
         std::vector<Point3> corners = profile.points;
         if (familyOf(profile.kind) == KindFamily::Circle)

@@ -359,7 +359,8 @@ TEST(SwpFormat, TurnsPitchScaleAndTwistRoundTrip) {
     const char* text =
         "circ c 8 0.2 center=1,0\nbez2 g 4 4 [0 1] [1 0.5] [2 0.5] [3 1]\n"
         "bez3 p 4 4 [0 0 0] [1 0 0] [2 0 0] [3 0 1]\n"
-        "srev quarter 8 c angle=90\nsrev part 8 c turns=0.3\nsrev part2 8 c turns=0.3001\nsrev screw 8 c turns=2.5 "
+        "srev tilted 8 c axis=1,1,0.5\nsrev quarter 8 c angle=90\nsrev part 8 c turns=0.3\nsrev part2 8 c "
+        "turns=0.3001\nsrev screw 8 c turns=2.5 "
         "pitch=0.75 caps=no\n"
         "gcyl ribbon c p scale=1,0.5,2 twist=-90 along=parameter\ngcyl graph c p scale=g twist_rate=15\n"
         "gcyl constant c p scale=0.5\ncirc h 8 0.1 center=1,0\ngcyl pipe c p holes=h,h\n";
@@ -367,9 +368,10 @@ TEST(SwpFormat, TurnsPitchScaleAndTwistRoundTrip) {
     ASSERT_TRUE(r.model.has_value()) << describe(r.errors);
     const std::string formatted = formatSwp(*r.model);
     for (const char* line :
-         {"srev quarter 8 c angle=90\n", "srev part 8 c angle=108\n", "srev part2 8 c turns=0.3001\n",
-          "srev screw 8 c caps=no turns=2.5 pitch=0.75\n", "gcyl ribbon c p scale=1,0.5,2 twist=-90 along=parameter\n",
-          "gcyl graph c p scale=g twist_rate=15\n", "gcyl constant c p scale=0.5\n", "gcyl pipe c p holes=h,h\n"})
+         {"srev tilted 8 c axis=1,1,0.5\n", "srev quarter 8 c angle=90\n", "srev part 8 c angle=108\n",
+          "srev part2 8 c turns=0.3001\n", "srev screw 8 c caps=no turns=2.5 pitch=0.75\n",
+          "gcyl ribbon c p scale=1,0.5,2 twist=-90 along=parameter\n", "gcyl graph c p scale=g twist_rate=15\n",
+          "gcyl constant c p scale=0.5\n", "gcyl pipe c p holes=h,h\n"})
         EXPECT_NE(formatted.find(line), std::string::npos) << line << " in\n" << formatted;
     const ParseResult again = parseSwp(formatted, "again.swp");
     ASSERT_TRUE(again.model.has_value()) << describe(again.errors);

@@ -214,6 +214,10 @@ const BrokenModel kBrokenModels[] = {
      "along= or holes="},
 
     // --- partial revolutions, screws, scale and twist -------------------------------------------
+    {"axis= of the zero vector", "circ c 4 1\nsrev s 4 c axis=0,0,0", 2, 17,
+     "axis= of srev 's' must not be the zero vector"},
+    {"axis= of two numbers", "circ c 4 1\nsrev s 4 c axis=1,2", 2, 17,
+     "axis= of srev 's' must be x, y, z or a direction of three numbers, like axis=1,1,0; found '1,2'"},
     {"angle= of 0", "circ c 4 1\nsrev s 4 c angle=0", 2, 18,
      "angle= of srev 's' must be one number of degrees, not 0, at most 360 either way (for more, use turns=), found "
      "'0'"},

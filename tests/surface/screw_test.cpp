@@ -201,3 +201,49 @@ TEST(Screw, AProfileOnTheAxisTracesASegmentNotAPole) {
 
 }  // namespace
 }  // namespace swept::test
+
+namespace swept::test {
+namespace {
+
+TEST(RevolveAboutADirection, ATorusAboutAnyAxisIsTheTorusAboutZTurned) {
+    // The same volume and area as about z; every vertex on the torus about
+    // the direction (distance ρ from the axis line and height h along it:
+    // (ρ - R)² + h² = r²); normals unit and outward from the tube's centre
+    // circle. Screws and caps come along.
+    const double R = 2.0, r = 0.5;
+    const auto profile = sampleCircle(Circle{{R, 0.0}, r}, 16);
+    RevolveParams aboutZ;
+    aboutZ.steps = 24;
+    aboutZ.axis = Axis::Z;
+    const MeshCheck reference = checkMesh(revolveProfile<double>(profile, aboutZ).mesh);
+    Rng rng(77);
+    for (int trial = 0; trial < 10; ++trial) {
+        const Vec3 d = randomPoint<Vec3>(rng, -1.0, 1.0);
+        RevolveParams p = aboutZ;
+        p.direction = d;
+        const auto s = revolveProfile<double>(profile, p);
+        expectWatertightOutward(s.mesh, "torus about a direction");
+        const MeshCheck c = checkMesh(s.mesh);
+        EXPECT_NEAR(c.signedVolume, reference.signedVolume, 1e-12 * reference.signedVolume);
+        EXPECT_NEAR(c.area, reference.area, 1e-12 * reference.area);
+        const Vec3 axis = glm::normalize(d);
+        for (std::size_t k = 0; k < s.mesh.indices.size(); ++k) {
+            const Vec3 q = s.mesh.positions[s.mesh.indices[k]];
+            const double h = glm::dot(q, axis), rho = glm::length(q - h * axis);
+            EXPECT_NEAR((rho - R) * (rho - R) + h * h, r * r, 1e-12);
+            const Vec3 centre = R * glm::normalize(q - h * axis);
+            EXPECT_GT(glm::dot(Vec3(s.mesh.normals[s.mesh.normalIndex(k)]), glm::normalize(q - centre)), 0.99);
+        }
+        p.turns = 1.5;
+        p.pitch = 1.2;
+        p.caps = true;
+        const auto screw = revolveProfile<double>(profile, p);
+        EXPECT_TRUE(screw.closed);
+        expectWatertightOutward(screw.mesh, "screw about a direction");
+        // Placing a profile point agrees with ring 0 of the mesh.
+        EXPECT_LT(glm::length(placeOnRevolution(profile[3].position, d) - Vec3(s.mesh.positions[3])), 1e-12);
+    }
+}
+
+}  // namespace
+}  // namespace swept::test

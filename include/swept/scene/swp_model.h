@@ -149,6 +149,7 @@ struct SwpObject {
     std::optional<FrameMode> frames;                       ///< curves, gcyl
     std::optional<Vec3> up;                                ///< curves, gcyl: direction of the first normal
     Axis axis = Axis::Y;                                   ///< srev
+    std::optional<Vec3> axisDirection;                     ///< srev: axis=dx,dy,dz (then axis is Z, turned onto it)
     UvMode uv = UvMode::ArcLength;                         ///< srev, gcyl: uv=arclength or uv=unit
     Point2 center{0.0, 0.0};                               ///< circ
     std::optional<double> tolerance;                       ///< curves: adaptive sampling within this distance

@@ -25,6 +25,12 @@ struct RevolveParams {
     /// integral) is placed exactly like cosSinTurn places its angles. Swept's
     /// convention only; the course's always turns once.
     double turns = 1.0;
+    /// An axis of any direction through the origin (non-zero; swept's
+    /// convention only): the profile is revolved as about z, (ρ, h) = (x,
+    /// y), and the whole surface is then turned rigidly so that z goes to
+    /// the direction: z -> d, x -> a (x made perpendicular to d, or y where x
+    /// is along d), y -> d × a. Zero: `axis` decides.
+    Vec3 direction{0.0};
     /// Rise along the axis per full turn (a screw): ring j stands pitch·|θ_j|/2π
     /// higher, whichever way it turns. 0 for a revolution.
     double pitch = 0.0;
@@ -86,6 +92,18 @@ template <class Real>
 /// `rings`: X(ρ, h, θ_j) above, with (ρ, h) read from the point as the
 /// axis says. Ring 0 is where a profile is drawn on its surface.
 [[nodiscard]] Point3 placeOnRevolution(const Point3& profilePoint, Axis axis, std::uint32_t ring = 0,
+                                       std::uint32_t rings = 1) noexcept;
+
+/// The rotation RevolveParams::direction applies, as its columns (a, d × a,
+/// d): where x, y and z of a revolution about z go.
+struct AxisTurn {
+    Vec3 x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
+    [[nodiscard]] Vec3 operator()(const Vec3& v) const noexcept { return v.x * x + v.y * y + v.z * z; }
+};
+[[nodiscard]] AxisTurn axisTurnTo(const Vec3& direction) noexcept;
+
+/// placeOnRevolution about an axis of any direction (RevolveParams::direction).
+[[nodiscard]] Point3 placeOnRevolution(const Point3& profilePoint, const Vec3& direction, std::uint32_t ring = 0,
                                        std::uint32_t rings = 1) noexcept;
 
 /// revolveProfile into an existing mesh, reusing the capacity of its arrays

@@ -126,6 +126,7 @@ struct ProfilePlacement {
     std::size_t surface = 0;  ///< the object that places it
     bool revolution = true;
     Axis axis = Axis::Y;  ///< a srev's axis
+    Vec3 direction{0.0};  ///< a srev's axis of any direction (axis=dx,dy,dz), or zero
     Frame frame;          ///< a gcyl's first sweep frame
 };
 
