@@ -38,8 +38,9 @@ void addModelOptions(CLI::App& cmd, ModelArgs& m, unsigned which) {
     // reader for the model and the command line.
     if (which & kTolerance)
         cmd.add_option("--tolerance", m.toleranceText,
-                       "sample every curve so that its polyline stays within this distance (model units), "
-                       "overriding tolerance= in the model; STEPS remains a minimum");
+                       "sample every curve so that its polyline stays within this distance (model units), and "
+                       "mesh revolutions and patches within it, overriding tolerance= in the model; STEPS remains "
+                       "a minimum");
 }
 
 namespace {
