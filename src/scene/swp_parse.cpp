@@ -305,6 +305,7 @@ private:
     }
 
     void parseObject() {
+        const std::size_t errorsBefore = result_.errors.size();
         SwpObject obj;
         obj.loc = in_.loc();
         const std::string_view word = in_.readWord();
@@ -427,7 +428,14 @@ private:
             }
         }
         parseOptions(obj, label);
+        // An object with errors of its own is not asked for its curve later
+        // (its knots or weights may not make one).
+        if (result_.errors.size() != errorsBefore) flawed_.push_back(model_.objects.size());
         declare(std::move(obj));
+    }
+
+    [[nodiscard]] bool flawed(std::size_t index) const {
+        return std::find(flawed_.begin(), flawed_.end(), index) != flawed_.end();
     }
 
     /// STEPS DEGREE_U DEGREE_V of a patch or an nsurf.
@@ -766,7 +774,8 @@ private:
                 if (family == KindFamily::Cylinder) (void)resolve(obj.sweep, i, label, "sweep", false);
                 if (!obj.scaleCurve.name.empty()) resolveScaleCurve(obj, i, label);
                 for (NameRef& hole : obj.holes)
-                    if (resolve(hole, i, label, "hole", true) && !curveCloses(model_.objects[hole.object]))
+                    if (resolve(hole, i, label, "hole", true) && !flawed(hole.object) &&
+                        !curveCloses(model_.objects[hole.object]))
                         error(hole.loc, "the hole " + labelOf(model_.objects[hole.object]) + " of " + label +
                                             " ends away from where it starts; a hole must be a closed curve");
             }
@@ -777,7 +786,7 @@ private:
         for (const auto& [index, loc] : capsAsked_) {
             if (capped_ || index >= model_.objects.size()) break;
             const SwpObject& obj = model_.objects[index];
-            if (!resolvedProfile_[index]) continue;  // a lofted surface, or reported already
+            if (!resolvedProfile_[index] || flawed(obj.profile.object)) continue;  // a loft, or reported already
             const SwpObject& profile = model_.objects[obj.profile.object];
             if (!curveCloses(profile))
                 error(loc, "caps=yes of " + labelOf(obj) + " needs a closed profile, but " + labelOf(profile) +
@@ -872,6 +881,8 @@ private:
     /// Where the value of each option of the current object stands.
     std::map<OptionKey, SourceLoc> optionValueLocs_;
     std::vector<std::string> broken_;  ///< names of objects abandoned on an error
+    /// Objects (by index) that had errors of their own.
+    std::vector<std::size_t> flawed_;
     /// Surfaces (by index) whose profile= resolved to a 2D curve.
     std::map<std::size_t, bool> resolvedProfile_;
     /// Objects (by index) where caps=yes was written, and where.
