@@ -529,6 +529,34 @@ struct WeldedGroup {
     std::uint32_t next, group;
 };
 
+/// Adds normal n of a sample to the groups of its vertex (the list from
+/// `head`): the first group whose first normal is within the smoothing angle
+/// (cosSmooth), or a new one, which takes the mesh's next normal slot. A
+/// zero normal joins the first group. Returns the group's normal slot.
+template <class Real>
+std::uint32_t groupNormal(std::vector<WeldedGroup>& welded, std::uint32_t& head, const Vec3& n, double cosSmooth,
+                          BasicMesh<Real>& mesh) {
+    constexpr std::uint32_t kEnd = 0xffffffffu;
+    const bool zero = n == Vec3(0.0);
+    std::uint32_t g = head, last = kEnd;
+    for (; g != kEnd; last = g, g = welded[g].next) {
+        if (zero) break;  // a normal with no direction joins the first group
+        if (welded[g].first == Vec3(0.0)) {
+            welded[g].first = n;
+            break;
+        }
+        if (glm::dot(welded[g].first, n) >= cosSmooth) break;
+    }
+    if (g == kEnd) {
+        g = static_cast<std::uint32_t>(welded.size());
+        welded.push_back({n, Vec3(0.0), kEnd, static_cast<std::uint32_t>(mesh.normals.size())});
+        mesh.normals.push_back(typename BasicMesh<Real>::Vec3R(0.0));
+        (last == kEnd ? head : welded[last].next) = g;
+    }
+    welded[g].sum += n;
+    return welded[g].group;
+}
+
 /// Appends points (or uvs) to an array of the mesh's precision.
 template <class To, class From>
 void appendPoints(std::vector<To>& to, const From* from, std::size_t n) {
@@ -1126,7 +1154,6 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
         const bool turned = out.turned[p] != 0;
         for (std::size_t k = firstSample[p]; k < firstSample[p + 1]; ++k) {
             const Vec3 n = turned ? -normal[k] : normal[k];
-            const bool zero = n == Vec3(0.0);
             const auto fresh = static_cast<std::uint32_t>(mesh.normals.size());
             if (!welds[k]) {
                 // A run of samples of their own: a group each, in order.
@@ -1150,23 +1177,7 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
                 continue;
             }
             const std::uint32_t v = hashed[next++].local;
-            std::uint32_t g = firstGroup[v], last = kNone;
-            for (; g != kNone; last = g, g = welded[g].next) {
-                if (zero) break;  // a normal with no direction joins the first group
-                if (welded[g].first == Vec3(0.0)) {
-                    welded[g].first = n;
-                    break;
-                }
-                if (glm::dot(welded[g].first, n) >= cosSmooth) break;
-            }
-            if (g == kNone) {
-                g = static_cast<std::uint32_t>(welded.size());
-                welded.push_back({n, Vec3(0.0), kNone, fresh});
-                mesh.normals.push_back(V3(0.0));
-                (last == kNone ? firstGroup[v] : welded[last].next) = g;
-            }
-            welded[g].sum += n;
-            groupOf[k] = welded[g].group;
+            groupOf[k] = groupNormal(welded, firstGroup[v], n, cosSmooth, mesh);
         }
     }
 
@@ -1524,8 +1535,6 @@ bool meshSurfaceGrid(const NurbsSurface& surface, const PatchMeshParams& params,
     const auto border = [&](std::size_t I, std::size_t J) { return I == 0 || I + 1 == WU || J == 0 || J + 1 == WV; };
     const auto weldBorder = [&](std::size_t g) {
         const Vec3& n = normal[g];
-        const bool zero = n == Vec3(0.0);
-        const auto fresh = static_cast<std::uint32_t>(mesh.normals.size());
         std::uint32_t local = welder.find(position[g]);
         if (local == kNone) {
             local = static_cast<std::uint32_t>(welder.size());
@@ -1537,23 +1546,7 @@ bool meshSurfaceGrid(const NurbsSurface& surface, const PatchMeshParams& params,
         }
         id[g] = welder.id(local);
         position[g] = welder.point(local);  // the point now stands at its vertex
-        std::uint32_t w = firstGroup[local], last = kNone;
-        for (; w != kNone; last = w, w = welded[w].next) {
-            if (zero) break;  // a normal with no direction joins the first group
-            if (welded[w].first == Vec3(0.0)) {
-                welded[w].first = n;
-                break;
-            }
-            if (glm::dot(welded[w].first, n) >= cosSmooth) break;
-        }
-        if (w == kNone) {
-            w = static_cast<std::uint32_t>(welded.size());
-            welded.push_back({n, Vec3(0.0), kNone, fresh});
-            mesh.normals.push_back(V3(0.0));
-            (last == kNone ? firstGroup[local] : welded[last].next) = w;
-        }
-        welded[w].sum += n;
-        gid[g] = welded[w].group;
+        gid[g] = groupNormal(welded, firstGroup[local], n, cosSmooth, mesh);
     };
     for (std::size_t a = 0; a < SU; ++a)
         for (std::size_t b = 0; b < SV; ++b)
