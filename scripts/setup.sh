@@ -9,13 +9,16 @@
 # libocct-foundation-dev and libocct-modeling-data-dev are oracles for the
 # tests and benchmarks only (SISL for the oracle tests, cairo for
 # swept-flatten-peers, OpenCASCADE for swept-patch-peers), never linked into
-# the library or the CLI.
+# the library or the CLI. nodejs and npm (when there is no node) run the
+# interoperability tests (tests/interop/): the npm packages their
+# package-lock.json pins are installed into tests/interop/node_modules.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config clang-format libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libepoxy-dev libglfw3-dev libimgui-dev libstb-dev xvfb xauth
   libglu1-mesa-dev libsisl-dev libcairo2-dev libocct-foundation-dev libocct-modeling-data-dev python3-mapbox-earcut clang-14 libfuzzer-14-dev llvm-14 zsh fish man-db bsdextrautils)
+command -v node > /dev/null || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -26,6 +29,15 @@ if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The interoperability tests' loaders and validators, at the lock file's
+# versions: installed again whenever the lock file is newer.
+interop=tests/interop
+if [ ! -d "$interop/node_modules" ] || [ "$interop/package-lock.json" -nt "$interop/node_modules" ]; then
+  echo "setup: installing the npm packages of $interop/package-lock.json"
+  npm ci --prefix "$interop" --no-audit --no-fund
+  touch "$interop/node_modules"
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWEPT_WERROR=ON -DSWEPT_REQUIRE_GL=ON -DSWEPT_REQUIRE_ORACLES=ON > /dev/null

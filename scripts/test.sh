@@ -19,6 +19,8 @@ fi
 # The renderer's tests must run, not skip: EGL on surfaceless Mesa needs no
 # display and no GPU.
 export SWEPT_REQUIRE_GL=1
+# The interoperability tests (tests/interop/, node) must run, not skip.
+export SWEPT_REQUIRE_INTEROP=1
 
 # Formatting against the committed .clang-format.
 git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror

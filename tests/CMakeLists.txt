@@ -159,3 +159,8 @@ gtest_discover_tests(test_front_door_io DISCOVERY_TIMEOUT 60 PROPERTIES LABELS f
 add_test(NAME FrontDoor.UmbrellaHeadersAndLibraryDoc
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_front_door.cmake)
 set_tests_properties(FrontDoor.UmbrellaHeadersAndLibraryDoc PROPERTIES LABELS front_door)
+
+# The interoperability tests (tests/interop/): swept's mesh files read back
+# by three.js's loaders, glTF-Validator and manifold-3d under node. Label
+# interop; skipped without node and tests/interop/node_modules.
+add_subdirectory(interop)

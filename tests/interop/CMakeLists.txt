@@ -1,0 +1,37 @@
+# The interoperability tests: each example model (and what `swept demo`
+# writes) in each mesh format, written by the CLI and read back by the
+# programs users load such files in: three.js's loaders, the Khronos
+# glTF-Validator, manifold-3d (run_case.sh, check.mjs). One test per model
+# and format, Interop.MODEL.FORMAT; label interop. They need node and the
+# packages package-lock.json pins (scripts/setup.sh runs npm ci) and skip
+# without them, unless SWEPT_REQUIRE_INTEROP=1.
+
+# The formats to test, one entry per way of writing (FORMAT-ascii: with
+# --ascii): add one here when the CLI learns it.
+set(SWEPT_INTEROP_FORMATS obj)
+# What `swept demo` writes, in the same notation.
+set(SWEPT_INTEROP_DEMO_FORMATS obj)
+
+file(GLOB interop_models CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.swp)
+set(interop_cases)
+foreach(format ${SWEPT_INTEROP_FORMATS})
+  foreach(model ${interop_models})
+    get_filename_component(stem ${model} NAME_WE)
+    # examples/demo.swp is the demo's model, the largest: where `swept demo`
+    # writes the format, Interop.demo-command tests it in its place.
+    if(stem STREQUAL "demo" AND format IN_LIST SWEPT_INTEROP_DEMO_FORMATS)
+      continue()
+    endif()
+    add_test(NAME Interop.${stem}.${format}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:swept> ${model} ${format})
+    list(APPEND interop_cases Interop.${stem}.${format})
+  endforeach()
+endforeach()
+foreach(format ${SWEPT_INTEROP_DEMO_FORMATS})
+  add_test(NAME Interop.demo-command.${format}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:swept> demo ${format})
+  list(APPEND interop_cases Interop.demo-command.${format})
+endforeach()
+if(interop_cases)
+  set_tests_properties(${interop_cases} PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# One interoperability test: writes MODEL in FORMAT with swept into a fresh
+# temporary folder and checks the file with check.mjs (three.js's loaders,
+# glTF-Validator, manifold-3d) against the counts, volumes and areas swept
+# printed while writing it.
+#
+#   run_case.sh SWEPT MODEL FORMAT
+#
+# MODEL is a .swp file, or demo for what `swept demo` writes. FORMAT is obj,
+# stl, ply, glb, gltf or 3mf, or stl-ascii or ply-ascii for the same with
+# --ascii. Surfaces other than OBJ are also written as OBJ, the reference
+# their bounding box is compared with.
+#
+# Without node, or without the pinned packages in tests/interop/node_modules
+# (npm ci), the test is skipped (exit 77), unless SWEPT_REQUIRE_INTEROP=1
+# (scripts/test.sh sets it) makes that a failure. A model with no named
+# surface has nothing to write: skipped too.
+set -uo pipefail
+
+if (($# != 3)); then
+  echo "usage: $0 SWEPT MODEL FORMAT" >&2
+  exit 2
+fi
+swept=$1 model=$2 spec=$3
+here="$(cd "$(dirname "$0")" && pwd)"
+
+unavailable() {
+  if [ "${SWEPT_REQUIRE_INTEROP:-0}" = 1 ]; then
+    echo "interop: $1, and SWEPT_REQUIRE_INTEROP=1 asks for these tests: run scripts/setup.sh" >&2
+    exit 1
+  fi
+  echo "interop: skipped: $1 (scripts/setup.sh installs it)"
+  exit 77
+}
+command -v node > /dev/null || unavailable "node is not installed"
+[ -d "$here/node_modules" ] || unavailable "tests/interop/node_modules is missing (npm ci installs it)"
+# Every package at the version package.json pins (an install from an older
+# lock file would check with other loaders).
+stale="$(cd "$here" && node -e '
+  const fs = require("fs");
+  const wanted = JSON.parse(fs.readFileSync("package.json", "utf8")).dependencies;
+  for (const [name, version] of Object.entries(wanted)) {
+    let found = "missing";
+    try { found = JSON.parse(fs.readFileSync(`node_modules/${name}/package.json`, "utf8")).version; } catch {}
+    if (found !== version) console.log(`${name} ${found}, not ${version};`);
+  }' 2>&1)" || unavailable "node cannot run: $stale"
+[ -z "$stale" ] || unavailable "tests/interop/node_modules holds other versions than package.json pins: $(echo $stale)"
+
+format=${spec%-ascii}
+ascii=()
+[ "$format" != "$spec" ] && ascii=(--ascii)
+
+tmp="$(mktemp -d "${TMPDIR:-/tmp}/swept-interop.XXXXXX")"
+trap 'rm -rf "$tmp"' EXIT
+
+if [ "$model" = demo ]; then
+  written="$tmp/swept-demo.$format"
+  format_option=()
+  [ "$format" != obj ] && format_option=(--format "$format")
+  command=("$swept" demo -o "$tmp" --no-png "${format_option[@]}" "${ascii[@]}")
+else
+  written="$tmp/model.$format"
+  command=("$swept" build "$model" -o "$written" "${ascii[@]}")
+fi
+echo "interop: ${command[*]}"
+if ! "${command[@]}" > "$tmp/printed.txt" 2> "$tmp/errors.txt"; then
+  if [ "$model" != demo ] && "$swept" check "$model" > "$tmp/check.txt" 2>&1 && ! grep -q ' triangles, ' "$tmp/check.txt"; then
+    echo "interop: skipped: $(basename "$model") has no named surface to write"
+    exit 77
+  fi
+  cat "$tmp/printed.txt" "$tmp/errors.txt"
+  echo "interop: swept failed to write $spec (exit status above)" >&2
+  exit 1
+fi
+cat "$tmp/printed.txt"
+if [ ! -f "$written" ]; then
+  echo "interop: swept wrote no $written (it wrote: $(ls "$tmp"))" >&2
+  exit 1
+fi
+
+reference=()
+if [ "$format" != obj ] && [ "$model" != demo ]; then
+  "$swept" build -q "$model" -o "$tmp/reference.obj" || exit 1
+  reference=(--reference "$tmp/reference.obj")
+fi
+node "$here/check.mjs" "$format" "$written" --summary "$tmp/printed.txt" "${ascii[@]}" "${reference[@]}"
