@@ -32,6 +32,11 @@ foreach(format ${SWEPT_INTEROP_DEMO_FORMATS})
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:swept> demo ${format})
   list(APPEND interop_cases Interop.demo-command.${format})
 endforeach()
+# check.mjs itself, on files of every format made from one model without
+# swept's writers: intact ones pass, broken ones fail as they should.
+add_test(NAME Interop.CheckerSelfTest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:swept> ${PROJECT_SOURCE_DIR}/examples/curve-kinds.swp self-test)
+list(APPEND interop_cases Interop.CheckerSelfTest)
 if(interop_cases)
   set_tests_properties(${interop_cases} PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()

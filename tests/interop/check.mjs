@@ -31,8 +31,6 @@ import { parseArgs } from 'node:util';
 import { PropertyBinding } from 'three';
 import { parseSummary, parseExpectation, printedRounding } from './summary.mjs';
 import { loadMeshes } from './load.mjs';
-import { load3mf } from './threemf.mjs';
-import { validateGltf } from './gltf_validate.mjs';
 import { cornersOf, weld, volumeAndArea, solidOf } from './solid.mjs';
 
 const kFormats = ['obj', 'stl', 'ply', 'glb', 'gltf', '3mf'];
@@ -372,7 +370,10 @@ export async function checkFile({ format, file, surfaces, ascii = false, referen
     return report;
   }
   let meshes;
+  // Each format's extra readers are imported only where needed: this runs
+  // once a test.
   if (format === '3mf') {
+    const { load3mf } = await import('./threemf.mjs');
     const loaded = load3mf(file);
     loaded.problems.forEach((p) => report.fail(p));
     if (loaded.unit) report.note(`3MF unit: ${loaded.unit}`);
@@ -382,7 +383,10 @@ export async function checkFile({ format, file, surfaces, ascii = false, referen
     if (format === 'obj') layout.obj = objObjects(bytes.toString('utf8'));
     if (format === 'stl') stlLayout(bytes, ascii, report);
     if (format === 'ply') layout.ply = plyHeader(bytes, ascii, report);
-    if (format === 'glb' || format === 'gltf') await validateGltf(bytes, format, file, report);
+    if (format === 'glb' || format === 'gltf') {
+      const { validateGltf } = await import('./gltf_validate.mjs');
+      await validateGltf(bytes, format, file, report);
+    }
     let loaded;
     try {
       loaded = await loadMeshes(format, file);

@@ -100,7 +100,15 @@ function loadPly(bytes) {
 
 // GLTFLoader in node: parse() on the file's bytes (a .gltf as its JSON
 // text), so nothing is fetched but the data: URIs of its buffers, which
-// node's fetch reads.
+// node's fetch reads. three's FileLoader reports progress with the
+// browser's ProgressEvent, which node lacks: a plain Event of that name
+// stands in.
+globalThis.ProgressEvent ??= class ProgressEvent extends Event {
+  constructor(type, { lengthComputable = false, loaded = 0, total = 0 } = {}) {
+    super(type);
+    Object.assign(this, { lengthComputable, loaded, total });
+  }
+};
 function loadGltf(bytes, format) {
   const loader = new GLTFLoader();
   const data = format === 'gltf' ? new TextDecoder().decode(bytes) : arrayBufferOf(bytes);

@@ -8,7 +8,8 @@
 #
 # MODEL is a .swp file, or demo for what `swept demo` writes. FORMAT is obj,
 # stl, ply, glb, gltf or 3mf, or stl-ascii or ply-ascii for the same with
-# --ascii. Surfaces other than OBJ are also written as OBJ, the reference
+# --ascii; or self-test, which runs check.mjs on files of every format made
+# from MODEL without swept's writers, intact and broken (self_test.mjs). Surfaces other than OBJ are also written as OBJ, the reference
 # their bounding box is compared with.
 #
 # Without node, or without the pinned packages in tests/interop/node_modules
@@ -35,16 +36,18 @@ unavailable() {
 command -v node > /dev/null || unavailable "node is not installed"
 [ -d "$here/node_modules" ] || unavailable "tests/interop/node_modules is missing (npm ci installs it)"
 # Every package at the version package.json pins (an install from an older
-# lock file would check with other loaders).
-stale="$(cd "$here" && node -e '
-  const fs = require("fs");
-  const wanted = JSON.parse(fs.readFileSync("package.json", "utf8")).dependencies;
-  for (const [name, version] of Object.entries(wanted)) {
-    let found = "missing";
-    try { found = JSON.parse(fs.readFileSync(`node_modules/${name}/package.json`, "utf8")).version; } catch {}
-    if (found !== version) console.log(`${name} ${found}, not ${version};`);
-  }' 2>&1)" || unavailable "node cannot run: $stale"
-[ -z "$stale" ] || unavailable "tests/interop/node_modules holds other versions than package.json pins: $(echo $stale)"
+# lock file would check with other loaders). Read with sed, not node: this
+# runs for every test.
+stale=""
+while read -r name version; do
+  found="$(sed -n 's/^ *"version": *"\([^"]*\)",*$/\1/p' "$here/node_modules/$name/package.json" 2> /dev/null | head -n 1)"
+  [ "$found" = "$version" ] || stale+=" ${name} ${found:-missing}, not ${version};"
+done < <(sed -n '/"dependencies": {/,/}/s/^ *"\([^"]*\)": "\([^"]*\)",*$/\1 \2/p' "$here/package.json")
+[ -z "$stale" ] || unavailable "tests/interop/node_modules holds other versions than package.json pins:$stale"
+
+if [ "$spec" = self-test ]; then
+  exec node "$here/self_test.mjs" "$swept" "$model"
+fi
 
 format=${spec%-ascii}
 ascii=()

@@ -23,37 +23,41 @@ export function cornersOf(record) {
   return corners;
 }
 
-// Vertices merged where their positions are equal as 32-bit floats (0 and
-// -0 are equal; the files hold floats, or decimals of them): the welded
-// positions and the triangles over them. An open-addressing hash table on
-// the coordinates' bits keeps this fast on the larger models.
+// The vertices the corners use, merged where their positions are equal as
+// 32-bit floats (0 and -0 are equal; the files hold floats, or decimals of
+// them): the welded positions and the triangles over them. An
+// open-addressing hash table on the coordinates' bits keeps this fast on
+// the larger models.
 export function weld(position, corners) {
   const count = position.length / 3;
   const bits = new Uint32Array(Float32Array.from(position, (v) => (v === 0 ? 0 : v)).buffer);
-  const size = 2 ** Math.ceil(Math.log2(2 * count + 2));
+  const size = 2 ** Math.ceil(Math.log2(2 * Math.min(count, corners.length) + 2));
   const table = new Int32Array(size).fill(-1);
-  const remap = new Uint32Array(count);
+  const remap = new Int32Array(count).fill(-1);
   const welded = [];
-  for (let i = 0; i < count; ++i) {
-    const x = bits[3 * i], y = bits[3 * i + 1], z = bits[3 * i + 2];
-    let slot = (Math.imul(x, 0x9e3779b1) ^ Math.imul(y, 0x85ebca77) ^ Math.imul(z, 0xc2b2ae3d)) & (size - 1);
-    for (;;) {
-      const j = table[slot];
-      if (j < 0) {
-        table[slot] = i;
-        remap[i] = welded.length / 3;
-        welded.push(position[3 * i], position[3 * i + 1], position[3 * i + 2]);
-        break;
-      }
-      if (bits[3 * j] === x && bits[3 * j + 1] === y && bits[3 * j + 2] === z) {
-        remap[i] = remap[j];
-        break;
-      }
-      slot = (slot + 1) & (size - 1);
-    }
-  }
   const triVerts = new Uint32Array(corners.length);
-  for (let k = 0; k < corners.length; ++k) triVerts[k] = remap[corners[k]];
+  for (let k = 0; k < corners.length; ++k) {
+    const i = corners[k];
+    if (remap[i] < 0) {
+      const x = bits[3 * i], y = bits[3 * i + 1], z = bits[3 * i + 2];
+      let slot = (Math.imul(x, 0x9e3779b1) ^ Math.imul(y, 0x85ebca77) ^ Math.imul(z, 0xc2b2ae3d)) & (size - 1);
+      for (;;) {
+        const j = table[slot];
+        if (j < 0) {
+          table[slot] = i;
+          remap[i] = welded.length / 3;
+          welded.push(position[3 * i], position[3 * i + 1], position[3 * i + 2]);
+          break;
+        }
+        if (bits[3 * j] === x && bits[3 * j + 1] === y && bits[3 * j + 2] === z) {
+          remap[i] = remap[j];
+          break;
+        }
+        slot = (slot + 1) & (size - 1);
+      }
+    }
+    triVerts[k] = remap[i];
+  }
   return { positions: Float64Array.from(welded), triVerts };
 }
 
