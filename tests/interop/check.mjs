@@ -297,6 +297,12 @@ async function checkSurface(format, mesh, surface, layout, report) {
     if (!close(volume, surface.volume, surface.volumeText)) {
       report.fail(`${where}: the triangles' signed volume ${volume}, swept printed ${surface.volumeText}`);
     }
+  } else {
+    // An open surface has a boundary: Manifold must not take it for a solid.
+    const solid = await solidOf(positions, triVerts);
+    if (solid.status === 'NoError') {
+      report.fail(`${where}: swept printed it open, but Manifold takes it for a closed solid of volume ${solid.volume}`);
+    }
   }
   report.note(summary);
   return boundsOf(positions);
