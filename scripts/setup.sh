@@ -32,11 +32,12 @@ if ((${#missing[@]})); then
 fi
 
 # The interoperability tests' loaders and validators, at the lock file's
-# versions: installed again whenever the lock file is newer.
+# versions: installed again whenever the lock file is newer. None of them
+# needs an install script, so none is run.
 interop=tests/interop
 if [ ! -d "$interop/node_modules" ] || [ "$interop/package-lock.json" -nt "$interop/node_modules" ]; then
   echo "setup: installing the npm packages of $interop/package-lock.json"
-  npm ci --prefix "$interop" --no-audit --no-fund
+  npm ci --prefix "$interop" --no-audit --no-fund --ignore-scripts
   touch "$interop/node_modules"
 fi
 
