@@ -34,6 +34,8 @@ foreach(area math curve sampling frame surface mesh scene io view conformance cl
     gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
   endif()
 endforeach()
+# The writers' tests read the files back with tinygltf and lib3mf.
+target_link_libraries(test_io PRIVATE TinyGLTF::TinyGLTF PkgConfig::LIB3MF)
 # The scene tests also check the parser's private helpers (src/scene/).
 target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # `swept --version` and version.h against the version project() set.

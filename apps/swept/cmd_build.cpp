@@ -1,4 +1,4 @@
-// swept build: the named surfaces of one or more models, as OBJ.
+// swept build: the named surfaces of one or more models, as mesh files.
 #include <map>
 #include <memory>
 #include <ostream>
@@ -23,11 +23,11 @@ struct Source {
 /// False, with a message naming both, when surfaces of two models would be
 /// written to the same file (a surface name the models share, built into
 /// one folder): before anything is built or written.
-bool distinctTargets(const std::vector<Source>& sources, const BuildArgs& args, std::ostream& err) {
+bool distinctTargets(const std::vector<Source>& sources, const BuildArgs& args, MeshFormat format, std::ostream& err) {
     std::map<std::string, std::pair<std::size_t, std::size_t>> owner;  // path -> (model, object)
     for (std::size_t k = 0; k < sources.size(); ++k) {
         const Source& s = sources[k];
-        const std::optional<std::vector<std::string>> paths = perSurfacePaths(s.model, s.surfaces, args, err);
+        const std::optional<std::vector<std::string>> paths = perSurfacePaths(s.model, s.surfaces, args, format, err);
         if (!paths) return false;
         for (std::size_t j = 0; j < paths->size(); ++j) {
             const auto [it, fresh] = owner.emplace((*paths)[j], std::pair(k, s.surfaces[j]));
@@ -46,13 +46,16 @@ bool distinctTargets(const std::vector<Source>& sources, const BuildArgs& args, 
 
 int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err) {
     if (args.output.empty() && args.prefix.empty()) {
-        err << "swept build: say where to write: -o FILE.obj, -o DIR/ or --prefix PREFIX\n";
+        err << "swept build: say where to write: -o FILE.EXT (" << meshExtensionList()
+            << "), -o DIR/ or --prefix PREFIX\n";
         return kBadUsage;
     }
     if (!args.output.empty() && !args.prefix.empty()) {
         err << "swept build: give either -o or --prefix, not both\n";
         return kBadUsage;
     }
+    const std::optional<MeshOutput> output = resolveMeshOutput(args, err);
+    if (!output) return kBadUsage;
     const std::vector<std::string>& models = args.model.models;
     if (models.size() > 1 && !writesOneFilePerSurface(args)) {
         err << "swept build: " << models.size() << " models need a file per surface: -o DIR/ or --prefix PREFIX\n";
@@ -75,13 +78,12 @@ int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err) {
         held = saturatingAdd(held, saturatingAdd(m->textBytes, modelBytes(m->model)));
         sources.push_back({std::move(*m), std::move(surfaces)});
     }
-    if (sources.size() > 1 && !distinctTargets(sources, args, err)) return kBadInput;
+    if (sources.size() > 1 && !distinctTargets(sources, args, output->format, err)) return kBadInput;
     for (const Source& s : sources) {
         MemoryEstimate estimate = baseEstimate(s.model);
         const std::uint64_t own = saturatingAdd(s.model.textBytes, modelBytes(s.model.model));
         if (held > own) estimate.hold({"the other models", std::nullopt, held - own});
-        addObjWriter(estimate);
-        addSurfacesOneAtATime(s.model, s.surfaces, estimate);
+        addMeshWriterMemory(s.model, s.surfaces, output->format, estimate);
         if (!fitsBudget(s.model, s.surfaces, estimate, err)) return kBadInput;
     }
     CommandOutputs files(err);
@@ -90,7 +92,7 @@ int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err) {
         BuildArgs one = args;
         one.model.model = s.model.name == "<stdin>" ? "-" : s.model.name;
         const std::string source = one.model.model == "-" ? "standard input" : one.model.model;
-        if (!writeSurfaces(s.model, s.surfaces, one, source, files, out, err)) return kBadInput;
+        if (!writeSurfaces(s.model, s.surfaces, one, *output, source, files, out, err)) return kBadInput;
     }
     return files.commit(out, args.model.quiet) ? kOk : kBadInput;
 }
@@ -99,10 +101,7 @@ int runBuild(const BuildArgs& args, std::ostream& out, std::ostream& err) {
 
 RunCommand setUpBuild(CLI::App& cmd) {
     auto args = withModelOptions<BuildArgs>(cmd, kAllModelOptions | kSeveralModels);
-    cmd.add_option("-o,--output", args->output,
-                   "OBJ file for all surfaces (one 'o NAME' object each), DIR/ for NAME.obj per surface, or - for "
-                   "standard output");
-    cmd.add_option("--prefix", args->prefix, "write PREFIX_NAME.obj per surface, as the course's program does");
+    addMeshOutputOptions(cmd, *args);
     return modelCommand(args, runBuild);
 }
 

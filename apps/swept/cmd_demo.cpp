@@ -85,8 +85,8 @@ int runDemo(const DemoArgs& args, std::ostream& out, std::ostream& err) {
 #endif
     if (!files.write(*source, [](std::ostream& file) { file << kDemoModel; })) return kBadInput;
     const std::optional<Written> written =
-        writeSurfaces(*m, namedSurfaces(m->model), build, "the built-in demo model (swept-demo.swp beside this file)",
-                      files, out, err);
+        writeSurfaces(*m, namedSurfaces(m->model), build, MeshOutput{},
+                      "the built-in demo model (swept-demo.swp beside this file)", files, out, err);
     if (!written) return kBadInput;
     if (picture && !stageDemoPicture(*m, files, picture, err)) return kBadInput;
     if (!files.commit(out, args.quiet)) return kBadInput;

@@ -1,4 +1,6 @@
 // swept render: a headless PNG picture of a model.
+#include <unistd.h>
+
 #include <algorithm>
 #include <iterator>
 #include <memory>
@@ -11,6 +13,7 @@
 #include "command_outputs.h"
 #include "model_input.h"
 #include "picture.h"
+#include "swept/io/file_names.h"
 #include "swept/io/printable.h"
 #include "swept/view/camera.h"
 
@@ -109,6 +112,17 @@ int runRender(const RenderArgs& args, std::ostream& out, std::ostream& err) {
     if (!camera) return kBadUsage;
     if (args.output.empty()) {
         err << "swept render: -o OUT.png is required\n";
+        return kBadUsage;
+    }
+    // Only PNG is written: a picture named .jpg would be a PNG in disguise.
+    if (const std::string_view extension = extensionOf(args.output);
+        args.output != "-" && !extension.empty() && !sameIgnoringCase(extension, "png")) {
+        err << "swept render: '" << printableText(args.output) << "': swept renders PNG only (.png), not ."
+            << printableText(extension) << "; nothing written\n";
+        return kBadUsage;
+    }
+    if (args.output == "-" && ::isatty(STDOUT_FILENO)) {
+        err << "swept render: a PNG is binary and standard output is a terminal; redirect it to a file or a pipe\n";
         return kBadUsage;
     }
 #if SWEPT_HAVE_RENDER

@@ -1,5 +1,7 @@
 #include "surface_output.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -9,6 +11,7 @@
 #include "swept/io/file_names.h"
 #include "swept/io/obj.h"
 #include "swept/io/printable.h"
+#include "swept/math/saturating.h"
 #include "swept/mesh/check.h"
 #include "swept/mesh/intersections.h"
 
@@ -73,7 +76,7 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
         }
         out << '\n';
     }
-    return {std::move(surface.mesh), verdict.ok, check.nonFinite};
+    return {std::move(surface.mesh), verdict.ok, surface.closed, check.nonFinite};
 }
 
 std::vector<std::size_t> namedSurfaces(const SwpModel& model) {
@@ -84,7 +87,7 @@ std::vector<std::size_t> namedSurfaces(const SwpModel& model) {
 }
 
 std::optional<std::vector<std::string>> perSurfacePaths(const Loaded& m, const std::vector<std::size_t>& surfaces,
-                                                        const BuildArgs& args, std::ostream& err) {
+                                                        const BuildArgs& args, MeshFormat format, std::ostream& err) {
     // --prefix dir/run: dir/run_NAME.obj, "run_" counted in the file name's 255 bytes.
     std::string folder = args.output, before;
     if (!args.prefix.empty()) {
@@ -96,7 +99,7 @@ std::optional<std::vector<std::string>> perSurfacePaths(const Loaded& m, const s
     std::map<std::string, std::size_t> owner;  // file name -> surface
     for (std::size_t index : surfaces) {
         const SwpObject& s = m.model.objects[index];
-        const std::string file = fileNameFor(s.name, before, ".obj");
+        const std::string file = fileNameFor(s.name, before, "." + std::string(infoOf(format).extensions));
         if (file.empty()) {
             err << "swept build: the prefix '" << printableText(before) << "' leaves no room for a file name ("
                 << kMaxFileNameBytes << " bytes at most); nothing written\n";
@@ -118,31 +121,163 @@ bool writesOneFilePerSurface(const BuildArgs& args) {
     return !args.output.empty() && args.output != "-" && (args.output.back() == '/' || isDirectory(args.output));
 }
 
+void addMeshOutputOptions(CLI::App& cmd, BuildArgs& args) {
+    cmd.add_option("-o,--output", args.output,
+                   "FILE.EXT for all surfaces (an object each; the extension picks the format: " + meshExtensionList() +
+                       "), DIR/ for NAME.EXT per surface, or - for standard output");
+    cmd.add_option("--prefix", args.prefix, "write PREFIX_NAME.EXT per surface, as the course's program does");
+    std::string names;
+    for (const MeshFormatInfo& f : meshFormats()) names += (names.empty() ? "" : ", ") + std::string(f.name);
+    cmd.add_option("--format", args.format, "the format, whatever the extension: " + names);
+    cmd.add_flag("--ascii", args.ascii, "STL or PLY as text rather than binary");
+    cmd.add_option("--up", args.up,
+                   "the axis that is up in the program reading the file: y keeps the model as drawn, z turns a "
+                   "y-up model upright for z-up programs (default: z for STL and 3MF, y otherwise)");
+    cmd.add_option("--scale", args.scaleText, "multiply every coordinate by S (> 0), to change units");
+    cmd.add_option("--unit", args.unit, "3MF's unit: micron, mm (default), cm, inch, foot or m");
+}
+
+UpAxis defaultUp(MeshFormat format) noexcept {
+    return format == MeshFormat::Stl || format == MeshFormat::ThreeMf ? UpAxis::Z : UpAxis::Y;
+}
+
+std::optional<MeshOutput> resolveMeshOutput(const BuildArgs& args, std::ostream& err) {
+    MeshOutput o;
+    if (!args.format.empty()) {
+        const std::optional<MeshFormat> f = meshFormatNamed(args.format);
+        if (!f) {
+            std::string names;
+            for (const MeshFormatInfo& i : meshFormats()) names += (names.empty() ? "" : ", ") + std::string(i.name);
+            err << "swept build: --format " << printableText(args.format) << ": swept writes " << names << "\n";
+            return std::nullopt;
+        }
+        o.format = *f;
+    } else if (!writesOneFilePerSurface(args) && args.output != "-") {
+        const std::string_view extension = extensionOf(args.output);
+        const std::optional<MeshFormat> f = meshFormatOfPath(args.output);
+        if (!extension.empty() && !f) {
+            err << "swept build: '" << printableText(args.output) << "': swept does not write ."
+                << printableText(extension) << " files; give one of " << meshExtensionList()
+                << ", or --format NAME; nothing written\n";
+            return std::nullopt;
+        }
+        o.format = f.value_or(MeshFormat::Obj);
+    }
+    if (args.ascii && o.format != MeshFormat::Stl && o.format != MeshFormat::Ply) {
+        err << "swept build: --ascii is for STL and PLY, not " << infoOf(o.format).name << "\n";
+        return std::nullopt;
+    }
+    o.file.ascii = args.ascii;
+    if (args.up.empty()) {
+        o.up = defaultUp(o.format);
+    } else if (args.up == "y" || args.up == "z") {
+        o.up = args.up == "y" ? UpAxis::Y : UpAxis::Z;
+    } else {
+        err << "swept build: --up " << printableText(args.up) << ": give y or z\n";
+        return std::nullopt;
+    }
+    if (!args.scaleText.empty()) {
+        const std::optional<double> s = readNumber(args.scaleText);
+        if (!s || !(*s > 0.0)) {
+            err << "swept build: --scale " << printableText(args.scaleText)
+                << ": give a number above 0 (1e-30 to 1e30)\n";
+            return std::nullopt;
+        }
+        o.scale = *s;
+    }
+    if (!args.unit.empty()) {
+        const std::optional<LengthUnit> u = lengthUnitNamed(args.unit);
+        if (!u) {
+            err << "swept build: --unit " << printableText(args.unit) << ": give micron, mm, cm, inch, foot or m\n";
+            return std::nullopt;
+        }
+        if (o.format != MeshFormat::ThreeMf) {
+            err << "swept build: --unit is for 3MF (other formats have no unit; --scale converts)\n";
+            return std::nullopt;
+        }
+        o.file.unit = *u;
+    }
+    // Bytes that are no text never go to a terminal.
+    if (args.prefix.empty() && args.output == "-" && infoOf(o.format).binary && ::isatty(STDOUT_FILENO)) {
+        err << "swept build: " << infoOf(o.format).name
+            << " is binary and standard output is a terminal; redirect it to a file or a pipe\n";
+        return std::nullopt;
+    }
+    return o;
+}
+
+void addMeshWriterMemory(const Loaded& m, const std::vector<std::size_t>& surfaces, MeshFormat format,
+                         MemoryEstimate& estimate) {
+    if (format == MeshFormat::Obj) {
+        addObjWriter(estimate);
+        addSurfacesOneAtATime(m, surfaces, estimate);
+        return;
+    }
+    // Every mesh is held until the file is written; each is built (and
+    // checked) while the ones before it are held.
+    std::uint64_t meshes = 0;
+    for (const std::size_t i : surfaces) {
+        const SurfaceMemory memory = surfaceMemory(m.model, i, m.options);
+        estimate.hold({labelOf(m.model.objects[i]), i, memory.mesh});
+        estimate.peak({labelOf(m.model.objects[i]), i, memory.peak() - memory.mesh});
+        meshes = saturatingAdd(meshes, memory.mesh);
+    }
+    // The writer's own copies: PLY's meshes with attributes per vertex;
+    // glTF's those, its buffer and the file's bytes; 3MF's lib3mf model
+    // (a vertex and a triangle as lib3mf keeps them) and the zipped package.
+    const std::uint64_t copies = format == MeshFormat::Ply       ? 2
+                                 : format == MeshFormat::Stl     ? 0
+                                 : format == MeshFormat::ThreeMf ? 4
+                                                                 : 3;
+    estimate.hold({"the " + std::string(infoOf(format).name) + " writer", std::nullopt,
+                   saturatingAdd(saturatingMul(meshes, copies), std::uint64_t(1) << 20)});
+}
+
 std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args,
-                                     const std::string& source, CommandOutputs& files, std::ostream& out,
-                                     std::ostream& err) {
-    const ObjFlavor flavor = m.options.convention == Convention::Mit6837 ? ObjFlavor::Mit6837 : ObjFlavor::Swept;
+                                     const MeshOutput& output, const std::string& source, CommandOutputs& files,
+                                     std::ostream& out, std::ostream& err) {
+    MeshFileOptions fileOptions = output.file;
+    fileOptions.objFlavor = m.options.convention == Convention::Mit6837 ? ObjFlavor::Mit6837 : ObjFlavor::Swept;
     const bool quiet = args.model.quiet;
     const bool toStdout = args.prefix.empty() && args.output == "-";
     const bool perSurface = writesOneFilePerSurface(args);
+    // Reports go to standard error when the file goes to standard output.
+    std::ostream& report = toStdout ? err : out;
 
     Written written;
-    auto add = [&](const Built& built) {
+    // Builds surface `index` (reporting it), turned and scaled for the
+    // file; nullopt when it has non-finite numbers: no NaN or infinity is
+    // ever written, and such a mesh stops the whole run.
+    auto build = [&](std::size_t index) -> std::optional<Built> {
+        Built built = buildAndReport(m, index, report, quiet);
+        if (built.nonFinite > 0) {
+            err << "swept: " << labelOf(m.model.objects[index]) << " has " << built.nonFinite
+                << " non-finite numbers; nothing written\n";
+            return std::nullopt;
+        }
         ++written.surfaces;
         written.vertices += built.mesh.vertexCount();
         written.triangles += built.mesh.triangleCount();
         written.allChecksPassed = written.allChecksPassed && built.ok;
+        orientForExport(built.mesh, output.up, output.scale);
+        return built;
     };
-    // No NaN or infinity is ever written: such a mesh stops the whole run.
-    auto finite = [&](const Built& built, std::size_t index) {
-        if (built.nonFinite == 0) return true;
-        err << "swept: " << labelOf(m.model.objects[index]) << " has " << built.nonFinite
-            << " non-finite numbers; nothing written\n";
-        return false;
+    // Writes `meshes` as output `index` of the files (or to `stream`).
+    std::string why;
+    auto writeFile = [&](std::ostream& stream, Span<const NamedMesh> meshes, const std::string& description) {
+        MeshFileOptions o = fileOptions;
+        o.description = description;
+        if (!writeMeshFile(stream, output.format, meshes, o, why) && why.empty()) why = "the stream failed";
     };
+    auto failed = [&](const std::string& target) {
+        if (why.empty()) return false;
+        err << "swept: cannot write " << printableText(target) << ": " << why << "; nothing written\n";
+        return true;
+    };
+
     if (perSurface) {
         // Every name and target checked before the first surface is built.
-        const std::optional<std::vector<std::string>> paths = perSurfacePaths(m, surfaces, args, err);
+        const std::optional<std::vector<std::string>> paths = perSurfacePaths(m, surfaces, args, output.format, err);
         if (!paths) return std::nullopt;
         if (args.prefix.empty() && !files.makeFolders(args.output)) return std::nullopt;
         std::vector<std::size_t> outputs;
@@ -153,37 +288,51 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
         }
         for (std::size_t k = 0; k < surfaces.size(); ++k) {
             const SwpObject& s = m.model.objects[surfaces[k]];
-            const Built built = buildAndReport(m, surfaces[k], out, quiet);
-            if (!finite(built, surfaces[k])) return std::nullopt;
-            add(built);
+            const std::optional<Built> built = build(surfaces[k]);
+            if (!built) return std::nullopt;
+            // An OBJ of one surface has no object line (the course's files have none).
+            const NamedMesh one{output.format == MeshFormat::Obj ? std::string_view() : std::string_view(s.name),
+                                &built->mesh, built->closed};
             const bool ok = files.write(outputs[k], [&](std::ostream& file) {
-                ObjWriter writer(file, flavor);
-                writer.comment("swept: " + labelOf(s) + " from " + source);
-                writer.write(built.mesh);
-                writer.finish();
+                writeFile(file, Span<const NamedMesh>(&one, 1), "swept: " + labelOf(s) + " from " + source);
             });
-            if (!ok) return std::nullopt;
+            if (failed((*paths)[k]) || !ok) return std::nullopt;
         }
         return written;
     }
-    // One OBJ: a file, or standard output for "-o -" (reports then go to
-    // standard error, so the OBJ text stays clean; a write error there is
+
+    // One file, or standard output for "-o -" (a write error there is
     // reported by main).
     std::ostream* stream = &out;
     if (!toStdout) {
         const std::optional<std::size_t> index = files.add(args.output);
         if (!index || !(stream = files.begin(*index))) return std::nullopt;
     }
-    {
-        ObjWriter writer(*stream, flavor);
-        writer.comment("swept: surfaces of " + source);
+    const std::string description = "swept: surfaces of " + source;
+    if (output.format == MeshFormat::Obj) {
+        // OBJ streams: a surface is built, written and released before the next.
+        ObjWriter writer(*stream, fileOptions.objFlavor);
+        writer.comment(description);
         for (std::size_t index : surfaces) {
-            const Built built = buildAndReport(m, index, toStdout ? err : out, quiet);
-            if (!finite(built, index)) return std::nullopt;
-            add(built);
-            writer.write(built.mesh, m.model.objects[index].name);
+            const std::optional<Built> built = build(index);
+            if (!built) return std::nullopt;
+            writer.write(built->mesh, m.model.objects[index].name);
         }
         writer.finish();
+    } else {
+        // The others count or index the whole file first: every mesh held.
+        std::vector<Built> built;
+        built.reserve(surfaces.size());
+        for (std::size_t index : surfaces) {
+            std::optional<Built> b = build(index);
+            if (!b) return std::nullopt;
+            built.push_back(std::move(*b));
+        }
+        std::vector<NamedMesh> meshes;
+        for (std::size_t k = 0; k < surfaces.size(); ++k)
+            meshes.push_back({m.model.objects[surfaces[k]].name, &built[k].mesh, built[k].closed});
+        writeFile(*stream, meshes, description);
+        if (failed(toStdout ? std::string("standard output") : args.output)) return std::nullopt;
     }
     if (!toStdout && !files.finish()) return std::nullopt;
     return written;

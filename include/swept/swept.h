@@ -18,6 +18,7 @@
 #include "swept/math/saturating.h"
 #include "swept/math/span.h"
 #include "swept/math/turn.h"
+#include "swept/math/up_axis.h"
 #include "swept/math/vec.h"
 
 #include "swept/curve/arc_length.h"
@@ -70,3 +71,4 @@
 #include "swept/mesh/check.h"
 #include "swept/mesh/intersections.h"
 #include "swept/mesh/mesh.h"
+#include "swept/mesh/mesh_export.h"

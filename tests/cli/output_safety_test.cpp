@@ -72,7 +72,8 @@ private:
 
 /// Every command that takes -o with a file, as arguments with OUT where the target goes.
 std::vector<std::vector<std::string>> commandsWithOutput(const std::string& model) {
-    return {{"build", model, "-o", "OUT"},
+    // --format: the model's own extension, .swp, is no mesh format.
+    return {{"build", model, "--format", "obj", "-o", "OUT"},
             {"sample", model, "--curve", "path", "-o", "OUT"},
             {"flatten", model, "--curve", "path", "--tolerance", "0.01", "-o", "OUT"},
             {"svg", model, "-o", "OUT"}};
@@ -185,7 +186,7 @@ TEST(OutputSafety, AnOutputNeverReplacesAnInput) {
     // Standard input read from the file.
     SpawnOptions options;
     options.stdinPath = model;
-    const Ended e = runWith({"build", "-", "-o", model}, options);
+    const Ended e = runWith({"build", "-", "--format", "obj", "-o", model}, options);
     EXPECT_EQ(e.exitCode, 1);
     EXPECT_TRUE(contains(e.err, "it is the input")) << e.err;
     EXPECT_EQ(readFile(model).value_or(""), kModel);

@@ -17,24 +17,6 @@
 namespace swept::test {
 namespace {
 
-/// A goblet-like profile with a corner (creases), revolved: it has separate
-/// normal and uv indices, poles and seams, so it exercises every index path.
-Mesh creasedRevolution() {
-    const std::vector<Point3> cp = {{0, -1, 0},   {-0.5, -1, 0},  {-1, -0.9, 0}, {-1, -0.5, 0},
-                                    {-0.6, 0, 0}, {-1.2, 0.6, 0}, {-1, 1, 0}};
-    const auto curve = piecewiseBezier(cp);
-    RevolveParams p;
-    p.steps = 12;
-    return revolveProfile<float>(sampleUniform(*curve, 6), p).mesh;
-}
-
-/// A torus by sweeping a circle along a circle: per-vertex normals, seams.
-Mesh torus() {
-    const auto path = sampleCircle(Circle{{0, 0}, 2.0}, 24);
-    const auto frames = rotationMinimizingFrames(path).frames;
-    return sweepAlong<float>(sampleCircle(Circle{{0, 0}, 0.5}, 10), frames, SweepParams{}).mesh;
-}
-
 std::string writeToFile(const std::string& path, const std::vector<std::pair<std::string, const Mesh*>>& meshes,
                         ObjFlavor flavor) {
     std::ofstream out(path, std::ios::binary);
@@ -76,8 +58,8 @@ void expectSameCorners(const ObjMesh& obj, const std::vector<const Mesh*>& meshe
 
 TEST(ObjWriter, ReadsBackIdenticallyWithTinyObjLoader) {
     const std::string dir = makeTempDir();
-    const Mesh a = creasedRevolution();
-    const Mesh b = torus();
+    const Mesh a = creasedRevolutionMesh();
+    const Mesh b = torusMesh();
     ASSERT_FALSE(a.normalIndices.empty()) << "the profile's corner should give a crease";
     ASSERT_FALSE(a.uvIndices.empty());
     const std::string path = writeToFile(dir + "/two.obj", {{"goblet", &a}, {"torus", &b}}, ObjFlavor::Swept);
@@ -95,7 +77,7 @@ TEST(ObjWriter, ReadsBackIdenticallyWithTinyObjLoader) {
 
 TEST(ObjWriter, MeshWithoutUvsWritesDoubleSlashFaces) {
     const std::string dir = makeTempDir();
-    Mesh m = torus();
+    Mesh m = torusMesh();
     m.uvs.clear();
     m.uvIndices.clear();
     const std::string path = writeToFile(dir + "/plain.obj", {{"", &m}}, ObjFlavor::Swept);

@@ -16,7 +16,11 @@
 
 #include <tiny_obj_loader.h>
 
+#include "swept/frame/rotation_minimizing.h"
 #include "swept/io/read_file.h"
+#include "swept/sampling/uniform_sampling.h"
+#include "swept/surface/revolve.h"
+#include "swept/surface/sweep.h"
 
 extern char** environ;
 
@@ -228,6 +232,21 @@ double minimumOnGrid(const std::function<double(double)>& f, double t0, double t
             a = x1;
     }
     return best;
+}
+
+Mesh creasedRevolutionMesh() {
+    const std::vector<Point3> cp = {{0, -1, 0},   {-0.5, -1, 0},  {-1, -0.9, 0}, {-1, -0.5, 0},
+                                    {-0.6, 0, 0}, {-1.2, 0.6, 0}, {-1, 1, 0}};
+    const auto curve = piecewiseBezier(cp);
+    RevolveParams p;
+    p.steps = 12;
+    return revolveProfile<float>(sampleUniform(*curve, 6), p).mesh;
+}
+
+Mesh torusMesh() {
+    const auto path = sampleCircle(Circle{{0, 0}, 2.0}, 24);
+    const auto frames = rotationMinimizingFrames(path).frames;
+    return sweepAlong<float>(sampleCircle(Circle{{0, 0}, 0.5}, 10), frames, SweepParams{}).mesh;
 }
 
 }  // namespace swept::test

@@ -234,4 +234,12 @@ Point3 bernsteinPoint(const BezierPiece& piece, double t);
 /// best grid point. Never above the best value it evaluated.
 double minimumOnGrid(const std::function<double(double)>& f, double t0, double t1, int grid, int iterations);
 
+/// A goblet-like profile with a corner (creases), revolved: it has separate
+/// normal and uv indices, poles and seams, so it exercises every index path
+/// of a mesh writer.
+Mesh creasedRevolutionMesh();
+/// A torus by sweeping a circle along a circle: per-vertex normals, seams,
+/// closed.
+Mesh torusMesh();
+
 }  // namespace swept::test

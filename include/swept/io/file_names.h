@@ -34,6 +34,14 @@ inline constexpr std::size_t kMaxFileNameBytes = 255;
 /// `after`.
 [[nodiscard]] std::string fileNameFor(std::string_view name, std::string_view before, std::string_view after);
 
+/// The extension of a path's last component, without the dot ("" when it
+/// has none, or is a hidden name such as ".stl"): "gz" for "model.tar.gz",
+/// "" for "dir.v2/model".
+[[nodiscard]] std::string_view extensionOf(std::string_view path) noexcept;
+
+/// Whether two texts are the same, ASCII letters in either case ("STL" and "stl").
+[[nodiscard]] bool sameIgnoringCase(std::string_view a, std::string_view b) noexcept;
+
 /// The 64-bit FNV-1a hash of the bytes (Fowler, Noll, Vo; offset basis
 /// 14695981039346656037, prime 1099511628211).
 [[nodiscard]] std::uint64_t fnv1a64(std::string_view bytes) noexcept;

@@ -14,6 +14,7 @@
 #include <glm/vec2.hpp>
 
 #include "swept/math/box.h"
+#include "swept/math/up_axis.h"
 #include "swept/math/vec.h"
 
 namespace swept {
@@ -23,9 +24,6 @@ struct Ray {
     Point3 origin{0.0};
     Vec3 direction{0.0, 0.0, -1.0};
 };
-
-/// The world axis that points up in the picture.
-enum class UpAxis { Y, Z };
 
 struct OrbitCamera {
     Point3 target{0.0};

@@ -1,0 +1,39 @@
+// What the file writers do to a mesh before they write it: turn it to the
+// target's up axis and units, and give every corner one vertex with all its
+// attributes (the layout of PLY and glTF, which index only vertices).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "swept/math/up_axis.h"
+#include "swept/mesh/mesh.h"
+
+namespace swept {
+
+/// For a program where `up` is up: UpAxis::Y keeps the mesh as drawn;
+/// UpAxis::Z turns it +90° about x, (x, y, z) -> (x, -z, y), so that a
+/// y-up model stands upright where z is up. Positions are then scaled by
+/// `scale` (> 0); normals are turned the same way: a rotation and a positive scale keep the
+/// winding, the volume's sign and unit normals.
+void orientForExport(Mesh& mesh, UpAxis up, double scale) noexcept;
+
+/// A mesh whose normals and uvs are indexed by `indices` (normalIndices
+/// and uvIndices empty): a vertex for each distinct (position, normal, uv)
+/// triple that a corner uses, in the order first used, sharing positions
+/// wherever the attributes agree. `source[v]` is the position index each
+/// new vertex copies. Normals that are not unit or finite are replaced by
+/// the unit normal of the first triangle using them (its winding), or by
+/// +z where that is degenerate too.
+struct PerVertexMesh {
+    Mesh mesh;
+    std::vector<std::uint32_t> source;
+};
+[[nodiscard]] PerVertexMesh perVertexAttributes(const Mesh& mesh);
+
+/// The unit normal of triangle f from its winding (counter-clockwise seen
+/// from the side it points to), computed in double; zero for a triangle of
+/// no area.
+[[nodiscard]] glm::vec3 faceNormal(const Mesh& mesh, std::size_t f) noexcept;
+
+}  // namespace swept

@@ -1,0 +1,94 @@
+#include "swept/io/stl.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+
+#include "block_writer.h"
+#include "swept/io/printable.h"
+#include "swept/mesh/mesh_export.h"
+
+namespace swept {
+
+namespace {
+
+/// An ASCII STL solid's name: one word of printable text (STL readers take
+/// the rest of the line, or its first word), "surface" when empty.
+std::string solidName(std::string_view name) {
+    std::string s = printableText(name);
+    for (char& c : s)
+        if (c == ' ' || c == '\t') c = '_';
+    return s.empty() ? "surface" : s;
+}
+
+void vec3Text(detail::BlockWriter& w, const glm::vec3& v) {
+    w.decimal(v.x);
+    w.put(' ');
+    w.decimal(v.y);
+    w.put(' ');
+    w.decimal(v.z);
+}
+
+}  // namespace
+
+bool writeStl(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOptions& options, std::string& error) {
+    detail::BlockWriter w(out);
+    if (options.ascii) {
+        for (const NamedMesh& m : meshes) {
+            const std::string name = solidName(m.name);
+            w.text("solid ");
+            w.text(name);
+            w.text("\n");
+            const Mesh& mesh = *m.mesh;
+            for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
+                w.reserve();
+                w.text("facet normal ");
+                vec3Text(w, faceNormal(mesh, f));
+                w.text("\nouter loop\n");
+                for (std::size_t k = 0; k < 3; ++k) {
+                    w.reserve();
+                    w.text("vertex ");
+                    vec3Text(w, mesh.positions[mesh.indices[3 * f + k]]);
+                    w.put('\n');
+                }
+                w.text("endloop\nendfacet\n");
+            }
+            w.text("endsolid ");
+            w.text(name);
+            w.text("\n");
+        }
+        if (!w.finish()) return (error = "the stream failed", false);
+        return true;
+    }
+
+    std::uint64_t triangles = 0;
+    for (const NamedMesh& m : meshes) triangles += m.mesh->triangleCount();
+    if (triangles > std::numeric_limits<std::uint32_t>::max()) {
+        error = std::to_string(triangles) + " triangles are more than a binary STL file can count (4294967295)";
+        return false;
+    }
+    // The header must not begin with "solid": readers take such a file for ASCII.
+    char header[80] = {};
+    const std::string text = "binary STL from swept: " + printableText(options.description);
+    std::copy_n(text.begin(), std::min<std::size_t>(text.size(), sizeof header), header);
+    w.text(std::string_view(header, sizeof header));
+    w.reserve();
+    w.u32(static_cast<std::uint32_t>(triangles));
+    for (const NamedMesh& m : meshes) {
+        const Mesh& mesh = *m.mesh;
+        for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
+            w.reserve();
+            const glm::vec3 n = faceNormal(mesh, f);
+            w.f32(n.x), w.f32(n.y), w.f32(n.z);
+            for (std::size_t k = 0; k < 3; ++k) {
+                const glm::vec3& p = mesh.positions[mesh.indices[3 * f + k]];
+                w.f32(p.x), w.f32(p.y), w.f32(p.z);
+            }
+            w.u16(0);
+        }
+    }
+    if (!w.finish()) return (error = "the stream failed", false);
+    return true;
+}
+
+}  // namespace swept
