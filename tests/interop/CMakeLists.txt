@@ -8,7 +8,7 @@
 
 # The formats to test, one entry per way of writing (FORMAT-ascii: with
 # --ascii): add one here when the CLI learns it.
-set(SWEPT_INTEROP_FORMATS obj)
+set(SWEPT_INTEROP_FORMATS obj stl stl-ascii ply ply-ascii glb gltf 3mf)
 # What `swept demo` writes, in the same notation.
 set(SWEPT_INTEROP_DEMO_FORMATS obj)
 

@@ -28,7 +28,6 @@
 
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { PropertyBinding } from 'three';
 import { parseSummary, parseExpectation, printedRounding } from './summary.mjs';
 import { loadMeshes } from './load.mjs';
 import { cornersOf, weld, volumeAndArea, solidOf } from './solid.mjs';
@@ -148,7 +147,7 @@ function cornerSlice(record, name, start, count) {
   return { name, position: attributes.position.array, index: null, attributes };
 }
 
-function assignMeshes(format, meshes, surfaces, report) {
+async function assignMeshes(format, meshes, surfaces, report) {
   const named = format === 'obj' || format === 'glb' || format === 'gltf' || format === '3mf' ||
     (format === 'stl' && (meshes.length > 1 || Boolean(meshes[0]?.name)));
   if (named) {
@@ -156,7 +155,9 @@ function assignMeshes(format, meshes, surfaces, report) {
       report.fail(`the file holds ${meshes.length} meshes (${meshes.map((m) => `'${m.name}'`).join(', ')}), ` +
         `swept printed ${surfaces.length} surfaces`);
     }
-    const nameOf = format === 'glb' || format === 'gltf' ? (n) => PropertyBinding.sanitizeNodeName(n) : (n) => n;
+    // GLTFLoader names objects as three's animation bindings need them.
+    const { PropertyBinding } = format === 'glb' || format === 'gltf' ? await import('three') : {};
+    const nameOf = PropertyBinding ? (n) => PropertyBinding.sanitizeNodeName(n) : (n) => n;
     return surfaces.map((surface, i) => {
       const mesh = meshes[i];
       if (mesh && mesh.name !== nameOf(surface.name)) {
@@ -237,9 +238,10 @@ function checkIndices(mesh, where, report) {
   if (bad) report.fail(`${where}: ${bad} indices point past the ${count} vertices`);
 }
 
-// |got - want| within the relative tolerance or the printing's rounding.
-function close(got, want, wantText) {
-  const tolerance = Math.max(kRelativeTolerance * Math.abs(want), printedRounding(wantText ?? String(want)) * (1 + 1e-9));
+// |got - want| within the relative tolerance, the printing's rounding, or
+// `slack`, what the file's own rounding of its coordinates allows.
+function close(got, want, wantText, slack = 0) {
+  const tolerance = Math.max(kRelativeTolerance * Math.abs(want), printedRounding(wantText ?? String(want)) * (1 + 1e-9), slack);
   return Math.abs(got - want) <= tolerance;
 }
 
@@ -278,11 +280,26 @@ async function checkSurface(format, mesh, surface, layout, report) {
   if (welded !== surface.vertices) {
     report.fail(`${where}: ${welded} distinct positions, want the ${surface.vertices} welded vertices`);
   }
-  const { volume, area } = volumeAndArea(positions, triVerts);
-  if (!close(area, surface.area, surface.areaText) && surface.area !== undefined) {
+  const { volume, area, perimeters } = volumeAndArea(positions, triVerts);
+  // Coordinates written to a grid of step q (3MF's fixed decimals) each move
+  // up to q / 2, a vertex up to sqrt(3) q / 2: the area by up to half the
+  // perimeters times that, the volume by up to the area times that.
+  const shift = (Math.sqrt(3) / 2) * (layout.quantum ?? 0);
+  const areaSlack = 0.5 * perimeters * shift;
+  const volumeSlack = area * shift;
+  if (!close(area, surface.area, surface.areaText, areaSlack) && surface.area !== undefined) {
     report.fail(`${where}: area ${area}, swept printed ${surface.areaText}`);
   }
   let summary = `${where}: ${corners.length / 3} triangles, ${stored} vertices stored, ${welded} welded, area ${area.toPrecision(7)}`;
+  if (format === '3mf') {
+    // The core specification's object types: a closed surface is a model (a
+    // part to print), an open one is not.
+    if (surface.closed && mesh.type !== 'model') report.fail(`${where}: a closed surface of 3MF type ${mesh.type}, not model`);
+    if (!surface.closed && (mesh.type === 'model' || mesh.type === 'solidsupport')) {
+      report.fail(`${where}: an open surface of 3MF type ${mesh.type}, which is for closed solids`);
+    }
+    summary += `, type ${mesh.type}`;
+  }
   if (surface.closed) {
     const solid = await solidOf(positions, triVerts);
     if (solid.status !== 'NoError') {
@@ -290,11 +307,11 @@ async function checkSurface(format, mesh, surface, layout, report) {
     } else {
       summary += `, Manifold: volume ${solid.volume.toPrecision(9)}, genus ${solid.genus}`;
       if (solid.volume <= 0) report.fail(`${where}: Manifold's volume ${solid.volume} is not positive: the triangles wind inward`);
-      if (!close(Math.abs(solid.volume), surface.volume, surface.volumeText)) {
+      if (!close(Math.abs(solid.volume), surface.volume, surface.volumeText, volumeSlack)) {
         report.fail(`${where}: Manifold's volume ${solid.volume}, swept printed ${surface.volumeText}`);
       }
     }
-    if (!close(volume, surface.volume, surface.volumeText)) {
+    if (!close(volume, surface.volume, surface.volumeText, volumeSlack)) {
       report.fail(`${where}: the triangles' signed volume ${volume}, swept printed ${surface.volumeText}`);
     }
   } else {
@@ -382,8 +399,9 @@ export async function checkFile({ format, file, surfaces, ascii = false, referen
     const { load3mf } = await import('./threemf.mjs');
     const loaded = load3mf(file);
     loaded.problems.forEach((p) => report.fail(p));
-    if (loaded.unit) report.note(`3MF unit: ${loaded.unit}`);
+    if (loaded.unit) report.note(`3MF unit: ${loaded.unit}; coordinates written to ${loaded.quantum}`);
     meshes = loaded.meshes;
+    layout.quantum = loaded.quantum;
   } else {
     const bytes = readFileSync(file);
     if (format === 'obj') layout.obj = objObjects(bytes.toString('utf8'));
@@ -409,7 +427,7 @@ export async function checkFile({ format, file, surfaces, ascii = false, referen
       if (layout.ply.face.count !== triangles) report.fail(`PLY header: element face ${layout.ply.face.count}, want ${triangles}`);
     }
   }
-  const assigned = assignMeshes(format, meshes, surfaces, report);
+  const assigned = await assignMeshes(format, meshes, surfaces, report);
   const boxes = [];
   for (let i = 0; i < surfaces.length; ++i) boxes.push(await checkSurface(format, assigned[i], surfaces[i], layout, report));
   if (reference && boxes.some(Boolean)) checkBounds(union(boxes), reference, up ?? kUpByDefault[format] ?? 'y', report);

@@ -7,13 +7,10 @@
 //
 // Anything a loader prints with console.warn or console.error while it
 // reads a file is kept as a complaint: three's loaders report malformed
-// input that way and go on.
+// input that way and go on. Each loader is imported when its format is
+// read (this runs once a test).
 
 import { readFileSync } from 'node:fs';
-import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
-import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
-import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
-import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 
 // A loader's run with its console complaints caught.
 async function withComplaints(run) {
@@ -68,7 +65,8 @@ function meshesOf(root) {
   return records;
 }
 
-function loadObj(bytes) {
+async function loadObj(bytes) {
+  const { OBJLoader } = await import('three/examples/jsm/loaders/OBJLoader.js');
   const text = new TextDecoder().decode(bytes);
   const group = new OBJLoader().parse(text);
   return meshesOf(group);
@@ -76,7 +74,8 @@ function loadObj(bytes) {
 
 // Binary STL is one soup of triangles; an ASCII STL's solids come back as
 // the geometry's groups, with their names in userData.groupNames.
-function loadStl(bytes) {
+async function loadStl(bytes) {
+  const { STLLoader } = await import('three/examples/jsm/loaders/STLLoader.js');
   const geometry = new STLLoader().parse(arrayBufferOf(bytes));
   const whole = recordOf('', geometry);
   const names = geometry.userData.groupNames;
@@ -93,7 +92,8 @@ function sliceRecord(record, name, start, count) {
   return { name, position: attributes.position.array, index: null, attributes };
 }
 
-function loadPly(bytes) {
+async function loadPly(bytes) {
+  const { PLYLoader } = await import('three/examples/jsm/loaders/PLYLoader.js');
   const geometry = new PLYLoader().parse(arrayBufferOf(bytes));
   return [recordOf('', geometry)];
 }
@@ -109,7 +109,8 @@ globalThis.ProgressEvent ??= class ProgressEvent extends Event {
     Object.assign(this, { lengthComputable, loaded, total });
   }
 };
-function loadGltf(bytes, format) {
+async function loadGltf(bytes, format) {
+  const { GLTFLoader } = await import('three/examples/jsm/loaders/GLTFLoader.js');
   const loader = new GLTFLoader();
   const data = format === 'gltf' ? new TextDecoder().decode(bytes) : arrayBufferOf(bytes);
   return new Promise((resolve, reject) => {

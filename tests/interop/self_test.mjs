@@ -86,8 +86,11 @@ function asciiStl() {
   return text;
 }
 
-// A 3MF package of the welded positions (3MF keeps no normals).
-function threeMf({ modelXml = undefined, contentTypes = true, unit = 'millimeter' } = {}) {
+// A 3MF package of the welded positions (3MF keeps no normals), a model
+// object for each closed surface and a surface object for each open one;
+// coordinates with `decimals` fixed decimals, or all of a double's.
+function threeMf({ modelXml = undefined, contentTypes = true, unit = 'millimeter', decimals = undefined, openType = 'surface' } = {}) {
+  const text = (x) => (decimals === undefined ? String(x) : x.toFixed(decimals));
   let objects = '';
   let items = '';
   meshes.forEach((mesh, k) => {
@@ -96,10 +99,11 @@ function threeMf({ modelXml = undefined, contentTypes = true, unit = 'millimeter
     const p = welded.attributes.position;
     const index = welded.index.array;
     let vertices = '';
-    for (let i = 0; i < p.count; ++i) vertices += `<vertex x="${p.getX(i)}" y="${p.getY(i)}" z="${p.getZ(i)}"/>`;
+    for (let i = 0; i < p.count; ++i) vertices += `<vertex x="${text(p.getX(i))}" y="${text(p.getY(i))}" z="${text(p.getZ(i))}"/>`;
     let triangles = '';
     for (let t = 0; t < index.length; t += 3) triangles += `<triangle v1="${index[t]}" v2="${index[t + 1]}" v3="${index[t + 2]}"/>`;
-    objects += `<object id="${k + 1}" type="model" name="${mesh.name}"><mesh><vertices>${vertices}</vertices>` +
+    const type = surfaces[k].closed ? 'model' : openType;
+    objects += `<object id="${k + 1}" type="${type}" name="${mesh.name}"><mesh><vertices>${vertices}</vertices>` +
       `<triangles>${triangles}</triangles></mesh></object>`;
     items += `<item objectid="${k + 1}"/>`;
   });
@@ -172,6 +176,7 @@ const cases = [
   ['GLB, three.js GLTFExporter', 'glb', write('m.glb', glb), {}],
   ['glTF with a data: URI, three.js GLTFExporter', 'gltf', write('m.gltf', gltf), {}],
   ['3MF', '3mf', write('m.3mf', package3mf.bytes), { up: 'y' }],
+  ['3MF with 6 fixed decimals', '3mf', write('m6.3mf', threeMf({ decimals: 6 }).bytes), { up: 'y' }],
 
   ['a closed surface wound inward', 'obj', write('flipped.obj', flippedObj), {}, /not positive: the triangles wind inward/],
   ['a NaN coordinate', 'obj', write('nan.obj', nanObj), {}, /NaN or infinite/],
@@ -193,6 +198,11 @@ const cases = [
   ['a 3MF triangle past the vertices', '3mf',
     write('range.3mf', threeMf({ modelXml: package3mf.xml.replace(/v1="\d+"/, 'v1="999999"') }).bytes), { up: 'y' },
     /triangles index no vertex/],
+  // Volume and area allow for the file's decimals; the bounding box does not.
+  ['a 3MF with 3 fixed decimals', '3mf', write('m3.3mf', threeMf({ decimals: 3 }).bytes), { up: 'y' },
+    /^bounding box .*, want/],
+  ['a 3MF whose open surface is a model', '3mf', write('open.3mf', threeMf({ openType: 'model' }).bytes), { up: 'y' },
+    /an open surface of 3MF type model/],
   ['a 3MF of another unit', '3mf', write('unit.3mf', threeMf({ unit: 'furlong' }).bytes), { up: 'y' }, /is none of micron/],
   ['a 3MF that is not well-formed', '3mf',
     write('xml.3mf', threeMf({ modelXml: package3mf.xml.replace('</resources>', '</resource>') }).bytes), { up: 'y' },

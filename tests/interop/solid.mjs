@@ -61,10 +61,13 @@ export function weld(position, corners) {
   return { positions: Float64Array.from(welded), triVerts };
 }
 
-// Signed volume (divergence theorem, in double) and area of triangles.
+// Signed volume (divergence theorem, in double) and area of triangles, and
+// the sum of their perimeters (which bounds how much the area changes when
+// the vertices move a little).
 export function volumeAndArea(positions, triVerts) {
   let volume = 0;
   let area = 0;
+  let perimeters = 0;
   for (let t = 0; t < triVerts.length; t += 3) {
     const a = 3 * triVerts[t], b = 3 * triVerts[t + 1], c = 3 * triVerts[t + 2];
     const ax = positions[a], ay = positions[a + 1], az = positions[a + 2];
@@ -73,8 +76,9 @@ export function volumeAndArea(positions, triVerts) {
     const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
     volume += (ax * nx + ay * ny + az * nz) / 6;
     area += Math.hypot(nx, ny, nz) / 2;
+    perimeters += Math.hypot(ux, uy, uz) + Math.hypot(vx, vy, vz) + Math.hypot(ux - vx, uy - vy, uz - vz);
   }
-  return { volume, area };
+  return { volume, area, perimeters };
 }
 
 // Manifold's verdict on welded triangles: its status, and its volume and

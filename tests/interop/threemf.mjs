@@ -15,6 +15,7 @@ const kModelContentType = 'application/vnd.ms-package.3dmanufacturing-3dmodel+xm
 const kRelsContentType = 'application/vnd.openxmlformats-package.relationships+xml';
 const kUnits = ['micron', 'millimeter', 'centimeter', 'inch', 'foot', 'meter'];
 const kModelPart = '3D/3dmodel.model';
+const kObjectTypes = ['model', 'solidsupport', 'support', 'surface', 'other'];
 
 // Elements that may repeat are always arrays, whatever their count.
 const kRepeated = new Set(['Default', 'Override', 'Relationship', 'object', 'vertex', 'triangle', 'item']);
@@ -140,9 +141,10 @@ export function load3mf(file) {
     if (!(id >= 1)) problems.push(`${where}: its id is not a positive integer`);
     if (ids.has(id)) problems.push(`${where}: its id is used twice`);
     ids.add(id);
-    if (object.type !== undefined && object.type !== 'model') problems.push(`${where}: type="${object.type}", not model`);
+    const type = object.type ?? 'model';
+    if (!kObjectTypes.includes(type)) problems.push(`${where}: type="${type}" is none of ${kObjectTypes.join(', ')}`);
     const { position, index } = meshOfObject(object, where, problems);
-    return { name: object.name ?? '', id, position, index, attributes: { position: { array: position, itemSize: 3 } } };
+    return { name: object.name ?? '', id, type, position, index, attributes: { position: { array: position, itemSize: 3 } } };
   });
 
   const items = model.build?.item ?? [];
@@ -153,5 +155,21 @@ export function load3mf(file) {
   for (const mesh of meshes) {
     if (!built.has(mesh.id)) problems.push(`object '${mesh.name}' (id ${mesh.id}) is in no <build> <item>: it is not printed`);
   }
-  return { meshes, problems, unit: model.unit };
+  return { meshes, problems, unit: model.unit, quantum: coordinateQuantum(objects) };
+}
+
+// The finest step the coordinates are written in: 10^-d for the most
+// decimals d any coordinate has (a writer of fixed decimals rounds every
+// position to that grid; one of shortest round-trip decimals has many).
+function coordinateQuantum(objects) {
+  let decimals = 0;
+  for (const object of objects) {
+    for (const vertex of object.mesh?.vertices?.vertex ?? []) {
+      for (const axis of ['x', 'y', 'z']) {
+        const m = /\.(\d*)/.exec(vertex[axis] ?? '');
+        if (m && m[1].length > decimals) decimals = m[1].length;
+      }
+    }
+  }
+  return 10 ** -decimals;
 }
