@@ -119,6 +119,9 @@ function plyHeader(bytes, wantAscii, report) {
     }
   }
   if (!elements.vertex || !elements.face) report.fail('the PLY header lacks element vertex or element face');
+  // swept's comments that say which faces are which surface, if any.
+  elements.surfaces = lines.map((l) => /^comment surface (.*): faces (\d+) to (\d+)\s*$/.exec(l)).filter(Boolean)
+    .map((m) => ({ name: m[1], start: Number(m[2]), end: Number(m[3]) }));
   return elements;
 }
 
@@ -291,6 +294,12 @@ async function checkSurface(format, mesh, surface, layout, report) {
     report.fail(`${where}: area ${area}, swept printed ${surface.areaText}`);
   }
   let summary = `${where}: ${corners.length / 3} triangles, ${stored} vertices stored, ${welded} welded, area ${area.toPrecision(7)}`;
+  if (format === 'glb' || format === 'gltf') {
+    // A viewer culls back faces unless the material is double-sided: the
+    // inside of an open surface would not show.
+    if (!surface.closed && !mesh.doubleSided) report.fail(`${where}: an open surface whose material is not doubleSided`);
+    summary += mesh.doubleSided ? ', double-sided' : ', single-sided';
+  }
   if (format === '3mf') {
     // The core specification's object types: a closed surface is a model (a
     // part to print), an open one is not.
@@ -425,6 +434,19 @@ export async function checkFile({ format, file, surfaces, ascii = false, referen
     if (format === 'ply' && layout.ply?.face) {
       const triangles = surfaces.reduce((sum, s) => sum + s.triangles, 0);
       if (layout.ply.face.count !== triangles) report.fail(`PLY header: element face ${layout.ply.face.count}, want ${triangles}`);
+      // Where the header names each surface's faces, they are the next run
+      // of the printed count.
+      const named = layout.ply.surfaces;
+      if (named.length) {
+        let start = 0;
+        const want = surfaces.map((s) => {
+          const run = `${s.name}: faces ${start} to ${start + s.triangles}`;
+          start += s.triangles;
+          return run;
+        });
+        const got = named.map((n) => `${n.name}: faces ${n.start} to ${n.end}`);
+        if (got.join('; ') !== want.join('; ')) report.fail(`PLY header comments say ${got.join('; ')}; want ${want.join('; ')}`);
+      }
     }
   }
   const assigned = await assignMeshes(format, meshes, surfaces, report);

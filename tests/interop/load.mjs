@@ -60,7 +60,10 @@ function meshesOf(root) {
     if (!object.isMesh) return;
     let named = object;
     while (named && !named.name) named = named.parent;
-    records.push(recordOf(named ? named.name : '', object.geometry));
+    const record = recordOf(named ? named.name : '', object.geometry);
+    // three's DoubleSide (2): both faces drawn, as glTF's doubleSided asks.
+    record.doubleSided = object.material?.side === 2;
+    records.push(record);
   });
   return records;
 }

@@ -15,7 +15,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { Scene, Mesh, BufferGeometry, Float32BufferAttribute } from 'three';
+import { Scene, Mesh, BufferGeometry, MeshStandardMaterial, DoubleSide, FrontSide } from 'three';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { STLExporter } from 'three/examples/jsm/exporters/STLExporter.js';
 import { PLYExporter } from 'three/examples/jsm/exporters/PLYExporter.js';
@@ -57,13 +57,19 @@ if (!surfaces.some((s) => s.closed) || !surfaces.some((s) => !s.closed) || surfa
 }
 
 // The OBJ's meshes as three.js loads them, welded where position, normal
-// and uv agree (how PLY and glTF keep them), in a scene.
-const scene = new Scene();
-for (const loaded of new OBJLoader().parse(readFileSync(objFile, 'utf8')).children) {
-  const mesh = new Mesh(mergeVertices(loaded.geometry));
-  mesh.name = loaded.name;
-  scene.add(mesh);
+// and uv agree (how PLY and glTF keep them), in a scene; open surfaces
+// double-sided.
+function sceneOf(openSide) {
+  const scene = new Scene();
+  new OBJLoader().parse(readFileSync(objFile, 'utf8')).children.forEach((loaded, k) => {
+    const side = surfaces[k].closed ? FrontSide : openSide;
+    const mesh = new Mesh(mergeVertices(loaded.geometry), new MeshStandardMaterial({ side }));
+    mesh.name = loaded.name;
+    scene.add(mesh);
+  });
+  return scene;
 }
+const scene = sceneOf(DoubleSide);
 const meshes = scene.children;
 
 function asciiStl() {
@@ -190,8 +196,14 @@ const cases = [
     write('short.stl', withBytes(stlBinary, (view) => view.setUint32(80, view.getUint32(80, true) + 1, true))), { up: 'y' },
     /header counts triangles/],
   ['ASCII asked for, binary written', 'stl', write('b.stl', stlBinary), { ascii: true, up: 'y' }, /not text starting with "solid"/],
+  ['a PLY whose comments misplace a surface', 'ply',
+    write('comments.ply', plyAscii.replace('format ascii 1.0\n', `format ascii 1.0\ncomment surface ${surfaces[0].name}: faces 0 to 4\n`)),
+    { ascii: true, up: 'y' }, /PLY header comments say/],
   ['a big-endian PLY', 'ply', write('be.ply', await plyOf({ binary: true, littleEndian: false })), { up: 'y' },
     /binary_big_endian 1.0", want "format binary_little_endian 1.0"/],
+  ['a GLB whose open surfaces are single-sided', 'glb',
+    write('single.glb', await new GLTFExporter().parseAsync(sceneOf(FrontSide), { binary: true })), {},
+    /an open surface whose material is not doubleSided/],
   ['a GLB with a NaN position', 'glb', write('nan.glb', nanGlb), {}, /glTF-Validator error ACCESSOR_INVALID_FLOAT/],
   ['a 3MF without [Content_Types].xml', '3mf', write('nct.3mf', threeMf({ contentTypes: false }).bytes), { up: 'y' },
     /no part \[Content_Types\]\.xml/],
