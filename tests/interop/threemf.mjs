@@ -18,7 +18,7 @@ const kModelPart = '3D/3dmodel.model';
 const kObjectTypes = ['model', 'solidsupport', 'support', 'surface', 'other'];
 
 // Elements that may repeat are always arrays, whatever their count.
-const kRepeated = new Set(['Default', 'Override', 'Relationship', 'object', 'vertex', 'triangle', 'item']);
+const kRepeated = new Set(['Default', 'Override', 'Relationship', 'object', 'item']);
 
 function parseXml(text, part, problems) {
   const verdict = XMLValidator.validate(text);
@@ -26,13 +26,28 @@ function parseXml(text, part, problems) {
     problems.push(`${part} is not well-formed XML: ${verdict.err.msg} (line ${verdict.err.line})`);
     return null;
   }
+  // A mesh's <vertices> and <triangles> stay text, read by elementsIn(): a
+  // tree of objects for each of a large model's elements is slow to build.
   const parser = new XMLParser({
     ignoreAttributes: false,
     attributeNamePrefix: '',
     parseAttributeValue: false,
     isArray: (name) => kRepeated.has(name),
+    stopNodes: ['*.vertices', '*.triangles'],
   });
   return parser.parse(text);
+}
+
+// The attributes of each <TAG .../> in the text of a well-formed element.
+function elementsIn(text, tag) {
+  const elements = [];
+  if (typeof text !== 'string') return elements;
+  for (const element of text.matchAll(new RegExp(`<${tag}\\b([^>]*?)/?>`, 'g'))) {
+    const attributes = {};
+    for (const a of element[1].matchAll(/([\w:.-]+)\s*=\s*(?:"([^"]*)"|'([^']*)')/g)) attributes[a[1]] = a[2] ?? a[3];
+    elements.push(attributes);
+  }
+  return elements;
 }
 
 // A required non-negative integer attribute, or NaN.
@@ -78,8 +93,8 @@ function checkPackageParts(files, problems) {
 
 // The vertices and triangles of one <object>'s <mesh>, checked.
 function meshOfObject(object, where, problems) {
-  const vertices = object.mesh?.vertices?.vertex ?? [];
-  const triangles = object.mesh?.triangles?.triangle ?? [];
+  const vertices = elementsIn(object.mesh?.vertices, 'vertex');
+  const triangles = elementsIn(object.mesh?.triangles, 'triangle');
   if (!object.mesh) problems.push(`${where} has no <mesh>`);
   const position = new Float64Array(3 * vertices.length);
   let nonFinite = 0;
@@ -109,7 +124,7 @@ function meshOfObject(object, where, problems) {
     problems.push(`${where}: ${outOfRange} triangles index no vertex of the ${vertices.length}, the first ${firstBad}`);
   }
   if (repeated) problems.push(`${where}: ${repeated} triangles repeat a vertex index (the core specification wants three distinct ones)`);
-  return { position, index };
+  return { position, index, vertices };
 }
 
 export function load3mf(file) {
@@ -135,6 +150,7 @@ export function load3mf(file) {
 
   const objects = model.resources?.object ?? [];
   const ids = new Set();
+  let quantum = 1;
   const meshes = objects.map((object, i) => {
     const where = `<object> ${i} (id ${object.id}, name '${object.name ?? ''}')`;
     const id = indexAttribute(object, 'id');
@@ -143,7 +159,8 @@ export function load3mf(file) {
     ids.add(id);
     const type = object.type ?? 'model';
     if (!kObjectTypes.includes(type)) problems.push(`${where}: type="${type}" is none of ${kObjectTypes.join(', ')}`);
-    const { position, index } = meshOfObject(object, where, problems);
+    const { position, index, vertices } = meshOfObject(object, where, problems);
+    quantum = Math.min(quantum, coordinateQuantum(vertices));
     return { name: object.name ?? '', id, type, position, index, attributes: { position: { array: position, itemSize: 3 } } };
   });
 
@@ -155,20 +172,18 @@ export function load3mf(file) {
   for (const mesh of meshes) {
     if (!built.has(mesh.id)) problems.push(`object '${mesh.name}' (id ${mesh.id}) is in no <build> <item>: it is not printed`);
   }
-  return { meshes, problems, unit: model.unit, quantum: coordinateQuantum(objects) };
+  return { meshes, problems, unit: model.unit, quantum };
 }
 
 // The finest step the coordinates are written in: 10^-d for the most
 // decimals d any coordinate has (a writer of fixed decimals rounds every
 // position to that grid; one of shortest round-trip decimals has many).
-function coordinateQuantum(objects) {
+function coordinateQuantum(vertices) {
   let decimals = 0;
-  for (const object of objects) {
-    for (const vertex of object.mesh?.vertices?.vertex ?? []) {
-      for (const axis of ['x', 'y', 'z']) {
-        const m = /\.(\d*)/.exec(vertex[axis] ?? '');
-        if (m && m[1].length > decimals) decimals = m[1].length;
-      }
+  for (const vertex of vertices) {
+    for (const axis of ['x', 'y', 'z']) {
+      const m = /^[-+]?\d*(?:\.(\d*))?(?:[eE]([-+]?\d+))?$/.exec((vertex[axis] ?? '').trim());
+      if (m) decimals = Math.max(decimals, (m[1] ?? '').length - Number(m[2] ?? 0));
     }
   }
   return 10 ** -decimals;
