@@ -86,10 +86,13 @@ file(GLOB swept_io_sources CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp)
 add_library(swept_io ${swept_io_sources})
 swept_library(swept_io io)
 target_link_libraries(swept_io PUBLIC swept_core)
-# The glTF and 3MF writers: tinygltf and the 3MF consortium's lib3mf.
-find_package(TinyGLTF REQUIRED)
+# The writers: glTF's JSON through nlohmann::json, 3MF through the 3MF
+# Consortium's lib3mf; the binary writers format on one thread and write on
+# another.
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
-target_link_libraries(swept_io PRIVATE TinyGLTF::TinyGLTF PkgConfig::LIB3MF)
+target_link_libraries(swept_io PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIB3MF Threads::Threads)
 
 # swept_view: what the renderer and the viewer share that needs no GL (the
 # camera, picking, editing); tested without a display.

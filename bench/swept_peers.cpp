@@ -25,7 +25,7 @@
 //   SWEPT_BENCH_DATA        folder of the w*.txt files (default: the shared
 //                           bench/data beside the source tree, set at build time)
 //   PEERS_QUICK=1           shrunken sizes for debugging; RESULTs are tagged QUICK
-//   SWEPT_BENCH_ONLY=W3,W5  run only the listed workloads (W5 builds the W3 mesh)
+//   SWEPT_BENCH_ONLY=W3,W5  run only the listed workloads (W5 and W5F build the W3 mesh)
 //   SWEPT_BENCH_KEEP_FILES=1  keep the W5 OBJ file instead of deleting it
 
 #include <algorithm>
@@ -61,6 +61,7 @@
 #include "swept/curve/piecewise_cubic.h"
 #include "swept/frame/rotation_minimizing.h"
 #include "swept/io/atomic_file.h"
+#include "swept/io/mesh_file.h"
 #include "swept/io/obj.h"
 #include "swept/sampling/uniform_sampling.h"
 #include "swept/surface/revolve.h"
@@ -737,6 +738,78 @@ void runW5(const Settings& s, const Mesh& mesh) {
 }
 
 // ---------------------------------------------------------------------------
+// W5F: the W3 mesh as binary STL, binary PLY and GLB, each against write(2)
+// of as many bytes to the same file system in the same run
+
+/// write(2) of `bytes` bytes from `from` into a new file at `path`, timed.
+Timing timeWrite(const std::string& path, const std::vector<unsigned char>& from, std::size_t bytes, bool& ok) {
+    return timeThree([&](int) {
+        ::unlink(path.c_str());
+        const auto start = Clock::now();
+        const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        std::size_t done = 0;
+        while (fd >= 0 && done < bytes) {
+            const ssize_t n = ::write(fd, from.data() + done, bytes - done);
+            if (n <= 0) break;
+            done += static_cast<std::size_t>(n);
+        }
+        ok = ok && fd >= 0 && done == bytes && ::close(fd) == 0;
+        return secondsSince(start);
+    });
+}
+
+void runW5Formats(const Settings& s, const Mesh& mesh) {
+    ::mkdir(kOutputDir, 0777);
+    const std::vector<NamedMesh> meshes = {{"w3", &mesh, false}};
+    std::vector<unsigned char> bytes;  // write(2)'s source, touched once
+    for (const MeshFormat format : {MeshFormat::Stl, MeshFormat::Ply, MeshFormat::Glb}) {
+        const std::string name(infoOf(format).name);
+        const std::string path = std::string(kOutputDir) + "/swept-w5f." + name;
+        // Timed: AtomicFile (as the swept CLI writes files) + the writer.
+        bool ok = true;
+        std::string error;
+        const Timing t = timeThree([&](int) {
+            std::remove(path.c_str());
+            const auto start = Clock::now();
+            AtomicFile file(path);
+            ok = ok && writeMeshFile(file.stream(), format, meshes, {}, error) && file.ok() && file.commit();
+            return secondsSince(start);
+        });
+        if (!ok) fail("w5f: cannot write " + path + ": " + error);
+        const std::uint64_t size = fileSize(path);
+        // The machine's own rate for a file of that size, measured now.
+        if (bytes.size() < size) bytes.assign(size, 1);
+        const std::string limitPath = std::string(kOutputDir) + "/swept-w5f-limit.bin";
+        const Timing limit = timeWrite(limitPath, bytes, size, ok);
+        ::unlink(limitPath.c_str());
+        if (!ok) fail("w5f: cannot write " + limitPath);
+        const double megabytes = static_cast<double>(size) * 1e-6;
+        const double ratio = limit.median() / t.median();
+        char extra[160];
+        std::snprintf(extra, sizeof extra, " bytes=%llu write2_MB/s=%.1f of_write2=%.3f",
+                      static_cast<unsigned long long>(size), megabytes / limit.median(), ratio);
+        printResult(s, "W5F", peerName(name), "MB/s", megabytes, t,
+                    "writeMeshFile+AtomicFile triangles=" + std::to_string(mesh.triangleCount()) + extra);
+        note("W5F %s: %llu bytes, median %.4f s, %.1f MB/s; write(2) of the same bytes %.1f MB/s: %.2f of it\n",
+             name.c_str(), static_cast<unsigned long long>(size), t.median(), megabytes / t.median(),
+             megabytes / limit.median(), ratio);
+        // The file is what its format says: its size from the counts.
+        if (format == MeshFormat::Stl)
+            verdict("STL bytes = 84 + 50 triangles",
+                    std::abs(double(size) - (84.0 + 50.0 * double(mesh.triangleCount()))), 0.0);
+        if (format == MeshFormat::Ply) {
+            std::string head(512, '\0');
+            std::ifstream in(path, std::ios::binary);
+            in.read(head.data(), static_cast<std::streamsize>(head.size()));
+            verdict("PLY header counts the vertices",
+                    head.find("element vertex " + std::to_string(mesh.positions.size()) + "\n") == std::string::npos,
+                    0.0);
+        }
+        if (!s.keepFiles) std::remove(path.c_str());
+    }
+}
+
+// ---------------------------------------------------------------------------
 // LIMIT: memory and tmpfs bandwidth for a buffer the size of the W3 mesh
 
 volatile unsigned char gSink;
@@ -772,19 +845,7 @@ void runLimit(const Settings& s) {
     ::mkdir(kOutputDir, 0777);
     const std::string path = std::string(kOutputDir) + "/swept-limit.bin";
     bool ok = true;
-    const Timing write = timeThree([&](int) {
-        ::unlink(path.c_str());
-        const auto start = Clock::now();
-        const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        std::size_t done = 0;
-        while (fd >= 0 && done < bytes) {
-            const ssize_t n = ::write(fd, target.data() + done, bytes - done);
-            if (n <= 0) break;
-            done += static_cast<std::size_t>(n);
-        }
-        ok = ok && fd >= 0 && done == bytes && ::close(fd) == 0;
-        return secondsSince(start);
-    });
+    const Timing write = timeWrite(path, target, bytes, ok);
     ::unlink(path.c_str());
     if (!ok) fail("limit: cannot write " + path);
     printResult(s, "LIMIT", peerName("write"), "GB/s", gigabytes, write, sizeNote + " write(2) to " + path);
@@ -820,7 +881,7 @@ int main() {
     // other two reuse it, as the harness reuses its output buffers); the
     // `swept-fresh` rows allocate a new mesh in every repetition.
     std::optional<SurfaceMesh<float>> w3;
-    if (s.runs("W3") || s.runs("W5")) {
+    if (s.runs("W3") || s.runs("W5") || s.runs("W5F")) {
         releaseFreedPages();
         w3 = runW3(s, peerName(), false, s.runs("W3"));
     }
@@ -829,6 +890,7 @@ int main() {
         runW4(s, peerName(), false);
     }
     if (s.runs("W5")) runW5(s, w3->mesh);
+    if (s.runs("W5F")) runW5Formats(s, w3->mesh);
     w3.reset();
     if (s.runs("W3")) {
         releaseFreedPages();

@@ -35,6 +35,7 @@ foreach(area math curve sampling frame surface mesh scene io view conformance cl
   endif()
 endforeach()
 # The writers' tests read the files back with tinygltf and lib3mf.
+find_package(TinyGLTF REQUIRED)
 target_link_libraries(test_io PRIVATE TinyGLTF::TinyGLTF PkgConfig::LIB3MF)
 # The scene tests also check the parser's private helpers (src/scene/).
 target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR}/src)

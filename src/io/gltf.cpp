@@ -1,28 +1,38 @@
 #include "swept/io/gltf.h"
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
-#include <cstring>
 #include <limits>
+#include <string>
 #include <vector>
 
-#include <tiny_gltf.h>
 #include <glm/common.hpp>
+#include <nlohmann/json.hpp>
 
+#include "block_writer.h"
 #include "swept/io/printable.h"
 #include "swept/mesh/mesh_export.h"
 #include "swept/version.h"
+
+// The JSON is made with nlohmann::json and the binary container written
+// here, straight from the meshes' arrays: tinygltf (which the tests read
+// the files back with) copies the whole buffer twice on the way out, and
+// at 8 M triangles those copies, not the disk, bound the rate.
 
 namespace swept {
 
 namespace {
 
-constexpr int kArrayBuffer = 34962;         // TINYGLTF_TARGET_ARRAY_BUFFER
-constexpr int kElementArrayBuffer = 34963;  // TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER
-constexpr int kFloat = 5126;                // TINYGLTF_COMPONENT_TYPE_FLOAT
-constexpr int kUnsignedInt = 5125;          // TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT
-constexpr int kTriangles = 4;               // TINYGLTF_MODE_TRIANGLES
+using nlohmann::json;
+
+constexpr int kArrayBuffer = 34962;
+constexpr int kElementArrayBuffer = 34963;
+constexpr int kFloat = 5126;
+constexpr int kUnsignedInt = 5125;
+constexpr int kTriangles = 4;
+constexpr std::uint32_t kGlbMagic = 0x46546C67;   // "glTF"
+constexpr std::uint32_t kJsonChunk = 0x4E4F534A;  // "JSON"
+constexpr std::uint32_t kBinChunk = 0x004E4942;   // "BIN\0"
 
 /// The surfaces' colours, one after another (the renderer's light grey
 /// first), opaque.
@@ -35,108 +45,196 @@ constexpr std::array<std::array<double, 4>, 6> kColours{{
     {0.80, 0.72, 0.35, 1.0},
 }};
 
-/// Appends `bytes` to the buffer as a view (4-byte aligned); its index.
-int addView(tinygltf::Model& model, const void* bytes, std::size_t size, int target) {
-    std::vector<unsigned char>& data = model.buffers[0].data;
-    data.resize((data.size() + 3) & ~std::size_t{3}, 0);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = data.size();
-    view.byteLength = size;
-    view.target = target;
-    const auto* p = static_cast<const unsigned char*>(bytes);
-    data.insert(data.end(), p, p + size);
-    model.bufferViews.push_back(std::move(view));
-    return static_cast<int>(model.bufferViews.size() - 1);
-}
+/// One mesh as the buffer holds it: its arrays' places.
+struct Placed {
+    const Mesh* mesh = nullptr;
+    std::uint64_t positions = 0, normals = 0, uvs = 0, indices = 0;  // byte offsets in the buffer
+    bool hasNormals = false, hasUvs = false;
+};
 
-int addAccessor(tinygltf::Model& model, int view, int componentType, int type, std::size_t count) {
-    tinygltf::Accessor a;
-    a.bufferView = view;
-    a.componentType = componentType;
-    a.type = type;
-    a.count = count;
-    model.accessors.push_back(std::move(a));
-    return static_cast<int>(model.accessors.size() - 1);
+/// Base64 (RFC 4648) of a byte stream given in pieces, into a BlockWriter.
+class Base64 {
+public:
+    explicit Base64(detail::BlockWriter& w) : w_(w) {}
+    void bytes(const void* data, std::size_t n) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (std::size_t k = 0; k < n; ++k) {
+            carry_[held_++] = p[k];
+            if (held_ == 3) emit(3);
+        }
+    }
+    void finish() {
+        if (held_ > 0) emit(held_);
+    }
+
+private:
+    void emit(int n) {
+        static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        const std::uint32_t v = std::uint32_t(carry_[0]) << 16 | std::uint32_t(n > 1 ? carry_[1] : 0) << 8 |
+                                std::uint32_t(n > 2 ? carry_[2] : 0);
+        w_.reserve();
+        w_.put(kDigits[(v >> 18) & 63]);
+        w_.put(kDigits[(v >> 12) & 63]);
+        w_.put(n > 1 ? kDigits[(v >> 6) & 63] : '=');
+        w_.put(n > 2 ? kDigits[v & 63] : '=');
+        held_ = 0;
+    }
+    detail::BlockWriter& w_;
+    unsigned char carry_[3] = {};
+    int held_ = 0;
+};
+
+/// The buffer's bytes in order, to `sink(data, n)`: each mesh's positions,
+/// normals, uvs (v flipped: glTF's v runs down the image) and indices.
+template <class Sink>
+void bufferBytes(const std::vector<Placed>& placed, Sink&& sink) {
+    for (const Placed& p : placed) {
+        const Mesh& m = *p.mesh;
+        sink(m.positions.data(), m.positions.size() * sizeof(glm::vec3));
+        if (p.hasNormals) sink(m.normals.data(), m.normals.size() * sizeof(glm::vec3));
+        if (p.hasUvs) {
+            std::array<glm::vec2, 4096> block;
+            for (std::size_t v = 0; v < m.uvs.size(); v += block.size()) {
+                const std::size_t n = std::min(block.size(), m.uvs.size() - v);
+                for (std::size_t k = 0; k < n; ++k) block[k] = glm::vec2(m.uvs[v + k].x, 1.0f - m.uvs[v + k].y);
+                sink(block.data(), n * sizeof(glm::vec2));
+            }
+        }
+        sink(m.indices.data(), m.indices.size() * sizeof(std::uint32_t));
+    }
 }
 
 }  // namespace
 
 bool writeGltf(std::ostream& out, Span<const NamedMesh> meshes, bool binary, const MeshFileOptions& options,
                std::string& error) {
-    tinygltf::Model model;
-    model.asset.version = "2.0";
-    model.asset.generator = std::string("swept ") + kVersionString;
-    if (!options.description.empty())  // where it comes from, in the asset's extras
-        model.asset.extras = tinygltf::Value(tinygltf::Value::Object{{"source", tinygltf::Value(options.description)}});
-    model.buffers.resize(1);
-    tinygltf::Scene scene;
+    // glTF indexes only vertices: a copy only of a mesh that indexes its
+    // normals or uvs apart.
+    std::vector<PerVertexMesh> copies;
+    copies.reserve(meshes.size());
+    std::vector<Placed> placed;
+    json accessors = json::array(), views = json::array(), jsonMeshes = json::array(), materials = json::array(),
+         nodes = json::array(), sceneNodes = json::array();
+    std::uint64_t length = 0;
+    const auto view = [&](std::uint64_t bytes, int target) {
+        views.push_back({{"buffer", 0}, {"byteOffset", length}, {"byteLength", bytes}, {"target", target}});
+        length += bytes;  // every array's size is a multiple of 4: views stay aligned
+        return views.size() - 1;
+    };
+    const auto accessor = [&](std::size_t v, int componentType, std::size_t count, const char* type) {
+        accessors.push_back({{"bufferView", v}, {"componentType", componentType}, {"count", count}, {"type", type}});
+        return accessors.size() - 1;
+    };
     for (std::size_t k = 0; k < meshes.size(); ++k) {
-        const PerVertexMesh split = perVertexAttributes(*meshes[k].mesh);
-        const Mesh& m = split.mesh;
+        const Mesh* m = meshes[k].mesh;
+        if (!hasPerVertexAttributes(*m)) {
+            copies.push_back(perVertexAttributes(*m));
+            m = &copies.back().mesh;
+        }
         const std::string name = printableText(meshes[k].name);
-        tinygltf::Node node;
-        node.name = name;
-        if (m.triangleCount() > 0) {
-            if (model.buffers[0].data.size() > std::numeric_limits<std::uint32_t>::max() - m.byteSize()) {
-                error = "the meshes need more than the 4 GiB a glTF buffer can hold";
-                return false;
-            }
-            tinygltf::Primitive primitive;
-            primitive.mode = kTriangles;
+        json node = {{"name", name}};
+        if (m->triangleCount() > 0) {
+            Placed p;
+            p.mesh = m;
+            p.hasNormals = m->normals.size() == m->positions.size();
+            p.hasUvs = m->uvs.size() == m->positions.size();
+            json attributes;
             // POSITION with its bounds, as the specification asks.
             glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-            for (const glm::vec3& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-            const int position = addAccessor(
-                model, addView(model, m.positions.data(), m.positions.size() * sizeof(glm::vec3), kArrayBuffer), kFloat,
-                TINYGLTF_TYPE_VEC3, m.positions.size());
-            model.accessors[position].minValues = {lo.x, lo.y, lo.z};
-            model.accessors[position].maxValues = {hi.x, hi.y, hi.z};
-            primitive.attributes["POSITION"] = position;
-            if (m.normals.size() == m.positions.size())
-                primitive.attributes["NORMAL"] = addAccessor(
-                    model, addView(model, m.normals.data(), m.normals.size() * sizeof(glm::vec3), kArrayBuffer), kFloat,
-                    TINYGLTF_TYPE_VEC3, m.normals.size());
-            if (m.uvs.size() == m.positions.size()) {
-                // glTF's v runs down the image, OBJ's (and swept's) up it.
-                std::vector<glm::vec2> uv(m.uvs.size());
-                for (std::size_t v = 0; v < uv.size(); ++v) uv[v] = glm::vec2(m.uvs[v].x, 1.0f - m.uvs[v].y);
-                primitive.attributes["TEXCOORD_0"] =
-                    addAccessor(model, addView(model, uv.data(), uv.size() * sizeof(glm::vec2), kArrayBuffer), kFloat,
-                                TINYGLTF_TYPE_VEC2, uv.size());
+            for (const glm::vec3& q : m->positions) lo = glm::min(lo, q), hi = glm::max(hi, q);
+            p.positions = length;
+            const std::size_t position = accessor(view(m->positions.size() * sizeof(glm::vec3), kArrayBuffer), kFloat,
+                                                  m->positions.size(), "VEC3");
+            accessors[position]["min"] = {lo.x, lo.y, lo.z};
+            accessors[position]["max"] = {hi.x, hi.y, hi.z};
+            attributes["POSITION"] = position;
+            if (p.hasNormals) {
+                p.normals = length;
+                attributes["NORMAL"] = accessor(view(m->normals.size() * sizeof(glm::vec3), kArrayBuffer), kFloat,
+                                                m->normals.size(), "VEC3");
             }
-            primitive.indices = addAccessor(
-                model, addView(model, m.indices.data(), m.indices.size() * sizeof(std::uint32_t), kElementArrayBuffer),
-                kUnsignedInt, TINYGLTF_TYPE_SCALAR, m.indices.size());
+            if (p.hasUvs) {
+                p.uvs = length;
+                attributes["TEXCOORD_0"] =
+                    accessor(view(m->uvs.size() * sizeof(glm::vec2), kArrayBuffer), kFloat, m->uvs.size(), "VEC2");
+            }
+            p.indices = length;
+            const std::size_t indices = accessor(view(m->indices.size() * sizeof(std::uint32_t), kElementArrayBuffer),
+                                                 kUnsignedInt, m->indices.size(), "SCALAR");
             // A default material of its own: an open surface shows both sides.
-            tinygltf::Material material;
-            material.name = name;
             const std::array<double, 4>& colour = kColours[k % kColours.size()];
-            material.pbrMetallicRoughness.baseColorFactor.assign(colour.begin(), colour.end());
-            material.pbrMetallicRoughness.metallicFactor = 0.0;
-            material.pbrMetallicRoughness.roughnessFactor = 0.6;
-            material.doubleSided = !meshes[k].closed;
-            model.materials.push_back(std::move(material));
-            primitive.material = static_cast<int>(model.materials.size() - 1);
-
-            tinygltf::Mesh mesh;
-            mesh.name = name;
-            mesh.primitives.push_back(std::move(primitive));
-            model.meshes.push_back(std::move(mesh));
-            node.mesh = static_cast<int>(model.meshes.size() - 1);
+            materials.push_back({{"name", name},
+                                 {"pbrMetallicRoughness",
+                                  {{"baseColorFactor", colour}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.6}}},
+                                 {"doubleSided", !meshes[k].closed}});
+            jsonMeshes.push_back({{"name", name},
+                                  {"primitives",
+                                   {{{"attributes", attributes},
+                                     {"indices", indices},
+                                     {"material", materials.size() - 1},
+                                     {"mode", kTriangles}}}}});
+            node["mesh"] = jsonMeshes.size() - 1;
+            placed.push_back(p);
         }
-        model.nodes.push_back(std::move(node));
-        scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+        nodes.push_back(node);
+        sceneNodes.push_back(nodes.size() - 1);
     }
-    if (model.buffers[0].data.empty()) model.buffers.clear();  // a buffer holds at least one byte
-    model.scenes.push_back(std::move(scene));
-    model.defaultScene = 0;
-
-    tinygltf::TinyGLTF writer;
-    if (!writer.WriteGltfSceneToStream(&model, out, false, binary) || !out.flush()) {
-        error = "the stream failed";
+    if (length > std::numeric_limits<std::uint32_t>::max() - 1024) {
+        error = "the meshes need more than the 4 GiB a glTF binary buffer can hold";
         return false;
     }
+
+    json asset = {{"version", "2.0"}, {"generator", std::string("swept ") + kVersionString}};
+    if (!options.description.empty()) asset["extras"] = {{"source", printableText(options.description)}};
+    json gltf = {{"asset", asset}, {"scene", 0}, {"scenes", {{{"nodes", sceneNodes}}}}, {"nodes", nodes}};
+    if (!jsonMeshes.empty()) {
+        gltf["meshes"] = jsonMeshes;
+        gltf["materials"] = materials;
+        gltf["accessors"] = accessors;
+        gltf["bufferViews"] = views;
+    }
+    // A data: URI placeholder, replaced by the buffer's base64 as it is written.
+    constexpr std::string_view kPlaceholder = "swept-buffer-data";
+    if (length > 0) {
+        json buffer = {{"byteLength", length}};
+        if (!binary) buffer["uri"] = kPlaceholder;
+        gltf["buffers"] = {buffer};
+    }
+    std::string text = gltf.dump();
+
+    detail::BlockWriter w(out);
+    if (binary) {
+        // GLB: a 12-byte header, the JSON chunk padded with spaces, the BIN
+        // chunk padded with zeros, every chunk 4-byte aligned.
+        text.append((4 - text.size() % 4) % 4, ' ');
+        const std::uint64_t bin = length > 0 ? 8 + length : 0;
+        w.reserve();
+        w.u32(kGlbMagic);
+        w.u32(2);
+        w.u32(static_cast<std::uint32_t>(12 + 8 + text.size() + bin));
+        w.u32(static_cast<std::uint32_t>(text.size()));
+        w.u32(kJsonChunk);
+        w.text(text);
+        if (length > 0) {
+            w.reserve();
+            w.u32(static_cast<std::uint32_t>(length));
+            w.u32(kBinChunk);
+            bufferBytes(placed, [&](const void* p, std::size_t n) { w.bytes(p, n); });
+        }
+    } else {
+        const std::size_t at = length > 0 ? text.find(kPlaceholder) : std::string::npos;
+        if (at == std::string::npos) {
+            w.text(text);
+        } else {
+            w.text(std::string_view(text).substr(0, at));
+            w.text("data:application/octet-stream;base64,");
+            Base64 base64(w);
+            bufferBytes(placed, [&](const void* p, std::size_t n) { base64.bytes(p, n); });
+            base64.finish();
+            w.text(std::string_view(text).substr(at + kPlaceholder.size()));
+        }
+    }
+    if (!w.finish()) return (error = "the stream failed", false);
     return true;
 }
 

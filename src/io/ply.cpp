@@ -11,14 +11,21 @@
 namespace swept {
 
 bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOptions& options, std::string& error) {
-    // PLY indexes only vertices: each mesh with its attributes per vertex.
-    std::vector<PerVertexMesh> split;
-    split.reserve(meshes.size());
+    // PLY indexes only vertices: each mesh with its attributes per vertex
+    // (a copy only of those that index them apart).
+    std::vector<PerVertexMesh> copies;
+    copies.reserve(meshes.size());
+    std::vector<const Mesh*> split;
     std::uint64_t vertices = 0, faces = 0;
     bool normals = !meshes.empty(), uvs = !meshes.empty();
     for (const NamedMesh& m : meshes) {
-        split.push_back(perVertexAttributes(*m.mesh));
-        const Mesh& s = split.back().mesh;
+        if (hasPerVertexAttributes(*m.mesh)) {
+            split.push_back(m.mesh);
+        } else {
+            copies.push_back(perVertexAttributes(*m.mesh));
+            split.push_back(&copies.back().mesh);
+        }
+        const Mesh& s = *split.back();
         vertices += s.positions.size();
         faces += s.triangleCount();
         normals = normals && s.normals.size() == s.positions.size();
@@ -39,7 +46,7 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     }
     std::uint64_t firstFace = 0;
     for (std::size_t k = 0; k < meshes.size(); ++k) {
-        const std::uint64_t count = split[k].mesh.triangleCount();
+        const std::uint64_t count = split[k]->triangleCount();
         w.text("comment surface ");
         w.text(printableText(meshes[k].name));
         w.text(": faces ");
@@ -70,8 +77,8 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     const auto separator = [&](char c) {
         if (options.ascii) w.put(c);
     };
-    for (const PerVertexMesh& s : split) {
-        const Mesh& m = s.mesh;
+    for (const Mesh* s : split) {
+        const Mesh& m = *s;
         for (std::size_t v = 0; v < m.positions.size(); ++v) {
             w.reserve();
             number(m.positions[v].x), separator(' '), number(m.positions[v].y), separator(' ');
@@ -85,8 +92,8 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
         }
     }
     std::uint32_t base = 0;
-    for (const PerVertexMesh& s : split) {
-        const Mesh& m = s.mesh;
+    for (const Mesh* s : split) {
+        const Mesh& m = *s;
         for (std::size_t c = 0; c < m.indices.size(); c += 3) {
             w.reserve();
             if (options.ascii) {

@@ -31,6 +31,15 @@ bool unitAndFinite(const glm::vec3& n) {
 
 }  // namespace
 
+bool hasPerVertexAttributes(const Mesh& mesh) noexcept {
+    if (!mesh.normalIndices.empty() || !mesh.uvIndices.empty()) return false;
+    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) return false;
+    if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size()) return false;
+    for (const glm::vec3& n : mesh.normals)
+        if (!unitAndFinite(n)) return false;
+    return true;
+}
+
 PerVertexMesh perVertexAttributes(const Mesh& mesh) {
     PerVertexMesh out;
     Mesh& m = out.mesh;

@@ -1,4 +1,4 @@
-// glTF 2.0 output through tinygltf: one buffer, per mesh a node and a mesh of one triangle primitive
+// glTF 2.0 output: one buffer, per mesh a node and a mesh of one triangle primitive
 // (POSITION with its bounds, NORMAL, TEXCOORD_0 where the mesh has uvs, UNSIGNED_INT indices) and a
 // default metallic-roughness material. GLB holds the buffer in its binary chunk; .gltf text embeds it
 // as a data: URI.

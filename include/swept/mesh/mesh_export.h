@@ -31,6 +31,11 @@ struct PerVertexMesh {
 };
 [[nodiscard]] PerVertexMesh perVertexAttributes(const Mesh& mesh);
 
+/// Whether `mesh` already has that layout: no separate normal or uv
+/// indices, and every normal unit and finite (so that a writer can take it
+/// as it is, without the copy perVertexAttributes makes).
+[[nodiscard]] bool hasPerVertexAttributes(const Mesh& mesh) noexcept;
+
 /// The unit normal of triangle f from its winding (counter-clockwise seen
 /// from the side it points to), computed in double; zero for a triangle of
 /// no area.
