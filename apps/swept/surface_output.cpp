@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -9,6 +10,7 @@
 #include <system_error>
 
 #include "swept/io/file_names.h"
+#include "swept/io/gltf.h"
 #include "swept/io/obj.h"
 #include "swept/io/printable.h"
 #include "swept/math/saturating.h"
@@ -28,6 +30,31 @@ std::string formatNumber(double v) {
 bool isDirectory(const std::string& path) {
     std::error_code ec;
     return std::filesystem::is_directory(path, ec);
+}
+
+/// The buffer file of a .gltf written with --bin: the path less its
+/// extension, with .bin.
+std::string binPathOf(const std::string& path) {
+    const std::string_view extension = extensionOf(path);
+    return (extension.empty() ? path : path.substr(0, path.size() - extension.size() - 1)) + ".bin";
+}
+
+/// The file name of `path` as a relative URI: every byte but A-Z a-z 0-9
+/// - . _ ~ percent-encoded (RFC 3986), so that "a%2Fb.bin" is found.
+std::string uriOfFile(const std::string& path) {
+    const std::size_t slash = path.find_last_of('/');
+    std::string uri;
+    for (const char c : path.substr(slash == std::string::npos ? 0 : slash + 1)) {
+        const auto b = static_cast<unsigned char>(c);
+        if (std::isalnum(b) || c == '-' || c == '.' || c == '_' || c == '~') {
+            uri += c;
+        } else {
+            char hex[4];
+            std::snprintf(hex, sizeof hex, "%%%02X", b);
+            uri += hex;
+        }
+    }
+    return uri;
 }
 
 }  // namespace
@@ -130,6 +157,8 @@ void addMeshOutputOptions(CLI::App& cmd, BuildArgs& args) {
     for (const MeshFormatInfo& f : meshFormats()) names += (names.empty() ? "" : ", ") + std::string(f.name);
     cmd.add_option("--format", args.format, "the format, whatever the extension: " + names);
     cmd.add_flag("--ascii", args.ascii, "STL or PLY as text rather than binary");
+    cmd.add_flag("--bin", args.separateBuffer,
+                 "glTF text: write its buffer beside it as FILE.bin instead of embedding it");
     cmd.add_option("--up", args.up,
                    "the axis that is up in the program reading the file: y keeps the model as drawn, z turns a "
                    "y-up model upright for z-up programs (default: z for STL and 3MF, y otherwise)");
@@ -168,6 +197,15 @@ std::optional<MeshOutput> resolveMeshOutput(const BuildArgs& args, std::ostream&
         return std::nullopt;
     }
     o.file.ascii = args.ascii;
+    if (args.separateBuffer && o.format != MeshFormat::Gltf) {
+        err << "swept build: --bin is for glTF text (.gltf), not " << infoOf(o.format).name << "\n";
+        return std::nullopt;
+    }
+    if (args.separateBuffer && args.prefix.empty() && args.output == "-") {
+        err << "swept build: --bin writes a file beside the .gltf: give -o FILE.gltf, not -o -\n";
+        return std::nullopt;
+    }
+    o.separateBuffer = args.separateBuffer;
     if (args.up.empty()) {
         o.up = defaultUp(o.format);
     } else if (args.up == "y" || args.up == "z") {
@@ -264,15 +302,25 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
     };
     // Writes `meshes` as output `index` of the files (or to `stream`).
     std::string why;
-    auto writeFile = [&](std::ostream& stream, Span<const NamedMesh> meshes, const std::string& description) {
-        MeshFileOptions o = fileOptions;
-        o.description = description;
-        if (!writeMeshFile(stream, output.format, meshes, o, why) && why.empty()) why = "the stream failed";
-    };
     auto failed = [&](const std::string& target) {
         if (why.empty()) return false;
         err << "swept: cannot write " << printableText(target) << ": " << why << "; nothing written\n";
         return true;
+    };
+    // With --bin a .gltf names its buffer, written next by writeBin.
+    auto writeFile = [&](std::ostream& stream, Span<const NamedMesh> meshes, const std::string& description,
+                         const std::string& binPath) {
+        MeshFileOptions o = fileOptions;
+        o.description = description;
+        const bool ok = binPath.empty() ? writeMeshFile(stream, output.format, meshes, o, why)
+                                        : writeGltf(stream, meshes, false, o, why, {uriOfFile(binPath)});
+        if (!ok && why.empty()) why = "the stream failed";
+    };
+    auto writeBin = [&](std::size_t index, Span<const NamedMesh> meshes, const std::string& binPath) {
+        const bool ok = files.write(index, [&](std::ostream& file) {
+            if (!writeGltfBuffer(file, meshes, why) && why.empty()) why = "the stream failed";
+        });
+        return !failed(binPath) && ok;
     };
 
     if (perSurface) {
@@ -280,11 +328,15 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
         const std::optional<std::vector<std::string>> paths = perSurfacePaths(m, surfaces, args, output.format, err);
         if (!paths) return std::nullopt;
         if (args.prefix.empty() && !files.makeFolders(args.output)) return std::nullopt;
-        std::vector<std::size_t> outputs;
+        std::vector<std::size_t> outputs, bins;
         for (const std::string& path : *paths) {
             const std::optional<std::size_t> index = files.add(path);
             if (!index) return std::nullopt;
             outputs.push_back(*index);
+            if (!output.separateBuffer) continue;
+            const std::optional<std::size_t> bin = files.add(binPathOf(path));
+            if (!bin) return std::nullopt;
+            bins.push_back(*bin);
         }
         for (std::size_t k = 0; k < surfaces.size(); ++k) {
             const SwpObject& s = m.model.objects[surfaces[k]];
@@ -293,10 +345,13 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
             // An OBJ of one surface has no object line (the course's files have none).
             const NamedMesh one{output.format == MeshFormat::Obj ? std::string_view() : std::string_view(s.name),
                                 &built->mesh, built->closed};
+            const std::string binPath = output.separateBuffer ? binPathOf((*paths)[k]) : std::string();
+            const Span<const NamedMesh> meshes(&one, 1);
             const bool ok = files.write(outputs[k], [&](std::ostream& file) {
-                writeFile(file, Span<const NamedMesh>(&one, 1), "swept: " + labelOf(s) + " from " + source);
+                writeFile(file, meshes, "swept: " + labelOf(s) + " from " + source, binPath);
             });
             if (failed((*paths)[k]) || !ok) return std::nullopt;
+            if (output.separateBuffer && !writeBin(bins[k], meshes, binPath)) return std::nullopt;
         }
         return written;
     }
@@ -304,9 +359,12 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
     // One file, or standard output for "-o -" (a write error there is
     // reported by main).
     std::ostream* stream = &out;
+    const std::string binPath = output.separateBuffer ? binPathOf(args.output) : std::string();
+    std::optional<std::size_t> bin;
     if (!toStdout) {
         const std::optional<std::size_t> index = files.add(args.output);
-        if (!index || !(stream = files.begin(*index))) return std::nullopt;
+        if (!index || (output.separateBuffer && !(bin = files.add(binPath))) || !(stream = files.begin(*index)))
+            return std::nullopt;
     }
     const std::string description = "swept: surfaces of " + source;
     if (output.format == MeshFormat::Obj) {
@@ -331,8 +389,11 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
         std::vector<NamedMesh> meshes;
         for (std::size_t k = 0; k < surfaces.size(); ++k)
             meshes.push_back({m.model.objects[surfaces[k]].name, &built[k].mesh, built[k].closed});
-        writeFile(*stream, meshes, description);
+        writeFile(*stream, meshes, description, binPath);
         if (failed(toStdout ? std::string("standard output") : args.output)) return std::nullopt;
+        if (!toStdout && !files.finish()) return std::nullopt;
+        if (bin && !writeBin(*bin, meshes, binPath)) return std::nullopt;
+        return written;
     }
     if (!toStdout && !files.finish()) return std::nullopt;
     return written;

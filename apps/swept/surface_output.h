@@ -22,13 +22,14 @@ namespace swept::cli {
 /// `swept build`'s options.
 struct BuildArgs {
     ModelArgs model;
-    std::string output;     ///< FILE.EXT, or DIR/ for one file per surface
-    std::string prefix;     ///< course style: PREFIX_NAME.obj per surface
-    std::string format;     ///< --format NAME; "" for the output's extension
-    bool ascii = false;     ///< --ascii: STL or PLY as text
-    std::string up;         ///< --up y|z; "" for the format's own
-    std::string scaleText;  ///< --scale S; "" for 1
-    std::string unit;       ///< --unit (3MF); "" for millimetres
+    std::string output;           ///< FILE.EXT, or DIR/ for one file per surface
+    std::string prefix;           ///< course style: PREFIX_NAME.obj per surface
+    std::string format;           ///< --format NAME; "" for the output's extension
+    bool ascii = false;           ///< --ascii: STL or PLY as text
+    bool separateBuffer = false;  ///< --bin: a .gltf's buffer beside it, as FILE.bin
+    std::string up;               ///< --up y|z; "" for the format's own
+    std::string scaleText;        ///< --scale S; "" for 1
+    std::string unit;             ///< --unit (3MF); "" for millimetres
 };
 
 /// How the meshes are written: the format and what is done to them first.
@@ -36,10 +37,11 @@ struct MeshOutput {
     MeshFormat format = MeshFormat::Obj;
     UpAxis up = UpAxis::Y;
     double scale = 1.0;
+    bool separateBuffer = false;  ///< a .gltf's buffer in FILE.bin beside it
     MeshFileOptions file;
 };
 
-/// Adds -o, --prefix, --format, --ascii, --up, --scale and --unit to `cmd`.
+/// Adds -o, --prefix, --format, --ascii, --bin, --up, --scale and --unit to `cmd`.
 void addMeshOutputOptions(CLI::App& cmd, BuildArgs& args);
 
 /// The output's format (--format, else the extension of -o: none means

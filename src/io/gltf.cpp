@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -104,18 +105,26 @@ void bufferBytes(const std::vector<Placed>& placed, Sink&& sink) {
     }
 }
 
-}  // namespace
+/// The file laid out: the JSON (its buffer's uri `uri`, or none for GLB)
+/// and where each mesh's arrays go in the buffer.
+struct Layout {
+    std::vector<PerVertexMesh> copies;  ///< of the meshes that index normals or uvs apart
+    std::vector<Placed> placed;
+    std::uint64_t length = 0;  ///< bytes of the buffer
+    std::string json;
+};
 
-bool writeGltf(std::ostream& out, Span<const NamedMesh> meshes, bool binary, const MeshFileOptions& options,
-               std::string& error) {
+std::optional<Layout> layOut(Span<const NamedMesh> meshes, const MeshFileOptions& options,
+                             std::optional<std::string_view> uri, std::string& error) {
     // glTF indexes only vertices: a copy only of a mesh that indexes its
     // normals or uvs apart.
-    std::vector<PerVertexMesh> copies;
+    Layout out;
+    std::vector<PerVertexMesh>& copies = out.copies;
     copies.reserve(meshes.size());
-    std::vector<Placed> placed;
+    std::vector<Placed>& placed = out.placed;
     json accessors = json::array(), views = json::array(), jsonMeshes = json::array(), materials = json::array(),
          nodes = json::array(), sceneNodes = json::array();
-    std::uint64_t length = 0;
+    std::uint64_t& length = out.length;
     const auto view = [&](std::uint64_t bytes, int target) {
         views.push_back({{"buffer", 0}, {"byteOffset", length}, {"byteLength", bytes}, {"target", target}});
         length += bytes;  // every array's size is a multiple of 4: views stay aligned
@@ -181,7 +190,7 @@ bool writeGltf(std::ostream& out, Span<const NamedMesh> meshes, bool binary, con
     }
     if (length > std::numeric_limits<std::uint32_t>::max() - 1024) {
         error = "the meshes need more than the 4 GiB a glTF binary buffer can hold";
-        return false;
+        return std::nullopt;
     }
 
     json asset = {{"version", "2.0"}, {"generator", std::string("swept ") + kVersionString}};
@@ -193,14 +202,30 @@ bool writeGltf(std::ostream& out, Span<const NamedMesh> meshes, bool binary, con
         gltf["accessors"] = accessors;
         gltf["bufferViews"] = views;
     }
-    // A data: URI placeholder, replaced by the buffer's base64 as it is written.
-    constexpr std::string_view kPlaceholder = "swept-buffer-data";
     if (length > 0) {
         json buffer = {{"byteLength", length}};
-        if (!binary) buffer["uri"] = kPlaceholder;
+        if (uri) buffer["uri"] = std::string(*uri);
         gltf["buffers"] = {buffer};
     }
-    std::string text = gltf.dump();
+    out.json = gltf.dump();
+    return out;
+}
+
+/// The uri of a .gltf's embedded buffer until it is written: replaced by
+/// the data: URI, its base64 streamed into place.
+constexpr std::string_view kPlaceholder = "swept-buffer-data";
+
+}  // namespace
+
+bool writeGltf(std::ostream& out, Span<const NamedMesh> meshes, bool binary, const MeshFileOptions& options,
+               std::string& error, const GltfBuffer& beside) {
+    std::optional<Layout> layout = layOut(
+        meshes, options,
+        binary ? std::nullopt : std::optional<std::string_view>(beside.uri.empty() ? kPlaceholder : beside.uri), error);
+    if (!layout) return false;
+    const std::uint64_t length = layout->length;
+    const std::vector<Placed>& placed = layout->placed;
+    std::string& text = layout->json;
 
     detail::BlockWriter w(out);
     if (binary) {
@@ -221,6 +246,8 @@ bool writeGltf(std::ostream& out, Span<const NamedMesh> meshes, bool binary, con
             w.u32(kBinChunk);
             bufferBytes(placed, [&](const void* p, std::size_t n) { w.bytes(p, n); });
         }
+    } else if (!beside.uri.empty()) {
+        w.text(text);  // the buffer goes beside: writeGltfBuffer
     } else {
         const std::size_t at = length > 0 ? text.find(kPlaceholder) : std::string::npos;
         if (at == std::string::npos) {
@@ -234,6 +261,15 @@ bool writeGltf(std::ostream& out, Span<const NamedMesh> meshes, bool binary, con
             w.text(std::string_view(text).substr(at + kPlaceholder.size()));
         }
     }
+    if (!w.finish()) return (error = "the stream failed", false);
+    return true;
+}
+
+bool writeGltfBuffer(std::ostream& out, Span<const NamedMesh> meshes, std::string& error) {
+    const std::optional<Layout> layout = layOut(meshes, {}, std::nullopt, error);
+    if (!layout) return false;
+    detail::BlockWriter w(out);
+    bufferBytes(layout->placed, [&](const void* p, std::size_t n) { w.bytes(p, n); });
     if (!w.finish()) return (error = "the stream failed", false);
     return true;
 }

@@ -207,6 +207,25 @@ TEST(MeshFormatsCli, AFilePerSurfaceTakesTheFormatsExtension) {
     EXPECT_FALSE(fileExists(dir + "/out/vase.obj"));
 }
 
+TEST(MeshFormatsCli, GltfBufferBesideIsNamedByAnEncodedUri) {
+    const std::string dir = makeTempDir();
+    const std::string model = vaseModel(dir);
+    const RunResult r = runSwept({"build", model, "-o", dir + "/my vase.gltf", "--bin"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "wrote " + dir + "/my vase.bin")) << r.out;
+    const std::string text = readFile(dir + "/my vase.gltf").value_or("");
+    EXPECT_TRUE(contains(text, "\"uri\":\"my%20vase.bin\"")) << text.substr(0, 400);
+    EXPECT_GT(readFile(dir + "/my vase.bin").value_or("").size(), 1000u);
+    for (const std::vector<std::string>& bad : {std::vector<std::string>{"-o", dir + "/v.glb", "--bin"},
+                                                std::vector<std::string>{"-o", "-", "--format", "gltf", "--bin"}}) {
+        std::vector<std::string> command = {"build", model};
+        command.insert(command.end(), bad.begin(), bad.end());
+        const RunResult e = runSwept(command);
+        EXPECT_EQ(e.status, 2);
+        EXPECT_TRUE(contains(e.err, "--bin")) << e.err;
+    }
+}
+
 TEST(MeshFormatsCli, AFailedRunLeavesTheOldFile) {
     const std::string dir = makeTempDir();
     const std::string old = writeFile(dir, "v.stl", "the old file");

@@ -16,6 +16,7 @@
 #include <tiny_gltf.h>
 
 #include "swept/io/file_names.h"
+#include "swept/io/gltf.h"
 #include "swept/io/mesh_file.h"
 #include "swept/mesh/check.h"
 #include "swept/mesh/mesh_export.h"
@@ -349,6 +350,33 @@ TEST(GltfWriter, NodesMeshesAndAccessorsHoldEachSurface) {
             }
         }
     }
+}
+
+TEST(GltfWriter, ABufferBesideHoldsTheBytesOfTheGlbChunk) {
+    const Mesh a = creasedRevolutionMesh(), b = torusMesh();
+    const std::vector<NamedMesh> meshes = {{"goblet", &a}, {"torus", &b, true}};
+    std::ostringstream text, buffer;
+    std::string error;
+    ASSERT_TRUE(writeGltf(text, meshes, false, {}, error, {"two%20surfaces.bin"})) << error;
+    ASSERT_TRUE(writeGltfBuffer(buffer, meshes, error)) << error;
+    EXPECT_NE(text.str().find("\"uri\":\"two%20surfaces.bin\""), std::string::npos);
+    EXPECT_EQ(text.str().find("base64"), std::string::npos);
+    // The GLB's BIN chunk is the same buffer.
+    const std::string glb = written(MeshFormat::Glb, meshes);
+    const std::uint32_t jsonLength = u32At(glb, 12);
+    const std::size_t bin = 20 + jsonLength;
+    ASSERT_EQ(u32At(glb, bin), buffer.str().size());
+    EXPECT_EQ(glb.substr(bin + 8), buffer.str());
+    // tinygltf finds and reads it beside the .gltf.
+    const std::string dir = makeTempDir();
+    writeFile(dir, "two surfaces.bin", buffer.str());
+    tinygltf::Model model;
+    tinygltf::TinyGLTF loader;
+    std::string warning;
+    ASSERT_TRUE(loader.LoadASCIIFromString(&model, &error, &warning, text.str().data(),
+                                           static_cast<unsigned>(text.str().size()), dir))
+        << error;
+    EXPECT_EQ(model.buffers[0].data.size(), buffer.str().size());
 }
 
 // --- 3MF ---
