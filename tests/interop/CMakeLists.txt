@@ -32,6 +32,18 @@ foreach(format ${SWEPT_INTEROP_DEMO_FORMATS})
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:swept> demo ${format})
   list(APPEND interop_cases Interop.demo-command.${format})
 endforeach()
+# --up, --scale and --unit, on small models: the box turns and grows, the
+# volume and area grow with it, the 3MF says its unit. Each entry: model,
+# format, test name, options.
+foreach(case "knot stl up-y-scale-2 --up y --scale 2" "screw 3mf scale-10-inch --scale 10 --unit inch"
+    "vase glb up-z --up z" "ribbon ply scale-0.5 --scale 0.5")
+  separate_arguments(case)
+  list(POP_FRONT case stem format name)
+  add_test(NAME Interop.${stem}.${format}.${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:swept> ${PROJECT_SOURCE_DIR}/examples/${stem}.swp ${format} ${case})
+  list(APPEND interop_cases Interop.${stem}.${format}.${name})
+endforeach()
+
 # check.mjs itself, on files of every format made from one model without
 # swept's writers: intact ones pass, broken ones fail as they should.
 add_test(NAME Interop.CheckerSelfTest

@@ -2,7 +2,7 @@
 // Checks one mesh file that swept wrote, read back with the programs users
 // load such files in, against what swept printed when it wrote it.
 //
-//   node check.mjs FORMAT FILE --summary PRINTED.txt [--ascii] [--reference REF.obj] [--up y|z]
+//   node check.mjs FORMAT FILE --summary PRINTED.txt [--ascii] [--reference REF.obj] [--up y|z] [--scale S] [--unit U]
 //   node check.mjs FORMAT FILE --expect NAME:TRIANGLES:VERTICES:closed:VOLUME ...
 //
 // FORMAT is obj, stl, ply, glb, gltf or 3mf. PRINTED.txt holds what
@@ -22,7 +22,11 @@
 // warnings), 3MF packages through the core specification's layout
 // (threemf.mjs). With --reference, an OBJ of the same model written as
 // drawn, the bounding boxes have to agree (turned z-up for STL and 3MF,
-// which swept writes z-up, or as --up says).
+// which swept writes z-up, or as --up says). --scale S says the file was
+// written with --scale S: swept prints the model's own volume and area, so
+// the file's are S^3 and S^2 times those, its box S times the reference's.
+// --unit U (swept's --unit: micron, mm, cm, inch, foot, m) is the unit a
+// 3MF has to say it is in; millimeter without it.
 //
 // Prints what it found and exits 1 if any check failed, 2 on bad usage.
 
@@ -36,11 +40,13 @@ const kFormats = ['obj', 'stl', 'ply', 'glb', 'gltf', '3mf'];
 const kUpByDefault = { stl: 'z', '3mf': 'z' };
 const kUnitNormalTolerance = 1e-5;
 const kRelativeTolerance = 1e-6;
+// swept's --unit names and the 3MF unit each stands for.
+const k3mfUnits = { micron: 'micron', mm: 'millimeter', cm: 'centimeter', inch: 'inch', foot: 'foot', m: 'meter' };
 
 function usage(message) {
   console.error(`check.mjs: ${message}`);
   console.error('usage: node check.mjs FORMAT FILE (--summary PRINTED.txt | --expect NAME:TRIANGLES:VERTICES:closed:VOLUME ...)');
-  console.error('         [--ascii] [--reference REF.obj] [--up y|z]');
+  console.error('         [--ascii] [--reference REF.obj] [--up y|z] [--scale S] [--unit U]');
   process.exit(2);
 }
 
@@ -243,8 +249,8 @@ function checkIndices(mesh, where, report) {
 
 // |got - want| within the relative tolerance, the printing's rounding, or
 // `slack`, what the file's own rounding of its coordinates allows.
-function close(got, want, wantText, slack = 0) {
-  const tolerance = Math.max(kRelativeTolerance * Math.abs(want), printedRounding(wantText ?? String(want)) * (1 + 1e-9), slack);
+function close(got, want, rounding, slack = 0) {
+  const tolerance = Math.max(kRelativeTolerance * Math.abs(want), rounding * (1 + 1e-9), slack);
   return Math.abs(got - want) <= tolerance;
 }
 
@@ -290,8 +296,8 @@ async function checkSurface(format, mesh, surface, layout, report) {
   const shift = (Math.sqrt(3) / 2) * (layout.quantum ?? 0);
   const areaSlack = 0.5 * perimeters * shift;
   const volumeSlack = area * shift;
-  if (!close(area, surface.area, surface.areaText, areaSlack) && surface.area !== undefined) {
-    report.fail(`${where}: area ${area}, swept printed ${surface.areaText}`);
+  if (!close(area, surface.area, surface.areaRounding, areaSlack) && surface.area !== undefined) {
+    report.fail(`${where}: area ${area}, want ${surface.area} (swept printed ${surface.areaText})`);
   }
   let summary = `${where}: ${corners.length / 3} triangles, ${stored} vertices stored, ${welded} welded, area ${area.toPrecision(7)}`;
   if (format === 'glb' || format === 'gltf') {
@@ -316,12 +322,12 @@ async function checkSurface(format, mesh, surface, layout, report) {
     } else {
       summary += `, Manifold: volume ${solid.volume.toPrecision(9)}, genus ${solid.genus}`;
       if (solid.volume <= 0) report.fail(`${where}: Manifold's volume ${solid.volume} is not positive: the triangles wind inward`);
-      if (!close(Math.abs(solid.volume), surface.volume, surface.volumeText, volumeSlack)) {
-        report.fail(`${where}: Manifold's volume ${solid.volume}, swept printed ${surface.volumeText}`);
+      if (!close(Math.abs(solid.volume), surface.volume, surface.volumeRounding, volumeSlack)) {
+        report.fail(`${where}: Manifold's volume ${solid.volume}, want ${surface.volume} (swept printed ${surface.volumeText})`);
       }
     }
-    if (!close(volume, surface.volume, surface.volumeText, volumeSlack)) {
-      report.fail(`${where}: the triangles' signed volume ${volume}, swept printed ${surface.volumeText}`);
+    if (!close(volume, surface.volume, surface.volumeRounding, volumeSlack)) {
+      report.fail(`${where}: the triangles' signed volume ${volume}, want ${surface.volume} (swept printed ${surface.volumeText})`);
     }
   } else {
     // An open surface has a boundary: Manifold must not take it for a solid.
@@ -379,8 +385,12 @@ function show(box) {
   return `(${f(box.min)}) to (${f(box.max)})`;
 }
 
-function checkBounds(got, referenceFile, up, report) {
-  const reference = referenceBounds(referenceFile);
+function scaled(box, scale) {
+  return { min: box.min.map((v) => v * scale), max: box.max.map((v) => v * scale) };
+}
+
+function checkBounds(got, referenceFile, up, scale, report) {
+  const reference = scaled(referenceBounds(referenceFile), scale);
   const want = up === 'z' ? turnedZUp(reference) : reference;
   if (boxesAgree(got, want)) {
     report.note(`bounding box ${show(got)}: the reference's, ${up}-up`);
@@ -393,7 +403,18 @@ function checkBounds(got, referenceFile, up, report) {
 
 // ---- The whole file.
 
-export async function checkFile({ format, file, surfaces, ascii = false, reference, up }) {
+// The expectations of a file written with --scale S, with the rounding of
+// the printed volume and area scaled as they are.
+function scaledSurface(surface, scale) {
+  const times = (value, text, power) => (value === undefined ? {} : { value: value * scale ** power,
+    rounding: printedRounding(text ?? String(value)) * scale ** power });
+  const volume = times(surface.volume, surface.volumeText, 3);
+  const area = times(surface.area, surface.areaText, 2);
+  return { ...surface, volume: volume.value, volumeRounding: volume.rounding, area: area.value, areaRounding: area.rounding };
+}
+
+export async function checkFile({ format, file, surfaces: printed, ascii = false, reference, up, scale = 1, unit = 'mm' }) {
+  const surfaces = printed.map((s) => scaledSurface(s, scale));
   const report = new Report();
   const layout = {};
   const kind = sniff(readFileSync(file));
@@ -409,6 +430,7 @@ export async function checkFile({ format, file, surfaces, ascii = false, referen
     const loaded = load3mf(file);
     loaded.problems.forEach((p) => report.fail(p));
     if (loaded.unit) report.note(`3MF unit: ${loaded.unit}; coordinates written to ${loaded.quantum}`);
+    if (loaded.unit && loaded.unit !== k3mfUnits[unit]) report.fail(`3MF unit ${loaded.unit}, want ${k3mfUnits[unit]} (--unit ${unit})`);
     meshes = loaded.meshes;
     layout.quantum = loaded.quantum;
   } else {
@@ -452,7 +474,7 @@ export async function checkFile({ format, file, surfaces, ascii = false, referen
   const assigned = await assignMeshes(format, meshes, surfaces, report);
   const boxes = [];
   for (let i = 0; i < surfaces.length; ++i) boxes.push(await checkSurface(format, assigned[i], surfaces[i], layout, report));
-  if (reference && boxes.some(Boolean)) checkBounds(union(boxes), reference, up ?? kUpByDefault[format] ?? 'y', report);
+  if (reference && boxes.some(Boolean)) checkBounds(union(boxes), reference, up ?? kUpByDefault[format] ?? 'y', scale, report);
   return report;
 }
 
@@ -467,6 +489,8 @@ async function main() {
         ascii: { type: 'boolean' },
         reference: { type: 'string' },
         up: { type: 'string' },
+        scale: { type: 'string' },
+        unit: { type: 'string' },
       },
     });
   } catch (error) {
@@ -477,13 +501,17 @@ async function main() {
   const [format, file] = positionals;
   if (!kFormats.includes(format)) usage(`unknown format ${format} (want one of ${kFormats.join(', ')})`);
   if (values.up && values.up !== 'y' && values.up !== 'z') usage('--up is y or z');
+  const scale = values.scale === undefined ? 1 : Number(values.scale);
+  if (!(scale > 0)) usage('--scale is a number > 0');
+  if (values.unit !== undefined && !k3mfUnits[values.unit]) usage(`--unit is one of ${Object.keys(k3mfUnits).join(', ')}`);
   const surfaces = [
     ...(values.summary ? parseSummary(readFileSync(values.summary, 'utf8')) : []),
     ...(values.expect ?? []).map(parseExpectation),
   ];
   if (surfaces.length === 0) usage('no surfaces to expect: give --summary with swept\'s printed lines, or --expect');
 
-  const report = await checkFile({ format, file, surfaces, ascii: values.ascii, reference: values.reference, up: values.up });
+  const report = await checkFile({ format, file, surfaces, ascii: values.ascii, reference: values.reference, up: values.up, scale,
+    unit: values.unit });
   for (const note of report.notes) console.log(`  ${note}`);
   for (const failure of report.failures) console.log(`FAIL: ${failure}`);
   const what = `${format}${values.ascii ? ' (ASCII)' : ''} ${file}`;

@@ -4,7 +4,7 @@
 # glTF-Validator, manifold-3d) against the counts, volumes and areas swept
 # printed while writing it.
 #
-#   run_case.sh SWEPT MODEL FORMAT
+#   run_case.sh SWEPT MODEL FORMAT [--up y|z] [--scale S] [--unit U]
 #
 # MODEL is a .swp file, or demo for what `swept demo` writes. FORMAT is obj,
 # stl, ply, glb, gltf or 3mf, or stl-ascii or ply-ascii for the same with
@@ -18,11 +18,13 @@
 # surface has nothing to write: skipped too.
 set -uo pipefail
 
-if (($# != 3)); then
-  echo "usage: $0 SWEPT MODEL FORMAT" >&2
+if (($# < 3)); then
+  echo "usage: $0 SWEPT MODEL FORMAT [--up y|z] [--scale S] [--unit U]" >&2
   exit 2
 fi
 swept=$1 model=$2 spec=$3
+# --up, --scale and --unit go to swept build and tell check.mjs what to expect.
+options=("${@:4}")
 here="$(cd "$(dirname "$0")" && pwd)"
 
 unavailable() {
@@ -63,7 +65,7 @@ if [ "$model" = demo ]; then
   command=("$swept" demo -o "$tmp" --no-png "${format_option[@]}" "${ascii[@]}")
 else
   written="$tmp/model.$format"
-  command=("$swept" build "$model" -o "$written" "${ascii[@]}")
+  command=("$swept" build "$model" -o "$written" "${ascii[@]}" "${options[@]}")
 fi
 echo "interop: ${command[*]}"
 if ! "${command[@]}" > "$tmp/printed.txt" 2> "$tmp/errors.txt"; then
@@ -86,4 +88,4 @@ if [ "$format" != obj ] && [ "$model" != demo ]; then
   "$swept" build -q "$model" -o "$tmp/reference.obj" || exit 1
   reference=(--reference "$tmp/reference.obj")
 fi
-node "$here/check.mjs" "$format" "$written" --summary "$tmp/printed.txt" "${ascii[@]}" "${reference[@]}"
+node "$here/check.mjs" "$format" "$written" --summary "$tmp/printed.txt" "${ascii[@]}" "${reference[@]}" "${options[@]}"

@@ -186,7 +186,7 @@ const cases = [
 
   ['a closed surface wound inward', 'obj', write('flipped.obj', flippedObj), {}, /not positive: the triangles wind inward/],
   ['a NaN coordinate', 'obj', write('nan.obj', nanObj), {}, /NaN or infinite/],
-  ['another volume printed', 'obj', objFile, { surfaces: wrongVolume }, /Manifold's volume .*, swept printed/],
+  ['another volume printed', 'obj', objFile, { surfaces: wrongVolume }, /Manifold's volume .*, want .*swept printed/],
   ['another triangle count printed', 'obj', objFile, { surfaces: wrongTriangles }, /triangles, want/],
   ['a y-up STL where z-up is the default', 'stl', write('b.stl', stlBinary), {}, /it is the reference's y-up box/],
   ['a binary STL whose header starts with "solid"', 'stl',
