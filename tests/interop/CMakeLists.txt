@@ -1,7 +1,7 @@
 # The interoperability tests: each example model (and what `swept demo`
 # writes) in each mesh format, written by the CLI and read back by the
 # programs users load such files in: three.js's loaders, the Khronos
-# glTF-Validator, manifold-3d (run_case.sh, check.mjs). One test per model
+# glTF-Validator, manifold-3d (run_model.sh, check.mjs). One test per model
 # and format, Interop.MODEL.FORMAT; label interop. They need node and the
 # packages package-lock.json pins (scripts/setup.sh runs npm ci) and skip
 # without them, unless SWEPT_REQUIRE_INTEROP=1.
@@ -12,26 +12,44 @@ set(SWEPT_INTEROP_FORMATS obj stl stl-ascii ply ply-ascii glb gltf 3mf)
 # What `swept demo` writes, in the same notation.
 set(SWEPT_INTEROP_DEMO_FORMATS obj)
 
-file(GLOB interop_models CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.swp)
-set(interop_cases)
-foreach(format ${SWEPT_INTEROP_FORMATS})
-  foreach(model ${interop_models})
-    get_filename_component(stem ${model} NAME_WE)
-    # examples/demo.swp is the demo's model, the largest: where `swept demo`
-    # writes the format, Interop.demo-command tests it in its place.
-    if(stem STREQUAL "demo" AND format IN_LIST SWEPT_INTEROP_DEMO_FORMATS)
-      continue()
-    endif()
+# Each model is written and checked in all its formats by one run,
+# Interop.MODEL.run (run_model.sh: one node process, which costs more to
+# start than most checks take); Interop.MODEL.FORMAT then reports that
+# format's result (run_result.sh), so each fails on its own, with its own
+# output. ctest -R Interop.knot.stl runs Interop.knot.run first by itself.
+set(interop_results ${CMAKE_CURRENT_BINARY_DIR}/results)
+function(swept_interop_model stem model)
+  set(formats ${ARGN})
+  add_test(NAME Interop.${stem}.run
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_model.sh $<TARGET_FILE:swept> ${model} ${interop_results}/${stem} ${formats})
+  set_tests_properties(Interop.${stem}.run PROPERTIES FIXTURES_SETUP interop_${stem} LABELS interop SKIP_RETURN_CODE 77
+    TIMEOUT 300)
+  foreach(format ${formats})
     add_test(NAME Interop.${stem}.${format}
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:swept> ${model} ${format})
-    list(APPEND interop_cases Interop.${stem}.${format})
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_result.sh ${interop_results}/${stem} ${format})
+    set_tests_properties(Interop.${stem}.${format} PROPERTIES FIXTURES_REQUIRED interop_${stem} LABELS interop
+      SKIP_RETURN_CODE 77 TIMEOUT 60)
   endforeach()
+endfunction()
+
+file(GLOB interop_models CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.swp)
+foreach(model ${interop_models})
+  get_filename_component(stem ${model} NAME_WE)
+  set(formats ${SWEPT_INTEROP_FORMATS})
+  # examples/demo.swp is the demo's model, the largest: where `swept demo`
+  # writes the format, Interop.demo-command tests it in its place.
+  if(stem STREQUAL "demo")
+    list(REMOVE_ITEM formats ${SWEPT_INTEROP_DEMO_FORMATS})
+  endif()
+  if(formats)
+    swept_interop_model(${stem} ${model} ${formats})
+  endif()
 endforeach()
-foreach(format ${SWEPT_INTEROP_DEMO_FORMATS})
-  add_test(NAME Interop.demo-command.${format}
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:swept> demo ${format})
-  list(APPEND interop_cases Interop.demo-command.${format})
-endforeach()
+swept_interop_model(demo-command demo ${SWEPT_INTEROP_DEMO_FORMATS})
+
+# The cases of their own (run_case.sh: one node process each).
+set(interop_cases)
+
 # --up, --scale and --unit, on small models: the box turns and grows, the
 # volume and area grow with it, the 3MF says its unit. Each entry: model,
 # format, test name, options.

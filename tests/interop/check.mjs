@@ -512,14 +512,18 @@ async function main() {
 
   const report = await checkFile({ format, file, surfaces, ascii: values.ascii, reference: values.reference, up: values.up, scale,
     unit: values.unit });
-  for (const note of report.notes) console.log(`  ${note}`);
-  for (const failure of report.failures) console.log(`FAIL: ${failure}`);
-  const what = `${format}${values.ascii ? ' (ASCII)' : ''} ${file}`;
-  if (report.failures.length) {
-    console.log(`check.mjs: ${what}: ${report.failures.length} checks failed`);
-    process.exit(1);
-  }
-  console.log(`check.mjs: ${what}: ${surfaces.length} surfaces, all checks passed`);
+  for (const line of reportLines(report, `${format}${values.ascii ? ' (ASCII)' : ''} ${file}`, surfaces.length)) console.log(line);
+  process.exit(report.failures.length ? 1 : 0);
+}
+
+// What a report says, as lines to print: notes, failures, a verdict.
+export function reportLines(report, what, surfaceCount) {
+  return [
+    ...report.notes.map((note) => `  ${note}`),
+    ...report.failures.map((failure) => `FAIL: ${failure}`),
+    report.failures.length ? `check.mjs: ${what}: ${report.failures.length} checks failed`
+      : `check.mjs: ${what}: ${surfaceCount} surfaces, all checks passed`,
+  ];
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) await main();

@@ -9,13 +9,17 @@
 # MODEL is a .swp file, or demo for what `swept demo` writes. FORMAT is obj,
 # stl, ply, glb, gltf or 3mf, or stl-ascii or ply-ascii for the same with
 # --ascii; or self-test, which runs check.mjs on files of every format made
-# from MODEL without swept's writers, intact and broken (self_test.mjs). Surfaces other than OBJ are also written as OBJ, the reference
-# their bounding box is compared with.
+# from MODEL without swept's writers, intact and broken (self_test.mjs).
+# Surfaces other than OBJ are also written as OBJ, the reference their
+# bounding box is compared with.
 #
-# Without node, or without the pinned packages in tests/interop/node_modules
-# (npm ci), the test is skipped (exit 77), unless SWEPT_REQUIRE_INTEROP=1
-# (scripts/test.sh sets it) makes that a failure. A model with no named
-# surface has nothing to write: skipped too.
+# run_model.sh runs all formats of one model in one node process (what
+# ctest runs, a test per format reading its result); this runs one, for a
+# case of its own or by hand. Without node, or without the pinned packages
+# in tests/interop/node_modules (npm ci), the test is skipped (exit 77),
+# unless SWEPT_REQUIRE_INTEROP=1 (scripts/test.sh sets it) makes that a
+# failure (prerequisites.sh). A model with no named surface has nothing to
+# write: skipped too.
 set -uo pipefail
 
 if (($# < 3)); then
@@ -27,25 +31,8 @@ swept=$1 model=$2 spec=$3
 options=("${@:4}")
 here="$(cd "$(dirname "$0")" && pwd)"
 
-unavailable() {
-  if [ "${SWEPT_REQUIRE_INTEROP:-0}" = 1 ]; then
-    echo "interop: $1, and SWEPT_REQUIRE_INTEROP=1 asks for these tests: run scripts/setup.sh" >&2
-    exit 1
-  fi
-  echo "interop: skipped: $1 (scripts/setup.sh installs it)"
-  exit 77
-}
-command -v node > /dev/null || unavailable "node is not installed"
-[ -d "$here/node_modules" ] || unavailable "tests/interop/node_modules is missing (npm ci installs it)"
-# Every package at the version package.json pins (an install from an older
-# lock file would check with other loaders). Read with sed, not node: this
-# runs for every test.
-stale=""
-while read -r name version; do
-  found="$(sed -n 's/^ *"version": *"\([^"]*\)",*$/\1/p' "$here/node_modules/$name/package.json" 2> /dev/null | head -n 1)"
-  [ "$found" = "$version" ] || stale+=" ${name} ${found:-missing}, not ${version};"
-done < <(sed -n '/"dependencies": {/,/}/s/^ *"\([^"]*\)": "\([^"]*\)",*$/\1 \2/p' "$here/package.json")
-[ -z "$stale" ] || unavailable "tests/interop/node_modules holds other versions than package.json pins:$stale"
+# shellcheck source=prerequisites.sh
+. "$here/prerequisites.sh"
 
 if [ "$spec" = self-test ]; then
   exec node "$here/self_test.mjs" "$swept" "$model"
