@@ -260,15 +260,14 @@ void addMeshWriterMemory(const Loaded& m, const std::vector<std::size_t>& surfac
         estimate.peak({labelOf(m.model.objects[i]), i, memory.peak() - memory.mesh});
         meshes = saturatingAdd(meshes, memory.mesh);
     }
-    // The writer's own copies: PLY's meshes with attributes per vertex;
-    // glTF's those, its buffer and the file's bytes; 3MF's lib3mf model
-    // (a vertex and a triangle as lib3mf keeps them) and the zipped package.
-    const std::uint64_t copies = format == MeshFormat::Ply       ? 2
-                                 : format == MeshFormat::Stl     ? 0
-                                 : format == MeshFormat::ThreeMf ? 4
-                                                                 : 3;
+    // The writer's own copies: PLY's and glTF's of the meshes that index
+    // normals or uvs apart (with attributes per vertex, about a mesh's
+    // size); 3MF's lib3mf model and the zipped package, measured at 1.06
+    // meshes for the vase of the peak-memory test and counted as 1.25;
+    // STL's none. In quarters of the meshes' bytes:
+    const std::uint64_t quarters = format == MeshFormat::Stl ? 0 : format == MeshFormat::ThreeMf ? 5 : 4;
     estimate.hold({"the " + std::string(infoOf(format).name) + " writer", std::nullopt,
-                   saturatingAdd(saturatingMul(meshes, copies), std::uint64_t(1) << 20)});
+                   saturatingAdd(saturatingMul(meshes / 4, quarters), std::uint64_t(1) << 20)});
 }
 
 std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args,

@@ -189,9 +189,12 @@ SurfaceMemory patchMemory(const SwpModel& model, const SwpObject& s, const Build
     m.corners = saturatingCount(corners);
     m.separateNormals = true;
     m.mesh = saturatingCount(kVec3f * 2.0 * samples + kVec2f * samples + kIndex * corners * 3.0);
-    // The samples in double (position, normal, uv) and the weld's hash and
-    // maps, and the patches themselves.
-    m.building = saturatingCount(samples * 160.0 + double(patches.size()) * 1024.0);
+    // The samples in double (position, normal, uv), the weld's hash and
+    // maps, the stitched layouts' triangles, the triangles' patches, and
+    // the patches themselves: 260 bytes a sample, as measured (the peak
+    // resident size of the teapot meshed within 5e-4 and 2e-4, less the
+    // mesh and the program).
+    m.building = saturatingCount(samples * 260.0 + double(patches.size()) * 1024.0);
     m.checking = saturatingCount(16.0 * corners);
     m.searching = saturatingCount(40.0 * corners);
     return m;

@@ -177,6 +177,13 @@ TEST(MemoryBudget, PeakResidentMemoryIsWithinTenPercentOfTheEstimate) {
     std::string fourText = "circ r 200 0.2\ncirc p 300 2\n";
     for (const char* name : {"a", "b", "c", "d"}) fourText += std::string("gcyl ") + name + " r p\n";
     const std::string four = writeFile(dir, "four.swp", fourText);
+    // The teapot's patches meshed within a tolerance: the patch mesher's
+    // working arrays; as STL, every mesh held until the file is written.
+    std::string teapot;
+    if (const std::optional<std::string> dataDirectory = dataDir()) {
+        writeFile(dir, "teapot.bpt", readFile(*dataDirectory + "/teapot.bpt").value_or(""));
+        teapot = writeFile(dir, "teapot.swp", "bpt teapot 4 teapot.bpt tolerance=0.0004\n");
+    }
     struct Case {
         std::vector<std::string> args;
         bool picture;
@@ -186,11 +193,15 @@ TEST(MemoryBudget, PeakResidentMemoryIsWithinTenPercentOfTheEstimate) {
         {{"build", tubeModel, "-o", dir + "/tube.obj"}, false},
         {{"check", vaseModel}, false},
         {{"build", vaseModel, "-o", dir + "/vase/"}, false},
+        {{"build", vaseModel, "-o", dir + "/vase.stl"}, false},
+        {{"build", vaseModel, "-o", dir + "/vase.3mf"}, false},
         {{"render", small, "-o", dir + "/big.png", "--size", "2048x2048"}, true},
         // Four surfaces held at once, each with its GL copy and llvmpipe's share.
         {{"render", four, "-o", dir + "/four.png"}, true},
     };
-    for (const Case& c : cases) {
+    std::vector<Case> all = cases;
+    if (!teapot.empty()) all.push_back({{"build", teapot, "-o", dir + "/teapot.obj"}, false});
+    for (const Case& c : all) {
         std::string line;
         for (const std::string& a : c.args) line += a + " ";
         SCOPED_TRACE(line);
