@@ -32,7 +32,8 @@ using namespace swept::cli;
 /// Every subcommand, in the order --help lists them. Adding one is a row
 /// here and its cmd_NAME.cpp.
 const Subcommand kSubcommands[] = {
-    {"build", "build the named surfaces of one or more models and write them as OBJ", setUpBuild},
+    {"build", "build the named surfaces of one or more models and write them as mesh files (OBJ, STL, PLY, glTF, 3MF)",
+     setUpBuild},
     {"sample", "print the samples and frames of one curve as CSV", setUpSample},
     {"check", "build every surface of each model given and check its mesh; exit 1 if any check fails", setUpCheck},
     {"render", "render a model to a PNG image without a display (OpenGL through EGL)", setUpRender},

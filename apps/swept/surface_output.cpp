@@ -160,8 +160,9 @@ void addMeshOutputOptions(CLI::App& cmd, BuildArgs& args) {
     cmd.add_flag("--bin", args.separateBuffer,
                  "glTF text: write its buffer beside it as FILE.bin instead of embedding it");
     cmd.add_option("--up", args.up,
-                   "the axis that is up in the program reading the file: y keeps the model as drawn, z turns a "
-                   "y-up model upright for z-up programs (default: z for STL and 3MF, y otherwise)");
+                   "the axis that is up in the program reading the file, y or z (default: z for STL and 3MF, y "
+                   "otherwise); the model is turned from its --drawn-up to it");
+    cmd.add_option("--drawn-up", args.drawnUp, "the axis that is up in the model as drawn, y (default) or z");
     cmd.add_option("--scale", args.scaleText, "multiply every coordinate by S (> 0), to change units");
     cmd.add_option("--unit", args.unit, "3MF's unit: micron, mm (default), cm, inch, foot or m");
 }
@@ -206,14 +207,17 @@ std::optional<MeshOutput> resolveMeshOutput(const BuildArgs& args, std::ostream&
         return std::nullopt;
     }
     o.separateBuffer = args.separateBuffer;
-    if (args.up.empty()) {
-        o.up = defaultUp(o.format);
-    } else if (args.up == "y" || args.up == "z") {
-        o.up = args.up == "y" ? UpAxis::Y : UpAxis::Z;
-    } else {
-        err << "swept build: --up " << printableText(args.up) << ": give y or z\n";
+    const auto axis = [&](const std::string& text, const char* option, UpAxis fallback) -> std::optional<UpAxis> {
+        if (text.empty()) return fallback;
+        if (text == "y" || text == "z") return text == "y" ? UpAxis::Y : UpAxis::Z;
+        err << "swept build: " << option << " " << printableText(text) << ": give y or z\n";
         return std::nullopt;
-    }
+    };
+    const std::optional<UpAxis> up = axis(args.up, "--up", defaultUp(o.format));
+    const std::optional<UpAxis> drawnUp = axis(args.drawnUp, "--drawn-up", UpAxis::Y);
+    if (!up || !drawnUp) return std::nullopt;
+    o.up = *up;
+    o.drawnUp = *drawnUp;
     if (!args.scaleText.empty()) {
         const std::optional<double> s = readNumber(args.scaleText);
         if (!s || !(*s > 0.0)) {
@@ -296,7 +300,7 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
         written.vertices += built.mesh.vertexCount();
         written.triangles += built.mesh.triangleCount();
         written.allChecksPassed = written.allChecksPassed && built.ok;
-        orientForExport(built.mesh, output.up, output.scale);
+        orientForExport(built.mesh, output.drawnUp, output.up, output.scale);
         return built;
     };
     // Writes `meshes` as output `index` of the files (or to `stream`).

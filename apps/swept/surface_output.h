@@ -28,6 +28,7 @@ struct BuildArgs {
     bool ascii = false;           ///< --ascii: STL or PLY as text
     bool separateBuffer = false;  ///< --bin: a .gltf's buffer beside it, as FILE.bin
     std::string up;               ///< --up y|z; "" for the format's own
+    std::string drawnUp;          ///< --drawn-up y|z; "" for y (the course's models)
     std::string scaleText;        ///< --scale S; "" for 1
     std::string unit;             ///< --unit (3MF); "" for millimetres
 };
@@ -35,13 +36,14 @@ struct BuildArgs {
 /// How the meshes are written: the format and what is done to them first.
 struct MeshOutput {
     MeshFormat format = MeshFormat::Obj;
-    UpAxis up = UpAxis::Y;
+    UpAxis drawnUp = UpAxis::Y;  ///< the model's up
+    UpAxis up = UpAxis::Y;       ///< the reading program's up
     double scale = 1.0;
     bool separateBuffer = false;  ///< a .gltf's buffer in FILE.bin beside it
     MeshFileOptions file;
 };
 
-/// Adds -o, --prefix, --format, --ascii, --bin, --up, --scale and --unit to `cmd`.
+/// Adds -o, --prefix, --format, --ascii, --bin, --up, --drawn-up, --scale and --unit to `cmd`.
 void addMeshOutputOptions(CLI::App& cmd, BuildArgs& args);
 
 /// The output's format (--format, else the extension of -o: none means

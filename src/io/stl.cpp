@@ -69,7 +69,8 @@ bool writeStl(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     }
     // The header must not begin with "solid": readers take such a file for ASCII.
     char header[80] = {};
-    const std::string text = "binary STL from swept: " + printableText(options.description);
+    const std::string text = "binary STL" + (options.description.empty() ? std::string(" from swept")
+                                                                         : ", " + printableText(options.description));
     std::copy_n(text.begin(), std::min<std::size_t>(text.size(), sizeof header), header);
     w.text(std::string_view(header, sizeof header));
     w.reserve();

@@ -7,8 +7,11 @@
 
 namespace swept {
 
-void orientForExport(Mesh& mesh, UpAxis up, double scale) noexcept {
-    const auto turn = [up](glm::vec3 v) { return up == UpAxis::Z ? glm::vec3(v.x, -v.z, v.y) : v; };
+void orientForExport(Mesh& mesh, UpAxis drawnUp, UpAxis targetUp, double scale) noexcept {
+    const auto turn = [drawnUp, targetUp](glm::vec3 v) {
+        if (drawnUp == targetUp) return v;
+        return targetUp == UpAxis::Z ? glm::vec3(v.x, -v.z, v.y) : glm::vec3(v.x, v.z, -v.y);
+    };
     const auto s = static_cast<float>(scale);
     for (glm::vec3& p : mesh.positions) p = turn(p) * s;
     for (glm::vec3& n : mesh.normals) n = turn(n);

@@ -63,7 +63,7 @@ TEST(MeshFormatsCli, TheExtensionPicksTheFormat) {
         const char* extension;
         std::string magic;
     };
-    const std::vector<Case> cases = {{"obj", "# swept"}, {"STL", "binary STL from swept"},
+    const std::vector<Case> cases = {{"obj", "# swept"}, {"STL", "binary STL, swept: surfaces of"},
                                      {"ply", "ply\n"},   {"glb", "glTF"},
                                      {"gltf", "{"},      {"3mf", "PK"}};
     for (const Case& c : cases) {
@@ -145,6 +145,21 @@ TEST(MeshFormatsCli, StlStandsUprightForSlicersUnlessToldOtherwise) {
     EXPECT_FLOAT_EQ(z[1], -y[5]);  // y = -z
     EXPECT_FLOAT_EQ(z[0], y[0]);
     for (std::size_t k = 0; k < 6; ++k) EXPECT_NEAR(mm[k], 25.4f * y[k], 1e-5f * 25.4f * (1 + std::abs(y[k])));
+}
+
+TEST(MeshFormatsCli, AModelDrawnZUpIsTurnedOnlyWhereTheProgramIsYUp) {
+    // --drawn-up z: the STL (z-up by default) is as drawn, the GLB (y-up) turned back.
+    const std::string dir = makeTempDir();
+    const std::string model = vaseModel(dir);
+    ASSERT_EQ(runSwept({"build", model, "-o", dir + "/drawn.stl", "--up", "y", "-q"}).status, 0);
+    ASSERT_EQ(runSwept({"build", model, "-o", dir + "/z.stl", "--drawn-up", "z", "-q"}).status, 0);
+    EXPECT_EQ(readFile(dir + "/z.stl").value_or("").substr(80), readFile(dir + "/drawn.stl").value_or("").substr(80));
+    ASSERT_EQ(runSwept({"build", model, "-o", dir + "/back.stl", "--drawn-up", "z", "--up", "y", "-q"}).status, 0);
+    const auto drawn = stlBox(readFile(dir + "/drawn.stl").value_or(""));
+    const auto back = stlBox(readFile(dir + "/back.stl").value_or(""));
+    EXPECT_FLOAT_EQ(back[1], drawn[2]);   // min y = min z
+    EXPECT_FLOAT_EQ(back[5], -drawn[1]);  // max z = -min y
+    EXPECT_EQ(runSwept({"build", model, "-o", dir + "/v.stl", "--drawn-up", "x"}).status, 2);
 }
 
 TEST(MeshFormatsCli, ThreeMfCarriesItsUnit) {

@@ -20,7 +20,7 @@ TEST(OrientForExport, ZUpTurnsYOntoZAndKeepsVolumeAndUnitNormals) {
     for (const double scale : {1.0, 25.4, 0.001}) {
         SCOPED_TRACE(scale);
         Mesh m = original;
-        orientForExport(m, UpAxis::Z, scale);
+        orientForExport(m, UpAxis::Y, UpAxis::Z, scale);
         for (std::size_t v = 0; v < m.vertexCount(); ++v) {
             const glm::vec3 p = original.positions[v];
             EXPECT_NEAR(m.positions[v].x, p.x * scale, 1e-6 * scale);
@@ -35,10 +35,22 @@ TEST(OrientForExport, ZUpTurnsYOntoZAndKeepsVolumeAndUnitNormals) {
         EXPECT_NEAR(checkMesh(m).signedVolume, volume * scale * scale * scale, 1e-5 * volume * scale * scale * scale);
         EXPECT_EQ(m.indices, original.indices);
     }
-    Mesh y = original;
-    orientForExport(y, UpAxis::Y, 1.0);
-    EXPECT_EQ(y.positions, original.positions);
-    EXPECT_EQ(y.normals, original.normals);
+    for (const UpAxis up : {UpAxis::Y, UpAxis::Z}) {
+        Mesh same = original;
+        orientForExport(same, up, up, 1.0);
+        EXPECT_EQ(same.positions, original.positions);
+        EXPECT_EQ(same.normals, original.normals);
+    }
+    // z-up to y-up undoes y-up to z-up, exactly (the turns only move and negate numbers).
+    Mesh there = original;
+    orientForExport(there, UpAxis::Y, UpAxis::Z, 1.0);
+    orientForExport(there, UpAxis::Z, UpAxis::Y, 1.0);
+    EXPECT_EQ(there.positions, original.positions);
+    EXPECT_EQ(there.normals, original.normals);
+    Mesh back = original;
+    orientForExport(back, UpAxis::Z, UpAxis::Y, 1.0);
+    EXPECT_NEAR(checkMesh(back).signedVolume, volume, 1e-5 * volume);
+    EXPECT_EQ(back.positions[1], glm::vec3(original.positions[1].x, original.positions[1].z, -original.positions[1].y));
 }
 
 /// (position, normal, uv) of corner c.

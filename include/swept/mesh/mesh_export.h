@@ -11,12 +11,13 @@
 
 namespace swept {
 
-/// For a program where `up` is up: UpAxis::Y keeps the mesh as drawn;
-/// UpAxis::Z turns it +90° about x, (x, y, z) -> (x, -z, y), so that a
-/// y-up model stands upright where z is up. Positions are then scaled by
-/// `scale` (> 0); normals are turned the same way: a rotation and a positive scale keep the
-/// winding, the volume's sign and unit normals.
-void orientForExport(Mesh& mesh, UpAxis up, double scale) noexcept;
+/// A mesh drawn with `drawnUp` up, for a program where `targetUp` is up:
+/// the same axis keeps it as drawn; y-up to z-up turns it +90° about x,
+/// (x, y, z) -> (x, -z, y); z-up to y-up turns it back, (x, y, z) ->
+/// (x, z, -y). Positions are then scaled by `scale` (> 0); normals are
+/// turned the same way: a rotation and a positive scale keep the winding,
+/// the volume's sign and unit normals.
+void orientForExport(Mesh& mesh, UpAxis drawnUp, UpAxis targetUp, double scale) noexcept;
 
 /// A mesh whose normals and uvs are indexed by `indices` (normalIndices
 /// and uvIndices empty): a vertex for each distinct (position, normal, uv)
