@@ -1,6 +1,6 @@
 # Renders one mesh file swept wrote, as Blender imports it, to a PNG.
 #
-#   blender -b --factory-startup --python blender_render.py -- IN.(glb|gltf|stl) OUT.png
+#   blender -b --factory-startup --python blender_render.py -- IN.(glb|gltf|stl) OUT.png [ENGINE]
 #
 # The importer is Blender's own (glTF 2.0 or STL, with their default
 # options), so the picture shows what a Blender user gets: the objects'
@@ -8,9 +8,14 @@
 # Blender's ground grid is drawn as a floor at z = 0 (Blender is z-up),
 # one sun, a grey sky, a camera from the front right above that frames
 # every imported object. It prints each object's name, triangle count,
-# material and size, for the log. Rendered with Cycles on the CPU (needs
-# no display or GPU), few samples where
-# Blender has the denoiser, more where not (Debian's Blender has none).
+# material and size, for the log.
+#
+# ENGINE: workbench (the default: the viewport's solid look, with the
+# materials' viewport colours the importers set; Debian's Blender 3.4
+# renders it in the background without a display, on Mesa's software GL
+# where there is no GPU) or cycles (the CPU path tracer, slower and
+# grainy without the denoiser, which Debian's build lacks; for where
+# Workbench cannot get an OpenGL context).
 
 import math
 import sys
@@ -32,9 +37,12 @@ def fail(message):
 
 
 argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-if len(argv) != 2:
-    fail("usage: blender -b --python blender_render.py -- IN.(glb|gltf|stl) OUT.png")
-source, target = argv
+if len(argv) not in (2, 3):
+    fail("usage: blender -b --python blender_render.py -- IN.(glb|gltf|stl) OUT.png [workbench|cycles]")
+source, target = argv[:2]
+engine = argv[2] if len(argv) == 3 else "workbench"
+if engine not in ("workbench", "cycles"):
+    fail("ENGINE is workbench or cycles, not " + engine)
 kind = source.rsplit(".", 1)[-1].lower()
 
 # An empty scene: --factory-startup's cube, light and camera go.
@@ -58,6 +66,7 @@ if not meshes:
 plain = bpy.data.materials.new("plain grey")
 plain.use_nodes = True
 plain.node_tree.nodes["Principled BSDF"].inputs["Base Color"].default_value = (0.62, 0.66, 0.75, 1)
+plain.diffuse_color = (0.62, 0.66, 0.75, 1)  # Workbench's colour
 
 lo = Vector((math.inf,) * 3)
 hi = Vector((-math.inf,) * 3)
@@ -100,6 +109,7 @@ wire.thickness = 0.006 * size
 floor_material = bpy.data.materials.new("floor lines")
 floor_material.use_nodes = True
 floor_material.node_tree.nodes["Principled BSDF"].inputs["Base Color"].default_value = (0.5, 0.5, 0.55, 1)
+floor_material.diffuse_color = (0.5, 0.5, 0.55, 1)
 grid.data.materials.append(floor_material)
 
 # Blender's axes at the model's front left corner, as arrows of a third of the
@@ -116,6 +126,7 @@ def arrow(axis, colour):
     bsdf.inputs["Base Color"].default_value = colour
     bsdf.inputs["Emission"].default_value = colour
     bsdf.inputs["Emission Strength"].default_value = 0.6
+    material.diffuse_color = colour
     rotation = Vector((0, 0, 1)).rotation_difference(direction)
     parts = ((bpy.ops.mesh.primitive_cylinder_add, dict(radius=0.025 * radius, depth=axis_length), 0.5),
              (bpy.ops.mesh.primitive_cone_add, dict(radius1=0.06 * radius, depth=0.12 * radius), 1.0))
@@ -136,6 +147,7 @@ world = bpy.data.worlds.new("grey sky")
 world.use_nodes = True
 world.node_tree.nodes["Background"].inputs["Color"].default_value = (0.16, 0.17, 0.2, 1)
 world.node_tree.nodes["Background"].inputs["Strength"].default_value = 0.9
+world.color = (0.16, 0.17, 0.2)  # Workbench's background
 scene.world = world
 
 sun_data = bpy.data.lights.new("sun", "SUN")
@@ -163,19 +175,31 @@ camera.location = center + view * distance
 camera.rotation_euler = (-view).to_track_quat("-Z", "Y").to_euler()
 camera_data.clip_end = distance * 10
 
-scene.render.engine = "CYCLES"
-scene.cycles.device = "CPU"
-import _cycles  # Cycles' own module says whether it has the denoiser (Debian's has not)
+if engine == "workbench":
+    scene.render.engine = "BLENDER_WORKBENCH"
+    shading = scene.display.shading
+    shading.light = "STUDIO"
+    shading.color_type = "MATERIAL"
+    shading.show_shadows = False  # its stencil shadows streak the thread's shadow over the core
+    shading.show_cavity = False
+    shading.show_specular_highlight = True
+    scene.display.render_aa = "16"
+    print("blender_render.py: Workbench, studio light, the materials' viewport colours")
+else:
+    import _cycles  # Cycles' own module says whether it has the denoiser (Debian's has not)
 
-scene.cycles.use_denoising = bool(getattr(_cycles, "with_openimagedenoise", False))
-scene.cycles.samples = 24 if scene.cycles.use_denoising else 128
-scene.cycles.max_bounces = 3
-print("blender_render.py: Cycles on the CPU, %d samples, %s" % (
-    scene.cycles.samples, "denoised" if scene.cycles.use_denoising else "no denoiser in this Blender"))
+    scene.render.engine = "CYCLES"
+    scene.cycles.device = "CPU"
+    scene.cycles.use_denoising = bool(getattr(_cycles, "with_openimagedenoise", False))
+    scene.cycles.samples = 24 if scene.cycles.use_denoising else 128
+    scene.cycles.max_bounces = 3
+    print("blender_render.py: Cycles on the CPU, %d samples, %s" % (
+        scene.cycles.samples, "denoised" if scene.cycles.use_denoising else "no denoiser in this Blender"))
 scene.view_settings.view_transform = "Standard"
 scene.render.resolution_x = 960
 scene.render.resolution_y = 720
 scene.render.resolution_percentage = 100
+scene.render.dither_intensity = 0  # dither noise would triple the PNG's size
 scene.render.image_settings.file_format = "PNG"
 scene.render.image_settings.color_mode = "RGB"
 scene.render.image_settings.compression = 90
