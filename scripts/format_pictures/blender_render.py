@@ -5,17 +5,18 @@
 # The importer is Blender's own (glTF 2.0 or STL, with their default
 # options), so the picture shows what a Blender user gets: the objects'
 # names, their materials and the way up. The scene around them is fixed:
-# Blender's ground grid is drawn as a floor at z = 0 (Blender is z-up),
-# one sun, a grey sky, a camera from the front right above that frames
-# every imported object. It prints each object's name, triangle count,
-# material and size, for the log.
+# a grid on Blender's ground plane (z = 0, or the model's lowest z where
+# it reaches below; Blender is z-up), Blender's axes as arrows (x red,
+# y green, z blue), a grey sky and a sun (for Cycles), and a camera from
+# the front right above that frames the objects. It prints each object's
+# name, triangle and vertex counts, material and bounds, for the log.
 #
-# ENGINE: workbench (the default: the viewport's solid look, with the
-# materials' viewport colours the importers set; Debian's Blender 3.4
-# renders it in the background without a display, on Mesa's software GL
-# where there is no GPU) or cycles (the CPU path tracer, slower and
-# grainy without the denoiser, which Debian's build lacks; for where
-# Workbench cannot get an OpenGL context).
+# ENGINE: workbench (the default: the viewport's solid look, studio
+# light, the materials' viewport colours, which the glTF importer sets
+# from baseColorFactor; Debian 12's Blender 3.4 renders it in the
+# background with no display and no GPU, printing EGL errors on the way)
+# or cycles (the CPU path tracer: slower, and grainy, since Debian's
+# build has no denoiser; for where Workbench gets no OpenGL context).
 
 import math
 import sys
