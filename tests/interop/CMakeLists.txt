@@ -50,11 +50,12 @@ swept_interop_model(demo-command demo ${SWEPT_INTEROP_DEMO_FORMATS})
 # The cases of their own (run_case.sh: one node process each).
 set(interop_cases)
 
-# --up, --scale and --unit, on small models: the box turns and grows, the
-# volume and area grow with it, the 3MF says its unit. Each entry: model,
-# format, test name, options.
+# --up, --drawn-up, --scale and --unit, on small models: the box turns and
+# grows, the volume and area grow with it, the 3MF says its unit. Each
+# entry: model, format, test name, options.
 foreach(case "knot stl up-y-scale-2 --up y --scale 2" "screw 3mf scale-10-inch --scale 10 --unit inch"
-    "vase glb up-z --up z" "ribbon ply scale-0.5 --scale 0.5")
+    "vase glb up-z --up z" "ribbon ply scale-0.5 --scale 0.5" "bottle stl drawn-up-z --drawn-up z"
+    "bottle gltf drawn-up-z --drawn-up z")
   separate_arguments(case)
   list(POP_FRONT case stem format name)
   add_test(NAME Interop.${stem}.${format}.${name}

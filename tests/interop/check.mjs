@@ -2,7 +2,8 @@
 // Checks one mesh file that swept wrote, read back with the programs users
 // load such files in, against what swept printed when it wrote it.
 //
-//   node check.mjs FORMAT FILE --summary PRINTED.txt [--ascii] [--reference REF.obj] [--up y|z] [--scale S] [--unit U]
+//   node check.mjs FORMAT FILE --summary PRINTED.txt [--ascii] [--reference REF.obj]
+//                  [--up y|z] [--drawn-up y|z] [--scale S] [--unit U]
 //   node check.mjs FORMAT FILE --expect NAME:TRIANGLES:VERTICES:closed:VOLUME ...
 //
 // FORMAT is obj, stl, ply, glb, gltf or 3mf. PRINTED.txt holds what
@@ -22,7 +23,8 @@
 // warnings), 3MF packages through the core specification's layout
 // (threemf.mjs). With --reference, an OBJ of the same model written as
 // drawn, the bounding boxes have to agree (turned z-up for STL and 3MF,
-// which swept writes z-up, or as --up says). --scale S says the file was
+// which swept writes z-up, or as --up says; from z-up where --drawn-up z
+// says the model is drawn so). --scale S says the file was
 // written with --scale S: swept prints the model's own volume and area, so
 // the file's are S^3 and S^2 times those, its box S times the reference's.
 // --unit U (swept's --unit: micron, mm, cm, inch, foot, m) is the unit a
@@ -46,7 +48,7 @@ const k3mfUnits = { micron: 'micron', mm: 'millimeter', cm: 'centimeter', inch: 
 function usage(message) {
   console.error(`check.mjs: ${message}`);
   console.error('usage: node check.mjs FORMAT FILE (--summary PRINTED.txt | --expect NAME:TRIANGLES:VERTICES:closed:VOLUME ...)');
-  console.error('         [--ascii] [--reference REF.obj] [--up y|z] [--scale S] [--unit U]');
+  console.error('         [--ascii] [--reference REF.obj] [--up y|z] [--drawn-up y|z] [--scale S] [--unit U]');
   process.exit(2);
 }
 
@@ -369,9 +371,12 @@ function referenceBounds(file) {
   return boundsOf(positions);
 }
 
-// A y-up box turned z-up: (x, y, z) goes to (x, -z, y).
-function turnedZUp(box) {
-  return { min: [box.min[0], -box.max[2], box.min[1]], max: [box.max[0], -box.min[2], box.max[1]] };
+// A box turned about x from one up axis to another: y-up to z-up takes
+// (x, y, z) to (x, -z, y), z-up to y-up takes it to (x, z, -y).
+function turned(box, from, to) {
+  if (from === to) return box;
+  if (to === 'z') return { min: [box.min[0], -box.max[2], box.min[1]], max: [box.max[0], -box.min[2], box.max[1]] };
+  return { min: [box.min[0], box.min[2], -box.max[1]], max: [box.max[0], box.max[2], -box.min[1]] };
 }
 
 function boxesAgree(a, b) {
@@ -389,16 +394,17 @@ function scaled(box, scale) {
   return { min: box.min.map((v) => v * scale), max: box.max.map((v) => v * scale) };
 }
 
-function checkBounds(got, referenceFile, up, scale, report) {
+function checkBounds(got, referenceFile, up, drawnUp, scale, report) {
   const reference = scaled(referenceBounds(referenceFile), scale);
-  const want = up === 'z' ? turnedZUp(reference) : reference;
+  const want = turned(reference, drawnUp, up);
+  const as = drawnUp === up ? `as drawn (${up}-up)` : `turned from ${drawnUp}-up to ${up}-up`;
   if (boxesAgree(got, want)) {
-    report.note(`bounding box ${show(got)}: the reference's, ${up}-up`);
+    report.note(`bounding box ${show(got)}: the reference's, ${as}`);
     return;
   }
-  const other = up === 'z' ? reference : turnedZUp(reference);
-  const hint = boxesAgree(got, other) ? ` (it is the reference's ${up === 'z' ? 'y' : 'z'}-up box)` : '';
-  report.fail(`bounding box ${show(got)}, want ${show(want)}, the reference's ${up}-up${hint}`);
+  const other = drawnUp === up ? turned(reference, 'y', 'z') : reference;
+  const hint = boxesAgree(got, other) ? ` (it is the reference's box ${drawnUp === up ? 'turned y-up to z-up' : 'as drawn'})` : '';
+  report.fail(`bounding box ${show(got)}, want ${show(want)}, the reference's ${as}${hint}`);
 }
 
 // ---- The whole file.
@@ -413,7 +419,7 @@ function scaledSurface(surface, scale) {
   return { ...surface, volume: volume.value, volumeRounding: volume.rounding, area: area.value, areaRounding: area.rounding };
 }
 
-export async function checkFile({ format, file, surfaces: printed, ascii = false, reference, up, scale = 1, unit = 'mm' }) {
+export async function checkFile({ format, file, surfaces: printed, ascii = false, reference, up, drawnUp = 'y', scale = 1, unit = 'mm' }) {
   const surfaces = printed.map((s) => scaledSurface(s, scale));
   const report = new Report();
   const layout = {};
@@ -474,7 +480,7 @@ export async function checkFile({ format, file, surfaces: printed, ascii = false
   const assigned = await assignMeshes(format, meshes, surfaces, report);
   const boxes = [];
   for (let i = 0; i < surfaces.length; ++i) boxes.push(await checkSurface(format, assigned[i], surfaces[i], layout, report));
-  if (reference && boxes.some(Boolean)) checkBounds(union(boxes), reference, up ?? kUpByDefault[format] ?? 'y', scale, report);
+  if (reference && boxes.some(Boolean)) checkBounds(union(boxes), reference, up ?? kUpByDefault[format] ?? 'y', drawnUp, scale, report);
   return report;
 }
 
@@ -489,6 +495,7 @@ async function main() {
         ascii: { type: 'boolean' },
         reference: { type: 'string' },
         up: { type: 'string' },
+        'drawn-up': { type: 'string' },
         scale: { type: 'string' },
         unit: { type: 'string' },
       },
@@ -501,6 +508,8 @@ async function main() {
   const [format, file] = positionals;
   if (!kFormats.includes(format)) usage(`unknown format ${format} (want one of ${kFormats.join(', ')})`);
   if (values.up && values.up !== 'y' && values.up !== 'z') usage('--up is y or z');
+  const drawnUp = values['drawn-up'] ?? 'y';
+  if (drawnUp !== 'y' && drawnUp !== 'z') usage('--drawn-up is y or z');
   const scale = values.scale === undefined ? 1 : Number(values.scale);
   if (!(scale > 0)) usage('--scale is a number > 0');
   if (values.unit !== undefined && !k3mfUnits[values.unit]) usage(`--unit is one of ${Object.keys(k3mfUnits).join(', ')}`);
@@ -510,8 +519,8 @@ async function main() {
   ];
   if (surfaces.length === 0) usage('no surfaces to expect: give --summary with swept\'s printed lines, or --expect');
 
-  const report = await checkFile({ format, file, surfaces, ascii: values.ascii, reference: values.reference, up: values.up, scale,
-    unit: values.unit });
+  const report = await checkFile({ format, file, surfaces, ascii: values.ascii, reference: values.reference, up: values.up,
+    drawnUp, scale, unit: values.unit });
   for (const line of reportLines(report, `${format}${values.ascii ? ' (ASCII)' : ''} ${file}`, surfaces.length)) console.log(line);
   process.exit(report.failures.length ? 1 : 0);
 }

@@ -4,7 +4,7 @@
 # glTF-Validator, manifold-3d) against the counts, volumes and areas swept
 # printed while writing it.
 #
-#   run_case.sh SWEPT MODEL FORMAT [--up y|z] [--scale S] [--unit U]
+#   run_case.sh SWEPT MODEL FORMAT [--up y|z] [--drawn-up y|z] [--scale S] [--unit U]
 #
 # MODEL is a .swp file, or demo for what `swept demo` writes. FORMAT is obj,
 # stl, ply, glb, gltf or 3mf, or stl-ascii or ply-ascii for the same with
@@ -23,11 +23,11 @@
 set -uo pipefail
 
 if (($# < 3)); then
-  echo "usage: $0 SWEPT MODEL FORMAT [--up y|z] [--scale S] [--unit U]" >&2
+  echo "usage: $0 SWEPT MODEL FORMAT [--up y|z] [--drawn-up y|z] [--scale S] [--unit U]" >&2
   exit 2
 fi
 swept=$1 model=$2 spec=$3
-# --up, --scale and --unit go to swept build and tell check.mjs what to expect.
+# --up, --drawn-up, --scale and --unit go to swept build and tell check.mjs what to expect.
 options=("${@:4}")
 here="$(cd "$(dirname "$0")" && pwd)"
 

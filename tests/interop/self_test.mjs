@@ -188,7 +188,7 @@ const cases = [
   ['a NaN coordinate', 'obj', write('nan.obj', nanObj), {}, /NaN or infinite/],
   ['another volume printed', 'obj', objFile, { surfaces: wrongVolume }, /Manifold's volume .*, want .*swept printed/],
   ['another triangle count printed', 'obj', objFile, { surfaces: wrongTriangles }, /triangles, want/],
-  ['a y-up STL where z-up is the default', 'stl', write('b.stl', stlBinary), {}, /it is the reference's y-up box/],
+  ['a y-up STL where z-up is the default', 'stl', write('b.stl', stlBinary), {}, /it is the reference's box as drawn/],
   ['a binary STL whose header starts with "solid"', 'stl',
     write('solid.stl', withBytes(stlBinary, (view, bytes) => bytes.set(strToU8('solid swept'), 0))), { up: 'y' },
     /header starts with "solid"/],
