@@ -33,8 +33,11 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_REL
   -DSWEPT_SANITIZE=ON -DSWEPT_WERROR=ON -DSWEPT_REQUIRE_GL=ON -DSWEPT_REQUIRE_ORACLES=ON \
   -DSWEPT_BUILD_BENCH=OFF > /dev/null
 cmake --build build-asan -j"$jobs"
+# The interoperability tests read files with node's programs: they run in
+# the release build only (label interop), since they check the files, not
+# swept's memory.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs"
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE interop
 
 # A bounded fuzz step: a clang-14 build of fuzz/ in build-fuzz/, each target
 # for 45 seconds from the seeds (examples, the course's files, the

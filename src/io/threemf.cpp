@@ -1,5 +1,6 @@
 #include "swept/io/threemf.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -57,6 +58,52 @@ std::string meshIdentity(const NamedMesh& m, std::size_t k) {
     return bytes;
 }
 
+/// Whether lib3mf writes a coordinate cut to 6 decimals rather than
+/// rounded (1.8.1 prints 0.1234567 as "0.123456"): a one-triangle model
+/// written and read back through lib3mf itself, once.
+bool lib3mfTruncates() {
+    const auto probe = []() {
+        NMR::PLib3MFModel* raw = nullptr;
+        if (NMR::lib3mf_createmodel(&raw) != LIB3MF_OK) return false;
+        const Handle model(raw);
+        NMR::PLib3MFModelMeshObject* object = nullptr;
+        if (NMR::lib3mf_model_addmeshobject(model.get(), &object) != LIB3MF_OK) return false;
+        const Handle held(object);
+        NMR::MODELMESHVERTEX v[3] = {{{0.1234567f, 0.0f, 0.0f}}, {{1.0f, 0.0f, 0.0f}}, {{0.0f, 1.0f, 0.0f}}};
+        NMR::MODELMESHTRIANGLE t[1] = {{{0, 1, 2}}};
+        NMR::PLib3MFModelWriter* rawWriter = nullptr;
+        if (NMR::lib3mf_meshobject_setgeometry(object, v, 3, t, 1) != LIB3MF_OK ||
+            NMR::lib3mf_model_querywriter(model.get(), "3mf", &rawWriter) != LIB3MF_OK)
+            return false;
+        const Handle writer(rawWriter);
+        ULONG64 size = 0;
+        if (NMR::lib3mf_writer_getstreamsize(writer.get(), &size) != LIB3MF_OK) return false;
+        std::vector<BYTE> bytes(static_cast<std::size_t>(size));
+        if (NMR::lib3mf_writer_writetobuffer(writer.get(), bytes.data(), size) != LIB3MF_OK) return false;
+        NMR::PLib3MFModel* rawBack = nullptr;
+        if (NMR::lib3mf_createmodel(&rawBack) != LIB3MF_OK) return false;
+        const Handle back(rawBack);
+        NMR::PLib3MFModelReader* rawReader = nullptr;
+        if (NMR::lib3mf_model_queryreader(back.get(), "3mf", &rawReader) != LIB3MF_OK) return false;
+        const Handle reader(rawReader);
+        if (NMR::lib3mf_reader_readfrombuffer(reader.get(), bytes.data(), size) != LIB3MF_OK) return false;
+        NMR::PLib3MFModelResourceIterator* rawIt = nullptr;
+        if (NMR::lib3mf_model_getmeshobjects(back.get(), &rawIt) != LIB3MF_OK) return false;
+        const Handle it(rawIt);
+        BOOL more = false;
+        NMR::PLib3MFModelResource* rawObject = nullptr;
+        if (NMR::lib3mf_resourceiterator_movenext(it.get(), &more) != LIB3MF_OK || !more ||
+            NMR::lib3mf_resourceiterator_getcurrent(it.get(), &rawObject) != LIB3MF_OK)
+            return false;
+        const Handle read(rawObject);
+        NMR::MODELMESHVERTEX first{};
+        if (NMR::lib3mf_meshobject_getvertex(read.get(), 0, &first) != LIB3MF_OK) return false;
+        return first.m_fPosition[0] < 0.1234565f;  // "0.123456", not "0.123457"
+    };
+    static const bool truncates = probe();
+    return truncates;
+}
+
 DWORD unitOf(LengthUnit unit) {
     switch (unit) {
         case LengthUnit::Micron:
@@ -105,9 +152,17 @@ bool writeThreeMf(std::ostream& out, Span<const NamedMesh> meshes, const MeshFil
         const DWORD type = m.closed ? NMR::MODELOBJECTTYPE_MODEL : NMR::MODELOBJECTTYPE_SURFACE;
         if (NMR::lib3mf_object_settype(object, type) != LIB3MF_OK)
             return (error = lib3mfError(object, "set the type of '" + name + "'"), false);
+        // lib3mf writes 6 decimals; where it cuts them, half a unit of the
+        // last one added away from zero makes the cut a rounding (to the
+        // nearest, halves away from zero), so that the solid does not
+        // shrink towards the origin by up to a micron in a metre.
+        const float half = lib3mfTruncates() ? 0.5e-6f : 0.0f;
         vertices.resize(mesh.positions.size());
         for (std::size_t v = 0; v < vertices.size(); ++v)
-            for (int c = 0; c < 3; ++c) vertices[v].m_fPosition[c] = mesh.positions[v][c];
+            for (int c = 0; c < 3; ++c) {
+                const float x = mesh.positions[v][c];
+                vertices[v].m_fPosition[c] = x + std::copysign(half, x);
+            }
         triangles.resize(mesh.triangleCount());
         for (std::size_t f = 0; f < triangles.size(); ++f)
             for (std::size_t c = 0; c < 3; ++c) triangles[f].m_nIndices[c] = mesh.indices[3 * f + c];

@@ -400,12 +400,20 @@ TEST(ThreeMfWriter, Lib3mfReadsBackObjectsNamesTypesAndUnit) {
     for (std::size_t k = 0; k < 2; ++k) {
         const Mesh& m = *meshes[k];
         // The welded positions: 3MF indexes vertices only. lib3mf writes
-        // 6 significant digits (a micron in a metre).
+        // 6 decimals (a micron in a metre), rounded to the nearest: within
+        // half of the last decimal, and of a float's rounding beyond it.
         ASSERT_EQ(r.objects[k].vertices.size(), m.positions.size());
+        double sum = 0.0;
         for (std::size_t v = 0; v < m.positions.size(); ++v)
-            for (int c = 0; c < 3; ++c)
-                ASSERT_NEAR(r.objects[k].vertices[v][c], m.positions[v][c],
-                            5e-6f * std::max(1.0f, std::abs(m.positions[v][c])));
+            for (int c = 0; c < 3; ++c) {
+                const double x = m.positions[v][c], error = double(r.objects[k].vertices[v][c]) - x;
+                ASSERT_LE(std::abs(error), 0.5e-6 + 2e-7 * std::abs(x)) << x;
+                sum += x >= 0 ? error : -error;
+            }
+        // Rounded, not cut: a cut would move the coordinates towards the
+        // origin by 5e-7 on average; what is left is lib3mf's float
+        // arithmetic (1.1e-7 here).
+        EXPECT_LT(std::abs(sum) / (3.0 * double(m.positions.size())), 2e-7);
         ASSERT_EQ(r.objects[k].triangles.size(), m.triangleCount());
         for (std::size_t f = 0; f < m.triangleCount(); ++f)
             for (std::size_t c = 0; c < 3; ++c) ASSERT_EQ(r.objects[k].triangles[f][c], m.indices[3 * f + c]);
