@@ -44,8 +44,14 @@ public:
             s.remove_prefix(n);
         }
     }
-    /// `n` bytes from `p`, in pieces of at most a block.
-    void bytes(const void* p, std::size_t n) { text(std::string_view(static_cast<const char*>(p), n)); }
+    /// `n` bytes from `p`. A run of a block or more is handed to the
+    /// writing thread as it is, without a copy: its bytes must stay as they
+    /// are until finish().
+    void bytes(const void* p, std::size_t n) {
+        if (n < kBlock) return text(std::string_view(static_cast<const char*>(p), n));
+        flush();
+        hand(static_cast<const char*>(p), n);
+    }
     // After reserve(): at most kRoom bytes in all.
     void byte(std::uint8_t b) { *cursor_++ = static_cast<char>(b); }
     void u16(std::uint16_t v) { little(v); }
@@ -55,6 +61,9 @@ public:
         std::memcpy(&bits, &v, sizeof bits);
         little(bits);
     }
+    /// `n` floats or 32-bit words (n <= kRoom / 4), little-endian.
+    void floats(const float* v, std::size_t n) { words(v, n); }
+    void u32s(const std::uint32_t* v, std::size_t n) { words(v, n); }
     /// The shortest decimal that reads back as the same float.
     void decimal(float v) { cursor_ = std::to_chars(cursor_, end(), v).ptr; }
     void whole(std::uint64_t v) { cursor_ = std::to_chars(cursor_, end(), v).ptr; }
@@ -65,13 +74,7 @@ public:
     void flush() {
         const std::size_t used = static_cast<std::size_t>(cursor_ - base());
         if (used == 0) return;
-        std::unique_lock<std::mutex> lock(mutex_);
-        idle_.wait(lock, [&] { return pending_ == 0; });
-        pendingData_ = base();
-        pending_ = used;
-        if (!thread_.joinable()) thread_ = std::thread([this] { writeBlocks(); });
-        lock.unlock();
-        work_.notify_one();
+        hand(base(), used);
         current_ ^= 1;
         cursor_ = base();
     }
@@ -93,6 +96,30 @@ public:
     }
 
 private:
+    template <class U>
+    void words(const U* v, std::size_t n) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+        std::memcpy(cursor_, v, n * sizeof(U));  // the host's order is the file's
+        cursor_ += n * sizeof(U);
+#else
+        for (std::size_t k = 0; k < n; ++k) {
+            std::uint32_t bits;
+            std::memcpy(&bits, &v[k], sizeof bits);
+            little(bits);
+        }
+#endif
+    }
+    /// Gives `n` bytes at `data` to the writing thread, once it has written
+    /// what it had.
+    void hand(const char* data, std::size_t n) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        idle_.wait(lock, [&] { return pending_ == 0; });
+        pendingData_ = data;
+        pending_ = n;
+        if (!thread_.joinable()) thread_ = std::thread([this] { writeBlocks(); });
+        lock.unlock();
+        work_.notify_one();
+    }
     char* base() { return buffers_[current_].data(); }
     char* end() { return base() + kBlock + kRoom; }
     template <class U>

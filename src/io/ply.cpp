@@ -1,7 +1,9 @@
 #include "swept/io/ply.h"
 
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "block_writer.h"
@@ -79,6 +81,32 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     };
     for (const Mesh* s : split) {
         const Mesh& m = *s;
+        if (!options.ascii) {
+            // A vertex's floats as one record, its layout fixed per loop.
+            const auto records = [&](auto withNormals, auto withUvs) {
+                constexpr bool N = decltype(withNormals)::value, T = decltype(withUvs)::value;
+                constexpr std::size_t size = 3 + (N ? 3 : 0) + (T ? 2 : 0);
+                for (std::size_t v = 0; v < m.positions.size(); ++v) {
+                    float record[size];
+                    std::memcpy(record, &m.positions[v], 12);
+                    if constexpr (N) std::memcpy(record + 3, &m.normals[v], 12);
+                    if constexpr (T) std::memcpy(record + size - 2, &m.uvs[v], 8);
+                    w.reserve();
+                    w.floats(record, size);
+                }
+            };
+            using Yes = std::true_type;
+            using No = std::false_type;
+            if (normals && uvs)
+                records(Yes{}, Yes{});
+            else if (normals)
+                records(Yes{}, No{});
+            else if (uvs)
+                records(No{}, Yes{});
+            else
+                records(No{}, No{});
+            continue;
+        }
         for (std::size_t v = 0; v < m.positions.size(); ++v) {
             w.reserve();
             number(m.positions[v].x), separator(' '), number(m.positions[v].y), separator(' ');
@@ -102,7 +130,8 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
                 w.put('\n');
             } else {
                 w.byte(3);
-                for (std::size_t k = 0; k < 3; ++k) w.u32(base + m.indices[c + k]);
+                const std::uint32_t face[3] = {base + m.indices[c], base + m.indices[c + 1], base + m.indices[c + 2]};
+                w.u32s(face, 3);
             }
         }
         base += static_cast<std::uint32_t>(m.positions.size());

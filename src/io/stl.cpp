@@ -1,12 +1,13 @@
 #include "swept/io/stl.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
+#include <glm/geometric.hpp>
 #include "block_writer.h"
 #include "swept/io/printable.h"
-#include "swept/mesh/mesh_export.h"
 
 namespace swept {
 
@@ -29,6 +30,15 @@ void vec3Text(detail::BlockWriter& w, const glm::vec3& v) {
     w.decimal(v.z);
 }
 
+/// A facet's normal from its winding, in floats: exact enough for a normal
+/// that readers mostly recompute, and at the writer's rate; zero for a
+/// triangle of no area.
+glm::vec3 facetNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    const float length = std::sqrt(glm::dot(n, n));
+    return length > 0.0f && length <= std::numeric_limits<float>::max() ? n / length : glm::vec3(0.0f);
+}
+
 }  // namespace
 
 bool writeStl(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOptions& options, std::string& error) {
@@ -43,7 +53,8 @@ bool writeStl(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
             for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
                 w.reserve();
                 w.text("facet normal ");
-                vec3Text(w, faceNormal(mesh, f));
+                const std::uint32_t* index = &mesh.indices[3 * f];
+                vec3Text(w, facetNormal(mesh.positions[index[0]], mesh.positions[index[1]], mesh.positions[index[2]]));
                 w.text("\nouter loop\n");
                 for (std::size_t k = 0; k < 3; ++k) {
                     w.reserve();
@@ -77,14 +88,18 @@ bool writeStl(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     w.u32(static_cast<std::uint32_t>(triangles));
     for (const NamedMesh& m : meshes) {
         const Mesh& mesh = *m.mesh;
-        for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
+        const std::uint32_t* index = mesh.indices.data();
+        for (std::size_t f = 0; f < mesh.triangleCount(); ++f, index += 3) {
+            // A record: the facet normal, the corners, a zero attribute word
+            // (in floats: exact enough for a normal that readers mostly
+            // recompute, and the writer's rate).
+            const glm::vec3 &a = mesh.positions[index[0]], &b = mesh.positions[index[1]], &c = mesh.positions[index[2]];
+            glm::vec3 n = glm::cross(b - a, c - a);
+            const float length = std::sqrt(glm::dot(n, n));
+            n = length > 0.0f && length <= std::numeric_limits<float>::max() ? n / length : glm::vec3(0.0f);
+            float record[12] = {n.x, n.y, n.z, a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z};
             w.reserve();
-            const glm::vec3 n = faceNormal(mesh, f);
-            w.f32(n.x), w.f32(n.y), w.f32(n.z);
-            for (std::size_t k = 0; k < 3; ++k) {
-                const glm::vec3& p = mesh.positions[mesh.indices[3 * f + k]];
-                w.f32(p.x), w.f32(p.y), w.f32(p.z);
-            }
+            w.floats(record, 12);
             w.u16(0);
         }
     }

@@ -38,9 +38,11 @@ bool hasPerVertexAttributes(const Mesh& mesh) noexcept {
     if (!mesh.normalIndices.empty() || !mesh.uvIndices.empty()) return false;
     if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) return false;
     if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size()) return false;
-    for (const glm::vec3& n : mesh.normals)
-        if (!unitAndFinite(n)) return false;
-    return true;
+    // All of them at once, without a branch, so that the loop vectorises
+    // (NaN and infinity fail the comparison too).
+    bool unit = true;
+    for (const glm::vec3& n : mesh.normals) unit &= std::abs(n.x * n.x + n.y * n.y + n.z * n.z - 1.0f) < 1e-5f;
+    return unit;
 }
 
 PerVertexMesh perVertexAttributes(const Mesh& mesh) {

@@ -59,7 +59,9 @@ TEST(StlWriter, BinaryLayoutFollowsTheFormat) {
     for (const Mesh* m : {&a, &b})
         for (std::size_t f = 0; f < m->triangleCount(); ++f, at += 50) {
             const glm::vec3 n(f32At(bytes, at), f32At(bytes, at + 4), f32At(bytes, at + 8));
-            EXPECT_EQ(n, faceNormal(*m, f));
+            // From the winding, in floats: within a few units of the last place of the normal in double.
+            EXPECT_LT(glm::length(n - faceNormal(*m, f)), 1e-6f) << f;
+            EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
             for (std::size_t k = 0; k < 3; ++k) {
                 const glm::vec3 p(f32At(bytes, at + 12 + 12 * k), f32At(bytes, at + 16 + 12 * k),
                                   f32At(bytes, at + 20 + 12 * k));
@@ -170,7 +172,7 @@ TEST(StlWriter, AsciiFollowsTheGrammarWithEveryCornerExact) {
         for (std::size_t f = 0; f < m->triangleCount(); ++f) {
             expect("facet");
             expect("normal");
-            ASSERT_EQ(vec3(), faceNormal(*m, f));  // shortest round-trip text
+            ASSERT_LT(glm::length(vec3() - faceNormal(*m, f)), 1e-6f);
             expect("outer");
             expect("loop");
             for (std::size_t k = 0; k < 3; ++k) {
