@@ -81,6 +81,36 @@ else()
   message(STATUS "SISL (libsisl-dev) not found: the SISL oracle tests are skipped")
 endif()
 
+# The OpenCASCADE oracle: swept's STEP and IGES files read back by OCCT's
+# readers (libocct-data-exchange-dev), used by this test program only.
+# Optional like SISL: without OCCT these tests are skipped, unless
+# SWEPT_REQUIRE_ORACLES makes that an error. Its headers and toolkits are
+# found directly, as bench/ does (OCCT's CMake package wants every
+# installed module's targets).
+find_path(OCCT_EXCHANGE_INCLUDE_DIR STEPControl_Reader.hxx PATH_SUFFIXES opencascade)
+set(OCCT_EXCHANGE_LIBRARIES)
+set(OCCT_EXCHANGE_FOUND TRUE)
+foreach(toolkit TKSTEP TKSTEPBase TKIGES TKXSBase TKBRep TKG3d TKMath TKernel)
+  find_library(OCCT_EXCHANGE_${toolkit}_LIBRARY NAMES ${toolkit})
+  if(OCCT_EXCHANGE_${toolkit}_LIBRARY)
+    list(APPEND OCCT_EXCHANGE_LIBRARIES ${OCCT_EXCHANGE_${toolkit}_LIBRARY})
+  else()
+    set(OCCT_EXCHANGE_FOUND FALSE)
+  endif()
+endforeach()
+if(OCCT_EXCHANGE_FOUND AND OCCT_EXCHANGE_INCLUDE_DIR)
+  add_executable(test_occt_oracle oracle/occt_oracle_test.cpp)
+  # OCCT's headers are not ours to keep warning-free.
+  target_include_directories(test_occt_oracle SYSTEM PRIVATE ${OCCT_EXCHANGE_INCLUDE_DIR})
+  target_link_libraries(test_occt_oracle PRIVATE swept_test_support GTest::gtest_main ${OCCT_EXCHANGE_LIBRARIES})
+  gtest_discover_tests(test_occt_oracle DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
+elseif(SWEPT_REQUIRE_ORACLES)
+  message(FATAL_ERROR "OpenCASCADE's data exchange (libocct-data-exchange-dev) is needed by the oracle tests: "
+    "run scripts/setup.sh")
+else()
+  message(STATUS "OpenCASCADE's data exchange (STEPControl_Reader.hxx, TKSTEP) not found: the OCCT oracle tests are skipped")
+endif()
+
 # The examples: the library example runs, and every example model checks clean.
 add_test(NAME Examples.LibraryTube COMMAND swept-example-tube)
 set_tests_properties(Examples.LibraryTube PROPERTIES LABELS examples)

@@ -33,11 +33,6 @@ FrameMode frameModeFor(const SwpModel& model, std::size_t curve, const SwpObject
     return options.convention == Convention::Mit6837 ? FrameMode::Mit : FrameMode::Rmf;
 }
 
-namespace {
-
-/// The B-spline or NURBS of a bspline/nurbs object. Clamped and uniform
-/// knots are spaced one unit apart, so each non-empty span has unit
-/// parameter length like a course piece.
 Nurbs nurbsOfObject(const SwpObject& o) {
     const int p = static_cast<int>(o.degree);
     Nurbs curve;
@@ -76,6 +71,8 @@ Nurbs nurbsOfObject(const SwpObject& o) {
     }
     return curve;
 }
+
+namespace {
 
 /// The cubic pieces of a hermite, catmull or interp object.
 PiecewiseCubic cubicOfObject(const SwpObject& o) {

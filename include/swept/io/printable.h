@@ -1,6 +1,8 @@
 // Names and paths made safe to print: in messages, OBJ lines, SVG text.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -18,5 +20,17 @@ namespace swept {
 /// result reads back unambiguously. The result never holds a newline, a
 /// NUL, or invalid UTF-8.
 [[nodiscard]] std::string printableText(std::string_view text);
+
+/// One character of UTF-8 text: its length in bytes and its code point.
+struct Utf8Char {
+    std::size_t length = 0;
+    std::uint32_t code = 0;
+};
+
+/// The character of well-formed UTF-8 (RFC 3629) that starts at text[i]
+/// (i < text.size()): an ASCII byte is one of length 1; length 0 when the
+/// bytes there are not a character (a stray continuation byte, an overlong
+/// form, a surrogate, a value past U+10FFFF, a truncated sequence).
+[[nodiscard]] Utf8Char utf8CharAt(std::string_view text, std::size_t i) noexcept;
 
 }  // namespace swept

@@ -53,6 +53,14 @@ struct SampledCurve {
 /// pieces, and a circ as four rational quadratic quarter circles.
 [[nodiscard]] BezierChain chainOfObject(const SwpObject& curve);
 
+/// The curve of a bspline or nurbs object on its own knots (weights 1 for a
+/// bspline): clamped and uniform knots spaced one unit apart, so each
+/// non-empty span has unit parameter length like a course piece, a closed
+/// one as the periodic loop (periodicBSpline, the wrapped points keeping
+/// their weights), a list as given with the knots that count as one made
+/// one. chainOfObject cuts this curve into its pieces.
+[[nodiscard]] Nurbs nurbsOfObject(const SwpObject& curve);
+
 /// The distance tolerance a curve is sampled within, if any: the options'
 /// override, else the object's tolerance=.
 [[nodiscard]] std::optional<double> toleranceFor(const SwpObject& curve, const BuildOptions& options) noexcept;

@@ -1,0 +1,55 @@
+// The exact geometry of a model's objects: the NURBS curves and surfaces
+// that their meshes approximate, for the exact-geometry writers (STEP and
+// IGES, io/step.h and io/iges.h).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "swept/curve/nurbs.h"
+#include "swept/scene/build.h"
+#include "swept/scene/swp_model.h"
+#include "swept/surface/nurbs_surface.h"
+
+namespace swept {
+
+/// The exact form of one object: its curve, or its surfaces, as NURBS in
+/// model coordinates (2D curves and profiles in the plane z = 0), on the
+/// parameters the builder evaluates them at.
+struct ExactForm {
+    std::string name;                    ///< the object's name, "" for an anonymous one
+    std::vector<Nurbs> curves;           ///< a curve object: its one curve
+    std::vector<NurbsSurface> surfaces;  ///< a surface object: its surfaces (one per patch of a patch or bpt)
+    /// Why the object has no exact form ("" when it has one): a sweep, a
+    /// screw, a loft whose sections do not loft.
+    std::string none;
+    /// What of the object's mesh the form leaves out ("" when nothing): the
+    /// planar caps a mesh closes its ends with.
+    std::string omitted;
+
+    [[nodiscard]] bool exists() const noexcept { return none.empty(); }
+};
+
+/// The exact form of object `index` of the model, as buildSurface and
+/// sampleObject see it under `options` (its convention):
+/// - a bspline or nurbs: nurbsOfObject, its own knots and weights; every
+///   other curve: nurbsOfChain of chainOfObject (the course's cubics, the
+///   interpolating splines and a circ's four rational quarters joined at
+///   their breaks, on the same parameter);
+/// - srev: revolveNurbs of its profile's exact curve about the axis the mesh
+///   turns it about (axis=, or axis=dx,dy,dz in swept's convention, with the
+///   profile stood up as revolveProfile places it) by its angle (a whole
+///   turn for turns >= 1 or the course's convention; negative turns turn
+///   about the reversed axis); a screw (pitch= with swept's convention) has
+///   no rational form (a helix is transcendental) and gives none;
+/// - patch and bpt: each Bézier patch as a NURBS surface on [0, 1]²;
+///   nsurf: surfaceOfObject; loft: loftOfObject's surface;
+/// - gcyl: none (a sweep along moving frames is not a NURBS surface).
+/// Caps that the mesh adds (srev, loft) are named in `omitted`.
+[[nodiscard]] ExactForm exactFormOf(const SwpModel& model, std::size_t index, const BuildOptions& options = {});
+
+/// The exact curve of a curve object (the curve of exactFormOf).
+[[nodiscard]] Nurbs exactCurveOf(const SwpObject& curve);
+
+}  // namespace swept

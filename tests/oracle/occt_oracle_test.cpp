@@ -1,0 +1,386 @@
+// swept's STEP and IGES files read by OpenCASCADE, another program's
+// reader: every example object with an exact form and random NURBS curves
+// and surfaces of degree 1 to 7, polynomial and rational, written by
+// writeStep and writeIges, read back with STEPControl_Reader and
+// IGESControl_Reader. The files must load with no fail and no warning,
+// every curve and surface must be transferred with its name, and the
+// read-back geometry must agree with swept's evaluation at the same
+// parameters within 1e-9 (relative to max(1, |p|)).
+//
+// The read-back geometry is taken from the transferred shapes, as an
+// application gets it: BRep_Tool::Curve of each edge and BRep_Tool::Surface
+// of each face, bound to the entity they came from in the transfer process.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom_Curve.hxx>
+#include <Geom_Surface.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <IGESControl_Reader.hxx>
+#include <IGESData_IGESEntity.hxx>
+#include <IGESData_IGESModel.hxx>
+#include <Interface_Check.hxx>
+#include <Interface_CheckIterator.hxx>
+#include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <STEPControl_Reader.hxx>
+#include <StepData_StepModel.hxx>
+#include <StepGeom_BSplineCurve.hxx>
+#include <StepGeom_BSplineSurface.hxx>
+#include <TCollection_HAsciiString.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <TransferBRep.hxx>
+#include <Transfer_TransientProcess.hxx>
+#include <XSControl_TransferReader.hxx>
+#include <XSControl_WorkSession.hxx>
+
+#include "swept/curve/knot_vector.h"
+#include "swept/io.h"
+#include "swept/io/iges.h"
+#include "swept/io/step.h"
+#include "swept/scene/exact_form.h"
+#include "test_support.h"
+
+namespace swept::test {
+namespace {
+
+/// What a reader gave back: each curve and surface entity's name and the
+/// geometry of the shape transferred from it, in file order.
+struct ReadBack {
+    bool done = false;
+    /// The load check list's (the file's) and the transfer's messages.
+    std::vector<std::string> loadMessages, transferMessages;
+    std::vector<std::string> curveNames, surfaceNames;
+    std::vector<Handle(Geom_Curve)> curves;  // null where nothing was transferred
+    std::vector<std::pair<double, double>> curveRanges;
+    std::vector<Handle(Geom_Surface)> surfaces;
+};
+
+void collectChecks(const Interface_CheckIterator& checks, std::vector<std::string>& messages) {
+    for (checks.Start(); checks.More(); checks.Next()) {
+        const Handle(Interface_Check)& c = checks.Value();
+        for (int k = 1; k <= c->NbFails(); ++k) messages.push_back(std::string("fail: ") + c->CFail(k));
+        for (int k = 1; k <= c->NbWarnings(); ++k) messages.push_back(std::string("warning: ") + c->CWarning(k));
+    }
+}
+
+/// The first edge's curve (with its range) and the first face's surface of
+/// the shape bound to `entity`, if any.
+void takeShape(const Handle(Transfer_TransientProcess) & process, const Handle(Standard_Transient) & entity,
+               bool surface, ReadBack& r) {
+    const TopoDS_Shape shape = TransferBRep::ShapeResult(process, entity);
+    if (surface) {
+        Handle(Geom_Surface) s;
+        if (!shape.IsNull())
+            if (TopExp_Explorer e(shape, TopAbs_FACE); e.More()) s = BRep_Tool::Surface(TopoDS::Face(e.Current()));
+        r.surfaces.push_back(s);
+        return;
+    }
+    Handle(Geom_Curve) c;
+    double first = 0.0, last = 0.0;
+    if (!shape.IsNull())
+        if (TopExp_Explorer e(shape, TopAbs_EDGE); e.More())
+            c = BRep_Tool::Curve(TopoDS::Edge(e.Current()), first, last);
+    r.curves.push_back(c);
+    r.curveRanges.emplace_back(first, last);
+}
+
+std::string tempPath(const std::string& name) {
+    static const std::string dir = makeTempDir();
+    return dir + "/" + name;
+}
+
+std::string nameOf(const Handle(TCollection_HAsciiString) & s) { return s.IsNull() ? "" : s->ToCString(); }
+
+ReadBack readStep(const std::string& text, const std::string& file) {
+    const std::string path = writeFile(tempPath(""), file, text);
+    ReadBack r;
+    STEPControl_Reader reader;
+    r.done = reader.ReadFile(path.c_str()) == IFSelect_RetDone;
+    if (!r.done) return r;
+    collectChecks(reader.WS()->ModelCheckList(), r.loadMessages);
+    reader.TransferRoots();
+    const Handle(Transfer_TransientProcess) process = reader.WS()->TransferReader()->TransientProcess();
+    collectChecks(process->CheckList(false), r.transferMessages);
+    const Handle(StepData_StepModel) model = reader.StepModel();
+    for (int k = 1; k <= model->NbEntities(); ++k) {
+        const Handle(Standard_Transient) entity = model->Value(k);
+        if (const Handle(StepGeom_BSplineCurve) c = Handle(StepGeom_BSplineCurve)::DownCast(entity); !c.IsNull()) {
+            r.curveNames.push_back(nameOf(c->Name()));
+            takeShape(process, entity, false, r);
+        } else if (const Handle(StepGeom_BSplineSurface) s = Handle(StepGeom_BSplineSurface)::DownCast(entity);
+                   !s.IsNull()) {
+            r.surfaceNames.push_back(nameOf(s->Name()));
+            takeShape(process, entity, true, r);
+        }
+    }
+    return r;
+}
+
+ReadBack readIges(const std::string& text, const std::string& file) {
+    const std::string path = writeFile(tempPath(""), file, text);
+    ReadBack r;
+    // OCCT's default (1) raises a C0 B-spline to C1 by splitting it at its
+    // C0 knots, into pieces on their own parameters; 0 takes it as it is.
+    IGESControl_Reader reader;  // (defines the IGES parameters)
+    EXPECT_TRUE(Interface_Static::SetIVal("read.iges.bspline.continuity", 0));
+    r.done = reader.ReadFile(path.c_str()) == IFSelect_RetDone;
+    if (!r.done) return r;
+    collectChecks(reader.WS()->ModelCheckList(), r.loadMessages);
+    reader.TransferRoots();
+    const Handle(Transfer_TransientProcess) process = reader.WS()->TransferReader()->TransientProcess();
+    collectChecks(process->CheckList(false), r.transferMessages);
+    const Handle(IGESData_IGESModel) model = reader.IGESModel();
+    for (int k = 1; k <= model->NbEntities(); ++k) {
+        const Handle(IGESData_IGESEntity) entity = model->Entity(k);
+        const int type = entity->TypeNumber();
+        if (type != 126 && type != 128) continue;
+        (type == 126 ? r.curveNames : r.surfaceNames).push_back(nameOf(entity->NameValue()));
+        takeShape(process, entity, type == 128, r);
+    }
+    return r;
+}
+
+/// Parameters across a domain: the ends and 7 inside each span.
+std::vector<double> sampleParameters(int p, const std::vector<double>& U) {
+    const std::vector<double> breaks = domainBreakpoints(p, U);
+    std::vector<double> t;
+    for (std::size_t k = 0; k + 1 < breaks.size(); ++k)
+        for (int s = 0; s < 8; ++s) t.push_back(breaks[k] + (breaks[k + 1] - breaks[k]) * s / 8.0);
+    t.push_back(breaks.back());
+    return t;
+}
+
+double relativeError(const Point3& expected, const gp_Pnt& got, double scale) {
+    const Point3 g{got.X() / scale, got.Y() / scale, got.Z() / scale};
+    return maxAbs(g - expected) / std::max(1.0, maxAbs(expected));
+}
+
+/// The objects' curves and surfaces in writing order, with their names.
+struct Expected {
+    std::vector<const Nurbs*> curves;
+    std::vector<const NurbsSurface*> surfaces;
+    std::vector<std::string> curveNames, surfaceNames;
+};
+
+Expected expectedOf(const std::vector<ExactForm>& objects) {
+    Expected e;
+    for (const ExactForm& o : objects) {
+        if (!o.exists()) continue;
+        for (const Nurbs& c : o.curves) e.curves.push_back(&c), e.curveNames.push_back(o.name);
+        for (const NurbsSurface& s : o.surfaces) e.surfaces.push_back(&s), e.surfaceNames.push_back(o.name);
+    }
+    return e;
+}
+
+/// Whether a surface is only C0 somewhere inside its domain (a knot there
+/// of multiplicity >= the degree), as Geom_BSplineSurface::Continuity sees it.
+bool onlyC0(const NurbsSurface& s) {
+    auto c0 = [](int p, const std::vector<double>& U) {
+        const std::vector<double> breaks = domainBreakpoints(p, U);
+        for (std::size_t k = 1; k + 1 < breaks.size(); ++k)
+            if (knotMultiplicity(U, breaks[k]) >= static_cast<std::size_t>(p)) return true;
+        return false;
+    };
+    return c0(s.degreeU, s.knotsU) || c0(s.degreeV, s.knotsV);
+}
+
+/// The notices IGESToBRep gives while transferring good surfaces, about
+/// the geometry rather than the file: "Surface is made periodic." for each
+/// closed one (it converts them, IGES_1221) and "Resulting Geom_Surface is
+/// C0-continuous." for each C0 one (IGES_1250).
+std::vector<std::string> igesNotices(const std::vector<ExactForm>& objects) {
+    std::vector<std::string> notices;
+    for (const NurbsSurface* s : expectedOf(objects).surfaces) {
+        const Interval u = s->domainU(), v = s->domainV();
+        bool closedU = true, closedV = true;
+        for (int k = 0; k <= 16; ++k) {
+            const double a = u.lo + (u.hi - u.lo) * k / 16.0, b = v.lo + (v.hi - v.lo) * k / 16.0;
+            closedU = closedU && maxAbs(s->eval(u.lo, b) - s->eval(u.hi, b)) <= 1e-12;
+            closedV = closedV && maxAbs(s->eval(a, v.lo) - s->eval(a, v.hi)) <= 1e-12;
+        }
+        if (closedU || closedV) notices.push_back("warning: Surface is made periodic.");
+        if (onlyC0(*s)) notices.push_back("warning: Resulting Geom_Surface is C0-continuous.");
+    }
+    std::sort(notices.begin(), notices.end());
+    return notices;
+}
+
+std::string lines(const std::vector<std::string>& messages) {
+    std::string text;
+    for (const std::string& m : messages) text += m + "\n";
+    return text;
+}
+
+/// The checks of the file comment on what was read back: no message at all
+/// while loading, and none but `notices` (in any order) while transferring;
+/// `scale` is the reader's millimetres per model unit.
+void checkReadBack(const ReadBack& r, const std::vector<ExactForm>& objects, const std::string& what,
+                   double scale = 1.0, std::vector<std::string> notices = {}) {
+    ASSERT_TRUE(r.done) << what;
+    EXPECT_TRUE(r.loadMessages.empty()) << what << "\n" << lines(r.loadMessages);
+    std::vector<std::string> transfer = r.transferMessages;
+    std::sort(transfer.begin(), transfer.end());
+    EXPECT_EQ(transfer, notices) << what << "\n" << lines(r.transferMessages);
+    const Expected e = expectedOf(objects);
+    ASSERT_EQ(r.curves.size(), e.curves.size()) << what;
+    ASSERT_EQ(r.surfaces.size(), e.surfaces.size()) << what;
+    EXPECT_EQ(r.curveNames, e.curveNames) << what;
+    EXPECT_EQ(r.surfaceNames, e.surfaceNames) << what;
+    for (std::size_t k = 0; k < e.curves.size(); ++k) {
+        const Nurbs& c = *e.curves[k];
+        ASSERT_FALSE(r.curves[k].IsNull()) << what << ": curve " << k << " not transferred";
+        const Interval d = c.domain();
+        EXPECT_NEAR(r.curveRanges[k].first, d.lo, 1e-12 * std::max(1.0, std::abs(d.lo))) << what << " curve " << k;
+        EXPECT_NEAR(r.curveRanges[k].second, d.hi, 1e-12 * std::max(1.0, std::abs(d.hi))) << what << " curve " << k;
+        double worst = 0.0;
+        for (const double t : sampleParameters(c.degree, c.knots))
+            worst = std::max(worst, relativeError(c.eval(t), r.curves[k]->Value(t), scale));
+        EXPECT_LE(worst, 1e-9) << what << ": curve " << k << " of degree " << c.degree;
+    }
+    for (std::size_t k = 0; k < e.surfaces.size(); ++k) {
+        const NurbsSurface& s = *e.surfaces[k];
+        ASSERT_FALSE(r.surfaces[k].IsNull()) << what << ": surface " << k << " not transferred";
+        double u0 = 0, u1 = 0, v0 = 0, v1 = 0;
+        r.surfaces[k]->Bounds(u0, u1, v0, v1);
+        EXPECT_NEAR(u0, s.domainU().lo, 1e-12 * std::max(1.0, std::abs(u0))) << what << " surface " << k;
+        EXPECT_NEAR(u1, s.domainU().hi, 1e-12 * std::max(1.0, std::abs(u1))) << what << " surface " << k;
+        EXPECT_NEAR(v0, s.domainV().lo, 1e-12 * std::max(1.0, std::abs(v0))) << what << " surface " << k;
+        EXPECT_NEAR(v1, s.domainV().hi, 1e-12 * std::max(1.0, std::abs(v1))) << what << " surface " << k;
+        double worst = 0.0;
+        for (const double u : sampleParameters(s.degreeU, s.knotsU))
+            for (const double v : sampleParameters(s.degreeV, s.knotsV))
+                worst = std::max(worst, relativeError(s.eval(u, v), r.surfaces[k]->Value(u, v), scale));
+        EXPECT_LE(worst, 1e-9) << what << ": surface " << k << " of degrees " << s.degreeU << ", " << s.degreeV;
+    }
+}
+
+std::string stepText(const std::vector<ExactForm>& objects, const StepOptions& options = {}) {
+    std::ostringstream out;
+    EXPECT_TRUE(writeStep(out, objects, options));
+    return out.str();
+}
+
+std::string igesText(const std::vector<ExactForm>& objects, const IgesOptions& options = {}) {
+    std::ostringstream out;
+    EXPECT_TRUE(writeIges(out, objects, options));
+    return out.str();
+}
+
+/// The exact forms of every object of examples/NAME that has one.
+std::vector<ExactForm> exampleForms(const std::string& name, std::size_t& none) {
+    const std::string path = std::string(SWEPT_SOURCE_DIR) + "/examples/" + name;
+    const std::optional<std::string> text = readFile(path);
+    EXPECT_TRUE(text.has_value()) << path;
+    ParseResult parsed = parseSwp(text.value_or(""), name);
+    EXPECT_TRUE(parsed.model.has_value()) << name;
+    SwpModel model = parsed.model.value_or(SwpModel{});
+    EXPECT_TRUE(loadModelFiles(model, path).empty()) << name;
+    std::vector<ExactForm> forms;
+    for (std::size_t k = 0; k < model.objects.size(); ++k) {
+        ExactForm f = exactFormOf(model, k);
+        if (f.exists())
+            forms.push_back(std::move(f));
+        else
+            ++none;
+    }
+    return forms;
+}
+
+const char* const kExamples[] = {"bottle.swp", "curve-kinds.swp", "de-casteljau.swp", "demo.swp", "knot.swp",
+                                 "ribbon.swp", "screw.swp",       "teapot.swp",       "vase.swp", "vase-and-knot.swp"};
+
+TEST(OcctStepOracle, ExampleObjectsReadBackExactly) {
+    std::size_t written = 0, none = 0;
+    for (const char* name : kExamples) {
+        const std::vector<ExactForm> forms = exampleForms(name, none);
+        written += forms.size();
+        checkReadBack(readStep(stepText(forms), "example.stp"), forms, name);
+    }
+    EXPECT_GT(written, 20u);
+    RecordProperty("objects", static_cast<int>(written));
+    RecordProperty("without_exact_form", static_cast<int>(none));
+}
+
+TEST(OcctIgesOracle, ExampleObjectsReadBackExactly) {
+    std::size_t written = 0, none = 0;
+    for (const char* name : kExamples) {
+        const std::vector<ExactForm> forms = exampleForms(name, none);
+        written += forms.size();
+        checkReadBack(readIges(igesText(forms), "example.igs"), forms, name, 1.0, igesNotices(forms));
+    }
+    EXPECT_GT(written, 20u);
+}
+
+/// Random curves and surfaces of degree 1 to 7, polynomial and rational,
+/// clamped and unclamped, one object each, some with names that need
+/// escaping.
+std::vector<ExactForm> randomForms(std::uint64_t seed) {
+    Rng rng(seed);
+    std::vector<ExactForm> forms;
+    const char* const names[] = {"c", "it's", "Bézier ∂", "", "a,b;c"};
+    for (int k = 0; k < 40; ++k) {
+        ExactForm f;
+        f.name = names[k % 5] + std::to_string(k);
+        RandomSplineShape shape;
+        shape.maxDegree = 7;
+        if (k % 2 == 0) {
+            f.curves.push_back(randomNurbs(rng, k % 4 == 0, shape));
+        } else {
+            const Nurbs a = randomNurbs(rng, false, shape), b = randomNurbs(rng, false, shape);
+            NurbsSurface s{a.degree, b.degree, a.knots, b.knots, {}, {}};
+            for (std::size_t n = 0; n < s.countU() * s.countV(); ++n) {
+                s.points.push_back(rng.point(-1.0, 1.0));
+                if (k % 4 == 1) s.weights.push_back(std::exp(rng.uniform(std::log(0.25), std::log(4.0))));
+            }
+            f.surfaces.push_back(std::move(s));
+        }
+        forms.push_back(std::move(f));
+    }
+    return forms;
+}
+
+TEST(OcctStepOracle, RandomNurbsReadBackExactly) {
+    checkReadBack(readStep(stepText(randomForms(12)), "random.stp"), randomForms(12), "random");
+}
+
+TEST(OcctIgesOracle, RandomNurbsReadBackExactly) {
+    const std::vector<ExactForm> forms = randomForms(12);
+    checkReadBack(readIges(igesText(forms), "random.igs"), forms, "random", 1.0, igesNotices(forms));
+}
+
+TEST(OcctStepOracle, UnitsScaleToTheReadersMillimetres) {
+    const std::vector<ExactForm> forms = randomForms(5);
+    for (const auto& [unit, mm] : {std::pair{LengthUnit::Inch, 25.4}, std::pair{LengthUnit::Metre, 1000.0},
+                                   std::pair{LengthUnit::Centimetre, 10.0}}) {
+        StepOptions options;
+        options.unit = unit;
+        checkReadBack(readStep(stepText(forms, options), "unit.stp"), forms, "unit", mm);
+    }
+}
+
+TEST(OcctIgesOracle, UnitsScaleToTheReadersMillimetres) {
+    const std::vector<ExactForm> forms = randomForms(5);
+    for (const auto& [unit, mm] : {std::pair{LengthUnit::Inch, 25.4}, std::pair{LengthUnit::Metre, 1000.0},
+                                   std::pair{LengthUnit::Centimetre, 10.0}}) {
+        IgesOptions options;
+        options.unit = unit;
+        checkReadBack(readIges(igesText(forms, options), "unit.igs"), forms, "unit", mm, igesNotices(forms));
+    }
+}
+
+}  // namespace
+}  // namespace swept::test
