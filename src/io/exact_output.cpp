@@ -104,7 +104,7 @@ std::optional<Vec3> planeOf(Span<const Point3> points) {
     for (int k = 0; k < 3; ++k)
         if (std::abs(n[k]) == 1.0 || (n[(k + 1) % 3] == 0.0 && n[(k + 2) % 3] == 0.0)) {
             Vec3 axis{0.0};
-            axis[k] = n[k] < 0.0 ? -1.0 : 1.0;
+            axis[k] = 1.0;  // the plane's either normal: +z for the xy-plane
             return axis;
         }
     return n;

@@ -68,8 +68,9 @@ public:
     void define(std::size_t id, std::string text) { instances_[id - 1] = std::move(text); }
     static std::string ref(std::size_t id) { return "#" + std::to_string(id); }
 
-    /// "#n=TEXT;" lines, broken after a comma outside a string so that
-    /// lines stay near 80 characters (a long string stays whole).
+    /// "#n=TEXT;" lines, broken after a comma or a blank outside a string
+    /// so that lines stay near 80 characters (a long string stays whole;
+    /// Part 21 ignores line breaks).
     void write(std::ostream& out) const {
         std::string line;
         for (std::size_t k = 0; k < instances_.size(); ++k) {
@@ -79,7 +80,7 @@ public:
             for (const char c : instances_[k]) {
                 line += c;
                 if (c == '\'') inString = !inString;
-                if (c == ',' && !inString && line.size() - lineStart >= 72) {
+                if ((c == ',' || c == ' ') && !inString && line.size() - lineStart >= 64) {
                     line += '\n';
                     lineStart = line.size();
                 }
