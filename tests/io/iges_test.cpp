@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -29,10 +28,7 @@ TEST(IgesReal, AlwaysHasADecimalPointAndADoubleExponent) {
     const std::regex grammar(R"([+-]?[0-9]+\.[0-9]*(D[+-]?[0-9]+)?)");
     Rng rng(126);
     for (int k = 0; k < 20000; ++k) {
-        std::uint64_t bits = rng.engine()();
-        double v = 0.0;
-        std::memcpy(&v, &bits, sizeof v);
-        if (!std::isfinite(v)) continue;
+        double v = randomFiniteBits(rng);
         std::string text = igesReal(v);
         ASSERT_TRUE(std::regex_match(text, grammar)) << text;
         for (char& c : text)
@@ -48,15 +44,6 @@ TEST(Hollerith, CountsTheBytes) {
     EXPECT_EQ(hollerith("B\xC3\xA9zier"), "7HB\xC3\xA9zier");  // UTF-8 bytes as they are
     EXPECT_EQ(hollerith("a\nb"), "6Ha\\x0ab");                 // a control character would break a record
     EXPECT_EQ(hollerith("a\\b"), "4Ha\\\\b");
-}
-
-Nurbs quarterCircle() {
-    Nurbs c;
-    c.degree = 2;
-    c.knots = {0, 0, 0, 1, 1, 1};
-    c.points = {{1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-    c.weights = {1, 0.7071067811865476, 1};
-    return c;
 }
 
 std::string igesOf(const std::vector<ExactForm>& objects, const IgesOptions& options = {}) {
@@ -114,7 +101,7 @@ std::vector<Entity> entitiesOf(const std::vector<std::string>& records) {
 TEST(WriteIges, RecordsAreEightyColumnsNumberedWithinTheirSections) {
     ExactForm arc;
     arc.name = std::string(150, 'n');  // a name longer than a record
-    arc.curves.push_back(quarterCircle());
+    arc.curves.push_back(quarterCircleNurbs());
     IgesOptions options;
     options.description = std::string(100, 'd');
     const std::vector<std::string> records = recordsOf(igesOf({arc}, options));
@@ -164,7 +151,7 @@ TEST(WriteIges, TheGlobalSectionSaysTheUnitAndTheDates) {
 TEST(WriteIges, ACurveIsEntity126WithItsFlagsAndANameProperty) {
     ExactForm arc;
     arc.name = "quarter arc";
-    arc.curves.push_back(quarterCircle());
+    arc.curves.push_back(quarterCircleNurbs());
     const std::vector<Entity> entities = entitiesOf(recordsOf(igesOf({arc})));
     ASSERT_EQ(entities.size(), 2u);
     EXPECT_EQ(entities[0].type, 126);
@@ -183,14 +170,7 @@ TEST(WriteIges, ACurveIsEntity126WithItsFlagsAndANameProperty) {
 
 TEST(WriteIges, ASurfaceIsEntity128WithUFastest) {
     ExactForm sheet;
-    NurbsSurface s;
-    s.degreeU = 1;
-    s.degreeV = 2;
-    s.knotsU = {0, 0, 1, 1};
-    s.knotsV = {0, 0, 0, 1, 1, 1};
-    for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 3; ++j) s.points.push_back({double(i), double(j), 0.0});
-    sheet.surfaces.push_back(s);
+    sheet.surfaces.push_back(flatSheet());
     const std::vector<Entity> entities = entitiesOf(recordsOf(igesOf({sheet})));
     ASSERT_EQ(entities.size(), 1u);  // unnamed: no property
     EXPECT_EQ(entities[0].type, 128);

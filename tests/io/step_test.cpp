@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -34,10 +33,7 @@ TEST(Part21Real, ReadsBackExactlyInTheGrammarOfPart21) {
     const std::regex grammar(R"([+-]?[0-9]+\.[0-9]*(E[+-]?[0-9]+)?)");
     Rng rng(21);
     for (int k = 0; k < 20000; ++k) {
-        std::uint64_t bits = rng.engine()();
-        double v = 0.0;
-        std::memcpy(&v, &bits, sizeof v);
-        if (!std::isfinite(v)) continue;
+        double v = randomFiniteBits(rng);
         if (k % 2 == 0) v = rng.uniform(-1e3, 1e3);
         const std::string text = part21Real(v);
         ASSERT_TRUE(std::regex_match(text, grammar)) << text;
@@ -65,16 +61,6 @@ TEST(Part21String, WritesOtherCharactersAsX2OrX4Runs) {
     EXPECT_EQ(part21String("\xFF"
                            "a"),
               "'\\X2\\00FF\\X0\\a'");  // not UTF-8: the Latin-1 character
-}
-
-/// The rational quarter circle in the xy-plane, degree 2 on [0, 1].
-Nurbs quarterCircle() {
-    Nurbs c;
-    c.degree = 2;
-    c.knots = {0, 0, 0, 1, 1, 1};
-    c.points = {{1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-    c.weights = {1, 0.7071067811865476, 1};
-    return c;
 }
 
 std::string stepOf(const std::vector<ExactForm>& objects, const StepOptions& options = {}) {
@@ -111,7 +97,7 @@ TEST(WriteStep, HeaderNamesTheSchemaAndCarriesTheDescription) {
 TEST(WriteStep, ARationalCurveIsTheComplexEntityWithItsName) {
     ExactForm arc;
     arc.name = "arc";
-    arc.curves.push_back(quarterCircle());
+    arc.curves.push_back(quarterCircleNurbs());
     const std::string text = joined(stepOf({arc}));
     // The three points, then the curve (the partial entities in
     // alphabetical order), then its set.
@@ -158,14 +144,7 @@ TEST(WriteStep, AClosedCurveSaysSo) {
 TEST(WriteStep, SurfacesListTheirNetUMajorAndRationalOnesAreComplex) {
     ExactForm sheet;
     sheet.name = "sheet";
-    NurbsSurface s;
-    s.degreeU = 1;
-    s.degreeV = 2;
-    s.knotsU = {0, 0, 1, 1};
-    s.knotsV = {0, 0, 0, 1, 1, 1};
-    for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 3; ++j) s.points.push_back({double(i), double(j), 0.0});
-    sheet.surfaces.push_back(s);
+    sheet.surfaces.push_back(flatSheet());
     const std::string polynomial = joined(stepOf({sheet}));
     // Row i holds P_i0, P_i1, P_i2: the points #a..#f in order, 3 per row.
     EXPECT_TRUE(std::regex_search(
@@ -188,7 +167,7 @@ TEST(WriteStep, SurfacesListTheirNetUMajorAndRationalOnesAreComplex) {
 TEST(WriteStep, InstancesAreNumberedInOrderAndObjectsWithoutAFormAreSkipped) {
     ExactForm arc, sweep;
     arc.name = "arc";
-    arc.curves.push_back(quarterCircle());
+    arc.curves.push_back(quarterCircleNurbs());
     sweep.name = "tube";
     sweep.none = "a sweep has no exact form";
     const std::string text = stepOf({sweep, arc});

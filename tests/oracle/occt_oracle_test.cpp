@@ -12,29 +12,24 @@
 // of each face, bound to the entity they came from in the transfer process.
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom_Curve.hxx>
 #include <Geom_Surface.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Reader.hxx>
 #include <IGESData_IGESEntity.hxx>
-#include <IGESData_IGESModel.hxx>
 #include <Interface_Check.hxx>
 #include <Interface_CheckIterator.hxx>
+#include <Interface_InterfaceModel.hxx>
 #include <Interface_Static.hxx>
-#include <Message.hxx>
-#include <Message_Messenger.hxx>
 #include <STEPControl_Reader.hxx>
-#include <StepData_StepModel.hxx>
 #include <StepGeom_BSplineCurve.hxx>
 #include <StepGeom_BSplineSurface.hxx>
 #include <TCollection_HAsciiString.hxx>
@@ -44,6 +39,7 @@
 #include <TopoDS_Face.hxx>
 #include <TransferBRep.hxx>
 #include <Transfer_TransientProcess.hxx>
+#include <XSControl_Reader.hxx>
 #include <XSControl_TransferReader.hxx>
 #include <XSControl_WorkSession.hxx>
 
@@ -105,53 +101,57 @@ std::string tempPath(const std::string& name) {
 
 std::string nameOf(const Handle(TCollection_HAsciiString) & s) { return s.IsNull() ? "" : s->ToCString(); }
 
-ReadBack readStep(const std::string& text, const std::string& file) {
+/// An entity as the checks see it: a curve or a surface, with its name.
+struct Geometry {
+    bool surface = false;
+    std::string name;
+};
+
+/// Reads the text as a file with `reader`, collects its messages, transfers
+/// it, and takes the entities `classify` calls curves and surfaces, with
+/// the shapes transferred from them.
+template <class Classify>
+ReadBack readWith(XSControl_Reader& reader, const std::string& text, const std::string& file, Classify classify) {
     const std::string path = writeFile(tempPath(""), file, text);
     ReadBack r;
-    STEPControl_Reader reader;
     r.done = reader.ReadFile(path.c_str()) == IFSelect_RetDone;
     if (!r.done) return r;
     collectChecks(reader.WS()->ModelCheckList(), r.loadMessages);
     reader.TransferRoots();
     const Handle(Transfer_TransientProcess) process = reader.WS()->TransferReader()->TransientProcess();
     collectChecks(process->CheckList(false), r.transferMessages);
-    const Handle(StepData_StepModel) model = reader.StepModel();
+    const Handle(Interface_InterfaceModel) model = reader.Model();
     for (int k = 1; k <= model->NbEntities(); ++k) {
         const Handle(Standard_Transient) entity = model->Value(k);
-        if (const Handle(StepGeom_BSplineCurve) c = Handle(StepGeom_BSplineCurve)::DownCast(entity); !c.IsNull()) {
-            r.curveNames.push_back(nameOf(c->Name()));
-            takeShape(process, entity, false, r);
-        } else if (const Handle(StepGeom_BSplineSurface) s = Handle(StepGeom_BSplineSurface)::DownCast(entity);
-                   !s.IsNull()) {
-            r.surfaceNames.push_back(nameOf(s->Name()));
-            takeShape(process, entity, true, r);
-        }
+        const std::optional<Geometry> g = classify(entity);
+        if (!g) continue;
+        (g->surface ? r.surfaceNames : r.curveNames).push_back(g->name);
+        takeShape(process, entity, g->surface, r);
     }
     return r;
 }
 
+ReadBack readStep(const std::string& text, const std::string& file) {
+    STEPControl_Reader reader;
+    return readWith(reader, text, file, [](const Handle(Standard_Transient) & entity) -> std::optional<Geometry> {
+        if (const Handle(StepGeom_BSplineCurve) c = Handle(StepGeom_BSplineCurve)::DownCast(entity); !c.IsNull())
+            return Geometry{false, nameOf(c->Name())};
+        if (const Handle(StepGeom_BSplineSurface) s = Handle(StepGeom_BSplineSurface)::DownCast(entity); !s.IsNull())
+            return Geometry{true, nameOf(s->Name())};
+        return std::nullopt;
+    });
+}
+
 ReadBack readIges(const std::string& text, const std::string& file) {
-    const std::string path = writeFile(tempPath(""), file, text);
-    ReadBack r;
+    IGESControl_Reader reader;  // (defines the IGES parameters)
     // OCCT's default (1) raises a C0 B-spline to C1 by splitting it at its
     // C0 knots, into pieces on their own parameters; 0 takes it as it is.
-    IGESControl_Reader reader;  // (defines the IGES parameters)
     EXPECT_TRUE(Interface_Static::SetIVal("read.iges.bspline.continuity", 0));
-    r.done = reader.ReadFile(path.c_str()) == IFSelect_RetDone;
-    if (!r.done) return r;
-    collectChecks(reader.WS()->ModelCheckList(), r.loadMessages);
-    reader.TransferRoots();
-    const Handle(Transfer_TransientProcess) process = reader.WS()->TransferReader()->TransientProcess();
-    collectChecks(process->CheckList(false), r.transferMessages);
-    const Handle(IGESData_IGESModel) model = reader.IGESModel();
-    for (int k = 1; k <= model->NbEntities(); ++k) {
-        const Handle(IGESData_IGESEntity) entity = model->Entity(k);
-        const int type = entity->TypeNumber();
-        if (type != 126 && type != 128) continue;
-        (type == 126 ? r.curveNames : r.surfaceNames).push_back(nameOf(entity->NameValue()));
-        takeShape(process, entity, type == 128, r);
-    }
-    return r;
+    return readWith(reader, text, file, [](const Handle(Standard_Transient) & e) -> std::optional<Geometry> {
+        const Handle(IGESData_IGESEntity) entity = Handle(IGESData_IGESEntity)::DownCast(e);
+        if (entity.IsNull() || (entity->TypeNumber() != 126 && entity->TypeNumber() != 128)) return std::nullopt;
+        return Geometry{entity->TypeNumber() == 128, nameOf(entity->NameValue())};
+    });
 }
 
 /// Parameters across a domain: the ends and 7 inside each span.

@@ -185,6 +185,35 @@ Curve randomSpline(Rng& rng, const RandomSplineShape& shape, const std::function
 
 BSpline randomBSpline(Rng& rng, const RandomSplineShape& shape) { return randomSpline<BSpline>(rng, shape, {}); }
 
+double randomFiniteBits(Rng& rng) {
+    for (;;) {
+        const std::uint64_t bits = rng.engine()();
+        double v = 0.0;
+        std::memcpy(&v, &bits, sizeof v);
+        if (std::isfinite(v)) return v;
+    }
+}
+
+Nurbs quarterCircleNurbs() {
+    Nurbs c;
+    c.degree = 2;
+    c.knots = {0, 0, 0, 1, 1, 1};
+    c.points = {{1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    c.weights = {1, 0.7071067811865476, 1};
+    return c;
+}
+
+NurbsSurface flatSheet() {
+    NurbsSurface s;
+    s.degreeU = 1;
+    s.degreeV = 2;
+    s.knotsU = {0, 0, 1, 1};
+    s.knotsV = {0, 0, 0, 1, 1, 1};
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 3; ++j) s.points.push_back({double(i), double(j), 0.0});
+    return s;
+}
+
 Nurbs randomNurbs(Rng& rng, bool rational, const RandomSplineShape& shape) {
     return randomSpline<Nurbs>(
         rng, shape, [&rng, rational] { return rational ? std::exp(rng.uniform(std::log(0.25), std::log(4.0))) : 1.0; });

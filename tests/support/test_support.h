@@ -20,6 +20,7 @@
 #include "swept/math/interval.h"
 #include "swept/math/vec.h"
 #include "swept/mesh/mesh.h"
+#include "swept/surface/nurbs_surface.h"
 
 namespace glm {
 /// Readable failure messages for glm vectors (found by argument-dependent lookup).
@@ -130,6 +131,19 @@ BSpline randomBSpline(Rng& rng, const RandomSplineShape& shape = {});
 /// by its weight, log-uniform in [1/4, 4] when `rational`, else 1 (and then
 /// drawn with the same numbers as randomBSpline).
 Nurbs randomNurbs(Rng& rng, bool rational, const RandomSplineShape& shape = {});
+
+/// A double of uniformly random bits (every exponent alike, subnormals and
+/// both zeros included), drawn again until it is finite.
+double randomFiniteBits(Rng& rng);
+
+/// The rational quadratic quarter of the unit circle in the xy-plane from
+/// (1, 0, 0) to (0, 1, 0): degree 2 on knots 0,0,0,1,1,1, weights 1, √2/2, 1.
+Nurbs quarterCircleNurbs();
+
+/// A flat B-spline sheet of degree 1 in u and 2 in v, one span each way on
+/// [0, 1]², with P_ij = (i, j, 0) for i < 2, j < 3: a net whose order (u- or
+/// v-major) shows in any listing of its points.
+NurbsSurface flatSheet();
 
 /// Control points of a random piecewise cubic Bézier curve: 1..maxPieces
 /// pieces (3·pieces + 1 points), each point in [lo, hi]^3.
