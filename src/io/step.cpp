@@ -1,5 +1,6 @@
 #include "swept/io/step.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -182,6 +183,23 @@ std::string lengthUnit(Part21Data& data, LengthUnit unit) {
     return data.add("(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.MILLI.,.METRE.))");
 }
 
+/// The description as FILE_DESCRIPTION's list of STRING(256): pieces of
+/// at most 256 characters, at least one.
+std::vector<std::string> descriptionStrings(std::string_view text) {
+    std::vector<std::string> pieces;
+    std::size_t start = 0, at = 0, characters = 0;
+    while (at < text.size()) {
+        const std::size_t length = std::max<std::size_t>(utf8CharAt(text, at).length, 1);
+        if (characters == 256) {
+            pieces.push_back(part21String(text.substr(start, at - start)));
+            start = at, characters = 0;
+        }
+        at += length, ++characters;
+    }
+    pieces.push_back(part21String(text.substr(start)));
+    return pieces;
+}
+
 }  // namespace
 
 bool writeStep(std::ostream& out, Span<const ExactForm> objects, const StepOptions& options) {
@@ -236,7 +254,7 @@ bool writeStep(std::ostream& out, Span<const ExactForm> objects, const StepOptio
                                     std::string("''") + "," + list(items) + "," + context + ")");
 
     out << "ISO-10303-21;\nHEADER;\n";
-    out << "FILE_DESCRIPTION((" << part21String(options.description) << "),'2;1');\n";
+    out << "FILE_DESCRIPTION(" << list(descriptionStrings(options.description)) << ",'2;1');\n";
     out << "FILE_NAME(" << part21String(options.fileName) << "," << part21String(options.timeStamp)
         << ",(''),(''),'swept " SWEPT_VERSION_STRING "','swept','');\n";
     out << "FILE_SCHEMA(('AP242_MANAGED_MODEL_BASED_3D_ENGINEERING_MIM_LF { 1 0 10303 442 1 1 4 }'));\n";

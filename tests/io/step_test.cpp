@@ -94,6 +94,16 @@ TEST(WriteStep, HeaderNamesTheSchemaAndCarriesTheDescription) {
     EXPECT_EQ(text.compare(text.size() - end.size(), end.size(), end), 0);
 }
 
+TEST(WriteStep, ALongDescriptionIsAListOfStringsOf256Characters) {
+    StepOptions options;
+    options.description = std::string(300, 'a') + "\xC3\xA9";  // 301 characters
+    const std::string text = stepOf({}, options);
+    EXPECT_NE(text.find("FILE_DESCRIPTION(('" + std::string(256, 'a') + "','" + std::string(44, 'a') +
+                        "\\X2\\00E9\\X0\\'),'2;1');"),
+              std::string::npos)
+        << text.substr(0, 800);
+}
+
 TEST(WriteStep, ARationalCurveIsTheComplexEntityWithItsName) {
     ExactForm arc;
     arc.name = "arc";

@@ -268,13 +268,33 @@ void checkReadBack(const ReadBack& r, const std::vector<ExactForm>& objects, con
     }
 }
 
-std::string stepText(const std::vector<ExactForm>& objects, const StepOptions& options = {}) {
+/// A description longer than a record or a STEP string holds.
+const std::string kLongDescription =
+    "Exact geometry; sweeps approximated within 0.01 (Bézier's \xE2\x88\x82 it's " + std::string(300, 'x') + ")";
+
+StepOptions stepOptions() {
+    StepOptions options;
+    options.description = kLongDescription;
+    options.fileName = "a file, named 'so'.stp";
+    options.timeStamp = "2026-12-24T03:00:00";
+    return options;
+}
+
+IgesOptions igesOptions() {
+    IgesOptions options;
+    options.description = kLongDescription;
+    options.fileName = std::string(100, 'f') + ", named 'so'.igs";
+    options.timeStamp = "20261224.030000";
+    return options;
+}
+
+std::string stepText(const std::vector<ExactForm>& objects, const StepOptions& options = stepOptions()) {
     std::ostringstream out;
     EXPECT_TRUE(writeStep(out, objects, options));
     return out.str();
 }
 
-std::string igesText(const std::vector<ExactForm>& objects, const IgesOptions& options = {}) {
+std::string igesText(const std::vector<ExactForm>& objects, const IgesOptions& options = igesOptions()) {
     std::ostringstream out;
     EXPECT_TRUE(writeIges(out, objects, options));
     return out.str();
@@ -327,14 +347,14 @@ TEST(OcctIgesOracle, ExampleObjectsReadBackExactly) {
 
 /// Random curves and surfaces of degree 1 to 7, polynomial and rational,
 /// clamped and unclamped, one object each, some with names that need
-/// escaping.
+/// escaping or are long.
 std::vector<ExactForm> randomForms(std::uint64_t seed) {
     Rng rng(seed);
     std::vector<ExactForm> forms;
     const char* const names[] = {"c", "it's", "Bézier ∂", "", "a,b;c"};
     for (int k = 0; k < 40; ++k) {
         ExactForm f;
-        f.name = names[k % 5] + std::to_string(k);
+        f.name = k == 7 ? std::string(150, 'n') : names[k % 5] + std::to_string(k);  // one longer than a record
         RandomSplineShape shape;
         shape.maxDegree = 7;
         if (k % 2 == 0) {
@@ -366,7 +386,7 @@ TEST(OcctStepOracle, UnitsScaleToTheReadersMillimetres) {
     const std::vector<ExactForm> forms = randomForms(5);
     for (const auto& [unit, mm] : {std::pair{LengthUnit::Inch, 25.4}, std::pair{LengthUnit::Metre, 1000.0},
                                    std::pair{LengthUnit::Centimetre, 10.0}}) {
-        StepOptions options;
+        StepOptions options = stepOptions();
         options.unit = unit;
         checkReadBack(readStep(stepText(forms, options), "unit.stp"), forms, "unit", mm);
     }
@@ -376,7 +396,7 @@ TEST(OcctIgesOracle, UnitsScaleToTheReadersMillimetres) {
     const std::vector<ExactForm> forms = randomForms(5);
     for (const auto& [unit, mm] : {std::pair{LengthUnit::Inch, 25.4}, std::pair{LengthUnit::Metre, 1000.0},
                                    std::pair{LengthUnit::Centimetre, 10.0}}) {
-        IgesOptions options;
+        IgesOptions options = igesOptions();
         options.unit = unit;
         checkReadBack(readIges(igesText(forms, options), "unit.igs"), forms, "unit", mm, igesNotices(forms));
     }

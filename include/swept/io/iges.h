@@ -44,7 +44,8 @@ struct IgesOptions {
 /// - the knots, the weights and the control points (128: u running
 ///   fastest), then the parameter range, the domain;
 /// - the object's name as a Name property (entity 406, form 15) that the
-///   entity points to, and its first 8 characters as the entity label.
+///   entity points to, and its first 8 characters as the entity label
+///   (printable ASCII; any other byte, and a blank, as '_').
 /// Numbers are the shortest decimals that read back exactly (igesReal). The
 /// curves and surfaces must be valid (validate) and finite. Returns false
 /// if the stream failed.

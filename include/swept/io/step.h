@@ -20,7 +20,8 @@ struct StepOptions {
     /// one (GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT's distance_accuracy_value).
     double uncertainty = 1e-7;
     /// FILE_DESCRIPTION: a sentence about the file ("sweeps approximated
-    /// within 0.01"); any bytes, written escaped.
+    /// within 0.01"); any bytes, written escaped, in strings of at most 256
+    /// characters (the attribute is a list of STRING(256)).
     std::string description = "Exact NURBS geometry written by swept";
     /// FILE_NAME: the file's own name and its time stamp (ISO 8601,
     /// "2026-12-24T03:00:00"); both may be empty, so that the same model
