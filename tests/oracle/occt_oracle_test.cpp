@@ -12,6 +12,7 @@
 // of each face, bound to the entity they came from in the transfer process.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -25,13 +26,20 @@
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Reader.hxx>
 #include <IGESData_IGESEntity.hxx>
+#include <IGESGeom_BSplineCurve.hxx>
+#include <IGESGeom_BSplineSurface.hxx>
 #include <Interface_Check.hxx>
 #include <Interface_CheckIterator.hxx>
 #include <Interface_InterfaceModel.hxx>
 #include <Interface_Static.hxx>
 #include <STEPControl_Reader.hxx>
 #include <StepGeom_BSplineCurve.hxx>
+#include <StepGeom_BSplineCurveWithKnots.hxx>
+#include <StepGeom_BSplineCurveWithKnotsAndRationalBSplineCurve.hxx>
 #include <StepGeom_BSplineSurface.hxx>
+#include <StepGeom_BSplineSurfaceWithKnots.hxx>
+#include <StepGeom_BSplineSurfaceWithKnotsAndRationalBSplineSurface.hxx>
+#include <StepGeom_CartesianPoint.hxx>
 #include <TCollection_HAsciiString.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
@@ -55,11 +63,65 @@ namespace {
 
 /// What a reader gave back: each curve and surface entity's name and the
 /// geometry of the shape transferred from it, in file order.
+/// The numbers of a curve or surface entity as the reader parsed them: the
+/// full knot vectors (the distinct knots repeated by their multiplicities),
+/// the weights (none for a STEP polynomial entity), the control points'
+/// coordinates (u-major for a surface).
+struct Numbers {
+    std::vector<double> knotsU, knotsV, weights, coordinates;
+};
+
+/// Where the numbers read differ from those written, bit for bit ("" where
+/// they do not).
+std::string numbersDifference(const Numbers& read, const Numbers& written) {
+    auto compare = [](const char* what, const std::vector<double>& a, const std::vector<double>& b) -> std::string {
+        if (a.size() != b.size())
+            return std::string(what) + ": " + std::to_string(a.size()) + " read, " + std::to_string(b.size()) +
+                   " written";
+        for (std::size_t k = 0; k < a.size(); ++k)
+            if (std::memcmp(&a[k], &b[k], sizeof(double)) != 0)
+                return std::string(what) + " " + std::to_string(k) + ": " + shortestText(a[k]) + " read, " +
+                       shortestText(b[k]) + " written";
+        return "";
+    };
+    for (const std::string& d :
+         {compare("knot in u", read.knotsU, written.knotsU), compare("knot in v", read.knotsV, written.knotsV),
+          compare("weight", read.weights, written.weights),
+          compare("coordinate", read.coordinates, written.coordinates)})
+        if (!d.empty()) return d;
+    return "";
+}
+
+enum class Format { Step, Iges };
+
+/// The numbers a writer puts in the file: IGES gives every entity its
+/// weights, STEP only a rational one.
+Numbers numbersOf(const Nurbs& c, Format format) {
+    Numbers n;
+    n.knotsU = snapKnots(c.knots);
+    const bool polynomial =
+        std::all_of(c.weights.begin(), c.weights.end(), [&](double w) { return w == c.weights[0]; });
+    if (format == Format::Iges || !polynomial) n.weights = c.weights;
+    for (const Point3& p : c.points) n.coordinates.insert(n.coordinates.end(), {p.x, p.y, p.z});
+    return n;
+}
+
+Numbers numbersOf(const NurbsSurface& s, Format format) {
+    Numbers n;
+    n.knotsU = snapKnots(s.knotsU);
+    n.knotsV = snapKnots(s.knotsV);
+    if (s.rational() || format == Format::Iges)
+        n.weights = s.rational() ? s.weights : std::vector<double>(s.points.size(), 1.0);
+    for (const Point3& p : s.points) n.coordinates.insert(n.coordinates.end(), {p.x, p.y, p.z});
+    return n;
+}
+
 struct ReadBack {
     bool done = false;
     /// The load check list's (the file's) and the transfer's messages.
     std::vector<std::string> loadMessages, transferMessages;
     std::vector<std::string> curveNames, surfaceNames;
+    std::vector<Numbers> curveNumbers, surfaceNumbers;
     std::vector<Handle(Geom_Curve)> curves;  // null where nothing was transferred
     std::vector<std::pair<double, double>> curveRanges;
     std::vector<Handle(Geom_Surface)> surfaces;
@@ -105,6 +167,7 @@ std::string nameOf(const Handle(TCollection_HAsciiString) & s) { return s.IsNull
 struct Geometry {
     bool surface = false;
     std::string name;
+    Numbers numbers;
 };
 
 /// Reads the text as a file with `reader`, collects its messages, transfers
@@ -126,20 +189,95 @@ ReadBack readWith(XSControl_Reader& reader, const std::string& text, const std::
         const std::optional<Geometry> g = classify(entity);
         if (!g) continue;
         (g->surface ? r.surfaceNames : r.curveNames).push_back(g->name);
+        (g->surface ? r.surfaceNumbers : r.curveNumbers).push_back(g->numbers);
         takeShape(process, entity, g->surface, r);
     }
     return r;
+}
+
+/// The full knot vector of distinct knots and their multiplicities.
+template <class Knot, class Multiplicity>
+std::vector<double> fullKnots(int count, Knot knot, Multiplicity multiplicity) {
+    std::vector<double> U;
+    for (int k = 1; k <= count; ++k) U.insert(U.end(), static_cast<std::size_t>(multiplicity(k)), knot(k));
+    return U;
+}
+
+void addCoordinates(std::vector<double>& to, const Handle(StepGeom_CartesianPoint) & p) {
+    for (int k = 1; k <= 3; ++k) to.push_back(p->CoordinatesValue(k));
+}
+
+Numbers stepNumbers(const Handle(StepGeom_BSplineCurve) & c) {
+    Numbers n;
+    for (int i = 1; i <= c->NbControlPointsList(); ++i) addCoordinates(n.coordinates, c->ControlPointsListValue(i));
+    Handle(StepGeom_BSplineCurveWithKnots) knots = Handle(StepGeom_BSplineCurveWithKnots)::DownCast(c);
+    if (const auto r = Handle(StepGeom_BSplineCurveWithKnotsAndRationalBSplineCurve)::DownCast(c); !r.IsNull()) {
+        knots = r->BSplineCurveWithKnots();
+        for (int i = 1; i <= r->NbWeightsData(); ++i) n.weights.push_back(r->WeightsDataValue(i));
+    }
+    if (!knots.IsNull())
+        n.knotsU = fullKnots(
+            knots->NbKnots(), [&](int k) { return knots->KnotsValue(k); },
+            [&](int k) { return knots->KnotMultiplicitiesValue(k); });
+    return n;
+}
+
+Numbers stepNumbers(const Handle(StepGeom_BSplineSurface) & s) {
+    Numbers n;
+    for (int i = 1; i <= s->NbControlPointsListI(); ++i)
+        for (int j = 1; j <= s->NbControlPointsListJ(); ++j)
+            addCoordinates(n.coordinates, s->ControlPointsListValue(i, j));
+    Handle(StepGeom_BSplineSurfaceWithKnots) knots = Handle(StepGeom_BSplineSurfaceWithKnots)::DownCast(s);
+    if (const auto r = Handle(StepGeom_BSplineSurfaceWithKnotsAndRationalBSplineSurface)::DownCast(s); !r.IsNull()) {
+        knots = r->BSplineSurfaceWithKnots();
+        for (int i = 1; i <= r->NbWeightsDataI(); ++i)
+            for (int j = 1; j <= r->NbWeightsDataJ(); ++j) n.weights.push_back(r->WeightsDataValue(i, j));
+    }
+    if (!knots.IsNull()) {
+        n.knotsU = fullKnots(
+            knots->NbUKnots(), [&](int k) { return knots->UKnotsValue(k); },
+            [&](int k) { return knots->UMultiplicitiesValue(k); });
+        n.knotsV = fullKnots(
+            knots->NbVKnots(), [&](int k) { return knots->VKnotsValue(k); },
+            [&](int k) { return knots->VMultiplicitiesValue(k); });
+    }
+    return n;
 }
 
 ReadBack readStep(const std::string& text, const std::string& file) {
     STEPControl_Reader reader;
     return readWith(reader, text, file, [](const Handle(Standard_Transient) & entity) -> std::optional<Geometry> {
         if (const Handle(StepGeom_BSplineCurve) c = Handle(StepGeom_BSplineCurve)::DownCast(entity); !c.IsNull())
-            return Geometry{false, nameOf(c->Name())};
+            return Geometry{false, nameOf(c->Name()), stepNumbers(c)};
         if (const Handle(StepGeom_BSplineSurface) s = Handle(StepGeom_BSplineSurface)::DownCast(entity); !s.IsNull())
-            return Geometry{true, nameOf(s->Name())};
+            return Geometry{true, nameOf(s->Name()), stepNumbers(s)};
         return std::nullopt;
     });
+}
+
+void addCoordinates(std::vector<double>& to, const gp_Pnt& p) { to.insert(to.end(), {p.X(), p.Y(), p.Z()}); }
+
+Numbers igesNumbers(const Handle(IGESGeom_BSplineCurve) & c) {
+    Numbers n;
+    const int last = c->UpperIndex(), p = c->Degree();
+    for (int k = -p; k <= last + 1; ++k) n.knotsU.push_back(c->Knot(k));
+    for (int i = 0; i <= last; ++i) {
+        n.weights.push_back(c->Weight(i));
+        addCoordinates(n.coordinates, c->Pole(i));
+    }
+    return n;
+}
+
+Numbers igesNumbers(const Handle(IGESGeom_BSplineSurface) & s) {
+    Numbers n;
+    for (int k = -s->DegreeU(); k <= s->UpperIndexU() + 1; ++k) n.knotsU.push_back(s->KnotU(k));
+    for (int k = -s->DegreeV(); k <= s->UpperIndexV() + 1; ++k) n.knotsV.push_back(s->KnotV(k));
+    for (int i = 0; i <= s->UpperIndexU(); ++i)
+        for (int j = 0; j <= s->UpperIndexV(); ++j) {
+            n.weights.push_back(s->Weight(i, j));
+            addCoordinates(n.coordinates, s->Pole(i, j));
+        }
+    return n;
 }
 
 ReadBack readIges(const std::string& text, const std::string& file) {
@@ -147,10 +285,12 @@ ReadBack readIges(const std::string& text, const std::string& file) {
     // OCCT's default (1) raises a C0 B-spline to C1 by splitting it at its
     // C0 knots, into pieces on their own parameters; 0 takes it as it is.
     EXPECT_TRUE(Interface_Static::SetIVal("read.iges.bspline.continuity", 0));
-    return readWith(reader, text, file, [](const Handle(Standard_Transient) & e) -> std::optional<Geometry> {
-        const Handle(IGESData_IGESEntity) entity = Handle(IGESData_IGESEntity)::DownCast(e);
-        if (entity.IsNull() || (entity->TypeNumber() != 126 && entity->TypeNumber() != 128)) return std::nullopt;
-        return Geometry{entity->TypeNumber() == 128, nameOf(entity->NameValue())};
+    return readWith(reader, text, file, [](const Handle(Standard_Transient) & entity) -> std::optional<Geometry> {
+        if (const Handle(IGESGeom_BSplineCurve) c = Handle(IGESGeom_BSplineCurve)::DownCast(entity); !c.IsNull())
+            return Geometry{false, nameOf(c->NameValue()), igesNumbers(c)};
+        if (const Handle(IGESGeom_BSplineSurface) s = Handle(IGESGeom_BSplineSurface)::DownCast(entity); !s.IsNull())
+            return Geometry{true, nameOf(s->NameValue()), igesNumbers(s)};
+        return std::nullopt;
     });
 }
 
@@ -198,6 +338,18 @@ bool onlyC0(const NurbsSurface& s) {
     return c0(s.degreeU, s.knotsU) || c0(s.degreeV, s.knotsV);
 }
 
+/// Whether a surface's boundary curves meet across u or across v.
+bool closesSomeWay(const NurbsSurface& s) {
+    const Interval u = s.domainU(), v = s.domainV();
+    bool closedU = true, closedV = true;
+    for (int k = 0; k <= 16; ++k) {
+        const double a = u.lo + (u.hi - u.lo) * k / 16.0, b = v.lo + (v.hi - v.lo) * k / 16.0;
+        closedU = closedU && maxAbs(s.eval(u.lo, b) - s.eval(u.hi, b)) <= 1e-12;
+        closedV = closedV && maxAbs(s.eval(a, v.lo) - s.eval(a, v.hi)) <= 1e-12;
+    }
+    return closedU || closedV;
+}
+
 /// The notices IGESToBRep gives while transferring good surfaces, about
 /// the geometry rather than the file: "Surface is made periodic." for each
 /// closed one (it converts them, IGES_1221) and "Resulting Geom_Surface is
@@ -205,14 +357,7 @@ bool onlyC0(const NurbsSurface& s) {
 std::vector<std::string> igesNotices(const std::vector<ExactForm>& objects) {
     std::vector<std::string> notices;
     for (const NurbsSurface* s : expectedOf(objects).surfaces) {
-        const Interval u = s->domainU(), v = s->domainV();
-        bool closedU = true, closedV = true;
-        for (int k = 0; k <= 16; ++k) {
-            const double a = u.lo + (u.hi - u.lo) * k / 16.0, b = v.lo + (v.hi - v.lo) * k / 16.0;
-            closedU = closedU && maxAbs(s->eval(u.lo, b) - s->eval(u.hi, b)) <= 1e-12;
-            closedV = closedV && maxAbs(s->eval(a, v.lo) - s->eval(a, v.hi)) <= 1e-12;
-        }
-        if (closedU || closedV) notices.push_back("warning: Surface is made periodic.");
+        if (closesSomeWay(*s)) notices.push_back("warning: Surface is made periodic.");
         if (onlyC0(*s)) notices.push_back("warning: Resulting Geom_Surface is C0-continuous.");
     }
     std::sort(notices.begin(), notices.end());
@@ -227,8 +372,11 @@ std::string lines(const std::vector<std::string>& messages) {
 
 /// The checks of the file comment on what was read back: no message at all
 /// while loading, and none but `notices` (in any order) while transferring;
-/// `scale` is the reader's millimetres per model unit.
-void checkReadBack(const ReadBack& r, const std::vector<ExactForm>& objects, const std::string& what,
+/// `scale` is the reader's millimetres per model unit. Every entity must
+/// also hold, as the reader parsed it, exactly the
+/// numbers written, bit for bit (the transfer may then rework them: OCCT
+/// makes closed curves and surfaces periodic, and clamps unclamped ones).
+void checkReadBack(const ReadBack& r, const std::vector<ExactForm>& objects, const std::string& what, Format format,
                    double scale = 1.0, std::vector<std::string> notices = {}) {
     ASSERT_TRUE(r.done) << what;
     EXPECT_TRUE(r.loadMessages.empty()) << what << "\n" << lines(r.loadMessages);
@@ -250,6 +398,7 @@ void checkReadBack(const ReadBack& r, const std::vector<ExactForm>& objects, con
         for (const double t : sampleParameters(c.degree, c.knots))
             worst = std::max(worst, relativeError(c.eval(t), r.curves[k]->Value(t), scale));
         EXPECT_LE(worst, 1e-9) << what << ": curve " << k << " of degree " << c.degree;
+        EXPECT_EQ(numbersDifference(r.curveNumbers[k], numbersOf(c, format)), "") << what << ": curve " << k;
     }
     for (std::size_t k = 0; k < e.surfaces.size(); ++k) {
         const NurbsSurface& s = *e.surfaces[k];
@@ -265,6 +414,7 @@ void checkReadBack(const ReadBack& r, const std::vector<ExactForm>& objects, con
             for (const double v : sampleParameters(s.degreeV, s.knotsV))
                 worst = std::max(worst, relativeError(s.eval(u, v), r.surfaces[k]->Value(u, v), scale));
         EXPECT_LE(worst, 1e-9) << what << ": surface " << k << " of degrees " << s.degreeU << ", " << s.degreeV;
+        EXPECT_EQ(numbersDifference(r.surfaceNumbers[k], numbersOf(s, format)), "") << what << ": surface " << k;
     }
 }
 
@@ -328,7 +478,7 @@ TEST(OcctStepOracle, ExampleObjectsReadBackExactly) {
     for (const char* name : kExamples) {
         const std::vector<ExactForm> forms = exampleForms(name, none);
         written += forms.size();
-        checkReadBack(readStep(stepText(forms), "example.stp"), forms, name);
+        checkReadBack(readStep(stepText(forms), "example.stp"), forms, name, Format::Step);
     }
     EXPECT_GT(written, 20u);
     RecordProperty("objects", static_cast<int>(written));
@@ -340,7 +490,7 @@ TEST(OcctIgesOracle, ExampleObjectsReadBackExactly) {
     for (const char* name : kExamples) {
         const std::vector<ExactForm> forms = exampleForms(name, none);
         written += forms.size();
-        checkReadBack(readIges(igesText(forms), "example.igs"), forms, name, 1.0, igesNotices(forms));
+        checkReadBack(readIges(igesText(forms), "example.igs"), forms, name, Format::Iges, 1.0, igesNotices(forms));
     }
     EXPECT_GT(written, 20u);
 }
@@ -374,12 +524,12 @@ std::vector<ExactForm> randomForms(std::uint64_t seed) {
 }
 
 TEST(OcctStepOracle, RandomNurbsReadBackExactly) {
-    checkReadBack(readStep(stepText(randomForms(12)), "random.stp"), randomForms(12), "random");
+    checkReadBack(readStep(stepText(randomForms(12)), "random.stp"), randomForms(12), "random", Format::Step);
 }
 
 TEST(OcctIgesOracle, RandomNurbsReadBackExactly) {
     const std::vector<ExactForm> forms = randomForms(12);
-    checkReadBack(readIges(igesText(forms), "random.igs"), forms, "random", 1.0, igesNotices(forms));
+    checkReadBack(readIges(igesText(forms), "random.igs"), forms, "random", Format::Iges, 1.0, igesNotices(forms));
 }
 
 TEST(OcctStepOracle, UnitsScaleToTheReadersMillimetres) {
@@ -388,7 +538,7 @@ TEST(OcctStepOracle, UnitsScaleToTheReadersMillimetres) {
                                    std::pair{LengthUnit::Centimetre, 10.0}}) {
         StepOptions options = stepOptions();
         options.unit = unit;
-        checkReadBack(readStep(stepText(forms, options), "unit.stp"), forms, "unit", mm);
+        checkReadBack(readStep(stepText(forms, options), "unit.stp"), forms, "unit", Format::Step, mm);
     }
 }
 
@@ -398,7 +548,8 @@ TEST(OcctIgesOracle, UnitsScaleToTheReadersMillimetres) {
                                    std::pair{LengthUnit::Centimetre, 10.0}}) {
         IgesOptions options = igesOptions();
         options.unit = unit;
-        checkReadBack(readIges(igesText(forms, options), "unit.igs"), forms, "unit", mm, igesNotices(forms));
+        checkReadBack(readIges(igesText(forms, options), "unit.igs"), forms, "unit", Format::Iges, mm,
+                      igesNotices(forms));
     }
 }
 
