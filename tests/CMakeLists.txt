@@ -85,20 +85,10 @@ endif()
 # readers (libocct-data-exchange-dev), used by this test program only.
 # Optional like SISL: without OCCT these tests are skipped, unless
 # SWEPT_REQUIRE_ORACLES makes that an error. Its headers and toolkits are
-# found directly, as bench/ does (OCCT's CMake package wants every
-# installed module's targets).
-find_path(OCCT_EXCHANGE_INCLUDE_DIR STEPControl_Reader.hxx PATH_SUFFIXES opencascade)
-set(OCCT_EXCHANGE_LIBRARIES)
-set(OCCT_EXCHANGE_FOUND TRUE)
-foreach(toolkit TKSTEP TKSTEPBase TKIGES TKXSBase TKBRep TKG3d TKMath TKernel)
-  find_library(OCCT_EXCHANGE_${toolkit}_LIBRARY NAMES ${toolkit})
-  if(OCCT_EXCHANGE_${toolkit}_LIBRARY)
-    list(APPEND OCCT_EXCHANGE_LIBRARIES ${OCCT_EXCHANGE_${toolkit}_LIBRARY})
-  else()
-    set(OCCT_EXCHANGE_FOUND FALSE)
-  endif()
-endforeach()
-if(OCCT_EXCHANGE_FOUND AND OCCT_EXCHANGE_INCLUDE_DIR)
+# found directly, as bench/ finds them.
+include(SweptFindOcct)
+swept_find_occt(OCCT_EXCHANGE STEPControl_Reader.hxx TKSTEP TKSTEPBase TKIGES TKXSBase TKBRep TKG3d TKMath TKernel)
+if(OCCT_EXCHANGE_FOUND)
   add_executable(test_occt_oracle oracle/occt_oracle_test.cpp)
   # OCCT's headers are not ours to keep warning-free.
   target_include_directories(test_occt_oracle SYSTEM PRIVATE ${OCCT_EXCHANGE_INCLUDE_DIR})
