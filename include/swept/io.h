@@ -23,7 +23,6 @@
 #include "swept/io/file_names.h"
 #include "swept/io/gltf.h"
 #include "swept/io/iges.h"
-#include "swept/io/length_unit.h"
 #include "swept/io/mesh_file.h"
 #include "swept/io/model_files.h"
 #include "swept/io/obj.h"

@@ -181,8 +181,12 @@ IgesEntity surfaceEntity(const NurbsSurface& s) {
 /// The units flag and name of the Global section (IGES 5.3, Table 3).
 std::pair<int, const char*> unitsOf(LengthUnit unit) {
     switch (unit) {
+        case LengthUnit::Micron:
+            return {9, "UM"};
         case LengthUnit::Inch:
             return {1, "IN"};
+        case LengthUnit::Foot:
+            return {4, "FT"};
         case LengthUnit::Metre:
             return {6, "M"};
         case LengthUnit::Centimetre:

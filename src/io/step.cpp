@@ -162,21 +162,28 @@ std::string surfaceEntity(Part21Data& data, const NurbsSurface& surface, const s
                     ") REPRESENTATION_ITEM(" + part21String(name) + ") SURFACE())");
 }
 
-/// The length unit's instance: an SI unit, or the inch as a unit converted
-/// from the millimetre.
+/// The length unit's instance: an SI unit, or the inch or the foot as a
+/// unit converted from the millimetre (25.4 and 304.8 of them).
 std::string lengthUnit(Part21Data& data, LengthUnit unit) {
+    auto converted = [&](const char* name, const char* millimetres) {
+        const std::string mm = data.add("(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.MILLI.,.METRE.))");
+        const std::string measure =
+            data.add("LENGTH_MEASURE_WITH_UNIT(LENGTH_MEASURE(" + std::string(millimetres) + ")," + mm + ")");
+        const std::string exponents = data.add("DIMENSIONAL_EXPONENTS(1.,0.,0.,0.,0.,0.,0.)");
+        return data.add("(CONVERSION_BASED_UNIT('" + std::string(name) + "'," + measure +
+                        ") LENGTH_UNIT() NAMED_UNIT(" + exponents + "))");
+    };
     switch (unit) {
+        case LengthUnit::Micron:
+            return data.add("(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.MICRO.,.METRE.))");
         case LengthUnit::Centimetre:
             return data.add("(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.CENTI.,.METRE.))");
         case LengthUnit::Metre:
             return data.add("(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT($,.METRE.))");
-        case LengthUnit::Inch: {
-            const std::string mm = data.add("(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.MILLI.,.METRE.))");
-            const std::string measure = data.add("LENGTH_MEASURE_WITH_UNIT(LENGTH_MEASURE(25.4)," + mm + ")");
-            const std::string exponents = data.add("DIMENSIONAL_EXPONENTS(1.,0.,0.,0.,0.,0.,0.)");
-            return data.add("(CONVERSION_BASED_UNIT('INCH'," + measure + ") LENGTH_UNIT() NAMED_UNIT(" + exponents +
-                            "))");
-        }
+        case LengthUnit::Inch:
+            return converted("INCH", "25.4");
+        case LengthUnit::Foot:
+            return converted("FOOT", "304.8");
         case LengthUnit::Millimetre:
             break;
     }

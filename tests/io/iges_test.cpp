@@ -146,6 +146,15 @@ TEST(WriteIges, TheGlobalSectionSaysTheUnitAndTheDates) {
     for (const std::string& r : recordsOf(igesOf({}, options)))
         if (r[72] == 'G') global += trimmed(r.substr(0, 72));
     EXPECT_NE(global.find(",1.,2,2HMM,"), std::string::npos) << global;
+    for (const auto& [unit, flag] :
+         {std::pair{LengthUnit::Micron, ",1.,9,2HUM,"}, std::pair{LengthUnit::Foot, ",1.,4,2HFT,"},
+          std::pair{LengthUnit::Centimetre, ",1.,10,2HCM,"}, std::pair{LengthUnit::Metre, ",1.,6,1HM,"}}) {
+        options.unit = unit;
+        global.clear();
+        for (const std::string& r : recordsOf(igesOf({}, options)))
+            if (r[72] == 'G') global += trimmed(r.substr(0, 72));
+        EXPECT_NE(global.find(flag), std::string::npos) << global;
+    }
 }
 
 TEST(WriteIges, ACurveIsEntity126WithItsFlagsAndANameProperty) {

@@ -206,6 +206,12 @@ TEST(WriteStep, TheUnitIsTheContextsLengthUnit) {
                                                    R"(NAMED_UNIT\(#\d+\)\);.*LENGTH_MEASURE\(1\.E-06\),#\1,)")))
         << inch;
     EXPECT_NE(inch.find("LENGTH_MEASURE_WITH_UNIT(LENGTH_MEASURE(25.4),"), std::string::npos);
+    options.unit = LengthUnit::Foot;
+    const std::string foot = joined(stepOf({}, options));
+    EXPECT_NE(foot.find("(CONVERSION_BASED_UNIT('FOOT',"), std::string::npos);
+    EXPECT_NE(foot.find("LENGTH_MEASURE_WITH_UNIT(LENGTH_MEASURE(304.8),"), std::string::npos);
+    options.unit = LengthUnit::Micron;
+    EXPECT_NE(stepOf({}, options).find("(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.MICRO.,.METRE.))"), std::string::npos);
 }
 
 }  // namespace

@@ -532,10 +532,16 @@ TEST(OcctIgesOracle, RandomNurbsReadBackExactly) {
     checkReadBack(readIges(igesText(forms), "random.igs"), forms, "random", Format::Iges, 1.0, igesNotices(forms));
 }
 
+/// The units and the millimetres in each.
+const std::pair<LengthUnit, double> kUnits[] = {{LengthUnit::Micron, 0.001},
+                                                {LengthUnit::Centimetre, 10.0},
+                                                {LengthUnit::Inch, 25.4},
+                                                {LengthUnit::Foot, 304.8},
+                                                {LengthUnit::Metre, 1000.0}};
+
 TEST(OcctStepOracle, UnitsScaleToTheReadersMillimetres) {
     const std::vector<ExactForm> forms = randomForms(5);
-    for (const auto& [unit, mm] : {std::pair{LengthUnit::Inch, 25.4}, std::pair{LengthUnit::Metre, 1000.0},
-                                   std::pair{LengthUnit::Centimetre, 10.0}}) {
+    for (const auto& [unit, mm] : kUnits) {
         StepOptions options = stepOptions();
         options.unit = unit;
         checkReadBack(readStep(stepText(forms, options), "unit.stp"), forms, "unit", Format::Step, mm);
@@ -544,8 +550,7 @@ TEST(OcctStepOracle, UnitsScaleToTheReadersMillimetres) {
 
 TEST(OcctIgesOracle, UnitsScaleToTheReadersMillimetres) {
     const std::vector<ExactForm> forms = randomForms(5);
-    for (const auto& [unit, mm] : {std::pair{LengthUnit::Inch, 25.4}, std::pair{LengthUnit::Metre, 1000.0},
-                                   std::pair{LengthUnit::Centimetre, 10.0}}) {
+    for (const auto& [unit, mm] : kUnits) {
         IgesOptions options = igesOptions();
         options.unit = unit;
         checkReadBack(readIges(igesText(forms, options), "unit.igs"), forms, "unit", Format::Iges, mm,

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "swept/io/length_unit.h"
+#include "swept/io/mesh_file.h"
 #include "swept/math/span.h"
 #include "swept/scene/exact_form.h"
 
@@ -14,7 +14,7 @@ namespace swept {
 
 struct IgesOptions {
     /// The unit the coordinates are in (the Global section's units flag and
-    /// name); they are written as they are.
+    /// name: 9 UM, 2 MM, 10 CM, 1 IN, 4 FT, 6 M); they are written as they are.
     LengthUnit unit = LengthUnit::Millimetre;
     /// The Global section's minimum resolution, in model units.
     double resolution = 1e-7;

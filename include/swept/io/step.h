@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "swept/io/length_unit.h"
+#include "swept/io/mesh_file.h"
 #include "swept/math/span.h"
 #include "swept/scene/exact_form.h"
 
@@ -14,7 +14,8 @@ namespace swept {
 
 struct StepOptions {
     /// The unit the coordinates are in (the representation context's
-    /// LENGTH_UNIT); they are written as they are.
+    /// LENGTH_UNIT: an SI unit, or the inch or the foot converted from the
+    /// millimetre); they are written as they are.
     LengthUnit unit = LengthUnit::Millimetre;
     /// The distance in model units below which a reader may treat points as
     /// one (GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT's distance_accuracy_value).
