@@ -17,7 +17,11 @@ std::string igesReal(double v) {
     return out;
 }
 
-std::string hollerith(std::string_view text) {
+namespace {
+
+/// Text as a record may hold it: control characters (0x00-0x1F, 0x7F) as
+/// \xNN and a backslash as \\, every other byte as it is.
+std::string recordText(std::string_view text) {
     static const char kHex[] = "0123456789abcdef";
     std::string bytes;
     for (const char c : text) {
@@ -31,6 +35,13 @@ std::string hollerith(std::string_view text) {
             bytes += c;
         }
     }
+    return bytes;
+}
+
+}  // namespace
+
+std::string hollerith(std::string_view text) {
+    const std::string bytes = recordText(text);
     return std::to_string(bytes.size()) + "H" + bytes;
 }
 
@@ -230,8 +241,9 @@ bool writeIges(std::ostream& out, Span<const ExactForm> objects, const IgesOptio
 
     IgesRecords records;
     // Start: the description, 72 columns a record.
-    for (std::size_t at = 0; at < options.description.size() || at == 0; at += 72)
-        records.record(std::string_view(options.description).substr(std::min(at, options.description.size()), 72), 'S');
+    const std::string start = recordText(options.description);
+    for (std::size_t at = 0; at < start.size() || at == 0; at += 72)
+        records.record(std::string_view(start).substr(std::min(at, start.size()), 72), 'S');
     // Global (IGES 5.3, §2.2.4.3), fields 1 to 25.
     const auto [unitsFlag, unitsName] = unitsOf(options.unit);
     const std::string date = optionalHollerith(options.timeStamp);

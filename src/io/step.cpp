@@ -213,8 +213,9 @@ bool writeStep(std::ostream& out, Span<const ExactForm> objects, const StepOptio
     Part21Data data;
     // The product whose shape the geometry is (AP242's part 41 chain).
     const std::string application = data.add("APPLICATION_CONTEXT('managed model based 3d engineering')");
-    data.add("APPLICATION_PROTOCOL_DEFINITION('international standard','ap242_managed_model_based_3d_engineering'," +
-             std::string("2011,") + application + ")");
+    data.add(
+        "APPLICATION_PROTOCOL_DEFINITION('international standard','ap242_managed_model_based_3d_engineering',2011," +
+        application + ")");
     const std::string productContext = data.add("PRODUCT_CONTEXT(''," + application + ",'mechanical')");
     const std::string productName = part21String(options.productName);
     const std::string product =
@@ -225,7 +226,7 @@ bool writeStep(std::ostream& out, Span<const ExactForm> objects, const StepOptio
         data.add("PRODUCT_DEFINITION_CONTEXT('part definition'," + application + ",'design')");
     const std::string definition =
         data.add("PRODUCT_DEFINITION('design',''," + formation + "," + definitionContext + ")");
-    const std::string shape = data.add("PRODUCT_DEFINITION_SHAPE(''," + std::string("''") + "," + definition + ")");
+    const std::string shape = data.add("PRODUCT_DEFINITION_SHAPE('',''," + definition + ")");
     const std::size_t representation = data.reserve();
     data.add("SHAPE_DEFINITION_REPRESENTATION(" + shape + "," + Part21Data::ref(representation) + ")");
 
@@ -256,9 +257,9 @@ bool writeStep(std::ostream& out, Span<const ExactForm> objects, const StepOptio
         items.push_back(data.add((surfaces ? "GEOMETRIC_SET(" : "GEOMETRIC_CURVE_SET(") + part21String(o.name) + "," +
                                  list(elements) + ")"));
     }
-    data.define(representation, (surfaces ? "GEOMETRICALLY_BOUNDED_SURFACE_SHAPE_REPRESENTATION("
-                                          : "GEOMETRICALLY_BOUNDED_WIREFRAME_SHAPE_REPRESENTATION(") +
-                                    std::string("''") + "," + list(items) + "," + context + ")");
+    const std::string kind = surfaces ? "GEOMETRICALLY_BOUNDED_SURFACE_SHAPE_REPRESENTATION"
+                                      : "GEOMETRICALLY_BOUNDED_WIREFRAME_SHAPE_REPRESENTATION";
+    data.define(representation, kind + "(''," + list(items) + "," + context + ")");
 
     out << "ISO-10303-21;\nHEADER;\n";
     out << "FILE_DESCRIPTION(" << list(descriptionStrings(options.description)) << ",'2;1');\n";

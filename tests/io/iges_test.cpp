@@ -103,7 +103,7 @@ TEST(WriteIges, RecordsAreEightyColumnsNumberedWithinTheirSections) {
     arc.name = std::string(150, 'n');  // a name longer than a record
     arc.curves.push_back(quarterCircleNurbs());
     IgesOptions options;
-    options.description = std::string(100, 'd');
+    options.description = std::string(99, 'd') + "\n";  // a newline would end the record early
     const std::vector<std::string> records = recordsOf(igesOf({arc}, options));
     std::map<char, int> counts;
     const std::string order = "SGDPT";
@@ -117,7 +117,8 @@ TEST(WriteIges, RecordsAreEightyColumnsNumberedWithinTheirSections) {
         std::snprintf(expected, sizeof expected, "%07d", ++counts[letter]);
         EXPECT_EQ(r.substr(73), expected) << r;
     }
-    EXPECT_EQ(counts['S'], 2);  // 100 characters: 72 + 28
+    EXPECT_EQ(counts['S'], 2);  // 99 characters and \x0a: 72 + 31
+    EXPECT_EQ(records[1].substr(0, 31), std::string(27, 'd') + "\\x0a");
     EXPECT_EQ(counts['T'], 1);
     char terminate[40];
     std::snprintf(terminate, sizeof terminate, "S%7dG%7dD%7dP%7d", counts['S'], counts['G'], counts['D'], counts['P']);

@@ -18,7 +18,8 @@ struct IgesOptions {
     LengthUnit unit = LengthUnit::Millimetre;
     /// The Global section's minimum resolution, in model units.
     double resolution = 1e-7;
-    /// The Start section: a sentence about the file, any length.
+    /// The Start section: a sentence about the file, any length (control
+    /// characters written as hollerith() writes them).
     std::string description = "Exact NURBS geometry written by swept";
     /// The Global section's file name ("" leaves it out) and its dates of
     /// generation and of the model change, as IGES writes a date
