@@ -1,5 +1,7 @@
 #include "surface_output.h"
 
+#include "exact_output.h"
+
 #include <unistd.h>
 
 #include <cctype>
@@ -126,7 +128,7 @@ std::optional<std::vector<std::string>> perSurfacePaths(const Loaded& m, const s
     std::map<std::string, std::size_t> owner;  // file name -> surface
     for (std::size_t index : surfaces) {
         const SwpObject& s = m.model.objects[index];
-        const std::string file = fileNameFor(s.name, before, "." + std::string(infoOf(format).extensions));
+        const std::string file = fileNameFor(s.name, before, "." + std::string(writtenExtension(format)));
         if (file.empty()) {
             err << "swept build: the prefix '" << printableText(before) << "' leaves no room for a file name ("
                 << kMaxFileNameBytes << " bytes at most); nothing written\n";
@@ -160,15 +162,24 @@ void addMeshOutputOptions(CLI::App& cmd, BuildArgs& args) {
     cmd.add_flag("--bin", args.separateBuffer,
                  "glTF text: write its buffer beside it as FILE.bin instead of embedding it");
     cmd.add_option("--up", args.up,
-                   "the axis that is up in the program reading the file, y or z (default: z for STL and 3MF, y "
-                   "otherwise); the model is turned from its --drawn-up to it");
+                   "the axis that is up in the program reading the file, y or z (default: z for STL, 3MF, STEP and "
+                   "IGES, y otherwise); the model is turned from its --drawn-up to it");
     cmd.add_option("--drawn-up", args.drawnUp, "the axis that is up in the model as drawn, y (default) or z");
     cmd.add_option("--scale", args.scaleText, "multiply every coordinate by S (> 0), to change units");
-    cmd.add_option("--unit", args.unit, "3MF's unit: micron, mm (default), cm, inch, foot or m");
+    cmd.add_option("--unit", args.unit,
+                   "the unit 3MF, STEP and IGES declare: micron, mm (default), cm, inch, foot or m");
 }
 
 UpAxis defaultUp(MeshFormat format) noexcept {
-    return format == MeshFormat::Stl || format == MeshFormat::ThreeMf ? UpAxis::Z : UpAxis::Y;
+    switch (format) {
+        case MeshFormat::Stl:
+        case MeshFormat::ThreeMf:
+        case MeshFormat::Step:
+        case MeshFormat::Iges:
+            return UpAxis::Z;
+        default:
+            return UpAxis::Y;
+    }
 }
 
 std::optional<MeshOutput> resolveMeshOutput(const BuildArgs& args, std::ostream& err) {
@@ -233,8 +244,8 @@ std::optional<MeshOutput> resolveMeshOutput(const BuildArgs& args, std::ostream&
             err << "swept build: --unit " << printableText(args.unit) << ": give micron, mm, cm, inch, foot or m\n";
             return std::nullopt;
         }
-        if (o.format != MeshFormat::ThreeMf) {
-            err << "swept build: --unit is for 3MF (other formats have no unit; --scale converts)\n";
+        if (o.format != MeshFormat::ThreeMf && o.format != MeshFormat::Step && o.format != MeshFormat::Iges) {
+            err << "swept build: --unit is for 3MF, STEP and IGES (other formats have no unit; --scale converts)\n";
             return std::nullopt;
         }
         o.file.unit = *u;
@@ -253,6 +264,13 @@ void addMeshWriterMemory(const Loaded& m, const std::vector<std::size_t>& surfac
     if (format == MeshFormat::Obj) {
         addObjWriter(estimate);
         addSurfacesOneAtATime(m, surfaces, estimate);
+        return;
+    }
+    if (infoOf(format).exact) {
+        // No mesh: the exact forms, control nets at most 9 times the
+        // model's points (a revolution's rational circle), and their text.
+        estimate.hold({"the exact forms", std::nullopt,
+                       saturatingAdd(saturatingMul(modelBytes(m.model), 16), std::uint64_t(1) << 20)});
         return;
     }
     // Every mesh is held until the file is written; each is built (and
@@ -277,6 +295,7 @@ void addMeshWriterMemory(const Loaded& m, const std::vector<std::size_t>& surfac
 std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::size_t>& surfaces, const BuildArgs& args,
                                      const MeshOutput& output, const std::string& source, CommandOutputs& files,
                                      std::ostream& out, std::ostream& err) {
+    if (infoOf(output.format).exact) return writeExactForms(m, args, output, source, files, out, err);
     MeshFileOptions fileOptions = output.file;
     fileOptions.objFlavor = m.options.convention == Convention::Mit6837 ? ObjFlavor::Mit6837 : ObjFlavor::Swept;
     const bool quiet = args.model.quiet;

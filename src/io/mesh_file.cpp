@@ -12,14 +12,27 @@ namespace swept {
 
 namespace {
 
-constexpr std::array<MeshFormatInfo, 6> kFormats{{
-    {MeshFormat::Obj, "obj", "obj", false, "Wavefront OBJ text"},
-    {MeshFormat::Stl, "stl", "stl", true, "STL, binary (--ascii for text)"},
-    {MeshFormat::Ply, "ply", "ply", true, "PLY, binary little-endian (--ascii for text)"},
-    {MeshFormat::Glb, "glb", "glb", true, "glTF 2.0 binary"},
-    {MeshFormat::Gltf, "gltf", "gltf", false, "glTF 2.0 text, buffer embedded"},
-    {MeshFormat::ThreeMf, "3mf", "3mf", true, "3MF package"},
+constexpr std::array<MeshFormatInfo, 8> kFormats{{
+    {MeshFormat::Obj, "obj", "obj", false, false, "Wavefront OBJ text"},
+    {MeshFormat::Stl, "stl", "stl", true, false, "STL, binary (--ascii for text)"},
+    {MeshFormat::Ply, "ply", "ply", true, false, "PLY, binary little-endian (--ascii for text)"},
+    {MeshFormat::Glb, "glb", "glb", true, false, "glTF 2.0 binary"},
+    {MeshFormat::Gltf, "gltf", "gltf", false, false, "glTF 2.0 text, buffer embedded"},
+    {MeshFormat::ThreeMf, "3mf", "3mf", true, false, "3MF package"},
+    {MeshFormat::Step, "step", "step stp", false, true, "STEP AP242, exact NURBS geometry"},
+    {MeshFormat::Iges, "iges", "igs iges", false, true, "IGES 5.3, exact NURBS geometry"},
 }};
+
+/// Calls f(extension) for each of a format's extensions.
+template <class F>
+void forEachExtension(const MeshFormatInfo& info, F&& f) {
+    std::string_view rest = info.extensions;
+    while (!rest.empty()) {
+        const std::size_t space = rest.find(' ');
+        f(rest.substr(0, space));
+        rest = space == std::string_view::npos ? std::string_view() : rest.substr(space + 1);
+    }
+}
 
 }  // namespace
 
@@ -31,6 +44,11 @@ const MeshFormatInfo& infoOf(MeshFormat format) noexcept {
     return kFormats[0];
 }
 
+std::string_view writtenExtension(MeshFormat format) noexcept {
+    const std::string_view all = infoOf(format).extensions;
+    return all.substr(0, all.find(' '));
+}
+
 std::optional<MeshFormat> meshFormatNamed(std::string_view name) noexcept {
     for (const MeshFormatInfo& f : kFormats)
         if (sameIgnoringCase(f.name, name)) return f.format;
@@ -40,14 +58,18 @@ std::optional<MeshFormat> meshFormatNamed(std::string_view name) noexcept {
 std::optional<MeshFormat> meshFormatOfPath(std::string_view path) noexcept {
     const std::string_view extension = extensionOf(path);
     if (extension.empty()) return std::nullopt;
-    for (const MeshFormatInfo& f : kFormats)
-        if (sameIgnoringCase(f.extensions, extension)) return f.format;
+    for (const MeshFormatInfo& f : kFormats) {
+        bool found = false;
+        forEachExtension(f, [&](std::string_view e) { found = found || sameIgnoringCase(e, extension); });
+        if (found) return f.format;
+    }
     return std::nullopt;
 }
 
 std::string meshExtensionList() {
     std::string list;
-    for (const MeshFormatInfo& f : kFormats) list += (list.empty() ? "." : ", .") + std::string(f.extensions);
+    for (const MeshFormatInfo& f : kFormats)
+        forEachExtension(f, [&](std::string_view e) { list += (list.empty() ? "." : ", .") + std::string(e); });
     return list;
 }
 
@@ -89,6 +111,10 @@ bool writeMeshFile(std::ostream& out, MeshFormat format, Span<const NamedMesh> m
             return writeGltf(out, meshes, false, options, error);
         case MeshFormat::ThreeMf:
             return writeThreeMf(out, meshes, options, error);
+        case MeshFormat::Step:
+        case MeshFormat::Iges:
+            error = "STEP and IGES hold the exact forms, not meshes (writeStep, writeIges)";
+            return false;
         case MeshFormat::Obj:
             break;
     }

@@ -8,10 +8,7 @@
 namespace swept {
 
 void orientForExport(Mesh& mesh, UpAxis drawnUp, UpAxis targetUp, double scale) noexcept {
-    const auto turn = [drawnUp, targetUp](glm::vec3 v) {
-        if (drawnUp == targetUp) return v;
-        return targetUp == UpAxis::Z ? glm::vec3(v.x, -v.z, v.y) : glm::vec3(v.x, v.z, -v.y);
-    };
+    const auto turn = [drawnUp, targetUp](const glm::vec3& v) { return turnForExport(v, drawnUp, targetUp); };
     const auto s = static_cast<float>(scale);
     for (glm::vec3& p : mesh.positions) p = turn(p) * s;
     for (glm::vec3& n : mesh.normals) n = turn(n);

@@ -1,5 +1,7 @@
 #include "swept/scene/exact_form.h"
 
+#include "swept/mesh/mesh_export.h"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -96,6 +98,14 @@ ExactForm exactFormOf(const SwpModel& model, std::size_t index, const BuildOptio
     }
     form.none = "it is not a surface swept knows the exact form of";
     return form;
+}
+
+void orientForExport(ExactForm& form, UpAxis drawnUp, UpAxis targetUp, double scale) noexcept {
+    const auto place = [&](Point3& p) { p = turnForExport(p, drawnUp, targetUp) * scale; };
+    for (Nurbs& c : form.curves)
+        for (Point3& p : c.points) place(p);
+    for (NurbsSurface& s : form.surfaces)
+        for (Point3& p : s.points) place(p);
 }
 
 }  // namespace swept

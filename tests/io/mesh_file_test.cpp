@@ -443,7 +443,15 @@ TEST(MeshFormat, ExtensionsAndNamesPickFormatsInAnyCase) {
     EXPECT_EQ(extensionOf("model.tar.gz"), "gz");
     EXPECT_EQ(meshFormatNamed("3MF"), MeshFormat::ThreeMf);
     EXPECT_EQ(meshFormatNamed("stla"), std::nullopt);
-    EXPECT_EQ(meshExtensionList(), ".obj, .stl, .ply, .glb, .gltf, .3mf");
+    EXPECT_EQ(meshFormatOfPath("part.STP"), MeshFormat::Step);
+    EXPECT_EQ(meshFormatOfPath("part.step"), MeshFormat::Step);
+    EXPECT_EQ(meshFormatOfPath("part.igs"), MeshFormat::Iges);
+    EXPECT_EQ(meshFormatOfPath("part.IGES"), MeshFormat::Iges);
+    EXPECT_EQ(writtenExtension(MeshFormat::Step), "step");
+    EXPECT_EQ(writtenExtension(MeshFormat::Iges), "igs");
+    EXPECT_TRUE(infoOf(MeshFormat::Step).exact);
+    EXPECT_FALSE(infoOf(MeshFormat::Glb).exact);
+    EXPECT_EQ(meshExtensionList(), ".obj, .stl, .ply, .glb, .gltf, .3mf, .step, .stp, .igs, .iges");
     for (const MeshFormatInfo& f : meshFormats()) {
         EXPECT_EQ(meshFormatNamed(f.name), f.format);
         EXPECT_EQ(&infoOf(f.format), &f);

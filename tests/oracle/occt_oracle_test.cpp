@@ -55,6 +55,7 @@
 #include "swept/io.h"
 #include "swept/io/iges.h"
 #include "swept/io/step.h"
+#include "swept/mesh/mesh_export.h"
 #include "swept/scene/exact_form.h"
 #include "test_support.h"
 
@@ -493,6 +494,37 @@ TEST(OcctIgesOracle, ExampleObjectsReadBackExactly) {
         checkReadBack(readIges(igesText(forms), "example.igs"), forms, name, Format::Iges, 1.0, igesNotices(forms));
     }
     EXPECT_GT(written, 20u);
+}
+
+/// What `swept build -o FILE` wrote for examples/NAME: its exact forms as
+/// the CLI turns them by default (y-up models, z-up for CAD) and scaled.
+std::vector<ExactForm> cliForms(const std::string& name, double scale) {
+    std::size_t none = 0;
+    std::vector<ExactForm> forms = exampleForms(name, none);
+    for (ExactForm& f : forms) orientForExport(f, UpAxis::Y, UpAxis::Z, scale);
+    return forms;
+}
+
+TEST(OcctCliOracle, BuildWritesStepAndIgesThatReadBackAsTheFormsTurnedZUp) {
+    const std::string model = std::string(SWEPT_SOURCE_DIR) + "/examples/vase-and-knot.swp";
+    for (const char* extension : {"step", "stp", "igs", "iges"}) {
+        SCOPED_TRACE(extension);
+        const std::string path = tempPath(std::string("cli.") + extension);
+        const RunResult r = runSwept({"build", model, "-o", path, "--scale", "2"});
+        ASSERT_EQ(r.status, 0) << r.err;
+        // The sweep has no exact form: left out, with a warning that says so.
+        EXPECT_NE(r.out.find("gcyl 'tube': warning: no exact form"), std::string::npos) << r.out;
+        const std::string text = readFile(path).value_or("");
+        const std::vector<ExactForm> forms = cliForms("vase-and-knot.swp", 2.0);
+        ASSERT_EQ(forms.size(), 4u);  // profile, vase, section, path
+        const bool step = extension[0] == 's';
+        if (step) {
+            EXPECT_NE(text.find("left out, having no exact NURBS form: gcyl ''tube''"), std::string::npos);
+            checkReadBack(readStep(text, "cli.stp"), forms, "cli STEP", Format::Step);
+        } else {
+            checkReadBack(readIges(text, "cli.igs"), forms, "cli IGES", Format::Iges, 1.0, igesNotices(forms));
+        }
+    }
 }
 
 /// Random curves and surfaces of degree 1 to 7, polynomial and rational,

@@ -20,26 +20,32 @@ enum class MeshFormat {
     Glb,      ///< glTF 2.0 binary (gltf.h): three.js, Blender, web viewers, game engines
     Gltf,     ///< glTF 2.0 JSON with its buffer embedded (gltf.h)
     ThreeMf,  ///< 3MF core (threemf.h): PrusaSlicer, Cura, Bambu Studio
+    Step,     ///< STEP AP242 (step.h): exact NURBS geometry, not a mesh, for CAD
+    Iges,     ///< IGES 5.3 (iges.h): exact NURBS geometry, not a mesh, for CAD
 };
 
 /// A format's name (as --format takes it) and the extensions that pick it.
 struct MeshFormatInfo {
     MeshFormat format;
     std::string_view name;        ///< "obj", "stl", ...
-    std::string_view extensions;  ///< "stl" or "gltf" — the first is the one written
+    std::string_view extensions;  ///< "stl", or "step stp": the first is the one written
     bool binary;                  ///< bytes that are no text (refused on a terminal)
+    bool exact;                   ///< the exact geometry (writeStep, writeIges), not a mesh
     std::string_view what;        ///< for --help and errors
 };
 
 [[nodiscard]] Span<const MeshFormatInfo> meshFormats() noexcept;
 [[nodiscard]] const MeshFormatInfo& infoOf(MeshFormat format) noexcept;
-/// The format named `name` ("obj", "stl", "ply", "glb", "gltf", "3mf";
+/// The extension a format's files are written with: the first of its
+/// extensions ("step" of "step stp").
+[[nodiscard]] std::string_view writtenExtension(MeshFormat format) noexcept;
+/// The format named `name` ("obj", "stl", "ply", "glb", "gltf", "3mf", "step", "iges";
 /// any case); nullopt for another.
 [[nodiscard]] std::optional<MeshFormat> meshFormatNamed(std::string_view name) noexcept;
 /// The format of a path's extension (any case: "vase.STL"); nullopt when
 /// it has none or another.
 [[nodiscard]] std::optional<MeshFormat> meshFormatOfPath(std::string_view path) noexcept;
-/// ".obj, .stl, .ply, .glb, .gltf, .3mf": for messages.
+/// ".obj, .stl, .ply, .glb, .gltf, .3mf, .step, .stp, .igs, .iges": for messages.
 [[nodiscard]] std::string meshExtensionList();
 
 /// One mesh of a file and its name (an OBJ object, an STL solid, a glTF
@@ -63,7 +69,8 @@ struct MeshFileOptions {
     ObjFlavor objFlavor = ObjFlavor::Swept;    ///< OBJ: swept's text or the course's
 };
 
-/// Writes `meshes` to `out` in `format`. False, with `error` set to a sentence, when the
+/// Writes `meshes` to `out` in `format` (a mesh format: not STEP or IGES,
+/// which take the exact forms). False, with `error` set to a sentence, when the
 /// meshes do not fit the format (more than 2^32 - 1 triangles in an STL
 /// file, say), a library refuses them, or the stream fails.
 bool writeMeshFile(std::ostream& out, MeshFormat format, Span<const NamedMesh> meshes, const MeshFileOptions& options,

@@ -19,6 +19,13 @@ namespace swept {
 /// the volume's sign and unit normals.
 void orientForExport(Mesh& mesh, UpAxis drawnUp, UpAxis targetUp, double scale) noexcept;
 
+/// The turn orientForExport gives a point or a direction.
+template <class V>
+[[nodiscard]] constexpr V turnForExport(const V& v, UpAxis drawnUp, UpAxis targetUp) noexcept {
+    if (drawnUp == targetUp) return v;
+    return targetUp == UpAxis::Z ? V(v.x, -v.z, v.y) : V(v.x, v.z, -v.y);
+}
+
 /// A mesh whose normals and uvs are indexed by `indices` (normalIndices
 /// and uvIndices empty): a vertex for each distinct (position, normal, uv)
 /// triple that a corner uses, in the order first used, sharing positions

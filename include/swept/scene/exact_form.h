@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "swept/curve/nurbs.h"
+#include "swept/math/up_axis.h"
 #include "swept/scene/build.h"
 #include "swept/scene/swp_model.h"
 #include "swept/surface/nurbs_surface.h"
@@ -48,6 +49,11 @@ struct ExactForm {
 /// - gcyl: none (a sweep along moving frames is not a NURBS surface).
 /// Caps that the mesh adds (srev, loft) are named in `omitted`.
 [[nodiscard]] ExactForm exactFormOf(const SwpModel& model, std::size_t index, const BuildOptions& options = {});
+
+/// The form turned and scaled as orientForExport (mesh/mesh_export.h) turns
+/// and scales a mesh: every control point, weights unchanged (a rotation
+/// and a scale are affine: the NURBS stays exact).
+void orientForExport(ExactForm& form, UpAxis drawnUp, UpAxis targetUp, double scale) noexcept;
 
 /// The exact curve of a curve object (the curve of exactFormOf).
 [[nodiscard]] Nurbs exactCurveOf(const SwpObject& curve);
