@@ -53,7 +53,19 @@ PerVertexMesh perVertexAttributes(const Mesh& mesh) {
         out.source.resize(mesh.positions.size());
         for (std::size_t v = 0; v < out.source.size(); ++v) out.source[v] = static_cast<std::uint32_t>(v);
     } else {
-        // (position, normal, uv) of each corner, numbered as first met.
+        // Each position keeps its index for the first (normal, uv) a
+        // corner gives it; only a corner with another pair (a crease, a
+        // seam) makes a vertex more, found again through a hash of the
+        // (position, normal, uv) triple. So the common corner costs two
+        // array reads, and the hash holds only the few extra vertices.
+        constexpr std::uint32_t kNone = 0xffffffffu;
+        const std::size_t P = mesh.positions.size();
+        m.positions = mesh.positions;
+        if (normals) m.normals.assign(P, glm::vec3(0.0f));  // a position no corner uses: fixed below
+        if (uvs) m.uvs.assign(P, glm::vec2(0.0f));
+        out.source.resize(P);
+        for (std::size_t v = 0; v < P; ++v) out.source[v] = static_cast<std::uint32_t>(v);
+        std::vector<std::uint32_t> claimedNormal(P, kNone), claimedUv(P, kNone);
         struct Key {
             std::uint32_t p, n, t;
             bool operator==(const Key& o) const noexcept { return p == o.p && n == o.n && t == o.t; }
@@ -64,14 +76,21 @@ PerVertexMesh perVertexAttributes(const Mesh& mesh) {
                 return static_cast<std::size_t>((h ^ (h >> 29) ^ k.t) * 0xBF58476D1CE4E5B9ull >> 16);
             }
         };
-        std::unordered_map<Key, std::uint32_t, Hash> vertexOf;
-        vertexOf.reserve(mesh.positions.size() + mesh.positions.size() / 8);
+        std::unordered_map<Key, std::uint32_t, Hash> extra;
         m.indices.resize(corners);
-        m.positions.reserve(mesh.positions.size());
-        out.source.reserve(mesh.positions.size());
         for (std::size_t c = 0; c < corners; ++c) {
             const Key key{mesh.indices[c], normals ? mesh.normalIndex(c) : 0u, uvs ? mesh.uvIndex(c) : 0u};
-            const auto [it, fresh] = vertexOf.try_emplace(key, static_cast<std::uint32_t>(m.positions.size()));
+            if (claimedNormal[key.p] == kNone) {
+                claimedNormal[key.p] = key.n;
+                claimedUv[key.p] = key.t;
+                if (normals) m.normals[key.p] = mesh.normals[key.n];
+                if (uvs) m.uvs[key.p] = mesh.uvs[key.t];
+            }
+            if (claimedNormal[key.p] == key.n && claimedUv[key.p] == key.t) {
+                m.indices[c] = key.p;
+                continue;
+            }
+            const auto [it, fresh] = extra.try_emplace(key, static_cast<std::uint32_t>(m.positions.size()));
             if (fresh) {
                 m.positions.push_back(mesh.positions[key.p]);
                 if (normals) m.normals.push_back(mesh.normals[key.n]);

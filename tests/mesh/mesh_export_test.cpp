@@ -76,7 +76,11 @@ TEST(PerVertexAttributes, EveryCornerKeepsItsTripleWithOneVertexPerDistinctTripl
             EXPECT_EQ(split.source[s.indices[c]], m.indices[c]);
             distinct.insert({m.indices[c], m.normalIndex(c), m.uvs.empty() ? 0 : m.uvIndex(c)});
         }
-        EXPECT_EQ(s.positions.size(), distinct.size());
+        // Every position stays (a vertex of its own, used or not), and each
+        // further triple adds one.
+        std::set<std::uint32_t> used(m.indices.begin(), m.indices.end());
+        EXPECT_EQ(s.positions.size(), distinct.size() + (m.positions.size() - used.size()));
+        for (std::size_t v = 0; v < m.positions.size(); ++v) EXPECT_EQ(split.source[v], v);
         // Positions are shared where attributes agree: never more vertices than corners.
         EXPECT_LE(s.positions.size(), m.indices.size());
         EXPECT_GE(s.positions.size(), m.positions.size());

@@ -27,12 +27,13 @@ template <class V>
 }
 
 /// A mesh whose normals and uvs are indexed by `indices` (normalIndices
-/// and uvIndices empty): a vertex for each distinct (position, normal, uv)
-/// triple that a corner uses, in the order first used, sharing positions
-/// wherever the attributes agree. `source[v]` is the position index each
-/// new vertex copies. Normals that are not unit or finite are replaced by
-/// the unit normal of the first triangle using them (its winding), or by
-/// +z where that is degenerate too.
+/// and uvIndices empty): position v stays vertex v, with the normal and uv
+/// of the first corner that uses it, and each other (position, normal, uv)
+/// triple a corner uses becomes a vertex after them, in the order first
+/// used (a crease, a seam). `source[v]` is the position index each vertex
+/// copies. Normals that are not unit or finite are replaced by the unit
+/// normal of the first triangle using them (its winding), or by +z where
+/// that is degenerate too or no corner uses the position.
 struct PerVertexMesh {
     Mesh mesh;
     std::vector<std::uint32_t> source;
