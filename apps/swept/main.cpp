@@ -32,7 +32,9 @@ using namespace swept::cli;
 /// Every subcommand, in the order --help lists them. Adding one is a row
 /// here and its cmd_NAME.cpp.
 const Subcommand kSubcommands[] = {
-    {"build", "build the named surfaces of one or more models and write them as mesh files (OBJ, STL, PLY, glTF, 3MF)",
+    {"build",
+     "build the named surfaces of one or more models and write them as mesh files (OBJ, STL, PLY, glTF, 3MF) or exact "
+     "geometry (STEP, IGES)",
      setUpBuild},
     {"sample", "print the samples and frames of one curve as CSV", setUpSample},
     {"check", "build every surface of each model given and check its mesh; exit 1 if any check fails", setUpCheck},
