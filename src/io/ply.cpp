@@ -1,5 +1,6 @@
 #include "swept/io/ply.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -86,13 +87,16 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
             const auto records = [&](auto withNormals, auto withUvs) {
                 constexpr bool N = decltype(withNormals)::value, T = decltype(withUvs)::value;
                 constexpr std::size_t size = 3 + (N ? 3 : 0) + (T ? 2 : 0);
-                for (std::size_t v = 0; v < m.positions.size(); ++v) {
-                    float record[size];
-                    std::memcpy(record, &m.positions[v], 12);
-                    if constexpr (N) std::memcpy(record + 3, &m.normals[v], 12);
-                    if constexpr (T) std::memcpy(record + size - 2, &m.uvs[v], 8);
+                // Room made once for 15 records (at most 480 bytes).
+                for (std::size_t v = 0; v < m.positions.size();) {
                     w.reserve();
-                    w.floats(record, size);
+                    for (const std::size_t end = std::min(m.positions.size(), v + 15); v < end; ++v) {
+                        float record[size];
+                        std::memcpy(record, &m.positions[v], 12);
+                        if constexpr (N) std::memcpy(record + 3, &m.normals[v], 12);
+                        if constexpr (T) std::memcpy(record + size - 2, &m.uvs[v], 8);
+                        w.floats(record, size);
+                    }
                 }
             };
             using Yes = std::true_type;
@@ -122,6 +126,21 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     std::uint32_t base = 0;
     for (const Mesh* s : split) {
         const Mesh& m = *s;
+        if (!options.ascii) {
+            // 13-byte records, room made once for 32 of them (416 bytes).
+            const std::uint32_t* index = m.indices.data();
+            const std::size_t count = m.indices.size() / 3;
+            for (std::size_t f = 0; f < count;) {
+                w.reserve();
+                for (const std::size_t end = std::min(count, f + 32); f < end; ++f, index += 3) {
+                    w.byte(3);
+                    const std::uint32_t face[3] = {base + index[0], base + index[1], base + index[2]};
+                    w.u32s(face, 3);
+                }
+            }
+            base += static_cast<std::uint32_t>(m.positions.size());
+            continue;
+        }
         for (std::size_t c = 0; c < m.indices.size(); c += 3) {
             w.reserve();
             if (options.ascii) {

@@ -3,6 +3,12 @@
 // Parameter Data, Hollerith strings, reals, and the parameters of a tiny
 // curve (entity 126) and surface (entity 128) written out by hand from
 // IGES 5.3 §4.23 and §4.24.
+// GCC 12 warns, wrongly, that std::regex's std::function members may be
+// used uninitialized when it is built with the sanitizers (-O2 and -Werror
+// make that a failed build): the warning is off for this file alone.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <gtest/gtest.h>
 
 #include <cmath>

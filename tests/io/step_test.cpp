@@ -1,6 +1,12 @@
 // The STEP writer's text: Part 21 reals and strings, the file's structure,
 // and the entities of a tiny curve and surface written out by hand from
 // ISO 10303-42 (b_spline_curve_with_knots and its rational complex form).
+// GCC 12 warns, wrongly, that std::regex's std::function members may be
+// used uninitialized when it is built with the sanitizers (-O2 and -Werror
+// make that a failed build): the warning is off for this file alone.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <gtest/gtest.h>
 
 #include <cmath>
