@@ -36,7 +36,10 @@ cmake --build build-asan -j"$jobs"
 # The interoperability tests read files with node's programs: they run in
 # the release build only (label interop), since they check the files, not
 # swept's memory.
+# Leaks inside the test-only readers (lib3mf's, OpenCASCADE's) are
+# suppressed by tests/lsan.supp; swept's own are not.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0" \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE interop
 
 # A bounded fuzz step: a clang-14 build of fuzz/ in build-fuzz/, each target

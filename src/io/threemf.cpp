@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Model/COM/NMR_DLLInterfaces.h>
+#include <zip.h>
 
 #include "swept/io/file_names.h"
 #include "swept/io/printable.h"
@@ -58,9 +59,32 @@ std::string meshIdentity(const NamedMesh& m, std::size_t k) {
     return bytes;
 }
 
+/// The model part (3D/3dmodel.model) of a 3MF package, unzipped by
+/// libzip; "" when it cannot be read.
+std::string modelPart(const std::vector<BYTE>& package) {
+    zip_error_t error;
+    zip_error_init(&error);
+    std::string text;
+    zip_source_t* source = zip_source_buffer_create(package.data(), package.size(), 0, &error);
+    zip_t* archive = source ? zip_open_from_source(source, ZIP_RDONLY, &error) : nullptr;
+    if (!archive && source) zip_source_free(source);
+    if (archive) {
+        if (zip_file_t* file = zip_fopen(archive, "3D/3dmodel.model", 0)) {
+            char block[4096];
+            for (zip_int64_t n; (n = zip_fread(file, block, sizeof block)) > 0;)
+                text.append(block, static_cast<std::size_t>(n));
+            zip_fclose(file);
+        }
+        zip_discard(archive);  // read only: frees the source too
+    }
+    zip_error_fini(&error);
+    return text;
+}
+
 /// Whether lib3mf writes a coordinate cut to 6 decimals rather than
-/// rounded (1.8.1 prints 0.1234567 as "0.123456"): a one-triangle model
-/// written and read back through lib3mf itself, once.
+/// rounded (1.8.1 prints 0.1234567 as "0.123456"): a one-triangle package
+/// written by lib3mf and its text read, once. (Not through lib3mf's own
+/// reader, which leaves libzip's file handles open.)
 bool lib3mfTruncates() {
     const auto probe = []() {
         NMR::PLib3MFModel* raw = nullptr;
@@ -80,25 +104,7 @@ bool lib3mfTruncates() {
         if (NMR::lib3mf_writer_getstreamsize(writer.get(), &size) != LIB3MF_OK) return false;
         std::vector<BYTE> bytes(static_cast<std::size_t>(size));
         if (NMR::lib3mf_writer_writetobuffer(writer.get(), bytes.data(), size) != LIB3MF_OK) return false;
-        NMR::PLib3MFModel* rawBack = nullptr;
-        if (NMR::lib3mf_createmodel(&rawBack) != LIB3MF_OK) return false;
-        const Handle back(rawBack);
-        NMR::PLib3MFModelReader* rawReader = nullptr;
-        if (NMR::lib3mf_model_queryreader(back.get(), "3mf", &rawReader) != LIB3MF_OK) return false;
-        const Handle reader(rawReader);
-        if (NMR::lib3mf_reader_readfrombuffer(reader.get(), bytes.data(), size) != LIB3MF_OK) return false;
-        NMR::PLib3MFModelResourceIterator* rawIt = nullptr;
-        if (NMR::lib3mf_model_getmeshobjects(back.get(), &rawIt) != LIB3MF_OK) return false;
-        const Handle it(rawIt);
-        BOOL more = false;
-        NMR::PLib3MFModelResource* rawObject = nullptr;
-        if (NMR::lib3mf_resourceiterator_movenext(it.get(), &more) != LIB3MF_OK || !more ||
-            NMR::lib3mf_resourceiterator_getcurrent(it.get(), &rawObject) != LIB3MF_OK)
-            return false;
-        const Handle read(rawObject);
-        NMR::MODELMESHVERTEX first{};
-        if (NMR::lib3mf_meshobject_getvertex(read.get(), 0, &first) != LIB3MF_OK) return false;
-        return first.m_fPosition[0] < 0.1234565f;  // "0.123456", not "0.123457"
+        return modelPart(bytes).find("x=\"0.123456\"") != std::string::npos;
     };
     static const bool truncates = probe();
     return truncates;
