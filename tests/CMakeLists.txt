@@ -31,7 +31,15 @@ foreach(area math curve sampling frame surface mesh scene io view conformance cl
   if(sources)
     add_executable(test_${area} ${sources})
     target_link_libraries(test_${area} PRIVATE swept_test_support GTest::gtest_main)
-    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
+    set(area_environment)
+    if(area STREQUAL "render" AND SWEPT_SANITIZE)
+      # The renderer's tests run Mesa's llvmpipe threads in the test's own
+      # process; LeakSanitizer's tracer crashes stopping them at exit
+      # (signal 11 in its StopTheWorld) after the test has passed. Memory
+      # errors are still caught; leaks are judged by every other program.
+      set(area_environment ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    endif()
+    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area} ${area_environment})
   endif()
 endforeach()
 # The writers' tests read the files back with tinygltf and lib3mf.
