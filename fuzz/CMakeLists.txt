@@ -24,7 +24,8 @@ endif()
 # The library, instrumented: every source of swept_core and swept_io.
 add_library(swept_fuzz_library STATIC ${swept_core_sources} ${swept_io_sources})
 target_include_directories(swept_fuzz_library PUBLIC ${PROJECT_SOURCE_DIR}/include ${SWEPT_GENERATED_INCLUDE_DIR})
-target_link_libraries(swept_fuzz_library PUBLIC glm::glm PkgConfig::GLU)
+target_link_libraries(swept_fuzz_library PUBLIC glm::glm PkgConfig::GLU PRIVATE nlohmann_json::nlohmann_json
+  PkgConfig::LIB3MF Threads::Threads)
 target_compile_features(swept_fuzz_library PUBLIC cxx_std_17)
 target_compile_options(swept_fuzz_library PUBLIC -g ${fuzz_library_flags})
 
