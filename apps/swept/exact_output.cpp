@@ -14,26 +14,18 @@ namespace swept::cli {
 
 namespace {
 
-/// Whether weights make a NURBS rational: some differ (equal ones are a
-/// B-spline, and the writers write it so).
-bool rationalWeights(const std::vector<double>& w) {
-    for (const double x : w)
-        if (x != w.front()) return true;
-    return false;
-}
-
 /// "exact NURBS curve, degree 3, 7 control points": what a form holds.
 std::string formText(const ExactForm& form) {
     if (form.curves.size() == 1) {
         const Nurbs& c = form.curves[0];
         return "exact NURBS curve, degree " + std::to_string(c.degree) + ", " + std::to_string(c.points.size()) +
-               " control points" + (rationalWeights(c.weights) ? ", rational" : "");
+               " control points" + (weightsAreEqual(c.weights) ? "" : ", rational");
     }
     if (form.surfaces.size() == 1) {
         const NurbsSurface& s = form.surfaces[0];
         return "exact NURBS surface, degrees " + std::to_string(s.degreeU) + " x " + std::to_string(s.degreeV) + ", " +
                std::to_string(s.countU()) + " x " + std::to_string(s.countV()) + " control points" +
-               (rationalWeights(s.weights) ? ", rational" : "");
+               (weightsAreEqual(s.weights) ? "" : ", rational");
     }
     return std::to_string(form.surfaces.size()) + " exact NURBS surfaces";
 }

@@ -155,9 +155,7 @@ void addMeshOutputOptions(CLI::App& cmd, BuildArgs& args) {
                    "FILE.EXT for all surfaces (an object each; the extension picks the format: " + meshExtensionList() +
                        "), DIR/ for NAME.EXT per surface, or - for standard output");
     cmd.add_option("--prefix", args.prefix, "write PREFIX_NAME.EXT per surface, as the course's program does");
-    std::string names;
-    for (const MeshFormatInfo& f : meshFormats()) names += (names.empty() ? "" : ", ") + std::string(f.name);
-    cmd.add_option("--format", args.format, "the format, whatever the extension: " + names);
+    cmd.add_option("--format", args.format, "the format, whatever the extension: " + meshFormatNameList());
     cmd.add_flag("--ascii", args.ascii, "STL or PLY as text rather than binary");
     cmd.add_flag("--bin", args.separateBuffer,
                  "glTF text: write its buffer beside it as FILE.bin instead of embedding it");
@@ -187,9 +185,8 @@ std::optional<MeshOutput> resolveMeshOutput(const BuildArgs& args, std::ostream&
     if (!args.format.empty()) {
         const std::optional<MeshFormat> f = meshFormatNamed(args.format);
         if (!f) {
-            std::string names;
-            for (const MeshFormatInfo& i : meshFormats()) names += (names.empty() ? "" : ", ") + std::string(i.name);
-            err << "swept build: --format " << printableText(args.format) << ": swept writes " << names << "\n";
+            err << "swept build: --format " << printableText(args.format) << ": swept writes " << meshFormatNameList()
+                << "\n";
             return std::nullopt;
         }
         o.format = *f;

@@ -92,6 +92,12 @@ WeightCheck checkWeights(Span<const double> weights, std::size_t pointCount) noe
     return {};
 }
 
+bool weightsAreEqual(Span<const double> weights) noexcept {
+    for (std::size_t i = 1; i < weights.size(); ++i)
+        if (weights[i] != weights[0]) return false;
+    return true;
+}
+
 Nurbs toNurbs(const BSpline& b) {
     Nurbs c;
     c.degree = b.degree;

@@ -33,12 +33,6 @@ KnotsWithMultiplicities knotsWithMultiplicities(Span<const double> U) {
     return out;
 }
 
-bool polynomial(Span<const double> weights) noexcept {
-    for (std::size_t i = 1; i < weights.size(); ++i)
-        if (weights[i] != weights[0]) return false;
-    return true;
-}
-
 namespace {
 
 double extentOf(Span<const Point3> points) noexcept {

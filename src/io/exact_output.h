@@ -29,10 +29,6 @@ struct KnotsWithMultiplicities {
 };
 [[nodiscard]] KnotsWithMultiplicities knotsWithMultiplicities(Span<const double> U);
 
-/// Whether every weight is the same (none counts): the curve or surface is
-/// then polynomial, sum N P, whatever the common weight.
-[[nodiscard]] bool polynomial(Span<const double> weights) noexcept;
-
 /// Whether a valid curve ends where it starts: C(a) and C(b) of its domain
 /// within 1e-12 of the size of its control polygon.
 [[nodiscard]] bool endsMeet(const Nurbs& curve);

@@ -149,7 +149,7 @@ IgesEntity curveEntity(const Nurbs& c) {
          integer(static_cast<std::size_t>(c.degree)),
          plane ? "1" : "0",
          detail::endsMeet(c) ? "1" : "0",
-         detail::polynomial(c.weights) ? "1" : "0",
+         weightsAreEqual(c.weights) ? "1" : "0",
          "0"};
     addKnots(p, c.knots);
     addReals(p, c.weights);
@@ -172,7 +172,7 @@ IgesEntity surfaceEntity(const NurbsSurface& s) {
          integer(static_cast<std::size_t>(s.degreeV)),
          detail::closesIn(s, SurfaceDirection::U) ? "1" : "0",
          detail::closesIn(s, SurfaceDirection::V) ? "1" : "0",
-         detail::polynomial(weights) ? "1" : "0",
+         weightsAreEqual(weights) ? "1" : "0",
          "0",
          "0"};
     addKnots(p, s.knotsU);

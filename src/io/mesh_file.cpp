@@ -66,6 +66,12 @@ std::optional<MeshFormat> meshFormatOfPath(std::string_view path) noexcept {
     return std::nullopt;
 }
 
+std::string meshFormatNameList() {
+    std::string list;
+    for (const MeshFormatInfo& f : kFormats) list += (list.empty() ? "" : ", ") + std::string(f.name);
+    return list;
+}
+
 std::string meshExtensionList() {
     std::string list;
     for (const MeshFormatInfo& f : kFormats)

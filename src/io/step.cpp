@@ -130,7 +130,7 @@ std::string curveEntity(Part21Data& data, const Nurbs& curve, const std::string&
     const std::string spline = std::to_string(curve.degree) + "," + list(points) + ",.UNSPECIFIED.," +
                                logical(detail::endsMeet(curve)) + ",.U.";
     const std::string knots = countList(k.multiplicities) + "," + realList(k.knots) + ",.UNSPECIFIED.";
-    if (detail::polynomial(curve.weights))
+    if (weightsAreEqual(curve.weights))
         return data.add("B_SPLINE_CURVE_WITH_KNOTS(" + part21String(name) + "," + spline + "," + knots + ")");
     // A complex instance: its partial entities in alphabetical order (Part 21 §11.2.5.3).
     return data.add("(BOUNDED_CURVE() B_SPLINE_CURVE(" + spline + ") B_SPLINE_CURVE_WITH_KNOTS(" + knots +
@@ -155,7 +155,7 @@ std::string surfaceEntity(Part21Data& data, const NurbsSurface& surface, const s
                                logical(detail::closesIn(surface, SurfaceDirection::V)) + ",.U.";
     const std::string knots = countList(ku.multiplicities) + "," + countList(kv.multiplicities) + "," +
                               realList(ku.knots) + "," + realList(kv.knots) + ",.UNSPECIFIED.";
-    if (detail::polynomial(weights))
+    if (weightsAreEqual(weights))
         return data.add("B_SPLINE_SURFACE_WITH_KNOTS(" + part21String(name) + "," + spline + "," + knots + ")");
     return data.add("(BOUNDED_SURFACE() B_SPLINE_SURFACE(" + spline + ") B_SPLINE_SURFACE_WITH_KNOTS(" + knots +
                     ") GEOMETRIC_REPRESENTATION_ITEM() RATIONAL_B_SPLINE_SURFACE(" + list(weightRows) +

@@ -76,6 +76,11 @@ struct WeightCheck {
 /// The B-spline as a NURBS curve with unit weights (the same curve).
 [[nodiscard]] Nurbs toNurbs(const BSpline& curve);
 
+/// Whether every weight is the same (none counts): a NURBS curve or
+/// surface with such weights is polynomial, sum N P, whatever the common
+/// weight, and the file writers write it as a B-spline.
+[[nodiscard]] bool weightsAreEqual(Span<const double> weights) noexcept;
+
 /// C^w(u) = sum_i N_{i,p}(u) P^w_i, the point in homogeneous coordinates
 /// (The NURBS Book, A4.1, before the division); u clamped to the domain.
 [[nodiscard]] HomogeneousPoint evalHomogeneous(const Nurbs& curve, double u) noexcept;

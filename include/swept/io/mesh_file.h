@@ -45,6 +45,8 @@ struct MeshFormatInfo {
 /// The format of a path's extension (any case: "vase.STL"); nullopt when
 /// it has none or another.
 [[nodiscard]] std::optional<MeshFormat> meshFormatOfPath(std::string_view path) noexcept;
+/// "obj, stl, ply, glb, gltf, 3mf, step, iges": the names --format takes.
+[[nodiscard]] std::string meshFormatNameList();
 /// ".obj, .stl, .ply, .glb, .gltf, .3mf, .step, .stp, .igs, .iges": for messages.
 [[nodiscard]] std::string meshExtensionList();
 
