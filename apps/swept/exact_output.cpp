@@ -1,7 +1,9 @@
 #include "exact_output.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <limits>
 #include <ostream>
 #include <vector>
 
@@ -14,8 +16,15 @@ namespace swept::cli {
 
 namespace {
 
+/// "1e-06": a tolerance in a message.
+std::string shortNumber(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", x);
+    return text;
+}
+
 /// "exact NURBS curve, degree 3, 7 control points": what a form holds.
-std::string formText(const ExactForm& form) {
+std::string exactText(const ExactForm& form) {
     if (form.curves.size() == 1) {
         const Nurbs& c = form.curves[0];
         return "exact NURBS curve, degree " + std::to_string(c.degree) + ", " + std::to_string(c.points.size()) +
@@ -28,6 +37,27 @@ std::string formText(const ExactForm& form) {
                (weightsAreEqual(s.weights) ? "" : ", rational");
     }
     return std::to_string(form.surfaces.size()) + " exact NURBS surfaces";
+}
+
+std::string formText(const ExactForm& form) {
+    if (!form.approximated()) return exactText(form);
+    std::string text = exactText(form);
+    text.erase(0, 6);  // "exact NURBS ..." -> "NURBS ..."
+    return text + ", approximated within " + shortNumber(form.tolerance) + " (largest deviation measured " +
+           shortNumber(form.deviation) + ")";
+}
+
+/// The diagonal of the box around every control point of the forms.
+double sizeOf(const std::vector<ExactForm>& forms) {
+    Point3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    const auto add = [&](const std::vector<Point3>& points) {
+        for (const Point3& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    };
+    for (const ExactForm& f : forms) {
+        for (const Nurbs& c : f.curves) add(c.points);
+        for (const NurbsSurface& s : f.surfaces) add(s.points);
+    }
+    return lo.x <= hi.x ? glm::length(hi - lo) : 0.0;
 }
 
 }  // namespace
@@ -55,20 +85,40 @@ std::optional<Written> writeExactForms(const Loaded& m, const BuildArgs& args, c
     const bool step = output.format == MeshFormat::Step;
     const char* format = step ? "STEP" : "IGES";
 
+    // Sweeps and screws are approximated within their tolerance (tolerance=
+    // or --tolerance), by default 1e-6 of the model's size: the diagonal of
+    // the box around the control points of every form, the approximated ones
+    // first fitted coarsely for it.
+    std::vector<ExactForm> coarse;
+    for (std::size_t i = 0; i < m.model.objects.size(); ++i)
+        if (!m.model.objects[i].anonymous()) coarse.push_back(exactFormOf(m.model, i, m.options, 1e300));
+    const double defaultTolerance = 1e-6 * sizeOf(coarse);
+
     // Every named object's form, reported as it is found.
     std::vector<ExactForm> forms;
     std::vector<std::size_t> objects;
-    std::string leftOut, notIncluded;
+    std::string leftOut, notIncluded, approximations;
     Written written;
     for (std::size_t i = 0; i < m.model.objects.size(); ++i) {
         const SwpObject& o = m.model.objects[i];
         if (o.anonymous()) continue;
-        ExactForm form = exactFormOf(m.model, i, m.options);
+        const double tolerance = surfaceTolerance(o, m.options).value_or(defaultTolerance);
+        ExactForm form = exactFormOf(m.model, i, m.options, tolerance);
         if (!form.exists()) {
             report << m.name << ": " << labelOf(o) << ": warning: no exact form: " << form.none << "; left out of the "
                    << format << " file\n";
             leftOut += (leftOut.empty() ? "" : ", ") + labelOf(o);
             continue;
+        }
+        if (form.approximated()) {
+            // Said on standard error, and in the file in its own unit.
+            err << m.name << ": " << labelOf(o) << ": note: no exact NURBS form; approximated within "
+                << shortNumber(form.tolerance) << " (largest deviation measured " << shortNumber(form.deviation)
+                << "; --tolerance sets it)\n";
+            const std::string unit(nameOf(output.file.unit));
+            approximations += (approximations.empty() ? "" : ", ") + labelOf(o) + " within " +
+                              shortNumber(form.tolerance * output.scale) + " " + unit + " (largest deviation " +
+                              shortNumber(form.deviation * output.scale) + " " + unit + ")";
         }
         if (!quiet) report << m.name << ": " << labelOf(o) << ": " << formText(form);
         if (!form.omitted.empty()) {
@@ -86,7 +136,8 @@ std::optional<Written> writeExactForms(const Loaded& m, const BuildArgs& args, c
         return std::nullopt;
     }
     std::string description = "swept: exact geometry of " + source;
-    if (!leftOut.empty()) description += "; left out, having no exact NURBS form: " + leftOut;
+    if (!approximations.empty()) description += "; approximated by NURBS surfaces: " + approximations;
+    if (!leftOut.empty()) description += "; left out, having no NURBS form: " + leftOut;
     if (!notIncluded.empty()) description += "; not included: " + notIncluded;
 
     // The product: the model's file name without its folder and extension.

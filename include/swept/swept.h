@@ -61,6 +61,7 @@
 #include "swept/surface/nurbs_revolution.h"
 #include "swept/surface/nurbs_surface.h"
 #include "swept/surface/patch_mesh.h"
+#include "swept/surface/path_fit.h"
 #include "swept/surface/revolve.h"
 #include "swept/surface/surface.h"
 #include "swept/surface/surface_differential.h"

@@ -5,7 +5,9 @@
 // IGESControl_Reader. The files must load with no fail and no warning,
 // every curve and surface must be transferred with its name, and the
 // read-back geometry must agree with swept's evaluation at the same
-// parameters within 1e-9 (relative to max(1, |p|)).
+// parameters within 1e-9 (relative to max(1, |p|)). Sweeps and screws,
+// approximated, must also be read back within their tolerance of the
+// vertices of their dense meshes, at the vertices' own parameters.
 //
 // The read-back geometry is taken from the transferred shapes, as an
 // application gets it: BRep_Tool::Curve of each edge and BRep_Tool::Surface
@@ -51,6 +53,7 @@
 #include <XSControl_TransferReader.hxx>
 #include <XSControl_WorkSession.hxx>
 
+#include "sweep_support.h"
 #include "swept/curve/knot_vector.h"
 #include "swept/io.h"
 #include "swept/io/iges.h"
@@ -451,7 +454,11 @@ std::string igesText(const std::vector<ExactForm>& objects, const IgesOptions& o
     return out.str();
 }
 
-/// The exact forms of every object of examples/NAME that has one.
+/// The tolerance the examples' sweeps and screws are approximated within.
+constexpr double kExampleTolerance = 1e-5;
+
+/// The exact forms of every object of examples/NAME that has one, sweeps
+/// and screws approximated within kExampleTolerance.
 std::vector<ExactForm> exampleForms(const std::string& name, std::size_t& none) {
     const std::string path = std::string(SWEPT_SOURCE_DIR) + "/examples/" + name;
     const std::optional<std::string> text = readFile(path);
@@ -462,7 +469,7 @@ std::vector<ExactForm> exampleForms(const std::string& name, std::size_t& none) 
     EXPECT_TRUE(loadModelFiles(model, path).empty()) << name;
     std::vector<ExactForm> forms;
     for (std::size_t k = 0; k < model.objects.size(); ++k) {
-        ExactForm f = exactFormOf(model, k);
+        ExactForm f = exactFormOf(model, k, {}, kExampleTolerance);
         if (f.exists())
             forms.push_back(std::move(f));
         else
@@ -510,19 +517,56 @@ TEST(OcctCliOracle, BuildWritesStepAndIgesThatReadBackAsTheFormsTurnedZUp) {
     for (const char* extension : {"step", "stp", "igs", "iges"}) {
         SCOPED_TRACE(extension);
         const std::string path = tempPath(std::string("cli.") + extension);
-        const RunResult r = runSwept({"build", model, "-o", path, "--scale", "2"});
+        const RunResult r = runSwept({"build", model, "-o", path, "--scale", "2", "--tolerance", "1e-5"});
         ASSERT_EQ(r.status, 0) << r.err;
-        // The sweep has no exact form: left out, with a warning that says so.
-        EXPECT_NE(r.out.find("gcyl 'tube': warning: no exact form"), std::string::npos) << r.out;
+        // The sweep has no exact form: approximated, and said so.
+        EXPECT_NE(r.err.find("gcyl 'tube': note: no exact NURBS form; approximated within 1e-05"), std::string::npos)
+            << r.err;
         const std::string text = readFile(path).value_or("");
         const std::vector<ExactForm> forms = cliForms("vase-and-knot.swp", 2.0);
-        ASSERT_EQ(forms.size(), 4u);  // profile, vase, section, path
+        ASSERT_EQ(forms.size(), 5u);  // profile, vase, section, path, tube
         const bool step = extension[0] == 's';
         if (step) {
-            EXPECT_NE(text.find("left out, having no exact NURBS form: gcyl ''tube''"), std::string::npos);
+            // In the file's unit: the model's scaled by 2.
+            EXPECT_NE(text.find("approximated by NURBS surfaces: gcyl ''tube'' within 2e-05 mm"), std::string::npos);
             checkReadBack(readStep(text, "cli.stp"), forms, "cli STEP", Format::Step);
         } else {
             checkReadBack(readIges(text, "cli.igs"), forms, "cli IGES", Format::Iges, 1.0, igesNotices(forms));
+        }
+    }
+}
+
+TEST(OcctOracle, ApproximatedSweepsAndScrewsReadBackWithinTheirTolerance) {
+    // The read-back surfaces, evaluated by OCCT at the parameters of the
+    // mesh's vertices, come within the tolerance of every vertex.
+    ParseResult parsed = parseSwp(kSweeps, "sweeps.swp");
+    ASSERT_TRUE(parsed.model.has_value());
+    const SwpModel& model = *parsed.model;
+    for (const char* name : {"knot", "pipe", "ring", "screw", "leftScrew"}) {
+        SCOPED_TRACE(name);
+        const std::size_t k = model.find(name).value_or(0);
+        const double tolerance = 1e-5;
+        const std::vector<ExactForm> forms{exactFormOf(model, k, {}, tolerance)};
+        ASSERT_TRUE(forms[0].exists()) << forms[0].none;
+        const MeshParameters at = meshParameters(model, k);
+        const SurfaceMesh<double> mesh = buildSurface<double>(model, k, {});
+        for (const bool step : {true, false}) {
+            const ReadBack r = step ? readStep(stepText(forms), "sweep.stp") : readIges(igesText(forms), "sweep.igs");
+            checkReadBack(r, forms, name, step ? Format::Step : Format::Iges, 1.0,
+                          step ? std::vector<std::string>{} : igesNotices(forms));
+            std::vector<Point3> points;
+            for (const Handle(Geom_Surface) & s : r.surfaces) {
+                if (s.IsNull()) continue;
+                double u0 = 0, u1 = 0, v0 = 0, v1 = 0;
+                s->Bounds(u0, u1, v0, v1);
+                for (const double u : at.u)
+                    for (const double v : at.v)
+                        if (u >= u0 && u <= u1 && v >= v0 && v <= v1) {
+                            const gp_Pnt p = s->Value(u, v);
+                            points.emplace_back(p.X(), p.Y(), p.Z());
+                        }
+            }
+            EXPECT_LE(farthestVertex(mesh.mesh, points), tolerance) << (step ? "STEP" : "IGES");
         }
     }
 }

@@ -1,14 +1,15 @@
 // The exact form of a model's objects is the geometry its mesh shows: the
 // curves at the parameters their samples carry, the revolutions about the
 // axis and through the angle the rings turn (placeOnRevolution places them),
-// the patches, spline surfaces and lofts as built; sweeps and screws have
-// none, and say why.
+// the patches, spline surfaces and lofts as built; sweeps and screws, which
+// have none, approximated within a tolerance of their meshes' vertices.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "sweep_support.h"
 #include "swept/io.h"
 #include "swept/scene/exact_form.h"
 #include "test_support.h"
@@ -145,19 +146,123 @@ TEST(ExactForm, EveryMeshVertexOfARevolutionLiesOnItsExactSurface) {
     }
 }
 
-TEST(ExactForm, ScrewsAndSweepsHaveNoneAndSayWhy) {
+TEST(ExactForm, ScrewsAndSweepsHaveNoneWithoutATolerance) {
     const SwpModel model = modelOf(std::string(kRevolutions) + "circ hoop 16 1\ngcyl tube profile hoop\n");
     const ExactForm screw = exactFormOf(model, indexOf(model, "screw"));
     EXPECT_FALSE(screw.exists());
     EXPECT_TRUE(screw.surfaces.empty());
     EXPECT_NE(screw.none.find("screw"), std::string::npos) << screw.none;
+    EXPECT_NE(screw.none.find("tolerance"), std::string::npos) << screw.none;
     const ExactForm tube = exactFormOf(model, indexOf(model, "tube"));
     EXPECT_FALSE(tube.exists());
     EXPECT_NE(tube.none.find("sweep"), std::string::npos) << tube.none;
-    // The course's convention turns a screw once, without pitch.
+    // The course's convention turns a screw once, without pitch: exactly.
     BuildOptions course;
     course.convention = Convention::Mit6837;
-    EXPECT_TRUE(exactFormOf(model, indexOf(model, "screw"), course).exists());
+    const ExactForm once = exactFormOf(model, indexOf(model, "screw"), course);
+    EXPECT_TRUE(once.exists());
+    EXPECT_FALSE(once.approximated());
+}
+
+/// The surfaces evaluated at every (u, v) of the lists that lies in their domains.
+std::vector<Point3> surfacePoints(const std::vector<NurbsSurface>& surfaces, const std::vector<double>& us,
+                                  const std::vector<double>& vs) {
+    std::vector<Point3> out;
+    for (const NurbsSurface& s : surfaces) {
+        EXPECT_EQ(validate(s), SurfaceError{});
+        const Interval du = s.domainU(), dv = s.domainV();
+        for (const double u : us)
+            for (const double v : vs)
+                if (u >= du.lo && u <= du.hi && v >= dv.lo && v <= dv.hi) out.push_back(s.eval(u, v));
+    }
+    return out;
+}
+
+TEST(ExactForm, SweepsAndScrewsAreApproximatedWithinTheTolerance) {
+    // Every vertex of a dense mesh lies on the true surface (up to the
+    // frames' fourth-order error at its samples, far below these
+    // tolerances), at its own profile and sweep parameters: the
+    // approximation must come as close there.
+    const SwpModel model = modelOf(kSweeps);
+    for (const char* name : {"knot", "pipe", "ring", "screw", "leftScrew"}) {
+        SCOPED_TRACE(name);
+        const std::size_t k = indexOf(model, name);
+        const double tolerance = 1e-5;
+        const ExactForm form = exactFormOf(model, k, {}, tolerance);
+        ASSERT_TRUE(form.exists()) << form.none;
+        EXPECT_TRUE(form.approximated());
+        EXPECT_EQ(form.tolerance, tolerance);
+        EXPECT_GT(form.deviation, 0.0);
+        EXPECT_LE(form.deviation, tolerance / 2);
+        const MeshParameters at = meshParameters(model, k);
+        const SurfaceMesh<double> mesh = buildSurface<double>(model, k, {});
+        ASSERT_GT(mesh.mesh.positions.size(), 1000u);
+        EXPECT_LE(farthestVertex(mesh.mesh, surfacePoints(form.surfaces, at.u, at.v)), tolerance);
+    }
+    // The knot closes on itself: its one surface's ends meet.
+    const ExactForm knot = exactFormOf(model, indexOf(model, "knot"), {}, 1e-5);
+    ASSERT_EQ(knot.surfaces.size(), 1u);
+    const NurbsSurface& s = knot.surfaces[0];
+    for (double u = 0.0; u <= 1.0; u += 0.125)
+        EXPECT_LE(distance(s.eval(u, s.domainV().lo), s.eval(u, s.domainV().hi)), 1e-12);
+    // The bent pipe: two stretches and the band at the corner between them,
+    // for the outside and for the window (its tube inside out).
+    EXPECT_EQ(exactFormOf(model, indexOf(model, "pipe"), {}, 1e-5).surfaces.size(), 6u);
+}
+
+TEST(ExactForm, ApproximationsGrowWithTheirTolerance) {
+    const SwpModel model = modelOf(kSweeps);
+    for (const char* name : {"knot", "screw"}) {
+        std::size_t previous = 0;
+        for (const double tolerance : {1e-3, 1e-5, 1e-7, 1e-9}) {
+            const ExactForm form = exactFormOf(model, indexOf(model, name), {}, tolerance);
+            ASSERT_TRUE(form.exists()) << name << " within " << tolerance << ": " << form.none;
+            EXPECT_LE(form.deviation, tolerance / 2) << name;
+            const std::size_t count = form.surfaces.at(0).countV();
+            EXPECT_GT(count, previous) << name << " within " << tolerance;
+            previous = count;
+        }
+    }
+}
+
+TEST(ExactForm, SweepsFaceAsTheirMeshes) {
+    // The surface's normal S_u x S_v points the way the mesh's normals do.
+    const SwpModel model = modelOf(kSweeps);
+    for (const char* name : {"knot", "pipe"}) {
+        const std::size_t k = indexOf(model, name);
+        const ExactForm form = exactFormOf(model, k, {}, 1e-4);
+        ASSERT_TRUE(form.exists());
+        const SurfaceMesh<double> mesh = buildSurface<double>(model, k, {});
+        // The mesh's normal at the vertex nearest a point of each stretch.
+        for (std::size_t n = 0; n < form.surfaces.size(); n += 1) {
+            const NurbsSurface& s = form.surfaces[n];
+            if (s.degreeV == 1) continue;  // a corner's band
+            const double u = s.domainU().lo + 0.3 * (s.domainU().hi - s.domainU().lo);
+            const double v = s.domainV().lo + 0.5 * (s.domainV().hi - s.domainV().lo);
+            const SurfacePartials d = partialDerivatives(s, u, v, 1);
+            const Vec3 normal = glm::cross(d(1, 0), d(0, 1));
+            const Point3 at = s.eval(u, v);
+            std::size_t nearest = 0;
+            for (std::size_t i = 0; i < mesh.mesh.positions.size(); ++i)
+                if (glm::length(Vec3(mesh.mesh.positions[i]) - at) <
+                    glm::length(Vec3(mesh.mesh.positions[nearest]) - at))
+                    nearest = i;
+            EXPECT_GT(glm::dot(normal, Vec3(mesh.mesh.normals[nearest])), 0.0) << name << " surface " << n;
+        }
+    }
+}
+
+TEST(ExactForm, CourseAndFrenetSweepsAreApproximatedToo) {
+    const SwpModel model = modelOf(kSweeps);
+    BuildOptions course;
+    course.convention = Convention::Mit6837;
+    const ExactForm knot = exactFormOf(model, indexOf(model, "knot"), course, 1e-6);
+    EXPECT_TRUE(knot.exists()) << knot.none;
+    BuildOptions frenet;
+    frenet.frames = FrameMode::Frenet;
+    const ExactForm twisted = exactFormOf(model, indexOf(model, "knot"), frenet, 1e-6);
+    EXPECT_TRUE(twisted.exists()) << twisted.none;
+    EXPECT_LE(twisted.deviation, 5e-7);
 }
 
 TEST(ExactForm, PartialTurnsOfClosedProfilesLeaveOutTheirCaps) {

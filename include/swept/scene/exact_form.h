@@ -22,14 +22,22 @@ struct ExactForm {
     std::string name;                    ///< the object's name, "" for an anonymous one
     std::vector<Nurbs> curves;           ///< a curve object: its one curve
     std::vector<NurbsSurface> surfaces;  ///< a surface object: its surfaces (one per patch of a patch or bpt)
-    /// Why the object has no exact form ("" when it has one): a sweep, a
-    /// screw, a loft whose sections do not loft.
+    /// Why the object has no exact form ("" when it has one): a sweep or a
+    /// screw without a tolerance or not within it, a loft whose sections do
+    /// not loft.
     std::string none;
     /// What of the object's mesh the form leaves out ("" when nothing): the
     /// planar caps a mesh closes its ends with.
     std::string omitted;
 
+    /// For a sweep or a screw, which have no exact NURBS form: the distance
+    /// within which the surfaces approximate it, and the largest distance
+    /// measured (at most half the tolerance); 0 for an exact form.
+    double tolerance = 0.0;
+    double deviation = 0.0;
+
     [[nodiscard]] bool exists() const noexcept { return none.empty(); }
+    [[nodiscard]] bool approximated() const noexcept { return tolerance > 0.0; }
 };
 
 /// The exact form of object `index` of the model, as buildSurface and
@@ -46,9 +54,22 @@ struct ExactForm {
 ///   no rational form (a helix is transcendental) and gives none;
 /// - patch and bpt: each Bézier patch as a NURBS surface on [0, 1]²;
 ///   nsurf: surfaceOfObject; loft: loftOfObject's surface;
-/// - gcyl: none (a sweep along moving frames is not a NURBS surface).
-/// Caps that the mesh adds (srev, loft) are named in `omitted`.
-[[nodiscard]] ExactForm exactFormOf(const SwpModel& model, std::size_t index, const BuildOptions& options = {});
+/// - gcyl: a sweep along moving frames is not a NURBS surface; with a
+///   tolerance > 0, the surfaces that its profile's (and each hole's)
+///   control points trace through the frames its mesh converges to as the
+///   sweep's samples grow dense (rotation-minimizing frames carried by
+///   double reflection, the course's recursion by the same from its first
+///   frame, Frenet's exactly; scaled and twisted as the mesh), each path a
+///   cubic B-spline in the sweep curve's parameter, C0 at the curve's
+///   breaks: one surface per stretch between corners of the curve, and at
+///   each corner the ruled band between the arriving and leaving rings.
+///   Otherwise none.
+/// The paths of an approximation are fitted at dense samples to within half
+/// the tolerance (surface/path_fit.h: the surface is as close as its worst
+/// path); none, saying so, if they cannot be. Caps that the mesh adds
+/// (srev, gcyl, loft) are named in `omitted`.
+[[nodiscard]] ExactForm exactFormOf(const SwpModel& model, std::size_t index, const BuildOptions& options = {},
+                                    double tolerance = 0.0);
 
 /// The form turned and scaled as orientForExport (mesh/mesh_export.h) turns
 /// and scales a mesh: every control point, weights unchanged (a rotation
