@@ -741,21 +741,19 @@ void runW5(const Settings& s, const Mesh& mesh) {
 // W5F: the W3 mesh as binary STL, binary PLY and GLB, each against write(2)
 // of as many bytes to the same file system in the same run
 
-/// write(2) of `bytes` bytes from `from` into a new file at `path`, timed.
-Timing timeWrite(const std::string& path, const std::vector<unsigned char>& from, std::size_t bytes, bool& ok) {
-    return timeThree([&](int) {
-        ::unlink(path.c_str());
-        const auto start = Clock::now();
-        const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        std::size_t done = 0;
-        while (fd >= 0 && done < bytes) {
-            const ssize_t n = ::write(fd, from.data() + done, bytes - done);
-            if (n <= 0) break;
-            done += static_cast<std::size_t>(n);
-        }
-        ok = ok && fd >= 0 && done == bytes && ::close(fd) == 0;
-        return secondsSince(start);
-    });
+/// write(2) of `bytes` bytes from `from` into a new file at `path`.
+double writeOnce(const std::string& path, const std::vector<unsigned char>& from, std::size_t bytes, bool& ok) {
+    ::unlink(path.c_str());
+    const auto start = Clock::now();
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::size_t done = 0;
+    while (fd >= 0 && done < bytes) {
+        const ssize_t n = ::write(fd, from.data() + done, bytes - done);
+        if (n <= 0) break;
+        done += static_cast<std::size_t>(n);
+    }
+    ok = ok && fd >= 0 && done == bytes && ::close(fd) == 0;
+    return secondsSince(start);
 }
 
 void runW5Formats(const Settings& s, const Mesh& mesh) {
@@ -765,26 +763,57 @@ void runW5Formats(const Settings& s, const Mesh& mesh) {
     for (const MeshFormat format : {MeshFormat::Stl, MeshFormat::Ply, MeshFormat::Glb}) {
         const std::string name(infoOf(format).name);
         const std::string path = std::string(kOutputDir) + "/swept-w5f." + name;
-        // Timed: AtomicFile (as the swept CLI writes files) + the writer.
+        const std::string limitPath = std::string(kOutputDir) + "/swept-w5f-limit.bin";
         bool ok = true;
         std::string error;
-        const Timing t = timeThree([&](int) {
+        // Timed: AtomicFile (as the swept CLI writes files) + the writer.
+        const auto writeFile = [&] {
             std::remove(path.c_str());
             const auto start = Clock::now();
             AtomicFile file(path);
-            ok = ok && writeMeshFile(file.stream(), format, meshes, {}, error) && file.ok() && file.commit();
+            ok = ok && writeMeshFile(file.stream(), format, meshes, {}, error) && file.commit();
             return secondsSince(start);
-        });
+        };
+        // Twice each untimed: the file's size, and the memory of both files.
+        // On a virtual machine the first writes into memory that tmpfs has
+        // not used yet (or has given back) run up to eight times as slow as
+        // later ones, for either of the two, and settle over a few files.
+        (void)writeFile();
         if (!ok) fail("w5f: cannot write " + path + ": " + error);
         const std::uint64_t size = fileSize(path);
-        // The machine's own rate for a file of that size, measured now.
         if (bytes.size() < size) bytes.assign(size, 1);
-        const std::string limitPath = std::string(kOutputDir) + "/swept-w5f-limit.bin";
-        const Timing limit = timeWrite(limitPath, bytes, size, ok);
+        (void)writeOnce(limitPath, bytes, size, ok);
+        (void)writeFile();
+        (void)writeOnce(limitPath, bytes, size, ok);
+        // The machine's own rate for a file of that size, measured in turns
+        // with the writer's (one then the other, the other then the one), so
+        // that both see the machine as it is at the time: on a virtual
+        // machine a stretch of either can run several times as slow while
+        // the host hands memory back. Five pairs; the ratio is the median of
+        // theirs, and the times shown are those of the middle three pairs.
+        struct Pair {
+            double writer = 0.0, limit = 0.0;
+        };
+        std::array<Pair, 5> pairs{};
+        for (std::size_t r = 0; r < pairs.size(); ++r) {
+            if (r % 2 == 0) {
+                pairs[r].writer = writeFile();
+                pairs[r].limit = writeOnce(limitPath, bytes, size, ok);
+            } else {
+                pairs[r].limit = writeOnce(limitPath, bytes, size, ok);
+                pairs[r].writer = writeFile();
+            }
+        }
+        if (std::getenv("SWEPT_BENCH_PAIRS"))
+            for (const Pair& q : pairs) note("W5F %s pair: writer %.4f s, write(2) %.4f s\n", name.c_str(), q.writer, q.limit);
+        std::sort(pairs.begin(), pairs.end(),
+                  [](const Pair& a, const Pair& b) { return a.limit / a.writer < b.limit / b.writer; });
+        Timing t, limit;
+        for (std::size_t r = 0; r < 3; ++r) t.seconds[r] = pairs[r + 1].writer, limit.seconds[r] = pairs[r + 1].limit;
         ::unlink(limitPath.c_str());
-        if (!ok) fail("w5f: cannot write " + limitPath);
+        if (!ok) fail("w5f: cannot write " + path + " or " + limitPath);
         const double megabytes = static_cast<double>(size) * 1e-6;
-        const double ratio = limit.median() / t.median();
+        const double ratio = pairs[2].limit / pairs[2].writer;
         char extra[160];
         std::snprintf(extra, sizeof extra, " bytes=%llu write2_MB/s=%.1f of_write2=%.3f",
                       static_cast<unsigned long long>(size), megabytes / limit.median(), ratio);
@@ -845,7 +874,7 @@ void runLimit(const Settings& s) {
     ::mkdir(kOutputDir, 0777);
     const std::string path = std::string(kOutputDir) + "/swept-limit.bin";
     bool ok = true;
-    const Timing write = timeWrite(path, target, bytes, ok);
+    const Timing write = timeThree([&](int) { return writeOnce(path, target, bytes, ok); });
     ::unlink(path.c_str());
     if (!ok) fail("limit: cannot write " + path);
     printResult(s, "LIMIT", peerName("write"), "GB/s", gigabytes, write, sizeNote + " write(2) to " + path);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "block_writer.h"
+#include "mesh_scan.h"
 #include "swept/io/printable.h"
 #include "swept/mesh/mesh_export.h"
 #include "swept/version.h"
@@ -54,34 +55,6 @@ struct Placed {
     std::uint64_t positions = 0, normals = 0, uvs = 0, indices = 0;  // byte offsets in the buffer
     bool hasNormals = false, hasUvs = false;
 };
-
-/// The smallest and largest of each coordinate (over finite positions: the
-/// writers are never given others). In plain arrays of floats, so that the
-/// loop vectorises: it runs over every position before the file starts.
-std::pair<glm::vec3, glm::vec3> bounds(const std::vector<glm::vec3>& positions) {
-    const float* x = &positions.data()->x;
-    const std::size_t n = positions.size();
-    float lo[3], hi[3];
-    for (std::size_t c = 0; c < 3; ++c) lo[c] = std::numeric_limits<float>::max(), hi[c] = -lo[c];
-    // Eight lanes a coordinate, then folded.
-    float l[3][8], h[3][8];
-    for (std::size_t c = 0; c < 3; ++c)
-        for (std::size_t k = 0; k < 8; ++k) l[c][k] = lo[c], h[c][k] = hi[c];
-    std::size_t v = 0;
-    for (; v + 8 <= n; v += 8)
-        for (std::size_t k = 0; k < 8; ++k)
-            for (std::size_t c = 0; c < 3; ++c) {
-                const float q = x[3 * (v + k) + c];
-                l[c][k] = q < l[c][k] ? q : l[c][k];
-                h[c][k] = q > h[c][k] ? q : h[c][k];
-            }
-    for (std::size_t c = 0; c < 3; ++c)
-        for (std::size_t k = 0; k < 8; ++k) lo[c] = std::min(lo[c], l[c][k]), hi[c] = std::max(hi[c], h[c][k]);
-    for (; v < n; ++v)
-        for (std::size_t c = 0; c < 3; ++c)
-            lo[c] = std::min(lo[c], x[3 * v + c]), hi[c] = std::max(hi[c], x[3 * v + c]);
-    return {glm::vec3(lo[0], lo[1], lo[2]), glm::vec3(hi[0], hi[1], hi[2])};
-}
 
 /// Base64 (RFC 4648) of a byte stream given in pieces, into a BlockWriter.
 class Base64 {
@@ -166,7 +139,11 @@ std::optional<Layout> layOut(Span<const NamedMesh> meshes, const MeshFileOptions
     };
     for (std::size_t k = 0; k < meshes.size(); ++k) {
         const Mesh* m = meshes[k].mesh;
-        if (!hasPerVertexAttributes(*m)) {
+        // The positions' bounds and the normals' check in one pass (a copy
+        // with attributes per vertex repeats positions, it adds none).
+        const detail::MeshScan scan = detail::scanMesh(*m, true);
+        const glm::vec3 lo = scan.lo, hi = scan.hi;
+        if (!scan.perVertex) {
             copies.push_back(perVertexAttributes(*m));
             m = &copies.back().mesh;
         }
@@ -179,7 +156,6 @@ std::optional<Layout> layOut(Span<const NamedMesh> meshes, const MeshFileOptions
             p.hasUvs = m->uvs.size() == m->positions.size();
             json attributes;
             // POSITION with its bounds, as the specification asks.
-            const auto [lo, hi] = bounds(m->positions);
             p.positions = length;
             const std::size_t position = accessor(view(m->positions.size() * sizeof(glm::vec3), kArrayBuffer), kFloat,
                                                   m->positions.size(), "VEC3");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "block_writer.h"
+#include "mesh_scan.h"
 #include "swept/io/printable.h"
 #include "swept/mesh/mesh_export.h"
 
@@ -22,7 +23,7 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     std::uint64_t vertices = 0, faces = 0;
     bool normals = !meshes.empty(), uvs = !meshes.empty();
     for (const NamedMesh& m : meshes) {
-        if (hasPerVertexAttributes(*m.mesh)) {
+        if (detail::scanMesh(*m.mesh, false).perVertex) {
             split.push_back(m.mesh);
         } else {
             copies.push_back(perVertexAttributes(*m.mesh));
@@ -83,20 +84,30 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     for (const Mesh* s : split) {
         const Mesh& m = *s;
         if (!options.ascii) {
-            // A vertex's floats as one record, its layout fixed per loop.
+            // A vertex's floats as one record, its layout fixed per loop, a
+            // block's worth of records at a time.
             const auto records = [&](auto withNormals, auto withUvs) {
                 constexpr bool N = decltype(withNormals)::value, T = decltype(withUvs)::value;
-                constexpr std::size_t size = 3 + (N ? 3 : 0) + (T ? 2 : 0);
-                // Room made once for 15 records (at most 480 bytes).
+                constexpr std::size_t size = 3 + (N ? 3 : 0) + (T ? 2 : 0), bytes = 4 * size;
+                constexpr std::size_t perClaim = detail::BlockWriter::kStage / bytes;
                 for (std::size_t v = 0; v < m.positions.size();) {
-                    w.reserve();
-                    for (const std::size_t end = std::min(m.positions.size(), v + 15); v < end; ++v) {
-                        float record[size];
-                        std::memcpy(record, &m.positions[v], 12);
-                        if constexpr (N) std::memcpy(record + 3, &m.normals[v], 12);
-                        if constexpr (T) std::memcpy(record + size - 2, &m.uvs[v], 8);
-                        w.floats(record, size);
+                    const std::size_t k = std::min(perClaim, m.positions.size() - v);
+                    if (!detail::BlockWriter::kLittleEndian) {
+                        for (const std::size_t end = v + k; v < end; ++v) {
+                            w.reserve();
+                            w.floats(&m.positions[v].x, 3);
+                            if constexpr (N) w.floats(&m.normals[v].x, 3);
+                            if constexpr (T) w.floats(&m.uvs[v].x, 2);
+                        }
+                        continue;
                     }
+                    char* c = w.claim(k * bytes);
+                    for (const std::size_t end = v + k; v < end; ++v, c += bytes) {
+                        std::memcpy(c, &m.positions[v], 12);
+                        if constexpr (N) std::memcpy(c + 12, &m.normals[v], 12);
+                        if constexpr (T) std::memcpy(c + bytes - 8, &m.uvs[v], 8);
+                    }
+                    w.advance(k * bytes);
                 }
             };
             using Yes = std::true_type;
@@ -127,16 +138,28 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     for (const Mesh* s : split) {
         const Mesh& m = *s;
         if (!options.ascii) {
-            // 13-byte records, room made once for 32 of them (416 bytes).
+            // 13-byte records, a block's worth at a time.
             const std::uint32_t* index = m.indices.data();
             const std::size_t count = m.indices.size() / 3;
+            constexpr std::size_t kRecord = 13, kPerClaim = detail::BlockWriter::kStage / kRecord;
             for (std::size_t f = 0; f < count;) {
-                w.reserve();
-                for (const std::size_t end = std::min(count, f + 32); f < end; ++f, index += 3) {
-                    w.byte(3);
-                    const std::uint32_t face[3] = {base + index[0], base + index[1], base + index[2]};
-                    w.u32s(face, 3);
+                const std::size_t k = std::min(kPerClaim, count - f);
+                if (!detail::BlockWriter::kLittleEndian) {
+                    for (const std::size_t end = f + k; f < end; ++f, index += 3) {
+                        w.reserve();
+                        w.byte(3);
+                        const std::uint32_t face[3] = {base + index[0], base + index[1], base + index[2]};
+                        w.u32s(face, 3);
+                    }
+                    continue;
                 }
+                char* c = w.claim(k * kRecord);
+                for (const std::size_t end = f + k; f < end; ++f, index += 3, c += kRecord) {
+                    const std::uint32_t face[3] = {base + index[0], base + index[1], base + index[2]};
+                    c[0] = 3;
+                    std::memcpy(c + 1, face, 12);
+                }
+                w.advance(k * kRecord);
             }
             base += static_cast<std::uint32_t>(m.positions.size());
             continue;

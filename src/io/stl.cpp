@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include <glm/geometric.hpp>
@@ -30,13 +31,13 @@ void vec3Text(detail::BlockWriter& w, const glm::vec3& v) {
     w.decimal(v.z);
 }
 
-/// A facet's normal from its winding, in floats: exact enough for a normal
-/// that readers mostly recompute, and at the writer's rate; zero for a
-/// triangle of no area.
-glm::vec3 facetNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+/// A facet's normal from its winding, in floats, scaled by the reciprocal
+/// of its length: exact enough for a normal that readers mostly recompute,
+/// and at the writer's rate; zero for a triangle of no area.
+inline glm::vec3 facetNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
     const glm::vec3 n = glm::cross(b - a, c - a);
     const float length = std::sqrt(glm::dot(n, n));
-    return length > 0.0f && length <= std::numeric_limits<float>::max() ? n / length : glm::vec3(0.0f);
+    return n * (length > 0.0f && length <= std::numeric_limits<float>::max() ? 1.0f / length : 0.0f);
 }
 
 }  // namespace
@@ -89,18 +90,30 @@ bool writeStl(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     for (const NamedMesh& m : meshes) {
         const Mesh& mesh = *m.mesh;
         const std::uint32_t* index = mesh.indices.data();
-        for (std::size_t f = 0; f < mesh.triangleCount(); ++f, index += 3) {
-            // A record: the facet normal, the corners, a zero attribute word
-            // (in floats: exact enough for a normal that readers mostly
-            // recompute, and the writer's rate).
-            const glm::vec3 &a = mesh.positions[index[0]], &b = mesh.positions[index[1]], &c = mesh.positions[index[2]];
-            glm::vec3 n = glm::cross(b - a, c - a);
-            const float length = std::sqrt(glm::dot(n, n));
-            n = length > 0.0f && length <= std::numeric_limits<float>::max() ? n / length : glm::vec3(0.0f);
-            float record[12] = {n.x, n.y, n.z, a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z};
-            w.reserve();
-            w.floats(record, 12);
-            w.u16(0);
+        const glm::vec3* p = mesh.positions.data();
+        const std::size_t count = mesh.triangleCount();
+        // Records of 50 bytes, a block's worth at a time: the facet normal,
+        // the corners, a zero attribute word.
+        constexpr std::size_t kRecord = 50, kPerClaim = detail::BlockWriter::kStage / kRecord;
+        for (std::size_t f = 0; f < count;) {
+            const std::size_t k = std::min(kPerClaim, count - f);
+            char* c = w.claim(k * kRecord);
+            for (const std::size_t end = f + k; f < end; ++f, index += 3, c += kRecord) {
+                const glm::vec3 a = p[index[0]], b = p[index[1]], d = p[index[2]];
+                const glm::vec3 n = facetNormal(a, b, d);
+                const float record[12] = {n.x, n.y, n.z, a.x, a.y, a.z, b.x, b.y, b.z, d.x, d.y, d.z};
+                if constexpr (detail::BlockWriter::kLittleEndian) {
+                    std::memcpy(c, record, sizeof record);
+                } else {
+                    for (std::size_t i = 0; i < 12; ++i) {
+                        std::uint32_t bits;
+                        std::memcpy(&bits, &record[i], 4);
+                        for (std::size_t j = 0; j < 4; ++j) c[4 * i + j] = static_cast<char>((bits >> (8 * j)) & 0xffu);
+                    }
+                }
+                c[48] = c[49] = 0;
+            }
+            w.advance(k * kRecord);
         }
     }
     if (!w.finish()) return (error = "the stream failed", false);

@@ -31,15 +31,22 @@ bool unitAndFinite(const glm::vec3& n) {
 
 }  // namespace
 
-bool hasPerVertexAttributes(const Mesh& mesh) noexcept {
+bool attributesFollowPositions(const Mesh& mesh) noexcept {
     if (!mesh.normalIndices.empty() || !mesh.uvIndices.empty()) return false;
     if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) return false;
-    if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size()) return false;
+    return mesh.uvs.empty() || mesh.uvs.size() == mesh.positions.size();
+}
+
+bool unitLength(Span<const glm::vec3> normals) noexcept {
     // All of them at once, without a branch, so that the loop vectorises
     // (NaN and infinity fail the comparison too).
     bool unit = true;
-    for (const glm::vec3& n : mesh.normals) unit &= std::abs(n.x * n.x + n.y * n.y + n.z * n.z - 1.0f) < 1e-5f;
+    for (const glm::vec3& n : normals) unit &= std::abs(n.x * n.x + n.y * n.y + n.z * n.z - 1.0f) < 1e-5f;
     return unit;
+}
+
+bool hasPerVertexAttributes(const Mesh& mesh) noexcept {
+    return attributesFollowPositions(mesh) && unitLength(mesh.normals);
 }
 
 PerVertexMesh perVertexAttributes(const Mesh& mesh) {

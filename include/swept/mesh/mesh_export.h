@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "swept/math/span.h"
 #include "swept/math/up_axis.h"
 #include "swept/mesh/mesh.h"
 
@@ -42,8 +43,16 @@ struct PerVertexMesh {
 
 /// Whether `mesh` already has that layout: no separate normal or uv
 /// indices, and every normal unit and finite (so that a writer can take it
-/// as it is, without the copy perVertexAttributes makes).
+/// as it is, without the copy perVertexAttributes makes). Both halves of
+/// the test are below, for a writer that splits the second among threads.
 [[nodiscard]] bool hasPerVertexAttributes(const Mesh& mesh) noexcept;
+
+/// The first half: the normals and uvs, if any, are per position, indexed
+/// by `indices` (no normalIndices or uvIndices).
+[[nodiscard]] bool attributesFollowPositions(const Mesh& mesh) noexcept;
+
+/// The second: every normal is of unit length within 1e-5 (so finite).
+[[nodiscard]] bool unitLength(Span<const glm::vec3> normals) noexcept;
 
 /// The unit normal of triangle f from its winding (counter-clockwise seen
 /// from the side it points to), computed in double; zero for a triangle of
