@@ -1,5 +1,6 @@
 #include "surface_output.h"
 
+#include "console.h"
 #include "exact_output.h"
 
 #include <unistd.h>
@@ -7,6 +8,7 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <ostream>
 #include <system_error>
@@ -85,6 +87,14 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
                 verdict.warnings.push_back(what);
             }
         }
+    }
+    if (console().verbose) {
+        // The report's numbers to every digit, for a program that checks a
+        // file against them (the report rounds them to 6).
+        char text[96];
+        std::snprintf(text, sizeof text, surface.closed ? "volume %.17g, area %.17g" : "area %.17g",
+                      surface.closed ? check.signedVolume : check.area, check.area);
+        verboseNote(std::cerr, printableText(m.name) + ": " + labelOf(s) + ": " + text);
     }
     if (!quiet || !verdict.ok) {
         out << m.name << ": " << labelOf(s) << ": " << check.vertices << " vertices, " << check.triangles

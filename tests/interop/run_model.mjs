@@ -16,7 +16,7 @@ import { existsSync, mkdirSync, mkdtempSync, readdirSync, rmSync, writeFileSync 
 import { tmpdir } from 'node:os';
 import { basename, join } from 'node:path';
 import { checkFile, reportLines } from './check.mjs';
-import { parseSummary } from './summary.mjs';
+import { parseSummary, withExactNumbers } from './summary.mjs';
 
 if (process.argv.length < 6) {
   console.error('usage: node run_model.mjs SWEPT MODEL RESULTS FORMAT...');
@@ -65,8 +65,8 @@ async function checkOne(spec, log) {
   try {
     const written = demo ? join(dir, `swept-demo.${format}`) : join(dir, `model.${format}`);
     const args = demo
-      ? ['demo', '-o', dir, '--no-png', ...(format === 'obj' ? [] : ['--format', format])]
-      : ['build', model, '-o', written];
+      ? ['demo', '-o', dir, '--no-png', '-v', ...(format === 'obj' ? [] : ['--format', format])]
+      : ['build', model, '-o', written, '-v'];
     if (ascii) args.push('--ascii');
     const build = run(args, log);
     const lines = (text) => (text.trim() ? text.trimEnd().split('\n') : []);
@@ -83,7 +83,8 @@ async function checkOne(spec, log) {
       log.push(`interop: swept wrote no ${written} (it wrote: ${readdirSync(dir).join(', ')})`);
       return 1;
     }
-    const surfaces = parseSummary(build.stdout);
+    // The report's lines, with -v's volumes and areas to every digit.
+    const surfaces = withExactNumbers(parseSummary(build.stdout), build.stderr);
     if (surfaces.length === 0) {
       log.push('interop: swept printed no surface lines to check the file against');
       return 1;

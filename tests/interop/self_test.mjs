@@ -11,7 +11,7 @@
 //
 // MODEL should have open and closed surfaces (examples/curve-kinds.swp).
 
-import { execFileSync } from 'node:child_process';
+import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -23,7 +23,7 @@ import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { mergeVertices } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { zipSync, strToU8 } from 'three/examples/jsm/libs/fflate.module.js';
 import { checkFile } from './check.mjs';
-import { parseSummary } from './summary.mjs';
+import { parseSummary, withExactNumbers } from './summary.mjs';
 
 // GLTFExporter reads its Blobs back with the browser's FileReader.
 globalThis.FileReader ??= class {
@@ -50,7 +50,11 @@ const dir = mkdtempSync(join(tmpdir(), 'swept-interop-self-test.'));
 process.on('exit', () => rmSync(dir, { recursive: true, force: true }));
 
 const objFile = join(dir, 'model.obj');
-const surfaces = parseSummary(execFileSync(swept, ['build', model, '-o', objFile], { encoding: 'utf8' }));
+// The report's surfaces, with -v's volumes and areas to every digit.
+const built = spawnSync(swept, ['build', model, '-o', objFile, '-v'], { encoding: 'utf8' });
+if (built.status !== 0) throw new Error(`swept build ${model} failed: ${built.stderr}`);
+const surfaces = withExactNumbers(parseSummary(built.stdout), built.stderr);
+if (!surfaces.some((s) => s.closed && s.volumeText.length > 12)) throw new Error('swept build -v printed no volume to every digit');
 if (!surfaces.some((s) => s.closed) || !surfaces.some((s) => !s.closed) || surfaces.length < 2) {
   console.error(`self_test.mjs: ${model} should have two or more surfaces, open and closed ones`);
   process.exit(2);
@@ -162,6 +166,9 @@ const flippedObj = (() => {
 })();
 const nanObj = readFileSync(objFile, 'utf8').replace(/^v (\S+)/m, 'v nan');
 const wrongVolume = surfaces.map((s) => (s.closed ? { ...s, volume: s.volume * 1.01, volumeText: String(s.volume * 1.01) } : s));
+// 3e-6 off: inside the 6 digits the report rounds to, outside the 1e-6
+// that the volume to every digit must be met within.
+const nearVolume = surfaces.map((s) => (s.closed ? { ...s, volume: s.volume * (1 + 3e-6), volumeText: String(s.volume * (1 + 3e-6)) } : s));
 const wrongTriangles = surfaces.map((s, i) => (i === 0 ? { ...s, triangles: s.triangles + 1 } : s));
 const firstGlbFloat = (() => {
   // The first vertex's x in the binary chunk, made NaN.
@@ -187,6 +194,7 @@ const cases = [
   ['a closed surface wound inward', 'obj', write('flipped.obj', flippedObj), {}, /not positive: the triangles wind inward/],
   ['a NaN coordinate', 'obj', write('nan.obj', nanObj), {}, /NaN or infinite/],
   ['another volume printed', 'obj', objFile, { surfaces: wrongVolume }, /Manifold's volume .*, want .*swept printed/],
+  ['a volume 3e-6 off, to every digit', 'obj', objFile, { surfaces: nearVolume }, /Manifold's volume .*, want .*swept printed/],
   ['another triangle count printed', 'obj', objFile, { surfaces: wrongTriangles }, /triangles, want/],
   ['a y-up STL where z-up is the default', 'stl', write('b.stl', stlBinary), {}, /it is the reference's box as drawn/],
   ['a binary STL whose header starts with "solid"', 'stl',

@@ -6,9 +6,33 @@
 //
 // Volumes and areas are printed to a few significant digits: each keeps its
 // text, so that a comparison can allow for the rounding of the last digit.
+// With -v swept also prints them to every digit on standard error,
+//
+//   swept build: MODEL.swp: gcyl 'knot': volume 7.8876612345678901, area 53.031712345678901
+//
+// and withExactNumbers puts those in place of the rounded ones.
 
 const kSurfaceLine =
   /^(?<model>.*?): (?<kind>\S+) '(?<name>.*)': (?<vertices>\d+) vertices, (?<triangles>\d+) triangles, (?<closure>closed|open)(?:, volume (?<volume>\S+))?, area (?<area>[^\s:]+)/;
+
+const kExactLine =
+  /^swept \S+: (?<model>.*?): (?<kind>\S+) '(?<name>.*)': (?:volume (?<volume>\S+), )?area (?<area>\S+)$/;
+
+// The surfaces with the volumes and areas of -v's lines in `stderr`, where
+// there are such lines for them.
+export function withExactNumbers(surfaces, stderr) {
+  const exact = new Map();
+  for (const line of stderr.split('\n')) {
+    const m = kExactLine.exec(line);
+    if (m) exact.set(`${m.groups.kind} '${m.groups.name}'`, m.groups);
+  }
+  return surfaces.map((s) => {
+    const e = exact.get(`${s.kind} '${s.name}'`);
+    if (!e) return s;
+    const volume = e.volume === undefined ? {} : { volume: Number(e.volume), volumeText: e.volume };
+    return { ...s, ...volume, area: Number(e.area), areaText: e.area };
+  });
+}
 
 // One expectation per surface line of `text`, in the printed order.
 export function parseSummary(text) {
