@@ -805,7 +805,8 @@ void runW5Formats(const Settings& s, const Mesh& mesh) {
             }
         }
         if (std::getenv("SWEPT_BENCH_PAIRS"))
-            for (const Pair& q : pairs) note("W5F %s pair: writer %.4f s, write(2) %.4f s\n", name.c_str(), q.writer, q.limit);
+            for (const Pair& q : pairs)
+                note("W5F %s pair: writer %.4f s, write(2) %.4f s\n", name.c_str(), q.writer, q.limit);
         std::sort(pairs.begin(), pairs.end(),
                   [](const Pair& a, const Pair& b) { return a.limit / a.writer < b.limit / b.writer; });
         Timing t, limit;

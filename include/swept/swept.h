@@ -57,6 +57,7 @@
 #include "swept/surface/bezier_patch.h"
 #include "swept/surface/boundary_caps.h"
 #include "swept/surface/cap.h"
+#include "swept/surface/extrude.h"
 #include "swept/surface/figure.h"
 #include "swept/surface/loft.h"
 #include "swept/surface/nurbs_revolution.h"

@@ -200,10 +200,40 @@ SurfaceMemory patchMemory(const SwpModel& model, const SwpObject& s, const Build
     return m;
 }
 
+/// An extrusion: two vertices a contour sample, a wall quad between
+/// samples, caps of about a triangle a sample each (GLU's tessellation of n
+/// points with h holes has n + 2h - 2), each sample's two wall normals at
+/// most.
+SurfaceMemory extrusionMemory(const SwpModel& model, const SwpObject& s, const BuildOptions& options) {
+    const BuildOptions curves = curveOptionsFor(s, options);
+    double samples = 0.0;
+    for (const NameRef& ref : s.sections) {
+        if (ref.object >= model.objects.size()) continue;
+        SwpObject contour = model.objects[ref.object];
+        contour.steps = s.steps;
+        contour.tolerance = s.tolerance;
+        samples += double(sampleCountOf(contour, curves)) + 2.0;
+    }
+    const double corners = 6.0 * samples + (s.caps ? 6.0 * samples : 0.0);
+    SurfaceMemory m;
+    m.vertices = saturatingCount(2.0 * samples);
+    m.normals = saturatingCount(2.0 * samples + 2.0);
+    m.corners = saturatingCount(corners);
+    m.separateNormals = true;
+    m.mesh = saturatingCount(kVec3f * (4.0 * samples + 2.0) + kIndex * corners * 2.0);
+    // The samples (CurveSample, 104 bytes), their distinct copies and
+    // polygons, and GLU's tessellator, some 200 bytes a point.
+    m.building = saturatingCount(samples * 450.0);
+    m.checking = saturatingCount(16.0 * corners);
+    m.searching = saturatingCount(40.0 * corners);
+    return m;
+}
+
 }  // namespace
 
 SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const BuildOptions& options) {
     const SwpObject& s = model.objects[index];
+    if (familyOf(s.kind) == KindFamily::Extruded) return extrusionMemory(model, s, options);
     switch (familyOf(s.kind)) {
         case KindFamily::PatchSet:
         case KindFamily::SplineSurface:

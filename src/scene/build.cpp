@@ -20,6 +20,7 @@
 #include "swept/sampling/uniform_sampling.h"
 #include "swept/scene/object_kinds.h"
 #include "swept/surface/boundary_caps.h"
+#include "swept/surface/extrude.h"
 #include "swept/surface/loft.h"
 #include "swept/surface/revolve.h"
 #include "swept/surface/sweep.h"
@@ -159,6 +160,7 @@ BezierChain chainOfObject(const SwpObject& o) {
         case KindFamily::SplineSurface:
         case KindFamily::PatchFile:
         case KindFamily::Lofted:
+        case KindFamily::Extruded:
             break;
     }
     assert(false && "chainOfObject needs a curve");
@@ -527,6 +529,25 @@ SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const B
             return surfaceOfPatchMesh(meshPatches<Real>(patchesOfObject(s), patchParamsOf(s, options)));
         case KindFamily::SplineSurface:
             return surfaceOfPatchMesh(meshSurface<Real>(surfaceOfObject(s), patchParamsOf(s, options)));
+        case KindFamily::Extruded: {
+            // Each contour sampled STEPS times per piece (per turn for a
+            // circle), or within the tolerance.
+            std::vector<std::vector<CurveSample>> contours;
+            const BuildOptions curves = curveOptionsFor(s, options);
+            for (const NameRef& ref : s.sections) {
+                SwpObject contour = model.objects[ref.object];
+                contour.steps = s.steps;
+                contour.tolerance = s.tolerance;
+                contours.push_back(sampleObject(contour, curves));
+            }
+            // Even-odd: a contour inside another is a hole, whichever way
+            // either runs (a circ always runs counter-clockwise).
+            ExtrudeParams p;
+            p.depth = s.depth;
+            p.caps = s.caps;
+            p.rule = FillRule::EvenOdd;
+            return extrudeContours<Real>(contours, p);
+        }
         case KindFamily::Lofted: {
             const std::optional<Loft> lofted = loftOfObject(model, s);
             if (!lofted) return {};

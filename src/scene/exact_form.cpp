@@ -205,17 +205,11 @@ SweepTrack trackOf(const SwpModel& model, const SwpObject& gcyl, const BuildOpti
     return track;
 }
 
-/// The profile point (x, y) placed in a frame: scaled and turned by the
-/// shape, at origin + x N + y B.
-Point3 placeInFrame(const Point3& p, const Frame& f, const SweepShape* shape) noexcept {
-    double x = p.x, y = p.y;
-    if (shape) {
-        const double c = std::cos(shape->twist), s = std::sin(shape->twist);
-        const double tx = c * x - s * y, ty = s * x + c * y;
-        x = shape->scale * tx;
-        y = shape->scale * ty;
-    }
-    return f.origin + x * f.normal + y * f.binormal;
+/// The profile point (x, y) scaled and turned by the shape, placed in a
+/// frame as sweepAlong places it.
+Point3 placeShaped(const Point3& p, const Frame& f, const SweepShape* shape) noexcept {
+    const Point2 q = shape ? shapePoint(Point2(p), *shape) : Point2(p);
+    return placeInFrame(Point3(q, 0.0), f);
 }
 
 /// ∫ (x y' - y x') du over the profile: positive where its right normal,
@@ -269,7 +263,7 @@ bool sweepForm(const SwpModel& model, const SwpObject& gcyl, const BuildOptions&
                     const Frame& f = arriving ? track.arriving[k] : track.frames[j];
                     const SweepShape* shape = track.shape.empty() ? nullptr : &track.shape[j];
                     s.t.push_back(track.samples[j].u);
-                    for (const Point3& p : profile.points) s.points.push_back(placeInFrame(p, f, shape));
+                    for (const Point3& p : profile.points) s.points.push_back(placeShaped(p, f, shape));
                 }
                 out.push_back(std::move(s));
             }
@@ -289,8 +283,8 @@ bool sweepForm(const SwpModel& model, const SwpObject& gcyl, const BuildOptions&
                 const SweepShape* shape = track.shape.empty() ? nullptr : &track.shape[j];
                 std::vector<Point3> from, to;
                 for (const Point3& p : profiles[k].points) {
-                    from.push_back(placeInFrame(p, track.arriving[s], shape));
-                    to.push_back(placeInFrame(p, track.frames[j], shape));
+                    from.push_back(placeShaped(p, track.arriving[s], shape));
+                    to.push_back(placeShaped(p, track.frames[j], shape));
                 }
                 form.surfaces.push_back(ruledBetween(profiles[k], from, to));
             }
@@ -375,6 +369,17 @@ ExactForm exactFormOf(const SwpModel& model, std::size_t index, const BuildOptio
             return form;
         case KindFamily::SplineSurface:
             form.surfaces.push_back(surfaceOfObject(o));
+            return form;
+        case KindFamily::Extruded:
+            // Each contour's ruled wall, exact: the curve and its copy at
+            // the depth, a line between them.
+            for (const NameRef& ref : o.sections) {
+                const Nurbs contour = exactCurveOf(model.objects[ref.object]);
+                std::vector<Point3> top = contour.points;
+                for (Point3& p : top) p.z += o.depth;
+                form.surfaces.push_back(ruledBetween(contour, contour.points, top));
+            }
+            if (o.caps) form.omitted = "the planar caps of its ends";
             return form;
         case KindFamily::Lofted: {
             std::optional<Loft> lofted = loftOfObject(model, o);

@@ -25,7 +25,7 @@ using F = KindFamily;
 using R = PointRule;
 
 // clang-format off
-constexpr std::array<ObjectKindInfo, 24> kObjectKinds = {{
+constexpr std::array<ObjectKindInfo, 25> kObjectKinds = {{
     // kind                  keyword     family            dim course degree fixed options                                        points             stem        description
     {ObjectKind::Bez2,     "bez2",     F::CourseBezier,  2, true,  false, 0, kCurveOptions,                                   R::CubicBezier,    "bez2",     "piecewise cubic Bezier"},
     {ObjectKind::Bez3,     "bez3",     F::CourseBezier,  3, true,  false, 0, kCurveOptions,                                   R::CubicBezier,    "bez3",     "piecewise cubic Bezier"},
@@ -54,6 +54,7 @@ constexpr std::array<ObjectKindInfo, 24> kObjectKinds = {{
                                                                                                                            R::None,           "nsurf",    "B-spline surface"},
     {ObjectKind::Bpt,      "bpt",      F::PatchFile,     0, false, false, 0, kPatchOptions,                                   R::None,           "bpt",      "Bezier patches from a BPT file"},
     {ObjectKind::Loft,     "loft",     F::Lofted,        0, false, false, 0, kPatchOptions | optionBit(OptionKey::Closed) | optionBit(OptionKey::Caps), R::None, "loft",     "surface through section curves"},
+    {ObjectKind::Extrude,  "extrude",  F::Extruded,      0, false, false, 0, kPatchOptions | optionBit(OptionKey::Caps), R::None, "extrude",  "closed curves extruded along z"},
 }};
 // clang-format on
 

@@ -77,6 +77,12 @@ std::string formatSwp(const SwpModel& model) {
                        std::to_string(o.sections.size());
                 for (const NameRef& section : o.sections) out += ' ' + section.name;
                 break;
+            case KindFamily::Extruded:
+                out += ' ' + std::to_string(o.steps) + ' ';
+                appendShortest(out, o.depth);
+                out += ' ' + std::to_string(o.sections.size());
+                for (const NameRef& contour : o.sections) out += ' ' + contour.name;
+                break;
             default:  // STEPS [DEGREE] COUNT and the points
                 out += ' ' + std::to_string(o.steps);
                 if (row.hasDegree) out += ' ' + std::to_string(o.degree);

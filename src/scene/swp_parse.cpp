@@ -159,6 +159,22 @@ private:
 
     /// A finite decimal number. `hint` is added when something else stands there;
     /// `span` (if given) receives where the number's text is.
+    /// `total` names of curves (a loft's sections, an extrusion's
+    /// contours), each called ROLE k of TOTAL of LABEL in messages.
+    void expectCurveNames(std::vector<NameRef>& names, std::uint32_t total, const std::string& label,
+                          const char* role) {
+        names.reserve(std::min<std::size_t>({total, in_.remaining() / 2 + 1, 4096}));
+        for (std::uint32_t k = 0; k < total; ++k) {
+            const std::string what =
+                std::string(role) + " " + std::to_string(k + 1) + " of " + std::to_string(total) + " of " + label;
+            if (!in_.skip(Comments::None)) failAtEnd(what);
+            if (in_.keywordHere() || in_.peekWord().find('=') != std::string_view::npos)
+                fail(in_.loc(), label + " declares " + count(total, role) + " but only " + std::to_string(k) +
+                                    " come before " + quoted(in_.peekWord()));
+            names.push_back(expectRef(what));
+        }
+    }
+
     double expectNumber(const std::string& what, const std::string& hint = {}, TextSpan* span = nullptr) {
         if (!in_.skip(Comments::Allowed)) failAtEnd(what);
         const SourceLoc loc = in_.loc();
@@ -400,16 +416,21 @@ private:
                 if (total < 2)
                     fail(countLoc,
                          label + " has " + count(total, "section") + "; a loft goes through at least 2 section curves");
-                obj.sections.reserve(std::min<std::size_t>({total, in_.remaining() / 2 + 1, 4096}));
-                for (std::uint32_t k = 0; k < total; ++k) {
-                    const std::string what =
-                        "section " + std::to_string(k + 1) + " of " + std::to_string(total) + " of " + label;
-                    if (!in_.skip(Comments::None)) failAtEnd(what);
-                    if (in_.keywordHere() || in_.peekWord().find('=') != std::string_view::npos)
-                        fail(in_.loc(), label + " declares " + count(total, "section") + " but only " +
-                                            std::to_string(k) + " come before " + quoted(in_.peekWord()));
-                    obj.sections.push_back(expectRef(what));
-                }
+                expectCurveNames(obj.sections, total, label, "section");
+                break;
+            }
+            case KindFamily::Extruded: {  // STEPS DEPTH COUNT and the contour names
+                SourceLoc countLoc;
+                obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
+                if (!in_.skip(Comments::None)) failAtEnd("the DEPTH of " + label);
+                const SourceLoc depthLoc = in_.loc();
+                obj.depth = expectNumber("the DEPTH of " + label);
+                if (!(obj.depth > 0.0))
+                    error(depthLoc, "the DEPTH of " + label + " must be greater than 0 (it extrudes along +z)");
+                const std::uint32_t total =
+                    expectWhole("the number of contours of " + label, 0, 0xffffffffu, countLoc, nameHint);
+                if (total < 1) fail(countLoc, label + " has no contour; an extrusion needs at least 1 closed curve");
+                expectCurveNames(obj.sections, total, label, "contour");
                 break;
             }
             default: {  // STEPS [DEGREE] COUNT and the control points
@@ -781,6 +802,13 @@ private:
             }
             if (family == KindFamily::Lofted)
                 for (NameRef& section : obj.sections) (void)resolve(section, i, label, "section", false);
+            if (family == KindFamily::Extruded)
+                for (NameRef& contour : obj.sections)
+                    if (resolve(contour, i, label, "contour", true) && !flawed(contour.object) &&
+                        !curveCloses(model_.objects[contour.object]))
+                        error(contour.loc, "the contour " + labelOf(model_.objects[contour.object]) + " of " + label +
+                                               " ends away from where it starts; an extrusion's contours must be "
+                                               "closed curves");
         }
         // caps=yes where the profile does not close: nothing to cap.
         for (const auto& [index, loc] : capsAsked_) {

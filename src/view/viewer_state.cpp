@@ -55,14 +55,17 @@ Box3 objectBounds(const SwpModel& model, std::size_t index) {
                 for (const Point3& p : patch.points) b.include(p);
             return b;
         }
-        case KindFamily::Lofted: {
-            // The sections' boxes (the loft may bulge a little between them).
+        case KindFamily::Lofted:
+        case KindFamily::Extruded: {
+            // The sections' boxes (the loft may bulge a little between
+            // them); the contours', from z = 0 up to the depth.
             Box3 b;
             for (const NameRef& section : o.sections)
                 if (section.object < model.objects.size()) {
                     const Box3 sb = curveBounds(model.objects[section.object]);
                     if (!sb.empty()) b.include(sb.lo), b.include(sb.hi);
                 }
+            if (familyOf(o.kind) == KindFamily::Extruded && !b.empty()) b.include(Point3(b.lo.x, b.lo.y, o.depth));
             return b;
         }
         default:

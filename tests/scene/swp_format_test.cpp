@@ -352,7 +352,7 @@ TEST(SwpFormat, WritesCapsOnlyWhenTheyAreOff) {
     const ParseResult onCurve = parseSwp("circ c 8 1 caps=no\n", "caps.swp");
     ASSERT_EQ(onCurve.errors.size(), 1u);
     EXPECT_EQ(onCurve.errors[0].message,
-              "caps= applies only to srev, gcyl and loft; circ 'c' takes frames=, up=, center= or tolerance=");
+              "caps= applies only to srev, gcyl, loft and extrude; circ 'c' takes frames=, up=, center= or tolerance=");
 }
 
 TEST(SwpFormat, TurnsPitchScaleAndTwistRoundTrip) {

@@ -53,7 +53,9 @@ struct ExactForm {
 ///   about the reversed axis); a screw (pitch= with swept's convention) has
 ///   no rational form (a helix is transcendental) and gives none;
 /// - patch and bpt: each Bézier patch as a NURBS surface on [0, 1]²;
-///   nsurf: surfaceOfObject; loft: loftOfObject's surface;
+///   nsurf: surfaceOfObject; loft: loftOfObject's surface; extrude: each
+///   contour's wall, the exact curve ruled to its copy at the depth (degree 1
+///   along z);
 /// - gcyl: a sweep along moving frames is not a NURBS surface; with a
 ///   tolerance > 0, the surfaces that its profile's (and each hole's)
 ///   control points trace through the frames its mesh converges to as the
@@ -67,7 +69,7 @@ struct ExactForm {
 /// The paths of an approximation are fitted at dense samples to within half
 /// the tolerance (surface/path_fit.h: the surface is as close as its worst
 /// path); none, saying so, if they cannot be. Caps that the mesh adds
-/// (srev, gcyl, loft) are named in `omitted`.
+/// (srev, gcyl, loft, extrude) are named in `omitted`.
 [[nodiscard]] ExactForm exactFormOf(const SwpModel& model, std::size_t index, const BuildOptions& options = {},
                                     double tolerance = 0.0);
 

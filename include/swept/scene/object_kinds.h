@@ -34,6 +34,7 @@ enum class KindFamily {
     SplineSurface,  ///< nsurf: a B-spline or NURBS surface
     PatchFile,      ///< bpt: Bézier patches read from a file
     Lofted,         ///< loft: a surface through section curves
+    Extruded,       ///< extrude: closed 2D curves extruded along z
 };
 
 /// The key=value options of the format, in the order messages list them.

@@ -57,11 +57,12 @@ enum class ObjectKind {
     Catmull3,
     Interp2,  ///< natural cubic spline through the points (C2)
     Interp3,
-    Conic2,  ///< quadratic rational Bézier: three points and the middle one's weight
-    Patch,   ///< Bézier patches of any degrees, their control points in the model
-    Nsurf,   ///< B-spline or NURBS surface: a net of control points, knots in u and v
-    Bpt,     ///< Bézier patches read from a file in Newell's BPT format
-    Loft,    ///< the surface through a list of section curves
+    Conic2,   ///< quadratic rational Bézier: three points and the middle one's weight
+    Patch,    ///< Bézier patches of any degrees, their control points in the model
+    Nsurf,    ///< B-spline or NURBS surface: a net of control points, knots in u and v
+    Bpt,      ///< Bézier patches read from a file in Newell's BPT format
+    Loft,     ///< the surface through a list of section curves
+    Extrude,  ///< closed 2D curves and the region they bound, extruded along z
 };
 
 /// Where the knots of a bspline/nurbs come from (option knots=).
@@ -143,7 +144,8 @@ struct SwpObject {
     std::string file;                        ///< bpt: the file, as written (relative to the model's folder)
     SourceLoc fileLoc;                       ///< bpt: where its name is written
     std::vector<BezierPatch> patches;        ///< bpt: the file's patches, once read (loadModelFiles, io/model_files.h)
-    std::vector<NameRef> sections;           ///< loft: its section curves in order
+    std::vector<NameRef> sections;           ///< loft: its section curves in order; extrude: its contours
+    double depth = 0.0;                      ///< extrude: how far along +z
     std::vector<NameRef> holes;              ///< gcyl: closed 2D curves cut out of its profile (holes=)
     // Options (key=value after the fields; docs/swp-format.md).
     std::optional<FrameMode> frames;                       ///< curves, gcyl

@@ -1,0 +1,169 @@
+// Straight extrusions of contours with holes: closed solids of the right
+// genus (Euler characteristic), volume exactly area × depth for the sampled
+// polygons, walls that face out of the material whichever way a contour
+// runs, creases at corners, caps that share the walls' vertices.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "swept/curve/circle.h"
+#include "swept/mesh/check.h"
+#include "swept/sampling/uniform_sampling.h"
+#include "swept/surface/extrude.h"
+#include "test_support.h"
+
+namespace swept::test {
+namespace {
+
+/// A circle of samples, running counter-clockwise or (reversed) clockwise.
+std::vector<CurveSample> circle(const Point2& centre, double r, std::uint32_t n, bool clockwise = false) {
+    std::vector<CurveSample> s = sampleCircle(Circle{centre, r}, n);
+    if (clockwise) {
+        std::reverse(s.begin(), s.end());
+        for (CurveSample& c : s) {
+            c.tangent = -c.tangent;
+            c.tangentIn = -c.tangentIn;
+        }
+    }
+    return s;
+}
+
+/// A square of side 2a about the centre as a polyline of samples, corners
+/// and all (tangentIn of a corner is the edge arriving there).
+std::vector<CurveSample> square(const Point2& centre, double a, bool clockwise = false) {
+    std::vector<Point2> corners{{-a, -a}, {a, -a}, {a, a}, {-a, a}};
+    if (clockwise) std::reverse(corners.begin(), corners.end());
+    std::vector<CurveSample> s;
+    for (std::size_t i = 0; i <= 4; ++i) {
+        const Point2 p = centre + corners[i % 4];
+        const Vec2 out = glm::normalize(corners[(i + 1) % 4] - corners[i % 4]);
+        const Vec2 in = glm::normalize(corners[i % 4] - corners[(i + 3) % 4]);
+        CurveSample c;
+        c.position = Point3(p, 0.0);
+        c.tangent = Vec3(out, 0.0);
+        c.tangentIn = Vec3(in, 0.0);
+        s.push_back(c);
+    }
+    return s;
+}
+
+double polygonArea(const std::vector<CurveSample>& s) {
+    std::vector<Point2> p;
+    for (const CurveSample& c : s) p.emplace_back(c.position.x, c.position.y);
+    p.pop_back();  // the closing sample
+    return signedArea(p);
+}
+
+/// V - E + F of the mesh's positions (edges counted once each).
+long eulerCharacteristic(const Mesh& m) {
+    std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3)
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::uint32_t a = m.indices[t + k], b = m.indices[t + (k + 1) % 3];
+            edges.insert({std::min(a, b), std::max(a, b)});
+        }
+    return long(m.positions.size()) - long(edges.size()) + long(m.triangleCount());
+}
+
+void expectSolid(const SurfaceMesh<float>& s, double volume, long euler, const char* what) {
+    const MeshCheck c = checkMesh(s.mesh);
+    EXPECT_TRUE(s.closed) << what;
+    EXPECT_TRUE(c.watertight()) << what;
+    EXPECT_EQ(c.nonManifoldEdges, 0u) << what;
+    EXPECT_EQ(c.misorientedEdges, 0u) << what;
+    EXPECT_EQ(c.invertedFaces, 0u) << what;
+    EXPECT_EQ(c.degenerate, 0u) << what;
+    EXPECT_NEAR(c.signedVolume, volume, 1e-5 * volume) << what;
+    EXPECT_EQ(eulerCharacteristic(s.mesh), euler) << what;
+}
+
+TEST(Extrude, ARingIsASolidOfGenusOneWhoseVolumeIsAreaTimesDepth) {
+    const std::vector<std::vector<CurveSample>> ring{circle({0, 0}, 2.0, 64), circle({0, 0}, 1.0, 48, true)};
+    ExtrudeParams p;
+    p.depth = 0.5;
+    const double area = polygonArea(ring[0]) + polygonArea(ring[1]);
+    EXPECT_GT(area, 0.0);
+    expectSolid(extrudeContours<float>(ring, p), area * p.depth, 0, "ring");
+}
+
+TEST(Extrude, TwoHolesGiveGenusTwoAndSeparateOutlinesTwoSolids) {
+    // A "B": an outline with two holes.
+    const std::vector<std::vector<CurveSample>> b{square({0, 0}, 2.0), circle({0, 1}, 0.6, 40, true),
+                                                  circle({0, -1}, 0.6, 40, true)};
+    ExtrudeParams p;
+    p.depth = 0.25;
+    const double area = polygonArea(b[0]) + polygonArea(b[1]) + polygonArea(b[2]);
+    expectSolid(extrudeContours<float>(b, p), area * p.depth, -2, "B");
+    // An "i": two outlines, two spheres' worth of Euler characteristic.
+    const std::vector<std::vector<CurveSample>> i{square({0, 0}, 0.5), circle({0, 2}, 0.4, 32)};
+    expectSolid(extrudeContours<float>(i, p), (polygonArea(i[0]) + polygonArea(i[1])) * p.depth, 4, "i");
+}
+
+TEST(Extrude, WallsFaceOutOfTheMaterialWhicheverWayContoursRun) {
+    // Even-odd: the hole may run either way; so may the outline.
+    for (const bool outerClockwise : {false, true})
+        for (const bool innerClockwise : {false, true}) {
+            const std::vector<std::vector<CurveSample>> ring{circle({0, 0}, 2.0, 64, outerClockwise),
+                                                             circle({0, 0}, 1.0, 48, innerClockwise)};
+            ExtrudeParams p;
+            p.rule = FillRule::EvenOdd;
+            const double area = std::abs(polygonArea(ring[0])) - std::abs(polygonArea(ring[1]));
+            expectSolid(extrudeContours<float>(ring, p), area * p.depth, 0, "even-odd ring");
+        }
+    // Non-zero: an outline running clockwise is still filled, and still
+    // faced outward.
+    const std::vector<std::vector<CurveSample>> reversed{circle({0, 0}, 1.0, 40, true)};
+    expectSolid(extrudeContours<float>(reversed, {}), -polygonArea(reversed[0]), 2, "clockwise disc");
+}
+
+TEST(Extrude, CornersKeepTwoNormalsAndSmoothContoursOne) {
+    const std::vector<std::vector<CurveSample>> box{square({0, 0}, 1.0)};
+    const SurfaceMesh<float> s = extrudeContours<float>(box, {});
+    // 4 corners × 2 wall normals, + the caps' two.
+    EXPECT_EQ(s.mesh.normals.size(), 10u);
+    const std::vector<std::vector<CurveSample>> disc{circle({0, 0}, 1.0, 30)};
+    EXPECT_EQ(extrudeContours<float>(disc, {}).mesh.normals.size(), 32u);
+    // Every wall normal is horizontal and points away from the centre.
+    const Mesh& m = s.mesh;
+    for (std::size_t c = 0; c < m.indices.size(); ++c) {
+        const glm::vec3 n = m.normals[m.normalIndices[c]];
+        if (n.z != 0.0f) continue;
+        const glm::vec3 p = m.positions[m.indices[c]];
+        EXPECT_GT(glm::dot(glm::vec2(n), glm::vec2(p)), 0.0f);
+    }
+}
+
+TEST(Extrude, WithoutCapsOnlyWallsAndOpen) {
+    const std::vector<std::vector<CurveSample>> disc{circle({0, 0}, 1.0, 30)};
+    ExtrudeParams p;
+    p.caps = false;
+    const SurfaceMesh<float> s = extrudeContours<float>(disc, p);
+    EXPECT_FALSE(s.closed);
+    EXPECT_EQ(s.mesh.triangleCount(), 60u);
+    EXPECT_EQ(checkMesh(s.mesh).boundaryEdges, 60u);
+}
+
+TEST(Extrude, CrossingContoursAreNotClaimedClosedAndTinyOnesAreLeftOut) {
+    const std::vector<std::vector<CurveSample>> crossing{circle({0, 0}, 1.0, 32), circle({1, 0}, 1.0, 32)};
+    EXPECT_FALSE(extrudeContours<float>(crossing, {}).closed);
+    std::vector<CurveSample> two = circle({0, 0}, 1.0, 2);
+    const std::vector<std::vector<CurveSample>> degenerate{two};
+    EXPECT_EQ(extrudeContours<float>(degenerate, {}).mesh.triangleCount(), 0u);
+}
+
+TEST(Extrude, WindingNumbersCountTurnsAroundThePoint) {
+    const std::vector<Point2> ccw{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+    const std::vector<Point2> cw{{0, 2}, {2, 2}, {2, 0}, {0, 0}};
+    const std::vector<std::vector<Point2>> one{ccw}, twice{ccw, ccw}, opposite{ccw, cw};
+    EXPECT_EQ(windingNumber(one, {1, 1}), 1);
+    EXPECT_EQ(windingNumber(one, {3, 1}), 0);
+    EXPECT_EQ(windingNumber(twice, {1, 1}), 2);
+    EXPECT_EQ(windingNumber(opposite, {1, 1}), 0);
+    EXPECT_EQ(windingNumber(std::vector<std::vector<Point2>>{cw}, {1, 1}), -1);
+}
+
+}  // namespace
+}  // namespace swept::test
