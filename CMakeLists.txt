@@ -93,6 +93,10 @@ find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
 target_link_libraries(swept_io PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIB3MF Threads::Threads)
+# Text as outlines (io/font.h): fontconfig finds the font, HarfBuzz
+# shapes the text, FreeType reads the glyphs' contours.
+pkg_check_modules(FONTS REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
+target_link_libraries(swept_io PRIVATE PkgConfig::FONTS)
 
 # swept_view: what the renderer and the viewer share that needs no GL (the
 # camera, picking, editing); tested without a display.

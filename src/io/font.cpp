@@ -1,0 +1,301 @@
+// outlineText: HarfBuzz shapes, FreeType gives each glyph's points in font
+// units, and the points become Bézier pieces without rounding.
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include FT_OUTLINE_H
+#include <hb.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "swept/io/font.h"
+
+namespace swept {
+
+namespace {
+
+// FreeType's words for its error codes, as fterrors.h documents building
+// the table (FT_Error_String is empty unless FreeType was built with
+// FT_CONFIG_OPTION_ERROR_STRINGS).
+struct FreeTypeError {
+    int code;
+    const char* message;
+};
+// clang-format off
+#undef FTERRORS_H_
+#define FT_ERRORDEF(e, v, s) {e, s},
+#define FT_ERROR_START_LIST {
+#define FT_ERROR_END_LIST {0, nullptr}};
+const FreeTypeError kFreeTypeErrors[] =
+#include FT_ERRORS_H
+    // clang-format on
+
+    std::string freetypeReason(FT_Error error) {
+    for (const FreeTypeError& e : kFreeTypeErrors)
+        if (e.message != nullptr && e.code == error) return e.message;
+    return "FreeType error " + std::to_string(error);
+}
+
+/// The library and one face, released together.
+class FreeTypeFace {
+public:
+    FreeTypeFace() = default;
+    FreeTypeFace(const FreeTypeFace&) = delete;
+    FreeTypeFace& operator=(const FreeTypeFace&) = delete;
+    ~FreeTypeFace() {
+        if (face != nullptr) FT_Done_Face(face);
+        if (library != nullptr) FT_Done_FreeType(library);
+    }
+    FT_Library library = nullptr;
+    FT_Face face = nullptr;
+};
+
+/// HarfBuzz's view of the same file and a buffer to shape into.
+class Shaper {
+public:
+    Shaper() = default;
+    Shaper(const Shaper&) = delete;
+    Shaper& operator=(const Shaper&) = delete;
+    ~Shaper() {
+        hb_buffer_destroy(buffer);
+        hb_font_destroy(font);
+        hb_face_destroy(face);
+        hb_blob_destroy(blob);
+    }
+    hb_blob_t* blob = nullptr;
+    hb_face_t* face = nullptr;
+    hb_font_t* font = nullptr;  ///< scaled to units per em: positions in font units
+    hb_buffer_t* buffer = nullptr;
+};
+
+/// A point of a glyph's outline in font units, with FreeType's curve tag.
+struct OutlineNode {
+    double x = 0.0, y = 0.0;
+    int tag = FT_CURVE_TAG_ON;
+};
+
+OutlineNode midpoint(const OutlineNode& a, const OutlineNode& b) {
+    return {(a.x + b.x) * 0.5, (a.y + b.y) * 0.5, FT_CURVE_TAG_ON};  // halves of integers: exact
+}
+
+/// Places font-unit points: (origin + p) * scale, one rounding per coordinate.
+struct Placement {
+    double originX = 0.0, originY = 0.0, scale = 1.0;
+    [[nodiscard]] Point3 operator()(const OutlineNode& p) const {
+        return {(originX + p.x) * scale, (originY + p.y) * scale, 0.0};
+    }
+};
+
+/// One contour (its points in order) as a closed chain: the sequence is
+/// turned to start on an on-curve point (or, when there is none, at the
+/// implied point between the last and the first), each run of conic
+/// off-curve points becomes quadratics with the implied on-curve midpoints
+/// restored, each pair of cubic off-curve points a cubic, each step between
+/// on-curve points a line; zero-length lines are left out. False if the
+/// tags do not make a contour (a cubic point not in a pair).
+bool contourChain(const std::vector<OutlineNode>& nodes, const Placement& place, BezierChain& chain) {
+    const std::size_t n = nodes.size();
+    std::vector<OutlineNode> q;
+    std::size_t s = 0;
+    while (s < n && nodes[s].tag != FT_CURVE_TAG_ON) ++s;
+    if (s < n) {
+        for (std::size_t i = 0; i <= n; ++i) q.push_back(nodes[(s + i) % n]);
+    } else {
+        if (nodes.front().tag != FT_CURVE_TAG_CONIC) return false;
+        const OutlineNode start = midpoint(nodes.back(), nodes.front());
+        q.push_back(start);
+        q.insert(q.end(), nodes.begin(), nodes.end());
+        q.push_back(start);
+    }
+    auto add = [&](std::vector<OutlineNode> points) {
+        BezierPiece piece;
+        for (const OutlineNode& p : points) piece.cp.push_back(place(p));
+        if (chain.breaks.empty()) chain.breaks.push_back(0.0);
+        chain.breaks.push_back(static_cast<double>(chain.pieces.size() + 1));
+        chain.pieces.push_back(std::move(piece));
+    };
+    OutlineNode current = q[0];
+    std::size_t i = 1;
+    while (i < q.size()) {
+        const OutlineNode& p = q[i];
+        if (p.tag == FT_CURVE_TAG_ON) {
+            if (p.x != current.x || p.y != current.y) add({current, p});
+            current = p;
+            i += 1;
+        } else if (p.tag == FT_CURVE_TAG_CUBIC) {
+            if (i + 2 >= q.size() || q[i + 1].tag != FT_CURVE_TAG_CUBIC || q[i + 2].tag != FT_CURVE_TAG_ON)
+                return false;
+            add({current, p, q[i + 1], q[i + 2]});
+            current = q[i + 2];
+            i += 3;
+        } else {
+            const OutlineNode& next = q[i + 1];  // q ends on an on-curve point
+            const OutlineNode end = next.tag == FT_CURVE_TAG_CONIC ? midpoint(p, next) : next;
+            if (next.tag == FT_CURVE_TAG_CUBIC) return false;
+            add({current, p, end});
+            current = end;
+            i += next.tag == FT_CURVE_TAG_ON ? 2 : 1;
+        }
+    }
+    return true;
+}
+
+/// The loaded glyph's contours, placed, appended to the outline; false if
+/// one is malformed.
+bool appendContours(const FT_Outline& outline, const Placement& place, TextOutline& text) {
+    std::size_t first = 0;
+    const auto contourCount = static_cast<std::size_t>(outline.n_contours);
+    for (std::size_t c = 0; c < contourCount; ++c) {
+        const auto last = static_cast<std::size_t>(outline.contours[c]);
+        std::vector<OutlineNode> nodes;
+        for (std::size_t k = first; k <= last; ++k)
+            nodes.push_back({static_cast<double>(outline.points[k].x), static_cast<double>(outline.points[k].y),
+                             FT_CURVE_TAG(outline.tags[k])});
+        first = last + 1;
+        if (nodes.empty()) continue;
+        FigurePath path;
+        if (!contourChain(nodes, place, path.chain)) return false;
+        if (path.chain.pieces.empty()) continue;  // a lone point: an anchor, not a contour
+        for (const BezierPiece& piece : path.chain.pieces)
+            ++text.segmentsByDegree[static_cast<std::size_t>(piece.degree())];
+        path.closed = true;
+        text.figure.paths.push_back(std::move(path));
+    }
+    return true;
+}
+
+/// The character at byte `at` of UTF-8 text, as "U+4E2D 中"; U+FFFD for a
+/// byte that does not start a well-formed sequence.
+std::string characterAt(std::string_view text, std::size_t at) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(k < text.size() ? text[k] : 0); };
+    const unsigned char b0 = byte(at);
+    std::size_t length = b0 < 0x80                 ? 1
+                         : b0 >= 0xC2 && b0 < 0xE0 ? 2
+                         : b0 >= 0xE0 && b0 < 0xF0 ? 3
+                         : b0 >= 0xF0 && b0 < 0xF5 ? 4
+                                                   : 0;
+    std::uint32_t code = length == 1 ? b0 : length == 2 ? b0 & 0x1Fu : length == 3 ? b0 & 0x0Fu : b0 & 0x07u;
+    for (std::size_t k = 1; k < length; ++k) {
+        if ((byte(at + k) & 0xC0) != 0x80) length = 0;
+        code = (code << 6) | (byte(at + k) & 0x3Fu);
+    }
+    const bool valid = length > 0 && code <= 0x10FFFF && !(code >= 0xD800 && code <= 0xDFFF) &&
+                       !(length == 3 && code < 0x800) && !(length == 4 && code < 0x10000);
+    if (!valid) return "U+FFFD \xEF\xBF\xBD";
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "U+%04X ", static_cast<unsigned>(code));
+    return hex + std::string(text.substr(at, length));
+}
+
+/// The text's lines: split at '\n', a '\r' before it dropped.
+std::vector<std::string_view> linesOf(std::string_view text) {
+    std::vector<std::string_view> lines;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t end = text.find('\n', start);
+        std::string_view line =
+            text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
+        if (end != std::string_view::npos && !line.empty() && line.back() == '\r') line.remove_suffix(1);
+        lines.push_back(line);
+        if (end == std::string_view::npos) return lines;
+        start = end + 1;
+    }
+}
+
+}  // namespace
+
+Expected<TextOutline> outlineText(std::string_view utf8, const std::string& fontFile, const TextOptions& options) {
+    const std::string inFont = "font '" + fontFile + "'";
+    if (utf8.empty()) return Error{"cannot outline text in " + inFont + ": the text is empty"};
+    if (!std::isfinite(options.size) || options.size <= 0.0)
+        return Error{"cannot outline text in " + inFont + ": the size must be a positive number, found " +
+                     std::to_string(options.size)};
+    if (!std::isfinite(options.spacing) || !std::isfinite(options.lineSpacing))
+        return Error{"cannot outline text in " + inFont + ": spacing and line spacing must be finite numbers"};
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(fontFile, ec))
+        return Error{"cannot read " + inFont + ": " +
+                     (std::filesystem::exists(fontFile, ec) ? std::string("not a regular file")
+                                                            : std::string("No such file or directory"))};
+
+    FreeTypeFace ft;
+    if (const FT_Error e = FT_Init_FreeType(&ft.library); e != 0)
+        return Error{"cannot read " + inFont + ": FreeType failed to start: " + freetypeReason(e)};
+    if (const FT_Error e = FT_New_Face(ft.library, fontFile.c_str(), 0, &ft.face); e != 0)
+        return Error{"cannot read " + inFont + ": FreeType: " + freetypeReason(e)};
+    const double unitsPerEm = ft.face->units_per_EM;
+    if (unitsPerEm <= 0.0 || !FT_IS_SCALABLE(ft.face))
+        return Error{"cannot read " + inFont + ": it has no outlines (a bitmap font)"};
+
+    Shaper shaper;
+    shaper.blob = hb_blob_create_from_file_or_fail(fontFile.c_str());
+    if (shaper.blob == nullptr) return Error{"cannot read " + inFont + ": HarfBuzz could not open it"};
+    shaper.face = hb_face_create(shaper.blob, 0);
+    shaper.font = hb_font_create(shaper.face);
+    hb_font_set_scale(shaper.font, static_cast<int>(unitsPerEm), static_cast<int>(unitsPerEm));
+    shaper.buffer = hb_buffer_create();
+    if (!hb_buffer_allocation_successful(shaper.buffer))
+        return Error{"cannot shape text in " + inFont + ": out of memory"};
+
+    TextOutline text;
+    text.figure.name = std::string(utf8);
+    const double scale = options.size / unitsPerEm;
+    const double spacing = options.spacing * unitsPerEm;
+    const std::vector<std::string_view> lines = linesOf(utf8);
+    for (std::size_t l = 0; l < lines.size(); ++l) {
+        const std::string_view line = lines[l];
+        if (line.size() > static_cast<std::size_t>(INT_MAX / 2))
+            return Error{"cannot shape text in " + inFont + ": a line is too long"};
+        hb_buffer_clear_contents(shaper.buffer);
+        hb_buffer_add_utf8(shaper.buffer, line.data(), static_cast<int>(line.size()), 0, static_cast<int>(line.size()));
+        if (!options.language.empty())
+            hb_buffer_set_language(shaper.buffer, hb_language_from_string(options.language.c_str(), -1));
+        hb_buffer_guess_segment_properties(shaper.buffer);
+        hb_shape(shaper.font, shaper.buffer, nullptr, 0);
+        unsigned count = 0;
+        const hb_glyph_info_t* glyphs = hb_buffer_get_glyph_infos(shaper.buffer, &count);
+        const hb_glyph_position_t* positions = hb_buffer_get_glyph_positions(shaper.buffer, &count);
+
+        double width = count > 0 ? spacing * (count - 1) : 0.0;
+        for (unsigned k = 0; k < count; ++k) width += positions[k].x_advance;
+        text.lineWidths.push_back(width * scale);
+        double pen = options.align == TextOptions::Align::Left     ? 0.0
+                     : options.align == TextOptions::Align::Center ? -width * 0.5
+                                                                   : -width;
+        const double baseline = -static_cast<double>(l) * options.lineSpacing * unitsPerEm;
+        for (unsigned k = 0; k < count; ++k) {
+            if (k > 0) pen += spacing;
+            const hb_codepoint_t glyph = glyphs[k].codepoint;
+            if (glyph == 0) {
+                std::string c = characterAt(line, glyphs[k].cluster);
+                if (std::find(text.missing.begin(), text.missing.end(), c) == text.missing.end())
+                    text.missing.push_back(std::move(c));
+            }
+            const std::string which = "glyph " + std::to_string(glyph) + " of " + inFont;
+            if (const FT_Error e =
+                    FT_Load_Glyph(ft.face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP);
+                e != 0)
+                return Error{"cannot load " + which + ": FreeType: " + freetypeReason(e)};
+            const FT_GlyphSlot slot = ft.face->glyph;
+            if (slot->format != FT_GLYPH_FORMAT_OUTLINE)
+                return Error{"cannot outline " + which + ": it is not an outline"};
+            if ((slot->outline.flags & FT_OUTLINE_EVEN_ODD_FILL) != 0) text.figure.rule = FillRule::EvenOdd;
+            const Placement place{pen + positions[k].x_offset, baseline + positions[k].y_offset, scale};
+            if (!appendContours(slot->outline, place, text))
+                return Error{"cannot outline " + which + ": its points do not make closed contours"};
+            pen += positions[k].x_advance;
+        }
+        text.glyphs += count;
+    }
+    text.contours = text.figure.paths.size();
+    return text;
+}
+
+}  // namespace swept
