@@ -15,6 +15,7 @@
 #include <system_error>
 #include <vector>
 
+#include "owned_handle.h"
 #include "swept/io/font.h"
 
 namespace swept {
@@ -42,38 +43,6 @@ const FreeTypeError kFreeTypeErrors[] =
         if (e.message != nullptr && e.code == error) return e.message;
     return "FreeType error " + std::to_string(error);
 }
-
-/// The library and one face, released together.
-class FreeTypeFace {
-public:
-    FreeTypeFace() = default;
-    FreeTypeFace(const FreeTypeFace&) = delete;
-    FreeTypeFace& operator=(const FreeTypeFace&) = delete;
-    ~FreeTypeFace() {
-        if (face != nullptr) FT_Done_Face(face);
-        if (library != nullptr) FT_Done_FreeType(library);
-    }
-    FT_Library library = nullptr;
-    FT_Face face = nullptr;
-};
-
-/// HarfBuzz's view of the same file and a buffer to shape into.
-class Shaper {
-public:
-    Shaper() = default;
-    Shaper(const Shaper&) = delete;
-    Shaper& operator=(const Shaper&) = delete;
-    ~Shaper() {
-        hb_buffer_destroy(buffer);
-        hb_font_destroy(font);
-        hb_face_destroy(face);
-        hb_blob_destroy(blob);
-    }
-    hb_blob_t* blob = nullptr;
-    hb_face_t* face = nullptr;
-    hb_font_t* font = nullptr;  ///< scaled to units per em: positions in font units
-    hb_buffer_t* buffer = nullptr;
-};
 
 /// A point of a glyph's outline in font units, with FreeType's curve tag.
 struct OutlineNode {
@@ -225,24 +194,26 @@ Expected<TextOutline> outlineText(std::string_view utf8, const std::string& font
                      (std::filesystem::exists(fontFile, ec) ? std::string("not a regular file")
                                                             : std::string("No such file or directory"))};
 
-    FreeTypeFace ft;
-    if (const FT_Error e = FT_Init_FreeType(&ft.library); e != 0)
+    OwnedHandle<FT_Library, FT_Done_FreeType> library;
+    if (const FT_Error e = FT_Init_FreeType(library.out()); e != 0)
         return Error{"cannot read " + inFont + ": FreeType failed to start: " + freetypeReason(e)};
-    if (const FT_Error e = FT_New_Face(ft.library, fontFile.c_str(), 0, &ft.face); e != 0)
+    OwnedHandle<FT_Face, FT_Done_Face> ftFace;
+    if (const FT_Error e = FT_New_Face(library.get(), fontFile.c_str(), 0, ftFace.out()); e != 0)
         return Error{"cannot read " + inFont + ": FreeType: " + freetypeReason(e)};
-    const double unitsPerEm = ft.face->units_per_EM;
-    if (unitsPerEm <= 0.0 || !FT_IS_SCALABLE(ft.face))
+    const FT_Face face = ftFace.get();
+    const double unitsPerEm = face->units_per_EM;
+    if (unitsPerEm <= 0.0 || !FT_IS_SCALABLE(face))
         return Error{"cannot read " + inFont + ": it has no outlines (a bitmap font)"};
 
-    Shaper shaper;
-    shaper.blob = hb_blob_create_from_file_or_fail(fontFile.c_str());
-    if (shaper.blob == nullptr) return Error{"cannot read " + inFont + ": HarfBuzz could not open it"};
-    shaper.face = hb_face_create(shaper.blob, 0);
-    shaper.font = hb_font_create(shaper.face);
-    hb_font_set_scale(shaper.font, static_cast<int>(unitsPerEm), static_cast<int>(unitsPerEm));
-    shaper.buffer = hb_buffer_create();
-    if (!hb_buffer_allocation_successful(shaper.buffer))
-        return Error{"cannot shape text in " + inFont + ": out of memory"};
+    const OwnedHandle<hb_blob_t*, hb_blob_destroy> blob(hb_blob_create_from_file_or_fail(fontFile.c_str()));
+    if (blob.get() == nullptr) return Error{"cannot read " + inFont + ": HarfBuzz could not open it"};
+    const OwnedHandle<hb_face_t*, hb_face_destroy> hbFace(hb_face_create(blob.get(), 0));
+    const OwnedHandle<hb_font_t*, hb_font_destroy> font(hb_font_create(hbFace.get()));
+    // Scaled to units per em, HarfBuzz's positions are in font units.
+    hb_font_set_scale(font.get(), static_cast<int>(unitsPerEm), static_cast<int>(unitsPerEm));
+    const OwnedHandle<hb_buffer_t*, hb_buffer_destroy> bufferOwner(hb_buffer_create());
+    hb_buffer_t* const buffer = bufferOwner.get();
+    if (!hb_buffer_allocation_successful(buffer)) return Error{"cannot shape text in " + inFont + ": out of memory"};
 
     TextOutline text;
     text.figure.name = std::string(utf8);
@@ -253,15 +224,15 @@ Expected<TextOutline> outlineText(std::string_view utf8, const std::string& font
         const std::string_view line = lines[l];
         if (line.size() > static_cast<std::size_t>(INT_MAX / 2))
             return Error{"cannot shape text in " + inFont + ": a line is too long"};
-        hb_buffer_clear_contents(shaper.buffer);
-        hb_buffer_add_utf8(shaper.buffer, line.data(), static_cast<int>(line.size()), 0, static_cast<int>(line.size()));
+        hb_buffer_clear_contents(buffer);
+        hb_buffer_add_utf8(buffer, line.data(), static_cast<int>(line.size()), 0, static_cast<int>(line.size()));
         if (!options.language.empty())
-            hb_buffer_set_language(shaper.buffer, hb_language_from_string(options.language.c_str(), -1));
-        hb_buffer_guess_segment_properties(shaper.buffer);
-        hb_shape(shaper.font, shaper.buffer, nullptr, 0);
+            hb_buffer_set_language(buffer, hb_language_from_string(options.language.c_str(), -1));
+        hb_buffer_guess_segment_properties(buffer);
+        hb_shape(font.get(), buffer, nullptr, 0);
         unsigned count = 0;
-        const hb_glyph_info_t* glyphs = hb_buffer_get_glyph_infos(shaper.buffer, &count);
-        const hb_glyph_position_t* positions = hb_buffer_get_glyph_positions(shaper.buffer, &count);
+        const hb_glyph_info_t* glyphs = hb_buffer_get_glyph_infos(buffer, &count);
+        const hb_glyph_position_t* positions = hb_buffer_get_glyph_positions(buffer, &count);
 
         double width = count > 0 ? spacing * (count - 1) : 0.0;
         for (unsigned k = 0; k < count; ++k) width += positions[k].x_advance;
@@ -280,10 +251,10 @@ Expected<TextOutline> outlineText(std::string_view utf8, const std::string& font
             }
             const std::string which = "glyph " + std::to_string(glyph) + " of " + inFont;
             if (const FT_Error e =
-                    FT_Load_Glyph(ft.face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP);
+                    FT_Load_Glyph(face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP);
                 e != 0)
                 return Error{"cannot load " + which + ": FreeType: " + freetypeReason(e)};
-            const FT_GlyphSlot slot = ft.face->glyph;
+            const FT_GlyphSlot slot = face->glyph;
             if (slot->format != FT_GLYPH_FORMAT_OUTLINE)
                 return Error{"cannot outline " + which + ": it is not an outline"};
             if ((slot->outline.flags & FT_OUTLINE_EVEN_ODD_FILL) != 0) text.figure.rule = FillRule::EvenOdd;

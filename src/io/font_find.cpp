@@ -9,28 +9,12 @@
 #include <string>
 #include <system_error>
 
+#include "owned_handle.h"
 #include "swept/io/font.h"
 
 namespace swept {
 
 namespace {
-
-/// Fontconfig's configuration and the patterns made from it, released
-/// together.
-class FontQuery {
-public:
-    FontQuery() = default;
-    FontQuery(const FontQuery&) = delete;
-    FontQuery& operator=(const FontQuery&) = delete;
-    ~FontQuery() {
-        if (match != nullptr) FcPatternDestroy(match);
-        if (pattern != nullptr) FcPatternDestroy(pattern);
-        if (config != nullptr) FcConfigDestroy(config);
-    }
-    FcConfig* config = nullptr;
-    FcPattern* pattern = nullptr;
-    FcPattern* match = nullptr;
-};
 
 /// A family name compared as fontconfig compares them: case and blanks aside.
 std::string folded(std::string_view name) {
@@ -68,29 +52,29 @@ Expected<FontFile> findFont(std::string_view nameOrPath) {
     if (looksLikePath(asked)) return Error{"cannot read font '" + asked + "': No such file or directory"};
     if (asked.find('\0') != std::string::npos) return Error{"cannot find a font: the name holds a NUL byte"};
 
-    FontQuery q;
-    q.config = FcInitLoadConfigAndFonts();
-    if (q.config == nullptr)
+    const OwnedHandle<FcConfig*, FcConfigDestroy> config(FcInitLoadConfigAndFonts());
+    if (config.get() == nullptr)
         return Error{"cannot find font '" + asked + "': fontconfig could not load its configuration"};
-    q.pattern = FcNameParse(reinterpret_cast<const FcChar8*>(asked.c_str()));
-    if (q.pattern == nullptr)
+    const OwnedHandle<FcPattern*, FcPatternDestroy> pattern(
+        FcNameParse(reinterpret_cast<const FcChar8*>(asked.c_str())));
+    if (pattern.get() == nullptr)
         return Error{"cannot find font '" + asked + "': fontconfig cannot parse it as a font name"};
     FcChar8* familyAsked = nullptr;
-    const bool namesFamily = FcPatternGetString(q.pattern, FC_FAMILY, 0, &familyAsked) == FcResultMatch;
+    const bool namesFamily = FcPatternGetString(pattern.get(), FC_FAMILY, 0, &familyAsked) == FcResultMatch;
     const std::string wanted = namesFamily ? reinterpret_cast<const char*>(familyAsked) : "";
-    if (FcConfigSubstitute(q.config, q.pattern, FcMatchPattern) == FcFalse)
+    if (FcConfigSubstitute(config.get(), pattern.get(), FcMatchPattern) == FcFalse)
         return Error{"cannot find font '" + asked + "': fontconfig is out of memory"};
-    FcDefaultSubstitute(q.pattern);
+    FcDefaultSubstitute(pattern.get());
     FcResult result = FcResultNoMatch;
-    q.match = FcFontMatch(q.config, q.pattern, &result);
+    const OwnedHandle<FcPattern*, FcPatternDestroy> match(FcFontMatch(config.get(), pattern.get(), &result));
     FcChar8* file = nullptr;
-    if (q.match == nullptr || FcPatternGetString(q.match, FC_FILE, 0, &file) != FcResultMatch)
+    if (match.get() == nullptr || FcPatternGetString(match.get(), FC_FILE, 0, &file) != FcResultMatch)
         return Error{"cannot find font '" + asked + "': fontconfig has no font that matches it"};
 
     FontFile found{reinterpret_cast<const char*>(file), "", {}};
     bool familyFound = wanted.empty() || isGenericFamily(wanted);
     FcChar8* family = nullptr;
-    for (int k = 0; FcPatternGetString(q.match, FC_FAMILY, k, &family) == FcResultMatch; ++k) {
+    for (int k = 0; FcPatternGetString(match.get(), FC_FAMILY, k, &family) == FcResultMatch; ++k) {
         const std::string name = reinterpret_cast<const char*>(family);
         if (k == 0) found.family = name;
         if (folded(name) == folded(wanted)) familyFound = true;
