@@ -2,8 +2,8 @@
 // (swept/swept.h), the SWP parser and formatter, building a model's curves
 // and surfaces and estimating their memory, their exact forms, the mesh
 // writers (OBJ, STL, PLY, glTF, 3MF) and SVG, the STEP and IGES writers of
-// exact geometry, and the outputs of a run written all or none (files,
-// names, temporaries).
+// exact geometry, text as glyph outlines, and the outputs of a run written
+// all or none (files, names, temporaries).
 #pragma once
 
 #include "swept/swept.h"
@@ -21,6 +21,7 @@
 #include "swept/io/expected.h"
 #include "swept/io/fd_output.h"
 #include "swept/io/file_names.h"
+#include "swept/io/font.h"
 #include "swept/io/gltf.h"
 #include "swept/io/iges.h"
 #include "swept/io/mesh_file.h"
