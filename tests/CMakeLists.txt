@@ -47,6 +47,8 @@ find_package(TinyGLTF REQUIRED)
 target_link_libraries(test_io PRIVATE TinyGLTF::TinyGLTF PkgConfig::LIB3MF)
 # The scene tests also check the parser's private helpers (src/scene/).
 target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The glyph contour builder is internal to swept_io (src/io/glyph_contour.h).
+target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # `swept --version` and version.h against the version project() set.
 target_compile_definitions(test_cli PRIVATE SWEPT_PROJECT_VERSION="${PROJECT_VERSION}")
 if(TARGET test_view)

@@ -1,5 +1,7 @@
 // outlineText: HarfBuzz shapes, FreeType gives each glyph's points in font
 // units, and the points become Bézier pieces without rounding.
+#include "swept/io/font.h"
+
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include FT_OUTLINE_H
@@ -11,12 +13,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
 
+#include "glyph_contour.h"
 #include "owned_handle.h"
-#include "swept/io/font.h"
 
 namespace swept {
 
@@ -36,106 +39,37 @@ struct FreeTypeError {
 #define FT_ERROR_END_LIST {0, nullptr}};
 const FreeTypeError kFreeTypeErrors[] =
 #include FT_ERRORS_H
-    // clang-format on
 
-    std::string freetypeReason(FT_Error error) {
+std::string freetypeReason(FT_Error error) {
     for (const FreeTypeError& e : kFreeTypeErrors)
         if (e.message != nullptr && e.code == error) return e.message;
     return "FreeType error " + std::to_string(error);
 }
-
-/// A point of a glyph's outline in font units, with FreeType's curve tag.
-struct OutlineNode {
-    double x = 0.0, y = 0.0;
-    int tag = FT_CURVE_TAG_ON;
-};
-
-OutlineNode midpoint(const OutlineNode& a, const OutlineNode& b) {
-    return {(a.x + b.x) * 0.5, (a.y + b.y) * 0.5, FT_CURVE_TAG_ON};  // halves of integers: exact
-}
-
-/// Places font-unit points: (origin + p) * scale, one rounding per coordinate.
-struct Placement {
-    double originX = 0.0, originY = 0.0, scale = 1.0;
-    [[nodiscard]] Point3 operator()(const OutlineNode& p) const {
-        return {(originX + p.x) * scale, (originY + p.y) * scale, 0.0};
-    }
-};
-
-/// One contour (its points in order) as a closed chain: the sequence is
-/// turned to start on an on-curve point (or, when there is none, at the
-/// implied point between the last and the first), each run of conic
-/// off-curve points becomes quadratics with the implied on-curve midpoints
-/// restored, each pair of cubic off-curve points a cubic, each step between
-/// on-curve points a line; zero-length lines are left out. False if the
-/// tags do not make a contour (a cubic point not in a pair).
-bool contourChain(const std::vector<OutlineNode>& nodes, const Placement& place, BezierChain& chain) {
-    const std::size_t n = nodes.size();
-    std::vector<OutlineNode> q;
-    std::size_t s = 0;
-    while (s < n && nodes[s].tag != FT_CURVE_TAG_ON) ++s;
-    if (s < n) {
-        for (std::size_t i = 0; i <= n; ++i) q.push_back(nodes[(s + i) % n]);
-    } else {
-        if (nodes.front().tag != FT_CURVE_TAG_CONIC) return false;
-        const OutlineNode start = midpoint(nodes.back(), nodes.front());
-        q.push_back(start);
-        q.insert(q.end(), nodes.begin(), nodes.end());
-        q.push_back(start);
-    }
-    auto add = [&](std::vector<OutlineNode> points) {
-        BezierPiece piece;
-        for (const OutlineNode& p : points) piece.cp.push_back(place(p));
-        if (chain.breaks.empty()) chain.breaks.push_back(0.0);
-        chain.breaks.push_back(static_cast<double>(chain.pieces.size() + 1));
-        chain.pieces.push_back(std::move(piece));
-    };
-    OutlineNode current = q[0];
-    std::size_t i = 1;
-    while (i < q.size()) {
-        const OutlineNode& p = q[i];
-        if (p.tag == FT_CURVE_TAG_ON) {
-            if (p.x != current.x || p.y != current.y) add({current, p});
-            current = p;
-            i += 1;
-        } else if (p.tag == FT_CURVE_TAG_CUBIC) {
-            if (i + 2 >= q.size() || q[i + 1].tag != FT_CURVE_TAG_CUBIC || q[i + 2].tag != FT_CURVE_TAG_ON)
-                return false;
-            add({current, p, q[i + 1], q[i + 2]});
-            current = q[i + 2];
-            i += 3;
-        } else {
-            const OutlineNode& next = q[i + 1];  // q ends on an on-curve point
-            const OutlineNode end = next.tag == FT_CURVE_TAG_CONIC ? midpoint(p, next) : next;
-            if (next.tag == FT_CURVE_TAG_CUBIC) return false;
-            add({current, p, end});
-            current = end;
-            i += next.tag == FT_CURVE_TAG_ON ? 2 : 1;
-        }
-    }
-    return true;
-}
+// clang-format on
 
 /// The loaded glyph's contours, placed, appended to the outline; false if
 /// one is malformed.
-bool appendContours(const FT_Outline& outline, const Placement& place, TextOutline& text) {
+bool appendContours(const FT_Outline& outline, const GlyphPlacement& place, TextOutline& text) {
     std::size_t first = 0;
     const auto contourCount = static_cast<std::size_t>(outline.n_contours);
     for (std::size_t c = 0; c < contourCount; ++c) {
         const auto last = static_cast<std::size_t>(outline.contours[c]);
-        std::vector<OutlineNode> nodes;
-        for (std::size_t k = first; k <= last; ++k)
-            nodes.push_back({static_cast<double>(outline.points[k].x), static_cast<double>(outline.points[k].y),
-                             FT_CURVE_TAG(outline.tags[k])});
+        std::vector<OutlinePoint> points;
+        for (std::size_t k = first; k <= last; ++k) {
+            const int tag = FT_CURVE_TAG(outline.tags[k]);
+            const OutlinePoint::Kind kind = tag == FT_CURVE_TAG_ON      ? OutlinePoint::Kind::On
+                                            : tag == FT_CURVE_TAG_CUBIC ? OutlinePoint::Kind::Cubic
+                                                                        : OutlinePoint::Kind::Conic;
+            points.push_back(
+                {static_cast<double>(outline.points[k].x), static_cast<double>(outline.points[k].y), kind});
+        }
         first = last + 1;
-        if (nodes.empty()) continue;
-        FigurePath path;
-        if (!contourChain(nodes, place, path.chain)) return false;
-        if (path.chain.pieces.empty()) continue;  // a lone point: an anchor, not a contour
-        for (const BezierPiece& piece : path.chain.pieces)
+        std::optional<BezierChain> chain = contourChain(points, place);
+        if (!chain) return false;
+        if (chain->pieces.empty()) continue;  // a lone point: an anchor, not a contour
+        for (const BezierPiece& piece : chain->pieces)
             ++text.segmentsByDegree[static_cast<std::size_t>(piece.degree())];
-        path.closed = true;
-        text.figure.paths.push_back(std::move(path));
+        text.figure.paths.push_back({std::move(*chain), true});
     }
     return true;
 }
@@ -258,7 +192,7 @@ Expected<TextOutline> outlineText(std::string_view utf8, const std::string& font
             if (slot->format != FT_GLYPH_FORMAT_OUTLINE)
                 return Error{"cannot outline " + which + ": it is not an outline"};
             if ((slot->outline.flags & FT_OUTLINE_EVEN_ODD_FILL) != 0) text.figure.rule = FillRule::EvenOdd;
-            const Placement place{pen + positions[k].x_offset, baseline + positions[k].y_offset, scale};
+            const GlyphPlacement place{pen + positions[k].x_offset, baseline + positions[k].y_offset, scale};
             if (!appendContours(slot->outline, place, text))
                 return Error{"cannot outline " + which + ": its points do not make closed contours"};
             pen += positions[k].x_advance;
