@@ -93,6 +93,10 @@ find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
 target_link_libraries(swept_io PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIB3MF Threads::Threads)
+# The SVG reader (io/svg_read.h): the XML through tinyxml2 (libtinyxml2-dev);
+# the path grammar is swept's own.
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+target_link_libraries(swept_io PRIVATE PkgConfig::TINYXML2)
 
 # swept_view: what the renderer and the viewer share that needs no GL (the
 # camera, picking, editing); tested without a display.
