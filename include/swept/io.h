@@ -34,5 +34,6 @@
 #include "swept/io/step.h"
 #include "swept/io/stl.h"
 #include "swept/io/svg.h"
+#include "swept/io/svg_read.h"
 #include "swept/io/temporary_files.h"
 #include "swept/io/threemf.h"

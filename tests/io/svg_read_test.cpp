@@ -542,3 +542,35 @@ TEST(SvgRead, RandomPathDataAgainstASimpleEvaluation) {
 
 }  // namespace
 }  // namespace swept::test
+
+namespace swept::test {
+namespace {
+
+/// The body of the first fenced block of `language` in `doc`.
+std::string fencedBlock(const std::string& doc, const std::string& language) {
+    const std::size_t open = doc.find("```" + language + "\n");
+    if (open == std::string::npos) return "";
+    const std::size_t body = open + 4 + language.size();
+    return doc.substr(body, doc.find("```", body) - body);
+}
+
+TEST(SvgRead, DocExample) {
+    // docs/svg-import.md: its SVG block read as doc.svg gives its text block's errors.
+    const std::optional<std::string> doc = readFile(std::string(SWEPT_SOURCE_DIR) + "/docs/svg-import.md");
+    ASSERT_TRUE(doc);
+    const std::string svg = fencedBlock(*doc, "svg"), expected = fencedBlock(*doc, "text");
+    ASSERT_FALSE(svg.empty());
+    const SvgRead r = readSvg(svg, "doc.svg");
+    std::string got;
+    for (const Diagnostic& d : r.errors) got += formatDiagnostic(d) + "\n";
+    EXPECT_EQ(got, expected);
+    EXPECT_TRUE(r.warnings.empty());
+    ASSERT_EQ(r.figures.size(), 1u);
+    EXPECT_EQ(r.figures[0].name, "logo");
+    EXPECT_EQ(r.figures[0].paths[0].chain.pieceCount(), 1u);
+    EXPECT_EQ(r.width, 200);
+    EXPECT_EQ(r.height, 100);
+}
+
+}  // namespace
+}  // namespace swept::test
