@@ -356,24 +356,30 @@ TEST(SvgRead, UseDrawsTheElementItNames) {
     EXPECT_EQ(piecesOf(r.figures[1]), (std::vector<Points>{{m(0, 0), m(2, 0)}}));
 }
 
+/// A drawing's body and the first error of reading it.
+struct ErrorCase {
+    const char* body;
+    const char* expected;
+};
+
 TEST(SvgRead, PathDataErrorsAreLocated) {
-    EXPECT_EQ(firstError(svgOf("<path id=\"a\"\n      d=\"M0 0 L\"/>")),
-              "t.svg:3:7: error: path data at offset 6: expected a number after 'L', found the end of the data");
-    EXPECT_EQ(firstError(svgOf("<path d=\"M0 0 X1\"/>")),
-              "t.svg:2:7: error: path data at offset 5: unknown path command 'X'");
-    EXPECT_EQ(firstError(svgOf("<path d=\"L0 0\"/>")),
-              "t.svg:2:7: error: path data at offset 0: path data must begin with 'M' or 'm', found 'L'");
-    EXPECT_EQ(firstError(svgOf("<path d=\"M0 0 A1 1 0 2 0 1 1\"/>")),
-              "t.svg:2:7: error: path data at offset 12: expected an arc flag (0 or 1) after 'A', found '2'");
-    EXPECT_EQ(firstError(svgOf("<path d=\"M0 0 L1 #\"/>")),
-              "t.svg:2:7: error: path data at offset 8: expected a number after 'L', found '#'");
-    EXPECT_EQ(firstError(svgOf("<path d=\"M0 0 L1e 2\"/>")),
-              "t.svg:2:7: error: path data at offset 6: the exponent of a number has no digits (after 'L')");
-    EXPECT_EQ(firstError(svgOf("<path d=\"M0 0 L1 2 ?\"/>")),
-              "t.svg:2:7: error: path data at offset 10: expected a path command, found '?'");
-    // The second element on a line, its d after another attribute.
-    EXPECT_EQ(firstError(svgOf("<path d=\"M0 0\"/><path id=\"x\"   d=\"M0 0 L1\"/>")),
-              "t.svg:2:32: error: path data at offset 7: expected a number after 'L', found the end of the data");
+    // The last: the second element on a line, its d after another attribute.
+    const ErrorCase cases[] = {
+        {"<path id=\"a\"\n      d=\"M0 0 L\"/>",
+         "t.svg:3:7: error: path data at offset 6: expected a number after 'L', found the end of the data"},
+        {"<path d=\"M0 0 X1\"/>", "t.svg:2:7: error: path data at offset 5: unknown path command 'X'"},
+        {"<path d=\"L0 0\"/>",
+         "t.svg:2:7: error: path data at offset 0: path data must begin with 'M' or 'm', found 'L'"},
+        {"<path d=\"M0 0 A1 1 0 2 0 1 1\"/>",
+         "t.svg:2:7: error: path data at offset 12: expected an arc flag (0 or 1) after 'A', found '2'"},
+        {"<path d=\"M0 0 L1 #\"/>", "t.svg:2:7: error: path data at offset 8: expected a number after 'L', found '#'"},
+        {"<path d=\"M0 0 L1e 2\"/>",
+         "t.svg:2:7: error: path data at offset 6: the exponent of a number has no digits (after 'L')"},
+        {"<path d=\"M0 0 L1 2 ?\"/>", "t.svg:2:7: error: path data at offset 10: expected a path command, found '?'"},
+        {"<path d=\"M0 0\"/><path id=\"x\"   d=\"M0 0 L1\"/>",
+         "t.svg:2:32: error: path data at offset 7: expected a number after 'L', found the end of the data"},
+    };
+    for (const ErrorCase& c : cases) EXPECT_EQ(firstError(svgOf(c.body)), c.expected) << c.body;
     // What came before the error is drawn.
     const SvgRead r = readBody("<path d=\"M0 0 L1 1 L2\"/>");
     ASSERT_EQ(r.figures.size(), 1u);
@@ -381,22 +387,38 @@ TEST(SvgRead, PathDataErrorsAreLocated) {
 }
 
 TEST(SvgRead, DocumentErrorsAreLocated) {
+    const ErrorCase cases[] = {
+        {"<use href=\"#nothing\"/>", "t.svg:2:6: error: href '#nothing' names no element of this document"},
+        {"<rect width=\"3em\" height=\"1\"/>",
+         "t.svg:2:7: error: width: unknown unit 'em' (swept reads px, mm, cm, in, pt, pc and plain numbers)"},
+        {"<g>\n  <path transform=\"rotate(1 2)\" d=\"M0 0 L1 1\"/></g>",
+         "t.svg:3:9: error: transform at offset 0: rotate takes 1 or 3 numbers, found 2"},
+        {"<path transform=\"spin(1)\" d=\"M0 0 L1 1\"/>",
+         "t.svg:2:7: error: transform at offset 0: unknown transform 'spin'"},
+        {"<circle r=\"-1\"/>", "t.svg:2:9: error: r must not be negative, found -1"},
+        {"<polygon points=\"0 0 1 x\"/>", "t.svg:2:10: error: points at offset 6: expected a number, found 'x'"},
+        {"<use href=\"#a\" id=\"a\"/>", "t.svg:2:6: error: href '#a': <use> nested more than 32 deep (a cycle?)"},
+    };
+    for (const ErrorCase& c : cases) EXPECT_EQ(firstError(svgOf(c.body)), c.expected) << c.body;
     EXPECT_EQ(firstError("<svg>\n<path d=\"M0 0\">\n</svg>\n").rfind("t.svg:2:1: error: malformed XML: ", 0), 0u)
         << firstError("<svg>\n<path d=\"M0 0\">\n</svg>\n");
     EXPECT_EQ(firstError("<html/>"), "t.svg:1:1: error: the root element is <html>, not <svg>");
-    EXPECT_EQ(firstError(svgOf("<use href=\"#nothing\"/>")),
-              "t.svg:2:6: error: href '#nothing' names no element of this document");
-    EXPECT_EQ(firstError(svgOf("<rect width=\"3em\" height=\"1\"/>")),
-              "t.svg:2:7: error: width: unknown unit 'em' (swept reads px, mm, cm, in, pt, pc and plain numbers)");
-    EXPECT_EQ(firstError(svgOf("<g>\n  <path transform=\"rotate(1 2)\" d=\"M0 0 L1 1\"/></g>")),
-              "t.svg:3:9: error: transform at offset 0: rotate takes 1 or 3 numbers, found 2");
-    EXPECT_EQ(firstError(svgOf("<path transform=\"spin(1)\" d=\"M0 0 L1 1\"/>")),
-              "t.svg:2:7: error: transform at offset 0: unknown transform 'spin'");
-    EXPECT_EQ(firstError(svgOf("<circle r=\"-1\"/>")), "t.svg:2:9: error: r must not be negative, found -1");
-    EXPECT_EQ(firstError(svgOf("<polygon points=\"0 0 1 x\"/>")),
-              "t.svg:2:10: error: points at offset 6: expected a number, found 'x'");
-    EXPECT_EQ(firstError(svgOf("<use href=\"#a\" id=\"a\"/>")),
-              "t.svg:2:6: error: href '#a': <use> nested more than 32 deep (a cycle?)");
+}
+
+TEST(SvgRead, WarningsAreLocated) {
+    const SvgRead r =
+        readSvg(svgOf("<polyline points=\"0 0 1 1 2\"/>\n<path fill-rule=\"odd\" d=\"M0 0 L1 1\"/>", " width=\"100%\""),
+                "t.svg");
+    EXPECT_TRUE(r.errors.empty());
+    std::vector<std::string> got;
+    for (const Diagnostic& d : r.warnings) got.push_back(formatDiagnostic(d));
+    EXPECT_EQ(got, (std::vector<std::string>{
+                       "t.svg:1:41: warning: width in % is relative to a viewport swept does not have; read as absent",
+                       "t.svg:2:11: warning: points: an odd count of numbers (5); the last is left out",
+                       "t.svg:3:7: warning: unknown fill-rule 'odd'; the inherited one is kept",
+                   }));
+    ASSERT_EQ(r.figures.size(), 2u);
+    EXPECT_EQ(r.figures[0].paths[0].chain.pieceCount(), 1u);
 }
 
 TEST(SvgRead, NeverThrowsAndLocatesEveryError) {
