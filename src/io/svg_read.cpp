@@ -448,8 +448,13 @@ private:
         const std::optional<double> x = length(e, "x"), y = length(e, "y");
         if (!x || !y) return;
         context.toModel = context.toModel * translation(*x, *y);
+        const tinyxml2::XMLElement& drawn = *target->second;
+        if (localName(drawn) == "symbol") {  // its content, as a group (its viewBox is not read)
+            if (enter(drawn, context)) children(drawn, context, depth + 1);
+            return;
+        }
         const char* id = e.Attribute("id");
-        element(*target->second, context, depth + 1, id ? id : target->second->Attribute("id"));
+        element(drawn, context, depth + 1, id ? id : drawn.Attribute("id"));
     }
 
     /// The pieces of a path in user space, mapped to the model, as a FigurePath.

@@ -354,6 +354,13 @@ TEST(SvgRead, UseDrawsTheElementItNames) {
     EXPECT_EQ(piecesOf(r.figures[0]), (std::vector<Points>{{m(2, 3), m(3, 3)}}));
     EXPECT_EQ(r.figures[1].name, "u");
     EXPECT_EQ(piecesOf(r.figures[1]), (std::vector<Points>{{m(0, 0), m(2, 0)}}));
+    // A symbol's content is drawn as a group, each shape by its own id.
+    const SvgRead s = readBody(
+        "<symbol id=\"s\" transform=\"translate(1 0)\"><path id=\"q\" d=\"M0 0 L1 0\"/></symbol>"
+        "<use href=\"#s\" y=\"1\"/>");
+    ASSERT_EQ(s.figures.size(), 1u);
+    EXPECT_EQ(s.figures[0].name, "q");
+    EXPECT_EQ(piecesOf(s.figures[0]), (std::vector<Points>{{m(1, 1), m(2, 1)}}));
 }
 
 /// A drawing's body and the first error of reading it.
