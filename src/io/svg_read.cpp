@@ -115,11 +115,6 @@ struct Context {
     FillRule rule = FillRule::NonZero;
 };
 
-/// A problem with one attribute's value, at an offset of it where that helps.
-struct ValueError {
-    std::string message;
-};
-
 /// tan of an angle in degrees.
 double tanDegrees(double degrees) {
     const Point2 cs = svg::cosSinDegrees(degrees);
