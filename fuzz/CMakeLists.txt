@@ -25,7 +25,7 @@ endif()
 add_library(swept_fuzz_library STATIC ${swept_core_sources} ${swept_io_sources})
 target_include_directories(swept_fuzz_library PUBLIC ${PROJECT_SOURCE_DIR}/include ${SWEPT_GENERATED_INCLUDE_DIR})
 target_link_libraries(swept_fuzz_library PUBLIC glm::glm PkgConfig::GLU PRIVATE nlohmann_json::nlohmann_json
-  PkgConfig::LIB3MF Threads::Threads)
+  PkgConfig::LIB3MF Threads::Threads PkgConfig::TINYXML2)
 target_compile_features(swept_fuzz_library PUBLIC cxx_std_17)
 target_compile_options(swept_fuzz_library PUBLIC -g ${fuzz_library_flags})
 
@@ -35,7 +35,7 @@ target_link_libraries(swept_fuzz_pipeline PUBLIC swept_fuzz_library)
 target_include_directories(swept_fuzz_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 swept_target_warnings(swept_fuzz_library swept_fuzz_pipeline)
 
-foreach(target fuzz_swp_parse fuzz_swp_build)
+foreach(target fuzz_swp_parse fuzz_swp_build fuzz_svg_read)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE swept_fuzz_pipeline)
   target_link_options(${target} PRIVATE ${fuzz_link_flags})
