@@ -97,6 +97,10 @@ target_link_libraries(swept_io PRIVATE nlohmann_json::nlohmann_json PkgConfig::L
 # shapes the text, FreeType reads the glyphs' contours.
 pkg_check_modules(FONTS REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
 target_link_libraries(swept_io PRIVATE PkgConfig::FONTS)
+# The SVG reader (io/svg_read.h): the XML through tinyxml2 (libtinyxml2-dev);
+# the path grammar is swept's own.
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+target_link_libraries(swept_io PRIVATE PkgConfig::TINYXML2)
 
 # swept_view: what the renderer and the viewer share that needs no GL (the
 # camera, picking, editing); tested without a display.
