@@ -141,6 +141,49 @@ std::string escapedId(const std::string& name) {
     return out;
 }
 
+/// A rational quadratic piece that is an arc of an ellipse (its middle
+/// weight below the geometric mean of the end ones), as SVG's arc command
+/// draws it: radii, the x axis's rotation in degrees and the sweep flag, in
+/// SVG's coordinates (y down). An arc of one piece spans less than half a
+/// turn, so the large-arc flag is 0.
+struct EllipticArc {
+    double rx = 0.0, ry = 0.0, rotation = 0.0;
+    bool sweep = false;
+};
+
+std::optional<EllipticArc> ellipticArcOf(const BezierPiece& piece) {
+    if (!piece.rational() || piece.degree() != 2) return std::nullopt;
+    // In SVG's coordinates, weights in standard form (1, w, 1).
+    const auto svg = [](const Point3& p) { return Point2(p.x, -p.y); };
+    const Point2 p0 = svg(piece.cp[0]), p1 = svg(piece.cp[1]), p2 = svg(piece.cp[2]);
+    const double w = piece.weights[1] / std::sqrt(piece.weights[0] * piece.weights[2]);
+    const double turn = (p1.x - p0.x) * (p2.y - p1.y) - (p1.y - p0.y) * (p2.x - p1.x);
+    const double scale = glm::length(p1 - p0) * glm::length(p2 - p1);
+    if (!(w > 0.0 && w < 1.0 - 1e-12) || !(std::abs(turn) > 1e-12 * scale)) return std::nullopt;
+    // The centre lies on the line from the chord's middle M through P1:
+    // C = (M - w² P1) / (1 - w²); the shoulder S (t = 1/2) and C span one
+    // semi-diameter e1, and the chord's half, over sin of the half angle,
+    // the conjugate one e2.
+    const Point2 m = 0.5 * (p0 + p2);
+    const Point2 c = (m - w * w * p1) / (1.0 - w * w);
+    const Vec2 e1 = (m + w * p1) / (1.0 + w) - c;
+    const double cosHalf = glm::dot(m - c, e1) / glm::dot(e1, e1);
+    const double sinHalf = std::sqrt(std::max(0.0, 1.0 - cosHalf * cosHalf));
+    if (!(sinHalf > 1e-12)) return std::nullopt;
+    const Vec2 e2 = (p2 - m) / sinHalf;
+    // The principal axes: the eigenvectors of [e1 e2][e1 e2]^T.
+    const double a = e1.x * e1.x + e2.x * e2.x, b = e1.x * e1.y + e2.x * e2.y, d = e1.y * e1.y + e2.y * e2.y;
+    const double mean = 0.5 * (a + d), spread = std::hypot(0.5 * (a - d), b);
+    EllipticArc arc;
+    arc.rx = std::sqrt(mean + spread);
+    arc.ry = std::sqrt(std::max(0.0, mean - spread));
+    // A circle has no axis of its own: rotation 0 rather than rounding's.
+    arc.rotation = spread <= 1e-12 * mean ? 0.0 : 0.5 * std::atan2(2.0 * b, a - d) * 57.295779513082320876798154814105;
+    arc.sweep = turn > 0.0;
+    if (!(arc.ry > 1e-12 * arc.rx) || !std::isfinite(arc.rx)) return std::nullopt;
+    return arc;
+}
+
 void pathOf(const SvgCurve& curve, double tolerance, SvgText& out) {
     const BezierChain& chain = curve.chain;
     out << "M ";
@@ -152,6 +195,18 @@ void pathOf(const SvgCurve& curve, double tolerance, SvgText& out) {
                                                       : std::vector<std::vector<double>>(chain.pieceCount());
     for (std::size_t k = 0; k < chain.pieceCount(); ++k) {
         const BezierPiece& piece = chain.pieces[k];
+        if (const std::optional<EllipticArc> arc = ellipticArcOf(piece)) {
+            // An arc of a circle or an ellipse: exact, as SVG's A.
+            out << " A ";
+            out.number(arc->rx);
+            out << " ";
+            out.number(arc->ry);
+            out << " ";
+            out.number(arc->rotation);
+            out << (arc->sweep ? " 0 1 " : " 0 0 ");
+            out.point(piece.cp[2]);
+            continue;
+        }
         if (!piece.rational() && piece.degree() <= 3) {
             out << (piece.degree() == 1 ? " L " : piece.degree() == 2 ? " Q " : " C ");
             for (std::size_t i = 1; i < piece.cp.size(); ++i) {

@@ -294,12 +294,12 @@ TEST(Svg, AUnitGivesTheViewBoxItsSizeTimesTheScale) {
     }
 }
 
-TEST(Svg, HigherDegreesAndRationalPiecesBecomePolylinesOnTheCurve) {
+TEST(Svg, HigherDegreesAndHyperbolicPiecesBecomePolylinesOnTheCurve) {
     const BezierPiece quartic{{{0, 0, 0}, {1, 2, 0}, {2, -2, 0}, {3, 3, 0}, {4, 0, 0}}, {}};
-    // The quarter circle of radius 2 about (4, 2), from (4, 0) to (6, 2).
-    const BezierPiece quarter{{{4, 0, 0}, {6, 0, 0}, {6, 2, 0}}, {1.0, std::sqrt(0.5), 1.0}};
+    // A hyperbolic arc (middle weight above the ends'): SVG has no command for it.
+    const BezierPiece hyperbolic{{{4, 0, 0}, {6, 0, 0}, {6, 2, 0}}, {1.0, 2.0, 1.0}};
     const BezierPiece cubic{{{6, 2, 0}, {6, 3, 0}, {7, 3, 0}, {7, 4, 0}}, {}};
-    const SvgCurve c = curveOf("bent", {quartic, quarter, cubic});
+    const SvgCurve c = curveOf("bent", {quartic, hyperbolic, cubic});
     std::size_t previousVertices = 0;
     for (double tol : {1e-2, 1e-3, 1e-4}) {
         SCOPED_TRACE("tolerance " + std::to_string(tol));
@@ -320,26 +320,19 @@ TEST(Svg, HigherDegreesAndRationalPiecesBecomePolylinesOnTheCurve) {
         // Every vertex within a twentieth of the tolerance in x and y.
         const double within = std::sqrt(2.0) * tol / 20;
         EXPECT_EQ(cmds[1].points.back(), quartic.cp.back());
-        EXPECT_LE(maxAbs(cmds[2].points.back() - quarter.cp.back()), tol / 20);
+        EXPECT_LE(maxAbs(cmds[2].points.back() - hyperbolic.cp.back()), tol / 20);
         for (const Point3& v : cmds[1].points) EXPECT_LE(distanceToPiece(quartic, v), within);
-        for (const Point3& v : cmds[2].points) EXPECT_NEAR(glm::length(v - Point3{4, 2, 0}), 2.0, within);
-        // The chords are within the tolerance: for the circle, each chord
-        // of angle θ sags 2 (1 - cos(θ/2)); for the quartic, its midpoints.
+        for (const Point3& v : cmds[2].points) EXPECT_LE(distanceToPiece(hyperbolic, v), within);
+        // The chords are within the tolerance: their midpoints.
         Point3 from = cmds[0].points[0];
         for (const Point3& v : cmds[1].points) {
             EXPECT_LE(distanceToPiece(quartic, 0.5 * (from + v)), tol * (1 + 1e-9));
             from = v;
         }
-        double angle = 0.0;
         for (const Point3& v : cmds[2].points) {
-            const Vec3 a = from - Point3{4, 2, 0}, b = v - Point3{4, 2, 0};
-            const double theta = std::atan2(a.x * b.y - a.y * b.x, glm::dot(a, b));
-            EXPECT_GT(theta, 0.0);  // counter-clockwise, in order
-            EXPECT_LE(2.0 * (1.0 - std::cos(0.5 * theta)), tol * (1 + 1e-9));
-            angle += theta;
+            EXPECT_LE(distanceToPiece(hyperbolic, 0.5 * (from + v)), tol * (1 + 1e-9));
             from = v;
         }
-        EXPECT_NEAR(angle, M_PI / 2, 1e-9);
         // The cubic stays exact whatever the tolerance.
         ASSERT_EQ(cmds[3].points.size(), 3u);
         for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(cmds[3].points[i], cubic.cp[i + 1]);
@@ -347,6 +340,54 @@ TEST(Svg, HigherDegreesAndRationalPiecesBecomePolylinesOnTheCurve) {
         EXPECT_GT(vertices, previousVertices);
         previousVertices = vertices;
     }
+}
+
+/// The numbers after each A of path data `d`.
+std::vector<std::vector<double>> arcsOf(const std::string& d) {
+    std::vector<std::vector<double>> arcs;
+    bool inArc = false;
+    for (const std::string& w : words(d)) {
+        if (w.size() == 1 && std::isalpha(static_cast<unsigned char>(w[0]))) {
+            inArc = w == "A";
+            if (inArc) arcs.emplace_back();
+        } else if (inArc) {
+            arcs.back().push_back(numberOf(w));
+        }
+    }
+    return arcs;
+}
+
+TEST(Svg, ArcsOfCirclesAndEllipsesAreWrittenExactlyAsArcCommands) {
+    // The quarter circle of radius 2 about (4, 2), from (4, 0) to (6, 2),
+    // counter-clockwise in the model: clockwise in SVG's y-down frame.
+    const BezierPiece quarter{{{4, 0, 0}, {6, 0, 0}, {6, 2, 0}}, {1.0, std::sqrt(0.5), 1.0}};
+    // The same quarter of the ellipse x²/9 + y² = 1 turned by 30°, its end
+    // weights not 1 (the same curve as 1, w/√(w0 w2), 1).
+    const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+    const auto turned = [&](double x, double y) { return Point3{c * x - s * y, s * x + c * y, 0.0}; };
+    const BezierPiece elliptic{{turned(3, 0), turned(3, 1), turned(0, 1)}, {2.0, 2.0 * std::sqrt(0.5), 2.0}};
+    const std::string doc = writeSvg({curveOf("round", {quarter}), curveOf("oval", {elliptic})}, {});
+    const std::vector<std::string> paths = tagsOf(doc, "<path ");
+    ASSERT_EQ(paths.size(), 2u);
+    const std::vector<std::vector<double>> round = arcsOf(attribute(paths[0], "d"));
+    ASSERT_EQ(round.size(), 1u);
+    ASSERT_EQ(round[0].size(), 7u);
+    EXPECT_EQ(round[0][0], 2.0);  // rx
+    EXPECT_EQ(round[0][1], 2.0);  // ry
+    EXPECT_EQ(round[0][2], 0.0);  // a circle has no axis to turn
+    EXPECT_EQ(round[0][3], 0.0);  // large-arc
+    EXPECT_EQ(round[0][4], 0.0);  // sweep: clockwise in SVG's frame is the negative direction
+    EXPECT_EQ(round[0][5], 6.0);
+    EXPECT_EQ(round[0][6], -2.0);
+    const std::vector<std::vector<double>> oval = arcsOf(attribute(paths[1], "d"));
+    ASSERT_EQ(oval.size(), 1u);
+    ASSERT_EQ(oval[0].size(), 7u);
+    const double within = 1e-3 / 20 * 2;  // the default tolerance's rounding, and some
+    EXPECT_NEAR(oval[0][0], 3.0, within);
+    EXPECT_NEAR(oval[0][1], 1.0, within);
+    // Turned by -30° in SVG's frame (y down), or by 150°: the same axis.
+    EXPECT_NEAR(std::remainder(oval[0][2] + 30.0, 180.0), 0.0, 1e-3);
+    EXPECT_EQ(oval[0][4], 0.0);
 }
 
 TEST(Svg, ViewBoxHoldsEveryControlPointAndWhatIsDrawn) {

@@ -56,7 +56,10 @@ struct SvgOptions {
 
 /// An SVG document of the curves' xy-projection, y up as in the model (the
 /// drawing flips SVG's downward y). Lines, quadratic and cubic polynomial
-/// pieces are written exactly as L, Q and C commands, with shortest
+/// pieces are written exactly as L, Q and C commands, rational quadratic
+/// pieces whose middle weight is below the geometric mean of the end ones
+/// (arcs of ellipses and circles) as A commands (radii, the axis's
+/// rotation, large-arc 0, the sweep of their turn), with shortest
 /// numbers; other pieces as polylines. Every number is the shortest text
 /// within the precision the drawing needs: coordinates within a twentieth
 /// of the tolerance, of half a pixel or of a thousandth of the drawing's
