@@ -31,3 +31,4 @@ render teapot examples/teapot.swp --up z
 render ribbon examples/ribbon.swp
 render screw examples/screw.swp --show surfaces,grid,axes,shadow
 render bottle examples/bottle.swp --up z --show surfaces,grid,axes,shadow
+render washer examples/washer.swp --view 30,35
