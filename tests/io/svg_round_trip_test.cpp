@@ -4,6 +4,12 @@
 // where SVG has the command (lines, quadratics, cubics, arcs of circles and
 // ellipses), within the tolerance where the writer drew a polyline (higher
 // degrees, hyperbolic arcs), and every point of each curve as near the path.
+// GCC 12 warns, wrongly, that std::regex's std::function members may be
+// used uninitialized when it is built with the sanitizers (-O2 and -Werror
+// make that a failed build): the warning is off for this file alone.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,8 +20,6 @@
 #include "swept/io/svg.h"
 #include "swept/io/svg_read.h"
 #include "test_support.h"
-
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12's std::regex under the sanitizers
 
 namespace swept::test {
 namespace {
