@@ -27,33 +27,6 @@ struct OracleOutline {
     std::vector<Contour> contours;
 };
 
-/// Runs a command through the shell; its standard output, or nullopt if it failed.
-std::optional<std::string> commandOutput(const std::string& command) {
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return std::nullopt;
-    std::string out;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-    return pclose(pipe) == 0 ? std::optional<std::string>(out) : std::nullopt;
-}
-
-/// Why the oracle cannot run here, or "" when it can.
-std::string oracleMissing() {
-    if (!commandOutput("command -v node > /dev/null 2>&1")) return "node is not installed";
-    const auto package =
-        test::readFile(std::string(SWEPT_SOURCE_DIR) + "/tests/interop/node_modules/opentype.js/package.json");
-    if (!package || package->find("\"version\": \"2.0.0\"") == std::string::npos)
-        return "opentype.js 2.0.0 is not in tests/interop/node_modules (npm ci installs it)";
-    return "";
-}
-
-#define SWEPT_REQUIRE_OPENTYPE_JS()                                                                              \
-    if (const std::string why = oracleMissing(); !why.empty()) {                                                 \
-        const char* require = std::getenv("SWEPT_REQUIRE_INTEROP");                                              \
-        if (require != nullptr && std::string(require) == "1") FAIL() << why << ", and SWEPT_REQUIRE_INTEROP=1"; \
-        GTEST_SKIP() << why;                                                                                     \
-    }
-
 /// opentype.js's outlines of ASCII texts (no quotes or blanks) at this
 /// size, one node run for all, their zero-length lines and closing lines
 /// left out as swept leaves them out.
@@ -63,7 +36,7 @@ std::optional<std::vector<OracleOutline>> opentypeOutlines(const std::vector<std
     command.precision(17);
     command << "node '" << script << "' '" << test::kDejaVuSans << "' " << size;
     for (const std::string& text : texts) command << " '" << text << "'";
-    const std::optional<std::string> out = commandOutput(command.str());
+    const std::optional<std::string> out = test::commandOutput(command.str());
     if (!out) return std::nullopt;
     std::vector<OracleOutline> outlines;
     std::istringstream lines(*out);
@@ -138,7 +111,7 @@ double contourDistance(const Contour& swept, const Contour& oracle) {
 
 TEST(Text, OutlinesMatchOpentypeJsPointForPoint) {
     SWEPT_REQUIRE_DEJAVU();
-    SWEPT_REQUIRE_OPENTYPE_JS();
+    SWEPT_REQUIRE_NODE_PACKAGE("opentype.js", "2.0.0");
     const std::vector<std::string> texts = {"g", "&", "@", "B", "8", "o", "AV", "fi", "office"};
     for (const double size : {1.0, 72.0}) {
         const std::optional<std::vector<OracleOutline>> theirs = opentypeOutlines(texts, size);

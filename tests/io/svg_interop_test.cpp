@@ -23,27 +23,6 @@ namespace {
 
 const std::string kInterop = std::string(SWEPT_SOURCE_DIR) + "/tests/interop";
 
-/// Why the oracle cannot run here, or "" when it can.
-std::string oracleMissing() {
-    if (std::system("command -v node > /dev/null 2>&1") != 0) return "node is not installed";
-    const std::optional<std::string> package = readFile(kInterop + "/node_modules/svgpath/package.json");
-    if (!package) return "tests/interop/node_modules/svgpath is missing (npm ci installs it)";
-    if (package->find("\"version\": \"2.7.0\"") == std::string::npos) return "svgpath is not version 2.7.0";
-    return "";
-}
-
-/// The standard output of a command.
-std::string output(const std::string& command) {
-    std::string out;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return out;
-    char buf[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-    pclose(pipe);
-    return out;
-}
-
 /// svgpath's reading: per path, its subpaths of pieces (control points,
 /// mapped to the model as readSvg maps them: y flipped).
 struct OraclePath {
@@ -53,7 +32,7 @@ struct OraclePath {
 };
 
 std::vector<OraclePath> oracle(const std::string& file) {
-    std::istringstream lines(output("node " + kInterop + "/svg_paths.mjs " + file));
+    std::istringstream lines(commandOutput("node " + kInterop + "/svg_paths.mjs " + file).value_or(""));
     std::vector<OraclePath> paths;
     std::string line;
     Point3 cur{}, start{};
@@ -120,12 +99,7 @@ std::vector<std::filesystem::path> corpus() {
 }
 
 TEST(SvgReadInterop, EveryPointAsSvgpathReadsIt) {
-    if (const std::string missing = oracleMissing(); !missing.empty()) {
-        const char* require = std::getenv("SWEPT_REQUIRE_INTEROP");
-        if (require != nullptr && std::string(require) == "1")
-            FAIL() << "interop: " << missing << ", and SWEPT_REQUIRE_INTEROP=1 asks for this test";
-        GTEST_SKIP() << "interop: " << missing;
-    }
+    SWEPT_REQUIRE_NODE_PACKAGE("svgpath", "2.7.0");
     const std::vector<std::filesystem::path> files = corpus();
     ASSERT_GE(files.size(), 4u);
     std::size_t compared = 0;

@@ -75,6 +75,25 @@ std::string makeTempDir() {
     return buf.data();
 }
 
+std::optional<std::string> commandOutput(const std::string& command) {
+    FILE* pipe = popen(command.c_str(), "r");
+    if (pipe == nullptr) return std::nullopt;
+    std::string out;
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+    return pclose(pipe) == 0 ? std::optional<std::string>(out) : std::nullopt;
+}
+
+std::string nodePackageMissing(const std::string& package, const std::string& version) {
+    if (!commandOutput("command -v node > /dev/null 2>&1")) return "node is not installed";
+    const std::optional<std::string> manifest =
+        readFile(std::string(SWEPT_SOURCE_DIR) + "/tests/interop/node_modules/" + package + "/package.json");
+    if (!manifest) return package + " is not in tests/interop/node_modules (npm ci installs it)";
+    if (manifest->find("\"version\": \"" + version + "\"") == std::string::npos)
+        return package + " in tests/interop/node_modules is not version " + version;
+    return "";
+}
+
 RunResult runSwept(const std::vector<std::string>& args, const std::string& input) {
     // Standard streams go through temporary files, which avoids pipe deadlocks.
     const std::string dir = makeTempDir();

@@ -73,6 +73,23 @@ struct RunResult {
 /// to its standard input.
 RunResult runSwept(const std::vector<std::string>& args, const std::string& input = {});
 
+/// Runs a command through the shell: its standard output, or nullopt if it
+/// could not start or did not exit with status 0.
+std::optional<std::string> commandOutput(const std::string& command);
+
+/// Why an independent reader in tests/interop (an npm package at this
+/// version, run by node) cannot run here, or "" when it can.
+std::string nodePackageMissing(const std::string& package, const std::string& version);
+
+/// In a test: skips it when the package cannot run, or fails it where
+/// SWEPT_REQUIRE_INTEROP=1 says the oracles must run (scripts/test.sh).
+#define SWEPT_REQUIRE_NODE_PACKAGE(package, version)                                                                \
+    if (const std::string why_ = ::swept::test::nodePackageMissing(package, version); !why_.empty()) {              \
+        const char* require_ = std::getenv("SWEPT_REQUIRE_INTEROP");                                                \
+        if (require_ != nullptr && std::string(require_) == "1") FAIL() << why_ << ", and SWEPT_REQUIRE_INTEROP=1"; \
+        GTEST_SKIP() << why_;                                                                                       \
+    }
+
 /// A mesh read back with tinyobjloader, triangulated, one shape merged.
 struct ObjMesh {
     std::vector<glm::dvec3> positions;
