@@ -10,18 +10,12 @@
 #include "swept/io/iges.h"
 #include "swept/io/printable.h"
 #include "swept/io/step.h"
+#include "swept/math/number_text.h"
 #include "swept/scene/exact_form.h"
 
 namespace swept::cli {
 
 namespace {
-
-/// "1e-06": a tolerance in a message.
-std::string shortNumber(double x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", x);
-    return text;
-}
 
 /// "exact NURBS curve, degree 3, 7 control points": what a form holds.
 std::string exactText(const ExactForm& form) {
@@ -43,8 +37,8 @@ std::string formText(const ExactForm& form) {
     if (!form.approximated()) return exactText(form);
     std::string text = exactText(form);
     text.erase(0, 6);  // "exact NURBS ..." -> "NURBS ..."
-    return text + ", approximated within " + shortNumber(form.tolerance) + " (largest deviation measured " +
-           shortNumber(form.deviation) + ")";
+    return text + ", approximated within " + threeDigits(form.tolerance) + " (largest deviation measured " +
+           threeDigits(form.deviation) + ")";
 }
 
 /// The diagonal of the box around every control point of the forms.
@@ -88,11 +82,12 @@ std::optional<Written> writeExactForms(const Loaded& m, const BuildArgs& args, c
     // Sweeps and screws are approximated within their tolerance (tolerance=
     // or --tolerance), by default 1e-6 of the model's size: the diagonal of
     // the box around the control points of every form, the approximated ones
-    // first fitted coarsely for it.
-    std::vector<ExactForm> coarse;
+    // first fitted coarsely for it (and fitted again below; the exact forms
+    // are kept as they are).
+    std::vector<ExactForm> found(m.model.objects.size());
     for (std::size_t i = 0; i < m.model.objects.size(); ++i)
-        if (!m.model.objects[i].anonymous()) coarse.push_back(exactFormOf(m.model, i, m.options, 1e300));
-    const double defaultTolerance = 1e-6 * sizeOf(coarse);
+        if (!m.model.objects[i].anonymous()) found[i] = exactFormOf(m.model, i, m.options, 1e300);
+    const double defaultTolerance = 1e-6 * sizeOf(found);
 
     // Every named object's form, reported as it is found.
     std::vector<ExactForm> forms;
@@ -102,8 +97,9 @@ std::optional<Written> writeExactForms(const Loaded& m, const BuildArgs& args, c
     for (std::size_t i = 0; i < m.model.objects.size(); ++i) {
         const SwpObject& o = m.model.objects[i];
         if (o.anonymous()) continue;
-        const double tolerance = surfaceTolerance(o, m.options).value_or(defaultTolerance);
-        ExactForm form = exactFormOf(m.model, i, m.options, tolerance);
+        ExactForm form = std::move(found[i]);
+        if (form.approximated())
+            form = exactFormOf(m.model, i, m.options, surfaceTolerance(o, m.options).value_or(defaultTolerance));
         if (!form.exists()) {
             report << m.name << ": " << labelOf(o) << ": warning: no exact form: " << form.none << "; left out of the "
                    << format << " file\n";
@@ -113,12 +109,12 @@ std::optional<Written> writeExactForms(const Loaded& m, const BuildArgs& args, c
         if (form.approximated()) {
             // Said on standard error, and in the file in its own unit.
             err << m.name << ": " << labelOf(o) << ": note: no exact NURBS form; approximated within "
-                << shortNumber(form.tolerance) << " (largest deviation measured " << shortNumber(form.deviation)
+                << threeDigits(form.tolerance) << " (largest deviation measured " << threeDigits(form.deviation)
                 << "; --tolerance sets it)\n";
             const std::string unit(nameOf(output.file.unit));
             approximations += (approximations.empty() ? "" : ", ") + labelOf(o) + " within " +
-                              shortNumber(form.tolerance * output.scale) + " " + unit + " (largest deviation " +
-                              shortNumber(form.deviation * output.scale) + " " + unit + ")";
+                              threeDigits(form.tolerance * output.scale) + " " + unit + " (largest deviation " +
+                              threeDigits(form.deviation * output.scale) + " " + unit + ")";
         }
         if (!quiet) report << m.name << ": " << labelOf(o) << ": " << formText(form);
         if (!form.omitted.empty()) {

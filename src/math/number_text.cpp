@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace swept {
@@ -12,6 +13,12 @@ namespace {
 constexpr int kBufferSize = 32;
 
 }  // namespace
+
+std::string threeDigits(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", v);
+    return text;
+}
 
 void appendShortest(std::string& out, double v) {
     char buf[kBufferSize];

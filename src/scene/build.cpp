@@ -15,6 +15,7 @@
 #include "swept/frame/course_frames.h"
 #include "swept/frame/frenet.h"
 #include "swept/frame/rotation_minimizing.h"
+#include "swept/math/number_text.h"
 #include "swept/math/saturating.h"
 #include "swept/sampling/chain_sampling.h"
 #include "swept/sampling/uniform_sampling.h"
@@ -650,13 +651,6 @@ namespace swept {
 
 namespace {
 
-/// "0.312": numbers in the warnings, to 3 significant digits.
-std::string short3(double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", x);
-    return buf;
-}
-
 /// The parameter intervals of a chain where f > 0, from the signs of f at
 /// the samples' parameters, each end refined by bisection on the chain to
 /// 1e-12 of the domain (f is evaluated on the exact curve, not the
@@ -691,7 +685,7 @@ std::string rangesText(const std::vector<Interval>& ranges) {
         text += (k == 0                                     ? ""
                  : k + 1 == shown && shown == ranges.size() ? " and "
                                                             : ", ") +
-                std::string("[") + short3(ranges[k].lo) + ", " + short3(ranges[k].hi) + "]";
+                std::string("[") + threeDigits(ranges[k].lo) + ", " + threeDigits(ranges[k].hi) + "]";
     if (ranges.size() > shown) text += " and " + std::to_string(ranges.size() - shown) + " more";
     return text;
 }
@@ -778,10 +772,10 @@ std::vector<std::string> foldingWarnings(const SwpModel& model, std::size_t inde
             const double u = r.lo + (r.hi - r.lo) * k / 32.0;
             if (curvature(u) > tightest) tightest = curvature(u), at = u;
         }
-    out.push_back("its sweep " + labelOf(sweepCurve) + " bends tighter than the profile reaches (" + short3(reach) +
-                  (shaping.shape.empty() ? "" : ", times the scale") + ") for u in " + rangesText(ranges) +
-                  " (radius of curvature down to " + short3(1.0 / tightest) + " at u = " + short3(at) +
-                  "), so the tube folds through itself there");
+    out.push_back("its sweep " + labelOf(sweepCurve) + " bends tighter than the profile reaches (" +
+                  threeDigits(reach) + (shaping.shape.empty() ? "" : ", times the scale") + ") for u in " +
+                  rangesText(ranges) + " (radius of curvature down to " + threeDigits(1.0 / tightest) +
+                  " at u = " + threeDigits(at) + "), so the tube folds through itself there");
     return out;
 }
 

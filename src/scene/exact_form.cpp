@@ -12,6 +12,7 @@
 #include "swept/frame/course_frames.h"
 #include "swept/frame/frenet.h"
 #include "swept/frame/rotation_minimizing.h"
+#include "swept/math/number_text.h"
 #include "swept/sampling/chain_sampling.h"
 #include "swept/sampling/uniform_sampling.h"
 #include "swept/scene/object_kinds.h"
@@ -36,13 +37,6 @@ constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr std::size_t kCheckEvery = 8;
 /// The most path points (samples times control points) a fit may sample.
 constexpr std::size_t kMostPathPoints = std::size_t(1) << 21;
-
-/// "1e-06": a tolerance or a deviation in a message.
-std::string shortNumber(double x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", x);
-    return text;
-}
 
 /// p turned by angle θ about the unit axis k through the origin (Rodrigues).
 Point3 turnedAbout(const Point3& p, const Vec3& k, double c, double s) noexcept {
@@ -82,8 +76,8 @@ bool approximated(ExactForm& form, const char* what, double tolerance, double de
         form.deviation = deviation;
         return true;
     }
-    form.none = std::string(what) + " could not be approximated within " + shortNumber(tolerance) +
-                (deviation > 0.0 ? " (the closest fit tried strays " + shortNumber(deviation) + ")" : "");
+    form.none = std::string(what) + " could not be approximated within " + threeDigits(tolerance) +
+                (deviation > 0.0 ? " (the closest fit tried strays " + threeDigits(deviation) + ")" : "");
     form.surfaces.clear();
     return false;
 }
@@ -269,7 +263,8 @@ bool sweepForm(const SwpModel& model, const SwpObject& gcyl, const BuildOptions&
             }
         return out;
     };
-    const std::size_t pieces = trackOf(model, gcyl, options, 1).breaks.size() - 1;
+    const SwpObject& curve = model.objects[gcyl.sweep.object];
+    const std::size_t pieces = familyOf(curve.kind) == KindFamily::Circle ? 1 : chainOfObject(curve).pieceCount();
     double deviation = 0.0;
     const std::optional<std::vector<PathFit>> fits = fitWithin(tolerance, paths, sampled, pieces, deviation);
     if (fits) {

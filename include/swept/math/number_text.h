@@ -19,6 +19,10 @@ namespace swept {
 /// Appends shortestText(v) to `out`, without a temporary string.
 void appendShortest(std::string& out, double v);
 
+/// v to three significant digits, as printf's %.3g writes it ("0.312",
+/// "1e-06"): the numbers of messages, which need not read back exactly.
+[[nodiscard]] std::string threeDigits(double v);
+
 /// The whole of `text` read as a decimal number, the form both the SWP
 /// format and the command line take:
 ///   [+-]? (d+ (. d*)? | . d+) ([eE] [+-]? d+)?
