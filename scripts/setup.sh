@@ -18,7 +18,7 @@ cd "$(dirname "$0")/.."
 packages=(g++ cmake make pkg-config clang-format libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libepoxy-dev libglfw3-dev libimgui-dev libstb-dev xvfb xauth
   libtinygltf-dev nlohmann-json3-dev lib3mf-dev libzip-dev
-  libfreetype-dev libharfbuzz-dev libfontconfig-dev fonts-dejavu-core libtinyxml2-dev librsvg2-bin
+  libfreetype-dev libharfbuzz-dev libfontconfig-dev fonts-dejavu-core fonts-freefont-otf libtinyxml2-dev librsvg2-bin
   libglu1-mesa-dev libsisl-dev libcairo2-dev libocct-foundation-dev libocct-modeling-data-dev libocct-data-exchange-dev python3-mapbox-earcut clang-14 libfuzzer-14-dev llvm-14 zsh fish man-db bsdextrautils)
 command -v node > /dev/null || packages+=(nodejs npm)
 missing=()

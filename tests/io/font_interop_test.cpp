@@ -28,13 +28,14 @@ struct OracleOutline {
 };
 
 /// opentype.js's outlines of ASCII texts (no quotes or blanks) at this
-/// size, one node run for all, their zero-length lines and closing lines
-/// left out as swept leaves them out.
-std::optional<std::vector<OracleOutline>> opentypeOutlines(const std::vector<std::string>& texts, double size) {
+/// size, one node run for all, their zero-length lines left out as swept
+/// leaves them out, every contour closed.
+std::optional<std::vector<OracleOutline>> opentypeOutlines(const std::string& font,
+                                                           const std::vector<std::string>& texts, double size) {
     const std::string script = std::string(SWEPT_SOURCE_DIR) + "/tests/interop/font_outlines.mjs";
     std::ostringstream command;
     command.precision(17);
-    command << "node '" << script << "' '" << test::kDejaVuSans << "' " << size;
+    command << "node '" << script << "' '" << font << "' " << size;
     for (const std::string& text : texts) command << " '" << text << "'";
     const std::optional<std::string> out = test::commandOutput(command.str());
     if (!out) return std::nullopt;
@@ -47,10 +48,16 @@ std::optional<std::vector<OracleOutline>> opentypeOutlines(const std::vector<std
         outlines.back().contours.back().push_back(piece);
         current = piece.back();
     };
+    // A font's contours are closed: where the reader ends one without a Z
+    // (opentype.js's CFF paths), the line back to its start closes it.
+    const auto close = [&] {
+        if (!outlines.empty() && !outlines.back().contours.empty() && current != start) add({current, start});
+    };
     while (std::getline(lines, line)) {
         std::istringstream in(line);
         std::string op;
         in >> op;
+        if (op == "text" || op == "M") close();
         if (op == "text") {
             outlines.emplace_back();
             continue;
@@ -76,6 +83,7 @@ std::optional<std::vector<OracleOutline>> opentypeOutlines(const std::vector<std
             return std::nullopt;
         }
     }
+    close();
     if (outlines.size() != texts.size()) return std::nullopt;
     return outlines;
 }
@@ -114,7 +122,7 @@ TEST(Text, OutlinesMatchOpentypeJsPointForPoint) {
     SWEPT_REQUIRE_NODE_PACKAGE("opentype.js", "2.0.0");
     const std::vector<std::string> texts = {"g", "&", "@", "B", "8", "o", "AV", "fi", "office"};
     for (const double size : {1.0, 72.0}) {
-        const std::optional<std::vector<OracleOutline>> theirs = opentypeOutlines(texts, size);
+        const std::optional<std::vector<OracleOutline>> theirs = opentypeOutlines(test::kDejaVuSans, texts, size);
         ASSERT_TRUE(theirs.has_value()) << "font_outlines.mjs failed";
         for (std::size_t t = 0; t < texts.size(); ++t) {
             SCOPED_TRACE(texts[t] + " at size " + std::to_string(size));
@@ -129,6 +137,33 @@ TEST(Text, OutlinesMatchOpentypeJsPointForPoint) {
                     << "contour " << c;
         }
     }
+}
+
+TEST(Text, CffOutlinesMatchOpentypeJsPointForPoint) {
+    // FreeSerif (fonts-freefont-otf) is an OpenType font with CFF outlines:
+    // cubics, kept as cubics, and outer contours counter-clockwise.
+    SWEPT_REQUIRE_FREESERIF();
+    SWEPT_REQUIRE_NODE_PACKAGE("opentype.js", "2.0.0");
+    const std::vector<std::string> texts = {"g", "&", "@", "B", "8", "o", "S"};
+    const std::optional<std::vector<OracleOutline>> theirs = opentypeOutlines(test::kFreeSerif, texts, 10.0);
+    ASSERT_TRUE(theirs.has_value()) << "font_outlines.mjs failed";
+    std::size_t cubics = 0;
+    for (std::size_t t = 0; t < texts.size(); ++t) {
+        SCOPED_TRACE(texts[t]);
+        TextOptions options;
+        options.size = 10.0;
+        Expected<TextOutline> ours = outlineText(texts[t], test::kFreeSerif, options);
+        ASSERT_TRUE(ours.ok()) << ours.error().message;
+        cubics += ours->segmentsByDegree[3];
+        EXPECT_EQ(ours->segmentsByDegree[2], 0u) << "CFF has no quadratics";
+        const OracleOutline& oracle = (*theirs)[t];
+        ASSERT_EQ(oracle.glyphs.size(), ours->glyphs);
+        ASSERT_EQ(oracle.contours.size(), ours->figure.paths.size());
+        for (std::size_t c = 0; c < ours->figure.paths.size(); ++c)
+            EXPECT_LE(contourDistance(contourOf(ours->figure.paths[c]), oracle.contours[c]), 1e-9 * 10.0)
+                << "contour " << c;
+    }
+    EXPECT_GT(cubics, 20u);
 }
 
 }  // namespace

@@ -21,6 +21,14 @@ inline const std::string kDejaVuSans = "/usr/share/fonts/truetype/dejavu/DejaVuS
     if (!::swept::test::fileExists(::swept::test::kDejaVuSans)) \
     GTEST_SKIP() << "DejaVu Sans not found at " << ::swept::test::kDejaVuSans << " (fonts-dejavu-core)"
 
+/// FreeSerif as Debian's fonts-freefont-otf installs it: CFF outlines.
+inline const std::string kFreeSerif = "/usr/share/fonts/opentype/freefont/FreeSerif.otf";
+
+/// Skips the current test when FreeSerif is not installed.
+#define SWEPT_REQUIRE_FREESERIF()                              \
+    if (!::swept::test::fileExists(::swept::test::kFreeSerif)) \
+    GTEST_SKIP() << "FreeSerif not found at " << ::swept::test::kFreeSerif << " (fonts-freefont-otf)"
+
 /// The outline of a text in DejaVu Sans; fails the test when there is none.
 inline TextOutline dejaVuOutline(const std::string& text, const TextOptions& options = {}) {
     Expected<TextOutline> outline = outlineText(text, kDejaVuSans, options);
