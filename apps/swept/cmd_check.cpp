@@ -22,7 +22,7 @@ int checkModel(const ModelArgs& input, std::ostream& out, std::ostream& err) {
     if (!m) return kBadInput;
     std::vector<std::size_t> surfaces;
     for (std::size_t i = 0; i < m->model.objects.size(); ++i)
-        if (!isCurve(m->model.objects[i].kind)) surfaces.push_back(i);
+        if (isSurface(m->model.objects[i].kind)) surfaces.push_back(i);
     MemoryEstimate estimate = baseEstimate(*m);
     addSurfacesOneAtATime(*m, surfaces, estimate, true);
     if (!fitsBudget(*m, surfaces, estimate, err)) return kBadInput;

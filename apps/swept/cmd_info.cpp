@@ -1,5 +1,6 @@
 // swept info: what each curve of a model is, and its measures.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -63,6 +64,44 @@ void reportJoints(const std::vector<ChainJoint>& joints, std::ostream& out) {
     }
 }
 
+/// A figure: where it comes from, its paths, its pieces by degree, its box.
+void describeFigure(const SwpObject& o, const BuildOptions& options, std::ostream& out) {
+    out << labelOf(o) << " (line " << o.loc.line << "): " << describeKind(o) << '\n';
+    if (o.kind == ObjectKind::Text)
+        out << "  font " << printableText(o.fontFile) << ", " << o.glyphs << (o.glyphs == 1 ? " glyph" : " glyphs")
+            << " at size " << readable(o.size) << '\n';
+    else
+        out << "  file " << printableText(o.file) << (o.id.empty() ? "" : ", element '" + printableText(o.id) + "'")
+            << '\n';
+    std::size_t closed = 0;
+    std::array<std::size_t, 4> byDegree{};
+    std::size_t higher = 0, rational = 0;
+    Box3 box;
+    for (const FigurePath& path : o.figure.paths) {
+        closed += path.closed ? 1 : 0;
+        for (const BezierPiece& piece : path.chain.pieces) {
+            const int p = piece.degree();
+            if (p >= 1 && p <= 3)
+                ++byDegree[std::size_t(p)];
+            else
+                ++higher;
+            rational += piece.rational() ? 1 : 0;
+        }
+        const Box3 b = chainBoundingBox(path.chain);
+        if (!b.empty()) box.include(b.lo), box.include(b.hi);
+    }
+    const std::size_t paths = o.figure.paths.size();
+    out << "  " << paths
+        << (o.kind == ObjectKind::Text ? (paths == 1 ? " contour" : " contours") : (paths == 1 ? " path" : " paths"))
+        << " (" << closed << " closed), fill rule " << (o.figure.rule == FillRule::EvenOdd ? "evenodd" : "nonzero")
+        << '\n';
+    out << "  segments: " << byDegree[1] << " lines, " << byDegree[2] << " quadratics, " << byDegree[3] << " cubics";
+    if (higher > 0) out << ", " << higher << " of higher degree";
+    if (rational > 0) out << " (" << rational << " rational: arcs of conics)";
+    out << "; " << sampleCountOf(o, options) << " samples\n";
+    if (!box.empty()) out << "  bounding box " << pointText(box.lo, true) << " to " << pointText(box.hi, true) << '\n';
+}
+
 /// One model's description; exit status.
 int describeModel(const InfoArgs& args, const ModelArgs& input, std::ostream& out, std::ostream& err) {
     // What info computes per curve (its Bézier pieces, a few numbers) is
@@ -72,12 +111,14 @@ int describeModel(const InfoArgs& args, const ModelArgs& input, std::ostream& ou
     if (!m) return kBadInput;
     std::vector<std::size_t> curves;
     if (!args.curve.empty()) {
-        const auto index = findCurve(*m, args.curve, "info", err);
+        const std::optional<std::size_t> figure = m->model.find(args.curve);
+        const auto index =
+            figure && isFigure(m->model.objects[*figure].kind) ? figure : findCurve(*m, args.curve, "info", err);
         if (!index) return kBadUsage;
         curves.push_back(*index);
     } else {
         for (std::size_t i = 0; i < m->model.objects.size(); ++i)
-            if (isCurve(m->model.objects[i].kind)) curves.push_back(i);
+            if (!isSurface(m->model.objects[i].kind)) curves.push_back(i);
     }
     if (curves.empty()) {
         err << m->name << ": the model has no curves\n";
@@ -85,6 +126,10 @@ int describeModel(const InfoArgs& args, const ModelArgs& input, std::ostream& ou
     }
     for (std::size_t i : curves) {
         const SwpObject& o = m->model.objects[i];
+        if (isFigure(o.kind)) {
+            describeFigure(o, m->options, out);
+            continue;
+        }
         const bool planar = isPlanarCurve(o.kind);
         const BezierChain chain = chainOfObject(o);
         out << labelOf(o) << " (line " << o.loc.line << "): " << describeKind(o) << '\n';

@@ -55,8 +55,7 @@ bool applyUnit(const SvgArgs& args, SvgOptions& options, std::ostream& err) {
 /// Bytes a curve's part of the drawing needs at most: its pieces, the
 /// parameters of those drawn as polylines, its samples, and its text (at
 /// most 50 characters a point; twice that, as the text grows by doubling).
-std::uint64_t svgBytes(const SwpObject& o, const SvgOptions& svg, const BuildOptions& build) {
-    const BezierChain chain = chainOfObject(o);
+std::uint64_t svgBytes(const BezierChain& chain, std::size_t controls, std::uint64_t samples, const SvgOptions& svg) {
     std::uint64_t points = 0, bytes = 0;
     if (chain.rational() || chain.degree() > 3) {
         const std::uint64_t segments = flattenedSegmentBound(chain, 1, svg.tolerance);
@@ -66,13 +65,29 @@ std::uint64_t svgBytes(const SwpObject& o, const SvgOptions& svg, const BuildOpt
         for (const BezierPiece& piece : chain.pieces) points += piece.cp.size();
     }
     std::uint64_t text = saturatingMul(points, 50);
-    if (svg.controls) text = saturatingAdd(text, saturatingMul(o.points.size(), 50 + 200));
+    if (svg.controls) text = saturatingAdd(text, saturatingMul(controls, 50 + 200));
     if (svg.samples) {
-        const std::uint64_t samples = sampleCountOf(o, build);
         bytes = saturatingAdd(bytes, saturatingMul(samples, sizeof(CurveSample) + sizeof(Point3)));
         text = saturatingAdd(text, saturatingMul(samples, 200));
     }
     return saturatingAdd(bytes, saturatingMul(text, 2));
+}
+
+/// svgBytes of a curve object, or of all a figure's paths.
+std::uint64_t svgBytes(const SwpObject& o, const SvgOptions& svg, const BuildOptions& build) {
+    const std::uint64_t samples = svg.samples ? sampleCountOf(o, build) : 0;
+    if (!isFigure(o.kind)) return svgBytes(chainOfObject(o), o.points.size(), samples, svg);
+    std::uint64_t bytes = 0;
+    for (const FigurePath& path : o.figure.paths) bytes = saturatingAdd(bytes, svgBytes(path.chain, 0, 0, svg));
+    return saturatingAdd(bytes, svgBytes(BezierChain{}, 0, samples, svg));
+}
+
+/// The chains an object draws: a curve's one, a figure's paths.
+std::vector<BezierChain> chainsOf(const SwpObject& o) {
+    if (!isFigure(o.kind)) return {chainOfObject(o)};
+    std::vector<BezierChain> out;
+    for (const FigurePath& path : o.figure.paths) out.push_back(path.chain);
+    return out;
 }
 
 int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
@@ -80,6 +95,12 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
     if (!m) return kBadInput;
     std::vector<std::size_t> chosen;
     for (const std::string& spec : args.curves) {
+        // A figure by its name (text, svg), else a curve.
+        const std::optional<std::size_t> figure = m->model.find(spec);
+        if (figure && isFigure(m->model.objects[*figure].kind)) {
+            chosen.push_back(*figure);
+            continue;
+        }
         const auto index = findCurve(*m, spec, "svg", err);
         if (!index) return kBadUsage;
         if (!isPlanarCurve(m->model.objects[*index].kind)) {
@@ -90,9 +111,9 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
     }
     if (args.curves.empty())
         for (std::size_t i = 0; i < m->model.objects.size(); ++i)
-            if (isPlanarCurve(m->model.objects[i].kind)) chosen.push_back(i);
+            if (isPlanarCurve(m->model.objects[i].kind) || isFigure(m->model.objects[i].kind)) chosen.push_back(i);
     if (chosen.empty()) {
-        err << m->name << ": the model has no 2D curves to draw; nothing written\n";
+        err << m->name << ": the model has no 2D curves or figures to draw; nothing written\n";
         return kBadInput;
     }
     SvgOptions options;
@@ -100,7 +121,8 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
     options.controls = args.controls;
     options.samples = args.samples;
     std::vector<BezierChain> chains;
-    for (const std::size_t i : chosen) chains.push_back(chainOfObject(m->model.objects[i]));
+    for (const std::size_t i : chosen)
+        for (BezierChain& chain : chainsOf(m->model.objects[i])) chains.push_back(std::move(chain));
     options.tolerance = m->options.tolerance ? *m->options.tolerance : svgDefaultTolerance(chains, options);
     // Bounded output: counted before anything is flattened.
     const double segments = svgSegmentBound(chains, options.tolerance);
@@ -116,6 +138,21 @@ int runSvg(const SvgArgs& args, std::ostream& out, std::ostream& err) {
     if (!fitsBudget(*m, {}, estimate, err)) return kBadInput;
     std::vector<SvgCurve> curves;
     for (const std::size_t i : chosen) {
+        const SwpObject& o = m->model.objects[i];
+        if (isFigure(o.kind)) {  // each path a curve of its own: NAME-1, NAME-2, ...
+            const std::string stem = o.anonymous() ? "figure-" + std::to_string(curveNumber(m->model, i)) : o.name;
+            std::vector<SampledPath> sampled;
+            if (args.samples) sampled = sampleFigure(o, m->options);
+            for (std::size_t k = 0; k < o.figure.paths.size(); ++k) {
+                SvgCurve c;
+                c.name = stem + "-" + std::to_string(k + 1);
+                c.chain = o.figure.paths[k].chain;
+                if (k < sampled.size())
+                    for (const CurveSample& s : sampled[k].samples) c.samples.push_back(s.position);
+                curves.push_back(std::move(c));
+            }
+            continue;
+        }
         curves.push_back(svgCurveOf(m->model, i, args.samples, m->options));
         if (curves.back().name.empty()) curves.back().number = curveNumber(m->model, i);  // id curve-N, N as in @N
     }

@@ -50,9 +50,12 @@ std::optional<Loaded> loadText(const std::string& text, const std::string& name,
         return std::nullopt;
     }
     loaded.model = std::move(*parsed.model);
-    // The files it refers to (bpt objects' patches), beside the model.
-    const std::vector<Diagnostic> fileErrors = loadModelFiles(loaded.model, name);
+    // The files it refers to (bpt objects' patches, fonts, SVG files).
+    const ModelFileMessages files = loadModelFileMessages(loaded.model, name);
+    const std::vector<Diagnostic>& fileErrors = files.errors;
     for (const Diagnostic& d : fileErrors) err << formatDiagnostic(d) << '\n';
+    if (!args.quiet)
+        for (const Diagnostic& d : files.warnings) err << formatDiagnostic(d) << '\n';
     if (!fileErrors.empty()) {
         err << name << ": " << fileErrors.size() << (fileErrors.size() == 1 ? " error" : " errors")
             << "; nothing written\n";
@@ -61,7 +64,7 @@ std::optional<Loaded> loadText(const std::string& text, const std::string& name,
     loaded.textBytes = text.size();
     if (console().verbose) {
         std::size_t curves = 0;
-        for (const SwpObject& o : loaded.model.objects) curves += isCurve(o.kind) ? 1 : 0;
+        for (const SwpObject& o : loaded.model.objects) curves += isSurface(o.kind) ? 0 : 1;
         verboseNote(err, "read " + printableText(name) + ": " + bytesText(loaded.textBytes) + ", " +
                              std::to_string(curves) + (curves == 1 ? " curve, " : " curves, ") +
                              std::to_string(loaded.model.objects.size() - curves) +
@@ -202,7 +205,9 @@ std::optional<std::size_t> findCurve(const Loaded& m, const std::string& spec, c
     }
     if (index && isCurve(m.model.objects[*index].kind)) return index;
     err << "swept " << command << ": " << m.name << " has no curve '" << printableText(spec) << "'";
-    if (index) err << " (" << labelOf(m.model.objects[*index]) << " is a surface)";
+    if (index)
+        err << " (" << labelOf(m.model.objects[*index])
+            << (isFigure(m.model.objects[*index].kind) ? " is a figure of several paths" : " is a surface") << ")";
     if (curves.empty()) {
         err << "; it has no curves\n";
         return std::nullopt;

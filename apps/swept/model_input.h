@@ -41,10 +41,12 @@ std::optional<Loaded> loadText(const std::string& text, const std::string& name,
 /// Peak resident memory of the program before it reads a model: the
 /// executable, the C++ runtime, GLU (the caps' tessellator) with the GL
 /// dispatch library it loads, the glTF and 3MF writers' libraries
-/// (tinygltf, lib3mf, libzip), and CLI11's parsed command line (measured by
-/// /usr/bin/time as `swept check` of a one-line model: 10.2 MiB), and
-/// 1 MiB for the allocator's slack (arenas, the unused tails of pages).
-inline constexpr std::uint64_t kProcessBaselineBytes = std::uint64_t(11) << 20;
+/// (tinygltf, lib3mf, libzip), the text and SVG readers' (FreeType,
+/// HarfBuzz, fontconfig, tinyxml2, with glib, libpng and brotli), and
+/// CLI11's parsed command line (measured by /usr/bin/time as `swept check`
+/// of a one-line model: 11.5 MiB), and 1 MiB for the allocator's slack
+/// (arenas, the unused tails of pages).
+inline constexpr std::uint64_t kProcessBaselineBytes = std::uint64_t(25) << 19;
 
 /// A run's estimate with the process's baseline and the parsed model held.
 MemoryEstimate baseEstimate(const Loaded& m);

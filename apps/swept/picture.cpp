@@ -22,7 +22,7 @@ std::vector<std::size_t> addPictureMemory(const Loaded& m, const ShowLayers& sho
     for (std::size_t i = 0; i < m.model.objects.size(); ++i) {
         const SwpObject& o = m.model.objects[i];
         const std::string label = labelOf(o);
-        if (isCurve(o.kind)) {
+        if (!isSurface(o.kind)) {  // a curve, or a figure's paths
             if (!curves) continue;
             // Samples and frames, then a polyline (float points) and the
             // frames' segments (six points and colours per sample), each

@@ -121,7 +121,7 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
 std::vector<std::size_t> namedSurfaces(const SwpModel& model) {
     std::vector<std::size_t> out;
     for (std::size_t i = 0; i < model.objects.size(); ++i)
-        if (!isCurve(model.objects[i].kind) && !model.objects[i].anonymous()) out.push_back(i);
+        if (isSurface(model.objects[i].kind) && !model.objects[i].anonymous()) out.push_back(i);
     return out;
 }
 

@@ -72,6 +72,7 @@
 #include "swept/surface/sweep.h"
 
 #include "swept/mesh/check.h"
+#include "swept/mesh/combine.h"
 #include "swept/mesh/intersections.h"
 #include "swept/mesh/mesh.h"
 #include "swept/mesh/mesh_export.h"

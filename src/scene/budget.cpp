@@ -96,6 +96,13 @@ ProfileShape profileShape(const SwpObject& o, Convention convention) {
         shape.closed = true;
         return shape;
     }
+    if (isFigure(o.kind)) {  // at most a crease at every joint; capped where any path closes
+        for (const FigurePath& path : o.figure.paths) {
+            shape.creases += path.chain.pieceCount();
+            shape.closed = shape.closed || path.closed;
+        }
+        return shape;
+    }
     const BezierChain chain = chainOfObject(o);
     if (chain.pieces.empty() || chain.pieces.front().cp.empty()) return shape;
     for (std::size_t k = 1; k < chain.pieces.size(); ++k)
@@ -114,6 +121,9 @@ ProfileShape profileShape(const SwpObject& o, Convention convention) {
 bool sweepStaysOpen(const SwpModel& model, std::size_t gcyl) {
     const SwpObject& sweep = model.objects[model.objects[gcyl].sweep.object];
     if (familyOf(sweep.kind) == KindFamily::Circle) return false;
+    if (isFigure(sweep.kind))
+        return std::any_of(sweep.figure.paths.begin(), sweep.figure.paths.end(),
+                           [](const FigurePath& path) { return !path.closed; });
     const BezierChain chain = chainOfObject(sweep);
     if (chain.pieces.empty() || chain.pieces.front().cp.empty()) return true;
     return !endsMeet(chain, [](const Vec3& v) { return maxAbs(v); });
@@ -133,6 +143,10 @@ std::uint64_t modelBytes(const SwpModel& model) {
     for (const SwpObject& o : model.objects)
         bytes += double(o.points.capacity() * sizeof(Point3) + o.pointText.capacity() * sizeof(PointSpan) +
                         (o.knots.capacity() + o.weights.capacity()) * sizeof(double) + o.name.capacity());
+    for (const SwpObject& o : model.objects)  // a figure's pieces: about 4 points and 4 weights each
+        for (const FigurePath& path : o.figure.paths)
+            bytes += double(path.chain.pieces.size()) *
+                     double(sizeof(BezierPiece) + 4 * sizeof(Point3) + 5 * sizeof(double));
     return saturatingCount(bytes);
 }
 
@@ -211,16 +225,19 @@ SurfaceMemory extrusionMemory(const SwpModel& model, const SwpObject& s, const B
         if (ref.object >= model.objects.size()) continue;
         SwpObject contour = model.objects[ref.object];
         contour.steps = s.steps;
-        contour.tolerance = s.tolerance;
-        samples += double(sampleCountOf(contour, curves)) + 2.0;
+        if (s.tolerance || !isFigure(contour.kind)) contour.tolerance = s.tolerance;  // as buildSurface samples it
+        samples += double(sampleCountOf(contour, curves)) +
+                   2.0 * double(std::max<std::size_t>(1, contour.figure.paths.size()));
     }
-    const double corners = 6.0 * samples + (s.caps ? 6.0 * samples : 0.0);
+    // A bevel adds a ring, a band and its normals.
+    const double rings = s.bevel > 0.0 ? 3.0 : 2.0;
+    const double corners = 6.0 * (rings - 1.0) * samples + (s.caps ? 6.0 * samples : 0.0);
     SurfaceMemory m;
-    m.vertices = saturatingCount(2.0 * samples);
-    m.normals = saturatingCount(2.0 * samples + 2.0);
+    m.vertices = saturatingCount(rings * samples);
+    m.normals = saturatingCount(2.0 * (rings - 1.0) * samples + 2.0);
     m.corners = saturatingCount(corners);
     m.separateNormals = true;
-    m.mesh = saturatingCount(kVec3f * (4.0 * samples + 2.0) + kIndex * corners * 2.0);
+    m.mesh = saturatingCount(kVec3f * (double(m.vertices) + double(m.normals)) + kIndex * corners * 2.0);
     // The samples (CurveSample, 104 bytes), their distinct copies and
     // polygons, and GLU's tessellator, some 200 bytes a point.
     m.building = saturatingCount(samples * 450.0);
@@ -288,7 +305,8 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     const bool caps = swept && s.caps && shape.closed && holesClose && q >= 3.0 &&
                       (revolution ? !wraps : sweepStaysOpen(model, index) || shapesProfile(s));
     // A polygon of n points with h holes fills with n + 2h - 2 triangles.
-    const double holes = swept ? double(s.holes.size()) : 0.0;
+    // A figure's paths are profiles and holes of their own (counted as holes: each adds a cap outline).
+    const double holes = swept ? double(s.holes.size() + profileCurve.figure.paths.size()) : 0.0;
     const double capTriangles = caps ? 2.0 * (q + 2.0 * holes - 2.0) : 0.0;
     const double vertices = rings * q;
     const double normals = rings * (q + creases) + (caps ? 2.0 : 0.0);
@@ -337,7 +355,7 @@ std::string formatBytes(std::uint64_t bytes) {
 
 std::uint64_t estimatedBytes(const SwpModel& model, std::size_t index, const BuildOptions& options) {
     const SwpObject& o = model.objects[index];
-    if (isCurve(o.kind)) return curveBytes(o, options, true);
+    if (!isSurface(o.kind)) return curveBytes(o, options, true);
     return surfaceMemory(model, index, options).peak();
 }
 
@@ -375,7 +393,7 @@ std::vector<Diagnostic> checkMemoryBudget(const SwpModel& model, const std::stri
     for (std::size_t i = 0; i < model.objects.size(); ++i) {
         const SwpObject& o = model.objects[i];
         std::uint64_t bytes = 0;
-        if (isCurve(o.kind)) {
+        if (!isSurface(o.kind)) {
             bytes = curveBytes(o, options, true);
         } else {
             const SurfaceMemory m = surfaceMemory(model, i, options);

@@ -17,6 +17,7 @@
 #include "swept/frame/rotation_minimizing.h"
 #include "swept/math/number_text.h"
 #include "swept/math/saturating.h"
+#include "swept/mesh/combine.h"
 #include "swept/sampling/chain_sampling.h"
 #include "swept/sampling/uniform_sampling.h"
 #include "swept/scene/object_kinds.h"
@@ -162,6 +163,8 @@ BezierChain chainOfObject(const SwpObject& o) {
         case KindFamily::PatchFile:
         case KindFamily::Lofted:
         case KindFamily::Extruded:
+        case KindFamily::TextFigure:
+        case KindFamily::SvgFigure:
             break;
     }
     assert(false && "chainOfObject needs a curve");
@@ -201,12 +204,13 @@ std::vector<CurveSample> sampleObject(const SwpObject& o, const BuildOptions& op
     }
 }
 
-SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOptions& options, const SwpObject* gcyl) {
-    const SwpObject& o = model.objects[index];
+namespace {
+
+/// Samples with the frames of a mode, the first normal toward `up` if given.
+SampledCurve framed(std::vector<CurveSample> samples, FrameMode mode, const std::optional<Vec3>& up) {
     SampledCurve out;
-    out.samples = sampleObject(o, options);
-    out.mode = frameModeFor(model, index, gcyl, options);
-    const std::optional<Vec3> up = (gcyl && gcyl->up) ? gcyl->up : o.up;
+    out.samples = std::move(samples);
+    out.mode = mode;
     switch (out.mode) {
         case FrameMode::Mit: {
             CourseFrameParams p;
@@ -233,6 +237,34 @@ SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOp
     return out;
 }
 
+}  // namespace
+
+SampledCurve sampleCurve(const SwpModel& model, std::size_t index, const BuildOptions& options, const SwpObject* gcyl) {
+    const SwpObject& o = model.objects[index];
+    return framed(sampleObject(o, options), frameModeFor(model, index, gcyl, options),
+                  (gcyl && gcyl->up) ? gcyl->up : o.up);
+}
+
+std::vector<SampledPath> sampleFigure(const SwpObject& figure, const BuildOptions& options) {
+    assert(isFigure(figure.kind));
+    const std::optional<double> tolerance = toleranceFor(figure, options);
+    std::vector<SampledPath> out;
+    out.reserve(figure.figure.paths.size());
+    for (const FigurePath& path : figure.figure.paths) {
+        SampledPath sampled;
+        sampled.closed = path.closed;
+        sampled.samples = tolerance ? sampleChainAt(path.chain, flattenParams(path.chain, figure.steps, *tolerance))
+                                    : sampleChain(path.chain, figure.steps);
+        out.push_back(std::move(sampled));
+    }
+    return out;
+}
+
+std::vector<SampledPath> samplePathsOf(const SwpObject& o, const BuildOptions& options) {
+    if (isFigure(o.kind)) return sampleFigure(o, options);
+    return {SampledPath{sampleObject(o, options), curveCloses(o)}};
+}
+
 std::optional<double> surfaceTolerance(const SwpObject& surface, const BuildOptions& options) noexcept {
     if (options.tolerance) return options.tolerance;
     return surface.tolerance;
@@ -256,8 +288,14 @@ double largestRadius(const SwpObject& profile, Axis axis) {
     if (familyOf(profile.kind) == KindFamily::Circle)
         return std::abs(aboutX ? profile.center.y : profile.center.x) + std::abs(profile.radius);
     double widest = 0.0;
-    for (const BezierPiece& piece : chainOfObject(profile).pieces)
-        for (const Point3& p : piece.cp) widest = std::max(widest, std::abs(aboutX ? p.y : p.x));
+    const auto widen = [&](const BezierChain& chain) {
+        for (const BezierPiece& piece : chain.pieces)
+            for (const Point3& p : piece.cp) widest = std::max(widest, std::abs(aboutX ? p.y : p.x));
+    };
+    if (isFigure(profile.kind))
+        for (const FigurePath& path : profile.figure.paths) widen(path.chain);
+    else
+        widen(chainOfObject(profile));
     return widest;
 }
 
@@ -521,6 +559,95 @@ PatchMeshParams patchParamsOf(const SwpObject& o, const BuildOptions& options) {
     return p;
 }
 
+namespace {
+
+/// The polygons of a figure's closed paths (their samples' xy).
+std::vector<std::vector<Point2>> closedPolygons(const std::vector<SampledPath>& paths,
+                                                std::vector<std::size_t>& which) {
+    std::vector<std::vector<Point2>> polygons;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+        if (!paths[i].closed) continue;
+        std::vector<Point2> polygon;
+        for (const CurveSample& c : paths[i].samples) polygon.emplace_back(c.position.x, c.position.y);
+        if (polygon.size() > 1 && polygon.back() == polygon.front()) polygon.pop_back();
+        polygons.push_back(std::move(polygon));
+        which.push_back(i);
+    }
+    return polygons;
+}
+
+/// Whether the rule fills the inside of closed polygon k (an outline) or
+/// leaves it empty (a hole): the material is on its left and it runs
+/// counter-clockwise, or on its right and it runs clockwise.
+bool enclosesMaterial(const std::vector<std::vector<Point2>>& polygons, std::size_t k, FillRule rule) {
+    const Span<const std::vector<Point2>> all(polygons.data(), polygons.size());
+    return filledOnLeft(all, k, rule) == (signedArea(Span<const Point2>(polygons[k].data(), polygons[k].size())) > 0.0);
+}
+
+/// Revolves each path of a figure and puts them together. A revolved
+/// closed path faces out of the volume it encloses; where the path bounds
+/// a hole of the figure, that volume is empty (a cavity), so its surface
+/// is turned to face into it.
+template <class Real>
+SurfaceMesh<Real> revolveFigure(const std::vector<SampledPath>& paths, FillRule rule, const RevolveParams& params) {
+    std::vector<std::size_t> which;
+    const std::vector<std::vector<Point2>> polygons = closedPolygons(paths, which);
+    SurfaceMesh<Real> out;
+    out.closed = true;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+        SurfaceMesh<Real> part = revolveProfile<Real>(paths[i].samples, params);
+        if (k < which.size() && which[k] == i) {
+            if (params.convention == Convention::Swept && !enclosesMaterial(polygons, k, rule))
+                flipOrientation(part.mesh);
+            ++k;
+        }
+        out.closed = out.closed && part.closed;
+        appendMesh(out.mesh, std::move(part.mesh));
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<ProfileRegion> regionsOf(const std::vector<SampledPath>& paths, FillRule rule,
+                                     std::vector<std::vector<CurveSample>> extraHoles) {
+    std::vector<std::size_t> which;
+    const std::vector<std::vector<Point2>> polygons = closedPolygons(paths, which);
+    std::vector<ProfileRegion> regions;
+    std::vector<std::size_t> outlineOf;  // regions[r] is the outline of closed path outlineOf[r]
+    std::vector<std::size_t> holes;
+    for (std::size_t k = 0; k < polygons.size(); ++k) {
+        if (enclosesMaterial(polygons, k, rule)) {
+            regions.push_back({paths[which[k]].samples, {}});
+            outlineOf.push_back(k);
+        } else {
+            holes.push_back(k);
+        }
+    }
+    // Each hole goes to the smallest outline around its first point.
+    const auto place = [&](const Point2& at, std::vector<CurveSample> hole) {
+        std::optional<std::size_t> best;
+        double bestArea = 0.0;
+        for (std::size_t r = 0; r < regions.size(); ++r) {
+            const std::vector<Point2>& outline = polygons[outlineOf[r]];
+            if (windingNumber(Span<const std::vector<Point2>>(&outline, 1), at) == 0) continue;
+            const double area = std::abs(signedArea(Span<const Point2>(outline.data(), outline.size())));
+            if (!best || area < bestArea) best = r, bestArea = area;
+        }
+        if (best) regions[*best].holes.push_back(std::move(hole));
+    };
+    for (const std::size_t k : holes) place(polygons[k].front(), paths[which[k]].samples);
+    for (std::vector<CurveSample>& hole : extraHoles)
+        if (!hole.empty()) {
+            const Point2 at(hole.front().position.x, hole.front().position.y);
+            place(at, std::move(hole));
+        }
+    for (const SampledPath& path : paths)
+        if (!path.closed) regions.push_back({path.samples, {}});
+    return regions;
+}
+
 template <class Real>
 SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const BuildOptions& options) {
     const SwpObject& s = model.objects[index];
@@ -532,21 +659,35 @@ SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const B
             return surfaceOfPatchMesh(meshSurface<Real>(surfaceOfObject(s), patchParamsOf(s, options)));
         case KindFamily::Extruded: {
             // Each contour sampled STEPS times per piece (per turn for a
-            // circle), or within the tolerance.
+            // circle), or within the tolerance; a figure's closed paths.
             std::vector<std::vector<CurveSample>> contours;
             const BuildOptions curves = curveOptionsFor(s, options);
+            std::optional<FillRule> figureRule;
+            bool curvesToo = false, rulesDiffer = false;
             for (const NameRef& ref : s.sections) {
                 SwpObject contour = model.objects[ref.object];
                 contour.steps = s.steps;
-                contour.tolerance = s.tolerance;
-                contours.push_back(sampleObject(contour, curves));
+                // A figure keeps its own tolerance where the extrusion gives none.
+                if (s.tolerance || !isFigure(contour.kind)) contour.tolerance = s.tolerance;
+                if (!isFigure(contour.kind)) {
+                    curvesToo = true;
+                    contours.push_back(sampleObject(contour, curves));
+                    continue;
+                }
+                if (figureRule && *figureRule != contour.figure.rule) rulesDiffer = true;
+                figureRule = contour.figure.rule;
+                for (SampledPath& path : sampleFigure(contour, curves))
+                    if (path.closed) contours.push_back(std::move(path.samples));
             }
-            // Even-odd: a contour inside another is a hole, whichever way
-            // either runs (a circ always runs counter-clockwise).
+            // Figures alone fill by their own rule; otherwise even-odd: a
+            // contour inside another is a hole, whichever way either runs
+            // (a circ always runs counter-clockwise).
             ExtrudeParams p;
             p.depth = s.depth;
+            p.base = s.base;
+            p.bevel = s.bevel;
             p.caps = s.caps;
-            p.rule = FillRule::EvenOdd;
+            p.rule = (figureRule && !curvesToo && !rulesDiffer) ? *figureRule : FillRule::EvenOdd;
             return extrudeContours<Real>(contours, p);
         }
         case KindFamily::Lofted: {
@@ -562,27 +703,55 @@ SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const B
             break;
     }
     const BuildOptions curves = curveOptionsFor(s, options);
-    const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object], curves);
-    if (familyOf(s.kind) == KindFamily::Revolution)
-        return revolveProfile<Real>(profile, revolveParamsOf(model, index, options));
+    const SwpObject& profileObject = model.objects[s.profile.object];
+    if (familyOf(s.kind) == KindFamily::Revolution) {
+        const RevolveParams params = revolveParamsOf(model, index, options);
+        if (!isFigure(profileObject.kind)) return revolveProfile<Real>(sampleObject(profileObject, curves), params);
+        return revolveFigure<Real>(sampleFigure(profileObject, curves), profileObject.figure.rule, params);
+    }
     assert(familyOf(s.kind) == KindFamily::Cylinder);
-    const SampledCurve sweep = sampleCurve(model, s.sweep.object, curves, &s);
-    SweepParams p;
-    p.convention = options.convention;
-    p.uvMode = s.uv;
-    p.caps = s.caps;
-    SweepShaping shaping;
-    if (shapesProfile(s) && sweep.samples.size() == sweep.frames.size()) {
-        shaping = shapeAlong(model, s, sweep.samples);
-        p.shape = shaping.shape;
-        p.curvature = shaping.curvature;
+    // The profile: a curve with the holes= curves, or a figure's closed
+    // paths each with the holes it encloses, and its open paths.
+    std::vector<std::vector<CurveSample>> holes;
+    for (const NameRef& hole : s.holes) holes.push_back(sampleObject(model.objects[hole.object], curves));
+    std::vector<ProfileRegion> regions;
+    if (!isFigure(profileObject.kind))
+        regions.push_back({sampleObject(profileObject, curves), std::move(holes)});
+    else
+        regions = regionsOf(sampleFigure(profileObject, curves), profileObject.figure.rule, std::move(holes));
+    // The sweep: a curve, or every path of a figure (in the plane z = 0).
+    const SwpObject& sweepObject = model.objects[s.sweep.object];
+    std::vector<SampledCurve> sweeps;
+    if (!isFigure(sweepObject.kind)) {
+        sweeps.push_back(sampleCurve(model, s.sweep.object, curves, &s));
+    } else {
+        const FrameMode mode = frameModeFor(model, s.sweep.object, &s, options);
+        for (SampledPath& path : sampleFigure(sweepObject, curves))
+            sweeps.push_back(framed(std::move(path.samples), mode, s.up));
     }
-    if (!s.holes.empty()) {
-        std::vector<std::vector<CurveSample>> holes;
-        for (const NameRef& hole : s.holes) holes.push_back(sampleObject(model.objects[hole.object], curves));
-        return sweepWithHoles<Real>(profile, holes, sweep.frames, p);
+    SurfaceMesh<Real> out;
+    bool first = true;
+    for (const SampledCurve& sweep : sweeps) {
+        SweepParams p;
+        p.convention = options.convention;
+        p.uvMode = s.uv;
+        p.caps = s.caps;
+        SweepShaping shaping;
+        if (shapesProfile(s) && sweep.samples.size() == sweep.frames.size()) {
+            shaping = shapeAlong(model, s, sweep.samples);
+            p.shape = shaping.shape;
+            p.curvature = shaping.curvature;
+        }
+        for (const ProfileRegion& region : regions) {
+            SurfaceMesh<Real> part = region.holes.empty()
+                                         ? sweepAlong<Real>(region.outline, sweep.frames, p)
+                                         : sweepWithHoles<Real>(region.outline, region.holes, sweep.frames, p);
+            out.closed = (first || out.closed) && part.closed;
+            first = false;
+            appendMesh(out.mesh, std::move(part.mesh));
+        }
     }
-    return sweepAlong<Real>(profile, sweep.frames, p);
+    return out;
 }
 
 template SurfaceMesh<float> buildSurface<float>(const SwpModel&, std::size_t, const BuildOptions&);
@@ -590,6 +759,15 @@ template SurfaceMesh<double> buildSurface<double>(const SwpModel&, std::size_t, 
 
 std::uint64_t sampleCountOf(const SwpObject& o, const BuildOptions& options) {
     const std::optional<double> tolerance = toleranceFor(o, options);
+    if (isFigure(o.kind)) {  // every path's
+        std::uint64_t total = 0;
+        for (const FigurePath& path : o.figure.paths)
+            total =
+                saturatingAdd(total, saturatingAdd(tolerance ? flattenedSegmentBound(path.chain, o.steps, *tolerance)
+                                                             : saturatingMul(path.chain.pieceCount(), o.steps),
+                                                   1));
+        return total;
+    }
     if (familyOf(o.kind) == KindFamily::Circle)
         return saturatingAdd(tolerance ? circleStepsWithin(o.radius, *tolerance, o.steps) : std::uint64_t(o.steps), 1);
     if (tolerance) return saturatingAdd(flattenedSegmentBound(chainOfObject(o), o.steps, *tolerance), 1);
@@ -629,6 +807,10 @@ std::vector<std::string> explainSurface(const SwpModel& model, std::size_t index
                           : "its profile collapses to a single point");
         return out;
     }
+    // A figure's paths are judged by the mesh checks alone.
+    if (isFigure(model.objects[s.profile.object].kind) ||
+        (family == KindFamily::Cylinder && isFigure(model.objects[s.sweep.object].kind)))
+        return out;
     const std::vector<CurveSample> profile = sampleObject(model.objects[s.profile.object], options);
     if (familyOf(s.kind) == KindFamily::Revolution) {
         bool onAxis = false;
@@ -697,6 +879,10 @@ std::vector<std::string> foldingWarnings(const SwpModel& model, std::size_t inde
     const SwpObject& s = model.objects[index];
     const KindFamily family = familyOf(s.kind);
     if (family != KindFamily::Revolution && family != KindFamily::Cylinder) return out;
+    // Not yet for a figure's paths (each would be judged on its own).
+    if (isFigure(model.objects[s.profile.object].kind) ||
+        (family == KindFamily::Cylinder && isFigure(model.objects[s.sweep.object].kind)))
+        return out;
     const SwpObject& profileCurve = model.objects[s.profile.object];
     const std::vector<CurveSample> profile = sampleObject(profileCurve, options);
     if (profile.empty()) return out;

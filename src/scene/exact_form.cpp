@@ -107,7 +107,8 @@ bool screwForm(const Nurbs& profile, const Vec3& axis, const SwpObject& srev, do
     double deviation = 0.0;
     std::optional<std::vector<PathFit>> fits = fitWithin(tolerance, m, sampled, 1, deviation);
     if (fits) form.surfaces.push_back(surfaceOfPaths(profile, fits->front()));
-    return approximated(form, "the screw", tolerance, deviation, fits.has_value());
+    // A figure's paths screw one by one: the form strays as far as the worst.
+    return approximated(form, "the screw", tolerance, std::max(form.deviation, deviation), fits.has_value());
 }
 
 /// A sweep's curve sampled `steps` times per piece, with the frames its mesh
@@ -300,7 +301,18 @@ ExactForm revolutionForm(const SwpModel& model, const SwpObject& srev, const Bui
         return form;
     }
     const SwpObject& profileObject = model.objects[srev.profile.object];
-    Nurbs profile = exactCurveOf(profileObject);
+    // A figure's paths each revolve as a curve profile does.
+    std::vector<Nurbs> profiles;
+    bool closes = false;
+    if (isFigure(profileObject.kind)) {
+        for (const FigurePath& path : profileObject.figure.paths) {
+            profiles.push_back(nurbsOfChain(path.chain));
+            closes = closes || path.closed;
+        }
+    } else {
+        profiles.push_back(exactCurveOf(profileObject));
+        closes = curveCloses(profileObject);
+    }
     // The profile's (x, y) is (ρ, h) for axis y, (h, ρ) for axis x, both in
     // place; about z (and a direction, turned from z) it stands up into the
     // xz-plane first (revolveProfile's ring 0).
@@ -308,17 +320,20 @@ ExactForm revolutionForm(const SwpModel& model, const SwpObject& srev, const Bui
     if (srev.axis == Axis::X) axis = {1.0, 0.0, 0.0};
     if (srev.axis == Axis::Z) {
         const AxisTurn turn = axisTurnTo(swept && srev.axisDirection ? *srev.axisDirection : Vec3{0.0, 0.0, 1.0});
-        for (Point3& p : profile.points) p = turn(Vec3{p.x, 0.0, p.y});
+        for (Nurbs& profile : profiles)
+            for (Point3& p : profile.points) p = turn(Vec3{p.x, 0.0, p.y});
         axis = turn.z;
     }
     // The course always turns once; swept turns by `turns`, the other way
     // about the axis when negative, and more than once over the same surface.
     const bool wraps = !swept || (srev.turns == 1.0 && !screw);
-    if (screw) {
-        if (!screwForm(profile, axis, srev, tolerance, form)) return form;
-    } else {
-        const double turns = wraps ? 1.0 : std::min(std::abs(srev.turns), 1.0);
-        if (!wraps && srev.turns < 0.0) axis = -axis;
+    const double turns = wraps ? 1.0 : std::min(std::abs(srev.turns), 1.0);
+    if (!screw && !wraps && srev.turns < 0.0) axis = -axis;
+    for (const Nurbs& profile : profiles) {
+        if (screw) {
+            if (!screwForm(profile, axis, srev, tolerance, form)) return form;
+            continue;
+        }
         std::optional<NurbsSurface> surface = revolveNurbs(profile, Point3(0.0), axis, kTwoPi * turns);
         if (!surface) {
             form.none = "its profile " + labelOf(profileObject) + " cannot be revolved";
@@ -326,7 +341,7 @@ ExactForm revolutionForm(const SwpModel& model, const SwpObject& srev, const Bui
         }
         form.surfaces.push_back(std::move(*surface));
     }
-    if (swept && srev.caps && !wraps && curveCloses(profileObject)) form.omitted = "the planar caps of its ends";
+    if (swept && srev.caps && !wraps && closes) form.omitted = "the planar caps of its ends";
     return form;
 }
 
@@ -340,6 +355,11 @@ ExactForm exactFormOf(const SwpModel& model, std::size_t index, const BuildOptio
         form.curves.push_back(exactCurveOf(o));
         return form;
     }
+    if (isFigure(o.kind)) {
+        for (const FigurePath& path : o.figure.paths) form.curves.push_back(nurbsOfChain(path.chain));
+        if (form.curves.empty()) form.none = "its paths have not been read";
+        return form;
+    }
     switch (familyOf(o.kind)) {
         case KindFamily::Revolution:
             return revolutionForm(model, o, options, tolerance, std::move(form));
@@ -348,6 +368,10 @@ ExactForm exactFormOf(const SwpModel& model, std::size_t index, const BuildOptio
                 form.none =
                     "a sweep (gcyl) has no exact NURBS form (its profile follows moving frames), and no "
                     "tolerance to approximate it within was given";
+                return form;
+            }
+            if (isFigure(model.objects[o.profile.object].kind) || isFigure(model.objects[o.sweep.object].kind)) {
+                form.none = "a sweep of a figure's paths (text, svg) has no NURBS form yet";
                 return form;
             }
             if (!sweepForm(model, o, options, tolerance, form)) return form;
@@ -369,12 +393,25 @@ ExactForm exactFormOf(const SwpModel& model, std::size_t index, const BuildOptio
             // Each contour's ruled wall, exact: the curve and its copy at
             // the depth, a line between them.
             for (const NameRef& ref : o.sections) {
-                const Nurbs contour = exactCurveOf(model.objects[ref.object]);
-                std::vector<Point3> top = contour.points;
-                for (Point3& p : top) p.z += o.depth;
-                form.surfaces.push_back(ruledBetween(contour, contour.points, top));
+                const SwpObject& section = model.objects[ref.object];
+                std::vector<Nurbs> contours;
+                if (!isFigure(section.kind))
+                    contours.push_back(exactCurveOf(section));
+                else
+                    for (const FigurePath& path : section.figure.paths)
+                        if (path.closed) contours.push_back(nurbsOfChain(path.chain));
+                for (Nurbs& contour : contours) {
+                    for (Point3& p : contour.points) p.z += o.base;
+                    std::vector<Point3> top = contour.points;
+                    for (Point3& p : top) p.z += o.depth - o.bevel;
+                    form.surfaces.push_back(ruledBetween(contour, contour.points, top));
+                }
             }
-            if (o.caps) form.omitted = "the planar caps of its ends";
+            if (o.bevel > 0.0)  // an offset curve is not rational: the band has no NURBS form
+                form.omitted =
+                    o.caps ? "the bevel round its top and the planar caps of its ends" : "the bevel round its top";
+            else if (o.caps)
+                form.omitted = "the planar caps of its ends";
             return form;
         case KindFamily::Lofted: {
             std::optional<Loft> lofted = loftOfObject(model, o);

@@ -25,7 +25,12 @@ using F = KindFamily;
 using R = PointRule;
 
 // clang-format off
-constexpr std::array<ObjectKindInfo, 25> kObjectKinds = {{
+constexpr OptionSet kTextOptions = optionBit(OptionKey::Tolerance) | optionBit(OptionKey::Font) |
+                                   optionBit(OptionKey::Size) | optionBit(OptionKey::Align) |
+                                   optionBit(OptionKey::Spacing) | optionBit(OptionKey::Line);
+constexpr OptionSet kSvgOptions = optionBit(OptionKey::Tolerance) | optionBit(OptionKey::Id) | optionBit(OptionKey::Scale);
+
+constexpr std::array<ObjectKindInfo, 27> kObjectKinds = {{
     // kind                  keyword     family            dim course degree fixed options                                        points             stem        description
     {ObjectKind::Bez2,     "bez2",     F::CourseBezier,  2, true,  false, 0, kCurveOptions,                                   R::CubicBezier,    "bez2",     "piecewise cubic Bezier"},
     {ObjectKind::Bez3,     "bez3",     F::CourseBezier,  3, true,  false, 0, kCurveOptions,                                   R::CubicBezier,    "bez3",     "piecewise cubic Bezier"},
@@ -54,7 +59,9 @@ constexpr std::array<ObjectKindInfo, 25> kObjectKinds = {{
                                                                                                                            R::None,           "nsurf",    "B-spline surface"},
     {ObjectKind::Bpt,      "bpt",      F::PatchFile,     0, false, false, 0, kPatchOptions,                                   R::None,           "bpt",      "Bezier patches from a BPT file"},
     {ObjectKind::Loft,     "loft",     F::Lofted,        0, false, false, 0, kPatchOptions | optionBit(OptionKey::Closed) | optionBit(OptionKey::Caps), R::None, "loft",     "surface through section curves"},
-    {ObjectKind::Extrude,  "extrude",  F::Extruded,      0, false, false, 0, kPatchOptions | optionBit(OptionKey::Caps), R::None, "extrude",  "closed curves extruded along z"},
+    {ObjectKind::Extrude,  "extrude",  F::Extruded,      0, false, false, 0, kPatchOptions | optionBit(OptionKey::Caps) | optionBit(OptionKey::Z) | optionBit(OptionKey::Bevel), R::None, "extrude",  "closed curves extruded along z"},
+    {ObjectKind::Text,     "text",     F::TextFigure,    2, false, false, 0, kTextOptions,                                    R::None,           "text",     "text outlined in a font"},
+    {ObjectKind::Svg,      "svg",      F::SvgFigure,     2, false, false, 0, kSvgOptions,                                     R::None,           "svg",      "shapes of an SVG file"},
 }};
 // clang-format on
 

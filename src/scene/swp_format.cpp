@@ -37,6 +37,30 @@ void appendList(std::string& out, const std::vector<double>& values) {
     }
 }
 
+/// Text as the parser reads it back: in double quotes with \", \\, \n and
+/// \t escaped.
+void appendQuoted(std::string& out, const std::string& text) {
+    out += '"';
+    for (const char c : text) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (c == '\n')
+            out += "\\n";
+        else if (c == '\t')
+            out += "\\t";
+        else
+            out += c;
+    }
+    out += '"';
+}
+
+/// A word as written, or quoted where it holds a blank or a quote.
+void appendWord(std::string& out, const std::string& word) {
+    if (word.find_first_of(" \t\n\r\v\f\"#=") == std::string::npos && !word.empty())
+        out += word;
+    else
+        appendQuoted(out, word);
+}
+
 }  // namespace
 
 std::string formatSwp(const SwpModel& model) {
@@ -70,7 +94,13 @@ std::string formatSwp(const SwpModel& model) {
                 appendPoints(out, o.points, 3);
                 break;
             case KindFamily::PatchFile:
-                out += ' ' + std::to_string(o.steps) + ' ' + o.file;
+            case KindFamily::SvgFigure:
+                out += ' ' + std::to_string(o.steps) + ' ';
+                appendWord(out, o.file);
+                break;
+            case KindFamily::TextFigure:
+                out += ' ' + std::to_string(o.steps) + ' ';
+                appendQuoted(out, o.text);
                 break;
             case KindFamily::Lofted:
                 out += ' ' + std::to_string(o.steps) + ' ' + std::to_string(o.degree) + ' ' +
@@ -161,6 +191,28 @@ std::string formatSwp(const SwpModel& model) {
             appendShortest(out, o.twistRate);
         }
         if (contains(row.options, OptionKey::Along) && o.alongParameter) out += " along=parameter";
+        if (contains(row.options, OptionKey::Font) && o.font != SwpObject{}.font) {
+            out += " font=";
+            appendWord(out, o.font);
+        }
+        for (const auto& [key, value, standard] :
+             {std::tuple(OptionKey::Size, o.size, 1.0), std::tuple(OptionKey::Spacing, o.spacing, 0.0),
+              std::tuple(OptionKey::Line, o.lineSpacing, 1.2), std::tuple(OptionKey::Z, o.base, 0.0),
+              std::tuple(OptionKey::Bevel, o.bevel, 0.0)}) {
+            if (!contains(row.options, key) || value == standard) continue;
+            out += key == OptionKey::Size      ? " size="
+                   : key == OptionKey::Spacing ? " spacing="
+                   : key == OptionKey::Line    ? " line="
+                   : key == OptionKey::Z       ? " z="
+                                               : " bevel=";
+            appendShortest(out, value);
+        }
+        if (contains(row.options, OptionKey::Align) && o.align != TextAlign::Left)
+            out += o.align == TextAlign::Center ? " align=center" : " align=right";
+        if (contains(row.options, OptionKey::Id) && !o.id.empty()) {
+            out += " id=";
+            appendWord(out, o.id);
+        }
         for (std::size_t h = 0; h < o.holes.size(); ++h) out += (h == 0 ? " holes=" : ",") + o.holes[h].name;
         for (const auto& [key, mode, list] : {std::tuple(OptionKey::KnotsU, o.knotModeU, &o.knotsU),
                                               std::tuple(OptionKey::KnotsV, o.knotModeV, &o.knotsV)}) {

@@ -43,9 +43,16 @@ std::optional<FrameMode> parseFrameMode(std::string_view text) noexcept {
     return std::nullopt;
 }
 
-bool isCurve(ObjectKind kind) noexcept { return kindInfo(kind).dimension != 0; }
+bool isFigure(ObjectKind kind) noexcept {
+    const KindFamily family = kindInfo(kind).family;
+    return family == KindFamily::TextFigure || family == KindFamily::SvgFigure;
+}
 
-bool isPlanarCurve(ObjectKind kind) noexcept { return kindInfo(kind).dimension == 2; }
+bool isSurface(ObjectKind kind) noexcept { return kindInfo(kind).dimension == 0; }
+
+bool isCurve(ObjectKind kind) noexcept { return !isSurface(kind) && !isFigure(kind); }
+
+bool isPlanarCurve(ObjectKind kind) noexcept { return kindInfo(kind).dimension == 2 && !isFigure(kind); }
 
 bool isCourseKind(ObjectKind kind) noexcept { return kindInfo(kind).course; }
 

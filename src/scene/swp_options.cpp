@@ -243,6 +243,15 @@ std::optional<std::string> applyPitch(SwpObject& o, const std::string& label, co
 }
 
 std::optional<std::string> applyScale(SwpObject& o, const std::string& label, const std::string& value) {
+    if (o.kind == ObjectKind::Svg) {  // the factor from user units to model units
+        std::string message;
+        const auto v = oneNumber(
+            value, "scale= of " + label + " must be one positive number (model units per SVG user unit)", message);
+        if (!v) return message;
+        if (!(*v > 0.0)) return "scale= of " + label + " must be greater than 0, found " + quoted(value);
+        o.scale = {*v};
+        return std::nullopt;
+    }
     // A name (of a 2D curve defined before) where no number starts.
     if (!value.empty() && !startsNumber(value[0])) {
         o.scaleCurve.name = value;
@@ -328,7 +337,69 @@ std::optional<std::string> applyHoles(SwpObject& o, const std::string& label, co
     return std::nullopt;
 }
 
-constexpr std::array<OptionInfo, 22> kOptions = {{
+std::optional<std::string> applyFont(SwpObject& o, const std::string& label, const std::string& value) {
+    if (value.empty())
+        return "font= of " + label + " must name a font: a file, or a fontconfig name such as font=\"DejaVu Sans\"";
+    o.font = value;
+    return std::nullopt;
+}
+
+std::optional<std::string> applySize(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string message;
+    const auto v =
+        oneNumber(value, "size= of " + label + " must be one positive number (the em, in model units)", message);
+    if (!v) return message;
+    if (!(*v > 0.0)) return "size= of " + label + " must be greater than 0, found " + quoted(value);
+    o.size = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyAlign(SwpObject& o, const std::string& label, const std::string& value) {
+    static constexpr std::array<std::pair<std::string_view, TextAlign>, 3> kAligns{
+        {{"left", TextAlign::Left}, {"center", TextAlign::Center}, {"right", TextAlign::Right}}};
+    return pick(o.align, kAligns, "align", label, value);
+}
+
+std::optional<std::string> applySpacing(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string message;
+    const auto v = oneNumber(value, "spacing= of " + label + " must be one number (extra advance, in em)", message);
+    if (!v) return message;
+    o.spacing = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyLine(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string message;
+    const auto v = oneNumber(value, "line= of " + label + " must be one number (baseline to baseline, in em)", message);
+    if (!v) return message;
+    o.lineSpacing = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyId(SwpObject& o, const std::string& label, const std::string& value) {
+    if (value.empty()) return "id= of " + label + " must name an element of the SVG file";
+    o.id = value;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyZ(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string message;
+    const auto v = oneNumber(value, "z= of " + label + " must be one number (the height of its bottom)", message);
+    if (!v) return message;
+    o.base = *v;
+    return std::nullopt;
+}
+
+std::optional<std::string> applyBevel(SwpObject& o, const std::string& label, const std::string& value) {
+    std::string message;
+    const auto v = oneNumber(value, "bevel= of " + label + " must be one number >= 0 (the chamfer's size)", message);
+    if (!v) return message;
+    if (!(*v >= 0.0)) return "bevel= of " + label + " must not be negative, found " + quoted(value);
+    o.bevel = *v;
+    return std::nullopt;
+}
+
+constexpr std::array<OptionInfo, 30> kOptions = {{
     {OptionKey::Frames, "frames", applyFrames, "rmf"},
     {OptionKey::Up, "up", applyUp, "0,0,1"},
     {OptionKey::Axis, "axis", applyAxis, "z"},
@@ -351,6 +422,14 @@ constexpr std::array<OptionInfo, 22> kOptions = {{
     {OptionKey::KnotsU, "knots_u", applyKnotsU, "uniform"},
     {OptionKey::KnotsV, "knots_v", applyKnotsV, "0,0,0,1,2,2,2"},
     {OptionKey::Holes, "holes", applyHoles, "window", true},
+    {OptionKey::Font, "font", applyFont, "\"DejaVu Sans\"", true},
+    {OptionKey::Size, "size", applySize, "2"},
+    {OptionKey::Align, "align", applyAlign, "center"},
+    {OptionKey::Spacing, "spacing", applySpacing, "0.05"},
+    {OptionKey::Line, "line", applyLine, "1.5"},
+    {OptionKey::Id, "id", applyId, "logo", true},
+    {OptionKey::Z, "z", applyZ, "0.5"},
+    {OptionKey::Bevel, "bevel", applyBevel, "0.05"},
 }};
 
 constexpr bool rowsInOrder() {
@@ -384,9 +463,9 @@ std::string ownersOf(OptionKey key) {
     std::vector<std::string_view> surfaces;
     for (const ObjectKindInfo& row : objectKinds()) {
         const bool takes = contains(row.options, key);
-        if (row.dimension != 0 && !takes) everyCurve = false;
+        if (isCurve(row.kind) && !takes) everyCurve = false;
         if (takes && std::find(stems.begin(), stems.end(), row.stem) == stems.end()) stems.push_back(row.stem);
-        if (takes && row.dimension == 0) surfaces.push_back(row.stem);
+        if (takes && !isCurve(row.kind)) surfaces.push_back(row.stem);
     }
     if (!everyCurve) return listOf(stems, "and");
     return surfaces.empty() ? "curves" : "curves and " + listOf(surfaces, "and");

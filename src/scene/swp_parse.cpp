@@ -273,6 +273,42 @@ private:
         return r;
     }
 
+    /// A string in double quotes at the current position (which holds the
+    /// opening quote), escapes resolved: \" a quote, \\ a backslash, \n a
+    /// line break, \t a tab. It ends on its line: a line break or the end of
+    /// the text before the closing quote is an error at the opening quote.
+    std::string readQuoted(const std::string& what) {
+        const SourceLoc open = in_.loc();
+        in_.advance(1);
+        std::string out;
+        while (true) {
+            const std::string_view rest = in_.rest(2);
+            if (rest.empty() || rest[0] == '\n')
+                fail(open, what + " has no closing quote on its line (write \\n for a line break, \\\" for a quote)");
+            if (rest[0] == '"') {
+                in_.advance(1);
+                return out;
+            }
+            if (rest[0] == '\\') {
+                const char next = rest.size() > 1 ? rest[1] : '\0';
+                const char* resolved = next == '"'    ? "\""
+                                       : next == '\\' ? "\\"
+                                       : next == 'n'  ? "\n"
+                                       : next == 't'  ? "\t"
+                                                      : nullptr;
+                if (!resolved)
+                    fail(in_.loc(),
+                         what + " has an unknown escape " + quoted(in_.rest(next ? 2 : 1)) +
+                             "; write \\\" for a quote, \\\\ for a backslash, \\n for a line break, \\t for a tab");
+                out += resolved;
+                in_.advance(2);
+                continue;
+            }
+            out += rest[0];
+            in_.advance(1);
+        }
+    }
+
     // --- objects ------------------------------------------------------------
     [[noreturn]] void unknownKeyword(SourceLoc loc, std::string_view word) {
         std::string message = "unknown object type " + quoted(word) + "; expected " + expectedKeywords();
@@ -396,14 +432,33 @@ private:
                                          std::to_string(p) + " needs at least " + std::to_string(p + 1));
                 break;
             }
-            case KindFamily::PatchFile: {  // STEPS FILE
+            case KindFamily::PatchFile:  // STEPS FILE
+            case KindFamily::SvgFigure: {
+                const std::string which =
+                    row->family == KindFamily::PatchFile ? "the BPT file of " : "the SVG file of ";
                 obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
-                if (!in_.skip(Comments::None)) failAtEnd("the BPT file of " + label);
+                if (!in_.skip(Comments::None)) failAtEnd(which + label);
                 obj.fileLoc = in_.loc();
-                if (in_.keywordHere())
-                    fail(obj.fileLoc, "expected the BPT file of " + label + ", found " + quoted(in_.peekWord()));
-                obj.file = std::string(in_.readWord());
+                if (in_.keywordHere() || in_.peekWord().find('=') != std::string_view::npos)
+                    fail(obj.fileLoc, "expected " + which + label + ", found " + quoted(in_.peekWord()));
+                obj.file = in_.peek() == '"' ? readQuoted(which + label) : std::string(in_.readWord());
                 checkName(obj.file, obj.fileLoc, "the file name of " + label);
+                break;
+            }
+            case KindFamily::TextFigure: {  // STEPS "TEXT"
+                obj.steps = expectWhole("STEPS of " + label, 1, kMaxSteps, stepsLoc, nameHint);
+                if (!in_.skip(Comments::None)) failAtEnd("the text of " + label + ", in double quotes");
+                obj.textLoc = in_.loc();
+                if (in_.peek() != '"')
+                    fail(obj.textLoc, "expected the text of " + label + " in double quotes, like \"Hello\", found " +
+                                          quoted(in_.peekWord()));
+                obj.text = readQuoted("the text of " + label);
+                if (obj.text.empty())
+                    error(obj.textLoc, "the text of " + label + " is empty; there is nothing to outline");
+                if (const auto problem = nameProblem(obj.text);
+                    problem && problem->what.find("UTF-8") != std::string::npos)
+                    error(obj.textLoc, "the text of " + label + " has " + problem->what + " at byte " +
+                                           std::to_string(problem->offset) + "; text must be UTF-8");
                 break;
             }
             case KindFamily::Lofted: {  // STEPS DEGREE COUNT and the section names
@@ -572,6 +627,10 @@ private:
         }
         checkKnotsAndWeights(obj, label);
         checkTurnsAndShape(obj, label);
+        if (obj.bevel > 0.0 && !(obj.bevel < obj.depth) && !reportedAt(valueLoc(OptionKey::Bevel)))
+            error(valueLoc(OptionKey::Bevel), "bevel= of " + label + " is " + shortestText(obj.bevel) +
+                                                  ", not less than its DEPTH " + shortestText(obj.depth) +
+                                                  "; the chamfer must leave some wall below it");
     }
 
     /// Whether an error of the current object stands at `loc` already.
@@ -619,6 +678,13 @@ private:
             ahead.advance(1);
         } else {
             option.key = std::string(first.substr(0, eq));
+            if (eq + 1 < first.size() && first[eq + 1] == '"') {  // key="a value with blanks"
+                in_.advance(eq + 1);
+                option.valueLoc = in_.loc();
+                option.value = readQuoted("the value of " + option.key + "=");
+                option.whole = option.key + "=" + option.value;
+                return option;
+            }
             if (eq + 1 < first.size()) {
                 option.value = std::string(first.substr(eq + 1));
                 option.valueLoc = {in_.loc().line, in_.loc().column + static_cast<int>(eq) + 1};
@@ -634,6 +700,12 @@ private:
         if (joined || (value.skip(Comments::None) && !value.keywordHere() &&
                        value.peekWord().find('=') == std::string_view::npos)) {
             option.valueLoc = value.loc();
+            if (value.peek() == '"') {
+                in_ = value;
+                option.value = readQuoted("the value of " + option.key + "=");
+                option.whole = option.key + "=" + option.value;
+                return option;
+            }
             option.value = std::string(value.readWord());
             ahead = value;
         } else {
@@ -791,8 +863,8 @@ private:
             const std::string label = labelOf(obj);
             const KindFamily family = familyOf(obj.kind);
             if (family == KindFamily::Revolution || family == KindFamily::Cylinder) {
-                resolvedProfile_[i] = resolve(obj.profile, i, label, "profile", true);
-                if (family == KindFamily::Cylinder) (void)resolve(obj.sweep, i, label, "sweep", false);
+                resolvedProfile_[i] = resolve(obj.profile, i, label, "profile", true, true);
+                if (family == KindFamily::Cylinder) (void)resolve(obj.sweep, i, label, "sweep", false, true);
                 if (!obj.scaleCurve.name.empty()) resolveScaleCurve(obj, i, label);
                 for (NameRef& hole : obj.holes)
                     if (resolve(hole, i, label, "hole", true) && !flawed(hole.object) &&
@@ -804,8 +876,8 @@ private:
                 for (NameRef& section : obj.sections) (void)resolve(section, i, label, "section", false);
             if (family == KindFamily::Extruded)
                 for (NameRef& contour : obj.sections)
-                    if (resolve(contour, i, label, "contour", true) && !flawed(contour.object) &&
-                        !curveCloses(model_.objects[contour.object]))
+                    if (resolve(contour, i, label, "contour", true, true) && !flawed(contour.object) &&
+                        !isFigure(model_.objects[contour.object].kind) && !curveCloses(model_.objects[contour.object]))
                         error(contour.loc, "the contour " + labelOf(model_.objects[contour.object]) + " of " + label +
                                                " ends away from where it starts; an extrusion's contours must be "
                                                "closed curves");
@@ -816,6 +888,7 @@ private:
             const SwpObject& obj = model_.objects[index];
             if (!resolvedProfile_[index] || flawed(obj.profile.object)) continue;  // a loft, or reported already
             const SwpObject& profile = model_.objects[obj.profile.object];
+            if (isFigure(profile.kind)) continue;  // its closed paths are capped, its open ones not
             if (!curveCloses(profile))
                 error(loc, "caps=yes of " + labelOf(obj) + " needs a closed profile, but " + labelOf(profile) +
                                " ends away from where it starts; close it or drop caps=");
@@ -845,7 +918,8 @@ private:
 
     /// Whether the reference now names its curve (ref.object); false after
     /// an error, or where the curve it names was abandoned on one.
-    bool resolve(NameRef& ref, std::size_t user, const std::string& label, const char* role, bool mustBePlanar) {
+    bool resolve(NameRef& ref, std::size_t user, const std::string& label, const char* role, bool mustBePlanar,
+                 bool figureAllowed = false) {
         const std::string what = std::string("the ") + role + " of " + label;
         if (ref.name == ".") {
             error(ref.loc, what + " is '.', which is anonymous and cannot be referred to; give the curve a name");
@@ -858,7 +932,7 @@ private:
             std::string message = what + " refers to '" + ref.name + "', which is not defined";
             std::vector<std::string_view> curves;
             for (const auto& [name, index] : names_)
-                if (index < user && isCurve(model_.objects[index].kind)) curves.push_back(name);
+                if (index < user && !isSurface(model_.objects[index].kind)) curves.push_back(name);
             if (const auto suggestion = closestWord(ref.name, curves))
                 message += " (did you mean '" + std::string(*suggestion) + "'?)";
             error(ref.loc, message);
@@ -875,7 +949,18 @@ private:
                                "; curves must be defined before the surfaces that use them");
             return false;
         }
-        if (!isCurve(target.kind)) {
+        if (isFigure(target.kind)) {
+            if (figureAllowed) {
+                ref.object = it->second;
+                return true;
+            }
+            error(ref.loc, what + " refers to '" + ref.name + "', the " + std::string(keywordOf(target.kind)) + " at " +
+                               where + ", which is a figure of several paths; it must be one curve (a figure " +
+                               "serves as the profile of an srev or a gcyl, the sweep of a gcyl, or the contours " +
+                               "of an extrude)");
+            return false;
+        }
+        if (isSurface(target.kind)) {
             error(ref.loc, what + " refers to '" + ref.name + "', the " + std::string(keywordOf(target.kind)) + " at " +
                                where + ", which is a surface, not a curve");
             return false;
@@ -884,14 +969,14 @@ private:
             const std::string targetKeyword(keywordOf(target.kind));
             std::vector<std::string_view> planar;
             for (const ObjectKindInfo& row : objectKinds())
-                if (row.dimension == 2) planar.push_back(row.keyword);
+                if (isPlanarCurve(row.kind)) planar.push_back(row.keyword);
             std::string message = what + " must be a 2D curve (" + listOf(planar, "or") + "), but '" + ref.name +
                                   "' at " + where + " is a " + targetKeyword;
             bool flat = !target.points.empty();
             for (const Point3& p : target.points) flat = flat && p.z == 0.0;
             const ObjectKindInfo* twin = nullptr;
             for (const ObjectKindInfo& row : objectKinds())
-                if (row.family == familyOf(target.kind) && row.dimension == 2) twin = &row;
+                if (row.family == familyOf(target.kind) && isPlanarCurve(row.kind)) twin = &row;
             if (flat && twin) message += " (all its z are 0: write it as a " + std::string(twin->keyword) + ")";
             error(ref.loc, message);
             return false;

@@ -67,6 +67,23 @@ bool filledBy(FillRule rule, int winding) noexcept {
 
 }  // namespace
 
+bool filledOnLeft(Span<const std::vector<Point2>> contours, std::size_t k, FillRule rule) noexcept {
+    // Just left of the middle of the contour's longest edge.
+    const std::vector<Point2>& polygon = contours[k];
+    const std::size_t n = polygon.size();
+    std::size_t longest = 0;
+    double length = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double d = glm::length(polygon[(i + 1) % n] - polygon[i]);
+        if (d > length) length = d, longest = i;
+    }
+    if (!(length > 0.0)) return false;
+    const Point2 a = polygon[longest], b = polygon[(longest + 1) % n];
+    const Point2 left = Point2(a.y - b.y, b.x - a.x) / length;
+    const Point2 probe = 0.5 * (a + b) + (1e-4 * length) * left;
+    return filledBy(rule, windingNumber(contours, probe));
+}
+
 template <class Real>
 SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours, const ExtrudeParams& params) {
     using V3 = typename BasicMesh<Real>::Vec3R;
@@ -85,94 +102,114 @@ SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours,
     const Span<const std::vector<Point2>> all(polygons.data(), polygons.size());
     std::size_t total = 0;
     for (const auto& l : loops) total += l.size();
-    mesh.positions.reserve(2 * total);
-    const auto depth = static_cast<Real>(params.depth);
+    const double bevel = params.bevel > 0.0 && params.bevel < params.depth ? params.bevel : 0.0;
+    mesh.positions.reserve((bevel > 0.0 ? 3 : 2) * total);
+    const auto bottomZ = static_cast<Real>(params.base);
+    const auto wallTop = static_cast<Real>(params.base + params.depth - bevel);
+    const auto topZ = static_cast<Real>(params.base + params.depth);
+    // Each loop's vertices: its bottom ring, its wall's top ring, and with a
+    // bevel the top ring moved into the material (the top cap's outline).
+    std::vector<std::uint32_t> bottomOf(loops.size()), topOf(loops.size());
+    std::vector<std::vector<Point2>> insets(bevel > 0.0 ? loops.size() : 0);
 
     for (std::size_t k = 0; k < loops.size(); ++k) {
         const std::vector<CurveSample>& loop = loops[k];
-        const std::vector<Point2>& polygon = polygons[k];
         const std::size_t n = loop.size();
-        // Which side the material is on: just left of the middle of the
-        // contour's longest edge, under the rule.
-        std::size_t longest = 0;
-        double length = 0.0;
-        for (std::size_t i = 0; i < n; ++i) {
-            const double d = glm::length(polygon[(i + 1) % n] - polygon[i]);
-            if (d > length) length = d, longest = i;
-        }
-        const Point2 a = polygon[longest], b = polygon[(longest + 1) % n];
-        const Point2 left = Point2(a.y - b.y, b.x - a.x) / length;
-        const Point2 probe = 0.5 * (a + b) + (1e-4 * length) * left;
-        const bool facesRight = filledBy(params.rule, windingNumber(all, probe));
-        // The wall's normal at a tangent: the side it faces.
-        const auto wallNormal = [&](const Vec3& t) {
-            const Vec3 right(t.y, -t.x, 0.0);
-            return V3(facesRight ? right : -right);
+        const bool facesRight = filledOnLeft(all, k, params.rule);
+        // The wall's outward normal in the plane at a tangent: the side it faces.
+        const auto outward = [&](const Vec3& t) {
+            const Point2 right = glm::normalize(Point2(t.y, -t.x));
+            return facesRight ? right : -right;
         };
-
         const auto bottom = static_cast<std::uint32_t>(mesh.positions.size());
         const auto top = static_cast<std::uint32_t>(bottom + n);
-        for (const CurveSample& s : loop) mesh.positions.push_back(V3(Real(s.position.x), Real(s.position.y), Real(0)));
-        for (const CurveSample& s : loop) mesh.positions.push_back(V3(Real(s.position.x), Real(s.position.y), depth));
+        bottomOf[k] = bottom;
+        for (const CurveSample& s : loop) mesh.positions.push_back(V3(Real(s.position.x), Real(s.position.y), bottomZ));
+        for (const CurveSample& s : loop) mesh.positions.push_back(V3(Real(s.position.x), Real(s.position.y), wallTop));
+        topOf[k] = top;
         // A normal leaving each sample and one arriving (the same one unless
-        // the contour turns a corner there).
-        std::vector<std::uint32_t> leaving(n), arriving(n);
+        // the contour turns a corner there): the wall's, and the bevel's,
+        // which leans 45 degrees up from it.
+        const auto slot = [&](const Point2& n2, double up) {
+            mesh.normals.push_back(V3(glm::normalize(Vec3(n2, up))));
+            return static_cast<std::uint32_t>(mesh.normals.size() - 1);
+        };
+        std::vector<std::uint32_t> leaving(n), arriving(n), bevelLeaving(n), bevelArriving(n);
         for (std::size_t i = 0; i < n; ++i) {
-            leaving[i] = static_cast<std::uint32_t>(mesh.normals.size());
-            mesh.normals.push_back(wallNormal(loop[i].tangent));
-            arriving[i] = leaving[i];
-            if (loop[i].tangentIn != loop[i].tangent) {
-                arriving[i] = static_cast<std::uint32_t>(mesh.normals.size());
-                mesh.normals.push_back(wallNormal(loop[i].tangentIn));
+            const bool corner = loop[i].tangentIn != loop[i].tangent;
+            const Point2 away = outward(loop[i].tangent), awayIn = outward(loop[i].tangentIn);
+            leaving[i] = slot(away, 0.0);
+            arriving[i] = corner ? slot(awayIn, 0.0) : leaving[i];
+            if (bevel > 0.0) {
+                bevelLeaving[i] = slot(away, 1.0);
+                bevelArriving[i] = corner ? slot(awayIn, 1.0) : bevelLeaving[i];
             }
         }
-        for (std::size_t i = 0; i < n; ++i) {
-            const std::size_t j = (i + 1) % n;
-            const std::uint32_t bi = bottom + std::uint32_t(i), bj = bottom + std::uint32_t(j);
-            const std::uint32_t ti = top + std::uint32_t(i), tj = top + std::uint32_t(j);
-            const std::uint32_t ni = leaving[i], nj = arriving[j];
-            if (facesRight) {
-                mesh.indices.insert(mesh.indices.end(), {bi, bj, tj, bi, tj, ti});
-                mesh.normalIndices.insert(mesh.normalIndices.end(), {ni, nj, nj, ni, nj, ni});
-            } else {
-                mesh.indices.insert(mesh.indices.end(), {bi, tj, bj, bi, ti, tj});
-                mesh.normalIndices.insert(mesh.normalIndices.end(), {ni, nj, nj, ni, ni, nj});
+        const auto band = [&](std::uint32_t lower, std::uint32_t upper, const std::vector<std::uint32_t>& from,
+                              const std::vector<std::uint32_t>& to) {
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::size_t j = (i + 1) % n;
+                const std::uint32_t bi = lower + std::uint32_t(i), bj = lower + std::uint32_t(j);
+                const std::uint32_t ti = upper + std::uint32_t(i), tj = upper + std::uint32_t(j);
+                const std::uint32_t ni = from[i], nj = to[j];
+                if (facesRight) {
+                    mesh.indices.insert(mesh.indices.end(), {bi, bj, tj, bi, tj, ti});
+                    mesh.normalIndices.insert(mesh.normalIndices.end(), {ni, nj, nj, ni, nj, ni});
+                } else {
+                    mesh.indices.insert(mesh.indices.end(), {bi, tj, bj, bi, ti, tj});
+                    mesh.normalIndices.insert(mesh.normalIndices.end(), {ni, nj, nj, ni, ni, nj});
+                }
             }
+        };
+        band(bottom, top, leaving, arriving);
+        if (bevel == 0.0) continue;
+        // The bevel: each sample moved by the bevel into the material, along
+        // its normal, or at a corner to where the two sides' offset lines
+        // meet (p + b (n1 + n2) / (1 + n1 . n2)), at most 4 b away.
+        const auto inset = static_cast<std::uint32_t>(mesh.positions.size());
+        for (std::size_t i = 0; i < n; ++i) {
+            const Point2 n1 = -outward(loop[i].tangentIn), n2 = -outward(loop[i].tangent);
+            Point2 miter = (n1 + n2) / std::max(1.0 + glm::dot(n1, n2), 1.0 / 8.0);
+            const Point2 p = Point2(loop[i].position.x, loop[i].position.y) + bevel * miter;
+            insets[k].push_back(p);
+            mesh.positions.push_back(V3(Real(p.x), Real(p.y), topZ));
         }
+        band(top, inset, bevelLeaving, bevelArriving);
+        topOf[k] = inset;
     }
 
     if (!params.caps || loops.empty()) return out;
-    const std::optional<PlanarFill> fill = fillContours(all, params.rule);
-    if (!fill) return out;
-    // The fill's points: every contour's in order (the walls' rings), then
-    // any crossing, which gets a vertex of its own at both ends.
-    std::vector<std::uint32_t> atBottom(fill->points.size()), atTop(fill->points.size());
-    std::uint32_t ring = 0;
-    std::size_t p = 0;
-    for (const auto& loop : loops) {
-        for (std::size_t i = 0; i < loop.size(); ++i, ++p) {
-            atBottom[p] = ring + std::uint32_t(i);
-            atTop[p] = ring + std::uint32_t(loop.size() + i);
+    // The caps share the rings' vertices: the fill's points are every
+    // contour's in order, then any crossing, which gets a vertex of its own.
+    const auto cap = [&](Span<const std::vector<Point2>> outline, const std::vector<std::uint32_t>& ringOf, Real z,
+                         bool up) {
+        const std::optional<PlanarFill> fill = fillContours(outline, params.rule);
+        if (!fill) return false;
+        std::vector<std::uint32_t> at(fill->points.size());
+        std::size_t p = 0;
+        for (std::size_t k = 0; k < loops.size(); ++k)
+            for (std::size_t i = 0; i < loops[k].size(); ++i, ++p) at[p] = ringOf[k] + std::uint32_t(i);
+        for (; p < fill->points.size(); ++p) {
+            at[p] = static_cast<std::uint32_t>(mesh.positions.size());
+            mesh.positions.push_back(V3(Real(fill->points[p].x), Real(fill->points[p].y), z));
         }
-        ring += std::uint32_t(2 * loop.size());
-    }
-    for (; p < fill->points.size(); ++p) {
-        const Point2& q = fill->points[p];
-        atBottom[p] = static_cast<std::uint32_t>(mesh.positions.size());
-        mesh.positions.push_back(V3(Real(q.x), Real(q.y), Real(0)));
-        atTop[p] = static_cast<std::uint32_t>(mesh.positions.size());
-        mesh.positions.push_back(V3(Real(q.x), Real(q.y), depth));
-    }
-    const auto down = static_cast<std::uint32_t>(mesh.normals.size());
-    mesh.normals.push_back(V3(Real(0), Real(0), Real(-1)));
-    const auto up = static_cast<std::uint32_t>(mesh.normals.size());
-    mesh.normals.push_back(V3(Real(0), Real(0), Real(1)));
-    for (std::size_t t = 0; t + 2 < fill->triangles.size(); t += 3) {
-        const std::uint32_t a = fill->triangles[t], b = fill->triangles[t + 1], c = fill->triangles[t + 2];
-        mesh.indices.insert(mesh.indices.end(), {atBottom[a], atBottom[c], atBottom[b], atTop[a], atTop[b], atTop[c]});
-        mesh.normalIndices.insert(mesh.normalIndices.end(), {down, down, down, up, up, up});
-    }
-    out.closed = fill->points.size() == total;
+        const auto normal = static_cast<std::uint32_t>(mesh.normals.size());
+        mesh.normals.push_back(V3(Real(0), Real(0), Real(up ? 1 : -1)));
+        for (std::size_t t = 0; t + 2 < fill->triangles.size(); t += 3) {
+            const std::uint32_t a = fill->triangles[t], b = fill->triangles[t + 1], c = fill->triangles[t + 2];
+            if (up)
+                mesh.indices.insert(mesh.indices.end(), {at[a], at[b], at[c]});
+            else
+                mesh.indices.insert(mesh.indices.end(), {at[a], at[c], at[b]});
+            mesh.normalIndices.insert(mesh.normalIndices.end(), {normal, normal, normal});
+        }
+        return fill->points.size() == total;
+    };
+    const bool bottomClosed = cap(all, bottomOf, bottomZ, false);
+    const bool topClosed = bevel > 0.0
+                               ? cap(Span<const std::vector<Point2>>(insets.data(), insets.size()), topOf, topZ, true)
+                               : cap(all, topOf, topZ, true);
+    out.closed = bottomClosed && topClosed;
     return out;
 }
 

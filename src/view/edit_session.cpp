@@ -390,8 +390,10 @@ OpenResult openSession(const std::string& path, std::string text) {
     result.errors = std::move(parsed.errors);
     result.warnings = std::move(parsed.warnings);
     if (!parsed.model) return result;
-    // The files it refers to (bpt patches), beside the model.
-    result.errors = loadModelFiles(*parsed.model, path);
+    // The files it refers to (bpt patches, fonts, SVG files).
+    ModelFileMessages files = loadModelFileMessages(*parsed.model, path);
+    result.errors = std::move(files.errors);
+    result.warnings.insert(result.warnings.end(), files.warnings.begin(), files.warnings.end());
     if (result.errors.empty()) result.session.emplace(path, std::move(text), std::move(*parsed.model));
     return result;
 }

@@ -297,7 +297,7 @@ std::optional<ProfilePlacement> profilePlacement(const SwpModel& model, std::siz
     for (std::size_t i = 0; i < model.objects.size(); ++i) {
         const SwpObject& s = model.objects[i];
         const KindFamily family = familyOf(s.kind);
-        if (isCurve(s.kind) || s.profile.object != curve) continue;
+        if (!isSurface(s.kind) || s.profile.object != curve) continue;
         if (family != KindFamily::Revolution && family != KindFamily::Cylinder) continue;
         if (std::find(hidden.begin(), hidden.end(), i) != hidden.end()) continue;
         ProfilePlacement p;
@@ -307,6 +307,7 @@ std::optional<ProfilePlacement> profilePlacement(const SwpModel& model, std::siz
             p.direction = s.axisDirection.value_or(Vec3(0.0));
             return p;
         }
+        if (isFigure(model.objects[s.sweep.object].kind)) continue;  // many paths: no one place
         const SampledCurve sweep = sampleCurve(model, s.sweep.object, build, &s);
         if (sweep.frames.empty()) continue;
         p.revolution = false;
@@ -341,6 +342,19 @@ SceneDraw buildSceneDraw(const SwpModel& model, const BuildOptions& build, const
     for (std::size_t i = 0; i < n; ++i) {
         if (hidden[i]) continue;
         const SwpObject& o = model.objects[i];
+        if (isFigure(o.kind)) {  // its paths as drawn, in the plane z = 0
+            for (const SampledPath& path : sampleFigure(o, build)) {
+                DrawLines strip;
+                strip.object = i;
+                for (const CurveSample& c : path.samples) {
+                    box.include(c.position);
+                    strip.points.push_back(toFloat(c.position));
+                }
+                strip.colors = {selected(i) ? pal.highlight : pal.curve};
+                if (show.curves) list.lines.push_back(std::move(strip));
+            }
+            continue;
+        }
         if (isCurve(o.kind)) {
             CurveItem item;
             item.object = i;

@@ -30,9 +30,16 @@ double radiusAbout(const std::vector<Point3>& points, Axis axis) {
     return r;
 }
 
-/// Control points of a curve object, or a circle's box corners.
+/// Control points of a curve object or of a figure's pieces, or a circle's
+/// box corners.
 Box3 curveBounds(const SwpObject& o) {
     Box3 b;
+    if (isFigure(o.kind)) {
+        for (const FigurePath& path : o.figure.paths)
+            for (const BezierPiece& piece : path.chain.pieces)
+                for (const Point3& p : piece.cp) b.include(p);
+        return b;
+    }
     if (familyOf(o.kind) == KindFamily::Circle) {
         b.include(Point3{o.center.x - o.radius, o.center.y - o.radius, 0.0});
         b.include(Point3{o.center.x + o.radius, o.center.y + o.radius, 0.0});
@@ -44,7 +51,7 @@ Box3 curveBounds(const SwpObject& o) {
 
 Box3 objectBounds(const SwpModel& model, std::size_t index) {
     const SwpObject& o = model.objects[index];
-    if (isCurve(o.kind)) return curveBounds(o);
+    if (!isSurface(o.kind)) return curveBounds(o);
     switch (familyOf(o.kind)) {
         case KindFamily::PatchSet:
         case KindFamily::SplineSurface:
@@ -65,7 +72,10 @@ Box3 objectBounds(const SwpModel& model, std::size_t index) {
                     const Box3 sb = curveBounds(model.objects[section.object]);
                     if (!sb.empty()) b.include(sb.lo), b.include(sb.hi);
                 }
-            if (familyOf(o.kind) == KindFamily::Extruded && !b.empty()) b.include(Point3(b.lo.x, b.lo.y, o.depth));
+            if (familyOf(o.kind) == KindFamily::Extruded && !b.empty()) {
+                b.include(Point3(b.lo.x, b.lo.y, o.base));
+                b.include(Point3(b.lo.x, b.lo.y, o.base + o.depth));
+            }
             return b;
         }
         default:
@@ -89,7 +99,7 @@ Box3 objectBounds(const SwpModel& model, std::size_t index) {
     }
     if (familyOf(o.kind) == KindFamily::Revolution) {
         std::vector<Point3> corners = profile.points;
-        if (familyOf(profile.kind) == KindFamily::Circle)
+        if (familyOf(profile.kind) == KindFamily::Circle || isFigure(profile.kind))
             corners = {pb.lo, pb.hi, {pb.lo.x, pb.hi.y, 0.0}, {pb.hi.x, pb.lo.y, 0.0}};
         const double r = radiusAbout(corners, o.axis);
         const int k = o.axis == Axis::X ? 0 : o.axis == Axis::Y ? 1 : 2;

@@ -164,7 +164,7 @@ bool renderUnavailable(const MeasuredRun& r) {
 // pages and the allocator's arenas round up), and, on runs large enough that
 // the fixed part does not dominate, not below 90 % of it (80 % for a
 // picture, whose GL driver touches more or less of its share with the load). The estimates
-// include the program's baseline (11 MiB) and, for pictures, the GL
+// include the program's baseline (12.5 MiB) and, for pictures, the GL
 // context's (90 MiB); see docs/cli.md, --max-memory.
 TEST(MemoryBudget, PeakResidentMemoryIsWithinTenPercentOfTheEstimate) {
 #ifdef SWEPT_TEST_ASAN

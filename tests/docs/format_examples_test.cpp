@@ -7,6 +7,7 @@
 #include <string>
 
 #include "swept/io.h"
+#include "swept/io/model_files.h"
 #include "test_support.h"
 
 namespace swept::test {
@@ -24,11 +25,16 @@ TEST(DocFormatExamples, EveryModelShownParsesAndBuilds) {
         at = end + 3;
         ++blocks;
         SCOPED_TRACE(text);
-        const ParseResult r = parseSwp(text, "swp-format.md");
+        ParseResult r = parseSwp(text, "swp-format.md");
         ASSERT_TRUE(r.model.has_value()) << (r.errors.empty() ? "" : formatDiagnostic(r.errors.front()));
         EXPECT_TRUE(r.warnings.empty()) << formatDiagnostic(r.warnings.front());
+        // The files they name (teapot.bpt, logo.svg) are the examples'.
+        const ModelFileMessages files =
+            loadModelFileMessages(*r.model, std::string(SWEPT_SOURCE_DIR) + "/examples/swp-format.swp");
+        EXPECT_TRUE(files.errors.empty()) << formatDiagnostic(files.errors.front());
+        EXPECT_TRUE(files.warnings.empty()) << formatDiagnostic(files.warnings.front());
         for (std::size_t i = 0; i < r.model->objects.size(); ++i) {
-            if (isCurve(r.model->objects[i].kind)) continue;
+            if (!isSurface(r.model->objects[i].kind)) continue;
             const SurfaceMesh<double> s = buildSurface<double>(*r.model, i, BuildOptions{});
             const MeshCheck c = checkMesh(s.mesh);
             EXPECT_GT(c.triangles, 0u);

@@ -25,8 +25,16 @@ TEST(ObjectKinds, EveryKeywordNamesItsRow) {
         EXPECT_EQ(kindOfKeyword(upper)->kind, row.kind);
         EXPECT_LE(row.keyword.size(), maxKeywordLength());
         // The one-line lookups agree with the row.
-        EXPECT_EQ(isCurve(row.kind), row.dimension != 0);
-        EXPECT_EQ(isPlanarCurve(row.kind), row.dimension == 2);
+        const bool figure = row.family == KindFamily::TextFigure || row.family == KindFamily::SvgFigure;
+        EXPECT_EQ(isFigure(row.kind), figure);
+        EXPECT_EQ(isSurface(row.kind), row.dimension == 0);
+        EXPECT_EQ(isCurve(row.kind), row.dimension != 0 && !figure);
+        EXPECT_EQ(isPlanarCurve(row.kind), row.dimension == 2 && !figure);
+        if (figure) {
+            EXPECT_EQ(row.dimension, 2);
+            EXPECT_EQ(row.keyword, row.stem);
+            continue;
+        }
         EXPECT_EQ(isCourseKind(row.kind), row.course);
         EXPECT_EQ(hasDegree(row.kind), row.hasDegree);
         // A kind's 2D and 3D forms share a stem and differ only in dimension.
@@ -52,12 +60,12 @@ TEST(ObjectKinds, TheCourseHasSeven) {
 }
 
 TEST(ObjectKinds, EveryKindTakesTolerance) {
-    // Curves are sampled within it, surfaces meshed within it. Frames belong
-    // to curves and the sweeps along them.
+    // Curves and figures are sampled within it, surfaces meshed within it.
+    // Frames belong to curves and the sweeps along them.
     for (const ObjectKindInfo& row : objectKinds()) {
         SCOPED_TRACE(std::string(row.keyword));
         EXPECT_TRUE(contains(row.options, OptionKey::Tolerance));
-        EXPECT_EQ(contains(row.options, OptionKey::Frames), row.dimension != 0 || row.family == KindFamily::Cylinder);
+        EXPECT_EQ(contains(row.options, OptionKey::Frames), isCurve(row.kind) || row.family == KindFamily::Cylinder);
     }
 }
 
@@ -91,6 +99,8 @@ TEST(ObjectKinds, DescribeKindSaysWhatACurveIs) {
         {"conic2 c 16 [-1 0] [0 2] [1 0] w=1", "conic arc (rational quadratic Bezier): a parabola"},
         {"conic2 c 16 [-1 0] [0 2] [1 0] w=0.5", "conic arc (rational quadratic Bezier): an ellipse"},
         {"conic2 c 16 [-1 0] [0 2] [1 0] w=2", "conic arc (rational quadratic Bezier): a hyperbola"},
+        {"text t 4 \"Hi\" font=sans", "text outlined in a font"},
+        {"svg s 4 logo.svg id=star", "shapes of an SVG file"},
     };
     std::set<ObjectKind> seen;
     for (const auto& c : cases) {

@@ -97,11 +97,12 @@ TEST(SwpOptionSpacing, RandomSpacingAroundEqualsSignsIsReadOrReportedInPlace) {
     }
 }
 
-/// Every keyword of the table with `dimension` coordinates, as a message lists them.
+/// Every curve keyword of the table with `dimension` coordinates (figures
+/// aside), as a message lists them.
 std::vector<std::string> keywordsOfDimension(int dimension) {
     std::vector<std::string> out;
     for (const ObjectKindInfo& row : objectKinds())
-        if (row.dimension == dimension) out.emplace_back(row.keyword);
+        if (row.dimension == dimension && isCurve(row.kind)) out.emplace_back(row.keyword);
     return out;
 }
 

@@ -52,19 +52,23 @@ const BrokenModel kBrokenModels[] = {
     // --- unknown keywords -------------------------------------------------------
     {"bez4", "bez4 a 4 4", 1, 1,
      "unknown object type 'bez4'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft or extrude "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft, extrude, text "
+     "or svg "
      "(did you mean 'bez2'?)"},
     {"circle", "circle c 4 1", 1, 1,
      "unknown object type 'circle'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft or extrude "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft, extrude, text "
+     "or svg "
      "(did you mean 'circ'?)"},
     {"srve after a good object", "circ c 4 1\nsrve s 4 c", 2, 1,
      "unknown object type 'srve'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft or extrude "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft, extrude, text "
+     "or svg "
      "(did you mean 'srev'?)"},
     {"a word far from any keyword", "surface s 4 c", 1, 1,
      "unknown object type 'surface'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft or extrude"},
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft, extrude, text "
+     "or svg"},
 
     // --- names ------------------------------------------------------------------
     {"duplicate curve", "circ c 4 1\ncirc c 4 2", 2, 6, "name 'c' is already used by the circ at 1:6"},
@@ -355,14 +359,16 @@ const BrokenModel kBrokenModels[] = {
      "interp2 or conic2), but 'a' at 1:9 is a bezier3"},
     {"cmr2", "cmr2 p 8 4 [0 0] [1 0] [1 1] [0 1]", 1, 1,
      "unknown object type 'cmr2'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft or extrude "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft, extrude, text "
+     "or svg "
      "(swept "
      "writes Catmull-Rom splines as "
      "catmull2 "
      "and catmull3)"},
     {"bspline without its number", "bspline a 8 3 4 [0 0] [1 0] [1 1] [0 1]", 1, 1,
      "unknown object type 'bspline'; expected bez2, bez3, bsp2, bsp3, circ, srev or gcyl, or one of swept's bezier, "
-     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft or extrude "
+     "bspline, nurbs, hermite, catmull or interp (each with 2 or 3), or conic2, patch, nsurf, bpt, loft, extrude, text "
+     "or svg "
      "(did you mean 'bspline2'?)"},
 };
 

@@ -1,11 +1,13 @@
 #include "test_support.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iterator>
+#include <set>
 #include <sstream>
 
 #include <fcntl.h>
@@ -295,6 +297,16 @@ Mesh torusMesh() {
     const auto path = sampleCircle(Circle{{0, 0}, 2.0}, 24);
     const auto frames = rotationMinimizingFrames(path).frames;
     return sweepAlong<float>(sampleCircle(Circle{{0, 0}, 0.5}, 10), frames, SweepParams{}).mesh;
+}
+
+long eulerCharacteristic(const Mesh& m) {
+    std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3)
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::uint32_t a = m.indices[t + k], b = m.indices[t + (k + 1) % 3];
+            edges.insert({std::min(a, b), std::max(a, b)});
+        }
+    return long(m.positions.size()) - long(edges.size()) + long(m.triangleCount());
 }
 
 }  // namespace swept::test

@@ -90,6 +90,10 @@ std::string nodePackageMissing(const std::string& package, const std::string& ve
         GTEST_SKIP() << why_;                                                                                       \
     }
 
+/// V - E + F of the mesh's positions, each edge counted once: 2 - 2g for a
+/// closed surface of genus g, summed over its components.
+long eulerCharacteristic(const Mesh& m);
+
 /// A mesh read back with tinyobjloader, triangulated, one shape merged.
 struct ObjMesh {
     std::vector<glm::dvec3> positions;

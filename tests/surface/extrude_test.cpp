@@ -57,17 +57,6 @@ double polygonArea(const std::vector<CurveSample>& s) {
     return signedArea(p);
 }
 
-/// V - E + F of the mesh's positions (edges counted once each).
-long eulerCharacteristic(const Mesh& m) {
-    std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
-    for (std::size_t t = 0; t < m.indices.size(); t += 3)
-        for (std::size_t k = 0; k < 3; ++k) {
-            const std::uint32_t a = m.indices[t + k], b = m.indices[t + (k + 1) % 3];
-            edges.insert({std::min(a, b), std::max(a, b)});
-        }
-    return long(m.positions.size()) - long(edges.size()) + long(m.triangleCount());
-}
-
 void expectSolid(const SurfaceMesh<float>& s, double volume, long euler, const char* what) {
     const MeshCheck c = checkMesh(s.mesh);
     EXPECT_TRUE(s.closed) << what;
@@ -163,6 +152,85 @@ TEST(Extrude, WindingNumbersCountTurnsAroundThePoint) {
     EXPECT_EQ(windingNumber(twice, {1, 1}), 2);
     EXPECT_EQ(windingNumber(opposite, {1, 1}), 0);
     EXPECT_EQ(windingNumber(std::vector<std::vector<Point2>>{cw}, {1, 1}), -1);
+}
+
+/// A closed polyline through the corners, each a corner of the samples.
+std::vector<CurveSample> polygonSamples(const std::vector<Point2>& corners) {
+    std::vector<CurveSample> s;
+    const std::size_t n = corners.size();
+    for (std::size_t i = 0; i <= n; ++i) {
+        CurveSample c;
+        c.position = Point3(corners[i % n], 0.0);
+        c.tangent = Vec3(glm::normalize(corners[(i + 1) % n] - corners[i % n]), 0.0);
+        c.tangentIn = Vec3(glm::normalize(corners[i % n] - corners[(i + n - 1) % n]), 0.0);
+        s.push_back(c);
+    }
+    return s;
+}
+
+/// The polygon's sides each moved a distance t inward (to the left of a
+/// counter-clockwise polygon), the new corners where neighbouring sides
+/// meet: the mitred offset, by intersecting lines, apart from the code.
+double insetArea(const std::vector<Point2>& corners, double t) {
+    const std::size_t n = corners.size();
+    std::vector<Point2> moved;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Point2 a = corners[(i + n - 1) % n], b = corners[i], c = corners[(i + 1) % n];
+        const Point2 u = glm::normalize(b - a), v = glm::normalize(c - b);
+        const Point2 nu(-u.y, u.x), nv(-v.y, v.x);
+        // a + t nu + s u = b + t nv + r v: solve for s.
+        const Point2 p = a + t * nu, q = b + t * nv;
+        const double det = u.x * (-v.y) - u.y * (-v.x);
+        const double sParam = ((q.x - p.x) * (-v.y) - (q.y - p.y) * (-v.x)) / det;
+        moved.push_back(p + sParam * u);
+    }
+    return signedArea(moved);
+}
+
+TEST(Extrude, ABevelIsAPrismatoidOfTheMitredOffsets) {
+    // A square and an L (a concave corner): the bevel band between the
+    // outline at depth - b and its offset by b at the top is a prismatoid,
+    // so V = A (d - b) + b/6 (A_0 + 4 A_{b/2} + A_b) exactly.
+    const std::vector<std::vector<Point2>> shapes{{{0, 0}, {2, 0}, {2, 2}, {0, 2}},
+                                                  {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}}};
+    for (const std::vector<Point2>& shape : shapes) {
+        for (const bool clockwise : {false, true}) {
+            std::vector<Point2> corners = shape;
+            if (clockwise) std::reverse(corners.begin(), corners.end());
+            const std::vector<std::vector<CurveSample>> contour{polygonSamples(corners)};
+            ExtrudeParams p;
+            p.depth = 1.0;
+            p.bevel = 0.2;
+            p.base = -0.5;
+            const SurfaceMesh<float> s = extrudeContours<float>(contour, p);
+            const double a0 = insetArea(shape, 0.0), half = insetArea(shape, 0.1), full = insetArea(shape, 0.2);
+            const double volume = a0 * 0.8 + 0.2 / 6.0 * (a0 + 4.0 * half + full);
+            expectSolid(s, volume, 2, clockwise ? "clockwise" : "counter-clockwise");
+            // The band's normals lean 45 degrees: as much up as out.
+            const MeshCheck c = checkMesh(s.mesh);
+            EXPECT_EQ(c.invertedFaces, 0u);
+            double highest = -1.0;
+            for (const auto& v : s.mesh.positions) highest = std::max(highest, double(v.z));
+            EXPECT_FLOAT_EQ(float(highest), 0.5f);
+        }
+    }
+}
+
+TEST(Extrude, ABevelOnARingKeepsItsGenus) {
+    const std::vector<std::vector<CurveSample>> ring{circle({0, 0}, 2.0, 64), circle({0, 0}, 1.0, 48, true)};
+    ExtrudeParams p;
+    p.depth = 0.5;
+    p.bevel = 0.1;
+    const SurfaceMesh<float> s = extrudeContours<float>(ring, p);
+    const MeshCheck c = checkMesh(s.mesh);
+    EXPECT_TRUE(s.closed);
+    EXPECT_TRUE(c.watertight());
+    EXPECT_EQ(c.invertedFaces + c.misorientedEdges + c.degenerate, 0u);
+    EXPECT_EQ(eulerCharacteristic(s.mesh), 0);
+    // Less than the unbevelled ring, more than the ring cut at depth - b.
+    const double area = polygonArea(ring[0]) + polygonArea(ring[1]);
+    EXPECT_LT(c.signedVolume, area * 0.5);
+    EXPECT_GT(c.signedVolume, area * 0.4);
 }
 
 }  // namespace

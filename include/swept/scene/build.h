@@ -75,6 +75,20 @@ struct SampledCurve {
 [[nodiscard]] SampledCurve sampleCurve(const SwpModel& model, std::size_t curve, const BuildOptions& options,
                                        const SwpObject* gcyl = nullptr);
 
+/// One path of a figure (or a curve), sampled.
+struct SampledPath {
+    std::vector<CurveSample> samples;
+    bool closed = false;  ///< it ends where it starts: its last sample is at its first's position
+};
+
+/// The paths of a figure (text, svg) sampled in the plane z = 0: STEPS per
+/// piece, or, with a tolerance (the options', else the object's), at least
+/// STEPS per piece and as many more as keep each polyline within it.
+[[nodiscard]] std::vector<SampledPath> sampleFigure(const SwpObject& figure, const BuildOptions& options = {});
+
+/// A figure's sampled paths, or a curve's samples as one path.
+[[nodiscard]] std::vector<SampledPath> samplePathsOf(const SwpObject& object, const BuildOptions& options = {});
+
 /// A curve's chain as one NURBS curve: its pieces raised to a common degree
 /// p and joined with knots of multiplicity p at the breaks (the same
 /// parameter, exactly the same curve).
@@ -139,7 +153,23 @@ struct SweepShaping {
 /// per unit of arc length. Rates are per unit of arc length.
 [[nodiscard]] SweepShaping shapeAlong(const SwpModel& model, const SwpObject& gcyl, Span<const CurveSample> samples);
 
-/// The mesh of a surface object (srev or gcyl).
+/// A profile of a sweep: an outline and the holes cut out of it.
+struct ProfileRegion {
+    std::vector<CurveSample> outline;
+    std::vector<std::vector<CurveSample>> holes;
+};
+
+/// A figure's sampled paths as profiles: each closed path that bounds
+/// material (under the rule) with the closed paths it encloses that bound
+/// holes, each hole (and each of `extraHoles`) with the smallest outline
+/// around its first point; then each open path on its own. A hole inside
+/// no outline is left out.
+[[nodiscard]] std::vector<ProfileRegion> regionsOf(const std::vector<SampledPath>& paths, FillRule rule,
+                                                   std::vector<std::vector<CurveSample>> extraHoles = {});
+
+/// The mesh of a surface object. A figure's paths are built one by one and
+/// put together in one mesh: revolved, swept (closed paths as profiles with
+/// the holes they enclose, open ones as open profiles), or swept along.
 template <class Real>
 [[nodiscard]] SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t surface, const BuildOptions& options);
 

@@ -35,6 +35,8 @@ enum class KindFamily {
     PatchFile,      ///< bpt: Bézier patches read from a file
     Lofted,         ///< loft: a surface through section curves
     Extruded,       ///< extrude: closed 2D curves extruded along z
+    TextFigure,     ///< text: a string's glyph outlines in a font
+    SvgFigure,      ///< svg: the shapes of an SVG file
 };
 
 /// The key=value options of the format, in the order messages list them.
@@ -61,6 +63,14 @@ enum class OptionKey {
     KnotsU,
     KnotsV,
     Holes,
+    Font,
+    Size,
+    Align,
+    Spacing,
+    Line,
+    Id,
+    Z,
+    Bevel,
 };
 
 /// A set of options, one bit per OptionKey.
@@ -85,7 +95,7 @@ struct ObjectKindInfo {
     ObjectKind kind;
     std::string_view keyword;  ///< as written, lowercase
     KindFamily family;
-    int dimension;      ///< 2 (points [x y], a possible profile) or 3; 0 for surfaces
+    int dimension;      ///< 2 (points [x y], a possible profile; a figure) or 3; 0 for surfaces
     bool course;        ///< one of the course's seven (reference README §6.1)
     bool hasDegree;     ///< a DEGREE field follows STEPS
     int fixedPoints;    ///< how many control points a kind always has (no COUNT field); 0: COUNT says

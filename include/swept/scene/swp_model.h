@@ -12,6 +12,7 @@
 #include "swept/curve/catmull_rom.h"
 #include "swept/math/vec.h"
 #include "swept/surface/bezier_patch.h"
+#include "swept/surface/figure.h"
 #include "swept/surface/revolve.h"
 
 namespace swept {
@@ -63,7 +64,12 @@ enum class ObjectKind {
     Bpt,      ///< Bézier patches read from a file in Newell's BPT format
     Loft,     ///< the surface through a list of section curves
     Extrude,  ///< closed 2D curves and the region they bound, extruded along z
+    Text,     ///< the outlines of a text in a font: a figure of closed contours
+    Svg,      ///< the shapes of an SVG file: a figure of paths
 };
+
+/// How a text lines up about x = 0 (option align=).
+enum class TextAlign { Left, Center, Right };
 
 /// Where the knots of a bspline/nurbs come from (option knots=).
 enum class KnotMode {
@@ -88,11 +94,17 @@ enum class FrameMode {
 /// "chordal", "centripetal".
 [[nodiscard]] std::string_view nameOf(CatmullRomParam param) noexcept;
 // Lookups in the table of kinds (swept/scene/object_kinds.h):
-/// A curve, not a surface.
+/// A curve: neither a figure nor a surface.
 [[nodiscard]] bool isCurve(ObjectKind kind) noexcept;
 /// The 2D curve kinds (bez2, bsp2, circ, bezier2, ...): curves of the
-/// xy-plane, the only valid profiles.
+/// xy-plane, valid profiles.
 [[nodiscard]] bool isPlanarCurve(ObjectKind kind) noexcept;
+/// A figure (text, svg): several paths of the xy-plane, read from a font or
+/// a file when the model is loaded, usable where a profile is (and as the
+/// paths of a sweep).
+[[nodiscard]] bool isFigure(ObjectKind kind) noexcept;
+/// A surface: what a model builds into a mesh.
+[[nodiscard]] bool isSurface(ObjectKind kind) noexcept;
 /// One of the course's seven kinds.
 [[nodiscard]] bool isCourseKind(ObjectKind kind) noexcept;
 /// Kinds with a DEGREE field: bezier, bspline, nurbs.
@@ -141,12 +153,28 @@ struct SwpObject {
     KnotMode knotModeV = KnotMode::Clamped;  ///< nsurf
     std::vector<double> knotsU;              ///< nsurf with knots_u=LIST
     std::vector<double> knotsV;              ///< nsurf with knots_v=LIST
-    std::string file;                        ///< bpt: the file, as written (relative to the model's folder)
-    SourceLoc fileLoc;                       ///< bpt: where its name is written
+    std::string file;                        ///< bpt, svg: the file, as written (relative to the model's folder)
+    SourceLoc fileLoc;                       ///< bpt, svg: where its name is written
     std::vector<BezierPatch> patches;        ///< bpt: the file's patches, once read (loadModelFiles, io/model_files.h)
     std::vector<NameRef> sections;           ///< loft: its section curves in order; extrude: its contours
     double depth = 0.0;                      ///< extrude: how far along +z
     std::vector<NameRef> holes;              ///< gcyl: closed 2D curves cut out of its profile (holes=)
+    std::string text;                        ///< text: the string, escapes resolved ('\n' separates lines)
+    SourceLoc textLoc;                       ///< text: where its opening quote stands
+    std::string font = "sans";               ///< text: a font file or a fontconfig name (font=)
+    double size = 1.0;                       ///< text: the em, in model units (size=)
+    TextAlign align = TextAlign::Left;       ///< text (align=)
+    double spacing = 0.0;                    ///< text: extra advance between glyphs, in em (spacing=)
+    double lineSpacing = 1.2;                ///< text: baseline to baseline, in em (line=)
+    std::string id;                          ///< svg: the element to take (id=); "" for every element
+    double base = 0.0;                       ///< extrude: the z its bottom stands at (z=)
+    double bevel = 0.0;                      ///< extrude: the chamfer round its top edge (bevel=); 0 for none
+    /// text, svg: the paths, once read (loadModelFiles, io/model_files.h),
+    /// in model units: a text's glyphs, an svg's elements (y up, times
+    /// scale=).
+    Figure figure;
+    std::string fontFile;    ///< text: the font file used, once found
+    std::size_t glyphs = 0;  ///< text: the glyphs HarfBuzz gave it, blanks included, once outlined
     // Options (key=value after the fields; docs/swp-format.md).
     std::optional<FrameMode> frames;                       ///< curves, gcyl
     std::optional<Vec3> up;                                ///< curves, gcyl: direction of the first normal
@@ -165,6 +193,7 @@ struct SwpObject {
     double pitch = 0.0;  ///< srev: rise along the axis per turn (a screw)
     /// gcyl: the profile's scale along the sweep: empty for 1, one value for
     /// a constant, several for a natural spline through them at even steps.
+    /// svg: one value, the factor from its user units to model units.
     std::vector<double> scale;
     NameRef scaleCurve;           ///< gcyl: scale=NAME, the y of that 2D curve over its x (name empty if unused)
     double twist = 0.0;           ///< gcyl: degrees over the whole sweep (twist=)

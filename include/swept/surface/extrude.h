@@ -13,19 +13,29 @@ namespace swept {
 
 /// Parameters of extrudeContours.
 struct ExtrudeParams {
-    double depth = 1.0;  ///< the solid runs from z = 0 to z = depth (> 0)
+    double depth = 1.0;  ///< the solid runs from z = base to z = base + depth (depth > 0)
+    double base = 0.0;
+    /// A chamfer round the top edge: the walls stop this far below the top
+    /// and a band leaning 45 degrees inward meets the top cap, whose outline
+    /// is every sample moved this far into the material (along its normal,
+    /// at a corner to where the two sides' offset lines meet, at most 4
+    /// times as far). 0 for none; ignored unless 0 < bevel < depth. Valid
+    /// while the bevel stays below the figure's thinnest part and its
+    /// concave radii: beyond, the moved outlines cross, which the mesh
+    /// checks report.
+    double bevel = 0.0;
     FillRule rule = FillRule::NonZero;
-    /// Flat caps at z = 0 and z = depth over the region the rule fills, so
+    /// Flat caps at its bottom and top over the region the rule fills, so
     /// that the surface is closed; without them, only the walls.
     bool caps = true;
 };
 
 /// The contours (each a closed loop of samples in the plane z = 0: its last
 /// sample at its first's position, as a sampled closed curve ends) extruded
-/// along +z:
+/// along +z, from z = base to base + depth:
 /// - a wall over every contour: for each sample (but those inside a straight
-///   stretch, which add nothing) a vertex at z = 0 and one at
-///   z = depth, quads between consecutive samples, its normal the contour's
+///   stretch, which add nothing) a vertex at the bottom and one at
+///   the top, quads between consecutive samples, its normal the contour's
 ///   normal in the plane at each sample (from the exact tangent), two
 ///   normals where the contour turns a corner (tangentIn and tangent
 ///   differ);
@@ -42,6 +52,11 @@ struct ExtrudeParams {
 template <class Real>
 [[nodiscard]] SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours,
                                                 const ExtrudeParams& params);
+
+/// Whether the region that the rule fills (from all the closed polylines)
+/// lies on the left of polyline k, judged just beside the middle of its
+/// longest edge; false for a polyline of no length.
+[[nodiscard]] bool filledOnLeft(Span<const std::vector<Point2>> contours, std::size_t k, FillRule rule) noexcept;
 
 /// The winding number of the closed polylines (each contour's points, the
 /// last joined to the first) about the point p: the number of times they
