@@ -12,6 +12,10 @@
 #                 library
 #   swept-surface-overhead  caps and tolerance tessellation over the
 #                 uncapped uniform mesh of about the same size, in one run
+#   swept-text-peers  a page of 10,000 DejaVu Sans glyphs to a capped,
+#                 extruded, checked mesh: swept and OpenSCAD's
+#                 linear_extrude(text()) (the openscad program, when
+#                 installed) in one run
 #   swept-patch-peers  the patch workloads P1 (Utah teapot) and P2 (a
 #                 1000 x 1000 B-spline grid): swept and OpenCASCADE in one
 #                 run; OCCT is linked into this program only
@@ -97,6 +101,17 @@ endif()
 add_executable(swept-surface-overhead surface_overhead.cpp)
 target_link_libraries(swept-surface-overhead PRIVATE swept_io)
 target_compile_definitions(swept-surface-overhead PRIVATE SWEPT_BENCH_DEFAULT_DATA_DIR="${SWEPT_BENCH_DEFAULT_DATA_DIR}")
+
+# swept-text-peers: text to a solid, against OpenSCAD run as a program (found
+# on PATH at run time; without it only swept's rows are printed). It reads
+# the font's cmap with FreeType and classes characters with HarfBuzz itself,
+# so it is built where those (the library's font requirements) are found.
+if(TARGET PkgConfig::FONTS)
+  add_executable(swept-text-peers text_peers.cpp)
+  target_link_libraries(swept-text-peers PRIVATE swept_io PkgConfig::FONTS)
+else()
+  message(STATUS "fontconfig, freetype2 or harfbuzz not found: swept-text-peers is not built")
+endif()
 
 option(SWEPT_BENCH_X86_64_V2
   "Also build swept-peers-x86-64-v2: swept-peers with its own copy of the library compiled with -march=x86-64-v2 (the peers' target; bench only)"
