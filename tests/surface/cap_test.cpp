@@ -105,6 +105,58 @@ TEST(FillContours, EveryPolygonIsCoveredOnceByItsOwnPoints) {
     }
 }
 
+/// Each edge of the fill: how many triangles use it.
+std::map<std::pair<std::uint32_t, std::uint32_t>, int> edgeUses(const PlanarFill& fill) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+    for (std::size_t c = 0; c < fill.triangles.size(); c += 3)
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::uint32_t a = fill.triangles[c + k], b = fill.triangles[c + (k + 1) % 3];
+            ++uses[{std::min(a, b), std::max(a, b)}];
+        }
+    return uses;
+}
+
+TEST(FillContours, CollinearCornersGiveNoFlatTriangles) {
+    // An "H" (its stems' inner sides run on through the bar's ends, where
+    // libtess joins three points of one line) and a comb of k teeth (its
+    // back's corners all on y = 0), either way round: n - 2 triangles, none
+    // flat, covering the polygon once.
+    std::vector<std::vector<Point2>> polygons{
+        {{0, 0}, {1, 0}, {1, 2}, {3, 2}, {3, 0}, {4, 0}, {4, 5}, {3, 5}, {3, 3}, {1, 3}, {1, 5}, {0, 5}}};
+    for (int teeth = 2; teeth <= 12; ++teeth) {
+        // A back from x = 0 to 2 teeth - 1 under y = 0, tooth k on
+        // [2k, 2k + 1] up to y = 3 on its left and 3 + k/10 on its right;
+        // the gaps' floors all lie on y = 0 and the teeth's left tops on y = 3.
+        std::vector<Point2> comb{{0, -1}, {2.0 * teeth - 1, -1}};
+        for (int k = teeth - 1; k >= 0; --k) {
+            comb.insert(comb.end(), {{2.0 * k + 1, 3 + 0.1 * k}, {2.0 * k, 3}});
+            if (k > 0) comb.insert(comb.end(), {{2.0 * k, 0}, {2.0 * k - 1, 0}});
+        }
+        polygons.push_back(comb);
+    }
+    for (std::vector<Point2> p : polygons)
+        for (const bool reversed : {false, true}) {
+            if (reversed) std::reverse(p.begin(), p.end());
+            const std::vector<std::vector<Point2>> contours{p};
+            const auto fill = fillContours(contours);
+            ASSERT_TRUE(fill);
+            const std::size_t n = p.size();
+            ASSERT_EQ(fill->points.size(), n);
+            EXPECT_EQ(fill->triangles.size(), 3 * (n - 2));
+            const double area = std::abs(signedArea(p));
+            EXPECT_NEAR(filledArea(*fill), area, 1e-12 * area);
+            for (std::size_t c = 0; c < fill->triangles.size(); c += 3) {
+                const Point2 &a = fill->points[fill->triangles[c]], &b = fill->points[fill->triangles[c + 1]],
+                             &d = fill->points[fill->triangles[c + 2]];
+                EXPECT_GT(turn(a, b, d), 1e-9) << n << " points, triangle " << c / 3;
+            }
+            for (const auto& [edge, count] : edgeUses(*fill)) {
+                const bool boundary = edge.second == edge.first + 1 || (edge.first == 0 && edge.second == n - 1);
+                EXPECT_EQ(count, boundary ? 1 : 2) << n << " points";
+            }
+        }
+}
+
 TEST(FillContours, ACrossingBecomesAPoint) {
     // A bow tie: its two halves meet at (1, 1), which the fill adds.
     const std::vector<std::vector<Point2>> bowTie{{{0, 0}, {2, 2}, {2, 0}, {0, 2}}};

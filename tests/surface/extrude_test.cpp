@@ -102,6 +102,28 @@ TEST(Extrude, TwoHolesGiveGenusTwoAndSeparateOutlinesTwoSolids) {
     expectSolid(extrudeContours<float>(i, p), (polygonArea(i[0]) + polygonArea(i[1])) * p.depth, 4, "i");
 }
 
+TEST(Extrude, AnHWithCollinearCornersIsASolidWithoutFlatTriangles) {
+    // The stems' inner sides are on the lines through the bar's ends: the
+    // caps must not join three of those points into a triangle of no area.
+    const std::vector<Point2> corners{{0, 0}, {1, 0}, {1, 2}, {3, 2}, {3, 0}, {4, 0},
+                                      {4, 5}, {3, 5}, {3, 3}, {1, 3}, {1, 5}, {0, 5}};
+    std::vector<CurveSample> h;
+    for (std::size_t i = 0; i <= corners.size(); ++i) {
+        const Point2& a = corners[i % corners.size()];
+        const Point2& b = corners[(i + 1) % corners.size()];
+        const Point2& before = corners[(i + corners.size() - 1) % corners.size()];
+        CurveSample s;
+        s.position = Point3(a.x, a.y, 0.0);
+        s.tangent = glm::normalize(Vec3(b.x - a.x, b.y - a.y, 0.0));
+        s.tangentIn = glm::normalize(Vec3(a.x - before.x, a.y - before.y, 0.0));
+        h.push_back(s);
+    }
+    const std::vector<std::vector<CurveSample>> contours{h};
+    ExtrudeParams p;
+    p.depth = 0.5;
+    expectSolid(extrudeContours<float>(contours, p), 12.0 * p.depth, 2, "H");
+}
+
 TEST(Extrude, WallsFaceOutOfTheMaterialWhicheverWayContoursRun) {
     // Even-odd: the hole may run either way; so may the outline.
     for (const bool outerClockwise : {false, true})
