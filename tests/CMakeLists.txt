@@ -12,8 +12,15 @@ get_filename_component(SWEPT_DEFAULT_REFERENCE_DIR
 # The shared models (../shared/data: teapot.bpt); SWEPT_DATA_DIR overrides it.
 get_filename_component(SWEPT_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
-add_library(swept_test_support STATIC support/test_support.cpp)
+add_library(swept_test_support STATIC support/test_support.cpp support/coverage_raster.cpp)
 target_include_directories(swept_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+# coverage_raster.cpp reads PNGs with stb_image (libstb-dev, as swept_render
+# writes them); without it readPngAlpha reports that it cannot.
+find_path(SWEPT_STB_IMAGE_DIR stb_image.h PATH_SUFFIXES stb)
+if(SWEPT_STB_IMAGE_DIR)
+  target_include_directories(swept_test_support SYSTEM PRIVATE ${SWEPT_STB_IMAGE_DIR})
+  target_compile_definitions(swept_test_support PRIVATE SWEPT_TEST_HAVE_STB_IMAGE=1)
+endif()
 target_link_libraries(swept_test_support PUBLIC swept_io GTest::gtest tinyobjloader::tinyobjloader)
 target_compile_definitions(swept_test_support PUBLIC
   SWEPT_DEFAULT_REFERENCE_DIR="${SWEPT_DEFAULT_REFERENCE_DIR}"
@@ -45,6 +52,20 @@ endforeach()
 # The writers' tests read the files back with tinygltf and lib3mf.
 find_package(TinyGLTF REQUIRED)
 target_link_libraries(test_io PRIVATE TinyGLTF::TinyGLTF PkgConfig::LIB3MF)
+# The SVG raster oracle (tests/io/svg_raster_test.cpp): librsvg's
+# rsvg-convert (librsvg2-bin) draws the SVG corpus, stb_image reads the PNGs.
+# Optional like SISL: without them the test is skipped, unless
+# SWEPT_REQUIRE_ORACLES makes that an error.
+find_program(SWEPT_RSVG_CONVERT rsvg-convert)
+if(SWEPT_RSVG_CONVERT AND SWEPT_STB_IMAGE_DIR)
+  target_compile_definitions(test_io PRIVATE SWEPT_RSVG_CONVERT="${SWEPT_RSVG_CONVERT}")
+elseif(SWEPT_REQUIRE_ORACLES)
+  message(FATAL_ERROR "rsvg-convert (librsvg2-bin) and stb_image.h (libstb-dev) are needed by the SVG raster "
+    "oracle test: run scripts/setup.sh")
+else()
+  target_compile_definitions(test_io PRIVATE SWEPT_RSVG_CONVERT="")
+  message(STATUS "rsvg-convert (librsvg2-bin) or stb_image.h (libstb-dev) not found: the SVG raster oracle test is skipped")
+endif()
 # The scene tests also check the parser's private helpers (src/scene/).
 target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The glyph contour builder is internal to swept_io (src/io/glyph_contour.h).
