@@ -25,6 +25,12 @@
 //    computed start differs from it in the last bits, and writes the
 //    zero-length sides of a rect whose corners meet: lines of length at
 //    most 1e-9 are left out on both sides;
+//  - its S and T reflect the last control point of whatever curve came
+//    before; SVG (and swept) only that of a curve of the same kind, else the
+//    first control point is the current point: where the two differ there,
+//    each must have followed its own rule, and the other points must agree;
+//  - its half ellipses (every arc whose radii are scaled up is one) are
+//    accurate to about √ε only: compared within 1e-6 of the chord;
 //  - it marks a subpath closed only for Z and polygons (autoClose), not for
 //    rects, circles and ellipses, which end where they start: those count
 //    as closed, as SVG and swept have them; a closed subpath's last piece
