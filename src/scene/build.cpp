@@ -592,18 +592,28 @@ template <class Real>
 SurfaceMesh<Real> revolveFigure(const std::vector<SampledPath>& paths, FillRule rule, const RevolveParams& params) {
     std::vector<std::size_t> which;
     const std::vector<std::vector<Point2>> polygons = closedPolygons(paths, which);
+    // The ends of a turn short of a whole one are capped for the whole
+    // figure at once, each outline with its holes, not path by path.
+    const bool capEnds = params.caps && !revolutionWraps(params) && params.convention == Convention::Swept;
+    RevolveParams each = params;
+    each.caps = params.caps && !capEnds;
     SurfaceMesh<Real> out;
     out.closed = true;
     std::size_t k = 0;
     for (std::size_t i = 0; i < paths.size(); ++i) {
-        SurfaceMesh<Real> part = revolveProfile<Real>(paths[i].samples, params);
+        SurfaceMesh<Real> part = revolveProfile<Real>(paths[i].samples, each);
         if (k < which.size() && which[k] == i) {
             if (params.convention == Convention::Swept && !enclosesMaterial(polygons, k, rule))
                 flipOrientation(part.mesh);
             ++k;
         }
-        out.closed = out.closed && part.closed;
+        out.closed = out.closed && (part.closed || capEnds);
         appendMesh(out.mesh, std::move(part.mesh));
+    }
+    if (capEnds && !out.mesh.indices.empty()) {
+        if (out.mesh.normalIndices.empty()) out.mesh.normalIndices = out.mesh.indices;
+        const BoundaryCaps caps = capPlanarBoundaries(out.mesh);
+        out.closed = out.closed && caps.capped == caps.loops;
     }
     return out;
 }

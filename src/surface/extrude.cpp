@@ -107,13 +107,17 @@ SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours,
     const auto bottomZ = static_cast<Real>(params.base);
     const auto wallTop = static_cast<Real>(params.base + params.depth - bevel);
     const auto topZ = static_cast<Real>(params.base + params.depth);
-    // Each loop's vertices: its bottom ring, its wall's top ring, and with a
-    // bevel the top ring moved into the material (the top cap's outline).
-    std::vector<std::uint32_t> bottomOf(loops.size()), topOf(loops.size());
+    // Each loop's rings of vertices, one per sample: the bottom, the wall's
+    // top and, with a bevel, the top cap's outline moved into the material
+    // (where samples' moved points fold over each other, they share one).
+    // The caps' outlines: the polygons, or the moved ones, with their
+    // vertices.
+    std::vector<std::vector<std::uint32_t>> bottomRings(loops.size()), capRings(loops.size());
     std::vector<std::vector<Point2>> insets(bevel > 0.0 ? loops.size() : 0);
 
     for (std::size_t k = 0; k < loops.size(); ++k) {
         const std::vector<CurveSample>& loop = loops[k];
+        const std::vector<Point2>& polygon = polygons[k];
         const std::size_t n = loop.size();
         const bool facesRight = filledOnLeft(all, k, params.rule);
         // The wall's outward normal in the plane at a tangent: the side it faces.
@@ -121,12 +125,17 @@ SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours,
             const Point2 right = glm::normalize(Point2(t.y, -t.x));
             return facesRight ? right : -right;
         };
-        const auto bottom = static_cast<std::uint32_t>(mesh.positions.size());
-        const auto top = static_cast<std::uint32_t>(bottom + n);
-        bottomOf[k] = bottom;
-        for (const CurveSample& s : loop) mesh.positions.push_back(V3(Real(s.position.x), Real(s.position.y), bottomZ));
-        for (const CurveSample& s : loop) mesh.positions.push_back(V3(Real(s.position.x), Real(s.position.y), wallTop));
-        topOf[k] = top;
+        const auto ring = [&](Real z) {
+            std::vector<std::uint32_t> r(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                r[i] = static_cast<std::uint32_t>(mesh.positions.size());
+                mesh.positions.push_back(V3(Real(polygon[i].x), Real(polygon[i].y), z));
+            }
+            return r;
+        };
+        bottomRings[k] = ring(bottomZ);
+        const std::vector<std::uint32_t> top = ring(wallTop);
+        capRings[k] = top;
         // A normal leaving each sample and one arriving (the same one unless
         // the contour turns a corner there): the wall's, and the bevel's,
         // which leans 45 degrees up from it.
@@ -145,52 +154,88 @@ SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours,
                 bevelArriving[i] = corner ? slot(awayIn, 1.0) : bevelLeaving[i];
             }
         }
-        const auto band = [&](std::uint32_t lower, std::uint32_t upper, const std::vector<std::uint32_t>& from,
-                              const std::vector<std::uint32_t>& to) {
+        // Quads between two rings, facing out of the material; where the
+        // upper ring's two corners are one vertex, a triangle.
+        const auto band = [&](const std::vector<std::uint32_t>& lower, const std::vector<std::uint32_t>& upper,
+                              const std::vector<std::uint32_t>& from, const std::vector<std::uint32_t>& to) {
             for (std::size_t i = 0; i < n; ++i) {
                 const std::size_t j = (i + 1) % n;
-                const std::uint32_t bi = lower + std::uint32_t(i), bj = lower + std::uint32_t(j);
-                const std::uint32_t ti = upper + std::uint32_t(i), tj = upper + std::uint32_t(j);
+                const std::uint32_t bi = lower[i], bj = lower[j], ti = upper[i], tj = upper[j];
                 const std::uint32_t ni = from[i], nj = to[j];
                 if (facesRight) {
-                    mesh.indices.insert(mesh.indices.end(), {bi, bj, tj, bi, tj, ti});
-                    mesh.normalIndices.insert(mesh.normalIndices.end(), {ni, nj, nj, ni, nj, ni});
+                    mesh.indices.insert(mesh.indices.end(), {bi, bj, tj});
+                    mesh.normalIndices.insert(mesh.normalIndices.end(), {ni, nj, nj});
+                    if (ti == tj) continue;
+                    mesh.indices.insert(mesh.indices.end(), {bi, tj, ti});
+                    mesh.normalIndices.insert(mesh.normalIndices.end(), {ni, nj, ni});
                 } else {
-                    mesh.indices.insert(mesh.indices.end(), {bi, tj, bj, bi, ti, tj});
-                    mesh.normalIndices.insert(mesh.normalIndices.end(), {ni, nj, nj, ni, ni, nj});
+                    mesh.indices.insert(mesh.indices.end(), {bi, tj, bj});
+                    mesh.normalIndices.insert(mesh.normalIndices.end(), {ni, nj, nj});
+                    if (ti == tj) continue;
+                    mesh.indices.insert(mesh.indices.end(), {bi, ti, tj});
+                    mesh.normalIndices.insert(mesh.normalIndices.end(), {ni, ni, nj});
                 }
             }
         };
-        band(bottom, top, leaving, arriving);
+        band(bottomRings[k], top, leaving, arriving);
         if (bevel == 0.0) continue;
         // The bevel: each sample moved by the bevel into the material, along
         // its normal, or at a corner to where the two sides' offset lines
         // meet (p + b (n1 + n2) / (1 + n1 . n2)), at most 4 b away.
-        const auto inset = static_cast<std::uint32_t>(mesh.positions.size());
+        struct Moved {
+            Point2 q;
+            std::size_t first, last;  ///< the samples moved here
+        };
+        std::vector<Moved> moved;
         for (std::size_t i = 0; i < n; ++i) {
             const Point2 n1 = -outward(loop[i].tangentIn), n2 = -outward(loop[i].tangent);
-            Point2 miter = (n1 + n2) / std::max(1.0 + glm::dot(n1, n2), 1.0 / 8.0);
-            const Point2 p = Point2(loop[i].position.x, loop[i].position.y) + bevel * miter;
-            insets[k].push_back(p);
-            mesh.positions.push_back(V3(Real(p.x), Real(p.y), topZ));
+            const Point2 miter = (n1 + n2) / std::max(1.0 + glm::dot(n1, n2), 1.0 / 8.0);
+            moved.push_back({polygon[i] + bevel * miter, i, i});
+        }
+        // Beside a convex corner (or across a narrow part) moved points can
+        // pass each other: an edge of the moved outline that runs against
+        // its sample's edge has folded, and its two ends become one point,
+        // their middle, until no edge runs backwards.
+        for (bool folded = true; folded && moved.size() >= 3;) {
+            folded = false;
+            for (std::size_t a = 0; a < moved.size() && moved.size() >= 3; ++a) {
+                const std::size_t b = (a + 1) % moved.size();
+                const Point2 along = polygon[moved[b].first] - polygon[moved[a].last];
+                if (glm::dot(moved[b].q - moved[a].q, along) > 0.0) continue;
+                moved[a].q = 0.5 * (moved[a].q + moved[b].q);
+                moved[a].last = moved[b].last;  // across the loop's start where b is 0
+                moved.erase(moved.begin() + std::ptrdiff_t(b));
+                folded = true;
+            }
+        }
+        std::vector<std::uint32_t> inset(n), outline;
+        for (const Moved& m : moved) {
+            const auto v = static_cast<std::uint32_t>(mesh.positions.size());
+            mesh.positions.push_back(V3(Real(m.q.x), Real(m.q.y), topZ));
+            for (std::size_t i = m.first;; i = (i + 1) % n) {
+                inset[i] = v;
+                if (i == m.last) break;
+            }
+            insets[k].push_back(m.q);
+            outline.push_back(v);
         }
         band(top, inset, bevelLeaving, bevelArriving);
-        topOf[k] = inset;
+        capRings[k] = std::move(outline);
     }
 
     if (!params.caps || loops.empty()) return out;
     // The caps share the rings' vertices: the fill's points are every
-    // contour's in order, then any crossing, which gets a vertex of its own.
-    const auto cap = [&](Span<const std::vector<Point2>> outline, const std::vector<std::uint32_t>& ringOf, Real z,
-                         bool up) {
-        const std::optional<PlanarFill> fill = fillContours(outline, params.rule);
+    // outline's in order, then any crossing, which gets a vertex of its own.
+    const auto cap = [&](const std::vector<std::vector<Point2>>& outlines,
+                         const std::vector<std::vector<std::uint32_t>>& rings, Real z, bool up) {
+        const std::optional<PlanarFill> fill =
+            fillContours(Span<const std::vector<Point2>>(outlines.data(), outlines.size()), params.rule);
         if (!fill) return false;
-        std::vector<std::uint32_t> at(fill->points.size());
-        std::size_t p = 0;
-        for (std::size_t k = 0; k < loops.size(); ++k)
-            for (std::size_t i = 0; i < loops[k].size(); ++i, ++p) at[p] = ringOf[k] + std::uint32_t(i);
-        for (; p < fill->points.size(); ++p) {
-            at[p] = static_cast<std::uint32_t>(mesh.positions.size());
+        std::vector<std::uint32_t> at;
+        for (const std::vector<std::uint32_t>& r : rings) at.insert(at.end(), r.begin(), r.end());
+        const std::size_t given = at.size();
+        for (std::size_t p = given; p < fill->points.size(); ++p) {
+            at.push_back(static_cast<std::uint32_t>(mesh.positions.size()));
             mesh.positions.push_back(V3(Real(fill->points[p].x), Real(fill->points[p].y), z));
         }
         const auto normal = static_cast<std::uint32_t>(mesh.normals.size());
@@ -203,12 +248,10 @@ SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours,
                 mesh.indices.insert(mesh.indices.end(), {at[a], at[c], at[b]});
             mesh.normalIndices.insert(mesh.normalIndices.end(), {normal, normal, normal});
         }
-        return fill->points.size() == total;
+        return fill->points.size() == given;
     };
-    const bool bottomClosed = cap(all, bottomOf, bottomZ, false);
-    const bool topClosed = bevel > 0.0
-                               ? cap(Span<const std::vector<Point2>>(insets.data(), insets.size()), topOf, topZ, true)
-                               : cap(all, topOf, topZ, true);
+    const bool bottomClosed = cap(polygons, bottomRings, bottomZ, false);
+    const bool topClosed = cap(bevel > 0.0 ? insets : polygons, capRings, topZ, true);
     out.closed = bottomClosed && topClosed;
     return out;
 }

@@ -90,17 +90,10 @@ std::vector<BezierPiece> drawnPieces(const FigurePath& path) {
     return pieces;
 }
 
-std::vector<std::filesystem::path> corpus() {
-    std::vector<std::filesystem::path> files;
-    for (const auto& entry : std::filesystem::directory_iterator(std::string(SWEPT_SOURCE_DIR) + "/tests/data/svg"))
-        if (entry.path().extension() == ".svg") files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 TEST(SvgReadInterop, EveryPointAsSvgpathReadsIt) {
     SWEPT_REQUIRE_NODE_PACKAGE("svgpath", "2.7.0");
-    const std::vector<std::filesystem::path> files = corpus();
+    const std::vector<std::string> names = svgCorpus(false);
+    const std::vector<std::filesystem::path> files(names.begin(), names.end());
     ASSERT_GE(files.size(), 4u);
     std::size_t compared = 0;
     for (const std::filesystem::path& file : files) {

@@ -194,15 +194,6 @@ ViewBox viewBoxOf(const std::string& text, const SvgRead& read) {
     return {s, (read.width - s * w) / 2.0 - s * x, (read.height - s * h) / 2.0 - s * y};
 }
 
-std::vector<std::filesystem::path> corpus() {
-    std::vector<std::filesystem::path> files;
-    for (const char* dir : {"/tests/data/svg", "/tests/data/svg/filled"})
-        for (const auto& entry : std::filesystem::directory_iterator(std::string(SWEPT_SOURCE_DIR) + dir))
-            if (entry.path().extension() == ".svg") files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 bool isZeroLine(const BezierPiece& p) {
     return p.degree() == 1 && !p.rational() && glm::length(p.cp[1] - p.cp[0]) <= 1e-9;
 }
@@ -372,7 +363,8 @@ void compareSubpath(const LoaderPath& path, const LoaderSubpath& want, const Fig
 TEST(SvgReadInterop, EveryPieceAsThreeSvgLoaderReadsIt) {
     SWEPT_REQUIRE_NODE_PACKAGE("three", "0.188.0");
     SWEPT_REQUIRE_NODE_PACKAGE("@xmldom/xmldom", "0.9.12");
-    const std::vector<std::filesystem::path> files = corpus();
+    const std::vector<std::string> names = svgCorpus(true);
+    const std::vector<std::filesystem::path> files(names.begin(), names.end());
     ASSERT_GE(files.size(), 8u);
     Agreement agreement;
     for (const std::filesystem::path& file : files) {

@@ -46,15 +46,6 @@ constexpr double kPixelThreshold = 0.25;
 constexpr double kMaxFractionOver = 1e-4;
 constexpr double kMaxMeanDiff = 2.5e-3;
 
-std::vector<std::filesystem::path> corpus() {
-    std::vector<std::filesystem::path> files;
-    for (const char* dir : {"/tests/data/svg", "/tests/data/svg/filled"})
-        for (const auto& entry : std::filesystem::directory_iterator(std::string(SWEPT_SOURCE_DIR) + dir))
-            if (entry.path().extension() == ".svg") files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 /// The file with a page: as it is where it has width and height, else a
 /// copy with width, height (the larger 240 px) and a viewBox around the
 /// control points of swept's reading (y flipped back), 5% wider each way.
@@ -91,7 +82,8 @@ TEST(SvgReadRaster, FillsAsLibrsvgDrawsIt) {
     const std::string rsvg = SWEPT_RSVG_CONVERT;
     if (rsvg.empty())
         GTEST_SKIP() << "rsvg-convert (librsvg2-bin) or stb_image.h (libstb-dev) not found at configuration";
-    const std::vector<std::filesystem::path> files = corpus();
+    const std::vector<std::string> names = svgCorpus(true);
+    const std::vector<std::filesystem::path> files(names.begin(), names.end());
     ASSERT_GE(files.size(), 8u);
     const std::string dir = makeTempDir();
     double worstFraction = 0.0, worstMean = 0.0;

@@ -126,6 +126,33 @@ TEST(FigureModel, CffLettersWindTheOtherWayAndExtrudeAlike) {
     }
 }
 
+TEST(FigureModel, BevelledLettersStayClosedSolidsOfTheirGenus) {
+    SWEPT_REQUIRE_DEJAVU();
+    for (const auto& [letters, euler] : {std::pair("o", 0L), std::pair("B", -2L), std::pair("swept", 6L)}) {
+        const SwpModel model =
+            loaded(std::string("text t 4 \"") + letters + "\" font=" + kDejaVuSans +
+                   " size=10 tolerance=0.001\nextrude plain 1 2 1 t\nextrude e 1 2 1 t bevel=0.15\n");
+        const SurfaceMesh<double> s = buildSurface<double>(model, 2, {});
+        expectClosedSolid(s, letters);
+        EXPECT_EQ(eulerCharacteristic(asFloat(s.mesh)), euler) << letters;
+        // The chamfer takes a little off the top edge: less volume than
+        // without it, and no more than the outline's perimeter times b^2/2.
+        const double plain = checkMesh(buildSurface<double>(model, 1, {}).mesh).signedVolume;
+        const double bevelled = checkMesh(s.mesh).signedVolume;
+        EXPECT_LT(bevelled, plain) << letters;
+        EXPECT_GT(bevelled, 0.9 * plain) << letters;
+    }
+    // Every letter and digit of DejaVu Sans takes a bevel of 0.8% of the em
+    // (moved points that fold near corners merged): a clean solid each.
+    const SwpModel alphabet = loaded(
+        "text t 4 \"abcdefghijklmnopqrstuvwxyz\\nABCDEFGHIJKLMNOPQRSTUVWXYZ\\n0123456789&@%?!\" font=" + kDejaVuSans +
+        " size=10 tolerance=0.001\nextrude e 1 2 1 t bevel=0.08\n");
+    expectClosedSolid(buildSurface<double>(alphabet, 1, {}), "alphabet");
+    EXPECT_EQ(firstParseError("circ c 8 1\nextrude e 4 1 1 c bevel=1\n"),
+              "bad.swp:2:25: error: bevel= of extrude 'e' is 1, not less than its DEPTH 1; the chamfer must leave "
+              "some wall below it");
+}
+
 TEST(FigureModel, ExtrudedTextIsWithinTheToleranceOfItsGlyphs) {
     SWEPT_REQUIRE_DEJAVU();
     // Every wall vertex lies on the polyline of the glyphs' samples, and
@@ -164,6 +191,31 @@ TEST(FigureModel, ARevolvedGlyphKeepsItsHoleAsACavity) {
         EXPECT_GT(volumes[k], 0.0);
     }
     EXPECT_NEAR(checkMesh(s.mesh).signedVolume, std::abs(volumes[0] - volumes[1]), 1e-9 * volumes[0]);
+}
+
+TEST(FigureModel, APartTurnOfAGlyphIsCappedWithItsHoles) {
+    SWEPT_REQUIRE_DEJAVU();
+    // Each end is one cap: the outline with the hole in it, facing back
+    // along the turn and forward. With the full turn's angle per band, the
+    // wedges are three quarters of the whole, exactly, and a B's two holes
+    // are capped as one with its outline.
+    const SwpModel model =
+        loaded("text o 8 \"o\" font=" + kDejaVuSans +
+               " size=4\nsrev whole 48 o\nsrev part 48 o angle=270\ntext b 8 \"B\" font=" + kDejaVuSans +
+               " size=4\nsrev bpart 48 b angle=-120\n");
+    const SurfaceMesh<double> whole = buildSurface<double>(model, 1, {});
+    const SurfaceMesh<double> part = buildSurface<double>(model, 2, {});
+    expectClosedSolid(part, "o turned 270 degrees");
+    EXPECT_NEAR(checkMesh(part.mesh).signedVolume, 0.75 * checkMesh(whole.mesh).signedVolume,
+                1e-9 * checkMesh(whole.mesh).signedVolume);
+    // A solid of genus 1 now (the hole's tunnel is cut open at the ends).
+    EXPECT_EQ(eulerCharacteristic(asFloat(part.mesh)), 0);
+    const SurfaceMesh<float> b = buildSurface<float>(model, 4, {});
+    const MeshCheck c = checkMesh(b.mesh);
+    EXPECT_TRUE(b.closed);
+    EXPECT_TRUE(c.watertight());
+    EXPECT_EQ(c.invertedFaces + c.misorientedEdges + c.degenerate, 0u);
+    EXPECT_GT(c.signedVolume, 0.0);
 }
 
 TEST(FigureModel, SweptTextIsOneClosedTubePerOutlineWithItsHoles) {

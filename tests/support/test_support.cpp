@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iterator>
@@ -297,6 +298,17 @@ Mesh torusMesh() {
     const auto path = sampleCircle(Circle{{0, 0}, 2.0}, 24);
     const auto frames = rotationMinimizingFrames(path).frames;
     return sweepAlong<float>(sampleCircle(Circle{{0, 0}, 0.5}, 10), frames, SweepParams{}).mesh;
+}
+
+std::vector<std::string> svgCorpus(bool filled) {
+    std::vector<std::string> files;
+    for (const char* dir : {"/tests/data/svg", "/tests/data/svg/filled"}) {
+        if (!filled && std::string(dir).find("filled") != std::string::npos) continue;
+        for (const auto& entry : std::filesystem::directory_iterator(std::string(SWEPT_SOURCE_DIR) + dir))
+            if (entry.path().extension() == ".svg") files.push_back(entry.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
 }
 
 long eulerCharacteristic(const Mesh& m) {

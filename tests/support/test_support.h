@@ -90,6 +90,10 @@ std::string nodePackageMissing(const std::string& package, const std::string& ve
         GTEST_SKIP() << why_;                                                                                       \
     }
 
+/// The SVG files of tests/data/svg (the path corpus) and, with `filled`,
+/// of tests/data/svg/filled (whole drawings), in sorted order.
+std::vector<std::string> svgCorpus(bool filled);
+
 /// V - E + F of the mesh's positions, each edge counted once: 2 - 2g for a
 /// closed surface of genus g, summed over its components.
 long eulerCharacteristic(const Mesh& m);

@@ -17,15 +17,19 @@ struct BoundaryCaps {
 /// Closes every boundary loop of the mesh that lies in a plane: a loop is a
 /// cycle of boundary edges (each used by one triangle), followed vertex to
 /// vertex; it is flat when every vertex lies within `flatness` × (the
-/// diagonal of the mesh's box) of the plane through the loop's centroid
-/// with the loop's Newell normal. Its region (fillContours, non-zero) is
-/// triangulated on the loop's own vertices, winding each boundary edge the
-/// other way from its triangle, so that the mesh stays consistently
-/// oriented and the cap faces out of the side the surface bounds; one
-/// normal per cap (±the plane's), and when the mesh has uvs, the loop's
-/// coordinates in the plane. A vertex met twice on a loop, a loop the fill
-/// fails on, or one that is not flat stays open. The mesh must index its
-/// normals separately (normalIndices), as patch meshes do.
+/// diagonal of the mesh's box; at least 8 units of Real's epsilon, what
+/// rounding a turned plane's points to Real leaves) of the plane through
+/// the loop's centroid with the loop's Newell normal. The flat loops of one plane are one cap:
+/// an outline with the holes inside it (their loops run the other way
+/// about the plane's normal, as a consistently wound mesh has them), filled
+/// together (fillContours, non-zero) on the loops' own vertices, winding
+/// each boundary edge the other way from its triangle, so that the mesh
+/// stays consistently oriented and the cap faces out of the side the
+/// surface bounds; one normal per side of a cap (±the plane's), and when
+/// the mesh has uvs, the loops' coordinates in the plane. A vertex met
+/// twice on a loop, loops the fill fails on or that cross, and loops that
+/// are not flat stay open. The mesh must index its normals separately
+/// (normalIndices), as patch meshes do.
 template <class Real>
 BoundaryCaps capPlanarBoundaries(BasicMesh<Real>& mesh, double flatness = 1e-9);
 
