@@ -32,3 +32,7 @@ render ribbon examples/ribbon.swp
 render screw examples/screw.swp --show surfaces,grid,axes,shadow
 render bottle examples/bottle.swp --up z --show surfaces,grid,axes,shadow
 render washer examples/washer.swp --view 30,35
+render nameplate examples/nameplate.swp --up z --view 20,40
+render coin examples/coin.swp --up z --view 20,40
+render cookie-cutter examples/cookie-cutter.swp --up z --view 30,35
+render glyph examples/glyph.swp

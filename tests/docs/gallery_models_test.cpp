@@ -2,6 +2,7 @@
 // (examples/) are what their captions say.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -135,6 +136,43 @@ TEST(DocGalleryModels, TheSurfacesOfThisReleaseAreWhatTheirCommentsSay) {
     }
     EXPECT_GE(foot, 4u * 12u);
     EXPECT_GE(lip, 4u * 12u);
+}
+
+TEST(DocGalleryModels, TheTypeAndVectorArtIsWhatItsCommentsSay) {
+    // Each part of the name plate, the coin, the cookie cutter and the
+    // revolved S is a closed solid that passes through nothing, itself
+    // included.
+    SwpModel m;
+    for (const auto& [name, surface] :
+         {std::pair("nameplate.swp", "base"), std::pair("nameplate.swp", "letters"), std::pair("coin.swp", "disc"),
+          std::pair("coin.swp", "rim"), std::pair("coin.swp", "relief"), std::pair("cookie-cutter.swp", "blade"),
+          std::pair("cookie-cutter.swp", "lip"), std::pair("glyph.swp", "vase")}) {
+        SCOPED_TRACE(std::string(name) + " " + surface);
+        const SurfaceMesh<double> s = exampleSurface(name, surface, m);
+        const MeshCheck c = checkMesh(s.mesh);
+        EXPECT_TRUE(s.closed);
+        EXPECT_TRUE(judge(c, true).ok);
+        EXPECT_GT(c.signedVolume, 0.0);
+        EXPECT_FALSE(findSelfIntersections(s.mesh).intersects());
+    }
+    // The letters stand on the plate's top; the coin's relief and rim on
+    // the disc's face.
+    const auto lowest = [](const SurfaceMesh<double>& s) {
+        double z = 1e300;
+        for (const auto& p : s.mesh.positions) z = std::min(z, p.z);
+        return z;
+    };
+    const auto highest = [](const SurfaceMesh<double>& s) {
+        double z = -1e300;
+        for (const auto& p : s.mesh.positions) z = std::max(z, p.z);
+        return z;
+    };
+    EXPECT_EQ(lowest(exampleSurface("nameplate.swp", "letters", m)),
+              highest(exampleSurface("nameplate.swp", "base", m)));
+    EXPECT_EQ(lowest(exampleSurface("coin.swp", "relief", m)), highest(exampleSurface("coin.swp", "disc", m)));
+    EXPECT_EQ(lowest(exampleSurface("coin.swp", "rim", m)), highest(exampleSurface("coin.swp", "disc", m)));
+    // The text is the word, in DejaVu Sans Bold: five glyphs.
+    EXPECT_EQ(m.objects.empty() ? 0u : example("nameplate.swp").objects[0].text.size(), 5u);
 }
 
 }  // namespace

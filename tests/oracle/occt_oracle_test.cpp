@@ -478,9 +478,9 @@ std::vector<ExactForm> exampleForms(const std::string& name, std::size_t& none) 
     return forms;
 }
 
-const char* const kExamples[] = {"bottle.swp", "curve-kinds.swp",   "de-casteljau.swp", "demo.swp",
-                                 "knot.swp",   "ribbon.swp",        "screw.swp",        "teapot.swp",
-                                 "vase.swp",   "vase-and-knot.swp", "washer.swp"};
+const char* const kExamples[] = {"bottle.swp", "curve-kinds.swp", "de-casteljau.swp", "demo.swp", "knot.swp",
+                                 "ribbon.swp", "screw.swp",       "teapot.swp",       "vase.swp", "vase-and-knot.swp",
+                                 "washer.swp", "nameplate.swp",   "coin.swp",         "glyph.swp"};
 
 TEST(OcctStepOracle, ExampleObjectsReadBackExactly) {
     std::size_t written = 0, none = 0;
