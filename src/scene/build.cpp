@@ -579,9 +579,9 @@ std::vector<std::vector<Point2>> closedPolygons(const std::vector<SampledPath>& 
 /// Whether the rule fills the inside of closed polygon k (an outline) or
 /// leaves it empty (a hole): the material is on its left and it runs
 /// counter-clockwise, or on its right and it runs clockwise.
-bool enclosesMaterial(const std::vector<std::vector<Point2>>& polygons, std::size_t k, FillRule rule) {
-    const Span<const std::vector<Point2>> all(polygons.data(), polygons.size());
-    return filledOnLeft(all, k, rule) == (signedArea(Span<const Point2>(polygons[k].data(), polygons[k].size())) > 0.0);
+bool enclosesMaterial(const WindingIndex& polygons, std::size_t k, FillRule rule) {
+    const std::vector<Point2>& polygon = polygons.contours()[k];
+    return filledOnLeft(polygons, k, rule) == (signedArea(Span<const Point2>(polygon.data(), polygon.size())) > 0.0);
 }
 
 /// Revolves each path of a figure and puts them together. A revolved
@@ -592,6 +592,7 @@ template <class Real>
 SurfaceMesh<Real> revolveFigure(const std::vector<SampledPath>& paths, FillRule rule, const RevolveParams& params) {
     std::vector<std::size_t> which;
     const std::vector<std::vector<Point2>> polygons = closedPolygons(paths, which);
+    const WindingIndex index(Span<const std::vector<Point2>>(polygons.data(), polygons.size()));
     // The ends of a turn short of a whole one are capped for the whole
     // figure at once, each outline with its holes, not path by path.
     const bool capEnds = params.caps && !revolutionWraps(params) && params.convention == Convention::Swept;
@@ -603,8 +604,7 @@ SurfaceMesh<Real> revolveFigure(const std::vector<SampledPath>& paths, FillRule 
     for (std::size_t i = 0; i < paths.size(); ++i) {
         SurfaceMesh<Real> part = revolveProfile<Real>(paths[i].samples, each);
         if (k < which.size() && which[k] == i) {
-            if (params.convention == Convention::Swept && !enclosesMaterial(polygons, k, rule))
-                flipOrientation(part.mesh);
+            if (params.convention == Convention::Swept && !enclosesMaterial(index, k, rule)) flipOrientation(part.mesh);
             ++k;
         }
         out.closed = out.closed && (part.closed || capEnds);
@@ -624,11 +624,12 @@ std::vector<ProfileRegion> regionsOf(const std::vector<SampledPath>& paths, Fill
                                      std::vector<std::vector<CurveSample>> extraHoles) {
     std::vector<std::size_t> which;
     const std::vector<std::vector<Point2>> polygons = closedPolygons(paths, which);
+    const WindingIndex index(Span<const std::vector<Point2>>(polygons.data(), polygons.size()));
     std::vector<ProfileRegion> regions;
     std::vector<std::size_t> outlineOf;  // regions[r] is the outline of closed path outlineOf[r]
     std::vector<std::size_t> holes;
     for (std::size_t k = 0; k < polygons.size(); ++k) {
-        if (enclosesMaterial(polygons, k, rule)) {
+        if (enclosesMaterial(index, k, rule)) {
             regions.push_back({paths[which[k]].samples, {}});
             outlineOf.push_back(k);
         } else {

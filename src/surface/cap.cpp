@@ -22,6 +22,8 @@ struct FillState {
     std::uint32_t corner[3] = {0, 0, 0};
     int corners = 0;
     bool failed = false;
+    /// In boundary mode (GLU_TESS_BOUNDARY_ONLY) the loops, one per begin.
+    std::vector<std::vector<std::uint32_t>>* loops = nullptr;
 
     std::uint32_t* addPoint(const Point2& p) {
         ids.push_back(static_cast<std::uint32_t>(fill.points.size()));
@@ -33,10 +35,18 @@ struct FillState {
 
 // The callbacks take the polygon data last (the *_DATA forms), so no state
 // is global. GLU declares them as void (*)(), which the casts below name.
-void GLAPIENTRY onBegin(GLenum, void* data) { static_cast<FillState*>(data)->corners = 0; }
+void GLAPIENTRY onBegin(GLenum, void* data) {
+    FillState& s = *static_cast<FillState*>(data);
+    s.corners = 0;
+    if (s.loops) s.loops->emplace_back();
+}
 
 void GLAPIENTRY onVertex(void* vertex, void* data) {
     FillState& s = *static_cast<FillState*>(data);
+    if (s.loops) {
+        s.loops->back().push_back(*static_cast<const std::uint32_t*>(vertex));
+        return;
+    }
     s.corner[s.corners++] = *static_cast<const std::uint32_t*>(vertex);
     if (s.corners < 3) return;
     s.corners = 0;
@@ -163,24 +173,24 @@ void removeFlatTriangles(PlanarFill& fill) {
     }
 }
 
-}  // namespace
-
-std::optional<PlanarFill> fillContours(Span<const std::vector<Point2>> contours, FillRule rule) {
+/// Runs libtess over the contours into `state`: triangles, or with
+/// state.loops the region's boundary. False where it fails.
+bool tessellate(Span<const std::vector<Point2>> contours, FillRule rule, FillState& state) {
     for (const std::vector<Point2>& contour : contours) {
-        if (contour.size() > (std::size_t(1) << 31)) return std::nullopt;
+        if (contour.size() > (std::size_t(1) << 31)) return false;
         for (const Point2& p : contour)
-            if (!std::isfinite(p.x) || !std::isfinite(p.y)) return std::nullopt;
+            if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
     }
     const std::unique_ptr<GLUtesselator, TessDeleter> tess(gluNewTess());
-    if (!tess) return std::nullopt;
-    FillState state;
+    if (!tess) return false;
     gluTessCallback(tess.get(), GLU_TESS_BEGIN_DATA, callback(onBegin));
     gluTessCallback(tess.get(), GLU_TESS_VERTEX_DATA, callback(onVertex));
-    gluTessCallback(tess.get(), GLU_TESS_EDGE_FLAG_DATA, callback(onEdgeFlag));
+    if (!state.loops) gluTessCallback(tess.get(), GLU_TESS_EDGE_FLAG_DATA, callback(onEdgeFlag));
     gluTessCallback(tess.get(), GLU_TESS_COMBINE_DATA, callback(onCombine));
     gluTessCallback(tess.get(), GLU_TESS_ERROR_DATA, callback(onError));
     gluTessProperty(tess.get(), GLU_TESS_WINDING_RULE,
                     rule == FillRule::NonZero ? GLU_TESS_WINDING_NONZERO : GLU_TESS_WINDING_ODD);
+    if (state.loops) gluTessProperty(tess.get(), GLU_TESS_BOUNDARY_ONLY, GL_TRUE);
     gluTessNormal(tess.get(), 0.0, 0.0, 1.0);
     gluTessBeginPolygon(tess.get(), &state);
     for (const std::vector<Point2>& contour : contours) {
@@ -192,9 +202,25 @@ std::optional<PlanarFill> fillContours(Span<const std::vector<Point2>> contours,
         gluTessEndContour(tess.get());
     }
     gluTessEndPolygon(tess.get());
-    if (state.failed) return std::nullopt;
+    return !state.failed;
+}
+
+}  // namespace
+
+std::optional<PlanarFill> fillContours(Span<const std::vector<Point2>> contours, FillRule rule) {
+    FillState state;
+    if (!tessellate(contours, rule, state)) return std::nullopt;
     removeFlatTriangles(state.fill);
     return std::move(state.fill);
+}
+
+std::optional<PlanarBoundary> regionBoundary(Span<const std::vector<Point2>> contours, FillRule rule) {
+    FillState state;
+    PlanarBoundary out;
+    state.loops = &out.loops;
+    if (!tessellate(contours, rule, state)) return std::nullopt;
+    out.points = std::move(state.fill.points);
+    return out;
 }
 
 double signedArea(Span<const Point2> contour) noexcept {

@@ -65,11 +65,220 @@ bool filledBy(FillRule rule, int winding) noexcept {
     return rule == FillRule::NonZero ? winding != 0 : (winding % 2) != 0;
 }
 
+/// Where contours of one cluster cross or overlap (two glyphs kerned into
+/// each other, an accent on its letter), their walls would pass through
+/// each other: such a cluster's contours are replaced by the outline of
+/// the region they fill (regionBoundary), each of its points the sample it
+/// was, turned to run the way the outline does, and each crossing a corner
+/// between the two edges that meet there. Clusters without crossings stay
+/// as they are.
+void mergeCrossings(std::vector<std::vector<CurveSample>>& loops, std::vector<std::vector<Point2>>& polygons,
+                    FillRule rule) {
+    const WindingIndex index(Span<const std::vector<Point2>>(polygons.data(), polygons.size()));
+    const std::vector<std::uint32_t> cluster = index.clusters();
+    std::vector<std::vector<std::size_t>> members;
+    for (std::size_t k = 0; k < cluster.size(); ++k) {
+        if (cluster[k] >= members.size()) members.resize(cluster[k] + 1);
+        members[cluster[k]].push_back(k);
+    }
+    std::vector<bool> replaced(loops.size(), false);
+    std::vector<std::vector<CurveSample>> added;
+    std::vector<std::vector<Point2>> group;
+    std::vector<const CurveSample*> sampleOf;
+    std::vector<std::uint32_t> successor, predecessor;  // of each point on its own contour
+    for (const std::vector<std::size_t>& m : members) {
+        if (m.size() < 2) continue;
+        group.clear();
+        sampleOf.clear();
+        successor.clear();
+        predecessor.clear();
+        for (const std::size_t k : m) {
+            group.push_back(polygons[k]);
+            const auto first = static_cast<std::uint32_t>(sampleOf.size());
+            const auto n = static_cast<std::uint32_t>(loops[k].size());
+            for (std::uint32_t i = 0; i < n; ++i) {
+                sampleOf.push_back(&loops[k][i]);
+                successor.push_back(first + (i + 1) % n);
+                predecessor.push_back(first + (i + n - 1) % n);
+            }
+        }
+        const std::optional<PlanarBoundary> boundary =
+            regionBoundary(Span<const std::vector<Point2>>(group.data(), group.size()), rule);
+        if (!boundary) continue;
+        // Nothing crosses, touches or overlaps where the outline is the
+        // contours themselves: as many loops, every point on one, none added.
+        std::size_t onLoops = 0;
+        for (const std::vector<std::uint32_t>& ids : boundary->loops) onLoops += ids.size();
+        if (boundary->points.size() == sampleOf.size() && boundary->loops.size() == m.size() &&
+            onLoops == sampleOf.size())
+            continue;
+        for (const std::size_t k : m) replaced[k] = true;
+        for (const std::vector<std::uint32_t>& loopIds : boundary->loops) {
+            // Points the outline passes twice in a row (a crossing at a
+            // contour's own point) count once.
+            std::vector<std::uint32_t> ids;
+            for (const std::uint32_t id : loopIds)
+                if (ids.empty() || boundary->points[id] != boundary->points[ids.back()]) ids.push_back(id);
+            while (ids.size() > 1 && boundary->points[ids.back()] == boundary->points[ids.front()]) ids.pop_back();
+            // Points on a straight stretch of the outline (where it runs
+            // along another contour's side past a corner of it) add nothing
+            // to a wall, and give the caps three points on a line.
+            for (bool dropped = true; dropped && ids.size() > 3;) {
+                dropped = false;
+                for (std::size_t i = 0; i < ids.size() && ids.size() > 3; ++i) {
+                    const Point2 a = boundary->points[ids[(i + ids.size() - 1) % ids.size()]];
+                    const Point2 b = boundary->points[ids[i]], c = boundary->points[ids[(i + 1) % ids.size()]];
+                    const Point2 u = b - a, v = c - b;
+                    const double cross = u.x * v.y - u.y * v.x;
+                    if (std::abs(cross) > 1e-12 * glm::length(u) * glm::length(v) || glm::dot(u, v) <= 0.0) continue;
+                    ids.erase(ids.begin() + std::ptrdiff_t(i));
+                    dropped = true;
+                }
+            }
+            const std::size_t n = ids.size();
+            if (n < 3) continue;
+            std::vector<CurveSample> loop;
+            for (std::size_t i = 0; i < n; ++i) {
+                const Point2 p = boundary->points[ids[i]];
+                const Point2 before = boundary->points[ids[(i + n - 1) % n]],
+                             after = boundary->points[ids[(i + 1) % n]];
+                CurveSample c;
+                if (ids[i] < sampleOf.size()) {
+                    c = *sampleOf[ids[i]];
+                    // Whether the outline runs the contour's way here: by
+                    // its neighbours on the contour, else (between two
+                    // crossings) by the tangents.
+                    const std::uint32_t next = ids[(i + 1) % n], previous = ids[(i + n - 1) % n];
+                    bool backwards = glm::dot(Vec3(after - before, 0.0), c.tangent + c.tangentIn) < 0.0;
+                    if (next == successor[ids[i]] || previous == predecessor[ids[i]]) backwards = false;
+                    if (next == predecessor[ids[i]] || previous == successor[ids[i]]) backwards = true;
+                    if (backwards) {  // the outline runs the other way
+                        const Vec3 in = c.tangentIn;
+                        c.tangentIn = -c.tangent;
+                        c.tangent = -in;
+                    }
+                    // Where the outline leaves the contour here (onto
+                    // another one lying along it), the edge's own direction
+                    // is the tangent on that side: a corner.
+                    const Vec3 in = Vec3(glm::normalize(p - before), 0.0), out = Vec3(glm::normalize(after - p), 0.0);
+                    if (glm::dot(in, c.tangentIn) < 0.5) c.tangentIn = in;
+                    if (glm::dot(out, c.tangent) < 0.5) c.tangent = out;
+                } else {
+                    c.position = Point3(p, 0.0);
+                    c.tangentIn = Vec3(glm::normalize(p - before), 0.0);
+                    c.tangent = Vec3(glm::normalize(after - p), 0.0);
+                }
+                loop.push_back(c);
+            }
+            added.push_back(std::move(loop));
+        }
+    }
+    if (added.empty()) return;
+    std::vector<std::vector<CurveSample>> keptLoops;
+    std::vector<std::vector<Point2>> keptPolygons;
+    for (std::size_t k = 0; k < loops.size(); ++k) {
+        if (replaced[k]) continue;
+        keptLoops.push_back(std::move(loops[k]));
+        keptPolygons.push_back(std::move(polygons[k]));
+    }
+    for (std::vector<CurveSample>& loop : added) {
+        std::vector<Point2> polygon;
+        for (const CurveSample& c : loop) polygon.emplace_back(c.position.x, c.position.y);
+        keptLoops.push_back(std::move(loop));
+        keptPolygons.push_back(std::move(polygon));
+    }
+    loops = std::move(keptLoops);
+    polygons = std::move(keptPolygons);
+}
+
 }  // namespace
 
-bool filledOnLeft(Span<const std::vector<Point2>> contours, std::size_t k, FillRule rule) noexcept {
+WindingIndex::WindingIndex(Span<const std::vector<Point2>> contours) : contours_(contours) {
+    bounds_.reserve(contours.size());
+    Point2 lo(INFINITY), hi(-INFINITY);
+    for (const std::vector<Point2>& c : contours) {
+        Bounds b{Point2(INFINITY), Point2(-INFINITY)};
+        for (const Point2& p : c) b.lo = glm::min(b.lo, p), b.hi = glm::max(b.hi, p);
+        if (!c.empty()) lo = glm::min(lo, b.lo), hi = glm::max(hi, b.hi);
+        bounds_.push_back(b);
+    }
+    if (contours.size() == 0 || !(hi.x >= lo.x) || !(hi.y >= lo.y)) return;
+    // About as many cells as contours, square ones over the whole box.
+    const Point2 extent = hi - lo;
+    const double area = std::max(extent.x * extent.y, 1e-300);
+    cell_ = std::max({std::sqrt(area / double(contours.size())), extent.x / 4096.0, extent.y / 4096.0, 1e-300});
+    columns_ = std::size_t(extent.x / cell_) + 1;
+    rows_ = std::size_t(extent.y / cell_) + 1;
+    origin_ = lo;
+    const auto cellsOf = [&](const Bounds& b, auto&& visit) {
+        const std::size_t x0 = std::size_t((b.lo.x - lo.x) / cell_), x1 = std::size_t((b.hi.x - lo.x) / cell_);
+        const std::size_t y0 = std::size_t((b.lo.y - lo.y) / cell_), y1 = std::size_t((b.hi.y - lo.y) / cell_);
+        for (std::size_t y = y0; y <= std::min(y1, rows_ - 1); ++y)
+            for (std::size_t x = x0; x <= std::min(x1, columns_ - 1); ++x) visit(y * columns_ + x);
+    };
+    // Counted, then filled: each cell's contours in one array.
+    start_.assign(columns_ * rows_ + 1, 0);
+    for (const Bounds& b : bounds_)
+        if (b.lo.x <= b.hi.x) cellsOf(b, [&](std::size_t c) { ++start_[c + 1]; });
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    entries_.resize(start_.back());
+    std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
+    for (std::size_t k = 0; k < bounds_.size(); ++k)
+        if (bounds_[k].lo.x <= bounds_[k].hi.x)
+            cellsOf(bounds_[k], [&](std::size_t c) { entries_[next[c]++] = static_cast<std::uint32_t>(k); });
+}
+
+int WindingIndex::operator()(const Point2& p) const noexcept {
+    if (columns_ == 0 || !(p.x >= origin_.x) || !(p.y >= origin_.y)) return 0;
+    const std::size_t x = std::size_t((p.x - origin_.x) / cell_), y = std::size_t((p.y - origin_.y) / cell_);
+    if (x >= columns_ || y >= rows_) return 0;
+    // A contour winds about p only if its box holds p, and then the cell
+    // of p lists it.
+    int w = 0;
+    const std::size_t c = y * columns_ + x;
+    for (std::uint32_t e = start_[c]; e < start_[c + 1]; ++e) {
+        const std::uint32_t k = entries_[e];
+        const Bounds& b = bounds_[k];
+        if (p.x < b.lo.x || p.x > b.hi.x || p.y < b.lo.y || p.y > b.hi.y) continue;
+        w += windingNumber(Span<const std::vector<Point2>>(&contours_[k], 1), p);
+    }
+    return w;
+}
+
+std::vector<std::uint32_t> WindingIndex::clusters() const {
+    // Union-find over the pairs of polylines listed in one cell whose boxes
+    // overlap: two boxes that overlap share a cell.
+    std::vector<std::uint32_t> parent(bounds_.size());
+    for (std::size_t k = 0; k < parent.size(); ++k) parent[k] = static_cast<std::uint32_t>(k);
+    const auto root = [&](std::uint32_t k) {
+        while (parent[k] != k) k = parent[k] = parent[parent[k]];
+        return k;
+    };
+    for (std::size_t c = 0; c + 1 < start_.size(); ++c)
+        for (std::uint32_t e = start_[c]; e < start_[c + 1]; ++e)
+            for (std::uint32_t f = e + 1; f < start_[c + 1]; ++f) {
+                const Bounds &a = bounds_[entries_[e]], &b = bounds_[entries_[f]];
+                if (a.hi.x < b.lo.x || b.hi.x < a.lo.x || a.hi.y < b.lo.y || b.hi.y < a.lo.y) continue;
+                const std::uint32_t ra = root(entries_[e]), rb = root(entries_[f]);
+                if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+            }
+    std::vector<std::uint32_t> number(bounds_.size(), 0xffffffffu), out(bounds_.size());
+    std::uint32_t next = 0;
+    for (std::size_t k = 0; k < bounds_.size(); ++k) {
+        const std::uint32_t r = root(static_cast<std::uint32_t>(k));
+        if (number[r] == 0xffffffffu) number[r] = next++;
+        out[k] = number[r];
+    }
+    return out;
+}
+
+bool filledOnLeft(Span<const std::vector<Point2>> contours, std::size_t k, FillRule rule) {
+    return filledOnLeft(WindingIndex(contours), k, rule);
+}
+
+bool filledOnLeft(const WindingIndex& index, std::size_t k, FillRule rule) noexcept {
     // Just left of the middle of the contour's longest edge.
-    const std::vector<Point2>& polygon = contours[k];
+    const std::vector<Point2>& polygon = index.contours()[k];
     const std::size_t n = polygon.size();
     std::size_t longest = 0;
     double length = 0.0;
@@ -81,7 +290,7 @@ bool filledOnLeft(Span<const std::vector<Point2>> contours, std::size_t k, FillR
     const Point2 a = polygon[longest], b = polygon[(longest + 1) % n];
     const Point2 left = Point2(a.y - b.y, b.x - a.x) / length;
     const Point2 probe = 0.5 * (a + b) + (1e-4 * length) * left;
-    return filledBy(rule, windingNumber(contours, probe));
+    return filledBy(rule, index(probe));
 }
 
 template <class Real>
@@ -98,8 +307,10 @@ SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours,
         loops.push_back(std::move(loop));
         polygons.push_back(std::move(polygon));
     }
+    mergeCrossings(loops, polygons, params.rule);
     auto& mesh = out.mesh;
     const Span<const std::vector<Point2>> all(polygons.data(), polygons.size());
+    const WindingIndex winding(all);
     std::size_t total = 0;
     for (const auto& l : loops) total += l.size();
     const double bevel = params.bevel > 0.0 && params.bevel < params.depth ? params.bevel : 0.0;
@@ -119,7 +330,7 @@ SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours,
         const std::vector<CurveSample>& loop = loops[k];
         const std::vector<Point2>& polygon = polygons[k];
         const std::size_t n = loop.size();
-        const bool facesRight = filledOnLeft(all, k, params.rule);
+        const bool facesRight = filledOnLeft(winding, k, params.rule);
         // The wall's outward normal in the plane at a tangent: the side it faces.
         const auto outward = [&](const Vec3& t) {
             const Point2 right = glm::normalize(Point2(t.y, -t.x));
@@ -226,29 +437,50 @@ SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours,
     if (!params.caps || loops.empty()) return out;
     // The caps share the rings' vertices: the fill's points are every
     // outline's in order, then any crossing, which gets a vertex of its own.
+    // Each cluster of contours (boxes overlapping) is filled on its own: a
+    // page of letters as many small fills, not one of the whole page.
+    const std::vector<std::uint32_t> cluster = winding.clusters();
+    std::vector<std::vector<std::size_t>> members;
+    for (std::size_t k = 0; k < cluster.size(); ++k) {
+        if (cluster[k] >= members.size()) members.resize(cluster[k] + 1);
+        members[cluster[k]].push_back(k);
+    }
     const auto cap = [&](const std::vector<std::vector<Point2>>& outlines,
                          const std::vector<std::vector<std::uint32_t>>& rings, Real z, bool up) {
-        const std::optional<PlanarFill> fill =
-            fillContours(Span<const std::vector<Point2>>(outlines.data(), outlines.size()), params.rule);
-        if (!fill) return false;
-        std::vector<std::uint32_t> at;
-        for (const std::vector<std::uint32_t>& r : rings) at.insert(at.end(), r.begin(), r.end());
-        const std::size_t given = at.size();
-        for (std::size_t p = given; p < fill->points.size(); ++p) {
-            at.push_back(static_cast<std::uint32_t>(mesh.positions.size()));
-            mesh.positions.push_back(V3(Real(fill->points[p].x), Real(fill->points[p].y), z));
-        }
         const auto normal = static_cast<std::uint32_t>(mesh.normals.size());
         mesh.normals.push_back(V3(Real(0), Real(0), Real(up ? 1 : -1)));
-        for (std::size_t t = 0; t + 2 < fill->triangles.size(); t += 3) {
-            const std::uint32_t a = fill->triangles[t], b = fill->triangles[t + 1], c = fill->triangles[t + 2];
-            if (up)
-                mesh.indices.insert(mesh.indices.end(), {at[a], at[b], at[c]});
-            else
-                mesh.indices.insert(mesh.indices.end(), {at[a], at[c], at[b]});
-            mesh.normalIndices.insert(mesh.normalIndices.end(), {normal, normal, normal});
+        bool closed = true;
+        std::vector<std::vector<Point2>> group;
+        std::vector<std::uint32_t> at;
+        for (const std::vector<std::size_t>& m : members) {
+            group.clear();
+            at.clear();
+            for (const std::size_t k : m) {
+                group.push_back(outlines[k]);
+                at.insert(at.end(), rings[k].begin(), rings[k].end());
+            }
+            const std::optional<PlanarFill> fill =
+                fillContours(Span<const std::vector<Point2>>(group.data(), group.size()), params.rule);
+            if (!fill) {
+                closed = false;
+                continue;
+            }
+            const std::size_t given = at.size();
+            for (std::size_t p = given; p < fill->points.size(); ++p) {
+                at.push_back(static_cast<std::uint32_t>(mesh.positions.size()));
+                mesh.positions.push_back(V3(Real(fill->points[p].x), Real(fill->points[p].y), z));
+            }
+            for (std::size_t t = 0; t + 2 < fill->triangles.size(); t += 3) {
+                const std::uint32_t a = fill->triangles[t], b = fill->triangles[t + 1], c = fill->triangles[t + 2];
+                if (up)
+                    mesh.indices.insert(mesh.indices.end(), {at[a], at[b], at[c]});
+                else
+                    mesh.indices.insert(mesh.indices.end(), {at[a], at[c], at[b]});
+                mesh.normalIndices.insert(mesh.normalIndices.end(), {normal, normal, normal});
+            }
+            closed = closed && fill->points.size() == given;
         }
-        return fill->points.size() == given;
+        return closed;
     };
     const bool bottomClosed = cap(polygons, bottomRings, bottomZ, false);
     const bool topClosed = cap(bevel > 0.0 ? insets : polygons, capRings, topZ, true);

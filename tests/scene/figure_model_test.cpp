@@ -12,6 +12,7 @@
 #include "swept/io.h"
 #include "swept/io/model_files.h"
 #include "swept/mesh/check.h"
+#include "swept/mesh/intersections.h"
 #include "swept/scene/budget.h"
 #include "swept/scene/exact_form.h"
 #include "swept/scene/swp_format.h"
@@ -151,6 +152,20 @@ TEST(FigureModel, BevelledLettersStayClosedSolidsOfTheirGenus) {
     EXPECT_EQ(firstParseError("circ c 8 1\nextrude e 4 1 1 c bevel=1\n"),
               "bad.swp:2:25: error: bevel= of extrude 'e' is 1, not less than its DEPTH 1; the chamfer must leave "
               "some wall below it");
+}
+
+TEST(FigureModel, KernedLettersThatOverlapAreOneSolid) {
+    SWEPT_REQUIRE_DEJAVU();
+    // DejaVu Sans kerns these pairs into each other (f's hook over T's bar,
+    // the two T bars end to end, an arm of Y on the other's): their outlines
+    // cross or touch, and the extrusion takes their union.
+    for (const char* pair : {"fT", "TT", "YY", "TY", "KT", "KA"}) {
+        const SwpModel model = loaded(std::string("text t 4 \"") + pair + "\" font=" + kDejaVuSans +
+                                      " size=13.889 tolerance=0.013889\nextrude e 1 2 1 t\n");
+        const SurfaceMesh<double> s = buildSurface<double>(model, 1, {});
+        expectClosedSolid(s, pair);
+        EXPECT_FALSE(findSelfIntersections(asFloat(s.mesh)).intersects()) << pair;
+    }
 }
 
 TEST(FigureModel, ExtrudedTextIsWithinTheToleranceOfItsGlyphs) {

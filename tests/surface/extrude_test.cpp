@@ -157,9 +157,18 @@ TEST(Extrude, WithoutCapsOnlyWallsAndOpen) {
     EXPECT_EQ(checkMesh(s.mesh).boundaryEdges, 60u);
 }
 
-TEST(Extrude, CrossingContoursAreNotClaimedClosedAndTinyOnesAreLeftOut) {
+TEST(Extrude, CrossingContoursAreMergedAndTinyOnesAreLeftOut) {
+    // Two discs that cross: one solid, their union.
     const std::vector<std::vector<CurveSample>> crossing{circle({0, 0}, 1.0, 32), circle({1, 0}, 1.0, 32)};
-    EXPECT_FALSE(extrudeContours<float>(crossing, {}).closed);
+    const SurfaceMesh<float> merged = extrudeContours<float>(crossing, {});
+    const MeshCheck c = checkMesh(merged.mesh);
+    EXPECT_TRUE(merged.closed);
+    EXPECT_TRUE(c.watertight());
+    EXPECT_EQ(c.invertedFaces + c.misorientedEdges + c.degenerate, 0u);
+    EXPECT_EQ(eulerCharacteristic(merged.mesh), 2);
+    const double disc = polygonArea(crossing[0]);
+    EXPECT_GT(c.signedVolume, disc);
+    EXPECT_LT(c.signedVolume, 2.0 * disc);
     std::vector<CurveSample> two = circle({0, 0}, 1.0, 2);
     const std::vector<std::vector<CurveSample>> degenerate{two};
     EXPECT_EQ(extrudeContours<float>(degenerate, {}).mesh.triangleCount(), 0u);
@@ -253,6 +262,26 @@ TEST(Extrude, ABevelOnARingKeepsItsGenus) {
     const double area = polygonArea(ring[0]) + polygonArea(ring[1]);
     EXPECT_LT(c.signedVolume, area * 0.5);
     EXPECT_GT(c.signedVolume, area * 0.4);
+}
+
+TEST(Extrude, OverlappingOutlinesAreExtrudedAsTheirUnion) {
+    // Two squares overlapping by a quarter (crossing), and two squares
+    // side by side sharing part of an edge (touching): each pair one solid,
+    // the union's area times the depth, as the fill rule says the region is.
+    const std::vector<std::vector<CurveSample>> crossing{polygonSamples({{0, 0}, {2, 0}, {2, 2}, {0, 2}}),
+                                                         polygonSamples({{1, 1}, {3, 1}, {3, 3}, {1, 3}})};
+    const std::vector<std::vector<CurveSample>> touching{polygonSamples({{0, 0}, {2, 0}, {2, 2}, {0, 2}}),
+                                                         polygonSamples({{2, 1}, {4, 1}, {4, 3}, {2, 3}})};
+    ExtrudeParams p;
+    p.depth = 0.5;
+    expectSolid(extrudeContours<float>(crossing, p), 7.0 * 0.5, 2, "crossing");
+    expectSolid(extrudeContours<float>(touching, p), 8.0 * 0.5, 2, "touching");
+    // A square inside a larger one, wound the same way: nonzero fills both
+    // as one (no hole), even-odd makes it a hole; neither crosses.
+    const std::vector<std::vector<CurveSample>> nested{polygonSamples({{0, 0}, {4, 0}, {4, 4}, {0, 4}}),
+                                                       polygonSamples({{1, 1}, {3, 1}, {3, 3}, {1, 3}})};
+    p.rule = FillRule::EvenOdd;
+    expectSolid(extrudeContours<float>(nested, p), 12.0 * 0.5, 0, "nested, even-odd");
 }
 
 }  // namespace

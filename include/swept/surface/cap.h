@@ -34,6 +34,25 @@ struct PlanarFill {
 [[nodiscard]] std::optional<PlanarFill> fillContours(Span<const std::vector<Point2>> contours,
                                                      FillRule rule = FillRule::NonZero);
 
+/// The boundary of a region of the plane.
+struct PlanarBoundary {
+    /// The contours' points, contour after contour in their order, then any
+    /// point added where two contours (or one with itself) cross.
+    std::vector<Point2> points;
+    /// Closed loops of indices into points, the last joined to the first:
+    /// outlines counter-clockwise, holes clockwise; they neither cross nor
+    /// overlap.
+    std::vector<std::vector<std::uint32_t>> loops;
+};
+
+/// The boundary of the region that closed contours bound by the fill rule,
+/// as fillContours finds the region (GLU's tessellator, boundary only):
+/// where contours overlap or cross (two glyphs kerned into each other, a
+/// letter's accent on its body), their union's outline. nullopt where it
+/// fails, as fillContours.
+[[nodiscard]] std::optional<PlanarBoundary> regionBoundary(Span<const std::vector<Point2>> contours,
+                                                           FillRule rule = FillRule::NonZero);
+
 /// The signed area of a closed contour (positive when counter-clockwise).
 [[nodiscard]] double signedArea(Span<const Point2> contour) noexcept;
 
