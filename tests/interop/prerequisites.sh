@@ -15,10 +15,10 @@ command -v node > /dev/null || unavailable "node is not installed"
 [ -d "$here/node_modules" ] || unavailable "tests/interop/node_modules is missing (npm ci installs it)"
 # Every package at the version package.json pins (an install from an older
 # lock file would check with other loaders). Read with sed, not node: this
-# runs for every test.
+# runs for every test. Packages indent with blanks or tabs (@xmldom/xmldom).
 stale=""
 while read -r name version; do
-  found="$(sed -n 's/^ *"version": *"\([^"]*\)",*$/\1/p' "$here/node_modules/$name/package.json" 2> /dev/null | head -n 1)"
+  found="$(sed -n 's/^[[:space:]]*"version":[[:space:]]*"\([^"]*\)",*[[:space:]]*$/\1/p' "$here/node_modules/$name/package.json" 2> /dev/null | head -n 1)"
   [ "$found" = "$version" ] || stale+=" ${name} ${found:-missing}, not ${version};"
 done < <(sed -n '/"dependencies": {/,/}/s/^ *"\([^"]*\)": "\([^"]*\)",*$/\1 \2/p' "$here/package.json")
 [ -z "$stale" ] || unavailable "tests/interop/node_modules holds other versions than package.json pins:$stale"
