@@ -12,6 +12,7 @@
 
 #include "swept/scene/build.h"
 #include "swept/scene/swp_parse.h"
+#include "font_support.h"
 #include "test_support.h"
 
 namespace swept::test {
@@ -88,6 +89,30 @@ TEST(ToolkitCli, InfoDescribesEveryCurve) {
     EXPECT_TRUE(contains(b[3], "degree 3, 4 pieces")) << b[3];
     EXPECT_TRUE(contains(b[3], "joints: 4")) << b[3];
     EXPECT_TRUE(contains(b[3], "(closing)")) << b[3];
+}
+
+TEST(ToolkitCli, InfoAndSvgDescribeAndDrawFigures) {
+    // The name plate's text: its font, glyphs and contours, its segments by
+    // degree (TrueType: lines and quadratics only); the logo's SVG element.
+    SWEPT_REQUIRE_DEJAVU();
+    const RunResult r = runSwept({"info", SWEPT_SOURCE_DIR "/examples/nameplate.swp", "--curve", "name"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("text 'name' (line 2): text outlined in a font\n", 0), 0u) << r.out;
+    EXPECT_TRUE(contains(r.out, "DejaVuSans-Bold.ttf, 5 glyphs at size 2\n")) << r.out;
+    EXPECT_TRUE(contains(r.out, "  7 contours (7 closed), fill rule nonzero\n")) << r.out;
+    EXPECT_TRUE(contains(r.out, " quadratics, 0 cubics; ")) << r.out;
+    const RunResult logo = runSwept({"info", SWEPT_SOURCE_DIR "/examples/coin.swp", "--curve", "star"});
+    ASSERT_EQ(logo.status, 0) << logo.err;
+    EXPECT_TRUE(contains(logo.out, "  file logo.svg, element 'star'\n")) << logo.out;
+    EXPECT_TRUE(contains(logo.out, "  2 paths (2 closed), fill rule evenodd\n")) << logo.out;
+    EXPECT_TRUE(contains(logo.out, "(4 rational: arcs of conics)")) << logo.out;
+    // svg draws each contour as a path of its own, exactly: name-1 ... name-7.
+    const RunResult svg = runSwept({"svg", SWEPT_SOURCE_DIR "/examples/nameplate.swp", "--curve", "name", "-o", "-"});
+    ASSERT_EQ(svg.status, 0) << svg.err;
+    EXPECT_TRUE(contains(svg.out, "id=\"name-1\"")) << svg.out;
+    EXPECT_TRUE(contains(svg.out, "id=\"name-7\"")) << svg.out;
+    EXPECT_FALSE(contains(svg.out, "id=\"name-8\"")) << svg.out;
+    EXPECT_TRUE(contains(svg.out, " Q ")) << svg.out;
 }
 
 TEST(ToolkitCli, InfoListsEveryCurveOfTheExample) {
