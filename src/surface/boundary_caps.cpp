@@ -1,9 +1,9 @@
 #include "swept/surface/boundary_caps.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
-#include <array>
 #include <map>
 #include <optional>
 #include <vector>
@@ -94,7 +94,8 @@ BoundaryCaps capPlanarBoundaries(BasicMesh<Real>& mesh, double flatness) {
             if (grouped[h] || std::abs(glm::dot(loops[h].normal, loops[g].normal)) < 1.0 - 1e-9) continue;
             bool inPlane = true;
             for (const std::uint32_t i : loops[h].vertices)
-                inPlane = inPlane && std::abs(glm::dot(Point3(mesh.positions[i]) - loops[g].centre, loops[g].normal)) <= reach;
+                inPlane = inPlane &&
+                          std::abs(glm::dot(Point3(mesh.positions[i]) - loops[g].centre, loops[g].normal)) <= reach;
             if (!inPlane) continue;
             group.push_back(h);
             grouped[h] = true;
@@ -136,7 +137,8 @@ BoundaryCaps capPlanarBoundaries(BasicMesh<Real>& mesh, double flatness) {
             // alone, facing back), the cap there faces back too.
             bool back = false;
             if (mixed) {
-                const Point2 inside = (fill->points[corner[0]] + fill->points[corner[1]] + fill->points[corner[2]]) / 3.0;
+                const Point2 inside =
+                    (fill->points[corner[0]] + fill->points[corner[1]] + fill->points[corner[2]]) / 3.0;
                 back = windingNumber(Span<const std::vector<Point2>>(contours.data(), contours.size()), inside) < 0;
             }
             if (back) {

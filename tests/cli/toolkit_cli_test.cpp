@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "font_support.h"
 #include "swept/scene/build.h"
 #include "swept/scene/swp_parse.h"
-#include "font_support.h"
 #include "test_support.h"
 
 namespace swept::test {
