@@ -297,8 +297,11 @@ PipelineReport runPipeline(std::string_view text, const PipelineLimits& limits) 
                 byDistance.steps = 1;
                 checkSamples(sampleObject(byDistance, options), o, check);
             }
-        } else {
-            if (o.kind == ObjectKind::Gcyl) checkFrames(sampleCurve(model, o.sweep.object, options, &o), o, check);
+        } else if (isSurface(o.kind)) {
+            // A figure's paths (text, svg) are read from files, which the
+            // pipeline does not read: a surface over one builds from none.
+            if (o.kind == ObjectKind::Gcyl && !isFigure(model.objects[o.sweep.object].kind))
+                checkFrames(sampleCurve(model, o.sweep.object, options, &o), o, check);
             buildAndWrite(model, i, options, check);
         }
     }
