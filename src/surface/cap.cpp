@@ -145,10 +145,20 @@ void removeFlatTriangles(PlanarFill& fill) {
                 if (l > longest) longest = l, mid = k;
             }
             const std::uint32_t m = tri[3 * d + mid], p = tri[3 * d + (mid + 1) % 3], q = tri[3 * d + (mid + 2) % 3];
+            // A flat triangle that cannot be split now is tried again on the
+            // next pass, after its neighbours have been.
             const std::array<std::uint32_t, 3>& onPq = edges[key(p, q)];
-            if (onPq[2] != kNone || onPq[0] == kNone || onPq[1] == kNone) continue;
+            if (onPq[2] != kNone || onPq[0] == kNone || onPq[1] == kNone) {
+                again.push_back(d);
+                continue;
+            }
             const std::uint32_t n = onPq[0] == d ? onPq[1] : onPq[0];
             if (n == d) continue;
+            // A neighbour that is flat too is split later, from its own side.
+            if (isFlat(fill, n) && pass + 1 < 8) {
+                again.push_back(d);
+                continue;
+            }
             // The neighbour as (u, v, x), counter-clockwise, {u, v} = {p, q};
             // skipped when m and x are joined already.
             std::size_t at = 3;
@@ -156,7 +166,10 @@ void removeFlatTriangles(PlanarFill& fill) {
                 if (tri[3 * n + k] != p && tri[3 * n + k] != q) at = k;
             if (at == 3 || m == p || m == q || p == q) continue;
             const std::uint32_t x = tri[3 * n + at], u = tri[3 * n + (at + 1) % 3], v = tri[3 * n + (at + 2) % 3];
-            if (x == m || edges.count(key(m, x)) != 0) continue;
+            if (x == m || edges.count(key(m, x)) != 0) {
+                again.push_back(d);
+                continue;
+            }
             const auto dd = static_cast<std::uint32_t>(d);
             // d becomes (u, m, x), n becomes (m, v, x).
             edges.erase(key(p, q));

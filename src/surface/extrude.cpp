@@ -65,6 +65,48 @@ bool filledBy(FillRule rule, int winding) noexcept {
     return rule == FillRule::NonZero ? winding != 0 : (winding % 2) != 0;
 }
 
+/// The crossing of two of the contours' edges nearest to `near` (a point
+/// the tessellator found there), computed from those edges: libtess's
+/// points stray from them by up to about 1e-8 of their size, enough to
+/// turn a point on an axis-parallel edge into a sliver's corner once
+/// rounded to float. An edge along an axis keeps its coordinate exactly.
+Point2 exactCrossing(const std::vector<std::vector<Point2>>& contours, const Point2& near) {
+    struct Edge {
+        Point2 a, b;
+        double distance;
+    };
+    Edge best[2] = {{near, near, INFINITY}, {near, near, INFINITY}};
+    for (const std::vector<Point2>& c : contours)
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            const Point2 a = c[i], b = c[(i + 1) % c.size()];
+            const Point2 d = b - a;
+            const double length2 = glm::dot(d, d);
+            if (!(length2 > 0.0)) continue;
+            const double t = std::clamp(glm::dot(near - a, d) / length2, 0.0, 1.0);
+            const double distance = glm::length(a + t * d - near);
+            if (distance < best[0].distance) {
+                best[1] = best[0];
+                best[0] = {a, b, distance};
+            } else if (distance < best[1].distance) {
+                best[1] = {a, b, distance};
+            }
+        }
+    if (!(best[1].distance < INFINITY)) return near;
+    const Point2 d0 = best[0].b - best[0].a, d1 = best[1].b - best[1].a;
+    const double det = d0.x * d1.y - d0.y * d1.x;
+    const double size = std::max({glm::length(d0), glm::length(d1), 1e-300});
+    if (!(std::abs(det) > 1e-12 * size * size)) return near;  // parallel: keep libtess's point
+    const Point2 w = best[1].a - best[0].a;
+    const double t = (w.x * d1.y - w.y * d1.x) / det;
+    Point2 q = best[0].a + t * d0;
+    // Along an axis the line's own coordinate, exactly.
+    if (d0.x == 0.0) q.x = best[0].a.x;
+    if (d0.y == 0.0) q.y = best[0].a.y;
+    if (d1.x == 0.0) q.x = best[1].a.x;
+    if (d1.y == 0.0) q.y = best[1].a.y;
+    return glm::length(q - near) <= 1e-6 * size ? q : near;
+}
+
 /// Where contours of one cluster cross or overlap (two glyphs kerned into
 /// each other, an accent on its letter), their walls would pass through
 /// each other: such a cluster's contours are replaced by the outline of
@@ -164,9 +206,10 @@ void mergeCrossings(std::vector<std::vector<CurveSample>>& loops, std::vector<st
                     if (glm::dot(in, c.tangentIn) < 0.5) c.tangentIn = in;
                     if (glm::dot(out, c.tangent) < 0.5) c.tangent = out;
                 } else {
-                    c.position = Point3(p, 0.0);
-                    c.tangentIn = Vec3(glm::normalize(p - before), 0.0);
-                    c.tangent = Vec3(glm::normalize(after - p), 0.0);
+                    const Point2 q = exactCrossing(group, p);
+                    c.position = Point3(q, 0.0);
+                    c.tangentIn = Vec3(glm::normalize(q - before), 0.0);
+                    c.tangent = Vec3(glm::normalize(after - q), 0.0);
                 }
                 loop.push_back(c);
             }

@@ -159,7 +159,7 @@ TEST(FigureModel, KernedLettersThatOverlapAreOneSolid) {
     // DejaVu Sans kerns these pairs into each other (f's hook over T's bar,
     // the two T bars end to end, an arm of Y on the other's): their outlines
     // cross or touch, and the extrusion takes their union.
-    for (const char* pair : {"fT", "TT", "YY", "TY", "KT", "KA"}) {
+    for (const char* pair : {"fT", "TT", "YY", "TY", "KT", "KA", "fY", "fV"}) {
         const SwpModel model = loaded(std::string("text t 4 \"") + pair + "\" font=" + kDejaVuSans +
                                       " size=13.889 tolerance=0.013889\nextrude e 1 2 1 t\n");
         const SurfaceMesh<double> s = buildSurface<double>(model, 1, {});
