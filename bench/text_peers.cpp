@@ -240,6 +240,41 @@ Box boxOf(const std::vector<CurveSample>& contour) {
     return b;
 }
 
+/// Whether two edges of the contours (of different contours, or of one
+/// that are not neighbours) cross or touch: by orientation tests on every
+/// pair of edges whose boxes overlap, apart from the library's code.
+bool contoursMeet(Span<const std::vector<CurveSample>> contours) {
+    struct Segment {
+        Point2 a, b;
+        std::size_t contour, index, count;
+    };
+    std::vector<Segment> segments;
+    for (std::size_t k = 0; k < contours.size(); ++k) {
+        const std::vector<CurveSample>& loop = contours[k];
+        for (std::size_t i = 0; i + 1 < loop.size(); ++i)
+            segments.push_back({Point2(loop[i].position), Point2(loop[i + 1].position), k, i, loop.size() - 1});
+    }
+    const auto turn = [](const Point2& p, const Point2& q, const Point2& r) {
+        const double t = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+        return t > 0.0 ? 1 : (t < 0.0 ? -1 : 0);
+    };
+    for (std::size_t i = 0; i < segments.size(); ++i)
+        for (std::size_t j = i + 1; j < segments.size(); ++j) {
+            const Segment &s = segments[i], &t = segments[j];
+            if (s.contour == t.contour) {  // neighbours share an end
+                const std::size_t d = t.index - s.index;
+                if (d == 1 || d + 1 == s.count) continue;
+            }
+            if (std::max(s.a.x, s.b.x) < std::min(t.a.x, t.b.x) || std::max(t.a.x, t.b.x) < std::min(s.a.x, s.b.x) ||
+                std::max(s.a.y, s.b.y) < std::min(t.a.y, t.b.y) || std::max(t.a.y, t.b.y) < std::min(s.a.y, s.b.y))
+                continue;
+            const int d1 = turn(s.a, s.b, t.a), d2 = turn(s.a, s.b, t.b), d3 = turn(t.a, t.b, s.a),
+                      d4 = turn(t.a, t.b, s.b);
+            if (d1 * d2 <= 0 && d3 * d4 <= 0) return true;  // crossing, or touching (a zero turn)
+        }
+    return false;
+}
+
 /// The contours in clusters: contours whose bounding boxes overlap, directly
 /// or through others, share a cluster (union-find over the pairs met in a
 /// grid of em-sized cells). Returns the contours' order, cluster after
@@ -576,7 +611,7 @@ int main() {
     const MeshCheck& c = run.check;
     const std::size_t clusterCount = run.clusterStart.size() - 1;
     double polygonArea = 0.0, exactArea = 0.0, perimeter = 0.0;
-    std::size_t closedClusters = 0;
+    std::size_t closedClusters = 0, comparedClusters = 0;
     double cleanVolume = 0.0, cleanArea = 0.0;  // of the clusters that are clean closed solids
     for (std::size_t g = 0; g < clusterCount; ++g) {
         double polygon = 0.0;
@@ -599,8 +634,12 @@ int main() {
         const Span<const std::vector<CurveSample>> group(run.contours.data() + run.clusterStart[g],
                                                          run.clusterStart[g + 1] - run.clusterStart[g]);
         const MeshCheck part = checkMesh(extrudeContours<float>(group, params).mesh);
-        if (judge(part, true).ok) {
-            ++closedClusters;
+        if (judge(part, true).ok) ++closedClusters;
+        // Where contours cross or touch (kerned glyphs, an accent on its
+        // letter), the solid is their union, of less area than the sum:
+        // the volume is compared where they do not.
+        if (judge(part, true).ok && !contoursMeet(group)) {
+            ++comparedClusters;
             cleanVolume += part.signedVolume;
             cleanArea += std::abs(polygon);
         }
@@ -616,7 +655,8 @@ int main() {
                 static_cast<double>(c.invertedFaces)});
     printCheck("swept", "volume_polygonAreaXdepth_exactAreaXdepth",
                {c.signedVolume, polygonArea * kDepth, exactArea * kDepth});
-    printCheck("swept", "closed_clusters_volume_areaXdepth", {cleanVolume, cleanArea * kDepth});
+    printCheck("swept", "separate_clusters_volume_areaXdepth",
+               {static_cast<double>(comparedClusters), cleanVolume, cleanArea * kDepth});
     note(
         "swept: %zu glyphs shaped (%zu missing), %zu contours in %zu clusters, %zu of them closed solids; "
         "%zu triangles, %zu vertices; %zu boundary, %zu non-manifold, %zu misoriented edges, %zu degenerate, "
@@ -626,13 +666,14 @@ int main() {
     const double volumeError = std::abs(cleanVolume - cleanArea * kDepth) / (cleanArea * kDepth);
     const double flatteningGap = std::abs(polygonArea - exactArea);
     note(
-        "swept: volume %.6f mm^3, flattened area x depth %.6f, exact area x depth %.6f; closed clusters: volume "
+        "swept: volume %.6f mm^3, flattened area x depth %.6f, exact area x depth %.6f; closed clusters whose contours "
+        "do not meet: volume "
         "%.6f, area x depth %.6f (relative gap %.2e); |flattened - exact area| %.4f mm^2 <= T x perimeter %.4f\n",
         c.signedVolume, polygonArea * kDepth, exactArea * kDepth, cleanVolume, cleanArea * kDepth, volumeError,
         flatteningGap, kTolerance * perimeter);
     expect(run.text.glyphs == lineCount * kPerLine && run.text.missing.empty(), "every character is one glyph");
     expect(c.triangles > 0 && c.nonFinite == 0 && c.badIndices == 0, "the mesh is finite and indexed");
-    expect(volumeError < 1e-5, "closed clusters: volume = flattened area x depth");
+    expect(volumeError < 1e-5, "closed clusters whose contours do not meet: volume = flattened area x depth");
     expect(flatteningGap <= kTolerance * perimeter, "flattened area within T x perimeter of the exact area");
 
     // OpenSCAD's $fn: the largest k whose uniform-step error is still >= T.
