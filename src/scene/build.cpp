@@ -260,10 +260,6 @@ std::vector<SampledPath> sampleFigure(const SwpObject& figure, const BuildOption
     return out;
 }
 
-std::vector<SampledPath> samplePathsOf(const SwpObject& o, const BuildOptions& options) {
-    if (isFigure(o.kind)) return sampleFigure(o, options);
-    return {SampledPath{sampleObject(o, options), curveCloses(o)}};
-}
 
 std::optional<double> surfaceTolerance(const SwpObject& surface, const BuildOptions& options) noexcept {
     if (options.tolerance) return options.tolerance;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 namespace swept {
 
@@ -114,15 +115,10 @@ Point2 exactCrossing(const std::vector<std::vector<Point2>>& contours, const Poi
 /// was, turned to run the way the outline does, and each crossing a corner
 /// between the two edges that meet there. Clusters without crossings stay
 /// as they are.
-void mergeCrossings(std::vector<std::vector<CurveSample>>& loops, std::vector<std::vector<Point2>>& polygons,
-                    FillRule rule) {
-    const WindingIndex index(Span<const std::vector<Point2>>(polygons.data(), polygons.size()));
-    const std::vector<std::uint32_t> cluster = index.clusters();
-    std::vector<std::vector<std::size_t>> members;
-    for (std::size_t k = 0; k < cluster.size(); ++k) {
-        if (cluster[k] >= members.size()) members.resize(cluster[k] + 1);
-        members[cluster[k]].push_back(k);
-    }
+/// Returns whether any cluster (`members`: the contours of each) was
+/// replaced.
+bool mergeCrossings(std::vector<std::vector<CurveSample>>& loops, std::vector<std::vector<Point2>>& polygons,
+                    const std::vector<std::vector<std::size_t>>& members, FillRule rule) {
     std::vector<bool> replaced(loops.size(), false);
     std::vector<std::vector<CurveSample>> added;
     std::vector<std::vector<Point2>> group;
@@ -216,7 +212,7 @@ void mergeCrossings(std::vector<std::vector<CurveSample>>& loops, std::vector<st
             added.push_back(std::move(loop));
         }
     }
-    if (added.empty()) return;
+    if (added.empty()) return false;
     std::vector<std::vector<CurveSample>> keptLoops;
     std::vector<std::vector<Point2>> keptPolygons;
     for (std::size_t k = 0; k < loops.size(); ++k) {
@@ -232,6 +228,19 @@ void mergeCrossings(std::vector<std::vector<CurveSample>>& loops, std::vector<st
     }
     loops = std::move(keptLoops);
     polygons = std::move(keptPolygons);
+    return true;
+}
+
+/// The contours of each cluster of the index (WindingIndex::clusters), in
+/// the order of their numbers.
+std::vector<std::vector<std::size_t>> clusterMembers(const WindingIndex& index) {
+    const std::vector<std::uint32_t> cluster = index.clusters();
+    std::vector<std::vector<std::size_t>> members;
+    for (std::size_t k = 0; k < cluster.size(); ++k) {
+        if (cluster[k] >= members.size()) members.resize(cluster[k] + 1);
+        members[cluster[k]].push_back(k);
+    }
+    return members;
 }
 
 }  // namespace
@@ -315,10 +324,6 @@ std::vector<std::uint32_t> WindingIndex::clusters() const {
     return out;
 }
 
-bool filledOnLeft(Span<const std::vector<Point2>> contours, std::size_t k, FillRule rule) {
-    return filledOnLeft(WindingIndex(contours), k, rule);
-}
-
 bool filledOnLeft(const WindingIndex& index, std::size_t k, FillRule rule) noexcept {
     // Just left of the middle of the contour's longest edge.
     const std::vector<Point2>& polygon = index.contours()[k];
@@ -350,10 +355,17 @@ SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours,
         loops.push_back(std::move(loop));
         polygons.push_back(std::move(polygon));
     }
-    mergeCrossings(loops, polygons, params.rule);
+    // The index and the clusters of the contours, found again only where
+    // crossing contours were merged into new ones.
+    std::optional<WindingIndex> index(std::in_place, Span<const std::vector<Point2>>(polygons.data(), polygons.size()));
+    std::vector<std::vector<std::size_t>> members = clusterMembers(*index);
+    if (mergeCrossings(loops, polygons, members, params.rule)) {
+        index.emplace(Span<const std::vector<Point2>>(polygons.data(), polygons.size()));
+        members = clusterMembers(*index);
+    }
+    const WindingIndex& winding = *index;
     auto& mesh = out.mesh;
     const Span<const std::vector<Point2>> all(polygons.data(), polygons.size());
-    const WindingIndex winding(all);
     std::size_t total = 0;
     for (const auto& l : loops) total += l.size();
     const double bevel = params.bevel > 0.0 && params.bevel < params.depth ? params.bevel : 0.0;
@@ -482,12 +494,6 @@ SurfaceMesh<Real> extrudeContours(Span<const std::vector<CurveSample>> contours,
     // outline's in order, then any crossing, which gets a vertex of its own.
     // Each cluster of contours (boxes overlapping) is filled on its own: a
     // page of letters as many small fills, not one of the whole page.
-    const std::vector<std::uint32_t> cluster = winding.clusters();
-    std::vector<std::vector<std::size_t>> members;
-    for (std::size_t k = 0; k < cluster.size(); ++k) {
-        if (cluster[k] >= members.size()) members.resize(cluster[k] + 1);
-        members[cluster[k]].push_back(k);
-    }
     const auto cap = [&](const std::vector<std::vector<Point2>>& outlines,
                          const std::vector<std::vector<std::uint32_t>>& rings, Real z, bool up) {
         const auto normal = static_cast<std::uint32_t>(mesh.normals.size());

@@ -87,18 +87,23 @@ SurfaceMesh<double> exampleSurface(const std::string& name, const std::string& s
     return index ? buildSurface<double>(model, *index, BuildOptions{}) : SurfaceMesh<double>{};
 }
 
+/// A closed solid of positive volume that passes the checks and passes
+/// through nothing, itself included.
+void expectCleanSolid(const SurfaceMesh<double>& s) {
+    const MeshCheck c = checkMesh(s.mesh);
+    EXPECT_TRUE(s.closed);
+    EXPECT_TRUE(judge(c, true).ok);
+    EXPECT_GT(c.signedVolume, 0.0);
+    EXPECT_FALSE(findSelfIntersections(s.mesh).intersects());
+}
+
 TEST(DocGalleryModels, TheSurfacesOfThisReleaseAreWhatTheirCommentsSay) {
     SwpModel m;
     // The ribbon and the screw's thread are capped: closed solids.
     for (const auto& [name, surface] : {std::pair("ribbon.swp", "ribbon"), std::pair("screw.swp", "thread-helix"),
                                         std::pair("screw.swp", "core-and-head"), std::pair("demo.swp", "straw")}) {
         SCOPED_TRACE(surface);
-        const SurfaceMesh<double> s = exampleSurface(name, surface, m);
-        const MeshCheck c = checkMesh(s.mesh);
-        EXPECT_TRUE(s.closed);
-        EXPECT_TRUE(judge(c, true).ok);
-        EXPECT_GT(c.signedVolume, 0.0);
-        EXPECT_FALSE(findSelfIntersections(s.mesh).intersects());
+        expectCleanSolid(exampleSurface(name, surface, m));
     }
     // The ribbon turns half a turn: its first and last cross-sections are
     // the same rectangle turned by 180 degrees about the path.
@@ -148,12 +153,7 @@ TEST(DocGalleryModels, TheTypeAndVectorArtIsWhatItsCommentsSay) {
           std::pair("coin.swp", "rim"), std::pair("coin.swp", "relief"), std::pair("cookie-cutter.swp", "blade"),
           std::pair("cookie-cutter.swp", "lip"), std::pair("glyph.swp", "vase")}) {
         SCOPED_TRACE(std::string(name) + " " + surface);
-        const SurfaceMesh<double> s = exampleSurface(name, surface, m);
-        const MeshCheck c = checkMesh(s.mesh);
-        EXPECT_TRUE(s.closed);
-        EXPECT_TRUE(judge(c, true).ok);
-        EXPECT_GT(c.signedVolume, 0.0);
-        EXPECT_FALSE(findSelfIntersections(s.mesh).intersects());
+        expectCleanSolid(exampleSurface(name, surface, m));
     }
     // The letters stand on the plate's top; the coin's relief and rim on
     // the disc's face.

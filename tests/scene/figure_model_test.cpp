@@ -47,15 +47,22 @@ std::string firstLoadError(const std::string& text) {
     return errors.empty() ? std::string() : formatDiagnostic(errors.front());
 }
 
+/// The polygon of a closed path's samples (the closing sample, which
+/// repeats the first, left out).
+std::vector<Point2> polygonOf(const SampledPath& path) {
+    std::vector<Point2> polygon;
+    for (const CurveSample& c : path.samples) polygon.emplace_back(c.position.x, c.position.y);
+    polygon.pop_back();
+    return polygon;
+}
+
 /// The area the rule fills, from the sampled closed paths' polygons: under
 /// nonzero with the font's consistent winding, the sum of signed areas up
 /// to the outlines' sign.
 double filledArea(const SwpObject& figure, const BuildOptions& options) {
     double area = 0.0;
     for (const SampledPath& path : sampleFigure(figure, options)) {
-        std::vector<Point2> polygon;
-        for (const CurveSample& c : path.samples) polygon.emplace_back(c.position.x, c.position.y);
-        polygon.pop_back();  // the closing sample repeats the first
+        const std::vector<Point2> polygon = polygonOf(path);
         area += signedArea(Span<const Point2>(polygon.data(), polygon.size()));
     }
     return std::abs(area);
@@ -111,8 +118,7 @@ TEST(FigureModel, CffLettersWindTheOtherWayAndExtrudeAlike) {
         const SwpObject& t = model.objects[0];
         double outer = 0.0;  // the signed area of the largest contour
         for (const SampledPath& path : sampleFigure(t, {})) {
-            std::vector<Point2> polygon;
-            for (const CurveSample& c : path.samples) polygon.emplace_back(c.position.x, c.position.y);
+            const std::vector<Point2> polygon = polygonOf(path);
             const double a = signedArea(Span<const Point2>(polygon.data(), polygon.size()));
             if (std::abs(a) > std::abs(outer)) outer = a;
         }

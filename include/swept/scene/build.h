@@ -86,9 +86,6 @@ struct SampledPath {
 /// STEPS per piece and as many more as keep each polyline within it.
 [[nodiscard]] std::vector<SampledPath> sampleFigure(const SwpObject& figure, const BuildOptions& options = {});
 
-/// A figure's sampled paths, or a curve's samples as one path.
-[[nodiscard]] std::vector<SampledPath> samplePathsOf(const SwpObject& object, const BuildOptions& options = {});
-
 /// A curve's chain as one NURBS curve: its pieces raised to a common degree
 /// p and joined with knots of multiplicity p at the breaks (the same
 /// parameter, exactly the same curve).

@@ -93,8 +93,6 @@ private:
 /// lies on the left of polyline k, judged just beside the middle of its
 /// longest edge; false for a polyline of no length.
 [[nodiscard]] bool filledOnLeft(const WindingIndex& contours, std::size_t k, FillRule rule) noexcept;
-/// The same, indexing the polylines for this one question.
-[[nodiscard]] bool filledOnLeft(Span<const std::vector<Point2>> contours, std::size_t k, FillRule rule);
 
 /// The winding number of the closed polylines (each contour's points, the
 /// last joined to the first) about the point p: the number of times they
