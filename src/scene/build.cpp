@@ -260,7 +260,6 @@ std::vector<SampledPath> sampleFigure(const SwpObject& figure, const BuildOption
     return out;
 }
 
-
 std::optional<double> surfaceTolerance(const SwpObject& surface, const BuildOptions& options) noexcept {
     if (options.tolerance) return options.tolerance;
     return surface.tolerance;
