@@ -33,13 +33,14 @@ rank() {
 }
 
 # The layer of a file, from its path relative to the root: include/swept/X/...,
-# src/X/... or apps/...; "front" for a top-level header of include/swept/.
+# src/X/..., apps/... or python/... (the module, as high as the programs);
+# "front" for a top-level header of include/swept/.
 layerOfPath() {
   case "$1" in
     include/swept/*/*) local rest="${1#include/swept/}"; echo "${rest%%/*}" ;;
     include/swept/*) echo front ;;
     src/*/*) local rest="${1#src/}"; echo "${rest%%/*}" ;;
-    apps/*) echo apps ;;
+    apps/* | python/*) echo apps ;;  # the programs, and the Python module's bindings
     *) echo none ;;
   esac
 }
@@ -108,7 +109,7 @@ check() {
         failures=$((failures + 1))
       fi
     done < <(grep -nE '^[[:space:]]*#[[:space:]]*include[[:space:]]*["<]' "$file")
-  done < <(find include/swept src apps -type f \( -name '*.h' -o -name '*.hpp' -o -name '*.cpp' -o -name '*.h.in' \) \
+  done < <(find include/swept src apps python -type f \( -name '*.h' -o -name '*.hpp' -o -name '*.cpp' -o -name '*.h.in' \) \
              2>/dev/null | LC_ALL=C sort)
   if [ "$failures" -gt 0 ]; then
     echo "check_layers: $failures include(s) against the layer order" >&2

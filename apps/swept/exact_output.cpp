@@ -41,19 +41,6 @@ std::string formText(const ExactForm& form) {
            threeDigits(form.deviation) + ")";
 }
 
-/// The diagonal of the box around every control point of the forms.
-double sizeOf(const std::vector<ExactForm>& forms) {
-    Point3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    const auto add = [&](const std::vector<Point3>& points) {
-        for (const Point3& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    };
-    for (const ExactForm& f : forms) {
-        for (const Nurbs& c : f.curves) add(c.points);
-        for (const NurbsSurface& s : f.surfaces) add(s.points);
-    }
-    return lo.x <= hi.x ? glm::length(hi - lo) : 0.0;
-}
-
 }  // namespace
 
 std::string writingTime(bool iso) {
@@ -79,17 +66,9 @@ std::optional<Written> writeExactForms(const Loaded& m, const BuildArgs& args, c
     const bool step = output.format == MeshFormat::Step;
     const char* format = step ? "STEP" : "IGES";
 
-    // Sweeps and screws are approximated within their tolerance (tolerance=
-    // or --tolerance), by default 1e-6 of the model's size: the diagonal of
-    // the box around the control points of every form, the approximated ones
-    // first fitted coarsely for it (and fitted again below; the exact forms
-    // are kept as they are).
-    std::vector<ExactForm> found(m.model.objects.size());
-    for (std::size_t i = 0; i < m.model.objects.size(); ++i)
-        if (!m.model.objects[i].anonymous()) found[i] = exactFormOf(m.model, i, m.options, 1e300);
-    const double defaultTolerance = 1e-6 * sizeOf(found);
-
-    // Every named object's form, reported as it is found.
+    // Every named object's form (sweeps and screws approximated within their
+    // tolerance, by default 1e-6 of the model's size), reported as it is found.
+    std::vector<ExactForm> found = namedExactForms(m.model, m.options);
     std::vector<ExactForm> forms;
     std::vector<std::size_t> objects;
     std::string leftOut, notIncluded, approximations;
@@ -98,8 +77,6 @@ std::optional<Written> writeExactForms(const Loaded& m, const BuildArgs& args, c
         const SwpObject& o = m.model.objects[i];
         if (o.anonymous()) continue;
         ExactForm form = std::move(found[i]);
-        if (form.approximated())
-            form = exactFormOf(m.model, i, m.options, surfaceTolerance(o, m.options).value_or(defaultTolerance));
         if (!form.exists()) {
             report << m.name << ": " << labelOf(o) << ": warning: no exact form: " << form.none << "; left out of the "
                    << format << " file\n";

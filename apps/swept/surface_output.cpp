@@ -73,20 +73,7 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
     if (intersections || !verdict.ok)
         for (std::string& w : foldingWarnings(m.model, index, m.options)) verdict.warnings.push_back(std::move(w));
     if (intersections && check.nonFinite == 0 && check.badIndices == 0) {
-        const MeshIntersections x = findSelfIntersections(surface.mesh);
-        if (x.intersects()) {
-            const std::string what = "it passes through itself: " + std::to_string(x.pairs) +
-                                     (x.pairs == 1 ? " pair" : " pairs") + " of triangles intersect, within (" +
-                                     formatNumber(x.where.lo.x) + ", " + formatNumber(x.where.lo.y) + ", " +
-                                     formatNumber(x.where.lo.z) + ") to (" + formatNumber(x.where.hi.x) + ", " +
-                                     formatNumber(x.where.hi.y) + ", " + formatNumber(x.where.hi.z) + ")";
-            if (surface.closed) {
-                verdict.ok = false;
-                verdict.failures.push_back(what);
-            } else {
-                verdict.warnings.push_back(what);
-            }
-        }
+        judgeIntersections(findSelfIntersections(surface.mesh), surface.closed, verdict);
     }
     if (console().verbose) {
         // The report's numbers to every digit, for a program that checks a
@@ -176,18 +163,6 @@ void addMeshOutputOptions(CLI::App& cmd, BuildArgs& args) {
     cmd.add_option("--scale", args.scaleText, "multiply every coordinate by S (> 0), to change units");
     cmd.add_option("--unit", args.unit,
                    "the unit 3MF, STEP and IGES declare: micron, mm (default), cm, inch, foot or m");
-}
-
-UpAxis defaultUp(MeshFormat format) noexcept {
-    switch (format) {
-        case MeshFormat::Stl:
-        case MeshFormat::ThreeMf:
-        case MeshFormat::Step:
-        case MeshFormat::Iges:
-            return UpAxis::Z;
-        default:
-            return UpAxis::Y;
-    }
 }
 
 std::optional<MeshOutput> resolveMeshOutput(const BuildArgs& args, std::ostream& err) {

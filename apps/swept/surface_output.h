@@ -52,13 +52,6 @@ void addMeshOutputOptions(CLI::App& cmd, BuildArgs& args);
 /// before anything is built. nullopt, with a message, on a usage error.
 std::optional<MeshOutput> resolveMeshOutput(const BuildArgs& args, std::ostream& err);
 
-/// The up axis a format's readers expect where --up is not given: z for
-/// STL and 3MF (slicers stand the model on their xy plate) and STEP and
-/// IGES (CAD programs built on OpenCASCADE, FreeCAD among them, are z-up),
-/// y for the rest (glTF's own convention; Blender turns y-up OBJ and glTF
-/// files itself).
-UpAxis defaultUp(MeshFormat format) noexcept;
-
 /// What writing the surfaces of `m` in `format` holds: OBJ streams them one
 /// at a time; the other formats hold every mesh until the file is written,
 /// and their writers copies of them.

@@ -22,6 +22,7 @@
 #include "swept/math/vec.h"
 
 #include "swept/curve/arc_length.h"
+#include "swept/curve/batch.h"
 #include "swept/curve/bezier.h"
 #include "swept/curve/bezier_chain.h"
 #include "swept/curve/bezier_curve.h"
@@ -76,3 +77,4 @@
 #include "swept/mesh/intersections.h"
 #include "swept/mesh/mesh.h"
 #include "swept/mesh/mesh_export.h"
+#include "swept/mesh/normals.h"

@@ -131,4 +131,16 @@ bool writeMeshFile(std::ostream& out, MeshFormat format, Span<const NamedMesh> m
     return true;
 }
 
+UpAxis defaultUp(MeshFormat format) noexcept {
+    switch (format) {
+        case MeshFormat::Stl:
+        case MeshFormat::ThreeMf:
+        case MeshFormat::Step:
+        case MeshFormat::Iges:
+            return UpAxis::Z;
+        default:
+            return UpAxis::Y;
+    }
+}
+
 }  // namespace swept

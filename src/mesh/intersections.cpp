@@ -1,5 +1,8 @@
 #include "swept/mesh/intersections.h"
 
+#include <cstdio>
+#include <string>
+
 #include <glm/glm.hpp>
 
 #include <algorithm>
@@ -514,5 +517,25 @@ MeshIntersections findSelfIntersections(const BasicMesh<Real>& mesh, std::size_t
 
 template MeshIntersections findSelfIntersections<float>(const BasicMesh<float>&, std::size_t);
 template MeshIntersections findSelfIntersections<double>(const BasicMesh<double>&, std::size_t);
+
+void judgeIntersections(const MeshIntersections& x, bool expectClosed, MeshVerdict& verdict) {
+    if (!x.intersects()) return;
+    const auto number = [](double v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.6g", v);
+        return std::string(text);
+    };
+    const std::string what = "it passes through itself: " + std::to_string(x.pairs) +
+                             (x.pairs == 1 ? " pair" : " pairs") + " of triangles intersect, within (" +
+                             number(x.where.lo.x) + ", " + number(x.where.lo.y) + ", " + number(x.where.lo.z) +
+                             ") to (" + number(x.where.hi.x) + ", " + number(x.where.hi.y) + ", " +
+                             number(x.where.hi.z) + ")";
+    if (expectClosed) {
+        verdict.ok = false;
+        verdict.failures.push_back(what);
+    } else {
+        verdict.warnings.push_back(what);
+    }
+}
 
 }  // namespace swept

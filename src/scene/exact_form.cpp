@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 
 #include "swept/curve/circle.h"
@@ -439,6 +440,35 @@ void orientForExport(ExactForm& form, UpAxis drawnUp, UpAxis targetUp, double sc
         for (Point3& p : c.points) place(p);
     for (NurbsSurface& s : form.surfaces)
         for (Point3& p : s.points) place(p);
+}
+
+namespace {
+
+/// The diagonal of the box around every control point of the forms.
+double sizeOf(const std::vector<ExactForm>& forms) {
+    Point3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    const auto add = [&](const std::vector<Point3>& points) {
+        for (const Point3& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    };
+    for (const ExactForm& f : forms) {
+        for (const Nurbs& c : f.curves) add(c.points);
+        for (const NurbsSurface& s : f.surfaces) add(s.points);
+    }
+    return lo.x <= hi.x ? glm::length(hi - lo) : 0.0;
+}
+
+}  // namespace
+
+std::vector<ExactForm> namedExactForms(const SwpModel& model, const BuildOptions& options) {
+    std::vector<ExactForm> forms(model.objects.size());
+    for (std::size_t i = 0; i < model.objects.size(); ++i)
+        if (!model.objects[i].anonymous()) forms[i] = exactFormOf(model, i, options, 1e300);
+    const double defaultTolerance = 1e-6 * sizeOf(forms);
+    for (std::size_t i = 0; i < model.objects.size(); ++i)
+        if (forms[i].approximated())
+            forms[i] =
+                exactFormOf(model, i, options, surfaceTolerance(model.objects[i], options).value_or(defaultTolerance));
+    return forms;
 }
 
 }  // namespace swept

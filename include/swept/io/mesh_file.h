@@ -9,6 +9,7 @@
 
 #include "swept/io/obj.h"
 #include "swept/math/span.h"
+#include "swept/math/up_axis.h"
 #include "swept/mesh/mesh.h"
 
 namespace swept {
@@ -49,6 +50,13 @@ struct MeshFormatInfo {
 [[nodiscard]] std::string meshFormatNameList();
 /// ".obj, .stl, .ply, .glb, .gltf, .3mf, .step, .stp, .igs, .iges": for messages.
 [[nodiscard]] std::string meshExtensionList();
+
+/// The up axis a format's readers expect where --up is not given: z for
+/// STL and 3MF (slicers stand the model on their xy plate) and STEP and
+/// IGES (CAD programs built on OpenCASCADE, FreeCAD among them, are z-up),
+/// y for the rest (glTF's own convention; Blender turns y-up OBJ and glTF
+/// files itself).
+[[nodiscard]] UpAxis defaultUp(MeshFormat format) noexcept;
 
 /// One mesh of a file and its name (an OBJ object, an STL solid, a glTF
 /// node and mesh, a 3MF object).

@@ -9,6 +9,7 @@
 
 #include "swept/math/box.h"
 #include "swept/math/vec.h"
+#include "swept/mesh/check.h"
 #include "swept/mesh/mesh.h"
 
 namespace swept {
@@ -74,5 +75,12 @@ struct MeshIntersections {
 /// used in double.
 template <class Real>
 [[nodiscard]] MeshIntersections findSelfIntersections(const BasicMesh<Real>& mesh, std::size_t maxPairsReported = 16);
+
+/// Adds what `x` found to a verdict, as `swept check` judges it: "it passes
+/// through itself: N pairs of triangles intersect, within (x, y, z) to
+/// (x, y, z)" (numbers to 6 digits), a failure for a surface meant to be
+/// closed (it encloses no volume then), a warning otherwise. Nothing when
+/// no pair intersects.
+void judgeIntersections(const MeshIntersections& x, bool expectClosed, MeshVerdict& verdict);
 
 }  // namespace swept

@@ -73,6 +73,14 @@ struct ExactForm {
 [[nodiscard]] ExactForm exactFormOf(const SwpModel& model, std::size_t index, const BuildOptions& options = {},
                                     double tolerance = 0.0);
 
+/// The forms of the model's objects, index for index, as a STEP or IGES
+/// file holds them: exactFormOf each named object (an anonymous one's form
+/// is left empty), a sweep or a screw approximated within its tolerance
+/// (tolerance=, or the options' override), by default 1e-6 of the model's
+/// size: the diagonal of the box around the control points of every form,
+/// the approximated ones fitted coarsely for it first.
+[[nodiscard]] std::vector<ExactForm> namedExactForms(const SwpModel& model, const BuildOptions& options = {});
+
 /// The form turned and scaled as orientForExport (mesh/mesh_export.h) turns
 /// and scales a mesh: every control point, weights unchanged (a rotation
 /// and a scale are affine: the NURBS stays exact).
