@@ -4,6 +4,9 @@
 # libfuzzer-14-dev and llvm-14 (llvm-cov, llvm-profdata) are for the fuzz
 # targets (scripts/fuzz.sh, docs/fuzzing.md); zsh, fish, man-db and
 # bsdextrautils (col) for the tests of the shell completions and the man page;
+# python3-dev, python3-numpy and pybind11-dev for the Python module
+# (docs/python.md), built for Debian's /usr/bin/python3, python3-pytest for
+# its tests and python3-matplotlib for the tutorial's plot;
 # libglu1-mesa-dev for the caps (GLU's tessellator), python3-mapbox-earcut as
 # the caps tests' independent triangulator; libsisl-dev, libcairo2-dev,
 # libocct-foundation-dev and libocct-modeling-data-dev are oracles for the
@@ -19,6 +22,7 @@ packages=(g++ cmake make pkg-config clang-format libglm-dev libcli11-dev libtiny
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libepoxy-dev libglfw3-dev libimgui-dev libstb-dev xvfb xauth
   libtinygltf-dev nlohmann-json3-dev lib3mf-dev libzip-dev
   libfreetype-dev libharfbuzz-dev libfontconfig-dev fonts-dejavu-core fonts-freefont-otf libtinyxml2-dev librsvg2-bin
+  python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib
   libglu1-mesa-dev libsisl-dev libcairo2-dev libocct-foundation-dev libocct-modeling-data-dev libocct-data-exchange-dev python3-mapbox-earcut clang-14 libfuzzer-14-dev llvm-14 zsh fish man-db bsdextrautils)
 command -v node > /dev/null || packages+=(nodejs npm)
 missing=()
@@ -43,5 +47,6 @@ if [ ! -d "$interop/node_modules" ] || [ "$interop/package-lock.json" -nt "$inte
   touch "$interop/node_modules"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWEPT_WERROR=ON -DSWEPT_REQUIRE_GL=ON -DSWEPT_REQUIRE_ORACLES=ON > /dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWEPT_WERROR=ON -DSWEPT_REQUIRE_GL=ON -DSWEPT_REQUIRE_ORACLES=ON \
+  -DSWEPT_BUILD_PYTHON=ON -DPython3_EXECUTABLE=/usr/bin/python3 > /dev/null
 cmake --build build -j"$(nproc)"

@@ -31,13 +31,15 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 # that breaks there stops the test at the break, not at a later crash.
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
   -DSWEPT_SANITIZE=ON -DSWEPT_WERROR=ON -DSWEPT_REQUIRE_GL=ON -DSWEPT_REQUIRE_ORACLES=ON \
-  -DSWEPT_BUILD_BENCH=OFF > /dev/null
+  -DSWEPT_BUILD_PYTHON=ON -DPython3_EXECUTABLE=/usr/bin/python3 -DSWEPT_BUILD_BENCH=OFF > /dev/null
 cmake --build build-asan -j"$jobs"
 # The interoperability tests read files with node's programs: they run in
 # the release build only (label interop), since they check the files, not
 # swept's memory.
 # Leaks inside the test-only readers (lib3mf's, OpenCASCADE's) are
-# suppressed by tests/lsan.supp; swept's own are not.
+# suppressed by tests/lsan.supp; swept's own are not. The Python tests run
+# here too, the sanitizers' runtime preloaded into the interpreter (label
+# python, tests/CMakeLists.txt).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0" \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE interop

@@ -1,0 +1,16 @@
+// The swept module: curves, models, surfaces, meshes, writers and pictures
+// (docs/python.md). The package's __init__.py re-exports it.
+#include <pybind11/numpy.h>
+
+#include "module.h"
+#include "swept/version.h"
+
+PYBIND11_MODULE(_swept, m) {
+    namespace python = swept::python;
+    m.doc() = "swept: parametric curves and the surfaces swept from them (docs/python.md)";
+    m.attr("__version__") = SWEPT_VERSION_STRING;
+    python::bindCurves(m);
+    python::bindModel(m);
+    python::bindMeshes(m);
+    python::bindRender(m);
+}
