@@ -158,6 +158,40 @@ foreach(model ${regression_models})
   set_tests_properties(Regressions.${stem} PROPERTIES LABELS regressions TIMEOUT 60)
 endforeach()
 
+# The Python module's tests (tests/python/, pytest), one ctest test a file,
+# run by the interpreter the module is built for; label python. They compare
+# the bindings with the library's own answers (curve_reference) and the
+# command line's files. In the sanitizer build the module is instrumented, so
+# the sanitizers' runtime is preloaded into the interpreter; CPython keeps
+# its objects to exit by design, so leaks are not judged there.
+if(SWEPT_HAVE_PYTHON)
+  add_executable(curve_reference python/curve_reference.cpp)
+  target_link_libraries(curve_reference PRIVATE swept_io)
+  set(python_environment
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+    "PYTHONDONTWRITEBYTECODE=1"
+    "SWEPT_CLI=$<TARGET_FILE:swept>"
+    "SWEPT_CURVE_REFERENCE=$<TARGET_FILE:curve_reference>"
+    "SWEPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "SWEPT_DEFAULT_DATA_DIR=${SWEPT_DEFAULT_DATA_DIR}")
+  if(SWEPT_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan_runtime
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_environment "LD_PRELOAD=${asan_runtime}:${ubsan_runtime}"
+      "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1" "SWEPT_PYTHON_SANITIZED=1")
+  endif()
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${python_tests})
+    get_filename_component(stem ${test_file} NAME_WE)
+    add_test(NAME Python.${stem}
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(Python.${stem} PROPERTIES LABELS python ENVIRONMENT "${python_environment}" TIMEOUT 600)
+  endforeach()
+endif()
+
 # The package: install into a prefix inside this build tree (emptied first),
 # then build examples/consumer against it, once with find_package(swept)
 # and once with pkg-config, and run both. Label install.
@@ -186,6 +220,14 @@ if(SWEPT_INSTALL)
   add_test(NAME Install.ConsumeWithCMake COMMAND ${CMAKE_COMMAND} ${install_test_args} -DSTEP=cmake -P ${install_test_script})
   set_tests_properties(Install.IntoPrefix PROPERTIES FIXTURES_SETUP swept_installed LABELS install)
   set_tests_properties(Install.ConsumeWithCMake PROPERTIES FIXTURES_REQUIRED swept_installed LABELS install)
+  if(SWEPT_HAVE_PYTHON)
+    add_test(NAME Install.PythonModule COMMAND ${CMAKE_COMMAND} ${install_test_args} -DSTEP=python
+      -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_SITE=${SWEPT_PYTHON_INSTALL_DIR} -P ${install_test_script})
+    set_tests_properties(Install.PythonModule PROPERTIES FIXTURES_REQUIRED swept_installed LABELS install)
+    if(SWEPT_SANITIZE)
+      set_tests_properties(Install.PythonModule PROPERTIES ENVIRONMENT "${python_environment}")
+    endif()
+  endif()
   if(PKG_CONFIG_EXECUTABLE)
     add_test(NAME Install.ConsumeWithPkgConfig
       COMMAND ${CMAKE_COMMAND} ${install_test_args} -DSTEP=pkg-config -P ${install_test_script})
@@ -218,3 +260,4 @@ set_tests_properties(FrontDoor.UmbrellaHeadersAndLibraryDoc PROPERTIES LABELS fr
 # by three.js's loaders, glTF-Validator and manifold-3d under node. Label
 # interop; skipped without node and tests/interop/node_modules.
 add_subdirectory(interop)
+

@@ -8,6 +8,9 @@
 #                     against that prefix, built and run
 #   STEP=pkg-config   the same main.cpp compiled with `pkg-config --cflags
 #                     --libs swept`, and run
+#   STEP=python       the Python package imported from the prefix
+#                     (PYTHON_SITE, relative to it) by PYTHON, from that
+#                     folder and not the build tree, and a curve evaluated
 #
 # Everything is written under WORK_DIR, inside the build tree. The consumer is
 # compiled with the project's own strict warnings as errors (so the public
@@ -141,6 +144,28 @@ elseif(STEP STREQUAL "pkg-config")
     -o ${build}/swept-consumer ${link_flags} ${libs})
   run(consumer ${build}/swept-consumer)
   check_consumer_output(pkg-config "${consumer_out}")
+
+elseif(STEP STREQUAL "python")
+  if(NOT PYTHON OR NOT PYTHON_SITE)
+    message(FATAL_ERROR "python: -DPYTHON= and -DPYTHON_SITE= are needed")
+  endif()
+  foreach(file __init__.py __init__.pyi py.typed)
+    if(NOT EXISTS ${prefix}/${PYTHON_SITE}/swept/${file})
+      message(FATAL_ERROR "python: ${prefix}/${PYTHON_SITE}/swept/${file} was not installed")
+    endif()
+  endforeach()
+  set(ENV{PYTHONPATH} "${prefix}/${PYTHON_SITE}")
+  # (No semicolons in the code: a CMake list would split it.)
+  run(import ${PYTHON} -c [=[
+import swept
+print(swept.__file__)
+print(swept.__version__)
+print(swept.BSpline([[0, 0], [1, 2], [2, 0], [3, 1]])(0.5))
+]=])
+  string(FIND "${import_out}" "${prefix}/${PYTHON_SITE}/swept/__init__.py\n${EXPECTED_VERSION}\n" at)
+  if(NOT at EQUAL 0)
+    message(FATAL_ERROR "python: swept was not imported from the prefix:\n${import_out}")
+  endif()
 
 else()
   message(FATAL_ERROR "install_consume_test.cmake: unknown STEP '${STEP}'")
