@@ -4,6 +4,9 @@
 #                 the library and printed as the peer harness's RESULT/CHECK lines
 #   swept-bench   Google Benchmark microbenchmarks of the same operations at
 #                 small sizes
+#   swept-python-batch  the C++ figures of python_peers.py: W1 through
+#                 evaluateBatch and W3 through an SWP model, as the Python
+#                 module runs them
 #   swept-render-bench  headless rendering: a wineglass edit frame, and
 #                 meshes of up to 10 million triangles
 #   swept-view-bench  the viewer's drag step on a wineglass-like model
@@ -38,6 +41,14 @@ get_filename_component(SWEPT_BENCH_DEFAULT_DATA "${PROJECT_SOURCE_DIR}/../shared
 add_executable(swept-peers swept_peers.cpp)
 target_link_libraries(swept-peers PRIVATE swept_io tinyobjloader::tinyobjloader)
 target_compile_definitions(swept-peers PRIVATE SWEPT_BENCH_DEFAULT_DATA="${SWEPT_BENCH_DEFAULT_DATA}")
+
+# swept-python-batch: the C++ side of bench/python_peers.py (W1 through
+# evaluateBatch, the call Curve.evaluate makes, and W3 through the SWP model
+# text that swept.Model.parse builds), so that the Python module's figures
+# can be put beside the library's in one run.
+add_executable(swept-python-batch python_batch.cpp)
+target_link_libraries(swept-python-batch PRIVATE swept_io)
+target_compile_definitions(swept-python-batch PRIVATE SWEPT_BENCH_DEFAULT_DATA="${SWEPT_BENCH_DEFAULT_DATA}")
 
 add_executable(swept-bench bench_core.cpp)
 target_link_libraries(swept-bench PRIVATE swept_io benchmark::benchmark)
