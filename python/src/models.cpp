@@ -273,6 +273,15 @@ with the file, line and column of the first error, and every error in .errors.)d
             "The named objects, in file order.")
         .def("__len__", [](const ModelHandle& h) { return h.model.objects.size(); })
         .def(
+            "__iter__",
+            [](const ModelHandle& h) {
+                py::list names;
+                for (const SwpObject& o : h.model.objects)
+                    if (!o.anonymous()) names.append(py::str(o.name));
+                return py::iter(names);
+            },
+            "The names of the named objects, in file order.")
+        .def(
             "__contains__",
             [](const ModelHandle& h, const std::string& name) { return h.model.find(name).has_value(); },
             py::arg("name"))

@@ -2,7 +2,7 @@
 # the bindings (python/src/*.cpp) name for name and argument for argument;
 # tests/python/test_stubs.py checks that they do.
 import os
-from typing import Any, Dict, Iterable, List, Literal, Optional, Sequence, Tuple, Union, overload
+from typing import Any, Dict, Iterable, Iterator, List, Literal, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -212,6 +212,7 @@ class Model:
     @property
     def names(self) -> List[str]: ...
     def __len__(self) -> int: ...
+    def __iter__(self) -> Iterator[str]: ...
     def __contains__(self, name: str) -> bool: ...
     def __getitem__(self, name: str) -> Union[Curve, Figure, Surface]: ...
     @property

@@ -23,7 +23,7 @@ def test_parse_gives_the_objects_by_name():
     assert m.file == "vase.swp" and m.names == ["profile", "vase"] and len(m) == 2
     assert "vase" in m and "nothing" not in m
     assert isinstance(m["profile"], swept.BSpline) and isinstance(m["vase"], swept.Revolution)
-    assert list(m.curves) == ["profile"] and list(m.surfaces) == ["vase"]
+    assert list(m.curves) == ["profile"] and list(m.surfaces) == ["vase"] and list(m) == m.names
     assert swept.Model.parse(m.to_swp()).to_swp() == m.to_swp()
     with pytest.raises(KeyError):
         m["nothing"]

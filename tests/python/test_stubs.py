@@ -10,7 +10,7 @@ import re
 import swept
 
 STUB = pathlib.Path(swept.__file__).with_name("__init__.pyi")
-SPECIAL = {"__init__", "__call__", "__len__", "__bool__", "__contains__", "__getitem__"}
+SPECIAL = {"__init__", "__call__", "__len__", "__iter__", "__bool__", "__contains__", "__getitem__"}
 
 
 def split_top(text):
