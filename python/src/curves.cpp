@@ -131,6 +131,8 @@ py::array evaluate(const CurveHandle& c, py::handle t, int derivatives, py::hand
     std::vector<py::ssize_t> shape = withTail(p.shape, {c.dims});
     if (derivatives > 0) shape.insert(shape.begin(), derivatives + 1);
     py::array out = into.is_none() ? py::array(py::array_t<double>(shape)) : outputArray(into, shape);
+    if (!into.is_none() && py::module_::import("numpy").attr("may_share_memory")(out, p.values).cast<bool>())
+        throw py::value_error("out must not share memory with t");
     const Span<const double> u(p.values.data(), static_cast<std::size_t>(p.values.size()));
     double* data = static_cast<double*>(out.mutable_data());
     auto run = [&] { std::visit([&](const auto& e) { evaluateBatch(e, u, derivatives, c.dims, data); }, c.exact); };

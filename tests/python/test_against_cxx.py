@@ -123,3 +123,24 @@ def test_scalar_and_shaped_parameters():
     strided = np.linspace(0, 2, 40)[::3]
     assert not strided.flags.c_contiguous
     np.testing.assert_array_equal(c.evaluate(strided), c.evaluate(np.ascontiguousarray(strided)))
+
+
+def test_evaluate_into_an_array_of_the_callers():
+    c = swept.BSpline([[0, 0, 0], [1, 2, 1], [2, 2, -1], [3, 0, 2], [1, 1, 1]])
+    t = np.linspace(0, 2, 9)
+    out = np.empty((3, 9, 3))
+    assert c.evaluate(t, derivatives=2, out=out) is out
+    np.testing.assert_array_equal(out, c.evaluate(t, derivatives=2))
+    with pytest.raises(TypeError):
+        c.evaluate(t, out=np.empty((9, 3), dtype=np.float32))
+    with pytest.raises(ValueError, match="shape"):
+        c.evaluate(t, out=np.empty((9, 2)))
+    with pytest.raises(ValueError, match="C-contiguous"):
+        c.evaluate(t, out=np.empty((9, 6))[:, ::2])
+    with pytest.raises(ValueError, match="writable"):
+        frozen = np.empty((9, 3))
+        frozen.flags.writeable = False
+        c.evaluate(t, out=frozen)
+    both = np.zeros(36)
+    with pytest.raises(ValueError, match="share memory"):
+        c.evaluate(both[:9], out=both[:27].reshape(9, 3))
