@@ -15,6 +15,8 @@ BUILD = SOURCE / "build"
 CLI = os.environ.get("SWEPT_CLI", str(BUILD / "swept"))
 REFERENCE = os.environ.get("SWEPT_CURVE_REFERENCE", str(BUILD / "tests" / "curve_reference"))
 DATA = pathlib.Path(os.environ.get("SWEPT_DEFAULT_DATA_DIR", SOURCE.parent / "shared" / "data"))
+# Newell's teapot: the shared data's, else the copy in examples/ (the same file).
+TEAPOT = DATA / "teapot.bpt" if (DATA / "teapot.bpt").exists() else SOURCE / "examples" / "teapot.bpt"
 
 
 def run_cli(*args, check=True):
