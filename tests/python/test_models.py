@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import swept
-from conftest import DATA, SOURCE, run_cli
+from conftest import SOURCE, TEAPOT, run_cli
 
 VASE = """\
 bspline2 profile 12 3 6 [0.2 0] [0.9 0.1] [0.5 0.8] [0.35 1.2] [0.6 1.8] [0.65 2]
@@ -49,7 +49,7 @@ def test_errors_carry_file_line_and_column(tmp_path):
 
 
 def test_load_reads_the_file_and_its_patches(tmp_path):
-    (tmp_path / "teapot.bpt").write_bytes((DATA / "teapot.bpt").read_bytes())
+    (tmp_path / "teapot.bpt").write_bytes(TEAPOT.read_bytes())
     (tmp_path / "pot.swp").write_text("bpt teapot 4 teapot.bpt\n")
     m = swept.Model.load(tmp_path / "pot.swp")
     assert m.file == str(tmp_path / "pot.swp")
@@ -131,7 +131,7 @@ def test_surfaces_from_curves_equal_the_model_surfaces():
 
 
 def test_teapot_from_its_patch_file():
-    teapot = swept.PatchFile(DATA / "teapot.bpt", steps=6)
+    teapot = swept.PatchFile(TEAPOT, steps=6)
     mesh = teapot.build()
     report = mesh.check()
     assert report.non_finite == 0 and report.degenerate == 0 and report.bad_indices == 0
