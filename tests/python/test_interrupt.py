@@ -17,15 +17,16 @@ MANY = "".join(f"circ c{i} 64 {1 + i % 7}\nsrev s{i} 2000 c{i}\n" for i in range
 def test_keyboard_interrupt_stops_a_long_build():
     m = swept.Model.parse(MANY)
     started = time.monotonic()
-    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer = threading.Timer(0.1, _thread.interrupt_main)
     timer.start()
     with pytest.raises(KeyboardInterrupt):
         m.build()
     elapsed = time.monotonic() - started
     timer.join()
-    # One surface of 64 x 2000 quads takes well under a second; the whole
-    # model many times that.
-    assert elapsed < 3.0
+    # One surface of 64 x 2000 quads takes a few hundredths of a second here,
+    # the whole model (15 M triangles) about two seconds: the interrupt at
+    # 0.1 s stops it after the surface being built.
+    assert elapsed < 1.0
     assert swept.Circle(1.0).arc_length() == pytest.approx(2 * np.pi)
 
 
