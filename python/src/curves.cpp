@@ -329,21 +329,12 @@ std::pair<std::shared_ptr<CurveHandle>, std::shared_ptr<CurveHandle>> split(cons
         left.breaks.push_back(chain.breaks[k]);
     }
     if (at.t > 0.0) {
-        // de Casteljau on the homogeneous points: the left and right edges of the triangle.
-        std::vector<glm::dvec4> w = homogeneous(chain.pieces[at.piece]);
-        const std::size_t m = w.size();
-        std::vector<glm::dvec4> l(m), r(m);
-        l[0] = w[0];
-        r[m - 1] = w[m - 1];
-        for (std::size_t level = 1; level < m; ++level) {
-            for (std::size_t i = 0; i + level < m; ++i) w[i] = w[i] + at.t * (w[i + 1] - w[i]);
-            l[level] = w[0];
-            r[m - 1 - level] = w[m - 1 - level];
-        }
+        // de Casteljau subdivision (bezier_curve.h's splitAt) of the homogeneous points.
+        const auto [l, r] = splitAt(BezierCurve<glm::dvec4>{homogeneous(chain.pieces[at.piece])}, at.t);
         const bool rational = chain.pieces[at.piece].rational();
-        left.pieces.push_back(fromHomogeneous(l, rational));
+        left.pieces.push_back(fromHomogeneous(l.cp, rational));
         left.breaks.push_back(chain.breaks[at.piece]);
-        right.pieces.push_back(fromHomogeneous(r, rational));
+        right.pieces.push_back(fromHomogeneous(r.cp, rational));
         right.breaks.push_back(u);
     } else {
         right.pieces.push_back(chain.pieces[at.piece]);
