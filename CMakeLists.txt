@@ -102,7 +102,18 @@ target_include_directories(swept_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${SWEPT_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(swept_core PUBLIC cxx_std_17)
-target_link_libraries(swept_core PUBLIC glm::glm PRIVATE PkgConfig::GLU)
+# Threads: the builders split large meshes across the cores (math/parallel.h).
+find_package(Threads REQUIRED)
+target_link_libraries(swept_core PUBLIC glm::glm PRIVATE PkgConfig::GLU Threads::Threads)
+# The batch kernels (curve/batch.h) are vectorized with Highway (libhwy-dev),
+# compiled for each x86 instruction set and picked at run time; it stays out
+# of the public headers. src/ is on the path for HWY_TARGET_INCLUDE, and the
+# kernel is compiled without FMA contraction, so that it is bit-identical to
+# the scalar code.
+pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
+target_link_libraries(swept_core PRIVATE PkgConfig::HWY)
+target_include_directories(swept_core PRIVATE ${PROJECT_SOURCE_DIR}/src)
+set_source_files_properties(src/curve/batch_simd.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # swept_io: the SWP model, its parser and formatter, building, and file writers.
 file(GLOB swept_io_sources CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp)
@@ -113,7 +124,6 @@ target_link_libraries(swept_io PUBLIC swept_core)
 # Consortium's lib3mf; the binary writers format on one thread and write on
 # another.
 find_package(nlohmann_json REQUIRED)
-find_package(Threads REQUIRED)
 pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
 target_link_libraries(swept_io PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIB3MF Threads::Threads)
 # Text as outlines (io/font.h): fontconfig finds the font, HarfBuzz

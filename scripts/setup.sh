@@ -18,7 +18,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(g++ cmake make pkg-config clang-format libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev
+packages=(g++ cmake make pkg-config clang-format libglm-dev libcli11-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev libhwy-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libepoxy-dev libglfw3-dev libimgui-dev libstb-dev xvfb xauth
   libtinygltf-dev nlohmann-json3-dev lib3mf-dev libzip-dev
   libfreetype-dev libharfbuzz-dev libfontconfig-dev fonts-dejavu-core fonts-freefont-otf libtinyxml2-dev librsvg2-bin

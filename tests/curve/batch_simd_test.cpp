@@ -1,0 +1,282 @@
+// The vectorized batch of curve/batch.h against the scalar evaluation it
+// promises to match bit for bit: PiecewiseCubic::locate picks the piece and
+// t, CubicPolynomial (toPolynomial of that piece) gives the values. Every
+// instruction set the CPU runs is tried, every order, 2D and 3D, both
+// layouts, sorted and unsorted parameters, and counts that are not a
+// multiple of any vector width.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "swept/curve/batch.h"
+#include "swept/curve/bspline.h"
+#include "swept/curve/cubic_polynomial.h"
+#include "swept/curve/piecewise_cubic.h"
+
+namespace swept {
+namespace {
+
+/// The bits of a double, so that equality means the same number to the
+/// last bit (and tells 0 from -0).
+std::uint64_t bitsOf(double x) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+}
+
+/// Derivative `order` of `c` at u by the scalar code the batch must match.
+Vec3 scalarReference(const PiecewiseCubic& c, double u, int order) {
+    const PieceParam at = c.locate(u);
+    const CubicPolynomial p = toPolynomial(c.pieces[at.piece]);
+    if (order == 0) return p.eval(at.t);
+    if (order == 1) return p.derivative(at.t);
+    return p.secondDerivative(at.t);
+}
+
+/// A piecewise cubic of `pieces` random segments (C0 or not: it does not matter here).
+PiecewiseCubic randomCurve(std::mt19937_64& rng, std::size_t pieces) {
+    std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+    PiecewiseCubic c;
+    for (std::size_t k = 0; k < pieces; ++k) {
+        CubicBezier<Point3> b;
+        for (auto& p : b.cp) p = {coordinate(rng), coordinate(rng), coordinate(rng)};
+        c.pieces.push_back(b);
+    }
+    return c;
+}
+
+/// `count` parameters on [lo, hi] of the domain [0, pieces]: random ones,
+/// with the ends, the joints, the values just beside them, and (unless
+/// sorted) a few outside the domain and a NaN, all of which the batch clamps
+/// as locate does.
+std::vector<double> parameters(std::mt19937_64& rng, std::size_t count, std::size_t pieces, bool sorted) {
+    const double hi = static_cast<double>(pieces);
+    std::vector<double> special{0.0, hi, std::nextafter(hi, 0.0), std::nextafter(0.0, 1.0)};
+    for (std::size_t k = 1; k < pieces; ++k) {
+        const double joint = static_cast<double>(k);
+        special.insert(special.end(), {joint, std::nextafter(joint, 0.0), std::nextafter(joint, hi)});
+    }
+    if (!sorted)
+        special.insert(special.end(),
+                       {-1.0, -0.0, hi + 0.5, 1e300, -std::numeric_limits<double>::infinity(),
+                        std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()});
+    std::uniform_real_distribution<double> inside(0.0, hi);
+    std::vector<double> u;
+    for (std::size_t i = 0; i < count; ++i)
+        u.push_back(i % 5 == 0 && i / 5 < special.size() ? special[i / 5] : inside(rng));
+    if (sorted) std::sort(u.begin(), u.end());
+    return u;
+}
+
+/// Runs the batch on every combination of order, dims and layout for one
+/// set of parameters and compares each value bit for bit.
+void expectBitIdentical(const PiecewiseCubic& curve, const std::vector<double>& u, bool ascending,
+                        const std::string& what) {
+    const PiecewisePowerForm form = powerFormOf(curve);
+    const std::size_t n = u.size();
+    for (int order = 0; order <= 2; ++order) {
+        for (int dims = 2; dims <= 3; ++dims) {
+            for (BatchLayout layout : {BatchLayout::Interleaved, BatchLayout::Planar}) {
+                BatchOptions options;
+                options.order = order;
+                options.dims = dims;
+                options.layout = layout;
+                options.ascending = ascending;
+                const std::size_t d = static_cast<std::size_t>(dims);
+                const double sentinel = -12345.0;  // one past the end must stay untouched
+                std::vector<double> out(static_cast<std::size_t>(order + 1) * n * d + 1, sentinel);
+                evaluateBatch(form, Span<const double>(u), options, out.data());
+                int mismatches = 0;
+                for (int k = 0; k <= order; ++k) {
+                    for (std::size_t i = 0; i < n; ++i) {
+                        const Vec3 expected = scalarReference(curve, u[i], k);
+                        for (std::size_t j = 0; j < d; ++j) {
+                            const std::size_t at = layout == BatchLayout::Interleaved
+                                                       ? (static_cast<std::size_t>(k) * n + i) * d + j
+                                                       : (static_cast<std::size_t>(k) * d + j) * n + i;
+                            const double want = expected[static_cast<int>(j)];
+                            if (bitsOf(out[at]) != bitsOf(want) && ++mismatches <= 3)
+                                ADD_FAILURE() << what << " order " << k << " dims " << dims
+                                              << (layout == BatchLayout::Planar ? " planar" : " interleaved")
+                                              << " sample " << i << " u = " << u[i] << " coordinate " << j << ": batch "
+                                              << out[at] << ", scalar " << want;
+                        }
+                    }
+                }
+                EXPECT_EQ(mismatches, 0) << what;
+                EXPECT_EQ(out.back(), sentinel) << what << ": wrote past the end";
+            }
+        }
+    }
+}
+
+/// Restores the best target when a test ends, whatever it chose.
+struct BestTargetAfterwards {
+    ~BestTargetAfterwards() { useBatchTarget(""); }
+};
+
+TEST(BatchSimd, TargetsIncludeTheBaselineAndTheBest) {
+    const std::vector<std::string> targets = batchTargets();
+    ASSERT_FALSE(targets.empty());
+    EXPECT_EQ(batchTarget(), targets.front());  // the best one by default
+#if defined(__x86_64__)
+    // The portable baseline is always there, last: SCALAR (one lane), or
+    // EMU128 with compilers that Highway trusts with it (GCC 12.3 and later).
+    EXPECT_TRUE(targets.back() == "SCALAR" || targets.back() == "EMU128") << targets.back();
+    EXPECT_GE(targets.size(), 2u) << "every x86-64 runs SSSE3 or better today";
+#endif
+    EXPECT_FALSE(useBatchTarget("no such target"));
+    EXPECT_EQ(batchTarget(), targets.front());
+}
+
+TEST(BatchSimd, EveryTargetMatchesScalarBitForBit) {
+    const BestTargetAfterwards restore;
+    const std::vector<std::string> targets = batchTargets();
+    for (const std::string& target : targets) {
+        ASSERT_TRUE(useBatchTarget(target));
+        ASSERT_EQ(batchTarget(), target);
+        std::mt19937_64 rng(20261224);
+        for (std::size_t pieces : {std::size_t{1}, std::size_t{7}}) {
+            const PiecewiseCubic curve = randomCurve(rng, pieces);
+            for (std::size_t count : {0, 1, 3, 5, 17, 1000}) {
+                for (bool sorted : {false, true}) {
+                    const std::vector<double> u = parameters(rng, count, pieces, sorted);
+                    const std::string what = target + ", " + std::to_string(pieces) + " pieces, " +
+                                             std::to_string(count) + (sorted ? " sorted" : " unsorted") + " parameters";
+                    expectBitIdentical(curve, u, false, what);
+                    if (sorted) expectBitIdentical(curve, u, true, what + " (ascending)");
+                }
+            }
+        }
+    }
+}
+
+TEST(BatchSimd, UniformBSplineAndBezierChainsMatchScalar) {
+    // The course's kinds, W1 and W2 in miniature: a C2 B-spline and a C0
+    // Bézier chain, sampled as the workloads do, u_j = (L j) / (N - 1).
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+    std::vector<Point3> points(40);
+    for (auto& p : points) p = {coordinate(rng), coordinate(rng), coordinate(rng)};
+    const PiecewiseCubic bspline = *uniformCubicBSpline(points);
+    const PiecewiseCubic bezier = *piecewiseBezier(Span<const Point3>(points.data(), 37));
+    for (const PiecewiseCubic* curve : {&bspline, &bezier}) {
+        const std::uint64_t L = curve->pieceCount(), N = 4099;
+        std::vector<double> u;
+        for (std::uint64_t j = 0; j < N; ++j) u.push_back(static_cast<double>(L * j) / static_cast<double>(N - 1));
+        expectBitIdentical(*curve, u, true, "workload sampling");
+    }
+}
+
+TEST(BatchSimd, EvaluateBatchOfPiecewiseCubicKeepsItsContract) {
+    // evaluateBatch on a PiecewiseCubic takes the vectorized path: its
+    // values are the power form's, and they agree with evalAt's de
+    // Casteljau to rounding.
+    std::mt19937_64 rng(11);
+    const PiecewiseCubic curve = randomCurve(rng, 5);
+    const std::vector<double> u = parameters(rng, 301, 5, false);
+    const std::size_t n = u.size();
+    std::vector<double> out(3 * n * 3);
+    evaluateBatch(curve, Span<const double>(u), 2, 3, out.data());
+    for (std::size_t i = 0; i < n; ++i) {
+        const double v = std::isnan(u[i]) ? 0.0 : u[i];
+        const Vec3 byProtocol[3] = {evalAt(curve, v), derivativeAt(curve, v), secondDerivativeAt(curve, v)};
+        for (int k = 0; k < 3; ++k) {
+            const Vec3 expected = scalarReference(curve, u[i], k);
+            for (int j = 0; j < 3; ++j) {
+                const double got = out[(static_cast<std::size_t>(k) * n + i) * 3 + static_cast<std::size_t>(j)];
+                EXPECT_EQ(bitsOf(got), bitsOf(expected[j])) << "sample " << i << " order " << k;
+                EXPECT_NEAR(got, byProtocol[k][j], 1e-11 * (1.0 + std::abs(byProtocol[k][j])))
+                    << "sample " << i << " order " << k;
+            }
+        }
+    }
+}
+
+/// A B-spline of degree p on `count` random points with random knots:
+/// clamped (p + 1 equal end knots) or not, some interior knots repeated.
+BSpline randomBSpline(std::mt19937_64& rng, int p, std::size_t count, bool clamped) {
+    std::uniform_real_distribution<double> coordinate(-5.0, 5.0), step(0.1, 1.0);
+    BSpline c;
+    c.degree = p;
+    for (std::size_t i = 0; i < count; ++i) c.points.push_back({coordinate(rng), coordinate(rng), coordinate(rng)});
+    const std::size_t knots = count + static_cast<std::size_t>(p) + 1;
+    double knot = 0.0;
+    for (std::size_t i = 0; i < knots; ++i) {
+        const bool end = clamped && (i <= static_cast<std::size_t>(p) || i + static_cast<std::size_t>(p) + 1 >= knots);
+        const bool repeat = !end && i > static_cast<std::size_t>(p) + 1 && i % 4 == 0 && p > 1;  // a double knot
+        if (i > 0 && !end && !repeat) knot += step(rng);
+        if (end && i + static_cast<std::size_t>(p) + 1 == knots) knot += step(rng);
+        c.knots.push_back(knot);
+    }
+    return c;
+}
+
+TEST(BatchSimd, BSplineMatchesEvalWithDerivativesBitForBit) {
+    const BestTargetAfterwards restore;
+    for (const std::string& target : batchTargets()) {
+        ASSERT_TRUE(useBatchTarget(target));
+        std::mt19937_64 rng(99);
+        for (int p = 1; p <= 5; ++p) {
+            for (bool clamped : {true, false}) {
+                const BSpline c = randomBSpline(rng, p, 9, clamped);
+                ASSERT_EQ(validate(c), BSplineError::None) << "degree " << p;
+                const Interval domain = c.domain();
+                std::vector<double> knotsInside;
+                for (double k : c.knots)
+                    if (k >= domain.lo && k <= domain.hi) knotsInside.push_back(k);
+                for (std::size_t count : {0, 1, 3, 5, 17, 1000}) {
+                    for (bool sorted : {false, true}) {
+                        std::uniform_real_distribution<double> inside(domain.lo, domain.hi);
+                        std::vector<double> u;
+                        for (std::size_t i = 0; i < count; ++i) {
+                            const std::size_t s = i / 3;
+                            u.push_back(i % 3 == 0 && s < knotsInside.size() ? knotsInside[s] : inside(rng));
+                        }
+                        if (!sorted && count > 10) {
+                            u[1] = domain.lo - 1.0;
+                            u[4] = domain.hi + 1.0;
+                            u[7] = std::numeric_limits<double>::quiet_NaN();
+                        }
+                        if (sorted) std::sort(u.begin(), u.end());
+                        const std::size_t n = u.size();
+                        for (int order = 0; order <= 2; ++order) {
+                            for (int dims = 2; dims <= 3; ++dims) {
+                                const std::size_t d = static_cast<std::size_t>(dims);
+                                std::vector<double> out(static_cast<std::size_t>(order + 1) * n * d);
+                                evaluateBatch(c, Span<const double>(u), order, dims, out.data());
+                                int mismatches = 0;
+                                for (std::size_t i = 0; i < n; ++i) {
+                                    const Jet jet = evalWithDerivatives(c, u[i]);
+                                    const Vec3 expected[3] = {order == 0 ? evalAt(c, u[i]) : jet.position, jet.d1,
+                                                              jet.d2};
+                                    for (int k = 0; k <= order; ++k)
+                                        for (std::size_t j = 0; j < d; ++j) {
+                                            const double got = out[(static_cast<std::size_t>(k) * n + i) * d + j];
+                                            const double want = expected[k][static_cast<int>(j)];
+                                            if (bitsOf(got) != bitsOf(want) && ++mismatches <= 3)
+                                                ADD_FAILURE()
+                                                    << target << " degree " << p << " order " << k << " sample " << i
+                                                    << " u = " << u[i] << ": batch " << got << ", scalar " << want;
+                                        }
+                                }
+                                EXPECT_EQ(mismatches, 0) << target << " degree " << p << " n " << n;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace swept
