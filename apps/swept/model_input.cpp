@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "swept/io/model_files.h"
+#include "swept/io/obj.h"
 #include "swept/io/printable.h"
 #include "swept/math/saturating.h"
 #include "swept/scene/swp_parse.h"
@@ -90,7 +91,7 @@ void addSurfacesOneAtATime(const Loaded& m, const std::vector<std::size_t>& surf
 }
 
 void addObjWriter(MemoryEstimate& estimate) {
-    estimate.hold({"the OBJ writer's buffer", std::nullopt, (std::uint64_t(1) << 20) + 256});
+    estimate.hold({"the OBJ writer's buffers", std::nullopt, objWriterBufferBytes()});
 }
 
 bool fitsBudget(const Loaded& m, const std::vector<std::size_t>& surfaces, const MemoryEstimate& estimate,

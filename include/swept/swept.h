@@ -14,6 +14,7 @@
 #include "swept/math/jet.h"
 #include "swept/math/number_range.h"
 #include "swept/math/number_text.h"
+#include "swept/math/parallel.h"
 #include "swept/math/roots.h"
 #include "swept/math/saturating.h"
 #include "swept/math/span.h"

@@ -234,11 +234,11 @@ std::string reprOf(const MeshHandle& m) {
     return s + ">";
 }
 
-std::vector<std::uint32_t> indexArray(py::handle value, const char* what, std::size_t count) {
+MeshArray<std::uint32_t> indexArray(py::handle value, const char* what, std::size_t count) {
     const Doubles a = realArray(value, what);
     if (a.ndim() != 2 || a.shape(1) != 3)
         throw py::value_error(std::string(what) + " must have shape (f, 3), not " + shapeText(a));
-    std::vector<std::uint32_t> indices;
+    MeshArray<std::uint32_t> indices;
     indices.reserve(static_cast<std::size_t>(a.size()));
     for (py::ssize_t i = 0; i < a.size(); ++i) {
         const double v = a.data()[i];
@@ -250,12 +250,12 @@ std::vector<std::uint32_t> indexArray(py::handle value, const char* what, std::s
     return indices;
 }
 
-std::vector<glm::vec3> vec3Array(py::handle value, const char* what, std::size_t rows) {
+MeshArray<glm::vec3> vec3Array(py::handle value, const char* what, std::size_t rows) {
     const Doubles a = realArray(value, what);
     if (a.ndim() != 2 || a.shape(1) != 3 || (rows && static_cast<std::size_t>(a.shape(0)) != rows))
         throw py::value_error(std::string(what) + " must have shape (" + (rows ? std::to_string(rows) : "n") +
                               ", 3), not " + shapeText(a));
-    std::vector<glm::vec3> out;
+    MeshArray<glm::vec3> out;
     for (py::ssize_t i = 0; i < a.size(); i += 3)
         out.emplace_back(static_cast<float>(a.data()[i]), static_cast<float>(a.data()[i + 1]),
                          static_cast<float>(a.data()[i + 2]));

@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 
 #include "module.h"
+#include "swept/math/parallel.h"
 #include "swept/version.h"
 
 PYBIND11_MODULE(_swept, m) {
@@ -13,4 +14,12 @@ PYBIND11_MODULE(_swept, m) {
     python::bindModel(m);
     python::bindMeshes(m);
     python::bindRender(m);
+    m.def(
+        "set_threads", [](unsigned threads) { swept::setThreadCount(threads); }, pybind11::arg("threads"),
+        "Sets the number of threads that large surfaces are built and OBJ files are written on; 0 returns to the "
+        "default (the SWEPT_THREADS environment variable, else every core). The results are the same, bit for bit, "
+        "at any count.");
+    m.def(
+        "threads", [] { return swept::threadCount(); },
+        "The number of threads that large surfaces are built and OBJ files are written on.");
 }

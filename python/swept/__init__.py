@@ -43,6 +43,8 @@ from ._swept import (  # noqa: F401
     Sweep,
     Text,
     __version__,
+    set_threads,
+    threads,
     write_meshes,
     write_svg,
 )

@@ -1,9 +1,19 @@
 #include "swept/io/obj.h"
 
+#include <algorithm>
+#include <atomic>
 #include <charconv>
+#include <condition_variable>
+#include <cstdint>
 #include <cstring>
+#include <memory>
+#include <mutex>
+#include <system_error>
+#include <thread>
+#include <vector>
 
 #include "swept/io/printable.h"
+#include "swept/math/parallel.h"
 
 namespace swept {
 
@@ -45,14 +55,125 @@ void ObjWriter::put(std::string_view s) {
     }
 }
 
-void ObjWriter::putFloat(float v) {
-    char* end = buffer_.data() + buffer_.size();
-    cursor_ = flavor_ == ObjFlavor::Swept
-                  ? std::to_chars(cursor_, end, v).ptr
-                  : std::to_chars(cursor_, end, static_cast<double>(v), std::chars_format::general, 6).ptr;
+namespace {
+
+/// Records (lines) formatted a chunk at a time: each chunk into a buffer of
+/// its own, on as many threads as threadCount() allows, and the buffers
+/// written to the stream in order by the calling thread. A record's text
+/// depends on nothing but the record, so the bytes are the same for any
+/// thread count.
+constexpr std::size_t kChunkRecords = 4096;
+constexpr std::size_t kChunkBytes = kChunkRecords * kLineMax;
+constexpr unsigned kMaxFormatters = 16;  // past the rate of any file system
+
+unsigned formattersFor(std::size_t chunks) {
+    return static_cast<unsigned>(std::min<std::size_t>({threadCount(), kMaxFormatters, chunks}));
 }
 
-void ObjWriter::putIndex(std::uint64_t i) { cursor_ = std::to_chars(cursor_, buffer_.data() + buffer_.size(), i).ptr; }
+/// format(k, p) writes record k at p (at most kLineMax bytes) and returns
+/// the end.
+template <class Format>
+void streamRecords(std::ostream& out, std::size_t n, const Format& format) {
+    const std::size_t chunks = (n + kChunkRecords - 1) / kChunkRecords;
+    auto formatChunk = [&](std::size_t c, char* to) {
+        const std::size_t end = std::min(n, (c + 1) * kChunkRecords);
+        char* p = to;
+        for (std::size_t k = c * kChunkRecords; k < end; ++k) p = format(k, p);
+        return static_cast<std::size_t>(p - to);
+    };
+    const unsigned formatters = formattersFor(chunks);
+    if (formatters <= 1) {
+        const std::unique_ptr<char[]> buffer(new char[kChunkBytes]);
+        for (std::size_t c = 0; c < chunks; ++c)
+            out.write(buffer.get(), static_cast<std::streamsize>(formatChunk(c, buffer.get())));
+        return;
+    }
+    // A ring of slots: chunk c goes into slot c % slots once chunk
+    // c - slots is written.
+    const std::size_t slots = formatters + 2;
+    struct Slot {
+        std::unique_ptr<char[]> bytes;
+        std::size_t size = 0;
+        std::size_t chunk = SIZE_MAX;  ///< the chunk it holds, once formatted
+    };
+    std::vector<Slot> ring(slots);
+    for (Slot& slot : ring) slot.bytes.reset(new char[kChunkBytes]);
+    std::mutex lock;
+    std::condition_variable formatted, freed;
+    std::size_t written = 0;  // chunks written, in order
+    std::atomic<std::size_t> next{0};
+    auto formatter = [&] {
+        for (std::size_t c; (c = next.fetch_add(1)) < chunks;) {
+            Slot& slot = ring[c % slots];
+            {
+                std::unique_lock<std::mutex> hold(lock);
+                freed.wait(hold, [&] { return written + slots > c; });
+            }
+            const std::size_t size = formatChunk(c, slot.bytes.get());
+            {
+                const std::lock_guard<std::mutex> hold(lock);
+                slot.size = size;
+                slot.chunk = c;
+            }
+            formatted.notify_one();
+        }
+    };
+    std::vector<std::thread> threads;
+    for (unsigned t = 0; t < formatters; ++t) {
+        try {
+            threads.emplace_back(formatter);
+        } catch (const std::system_error&) {
+            break;
+        }
+    }
+    if (threads.empty()) formatter();  // no thread to be had: all on this one, then written below
+    for (std::size_t c = 0; c < chunks; ++c) {
+        Slot& slot = ring[c % slots];
+        {
+            std::unique_lock<std::mutex> hold(lock);
+            formatted.wait(hold, [&] { return slot.chunk == c; });
+        }
+        out.write(slot.bytes.get(), static_cast<std::streamsize>(slot.size));
+        {
+            const std::lock_guard<std::mutex> hold(lock);
+            written = c + 1;
+        }
+        freed.notify_all();
+    }
+    for (std::thread& t : threads) t.join();
+}
+
+char* putFloat(char* p, float v, ObjFlavor flavor) {
+    char* end = p + 32;
+    return flavor == ObjFlavor::Swept
+               ? std::to_chars(p, end, v).ptr
+               : std::to_chars(p, end, static_cast<double>(v), std::chars_format::general, 6).ptr;
+}
+
+char* putIndex(char* p, std::uint64_t i) { return std::to_chars(p, p + 24, i).ptr; }
+
+/// `tag` x y z, a line.
+char* putVec3(char* p, std::string_view tag, const glm::vec3& v, ObjFlavor flavor) {
+    std::memcpy(p, tag.data(), tag.size());
+    p = putFloat(p + tag.size(), v.x, flavor);
+    *p++ = ' ';
+    p = putFloat(p, v.y, flavor);
+    *p++ = ' ';
+    p = putFloat(p, v.z, flavor);
+    *p++ = '\n';
+    return p;
+}
+
+}  // namespace
+
+std::size_t objWriterBufferBytes() noexcept {
+    // The chunk buffers are sized for lines of kLineMax bytes, but only the
+    // bytes written are ever touched: 80 a line covers every line of a mesh
+    // with fewer than 10^7 vertices (a face line with uvs is 2 + 3·(3·7 + 3)).
+    constexpr std::size_t kTouched = kChunkRecords * 80;
+    const unsigned formatters = formattersFor(SIZE_MAX);
+    return kBufferSize + kLineMax + (formatters <= 1 ? 1 : formatters + 2) * kTouched;
+}
 
 void ObjWriter::comment(std::string_view text) {
     if (flavor_ != ObjFlavor::Swept) return;
@@ -63,63 +184,62 @@ void ObjWriter::comment(std::string_view text) {
 
 void ObjWriter::write(const Mesh& mesh, std::string_view name) {
     const bool course = flavor_ == ObjFlavor::Mit6837;
+    const ObjFlavor flavor = flavor_;
     if (!name.empty()) {
         put("o ");
         put(printableText(name));  // no newline, NUL or control character in the line
         put("\n");
     }
-    // Short literals go in with single-byte stores; every line is shorter
-    // than kLineMax, so one reserveLine() per line suffices.
-    auto vec3 = [&](const char* tag, std::size_t tagLength, const glm::vec3& v) {
-        reserveLine();
-        std::memcpy(cursor_, tag, tagLength);
-        cursor_ += tagLength;
-        putFloat(v.x);
-        *cursor_++ = ' ';
-        putFloat(v.y);
-        *cursor_++ = ' ';
-        putFloat(v.z);
-        *cursor_++ = '\n';
+    // The records go to the stream in chunks after what is buffered.
+    auto records = [&](std::size_t n, const auto& format) {
+        flush();
+        streamRecords(out_, n, format);
     };
-    for (const auto& p : mesh.positions) course ? vec3("v  ", 3, p) : vec3("v ", 2, p);
+    const std::string_view vertex = course ? "v  " : "v ";
+    records(mesh.positions.size(),
+            [&](std::size_t k, char* p) { return putVec3(p, vertex, mesh.positions[k], flavor); });
+    auto normals = [&] {
+        records(mesh.normals.size(),
+                [&](std::size_t k, char* p) { return putVec3(p, "vn ", mesh.normals[k], flavor); });
+    };
     if (course) {
-        for (const auto& n : mesh.normals) vec3("vn ", 3, n);
+        normals();
         // The course writes a single dummy texture coordinate per file.
         put("vt  0 0 0\n");
     } else {
-        for (const auto& t : mesh.uvs) {
-            reserveLine();
-            std::memcpy(cursor_, "vt ", 3);
-            cursor_ += 3;
-            putFloat(t.x);
-            *cursor_++ = ' ';
-            putFloat(t.y);
-            *cursor_++ = '\n';
-        }
-        for (const auto& n : mesh.normals) vec3("vn ", 3, n);
+        records(mesh.uvs.size(), [&](std::size_t k, char* p) {
+            std::memcpy(p, "vt ", 3);
+            p = putFloat(p + 3, mesh.uvs[k].x, flavor);
+            *p++ = ' ';
+            p = putFloat(p, mesh.uvs[k].y, flavor);
+            *p++ = '\n';
+            return p;
+        });
+        normals();
     }
 
     const bool uvs = !course && !mesh.uvs.empty();
     const std::uint64_t courseUv = uvBase_ + 1;
-    for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
-        reserveLine();
-        *cursor_++ = 'f';
-        if (course) *cursor_++ = ' ';
+    const std::uint64_t vertexBase = vertexBase_ + 1, normalBase = normalBase_ + 1, uvBase = uvBase_ + 1;
+    records(mesh.triangleCount(), [&](std::size_t f, char* p) {
+        *p++ = 'f';
+        if (course) *p++ = ' ';
         for (std::size_t k = 0; k < 3; ++k) {
             const std::size_t c = 3 * f + k;
-            *cursor_++ = ' ';
-            putIndex(vertexBase_ + mesh.indices[c] + 1);
-            *cursor_++ = '/';
+            *p++ = ' ';
+            p = putIndex(p, vertexBase + mesh.indices[c]);
+            *p++ = '/';
             if (course)
-                putIndex(courseUv);
+                p = putIndex(p, courseUv);
             else if (uvs)
-                putIndex(uvBase_ + mesh.uvIndex(c) + 1);
-            *cursor_++ = '/';
-            putIndex(normalBase_ + mesh.normalIndex(c) + 1);
+                p = putIndex(p, uvBase + mesh.uvIndex(c));
+            *p++ = '/';
+            p = putIndex(p, normalBase + mesh.normalIndex(c));
         }
-        if (course) *cursor_++ = ' ';
-        *cursor_++ = '\n';
-    }
+        if (course) *p++ = ' ';
+        *p++ = '\n';
+        return p;
+    });
     vertexBase_ += mesh.positions.size();
     normalBase_ += mesh.normals.size();
     uvBase_ += course ? 1 : mesh.uvs.size();

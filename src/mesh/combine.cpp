@@ -8,12 +8,11 @@ namespace {
 
 /// Indices of corners: `indices` itself where `own` is empty (they index
 /// per position), else `own`.
-std::vector<std::uint32_t> cornerIndices(const std::vector<std::uint32_t>& own,
-                                         const std::vector<std::uint32_t>& indices) {
+MeshArray<std::uint32_t> cornerIndices(const MeshArray<std::uint32_t>& own, const MeshArray<std::uint32_t>& indices) {
     return own.empty() ? indices : own;
 }
 
-void appendShifted(std::vector<std::uint32_t>& into, const std::vector<std::uint32_t>& from, std::size_t shift) {
+void appendShifted(MeshArray<std::uint32_t>& into, const MeshArray<std::uint32_t>& from, std::size_t shift) {
     into.reserve(into.size() + from.size());
     for (const std::uint32_t i : from) into.push_back(static_cast<std::uint32_t>(i + shift));
 }
@@ -51,7 +50,7 @@ void appendMesh(BasicMesh<Real>& into, BasicMesh<Real>&& part) {
 
 template <class Real>
 void flipOrientation(BasicMesh<Real>& mesh) {
-    for (std::vector<std::uint32_t>* corners : {&mesh.indices, &mesh.normalIndices, &mesh.uvIndices})
+    for (MeshArray<std::uint32_t>* corners : {&mesh.indices, &mesh.normalIndices, &mesh.uvIndices})
         for (std::size_t t = 0; t + 2 < corners->size(); t += 3) std::swap((*corners)[t + 1], (*corners)[t + 2]);
     for (auto& n : mesh.normals) n = -n;
 }

@@ -27,7 +27,7 @@ void faceNormals(const Mesh& mesh, GpuMesh& out) {
         const float len = glm::length(v.normal);
         v.normal = len > 0.0f ? v.normal / len : glm::vec3(0.0f, 0.0f, 1.0f);
     }
-    out.indices = mesh.indices;
+    out.indices.assign(mesh.indices.begin(), mesh.indices.end());
 }
 
 }  // namespace
@@ -43,7 +43,7 @@ void expandForGpu(const Mesh& mesh, GpuMesh& out) {
         out.vertices.resize(mesh.positions.size());
         for (std::size_t v = 0; v < mesh.positions.size(); ++v)
             out.vertices[v] = {mesh.positions[v], v < mesh.normals.size() ? mesh.normals[v] : glm::vec3(0.0f)};
-        out.indices = mesh.indices;
+        out.indices.assign(mesh.indices.begin(), mesh.indices.end());
         return;
     }
     // One GPU vertex per distinct (position, normal) pair. Most positions

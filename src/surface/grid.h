@@ -1,12 +1,15 @@
 // Private to the surface generators: the triangles of a grid of rings.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include <vector>
 
 #include "profile.h"
+#include "swept/math/parallel.h"
 #include "swept/mesh/mesh.h"
 
 namespace swept::detail {
@@ -26,6 +29,9 @@ struct QuadGrid {
     /// Columns per row of the uv grid (points, plus one when wrapPoints);
     /// 0 for no uv indices.
     std::size_t uvColumns = 0;
+    /// Whether vertexId(j, i) is j·points + i: then a grid without
+    /// separate normals or uvs is written by a loop of its own.
+    bool plainIds = false;
 };
 
 /// Writes the triangles of the grid, ring by ring with the point index
@@ -36,50 +42,96 @@ struct QuadGrid {
 /// with a repeated vertex (a ring collapsed into a pole) are skipped when
 /// kMayCollapse. Arrays are sized once for the largest count (reusing their
 /// capacity) and cut back at the end.
+///
+/// The rings are split across threads (math/parallel.h), each writing its
+/// bands where they would lie with nothing skipped; where triangles were
+/// skipped the parts are then moved together, in order. So the result is
+/// the same for any thread count, and the ids must be pure functions.
 template <bool kMayCollapse, class Real, class VertexId, class NormalId>
 void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, bool separateNormals,
                    BasicMesh<Real>& mesh) {
     const std::size_t ringBands = g.wrapRings ? g.rings : (g.rings > 0 ? g.rings - 1 : 0);
     const std::size_t pointBands = g.wrapPoints ? g.points : (g.points > 0 ? g.points - 1 : 0);
-    const std::size_t maxCorners = 6 * ringBands * pointBands;
+    const std::size_t bandCorners = 6 * pointBands;
+    const std::size_t maxCorners = bandCorners * ringBands;
     // The grid owns all three index arrays: the unused ones are left empty.
     mesh.indices.resize(maxCorners);
     mesh.normalIndices.resize(separateNormals ? maxCorners : 0);
     mesh.uvIndices.resize(g.uvColumns > 0 ? maxCorners : 0);
-    std::uint32_t* vi = mesh.indices.data();
-    std::uint32_t* ni = mesh.normalIndices.data();
-    std::uint32_t* ti = mesh.uvIndices.data();
-    std::size_t n = 0;
 
     struct Corner {
         std::uint32_t v, normal, uv;
     };
-    auto triangle = [&](const Corner& c0, const Corner& c1, const Corner& c2) {
-        if (kMayCollapse && (c0.v == c1.v || c1.v == c2.v || c0.v == c2.v)) return;
-        vi[n] = c0.v, vi[n + 1] = c1.v, vi[n + 2] = c2.v;
-        if (separateNormals) ni[n] = c0.normal, ni[n + 1] = c1.normal, ni[n + 2] = c2.normal;
-        if (g.uvColumns > 0) ti[n] = c0.uv, ti[n + 1] = c1.uv, ti[n + 2] = c2.uv;
-        n += 3;
-    };
-    for (std::size_t j = 0; j < ringBands; ++j) {
-        const std::size_t j1 = (j + 1 == g.rings) ? 0 : j + 1;
-        for (std::size_t i = 0; i < pointBands; ++i) {
-            const std::size_t i1 = (i + 1 == g.points) ? 0 : i + 1;
-            auto uv = [&](std::size_t ring, std::size_t column) {
-                return static_cast<std::uint32_t>(ring * g.uvColumns + column);
-            };
-            const Corner a{vertexId(j, i), separateNormals ? normalId(j, i, false) : 0u, uv(j, i)};
-            const Corner b{vertexId(j, i1), separateNormals ? normalId(j, i1, true) : 0u, uv(j, i + 1)};
-            const Corner c{vertexId(j1, i), separateNormals ? normalId(j1, i, false) : 0u, uv(j + 1, i)};
-            const Corner d{vertexId(j1, i1), separateNormals ? normalId(j1, i1, true) : 0u, uv(j + 1, i + 1)};
-            if (g.forward) {
-                triangle(a, b, c);
-                triangle(b, d, c);
-            } else {
-                triangle(a, c, b);
-                triangle(b, c, d);
+    // Bands [j0, j1) from corner 6 pointBands j0 on; returns the corners written.
+    auto writeBands = [&](std::size_t j0, std::size_t j1) {
+        std::uint32_t* vi = mesh.indices.data();
+        std::uint32_t* ni = mesh.normalIndices.data();
+        std::uint32_t* ti = mesh.uvIndices.data();
+        std::size_t n = bandCorners * j0;
+        auto triangle = [&](const Corner& c0, const Corner& c1, const Corner& c2) {
+            if (kMayCollapse && (c0.v == c1.v || c1.v == c2.v || c0.v == c2.v)) return;
+            vi[n] = c0.v, vi[n + 1] = c1.v, vi[n + 2] = c2.v;
+            if (separateNormals) ni[n] = c0.normal, ni[n + 1] = c1.normal, ni[n + 2] = c2.normal;
+            if (g.uvColumns > 0) ti[n] = c0.uv, ti[n + 1] = c1.uv, ti[n + 2] = c2.uv;
+            n += 3;
+        };
+        for (std::size_t j = j0; j < j1; ++j) {
+            const std::size_t j1Ring = (j + 1 == g.rings) ? 0 : j + 1;
+            for (std::size_t i = 0; i < pointBands; ++i) {
+                const std::size_t i1 = (i + 1 == g.points) ? 0 : i + 1;
+                auto uv = [&](std::size_t ring, std::size_t column) {
+                    return static_cast<std::uint32_t>(ring * g.uvColumns + column);
+                };
+                const Corner a{vertexId(j, i), separateNormals ? normalId(j, i, false) : 0u, uv(j, i)};
+                const Corner b{vertexId(j, i1), separateNormals ? normalId(j, i1, true) : 0u, uv(j, i + 1)};
+                const Corner c{vertexId(j1Ring, i), separateNormals ? normalId(j1Ring, i, false) : 0u, uv(j + 1, i)};
+                const Corner d{vertexId(j1Ring, i1), separateNormals ? normalId(j1Ring, i1, true) : 0u,
+                               uv(j + 1, i + 1)};
+                if (g.forward) {
+                    triangle(a, b, c);
+                    triangle(b, d, c);
+                } else {
+                    triangle(a, c, b);
+                    triangle(b, c, d);
+                }
             }
         }
+        return n - bandCorners * j0;
+    };
+    // Ring-major vertices and nothing else: six indices a quad by arithmetic.
+    const bool plain = g.plainIds && !kMayCollapse && !separateNormals && g.uvColumns == 0;
+    auto writePlainBands = [&](std::size_t j0, std::size_t j1) {
+        std::uint32_t* vi = mesh.indices.data() + bandCorners * j0;
+        const auto P = static_cast<std::uint32_t>(g.points);
+        for (std::size_t j = j0; j < j1; ++j) {
+            const auto a0 = static_cast<std::uint32_t>(j * g.points);
+            const auto c0 = static_cast<std::uint32_t>((j + 1 == g.rings ? 0 : j + 1) * g.points);
+            auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+                if (g.forward)
+                    vi[0] = a, vi[1] = b, vi[2] = c, vi[3] = b, vi[4] = d, vi[5] = c;
+                else
+                    vi[0] = a, vi[1] = c, vi[2] = b, vi[3] = b, vi[4] = c, vi[5] = d;
+                vi += 6;
+            };
+            for (std::uint32_t i = 0; i + 1 < P; ++i) quad(a0 + i, a0 + i + 1, c0 + i, c0 + i + 1);
+            if (g.wrapPoints && P > 0) quad(a0 + P - 1, a0, c0 + P - 1, c0);
+        }
+        return bandCorners * (j1 - j0);
+    };
+    // About 64 k triangles a range at least.
+    const unsigned ranges = rangeCount(ringBands, std::max<std::size_t>(1, (std::size_t(1) << 17) / (bandCorners + 1)));
+    std::vector<std::size_t> start(ranges + 1), written(ranges);
+    parallelForRanges(ringBands, ranges, [&](unsigned k, std::size_t j0, std::size_t j1) {
+        start[k] = bandCorners * j0;
+        written[k] = plain ? writePlainBands(j0, j1) : writeBands(j0, j1);
+    });
+    std::size_t n = ranges > 0 ? written[0] : 0;
+    for (unsigned k = 1; k < ranges; ++k) {
+        if (start[k] != n) {
+            for (MeshArray<std::uint32_t>* a : {&mesh.indices, &mesh.normalIndices, &mesh.uvIndices})
+                if (!a->empty()) std::memmove(a->data() + n, a->data() + start[k], written[k] * sizeof(std::uint32_t));
+        }
+        n += written[k];
     }
     mesh.indices.resize(n);
     if (separateNormals) mesh.normalIndices.resize(n);
@@ -117,9 +169,12 @@ void writeGridUvs(const Profile& profile, UvMode mode, const std::vector<double>
     const double length = mode == UvMode::Unit ? (profile.length > 0.0 ? profile.length : 1.0) : 1.0;
     const double whole = mode == UvMode::Unit ? 1.0 : profile.length;
     mesh.uvs.resize(columns * v.size());
-    for (std::size_t j = 0; j < v.size(); ++j)
-        for (std::size_t i = 0; i < columns; ++i)
-            mesh.uvs[j * columns + i] = V2(i < q ? profile.points[i].arcLength / length : whole, v[j]);
+    parallelFor(v.size(), std::max<std::size_t>(1, (std::size_t(1) << 15) / (columns + 1)),
+                [&](std::size_t j0, std::size_t j1) {
+                    for (std::size_t j = j0; j < j1; ++j)
+                        for (std::size_t i = 0; i < columns; ++i)
+                            mesh.uvs[j * columns + i] = V2(i < q ? profile.points[i].arcLength / length : whole, v[j]);
+                });
 }
 
 }  // namespace swept::detail

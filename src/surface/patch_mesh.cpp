@@ -559,7 +559,7 @@ std::uint32_t groupNormal(std::vector<WeldedGroup>& welded, std::uint32_t& head,
 
 /// Appends points (or uvs) to an array of the mesh's precision.
 template <class To, class From>
-void appendPoints(std::vector<To>& to, const From* from, std::size_t n) {
+void appendPoints(MeshArray<To>& to, const From* from, std::size_t n) {
     if constexpr (std::is_same_v<To, From>)
         to.insert(to.end(), from, from + n);
     else
@@ -638,8 +638,9 @@ private:
 };
 
 /// The uvs of P patches of N × M samples each: each patch's own (u, v).
-template <class V2>
-void gridUvs(std::vector<V2>& uvs, std::size_t P, std::size_t N, std::size_t M) {
+template <class Array>
+void gridUvs(Array& uvs, std::size_t P, std::size_t N, std::size_t M) {
+    using V2 = typename Array::value_type;
     std::vector<V2> block;  // one patch's: every patch has the same
     block.reserve(N * M);
     for (std::size_t i = 0; i < N; ++i)
@@ -749,7 +750,8 @@ template <class Real>
 bool clear(PatchMesh<Real>& out) {
     BasicMesh<Real>& m = out.mesh;
     for (auto* v : {&m.positions, &m.normals}) v->clear();
-    for (auto* v : {&m.indices, &m.normalIndices, &m.uvIndices, &out.trianglePatch, &out.component}) v->clear();
+    for (auto* v : {&m.indices, &m.normalIndices, &m.uvIndices}) v->clear();
+    for (auto* v : {&out.trianglePatch, &out.component}) v->clear();
     m.uvs.clear();
     out.turned.clear();
     out.outwardDecided.clear();
@@ -1319,7 +1321,6 @@ void emitGridTriangles(BasicMesh<Real>& mesh, std::vector<std::uint32_t>& triang
 template <class Real>
 bool meshSurfaceStrips(const NurbsSurface& surface, const PatchMeshParams& params, PatchMesh<Real>& out) {
     using V3 = typename BasicMesh<Real>::Vec3R;
-    using V2 = typename BasicMesh<Real>::Vec2R;
     if (params.tolerance || params.samplesU < 3 || params.samplesV < 3 || std::isnan(params.weldTolerance) ||
         std::isnan(params.smoothAngle))
         return false;
@@ -1444,7 +1445,7 @@ bool meshSurfaceStrips(const NurbsSurface& surface, const PatchMeshParams& param
         for (V3& n : mesh.normals) n = -n;
     emitGridTriangles(mesh, out.trianglePatch, params.uvs, SU, SV, N, M, id, id, turned);
     finishNormals(mesh, std::vector<WeldedGroup>{}, directionless, turned);
-    if (params.uvs) gridUvs<V2>(mesh.uvs, P, N, M);
+    if (params.uvs) gridUvs(mesh.uvs, P, N, M);
     return true;
 }
 

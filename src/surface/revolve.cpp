@@ -8,6 +8,7 @@
 #include "end_caps.h"
 #include "grid.h"
 #include "profile.h"
+#include "swept/math/parallel.h"
 #include "swept/math/turn.h"
 
 namespace swept {
@@ -105,8 +106,10 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     revolveAboutAxisInto(samples, aboutZ, out);
     const AxisTurn turn = axisTurnTo(params.direction);
     if (turn.z == Vec3{0, 0, 1}) return;  // z itself: nothing to turn (and no -0 from multiplying by 0)
-    for (auto& p : out.mesh.positions) p = V3(turn(Vec3(p)));
-    for (auto& n : out.mesh.normals) n = V3(turn(Vec3(n)));
+    for (auto* points : {&out.mesh.positions, &out.mesh.normals})
+        parallelFor(points->size(), std::size_t(1) << 15, [&](std::size_t k0, std::size_t k1) {
+            for (std::size_t k = k0; k < k1; ++k) (*points)[k] = V3(turn(Vec3((*points)[k])));
+        });
 }
 
 namespace {
@@ -224,10 +227,17 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
                                std::size_t(rings) * detail::uvColumnsOf(profile), 6 * (std::size_t(rings) - 1) * q,
                                mesh);
 
+    // Rings are split across threads, each writing its own rings' vertices
+    // and normals (math/parallel.h: the first touch of a fresh array).
+    const std::size_t ringGrain = std::max<std::size_t>(1, (std::size_t(1) << 15) / (q + 1));
     mesh.positions.resize(static_cast<std::size_t>(poleBase) + poleList.size());
-    V3* position = mesh.positions.data();
-    for (std::uint32_t j = 0; j < rings; ++j)
-        for (const std::size_t i : ordinary) *position++ = V3((rh[i].y + lift[j]) * basis.axis + rh[i].x * radial[j]);
+    parallelFor(rings, ringGrain, [&](std::size_t j0, std::size_t j1) {
+        V3* position = mesh.positions.data() + j0 * cols;
+        for (std::size_t j = j0; j < j1; ++j)
+            for (const std::size_t i : ordinary)
+                *position++ = V3((rh[i].y + lift[j]) * basis.axis + rh[i].x * radial[j]);
+    });
+    V3* position = mesh.positions.data() + poleBase;
     for (const std::size_t i : poleList) *position++ = V3(rh[i].y * basis.axis);
 
     // Normals, numbered like the vertices: ring-major slots for ordinary
@@ -243,7 +253,6 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
     }
     const std::uint32_t poleSlotBase = rings * ringSlots;
     mesh.normals.resize(static_cast<std::size_t>(poleSlotBase) + poleSlots);
-    V3* normal = mesh.normals.data();
     // Along a screw, ±(∂X/∂s × ∂X/∂θ) = ρ ρ' axis - c ρ' e_⊥ - ρ h' e_ρ for
     // the unit tangent (ρ', h'), its sign that of the turned profile normal
     // (sigma times the side the profile lies on).
@@ -252,18 +261,24 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
         const double length = glm::length(n);
         return length > 0.0 ? (sigma * sideSign / length) * n : Vec3(sigma * sideSign * basis.axis);
     };
-    for (std::uint32_t j = 0; j < rings; ++j)
-        for (const std::size_t i : ordinary) {
-            if (pitch != 0.0) {
-                const auto& p = profile.points[i];
-                *normal++ = V3(screwNormal(toRadiusHeight(p.tangentOut, params.axis), rh[i].x, j));
-                if (slotIn[i] != slotOut[i])
-                    *normal++ = V3(screwNormal(toRadiusHeight(p.tangentIn, params.axis), rh[i].x, j));
-                continue;
+    parallelFor(rings, ringGrain, [&](std::size_t j0, std::size_t j1) {
+        V3* normal = mesh.normals.data() + j0 * ringSlots;
+        for (std::size_t jj = j0; jj < j1; ++jj) {
+            const auto j = static_cast<std::uint32_t>(jj);
+            for (const std::size_t i : ordinary) {
+                if (pitch != 0.0) {
+                    const auto& p = profile.points[i];
+                    *normal++ = V3(screwNormal(toRadiusHeight(p.tangentOut, params.axis), rh[i].x, j));
+                    if (slotIn[i] != slotOut[i])
+                        *normal++ = V3(screwNormal(toRadiusHeight(p.tangentIn, params.axis), rh[i].x, j));
+                    continue;
+                }
+                *normal++ = V3(nOut[i].x * radial[j] + nOut[i].y * basis.axis);
+                if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].x * radial[j] + nIn[i].y * basis.axis);
             }
-            *normal++ = V3(nOut[i].x * radial[j] + nOut[i].y * basis.axis);
-            if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].x * radial[j] + nIn[i].y * basis.axis);
         }
+    });
+    V3* normal = mesh.normals.data() + poleSlotBase;
     for (const std::size_t i : poleList) {
         *normal++ = V3(nOut[i].y * basis.axis);
         if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].y * basis.axis);
@@ -293,6 +308,7 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
     detail::QuadGrid grid = detail::profileGrid(profile, rings, withUvs);
     grid.wrapRings = wraps;
     grid.forward = forward;
+    grid.plainIds = poleList.empty();  // then column[i] = i and cols = q
     auto normalId = [&](std::size_t j, std::size_t i, bool arriving) -> std::uint32_t {
         const std::uint32_t slot = arriving ? slotIn[i] : slotOut[i];
         return pole[i] ? poleSlotBase + slot : static_cast<std::uint32_t>(j) * ringSlots + slot;

@@ -9,6 +9,7 @@
 #include "end_caps.h"
 #include "grid.h"
 #include "profile.h"
+#include "swept/math/parallel.h"
 
 namespace swept {
 
@@ -115,11 +116,16 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
         detail::reserveEndCaps(*fill, q, withUvs, r * q, r * (q + creases), r * detail::uvColumnsOf(profile),
                                6 * (r - 1) * q, mesh);
 
+    // Frames are split across threads, each writing its own rings' vertices
+    // and normals (math/parallel.h: the first touch of a fresh array).
+    const std::size_t ringGrain = std::max<std::size_t>(1, (std::size_t(1) << 15) / (q + 1));
     mesh.positions.resize(r * q);
-    V3* position = mesh.positions.data();
-    for (std::size_t j = 0; j < r; ++j)
-        for (const auto& p : profile.points)
-            *position++ = V3(placeInFrame(Point3(inPlane(j, p.position), 0.0), sweep[j]));
+    parallelFor(r, ringGrain, [&](std::size_t j0, std::size_t j1) {
+        V3* position = mesh.positions.data() + j0 * q;
+        for (std::size_t j = j0; j < j1; ++j)
+            for (const auto& p : profile.points)
+                *position++ = V3(placeInFrame(Point3(inPlane(j, p.position), 0.0), sweep[j]));
+    });
 
     // Normals: the profile's unit normal placed in the frame, sigma·(m_x N +
     // m_y B); m is unit and N, B orthonormal, so it is unit as it is. Creased
@@ -135,18 +141,22 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
         slotIn[i] = p.crease ? slots++ : slotOut[i];
     }
     mesh.normals.resize(r * slots);
-    V3* normal = mesh.normals.data();
-    if (!shaped) {
-        for (const Frame& f : sweep)
-            for (std::size_t i = 0; i < q; ++i) {
-                *normal++ = V3(nOut[i].x * f.normal + nOut[i].y * f.binormal);
-                if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].x * f.normal + nIn[i].y * f.binormal);
+    parallelFor(r, ringGrain, [&](std::size_t j0, std::size_t j1) {
+        V3* normal = mesh.normals.data() + j0 * slots;
+        if (!shaped) {
+            for (std::size_t j = j0; j < j1; ++j) {
+                const Frame& f = sweep[j];
+                for (std::size_t i = 0; i < q; ++i) {
+                    *normal++ = V3(nOut[i].x * f.normal + nOut[i].y * f.binormal);
+                    if (slotIn[i] != slotOut[i]) *normal++ = V3(nIn[i].x * f.normal + nIn[i].y * f.binormal);
+                }
             }
-    } else {
+            return;
+        }
         // sigma·normalised(left(a) - (s' a×r + s φ' a·r)/(1 - s r·κ) T), a and
         // r the turned tangent and point (sweep.h); left(a) = R(φ) m for the
         // profile's unit normal m, which carries sigma already.
-        for (std::size_t j = 0; j < r; ++j) {
+        for (std::size_t j = j0; j < j1; ++j) {
             const Frame& f = sweep[j];
             const SweepShape& shape = shapes[j];
             const double c = std::cos(shape.twist), sn = std::sin(shape.twist);
@@ -167,7 +177,7 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
                 if (slotIn[i] != slotOut[i]) *normal++ = V3(shapedNormal(nIn[i]));
             }
         }
-    }
+    });
 
     // Texture coordinates: arc lengths of the profile and the sweep (or
     // their fractions); a closed sweep has a seam row at the whole length.
@@ -189,6 +199,7 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
     detail::QuadGrid grid = detail::profileGrid(profile, r, withUvs);
     grid.wrapRings = closedSweep;
     grid.forward = forward;
+    grid.plainIds = true;
     detail::writeQuadGrid<false>(
         grid, [&](std::size_t j, std::size_t i) { return static_cast<std::uint32_t>(j * q + i); },
         [&](std::size_t j, std::size_t i, bool arriving) {

@@ -279,8 +279,8 @@ TEST(Conformance, MeshChecksFindTheKnownFlawsOfReferenceMeshes) {
         EXPECT_TRUE(obj) << error;
         Mesh64 m;
         if (!obj) return m;
-        m.positions = obj->positions;
-        m.normals = obj->normals;
+        m.positions.assign(obj->positions.begin(), obj->positions.end());
+        m.normals.assign(obj->normals.begin(), obj->normals.end());
         for (const auto& c : obj->corners) {
             m.indices.push_back(static_cast<std::uint32_t>(c.v));
             m.normalIndices.push_back(static_cast<std::uint32_t>(c.n));

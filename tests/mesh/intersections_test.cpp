@@ -229,7 +229,7 @@ Mesh64 icosphere(int levels) {
             m.positions.push_back(glm::normalize(m.positions[i] + m.positions[j]));
             return midpoints[key] = static_cast<std::uint32_t>(m.positions.size() - 1);
         };
-        std::vector<std::uint32_t> finer;
+        MeshArray<std::uint32_t> finer;
         for (std::size_t f = 0; f < m.indices.size() / 3; ++f) {
             const std::uint32_t a = m.indices[3 * f], b = m.indices[3 * f + 1], c = m.indices[3 * f + 2];
             const std::uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);

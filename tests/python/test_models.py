@@ -231,3 +231,23 @@ def test_build_takes_the_options_of_the_command_line(tmp_path):
         m.build(max_memory=1000)
     with pytest.raises(ValueError):
         m.build(convention="blender")
+
+
+def test_the_thread_count_changes_no_number():
+    big = VASE.replace("srev vase 24", "srev vase 3000").replace("profile 12", "profile 60")
+    model = swept.Model.parse(big)
+    before = swept.threads()
+    try:
+        built = []
+        for threads in (1, 2, 7):
+            swept.set_threads(threads)
+            assert swept.threads() == threads
+            mesh = model.build()["vase"]
+            built.append((mesh.positions.copy(), mesh.normals.copy(), mesh.triangles.copy()))
+        assert built[0][0].shape[0] > 100000
+        for other in built[1:]:
+            for a, b in zip(built[0], other):
+                assert a.tobytes() == b.tobytes()
+    finally:
+        swept.set_threads(0)
+    assert swept.threads() == before

@@ -1,4 +1,5 @@
 // The renderer's uploads and the GPU expansion of meshes.
+#include <algorithm>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -38,7 +39,7 @@ TEST(GpuMesh, SharedNormalsKeepVerticesOneToOne) {
     m.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, -1, 0}};
     const GpuMesh g = expandForGpu(m);
     EXPECT_EQ(g.vertices.size(), 4u);
-    EXPECT_EQ(g.indices, m.indices);
+    EXPECT_TRUE(std::equal(g.indices.begin(), g.indices.end(), m.indices.begin(), m.indices.end()));
     EXPECT_EQ(g.vertices[3].normal, m.normals[3]);
 }
 

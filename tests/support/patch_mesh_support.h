@@ -99,7 +99,7 @@ public:
     template <class Real>
     TriangleGrid(const BasicMesh<Real>& mesh, double reach) : reach_(reach) {
         positions_.assign(mesh.positions.begin(), mesh.positions.end());
-        indices_ = mesh.indices;
+        indices_.assign(mesh.indices.begin(), mesh.indices.end());
         double size = 0.0;
         std::vector<Box3> boxes(indices_.size() / 3);
         for (std::size_t f = 0; f < boxes.size(); ++f) {

@@ -193,7 +193,7 @@ inline std::vector<Point3> piecewiseLinePoints(const std::vector<Point3>& corner
 /// i of ring j is vertex j P + i), every ring joined to the next and, with
 /// wrapRings, the last to the first: band i of ring j is (a, a + 1, b),
 /// (a + 1, b + 1, b) with a = j P + i and b the same point on the next ring.
-inline void expectCourseGridTriangles(const std::vector<std::uint32_t>& indices, std::size_t P, std::size_t rings,
+inline void expectCourseGridTriangles(const MeshArray<std::uint32_t>& indices, std::size_t P, std::size_t rings,
                                       bool wrapRings) {
     const std::size_t bands = wrapRings ? rings : rings - 1;
     std::size_t f = 0;

@@ -11,6 +11,11 @@
 
 namespace swept {
 
+/// The memory an ObjWriter's buffers occupy with the threads that
+/// threadCount() gives now, for meshes of fewer than 10^7 vertices (longer
+/// numbers make longer lines, and fill more of each buffer).
+std::size_t objWriterBufferBytes() noexcept;
+
 /// Which OBJ text to write.
 enum class ObjFlavor {
     /// swept's: `o NAME` per mesh, `v`, `vt`, `vn`, `f v/t/n` with separate
@@ -23,8 +28,10 @@ enum class ObjFlavor {
 };
 
 /// Streams meshes into one OBJ text, numbering vertices across them.
-/// Formats numbers with std::to_chars into a large buffer and writes it in
-/// blocks, so writing is bounded by the stream, not by formatting.
+/// Formats numbers with std::to_chars, a chunk of lines at a time, on as
+/// many threads as threadCount() gives (math/parallel.h), and writes the
+/// chunks in order, so writing is bounded by the stream, not by formatting.
+/// The bytes are the same for any thread count.
 class ObjWriter {
 public:
     ObjWriter(std::ostream& out, ObjFlavor flavor);
@@ -47,8 +54,6 @@ private:
     void reserveLine();
     void flush();
     void put(std::string_view s);
-    void putFloat(float v);
-    void putIndex(std::uint64_t i);
 
     std::ostream& out_;
     ObjFlavor flavor_;

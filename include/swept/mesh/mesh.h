@@ -3,12 +3,67 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace swept {
+
+namespace detail {
+/// Memory for a mesh's array: from the heap, or for large arrays (4 MiB and
+/// more) mapped from the system on 2 MiB boundaries with transparent huge
+/// pages asked for, so that a fresh array faults in 2 MiB at a time
+/// instead of 4 KiB. Throws std::bad_alloc.
+void* allocateMeshArray(std::size_t bytes);
+void freeMeshArray(void* p, std::size_t bytes) noexcept;
+}  // namespace detail
+
+/// The allocator of a mesh's arrays. A new element is default-initialised,
+/// not value-initialised: resize() leaves the new numbers unset instead of
+/// writing zeros over them first. The builders write every element, on the
+/// threads that then own that part of the array, so a fresh array's pages
+/// are touched once, by those threads (math/parallel.h). Say
+/// assign(n, value) or resize(n, value) where new elements need a value.
+template <class T>
+struct UninitializedAllocator {
+    using value_type = T;
+    template <class U>
+    struct rebind {
+        using other = UninitializedAllocator<U>;
+    };
+    UninitializedAllocator() noexcept = default;
+    template <class U>
+    UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+    [[nodiscard]] T* allocate(std::size_t n) {
+        if (n > SIZE_MAX / sizeof(T)) throw std::bad_alloc();
+        return static_cast<T*>(detail::allocateMeshArray(n * sizeof(T)));
+    }
+    void deallocate(T* p, std::size_t n) noexcept { detail::freeMeshArray(p, n * sizeof(T)); }
+    template <class U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+    template <class U>
+    bool operator==(const UninitializedAllocator<U>&) const noexcept {
+        return true;
+    }
+    template <class U>
+    bool operator!=(const UninitializedAllocator<U>&) const noexcept {
+        return false;
+    }
+};
+
+/// The arrays of a mesh.
+template <class T>
+using MeshArray = std::vector<T, UninitializedAllocator<T>>;
 
 /// An indexed triangle mesh with flat, GPU-ready arrays (the shape of
 /// Manifold's MeshGL). `Real` is float for files and the GPU (`Mesh`) and
@@ -24,15 +79,15 @@ struct BasicMesh {
     using Vec3R = glm::vec<3, Real, glm::defaultp>;
     using Vec2R = glm::vec<2, Real, glm::defaultp>;
 
-    std::vector<Vec3R> positions;        ///< #V points
-    std::vector<std::uint32_t> indices;  ///< 3·#F indices into positions
-    std::vector<Vec3R> normals;          ///< #N unit normals
+    MeshArray<Vec3R> positions;        ///< #V points
+    MeshArray<std::uint32_t> indices;  ///< 3·#F indices into positions
+    MeshArray<Vec3R> normals;          ///< #N unit normals
     /// 3·#F indices into normals, or empty: then normals are per position
     /// (#N == #V) and `indices` index them too.
-    std::vector<std::uint32_t> normalIndices;
-    std::vector<Vec2R> uvs;  ///< #T texture coordinates, may be empty
+    MeshArray<std::uint32_t> normalIndices;
+    MeshArray<Vec2R> uvs;  ///< #T texture coordinates, may be empty
     /// 3·#F indices into uvs, or empty: then uvs (if any) are per position.
-    std::vector<std::uint32_t> uvIndices;
+    MeshArray<std::uint32_t> uvIndices;
 
     [[nodiscard]] std::size_t vertexCount() const noexcept { return positions.size(); }
     [[nodiscard]] std::size_t triangleCount() const noexcept { return indices.size() / 3; }
