@@ -19,6 +19,11 @@ namespace swept::cli {
 /// `err` as "swept: MESSAGE", and "wrote PATH" on commit unless quiet.
 /// Folders made for the outputs (makeFolders) are removed again, if still
 /// empty, when the outputs are not committed.
+/// One object is used by one thread at a time; several, on several threads,
+/// do not share state (the temporaries' registry behind OutputSet is safe to
+/// use from any thread: io/temporary_files.h). Folders that several of them
+/// write into are made first, by one object on one thread, so that none of
+/// them removes a folder another is writing into.
 class CommandOutputs {
 public:
     explicit CommandOutputs(std::ostream& err) : err_(err) {}
@@ -31,6 +36,9 @@ public:
     /// Creates `path` and the folders above it that are missing; false,
     /// with a message naming the one that could not be made or is a file.
     bool makeFolders(const std::string& path);
+    /// Keeps the folders made (makeFolders) when nothing is committed: they
+    /// hold what other objects committed.
+    void keepFolders() { madeFolders_.clear(); }
     std::optional<std::size_t> add(const std::string& path);
     bool write(std::size_t index, const std::function<void(std::ostream&)>& fill);
     std::ostream* begin(std::size_t index);

@@ -92,15 +92,19 @@ std::string elapsedText() {
     return secondsText(std::chrono::duration<double>(std::chrono::steady_clock::now() - console().start).count());
 }
 
+std::string unitText(double value, double step, double carry, std::initializer_list<const char*> units,
+                     const char* format) {
+    const char* const* unit = units.begin();
+    double v = value / step;
+    while (v >= carry && unit + 1 < units.end()) v /= step, ++unit;
+    char buf[48];
+    std::snprintf(buf, sizeof buf, format, v, *unit);
+    return buf;
+}
+
 std::string bytesText(std::uint64_t bytes) {
     if (bytes < 1024) return std::to_string(bytes) + (bytes == 1 ? " byte" : " bytes");
-    const char* units[] = {"KiB", "MiB", "GiB", "TiB"};
-    double v = static_cast<double>(bytes) / 1024.0;
-    int u = 0;
-    while (v >= 1024.0 && u < 3) v /= 1024.0, ++u;
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.1f %s", v, units[u]);
-    return buf;
+    return unitText(static_cast<double>(bytes), 1024.0, 1024.0, {"KiB", "MiB", "GiB", "TiB"}, "%.1f %s");
 }
 
 void verboseNote(std::ostream& err, const std::string& text) {

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <initializer_list>
 #include <iosfwd>
 #include <memory>
 #include <streambuf>
@@ -29,7 +30,9 @@ struct Console {
     std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 };
 
-/// The program's one Console.
+/// The program's one Console: set while the command line is read, and only
+/// read once a command runs (the jobs of `swept build -j` read it from
+/// several threads at once, which is safe as long as nothing writes it).
 Console& console();
 
 /// Adds -q/--quiet (when `quiet`), -v/--verbose and --color to `cmd`,
@@ -74,6 +77,13 @@ std::string elapsedText();
 
 /// A byte count for people: "812 bytes", "12.3 KiB", "4.1 MiB", "2.0 GiB".
 std::string bytesText(std::uint64_t bytes);
+
+/// `value` divided by `step` once for each unit of `units` it passes
+/// (while at least `carry` and units are left), printed with `format`
+/// ("%.1f %s": the number, then the unit): what bytesText and the progress
+/// line's counts share.
+std::string unitText(double value, double step, double carry, std::initializer_list<const char*> units,
+                     const char* format);
 
 /// Writes "swept COMMAND: TEXT" on `err` when -v was given.
 void verboseNote(std::ostream& err, const std::string& text);

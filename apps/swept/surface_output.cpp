@@ -63,7 +63,8 @@ std::string uriOfFile(const std::string& path) {
 
 }  // namespace
 
-Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool quiet, bool intersections) {
+Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool quiet, bool intersections,
+                     std::ostream* notes) {
     const SwpObject& s = m.model.objects[index];
     SurfaceMesh<float> surface = buildSurface<float>(m.model, index, m.options);
     const MeshCheck check = checkMesh(surface.mesh);
@@ -81,7 +82,7 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
         char text[96];
         std::snprintf(text, sizeof text, surface.closed ? "volume %.17g, area %.17g" : "area %.17g",
                       surface.closed ? check.signedVolume : check.area, check.area);
-        verboseNote(std::cerr, printableText(m.name) + ": " + labelOf(s) + ": " + text);
+        verboseNote(notes ? *notes : std::cerr, printableText(m.name) + ": " + labelOf(s) + ": " + text);
     }
     if (!quiet || !verdict.ok) {
         out << m.name << ": " << labelOf(s) << ": " << check.vertices << " vertices, " << check.triangles
@@ -289,9 +290,10 @@ std::optional<Written> writeSurfaces(const Loaded& m, const std::vector<std::siz
     Written written;
     // Builds surface `index` (reporting it), turned and scaled for the
     // file; nullopt when it has non-finite numbers: no NaN or infinity is
-    // ever written, and such a mesh stops the whole run.
+    // ever written, and such a mesh stops the model's run: none of its
+    // files is written.
     auto build = [&](std::size_t index) -> std::optional<Built> {
-        Built built = buildAndReport(m, index, report, quiet);
+        Built built = buildAndReport(m, index, report, quiet, false, &err);
         if (built.nonFinite > 0) {
             err << "swept: " << labelOf(m.model.objects[index]) << " has " << built.nonFinite
                 << " non-finite numbers; nothing written\n";

@@ -31,6 +31,8 @@ struct BuildArgs {
     std::string drawnUp;          ///< --drawn-up y|z; "" for y (the course's models)
     std::string scaleText;        ///< --scale S; "" for 1
     std::string unit;             ///< --unit (3MF); "" for millimetres
+    std::string jobsText;         ///< -j N: models built at once
+    bool jobsGiven = false;       ///< -j was given (else one per core)
 };
 
 /// How the meshes are written: the format and what is done to them first.
@@ -70,7 +72,10 @@ struct Built {
 /// quiet) on `out`. With `intersections` (swept check) it also searches the
 /// mesh for triangles that pass through each other (mesh/intersections.h):
 /// a failure for a surface that encloses a volume, a warning otherwise.
-Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool quiet, bool intersections = false);
+/// With -v the numbers to every digit go to `notes` (standard error when
+/// null; a job of `swept build -j` passes its own).
+Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool quiet, bool intersections = false,
+                     std::ostream* notes = nullptr);
 
 /// The model's surfaces that have a name (those named '.' are never written).
 std::vector<std::size_t> namedSurfaces(const SwpModel& model);
