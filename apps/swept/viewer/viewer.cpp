@@ -540,19 +540,41 @@ int runView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
         double lastTime = glfwGetTime();
         bool quit = false;
         bool shownDirty = false;
+        // At rest the loop sleeps in glfwWaitEventsTimeout and draws
+        // nothing: a frame is drawn for input (and a few after it, for the
+        // panels to settle), a reload, an animation, a text field's caret,
+        // or a script. It wakes four times a second to look at the file.
+        constexpr double kIdleWait = 0.25;
+        constexpr int kSettleFrames = 3;
+        int framesToDraw = kSettleFrames;
         while (!quit && !glfwWindowShouldClose(window)) {
-            glfwPollEvents();
+            const bool busy = app->scripted || framesToDraw > 0 || (app->state.playing && app->state.deCasteljau) ||
+                              app->rebuild || ImGui::GetIO().WantTextInput;
+            if (busy) {
+                glfwPollEvents();
+            } else {
+                const double before = glfwGetTime();
+                glfwWaitEventsTimeout(kIdleWait);
+                if (glfwGetTime() - before < 0.9 * kIdleWait) framesToDraw = kSettleFrames;  // woken by an event
+            }
+            if (!app->windowEvents.empty()) framesToDraw = kSettleFrames;
             const double now = glfwGetTime();
             // Window size: the viewport, and pointer coordinates in framebuffer pixels.
             int ww = 0, wh = 0;
             glfwGetFramebufferSize(window, &fbw, &fbh);
             glfwGetWindowSize(window, &ww, &wh);
-            if (fbw <= 0 || fbh <= 0) continue;  // minimised
+            if (fbw <= 0 || fbh <= 0) {  // minimised: nothing to draw until it is shown again
+                glfwWaitEventsTimeout(kIdleWait);
+                framesToDraw = kSettleFrames;
+                continue;
+            }
             app->pointerScale = {ww > 0 ? double(fbw) / ww : 1.0, wh > 0 ? double(fbh) / wh : 1.0};
             app->state.viewport = {double(fbw), double(fbh)};
 
             // Live reload.
-            switch (pollReload(app->live, now)) {
+            const ReloadStatus reload = pollReload(app->live, now);
+            if (reload != ReloadStatus::None) framesToDraw = kSettleFrames;
+            switch (reload) {
                 case ReloadStatus::Reloaded:
                     fitToModel(app->state, app->live.session.model());
                     app->status = "reloaded " + app->live.session.path();
@@ -592,6 +614,10 @@ int runView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
             advanceTime(app->state, now - lastTime);
             lastTime = now;
             if (playing) app->rebuild = true;
+            const bool draw = app->scripted || framesToDraw > 0 || app->rebuild || ImGui::GetIO().WantTextInput ||
+                              screenshot.has_value();
+            if (!draw) continue;  // nothing changed: the last frame stays on the screen
+            if (framesToDraw > 0) --framesToDraw;
 
             if (app->rebuild) {
                 app->draw = viewerSceneDraw(displayModel(app->live.session.model(), app->state), app->state);
