@@ -107,6 +107,27 @@ else()
   message(STATUS "OpenCASCADE not found (Geom_BSplineSurface.hxx, TKG3d): swept-patch-peers is not built")
 endif()
 
+# swept-peers runs OCCT (GeomAdaptor_Curve::D1) and SISL (s1221) in W1 and W2
+# when they are found: rows of their own, the `occt` one the reference of
+# every vs_occt ratio. Without them those rows are left out, unless
+# SWEPT_REQUIRE_ORACLES makes that an error.
+if(OCCT_FOUND)
+  target_include_directories(swept-peers SYSTEM PRIVATE ${OCCT_INCLUDE_DIR})
+  target_link_libraries(swept-peers PRIVATE ${OCCT_LIBRARIES})
+  target_compile_definitions(swept-peers PRIVATE SWEPT_BENCH_HAVE_OCCT=1)
+endif()
+find_path(SISL_INCLUDE_DIR sisl.h)
+find_library(SISL_LIBRARY NAMES sisl)
+if(SISL_INCLUDE_DIR AND SISL_LIBRARY)
+  target_include_directories(swept-peers SYSTEM PRIVATE ${SISL_INCLUDE_DIR})
+  target_link_libraries(swept-peers PRIVATE ${SISL_LIBRARY} m)
+  target_compile_definitions(swept-peers PRIVATE SWEPT_BENCH_HAVE_SISL=1)
+elseif(SWEPT_REQUIRE_ORACLES)
+  message(FATAL_ERROR "SISL (libsisl-dev) is needed by swept-peers' W1/W2 rows: run scripts/setup.sh")
+else()
+  message(STATUS "SISL (libsisl-dev) not found: swept-peers has no sisl rows")
+endif()
+
 # swept-surface-overhead: caps and tolerance tessellation against the
 # uniform, uncapped mesh of about as many triangles, in one run.
 add_executable(swept-surface-overhead surface_overhead.cpp)
@@ -145,8 +166,12 @@ if(SWEPT_BENCH_X86_64_V2)
   add_library(swept_bench_core_x86_64_v2 STATIC ${v2_sources})
   target_include_directories(swept_bench_core_x86_64_v2 PUBLIC ${PROJECT_SOURCE_DIR}/include
     ${SWEPT_GENERATED_INCLUDE_DIR})
-  target_link_libraries(swept_bench_core_x86_64_v2 PUBLIC glm::glm)
+  target_link_libraries(swept_bench_core_x86_64_v2 PUBLIC glm::glm PRIVATE PkgConfig::HWY)
   target_compile_options(swept_bench_core_x86_64_v2 PUBLIC -march=x86-64-v2)
+  # The batch kernel, as in swept_core: src/ for HWY_TARGET_INCLUDE, no FMA
+  # contraction.
+  target_include_directories(swept_bench_core_x86_64_v2 PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/curve/batch_simd.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
   add_executable(swept-peers-x86-64-v2 swept_peers.cpp)
   target_link_libraries(swept-peers-x86-64-v2 PRIVATE swept_bench_core_x86_64_v2 tinyobjloader::tinyobjloader)

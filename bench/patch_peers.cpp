@@ -74,6 +74,7 @@
 
 #include "bench_support.h"
 #include "swept/io/bpt.h"
+#include "swept/math/parallel.h"
 #include "swept/surface/nurbs_surface.h"
 #include "swept/surface/patch_mesh.h"
 #include "swept/surface/surface_grid.h"
@@ -453,6 +454,7 @@ bool runHeightField(const Settings& s) {
 }  // namespace
 
 int main() {
+    swept::setThreadCount(1);  // one thread, as the peers are run
     Settings s;
     if (const char* d = std::getenv("SWEPT_DATA_DIR")) s.dataDir = d;
     if (const char* q = std::getenv("PEERS_QUICK"); q && std::string_view(q) == "1") s.quick = true;

@@ -57,6 +57,7 @@
 #include "swept/curve/batch.h"
 #include "swept/curve/bspline.h"
 #include "swept/math/number_text.h"
+#include "swept/math/parallel.h"
 #include "swept/scene/build.h"
 #include "swept/scene/swp_parse.h"
 
@@ -355,6 +356,7 @@ void runW3(const std::string& dataDir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    swept::setThreadCount(1);  // one thread, as the peers are run
     const char* quick = std::getenv("PEERS_QUICK");
     gQuick = quick && std::strcmp(quick, "0") != 0 && *quick;
     bool w1 = true, w3 = true;

@@ -52,6 +52,7 @@
 #include "bench_support.h"
 #include "swept/frame/rotation_minimizing.h"
 #include "swept/io/bpt.h"
+#include "swept/math/parallel.h"
 #include "swept/sampling/uniform_sampling.h"
 #include "swept/surface/patch_mesh.h"
 #include "swept/surface/revolve.h"
@@ -310,6 +311,7 @@ void teapotWorkload(const std::string& dataDir) {
 }  // namespace
 
 int main() {
+    swept::setThreadCount(1);  // one thread, as the peers are run
     std::string dataDir = SWEPT_BENCH_DEFAULT_DATA_DIR;
     if (const char* d = std::getenv("SWEPT_DATA_DIR")) dataDir = d;
     sweepWorkload();

@@ -16,6 +16,12 @@
 // check verdicts) go to stderr. The exit status is 1 when a check fails, 2
 // when a data file cannot be read.
 //
+// W1 and W2 also run OpenCASCADE (`occt`, GeomAdaptor_Curve::D1) and SISL
+// (`sisl`, s1221) when this program was built with them, first, so that
+// every other W1/W2 row's note carries its ratio to the `occt` row of the
+// same run (vs_occt=...). `swept-batch` is the vectorized batch of
+// curve/batch.h, in chunks of kBatchChunk parameters.
+//
 // W3 and W4: the `swept` rows rebuild one mesh in place with the library's
 // *Into functions, so repetitions 2-3 reuse its arrays as the peers' harness
 // reuses its output buffers; the `swept-fresh` rows allocate a new mesh in
@@ -43,6 +49,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include <fcntl.h>
@@ -54,7 +61,26 @@
 
 #include <tiny_obj_loader.h>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
+#if SWEPT_BENCH_HAVE_OCCT
+#include <GeomAdaptor_Curve.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_BezierCurve.hxx>
+#include <TColStd_Array1OfInteger.hxx>
+#include <TColStd_Array1OfReal.hxx>
+#include <TColgp_Array1OfPnt.hxx>
+#include <gp_Pnt.hxx>
+#include <gp_Vec.hxx>
+#endif
+#if SWEPT_BENCH_HAVE_SISL
+#include <sisl.h>
+#endif
+
 #include "bench_support.h"
+#include "swept/curve/batch.h"
 #include "swept/curve/bspline.h"
 #include "swept/curve/circle.h"
 #include "swept/curve/cubic_polynomial.h"
@@ -63,6 +89,7 @@
 #include "swept/io/atomic_file.h"
 #include "swept/io/mesh_file.h"
 #include "swept/io/obj.h"
+#include "swept/math/parallel.h"
 #include "swept/sampling/uniform_sampling.h"
 #include "swept/surface/revolve.h"
 #include "swept/surface/sweep.h"
@@ -299,29 +326,41 @@ std::vector<std::uint64_t> spotSamples(std::uint64_t N) {
     return j;
 }
 
-/// One RESULT row of W1/W2 and its CHECK lines. Timed: `build()`, which
-/// makes the library's curve from the control points, and the N samples of
-/// `eval(curve, u)` (position and first derivative) folded into the checksum.
-template <class Build, class Eval>
-void reportSpline(const Settings& s, std::string_view w, const std::string& peer, const std::string& how,
-                  std::uint64_t N, std::uint64_t L, const std::vector<Point3>& P,
-                  PointAndDerivative (*reference)(const std::vector<Point3>&, double), Build&& build, Eval&& eval) {
+/// The rate of the `occt` row of the workload being run (points/s), 0 when
+/// there is none (yet): the other rows put their ratio to it in the note.
+double gOcctRate = 0.0;
+
+/// One RESULT row of W1/W2 and its CHECK lines. Timed: `run()`, which makes
+/// the curve from the control points and folds the N samples (position and
+/// first derivative) into the checksum it returns. `spot(u)` evaluates one
+/// sample the same way, for the checks.
+template <class Run, class Spot>
+void reportSplineRow(const Settings& s, std::string_view w, const std::string& peer, const std::string& how,
+                     std::uint64_t N, std::uint64_t L, const std::vector<Point3>& P,
+                     PointAndDerivative (*reference)(const std::vector<Point3>&, double), Run&& run, Spot&& spot) {
     double checksum = 0.0;
     const Timing t = timeThree([&](int) {
         const auto start = Clock::now();
-        const auto curve = build();
-        checksum = foldSamples(N, L, [&](double u) { return eval(curve, u); });
+        checksum = run();
         return secondsSince(start);
     });
-    printResult(s, w, peer, "points/s", static_cast<double>(N), t, how);
+    const double rate = static_cast<double>(N) / t.median();
+    std::string column = how;
+    if (peer == "occt") {
+        gOcctRate = rate;
+    } else if (gOcctRate > 0.0) {
+        char ratio[32];
+        std::snprintf(ratio, sizeof ratio, " vs_occt=%.1f", rate / gOcctRate);
+        column += ratio;
+    }
+    printResult(s, w, peer, "points/s", static_cast<double>(N), t, column);
 
     // Spot checks against the direct formula, then the checksum of the
     // direct formula over all samples.
-    const auto curve = build();
     double worst = 0.0;
     for (std::uint64_t j : spotSamples(N)) {
         const double u = static_cast<double>(L * j) / static_cast<double>(N - 1);
-        const PointAndDerivative a = eval(curve, u), b = reference(P, u);
+        const PointAndDerivative a = spot(u), b = reference(P, u);
         printCheck(w, peer, "s" + std::to_string(j),
                    {a.position.x, a.position.y, a.position.z, a.d1.x, a.d1.y, a.d1.z});
         worst = std::max({worst, maxAbs(a.position - b.position), maxAbs(a.d1 - b.d1)});
@@ -329,10 +368,26 @@ void reportSpline(const Settings& s, std::string_view w, const std::string& peer
     const double expected = foldSamples(N, L, [&](double u) { return reference(P, u); });
     const double relative = std::abs(checksum - expected) / std::abs(expected);
     printCheck(w, peer, "checksum", {checksum, relative});
-    note("%.*s %s: median %.4f s, %.2f M points/s\n", int(w.size()), w.data(), peer.c_str(), t.median(),
-         static_cast<double>(N) / t.median() * 1e-6);
+    note("%.*s %s: median %.4f s, %.2f M points/s\n", int(w.size()), w.data(), peer.c_str(), t.median(), rate * 1e-6);
     verdict("spot samples vs direct formula (abs)", worst, 1e-9);
     verdict("checksum vs direct formula (relative)", relative, 1e-12);
+}
+
+/// reportSplineRow for a peer that evaluates one sample at a time: timed,
+/// `build()` (the curve from the control points) and the N samples of
+/// `eval(curve, u)` folded into the checksum.
+template <class Build, class Eval>
+void reportSpline(const Settings& s, std::string_view w, const std::string& peer, const std::string& how,
+                  std::uint64_t N, std::uint64_t L, const std::vector<Point3>& P,
+                  PointAndDerivative (*reference)(const std::vector<Point3>&, double), Build&& build, Eval&& eval) {
+    const auto spotCurve = build();
+    reportSplineRow(
+        s, w, peer, how, N, L, P, reference,
+        [&] {
+            const auto curve = build();
+            return foldSamples(N, L, [&](double u) { return eval(curve, u); });
+        },
+        [&](double u) { return eval(spotCurve, u); });
 }
 
 /// A piecewise cubic with the power form of each piece (the matrix form of
@@ -369,13 +424,193 @@ void reportPiecewise(const Settings& s, std::string_view w, std::uint64_t N, std
                  });
 }
 
+/// u_j = (L j) / (N - 1) for j = j0 .. j0 + count - 1, WORKLOADS.md's
+/// formula to the bit: L j is below 2^53 (runSplineBatch checks it), so it
+/// is exact both as the integer converted to double and as the double
+/// product L (j0 + i) computed here, and the one division is the same IEEE
+/// division. Written so that the compiler vectorizes it (a clone per
+/// instruction set, picked at load time), as the divisions would otherwise
+/// take about as long as the evaluation.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void openParameters(double* u, std::uint64_t j0, int count,
+                                                                                 double L, double denominator) {
+    const double first = static_cast<double>(j0);
+    for (int i = 0; i < count; ++i) u[i] = (L * (first + static_cast<double>(i))) / denominator;
+}
+
+/// Parameters per call of the batch: few enough that they and the six
+/// output arrays (28 KiB) stay in a 32 KiB L1 data cache, enough that the
+/// call costs nothing; a multiple of 8 (see kPartialSums).
+constexpr std::size_t kBatchChunk = 512;
+/// The `swept-batch-sum8` row's partial sums of the checksum.
+constexpr std::size_t kPartialSums = 8;
+
+/// The `swept-batch` row: the power form made once per repetition
+/// (powerFormOf), then the samples in chunks of kBatchChunk: the
+/// parameters by the exact formula, evaluateBatch (order 1, 3D, planar,
+/// ascending), and each sample's x + y + z + dx + dy + dz added to the
+/// checksum in sample order, as foldSamples adds them, so that the checksum
+/// is the `swept` row's to the bit when the values are. That order makes
+/// the fold one chain of N dependent additions (N times the add latency,
+/// 2 to 4 cycles), as long as the rest of the work together.
+///
+/// With `inOrder` false (the `swept-batch-sum8` row) sample j goes to
+/// partial sum j mod kPartialSums instead and the partial sums are added at
+/// the end: the same checksum to rounding (the relative check, 1e-12),
+/// not a running sum in sample order as WORKLOADS.md says, shown for what
+/// the evaluation itself costs.
+template <class Build>
+void reportSplineBatch(const Settings& s, std::string_view w, std::uint64_t N, std::uint64_t L,
+                       const std::vector<Point3>& P,
+                       PointAndDerivative (*reference)(const std::vector<Point3>&, double), Build&& build,
+                       const std::string& buildName, bool inOrder) {
+    if (static_cast<double>(L) * static_cast<double>(N - 1) >= 0x1p53) fail("batch: L (N - 1) is not below 2^53");
+    BatchOptions options;
+    options.order = 1;
+    options.dims = 3;
+    options.layout = BatchLayout::Planar;
+    options.ascending = true;
+    std::vector<double> u(kBatchChunk), out(kBatchChunk * 6);  // the harness's buffers, reused
+    const double denominator = static_cast<double>(N - 1);
+    auto run = [&] {
+        const PiecewisePowerForm form = powerFormOf(build());
+        double checksum = 0.0;
+        std::array<double, kPartialSums> partial{};
+        for (std::uint64_t j0 = 0; j0 < N; j0 += kBatchChunk) {
+            const std::size_t m = static_cast<std::size_t>(std::min<std::uint64_t>(kBatchChunk, N - j0));
+            openParameters(u.data(), j0, static_cast<int>(m), static_cast<double>(L), denominator);
+            evaluateBatch(form, Span<const double>(u.data(), m), options, out.data());
+            const double *x = out.data(), *y = x + m, *z = y + m, *dx = z + m, *dy = dx + m, *dz = dy + m;
+            if (inOrder) {
+                for (std::size_t i = 0; i < m; ++i) checksum += x[i] + y[i] + z[i] + dx[i] + dy[i] + dz[i];
+            } else {
+                std::size_t i = 0;
+                for (; i + kPartialSums <= m; i += kPartialSums)
+                    for (std::size_t l = 0; l < kPartialSums; ++l)
+                        partial[l] += x[i + l] + y[i + l] + z[i + l] + dx[i + l] + dy[i + l] + dz[i + l];
+                for (; i < m; ++i) partial[i % kPartialSums] += x[i] + y[i] + z[i] + dx[i] + dy[i] + dz[i];
+            }
+        }
+        for (double p : partial) checksum += p;
+        return checksum;
+    };
+    const PiecewisePowerForm spotForm = powerFormOf(build());
+    auto spot = [&](double at) {
+        double v[6];
+        evaluateBatch(spotForm, Span<const double>(&at, 1), options, v);
+        return PointAndDerivative{Point3{v[0], v[1], v[2]}, Vec3{v[3], v[4], v[5]}, Vec3{0.0}};
+    };
+    reportSplineRow(s, w, peerName(inOrder ? "batch" : "batch-sum8"),
+                    buildName +
+                        "+powerFormOf:evaluateBatch(order=1,planar,ascending),chunk=" + std::to_string(kBatchChunk) +
+                        ",target=" + batchTarget() + (inOrder ? "" : ",checksum_by_8_partial_sums"),
+                    N, L, P, reference, run, spot);
+}
+
+#if SWEPT_BENCH_HAVE_OCCT
+/// OCCT's poles from swept's points (1-based arrays).
+TColgp_Array1OfPnt occtPoles(const Point3* p, int count) {
+    TColgp_Array1OfPnt poles(1, count);
+    for (int i = 0; i < count; ++i) poles.SetValue(i + 1, gp_Pnt(p[i].x, p[i].y, p[i].z));
+    return poles;
+}
+
+/// A cubic Geom_BSplineCurve on `points` with the distinct knots 0, 1, ...
+/// (`knots` of them), each of multiplicity `interior` except the two ends,
+/// which have `ends`.
+Handle(Geom_BSplineCurve) occtCubic(const std::vector<Point3>& points, int knots, int ends, int interior) {
+    TColStd_Array1OfReal U(1, knots);
+    TColStd_Array1OfInteger M(1, knots);
+    for (int i = 1; i <= knots; ++i) {
+        U.SetValue(i, static_cast<double>(i - 1));
+        M.SetValue(i, i == 1 || i == knots ? ends : interior);
+    }
+    return new Geom_BSplineCurve(occtPoles(points.data(), static_cast<int>(points.size())), U, M, 3);
+}
+
+PointAndDerivative occtD1(const GeomAdaptor_Curve& c, double u) {
+    gp_Pnt p;
+    gp_Vec v;
+    c.D1(u, p, v);
+    return {Point3{p.X(), p.Y(), p.Z()}, Vec3{v.X(), v.Y(), v.Z()}, Vec3{0.0}};
+}
+#endif
+
+#if SWEPT_BENCH_HAVE_SISL
+/// A SISL curve (copied arrays) of order 4 with these knots and points; s1221
+/// evaluates it, `left` is its span hint kept from one call to the next.
+struct SislCubic {
+    SISLCurve* curve = nullptr;
+    mutable int left = 0;
+
+    SislCubic(const std::vector<double>& knots, const std::vector<Point3>& points) {
+        std::vector<double> U(knots), coef;
+        for (const Point3& p : points) coef.insert(coef.end(), {p.x, p.y, p.z});
+        curve = newCurve(static_cast<int>(points.size()), 4, U.data(), coef.data(), 1, 3, 1);
+    }
+    SislCubic(SislCubic&& other) noexcept : curve(other.curve), left(other.left) { other.curve = nullptr; }
+    SislCubic(const SislCubic&) = delete;
+    SislCubic& operator=(const SislCubic&) = delete;
+    SislCubic& operator=(SislCubic&&) = delete;
+    ~SislCubic() {
+        if (curve) freeCurve(curve);
+    }
+    [[nodiscard]] PointAndDerivative eval(double u) const {
+        double e[6];
+        int status = 0;
+        s1221(curve, 1, u, &left, e, &status);
+        if (status < 0) fail("sisl: s1221 failed with status " + std::to_string(status));
+        return {Point3{e[0], e[1], e[2]}, Vec3{e[3], e[4], e[5]}, Vec3{0.0}};
+    }
+};
+#endif
+
+/// The peers in this process: OpenCASCADE through GeomAdaptor_Curve::D1 on
+/// the Geom_BSplineCurve of `multiplicity`-fold interior knots 0, 1, ...,
+/// `knots` - 1 (ends `ends`-fold) at u + `shift`, and SISL's s1221 on the
+/// same knots, when the program was built with them. The `occt` row comes
+/// first: every later row of the workload prints its ratio to it.
+void reportOracles(const Settings& s, std::string_view w, std::uint64_t N, std::uint64_t L,
+                   const std::vector<Point3>& P, PointAndDerivative (*reference)(const std::vector<Point3>&, double),
+                   int knots, int ends, int multiplicity, double shift, const std::string& knotsName) {
+#if SWEPT_BENCH_HAVE_OCCT
+    reportSpline(
+        s, w, "occt",
+        "Geom_BSplineCurve(" + knotsName + ")+GeomAdaptor_Curve::D1(u+" + std::to_string(int(shift)) + ")", N, L, P,
+        reference,
+        [&] {
+            const Handle(GeomAdaptor_Curve) c = new GeomAdaptor_Curve(occtCubic(P, knots, ends, multiplicity));
+            return c;
+        },
+        [shift](const Handle(GeomAdaptor_Curve) & c, double u) { return occtD1(*c, u + shift); });
+#endif
+#if SWEPT_BENCH_HAVE_SISL
+    std::vector<double> U;
+    for (int i = 0; i < knots; ++i)
+        for (int m = 0; m < (i == 0 || i == knots - 1 ? ends : multiplicity); ++m) U.push_back(static_cast<double>(i));
+    reportSpline(
+        s, w, "sisl", "newCurve(" + knotsName + ")+s1221(der=1,u+" + std::to_string(int(shift)) + ")", N, L, P,
+        reference, [&] { return SislCubic(U, P); },
+        [shift](const SislCubic& c, double u) { return c.eval(u + shift); });
+#endif
+#if !SWEPT_BENCH_HAVE_OCCT && !SWEPT_BENCH_HAVE_SISL
+    (void)s, (void)w, (void)N, (void)L, (void)P, (void)reference, (void)knots, (void)ends, (void)multiplicity,
+        (void)shift, (void)knotsName;
+#endif
+}
+
 void runW1(const Settings& s) {
     const std::vector<Point3> P = readPoints3(s, "w1_bspline_ctrl.txt");
     if (P.size() < 4) fail("w1: need at least 4 control points");
     const std::uint64_t N = s.quick ? 100'000 : 10'000'000;
     const std::uint64_t L = P.size() - 3;  // u in [0, n-3]
-    reportPiecewise(
-        s, "W1", N, L, P, w1Reference, [&P] { return *uniformCubicBSpline(P); }, "uniformCubicBSpline");
+    // The general B-spline peers: knots 0, 1, ..., n+3, parameter u + 3.
+    gOcctRate = 0.0;
+    reportOracles(s, "W1", N, L, P, w1Reference, static_cast<int>(P.size()) + 4, 1, 1, 3.0, "knots=0..n+3");
+
+    auto bspline = [&P] { return *uniformCubicBSpline(P); };
+    reportPiecewise(s, "W1", N, L, P, w1Reference, bspline, "uniformCubicBSpline");
+    reportSplineBatch(s, "W1", N, L, P, w1Reference, bspline, "uniformCubicBSpline", true);
+    reportSplineBatch(s, "W1", N, L, P, w1Reference, bspline, "uniformCubicBSpline", false);
 
     // The general B-spline of WORKLOADS.md: knots 0, 1, ..., n+3, parameter u + 3.
     auto general = [&P] {
@@ -391,6 +626,37 @@ void runW1(const Settings& s) {
                      const Jet d = evalWithDerivatives(c, u + 3.0);
                      return PointAndDerivative{d.position, d.d1, d.d2};
                  });
+
+    // The same B-spline through the vectorized evaluateBatch (what
+    // Curve.evaluate runs for a BSpline), in chunks of kBatchChunk
+    // parameters u + 3, interleaved output, folded in sample order.
+    std::vector<double> u(kBatchChunk), out(kBatchChunk * 6);
+    const double denominator = static_cast<double>(N - 1);
+    auto run = [&] {
+        const BSpline c = general();
+        double checksum = 0.0;
+        for (std::uint64_t j0 = 0; j0 < N; j0 += kBatchChunk) {
+            const std::size_t m = static_cast<std::size_t>(std::min<std::uint64_t>(kBatchChunk, N - j0));
+            openParameters(u.data(), j0, static_cast<int>(m), static_cast<double>(L), denominator);
+            for (std::size_t i = 0; i < m; ++i) u[i] += 3.0;
+            evaluateBatch(c, Span<const double>(u.data(), m), 1, 3, out.data());
+            const double *v = out.data(), *dv = v + 3 * m;
+            for (std::size_t i = 0; i < m; ++i)
+                checksum += v[3 * i] + v[3 * i + 1] + v[3 * i + 2] + dv[3 * i] + dv[3 * i + 1] + dv[3 * i + 2];
+        }
+        return checksum;
+    };
+    const BSpline spotCurve = general();
+    auto spot = [&](double at) {
+        const double shifted = at + 3.0;
+        double v[6];
+        evaluateBatch(spotCurve, Span<const double>(&shifted, 1), 1, 3, v);
+        return PointAndDerivative{Point3{v[0], v[1], v[2]}, Vec3{v[3], v[4], v[5]}, Vec3{0.0}};
+    };
+    reportSplineRow(s, "W1", peerName("bspline-batch"),
+                    "BSpline:evaluateBatch(u+3,order=1,dims=3),knots=0..n+3,chunk=" + std::to_string(kBatchChunk) +
+                        ",target=" + batchTarget(),
+                    N, L, P, w1Reference, run, spot);
 }
 
 void runW2(const Settings& s) {
@@ -398,8 +664,29 @@ void runW2(const Settings& s) {
     if (P.size() < 4 || (P.size() - 1) % 3 != 0) fail("w2: need 3k+1 control points");
     const std::uint64_t N = s.quick ? 100'000 : 10'000'000;
     const std::uint64_t L = (P.size() - 1) / 3;  // u in [0, pieces]
-    reportPiecewise(
-        s, "W2", N, L, P, w2Reference, [&P] { return *piecewiseBezier(P); }, "piecewiseBezier");
+    // The chain as one B-spline: knots 0, 1, ..., pieces, the ends 4-fold,
+    // the joints 3-fold (the Bézier pieces exactly), parameter u itself.
+    gOcctRate = 0.0;
+    reportOracles(s, "W2", N, L, P, w2Reference, static_cast<int>(L) + 1, 4, 3, 0.0, "knots=0..pieces,mult=4,3..3,4");
+#if SWEPT_BENCH_HAVE_OCCT
+    // And as a Geom_BezierCurve per piece, the piece and t found here.
+    reportSpline(
+        s, "W2", "occt-bezier", "Geom_BezierCurve+GeomAdaptor_Curve::D1(t) per piece", N, L, P, w2Reference,
+        [&] {
+            std::vector<Handle(GeomAdaptor_Curve)> pieces;
+            for (std::size_t k = 0; k < L; ++k)
+                pieces.push_back(new GeomAdaptor_Curve(new Geom_BezierCurve(occtPoles(&P[3 * k], 4))));
+            return pieces;
+        },
+        [](const std::vector<Handle(GeomAdaptor_Curve)>& pieces, double u) {
+            const std::size_t k = std::min(static_cast<std::size_t>(std::floor(u)), pieces.size() - 1);
+            return occtD1(*pieces[k], u - static_cast<double>(k));
+        });
+#endif
+    auto bezier = [&P] { return *piecewiseBezier(P); };
+    reportPiecewise(s, "W2", N, L, P, w2Reference, bezier, "piecewiseBezier");
+    reportSplineBatch(s, "W2", N, L, P, w2Reference, bezier, "piecewiseBezier", true);
+    reportSplineBatch(s, "W2", N, L, P, w2Reference, bezier, "piecewiseBezier", false);
 }
 
 // ---------------------------------------------------------------------------
@@ -686,7 +973,21 @@ std::uint64_t fileSize(const std::string& path) {
     return ::stat(path.c_str(), &st) == 0 ? static_cast<std::uint64_t>(st.st_size) : 0;
 }
 
-void runW5(const Settings& s, const Mesh& mesh) {
+/// FNV-1a of a file's bytes, to compare two writes of it.
+std::uint64_t fileHash(const std::string& path) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return 0;
+    std::vector<unsigned char> block(std::size_t(1) << 20);
+    for (std::size_t n; (n = std::fread(block.data(), 1, block.size(), f)) > 0;)
+        for (std::size_t k = 0; k < n; ++k) h = (h ^ block[k]) * 0x100000001b3ull;
+    std::fclose(f);
+    return h;
+}
+
+std::uint64_t gW5OneThreadHash = 0;  ///< the one-thread OBJ's, for the rows with more threads
+
+void runW5(const Settings& s, const Mesh& mesh, const std::string& peer) {
     ::mkdir(kOutputDir, 0777);
     const std::string path = std::string(kOutputDir) + "/swept-w5.obj";
 
@@ -708,10 +1009,10 @@ void runW5(const Settings& s, const Mesh& mesh) {
     char extra[64];
     std::snprintf(extra, sizeof extra, " s_per_Mtriangles=%.6f",
                   t.median() / (static_cast<double>(mesh.triangleCount()) * 1e-6));
-    printResult(s, "W5", peerName(), "MB/s", megabytes, t,
+    printResult(s, "W5", peer, "MB/s", megabytes, t,
                 "ObjWriter(Swept)+AtomicFile triangles=" + std::to_string(mesh.triangleCount()) +
                     " bytes=" + std::to_string(bytes) + " file=" + path + extra);
-    note("W5 %s: %llu bytes, median %.4f s, %.1f MB/s\n", peerName().c_str(), static_cast<unsigned long long>(bytes),
+    note("W5 %s: %llu bytes, median %.4f s, %.1f MB/s\n", peer.c_str(), static_cast<unsigned long long>(bytes),
          t.median(), megabytes / t.median());
 
     // Read back with tinyobjloader: every face a triangle, and as many as written.
@@ -727,13 +1028,22 @@ void runW5(const Settings& s, const Mesh& mesh) {
             ++read;
             if (count != 3) ++notTriangles;
         }
-    printCheck("W5", peerName(), "tinyobj_triangles", {static_cast<double>(read)});
+    printCheck("W5", peer, "tinyobj_triangles", {static_cast<double>(read)});
     if (!loaded) note("  tinyobjloader: %s\n", errors.c_str());
     verdict("tinyobjloader loads the file", loaded ? 0.0 : 1.0, 0.0);
     verdict("tinyobjloader triangles = written", std::abs(double(read) - double(mesh.triangleCount())), 0.0);
     verdict("tinyobjloader faces that are not triangles", double(notTriangles), 0.0);
     verdict("tinyobjloader vertices = written",
             std::abs(double(attrib.vertices.size() / 3) - double(mesh.positions.size())), 0.0);
+    // The same bytes whatever the thread count (ObjWriter formats in chunks
+    // on every thread and writes them in order).
+    const std::uint64_t hash = fileHash(path);
+    if (threadCount() == 1) {
+        gW5OneThreadHash = hash;
+    } else if (gW5OneThreadHash != 0) {
+        printCheck("W5", peer, "identical_to_one_thread", {hash == gW5OneThreadHash ? 1.0 : 0.0});
+        verdict("the file is byte-identical to the one-thread file", hash == gW5OneThreadHash ? 0.0 : 1.0, 0.0);
+    }
     if (!s.keepFiles) std::remove(path.c_str());
 }
 
@@ -844,6 +1154,8 @@ void runW5Formats(const Settings& s, const Mesh& mesh) {
 
 volatile unsigned char gSink;
 
+void runFmaLimits(const Settings& s);
+
 void runLimit(const Settings& s) {
     const W3Sizes size = w3Sizes(s);
     const std::size_t vertices = std::size_t(size.profileSamples) * size.angles;
@@ -881,6 +1193,117 @@ void runLimit(const Settings& s) {
     printResult(s, "LIMIT", peerName("write"), "GB/s", gigabytes, write, sizeNote + " write(2) to " + path);
     note("LIMIT: memcpy %.1f GB/s, memset %.1f GB/s, write(2) to tmpfs %.1f GB/s\n", gigabytes / copy.median(),
          gigabytes / set.median(), gigabytes / write.median());
+    runFmaLimits(s);
+}
+
+// ---------------------------------------------------------------------------
+// LIMIT: the floating-point peak of each instruction set the CPU has
+
+#if defined(__x86_64__)
+/// Independent chains acc = acc a + b: more than the FMA latency (4 to 5
+/// cycles) times the FMA units (2) on current x86 cores, so that the units,
+/// not a chain's latency, bound the rate; fewer than the 16 vector
+/// registers of SSE and AVX, with a and b.
+constexpr int kFmaChains = 12;
+
+/// a and b from memory, so that the compiler cannot fold the chains: acc
+/// converges to b / (1 - a) = 1, with no overflow and no subnormals.
+volatile double gFmaA = 0.999999, gFmaB = 1e-6;
+volatile double gFmaSink;
+
+/// Scalar double FMA (vfmadd on the low lane), `rounds` rounds of the chains.
+__attribute__((target("fma"))) double fmaRoundsScalar(std::uint64_t rounds) {
+    const __m128d a = _mm_set_sd(gFmaA), b = _mm_set_sd(gFmaB);
+    __m128d acc[kFmaChains];
+    for (int c = 0; c < kFmaChains; ++c) acc[c] = _mm_set_sd(1.0 + 1e-3 * c);
+    for (std::uint64_t r = 0; r < rounds; ++r)
+        for (int c = 0; c < kFmaChains; ++c) acc[c] = _mm_fmadd_sd(acc[c], a, b);
+    double sum = 0.0;
+    for (int c = 0; c < kFmaChains; ++c) sum += _mm_cvtsd_f64(acc[c]);
+    return sum;
+}
+
+/// SSE2, the baseline of x86-64: a multiply and an add on 2 lanes (no FMA).
+double fmaRoundsSse2(std::uint64_t rounds) {
+    const __m128d a = _mm_set1_pd(gFmaA), b = _mm_set1_pd(gFmaB);
+    __m128d acc[kFmaChains];
+    for (int c = 0; c < kFmaChains; ++c) acc[c] = _mm_set1_pd(1.0 + 1e-3 * c);
+    for (std::uint64_t r = 0; r < rounds; ++r)
+        for (int c = 0; c < kFmaChains; ++c) acc[c] = _mm_add_pd(_mm_mul_pd(acc[c], a), b);
+    double sum = 0.0;
+    for (int c = 0; c < kFmaChains; ++c) sum += _mm_cvtsd_f64(acc[c]);
+    return sum;
+}
+
+/// AVX2 with FMA: 4 lanes.
+__attribute__((target("avx2,fma"))) double fmaRoundsAvx2(std::uint64_t rounds) {
+    const __m256d a = _mm256_set1_pd(gFmaA), b = _mm256_set1_pd(gFmaB);
+    __m256d acc[kFmaChains];
+    for (int c = 0; c < kFmaChains; ++c) acc[c] = _mm256_set1_pd(1.0 + 1e-3 * c);
+    for (std::uint64_t r = 0; r < rounds; ++r)
+        for (int c = 0; c < kFmaChains; ++c) acc[c] = _mm256_fmadd_pd(acc[c], a, b);
+    double sum = 0.0;
+    for (int c = 0; c < kFmaChains; ++c) sum += _mm256_cvtsd_f64(acc[c]);
+    return sum;
+}
+
+/// AVX-512F: 8 lanes.
+__attribute__((target("avx512f"))) double fmaRoundsAvx512(std::uint64_t rounds) {
+    const __m512d a = _mm512_set1_pd(gFmaA), b = _mm512_set1_pd(gFmaB);
+    __m512d acc[kFmaChains];
+    for (int c = 0; c < kFmaChains; ++c) acc[c] = _mm512_set1_pd(1.0 + 1e-3 * c);
+    for (std::uint64_t r = 0; r < rounds; ++r)
+        for (int c = 0; c < kFmaChains; ++c) acc[c] = _mm512_fmadd_pd(acc[c], a, b);
+    double sum = 0.0;
+    for (int c = 0; c < kFmaChains; ++c) sum += _mm512_cvtsd_f64(acc[c]);
+    return sum;
+}
+
+/// One LIMIT row: `rounds(n)` run for about `seconds` (calibrated on a short
+/// run first), three times, in GFLOP/s: 2 flops per FMA (or multiply and
+/// add) per lane.
+void reportFmaLimit(const Settings& s, const char* variant, int lanes, const char* what,
+                    double (*rounds)(std::uint64_t), double seconds) {
+    std::uint64_t n = 1u << 16;
+    for (;;) {  // double the rounds until one run takes a tenth of the target
+        const auto start = Clock::now();
+        gFmaSink = rounds(n);
+        if (secondsSince(start) * 10.0 >= seconds || n >= (std::uint64_t{1} << 40)) break;
+        n *= 2;
+    }
+    {
+        const auto start = Clock::now();
+        gFmaSink = rounds(n);
+        n = static_cast<std::uint64_t>(static_cast<double>(n) * seconds / std::max(secondsSince(start), 1e-9)) + 1;
+    }
+    const Timing t = timeThree([&](int) {
+        const auto start = Clock::now();
+        gFmaSink = rounds(n);
+        return secondsSince(start);
+    });
+    const double gflop = 2.0 * lanes * kFmaChains * static_cast<double>(n) * 1e-9;
+    printResult(s, "LIMIT", peerName(variant), "GFLOP/s", gflop, t,
+                std::string(what) + " chains=" + std::to_string(kFmaChains) + " lanes=" + std::to_string(lanes) +
+                    " rounds=" + std::to_string(n));
+    note("LIMIT: %s %.1f GFLOP/s\n", variant, gflop / t.median());
+}
+#endif
+
+/// The FMA rows of each instruction set the CPU has (__builtin_cpu_supports),
+/// each compiled for its own with a target attribute.
+void runFmaLimits(const Settings& s) {
+#if defined(__x86_64__)
+    const double seconds = s.quick ? 0.02 : 0.2;
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("fma")) reportFmaLimit(s, "fma-scalar", 1, "vfmadd231sd", fmaRoundsScalar, seconds);
+    reportFmaLimit(s, "fma-sse2", 2, "mulpd+addpd", fmaRoundsSse2, seconds);
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+        reportFmaLimit(s, "fma-avx2", 4, "vfmadd231pd_ymm", fmaRoundsAvx2, seconds);
+    if (__builtin_cpu_supports("avx512f"))
+        reportFmaLimit(s, "fma-avx512", 8, "vfmadd231pd_zmm", fmaRoundsAvx512, seconds);
+#else
+    (void)s;
+#endif
 }
 
 /// Gives memory freed earlier back to the kernel, so that a workload
@@ -901,6 +1324,7 @@ int main() {
         s.keepFiles = true;
     if (const char* only = std::getenv("SWEPT_BENCH_ONLY")) s.only = only;
     note("swept-peers: data %s%s\n", s.dataDir.c_str(), s.quick ? ", QUICK sizes" : "");
+    setThreadCount(1);  // WORKLOADS.md: one thread everywhere (the -2t rows below excepted)
 
     if (s.runs("W1")) runW1(s);
     if (s.runs("W2")) runW2(s);
@@ -919,7 +1343,7 @@ int main() {
         releaseFreedPages();
         runW4(s, peerName(), false);
     }
-    if (s.runs("W5")) runW5(s, w3->mesh);
+    if (s.runs("W5")) runW5(s, w3->mesh, peerName());
     if (s.runs("W5F")) runW5Formats(s, w3->mesh);
     w3.reset();
     if (s.runs("W3")) {
@@ -929,6 +1353,32 @@ int main() {
     if (s.runs("W4")) {
         releaseFreedPages();
         runW4(s, peerName("fresh"), true);
+    }
+    // The same meshes and file on two threads (math/parallel.h): the rows
+    // of WORKLOADS.md are one-thread, these stand beside them.
+    if (std::thread::hardware_concurrency() >= 2) {
+        setThreadCount(2);
+        note("swept-peers: W3, W4 and W5 again on 2 threads\n");
+        std::optional<SurfaceMesh<float>> w3two;
+        if (s.runs("W3") || s.runs("W5")) {
+            releaseFreedPages();
+            w3two = runW3(s, peerName("2t"), false, s.runs("W3"));
+        }
+        if (s.runs("W4")) {
+            releaseFreedPages();
+            runW4(s, peerName("2t"), false);
+        }
+        if (s.runs("W5")) runW5(s, w3two->mesh, peerName("2t"));
+        w3two.reset();
+        if (s.runs("W3")) {
+            releaseFreedPages();
+            runW3(s, peerName("fresh-2t"), true, true);
+        }
+        if (s.runs("W4")) {
+            releaseFreedPages();
+            runW4(s, peerName("fresh-2t"), true);
+        }
+        setThreadCount(1);
     }
     if (s.runs("LIMIT")) runLimit(s);
     if (gChecksFailed) note("swept-peers: some checks FAILED\n");

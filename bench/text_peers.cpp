@@ -83,6 +83,7 @@
 
 #include "bench_support.h"
 #include "swept/io/font.h"
+#include "swept/math/parallel.h"
 #include "swept/mesh/check.h"
 #include "swept/sampling/chain_sampling.h"
 #include "swept/surface/extrude.h"
@@ -562,6 +563,7 @@ void listFailingGlyphs(const std::vector<std::uint32_t>& charset, const std::str
 }  // namespace
 
 int main() {
+    swept::setThreadCount(1);  // one thread, as the peers are run
     gQuick = std::getenv("PEERS_QUICK") != nullptr && std::string(std::getenv("PEERS_QUICK")) == "1";
     const bool keepFiles = std::getenv("SWEPT_BENCH_KEEP_FILES") != nullptr;
     const Expected<FontFile> font = findFont("DejaVu Sans");
