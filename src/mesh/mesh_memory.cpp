@@ -49,6 +49,8 @@ void freeMeshArray(void* p, std::size_t bytes) noexcept {
         ::munmap(p, mappedLength(bytes));
         return;
     }
+#else
+    (void)bytes;  // every array is from the heap
 #endif
     ::operator delete(p);
 }
