@@ -5,6 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+// GCC 12 warns, wrongly, that std::regex's std::function members may be
+// used uninitialized when it is built with the sanitizers (-O1 and -Werror
+// make that a failed build): the warning is off for this file alone.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <regex>
 #include <string>
 #include <vector>
