@@ -22,14 +22,6 @@
 
 extern char** environ;
 
-#if defined(__SANITIZE_ADDRESS__)
-#define SWEPT_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SWEPT_TEST_ASAN 1
-#endif
-#endif
-
 namespace swept::test {
 namespace {
 
