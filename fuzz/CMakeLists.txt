@@ -25,7 +25,11 @@ endif()
 add_library(swept_fuzz_library STATIC ${swept_core_sources} ${swept_io_sources})
 target_include_directories(swept_fuzz_library PUBLIC ${PROJECT_SOURCE_DIR}/include ${SWEPT_GENERATED_INCLUDE_DIR})
 target_link_libraries(swept_fuzz_library PUBLIC glm::glm PkgConfig::GLU PRIVATE nlohmann_json::nlohmann_json
-  PkgConfig::LIB3MF Threads::Threads PkgConfig::TINYXML2 PkgConfig::FONTS)
+  PkgConfig::LIB3MF Threads::Threads PkgConfig::TINYXML2 PkgConfig::FONTS PkgConfig::HWY)
+# The batch kernels as swept_core builds them: src/ for HWY_TARGET_INCLUDE,
+# no FMA contraction (source properties are per folder, so set here too).
+target_include_directories(swept_fuzz_library PRIVATE ${PROJECT_SOURCE_DIR}/src)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/curve/batch_simd.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_features(swept_fuzz_library PUBLIC cxx_std_17)
 target_compile_options(swept_fuzz_library PUBLIC -g ${fuzz_library_flags})
 
