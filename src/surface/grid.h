@@ -14,6 +14,16 @@
 
 namespace swept::detail {
 
+/// The elements a thread takes at least when a builder splits its rings
+/// across threads (math/parallel.h): less stays on the calling thread.
+inline constexpr std::size_t kElementsPerThread = std::size_t(1) << 15;
+
+/// parallelFor's grain for rings of `perRing` elements: the rings that
+/// make kElementsPerThread, at least 1.
+inline std::size_t ringGrain(std::size_t perRing) {
+    return std::max<std::size_t>(1, kElementsPerThread / (perRing + 1));
+}
+
 /// A grid of `rings` copies of a profile of `points` points. Quad (j, i)
 /// joins ring j to ring j + 1 and point i to point i + 1; with wrapRings the
 /// last ring joins ring 0, with wrapPoints the last point joins point 0.
@@ -118,8 +128,8 @@ void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, bool
         }
         return bandCorners * (j1 - j0);
     };
-    // About 64 k triangles a range at least.
-    const unsigned ranges = rangeCount(ringBands, std::max<std::size_t>(1, (std::size_t(1) << 17) / (bandCorners + 1)));
+    // About 43 k triangles a range at least (6 corners each).
+    const unsigned ranges = rangeCount(ringBands, ringGrain(bandCorners / 4));
     std::vector<std::size_t> start(ranges + 1), written(ranges);
     parallelForRanges(ringBands, ranges, [&](unsigned k, std::size_t j0, std::size_t j1) {
         start[k] = bandCorners * j0;
@@ -169,12 +179,11 @@ void writeGridUvs(const Profile& profile, UvMode mode, const std::vector<double>
     const double length = mode == UvMode::Unit ? (profile.length > 0.0 ? profile.length : 1.0) : 1.0;
     const double whole = mode == UvMode::Unit ? 1.0 : profile.length;
     mesh.uvs.resize(columns * v.size());
-    parallelFor(v.size(), std::max<std::size_t>(1, (std::size_t(1) << 15) / (columns + 1)),
-                [&](std::size_t j0, std::size_t j1) {
-                    for (std::size_t j = j0; j < j1; ++j)
-                        for (std::size_t i = 0; i < columns; ++i)
-                            mesh.uvs[j * columns + i] = V2(i < q ? profile.points[i].arcLength / length : whole, v[j]);
-                });
+    parallelFor(v.size(), ringGrain(columns), [&](std::size_t j0, std::size_t j1) {
+        for (std::size_t j = j0; j < j1; ++j)
+            for (std::size_t i = 0; i < columns; ++i)
+                mesh.uvs[j * columns + i] = V2(i < q ? profile.points[i].arcLength / length : whole, v[j]);
+    });
 }
 
 }  // namespace swept::detail

@@ -107,7 +107,7 @@ void revolveProfileInto(Span<const CurveSample> samples, const RevolveParams& pa
     const AxisTurn turn = axisTurnTo(params.direction);
     if (turn.z == Vec3{0, 0, 1}) return;  // z itself: nothing to turn (and no -0 from multiplying by 0)
     for (auto* points : {&out.mesh.positions, &out.mesh.normals})
-        parallelFor(points->size(), std::size_t(1) << 15, [&](std::size_t k0, std::size_t k1) {
+        parallelFor(points->size(), detail::kElementsPerThread, [&](std::size_t k0, std::size_t k1) {
             for (std::size_t k = k0; k < k1; ++k) (*points)[k] = V3(turn(Vec3((*points)[k])));
         });
 }
@@ -229,9 +229,9 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
 
     // Rings are split across threads, each writing its own rings' vertices
     // and normals (math/parallel.h: the first touch of a fresh array).
-    const std::size_t ringGrain = std::max<std::size_t>(1, (std::size_t(1) << 15) / (q + 1));
+    const std::size_t grain = detail::ringGrain(q);
     mesh.positions.resize(static_cast<std::size_t>(poleBase) + poleList.size());
-    parallelFor(rings, ringGrain, [&](std::size_t j0, std::size_t j1) {
+    parallelFor(rings, grain, [&](std::size_t j0, std::size_t j1) {
         V3* position = mesh.positions.data() + j0 * cols;
         for (std::size_t j = j0; j < j1; ++j)
             for (const std::size_t i : ordinary)
@@ -261,7 +261,7 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
         const double length = glm::length(n);
         return length > 0.0 ? (sigma * sideSign / length) * n : Vec3(sigma * sideSign * basis.axis);
     };
-    parallelFor(rings, ringGrain, [&](std::size_t j0, std::size_t j1) {
+    parallelFor(rings, grain, [&](std::size_t j0, std::size_t j1) {
         V3* normal = mesh.normals.data() + j0 * ringSlots;
         for (std::size_t jj = j0; jj < j1; ++jj) {
             const auto j = static_cast<std::uint32_t>(jj);

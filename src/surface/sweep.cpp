@@ -118,9 +118,9 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
 
     // Frames are split across threads, each writing its own rings' vertices
     // and normals (math/parallel.h: the first touch of a fresh array).
-    const std::size_t ringGrain = std::max<std::size_t>(1, (std::size_t(1) << 15) / (q + 1));
+    const std::size_t grain = detail::ringGrain(q);
     mesh.positions.resize(r * q);
-    parallelFor(r, ringGrain, [&](std::size_t j0, std::size_t j1) {
+    parallelFor(r, grain, [&](std::size_t j0, std::size_t j1) {
         V3* position = mesh.positions.data() + j0 * q;
         for (std::size_t j = j0; j < j1; ++j)
             for (const auto& p : profile.points)
@@ -141,7 +141,7 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
         slotIn[i] = p.crease ? slots++ : slotOut[i];
     }
     mesh.normals.resize(r * slots);
-    parallelFor(r, ringGrain, [&](std::size_t j0, std::size_t j1) {
+    parallelFor(r, grain, [&](std::size_t j0, std::size_t j1) {
         V3* normal = mesh.normals.data() + j0 * slots;
         if (!shaped) {
             for (std::size_t j = j0; j < j1; ++j) {
