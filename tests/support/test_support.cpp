@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iterator>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -69,12 +70,46 @@ bool fileExists(const std::string& path) {
     return ::stat(path.c_str(), &st) == 0;
 }
 
+namespace {
+
+// The directories a test program made, removed with everything in them when it exits; only by the
+// process that made them, not by a forked child that exits. SWEPT_KEEP_TEST_FILES=1 keeps them.
+class TempDirs {
+public:
+    void add(std::string path) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        paths_.push_back(std::move(path));
+    }
+    ~TempDirs() {
+        if (::getpid() != owner_) return;
+        const char* keep = std::getenv("SWEPT_KEEP_TEST_FILES");
+        if (keep && *keep && std::string(keep) != "0") return;
+        for (const std::string& path : paths_) {
+            std::error_code ignored;
+            std::filesystem::remove_all(path, ignored);
+        }
+    }
+
+private:
+    std::mutex mutex_;
+    std::vector<std::string> paths_;
+    pid_t owner_ = ::getpid();
+};
+
+TempDirs& tempDirs() {
+    static TempDirs dirs;
+    return dirs;
+}
+
+}  // namespace
+
 std::string makeTempDir() {
     const char* base = std::getenv("TMPDIR");
     std::string pattern = std::string(base && *base ? base : "/tmp") + "/swept-test-XXXXXX";
     std::vector<char> buf(pattern.begin(), pattern.end());
     buf.push_back('\0');
     if (!::mkdtemp(buf.data())) return {};
+    tempDirs().add(buf.data());
     return buf.data();
 }
 

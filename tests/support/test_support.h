@@ -69,7 +69,8 @@ std::string writeFile(const std::string& dir, const std::string& name, const std
 /// Whether something exists at this path.
 bool fileExists(const std::string& path);
 
-/// A fresh empty directory under the system temporary directory.
+/// A fresh empty directory under the system temporary directory ($TMPDIR, else /tmp), removed with its
+/// contents when the test program exits (SWEPT_KEEP_TEST_FILES=1 keeps it for a look afterwards).
 std::string makeTempDir();
 
 /// Result of running a program.
