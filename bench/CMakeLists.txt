@@ -15,6 +15,8 @@
 #                 library
 #   swept-surface-overhead  caps and tolerance tessellation over the
 #                 uncapped uniform mesh of about the same size, in one run
+#   swept-memory  bytes a triangle of each surface kind, and the peak memory
+#                 of `swept build` on the W3 model at four sizes
 #   swept-text-peers  a page of 10,000 DejaVu Sans glyphs to a capped,
 #                 extruded, checked mesh: swept and OpenSCAD's
 #                 linear_extrude(text()) (the openscad program, when
@@ -133,6 +135,14 @@ endif()
 add_executable(swept-surface-overhead surface_overhead.cpp)
 target_link_libraries(swept-surface-overhead PRIVATE swept_io)
 target_compile_definitions(swept-surface-overhead PRIVATE SWEPT_BENCH_DEFAULT_DATA_DIR="${SWEPT_BENCH_DEFAULT_DATA_DIR}")
+
+# swept-memory: bytes a triangle of each surface kind, and the peak memory of
+# the swept program building the W3 model at four sizes (run as a child).
+add_executable(swept-memory memory_bench.cpp)
+target_link_libraries(swept-memory PRIVATE swept_io)
+target_compile_definitions(swept-memory PRIVATE SWEPT_BENCH_DEFAULT_DATA="${SWEPT_BENCH_DEFAULT_DATA}"
+  SWEPT_BENCH_DEFAULT_DATA_DIR="${SWEPT_BENCH_DEFAULT_DATA_DIR}" SWEPT_CLI_PATH="$<TARGET_FILE:swept>")
+add_dependencies(swept-memory swept)
 
 # swept-text-peers: text to a solid, against OpenSCAD run as a program (found
 # on PATH at run time; without it only swept's rows are printed). It reads

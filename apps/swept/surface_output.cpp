@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -66,8 +67,11 @@ std::string uriOfFile(const std::string& path) {
 Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool quiet, bool intersections,
                      std::ostream* notes) {
     const SwpObject& s = m.model.objects[index];
+    const auto start = std::chrono::steady_clock::now();
     SurfaceMesh<float> surface = buildSurface<float>(m.model, index, m.options);
+    const auto built = std::chrono::steady_clock::now();
     const MeshCheck check = checkMesh(surface.mesh);
+    const auto checked = std::chrono::steady_clock::now();
     MeshVerdict verdict = judge(check, surface.closed);
     // Where the curves make the surface fold, with the numbers: always for
     // check, and with the reasons of a failure otherwise.
@@ -83,6 +87,15 @@ Built buildAndReport(const Loaded& m, std::size_t index, std::ostream& out, bool
         std::snprintf(text, sizeof text, surface.closed ? "volume %.17g, area %.17g" : "area %.17g",
                       surface.closed ? check.signedVolume : check.area, check.area);
         verboseNote(notes ? *notes : std::cerr, printableText(m.name) + ": " + labelOf(s) + ": " + text);
+        // What the mesh holds and what it took: the figures of a memory or
+        // speed question, per surface.
+        const std::size_t bytes = surface.mesh.byteSize();
+        const auto seconds = [](auto from, auto to) { return std::chrono::duration<double>(to - from).count(); };
+        std::snprintf(text, sizeof text, "%.1f bytes a triangle; built in %.3f s, checked in %.3f s",
+                      check.triangles ? double(bytes) / double(check.triangles) : 0.0, seconds(start, built),
+                      seconds(built, checked));
+        verboseNote(notes ? *notes : std::cerr,
+                    printableText(m.name) + ": " + labelOf(s) + ": mesh " + bytesText(bytes) + ", " + text);
     }
     if (!quiet || !verdict.ok) {
         out << m.name << ": " << labelOf(s) << ": " << check.vertices << " vertices, " << check.triangles
@@ -267,10 +280,10 @@ void addMeshWriterMemory(const Loaded& m, const std::vector<std::size_t>& surfac
     }
     // The writer's own copies: PLY's and glTF's of the meshes that index
     // normals or uvs apart (with attributes per vertex, about a mesh's
-    // size); 3MF's lib3mf model and the zipped package, measured at 1.06
-    // meshes for the vase of the peak-memory test and counted as 1.25;
+    // size); 3MF's lib3mf model and the zipped package, measured at 1.69
+    // meshes for the vase of the peak-memory test and counted as 1.75;
     // STL's none. In quarters of the meshes' bytes:
-    const std::uint64_t quarters = format == MeshFormat::Stl ? 0 : format == MeshFormat::ThreeMf ? 5 : 4;
+    const std::uint64_t quarters = format == MeshFormat::Stl ? 0 : format == MeshFormat::ThreeMf ? 7 : 4;
     estimate.hold({"the " + std::string(infoOf(format).name) + " writer", std::nullopt,
                    saturatingAdd(saturatingMul(meshes / 4, quarters), std::uint64_t(1) << 20)});
 }

@@ -2,12 +2,15 @@
 
 #include <glm/glm.hpp>
 
+#include "swept/math/parallel.h"
 #include "swept/math/vec.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace swept {
@@ -23,10 +26,162 @@ bool finite(const V& v) {
 
 std::string plural(std::size_t n, const char* what) { return std::to_string(n) + " " + what; }
 
-}  // namespace
+// The edges are counted in buckets, one per vertex: each corner's edge goes
+// to the bucket of its lower vertex as (higher vertex, direction). A bucket
+// holds a handful of entries, so sorting each is cheap, and the buckets are
+// filled a range of vertices at a time, so that the table never holds more
+// than `budget` bytes (beyond one count per vertex) however large the mesh
+// (two keys of 8 bytes a corner before, as large as the mesh itself).
+//
+// Each pass reads only the blocks of triangles that touch its vertices: a
+// builder's triangles run through the vertices in order, so the passes
+// together read the indices about once. Within a pass every thread fills
+// and sorts the buckets of its own range of vertices, with no other
+// thread's writes among them, and the counts are sums of whole numbers: the
+// same whatever the number of threads.
+constexpr std::size_t kTrianglesPerBlock = 4096;
+
+/// The edges' counts of one range of buckets.
+struct EdgeTally {
+    std::size_t boundary = 0, nonManifold = 0, misoriented = 0;
+};
+
+template <class Entry, class Count>
+void countEdges(const std::uint32_t* indices, std::size_t corners, std::size_t vertices, std::size_t budget,
+                MeshCheck& c) {
+    const std::size_t triangles = corners / 3;
+    const std::size_t blocks = (triangles + kTrianglesPerBlock - 1) / kTrianglesPerBlock;
+    // The least and greatest vertex of each block of triangles.
+    std::vector<std::uint32_t> least(blocks), greatest(blocks);
+    parallelFor(blocks, 16, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t b = begin; b < end; ++b) {
+            const std::uint32_t* i = indices + 3 * b * kTrianglesPerBlock;
+            const std::uint32_t* last = indices + 3 * std::min(triangles, (b + 1) * kTrianglesPerBlock);
+            const auto range = std::minmax_element(i, last);
+            least[b] = *range.first;
+            greatest[b] = *range.second;
+        }
+    });
+    // body(low, high, from > to) for every corner's edge (from, to) whose
+    // lower vertex is in [a, b).
+    auto forEachEdgeIn = [&](std::size_t a, std::size_t b, auto&& body) {
+        for (std::size_t k = 0; k < blocks; ++k) {
+            if (greatest[k] < a || least[k] >= b) continue;
+            const std::size_t last = 3 * std::min(triangles, (k + 1) * kTrianglesPerBlock);
+            for (std::size_t i = 3 * k * kTrianglesPerBlock; i < last; i += 3) {
+                const std::uint32_t t[3] = {indices[i], indices[i + 1], indices[i + 2]};
+                for (int e = 0; e < 3; ++e) {
+                    const std::uint32_t from = t[e], to = t[e == 2 ? 0 : e + 1];
+                    const std::uint32_t low = std::min(from, to);
+                    if (low >= a && low < b) body(low, std::max(from, to), from > to);
+                }
+            }
+        }
+    };
+    constexpr std::size_t kGrain = std::size_t(1) << 15;  // vertices a thread takes at least
+    // How many edges each vertex's bucket gets.
+    std::vector<Count, UninitializedAllocator<Count>> counts(vertices);
+    parallelFor(vertices, kGrain, [&](std::size_t a, std::size_t b) {
+        std::fill(counts.begin() + std::ptrdiff_t(a), counts.begin() + std::ptrdiff_t(b), Count(0));
+        forEachEdgeIn(a, b, [&](std::uint32_t low, std::uint32_t, bool) { ++counts[low]; });
+    });
+    // The passes: as many buckets as fit the budget, one at least, with
+    // counts[v] turned into the start of v's bucket in its pass.
+    const std::size_t perPass = std::max<std::size_t>(budget / sizeof(Entry), 1);
+    std::vector<std::pair<std::size_t, std::size_t>> passes;
+    std::size_t largest = 0;
+    for (std::size_t a = 0; a < vertices;) {
+        std::size_t b = a, total = 0;
+        while (b < vertices && (b == a || total + counts[b] <= perPass)) {
+            const Count n = counts[b];
+            counts[b] = static_cast<Count>(total);
+            total += n;
+            ++b;
+        }
+        passes.emplace_back(a, b);
+        largest = std::max(largest, total);
+        a = b;
+    }
+    std::vector<Entry, UninitializedAllocator<Entry>> entries(largest);
+    std::vector<EdgeTally> tallies(rangeCount(vertices, kGrain));
+    for (const auto& [a, b] : passes) {
+        parallelForRanges(b - a, rangeCount(b - a, kGrain), [&](unsigned r, std::size_t begin, std::size_t end) {
+            const std::size_t first = a + begin, last = a + end;
+            const Count start = counts[first];
+            forEachEdgeIn(first, last, [&](std::uint32_t low, std::uint32_t high, bool backwards) {
+                entries[counts[low]++] = static_cast<Entry>(Entry(high) << 1 | (backwards ? 1 : 0));
+            });
+            // counts[v] is now the end of v's bucket, and its start the end of the one before.
+            EdgeTally& tally = tallies[r];
+            for (std::size_t v = first; v < last; ++v) {
+                Entry* entry = entries.data() + (v == first ? start : counts[v - 1]);
+                Entry* const stop = entries.data() + counts[v];
+                std::sort(entry, stop);
+                while (entry != stop) {
+                    const Entry high = *entry >> 1;
+                    std::size_t uses[2] = {0, 0};
+                    for (; entry != stop && (*entry >> 1) == high; ++entry) ++uses[*entry & 1];
+                    // A directed edge used twice: two triangles run the same way along it.
+                    tally.misoriented += (uses[0] >= 2 ? 1 : 0) + (uses[1] >= 2 ? 1 : 0);
+                    if (high == v) continue;  // a loop (a repeated vertex) is no edge between triangles
+                    const std::size_t all = uses[0] + uses[1];
+                    if (all == 1)
+                        ++tally.boundary;
+                    else if (all > 2)
+                        ++tally.nonManifold;
+                }
+            }
+        });
+    }
+    for (const EdgeTally& t : tallies) {
+        c.boundaryEdges += t.boundary;
+        c.nonManifoldEdges += t.nonManifold;
+        c.misorientedEdges += t.misoriented;
+    }
+}
+
+/// What one block of triangles adds to the totals.
+struct TriangleSums {
+    double area = 0.0, signedVolume = 0.0;
+    std::size_t degenerate = 0, slivers = 0, invertedFaces = 0;
+};
 
 template <class Real>
-MeshCheck checkMesh(const BasicMesh<Real>& mesh) {
+TriangleSums triangleSums(const BasicMesh<Real>& mesh, std::size_t begin, std::size_t end) {
+    TriangleSums s;
+    for (std::size_t f = begin; f < end; ++f) {
+        const std::uint32_t i0 = mesh.indices[3 * f], i1 = mesh.indices[3 * f + 1], i2 = mesh.indices[3 * f + 2];
+        const glm::dvec3 a(mesh.positions[i0]), b(mesh.positions[i1]), d(mesh.positions[i2]);
+        const glm::dvec3 cr = glm::cross(b - a, d - a);
+        const double twiceArea = glm::length(cr);
+        s.area += 0.5 * twiceArea;
+        s.signedVolume += glm::dot(a, glm::cross(b, d)) / 6.0;
+        // Degenerate: a repeated vertex, or an area that vanishes against the
+        // triangle's own size (|e1 x e2| <= 1e-12 longest edge^2: collinear
+        // or coincident corners, not merely small).
+        const double longest2 = std::max({lengthSquared(b - a), lengthSquared(d - b), lengthSquared(a - d)});
+        if (i0 == i1 || i1 == i2 || i0 == i2 || !(twiceArea > 1e-12 * longest2)) {
+            ++s.degenerate;
+            continue;
+        }
+        const double reach = std::max({maxAbs(a), maxAbs(b), maxAbs(d)});
+        if (twiceArea <= 0x1p-22 * reach * std::sqrt(longest2)) ++s.slivers;
+        const glm::dvec3 mean = glm::dvec3(mesh.normals[mesh.normalIndex(3 * f)]) +
+                                glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 1)]) +
+                                glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 2)]);
+        if (glm::dot(cr, mean) < 0.0) ++s.invertedFaces;
+    }
+    return s;
+}
+
+}  // namespace
+
+std::size_t detail::edgeTableBudget(std::size_t corners) noexcept {
+    return std::max<std::size_t>(std::size_t(16) << 20, corners);
+}
+
+template <class Real>
+MeshCheck detail::checkMesh(const BasicMesh<Real>& mesh, std::size_t edgeBudget, bool wide) {
     MeshCheck c;
     c.vertices = mesh.positions.size();
     c.triangles = mesh.triangleCount();
@@ -49,62 +204,41 @@ MeshCheck checkMesh(const BasicMesh<Real>& mesh) {
     if (mesh.normalIndices.empty() && mesh.normals.size() != nv) ++c.badIndices;
     if (c.badIndices > 0) return c;
 
-    std::vector<std::uint64_t> edges;  // directed edge (from << 32 | to)
-    edges.reserve(mesh.indices.size());
-    for (std::size_t f = 0; f < c.triangles; ++f) {
-        const std::uint32_t i0 = mesh.indices[3 * f], i1 = mesh.indices[3 * f + 1], i2 = mesh.indices[3 * f + 2];
-        const glm::dvec3 a(mesh.positions[i0]), b(mesh.positions[i1]), d(mesh.positions[i2]);
-        const glm::dvec3 cr = glm::cross(b - a, d - a);
-        const double twiceArea = glm::length(cr);
-        c.area += 0.5 * twiceArea;
-        c.signedVolume += glm::dot(a, glm::cross(b, d)) / 6.0;
-        // Degenerate: a repeated vertex, or an area that vanishes against the
-        // triangle's own size (|e1 x e2| <= 1e-12 longest edge^2: collinear
-        // or coincident corners, not merely small).
-        const double longest2 = std::max({lengthSquared(b - a), lengthSquared(d - b), lengthSquared(a - d)});
-        if (i0 == i1 || i1 == i2 || i0 == i2 || !(twiceArea > 1e-12 * longest2)) {
-            ++c.degenerate;
-        } else {
-            const double reach = std::max({maxAbs(a), maxAbs(b), maxAbs(d)});
-            if (twiceArea <= 0x1p-22 * reach * std::sqrt(longest2)) ++c.slivers;
-            const glm::dvec3 mean = glm::dvec3(mesh.normals[mesh.normalIndex(3 * f)]) +
-                                    glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 1)]) +
-                                    glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 2)]);
-            if (glm::dot(cr, mean) < 0.0) ++c.invertedFaces;
-        }
-        edges.push_back(std::uint64_t(i0) << 32 | i1);
-        edges.push_back(std::uint64_t(i1) << 32 | i2);
-        edges.push_back(std::uint64_t(i2) << 32 | i0);
+    // The sums over triangles in blocks of a fixed size, added in order: the
+    // same numbers to the last bit whatever the number of threads.
+    constexpr std::size_t kBlock = std::size_t(1) << 15;
+    std::vector<TriangleSums> blocks((c.triangles + kBlock - 1) / kBlock);
+    parallelFor(blocks.size(), 4, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k)
+            blocks[k] = triangleSums(mesh, k * kBlock, std::min(c.triangles, (k + 1) * kBlock));
+    });
+    for (const TriangleSums& s : blocks) {
+        c.area += s.area;
+        c.signedVolume += s.signedVolume;
+        c.degenerate += s.degenerate;
+        c.slivers += s.slivers;
+        c.invertedFaces += s.invertedFaces;
     }
 
-    // Each undirected edge: how many triangles use it, and in which directions.
-    std::vector<std::uint64_t> undirected(edges.size());
-    for (std::size_t e = 0; e < edges.size(); ++e) {
-        const std::uint32_t from = std::uint32_t(edges[e] >> 32), to = std::uint32_t(edges[e]);
-        // low bit records the direction; the key is (min, max)
-        const std::uint64_t key = (std::uint64_t(std::min(from, to)) << 32 | std::max(from, to));
-        undirected[e] = key;
-    }
-    std::sort(edges.begin(), edges.end());
-    for (std::size_t e = 1; e < edges.size(); ++e)
-        if (edges[e] == edges[e - 1] && (e < 2 || edges[e - 2] != edges[e])) ++c.misorientedEdges;
-    std::sort(undirected.begin(), undirected.end());
-    for (std::size_t e = 0; e < undirected.size();) {
-        std::size_t k = e;
-        while (k < undirected.size() && undirected[k] == undirected[e]) ++k;
-        const std::size_t uses = k - e;
-        const bool loop = std::uint32_t(undirected[e] >> 32) == std::uint32_t(undirected[e]);
-        if (!loop) {
-            if (uses == 1)
-                ++c.boundaryEdges;
-            else if (uses > 2)
-                ++c.nonManifoldEdges;
-        }
-        e = k;
-    }
+    const std::size_t corners = 3 * c.triangles;
+    const bool narrow = !wide && nv <= (std::size_t(1) << 31);  // (vertex << 1 | direction) fits 32 bits
+    const bool fewCorners = !wide && corners <= std::numeric_limits<std::uint32_t>::max();
+    if (narrow && fewCorners)
+        countEdges<std::uint32_t, std::uint32_t>(mesh.indices.data(), corners, nv, edgeBudget, c);
+    else if (narrow)
+        countEdges<std::uint32_t, std::uint64_t>(mesh.indices.data(), corners, nv, edgeBudget, c);
+    else
+        countEdges<std::uint64_t, std::uint64_t>(mesh.indices.data(), corners, nv, edgeBudget, c);
     return c;
 }
 
+template <class Real>
+MeshCheck checkMesh(const BasicMesh<Real>& mesh) {
+    return detail::checkMesh(mesh, detail::edgeTableBudget(mesh.indices.size()), false);
+}
+
+template MeshCheck detail::checkMesh<float>(const BasicMesh<float>&, std::size_t, bool);
+template MeshCheck detail::checkMesh<double>(const BasicMesh<double>&, std::size_t, bool);
 template MeshCheck checkMesh<float>(const BasicMesh<float>&);
 template MeshCheck checkMesh<double>(const BasicMesh<double>&);
 

@@ -7,6 +7,7 @@
 #include "swept/frame/frame.h"
 #include "swept/math/box.h"
 #include "swept/math/saturating.h"
+#include "swept/mesh/check.h"
 #include "swept/sampling/curve_sample.h"
 #include "swept/scene/object_kinds.h"
 
@@ -152,6 +153,17 @@ std::uint64_t modelBytes(const SwpModel& model) {
 
 namespace {
 
+/// What checkMesh holds besides the mesh (mesh/check.h): a count a vertex,
+/// and a table of the corners' edges, all of them or edgeTableBudget bytes
+/// of them a pass (and the edges of one vertex more, allowed for here up to
+/// 64 Ki of them).
+double checkingBytes(double vertices, double corners) {
+    const bool manyCorners = corners > 4294967295.0;
+    const double entry = manyCorners || vertices > 2147483648.0 ? 8.0 : 4.0;
+    const double pass = double(detail::edgeTableBudget(saturatingCount(corners))) + entry * 65536.0;
+    return (manyCorners ? 8.0 : 4.0) * vertices + std::min(entry * corners, pass);
+}
+
 /// The patches of a patch-like surface (patch, nsurf, bpt, loft) and the
 /// samples each gets, computed without sampling: an upper bound on the
 /// mesh (welding only merges).
@@ -205,11 +217,11 @@ SurfaceMemory patchMemory(const SwpModel& model, const SwpObject& s, const Build
     m.mesh = saturatingCount(kVec3f * 2.0 * samples + kVec2f * samples + kIndex * corners * 3.0);
     // The samples in double (position, normal, uv), the weld's hash and
     // maps, the stitched layouts' triangles, the triangles' patches, and
-    // the patches themselves: 260 bytes a sample, as measured (the peak
-    // resident size of the teapot meshed within 5e-4 and 2e-4, less the
-    // mesh and the program).
-    m.building = saturatingCount(samples * 260.0 + double(patches.size()) * 1024.0);
-    m.checking = saturatingCount(16.0 * corners);
+    // the patches themselves: 180 bytes a sample, as measured (the peak
+    // resident size of the teapot meshed within 4e-4, less the mesh, the
+    // program and the OBJ writer).
+    m.building = saturatingCount(samples * 180.0 + double(patches.size()) * 1024.0);
+    m.checking = saturatingCount(checkingBytes(double(m.vertices), corners));
     m.searching = saturatingCount(40.0 * corners);
     return m;
 }
@@ -241,7 +253,7 @@ SurfaceMemory extrusionMemory(const SwpModel& model, const SwpObject& s, const B
     // The samples (CurveSample, 104 bytes), their distinct copies and
     // polygons, and GLU's tessellator, some 200 bytes a point.
     m.building = saturatingCount(samples * 450.0);
-    m.checking = saturatingCount(16.0 * corners);
+    m.checking = saturatingCount(checkingBytes(double(m.vertices), corners));
     m.searching = saturatingCount(40.0 * corners);
     return m;
 }
@@ -334,10 +346,9 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     else
         building += rings * (kSample + 2.0 * kFrame + 8.0);
     m.building = saturatingCount(building);
-    // checkMesh sorts two arrays of 64-bit edge keys, one per corner; the
-    // search for self-intersections (swept check) holds a box, two indices
-    // and a share of the tree per triangle: 35 bytes a corner measured.
-    m.checking = saturatingCount(16.0 * corners);
+    // The search for self-intersections (swept check) holds a box, two
+    // indices and a share of the tree per triangle: 35 bytes a corner measured.
+    m.checking = saturatingCount(checkingBytes(double(m.vertices), corners));
     m.searching = saturatingCount(40.0 * corners);
     return m;
 }

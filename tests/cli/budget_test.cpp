@@ -242,7 +242,7 @@ TEST(MemoryBudget, ARefusalComesBeforeAnyWorkAndWritesNothing) {
     const std::string model = writeFile(dir, "tube.swp", tube(2000, 4000));
     const MeasuredRun r = runMeasured({"build", model, "-o", dir + "/out/tube.obj", "--max-memory", "512M"});
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("tube.swp:3:6: error: the run would need about 1.3"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("tube.swp:3:6: error: the run would need about 701.9 MiB"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("more than the memory budget of 512.0 MiB"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("nothing written"), std::string::npos) << r.err;
     EXPECT_FALSE(fileExists(dir + "/out"));

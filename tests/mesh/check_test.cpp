@@ -1,12 +1,17 @@
 // checkMesh and judge (mesh/check.h) on small hand-built meshes whose every
-// count is known: a tetrahedron and its defects one at a time.
+// count is known: a tetrahedron and its defects one at a time; then the edge
+// counts of random meshes against a plain sort of every edge, in one pass
+// and in many, and the sums whatever the number of threads.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "swept/math/parallel.h"
 #include "swept/mesh/check.h"
 #include "test_support.h"
 
@@ -297,6 +302,132 @@ TEST(CheckMesh, FloatAndDoubleAgree) {
         EXPECT_NEAR(a.area, b.area, 1e-5);
         EXPECT_EQ(b.boundaryEdges + b.misorientedEdges + b.invertedFaces + b.degenerate + b.nonUnitNormals, 0u);
     }
+}
+
+/// The edge counts the plain way, as checkMesh counted them before its
+/// table of buckets: two sorted arrays of every corner's edge, directed and
+/// undirected.
+struct EdgeCounts {
+    std::size_t boundary = 0, nonManifold = 0, misoriented = 0;
+};
+EdgeCounts sortedEdgeCounts(const std::vector<std::uint32_t>& indices) {
+    std::vector<std::uint64_t> directed, undirected;
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+        const std::uint32_t from = indices[k], to = indices[k % 3 == 2 ? k - 2 : k + 1];
+        directed.push_back(std::uint64_t(from) << 32 | to);
+        undirected.push_back(std::uint64_t(std::min(from, to)) << 32 | std::max(from, to));
+    }
+    std::sort(directed.begin(), directed.end());
+    std::sort(undirected.begin(), undirected.end());
+    EdgeCounts e;
+    for (std::size_t k = 0; k < directed.size();) {
+        std::size_t j = k;
+        while (j < directed.size() && directed[j] == directed[k]) ++j;
+        e.misoriented += j - k >= 2 ? 1 : 0;
+        k = j;
+    }
+    for (std::size_t k = 0; k < undirected.size();) {
+        std::size_t j = k;
+        while (j < undirected.size() && undirected[j] == undirected[k]) ++j;
+        if (std::uint32_t(undirected[k] >> 32) != std::uint32_t(undirected[k])) {
+            e.boundary += j - k == 1 ? 1 : 0;
+            e.nonManifold += j - k > 2 ? 1 : 0;
+        }
+        k = j;
+    }
+    return e;
+}
+
+/// A rows x columns grid of quads, two triangles each, with random defects:
+/// flipped, repeated and collapsed triangles and stray ones.
+Mesh randomMesh(Rng& rng, int rows, int columns) {
+    Mesh m;
+    for (int i = 0; i <= rows; ++i)
+        for (int j = 0; j <= columns; ++j) m.positions.push_back({float(j), float(i), float(rng.uniform(-0.1, 0.1))});
+    m.normals.assign(m.positions.size(), glm::vec3(0, 0, 1));
+    const auto at = [&](int i, int j) { return std::uint32_t(i * (columns + 1) + j); };
+    const auto vertex = [&] { return std::uint32_t(rng.integer(0, int(m.positions.size()) - 1)); };
+    for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < columns; ++j) {
+            std::uint32_t t[6] = {at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i + 1, j)};
+            for (int k = 0; k < 2; ++k) {
+                std::uint32_t* c = t + 3 * k;
+                const int defect = rng.integer(0, 19);
+                if (defect == 0) std::swap(c[1], c[2]);  // flipped
+                if (defect == 1) c[2] = c[1];            // a repeated vertex
+                if (defect == 2) c[0] = c[1] = c[2];     // collapsed to a point
+                if (defect == 3) continue;               // a hole
+                m.indices.insert(m.indices.end(), c, c + 3);
+                if (defect == 4) m.indices.insert(m.indices.end(), c, c + 3);                    // twice
+                if (defect == 5) m.indices.insert(m.indices.end(), {c[0], vertex(), vertex()});  // stray
+            }
+        }
+    return m;
+}
+
+TEST(CheckMesh, EdgeCountsMatchASortOfEveryEdgeInOnePassOrMany) {
+    Rng rng(1203);
+    for (int trial = 0; trial < 300; ++trial) {
+        const Mesh m = randomMesh(rng, rng.integer(1, 12), rng.integer(1, 12));
+        const EdgeCounts expected = sortedEdgeCounts(std::vector<std::uint32_t>(m.indices.begin(), m.indices.end()));
+        // A table of every edge, of a few buckets a pass, of one bucket a pass.
+        for (const std::size_t budget : {std::size_t(1) << 20, std::size_t(40), std::size_t(1)})
+            for (const bool wide : {false, true}) {
+                const MeshCheck c = detail::checkMesh(m, budget, wide);
+                EXPECT_EQ(c.boundaryEdges, expected.boundary) << "trial " << trial << " budget " << budget;
+                EXPECT_EQ(c.nonManifoldEdges, expected.nonManifold) << "trial " << trial << " budget " << budget;
+                EXPECT_EQ(c.misorientedEdges, expected.misoriented) << "trial " << trial << " budget " << budget;
+            }
+    }
+    // The clean grid: its rim is its boundary, 2 (rows + columns) edges.
+    for (int trial = 0; trial < 3; ++trial) {
+        Mesh grid;
+        const int rows = 7, columns = 9;
+        for (int i = 0; i <= rows; ++i)
+            for (int j = 0; j <= columns; ++j) grid.positions.push_back({float(j), float(i), 0.0f});
+        grid.normals.assign(grid.positions.size(), glm::vec3(0, 0, 1));
+        for (std::uint32_t i = 0; i < std::uint32_t(rows); ++i)
+            for (std::uint32_t j = 0; j < std::uint32_t(columns); ++j) {
+                const std::uint32_t a = i * (columns + 1) + j, b = a + 1, d = a + columns + 1, e = d + 1;
+                grid.indices.insert(grid.indices.end(), {a, b, e, a, e, d});
+            }
+        const MeshCheck c = detail::checkMesh(grid, std::size_t(8) << trial, trial == 2);
+        EXPECT_EQ(c.boundaryEdges, std::size_t(2 * (rows + columns)));
+        EXPECT_EQ(c.nonManifoldEdges + c.misorientedEdges + c.degenerate + c.invertedFaces, 0u);
+        EXPECT_NEAR(c.area, rows * columns, 1e-9);
+    }
+}
+
+TEST(CheckMesh, SumsAreTheSameToTheLastBitOnAnyNumberOfThreads) {
+    Rng rng(1204);
+    const Mesh m = randomMesh(rng, 300, 600);  // 360 000 triangles: several ranges of blocks
+    setThreadCount(1);
+    const MeshCheck one = checkMesh(m);
+    for (const unsigned threads : {2u, 7u}) {
+        setThreadCount(threads);
+        const MeshCheck c = checkMesh(m);
+        EXPECT_EQ(c.area, one.area) << threads << " threads";
+        EXPECT_EQ(c.signedVolume, one.signedVolume) << threads << " threads";
+        EXPECT_EQ(c.degenerate, one.degenerate);
+        EXPECT_EQ(c.invertedFaces, one.invertedFaces);
+        EXPECT_EQ(c.boundaryEdges, one.boundaryEdges);
+        EXPECT_EQ(c.nonManifoldEdges, one.nonManifoldEdges);
+        EXPECT_EQ(c.misorientedEdges, one.misorientedEdges);
+        // And in passes of a few buckets each, split among the threads.
+        const MeshCheck passes = detail::checkMesh(m, 4096, false);
+        EXPECT_EQ(passes.boundaryEdges, one.boundaryEdges);
+        EXPECT_EQ(passes.nonManifoldEdges, one.nonManifoldEdges);
+        EXPECT_EQ(passes.misorientedEdges, one.misorientedEdges);
+    }
+    setThreadCount(0);  // the default again
+    EXPECT_GT(one.degenerate, 0u);
+    EXPECT_GT(one.boundaryEdges, 0u);
+    EXPECT_GT(one.nonManifoldEdges, 0u);
+    EXPECT_GT(one.misorientedEdges, 0u);
+    const EdgeCounts expected = sortedEdgeCounts(std::vector<std::uint32_t>(m.indices.begin(), m.indices.end()));
+    EXPECT_EQ(one.boundaryEdges, expected.boundary);
+    EXPECT_EQ(one.nonManifoldEdges, expected.nonManifold);
+    EXPECT_EQ(one.misorientedEdges, expected.misoriented);
 }
 
 TEST(Judge, VerdictsForClosedAndOpenSurfaces) {

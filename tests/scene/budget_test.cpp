@@ -19,7 +19,7 @@ SwpModel parsed(const std::string& text) {
 
 /// The estimate of the last object's mesh bounds the mesh it gets, and is
 /// within 3 % of it (the vertices of poles and of a closing seam are the
-/// only slack); the check's edge arrays are what the estimate says.
+/// only slack); the check's edge table is what the estimate says.
 void expectMeshEstimate(const std::string& text, Convention convention) {
     SCOPED_TRACE(text);
     const SwpModel model = parsed(text);
@@ -34,7 +34,8 @@ void expectMeshEstimate(const std::string& text, Convention convention) {
     EXPECT_EQ(estimate.separateNormals, !surface.mesh.normalIndices.empty());
     EXPECT_LE(surface.mesh.indices.size(), estimate.corners);
     EXPECT_GE(double(surface.mesh.indices.size()), 0.97 * double(estimate.corners));
-    EXPECT_EQ(estimate.checking, 16 * estimate.corners);
+    // checkMesh's count a vertex and its edge table, all of it at these sizes.
+    EXPECT_EQ(estimate.checking, 4 * estimate.vertices + 4 * estimate.corners);
     EXPECT_EQ(estimate.searching, 40 * estimate.corners);
 }
 
@@ -102,8 +103,8 @@ TEST(MemoryEstimate, ARunAboveTheBudgetIsReportedAtTheObjectThatNeedsTheMost) {
     ASSERT_EQ(d.size(), 1u);
     EXPECT_EQ(d[0].loc.line, 3);
     EXPECT_EQ(d[0].loc.column, 6);
-    // 601 x 601 vertices: a mesh of 80 bytes a vertex, then the check's 96.
-    EXPECT_NE(d[0].message.find("the run would need about 67.5 MiB (gcyl 'tube': 60.5 MiB of it)"), std::string::npos)
+    // 601 x 601 vertices: a mesh of 80 bytes a vertex, then building's or the check's 28 at most.
+    EXPECT_NE(d[0].message.find("the run would need about 44.1 MiB (gcyl 'tube': 37.1 MiB of it)"), std::string::npos)
         << d[0].message;
     EXPECT_NE(d[0].message.find("more than the memory budget of 16.0 MiB (--max-memory)"), std::string::npos)
         << d[0].message;

@@ -39,9 +39,23 @@ struct MeshCheck {
 /// edge manifoldness and consistent orientation (each directed edge used
 /// once), boundary edges, faces whose geometric normal points against the
 /// mean of their vertex normals, area and signed volume (in double).
-/// O(F log F).
+/// O(F) time but for a sort of each vertex's few edges; the triangles are
+/// measured on every thread (the same sums to the last bit whatever the
+/// count), and the edges are counted in a table of at most
+/// detail::edgeTableBudget bytes besides 4 bytes a vertex.
 template <class Real>
 [[nodiscard]] MeshCheck checkMesh(const BasicMesh<Real>& mesh);
+
+namespace detail {
+/// The edge table's bytes for a mesh of `corners` corners: a byte a corner,
+/// 16 MiB at least. Beyond it the edges are counted in more passes.
+[[nodiscard]] std::size_t edgeTableBudget(std::size_t corners) noexcept;
+/// checkMesh with the edge table held to `edgeBudget` bytes (one vertex's
+/// edges at least), and with `wide` the 64-bit table that meshes of more
+/// than 2^31 vertices or 2^32 corners take: for the tests of both.
+template <class Real>
+[[nodiscard]] MeshCheck checkMesh(const BasicMesh<Real>& mesh, std::size_t edgeBudget, bool wide);
+}  // namespace detail
 
 /// The verdict for a surface: what failed, in words, or nothing.
 struct MeshVerdict {
