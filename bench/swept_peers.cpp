@@ -1051,19 +1051,33 @@ void runW5(const Settings& s, const Mesh& mesh, const std::string& peer) {
 // W5F: the W3 mesh as binary STL, binary PLY and GLB, each against write(2)
 // of as many bytes to the same file system in the same run
 
-/// write(2) of `bytes` bytes from `from` into a new file at `path`.
-double writeOnce(const std::string& path, const std::vector<unsigned char>& from, std::size_t bytes, bool& ok) {
+/// write(2) of `bytes` bytes into a new file at `path`: in one call from
+/// `from`, or with `piece` > 0 in calls of `piece` bytes, each from the
+/// same first `piece` bytes of `from` (a source that stays in the cache).
+double writeOnce(const std::string& path, const std::vector<unsigned char>& from, std::size_t bytes, bool& ok,
+                 std::size_t piece = 0) {
     ::unlink(path.c_str());
     const auto start = Clock::now();
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     std::size_t done = 0;
     while (fd >= 0 && done < bytes) {
-        const ssize_t n = ::write(fd, from.data() + done, bytes - done);
+        const std::size_t want = piece > 0 ? std::min(piece, bytes - done) : bytes - done;
+        const ssize_t n = ::write(fd, from.data() + (piece > 0 ? 0 : done), want);
         if (n <= 0) break;
         done += static_cast<std::size_t>(n);
     }
     ok = ok && fd >= 0 && done == bytes && ::close(fd) == 0;
     return secondsSince(start);
+}
+
+/// The machine's write(2) time for `bytes` bytes: the faster of one call
+/// from a buffer of them and calls of 1 MiB from one cached MiB (either can
+/// be the faster on a virtual machine), so that a writer is measured against
+/// the best that write(2) does.
+double writeLimit(const std::string& path, const std::vector<unsigned char>& from, std::size_t bytes, bool& ok) {
+    const double whole = writeOnce(path, from, bytes, ok);
+    const double pieces = writeOnce(path, from, bytes, ok, std::size_t(1) << 20);
+    return std::min(whole, pieces);
 }
 
 void runW5Formats(const Settings& s, const Mesh& mesh) {
@@ -1092,9 +1106,9 @@ void runW5Formats(const Settings& s, const Mesh& mesh) {
         if (!ok) fail("w5f: cannot write " + path + ": " + error);
         const std::uint64_t size = fileSize(path);
         if (bytes.size() < size) bytes.assign(size, 1);
-        (void)writeOnce(limitPath, bytes, size, ok);
+        (void)writeLimit(limitPath, bytes, size, ok);
         (void)writeFile();
-        (void)writeOnce(limitPath, bytes, size, ok);
+        (void)writeLimit(limitPath, bytes, size, ok);
         // The machine's own rate for a file of that size, measured in turns
         // with the writer's (one then the other, the other then the one), so
         // that both see the machine as it is at the time: on a virtual
@@ -1108,9 +1122,9 @@ void runW5Formats(const Settings& s, const Mesh& mesh) {
         for (std::size_t r = 0; r < pairs.size(); ++r) {
             if (r % 2 == 0) {
                 pairs[r].writer = writeFile();
-                pairs[r].limit = writeOnce(limitPath, bytes, size, ok);
+                pairs[r].limit = writeLimit(limitPath, bytes, size, ok);
             } else {
-                pairs[r].limit = writeOnce(limitPath, bytes, size, ok);
+                pairs[r].limit = writeLimit(limitPath, bytes, size, ok);
                 pairs[r].writer = writeFile();
             }
         }
@@ -1187,10 +1201,11 @@ void runLimit(const Settings& s) {
     ::mkdir(kOutputDir, 0777);
     const std::string path = std::string(kOutputDir) + "/swept-limit.bin";
     bool ok = true;
-    const Timing write = timeThree([&](int) { return writeOnce(path, target, bytes, ok); });
+    const Timing write = timeThree([&](int) { return writeLimit(path, target, bytes, ok); });
     ::unlink(path.c_str());
     if (!ok) fail("limit: cannot write " + path);
-    printResult(s, "LIMIT", peerName("write"), "GB/s", gigabytes, write, sizeNote + " write(2) to " + path);
+    printResult(s, "LIMIT", peerName("write"), "GB/s", gigabytes, write,
+                sizeNote + " write(2) to " + path + ", the faster of one call and calls of 1 MiB");
     note("LIMIT: memcpy %.1f GB/s, memset %.1f GB/s, write(2) to tmpfs %.1f GB/s\n", gigabytes / copy.median(),
          gigabytes / set.median(), gigabytes / write.median());
     runFmaLimits(s);
