@@ -14,6 +14,7 @@
 
 #include "surface_grid_points.h"
 #include "swept/math/box.h"
+#include "swept/math/parallel.h"
 
 namespace swept {
 
@@ -845,23 +846,41 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
     tiles.clear();
     std::vector<std::size_t>& firstTile = work.firstTile;
     firstTile.assign(P + 1, 0);
-    std::vector<double>&tu = work.tu, &tv = work.tv;
+    // The samples on every thread, each range of patches writing its own;
+    // then, in order, the look at them. Evaluation is the same whatever the
+    // thread, so the mesh is too.
+    const unsigned ranges = std::min<unsigned>(static_cast<unsigned>(std::min<std::size_t>(P, 1024)),
+                                               rangeCount(samples, std::size_t(1) << 15));
+    parallelForRanges(P, std::max(1u, ranges), [&](unsigned k, std::size_t begin, std::size_t end) {
+        std::vector<double> ownU, ownV;  // the calling thread's are the workspace's
+        std::vector<double>& tu = k == 0 ? work.tu : ownU;
+        std::vector<double>& tv = k == 0 ? work.tv : ownV;
+        for (std::size_t p = begin; p < end; ++p) {
+            const PatchLayout& l = layout(p);
+            Point3* pos = position + firstSample[p];
+            Vec3* nrm = normal + firstSample[p];
+            if (l.gridN > 0) {
+                gridParameters(tu, l.gridN);
+                gridParameters(tv, l.gridM);
+                detail::evalGridPoints(patches[p], tu, tv, pos, nrm);
+                continue;
+            }
+            for (std::size_t i = 0; i < l.uv.size(); ++i) {
+                pos[i] = patches[p].eval(l.uv[i].x, l.uv[i].y);
+                nrm[i] = normalAt(patches[p], l.uv[i].x, l.uv[i].y).normal;
+            }
+        }
+    });
     Box3 box;
     for (std::size_t p = 0; p < P; ++p) {
         const PatchLayout& l = layout(p);
-        Point3* pos = position + firstSample[p];
-        Vec3* nrm = normal + firstSample[p];
+        const Point3* pos = position + firstSample[p];
         if (l.gridN > 0) {
-            gridParameters(tu, l.gridN);
-            gridParameters(tv, l.gridM);
-            detail::evalGridPoints(patches[p], tu, tv, pos, nrm);
             if (!lookAtGrid(pos, l.gridN, l.gridM, static_cast<std::uint32_t>(p), look[p], tiles)) return clear(out);
         } else {
-            for (std::size_t k = 0; k < l.uv.size(); ++k) {
-                pos[k] = patches[p].eval(l.uv[k].x, l.uv[k].y);
-                nrm[k] = normalAt(patches[p], l.uv[k].x, l.uv[k].y).normal;
-                if (!std::isfinite(pos[k].x + pos[k].y + pos[k].z)) return clear(out);
-                look[p].all.include(pos[k]);
+            for (std::size_t i = 0; i < l.uv.size(); ++i) {
+                if (!std::isfinite(pos[i].x + pos[i].y + pos[i].z)) return clear(out);
+                look[p].all.include(pos[i]);
             }
         }
         box.merge(look[p].all);
