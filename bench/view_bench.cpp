@@ -10,7 +10,8 @@
 //                       1280x800 frame headless (EGL), ending with glFinish;
 //                       skipped when no GL context can be had.
 //
-// The target is one frame at 60 Hz: 16 ms.
+// Each at the course's wineglass (33 k triangles) and at six times its
+// samples each way (1.19 M). The target is one frame at 60 Hz: 16 ms.
 #include <memory>
 #include <string>
 
@@ -32,16 +33,21 @@ constexpr int kWidth = 1280;
 constexpr int kHeight = 800;
 
 // A wineglass profile (the course's wineglass.swp): 26 B-spline points, 23
-// pieces of 8 steps = 185 samples, revolved in 90 steps.
-constexpr const char* kWineglass =
-    "bsp2 profile 8 26\n"
+// pieces of 8 steps = 185 samples, revolved in 90 steps; scaled by s, 8 s
+// steps a piece revolved in 90 s steps (s = 6: 1105 x 540 samples, 1.19 M
+// triangles).
+constexpr const char* kWineglassPoints =
     "[0 -0.459543] [0 -0.459544] [0 -0.459545] [-0.351882 -0.426747] [-0.848656 -0.278898]\n"
     "[-1.112097 0.084005] [-1.164785 1.105511] [-0.991667 2.328629] [-1.029301 2.50336]\n"
     "[-1.0888 2.3456] [-1.278 1.1628] [-1.2148 0.0552] [-0.9156 -0.3812] [-0.3804 -0.622]\n"
     "[-0.144 -0.9684] [-0.0968 -1.48] [-0.1284 -2.1124] [-0.3172 -2.2028] [-0.9944 -2.2628]\n"
     "[-1.2148 -2.3232] [-1.1992 -2.3984] [-1.0576 -2.4588] [-0.7112 -2.4588] [0 -2.4588]\n"
-    "[0 -2.458801] [0 -2.458802]\n"
-    "srev wineglass 90 profile\n";
+    "[0 -2.458801] [0 -2.458802]\n";
+
+std::string wineglass(int scale) {
+    return "bsp2 profile " + std::to_string(8 * scale) + " 26\n" + kWineglassPoints + "srev wineglass " +
+           std::to_string(90 * scale) + " profile\n";
+}
 
 /// A drag in progress on point 6 of the profile, and the state around it.
 struct Drag {
@@ -51,8 +57,8 @@ struct Drag {
     glm::dvec2 from{0.0};
     int step = 0;
 
-    Drag() {
-        OpenResult opened = openSession("wineglass.swp", kWineglass);
+    explicit Drag(int scale) {
+        OpenResult opened = openSession("wineglass.swp", wineglass(scale));
         session = std::move(*opened.session);
         state = initialState(session.model(), {double(kWidth), double(kHeight)});
         const PointRef ref{0, 6};
@@ -73,7 +79,7 @@ struct Drag {
 };
 
 void ViewDragStep(benchmark::State& bench) {
-    Drag drag;
+    Drag drag(static_cast<int>(bench.range(0)));
     std::size_t triangles = 0;
     for (auto _ : bench) {
         SceneDraw draw = drag.move();
@@ -82,7 +88,7 @@ void ViewDragStep(benchmark::State& bench) {
     }
     bench.counters["triangles"] = double(triangles);
 }
-BENCHMARK(ViewDragStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(ViewDragStep)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond);
 
 void ViewDragStepFrame(benchmark::State& bench) {
     std::string error;
@@ -92,8 +98,9 @@ void ViewDragStepFrame(benchmark::State& bench) {
         return;
     }
     Renderer renderer;
+    std::size_t triangles = 0;
     OffscreenTarget target(kWidth, kHeight, 4);
-    Drag drag;
+    Drag drag(static_cast<int>(bench.range(0)));
     renderer.upload(drag.move().list);  // first upload creates the buffers
     for (auto _ : bench) {
         const SceneDraw draw = drag.move();
@@ -101,10 +108,12 @@ void ViewDragStepFrame(benchmark::State& bench) {
         target.bind();
         renderer.draw(viewOf(drag.state.camera, kWidth, kHeight));
         glFinish();
+        triangles = statsOf(draw.list).triangles;
     }
+    bench.counters["triangles"] = double(triangles);
     bench.SetLabel(context->description());
 }
-BENCHMARK(ViewDragStepFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(ViewDragStepFrame)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -105,7 +105,8 @@ void countEdges(const std::uint32_t* indices, std::size_t corners, std::size_t v
     std::vector<Entry, UninitializedAllocator<Entry>> entries(largest);
     std::vector<EdgeTally> tallies(rangeCount(vertices, kGrain));
     for (const auto& [a, b] : passes) {
-        parallelForRanges(b - a, rangeCount(b - a, kGrain), [&](unsigned r, std::size_t begin, std::size_t end) {
+        const unsigned ranges = std::min(rangeCount(b - a, kGrain), static_cast<unsigned>(tallies.size()));
+        parallelForRanges(b - a, ranges, [&](unsigned r, std::size_t begin, std::size_t end) {
             const std::size_t first = a + begin, last = a + end;
             const Count start = counts[first];
             forEachEdgeIn(first, last, [&](std::uint32_t low, std::uint32_t high, bool backwards) {
