@@ -104,7 +104,8 @@ void countEdges(const std::uint32_t* indices, std::size_t corners, std::size_t v
     }
     std::vector<Entry, UninitializedAllocator<Entry>> entries(largest);
     std::vector<EdgeTally> tallies(rangeCount(vertices, kGrain));
-    for (const auto& [a, b] : passes) {
+    for (const std::pair<std::size_t, std::size_t>& pass : passes) {
+        const std::size_t a = pass.first, b = pass.second;  // named, for the lambda to capture (C++17)
         const unsigned ranges = std::min(rangeCount(b - a, kGrain), static_cast<unsigned>(tallies.size()));
         parallelForRanges(b - a, ranges, [&](unsigned r, std::size_t begin, std::size_t end) {
             const std::size_t first = a + begin, last = a + end;
