@@ -16,6 +16,7 @@
 #include "swept/math/number_text.h"
 #include "swept/math/parallel.h"
 #include "swept/math/roots.h"
+#include "swept/math/sanitizer.h"
 #include "swept/math/saturating.h"
 #include "swept/math/span.h"
 #include "swept/math/turn.h"

@@ -3,6 +3,7 @@
 #include <glm/glm.hpp>
 
 #include "swept/math/parallel.h"
+#include "swept/math/saturating.h"
 #include "swept/math/vec.h"
 
 #include <algorithm>
@@ -182,6 +183,19 @@ std::size_t detail::edgeTableBudget(std::size_t corners) noexcept {
     return std::max<std::size_t>(std::size_t(16) << 20, corners);
 }
 
+detail::EdgeTableWidths detail::edgeTableWidths(double vertices, double corners, bool wide) noexcept {
+    EdgeTableWidths w;
+    if (wide || vertices > 2147483648.0) w.entry = 8;  // (vertex << 1 | direction) no longer fits 32 bits
+    if (w.entry == 8 || corners > 4294967295.0) w.count = 8;
+    return w;
+}
+
+double detail::checkScratchBytes(double vertices, double corners) noexcept {
+    const EdgeTableWidths w = edgeTableWidths(vertices, corners, false);
+    const double pass = double(edgeTableBudget(saturatingCount(corners))) + w.entry * 65536.0;
+    return w.count * vertices + std::min(w.entry * corners, pass);
+}
+
 template <class Real>
 MeshCheck detail::checkMesh(const BasicMesh<Real>& mesh, std::size_t edgeBudget, bool wide) {
     MeshCheck c;
@@ -223,11 +237,10 @@ MeshCheck detail::checkMesh(const BasicMesh<Real>& mesh, std::size_t edgeBudget,
     }
 
     const std::size_t corners = 3 * c.triangles;
-    const bool narrow = !wide && nv <= (std::size_t(1) << 31);  // (vertex << 1 | direction) fits 32 bits
-    const bool fewCorners = !wide && corners <= std::numeric_limits<std::uint32_t>::max();
-    if (narrow && fewCorners)
+    const EdgeTableWidths widths = edgeTableWidths(double(nv), double(corners), wide);
+    if (widths.count == 4)
         countEdges<std::uint32_t, std::uint32_t>(mesh.indices.data(), corners, nv, edgeBudget, c);
-    else if (narrow)
+    else if (widths.entry == 4)
         countEdges<std::uint32_t, std::uint64_t>(mesh.indices.data(), corners, nv, edgeBudget, c);
     else
         countEdges<std::uint64_t, std::uint64_t>(mesh.indices.data(), corners, nv, edgeBudget, c);

@@ -4,16 +4,11 @@
 #include <cstdint>
 #include <new>
 
+#include "swept/math/sanitizer.h"
+
 // Mapped memory is left to the heap under AddressSanitizer, which checks
 // only what comes through it.
-#if defined(__SANITIZE_ADDRESS__)
-#define SWEPT_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SWEPT_ASAN 1  // clang's way of saying it
-#endif
-#endif
-#if defined(__linux__) && !defined(SWEPT_ASAN)
+#if defined(__linux__) && !defined(SWEPT_ADDRESS_SANITIZER)
 #define SWEPT_MAP_LARGE_ARRAYS 1
 #include <sys/mman.h>
 #endif

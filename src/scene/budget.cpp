@@ -153,17 +153,6 @@ std::uint64_t modelBytes(const SwpModel& model) {
 
 namespace {
 
-/// What checkMesh holds besides the mesh (mesh/check.h): a count a vertex,
-/// and a table of the corners' edges, all of them or edgeTableBudget bytes
-/// of them a pass (and the edges of one vertex more, allowed for here up to
-/// 64 Ki of them).
-double checkingBytes(double vertices, double corners) {
-    const bool manyCorners = corners > 4294967295.0;
-    const double entry = manyCorners || vertices > 2147483648.0 ? 8.0 : 4.0;
-    const double pass = double(detail::edgeTableBudget(saturatingCount(corners))) + entry * 65536.0;
-    return (manyCorners ? 8.0 : 4.0) * vertices + std::min(entry * corners, pass);
-}
-
 /// The patches of a patch-like surface (patch, nsurf, bpt, loft) and the
 /// samples each gets, computed without sampling: an upper bound on the
 /// mesh (welding only merges).
@@ -221,7 +210,7 @@ SurfaceMemory patchMemory(const SwpModel& model, const SwpObject& s, const Build
     // resident size of the teapot meshed within 4e-4, less the mesh, the
     // program and the OBJ writer).
     m.building = saturatingCount(samples * 180.0 + double(patches.size()) * 1024.0);
-    m.checking = saturatingCount(checkingBytes(double(m.vertices), corners));
+    m.checking = saturatingCount(detail::checkScratchBytes(double(m.vertices), corners));
     m.searching = saturatingCount(40.0 * corners);
     return m;
 }
@@ -253,7 +242,7 @@ SurfaceMemory extrusionMemory(const SwpModel& model, const SwpObject& s, const B
     // The samples (CurveSample, 104 bytes), their distinct copies and
     // polygons, and GLU's tessellator, some 200 bytes a point.
     m.building = saturatingCount(samples * 450.0);
-    m.checking = saturatingCount(checkingBytes(double(m.vertices), corners));
+    m.checking = saturatingCount(detail::checkScratchBytes(double(m.vertices), corners));
     m.searching = saturatingCount(40.0 * corners);
     return m;
 }
@@ -348,7 +337,7 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     m.building = saturatingCount(building);
     // The search for self-intersections (swept check) holds a box, two
     // indices and a share of the tree per triangle: 35 bytes a corner measured.
-    m.checking = saturatingCount(checkingBytes(double(m.vertices), corners));
+    m.checking = saturatingCount(detail::checkScratchBytes(double(m.vertices), corners));
     m.searching = saturatingCount(40.0 * corners);
     return m;
 }

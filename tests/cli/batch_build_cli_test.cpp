@@ -249,7 +249,7 @@ TEST(CliBatchBuild, TheBudgetHoldsForTheModelsBuiltAtOnce) {
     EXPECT_TRUE(fileExists(dir + "/mid/mid2.obj"));
     std::smatch m;
     ASSERT_TRUE(std::regex_search(both.err, m, std::regex(R"(peak memory (\d+(\.\d+)?) MiB)"))) << both.err;
-#ifndef SWEPT_TEST_ASAN  // there the peak is the sanitizer's, not swept's (as in budget_test.cpp)
+#ifndef SWEPT_ADDRESS_SANITIZER  // there the peak is the sanitizer's, not swept's (as in budget_test.cpp)
     EXPECT_LE(std::stod(m[1]), 60.0) << both.err;
 #endif
 }

@@ -159,7 +159,7 @@ bool renderUnavailable(const MeasuredRun& r) {
 // include the program's baseline (12.5 MiB) and, for pictures, the GL
 // context's (90 MiB); see docs/cli.md, --max-memory.
 TEST(MemoryBudget, PeakResidentMemoryIsWithinTenPercentOfTheEstimate) {
-#ifdef SWEPT_TEST_ASAN
+#ifdef SWEPT_ADDRESS_SANITIZER
     GTEST_SKIP() << "peak memory is the sanitizer's there, not swept's";
 #endif
     const std::string dir = makeTempDir();
@@ -235,7 +235,7 @@ TEST(MemoryBudget, ARunThatPassesTheBudgetStaysWithinIt) {
 // A refusal comes before any work: nothing is written and the run's peak is
 // the program's own.
 TEST(MemoryBudget, ARefusalComesBeforeAnyWorkAndWritesNothing) {
-#ifdef SWEPT_TEST_ASAN
+#ifdef SWEPT_ADDRESS_SANITIZER
     GTEST_SKIP() << "peak memory is the sanitizer's there, not swept's";
 #endif
     const std::string dir = makeTempDir();
@@ -313,7 +313,7 @@ TEST(MemoryBudget, SvgCountsItsSegmentsAndText) {
 // not grow with N (it held every x and the whole text: 5.8 GB for the
 // documented maximum of 100000000).
 TEST(MemoryBudget, EaseStreamsItsSamples) {
-#ifdef SWEPT_TEST_ASAN
+#ifdef SWEPT_ADDRESS_SANITIZER
     GTEST_SKIP() << "peak memory is the sanitizer's there, not swept's";
 #endif
     const MeasuredRun r = runMeasured({"ease", "ease-in-out", "--samples", "1000000"});
@@ -325,7 +325,7 @@ TEST(MemoryBudget, EaseStreamsItsSamples) {
 // with a message and exit status 1, not an abort, and the unwinding removes
 // the output's temporary: the folder stays empty.
 TEST(MemoryBudget, RunningOutOfMemoryIsAnErrorThatWritesNothing) {
-#ifdef SWEPT_TEST_ASAN
+#ifdef SWEPT_ADDRESS_SANITIZER
     GTEST_SKIP() << "AddressSanitizer reserves more address space than any limit the test could set";
 #else
     const std::string dir = makeTempDir();

@@ -18,6 +18,7 @@
 #include "swept/curve/nurbs.h"
 #include "swept/curve/piecewise_cubic.h"
 #include "swept/math/interval.h"
+#include "swept/math/sanitizer.h"
 #include "swept/math/vec.h"
 #include "swept/mesh/mesh.h"
 #include "swept/surface/nurbs_surface.h"
@@ -33,16 +34,6 @@ namespace swept::test {
 /// The course's reference folder: $SWEPT_REFERENCE_DIR, else the shared
 /// folder beside the checkout; nullopt if it is not there.
 std::optional<std::string> referenceDir();
-
-// SWEPT_TEST_ASAN: built with AddressSanitizer (GCC's or clang's), where a
-// run's peak memory is the sanitizer's rather than swept's.
-#if defined(__SANITIZE_ADDRESS__)
-#define SWEPT_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SWEPT_TEST_ASAN 1
-#endif
-#endif
 
 /// Skips the current test (with a message) when the reference folder is absent.
 #define SWEPT_REQUIRE_REFERENCE(dirVar)                                                     \

@@ -50,6 +50,20 @@ namespace detail {
 /// The edge table's bytes for a mesh of `corners` corners: a byte a corner,
 /// 16 MiB at least. Beyond it the edges are counted in more passes.
 [[nodiscard]] std::size_t edgeTableBudget(std::size_t corners) noexcept;
+/// The bytes of one entry (higher vertex << 1 | direction) and of one
+/// vertex's count in the edge table of a mesh of this size; with `wide`,
+/// 8 and 8 whatever the size.
+struct EdgeTableWidths {
+    unsigned entry = 4;
+    unsigned count = 4;
+};
+[[nodiscard]] EdgeTableWidths edgeTableWidths(double vertices, double corners, bool wide) noexcept;
+/// What checkMesh holds besides the mesh, for a memory estimate: a count a
+/// vertex, and the table of the corners' edges, all of them or
+/// edgeTableBudget bytes of them a pass (and the edges of one vertex more,
+/// allowed for here up to 64 Ki of them). In doubles, so that absurd sizes
+/// stay absurdly large.
+[[nodiscard]] double checkScratchBytes(double vertices, double corners) noexcept;
 /// checkMesh with the edge table held to `edgeBudget` bytes (one vertex's
 /// edges at least), and with `wide` the 64-bit table that meshes of more
 /// than 2^31 vertices or 2^32 corners take: for the tests of both.
