@@ -1,16 +1,24 @@
 // A buffered writer of bytes, little-endian numbers and text for the file
-// writers. What they put goes into a block of about 1 MiB; a full block is
+// writers. What they put goes into a block of 256 KiB; a full block is
 // queued for a second thread that writes it to the stream while the next
 // ones fill, so that formatting and the system's write overlap (the stream
 // is only ever touched by that thread until finish()).
 //
-// Four blocks, so that the writing thread finds the next one waiting when
-// it is done with one instead of sleeping until it is handed over (waking a
-// thread costs tens of microseconds on a virtual machine, as much as
-// writing a block). The blocks lie in 2 MiB regions that Linux is asked to
-// back with transparent huge pages: two page faults instead of 1024. Records
-// are formatted in a small staging area that stays in the cache and
-// streamed into the blocks past it (claim(), advance()).
+// Eight blocks, 2 MiB in all, so that the writing thread finds the next one
+// waiting when it is done with one instead of sleeping until it is handed
+// over (waking a thread costs tens of microseconds on a virtual machine).
+// The ring is small enough to stay in the caches, so that write(2) copies a
+// block from the cache rather than from memory. It lies in a 2 MiB region
+// that Linux is asked to back with a transparent huge page.
+//
+// The long runs of fixed-size records that make up a binary file
+// (records()) go another way into a temporary file: every thread formats
+// blocks of them in a buffer of its own and writes each at its place with
+// pwrite(2), the threads taking the blocks in turn. write(2) then copies
+// from the cache of the thread that formatted the block, as it does a
+// buffer it is given again and again, and the formatting of one block hides
+// behind the writing of another. On the W3 mesh that is about a tenth of
+// write(2)'s rate faster than the ring (bench/README.md, W5F).
 #pragma once
 
 #include <algorithm>
@@ -25,11 +33,11 @@
 #include <thread>
 #include <vector>
 
+#include "swept/io/fd_output.h"
+#include "swept/math/parallel.h"
+
 #if defined(__linux__)
 #include <sys/mman.h>
-#endif
-#if defined(__SSE2__)
-#include <emmintrin.h>
 #endif
 
 namespace swept::detail {
@@ -73,9 +81,9 @@ private:
 class BlockWriter {
 public:
     static constexpr std::size_t kRoom = 512;  ///< bytes that may follow one reserve()
-    /// A block and the room after it fill 1 MiB.
-    static constexpr std::size_t kBlock = (std::size_t(1) << 20) - kRoom;
-    static constexpr int kBlocks = 4;
+    /// A block and the room after it fill 256 KiB.
+    static constexpr std::size_t kBlock = (std::size_t(1) << 18) - kRoom;
+    static constexpr int kBlocks = 8;
 
     explicit BlockWriter(std::ostream& out) : out_(out) { cursor_ = base(); }
     BlockWriter(const BlockWriter&) = delete;
@@ -91,39 +99,42 @@ public:
             reserve();
             const std::size_t room = kBlock + kRoom - static_cast<std::size_t>(cursor_ - base());
             const std::size_t n = s.size() < room ? s.size() : room;
-            if (n >= 2048)
-                streamCopy(cursor_, s.data(), n);  // a run of bytes: past the cache, as advance()
-            else
-                std::memcpy(cursor_, s.data(), n);
+            std::memcpy(cursor_, s.data(), n);
             cursor_ += n;
             s.remove_prefix(n);
         }
     }
-    /// `n` bytes from `p`. A run of a block or more is handed to the
-    /// writing thread as it is, without a copy: its bytes must stay as they
-    /// are until finish().
-    void bytes(const void* p, std::size_t n) {
-        if (n < kBlock) return text(std::string_view(static_cast<const char*>(p), n));
-        flush();
-        hand(static_cast<const char*>(p), n);
-    }
-    /// Room for `n` bytes (n <= kStage) that the caller writes itself at the
-    /// pointer returned, then counts with advance(n): for records written
-    /// by the thousand without a call per record. They are written into a
-    /// small staging area that stays in the cache, and advance() streams
-    /// them into the block past the cache (non-temporal stores): the block
-    /// is then read by the writing thread from memory, as write(2) reads any
-    /// buffer, instead of line by line from this core's cache, and this
-    /// core does not wait for lines the writing thread still holds.
+    /// Room for `n` bytes (n <= kClaim) that the caller writes itself at
+    /// the pointer returned, then counts with advance(n): for records
+    /// written by the thousand without a call per record.
     char* claim(std::size_t n) {
         if (static_cast<std::size_t>(cursor_ - base()) + n > kBlock + kRoom) flush();
-        return stage_;
+        return cursor_;
     }
-    void advance(std::size_t n) {
-        streamCopy(cursor_, stage_, n);
-        cursor_ += n;
+    void advance(std::size_t n) { cursor_ += n; }
+    static constexpr std::size_t kClaim = std::size_t(1) << 15;
+
+    /// `count` records of `size` bytes each (size <= kClaim), formatted by
+    /// fill(first, last, into): the records [first, last) at `into`, in the
+    /// file's byte order (putLittle). The same bytes whichever way they go:
+    /// through the blocks, or, for kPositionalBytes or more into a
+    /// temporary file (FdOutputBuffer::positional) with more than one
+    /// thread, formatted and written with pwrite(2) on every thread.
+    template <class Fill>
+    void records(std::uint64_t count, std::size_t size, const Fill& fill) {
+        if (count * size >= kPositionalBytes && writeAtPlaces(count, size, fill)) return;
+        const std::uint64_t perClaim = kClaim / size;
+        for (std::uint64_t first = 0; first < count;) {
+            const std::uint64_t last = std::min(count, first + perClaim);
+            const std::size_t bytes = static_cast<std::size_t>(last - first) * size;
+            fill(first, last, claim(bytes));
+            advance(bytes);
+            first = last;
+        }
     }
-    static constexpr std::size_t kStage = std::size_t(1) << 15;
+    static constexpr std::uint64_t kPositionalBytes = std::uint64_t(4) << 20;
+    /// The records one thread formats and writes at a time.
+    static constexpr std::size_t kPlaceBlock = std::size_t(1) << 18;
     /// Whether the host stores numbers as the files do (little-endian), so
     /// that records may be copied from memory as they are.
     static constexpr bool kLittleEndian =
@@ -154,9 +165,6 @@ public:
     void flush() {
         const std::size_t used = static_cast<std::size_t>(cursor_ - base());
         if (used == 0) return;
-#if defined(__SSE2__)
-        _mm_sfence();  // the streamed stores reach memory before the hand-over
-#endif
         hand(base(), used);
         current_ = (current_ + 1) % kBlocks;
         cursor_ = base();
@@ -165,13 +173,19 @@ public:
         const std::uint64_t reuse = used_[current_];
         if (reuse > 0) waitUntil(idle_, mainWaiting_, [&] { return written_.load() >= reuse; });
     }
+    /// Writes out what is buffered and waits for it: the stream holds
+    /// everything put so far.
+    void drain() {
+        flush();
+        const std::uint64_t all = queued_.load();
+        waitUntil(idle_, mainWaiting_, [&] { return written_.load() == all; });
+    }
     /// Writes out what is buffered, waits for it, flushes the stream;
     /// false if the stream failed.
     bool finish() {
         flush();
         if (thread_.joinable()) {
-            const std::uint64_t all = queued_.load();
-            waitUntil(idle_, mainWaiting_, [&] { return written_.load() == all; });
+            drain();
             {
                 std::lock_guard<std::mutex> lock(mutex_);
                 stop_ = true;
@@ -184,6 +198,34 @@ public:
     }
 
 private:
+    /// records() on every thread with pwrite(2), if the stream is a
+    /// positional file and there are threads for it; false (nothing
+    /// written) otherwise.
+    template <class Fill>
+    bool writeAtPlaces(std::uint64_t count, std::size_t size, const Fill& fill) {
+        auto* file = dynamic_cast<FdOutputBuffer*>(out_.rdbuf());
+        if (!file || !file->positional()) return false;
+        const std::uint64_t perBlock = kPlaceBlock / size;
+        const std::uint64_t blocks = (count + perBlock - 1) / perBlock;
+        const unsigned threads = rangeCount(static_cast<std::size_t>(blocks), 4);
+        if (threads < 2) return false;
+        drain();
+        const std::int64_t at = file->position();
+        if (at < 0) return false;  // a write failed already: the blocks carry on failing
+        parallelForRanges(threads, threads, [&](unsigned k, std::size_t, std::size_t) {
+            std::vector<char> own(static_cast<std::size_t>(perBlock) * size);  // this thread's, in its cache
+            for (std::uint64_t b = k; b < blocks; b += threads) {
+                const std::uint64_t first = b * perBlock, last = std::min(count, first + perBlock);
+                fill(first, last, own.data());
+                if (!file->writeAt(own.data(), static_cast<std::size_t>(last - first) * size,
+                                   static_cast<std::uint64_t>(at) + first * size))
+                    return;
+            }
+        });
+        if (file->error() != 0 || !file->seek(static_cast<std::uint64_t>(at) + count * size))
+            out_.setstate(std::ios::badbit);
+        return true;
+    }
     template <class U>
     void words(const U* v, std::size_t n) {
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
@@ -197,27 +239,13 @@ private:
         }
 #endif
     }
-    /// memcpy past the cache where SSE2 has the stores for it.
-    static void streamCopy(char* to, const char* from, std::size_t n) noexcept {
-#if defined(__SSE2__)
-        const std::size_t head = std::min(n, (16 - reinterpret_cast<std::uintptr_t>(to) % 16) % 16);
-        std::memcpy(to, from, head);
-        std::size_t k = head;
-        for (; k + 16 <= n; k += 16)
-            _mm_stream_si128(reinterpret_cast<__m128i*>(to + k),
-                             _mm_loadu_si128(reinterpret_cast<const __m128i*>(from + k)));
-        std::memcpy(to + k, from + k, n - k);
-#else
-        std::memcpy(to, from, n);
-#endif
-    }
     /// Queues `n` bytes at `data` for the writing thread.
     void hand(const char* data, std::size_t n) {
         {
             std::lock_guard<std::mutex> lock(mutex_);
             queue_.push_back({data, n});
             ++queued_;
-            if (data == base()) used_[current_] = queued_.load();
+            used_[current_] = queued_.load();
             if (!thread_.joinable()) thread_ = std::thread([this] { writeBlocks(); });
         }
         wake(work_, writerWaiting_);
@@ -272,7 +300,6 @@ private:
 
     std::ostream& out_;
     HugeScratch scratch_{static_cast<std::size_t>(kBlocks) * (kBlock + kRoom)};
-    alignas(64) char stage_[kStage];
     int current_ = 0;
     char* cursor_ = nullptr;
     std::mutex mutex_;
@@ -286,5 +313,23 @@ private:
     std::atomic<bool> stop_{false};
     std::thread thread_;
 };
+
+/// `n` floats or 32-bit words from `from` to `to` in little-endian order,
+/// for the fill of BlockWriter::records; returns the byte after them.
+template <class U>
+inline char* putLittle(char* to, const U* from, std::size_t n) noexcept {
+    static_assert(sizeof(U) == 4, "four-byte words");
+    if constexpr (BlockWriter::kLittleEndian) {
+        std::memcpy(to, from, n * 4);
+        return to + n * 4;
+    } else {
+        for (std::size_t k = 0; k < n; ++k) {
+            std::uint32_t bits;
+            std::memcpy(&bits, &from[k], 4);
+            for (std::size_t j = 0; j < 4; ++j) *to++ = static_cast<char>((bits >> (8 * j)) & 0xffu);
+        }
+        return to;
+    }
+}
 
 }  // namespace swept::detail

@@ -11,23 +11,25 @@ namespace {
 constexpr std::size_t kBufferBytes = std::size_t(1) << 18;
 }
 
-FdOutputBuffer::FdOutputBuffer(int fd) : fd_(fd), buffer_(kBufferBytes) {
+FdOutputBuffer::FdOutputBuffer(int fd, bool positional) : fd_(fd), positional_(positional), buffer_(kBufferBytes) {
     setp(buffer_.data(), buffer_.data() + buffer_.size());
 }
 
-bool FdOutputBuffer::writeAll(const char* p, std::size_t n) {
-    if (error_ != 0) return false;
-    while (n > 0) {
-        const ssize_t w = ::write(fd_, p, n);
+bool FdOutputBuffer::writeAll(const char* p, std::size_t n) { return writeWhole(p, n, -1); }
+
+bool FdOutputBuffer::writeWhole(const char* p, std::size_t n, std::int64_t offset) {
+    while (n > 0 && error_.load() == 0) {
+        const ssize_t w = offset < 0 ? ::write(fd_, p, n) : ::pwrite(fd_, p, n, off_t(offset));
         if (w < 0 && errno == EINTR) continue;
         if (w <= 0) {
-            error_ = w < 0 ? errno : EIO;
+            failWith(w < 0 ? errno : EIO);
             return false;
         }
         p += w;
         n -= std::size_t(w);
+        if (offset >= 0) offset += w;
     }
-    return true;
+    return error_.load() == 0;
 }
 
 bool FdOutputBuffer::drain() {
@@ -57,5 +59,27 @@ std::streamsize FdOutputBuffer::xsputn(const char* s, std::streamsize n) {
 }
 
 int FdOutputBuffer::sync() { return drain() ? 0 : -1; }
+
+void FdOutputBuffer::failWith(int error) noexcept {
+    int none = 0;
+    error_.compare_exchange_strong(none, error);
+}
+
+std::int64_t FdOutputBuffer::position() {
+    if (!positional_ || !drain()) return -1;
+    const off_t at = ::lseek(fd_, 0, SEEK_CUR);
+    if (at < 0) failWith(errno);
+    return at;
+}
+
+bool FdOutputBuffer::writeAt(const char* p, std::size_t n, std::uint64_t offset) {
+    return writeWhole(p, n, std::int64_t(offset));
+}
+
+bool FdOutputBuffer::seek(std::uint64_t offset) {
+    if (::lseek(fd_, off_t(offset), SEEK_SET) >= 0) return true;
+    failWith(errno);
+    return false;
+}
 
 }  // namespace swept

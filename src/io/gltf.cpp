@@ -88,23 +88,31 @@ private:
     int held_ = 0;
 };
 
-/// The buffer's bytes in order, to `sink(data, n)`: each mesh's positions,
-/// normals, uvs (v flipped: glTF's v runs down the image) and indices.
-template <class Sink>
-void bufferBytes(const std::vector<Placed>& placed, Sink&& sink) {
+/// The buffer's bytes in order, as runs of records given to
+/// `records(count, size, fill)` (BlockWriter::records): each mesh's
+/// positions, normals, uvs (v flipped: glTF's v runs down the image) and
+/// indices.
+template <class Records>
+void bufferRecords(const std::vector<Placed>& placed, Records&& records) {
     for (const Placed& p : placed) {
         const Mesh& m = *p.mesh;
-        sink(m.positions.data(), m.positions.size() * sizeof(glm::vec3));
-        if (p.hasNormals) sink(m.normals.data(), m.normals.size() * sizeof(glm::vec3));
-        if (p.hasUvs) {
-            std::array<glm::vec2, 4096> block;
-            for (std::size_t v = 0; v < m.uvs.size(); v += block.size()) {
-                const std::size_t n = std::min(block.size(), m.uvs.size() - v);
-                for (std::size_t k = 0; k < n; ++k) block[k] = glm::vec2(m.uvs[v + k].x, 1.0f - m.uvs[v + k].y);
-                sink(block.data(), n * sizeof(glm::vec2));
-            }
-        }
-        sink(m.indices.data(), m.indices.size() * sizeof(std::uint32_t));
+        records(m.positions.size(), 12, [&](std::uint64_t first, std::uint64_t last, char* c) {
+            detail::putLittle(c, &m.positions[first].x, 3 * (last - first));
+        });
+        if (p.hasNormals)
+            records(m.normals.size(), 12, [&](std::uint64_t first, std::uint64_t last, char* c) {
+                detail::putLittle(c, &m.normals[first].x, 3 * (last - first));
+            });
+        if (p.hasUvs)
+            records(m.uvs.size(), 8, [&](std::uint64_t first, std::uint64_t last, char* c) {
+                for (std::uint64_t v = first; v < last; ++v) {
+                    const float uv[2] = {m.uvs[v].x, 1.0f - m.uvs[v].y};
+                    c = detail::putLittle(c, uv, 2);
+                }
+            });
+        records(m.indices.size(), 4, [&](std::uint64_t first, std::uint64_t last, char* c) {
+            detail::putLittle(c, &m.indices[first], last - first);
+        });
     }
 }
 
@@ -249,7 +257,7 @@ bool writeGltf(std::ostream& out, Span<const NamedMesh> meshes, bool binary, con
             w.reserve();
             w.u32(static_cast<std::uint32_t>(length));
             w.u32(kBinChunk);
-            bufferBytes(placed, [&](const void* p, std::size_t n) { w.bytes(p, n); });
+            bufferRecords(placed, [&](auto... run) { w.records(run...); });
         }
     } else if (!beside.uri.empty()) {
         w.text(text);  // the buffer goes beside: writeGltfBuffer
@@ -261,7 +269,15 @@ bool writeGltf(std::ostream& out, Span<const NamedMesh> meshes, bool binary, con
             w.text(std::string_view(text).substr(0, at));
             w.text("data:application/octet-stream;base64,");
             Base64 base64(w);
-            bufferBytes(placed, [&](const void* p, std::size_t n) { base64.bytes(p, n); });
+            bufferRecords(placed, [&](std::uint64_t count, std::size_t size, const auto& fill) {
+                std::array<char, detail::BlockWriter::kClaim> run;
+                const std::uint64_t perRun = run.size() / size;
+                for (std::uint64_t first = 0; first < count; first += perRun) {
+                    const std::uint64_t last = std::min(count, first + perRun);
+                    fill(first, last, run.data());
+                    base64.bytes(run.data(), static_cast<std::size_t>(last - first) * size);
+                }
+            });
             base64.finish();
             w.text(std::string_view(text).substr(at + kPlaceholder.size()));
         }
@@ -274,7 +290,7 @@ bool writeGltfBuffer(std::ostream& out, Span<const NamedMesh> meshes, std::strin
     const std::optional<Layout> layout = layOut(meshes, {}, std::nullopt, error);
     if (!layout) return false;
     detail::BlockWriter w(out);
-    bufferBytes(layout->placed, [&](const void* p, std::size_t n) { w.bytes(p, n); });
+    bufferRecords(layout->placed, [&](auto... run) { w.records(run...); });
     if (!w.finish()) return (error = "the stream failed", false);
     return true;
 }

@@ -42,7 +42,8 @@ struct OutputSet::OpenFile {
     int fd = -1;
     FdOutputBuffer buffer;
     std::ostream stream;
-    explicit OpenFile(int f) : fd(f), buffer(f), stream(&buffer) {}
+    /// `temporary`: a file of the set's own, which may be written anywhere.
+    OpenFile(int f, bool temporary) : fd(f), buffer(f, temporary), stream(&buffer) {}
 };
 
 OutputSet::OutputSet() = default;
@@ -147,7 +148,7 @@ std::ostream* OutputSet::begin(std::size_t index) {
             ::fchmod(fd, newFileMode());
         }
     }
-    file_ = std::make_unique<OpenFile>(fd);
+    file_ = std::make_unique<OpenFile>(fd, o.target.kind != TargetKind::Stream);
     open_ = index;
     return &file_->stream;
 }

@@ -84,31 +84,17 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     for (const Mesh* s : split) {
         const Mesh& m = *s;
         if (!options.ascii) {
-            // A vertex's floats as one record, its layout fixed per loop, a
-            // block's worth of records at a time.
+            // A vertex's floats as one record, its layout fixed per loop.
             const auto records = [&](auto withNormals, auto withUvs) {
                 constexpr bool N = decltype(withNormals)::value, T = decltype(withUvs)::value;
-                constexpr std::size_t size = 3 + (N ? 3 : 0) + (T ? 2 : 0), bytes = 4 * size;
-                constexpr std::size_t perClaim = detail::BlockWriter::kStage / bytes;
-                for (std::size_t v = 0; v < m.positions.size();) {
-                    const std::size_t k = std::min(perClaim, m.positions.size() - v);
-                    if (!detail::BlockWriter::kLittleEndian) {
-                        for (const std::size_t end = v + k; v < end; ++v) {
-                            w.reserve();
-                            w.floats(&m.positions[v].x, 3);
-                            if constexpr (N) w.floats(&m.normals[v].x, 3);
-                            if constexpr (T) w.floats(&m.uvs[v].x, 2);
-                        }
-                        continue;
+                constexpr std::size_t bytes = 4 * (3 + (N ? 3 : 0) + (T ? 2 : 0));
+                w.records(m.positions.size(), bytes, [&](std::uint64_t first, std::uint64_t last, char* c) {
+                    for (std::uint64_t v = first; v < last; ++v) {
+                        c = detail::putLittle(c, &m.positions[v].x, 3);
+                        if constexpr (N) c = detail::putLittle(c, &m.normals[v].x, 3);
+                        if constexpr (T) c = detail::putLittle(c, &m.uvs[v].x, 2);
                     }
-                    char* c = w.claim(k * bytes);
-                    for (const std::size_t end = v + k; v < end; ++v, c += bytes) {
-                        std::memcpy(c, &m.positions[v], 12);
-                        if constexpr (N) std::memcpy(c + 12, &m.normals[v], 12);
-                        if constexpr (T) std::memcpy(c + bytes - 8, &m.uvs[v], 8);
-                    }
-                    w.advance(k * bytes);
-                }
+                });
             };
             using Yes = std::true_type;
             using No = std::false_type;
@@ -138,43 +124,24 @@ bool writePly(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     for (const Mesh* s : split) {
         const Mesh& m = *s;
         if (!options.ascii) {
-            // 13-byte records, a block's worth at a time.
+            // 13-byte records: the count, then the vertices.
             const std::uint32_t* index = m.indices.data();
-            const std::size_t count = m.indices.size() / 3;
-            constexpr std::size_t kRecord = 13, kPerClaim = detail::BlockWriter::kStage / kRecord;
-            for (std::size_t f = 0; f < count;) {
-                const std::size_t k = std::min(kPerClaim, count - f);
-                if (!detail::BlockWriter::kLittleEndian) {
-                    for (const std::size_t end = f + k; f < end; ++f, index += 3) {
-                        w.reserve();
-                        w.byte(3);
-                        const std::uint32_t face[3] = {base + index[0], base + index[1], base + index[2]};
-                        w.u32s(face, 3);
-                    }
-                    continue;
-                }
-                char* c = w.claim(k * kRecord);
-                for (const std::size_t end = f + k; f < end; ++f, index += 3, c += kRecord) {
-                    const std::uint32_t face[3] = {base + index[0], base + index[1], base + index[2]};
+            w.records(m.triangleCount(), 13, [&](std::uint64_t first, std::uint64_t last, char* c) {
+                for (std::uint64_t f = first; f < last; ++f, c += 13) {
+                    const std::uint32_t face[3] = {base + index[3 * f], base + index[3 * f + 1],
+                                                   base + index[3 * f + 2]};
                     c[0] = 3;
-                    std::memcpy(c + 1, face, 12);
+                    detail::putLittle(c + 1, face, 3);
                 }
-                w.advance(k * kRecord);
-            }
+            });
             base += static_cast<std::uint32_t>(m.positions.size());
             continue;
         }
         for (std::size_t c = 0; c < m.indices.size(); c += 3) {
             w.reserve();
-            if (options.ascii) {
-                w.text("3");
-                for (std::size_t k = 0; k < 3; ++k) w.put(' '), w.whole(base + m.indices[c + k]);
-                w.put('\n');
-            } else {
-                w.byte(3);
-                const std::uint32_t face[3] = {base + m.indices[c], base + m.indices[c + 1], base + m.indices[c + 2]};
-                w.u32s(face, 3);
-            }
+            w.text("3");
+            for (std::size_t k = 0; k < 3; ++k) w.put(' '), w.whole(base + m.indices[c + k]);
+            w.put('\n');
         }
         base += static_cast<std::uint32_t>(m.positions.size());
     }

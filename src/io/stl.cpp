@@ -88,33 +88,20 @@ bool writeStl(std::ostream& out, Span<const NamedMesh> meshes, const MeshFileOpt
     w.reserve();
     w.u32(static_cast<std::uint32_t>(triangles));
     for (const NamedMesh& m : meshes) {
-        const Mesh& mesh = *m.mesh;
-        const std::uint32_t* index = mesh.indices.data();
-        const glm::vec3* p = mesh.positions.data();
-        const std::size_t count = mesh.triangleCount();
-        // Records of 50 bytes, a block's worth at a time: the facet normal,
-        // the corners, a zero attribute word.
-        constexpr std::size_t kRecord = 50, kPerClaim = detail::BlockWriter::kStage / kRecord;
-        for (std::size_t f = 0; f < count;) {
-            const std::size_t k = std::min(kPerClaim, count - f);
-            char* c = w.claim(k * kRecord);
-            for (const std::size_t end = f + k; f < end; ++f, index += 3, c += kRecord) {
-                const glm::vec3 a = p[index[0]], b = p[index[1]], d = p[index[2]];
+        const std::uint32_t* index = m.mesh->indices.data();
+        const glm::vec3* p = m.mesh->positions.data();
+        // Records of 50 bytes: the facet normal, the corners, a zero
+        // attribute word.
+        w.records(m.mesh->triangleCount(), 50, [&](std::uint64_t first, std::uint64_t last, char* c) {
+            for (std::uint64_t f = first; f < last; ++f, c += 50) {
+                const std::uint32_t* t = index + 3 * f;
+                const glm::vec3 a = p[t[0]], b = p[t[1]], d = p[t[2]];
                 const glm::vec3 n = facetNormal(a, b, d);
                 const float record[12] = {n.x, n.y, n.z, a.x, a.y, a.z, b.x, b.y, b.z, d.x, d.y, d.z};
-                if constexpr (detail::BlockWriter::kLittleEndian) {
-                    std::memcpy(c, record, sizeof record);
-                } else {
-                    for (std::size_t i = 0; i < 12; ++i) {
-                        std::uint32_t bits;
-                        std::memcpy(&bits, &record[i], 4);
-                        for (std::size_t j = 0; j < 4; ++j) c[4 * i + j] = static_cast<char>((bits >> (8 * j)) & 0xffu);
-                    }
-                }
+                detail::putLittle(c, record, 12);
                 c[48] = c[49] = 0;
             }
-            w.advance(k * kRecord);
-        }
+        });
     }
     if (!w.finish()) return (error = "the stream failed", false);
     return true;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <sstream>
 #include <string>
@@ -13,11 +14,17 @@
 
 #include <Model/COM/NMR_DLLInterfaces.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <tiny_gltf.h>
+#include <unistd.h>
 
+#include "swept/io/atomic_file.h"
 #include "swept/io/file_names.h"
 #include "swept/io/gltf.h"
 #include "swept/io/mesh_file.h"
+#include "swept/math/parallel.h"
 #include "swept/mesh/check.h"
 #include "swept/mesh/mesh_export.h"
 #include "test_support.h"
@@ -44,6 +51,88 @@ std::uint32_t u32At(const std::string& bytes, std::size_t at) {
     std::uint32_t v = 0;
     for (std::size_t k = 0; k < 4; ++k) v |= std::uint32_t(static_cast<unsigned char>(bytes[at + k])) << (8 * k);
     return v;
+}
+
+// --- Binary files written at their places on every thread ---
+
+/// A wavy grid of n × n vertices with normals and uvs, every number
+/// distinct: large enough that its binary files are written on every
+/// thread at their places (BlockWriter::records, from 4 MiB).
+Mesh wavyGrid(std::uint32_t n) {
+    Mesh m;
+    for (std::uint32_t i = 0; i < n; ++i)
+        for (std::uint32_t j = 0; j < n; ++j) {
+            const float x = float(i) / float(n - 1), y = float(j) / float(n - 1);
+            m.positions.push_back({x, y, 0.1f * std::sin(7.0f * x + 3.0f * y)});
+            m.normals.push_back(glm::normalize(glm::vec3(-0.7f * std::cos(7.0f * x + 3.0f * y), -0.3f, 1.0f)));
+            m.uvs.push_back({x, y});
+        }
+    for (std::uint32_t i = 0; i + 1 < n; ++i)
+        for (std::uint32_t j = 0; j + 1 < n; ++j) {
+            const std::uint32_t a = i * n + j, b = a + 1, c = a + n, d = c + 1;
+            for (std::uint32_t k : {a, c, b, b, c, d}) m.indices.push_back(k);
+        }
+    return m;
+}
+
+/// The file `format` makes of `meshes` when written as the CLI writes it,
+/// through an AtomicFile (a temporary file, which may be written anywhere).
+std::string writtenToFile(MeshFormat format, const std::vector<NamedMesh>& meshes, const std::string& path) {
+    std::string error;
+    {
+        AtomicFile file(path);
+        EXPECT_TRUE(writeMeshFile(file.stream(), format, meshes, {}, error)) << error;
+        EXPECT_TRUE(file.commit()) << file.error();
+    }
+    return readFile(path).value_or("");
+}
+
+TEST(BinaryWriters, FilesWrittenOnEveryThreadHoldTheBytesOfTheStream) {
+    const Mesh grid = wavyGrid(460);  // 211,600 vertices, 420,362 triangles: 21 MB of STL
+    const Mesh small = wavyGrid(40);
+    const std::vector<NamedMesh> meshes = {
+        {"big", &grid, false}, {"small", &small, false}, {"big again", &grid, false}};
+    const std::string dir = makeTempDir();
+    for (const MeshFormat format : {MeshFormat::Stl, MeshFormat::Ply, MeshFormat::Glb}) {
+        setThreadCount(1);
+        const std::string expected = written(format, meshes);  // through the blocks alone
+        ASSERT_GT(expected.size(), std::size_t(8) << 20);
+        for (const unsigned threads : {1u, 2u, 7u}) {
+            setThreadCount(threads);
+            const std::string file = writtenToFile(format, meshes, dir + "/out." + std::string(infoOf(format).name));
+            EXPECT_EQ(file.size(), expected.size()) << infoOf(format).name << " at " << threads << " threads";
+            EXPECT_TRUE(file == expected) << infoOf(format).name << " at " << threads << " threads";
+        }
+    }
+    setThreadCount(0);
+}
+
+TEST(BinaryWriters, AFailedWriteAtItsPlaceFailsTheFileAndNamesTheReason) {
+    const Mesh grid = wavyGrid(460);
+    const std::vector<NamedMesh> meshes = {{"big", &grid, false}};
+    const std::string dir = makeTempDir();
+    // A file-size limit in a child process: the facets past 1 MiB fail with EFBIG.
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit{1 << 20, 1 << 20};
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+        setThreadCount(2);
+        bool ok = false;
+        {
+            AtomicFile file(dir + "/big.stl");
+            std::string error;
+            const bool wrote = writeMeshFile(file.stream(), MeshFormat::Stl, meshes, {}, error);
+            const bool committed = file.commit();
+            ok = !wrote && !committed && file.error().find("File too large") != std::string::npos &&
+                 file.error().find("big.stl") != std::string::npos;
+        }  // the temporary is removed
+        ::_exit(ok ? 0 : 1);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 
 // --- STL ---

@@ -2,6 +2,8 @@
 // the first failed write (errno), which std::ofstream and std::cout lose.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <streambuf>
 #include <vector>
 
@@ -14,12 +16,26 @@ namespace swept {
 /// why it went bad.
 class FdOutputBuffer : public std::streambuf {
 public:
-    explicit FdOutputBuffer(int fd);
+    /// With `positional`, `fd` is a regular file that this buffer alone
+    /// writes (a temporary file of OutputSet), so that writeAt may put bytes
+    /// anywhere in it.
+    explicit FdOutputBuffer(int fd, bool positional = false);
     FdOutputBuffer(const FdOutputBuffer&) = delete;
     FdOutputBuffer& operator=(const FdOutputBuffer&) = delete;
 
     /// errno of the first write that failed; 0 while none has.
-    [[nodiscard]] int error() const noexcept { return error_; }
+    [[nodiscard]] int error() const noexcept { return error_.load(); }
+
+    [[nodiscard]] bool positional() const noexcept { return positional_; }
+    /// Where the next byte goes, once what is buffered is written: -1 if
+    /// the buffer is not positional or a write has failed.
+    [[nodiscard]] std::int64_t position();
+    /// Writes [p, p + n) at `offset` (pwrite(2), whole); for a positional
+    /// buffer, from several threads at once. False on failure, the first
+    /// of which error() keeps.
+    bool writeAt(const char* p, std::size_t n, std::uint64_t offset);
+    /// Makes `offset` the place of the next byte (after writeAt's).
+    bool seek(std::uint64_t offset);
 
 protected:
     int_type overflow(int_type ch) override;
@@ -29,10 +45,15 @@ protected:
 private:
     /// Writes [p, p + n) whole, through short writes and EINTR.
     bool writeAll(const char* p, std::size_t n);
+    /// The same at `offset` with pwrite(2), or at the end for offset < 0.
+    bool writeWhole(const char* p, std::size_t n, std::int64_t offset);
     bool drain();
 
+    void failWith(int error) noexcept;
+
     int fd_;
-    int error_ = 0;
+    bool positional_;
+    std::atomic<int> error_{0};
     std::vector<char> buffer_;
 };
 
