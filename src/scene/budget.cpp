@@ -272,7 +272,9 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     const BuildOptions curves = curveOptionsFor(s, options);
     // holes= adds a tube per hole with the same rings: its points count with
     // the profile's.
-    double p = double(sampleCountOf(profileCurve, curves)), pointBands = std::max(0.0, p - 1.0);
+    // A screw within a tolerance cuts its profile's long segments.
+    const double cuts = revolution ? double(screwExtraPoints(model, index, options)) : 0.0;
+    double p = double(sampleCountOf(profileCurve, curves)) + cuts, pointBands = std::max(0.0, p - 1.0);
     double holeCreases = 0.0;
     bool holesClose = true;
     for (const NameRef& hole : swept ? s.holes : std::vector<NameRef>{}) {

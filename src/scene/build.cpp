@@ -299,13 +299,18 @@ RevolveParams revolveParamsOf(const SwpModel& model, std::size_t index, const Bu
     RevolveParams p;
     p.steps = srev.steps;
     if (const std::optional<double> t = surfaceTolerance(srev, options); t && options.convention == Convention::Swept) {
-        // Rings close enough that the widest one's polygon stays within half
-        // the tolerance of its circle: a chord of angle Δθ at radius ρ is
-        // ρ (1 - cos(Δθ/2)) from its arc (circleStepsWithin); a screw's
-        // helix projects onto that circle and rises linearly, no farther.
         const double widest = largestRadius(model.objects[srev.profile.object], srev.axis);
-        p.steps = static_cast<std::uint32_t>(
-            std::min<std::uint64_t>(circleStepsWithin(widest, *t / 2, srev.steps), 0x7fffffffu));
+        std::uint64_t steps = srev.steps;
+        if (srev.pitch == 0.0) {
+            // A chord of angle Δθ at radius ρ is ρ (1 - cos(Δθ/2)) from its
+            // arc (circleStepsWithin): the widest within t/2.
+            steps = circleStepsWithin(widest, *t / 2, srev.steps);
+        } else if (widest > 0.0 && std::isfinite(widest)) {
+            // ρ Δθ²/8 <= t/4: Δθ <= sqrt(2t/ρ).
+            const double turn = 2.0 * M_PI / std::sqrt(2.0 * *t / widest);
+            steps = std::max(steps, saturatingCount(std::ceil(std::min(turn, 4294967295.0))));
+        }
+        p.steps = static_cast<std::uint32_t>(std::min<std::uint64_t>(steps, 0x7fffffffu));
     }
     p.axis = srev.axis;
     p.direction = srev.axisDirection.value_or(Vec3(0.0));
@@ -315,6 +320,69 @@ RevolveParams revolveParamsOf(const SwpModel& model, std::size_t index, const Bu
     p.pitch = srev.pitch;
     p.caps = srev.caps;
     return p;
+}
+
+double screwSegmentReach(const SwpModel& model, std::size_t index, const BuildOptions& options) {
+    const SwpObject& srev = model.objects[index];
+    const std::optional<double> t = surfaceTolerance(srev, options);
+    if (familyOf(srev.kind) != KindFamily::Revolution || srev.pitch == 0.0 || !t ||
+        options.convention != Convention::Swept)
+        return std::numeric_limits<double>::infinity();
+    // D Δθ/4 <= t/4 with Δθ = 2π/steps.
+    return *t * double(revolveParamsOf(model, index, options).steps) / (2.0 * M_PI);
+}
+
+std::uint64_t screwExtraPoints(const SwpModel& model, std::size_t index, const BuildOptions& options) {
+    const double reach = screwSegmentReach(model, index, options);
+    if (!(reach < std::numeric_limits<double>::infinity())) return 0;
+    // A polyline through points of the curve varies across the axis no more
+    // than the curve does, and a Bézier or rational piece (positive weights)
+    // no more than its control polygon: a segment that varies by L gains at
+    // most L / reach points.
+    const SwpObject& srev = model.objects[index];
+    const SwpObject& profile = model.objects[srev.profile.object];
+    const bool aboutX = srev.axis == Axis::X;
+    double variation = 0.0;
+    const auto vary = [&](const BezierChain& chain) {
+        for (const BezierPiece& piece : chain.pieces)
+            for (std::size_t k = 1; k < piece.cp.size(); ++k)
+                variation += std::abs(aboutX ? piece.cp[k].y - piece.cp[k - 1].y : piece.cp[k].x - piece.cp[k - 1].x);
+    };
+    if (familyOf(profile.kind) == KindFamily::Circle)
+        variation = 4.0 * std::abs(profile.radius);
+    else if (isFigure(profile.kind))
+        for (const FigurePath& path : profile.figure.paths) vary(path.chain);
+    else
+        vary(chainOfObject(profile));
+    return saturatingCount(std::ceil(variation / reach));
+}
+
+std::vector<CurveSample> screwProfile(std::vector<CurveSample> profile, Axis axis, double reach) {
+    if (!(reach < std::numeric_limits<double>::infinity()) || profile.size() < 2) return profile;
+    const auto across = [&](const Point3& d) { return std::abs(axis == Axis::X ? d.y : d.x); };
+    std::vector<CurveSample> out;
+    out.reserve(profile.size());
+    out.push_back(profile.front());
+    for (std::size_t k = 1; k < profile.size(); ++k) {
+        const CurveSample& a = profile[k - 1];
+        const CurveSample& b = profile[k];
+        const Vec3 d = b.position - a.position;
+        const double parts = std::ceil(across(d) / reach);
+        const std::size_t n = parts > 1.0 ? static_cast<std::size_t>(std::min(parts, 1e7)) : 1;
+        for (std::size_t i = 1; i < n; ++i) {
+            const double f = double(i) / double(n);
+            CurveSample c;
+            c.u = a.u + f * (b.u - a.u);
+            c.position = a.position + f * d;
+            c.d1 = d;
+            c.d2 = Vec3(0.0);
+            const Vec3 blend = (1.0 - f) * a.tangent + f * b.tangentIn;
+            c.tangent = c.tangentIn = glm::length(blend) > 0.0 ? glm::normalize(blend) : a.tangent;
+            out.push_back(c);
+        }
+        out.push_back(b);
+    }
+    return out;
 }
 
 bool shapesProfile(const SwpObject& gcyl) noexcept {
@@ -712,8 +780,12 @@ SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const B
     const SwpObject& profileObject = model.objects[s.profile.object];
     if (familyOf(s.kind) == KindFamily::Revolution) {
         const RevolveParams params = revolveParamsOf(model, index, options);
-        if (!isFigure(profileObject.kind)) return revolveProfile<Real>(sampleObject(profileObject, curves), params);
-        return revolveFigure<Real>(sampleFigure(profileObject, curves), profileObject.figure.rule, params);
+        const double reach = screwSegmentReach(model, index, options);
+        if (!isFigure(profileObject.kind))
+            return revolveProfile<Real>(screwProfile(sampleObject(profileObject, curves), s.axis, reach), params);
+        std::vector<SampledPath> paths = sampleFigure(profileObject, curves);
+        for (SampledPath& path : paths) path.samples = screwProfile(std::move(path.samples), s.axis, reach);
+        return revolveFigure<Real>(paths, profileObject.figure.rule, params);
     }
     assert(familyOf(s.kind) == KindFamily::Cylinder);
     // The profile: a curve with the holes= curves, or a figure's closed

@@ -124,12 +124,38 @@ struct SampledPath {
 
 /// The parameters srev `index` revolves its profile with (steps, axis, uv=,
 /// angle= or turns=, pitch=, caps=). Under a tolerance t (swept's
-/// convention), as many rings per turn as keep the widest ring's polygon
-/// within t/2 of its circle, STEPS at least: with the profile within t/2,
-/// every point of the mesh is then within t of the surface and every point
-/// of the surface within t of the mesh (for a screw, up to the bend of a
-/// band between its diagonal's two triangles).
+/// convention), STEPS rings per turn at least, and with the profile within
+/// t/2 (curveOptionsFor), every point of the mesh is within t of the
+/// surface and every point of the surface within t of the mesh:
+/// * a revolution: as many rings as keep the widest ring's polygon within
+///   t/2 of its circle (a band is a planar trapezoid, as near its cone);
+/// * a screw: a band is not planar. Between a profile segment d and the
+///   next ring, the surface is Q(λ, θ) = R(θ)(p + λd) + cθ·axis over
+///   [0, 1] × [0, Δθ], and its two triangles interpolate Q at the corners,
+///   so they are within |Q_λθ| Δθ/4 + |Q_θθ| Δθ²/8 of it (the interpolation
+///   error on a triangle, (1/2) Σ λ_k |D²Q[x_k - x, x_k - x]|, with each
+///   coordinate's spread over the corners at most half its side), where
+///   Q_λλ = 0, |Q_λθ| = |d across the axis| and |Q_θθ| = the distance from
+///   the axis, at most ρ, the widest radius. The rings take ρ Δθ²/8 <= t/4
+///   and every profile segment is cut (screwProfile) until it reaches at
+///   most t/Δθ across the axis, so that the other term is within t/4 too.
 [[nodiscard]] RevolveParams revolveParamsOf(const SwpModel& model, std::size_t index, const BuildOptions& options);
+
+/// For a screw meshed within a tolerance (revolveParamsOf): the most a
+/// profile segment may reach across the axis, t/Δθ for the screw's angular
+/// step Δθ; infinity for anything else (nothing is cut).
+[[nodiscard]] double screwSegmentReach(const SwpModel& model, std::size_t index, const BuildOptions& options);
+
+/// How many points screwProfile may add to srev `index`'s profile, at most:
+/// for the memory estimate, without sampling.
+[[nodiscard]] std::uint64_t screwExtraPoints(const SwpModel& model, std::size_t index, const BuildOptions& options);
+
+/// `profile` with every segment that reaches more than `reach` across the
+/// axis of a revolution about `axis` (|Δx|, or |Δy| about x) cut into
+/// equal parts that do not, the new points on the segment (their tangents
+/// blended from its ends), so that the polyline, and its distance from the
+/// curve, stay as they are.
+[[nodiscard]] std::vector<CurveSample> screwProfile(std::vector<CurveSample> profile, Axis axis, double reach);
 
 /// Whether a gcyl scales or twists its profile along the sweep.
 [[nodiscard]] bool shapesProfile(const SwpObject& gcyl) noexcept;
