@@ -121,8 +121,8 @@ add_library(swept_io ${swept_io_sources})
 swept_library(swept_io io)
 target_link_libraries(swept_io PUBLIC swept_core)
 # The writers: glTF's JSON through nlohmann::json, 3MF through the 3MF
-# Consortium's lib3mf; the binary writers format on one thread and write on
-# another.
+# Consortium's lib3mf; the binary writers format and write on every thread
+# (src/io/block_writer.h).
 find_package(nlohmann_json REQUIRED)
 pkg_check_modules(LIB3MF REQUIRED IMPORTED_TARGET lib3MF)
 target_link_libraries(swept_io PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIB3MF Threads::Threads)
