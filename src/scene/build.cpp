@@ -275,22 +275,36 @@ BuildOptions curveOptionsFor(const SwpObject& surface, const BuildOptions& optio
     return out;
 }
 
+namespace {
+
+/// A profile point's signed distance from the axis of a revolution about
+/// `axis`: its y about x, its x about any other (the profile is revolved
+/// about y and turned onto the axis).
+double acrossAxis(const Point3& p, Axis axis) noexcept { return axis == Axis::X ? p.y : p.x; }
+
+/// body(chain) for each Bézier chain of a profile that is not a circle: its
+/// own, or each of a figure's paths.
+template <class Body>
+void forEachProfileChain(const SwpObject& profile, const Body& body) {
+    if (isFigure(profile.kind))
+        for (const FigurePath& path : profile.figure.paths) body(path.chain);
+    else
+        body(chainOfObject(profile));
+}
+
+}  // namespace
+
 double largestRadius(const SwpObject& profile, Axis axis) {
     // A Bézier piece lies in the hull of its control points (weights > 0), so
     // the largest distance of a control point from the axis bounds the
     // curve's; a circle's is its centre's distance plus its radius.
-    const bool aboutX = axis == Axis::X;
     if (familyOf(profile.kind) == KindFamily::Circle)
-        return std::abs(aboutX ? profile.center.y : profile.center.x) + std::abs(profile.radius);
+        return std::abs(acrossAxis(Point3(profile.center, 0.0), axis)) + std::abs(profile.radius);
     double widest = 0.0;
-    const auto widen = [&](const BezierChain& chain) {
+    forEachProfileChain(profile, [&](const BezierChain& chain) {
         for (const BezierPiece& piece : chain.pieces)
-            for (const Point3& p : piece.cp) widest = std::max(widest, std::abs(aboutX ? p.y : p.x));
-    };
-    if (isFigure(profile.kind))
-        for (const FigurePath& path : profile.figure.paths) widen(path.chain);
-    else
-        widen(chainOfObject(profile));
+            for (const Point3& p : piece.cp) widest = std::max(widest, std::abs(acrossAxis(p, axis)));
+    });
     return widest;
 }
 
@@ -341,25 +355,20 @@ std::uint64_t screwExtraPoints(const SwpModel& model, std::size_t index, const B
     // most L / reach points.
     const SwpObject& srev = model.objects[index];
     const SwpObject& profile = model.objects[srev.profile.object];
-    const bool aboutX = srev.axis == Axis::X;
     double variation = 0.0;
-    const auto vary = [&](const BezierChain& chain) {
-        for (const BezierPiece& piece : chain.pieces)
-            for (std::size_t k = 1; k < piece.cp.size(); ++k)
-                variation += std::abs(aboutX ? piece.cp[k].y - piece.cp[k - 1].y : piece.cp[k].x - piece.cp[k - 1].x);
-    };
     if (familyOf(profile.kind) == KindFamily::Circle)
         variation = 4.0 * std::abs(profile.radius);
-    else if (isFigure(profile.kind))
-        for (const FigurePath& path : profile.figure.paths) vary(path.chain);
     else
-        vary(chainOfObject(profile));
+        forEachProfileChain(profile, [&](const BezierChain& chain) {
+            for (const BezierPiece& piece : chain.pieces)
+                for (std::size_t k = 1; k < piece.cp.size(); ++k)
+                    variation += std::abs(acrossAxis(piece.cp[k] - piece.cp[k - 1], srev.axis));
+        });
     return saturatingCount(std::ceil(variation / reach));
 }
 
 std::vector<CurveSample> screwProfile(std::vector<CurveSample> profile, Axis axis, double reach) {
     if (!(reach < std::numeric_limits<double>::infinity()) || profile.size() < 2) return profile;
-    const auto across = [&](const Point3& d) { return std::abs(axis == Axis::X ? d.y : d.x); };
     std::vector<CurveSample> out;
     out.reserve(profile.size());
     out.push_back(profile.front());
@@ -367,7 +376,7 @@ std::vector<CurveSample> screwProfile(std::vector<CurveSample> profile, Axis axi
         const CurveSample& a = profile[k - 1];
         const CurveSample& b = profile[k];
         const Vec3 d = b.position - a.position;
-        const double parts = std::ceil(across(d) / reach);
+        const double parts = std::ceil(std::abs(acrossAxis(d, axis)) / reach);
         const std::size_t n = parts > 1.0 ? static_cast<std::size_t>(std::min(parts, 1e7)) : 1;
         for (std::size_t i = 1; i < n; ++i) {
             const double f = double(i) / double(n);
