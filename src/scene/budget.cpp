@@ -206,10 +206,10 @@ SurfaceMemory patchMemory(const SwpModel& model, const SwpObject& s, const Build
     m.mesh = saturatingCount(kVec3f * 2.0 * samples + kVec2f * samples + kIndex * corners * 3.0);
     // The samples in double (position, normal, uv), the weld's hash and
     // maps, the stitched layouts' triangles, the triangles' patches, and
-    // the patches themselves: 180 bytes a sample, as measured (the peak
+    // the patches themselves: 126 bytes a sample, as measured (the peak
     // resident size of the teapot meshed within 4e-4, less the mesh, the
     // program and the OBJ writer).
-    m.building = saturatingCount(samples * 180.0 + double(patches.size()) * 1024.0);
+    m.building = saturatingCount(samples * 126.0 + double(patches.size()) * 1024.0);
     m.checking = saturatingCount(detail::checkScratchBytes(double(m.vertices), corners));
     m.searching = saturatingCount(40.0 * corners);
     return m;

@@ -167,6 +167,9 @@ struct PatchLayout {
     /// samples are the grid, (i/(N-1), j/(M-1)) row by row, its triangles
     /// those of the quads in order. 0 × 0 for other layouts.
     std::size_t gridN = 0, gridM = 0;
+    /// For stitchedLayout, its core's coreN × coreM: the first samples and
+    /// the first triangles are the core's, laid out as gridLayout's.
+    std::size_t coreN = 0, coreM = 0;
 
     [[nodiscard]] std::size_t sampleCount() const noexcept { return gridN > 0 ? gridN * gridM : uv.size(); }
     [[nodiscard]] std::size_t triangleCount() const noexcept {
@@ -230,6 +233,8 @@ void zip(PatchLayout& layout, const std::vector<std::uint32_t>& outer, const std
 PatchLayout stitchedLayout(std::size_t N, std::size_t M, const std::array<std::size_t, 4>& edge) {
     PatchLayout layout;
     const std::size_t coreN = N - 2, coreM = M - 2;
+    layout.coreN = coreN;
+    layout.coreM = coreM;
     for (std::size_t i = 1; i + 1 < N; ++i)
         for (std::size_t j = 1; j + 1 < M; ++j) layout.uv.emplace_back(gridParameter(i, N), gridParameter(j, M));
     const auto core = [coreM](std::size_t i, std::size_t j) { return static_cast<std::uint32_t>(i * coreM + j); };
@@ -329,9 +334,13 @@ std::optional<ToleranceCounts> countsForTolerance(Span<const BezierPatch> patche
     ToleranceCounts out;
     out.grid.resize(P);
     out.edge.resize(P);
+    // The bounds on every thread (each patch's its own), then the counts.
+    std::vector<SecondDerivativeBound> bound(P);
+    parallelFor(P, 4, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t p = begin; p < end; ++p) bound[p] = secondDerivativeBound(patches[p]);
+    });
     for (std::size_t p = 0; p < P; ++p) {
-        const auto counts =
-            samplesForTolerance(secondDerivativeBound(patches[p]), tolerance, params.samplesU, params.samplesV);
+        const auto counts = samplesForTolerance(bound[p], tolerance, params.samplesU, params.samplesV);
         if (!counts) return std::nullopt;
         out.grid[p] = {(*counts)[0], (*counts)[1]};
     }
@@ -794,11 +803,13 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
     std::vector<std::size_t> layoutOf(P, 0);
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> gridLayouts;
     std::vector<std::array<std::uint32_t, 2>> grid(P, {params.samplesU, params.samplesV});
+    std::vector<std::array<std::size_t, 4>> edgeCounts;  // of the stitched patches
     if (params.tolerance) {
         // A float mesh rounds each coordinate by at most 2^-24 of it.
         const double floatRounding = std::is_same_v<Real, float> ? 0x1p-24 : 0.0;
         const std::optional<ToleranceCounts> counts = countsForTolerance(patches, params, floatRounding);
         if (!counts) return clear(out);
+        edgeCounts = counts->edge;
         for (std::size_t p = 0; p < P; ++p) {
             const std::array<std::size_t, 2> nm = counts->grid[p];
             const std::array<std::size_t, 4>& edge = counts->edge[p];
@@ -852,7 +863,7 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
     const unsigned ranges = std::min<unsigned>(static_cast<unsigned>(std::min<std::size_t>(P, 1024)),
                                                rangeCount(samples, std::size_t(1) << 15));
     parallelForRanges(P, std::max(1u, ranges), [&](unsigned k, std::size_t begin, std::size_t end) {
-        std::vector<double> ownU, ownV;  // the calling thread's are the workspace's
+        std::vector<double> ownU, ownV, edgeU;  // the calling thread's are the workspace's
         std::vector<double>& tu = k == 0 ? work.tu : ownU;
         std::vector<double>& tv = k == 0 ? work.tv : ownV;
         for (std::size_t p = begin; p < end; ++p) {
@@ -865,9 +876,24 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
                 detail::evalGridPoints(patches[p], tu, tv, pos, nrm);
                 continue;
             }
-            for (std::size_t i = 0; i < l.uv.size(); ++i) {
-                pos[i] = patches[p].eval(l.uv[i].x, l.uv[i].y);
-                nrm[i] = normalAt(patches[p], l.uv[i].x, l.uv[i].y).normal;
+            // A stitched layout: the core grid, then each edge's row.
+            const std::size_t N = grid[p][0], M = grid[p][1];
+            gridParameters(tu, N);
+            gridParameters(tv, M);
+            const Span<const double> coreU(tu.data() + 1, N - 2), coreV(tv.data() + 1, M - 2);
+            detail::evalGridPoints(patches[p], coreU, coreV, pos, nrm);
+            std::size_t at = (N - 2) * (M - 2);
+            for (int side = 0; side < 4; ++side) {
+                const std::size_t n = edgeCounts[p][side];
+                edgeU.resize(n);
+                for (std::size_t e = 0; e < n; ++e) edgeU[e] = gridParameter(e, n);
+                const double across1[1] = {side == 0 || side == 2 ? 0.0 : 1.0};
+                const Span<const double> along(edgeU.data(), n), across(across1, 1);
+                if (side < 2)
+                    detail::evalGridPoints(patches[p], along, across, pos + at, nrm + at);
+                else
+                    detail::evalGridPoints(patches[p], across, along, pos + at, nrm + at);
+                at += n;
             }
         }
     });
@@ -878,9 +904,17 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
         if (l.gridN > 0) {
             if (!lookAtGrid(pos, l.gridN, l.gridM, static_cast<std::uint32_t>(p), look[p], tiles)) return clear(out);
         } else {
-            for (std::size_t i = 0; i < l.uv.size(); ++i) {
-                if (!std::isfinite(pos[i].x + pos[i].y + pos[i].z)) return clear(out);
-                look[p].all.include(pos[i]);
+            // The core as a grid (its outer rows the grid's sides), then
+            // each edge's samples as tiles with nothing inside.
+            if (!lookAtGrid(pos, l.coreN, l.coreM, static_cast<std::uint32_t>(p), look[p], tiles)) return clear(out);
+            for (std::size_t k = l.coreN * l.coreM; k < l.uv.size(); k += kTile) {
+                Tile edge{Box3{}, Box3{}, Point3(0.0), 0, static_cast<std::uint32_t>(p)};
+                for (std::size_t e = k; e < std::min(l.uv.size(), k + kTile); ++e) {
+                    if (!std::isfinite(pos[e].x + pos[e].y + pos[e].z)) return clear(out);
+                    edge.all.include(pos[e]);
+                }
+                look[p].all.merge(edge.all);
+                tiles.push_back(edge);
             }
         }
         box.merge(look[p].all);
@@ -917,19 +951,23 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
         const PatchLayout& l = layout(p);
         std::uint8_t* w = welds + firstSample[p];
         const double margin = 2.0 * reach;
-        if (l.gridN == 0 || look[p].closest <= margin * margin) {
+        if (look[p].closest <= margin * margin) {
             std::fill(w, w + l.sampleCount(), std::uint8_t{1});
             expected += l.sampleCount();
             continue;
         }
-        const std::size_t N = l.gridN, M = l.gridM, columnsOfTiles = (M + kTile - 1) / kTile;
+        // A grid, or a stitched patch's core (its edges weld).
+        const bool stitched = l.gridN == 0;
+        const std::size_t N = stitched ? l.coreN : l.gridN, M = stitched ? l.coreM : l.gridM;
+        const std::size_t columnsOfTiles = (M + kTile - 1) / kTile;
         for (std::size_t i = 0; i < N; ++i) {
             const std::uint8_t* tileRow = tileWelds.data() + firstTile[p] + (i / kTile) * columnsOfTiles;
             const bool sideRow = i == 0 || i + 1 == N;
             for (std::size_t j = 0; j < M; ++j)
                 w[i * M + j] = sideRow || j == 0 || j + 1 == M || tileRow[j / kTile] ? 1 : 0;
         }
-        for (std::size_t k = 0; k < N * M; ++k) expected += w[k];
+        std::fill(w + N * M, w + l.sampleCount(), std::uint8_t{1});
+        for (std::size_t k = 0; k < l.sampleCount(); ++k) expected += w[k];
         for (std::size_t t = firstTile[p]; t < firstTile[p + 1]; ++t)
             if (!tileWelds[t]) {
                 ownSum[p] += tiles[t].insideSum;
@@ -1013,12 +1051,12 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
     for (std::size_t p = 0; p < P; ++p) {
         const PatchLayout& l = layout(p);
         const auto first = static_cast<std::uint32_t>(firstSample[p]);
-        if (l.gridN == 0) {
-            for (const std::array<std::uint32_t, 3>& t : l.triangles)
-                addTriangle(p, first + t[0], first + t[1], first + t[2]);
-            continue;
-        }
-        const std::size_t N = l.gridN, M = l.gridM;
+        // A grid, or a stitched patch's core and then its other triangles.
+        const bool stitched = l.gridN == 0;
+        const std::size_t N = stitched ? l.coreN : l.gridN, M = stitched ? l.coreM : l.gridM;
+        if (stitched)
+            for (std::size_t t = 2 * (N - 1) * (M - 1); t < l.triangles.size(); ++t)
+                addTriangle(p, first + l.triangles[t][0], first + l.triangles[t][1], first + l.triangles[t][2]);
         const std::uint8_t* w = welds;
         for (std::size_t i = 0; i + 1 < N; ++i) {
             for (std::size_t j = 0; j + 1 < M; ++j) {

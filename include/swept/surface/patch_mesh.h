@@ -125,9 +125,19 @@ struct SecondDerivativeBound {
 
 /// The bound, the largest over the k × k cells of [0, 1]² (k = 16) of a
 /// bound on each cell, from the cell's own control net (the patch on the
-/// cell, by blossoming the homogeneous net), in the cell's parameters
-/// (s, t), of side 1/k: a derivative of order r is k^r times smaller there
-/// than in (u, v).
+/// cell, by halving the homogeneous net four times each way), in the cell's
+/// parameters (s, t), of side 1/k: a derivative of order r is k^r times
+/// smaller there than in (u, v).
+///
+/// The cells are reached through a quadtree (sides 1/4, 1/8, 1/16), and a
+/// cell whose three bounds are each at most a value the surface is known to
+/// reach is not split: no cell inside it can raise the result. The values
+/// known to be reached are |S_uu|, |S_uv|, |S_vv| at the cells' centres
+/// and, for a polynomial patch, at the corners of the finest cells; the
+/// result is the larger of the finest cells' bounds and those values. It
+/// is a bound whatever is set aside (the largest |S_uu| lies in a cell that
+/// was split to the end, or in one set aside, where it is at most a value
+/// reached), and it is never above the largest bound of all 256 cells.
 ///
 /// Polynomial (Farin §16.5): S_ss = m(m-1) sum Δ^{2,0}P_ij B_{i,m-2} B_{j,n}
 /// is a convex combination of the second differences times m(m-1), so
@@ -195,8 +205,8 @@ struct SecondDerivativeBound {
 
 /// Samples every patch on its N × M grid (positions and normals as
 /// evalGridInto gives them, surface/surface_grid.h: normalAt's limit at a
-/// collapsed edge; a stitched patch, below, by eval and normalAt) and joins
-/// them:
+/// collapsed edge; a stitched patch, below, its core grid and each edge's
+/// row the same way) and joins them:
 ///
 /// - Welding: samples within weldDistance = weldTolerance × (diagonal of the
 ///   bounding box of all samples) of an earlier vertex become that vertex
