@@ -158,29 +158,42 @@ struct EdgeUse {
     bool forward = false;  ///< the triangle runs lo -> hi
 };
 
-/// One patch's samples, as parameters, and its triangles, as local sample
-/// numbers, counter-clockwise in (u, v) (so about S_u × S_v).
-struct PatchLayout {
-    std::vector<Point2> uv;
-    std::vector<std::array<std::uint32_t, 3>> triangles;
-    /// For gridLayout, its N × M, and uv and triangles are left empty: its
-    /// samples are the grid, (i/(N-1), j/(M-1)) row by row, its triangles
-    /// those of the quads in order. 0 × 0 for other layouts.
-    std::size_t gridN = 0, gridM = 0;
-    /// For stitchedLayout, its core's coreN × coreM: the first samples and
-    /// the first triangles are the core's, laid out as gridLayout's.
-    std::size_t coreN = 0, coreM = 0;
-
-    [[nodiscard]] std::size_t sampleCount() const noexcept { return gridN > 0 ? gridN * gridM : uv.size(); }
-    [[nodiscard]] std::size_t triangleCount() const noexcept {
-        return gridN > 0 ? 2 * (gridN - 1) * (gridM - 1) : triangles.size();
-    }
-};
-
 /// i/(n-1), exactly 1 at the end.
 double gridParameter(std::size_t i, std::size_t n) {
     return i + 1 == n ? 1.0 : static_cast<double>(i) / static_cast<double>(n - 1);
 }
+
+/// One patch's samples, as parameters, and its triangles, as local sample
+/// numbers, counter-clockwise in (u, v) (so about S_u × S_v).
+struct PatchLayout {
+    /// For gridLayout, its N × M, and uv and triangles are left empty: its
+    /// samples are the grid, (i/(N-1), j/(M-1)) row by row, its triangles
+    /// those of the quads in order. 0 × 0 for other layouts.
+    std::size_t gridN = 0, gridM = 0;
+    /// For stitchedLayout, the N × M it was made for and its core's
+    /// coreN × coreM = (N - 2) × (M - 2): the first samples and triangles
+    /// are the core's, laid out as gridLayout's, and not in uv and
+    /// triangles, which hold the samples and triangles after them.
+    std::size_t stitchedN = 0, stitchedM = 0, coreN = 0, coreM = 0;
+    std::vector<Point2> uv;
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+
+    [[nodiscard]] std::size_t coreSamples() const noexcept { return coreN * coreM; }
+    [[nodiscard]] std::size_t coreTriangles() const noexcept {
+        return coreN > 0 && coreM > 0 ? 2 * (coreN - 1) * (coreM - 1) : 0;
+    }
+    [[nodiscard]] std::size_t sampleCount() const noexcept {
+        return gridN > 0 ? gridN * gridM : coreSamples() + uv.size();
+    }
+    [[nodiscard]] std::size_t triangleCount() const noexcept {
+        return gridN > 0 ? 2 * (gridN - 1) * (gridM - 1) : coreTriangles() + triangles.size();
+    }
+    /// The parameters of sample k.
+    [[nodiscard]] Point2 uvOf(std::size_t k) const {
+        if (k >= coreSamples()) return uv[k - coreSamples()];
+        return {gridParameter(k / coreM + 1, stitchedN), gridParameter(k % coreM + 1, stitchedM)};
+    }
+};
 
 /// t = gridParameter(i, n) for i = 0 .. n-1 (t kept when it already has n).
 void gridParameters(std::vector<double>& t, std::size_t n) {
@@ -200,7 +213,7 @@ PatchLayout gridLayout(std::size_t N, std::size_t M) {
 
 /// The triangle counter-clockwise in (u, v).
 std::array<std::uint32_t, 3> counterClockwise(const PatchLayout& layout, std::array<std::uint32_t, 3> t) {
-    const Point2 a = layout.uv[t[0]], b = layout.uv[t[1]], c = layout.uv[t[2]];
+    const Point2 a = layout.uvOf(t[0]), b = layout.uvOf(t[1]), c = layout.uvOf(t[2]);
     if ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) < 0.0) std::swap(t[1], t[2]);
     return t;
 }
@@ -215,8 +228,8 @@ void zip(PatchLayout& layout, const std::vector<std::uint32_t>& outer, const std
          int axis) {
     std::size_t i = 0, j = 0;
     while (i + 1 < outer.size() || j + 1 < inner.size()) {
-        const bool alongOuter = j + 1 == inner.size() || (i + 1 < outer.size() && layout.uv[outer[i + 1]][axis] <=
-                                                                                      layout.uv[inner[j + 1]][axis]);
+        const bool alongOuter = j + 1 == inner.size() || (i + 1 < outer.size() && layout.uvOf(outer[i + 1])[axis] <=
+                                                                                      layout.uvOf(inner[j + 1])[axis]);
         const std::array<std::uint32_t, 3> t = alongOuter
                                                    ? std::array<std::uint32_t, 3>{outer[i], outer[i + 1], inner[j]}
                                                    : std::array<std::uint32_t, 3>{outer[i], inner[j], inner[j + 1]};
@@ -233,20 +246,15 @@ void zip(PatchLayout& layout, const std::vector<std::uint32_t>& outer, const std
 PatchLayout stitchedLayout(std::size_t N, std::size_t M, const std::array<std::size_t, 4>& edge) {
     PatchLayout layout;
     const std::size_t coreN = N - 2, coreM = M - 2;
+    layout.stitchedN = N;
+    layout.stitchedM = M;
     layout.coreN = coreN;
     layout.coreM = coreM;
-    for (std::size_t i = 1; i + 1 < N; ++i)
-        for (std::size_t j = 1; j + 1 < M; ++j) layout.uv.emplace_back(gridParameter(i, N), gridParameter(j, M));
     const auto core = [coreM](std::size_t i, std::size_t j) { return static_cast<std::uint32_t>(i * coreM + j); };
-    for (std::size_t i = 0; i + 1 < coreN; ++i)
-        for (std::size_t j = 0; j + 1 < coreM; ++j) {
-            layout.triangles.push_back({core(i, j), core(i + 1, j), core(i + 1, j + 1)});
-            layout.triangles.push_back({core(i, j), core(i + 1, j + 1), core(i, j + 1)});
-        }
     std::array<std::vector<std::uint32_t>, 4> outer, inner;
     for (int side = 0; side < 4; ++side) {
         for (std::size_t k = 0; k < edge[side]; ++k) {
-            outer[side].push_back(static_cast<std::uint32_t>(layout.uv.size()));
+            outer[side].push_back(static_cast<std::uint32_t>(layout.coreSamples() + layout.uv.size()));
             const double t = gridParameter(k, edge[side]);
             layout.uv.push_back(side < 2 ? Point2(t, side == 0 ? 0.0 : 1.0) : Point2(side == 2 ? 0.0 : 1.0, t));
         }
@@ -907,9 +915,9 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
             // The core as a grid (its outer rows the grid's sides), then
             // each edge's samples as tiles with nothing inside.
             if (!lookAtGrid(pos, l.coreN, l.coreM, static_cast<std::uint32_t>(p), look[p], tiles)) return clear(out);
-            for (std::size_t k = l.coreN * l.coreM; k < l.uv.size(); k += kTile) {
+            for (std::size_t k = l.coreSamples(); k < l.sampleCount(); k += kTile) {
                 Tile edge{Box3{}, Box3{}, Point3(0.0), 0, static_cast<std::uint32_t>(p)};
-                for (std::size_t e = k; e < std::min(l.uv.size(), k + kTile); ++e) {
+                for (std::size_t e = k; e < std::min(l.sampleCount(), k + kTile); ++e) {
                     if (!std::isfinite(pos[e].x + pos[e].y + pos[e].z)) return clear(out);
                     edge.all.include(pos[e]);
                 }
@@ -1055,8 +1063,8 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
         const bool stitched = l.gridN == 0;
         const std::size_t N = stitched ? l.coreN : l.gridN, M = stitched ? l.coreM : l.gridM;
         if (stitched)
-            for (std::size_t t = 2 * (N - 1) * (M - 1); t < l.triangles.size(); ++t)
-                addTriangle(p, first + l.triangles[t][0], first + l.triangles[t][1], first + l.triangles[t][2]);
+            for (const std::array<std::uint32_t, 3>& t : l.triangles)
+                addTriangle(p, first + t[0], first + t[1], first + t[2]);
         const std::uint8_t* w = welds;
         for (std::size_t i = 0; i + 1 < N; ++i) {
             for (std::size_t j = 0; j + 1 < M; ++j) {
@@ -1253,13 +1261,9 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
         const auto first = static_cast<std::uint32_t>(firstSample[p]);
         const bool turned = out.turned[p] != 0;
         const auto patch = static_cast<std::uint32_t>(p);
-        if (l.gridN == 0) {
-            for (const std::array<std::uint32_t, 3>& t : l.triangles)
-                writer.add(vertexOf, groupOf, first + t[0], first + t[1], first + t[2], patch, turned);
-            writer.flush();
-            continue;
-        }
-        const std::size_t N = l.gridN, M = l.gridM;
+        // A grid, or a stitched patch's core and then its other triangles.
+        const bool stitched = l.gridN == 0;
+        const std::size_t N = stitched ? l.coreN : l.gridN, M = stitched ? l.coreM : l.gridM;
         for (std::size_t i = 0; i + 1 < N; ++i) {
             for (std::size_t j = 0; j + 1 < M; ++j) {
                 const auto k00 = static_cast<std::uint32_t>(first + i * M + j),
@@ -1267,6 +1271,11 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
                 writer.add(vertexOf, groupOf, k00, k10, k10 + 1, patch, turned);
                 writer.add(vertexOf, groupOf, k00, k10 + 1, k00 + 1, patch, turned);
             }
+            writer.flush();
+        }
+        if (stitched) {
+            for (const std::array<std::uint32_t, 3>& t : l.triangles)
+                writer.add(vertexOf, groupOf, first + t[0], first + t[1], first + t[2], patch, turned);
             writer.flush();
         }
     }
@@ -1280,6 +1289,9 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
         for (std::size_t p = 0; p < P; ++p) {
             const PatchLayout& l = layout(p);
             if (l.gridN == 0) {
+                for (std::size_t i = 1; i <= l.coreN; ++i)
+                    for (std::size_t j = 1; j <= l.coreM; ++j)
+                        mesh.uvs.push_back(V2(Point2(gridParameter(i, l.stitchedN), gridParameter(j, l.stitchedM))));
                 appendPoints(mesh.uvs, l.uv.data(), l.uv.size());
                 continue;
             }

@@ -140,7 +140,8 @@ NetBounds netBounds(const glm::dvec4* net, std::size_t rows, std::size_t cols, b
                     for (std::size_t j = 0; j < diff.cols; ++j) diff.at(i, j) = diff.at(i + 1, j) - diff.at(i, j);
                 diff.rows -= 1;
             }
-            if (k + l == 0) continue;
+            // A polynomial net's bounds use no first difference.
+            if (k + l == 0 || (k + l == 1 && !rational)) continue;
             double q2 = 0.0, wMax = 0.0;
             Vec3 centre(0.0);
             const bool atCentre = k + l == 2 && !rational;
@@ -151,7 +152,7 @@ NetBounds netBounds(const glm::dvec4* net, std::size_t rows, std::size_t cols, b
                     const glm::dvec4& e = diff.at(i, j);
                     const Vec3 x(e);
                     q2 = std::max(q2, glm::dot(x, x));
-                    wMax = std::max(wMax, std::abs(e.w));
+                    if (rational) wMax = std::max(wMax, std::abs(e.w));
                     if (atCentre) centre += (Bu[i] * Bv[j]) * x;
                 }
             const double factor = falling(m, static_cast<int>(k)) * falling(n, static_cast<int>(l));
