@@ -51,15 +51,6 @@ void reserveEndCaps(const PlanarFill& fill, std::size_t q, bool withUvs, std::si
     if (withUvs) mesh.uvIndices.reserve(corners + capCorners);
 }
 
-/// Normal indices for a surface written without them whose normals are
-/// numbered like its vertices (no creased points): a copy of its vertex
-/// indices, for the caps to extend. One copy of the array costs a fraction
-/// of what the grid writer spends producing normal indices corner by corner.
-template <class Real>
-void indexNormalsLikeVertices(BasicMesh<Real>& mesh) {
-    mesh.normalIndices.assign(mesh.indices.begin(), mesh.indices.end());
-}
-
 /// Appends the two planar caps of a closed profile of q points: its region
 /// `fill` (fillProfile) at the start and at the end of the surface, sharing
 /// the end rings' vertices. place(end, p) is where profile point p (its xy)

@@ -44,8 +44,14 @@ struct QuadGrid {
     bool plainIds = false;
 };
 
+/// How writeQuadGrid fills mesh.normalIndices: not at all (normals are
+/// per vertex), from normalId (creases give a point several normals), or
+/// with the vertex indices themselves (normals numbered like the vertices,
+/// and others, a cap's, still to be indexed after them).
+enum class NormalIndexing { None, Separate, AsVertices };
+
 /// Writes the triangles of the grid, ring by ring with the point index
-/// fastest, into mesh.indices (and normalIndices when `separateNormals`,
+/// fastest, into mesh.indices (and normalIndices as `normals` says,
 /// uvIndices when grid.uvColumns > 0). vertexId(ring, point) and
 /// normalId(ring, point, arriving) give the indices of a corner; `arriving`
 /// is true at the corner where a quad's edge ends (point i + 1). Triangles
@@ -58,15 +64,17 @@ struct QuadGrid {
 /// skipped the parts are then moved together, in order. So the result is
 /// the same for any thread count, and the ids must be pure functions.
 template <bool kMayCollapse, class Real, class VertexId, class NormalId>
-void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, bool separateNormals,
+void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, NormalIndexing normals,
                    BasicMesh<Real>& mesh) {
+    const bool separateNormals = normals == NormalIndexing::Separate;
+    const bool normalIndices = normals != NormalIndexing::None;
     const std::size_t ringBands = g.wrapRings ? g.rings : (g.rings > 0 ? g.rings - 1 : 0);
     const std::size_t pointBands = g.wrapPoints ? g.points : (g.points > 0 ? g.points - 1 : 0);
     const std::size_t bandCorners = 6 * pointBands;
     const std::size_t maxCorners = bandCorners * ringBands;
     // The grid owns all three index arrays: the unused ones are left empty.
     mesh.indices.resize(maxCorners);
-    mesh.normalIndices.resize(separateNormals ? maxCorners : 0);
+    mesh.normalIndices.resize(normalIndices ? maxCorners : 0);
     mesh.uvIndices.resize(g.uvColumns > 0 ? maxCorners : 0);
 
     struct Corner {
@@ -82,6 +90,7 @@ void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, bool
             if (kMayCollapse && (c0.v == c1.v || c1.v == c2.v || c0.v == c2.v)) return;
             vi[n] = c0.v, vi[n + 1] = c1.v, vi[n + 2] = c2.v;
             if (separateNormals) ni[n] = c0.normal, ni[n + 1] = c1.normal, ni[n + 2] = c2.normal;
+            if (normals == NormalIndexing::AsVertices) ni[n] = c0.v, ni[n + 1] = c1.v, ni[n + 2] = c2.v;
             if (g.uvColumns > 0) ti[n] = c0.uv, ti[n + 1] = c1.uv, ti[n + 2] = c2.uv;
             n += 3;
         };
@@ -108,10 +117,12 @@ void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, bool
         }
         return n - bandCorners * j0;
     };
-    // Ring-major vertices and nothing else: six indices a quad by arithmetic.
+    // Ring-major vertices and nothing else: six indices a quad by
+    // arithmetic (each band copied as normal indices, AsVertices).
     const bool plain = g.plainIds && !kMayCollapse && !separateNormals && g.uvColumns == 0;
     auto writePlainBands = [&](std::size_t j0, std::size_t j1) {
         std::uint32_t* vi = mesh.indices.data() + bandCorners * j0;
+        std::uint32_t* ni = normalIndices ? mesh.normalIndices.data() + bandCorners * j0 : nullptr;
         const auto P = static_cast<std::uint32_t>(g.points);
         for (std::size_t j = j0; j < j1; ++j) {
             const auto a0 = static_cast<std::uint32_t>(j * g.points);
@@ -125,6 +136,10 @@ void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, bool
             };
             for (std::uint32_t i = 0; i + 1 < P; ++i) quad(a0 + i, a0 + i + 1, c0 + i, c0 + i + 1);
             if (g.wrapPoints && P > 0) quad(a0 + P - 1, a0, c0 + P - 1, c0);
+            if (ni) {  // the band just written, from the cache
+                std::memcpy(ni, vi - bandCorners, bandCorners * sizeof(std::uint32_t));
+                ni += bandCorners;
+            }
         }
         return bandCorners * (j1 - j0);
     };
@@ -144,7 +159,7 @@ void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, bool
         n += written[k];
     }
     mesh.indices.resize(n);
-    if (separateNormals) mesh.normalIndices.resize(n);
+    if (normalIndices) mesh.normalIndices.resize(n);
     if (g.uvColumns > 0) mesh.uvIndices.resize(n);
 }
 

@@ -302,7 +302,7 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
     // Caps need normals of their own, so corners index normals separately;
     // without creases the grid's normals are numbered like its vertices
     // (ordinary points ring-major, then the poles), and its normal indices
-    // are a copy of its vertex indices.
+    // are its vertex indices, written beside them.
 
     // Triangles, ring by ring, band i fastest (the course's order).
     detail::QuadGrid grid = detail::profileGrid(profile, rings, withUvs);
@@ -316,13 +316,15 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
     auto vertexId = [&](std::size_t j, std::size_t i) {
         return pole[i] ? poleBase + column[i] : static_cast<std::uint32_t>(j) * cols + column[i];
     };
+    const detail::NormalIndexing normalIndexing =
+        anyCrease ? detail::NormalIndexing::Separate
+                  : (capped ? detail::NormalIndexing::AsVertices : detail::NormalIndexing::None);
     if (poleList.empty())
-        detail::writeQuadGrid<false>(grid, vertexId, normalId, anyCrease, mesh);
+        detail::writeQuadGrid<false>(grid, vertexId, normalId, normalIndexing, mesh);
     else
-        detail::writeQuadGrid<true>(grid, vertexId, normalId, anyCrease, mesh);
+        detail::writeQuadGrid<true>(grid, vertexId, normalId, normalIndexing, mesh);
 
     if (capped) {
-        if (!anyCrease) detail::indexNormalsLikeVertices(mesh);
         // Out of the solid: back along the turn at the first ring, forward at
         // the last (the turn runs along turnSign·sideSign·e_⊥ through the
         // profile's plane). A counter-clockwise triangle of the profile's

@@ -195,7 +195,10 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
 
     // Caps need normals of their own, so corners index normals separately;
     // without creases the grid's normals are numbered like its vertices, and
-    // its normal indices are a copy of its vertex indices.
+    // its normal indices are its vertex indices, written beside them.
+    const detail::NormalIndexing normalIndexing =
+        anyCrease ? detail::NormalIndexing::Separate
+                  : (capped ? detail::NormalIndexing::AsVertices : detail::NormalIndexing::None);
     detail::QuadGrid grid = detail::profileGrid(profile, r, withUvs);
     grid.wrapRings = closedSweep;
     grid.forward = forward;
@@ -205,9 +208,8 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
         [&](std::size_t j, std::size_t i, bool arriving) {
             return static_cast<std::uint32_t>(j * slots + (arriving ? slotIn[i] : slotOut[i]));
         },
-        anyCrease, mesh);
+        normalIndexing, mesh);
     if (capped) {
-        if (!anyCrease) detail::indexNormalsLikeVertices(mesh);
         // A counter-clockwise triangle of the profile's plane faces N × B = T:
         // the end cap keeps its order, the start cap (facing -T) reverses it.
         const detail::CapEnd ends[2] = {{-sweep[0].tangent, false}, {sweep[r - 1].tangent, true}};
