@@ -1080,7 +1080,9 @@ double writeLimit(const std::string& path, const std::vector<unsigned char>& fro
     return std::min(whole, pieces);
 }
 
-void runW5Formats(const Settings& s, const Mesh& mesh) {
+/// `variant`: "" for the one-thread rows, "2t" beside them on two threads
+/// (the rows are swept-stl, swept-stl-2t, ...).
+void runW5Formats(const Settings& s, const Mesh& mesh, std::string_view variant = {}) {
     ::mkdir(kOutputDir, 0777);
     const std::vector<NamedMesh> meshes = {{"w3", &mesh, false}};
     std::vector<unsigned char> bytes;  // write(2)'s source, touched once
@@ -1142,10 +1144,11 @@ void runW5Formats(const Settings& s, const Mesh& mesh) {
         char extra[160];
         std::snprintf(extra, sizeof extra, " bytes=%llu write2_MB/s=%.1f of_write2=%.3f",
                       static_cast<unsigned long long>(size), megabytes / limit.median(), ratio);
-        printResult(s, "W5F", peerName(name), "MB/s", megabytes, t,
+        const std::string row = variant.empty() ? name : name + "-" + std::string(variant);
+        printResult(s, "W5F", peerName(row), "MB/s", megabytes, t,
                     "writeMeshFile+AtomicFile triangles=" + std::to_string(mesh.triangleCount()) + extra);
         note("W5F %s: %llu bytes, median %.4f s, %.1f MB/s; write(2) of the same bytes %.1f MB/s: %.2f of it\n",
-             name.c_str(), static_cast<unsigned long long>(size), t.median(), megabytes / t.median(),
+             row.c_str(), static_cast<unsigned long long>(size), t.median(), megabytes / t.median(),
              megabytes / limit.median(), ratio);
         // The file is what its format says: its size from the counts.
         if (format == MeshFormat::Stl)
@@ -1369,13 +1372,15 @@ int main() {
         releaseFreedPages();
         runW4(s, peerName("fresh"), true);
     }
-    // The same meshes and file on two threads (math/parallel.h): the rows
-    // of WORKLOADS.md are one-thread, these stand beside them.
+    // The same meshes and files on two threads (math/parallel.h): the rows
+    // of WORKLOADS.md are one-thread, these stand beside them. The binary
+    // writers then format and write their blocks on both (block_writer.h),
+    // as the swept program does on a machine of two cores.
     if (std::thread::hardware_concurrency() >= 2) {
         setThreadCount(2);
         note("swept-peers: W3, W4 and W5 again on 2 threads\n");
         std::optional<SurfaceMesh<float>> w3two;
-        if (s.runs("W3") || s.runs("W5")) {
+        if (s.runs("W3") || s.runs("W5") || s.runs("W5F")) {
             releaseFreedPages();
             w3two = runW3(s, peerName("2t"), false, s.runs("W3"));
         }
@@ -1384,6 +1389,7 @@ int main() {
             runW4(s, peerName("2t"), false);
         }
         if (s.runs("W5")) runW5(s, w3two->mesh, peerName("2t"));
+        if (s.runs("W5F")) runW5Formats(s, w3two->mesh, "2t");
         w3two.reset();
         if (s.runs("W3")) {
             releaseFreedPages();
