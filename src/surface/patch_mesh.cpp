@@ -1345,6 +1345,26 @@ void spreadOverSpans(std::vector<double>& t, const std::vector<double>& ends, st
     t.back() = ends.back();
 }
 
+/// Calls quad(g00, g10, k00, k10) for every quad of patch (a, b), row by
+/// row, on a surface grid of patches of N × M samples, SV of them along v
+/// (rows of WV = SV (M - 1) + 1 points): g00 is the grid point (I, J) of the quad's first
+/// corner (at I·WV + J), g10 the next along u, k00 and k10 their samples'
+/// numbers (the patch's samples numbered from patch·N·M, row by row).
+template <class Quad>
+void forEachGridQuad(std::size_t a, std::size_t b, std::size_t SV, std::size_t N, std::size_t M, const Quad& quad) {
+    const std::size_t WV = SV * (M - 1) + 1;
+    const auto first = static_cast<std::uint32_t>((a * SV + b) * N * M);
+    for (std::size_t i = 0; i + 1 < N; ++i) {
+        const std::size_t g0 = (a * (N - 1) + i) * WV + b * (M - 1);
+        const auto k0 = static_cast<std::uint32_t>(first + i * M);
+        for (std::size_t j = 0; j + 1 < M; ++j) {
+            const std::size_t g00 = g0 + j;
+            const auto k00 = k0 + static_cast<std::uint32_t>(j);
+            quad(g00, g00 + WV, k00, k00 + static_cast<std::uint32_t>(M));
+        }
+    }
+}
+
 /// The triangles of the SU × SV patches of N × M samples on a surface grid
 /// (point (I, J) is vertex id[I·WV + J], its normal gid[...]), patch by
 /// patch as meshPatches writes them, turned if `turned`; uv index: the
@@ -1353,7 +1373,7 @@ template <class Real>
 void emitGridTriangles(BasicMesh<Real>& mesh, std::vector<std::uint32_t>& trianglePatch, bool uvs, std::size_t SU,
                        std::size_t SV, std::size_t N, std::size_t M, const std::uint32_t* id, const std::uint32_t* gid,
                        bool turned) {
-    const std::size_t WV = SV * (M - 1) + 1, P = SU * SV;
+    const std::size_t P = SU * SV;
     const std::size_t triangles = 2 * P * (N - 1) * (M - 1);
     mesh.indices.reserve(3 * triangles);
     mesh.normalIndices.reserve(3 * triangles);
@@ -1363,22 +1383,63 @@ void emitGridTriangles(BasicMesh<Real>& mesh, std::vector<std::uint32_t>& triang
     for (std::size_t a = 0; a < SU; ++a)
         for (std::size_t b = 0; b < SV; ++b) {
             const auto patch = static_cast<std::uint32_t>(a * SV + b);
-            const auto first = static_cast<std::uint32_t>(patch * N * M);
-            for (std::size_t i = 0; i + 1 < N; ++i) {
-                // Row i of the patch: its samples' vertices and normals
-                // through the grid (point (I, J) at I·WV + J), the uv index
-                // the sample's own number.
-                const std::size_t g0 = (a * (N - 1) + i) * WV + b * (M - 1);
-                const auto k0 = static_cast<std::uint32_t>(first + i * M);
-                for (std::size_t j = 0; j + 1 < M; ++j) {
-                    const std::size_t g00 = g0 + j, g10 = g00 + WV;
-                    const auto k00 = k0 + static_cast<std::uint32_t>(j), k10 = k00 + static_cast<std::uint32_t>(M);
-                    writer.addAt(id, gid, g00, g10, g10 + 1, k00, k10, k10 + 1, patch, turned);
-                    writer.addAt(id, gid, g00, g10 + 1, g00 + 1, k00, k10 + 1, k00 + 1, patch, turned);
-                }
-                writer.flush();
-            }
+            forEachGridQuad(a, b, SV, N, M,
+                            [&](std::size_t g00, std::size_t g10, std::uint32_t k00, std::uint32_t k10) {
+                                writer.addAt(id, gid, g00, g10, g10 + 1, k00, k10, k10 + 1, patch, turned);
+                                writer.addAt(id, gid, g00, g10 + 1, g00 + 1, k00, k10 + 1, k00 + 1, patch, turned);
+                            });
+            writer.flush();
         }
+}
+
+/// What meshSurfaceStrips learns from one strip's samples: their box, sum
+/// and finiteness, the closest two neighbours (see meshSurfaceStrips), the
+/// strip's signed volume about o and area vector, and its directionless and
+/// border vertices, in order.
+struct StripLook {
+    Point3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()}, sum{0.0};
+    double notFinite = 0.0, closest = std::numeric_limits<double>::infinity(), volume = 0.0;
+    Vec3 area{0.0};
+    std::vector<std::uint32_t> directionless, border;
+    std::vector<Point3> borderPoint;
+};
+
+/// meshSurfaceStrips' triangles: those of the SU × SV patches of N × M
+/// samples, patch by patch as emitGridTriangles writes them (point (I, J)
+/// is vertex and normal id[I·WV + J], the uv index the sample's number),
+/// none skipped (no sample welds), each strip of patches on a thread of its
+/// own at its place.
+template <class Real>
+void emitStripTriangles(BasicMesh<Real>& mesh, std::vector<std::uint32_t>& trianglePatch, bool uvs, std::size_t SU,
+                        std::size_t SV, std::size_t N, std::size_t M, const std::uint32_t* id, bool turned) {
+    const std::size_t perPatch = 2 * (N - 1) * (M - 1), triangles = SU * SV * perPatch;
+    mesh.indices.resize(3 * triangles);
+    mesh.normalIndices.resize(3 * triangles);
+    mesh.uvIndices.resize(uvs ? 3 * triangles : 0);
+    trianglePatch.resize(triangles);
+    parallelFor(SU, 1, [&](std::size_t a0, std::size_t a1) {
+        for (std::size_t a = a0; a < a1; ++a)
+            for (std::size_t b = 0; b < SV; ++b) {
+                const auto patch = static_cast<std::uint32_t>(a * SV + b);
+                std::uint32_t* v = mesh.indices.data() + 3 * perPatch * patch;
+                std::uint32_t* n = mesh.normalIndices.data() + 3 * perPatch * patch;
+                std::uint32_t* t = uvs ? mesh.uvIndices.data() + 3 * perPatch * patch : nullptr;
+                std::fill(trianglePatch.begin() + static_cast<std::ptrdiff_t>(perPatch * patch),
+                          trianglePatch.begin() + static_cast<std::ptrdiff_t>(perPatch * (patch + 1)), patch);
+                const auto triangle = [&](std::size_t g0, std::size_t g1, std::size_t g2, std::uint32_t s0,
+                                          std::uint32_t s1, std::uint32_t s2) {
+                    if (turned) std::swap(g1, g2), std::swap(s1, s2);
+                    v[0] = n[0] = id[g0], v[1] = n[1] = id[g1], v[2] = n[2] = id[g2];
+                    v += 3, n += 3;
+                    if (t) t[0] = s0, t[1] = s1, t[2] = s2, t += 3;
+                };
+                forEachGridQuad(a, b, SV, N, M,
+                                [&](std::size_t g00, std::size_t g10, std::uint32_t k00, std::uint32_t k10) {
+                                    triangle(g00, g10, g10 + 1, k00, k10, k10 + 1);
+                                    triangle(g00, g10 + 1, g00 + 1, k00, k10 + 1, k00 + 1);
+                                });
+            }
+    });
 }
 
 /// meshSurfaceGrid for an open surface, a strip of patches at a time: the
@@ -1387,9 +1448,16 @@ void emitGridTriangles(BasicMesh<Real>& mesh, std::vector<std::uint32_t>& triang
 /// there while it is in the cache, straight into the mesh. Every border
 /// point is taken as a vertex of its own; when one turns out to weld
 /// (a seam, a pole) this gives up (false) and meshSurfaceGrid decides.
+///
+/// The strips run on every thread, each writing its vertices at their
+/// places (known from the counts) and keeping what it learns apart; those
+/// are then joined in the strips' order, and the triangles and uvs are
+/// written a strip or a patch at a time on every thread. So the mesh is
+/// the same whatever the number of threads.
 template <class Real>
 bool meshSurfaceStrips(const NurbsSurface& surface, const PatchMeshParams& params, PatchMesh<Real>& out) {
     using V3 = typename BasicMesh<Real>::Vec3R;
+    using V2 = typename BasicMesh<Real>::Vec2R;
     if (params.tolerance || params.samplesU < 3 || params.samplesV < 3 || std::isnan(params.weldTolerance) ||
         std::isnan(params.smoothAngle))
         return false;
@@ -1399,82 +1467,119 @@ bool meshSurfaceStrips(const NurbsSurface& surface, const PatchMeshParams& param
     const std::size_t SU = endsU.size() - 1, SV = endsV.size() - 1, N = params.samplesU, M = params.samplesV;
     const std::size_t P = SU * SV, WU = SU * (N - 1) + 1, WV = SV * (M - 1) + 1;
     if (N * M > std::numeric_limits<std::uint32_t>::max() / P) return false;
-    const std::size_t points = WU * WV;
+    const std::size_t points = WU * WV, stripSamples = N * WV;
 
     detail::PatchMeshWork& work = out.workspace.work();
     std::vector<double>&gu = work.tu, &gv = work.tv;
     spreadOverSpans(gu, endsU, N);
     spreadOverSpans(gv, endsV, M);
     const detail::SurfaceGridRows grid(surface, gu, gv);
-    Point3* const position = work.position.ensure(N * WV);  // one strip's rows
-    Vec3* const normal = work.normal.ensure(N * WV);
     std::uint32_t* const id = work.vertexOf.ensure(points);
+    Point3* const firstPosition = work.position.ensure(stripSamples);  // one strip's rows, the calling thread's
+    Vec3* const firstNormal = work.normal.ensure(stripSamples);
 
     clear(out);
     BasicMesh<Real>& mesh = out.mesh;
-    mesh.positions.reserve(points);
-    mesh.normals.reserve(points);
+    mesh.positions.resize(points);
+    mesh.normals.resize(points);
+    // The signed volume about a point near the surface (its first control
+    // point; the box's centre is not known yet) and the area vector: moved
+    // to the centroid below.
+    const Point3 o(surface.points.front());
+    // Strip a's vertices start after the rows of the strips before it (the
+    // first has N, each other N - 1: it shares its first row); inside a
+    // strip, patch b's columns after those of the patches before it (M for
+    // the first, M - 1 for each other).
+    const auto stripBase = [&](std::size_t a) { return (a == 0 ? 0 : N + (a - 1) * (N - 1)) * WV; };
+    const auto columnBase = [&](std::size_t b) { return b == 0 ? 0 : M + (b - 1) * (M - 1); };
+    const auto onBorder = [&](std::size_t I, std::size_t J) { return I == 0 || I + 1 == WU || J == 0 || J + 1 == WV; };
+    std::vector<StripLook> strips(SU);
+    const unsigned ranges = rangeCount(SU, std::max<std::size_t>(1, (std::size_t(1) << 15) / stripSamples));
+    parallelForRanges(SU, std::max(1u, ranges), [&](unsigned k, std::size_t begin, std::size_t end) {
+        std::vector<Point3> ownPosition;
+        std::vector<Vec3> ownNormal;
+        if (k > 0) {
+            ownPosition.resize(stripSamples);
+            ownNormal.resize(stripSamples);
+        }
+        Point3* const position = k == 0 ? firstPosition : ownPosition.data();
+        Vec3* const normal = k == 0 ? firstNormal : ownNormal.data();
+        for (std::size_t a = begin; a < end; ++a) {
+            StripLook& look = strips[a];
+            const std::size_t r0 = a * (N - 1);
+            grid.rows(r0, r0 + N, position, normal);
+            for (std::size_t i = a > 0 ? 1 : 0; i < N; ++i) {
+                const Point3* row = position + i * WV;
+                for (std::size_t J = 0; J < WV; ++J) {
+                    const double sum = row[J].x + row[J].y + row[J].z;
+                    look.notFinite += sum - sum;
+                    look.lo = glm::min(look.lo, row[J]);
+                    look.hi = glm::max(look.hi, row[J]);
+                }
+                const std::size_t I = r0 + i;
+                if (I > 0 && I + 1 < WU)
+                    for (std::size_t J = 0; J + 1 < WV; ++J)
+                        look.closest = std::min(look.closest, distance2(row[J], row[J + 1]));
+            }
+            if (!(look.notFinite == 0.0)) continue;  // the join gives up
+            for (std::size_t i = 0; i + 1 < N; ++i) {
+                const Point3* row = position + i * WV;
+                for (std::size_t J = 1; J + 1 < WV; ++J)
+                    look.closest = std::min(look.closest, distance2(row[J], row[J + WV]));
+                // Every quad of the strip: no point welds, so no triangle is lost.
+                for (std::size_t J = 0; J + 1 < WV; ++J) {
+                    const Vec3 A = row[J] - o, B = row[J + WV] - o, C = row[J + WV + 1] - o, D = row[J + 1] - o;
+                    look.volume += glm::dot(A, glm::cross(C, D - B));
+                    look.area += glm::cross(C - A, D - B);
+                }
+            }
+            // The strip's patches in order, each its new points row by row.
+            const std::size_t i0 = a > 0 ? 1 : 0, rows = N - i0;
+            for (std::size_t b = 0; b < SV; ++b) {
+                const std::size_t J0 = b * (M - 1) + (b > 0 ? 1 : 0), J1 = (b + 1) * (M - 1) + 1, width = J1 - J0;
+                for (std::size_t i = i0; i < N; ++i) {
+                    const std::size_t I = r0 + i;
+                    const Point3* row = position + i * WV;
+                    const Vec3* rowNormal = normal + i * WV;
+                    const std::size_t v0 = stripBase(a) + rows * columnBase(b) + (i - i0) * width;
+                    for (std::size_t J = J0; J < J1; ++J) {
+                        const auto v = static_cast<std::uint32_t>(v0 + (J - J0));
+                        id[I * WV + J] = v;
+                        look.sum += row[J];
+                        mesh.positions[v] = V3(row[J]);
+                        mesh.normals[v] = V3(rowNormal[J]);
+                        if (rowNormal[J] == Vec3(0.0)) look.directionless.push_back(v);
+                        if (onBorder(I, J)) {
+                            look.border.push_back(v);
+                            look.borderPoint.push_back(row[J]);
+                        }
+                    }
+                }
+            }
+        }
+    });
+
+    // The strips' looks joined in order.
+    Point3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity()), sum(0.0);
+    double closest = std::numeric_limits<double>::infinity(), volume = 0.0;
+    Vec3 area(0.0);
     std::vector<std::uint32_t>& directionless = work.directionless;
     directionless.clear();
     std::vector<std::uint32_t>& border = work.owner;  // the border's vertices, in order
     border.clear();
     std::vector<Point3>& borderPoint = work.points;  // and where they are
     borderPoint.clear();
-    Point3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity()), sum(0.0);
-    double notFinite = 0.0, closest = std::numeric_limits<double>::infinity();
-    // The signed volume about the first point (the box's centre is not
-    // known yet) and the area vector: moved to the centroid below.
-    Point3 o(0.0);
-    double volume = 0.0;
-    Vec3 area(0.0);
-    const auto onBorder = [&](std::size_t I, std::size_t J) { return I == 0 || I + 1 == WU || J == 0 || J + 1 == WV; };
-    for (std::size_t a = 0; a < SU; ++a) {
-        const std::size_t r0 = a * (N - 1);
-        grid.rows(r0, r0 + N, position, normal);
-        if (a == 0) o = position[0];
-        for (std::size_t i = a > 0 ? 1 : 0; i < N; ++i) {
-            const Point3* row = position + i * WV;
-            for (std::size_t J = 0; J < WV; ++J) {
-                const double s = row[J].x + row[J].y + row[J].z;
-                notFinite += s - s;
-                lo = glm::min(lo, row[J]);
-                hi = glm::max(hi, row[J]);
-            }
-            const std::size_t I = r0 + i;
-            if (I > 0 && I + 1 < WU)
-                for (std::size_t J = 0; J + 1 < WV; ++J) closest = std::min(closest, distance2(row[J], row[J + 1]));
-        }
-        if (!(notFinite == 0.0)) return false;
-        for (std::size_t i = 0; i + 1 < N; ++i) {
-            const Point3* row = position + i * WV;
-            for (std::size_t J = 1; J + 1 < WV; ++J) closest = std::min(closest, distance2(row[J], row[J + WV]));
-            // Every quad of the strip: no point welds, so no triangle is lost.
-            for (std::size_t J = 0; J + 1 < WV; ++J) {
-                const Vec3 A = row[J] - o, B = row[J + WV] - o, C = row[J + WV + 1] - o, D = row[J + 1] - o;
-                volume += glm::dot(A, glm::cross(C, D - B));
-                area += glm::cross(C - A, D - B);
-            }
-        }
-        // The strip's patches in order, each its new points row by row.
-        for (std::size_t b = 0; b < SV; ++b)
-            for (std::size_t i = a > 0 ? 1 : 0; i < N; ++i) {
-                const std::size_t I = r0 + i, J0 = b * (M - 1) + (b > 0 ? 1 : 0), J1 = (b + 1) * (M - 1) + 1;
-                const Point3* row = position + i * WV;
-                const Vec3* rowNormal = normal + i * WV;
-                const auto v0 = static_cast<std::uint32_t>(mesh.positions.size());
-                for (std::size_t J = J0; J < J1; ++J) {
-                    const auto v = v0 + static_cast<std::uint32_t>(J - J0);
-                    id[I * WV + J] = v;
-                    sum += row[J];
-                    if (rowNormal[J] == Vec3(0.0)) directionless.push_back(v);
-                    if (onBorder(I, J)) {
-                        border.push_back(v);
-                        borderPoint.push_back(row[J]);
-                    }
-                }
-                appendPoints(mesh.positions, row + J0, J1 - J0);
-                appendPoints(mesh.normals, rowNormal + J0, J1 - J0);
-            }
+    for (const StripLook& look : strips) {
+        if (!(look.notFinite == 0.0)) return false;
+        lo = glm::min(lo, look.lo);
+        hi = glm::max(hi, look.hi);
+        sum += look.sum;
+        closest = std::min(closest, look.closest);
+        volume += look.volume;
+        area += look.area;
+        directionless.insert(directionless.end(), look.directionless.begin(), look.directionless.end());
+        border.insert(border.end(), look.border.begin(), look.border.end());
+        borderPoint.insert(borderPoint.end(), look.borderPoint.begin(), look.borderPoint.end());
     }
 
     // Now the box and the weld distance: no two neighbours and no two
@@ -1511,10 +1616,23 @@ bool meshSurfaceStrips(const NurbsSurface& surface, const PatchMeshParams& param
     }
     std::fill(out.turned.begin(), out.turned.end(), static_cast<std::uint8_t>(turned ? 1 : 0));
     if (turned)
-        for (V3& n : mesh.normals) n = -n;
-    emitGridTriangles(mesh, out.trianglePatch, params.uvs, SU, SV, N, M, id, id, turned);
+        parallelFor(points, std::size_t(1) << 15, [&](std::size_t v0, std::size_t v1) {
+            for (std::size_t v = v0; v < v1; ++v) mesh.normals[v] = -mesh.normals[v];
+        });
+    emitStripTriangles(mesh, out.trianglePatch, params.uvs, SU, SV, N, M, id, turned);
     finishNormals(mesh, std::vector<WeldedGroup>{}, directionless, turned);
-    if (params.uvs) gridUvs(mesh.uvs, P, N, M);
+    if (params.uvs) {
+        // Each patch's own (u, v), the same block for every patch.
+        mesh.uvs.resize(P * N * M);
+        std::vector<V2> block;
+        block.reserve(N * M);
+        for (std::size_t i = 0; i < N; ++i)
+            for (std::size_t j = 0; j < M; ++j) block.push_back(V2(gridParameter(i, N), gridParameter(j, M)));
+        parallelFor(P, std::max<std::size_t>(1, (std::size_t(1) << 15) / (N * M)), [&](std::size_t p0, std::size_t p1) {
+            for (std::size_t p = p0; p < p1; ++p)
+                std::copy(block.begin(), block.end(), mesh.uvs.begin() + static_cast<std::ptrdiff_t>(p * N * M));
+        });
+    }
     return true;
 }
 

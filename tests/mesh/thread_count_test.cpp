@@ -89,7 +89,8 @@ TEST(ParallelFor, AnExceptionComesBackAfterEveryRangeIsDone) {
 
 /// Large enough that every builder splits its rings at 2 and 7 threads:
 /// poles, creases, uvs, screws and partial turns with caps, a turned axis,
-/// a closed sweep, and a sweep with twist and scale and caps.
+/// a closed sweep, a sweep with twist and scale and caps, and a B-spline
+/// surface of three knot spans each way (meshSurface's strips).
 constexpr const char* kModel = R"(
 bez2 thread 10 13
 [0.5 -0.2] [0.5 -0.2] [0.8 -0.05] [0.8 -0.05]
@@ -121,6 +122,8 @@ bez2 band 40 13
 [-0.4 -0.06] [0.4 -0.06] [0.4 -0.06]
 bez3 arc 3000 4 [-2 0 0] [-1 1.5 0] [1 1.5 0] [2 0 0]
 gcyl ribbon band arc twist=180 scale=1,0.5,1
+
+nsurf hills 120 3 3 6 6 [0 0 -0.6] [0 1 0.3] [0 2 -0.3] [0 3 0.6] [0 4 0.0] [0 5 -0.6] [1 0 0.0] [1 1 -0.6] [1 2 0.3] [1 3 -0.3] [1 4 0.6] [1 5 0.0] [2 0 0.6] [2 1 0.0] [2 2 -0.6] [2 3 0.3] [2 4 -0.3] [2 5 0.6] [3 0 -0.3] [3 1 0.6] [3 2 0.0] [3 3 -0.6] [3 4 0.3] [3 5 -0.3] [4 0 0.3] [4 1 -0.3] [4 2 0.6] [4 3 0.0] [4 4 -0.6] [4 5 0.3] [5 0 -0.6] [5 1 0.3] [5 2 -0.3] [5 3 0.6] [5 4 0.0] [5 5 -0.6]
 
 patch tiles 250 2 2 36
 [0 0 0.0] [0 1 0.0] [0 2 -0.0] [1 0 0.252] [1 1 0.136] [1 2 -0.105] [2 0 0.273] [2 1 0.147] [2 2 -0.114]

@@ -315,7 +315,10 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
 /// rounding, and where patches meet the normal is the surface's rather than
 /// the mean of the patches' (the same, to rounding, on a C1 surface). Where
 /// two neighbouring samples are within the weld distance, or along a seam
-/// the patches run the same way (a Möbius band), meshPatches decides.
+/// the patches run the same way (a Möbius band), meshPatches decides. An
+/// open surface is sampled, and its triangles and uvs written, a strip of
+/// knot spans at a time on every thread (math/parallel.h), each at its
+/// place: the mesh is the same, bit for bit, whatever the thread count.
 template <class Real>
 [[nodiscard]] std::optional<PatchMesh<Real>> meshSurface(const NurbsSurface& surface,
                                                          const PatchMeshParams& params = {});
