@@ -33,6 +33,8 @@
 #include "swept/curve/batch.h"
 #include "swept/curve/bspline.h"
 #include "swept/curve/cubic_polynomial.h"
+#include "swept/curve/nurbs.h"
+#include "swept/math/binomial.h"
 #include "swept/math/interval.h"
 
 #undef HWY_TARGET_INCLUDE
@@ -65,7 +67,8 @@ constexpr std::size_t kGroup = 64;
 /// derivative k (0..2), coordinate j of parameter l at jets[(3 k + j) kGroup + l].
 struct SpanGroup {
     const double* knots = nullptr;
-    const double* points = nullptr;  // x, y, z of each control point
+    const double* points = nullptr;   // x, y, z of each control point
+    const double* weights = nullptr;  // of each control point (NURBS), or null
     int degree = 0;
     std::size_t span = 0;
     const double* u = nullptr;
@@ -231,7 +234,10 @@ HWY_INLINE std::size_t evaluateRun(D d, const Job& job, std::size_t i) {
 /// The jets of one vector of parameters uv on the span of `g`: the NURBS
 /// Book's A2.3 (basisDerivativesInto in bspline.cpp) with every lane's own
 /// u and the knots broadcast, the same operations in the same order, then
-/// C^(k) = sum_j N^(k)_{span-p+j} P_{span-p+j} as evalWithDerivatives adds it.
+/// C^(k) = sum_j N^(k)_{span-p+j} P_{span-p+j} as evalWithDerivatives adds it;
+/// for a NURBS (g.weights) the homogeneous sums A^(k) = sum_j (N^(k)_j w_j) P_j
+/// and w^(k) = sum_j N^(k)_j w_j and then C^(k) = (A^(k) - sum_{i=1..k}
+/// C(k, i) w^(i) C^(k-i)) / w, as the NURBS evalWithDerivatives does (nurbs.cpp).
 template <class D>
 HWY_INLINE void spanJets(D d, const SpanGroup& g, hn::Vec<D> uv, double* HWY_RESTRICT jets, std::size_t stride) {
     using V = hn::Vec<D>;
@@ -293,6 +299,30 @@ HWY_INLINE void spanJets(D d, const SpanGroup& g, hn::Vec<D> uv, double* HWY_RES
     }
     // The sums, from zero as Jet starts.
     const double* P = g.points + (span - static_cast<std::size_t>(p)) * 3;
+    if (g.weights) {
+        const double* w = g.weights + (span - static_cast<std::size_t>(p));
+        V A[3][3], W[3];
+        for (int k = 0; k < 3; ++k) {
+            for (int c = 0; c < 3; ++c) A[k][c] = hn::Zero(d);
+            W[k] = hn::Zero(d);
+            for (int j = 0; j <= p; ++j) {
+                const V nw = hn::Mul(ders[k][j], hn::Set(d, w[j]));
+                for (int c = 0; c < 3; ++c)
+                    A[k][c] = hn::Add(A[k][c], hn::Mul(nw, hn::Set(d, P[static_cast<std::size_t>(j) * 3 + c])));
+                W[k] = hn::Add(W[k], nw);
+            }
+        }
+        V C[3][3];
+        for (int k = 0; k < 3; ++k)
+            for (int c = 0; c < 3; ++c) {
+                V v = A[k][c];
+                for (int i = 1; i <= k; ++i)
+                    v = hn::Sub(v, hn::Mul(hn::Mul(hn::Set(d, binomial(k, i)), W[i]), C[k - i][c]));
+                C[k][c] = hn::Div(v, W[0]);
+                hn::StoreU(C[k][c], d, jets + static_cast<std::size_t>(3 * k + c) * stride);
+            }
+        return;
+    }
     for (int k = 0; k < 3; ++k) {
         for (int c = 0; c < 3; ++c) {
             V sum = hn::Zero(d);
@@ -440,7 +470,13 @@ void evaluateBatch(const PiecewiseCubic& c, Span<const double> u, int order, int
 
 HWY_EXPORT(evaluateSpanGroup);
 
-void evaluateBatch(const BSpline& c, Span<const double> u, int order, int dims, double* out) noexcept {
+namespace {
+
+/// evaluateBatch of a B-spline or (with its weights) a NURBS: the
+/// parameters grouped by knot span, each group through the vector kernel.
+template <class Spline>
+void evaluateSpline(const Spline& c, const double* weights, Span<const double> u, int order, int dims,
+                    double* out) noexcept {
     const std::size_t n = u.size(), d = static_cast<std::size_t>(dims);
     if (order == 0) {
         // Positions alone come from evalAt, as for every curve (a different
@@ -452,7 +488,7 @@ void evaluateBatch(const BSpline& c, Span<const double> u, int order, int dims, 
         }
         return;
     }
-    assert(validate(c) == BSplineError::None && order <= 2 && (dims == 2 || dims == 3));
+    assert(order <= 2 && (dims == 2 || dims == 3));
     const Interval domain = c.domain();
     const Span<const double> U(c.knots.data(), c.knots.size());
     const std::size_t last = c.points.size() - 1, p = static_cast<std::size_t>(c.degree), m = c.knots.size() - 1;
@@ -463,7 +499,7 @@ void evaluateBatch(const BSpline& c, Span<const double> u, int order, int dims, 
     };
     double group[batch_simd::kGroup];
     double jets[9 * batch_simd::kGroup];
-    batch_simd::SpanGroup g{c.knots.data(), &c.points[0].x, c.degree, 0, group, 0, jets};
+    batch_simd::SpanGroup g{c.knots.data(), &c.points[0].x, weights, c.degree, 0, group, 0, jets};
     for (std::size_t i = 0; i < n;) {
         const double first = std::clamp(u[i], domain.lo, domain.hi);
         if (std::isnan(first)) {  // as evalWithDerivatives does with it, whatever that is
@@ -503,6 +539,18 @@ void evaluateBatch(const BSpline& c, Span<const double> u, int order, int dims, 
         }
         i += count;
     }
+}
+
+}  // namespace
+
+void evaluateBatch(const BSpline& c, Span<const double> u, int order, int dims, double* out) noexcept {
+    assert(validate(c) == BSplineError::None);
+    evaluateSpline(c, nullptr, u, order, dims, out);
+}
+
+void evaluateBatch(const Nurbs& c, Span<const double> u, int order, int dims, double* out) noexcept {
+    assert(validate(c) == NurbsError{});
+    evaluateSpline(c, c.weights.data(), u, order, dims, out);
 }
 
 namespace {

@@ -220,15 +220,35 @@ BSpline randomBSpline(std::mt19937_64& rng, int p, std::size_t count, bool clamp
     return c;
 }
 
-TEST(BatchSimd, BSplineMatchesEvalWithDerivativesBitForBit) {
+/// The same B-spline with random weights in [0.2, 5).
+Nurbs randomNurbs(std::mt19937_64& rng, int p, std::size_t count, bool clamped) {
+    const BSpline b = randomBSpline(rng, p, count, clamped);
+    std::uniform_real_distribution<double> weight(0.2, 5.0);
+    Nurbs c;
+    c.degree = b.degree;
+    c.knots = b.knots;
+    c.points = b.points;
+    for (std::size_t i = 0; i < count; ++i) c.weights.push_back(weight(rng));
+    return c;
+}
+
+bool isValid(const BSpline& c) { return validate(c) == BSplineError::None; }
+bool isValid(const Nurbs& c) { return validate(c) == NurbsError{}; }
+
+/// evaluateBatch of random splines of degrees 1 to 5 (made by `make`),
+/// clamped and not, against evalWithDerivatives (evalAt for order 0) bit for
+/// bit, on every target: parameters at knots and between, sorted and not,
+/// some outside the domain and a NaN.
+template <class Make>
+void expectBatchMatchesScalar(Make make) {
     const BestTargetAfterwards restore;
     for (const std::string& target : batchTargets()) {
         ASSERT_TRUE(useBatchTarget(target));
         std::mt19937_64 rng(99);
         for (int p = 1; p <= 5; ++p) {
             for (bool clamped : {true, false}) {
-                const BSpline c = randomBSpline(rng, p, 9, clamped);
-                ASSERT_EQ(validate(c), BSplineError::None) << "degree " << p;
+                const auto c = make(rng, p, 9, clamped);
+                ASSERT_TRUE(isValid(c)) << "degree " << p;
                 const Interval domain = c.domain();
                 std::vector<double> knotsInside;
                 for (double k : c.knots)
@@ -277,6 +297,10 @@ TEST(BatchSimd, BSplineMatchesEvalWithDerivativesBitForBit) {
         }
     }
 }
+
+TEST(BatchSimd, BSplineMatchesEvalWithDerivativesBitForBit) { expectBatchMatchesScalar(randomBSpline); }
+
+TEST(BatchSimd, NurbsMatchesEvalWithDerivativesBitForBit) { expectBatchMatchesScalar(randomNurbs); }
 
 }  // namespace
 }  // namespace swept

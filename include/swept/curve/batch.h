@@ -24,8 +24,8 @@ namespace swept {
 /// (order + 1) n dims doubles. A 2D caller takes x and y and leaves out z.
 /// Parameters are clamped to the domain as evalAt does (the caller checks
 /// them if it must refuse those outside). B-splines and NURBS find the knot
-/// span once per parameter for all orders (evalWithDerivatives); a BSpline
-/// and a PiecewiseCubic take the vectorized overloads below instead; other
+/// span once per parameter for all orders (evalWithDerivatives); a BSpline,
+/// a Nurbs and a PiecewiseCubic take the vectorized overloads below instead; other
 /// curves use the protocol's evalAt, derivativeAt and secondDerivativeAt.
 template <class C>
 void evaluateBatch(const C& c, Span<const double> u, int order, int dims, double* out) noexcept {
@@ -129,6 +129,11 @@ void evaluateBatch(const PiecewiseCubic& c, Span<const double> u, int order, int
 /// is bit for bit evalWithDerivatives' (the same operations in the same
 /// order, no fused multiply-adds); order 0 is evalAt's, as before.
 void evaluateBatch(const BSpline& c, Span<const double> u, int order, int dims, double* out) noexcept;
+
+/// The same for a NURBS: the homogeneous sums A^(k) and w^(k) and the
+/// quotient rule (The NURBS Book, eq. 4.8) across a vector of parameters,
+/// bit for bit the NURBS evalWithDerivatives.
+void evaluateBatch(const Nurbs& c, Span<const double> u, int order, int dims, double* out) noexcept;
 
 /// The instruction sets the batch kernel was compiled for that this CPU
 /// runs, best first, by Highway's names: "AVX3" (AVX-512), "AVX2" (with
