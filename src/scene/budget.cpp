@@ -155,7 +155,8 @@ namespace {
 
 /// The patches of a patch-like surface (patch, nsurf, bpt, loft) and the
 /// samples each gets, computed without sampling: an upper bound on the
-/// mesh (welding only merges).
+/// mesh (welding only merges), but for the patches a tolerance mesh refines
+/// at a sharp fold (patch_mesh.h), which may add up to as many samples again.
 SurfaceMemory patchMemory(const SwpModel& model, const SwpObject& s, const BuildOptions& options) {
     std::vector<BezierPatch> patches;
     if (familyOf(s.kind) == KindFamily::Lofted) {

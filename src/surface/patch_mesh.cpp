@@ -318,13 +318,17 @@ bool sameEdge(const EdgePolygon& a, const EdgePolygon& b, bool reversed, double 
 }
 
 /// The sample counts of every patch's grid and edges for a tolerance (see
-/// meshPatches), or nullopt.
+/// meshPatches), or nullopt. `least`: per patch the fewest samples each way
+/// (empty: params' for all); `bound`: the patches' bounds, computed here
+/// when it does not hold one a patch.
 struct ToleranceCounts {
     std::vector<std::array<std::size_t, 2>> grid;  // (N, M)
     std::vector<std::array<std::size_t, 4>> edge;  // per side
 };
 std::optional<ToleranceCounts> countsForTolerance(Span<const BezierPatch> patches, const PatchMeshParams& params,
-                                                  double floatRounding) {
+                                                  double floatRounding,
+                                                  const std::vector<std::array<std::uint32_t, 2>>& least,
+                                                  std::vector<SecondDerivativeBound>& bound) {
     const std::size_t P = patches.size();
     Box3 box;
     for (const BezierPatch& s : patches)
@@ -343,12 +347,16 @@ std::optional<ToleranceCounts> countsForTolerance(Span<const BezierPatch> patche
     out.grid.resize(P);
     out.edge.resize(P);
     // The bounds on every thread (each patch's its own), then the counts.
-    std::vector<SecondDerivativeBound> bound(P);
-    parallelFor(P, 4, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t p = begin; p < end; ++p) bound[p] = secondDerivativeBound(patches[p]);
-    });
+    if (bound.size() != P) {
+        bound.resize(P);
+        parallelFor(P, 4, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t p = begin; p < end; ++p) bound[p] = secondDerivativeBound(patches[p]);
+        });
+    }
     for (std::size_t p = 0; p < P; ++p) {
-        const auto counts = samplesForTolerance(bound[p], tolerance, params.samplesU, params.samplesV);
+        const std::uint32_t minU = least.empty() ? params.samplesU : std::max(params.samplesU, least[p][0]);
+        const std::uint32_t minV = least.empty() ? params.samplesV : std::max(params.samplesV, least[p][1]);
+        const auto counts = samplesForTolerance(bound[p], tolerance, minU, minV);
         if (!counts) return std::nullopt;
         out.grid[p] = {(*counts)[0], (*counts)[1]};
     }
@@ -759,8 +767,6 @@ detail::PatchMeshWork& PatchMeshWorkspace::work() {
     return *work_;
 }
 
-namespace {}  // namespace
-
 namespace {
 
 /// Empties a result, keeping the capacity of its arrays; false.
@@ -793,8 +799,14 @@ BezierPatch reversedU(const BezierPatch& s) {
     return r;
 }
 
+namespace {
+
+/// meshPatchesInto once, with a tolerance `least` samples a patch at least
+/// (see countsForTolerance) and the patches' bounds kept in `bound`.
 template <class Real>
-bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& params, PatchMesh<Real>& out) {
+bool meshPatchesOnce(Span<const BezierPatch> patches, const PatchMeshParams& params, PatchMesh<Real>& out,
+                     const std::vector<std::array<std::uint32_t, 2>>& least,
+                     std::vector<SecondDerivativeBound>& bound) {
     using V3 = typename BasicMesh<Real>::Vec3R;
     using V2 = typename BasicMesh<Real>::Vec2R;
     const std::size_t P = patches.size();
@@ -815,7 +827,7 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
     if (params.tolerance) {
         // A float mesh rounds each coordinate by at most 2^-24 of it.
         const double floatRounding = std::is_same_v<Real, float> ? 0x1p-24 : 0.0;
-        const std::optional<ToleranceCounts> counts = countsForTolerance(patches, params, floatRounding);
+        const std::optional<ToleranceCounts> counts = countsForTolerance(patches, params, floatRounding, least, bound);
         if (!counts) return clear(out);
         edgeCounts = counts->edge;
         for (std::size_t p = 0; p < P; ++p) {
@@ -1304,6 +1316,58 @@ bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& par
         }
     }
     return true;
+}
+
+/// Times a tolerance mesh is refined at most (see meshPatches).
+constexpr int kFoldRefinements = 4;
+
+/// The patches of a mesh with a triangle whose winding disagrees with the
+/// mean of its corners' normals (checkMesh's inverted faces); none if none.
+template <class Real>
+std::vector<std::uint32_t> patchesWithInvertedTriangles(const PatchMesh<Real>& out) {
+    const BasicMesh<Real>& mesh = out.mesh;
+    std::vector<std::uint8_t> inverted(out.grid.size(), 0);
+    for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
+        const Point3 a(mesh.positions[mesh.indices[3 * f]]), b(mesh.positions[mesh.indices[3 * f + 1]]),
+            d(mesh.positions[mesh.indices[3 * f + 2]]);
+        const Vec3 mean = Vec3(mesh.normals[mesh.normalIndex(3 * f)]) +
+                          Vec3(mesh.normals[mesh.normalIndex(3 * f + 1)]) +
+                          Vec3(mesh.normals[mesh.normalIndex(3 * f + 2)]);
+        if (glm::dot(glm::cross(b - a, d - a), mean) < 0.0) inverted[out.trianglePatch[f]] = 1;
+    }
+    std::vector<std::uint32_t> patches;
+    for (std::size_t p = 0; p < inverted.size(); ++p)
+        if (inverted[p]) patches.push_back(static_cast<std::uint32_t>(p));
+    return patches;
+}
+
+}  // namespace
+
+template <class Real>
+bool meshPatchesInto(Span<const BezierPatch> patches, const PatchMeshParams& params, PatchMesh<Real>& out) {
+    std::vector<std::array<std::uint32_t, 2>> least;
+    std::vector<SecondDerivativeBound> bound;
+    double firstSamples = 0.0;
+    for (int round = 0;; ++round) {
+        if (!meshPatchesOnce(patches, params, out, least, bound)) return false;
+        if (!params.tolerance || round == kFoldRefinements) return true;
+        // A triangle across a fold sharper than its patch's samples (a
+        // coarse tolerance at the teapot's spout lip) faces away from its
+        // corners' normals: its patch is sampled twice as finely each way,
+        // while the samples stay within twice the first mesh's.
+        const std::vector<std::uint32_t> folded = patchesWithInvertedTriangles(out);
+        if (folded.empty()) return true;
+        double samples = 0.0;
+        for (const std::array<std::uint32_t, 2>& nm : out.grid) samples += double(nm[0]) * double(nm[1]);
+        if (round == 0) firstSamples = samples;
+        least.resize(patches.size(), {0, 0});
+        for (const std::uint32_t p : folded) {
+            const std::array<std::uint32_t, 2> nm = out.grid[p];
+            samples += double(2 * nm[0] - 1) * double(2 * nm[1] - 1) - double(nm[0]) * double(nm[1]);
+            least[p] = {2 * nm[0] - 1, 2 * nm[1] - 1};
+        }
+        if (samples > 2.0 * firstSamples) return true;  // the mesh of this round stands
+    }
 }
 
 template <class Real>

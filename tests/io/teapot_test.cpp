@@ -359,6 +359,36 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> boundaryEdges(const BasicMe
     return once;
 }
 
+TEST(Teapot, ACoarseToleranceRefinesThePatchesWhoseTrianglesWouldFaceAway) {
+    // At 1e-2 of its size and coarser, the bound alone leaves the spout's
+    // lip, where the surface turns over, a few triangles that face away
+    // from their corners' normals (checkMesh's inverted faces). Those
+    // patches are sampled more finely until none does, still within the
+    // tolerance, and no patch is sampled more coarsely than the bound asks.
+    SWEPT_REQUIRE_DATA(data);
+    const std::vector<BezierPatch> patches = readTeapot(data);
+    const double size = sizeOf(patches);
+    for (const double relative : {6e-2, 1.2e-2}) {
+        const double tolerance = relative * size;
+        const auto result = meshWithin<double>(patches, tolerance);
+        ASSERT_TRUE(result);
+        const MeshCheck c = checkMesh(result->mesh);
+        EXPECT_EQ(c.invertedFaces, 0u) << relative;
+        EXPECT_EQ(c.nonManifoldEdges + c.misorientedEdges + c.degenerate, 0u) << relative;
+        EXPECT_LE(surfaceToMesh(patches, result->mesh, 2.0 * tolerance), tolerance) << relative;
+        EXPECT_LE(meshToSurface(patches, *result), tolerance) << relative;
+        std::size_t refined = 0;
+        for (std::size_t p = 0; p < patches.size(); ++p) {
+            const auto byBound = samplesForTolerance(secondDerivativeBound(patches[p]), tolerance, 2, 2);
+            ASSERT_TRUE(byBound);
+            EXPECT_GE(result->grid[p][0], (*byBound)[0]) << p;
+            EXPECT_GE(result->grid[p][1], (*byBound)[1]) << p;
+            if (result->grid[p][0] >= 2 * (*byBound)[0] - 1 && result->grid[p][1] >= 2 * (*byBound)[1] - 1) ++refined;
+        }
+        EXPECT_GT(refined, 0u) << relative << ": no patch was refined, so the test shows nothing";
+    }
+}
+
 TEST(Teapot, WithinToleranceWithFewerTrianglesThanAGrid) {
     // At 1e-2, 1e-3 and 1e-4 of the teapot's size: every point of the
     // patches within the tolerance of the mesh and every point of the mesh

@@ -275,6 +275,13 @@ struct SecondDerivativeBound {
 ///   patch: no T-junction.
 /// - The result: every point of the patches within t of the mesh and every
 ///   point of the mesh within t of its patch.
+/// - Folds: a triangle across a fold sharper than its patch's samples (the
+///   teapot's spout lip at 1e-2 of its size) can face away from its
+///   corners' normals, which checkMesh counts as an inverted face. Each
+///   patch with such a triangle is then asked for twice its samples each
+///   way (2N - 1, 2M - 1: its old samples among them) and the whole is
+///   meshed again, up to four times, while the samples stay within twice
+///   those of the first mesh. More samples only bring the mesh closer.
 /// Shared edges must be whole sides: a side that meets two sides of
 /// another patch (a T-shaped layout of the patches themselves) is not
 /// matched and may leave a crack of up to twice the tolerance.
