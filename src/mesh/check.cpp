@@ -169,10 +169,7 @@ TriangleSums triangleSums(const BasicMesh<Real>& mesh, std::size_t begin, std::s
         }
         const double reach = std::max({maxAbs(a), maxAbs(b), maxAbs(d)});
         if (twiceArea <= 0x1p-22 * reach * std::sqrt(longest2)) ++s.slivers;
-        const glm::dvec3 mean = glm::dvec3(mesh.normals[mesh.normalIndex(3 * f)]) +
-                                glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 1)]) +
-                                glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 2)]);
-        if (glm::dot(cr, mean) < 0.0) ++s.invertedFaces;
+        if (detail::facesAwayFromNormals(mesh, f, cr)) ++s.invertedFaces;
     }
     return s;
 }

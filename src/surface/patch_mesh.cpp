@@ -15,6 +15,7 @@
 #include "surface_grid_points.h"
 #include "swept/math/box.h"
 #include "swept/math/parallel.h"
+#include "swept/mesh/check.h"
 
 namespace swept {
 
@@ -170,11 +171,13 @@ struct PatchLayout {
     /// samples are the grid, (i/(N-1), j/(M-1)) row by row, its triangles
     /// those of the quads in order. 0 × 0 for other layouts.
     std::size_t gridN = 0, gridM = 0;
-    /// For stitchedLayout, the N × M it was made for and its core's
-    /// coreN × coreM = (N - 2) × (M - 2): the first samples and triangles
-    /// are the core's, laid out as gridLayout's, and not in uv and
-    /// triangles, which hold the samples and triangles after them.
-    std::size_t stitchedN = 0, stitchedM = 0, coreN = 0, coreM = 0;
+    /// For stitchedLayout, its core's coreN × coreM = (N - 2) × (M - 2) of the
+    /// N × M it was made for, and its edges' counts (v = 0, v = 1, u = 0,
+    /// u = 1): the first samples and triangles are the core's, laid out as
+    /// gridLayout's, and not in uv and triangles, which hold the edges'
+    /// samples (in that order) and the triangles after the core's.
+    std::size_t coreN = 0, coreM = 0;
+    std::array<std::size_t, 4> edges{};
     std::vector<Point2> uv;
     std::vector<std::array<std::uint32_t, 3>> triangles;
 
@@ -188,10 +191,15 @@ struct PatchLayout {
     [[nodiscard]] std::size_t triangleCount() const noexcept {
         return gridN > 0 ? 2 * (gridN - 1) * (gridM - 1) : coreTriangles() + triangles.size();
     }
+    /// The rows and columns of the part laid out as a grid: the whole grid,
+    /// or a stitched layout's core.
+    [[nodiscard]] std::array<std::size_t, 2> gridPart() const noexcept {
+        return gridN > 0 ? std::array<std::size_t, 2>{gridN, gridM} : std::array<std::size_t, 2>{coreN, coreM};
+    }
     /// The parameters of sample k.
     [[nodiscard]] Point2 uvOf(std::size_t k) const {
         if (k >= coreSamples()) return uv[k - coreSamples()];
-        return {gridParameter(k / coreM + 1, stitchedN), gridParameter(k % coreM + 1, stitchedM)};
+        return {gridParameter(k / coreM + 1, coreN + 2), gridParameter(k % coreM + 1, coreM + 2)};
     }
 };
 
@@ -246,10 +254,9 @@ void zip(PatchLayout& layout, const std::vector<std::uint32_t>& outer, const std
 PatchLayout stitchedLayout(std::size_t N, std::size_t M, const std::array<std::size_t, 4>& edge) {
     PatchLayout layout;
     const std::size_t coreN = N - 2, coreM = M - 2;
-    layout.stitchedN = N;
-    layout.stitchedM = M;
     layout.coreN = coreN;
     layout.coreM = coreM;
+    layout.edges = edge;
     const auto core = [coreM](std::size_t i, std::size_t j) { return static_cast<std::uint32_t>(i * coreM + j); };
     std::array<std::vector<std::uint32_t>, 4> outer, inner;
     for (int side = 0; side < 4; ++side) {
@@ -823,13 +830,11 @@ bool meshPatchesOnce(Span<const BezierPatch> patches, const PatchMeshParams& par
     std::vector<std::size_t> layoutOf(P, 0);
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> gridLayouts;
     std::vector<std::array<std::uint32_t, 2>> grid(P, {params.samplesU, params.samplesV});
-    std::vector<std::array<std::size_t, 4>> edgeCounts;  // of the stitched patches
     if (params.tolerance) {
         // A float mesh rounds each coordinate by at most 2^-24 of it.
         const double floatRounding = std::is_same_v<Real, float> ? 0x1p-24 : 0.0;
         const std::optional<ToleranceCounts> counts = countsForTolerance(patches, params, floatRounding, least, bound);
         if (!counts) return clear(out);
-        edgeCounts = counts->edge;
         for (std::size_t p = 0; p < P; ++p) {
             const std::array<std::size_t, 2> nm = counts->grid[p];
             const std::array<std::size_t, 4>& edge = counts->edge[p];
@@ -897,14 +902,13 @@ bool meshPatchesOnce(Span<const BezierPatch> patches, const PatchMeshParams& par
                 continue;
             }
             // A stitched layout: the core grid, then each edge's row.
-            const std::size_t N = grid[p][0], M = grid[p][1];
-            gridParameters(tu, N);
-            gridParameters(tv, M);
-            const Span<const double> coreU(tu.data() + 1, N - 2), coreV(tv.data() + 1, M - 2);
+            gridParameters(tu, l.coreN + 2);
+            gridParameters(tv, l.coreM + 2);
+            const Span<const double> coreU(tu.data() + 1, l.coreN), coreV(tv.data() + 1, l.coreM);
             detail::evalGridPoints(patches[p], coreU, coreV, pos, nrm);
-            std::size_t at = (N - 2) * (M - 2);
+            std::size_t at = l.coreSamples();
             for (int side = 0; side < 4; ++side) {
-                const std::size_t n = edgeCounts[p][side];
+                const std::size_t n = l.edges[side];
                 edgeU.resize(n);
                 for (std::size_t e = 0; e < n; ++e) edgeU[e] = gridParameter(e, n);
                 const double across1[1] = {side == 0 || side == 2 ? 0.0 : 1.0};
@@ -977,8 +981,7 @@ bool meshPatchesOnce(Span<const BezierPatch> patches, const PatchMeshParams& par
             continue;
         }
         // A grid, or a stitched patch's core (its edges weld).
-        const bool stitched = l.gridN == 0;
-        const std::size_t N = stitched ? l.coreN : l.gridN, M = stitched ? l.coreM : l.gridM;
+        const auto [N, M] = l.gridPart();
         const std::size_t columnsOfTiles = (M + kTile - 1) / kTile;
         for (std::size_t i = 0; i < N; ++i) {
             const std::uint8_t* tileRow = tileWelds.data() + firstTile[p] + (i / kTile) * columnsOfTiles;
@@ -1072,11 +1075,9 @@ bool meshPatchesOnce(Span<const BezierPatch> patches, const PatchMeshParams& par
         const PatchLayout& l = layout(p);
         const auto first = static_cast<std::uint32_t>(firstSample[p]);
         // A grid, or a stitched patch's core and then its other triangles.
-        const bool stitched = l.gridN == 0;
-        const std::size_t N = stitched ? l.coreN : l.gridN, M = stitched ? l.coreM : l.gridM;
-        if (stitched)
-            for (const std::array<std::uint32_t, 3>& t : l.triangles)
-                addTriangle(p, first + t[0], first + t[1], first + t[2]);
+        const auto [N, M] = l.gridPart();
+        for (const std::array<std::uint32_t, 3>& t : l.triangles)
+            addTriangle(p, first + t[0], first + t[1], first + t[2]);
         const std::uint8_t* w = welds;
         for (std::size_t i = 0; i + 1 < N; ++i) {
             for (std::size_t j = 0; j + 1 < M; ++j) {
@@ -1274,8 +1275,7 @@ bool meshPatchesOnce(Span<const BezierPatch> patches, const PatchMeshParams& par
         const bool turned = out.turned[p] != 0;
         const auto patch = static_cast<std::uint32_t>(p);
         // A grid, or a stitched patch's core and then its other triangles.
-        const bool stitched = l.gridN == 0;
-        const std::size_t N = stitched ? l.coreN : l.gridN, M = stitched ? l.coreM : l.gridM;
+        const auto [N, M] = l.gridPart();
         for (std::size_t i = 0; i + 1 < N; ++i) {
             for (std::size_t j = 0; j + 1 < M; ++j) {
                 const auto k00 = static_cast<std::uint32_t>(first + i * M + j),
@@ -1285,11 +1285,9 @@ bool meshPatchesOnce(Span<const BezierPatch> patches, const PatchMeshParams& par
             }
             writer.flush();
         }
-        if (stitched) {
-            for (const std::array<std::uint32_t, 3>& t : l.triangles)
-                writer.add(vertexOf, groupOf, first + t[0], first + t[1], first + t[2], patch, turned);
-            writer.flush();
-        }
+        for (const std::array<std::uint32_t, 3>& t : l.triangles)
+            writer.add(vertexOf, groupOf, first + t[0], first + t[1], first + t[2], patch, turned);
+        writer.flush();
     }
 
     finishNormals(mesh, welded, directionless, false);
@@ -1303,7 +1301,7 @@ bool meshPatchesOnce(Span<const BezierPatch> patches, const PatchMeshParams& par
             if (l.gridN == 0) {
                 for (std::size_t i = 1; i <= l.coreN; ++i)
                     for (std::size_t j = 1; j <= l.coreM; ++j)
-                        mesh.uvs.push_back(V2(Point2(gridParameter(i, l.stitchedN), gridParameter(j, l.stitchedM))));
+                        mesh.uvs.push_back(V2(Point2(gridParameter(i, l.coreN + 2), gridParameter(j, l.coreM + 2))));
                 appendPoints(mesh.uvs, l.uv.data(), l.uv.size());
                 continue;
             }
@@ -1330,10 +1328,7 @@ std::vector<std::uint32_t> patchesWithInvertedTriangles(const PatchMesh<Real>& o
     for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
         const Point3 a(mesh.positions[mesh.indices[3 * f]]), b(mesh.positions[mesh.indices[3 * f + 1]]),
             d(mesh.positions[mesh.indices[3 * f + 2]]);
-        const Vec3 mean = Vec3(mesh.normals[mesh.normalIndex(3 * f)]) +
-                          Vec3(mesh.normals[mesh.normalIndex(3 * f + 1)]) +
-                          Vec3(mesh.normals[mesh.normalIndex(3 * f + 2)]);
-        if (glm::dot(glm::cross(b - a, d - a), mean) < 0.0) inverted[out.trianglePatch[f]] = 1;
+        if (detail::facesAwayFromNormals(mesh, f, glm::cross(b - a, d - a))) inverted[out.trianglePatch[f]] = 1;
     }
     std::vector<std::uint32_t> patches;
     for (std::size_t p = 0; p < inverted.size(); ++p)
@@ -1689,9 +1684,7 @@ bool meshSurfaceStrips(const NurbsSurface& surface, const PatchMeshParams& param
         // Each patch's own (u, v), the same block for every patch.
         mesh.uvs.resize(P * N * M);
         std::vector<V2> block;
-        block.reserve(N * M);
-        for (std::size_t i = 0; i < N; ++i)
-            for (std::size_t j = 0; j < M; ++j) block.push_back(V2(gridParameter(i, N), gridParameter(j, M)));
+        gridUvs(block, 1, N, M);
         parallelFor(P, std::max<std::size_t>(1, (std::size_t(1) << 15) / (N * M)), [&](std::size_t p0, std::size_t p1) {
             for (std::size_t p = p0; p < p1; ++p)
                 std::copy(block.begin(), block.end(), mesh.uvs.begin() + static_cast<std::ptrdiff_t>(p * N * M));

@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
 #include "swept/mesh/mesh.h"
 
 namespace swept {
@@ -69,6 +72,16 @@ struct EdgeTableWidths {
 /// than 2^31 vertices or 2^32 corners take: for the tests of both.
 template <class Real>
 [[nodiscard]] MeshCheck checkMesh(const BasicMesh<Real>& mesh, std::size_t edgeBudget, bool wide);
+/// Whether triangle f, of corner cross product `cross` ((b - a) × (c - a)),
+/// faces away from the mean of its corners' normals: what checkMesh counts
+/// as an inverted face (it leaves degenerate triangles out first).
+template <class Real>
+[[nodiscard]] bool facesAwayFromNormals(const BasicMesh<Real>& mesh, std::size_t f, const glm::dvec3& cross) {
+    const glm::dvec3 mean = glm::dvec3(mesh.normals[mesh.normalIndex(3 * f)]) +
+                            glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 1)]) +
+                            glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 2)]);
+    return glm::dot(cross, mean) < 0.0;
+}
 }  // namespace detail
 
 /// The verdict for a surface: what failed, in words, or nothing.
