@@ -37,6 +37,7 @@
 #include "swept/curve/continuity.h"
 #include "swept/curve/cubic_polynomial.h"
 #include "swept/curve/curve.h"
+#include "swept/curve/derivative_bounds.h"
 #include "swept/curve/differential.h"
 #include "swept/curve/easing.h"
 #include "swept/curve/hermite.h"
@@ -55,6 +56,7 @@
 #include "swept/frame/course_frames.h"
 #include "swept/frame/frame.h"
 #include "swept/frame/frenet.h"
+#include "swept/frame/rmf_error.h"
 #include "swept/frame/rotation_minimizing.h"
 
 #include "swept/surface/bezier_patch.h"

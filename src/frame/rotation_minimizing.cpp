@@ -96,6 +96,7 @@ RmfFrames rotationMinimizingFrames(Span<const CurveSample> samples, const RmfPar
         const Frame& f = out.frames[bend->index];
         const double phi = signedAngle(f.normal, bend->normal, f.tangent);
         for (Frame& frame : out.frames) frame = rotateAboutTangent(frame, phi);
+        out.anchor = bend->index;
     }
 
     // On a loop, spread the holonomy by arc length so that the ends meet.

@@ -1,5 +1,7 @@
 #include "swept/scene/budget.h"
 
+#include "sweep_within.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -286,6 +288,27 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
         holeCreases += double(holeShape.creases);
         holesClose = holesClose && holeShape.closed;
     }
+    // A sweep under its tolerance's guarantee samples as sampleSweepWithin
+    // does; one that would need too many samples counts as needing them.
+    std::optional<SweepWithin> within;
+    bool tooFine = false;
+    if (!revolution && sweepHasGuarantee(model, index, options))
+        within = sampleSweepWithin(model, index, options, sweepSamplesAtMost(options), &tooFine);
+    if (within) {
+        double points = 0.0, outlines = 0.0;
+        for (const ProfileRegion& region : within->regions) {
+            points += double(region.outline.size());
+            outlines += 1.0;
+            for (const std::vector<CurveSample>& hole : region.holes) {
+                points += double(hole.size());
+                outlines += 1.0;
+            }
+        }
+        p = points;
+        pointBands = std::max(0.0, points - outlines);
+    } else if (tooFine) {
+        p = pointBands = 1e30;
+    }
     const double q = p;
     double rings = 0.0, ringBands = 0.0, uvRows = 0.0;
     const RevolveParams turn = revolution ? revolveParamsOf(model, index, options) : RevolveParams{};
@@ -299,6 +322,12 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
         // A closed sweep drops its last frame and wraps around instead:
         // the same bands and uv rows, one ring fewer, so an open sweep bounds it.
         rings = double(sampleCountOf(model.objects[s.sweep.object], curves));
+        if (within) {
+            rings = 0.0;
+            for (const SampledCurve& sweep : within->sweeps) rings += double(sweep.samples.size());
+        } else if (tooFine) {
+            rings = 1e30;
+        }
         ringBands = std::max(0.0, rings - 1.0);
         uvRows = rings;
     }

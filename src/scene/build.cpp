@@ -1,5 +1,7 @@
 #include "swept/scene/build.h"
 
+#include "sweep_within.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -799,19 +801,28 @@ SurfaceMesh<Real> buildSurface(const SwpModel& model, std::size_t index, const B
     assert(familyOf(s.kind) == KindFamily::Cylinder);
     // The profile: a curve with the holes= curves, or a figure's closed
     // paths each with the holes it encloses, and its open paths.
-    std::vector<std::vector<CurveSample>> holes;
-    for (const NameRef& hole : s.holes) holes.push_back(sampleObject(model.objects[hole.object], curves));
+    // Under a tolerance with a guarantee, both as sampleSweepWithin chooses.
+    std::optional<SweepWithin> within;
+    if (sweepHasGuarantee(model, index, options))
+        within = sampleSweepWithin(model, index, options, sweepSamplesAtMost(options));
     std::vector<ProfileRegion> regions;
-    if (!isFigure(profileObject.kind))
-        regions.push_back({sampleObject(profileObject, curves), std::move(holes)});
-    else
-        regions = regionsOf(sampleFigure(profileObject, curves), profileObject.figure.rule, std::move(holes));
-    // The sweep: a curve, or every path of a figure (in the plane z = 0).
-    const SwpObject& sweepObject = model.objects[s.sweep.object];
     std::vector<SampledCurve> sweeps;
-    if (!isFigure(sweepObject.kind)) {
-        sweeps.push_back(sampleCurve(model, s.sweep.object, curves, &s));
+    const SwpObject& sweepObject = model.objects[s.sweep.object];
+    if (within) {
+        regions = std::move(within->regions);
+        sweeps = std::move(within->sweeps);
     } else {
+        std::vector<std::vector<CurveSample>> holes;
+        for (const NameRef& hole : s.holes) holes.push_back(sampleObject(model.objects[hole.object], curves));
+        if (!isFigure(profileObject.kind))
+            regions.push_back({sampleObject(profileObject, curves), std::move(holes)});
+        else
+            regions = regionsOf(sampleFigure(profileObject, curves), profileObject.figure.rule, std::move(holes));
+    }
+    // The sweep: a curve, or every path of a figure (in the plane z = 0).
+    if (!within && !isFigure(sweepObject.kind)) {
+        sweeps.push_back(sampleCurve(model, s.sweep.object, curves, &s));
+    } else if (!within) {
         const FrameMode mode = frameModeFor(model, s.sweep.object, &s, options);
         for (SampledPath& path : sampleFigure(sweepObject, curves))
             sweeps.push_back(framed(std::move(path.samples), mode, s.up));

@@ -32,8 +32,9 @@ struct RmfParams {
 struct RmfFrames {
     std::vector<Frame> frames;
     InitialFrameRule rule = InitialFrameRule::AxisFallback;
-    bool closed = false;  ///< the twist was spread and the last frame equals the first
-    double twist = 0.0;   ///< the spread angle, radians (the frame's holonomy on the loop)
+    bool closed = false;     ///< the twist was spread and the last frame equals the first
+    double twist = 0.0;      ///< the spread angle, radians (the frame's holonomy on the loop)
+    std::size_t anchor = 0;  ///< the sample whose normal the rule fixed (the first bend, or 0)
 };
 
 /// Rotation-minimizing frames: the normal is carried from sample to sample
