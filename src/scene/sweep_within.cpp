@@ -7,6 +7,7 @@
 #include "swept/curve/arc_length.h"
 #include "swept/curve/circle.h"
 #include "swept/curve/derivative_bounds.h"
+#include "swept/curve/natural_spline.h"
 #include "swept/frame/rmf_error.h"
 #include "swept/sampling/chain_sampling.h"
 #include "swept/sampling/uniform_sampling.h"
@@ -186,18 +187,66 @@ PathTry pathSamples(const Traced& curve, const std::vector<std::vector<double>>&
     return t;
 }
 
+/// How a gcyl scales and twists its profile along the sweep (shapeAlong),
+/// as its bound needs it: f the fraction of the sweep (by arc length, or
+/// by parameter with `alongParameter`), the profile scaled by σ(f) and
+/// turned by θ = twist f or θ = rate · (arc length).
+struct Shaping {
+    bool byArc = true;
+    double scale = 1.0;   ///< >= |σ| over [0, 1]
+    double scale1 = 0.0;  ///< >= |dσ/df|
+    double scale2 = 0.0;  ///< >= |d²σ/df²|
+    double twist = 0.0;   ///< radians over the whole sweep
+    double rate = 0.0;    ///< radians per unit of arc length
+};
+
+constexpr double kDegree = 0.017453292519943295769236907684886;
+
+/// The shaping of a gcyl; nullopt for a scale that follows another
+/// curve's graph, which has no bound here yet.
+std::optional<Shaping> shapingOf(const SwpObject& gcyl) {
+    if (!gcyl.scaleCurve.name.empty()) return std::nullopt;
+    Shaping out;
+    out.byArc = !gcyl.alongParameter;
+    out.twist = std::abs(gcyl.twistRate != 0.0 ? 0.0 : gcyl.twist) * kDegree;
+    out.rate = std::abs(gcyl.twistRate) * kDegree;
+    if (gcyl.scale.size() == 1) {
+        out.scale = std::abs(gcyl.scale[0]);
+    } else if (gcyl.scale.size() >= 2) {
+        // The natural spline through (k, v_k), f = k / n: its y alone, bounded
+        // piece by piece, with dσ/df = n dy/dx.
+        std::vector<Point3> points;
+        for (std::size_t k = 0; k < gcyl.scale.size(); ++k) points.push_back({double(k), gcyl.scale[k], 0.0});
+        const std::optional<PiecewiseCubic> spline = naturalCubicSpline(points);
+        if (!spline) return std::nullopt;
+        const BezierChain chain = chainOf(*spline);
+        const double n = double(spline->pieceCount());
+        out.scale = 0.0;
+        for (BezierPiece piece : chain.pieces) {
+            for (Point3& c : piece.cp) c = Point3(0.0, c.y, 0.0);
+            const DerivativeBounds d = pieceDerivativeBounds(piece, 0.0, 1.0);
+            out.scale = std::max(out.scale, d.at[0]);
+            out.scale1 = std::max(out.scale1, n * d.at[1]);
+            out.scale2 = std::max(out.scale2, n * n * d.at[2]);
+        }
+    }
+    return out;
+}
+
 /// The sweep curve sampled so that, with the profile's share and reach,
 /// every cell of the mesh is within `tolerance`: nullopt where it has a
 /// corner or a point where it stops, or needs more than `most` samples.
-/// What the profile leaves is the sweep's: its frames may take a third of
-/// it (else every step is halved), each step's interpolation the rest less
-/// its own frames' error.
+/// What the profile leaves is the sweep's: its frames (and where the
+/// profile is shaped by arc length, the polyline's length against the
+/// curve's) may take a third of it (else every step is halved), each
+/// step's interpolation the rest less its own rings' error.
 std::optional<SampledCurve> sweepWithin(const Traced& curve, std::uint32_t steps, const std::optional<Vec3>& up,
                                         double tolerance, double profileShare, const ProfileReach& profile,
-                                        std::uint64_t most, bool& tooFine, double& bound) {
+                                        const Shaping& shaping, std::uint64_t most, bool& tooFine, double& bound) {
     const double rest = tolerance - profileShare, framing = rest / 3.0;
-    const double Q0 = profile.reach, S1 = profile.step;
+    const double Q0 = profile.reach, S1 = profile.step, sigma = shaping.scale;
     const bool flat = curve.circle || planar(curve.chain);
+    const bool arcShaped = (shaping.byArc && (shaping.scale1 > 0.0 || shaping.twist > 0.0)) || shaping.rate > 0.0;
     std::vector<std::vector<double>> params;
     std::uint64_t circleSteps = 0;
     if (curve.circle) {
@@ -233,9 +282,9 @@ std::optional<SampledCurve> sweepWithin(const Traced& curve, std::uint32_t steps
         RmfParams rp;
         rp.initialNormal = up;
         RmfFrames frames = rotationMinimizingFrames(t.samples, rp);
-        // A loop spreads its holonomy by arc length: each step's, known
-        // within 1e-12 of itself.
-        for (std::size_t i = 0; i + 1 < n && !any && frames.closed; ++i) {
+        // A loop spreads its holonomy by arc length, and a shaping by arc
+        // length follows it: each step's, known within 1e-12 of itself.
+        for (std::size_t i = 0; i + 1 < n && !any && (frames.closed || arcShaped); ++i) {
             const double reach = t.lengths[i] * t.bounds[i].at[1];
             if (curve.circle) {
                 stepBounds[i].arc = std::abs(curve.round.radius) * t.lengths[i];
@@ -244,10 +293,9 @@ std::optional<SampledCurve> sweepWithin(const Traced& curve, std::uint32_t steps
             }
             const ArcLengthEstimate a =
                 arcLengthEstimate(curve.chain, t.samples[i].u, t.samples[i + 1].u, 1e-12 * reach);
-            if (a.converged) {
-                stepBounds[i].arc = a.length;
-                stepBounds[i].arcError = 1e-12 * reach;
-            }
+            if (!a.converged) return std::nullopt;
+            stepBounds[i].arc = a.length;
+            stepBounds[i].arcError = 1e-12 * reach;
         }
         RmfError error;
         if (!any) {
@@ -261,17 +309,41 @@ std::optional<SampledCurve> sweepWithin(const Traced& curve, std::uint32_t steps
                 const Vec3 d = pieceJet(curve.chain, at.piece, local).d1;
                 return d / glm::length(d);
             };
-            const double fanBudget = Q0 > 0.0 ? framing / (2.0 * Q0) : kInfinity;
+            const double fanBudget = Q0 * sigma > 0.0 ? framing / (2.0 * Q0 * sigma) : kInfinity;
             error = rmfErrorBound(t.samples, frames, stepBounds, tangentAt, fanBudget, flat);
+        } else {
+            error.angle.assign(n, 0.0);
         }
-        // Frames that stray too far halve every step; else each step's
+        // Where the mesh places each ring's profile against the true
+        // surface: the frames' error, and a shaping by arc length read
+        // from the polyline's (λ̂ its share of length, λ the curve's).
+        std::vector<double> ringError(n, 0.0), along(n, 0.0), arcs(n, 0.0);
+        double arcError = 0.0;
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            along[i + 1] = along[i] + glm::length(t.samples[i + 1].position - t.samples[i].position);
+            arcs[i + 1] = arcs[i] + stepBounds[i].arc;
+            arcError += stepBounds[i].arcError;
+        }
+        const double C = along.back(), L = arcs.back();
+        if (arcShaped && !any && !(L > arcError && C > 0.0)) return std::nullopt;
+        for (std::size_t k = 0; k < n; ++k) {
+            double shape = 0.0;
+            if (arcShaped && !any) {
+                const double apart = std::abs(along[k] / C - arcs[k] / L) + 2.0 * arcError / (L - arcError);
+                const double longer = std::abs(along[k] - arcs[k]) + arcError;
+                shape = (shaping.byArc ? (shaping.scale1 + sigma * shaping.twist) * apart : 0.0) +
+                        sigma * shaping.rate * longer;
+            }
+            ringError[k] = (error.angle[k] * sigma + shape) * Q0;
+        }
+        // Rings that stray too far halve every step; else each step's
         // interpolation bound, cut into as many parts as meet it.
-        double frameWorst = 0.0;
-        for (double a : error.angle) frameWorst = std::max(frameWorst, a * Q0);
-        if (!any && frameWorst > framing) {
+        const double ringWorst = *std::max_element(ringError.begin(), ringError.end());
+        if (!any && ringWorst > framing) {
             std::fill(halve.begin(), halve.end(), true);
             any = true;
         }
+        const double span = t.samples.back().u - t.samples.front().u;
         bool cut = any;
         double worst = 0.0;
         std::vector<std::size_t> parts(n - 1, 1);
@@ -283,21 +355,39 @@ std::optional<SampledCurve> sweepWithin(const Traced& curve, std::uint32_t steps
                 frames.closed && error.chordLength > 0.0 ? error.spread * b.at[1] / error.chordLength : 0.0;
             const double w2 =
                 frames.closed && error.chordLength > 0.0 ? error.spread * b.at[2] / error.chordLength : 0.0;
+            // f' and f'' by the step's parameter: v / L and v' / L by arc
+            // length (L at least the polyline's C), du/dt / span by parameter.
+            double f1 = 0.0, f2 = 0.0;
+            if (shaping.byArc && C > 0.0) {
+                f1 = b.at[1] / C;
+                f2 = b.at[2] / C;
+            } else if (span > 0.0) {
+                const double width = curve.circle ? 1.0
+                                                  : curve.chain.breaks[locate(curve.chain, t.samples[i].u).piece + 1] -
+                                                        curve.chain.breaks[locate(curve.chain, t.samples[i].u).piece];
+                f1 = width / span;
+            }
+            const double theta1 = shaping.twist * f1 + shaping.rate * b.at[1];
+            const double theta2 = shaping.twist * f2 + shaping.rate * b.at[2];
+            // |Σ'| and |Σ''| of Σ = σ(f) R(θ), by the step's parameter.
+            const double G1 = shaping.scale1 * f1 + sigma * theta1;
+            const double G2 = shaping.scale2 * f1 * f1 + shaping.scale1 * f2 + 2.0 * shaping.scale1 * f1 * theta1 +
+                              sigma * (theta2 + theta1 * theta1);
             const double turn = s.turn + w1;
-            const double Mss = b.at[2] + (s.bend + turn * turn + w2) * Q0;
-            const double A = Mss / 8.0, B = turn * S1 / 4.0;
+            const double Mss = b.at[2] + ((s.bend + turn * turn + w2) * sigma + 2.0 * turn * G1 + G2) * Q0;
+            const double A = Mss / 8.0, B = (turn * sigma + G1) * S1 / 4.0;
             const double h = s.length;
             const double e = A * h * h + B * h;
             if (!std::isfinite(e)) return std::nullopt;
-            const double frame = std::max(error.angle[i], error.angle[i + 1]) * Q0;
-            const double interpolation = rest - frame;
+            const double ring = std::max(ringError[i], ringError[i + 1]);
+            const double interpolation = rest - ring;
             if (e > interpolation) {
                 // The largest step within: A h² + B h = interpolation.
                 const double within = 2.0 * interpolation / (B + std::sqrt(B * B + 4.0 * A * interpolation));
                 parts[i] = static_cast<std::size_t>(std::min(std::ceil(h / within), 1e18));
                 cut = true;
             }
-            worst = std::max(worst, e + frame);
+            worst = std::max(worst, e + ring);
         }
         if (!cut) {
             bound = worst + profileShare;
@@ -344,7 +434,7 @@ std::uint64_t sweepSamplesAtMost(const BuildOptions& options) noexcept {
 bool sweepHasGuarantee(const SwpModel& model, std::size_t index, const BuildOptions& options) {
     const SwpObject& s = model.objects[index];
     return familyOf(s.kind) == KindFamily::Cylinder && options.convention == Convention::Swept &&
-           surfaceTolerance(s, options).has_value() && !shapesProfile(s) &&
+           surfaceTolerance(s, options).has_value() && shapingOf(s).has_value() &&
            frameModeFor(model, s.sweep.object, &s, options) == FrameMode::Rmf;
 }
 
@@ -360,6 +450,9 @@ std::optional<SweepWithin> sampleSweepWithin(const SwpModel& model, std::size_t 
     // the rings, and each grows as one over the root of its share, about
     // half of the tolerance each way makes the fewest.
     const double share = 0.45 * tolerance;
+    const Shaping shaping = *shapingOf(s);
+    // The profile is scaled by up to σ: its own share is that much finer.
+    const double profileShare = shaping.scale > 0.0 ? share / shaping.scale : share;
     SweepWithin out;
     ProfileReach reach;
     const auto fail = [&]() -> std::optional<SweepWithin> {
@@ -372,13 +465,13 @@ std::optional<SweepWithin> sampleSweepWithin(const SwpModel& model, std::size_t 
     for (const NameRef& hole : s.holes) {
         const SwpObject& h = model.objects[hole.object];
         std::optional<std::vector<CurveSample>> sampled =
-            profileWithin(tracedOf(h), h.steps, share, reach, mostSamples, fine);
+            profileWithin(tracedOf(h), h.steps, profileShare, reach, mostSamples, fine);
         if (!sampled) return fail();
         holes.push_back(std::move(*sampled));
     }
     if (!isFigure(profile.kind)) {
         std::optional<std::vector<CurveSample>> outline =
-            profileWithin(tracedOf(profile), profile.steps, share, reach, mostSamples, fine);
+            profileWithin(tracedOf(profile), profile.steps, profileShare, reach, mostSamples, fine);
         if (!outline) return fail();
         out.regions.push_back({std::move(*outline), std::move(holes)});
     } else {
@@ -387,7 +480,7 @@ std::optional<SweepWithin> sampleSweepWithin(const SwpModel& model, std::size_t 
             Traced traced;
             traced.chain = path.chain;
             std::optional<std::vector<CurveSample>> sampled =
-                profileWithin(traced, profile.steps, share, reach, mostSamples, fine);
+                profileWithin(traced, profile.steps, profileShare, reach, mostSamples, fine);
             if (!sampled) return fail();
             paths.push_back({std::move(*sampled), path.closed});
         }
@@ -417,7 +510,7 @@ std::optional<SweepWithin> sampleSweepWithin(const SwpModel& model, std::size_t 
     for (const Traced& curve : curves) {
         double bound = 0.0;
         std::optional<SampledCurve> sampled = sweepWithin(curve, sweep.steps, isFigure(sweep.kind) ? s.up : up,
-                                                          tolerance, share, reach, rings, fine, bound);
+                                                          tolerance, share, reach, shaping, rings, fine, bound);
         if (!sampled) return fail();
         out.bound = std::max(out.bound, bound);
         out.sweeps.push_back(std::move(*sampled));

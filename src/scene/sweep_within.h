@@ -1,10 +1,12 @@
 // A sweep (gcyl) sampled so that its mesh is within its tolerance of the
 // true surface, guaranteed (docs/swp-format.md, "Sampling by distance").
 //
-// The true surface is S(s, t) = C(s) + F(s) q(t): the profile q carried
-// along the sweep curve C in its exact rotation-minimizing frame F (fixed
-// at the same sample as the mesh's frames, and on a loop with its holonomy
-// spread by arc length). The mesh places ring i at C(s_i) in the double
+// The true surface is S(s, t) = C(s) + F(s) Σ(s) q(t): the profile q
+// carried along the sweep curve C in its exact rotation-minimizing frame F
+// (fixed at the same sample as the mesh's frames, and on a loop with its
+// holonomy spread by arc length), scaled and turned by Σ = σ(f) R(θ) as
+// scale= and twist= say, f and θ by the curve's exact arc length (or its
+// parameter). The mesh places ring i at C(s_i) in the double
 // reflection frame D_i, and its two triangles a cell linearly interpolate
 // the ring points. So at every (s, t) the mesh is within
 //
@@ -44,8 +46,9 @@ struct SweepWithin {
 [[nodiscard]] std::uint64_t sweepSamplesAtMost(const BuildOptions& options) noexcept;
 
 /// Whether gcyl `index` gets a guaranteed tolerance: it has one, the
-/// swept convention, rotation-minimizing frames, no scale= or twist=, and a
-/// sweep curve without corners (decided when sampled).
+/// swept convention, rotation-minimizing frames, a scale= that is a number
+/// or a list (not another curve), and a sweep curve without corners
+/// (decided when sampled).
 [[nodiscard]] bool sweepHasGuarantee(const SwpModel& model, std::size_t index, const BuildOptions& options);
 
 /// The samples of gcyl `index` under its guarantee; nullopt where it has

@@ -19,7 +19,9 @@
 
 #include "patch_mesh_support.h"
 #include "scene/sweep_within.h"
+#include "swept/curve/arc_length.h"
 #include "swept/curve/circle.h"
+#include "swept/curve/natural_spline.h"
 #include "swept/frame/rotation_minimizing.h"
 #include "swept/mesh/check.h"
 #include "swept/scene/budget.h"
@@ -105,6 +107,55 @@ std::vector<Frame> exactFrames(const CurveOf& curve, const std::vector<double>& 
     return rotationMinimizingFrames(fine, p).frames;
 }
 
+/// The scale and twist of a gcyl as its options define them, on the true
+/// curve: f the share of arc length (or of the parameter), σ(f) a
+/// constant or the natural spline through the scale= values, θ the
+/// twist= times f or the twist_rate= times the arc length.
+struct TrueShape {
+    bool shaped = false, byArc = true;
+    double constant = 1.0, twist = 0.0, rate = 0.0;
+    std::optional<PiecewiseCubic> spline;
+    explicit TrueShape(const SwpObject& gcyl) {
+        shaped = shapesProfile(gcyl);
+        byArc = !gcyl.alongParameter;
+        if (gcyl.twistRate != 0.0)
+            rate = gcyl.twistRate * M_PI / 180.0;
+        else
+            twist = gcyl.twist * M_PI / 180.0;
+        if (gcyl.scale.size() == 1) constant = gcyl.scale[0];
+        if (gcyl.scale.size() >= 2) {
+            std::vector<Point3> points;
+            for (std::size_t k = 0; k < gcyl.scale.size(); ++k) points.emplace_back(double(k), gcyl.scale[k], 0.0);
+            spline = naturalCubicSpline(points);
+        }
+    }
+    /// The profile point q placed in the frame at f, arc length `arc`.
+    [[nodiscard]] Point3 place(const Point3& q, const Frame& frame, double f, double arc) const {
+        const double sigma = spline ? spline->eval(f * double(spline->pieceCount())).y : constant;
+        const double theta = rate != 0.0 ? rate * arc : twist * f;
+        const Point2 p = sigma * Point2(std::cos(theta) * q.x - std::sin(theta) * q.y,
+                                        std::sin(theta) * q.x + std::cos(theta) * q.y);
+        return placeInFrame(Point3(p, 0.0), frame);
+    }
+};
+
+/// The arc length of the curve from its start to each parameter of u.
+std::vector<double> arcsAt(const CurveOf& curve, const std::vector<double>& u) {
+    std::vector<double> arcs(u.size(), 0.0);
+    for (std::size_t k = 1; k < u.size(); ++k) {
+        double step = 0.0;
+        if (curve.circle) {
+            step = std::abs(curve.round.radius) * (u[k] - u[k - 1]);
+        } else {
+            const ArcLengthEstimate a = arcLengthEstimate(curve.chain, u[k - 1], u[k], 1e-13);
+            EXPECT_TRUE(a.converged);
+            step = a.length;
+        }
+        arcs[k] = arcs[k - 1] + step;
+    }
+    return arcs;
+}
+
 struct Measured {
     double worst = 0.0;         ///< mesh to surface, at the same parameters
     std::size_t triangles = 0;  ///< 2 per cell
@@ -114,15 +165,25 @@ struct Measured {
 /// points and the true surface over every cell, both diagonals.
 Measured measure(const std::vector<CurveSample>& path, const std::vector<Frame>& frames,
                  const std::vector<CurveSample>& profile, const CurveOf& sweepCurve, const CurveOf& profileCurve,
-                 const std::optional<Vec3>& up, bool pathWraps, bool profileWraps) {
+                 const std::optional<Vec3>& up, bool pathWraps, bool profileWraps, const SwpModel& model,
+                 const SwpObject& gcyl) {
     const std::vector<double> u = finerParams(path, sweepCurve, pathWraps);
     const std::vector<Frame> exact = exactFrames(sweepCurve, u, up);
+    const std::vector<double> arcs = arcsAt(sweepCurve, u);
+    const TrueShape shape(gcyl);
     const std::vector<double> t = finerParams(profile, profileCurve, profileWraps);
     std::vector<Point3> q;
     for (double x : t) q.push_back(profileCurve.at(x));
+    // The rings as the mesh places them: shapeAlong on its own samples.
+    const SweepShaping shaping = shape.shaped ? shapeAlong(model, gcyl, path) : SweepShaping{};
     Measured m;
     const auto ring = [&](std::size_t i, std::size_t j) {
-        return placeInFrame(Point3(profile[j].position.x, profile[j].position.y, 0.0), frames[i]);
+        const Point2 p(profile[j].position.x, profile[j].position.y);
+        return placeInFrame(Point3(shape.shaped ? shapePoint(p, shaping.shape[i]) : p, 0.0), frames[i]);
+    };
+    const auto surface = [&](std::size_t i, std::size_t j) {
+        const double f = shape.byArc ? arcs[i] / arcs.back() : (u[i] - u.front()) / (u.back() - u.front());
+        return shape.place(q[j], exact[i], f, arcs[i]);
     };
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
         for (std::size_t j = 0; j + 1 < profile.size(); ++j) {
@@ -131,8 +192,7 @@ Measured measure(const std::vector<CurveSample>& path, const std::vector<Frame>&
             for (int a = 0; a <= kFiner; ++a)
                 for (int b = 0; b <= kFiner; ++b) {
                     const double f = double(a) / kFiner, g = double(b) / kFiner;
-                    const Point3 s =
-                        placeInFrame(Point3(q[j * kFiner + b].x, q[j * kFiner + b].y, 0.0), exact[i * kFiner + a]);
+                    const Point3 s = surface(i * kFiner + a, j * kFiner + b);
                     const Point3 first =
                         f >= g ? v00 + f * (v10 - v00) + g * (v11 - v10) : v00 + g * (v01 - v00) + f * (v11 - v01);
                     const Point3 second = f + g <= 1.0 ? v00 + f * (v10 - v00) + g * (v01 - v00)
@@ -171,9 +231,12 @@ void expectWithin(const Case& c, double share) {
     const SurfaceMesh<double> mesh = buildSurface<double>(model, index, BuildOptions{});
     std::set<std::array<double, 3>> vertices;
     for (const auto& p : mesh.mesh.positions) vertices.insert({p.x, p.y, p.z});
+    const SweepShaping shaping = shapesProfile(gcyl) ? shapeAlong(model, gcyl, path.samples) : SweepShaping{};
     for (std::size_t i = 0; i < path.samples.size(); ++i)
         for (std::size_t j = 0; j < outline.size(); ++j) {
-            const Point3 v = placeInFrame(Point3(outline[j].position.x, outline[j].position.y, 0.0), path.frames[i]);
+            const Point2 p(outline[j].position.x, outline[j].position.y);
+            const Point3 v =
+                placeInFrame(Point3(shapesProfile(gcyl) ? shapePoint(p, shaping.shape[i]) : p, 0.0), path.frames[i]);
             ASSERT_TRUE(vertices.count({v.x, v.y, v.z})) << c.name << " ring " << i << " point " << j;
         }
     EXPECT_TRUE(checkMesh(mesh.mesh).watertight() || !mesh.closed);
@@ -184,21 +247,24 @@ void expectWithin(const Case& c, double share) {
     EXPECT_LE(memory.vertices, 2 * mesh.mesh.positions.size() + 64) << c.name;
 
     const Measured m =
-        measure(path.samples, path.frames, outline, sweepCurve, profileCurve, up, pathWraps, profileWraps);
+        measure(path.samples, path.frames, outline, sweepCurve, profileCurve, up, pathWraps, profileWraps, model, gcyl);
     EXPECT_LE(m.worst, tolerance) << c.name << " at " << share;
 
     // Dense points of the surface to the mesh.
     const TriangleGrid grid(mesh.mesh, 4.0 * tolerance);
     const std::vector<double> u = finerParams(path.samples, sweepCurve, pathWraps);
     const std::vector<Frame> exact = exactFrames(sweepCurve, u, up);
+    const std::vector<double> arcs = arcsAt(sweepCurve, u);
+    const TrueShape shape(gcyl);
     const std::vector<double> t = finerParams(outline, profileCurve, profileWraps);
     double surfaceToMesh = 0.0;
     Rng rng(5);
     for (int k = 0; k < 4000; ++k) {
         const std::size_t i = std::size_t(rng.uniform(0, double(u.size()) - 1e-9));
         const std::size_t j = std::size_t(rng.uniform(0, double(t.size()) - 1e-9));
-        const Point3 q = profileCurve.at(t[j]);
-        surfaceToMesh = std::max(surfaceToMesh, grid.distance(placeInFrame(Point3(q.x, q.y, 0.0), exact[i])));
+        const double f = shape.byArc ? arcs[i] / arcs.back() : (u[i] - u.front()) / (u.back() - u.front());
+        surfaceToMesh =
+            std::max(surfaceToMesh, grid.distance(shape.place(profileCurve.at(t[j]), exact[i], f, arcs[i])));
     }
     EXPECT_LE(surfaceToMesh, tolerance) << c.name << " at " << share;
 
@@ -206,8 +272,8 @@ void expectWithin(const Case& c, double share) {
     const BuildOptions curves = curveOptionsFor(gcyl, BuildOptions{});
     const SampledCurve old = sampleCurve(model, gcyl.sweep.object, curves, &gcyl);
     const std::vector<CurveSample> oldOutline = sampleObject(profile, curves);
-    const Measured before =
-        measure(old.samples, old.frames, oldOutline, sweepCurve, profileCurve, up, pathWraps, profileWraps);
+    const Measured before = measure(old.samples, old.frames, oldOutline, sweepCurve, profileCurve, up, pathWraps,
+                                    profileWraps, model, gcyl);
     std::printf(
         "%s at %.0e of its size: %zu triangles, within %.2f of the tolerance (bound %.2f); "
         "the curves' own tolerance: %zu triangles, %.2f of it\n",
@@ -229,6 +295,15 @@ const std::vector<Case>& cases() {
          "bez2 wave 4 7 [-0.5 0] [-0.3 0.4] [-0.1 -0.4] [0 0] [0.1 0.4] [0.3 -0.4] [0.5 0]\n"
          "circ loop 8 2\ngcyl band wave loop",
          5.0},
+        {"a square twisted by 270 degrees and scaled by a spline",
+         "bezier2 square 1 1 5 [-0.3 -0.3] [0.3 -0.3] [0.3 0.3] [-0.3 0.3] [-0.3 -0.3]\n"
+         "bez3 path 4 4 [0 0 0] [2 0 1] [2 2 2] [0 2 4]\n"
+         "gcyl bar square path twist=270 scale=1,1.6,0.7,1.2",
+         4.6},
+        {"a tube twisted 90 degrees a unit and halved, along its parameter",
+         "circ ring 8 0.3\nbez3 path 4 4 [0 0 0] [2 0 1] [2 2 2] [0 2 4]\n"
+         "gcyl tube ring path twist_rate=90 scale=0.5 along=parameter",
+         4.6},
         {"a bent B-spline tube with up=",
          "circ ring 8 0.2\nbsp3 path 4 6 [0 0 0] [1 0 0] [1 1 0.5] [0 1 1] [0 0 1.5] [1 0 2]\n"
          "gcyl tube ring path up=0,0,1",
@@ -245,10 +320,10 @@ TEST(SweepTolerance, EverySweepIsWithinItsToleranceBothWays) {
 TEST(SweepTolerance, SweepsWithoutTheGuaranteeKeepTheCurvesOwnTolerance) {
     const std::string curves = "circ ring 8 0.3\nbez3 path 4 4 [0 0 0] [2 0 1] [2 2 2] [0 2 4]\n";
     for (const char* gcyl : {"gcyl tube ring path frames=frenet tolerance=0.01",
-                             "gcyl tube ring path twist=90 tolerance=0.01", "gcyl tube ring path"}) {
-        const SwpModel model = parsed(curves + std::string(gcyl) + "\n");
-        EXPECT_FALSE(sweepHasGuarantee(model, 2, BuildOptions{})) << gcyl;
-        EXPECT_FALSE(sampleSweepWithin(model, 2, BuildOptions{}, 1u << 24).has_value()) << gcyl;
+                             "gcyl tube ring path scale=graph tolerance=0.01", "gcyl tube ring path"}) {
+        const SwpModel model = parsed(curves + "bez2 graph 4 4 [0 1] [1 2] [2 0.5] [3 1]\n" + gcyl + "\n");
+        EXPECT_FALSE(sweepHasGuarantee(model, 3, BuildOptions{})) << gcyl;
+        EXPECT_FALSE(sampleSweepWithin(model, 3, BuildOptions{}, 1u << 24).has_value()) << gcyl;
     }
     // A sweep curve with a corner has none either.
     const SwpModel corner = parsed(
