@@ -306,8 +306,6 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
         }
         p = points;
         pointBands = std::max(0.0, points - outlines);
-    } else if (tooFine) {
-        p = pointBands = 1e30;
     }
     const double q = p;
     double rings = 0.0, ringBands = 0.0, uvRows = 0.0;
@@ -326,7 +324,8 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
             rings = 0.0;
             for (const SampledCurve& sweep : within->sweeps) rings += double(sweep.samples.size());
         } else if (tooFine) {
-            rings = 1e30;
+            // More vertices than the memory limit allows (sweepSamplesAtMost).
+            rings = std::max(rings, (double(sweepSamplesAtMost(options)) + 1.0) / std::max(q, 1.0));
         }
         ringBands = std::max(0.0, rings - 1.0);
         uvRows = rings;

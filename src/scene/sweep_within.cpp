@@ -268,11 +268,15 @@ std::optional<SampledCurve> sweepWithin(const Traced& curve, std::uint32_t steps
         if (n < 2) return std::nullopt;
         for (const CurveSample& s : t.samples)
             if (glm::dot(s.tangentIn, s.tangent) < 1.0 - 1e-12) return std::nullopt;  // a corner
-        // Steps where the speed may vanish are halved.
+        // Steps where the speed may vanish are halved, down to 1e-4 of a
+        // piece: a curve that stops there (a cusp, or a point) has no bound.
         std::vector<bool> halve(n - 1, false);
         bool any = false;
-        for (std::size_t i = 0; i + 1 < n; ++i)
-            if (!(t.bounds[i].leastSpeed > 0.0)) halve[i] = any = true;
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            if (t.bounds[i].leastSpeed > 0.0) continue;
+            if (!(t.lengths[i] > (curve.circle ? kTwoPi : 1.0) * 1e-4)) return std::nullopt;
+            halve[i] = any = true;
+        }
         std::vector<StepBounds> stepBounds(n - 1);
         for (std::size_t i = 0; i + 1 < n && !any; ++i) {
             const DerivativeBounds& b = t.bounds[i];
@@ -449,6 +453,9 @@ std::optional<SweepWithin> sampleSweepWithin(const SwpModel& model, std::size_t 
     // The profile's share: as the triangles are the profile's points times
     // the rings, and each grows as one over the root of its share, about
     // half of the tolerance each way makes the fewest.
+    // A curve's samples, with their bounds and frames, take some 300 bytes
+    // each while they are chosen: at most a sixteenth of the vertices.
+    const std::uint64_t perCurve = std::max<std::uint64_t>(mostSamples / 16, 64);
     const double share = 0.45 * tolerance;
     const Shaping shaping = *shapingOf(s);
     // The profile is scaled by up to σ: its own share is that much finer.
@@ -465,13 +472,13 @@ std::optional<SweepWithin> sampleSweepWithin(const SwpModel& model, std::size_t 
     for (const NameRef& hole : s.holes) {
         const SwpObject& h = model.objects[hole.object];
         std::optional<std::vector<CurveSample>> sampled =
-            profileWithin(tracedOf(h), h.steps, profileShare, reach, mostSamples, fine);
+            profileWithin(tracedOf(h), h.steps, profileShare, reach, perCurve, fine);
         if (!sampled) return fail();
         holes.push_back(std::move(*sampled));
     }
     if (!isFigure(profile.kind)) {
         std::optional<std::vector<CurveSample>> outline =
-            profileWithin(tracedOf(profile), profile.steps, profileShare, reach, mostSamples, fine);
+            profileWithin(tracedOf(profile), profile.steps, profileShare, reach, perCurve, fine);
         if (!outline) return fail();
         out.regions.push_back({std::move(*outline), std::move(holes)});
     } else {
@@ -480,7 +487,7 @@ std::optional<SweepWithin> sampleSweepWithin(const SwpModel& model, std::size_t 
             Traced traced;
             traced.chain = path.chain;
             std::optional<std::vector<CurveSample>> sampled =
-                profileWithin(traced, profile.steps, profileShare, reach, mostSamples, fine);
+                profileWithin(traced, profile.steps, profileShare, reach, perCurve, fine);
             if (!sampled) return fail();
             paths.push_back({std::move(*sampled), path.closed});
         }
@@ -506,7 +513,8 @@ std::optional<SweepWithin> sampleSweepWithin(const SwpModel& model, std::size_t 
         points += region.outline.size();
         for (const std::vector<CurveSample>& hole : region.holes) points += hole.size();
     }
-    const std::uint64_t rings = std::max<std::uint64_t>(mostSamples / std::max<std::uint64_t>(points, 1), 2);
+    const std::uint64_t rings =
+        std::min(perCurve, std::max<std::uint64_t>(mostSamples / std::max<std::uint64_t>(points, 1), 2));
     for (const Traced& curve : curves) {
         double bound = 0.0;
         std::optional<SampledCurve> sampled = sweepWithin(curve, sweep.steps, isFigure(sweep.kind) ? s.up : up,

@@ -53,8 +53,9 @@ struct SweepWithin {
 
 /// The samples of gcyl `index` under its guarantee; nullopt where it has
 /// none (sweepHasGuarantee, or a sweep curve with corners or a point where
-/// it stops), and `tooFine` set where the profile would need more than
-/// `mostSamples` points or the rings more than that many vertices.
+/// it stops), and `tooFine` set where the rings would need more than
+/// `mostSamples` vertices, or one curve more than a sixteenth of that many
+/// samples.
 [[nodiscard]] std::optional<SweepWithin> sampleSweepWithin(const SwpModel& model, std::size_t index,
                                                            const BuildOptions& options, std::uint64_t mostSamples,
                                                            bool* tooFine = nullptr);

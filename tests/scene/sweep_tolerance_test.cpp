@@ -331,13 +331,19 @@ TEST(SweepTolerance, SweepsWithoutTheGuaranteeKeepTheCurvesOwnTolerance) {
         "[3 3 1]\ngcyl tube ring path tolerance=0.01\n");
     EXPECT_TRUE(sweepHasGuarantee(corner, 2, BuildOptions{}));
     EXPECT_FALSE(sampleSweepWithin(corner, 2, BuildOptions{}, 1u << 24).has_value());
+    // Nor one that stops (here everywhere): it is not taken for one too fine to sample.
+    const SwpModel still =
+        parsed("circ ring 8 0.3\nbez3 path 4 4 [1 1 1] [1 1 1] [1 1 1] [1 1 1]\ngcyl tube ring path tolerance=0.01\n");
+    bool tooFine = true;
+    EXPECT_FALSE(sampleSweepWithin(still, 2, BuildOptions{}, 1u << 24, &tooFine).has_value());
+    EXPECT_FALSE(tooFine);
 }
 
 TEST(SweepTolerance, ASweepTooFineForTheMemoryLimitSaysSo) {
     const SwpModel model =
         parsed("circ ring 8 0.3\nbez3 path 4 4 [0 0 0] [2 0 1] [2 2 2] [0 2 4]\ngcyl tube ring path tolerance=1e-9\n");
     bool tooFine = false;
-    EXPECT_FALSE(sampleSweepWithin(model, 2, BuildOptions{}, 10000, &tooFine).has_value());
+    EXPECT_FALSE(sampleSweepWithin(model, 2, BuildOptions{}, 160000, &tooFine).has_value());
     EXPECT_TRUE(tooFine);
 }
 
