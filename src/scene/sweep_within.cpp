@@ -1,6 +1,7 @@
 #include "sweep_within.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -202,15 +203,49 @@ struct Shaping {
 
 constexpr double kDegree = 0.017453292519943295769236907684886;
 
-/// The shaping of a gcyl; nullopt for a scale that follows another
-/// curve's graph, which has no bound here yet.
-std::optional<Shaping> shapingOf(const SwpObject& gcyl) {
-    if (!gcyl.scaleCurve.name.empty()) return std::nullopt;
+/// Stretches of each piece of a graph's chain that its bound looks at.
+constexpr int kGraphStretches = 16;
+
+/// Bounds of y(x) and its first two derivatives by x over a chain whose x
+/// runs one way: per stretch, |dy/dx| <= |y'| / |x'| and |d²y/dx²| <=
+/// (|y''| |x'| + |y'| |x''|) / |x'|³, with the least |x'| from its
+/// bound (x' = 0 anywhere leaves it without one: nullopt).
+std::optional<std::array<double, 3>> graphBounds(const BezierChain& graph) {
+    std::array<double, 3> out{};
+    for (const BezierPiece& piece : graph.pieces) {
+        BezierPiece xs = piece, ys = piece;
+        for (Point3& c : xs.cp) c = Point3(c.x, 0.0, 0.0);
+        for (Point3& c : ys.cp) c = Point3(0.0, c.y, 0.0);
+        for (int k = 0; k < kGraphStretches; ++k) {
+            const double a = double(k) / kGraphStretches, b = double(k + 1) / kGraphStretches;
+            const DerivativeBounds x = pieceDerivativeBounds(xs, a, b), y = pieceDerivativeBounds(ys, a, b);
+            const double slowest = x.leastSpeed;
+            if (!(slowest > 0.0)) return std::nullopt;
+            out[0] = std::max(out[0], y.at[0]);
+            out[1] = std::max(out[1], y.at[1] / slowest);
+            out[2] = std::max(out[2], (y.at[2] * x.at[1] + y.at[1] * x.at[2]) / (slowest * slowest * slowest));
+        }
+    }
+    return out;
+}
+
+/// The shaping of a gcyl; nullopt for a scale that follows a graph whose
+/// slope has no bound (its x stops somewhere).
+std::optional<Shaping> shapingOf(const SwpModel& model, const SwpObject& gcyl) {
     Shaping out;
     out.byArc = !gcyl.alongParameter;
     out.twist = std::abs(gcyl.twistRate != 0.0 ? 0.0 : gcyl.twist) * kDegree;
     out.rate = std::abs(gcyl.twistRate) * kDegree;
-    if (gcyl.scale.size() == 1) {
+    if (!gcyl.scaleCurve.name.empty()) {
+        // σ(f) = y at x = x0 + f (x1 - x0) (the law of shapeAlong).
+        const BezierChain graph = chainOfObject(model.objects[gcyl.scaleCurve.object]);
+        const std::optional<std::array<double, 3>> b = graphBounds(graph);
+        if (!b) return std::nullopt;
+        const double width = std::abs(graph.eval(graph.domain().hi).x - graph.eval(graph.domain().lo).x);
+        out.scale = (*b)[0];
+        out.scale1 = (*b)[1] * width;
+        out.scale2 = (*b)[2] * width * width;
+    } else if (gcyl.scale.size() == 1) {
         out.scale = std::abs(gcyl.scale[0]);
     } else if (gcyl.scale.size() >= 2) {
         // The natural spline through (k, v_k), f = k / n: its y alone, bounded
@@ -438,7 +473,7 @@ std::uint64_t sweepSamplesAtMost(const BuildOptions& options) noexcept {
 bool sweepHasGuarantee(const SwpModel& model, std::size_t index, const BuildOptions& options) {
     const SwpObject& s = model.objects[index];
     return familyOf(s.kind) == KindFamily::Cylinder && options.convention == Convention::Swept &&
-           surfaceTolerance(s, options).has_value() && shapingOf(s).has_value() &&
+           surfaceTolerance(s, options).has_value() && shapingOf(model, s).has_value() &&
            frameModeFor(model, s.sweep.object, &s, options) == FrameMode::Rmf;
 }
 
@@ -457,7 +492,7 @@ std::optional<SweepWithin> sampleSweepWithin(const SwpModel& model, std::size_t 
     // each while they are chosen: at most a sixteenth of the vertices.
     const std::uint64_t perCurve = std::max<std::uint64_t>(mostSamples / 16, 64);
     const double share = 0.45 * tolerance;
-    const Shaping shaping = *shapingOf(s);
+    const Shaping shaping = *shapingOf(model, s);
     // The profile is scaled by up to σ: its own share is that much finer.
     const double profileShare = shaping.scale > 0.0 ? share / shaping.scale : share;
     SweepWithin out;

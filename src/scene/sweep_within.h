@@ -46,9 +46,8 @@ struct SweepWithin {
 [[nodiscard]] std::uint64_t sweepSamplesAtMost(const BuildOptions& options) noexcept;
 
 /// Whether gcyl `index` gets a guaranteed tolerance: it has one, the
-/// swept convention, rotation-minimizing frames, a scale= that is a number
-/// or a list (not another curve), and a sweep curve without corners
-/// (decided when sampled).
+/// swept convention, rotation-minimizing frames, and a sweep curve without
+/// corners (decided when sampled).
 [[nodiscard]] bool sweepHasGuarantee(const SwpModel& model, std::size_t index, const BuildOptions& options);
 
 /// The samples of gcyl `index` under its guarantee; nullopt where it has

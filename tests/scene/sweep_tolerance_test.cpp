@@ -109,13 +109,16 @@ std::vector<Frame> exactFrames(const CurveOf& curve, const std::vector<double>& 
 
 /// The scale and twist of a gcyl as its options define them, on the true
 /// curve: f the share of arc length (or of the parameter), σ(f) a
-/// constant or the natural spline through the scale= values, θ the
-/// twist= times f or the twist_rate= times the arc length.
+/// constant, the natural spline through the scale= values or the y of a
+/// graph at x = x0 + f (x1 - x0), θ the twist= times f or the twist_rate=
+/// times the arc length.
 struct TrueShape {
     bool shaped = false, byArc = true;
     double constant = 1.0, twist = 0.0, rate = 0.0;
     std::optional<PiecewiseCubic> spline;
-    explicit TrueShape(const SwpObject& gcyl) {
+    std::optional<BezierChain> graph;
+    TrueShape(const SwpModel& model, const SwpObject& gcyl) {
+        if (!gcyl.scaleCurve.name.empty()) graph = chainOfObject(model.objects[gcyl.scaleCurve.object]);
         shaped = shapesProfile(gcyl);
         byArc = !gcyl.alongParameter;
         if (gcyl.twistRate != 0.0)
@@ -129,9 +132,26 @@ struct TrueShape {
             spline = naturalCubicSpline(points);
         }
     }
+    /// The frame at f, arc length `arc`, with the scale and twist there
+    /// (its normal and binormal scaled and turned).
+    [[nodiscard]] Frame frameAt(const Frame& frame, double f, double arc) const {
+        Frame out = frame;
+        out.normal = place(Point3(1, 0, 0), frame, f, arc) - frame.origin;
+        out.binormal = place(Point3(0, 1, 0), frame, f, arc) - frame.origin;
+        return out;
+    }
     /// The profile point q placed in the frame at f, arc length `arc`.
     [[nodiscard]] Point3 place(const Point3& q, const Frame& frame, double f, double arc) const {
-        const double sigma = spline ? spline->eval(f * double(spline->pieceCount())).y : constant;
+        double sigma = spline ? spline->eval(f * double(spline->pieceCount())).y : constant;
+        if (graph) {
+            const double x0 = graph->eval(graph->domain().lo).x, x1 = graph->eval(graph->domain().hi).x;
+            double lo = graph->domain().lo, hi = graph->domain().hi;
+            for (int k = 0; k < 100; ++k) {
+                const double mid = 0.5 * (lo + hi);
+                ((graph->eval(mid).x < x0 + f * (x1 - x0)) == (x1 > x0) ? lo : hi) = mid;
+            }
+            sigma = graph->eval(0.5 * (lo + hi)).y;
+        }
         const double theta = rate != 0.0 ? rate * arc : twist * f;
         const Point2 p = sigma * Point2(std::cos(theta) * q.x - std::sin(theta) * q.y,
                                         std::sin(theta) * q.x + std::cos(theta) * q.y);
@@ -170,7 +190,7 @@ Measured measure(const std::vector<CurveSample>& path, const std::vector<Frame>&
     const std::vector<double> u = finerParams(path, sweepCurve, pathWraps);
     const std::vector<Frame> exact = exactFrames(sweepCurve, u, up);
     const std::vector<double> arcs = arcsAt(sweepCurve, u);
-    const TrueShape shape(gcyl);
+    const TrueShape shape(model, gcyl);
     const std::vector<double> t = finerParams(profile, profileCurve, profileWraps);
     std::vector<Point3> q;
     for (double x : t) q.push_back(profileCurve.at(x));
@@ -181,9 +201,13 @@ Measured measure(const std::vector<CurveSample>& path, const std::vector<Frame>&
         const Point2 p(profile[j].position.x, profile[j].position.y);
         return placeInFrame(Point3(shape.shaped ? shapePoint(p, shaping.shape[i]) : p, 0.0), frames[i]);
     };
-    const auto surface = [&](std::size_t i, std::size_t j) {
+    std::vector<Frame> shaped;  // the exact frames with the scale and twist there
+    for (std::size_t i = 0; i < u.size(); ++i) {
         const double f = shape.byArc ? arcs[i] / arcs.back() : (u[i] - u.front()) / (u.back() - u.front());
-        return shape.place(q[j], exact[i], f, arcs[i]);
+        shaped.push_back(shape.frameAt(exact[i], f, arcs[i]));
+    }
+    const auto surface = [&](std::size_t i, std::size_t j) {
+        return placeInFrame(Point3(q[j].x, q[j].y, 0.0), shaped[i]);
     };
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
         for (std::size_t j = 0; j + 1 < profile.size(); ++j) {
@@ -255,7 +279,7 @@ void expectWithin(const Case& c, double share) {
     const std::vector<double> u = finerParams(path.samples, sweepCurve, pathWraps);
     const std::vector<Frame> exact = exactFrames(sweepCurve, u, up);
     const std::vector<double> arcs = arcsAt(sweepCurve, u);
-    const TrueShape shape(gcyl);
+    const TrueShape shape(model, gcyl);
     const std::vector<double> t = finerParams(outline, profileCurve, profileWraps);
     double surfaceToMesh = 0.0;
     Rng rng(5);
@@ -304,6 +328,10 @@ const std::vector<Case>& cases() {
          "circ ring 8 0.3\nbez3 path 4 4 [0 0 0] [2 0 1] [2 2 2] [0 2 4]\n"
          "gcyl tube ring path twist_rate=90 scale=0.5 along=parameter",
          4.6},
+        {"a tube scaled by a graph",
+         "circ ring 8 0.3\nbez2 graph 4 4 [0 1] [1 2] [2 0.5] [3 1]\n"
+         "bez3 path 4 4 [0 0 0] [2 0 1] [2 2 2] [0 2 4]\ngcyl tube ring path scale=graph",
+         4.6},
         {"a bent B-spline tube with up=",
          "circ ring 8 0.2\nbsp3 path 4 6 [0 0 0] [1 0 0] [1 1 0.5] [0 1 1] [0 0 1.5] [1 0 2]\n"
          "gcyl tube ring path up=0,0,1",
@@ -320,10 +348,10 @@ TEST(SweepTolerance, EverySweepIsWithinItsToleranceBothWays) {
 TEST(SweepTolerance, SweepsWithoutTheGuaranteeKeepTheCurvesOwnTolerance) {
     const std::string curves = "circ ring 8 0.3\nbez3 path 4 4 [0 0 0] [2 0 1] [2 2 2] [0 2 4]\n";
     for (const char* gcyl : {"gcyl tube ring path frames=frenet tolerance=0.01",
-                             "gcyl tube ring path scale=graph tolerance=0.01", "gcyl tube ring path"}) {
-        const SwpModel model = parsed(curves + "bez2 graph 4 4 [0 1] [1 2] [2 0.5] [3 1]\n" + gcyl + "\n");
-        EXPECT_FALSE(sweepHasGuarantee(model, 3, BuildOptions{})) << gcyl;
-        EXPECT_FALSE(sampleSweepWithin(model, 3, BuildOptions{}, 1u << 24).has_value()) << gcyl;
+                             "gcyl tube ring path frames=mit tolerance=0.01", "gcyl tube ring path"}) {
+        const SwpModel model = parsed(curves + gcyl + "\n");
+        EXPECT_FALSE(sweepHasGuarantee(model, 2, BuildOptions{})) << gcyl;
+        EXPECT_FALSE(sampleSweepWithin(model, 2, BuildOptions{}, 1u << 24).has_value()) << gcyl;
     }
     // A sweep curve with a corner has none either.
     const SwpModel corner = parsed(
