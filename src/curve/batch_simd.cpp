@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "swept/curve/batch.h"
+#include "swept/curve/bezier_chain.h"
 #include "swept/curve/bspline.h"
 #include "swept/curve/cubic_polynomial.h"
 #include "swept/curve/nurbs.h"
@@ -76,6 +77,23 @@ struct SpanGroup {
     double* jets = nullptr;
 };
 
+/// Control points a Bézier piece has at most for the vector kernel (degree
+/// 15); longer pieces go through pieceJet one parameter at a time.
+constexpr std::size_t kMostPiecePoints = 16;
+
+/// One group of a Bézier chain batch: `count` local parameters t of one
+/// piece, whose homogeneous control points (w x, w y, w z, w) are h[4 i ..],
+/// and where their jets go, as SpanGroup's.
+struct PieceGroup {
+    const double* h = nullptr;
+    std::size_t points = 0;
+    bool rational = false;
+    double inverseLength = 1.0;  ///< 1 / the piece's parameter length
+    const double* t = nullptr;
+    std::size_t count = 0;
+    double* jets = nullptr;
+};
+
 }  // namespace swept::batch_simd
 #endif  // SWEPT_CURVE_BATCH_SIMD_ONCE
 
@@ -84,6 +102,7 @@ namespace swept::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 using batch_simd::Job;
 using batch_simd::kStride;
+using batch_simd::PieceGroup;
 using batch_simd::SpanGroup;
 /// Lanes of this target's widest vector of doubles.
 constexpr std::size_t kMaxLanes = HWY_MAX_BYTES / sizeof(double);
@@ -333,21 +352,98 @@ HWY_INLINE void spanJets(D d, const SpanGroup& g, hn::Vec<D> uv, double* HWY_RES
     }
 }
 
-/// The entry point of each target for a B-spline group (SpanGroup).
-void evaluateSpanGroup(const SpanGroup& g) {
+/// A group's `count` parameters through `jetsOf(d, v, jets, stride)` a
+/// vector at a time into jets (kGroup apart per value); the rest, padded
+/// with the group's first parameter, through a vector's worth of output.
+template <class JetsOf>
+HWY_INLINE void groupJets(const double* params, std::size_t count, double* jets, const JetsOf& jetsOf) {
     const hn::ScalableTag<double> d;
     const std::size_t lanes = hn::Lanes(d);
     std::size_t l = 0;
-    for (; l + lanes <= g.count; l += lanes) spanJets(d, g, hn::LoadU(d, g.u + l), g.jets + l, batch_simd::kGroup);
-    if (l == g.count) return;
-    // The rest, padded with the group's first parameter, through a vector's
-    // worth of output.
-    HWY_ALIGN double uTail[kMaxLanes];
+    for (; l + lanes <= count; l += lanes) jetsOf(d, hn::LoadU(d, params + l), jets + l, batch_simd::kGroup);
+    if (l == count) return;
+    HWY_ALIGN double tail[kMaxLanes];
     HWY_ALIGN double jetTail[9 * kMaxLanes];
-    for (std::size_t i = 0; i < lanes; ++i) uTail[i] = g.u[l + i < g.count ? l + i : 0];
-    spanJets(d, g, hn::Load(d, uTail), jetTail, lanes);
+    for (std::size_t i = 0; i < lanes; ++i) tail[i] = params[l + i < count ? l + i : 0];
+    jetsOf(d, hn::Load(d, tail), jetTail, lanes);
     for (std::size_t r = 0; r < 9; ++r)
-        std::memcpy(g.jets + r * batch_simd::kGroup + l, jetTail + r * lanes, (g.count - l) * sizeof(double));
+        std::memcpy(jets + r * batch_simd::kGroup + l, jetTail + r * lanes, (count - l) * sizeof(double));
+}
+
+/// The entry point of each target for a B-spline group (SpanGroup).
+void evaluateSpanGroup(const SpanGroup& g) {
+    groupJets(g.u, g.count, g.jets,
+              [&](auto d, auto v, double* jets, std::size_t stride) { spanJets(d, g, v, jets, stride); });
+}
+
+/// A vector of local parameters t of one Bézier piece: pieceJet's de
+/// Casteljau levels on the homogeneous points, the same operations in the
+/// same order (s = 1 - t; s q_i + t q_{i+1}; A' = n Δb, A'' = n (n - 1) Δ²b;
+/// C = A / w and Leibniz's rule; then the derivatives by 1/h, 1/h²).
+template <class D>
+HWY_INLINE void pieceJets(D d, const PieceGroup& g, hn::Vec<D> tv, double* HWY_RESTRICT jets, std::size_t stride) {
+    using V = hn::Vec<D>;
+    const std::size_t n = g.points - 1;
+    V q[batch_simd::kMostPiecePoints][4];
+    for (std::size_t i = 0; i <= n; ++i)
+        for (int c = 0; c < 4; ++c) q[i][c] = hn::Set(d, g.h[4 * i + static_cast<std::size_t>(c)]);
+    V level1[2][4], level2[3][4];
+    for (int c = 0; c < 4; ++c) {
+        for (auto& l : level1) l[c] = hn::Zero(d);
+        for (auto& l : level2) l[c] = hn::Zero(d);
+    }
+    const auto snapshot = [&](std::size_t level) {
+        const std::size_t j = n - level;
+        for (int c = 0; c < 4; ++c) {
+            if (j == 2)
+                for (std::size_t i = 0; i < 3; ++i) level2[i][c] = q[i][c];
+            if (j == 1)
+                for (std::size_t i = 0; i < 2; ++i) level1[i][c] = q[i][c];
+        }
+    };
+    if (n <= 3) snapshot(0);
+    const V s = hn::Sub(hn::Set(d, 1.0), tv);
+    for (std::size_t r = 1; r <= n; ++r) {
+        for (std::size_t i = 0; i + r <= n; ++i)
+            for (int c = 0; c < 4; ++c) q[i][c] = hn::Add(hn::Mul(s, q[i][c]), hn::Mul(tv, q[i + 1][c]));
+        if (n - r <= 3 && n - r >= 1) snapshot(r);
+    }
+    const double dn = static_cast<double>(n);
+    V a[3][4];
+    for (int c = 0; c < 4; ++c) {
+        a[0][c] = q[0][c];
+        a[1][c] = n >= 1 ? hn::Mul(hn::Set(d, dn), hn::Sub(level1[1][c], level1[0][c])) : hn::Zero(d);
+        a[2][c] = n >= 2 ? hn::Mul(hn::Set(d, dn * (dn - 1.0)),
+                                   hn::Add(hn::Sub(level2[2][c], hn::Mul(hn::Set(d, 2.0), level2[1][c])), level2[0][c]))
+                         : hn::Zero(d);
+    }
+    V C[3][3];
+    for (int c = 0; c < 3; ++c) {
+        if (!g.rational) {
+            C[0][c] = a[0][c];
+            C[1][c] = a[1][c];
+            C[2][c] = a[2][c];
+            continue;
+        }
+        const V w = a[0][3];
+        C[0][c] = hn::Div(a[0][c], w);
+        C[1][c] = hn::Div(hn::Sub(a[1][c], hn::Mul(a[1][3], C[0][c])), w);
+        C[2][c] = hn::Div(
+            hn::Sub(hn::Sub(a[2][c], hn::Mul(hn::Mul(hn::Set(d, 2.0), a[1][3]), C[1][c])), hn::Mul(a[2][3], C[0][c])),
+            w);
+    }
+    const V inv = hn::Set(d, g.inverseLength), inv2 = hn::Set(d, g.inverseLength * g.inverseLength);
+    for (int c = 0; c < 3; ++c) {
+        hn::StoreU(C[0][c], d, jets + static_cast<std::size_t>(c) * stride);
+        hn::StoreU(hn::Mul(C[1][c], inv), d, jets + static_cast<std::size_t>(3 + c) * stride);
+        hn::StoreU(hn::Mul(C[2][c], inv2), d, jets + static_cast<std::size_t>(6 + c) * stride);
+    }
+}
+
+/// The entry point of each target for a Bézier piece's group (PieceGroup).
+void evaluatePieceGroup(const PieceGroup& g) {
+    groupJets(g.t, g.count, g.jets,
+              [&](auto d, auto v, double* jets, std::size_t stride) { pieceJets(d, g, v, jets, stride); });
 }
 
 /// Every sample of `job`, a vector of samples at a time; the output layout,
@@ -472,6 +568,39 @@ HWY_EXPORT(evaluateSpanGroup);
 
 namespace {
 
+/// evaluateBatch's output: derivative k of sample i of n at out[(k n + i) dims].
+struct BatchOut {
+    double* out;
+    std::size_t n, dims;
+    void put(int k, std::size_t i, const double* v) const {
+        double* o = out + (static_cast<std::size_t>(k) * n + i) * dims;
+        for (std::size_t j = 0; j < dims; ++j) o[j] = v[j];
+    }
+    /// Sample i's derivatives 0 to `order` from a scalar jet.
+    void put(std::size_t i, const Jet& jet, int order) const {
+        const double v[3][3] = {{jet.position.x, jet.position.y, jet.position.z},
+                                {jet.d1.x, jet.d1.y, jet.d1.z},
+                                {jet.d2.x, jet.d2.y, jet.d2.z}};
+        for (int k = 0; k <= order; ++k) put(k, i, v[k]);
+    }
+};
+
+/// A group's jets (value k, coordinate j of member l at jets[(3 k + j)
+/// kGroup + l]) for derivatives 0 to `order` of samples first, first + 1,
+/// ...; `fix(l, v)` may change a member's position before it is written.
+template <class Fix>
+void scatter(const double* jets, std::size_t count, int order, const BatchOut& out, std::size_t first, const Fix& fix) {
+    for (std::size_t l = 0; l < count; ++l) {
+        double v[3];
+        for (int k = 0; k <= order; ++k) {
+            for (std::size_t j = 0; j < 3; ++j)
+                v[j] = jets[(3 * static_cast<std::size_t>(k) + j) * batch_simd::kGroup + l];
+            if (k == 0) fix(l, v);
+            out.put(k, first + l, v);
+        }
+    }
+}
+
 /// evaluateBatch of a B-spline or (with its weights) a NURBS: the
 /// parameters grouped by knot span, each group through the vector kernel.
 template <class Spline>
@@ -493,21 +622,14 @@ void evaluateSpline(const Spline& c, const double* weights, Span<const double> u
     const Span<const double> U(c.knots.data(), c.knots.size());
     const std::size_t last = c.points.size() - 1, p = static_cast<std::size_t>(c.degree), m = c.knots.size() - 1;
     const bool clampedLo = c.knots[0] == c.knots[p], clampedHi = c.knots[m] == c.knots[m - p];
-    auto put = [&](int k, std::size_t i, const double* v) {
-        double* o = out + (static_cast<std::size_t>(k) * n + i) * d;
-        for (std::size_t j = 0; j < d; ++j) o[j] = v[j];
-    };
+    const BatchOut result{out, n, d};
     double group[batch_simd::kGroup];
     double jets[9 * batch_simd::kGroup];
     batch_simd::SpanGroup g{c.knots.data(), &c.points[0].x, weights, c.degree, 0, group, 0, jets};
     for (std::size_t i = 0; i < n;) {
         const double first = std::clamp(u[i], domain.lo, domain.hi);
         if (std::isnan(first)) {  // as evalWithDerivatives does with it, whatever that is
-            const Jet jet = evalWithDerivatives(c, u[i]);
-            const double v[3][3] = {{jet.position.x, jet.position.y, jet.position.z},
-                                    {jet.d1.x, jet.d1.y, jet.d1.z},
-                                    {jet.d2.x, jet.d2.y, jet.d2.z}};
-            for (int k = 0; k <= order; ++k) put(k, i, v[k]);
+            result.put(i, evalWithDerivatives(c, u[i]), order);
             ++i;
             continue;
         }
@@ -525,18 +647,12 @@ void evaluateSpline(const Spline& c, const double* weights, Span<const double> u
         }
         g.count = count;
         HWY_DYNAMIC_DISPATCH(evaluateSpanGroup)(g);
-        for (std::size_t l = 0; l < count; ++l) {
-            double v[3];
-            for (int k = 0; k <= order; ++k) {
-                for (std::size_t j = 0; j < 3; ++j)
-                    v[j] = jets[(3 * static_cast<std::size_t>(k) + j) * batch_simd::kGroup + l];
-                if (k == 0 && ((group[l] == domain.lo && clampedLo) || (group[l] == domain.hi && clampedHi))) {
-                    const Point3& end = group[l] == domain.lo && clampedLo ? c.points.front() : c.points.back();
-                    v[0] = end.x, v[1] = end.y, v[2] = end.z;  // exactClampedEnd
-                }
-                put(k, i + l, v);
+        scatter(jets, count, order, result, i, [&](std::size_t l, double* v) {
+            if ((group[l] == domain.lo && clampedLo) || (group[l] == domain.hi && clampedHi)) {
+                const Point3& end = group[l] == domain.lo && clampedLo ? c.points.front() : c.points.back();
+                v[0] = end.x, v[1] = end.y, v[2] = end.z;  // exactClampedEnd
             }
-        }
+        });
         i += count;
     }
 }
@@ -551,6 +667,58 @@ void evaluateBatch(const BSpline& c, Span<const double> u, int order, int dims, 
 void evaluateBatch(const Nurbs& c, Span<const double> u, int order, int dims, double* out) noexcept {
     assert(validate(c) == NurbsError{});
     evaluateSpline(c, c.weights.data(), u, order, dims, out);
+}
+
+HWY_EXPORT(evaluatePieceGroup);
+
+void evaluateBatch(const BezierChain& c, Span<const double> u, int order, int dims, double* out) noexcept {
+    const std::size_t n = u.size(), d = static_cast<std::size_t>(dims);
+    assert(order >= 0 && order <= 2 && (dims == 2 || dims == 3));
+    const BatchOut result{out, n, d};
+    if (n == 0 || c.pieces.empty()) return;
+    // The homogeneous points of every piece, once.
+    std::vector<std::size_t> first(c.pieces.size() + 1, 0);
+    for (std::size_t k = 0; k < c.pieces.size(); ++k) first[k + 1] = first[k] + 4 * c.pieces[k].cp.size();
+    std::vector<double> h(first.back());
+    for (std::size_t k = 0; k < c.pieces.size(); ++k) {
+        const BezierPiece& piece = c.pieces[k];
+        for (std::size_t i = 0; i < piece.cp.size(); ++i) {
+            const double w = piece.rational() ? piece.weights[i] : 1.0;
+            const Point3 p = w * piece.cp[i];
+            double* o = &h[first[k] + 4 * i];
+            o[0] = p.x, o[1] = p.y, o[2] = p.z, o[3] = w;
+        }
+    }
+    double group[batch_simd::kGroup];
+    double jets[9 * batch_simd::kGroup];
+    for (std::size_t i = 0; i < n;) {
+        // A group: the parameters from i on that lie on the first one's piece.
+        const ChainParam at = locate(c, u[i]);
+        const BezierPiece& piece = c.pieces[at.piece];
+        if (piece.cp.size() > batch_simd::kMostPiecePoints || piece.cp.empty()) {
+            result.put(i, pieceJet(c, at.piece, at.t), order);
+            ++i;
+            continue;
+        }
+        std::size_t count = 0;
+        group[count++] = at.t;
+        while (count < batch_simd::kGroup && i + count < n) {
+            const ChainParam next = locate(c, u[i + count]);
+            if (next.piece != at.piece) break;
+            group[count++] = next.t;
+        }
+        batch_simd::PieceGroup g;
+        g.h = &h[first[at.piece]];
+        g.points = piece.cp.size();
+        g.rational = piece.rational();
+        g.inverseLength = 1.0 / (c.breaks[at.piece + 1] - c.breaks[at.piece]);
+        g.t = group;
+        g.count = count;
+        g.jets = jets;
+        HWY_DYNAMIC_DISPATCH(evaluatePieceGroup)(g);
+        scatter(jets, count, order, result, i, [](std::size_t, double*) {});
+        i += count;
+    }
 }
 
 namespace {

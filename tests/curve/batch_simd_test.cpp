@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "swept/curve/batch.h"
+#include "swept/curve/bezier_chain.h"
 #include "swept/curve/bspline.h"
 #include "swept/curve/cubic_polynomial.h"
 #include "swept/curve/piecewise_cubic.h"
@@ -235,6 +237,53 @@ Nurbs randomNurbs(std::mt19937_64& rng, int p, std::size_t count, bool clamped) 
 bool isValid(const BSpline& c) { return validate(c) == BSplineError::None; }
 bool isValid(const Nurbs& c) { return validate(c) == NurbsError{}; }
 
+/// `count` parameters: every `every`-th at the next of `specials` (knots,
+/// breaks), the rest inside the domain; unsorted ones of more than 10 with
+/// one below the domain, one above and a NaN.
+std::vector<double> batchParameters(std::mt19937_64& rng, const Interval& domain, const std::vector<double>& specials,
+                                    std::size_t count, bool sorted, std::size_t every) {
+    std::uniform_real_distribution<double> inside(domain.lo, domain.hi);
+    std::vector<double> u;
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t s = i / every;
+        u.push_back(i % every == 0 && !specials.empty() ? specials[s % specials.size()] : inside(rng));
+    }
+    if (!sorted && count > 10) {
+        u[1] = domain.lo - 1.0;
+        u[4] = domain.hi + 1.0;
+        u[7] = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (sorted) std::sort(u.begin(), u.end());
+    return u;
+}
+
+/// evaluateBatch(c, u) at orders 0 to 2, in 2 and 3 dimensions, against
+/// expected(i, order) (the value and two derivatives of sample i) bit for bit.
+template <class C, class Expected>
+void expectSameBits(const C& c, const std::vector<double>& u, const Expected& expected, const std::string& label) {
+    const std::size_t n = u.size();
+    for (int order = 0; order <= 2; ++order) {
+        for (int dims = 2; dims <= 3; ++dims) {
+            const std::size_t d = static_cast<std::size_t>(dims);
+            std::vector<double> out(static_cast<std::size_t>(order + 1) * n * d);
+            evaluateBatch(c, Span<const double>(u), order, dims, out.data());
+            int mismatches = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::array<Vec3, 3> want = expected(i, order);
+                for (int k = 0; k <= order; ++k)
+                    for (std::size_t j = 0; j < d; ++j) {
+                        const double got = out[(static_cast<std::size_t>(k) * n + i) * d + j];
+                        const double w = want[static_cast<std::size_t>(k)][static_cast<int>(j)];
+                        if (bitsOf(got) != bitsOf(w) && ++mismatches <= 3)
+                            ADD_FAILURE() << label << " order " << k << " sample " << i << " u = " << u[i] << ": batch "
+                                          << got << ", scalar " << w;
+                    }
+            }
+            EXPECT_EQ(mismatches, 0) << label << " n " << n;
+        }
+    }
+}
+
 /// evaluateBatch of random splines of degrees 1 to 5 (made by `make`),
 /// clamped and not, against evalWithDerivatives (evalAt for order 0) bit for
 /// bit, on every target: parameters at knots and between, sorted and not,
@@ -255,42 +304,14 @@ void expectBatchMatchesScalar(Make make) {
                     if (k >= domain.lo && k <= domain.hi) knotsInside.push_back(k);
                 for (std::size_t count : {0, 1, 3, 5, 17, 1000}) {
                     for (bool sorted : {false, true}) {
-                        std::uniform_real_distribution<double> inside(domain.lo, domain.hi);
-                        std::vector<double> u;
-                        for (std::size_t i = 0; i < count; ++i) {
-                            const std::size_t s = i / 3;
-                            u.push_back(i % 3 == 0 && s < knotsInside.size() ? knotsInside[s] : inside(rng));
-                        }
-                        if (!sorted && count > 10) {
-                            u[1] = domain.lo - 1.0;
-                            u[4] = domain.hi + 1.0;
-                            u[7] = std::numeric_limits<double>::quiet_NaN();
-                        }
-                        if (sorted) std::sort(u.begin(), u.end());
-                        const std::size_t n = u.size();
-                        for (int order = 0; order <= 2; ++order) {
-                            for (int dims = 2; dims <= 3; ++dims) {
-                                const std::size_t d = static_cast<std::size_t>(dims);
-                                std::vector<double> out(static_cast<std::size_t>(order + 1) * n * d);
-                                evaluateBatch(c, Span<const double>(u), order, dims, out.data());
-                                int mismatches = 0;
-                                for (std::size_t i = 0; i < n; ++i) {
-                                    const Jet jet = evalWithDerivatives(c, u[i]);
-                                    const Vec3 expected[3] = {order == 0 ? evalAt(c, u[i]) : jet.position, jet.d1,
-                                                              jet.d2};
-                                    for (int k = 0; k <= order; ++k)
-                                        for (std::size_t j = 0; j < d; ++j) {
-                                            const double got = out[(static_cast<std::size_t>(k) * n + i) * d + j];
-                                            const double want = expected[k][static_cast<int>(j)];
-                                            if (bitsOf(got) != bitsOf(want) && ++mismatches <= 3)
-                                                ADD_FAILURE()
-                                                    << target << " degree " << p << " order " << k << " sample " << i
-                                                    << " u = " << u[i] << ": batch " << got << ", scalar " << want;
-                                        }
-                                }
-                                EXPECT_EQ(mismatches, 0) << target << " degree " << p << " n " << n;
-                            }
-                        }
+                        const std::vector<double> u = batchParameters(rng, domain, knotsInside, count, sorted, 3);
+                        expectSameBits(
+                            c, u,
+                            [&](std::size_t i, int order) {
+                                const Jet jet = evalWithDerivatives(c, u[i]);
+                                return std::array<Vec3, 3>{order == 0 ? evalAt(c, u[i]) : jet.position, jet.d1, jet.d2};
+                            },
+                            target + " degree " + std::to_string(p));
                     }
                 }
             }
@@ -301,6 +322,47 @@ void expectBatchMatchesScalar(Make make) {
 TEST(BatchSimd, BSplineMatchesEvalWithDerivativesBitForBit) { expectBatchMatchesScalar(randomBSpline); }
 
 TEST(BatchSimd, NurbsMatchesEvalWithDerivativesBitForBit) { expectBatchMatchesScalar(randomNurbs); }
+
+/// A chain of random pieces of degrees 1 to 17 (beyond 15 the scalar
+/// path), polynomial and rational, on breaks of random lengths.
+BezierChain randomChain(std::mt19937_64& rng, bool rational) {
+    std::uniform_real_distribution<double> coordinate(-3.0, 3.0), weight(0.3, 2.5), length(0.2, 3.0);
+    BezierChain c;
+    c.breaks.push_back(-1.0);
+    for (int degree = 1; degree <= 17; degree += (degree < 6 ? 1 : 5)) {
+        BezierPiece piece;
+        for (int i = 0; i <= degree; ++i) {
+            piece.cp.emplace_back(coordinate(rng), coordinate(rng), coordinate(rng));
+            if (rational) piece.weights.push_back(weight(rng));
+        }
+        c.pieces.push_back(piece);
+        c.breaks.push_back(c.breaks.back() + length(rng));
+    }
+    return c;
+}
+
+TEST(BatchSimd, BezierChainsMatchPieceJetBitForBit) {
+    const BestTargetAfterwards restore;
+    for (const std::string& target : batchTargets()) {
+        ASSERT_TRUE(useBatchTarget(target));
+        std::mt19937_64 rng(1225);
+        for (bool rational : {false, true}) {
+            const BezierChain c = randomChain(rng, rational);
+            for (std::size_t count : {0, 1, 3, 5, 17, 1000}) {
+                for (bool sorted : {false, true}) {
+                    const std::vector<double> u = batchParameters(rng, c.domain(), c.breaks, count, sorted, 5);
+                    expectSameBits(
+                        c, u,
+                        [&](std::size_t i, int) {
+                            return std::array<Vec3, 3>{Vec3(c.eval(u[i])), c.derivative(u[i]),
+                                                       c.secondDerivative(u[i])};
+                        },
+                        target + (rational ? " rational" : " polynomial"));
+                }
+            }
+        }
+    }
+}
 
 }  // namespace
 }  // namespace swept

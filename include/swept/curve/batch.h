@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "swept/curve/bezier_chain.h"
 #include "swept/curve/bspline.h"
 #include "swept/curve/curve.h"
 #include "swept/curve/nurbs.h"
@@ -25,7 +26,7 @@ namespace swept {
 /// Parameters are clamped to the domain as evalAt does (the caller checks
 /// them if it must refuse those outside). B-splines and NURBS find the knot
 /// span once per parameter for all orders (evalWithDerivatives); a BSpline,
-/// a Nurbs and a PiecewiseCubic take the vectorized overloads below instead; other
+/// a Nurbs, a BezierChain and a PiecewiseCubic take the vectorized overloads below instead; other
 /// curves use the protocol's evalAt, derivativeAt and secondDerivativeAt.
 template <class C>
 void evaluateBatch(const C& c, Span<const double> u, int order, int dims, double* out) noexcept {
@@ -134,6 +135,14 @@ void evaluateBatch(const BSpline& c, Span<const double> u, int order, int dims, 
 /// quotient rule (The NURBS Book, eq. 4.8) across a vector of parameters,
 /// bit for bit the NURBS evalWithDerivatives.
 void evaluateBatch(const Nurbs& c, Span<const double> u, int order, int dims, double* out) noexcept;
+
+/// The same for a chain of (rational) Bézier pieces: consecutive
+/// parameters on one piece (up to 64) through de Casteljau's levels a
+/// vector of parameters at a time, bit for bit pieceJet's position and
+/// first two derivatives (what eval, derivative and secondDerivative
+/// return), for pieces of up to 16 control points; longer ones one
+/// parameter at a time through pieceJet.
+void evaluateBatch(const BezierChain& c, Span<const double> u, int order, int dims, double* out) noexcept;
 
 /// The instruction sets the batch kernel was compiled for that this CPU
 /// runs, best first, by Highway's names: "AVX3" (AVX-512), "AVX2" (with
