@@ -360,7 +360,7 @@ std::optional<SampledCurve> sweepWithin(const Traced& curve, std::uint32_t steps
         double arcError = 0.0;
         for (std::size_t i = 0; i + 1 < n; ++i) {
             along[i + 1] = along[i] + glm::length(t.samples[i + 1].position - t.samples[i].position);
-            arcs[i + 1] = arcs[i] + stepBounds[i].arc;
+            arcs[i + 1] = arcs[i] + std::max(stepBounds[i].arc, 0.0);  // used only where every arc is known
             arcError += stepBounds[i].arcError;
         }
         const double C = along.back(), L = arcs.back();
@@ -401,9 +401,11 @@ std::optional<SampledCurve> sweepWithin(const Traced& curve, std::uint32_t steps
                 f1 = b.at[1] / C;
                 f2 = b.at[2] / C;
             } else if (span > 0.0) {
-                const double width = curve.circle ? 1.0
-                                                  : curve.chain.breaks[locate(curve.chain, t.samples[i].u).piece + 1] -
-                                                        curve.chain.breaks[locate(curve.chain, t.samples[i].u).piece];
+                double width = 1.0;  // a circle's u is its angle, the steps' own parameter
+                if (!curve.circle) {
+                    const std::size_t piece = locate(curve.chain, t.samples[i].u).piece;
+                    width = curve.chain.breaks[piece + 1] - curve.chain.breaks[piece];
+                }
                 f1 = width / span;
             }
             const double theta1 = shaping.twist * f1 + shaping.rate * b.at[1];
