@@ -29,7 +29,10 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 
 # The sanitizer build keeps the assertions (no -DNDEBUG): an invariant
 # that breaks there stops the test at the break, not at a later crash.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
+# -O1 -g1: the sanitizers' own recommended level, and line tables for their
+# stack traces without the full debug information; together they compile
+# in less than half the time of -O2 -g, which was most of this script's.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DSWEPT_SANITIZE=ON -DSWEPT_WERROR=ON -DSWEPT_REQUIRE_GL=ON -DSWEPT_REQUIRE_ORACLES=ON \
   -DSWEPT_BUILD_PYTHON=ON -DPython3_EXECUTABLE=/usr/bin/python3 -DSWEPT_BUILD_BENCH=OFF > /dev/null
 cmake --build build-asan -j"$jobs"
