@@ -82,7 +82,8 @@ std::string w3Model(int n) {
 
 struct Built {
     std::size_t triangles = 0, vertices = 0, bytes = 0;
-    bool separateNormals = false, uvs = false, ok = false;
+    const char* normals = "per-vertex";  ///< or "indexed", or "per-vertex+caps" (only the caps index theirs)
+    bool uvs = false, ok = false;
 };
 
 /// The last surface of `text`, built as `swept build` builds it.
@@ -97,7 +98,7 @@ Built buildLast(const std::string& text, const std::string& folder) {
     b.triangles = s.mesh.triangleCount();
     b.vertices = s.mesh.positions.size();
     b.bytes = s.mesh.byteSize();
-    b.separateNormals = !s.mesh.normalIndices.empty();
+    if (!s.mesh.normalIndices.empty()) b.normals = s.mesh.normalIndexStart() == 0 ? "indexed" : "per-vertex+caps";
     b.uvs = !s.mesh.uvs.empty();
     b.ok = b.triangles > 0;
     return b;
@@ -180,8 +181,8 @@ void runM1(const std::string& folder) {
         const double perTriangle = double(b.bytes) / double(b.triangles);
         std::printf(
             "RESULT M1 %s bytes/triangle %.2f - - %zu vertices=%zu bytes=%zu per_vertex=%.2f normals=%s uvs=%s\n",
-            k.name, perTriangle, b.triangles, b.vertices, b.bytes, double(b.bytes) / double(b.vertices),
-            b.separateNormals ? "indexed" : "per-vertex", b.uvs ? "yes" : "no");
+            k.name, perTriangle, b.triangles, b.vertices, b.bytes, double(b.bytes) / double(b.vertices), b.normals,
+            b.uvs ? "yes" : "no");
         std::fprintf(stderr, "M1 %-18s %9zu triangles %8.2f bytes a triangle\n", k.name, b.triangles, perTriangle);
     }
 }

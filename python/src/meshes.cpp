@@ -367,9 +367,17 @@ normals, each position gets the angle-weighted normal of its triangles.)doc")
             [](py::object self) -> py::object {
                 MeshHandle& h = self.cast<MeshHandle&>();
                 if (h.mesh.normalIndices.empty()) return py::none();
-                return view(h.mesh.normalIndices.data(), h.mesh.triangleCount(), 3, self);
+                if (h.mesh.normalIndexStart() == 0)
+                    return view(h.mesh.normalIndices.data(), h.mesh.triangleCount(), 3, self);
+                // Only the last triangles (a capped surface's caps) index
+                // normals of their own: every corner's index, in a copy.
+                py::array_t<std::uint32_t> all({static_cast<py::ssize_t>(h.mesh.triangleCount()), py::ssize_t(3)});
+                std::uint32_t* out = all.mutable_data();
+                for (std::size_t c = 0; c < h.mesh.indices.size(); ++c) out[c] = h.mesh.normalIndex(c);
+                return std::move(all);
             },
-            "(F, 3) uint32 indices into normals per corner, or None when normals follow the positions.")
+            "(F, 3) uint32 indices into normals per corner (a view, or a copy where only some corners index "
+            "normals of their own), or None when normals follow the positions.")
         .def_property_readonly(
             "uvs",
             [](py::object self) -> py::object {

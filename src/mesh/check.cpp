@@ -212,9 +212,14 @@ MeshCheck detail::checkMesh(const BasicMesh<Real>& mesh, std::size_t edgeBudget,
 
     const std::size_t nv = mesh.positions.size();
     for (std::uint32_t i : mesh.indices) c.badIndices += i < nv ? 0 : 1;
-    if (!mesh.normalIndices.empty() && mesh.normalIndices.size() != mesh.indices.size()) ++c.badIndices;
+    // Normal indices cover whole triangles, the last ones; the corners
+    // before them take their position's normal.
+    if (mesh.normalIndices.size() > mesh.indices.size() || mesh.normalIndices.size() % 3 != 0) ++c.badIndices;
     for (std::uint32_t i : mesh.normalIndices) c.badIndices += i < mesh.normals.size() ? 0 : 1;
     if (mesh.normalIndices.empty() && mesh.normals.size() != nv) ++c.badIndices;
+    if (c.badIndices == 0 && !mesh.normalIndices.empty())
+        for (std::size_t k = 0; k < mesh.normalIndexStart(); ++k)
+            c.badIndices += mesh.indices[k] < mesh.normals.size() ? 0 : 1;
     if (c.badIndices > 0) return c;
 
     // The sums over triangles in blocks of a fixed size, added in order: the

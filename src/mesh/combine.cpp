@@ -29,8 +29,9 @@ void appendMesh(BasicMesh<Real>& into, BasicMesh<Real>&& part) {
     // Normals: one array of corner indices for both unless both index per position.
     const bool normalsApart = !into.normalIndices.empty() || !part.normalIndices.empty();
     if (normalsApart) {
-        into.normalIndices = cornerIndices(into.normalIndices, into.indices);
-        appendShifted(into.normalIndices, cornerIndices(part.normalIndices, part.indices), normals);
+        indexEveryNormal(into);
+        indexEveryNormal(part);
+        appendShifted(into.normalIndices, part.normalIndices, normals);
     }
     const bool keepUvs = !into.uvs.empty() && !part.uvs.empty();
     if (keepUvs && (!into.uvIndices.empty() || !part.uvIndices.empty())) {

@@ -58,7 +58,7 @@ void expandForGpu(const Mesh& mesh, GpuMesh& out) {
     out.indices.resize(corners);
     for (std::size_t c = 0; c < corners; ++c) {
         const std::uint32_t p = mesh.indices[c];
-        const std::uint32_t n = mesh.normalIndices[c];
+        const std::uint32_t n = mesh.normalIndex(c);
         if (firstNormal[p] == kUnset) {
             firstNormal[p] = n;
             firstVertex[p] = std::uint32_t(out.vertices.size());

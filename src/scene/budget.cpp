@@ -343,16 +343,20 @@ SurfaceMemory surfaceMemory(const SwpModel& model, std::size_t index, const Buil
     const double vertices = rings * q;
     const double normals = rings * (q + creases) + (caps ? 2.0 : 0.0);
     const double corners = 6.0 * ringBands * pointBands + 3.0 * capTriangles;
-    const bool separateNormals = creases > 0.0 || caps || holes > 0.0;
+    // Creases index every corner's normal; otherwise only the caps' corners
+    // index theirs (the side's normals follow its vertices).
+    const double normalCorners = creases > 0.0 ? corners : 3.0 * capTriangles;
+    const bool separateNormals = normalCorners > 0.0;
     const double uvs = swept ? q * uvRows + (caps ? q : 0.0) : 0.0;
-    const double indexArrays = 1.0 + (separateNormals ? 1.0 : 0.0) + (swept ? 1.0 : 0.0);
+    const double indexArrays = 1.0 + (swept ? 1.0 : 0.0);
 
     SurfaceMemory m;
     m.vertices = saturatingCount(vertices);
     m.normals = saturatingCount(normals);
     m.corners = saturatingCount(corners);
     m.separateNormals = separateNormals;
-    m.mesh = saturatingCount(kVec3f * (vertices + normals) + kVec2f * uvs + kIndex * corners * indexArrays);
+    m.mesh = saturatingCount(kVec3f * (vertices + normals) + kVec2f * uvs +
+                             kIndex * (corners * indexArrays + normalCorners));
     // While it is built: the profile's samples and profile points (makeProfile
     // holds two copies for a moment), per-point normals and slots; for a
     // sweep its samples, frames and the frames kept; for a revolution its

@@ -685,7 +685,6 @@ SurfaceMesh<Real> revolveFigure(const std::vector<SampledPath>& paths, FillRule 
         appendMesh(out.mesh, std::move(part.mesh));
     }
     if (capEnds && !out.mesh.indices.empty()) {
-        if (out.mesh.normalIndices.empty()) out.mesh.normalIndices = out.mesh.indices;
         const BoundaryCaps caps = capPlanarBoundaries(out.mesh);
         out.closed = out.closed && caps.capped == caps.loops;
     }

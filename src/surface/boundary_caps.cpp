@@ -19,7 +19,7 @@ BoundaryCaps capPlanarBoundaries(BasicMesh<Real>& mesh, double flatness) {
     using V3 = typename BasicMesh<Real>::Vec3R;
     using V2 = typename BasicMesh<Real>::Vec2R;
     BoundaryCaps result;
-    if (mesh.normalIndices.size() != mesh.indices.size()) return result;
+    if (mesh.normalIndices.empty() && mesh.normals.size() != mesh.positions.size()) return result;
     // Directed edges of the triangles; a boundary edge has no twin.
     std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
     for (std::size_t c = 0; c + 2 < mesh.indices.size(); c += 3)

@@ -35,19 +35,20 @@ inline std::optional<PlanarFill> fillProfile(const Profile& profile) {
 
 /// Reserves room in the mesh for the caps of `fill` beyond what the surface
 /// of `positions` vertices, `normals` normals, `uvs` uvs and `corners`
-/// triangle corners takes, so that neither writing the surface nor
+/// triangle corners takes (with normal indices of its own where
+/// `sideNormalIndices`: creases), so that neither writing the surface nor
 /// appending the caps reallocates an array (a reallocation copies all that
 /// was written and touches fresh pages: for a new mesh it cost more than
 /// the surface itself).
 template <class Real>
 void reserveEndCaps(const PlanarFill& fill, std::size_t q, bool withUvs, std::size_t positions, std::size_t normals,
-                    std::size_t uvs, std::size_t corners, BasicMesh<Real>& mesh) {
+                    std::size_t uvs, std::size_t corners, bool sideNormalIndices, BasicMesh<Real>& mesh) {
     const std::size_t capCorners = 2 * fill.triangles.size();
     mesh.positions.reserve(positions + 2 * (fill.points.size() - q));
     mesh.normals.reserve(normals + 2);
     if (withUvs) mesh.uvs.reserve(uvs + fill.points.size());
     mesh.indices.reserve(corners + capCorners);
-    mesh.normalIndices.reserve(corners + capCorners);
+    mesh.normalIndices.reserve((sideNormalIndices ? corners : 0) + capCorners);
     if (withUvs) mesh.uvIndices.reserve(corners + capCorners);
 }
 
@@ -58,8 +59,9 @@ void reserveEndCaps(const PlanarFill& fill, std::size_t q, bool withUvs, std::si
 /// profile point k there. Points the fill adds where the profile crosses
 /// itself become new vertices of both caps. The caps' uvs are the profile's
 /// coordinates from its lower left corner (model units, or fractions of its
-/// larger side for UvMode::Unit). The mesh must index its normals
-/// separately.
+/// larger side for UvMode::Unit). The caps' corners index their two
+/// normals (normalIndices); the surface's before them may take theirs by
+/// position or index them too.
 template <class Real, class Place, class RingVertex>
 void appendEndCaps(const Profile& profile, const PlanarFill& fill, const CapEnd (&ends)[2], bool withUvs, UvMode uvMode,
                    Place place, RingVertex ringVertex, BasicMesh<Real>& mesh) {

@@ -45,10 +45,8 @@ struct QuadGrid {
 };
 
 /// How writeQuadGrid fills mesh.normalIndices: not at all (normals are
-/// per vertex), from normalId (creases give a point several normals), or
-/// with the vertex indices themselves (normals numbered like the vertices,
-/// and others, a cap's, still to be indexed after them).
-enum class NormalIndexing { None, Separate, AsVertices };
+/// per vertex), or from normalId (creases give a point several normals).
+enum class NormalIndexing { None, Separate };
 
 /// Writes the triangles of the grid, ring by ring with the point index
 /// fastest, into mesh.indices (and normalIndices as `normals` says,
@@ -90,7 +88,6 @@ void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, Norm
             if (kMayCollapse && (c0.v == c1.v || c1.v == c2.v || c0.v == c2.v)) return;
             vi[n] = c0.v, vi[n + 1] = c1.v, vi[n + 2] = c2.v;
             if (separateNormals) ni[n] = c0.normal, ni[n + 1] = c1.normal, ni[n + 2] = c2.normal;
-            if (normals == NormalIndexing::AsVertices) ni[n] = c0.v, ni[n + 1] = c1.v, ni[n + 2] = c2.v;
             if (g.uvColumns > 0) ti[n] = c0.uv, ti[n + 1] = c1.uv, ti[n + 2] = c2.uv;
             n += 3;
         };
@@ -118,11 +115,10 @@ void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, Norm
         return n - bandCorners * j0;
     };
     // Ring-major vertices and nothing else: six indices a quad by
-    // arithmetic (each band copied as normal indices, AsVertices).
+    // arithmetic.
     const bool plain = g.plainIds && !kMayCollapse && !separateNormals && g.uvColumns == 0;
     auto writePlainBands = [&](std::size_t j0, std::size_t j1) {
         std::uint32_t* vi = mesh.indices.data() + bandCorners * j0;
-        std::uint32_t* ni = normalIndices ? mesh.normalIndices.data() + bandCorners * j0 : nullptr;
         const auto P = static_cast<std::uint32_t>(g.points);
         for (std::size_t j = j0; j < j1; ++j) {
             const auto a0 = static_cast<std::uint32_t>(j * g.points);
@@ -136,10 +132,6 @@ void writeQuadGrid(const QuadGrid& g, VertexId vertexId, NormalId normalId, Norm
             };
             for (std::uint32_t i = 0; i + 1 < P; ++i) quad(a0 + i, a0 + i + 1, c0 + i, c0 + i + 1);
             if (g.wrapPoints && P > 0) quad(a0 + P - 1, a0, c0 + P - 1, c0);
-            if (ni) {  // the band just written, from the cache
-                std::memcpy(ni, vi - bandCorners, bandCorners * sizeof(std::uint32_t));
-                ni += bandCorners;
-            }
         }
         return bandCorners * (j1 - j0);
     };

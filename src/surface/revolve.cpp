@@ -225,7 +225,7 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
     if (capped)
         detail::reserveEndCaps(*fill, q, withUvs, std::size_t(rings) * q, std::size_t(rings) * (q + creases),
                                std::size_t(rings) * detail::uvColumnsOf(profile), 6 * (std::size_t(rings) - 1) * q,
-                               mesh);
+                               anyCrease, mesh);
 
     // Rings are split across threads, each writing its own rings' vertices
     // and normals (math/parallel.h: the first touch of a fresh array).
@@ -299,10 +299,10 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
         detail::writeGridUvs(profile, params.uvMode, v, mesh);
     }
 
-    // Caps need normals of their own, so corners index normals separately;
-    // without creases the grid's normals are numbered like its vertices
-    // (ordinary points ring-major, then the poles), and its normal indices
-    // are its vertex indices, written beside them.
+    // Creases give a point several normals, indexed apart; otherwise the
+    // grid's normals are numbered like its vertices (ordinary points
+    // ring-major, then the poles), and only the caps' corners (appended
+    // last) index theirs.
 
     // Triangles, ring by ring, band i fastest (the course's order).
     detail::QuadGrid grid = detail::profileGrid(profile, rings, withUvs);
@@ -317,8 +317,7 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
         return pole[i] ? poleBase + column[i] : static_cast<std::uint32_t>(j) * cols + column[i];
     };
     const detail::NormalIndexing normalIndexing =
-        anyCrease ? detail::NormalIndexing::Separate
-                  : (capped ? detail::NormalIndexing::AsVertices : detail::NormalIndexing::None);
+        anyCrease ? detail::NormalIndexing::Separate : detail::NormalIndexing::None;
     if (poleList.empty())
         detail::writeQuadGrid<false>(grid, vertexId, normalId, normalIndexing, mesh);
     else

@@ -10,6 +10,7 @@
 #include "grid.h"
 #include "profile.h"
 #include "swept/math/parallel.h"
+#include "swept/mesh/combine.h"
 
 namespace swept {
 
@@ -114,7 +115,7 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
     const bool capped = fill.has_value();
     if (capped)
         detail::reserveEndCaps(*fill, q, withUvs, r * q, r * (q + creases), r * detail::uvColumnsOf(profile),
-                               6 * (r - 1) * q, mesh);
+                               6 * (r - 1) * q, anyCrease, mesh);
 
     // Frames are split across threads, each writing its own rings' vertices
     // and normals (math/parallel.h: the first touch of a fresh array).
@@ -193,12 +194,11 @@ void sweepAlongInto(Span<const CurveSample> samples, Span<const Frame> sweep, co
         detail::writeGridUvs(profile, params.uvMode, along, mesh);
     }
 
-    // Caps need normals of their own, so corners index normals separately;
-    // without creases the grid's normals are numbered like its vertices, and
-    // its normal indices are its vertex indices, written beside them.
+    // Creases give a point several normals, indexed apart; otherwise the
+    // grid's normals are numbered like its vertices, and only the caps'
+    // corners (appended last) index theirs.
     const detail::NormalIndexing normalIndexing =
-        anyCrease ? detail::NormalIndexing::Separate
-                  : (capped ? detail::NormalIndexing::AsVertices : detail::NormalIndexing::None);
+        anyCrease ? detail::NormalIndexing::Separate : detail::NormalIndexing::None;
     detail::QuadGrid grid = detail::profileGrid(profile, r, withUvs);
     grid.wrapRings = closedSweep;
     grid.forward = forward;
@@ -233,37 +233,11 @@ SurfaceMesh<Real> sweepAlong(Span<const CurveSample> samples, Span<const Frame> 
 
 namespace {
 
-/// The mesh with every index array filled (normals and uvs numbered like the
-/// vertices where it had none), so that meshes can be joined.
+/// The mesh with its uvs indexed (numbered like the vertices where they
+/// were per vertex), so that the caps can add uvs of their own.
 template <class Real>
-void indexEverything(BasicMesh<Real>& mesh) {
-    if (mesh.normalIndices.empty()) mesh.normalIndices = mesh.indices;
+void indexUvs(BasicMesh<Real>& mesh) {
     if (!mesh.uvs.empty() && mesh.uvIndices.empty()) mesh.uvIndices = mesh.indices;
-}
-
-/// Appends `part` to `mesh` (both indexEverything'd).
-template <class Real>
-void appendMesh(const BasicMesh<Real>& part, BasicMesh<Real>& mesh) {
-    const auto v = static_cast<std::uint32_t>(mesh.positions.size());
-    const auto n = static_cast<std::uint32_t>(mesh.normals.size());
-    const auto t = static_cast<std::uint32_t>(mesh.uvs.size());
-    mesh.positions.insert(mesh.positions.end(), part.positions.begin(), part.positions.end());
-    mesh.normals.insert(mesh.normals.end(), part.normals.begin(), part.normals.end());
-    mesh.uvs.insert(mesh.uvs.end(), part.uvs.begin(), part.uvs.end());
-    for (const std::uint32_t i : part.indices) mesh.indices.push_back(v + i);
-    for (const std::uint32_t i : part.normalIndices) mesh.normalIndices.push_back(n + i);
-    for (const std::uint32_t i : part.uvIndices) mesh.uvIndices.push_back(t + i);
-}
-
-/// Turns a mesh inside out: every triangle's winding and every normal.
-template <class Real>
-void turnInsideOut(BasicMesh<Real>& mesh) {
-    for (std::size_t c = 0; c + 2 < mesh.indices.size(); c += 3) {
-        std::swap(mesh.indices[c + 1], mesh.indices[c + 2]);
-        if (!mesh.normalIndices.empty()) std::swap(mesh.normalIndices[c + 1], mesh.normalIndices[c + 2]);
-        if (!mesh.uvIndices.empty()) std::swap(mesh.uvIndices[c + 1], mesh.uvIndices[c + 2]);
-    }
-    for (auto& normal : mesh.normals) normal = -normal;
 }
 
 }  // namespace
@@ -279,7 +253,7 @@ SurfaceMesh<Real> sweepWithHoles(Span<const CurveSample> outer, Span<const std::
     contours.push_back(detail::makeProfile(outer, true));
     for (const std::vector<CurveSample>& hole : holes) contours.push_back(detail::makeProfile(hole, true));
     SurfaceMesh<Real> out = sweepAlong<Real>(outer, sweep, tube);
-    indexEverything(out.mesh);
+    indexUvs(out.mesh);
     const std::size_t q0 = contours[0].points.size();
     const std::size_t rings = q0 > 0 ? out.mesh.positions.size() / q0 : 0;
     std::vector<std::uint32_t> vertexBase{0};
@@ -287,13 +261,13 @@ SurfaceMesh<Real> sweepWithHoles(Span<const CurveSample> outer, Span<const std::
     for (std::size_t h = 0; h < holes.size(); ++h) {
         SurfaceMesh<Real> inner = sweepAlong<Real>(holes[h], sweep, tube);
         // A hole's tube faces into the hole: out of the solid.
-        indexEverything(inner.mesh);
-        turnInsideOut(inner.mesh);
+        indexUvs(inner.mesh);
+        flipOrientation(inner.mesh);
         vertexBase.push_back(static_cast<std::uint32_t>(out.mesh.positions.size()));
-        appendMesh(inner.mesh, out.mesh);
         const Profile& c = contours[h + 1];
         allClosed =
             allClosed && c.closed && c.points.size() >= 3 && c.points.size() * rings == inner.mesh.positions.size();
+        appendMesh(out.mesh, std::move(inner.mesh));
         out.closed = out.closed && inner.closed;
     }
     // Caps: the region between the outer contour and the holes (even-odd:

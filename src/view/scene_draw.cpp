@@ -118,7 +118,7 @@ std::vector<std::uint64_t> normalPairs(const Mesh& mesh) {
     }
     pairs.resize(mesh.indices.size());
     for (std::size_t c = 0; c < mesh.indices.size(); ++c)
-        pairs[c] = (std::uint64_t(mesh.indices[c]) << 32) | mesh.normalIndices[c];
+        pairs[c] = (std::uint64_t(mesh.indices[c]) << 32) | mesh.normalIndex(c);
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     return pairs;
@@ -218,7 +218,7 @@ std::vector<std::size_t> orientationFaults(const Mesh& mesh) {
     std::vector<std::size_t> faces;
     const std::size_t nf = mesh.triangleCount();
     const bool normals = mesh.normalIndices.empty() ? mesh.normals.size() == mesh.positions.size()
-                                                    : mesh.normalIndices.size() == mesh.indices.size();
+                                                    : mesh.normalIndices.size() <= mesh.indices.size();
     for (const std::uint32_t i : mesh.indices)
         if (i >= mesh.positions.size()) return faces;  // not a mesh to judge face by face
     // Inverted: the geometric normal against the mean of the vertex normals.
@@ -260,6 +260,7 @@ void markOrientationFaults(DrawList& list, std::size_t mesh, const std::vector<s
     Mesh& keep = list.meshes[mesh].mesh;
     Mesh& bad = faulty.mesh;
     const bool normals = !keep.normalIndices.empty(), uvs = !keep.uvIndices.empty();
+    if (normals) indexEveryNormal(keep);  // faces move: each needs its own
     bad.indices.clear();
     bad.normalIndices.clear();
     bad.uvIndices.clear();

@@ -13,6 +13,7 @@
 
 #include "swept/math/parallel.h"
 #include "swept/mesh/check.h"
+#include "swept/mesh/combine.h"
 #include "test_support.h"
 
 namespace swept::test {
@@ -248,6 +249,70 @@ TEST(CheckMesh, BadIndices) {
         m.normalIndices[5] = 4;  // past the last normal
         EXPECT_EQ(checkMesh(m).badIndices, 1u);
     }
+    {
+        Mesh64 m = tetrahedron();
+        m.normalIndices.assign(m.indices.size() + 3, 0);  // more corners than the mesh has
+        EXPECT_GT(checkMesh(m).badIndices, 0u);
+    }
+    {
+        // The last triangle indexes its normal; the others take their
+        // positions', and one of those positions has none.
+        Mesh64 m = tetrahedron();
+        m.normalIndices = {0, 0, 0};
+        EXPECT_EQ(checkMesh(m).badIndices, 0u);
+        m.normals.resize(2);
+        EXPECT_GT(checkMesh(m).badIndices, 0u);
+    }
+}
+
+TEST(CheckMesh, NormalIndicesOfTheLastTrianglesOnly) {
+    // The cube's top face (triangles 10 and 11) with a normal of its own,
+    // the other faces with their corners' position normals: the index of
+    // each corner is its position's before the indexed triangles, and
+    // indexEveryNormal writes the same indices out for every corner.
+    Mesh64 m;
+    for (int i = 0; i < 8; ++i) m.positions.push_back({i & 1 ? 1.0 : 0.0, i & 2 ? 1.0 : 0.0, i & 4 ? 1.0 : 0.0});
+    for (const auto& p : m.positions) m.normals.push_back(glm::normalize(p - glm::dvec3(0.5)));
+    m.normals.push_back({0.0, 0.0, 1.0});
+    const std::uint32_t quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                       {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+    for (const auto& q : quads) m.indices.insert(m.indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+    m.normalIndices.assign(6, 8);
+    EXPECT_EQ(m.normalIndexStart(), 30u);
+    for (std::size_t c = 0; c < 36; ++c) EXPECT_EQ(m.normalIndex(c), c < 30 ? m.indices[c] : 8u) << c;
+    const MeshCheck c = checkMesh(m);
+    EXPECT_EQ(c.badIndices, 0u);
+    EXPECT_EQ(c.invertedFaces, 0u);
+    EXPECT_TRUE(judge(c, true).ok);
+    Mesh64 every = m;
+    indexEveryNormal(every);
+    ASSERT_EQ(every.normalIndices.size(), 36u);
+    for (std::size_t k = 0; k < 36; ++k) EXPECT_EQ(every.normalIndex(k), m.normalIndex(k)) << k;
+    // Turned inside out, corner by corner the same normals, negated.
+    Mesh64 flipped = m;
+    flipOrientation(flipped);
+    for (std::size_t k = 0; k < 36; ++k) {
+        const std::size_t from = k % 3 == 0 ? k : (k % 3 == 1 ? k + 1 : k - 1);
+        EXPECT_EQ(flipped.indices[k], m.indices[from]);
+        EXPECT_EQ(flipped.normals[flipped.normalIndex(k)], -m.normals[m.normalIndex(from)]) << k;
+    }
+    EXPECT_EQ(checkMesh(flipped).invertedFaces, 0u);
+    EXPECT_LT(checkMesh(flipped).signedVolume, 0.0);
+    // Joined after a mesh whose normals follow its positions, and before one
+    // that indexes all of its own: each corner keeps its normal.
+    Mesh64 plain = m;
+    plain.normalIndices.clear();
+    plain.normals.resize(8);
+    Mesh64 joined = plain;
+    appendMesh(joined, Mesh64(m));
+    appendMesh(joined, Mesh64(every));
+    ASSERT_EQ(joined.indices.size(), 3u * 36u);
+    for (std::size_t k = 0; k < 36; ++k) {
+        EXPECT_EQ(joined.normals[joined.normalIndex(k)], plain.normals[plain.normalIndex(k)]);
+        EXPECT_EQ(joined.normals[joined.normalIndex(36 + k)], m.normals[m.normalIndex(k)]);
+        EXPECT_EQ(joined.normals[joined.normalIndex(72 + k)], m.normals[m.normalIndex(k)]);
+    }
+    EXPECT_EQ(checkMesh(joined).badIndices, 0u);
 }
 
 TEST(CheckMesh, SeparateNormalIndices) {

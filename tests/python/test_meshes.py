@@ -133,3 +133,21 @@ def test_svg_of_curves(tmp_path):
     assert 'id="ring"' in text and 'id="wave"' in text
     with pytest.raises(TypeError):
         swept.write_svg([tube()], tmp_path / "bad.svg")
+
+
+def test_normal_indices_of_a_capped_tube_cover_every_corner():
+    # The tube's side takes its normals by position and only the caps index
+    # theirs; Python sees an index for every corner, in a copy.
+    ring = swept.Circle(0.3, steps=24)
+    path = swept.BSpline([[0, 0, 0], [1, 0, 0], [1, 1, 0], [2, 1, 1]], steps=10)
+    capped = swept.Sweep(ring, path, caps=True).build()
+    side = swept.Sweep(ring, path, caps=False).build()
+    assert side.normal_indices is None
+    indices = capped.normal_indices
+    assert indices.shape == (capped.triangle_count, 3) and indices.dtype == np.uint32
+    assert not np.shares_memory(indices, capped.triangles)
+    n = side.triangle_count
+    np.testing.assert_array_equal(indices[:n], capped.triangles[:n])
+    np.testing.assert_array_equal(capped.normals[indices[:n]], side.normals[side.triangles])
+    assert indices[n:].min() >= side.vertex_count
+    assert capped.check().watertight and capped.check().inverted_faces == 0

@@ -356,6 +356,83 @@ TEST(CappedSweep, AnyOpenPathWithAnyProfileIsClosedAndOutward) {
     }
 }
 
+/// The capped mesh is the uncapped one with the caps' triangles after it:
+/// the side's corners take their normals by position, as without caps, and
+/// only the caps' corners index normals of their own (normalIndices then
+/// holds the caps' corners alone), unless creases index every corner.
+template <class Real>
+void expectOnlyCapsIndexNormals(const BasicMesh<Real>& capped, const BasicMesh<Real>& open, bool creased,
+                                const char* what) {
+    SCOPED_TRACE(what);
+    const std::size_t side = open.indices.size();
+    ASSERT_GT(capped.indices.size(), side);
+    const std::size_t caps = capped.indices.size() - side;
+    EXPECT_EQ(capped.normalIndices.size(), creased ? side + caps : caps);
+    EXPECT_EQ(open.normalIndices.empty(), !creased);
+    for (std::size_t c = 0; c < side; ++c) {
+        ASSERT_EQ(capped.indices[c], open.indices[c]) << c;
+        ASSERT_EQ(capped.normals[capped.normalIndex(c)], open.normals[open.normalIndex(c)]) << c;
+    }
+    // Each cap is flat: all of its corners have the one normal of its plane.
+    for (std::size_t c = side; c < capped.indices.size(); ++c) {
+        const std::uint32_t n = capped.normalIndex(c);
+        EXPECT_GE(n, open.normals.size()) << c;
+    }
+    // A smooth side carries no index a corner: the caps add their own
+    // corners, vertices, uvs and two normals, and nothing for the side.
+    const std::size_t added = capped.byteSize() - open.byteSize();
+    const std::size_t capArrays = (capped.positions.size() - open.positions.size()) * sizeof(capped.positions[0]) +
+                                  2 * sizeof(capped.normals[0]) +
+                                  (capped.uvs.size() - open.uvs.size()) * sizeof(capped.uvs[0]) +
+                                  caps * sizeof(std::uint32_t) * (open.uvIndices.empty() ? 2 : 3);
+    EXPECT_EQ(added, capArrays);
+    const MeshCheck check = checkMesh(capped);
+    EXPECT_EQ(check.badIndices, 0u);
+    EXPECT_EQ(check.invertedFaces, 0u);
+    EXPECT_TRUE(check.watertight());
+}
+
+TEST(CappedSweep, OnlyTheCapsIndexNormalsOfTheirOwn) {
+    const auto frames = straightFrames(2.0, 7);
+    const auto circle = sampleCircle(Circle{{0.0, 0.0}, 0.5}, 24);
+    // A square: four corners, each with two normals (creases).
+    std::vector<CurveSample> square;
+    const Point2 corner[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (int k = 0; k <= 4; ++k) {
+        CurveSample s;
+        s.position = Point3(corner[k % 4], 0.0);
+        s.tangent = Vec3(glm::normalize(corner[(k + 1) % 4] - corner[k % 4]), 0.0);
+        s.tangentIn = Vec3(glm::normalize(corner[k % 4] - corner[(k + 3) % 4]), 0.0);
+        square.push_back(s);
+    }
+    for (const bool uvs : {true, false}) {
+        SweepParams params;
+        params.uvs = uvs;
+        const SurfaceMesh<float> open = sweepAlong<float>(circle, frames, params);
+        params.caps = true;
+        expectOnlyCapsIndexNormals(sweepAlong<float>(circle, frames, params).mesh, open.mesh, false, "tube");
+        params.caps = false;
+        const SurfaceMesh<double> openBar = sweepAlong<double>(square, frames, params);
+        params.caps = true;
+        expectOnlyCapsIndexNormals(sweepAlong<double>(square, frames, params).mesh, openBar.mesh, true, "bar");
+
+        RevolveParams turn;
+        turn.steps = 24;
+        turn.turns = 0.375;
+        turn.uvs = uvs;
+        const auto ring = sampleCircle(Circle{{2.0, 0.0}, 0.5}, 16);
+        const SurfaceMesh<float> wedge = revolveProfile<float>(ring, turn);
+        turn.caps = true;
+        expectOnlyCapsIndexNormals(revolveProfile<float>(ring, turn).mesh, wedge.mesh, false, "wedge");
+        turn.pitch = 1.5;
+        turn.turns = 2.5;
+        turn.caps = false;
+        const SurfaceMesh<float> screw = revolveProfile<float>(ring, turn);
+        turn.caps = true;
+        expectOnlyCapsIndexNormals(revolveProfile<float>(ring, turn).mesh, screw.mesh, false, "screw");
+    }
+}
+
 }  // namespace
 }  // namespace swept::test
 

@@ -74,6 +74,10 @@ using MeshArray = std::vector<T, UninitializedAllocator<T>>;
 /// positions, the way OBJ indexes them, so that a closed surface shares
 /// one vertex along its seam (and stays watertight) while its uv jumps from
 /// 1 back to 0 there, and a crease keeps one position with two normals.
+/// Normal indices may also cover only the last triangles: a capped tube's
+/// side takes its normals by position and its caps, whose rims share the
+/// side's vertices, index normals of their own, without an index a corner
+/// for the whole side.
 template <class Real>
 struct BasicMesh {
     using Vec3R = glm::vec<3, Real, glm::defaultp>;
@@ -82,8 +86,10 @@ struct BasicMesh {
     MeshArray<Vec3R> positions;        ///< #V points
     MeshArray<std::uint32_t> indices;  ///< 3·#F indices into positions
     MeshArray<Vec3R> normals;          ///< #N unit normals
-    /// 3·#F indices into normals, or empty: then normals are per position
-    /// (#N == #V) and `indices` index them too.
+    /// Indices into normals of the last normalIndices.size() / 3 triangles'
+    /// corners (a multiple of 3, at most 3·#F). The corners before them
+    /// take the normal of their position: `indices` index normals there
+    /// too. Empty: normals are per position (#N == #V) throughout.
     MeshArray<std::uint32_t> normalIndices;
     MeshArray<Vec2R> uvs;  ///< #T texture coordinates, may be empty
     /// 3·#F indices into uvs, or empty: then uvs (if any) are per position.
@@ -92,9 +98,12 @@ struct BasicMesh {
     [[nodiscard]] std::size_t vertexCount() const noexcept { return positions.size(); }
     [[nodiscard]] std::size_t triangleCount() const noexcept { return indices.size() / 3; }
 
+    /// The first corner that normalIndices indexes (3·#F when it is empty).
+    [[nodiscard]] std::size_t normalIndexStart() const noexcept { return indices.size() - normalIndices.size(); }
     /// Index into `normals` of triangle corner c (0 <= c < 3·#F).
     [[nodiscard]] std::uint32_t normalIndex(std::size_t c) const noexcept {
-        return normalIndices.empty() ? indices[c] : normalIndices[c];
+        const std::size_t start = normalIndexStart();
+        return c < start ? indices[c] : normalIndices[c - start];
     }
     /// Index into `uvs` of triangle corner c; only meaningful when uvs exist.
     [[nodiscard]] std::uint32_t uvIndex(std::size_t c) const noexcept {
@@ -106,6 +115,16 @@ struct BasicMesh {
                (indices.size() + normalIndices.size() + uvIndices.size()) * sizeof(std::uint32_t);
     }
 };
+
+/// Gives every corner of `mesh` its own normal index (normalIndex(c) for
+/// each c, unchanged), for code that rewrites corners one by one.
+template <class Real>
+void indexEveryNormal(BasicMesh<Real>& mesh) {
+    const std::size_t start = mesh.normalIndexStart();
+    if (start == 0) return;
+    mesh.normalIndices.insert(mesh.normalIndices.begin(), mesh.indices.begin(),
+                              mesh.indices.begin() + static_cast<std::ptrdiff_t>(start));
+}
 
 using Mesh = BasicMesh<float>;
 using Mesh64 = BasicMesh<double>;

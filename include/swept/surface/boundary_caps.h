@@ -28,8 +28,8 @@ struct BoundaryCaps {
 /// surface bounds; one normal per side of a cap (±the plane's), and when
 /// the mesh has uvs, the loops' coordinates in the plane. A vertex met
 /// twice on a loop, loops the fill fails on or that cross, and loops that
-/// are not flat stay open. The mesh must index its normals separately
-/// (normalIndices), as patch meshes do.
+/// are not flat stay open. The mesh must have a normal at every corner
+/// (per position, or indexed); the caps' corners index their own.
 template <class Real>
 BoundaryCaps capPlanarBoundaries(BasicMesh<Real>& mesh, double flatness = 1e-9);
 
