@@ -1325,10 +1325,13 @@ template <class Real>
 std::vector<std::uint32_t> patchesWithInvertedTriangles(const PatchMesh<Real>& out) {
     const BasicMesh<Real>& mesh = out.mesh;
     std::vector<std::uint8_t> inverted(out.grid.size(), 0);
+    const std::uint32_t* corner = mesh.indices.data();
+    const auto* position = mesh.positions.data();
     for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
-        const Point3 a(mesh.positions[mesh.indices[3 * f]]), b(mesh.positions[mesh.indices[3 * f + 1]]),
-            d(mesh.positions[mesh.indices[3 * f + 2]]);
-        if (detail::facesAwayFromNormals(mesh, f, glm::cross(b - a, d - a))) inverted[out.trianglePatch[f]] = 1;
+        const std::uint32_t* c = corner + 3 * f;
+        const Point3 a(position[c[0]]);
+        const Vec3 ab = Point3(position[c[1]]) - a, ad = Point3(position[c[2]]) - a;
+        if (detail::facesAwayFromNormals(mesh, f, glm::cross(ab, ad))) inverted[out.trianglePatch[f]] = 1;
     }
     std::vector<std::uint32_t> patches;
     for (std::size_t p = 0; p < inverted.size(); ++p)

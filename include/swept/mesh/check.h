@@ -76,7 +76,7 @@ template <class Real>
 /// faces away from the mean of its corners' normals: what checkMesh counts
 /// as an inverted face (it leaves degenerate triangles out first).
 template <class Real>
-[[nodiscard]] bool facesAwayFromNormals(const BasicMesh<Real>& mesh, std::size_t f, const glm::dvec3& cross) {
+[[nodiscard]] inline bool facesAwayFromNormals(const BasicMesh<Real>& mesh, std::size_t f, glm::dvec3 cross) {
     const glm::dvec3 mean = glm::dvec3(mesh.normals[mesh.normalIndex(3 * f)]) +
                             glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 1)]) +
                             glm::dvec3(mesh.normals[mesh.normalIndex(3 * f + 2)]);
