@@ -8,6 +8,7 @@
 
 #include "swept/math/binomial.h"
 #include "swept/math/box.h"
+#include "swept/math/constants.h"
 #include "swept/math/convex_hull.h"
 #include "swept/math/edit_distance.h"
 #include "swept/math/interval.h"

@@ -2,13 +2,13 @@
 
 #include <cmath>
 
+#include "swept/math/constants.h"
 #include "swept/math/turn.h"
 
 namespace swept {
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr double kHalfPi = 1.5707963267948966192313216916398;
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "swept/io/printable.h"
+#include "swept/math/constants.h"
 
 namespace swept::svg {
 
@@ -13,7 +14,6 @@ namespace {
 
 constexpr bool isBlank(char c) noexcept { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }
 constexpr bool isDigit(char c) noexcept { return c >= '0' && c <= '9'; }
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 #include "swept/frame/course_frames.h"
 #include "swept/frame/frenet.h"
 #include "swept/frame/rotation_minimizing.h"
+#include "swept/math/constants.h"
 #include "swept/math/number_text.h"
 #include "swept/math/saturating.h"
 #include "swept/mesh/combine.h"
@@ -401,8 +402,6 @@ bool shapesProfile(const SwpObject& gcyl) noexcept {
 }
 
 namespace {
-
-constexpr double kDegree = 0.017453292519943295769236907684886;
 
 /// A scale law of a gcyl as a function of the fraction f of the sweep:
 /// the value and its derivative by f.

@@ -13,6 +13,7 @@
 #include "swept/frame/course_frames.h"
 #include "swept/frame/frenet.h"
 #include "swept/frame/rotation_minimizing.h"
+#include "swept/math/constants.h"
 #include "swept/math/number_text.h"
 #include "swept/sampling/chain_sampling.h"
 #include "swept/sampling/uniform_sampling.h"
@@ -30,8 +31,6 @@ Nurbs exactCurveOf(const SwpObject& curve) {
 }
 
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 /// Samples per interpolated step of a fitted path: the fit interpolates
 /// every kCheckEvery-th and is measured at all of them.

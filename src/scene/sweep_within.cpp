@@ -10,6 +10,7 @@
 #include "swept/curve/derivative_bounds.h"
 #include "swept/curve/natural_spline.h"
 #include "swept/frame/rmf_error.h"
+#include "swept/math/constants.h"
 #include "swept/sampling/chain_sampling.h"
 #include "swept/sampling/uniform_sampling.h"
 #include "swept/scene/object_kinds.h"
@@ -19,7 +20,6 @@ namespace swept {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 /// Rounds of refinement of the sweep curve at most (each halves a step
 /// whose speed bound fails, or every step where the frames stray).
 constexpr int kMostRounds = 24;
@@ -200,8 +200,6 @@ struct Shaping {
     double twist = 0.0;   ///< radians over the whole sweep
     double rate = 0.0;    ///< radians per unit of arc length
 };
-
-constexpr double kDegree = 0.017453292519943295769236907684886;
 
 /// Stretches of each piece of a graph's chain that its bound looks at.
 constexpr int kGraphStretches = 16;

@@ -8,6 +8,7 @@
 #include "end_caps.h"
 #include "grid.h"
 #include "profile.h"
+#include "swept/math/constants.h"
 #include "swept/math/parallel.h"
 #include "swept/math/turn.h"
 
@@ -43,7 +44,6 @@ CosSin ringAngle(double turns, std::uint64_t j, std::uint64_t b) {
     if (degrees == std::nearbyint(degrees) && std::abs(degrees) <= 1e12 && j <= (std::uint64_t(1) << 32))
         return cosSinTurn(static_cast<std::int64_t>(degrees) * static_cast<std::int64_t>(j),
                           360 * static_cast<std::int64_t>(b));
-    constexpr double kTwoPi = 6.283185307179586476925286766559;
     const double theta = kTwoPi * turns * static_cast<double>(j) / static_cast<double>(b);
     return {std::cos(theta), std::sin(theta)};
 }
@@ -130,7 +130,6 @@ void revolveAboutAxisInto(Span<const CurveSample> samples, const RevolveParams& 
     const double turnSign = turns < 0.0 ? -1.0 : 1.0;
     const double pitch = wraps ? 0.0 : params.pitch;
     // dh/dθ along the screw.
-    constexpr double kTwoPi = 6.283185307179586476925286766559;
     const double rise = turnSign * pitch / kTwoPi;
     const AxisBasis basis = basisOf(params.axis);
     auto& mesh = out.mesh;

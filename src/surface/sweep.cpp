@@ -9,6 +9,7 @@
 #include "end_caps.h"
 #include "grid.h"
 #include "profile.h"
+#include "swept/math/constants.h"
 #include "swept/math/parallel.h"
 #include "swept/mesh/combine.h"
 
@@ -27,7 +28,6 @@ bool framesMeet(const Frame& a, const Frame& b, double extent) {
 /// Shapes at the ends of a closed sweep that join without a seam: the same
 /// scale, and twists a whole number of turns apart.
 bool shapesMeet(const SweepShape& a, const SweepShape& b) {
-    constexpr double kTwoPi = 6.283185307179586476925286766559;
     return std::abs(a.scale - b.scale) <= 1e-12 * std::max(a.scale, b.scale) &&
            std::abs(std::remainder(b.twist - a.twist, kTwoPi)) <= 1e-12;
 }

@@ -5,11 +5,12 @@
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 
+#include "swept/math/constants.h"
+
 namespace swept {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxElevationDeg = 89.9;
 
 double radians(double degrees) noexcept { return degrees * (kPi / 180.0); }

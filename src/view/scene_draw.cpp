@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "swept/math/constants.h"
 #include "swept/scene/object_kinds.h"
 #include "swept/surface/sweep.h"
 #include "swept/view/control_handles.h"
@@ -167,7 +168,6 @@ void addShadow(DrawList& list, const Box3& box, const Ground& g, const Rgba& col
     const double rb = std::max(0.575 * (box.hi[g.b] - box.lo[g.b]), 1e-9);
     const double h = box.lo[g.up];
     constexpr int kRings = 12, kSectors = 64;
-    constexpr double kTwoPi = 6.283185307179586;
     DrawShade shade;
     auto vertex = [&](int ring, int sector) {
         const double r = double(ring) / kRings, t = kTwoPi * sector / kSectors;
