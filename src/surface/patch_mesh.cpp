@@ -1321,21 +1321,31 @@ constexpr int kFoldRefinements = 4;
 
 /// The patches of a mesh with a triangle whose winding disagrees with the
 /// mean of its corners' normals (checkMesh's inverted faces); none if none.
+/// The triangles are split across threads, each marking patches of its own.
 template <class Real>
 std::vector<std::uint32_t> patchesWithInvertedTriangles(const PatchMesh<Real>& out) {
     const BasicMesh<Real>& mesh = out.mesh;
-    std::vector<std::uint8_t> inverted(out.grid.size(), 0);
     const std::uint32_t* corner = mesh.indices.data();
     const auto* position = mesh.positions.data();
-    for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
-        const std::uint32_t* c = corner + 3 * f;
-        const Point3 a(position[c[0]]);
-        const Vec3 ab = Point3(position[c[1]]) - a, ad = Point3(position[c[2]]) - a;
-        if (detail::facesAwayFromNormals(mesh, f, glm::cross(ab, ad))) inverted[out.trianglePatch[f]] = 1;
-    }
+    const unsigned ranges = rangeCount(mesh.triangleCount(), std::size_t(1) << 15);
+    std::vector<std::vector<std::uint8_t>> inverted(std::max(ranges, 1u));
+    parallelForRanges(mesh.triangleCount(), ranges, [&](unsigned k, std::size_t begin, std::size_t end) {
+        std::vector<std::uint8_t>& marked = inverted[k];
+        marked.assign(out.grid.size(), 0);
+        for (std::size_t f = begin; f < end; ++f) {
+            const std::uint32_t* c = corner + 3 * f;
+            const Point3 a(position[c[0]]);
+            const Vec3 ab = Point3(position[c[1]]) - a, ad = Point3(position[c[2]]) - a;
+            if (detail::facesAwayFromNormals(mesh, f, glm::cross(ab, ad))) marked[out.trianglePatch[f]] = 1;
+        }
+    });
     std::vector<std::uint32_t> patches;
-    for (std::size_t p = 0; p < inverted.size(); ++p)
-        if (inverted[p]) patches.push_back(static_cast<std::uint32_t>(p));
+    for (std::size_t p = 0; p < out.grid.size(); ++p)
+        for (const std::vector<std::uint8_t>& marked : inverted)
+            if (!marked.empty() && marked[p]) {
+                patches.push_back(static_cast<std::uint32_t>(p));
+                break;
+            }
     return patches;
 }
 
