@@ -256,7 +256,7 @@ bool exactPath(const BezierPiece& piece) {
 /// Subdivision steps one piece's arc length may take on the exact path: a
 /// smooth piece needs a few dozen, and a piece whose speed changes by many
 /// orders of magnitude (extreme weights) that fails to converge stops here,
-/// 16 times sooner than the generic bound (detail::kArcLengthMaxSteps).
+/// 4 times sooner than the generic bound (detail::kArcLengthMaxSteps).
 constexpr long kExactArcLengthSteps = 1L << 14;
 
 /// Pieces of [0, 1] a piece's arc length is integrated on, 8 as in

@@ -28,9 +28,11 @@ inline constexpr int kArcLengthMaxDepth = 50;
 /// Subdivision steps (each two 8-point integrals) one arc-length
 /// computation may take in all, whatever the curve: a bound on the total
 /// work, not only on the depth (2^kArcLengthMaxDepth steps would be a
-/// hang). A smooth piece needs a handful; 2^18 steps are about 8·10^6
-/// evaluations of C', a fraction of a second.
-inline constexpr long kArcLengthMaxSteps = 1L << 18;
+/// hang). A smooth piece needs a handful; 2^16 steps are about 2·10^6
+/// evaluations of C': 0.17 s on a rational line whose weights span 14
+/// orders of magnitude, where 2^18 took 1.1 s (and 7 s under the fuzzing
+/// build's sanitizers, past the fuzzer's time limit on a busy machine).
+inline constexpr long kArcLengthMaxSteps = 1L << 16;
 
 /// What one arc-length computation has left to spend, and whether every
 /// part met its share of the tolerance.
